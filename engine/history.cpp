@@ -1,0 +1,67 @@
+// thesis §3.3.1 — see history.hpp.
+#include "engine/history.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+namespace osm {
+
+void InteractionHistory::append(HistoryEntry entry) {
+  entries_.push_back(std::move(entry));
+  index(entries_.size() - 1);
+}
+
+void InteractionHistory::index(std::size_t position) {
+  if (const Attribute* a = entries_[position].attribute()) {
+    auto it = by_field_.find(a->field);
+    if (it == by_field_.end()) it = by_field_.emplace(a->field, std::vector<std::size_t>{}).first;
+    it->second.push_back(position);
+  }
+}
+
+void InteractionHistory::absorb(const InteractionHistory& other) {
+  std::vector<HistoryEntry> merged;
+  merged.reserve(entries_.size() + other.entries_.size());
+  std::merge(std::make_move_iterator(entries_.begin()), std::make_move_iterator(entries_.end()),
+             other.entries_.begin(), other.entries_.end(), std::back_inserter(merged),
+             [](const HistoryEntry& a, const HistoryEntry& b) { return a.tick < b.tick; });
+  entries_ = std::move(merged);
+  by_field_.clear();
+  for (std::size_t i = 0; i < entries_.size(); ++i) index(i);
+}
+
+const HistoryEntry* InteractionHistory::latest(std::string_view field) const {
+  auto it = by_field_.find(field);
+  if (it == by_field_.end() || it->second.empty()) return nullptr;
+  return &entries_[it->second.back()];
+}
+
+std::vector<const HistoryEntry*> InteractionHistory::since(std::string_view field,
+                                                           Tick tick) const {
+  std::vector<const HistoryEntry*> out;
+  auto it = by_field_.find(field);
+  if (it == by_field_.end()) return out;
+  const std::vector<std::size_t>& positions = it->second;
+  auto first = std::partition_point(positions.begin(), positions.end(),
+                                    [&](std::size_t p) { return entries_[p].tick < tick; });
+  for (; first != positions.end(); ++first) out.push_back(&entries_[*first]);
+  return out;
+}
+
+std::vector<const HistoryEntry*> InteractionHistory::by_source(ProcessId source) const {
+  std::vector<const HistoryEntry*> out;
+  for (const HistoryEntry& e : entries_) {
+    if (e.source == source) out.push_back(&e);
+  }
+  return out;
+}
+
+std::vector<const HistoryEntry*> InteractionHistory::outcomes() const {
+  std::vector<const HistoryEntry*> out;
+  for (const HistoryEntry& e : entries_) {
+    if (e.outcome()) out.push_back(&e);
+  }
+  return out;
+}
+
+}  // namespace osm

@@ -1,0 +1,69 @@
+// thesis §3.3.1 "Interaction Histories", "Attributes and Outcomes": an append-only log of what
+// processes observed (attributes: field = value, with tick, source process and optional
+// confidence) and of how behaviors ended (outcomes: class, bindings, success, elapsed ticks).
+// Queries answer with the tick of the data, so a reader can tell stale data from fresh.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "engine/ids.hpp"
+#include "engine/time.hpp"
+#include "engine/value.hpp"
+
+namespace osm {
+
+struct Attribute {
+  std::string field;
+  Value value;
+  std::optional<double> confidence;
+};
+
+struct OutcomeRecord {
+  ClassId cls = 0;
+  std::vector<SchemaId> bindings;
+  bool success = false;
+  std::string reason;  // why it failed; empty on success
+  Tick elapsed = 0;    // ticks from activation to the end
+};
+
+struct HistoryEntry {
+  Tick tick = 0;
+  ProcessId source = kNoProcess;
+  std::variant<Attribute, OutcomeRecord> data;
+
+  const Attribute* attribute() const { return std::get_if<Attribute>(&data); }
+  const OutcomeRecord* outcome() const { return std::get_if<OutcomeRecord>(&data); }
+};
+
+class InteractionHistory {
+ public:
+  void append(HistoryEntry entry);
+
+  // Merges another history in (schema merging): entries are interleaved by tick, those of
+  // equal tick keeping this history's first. Nothing is dropped.
+  void absorb(const InteractionHistory& other);
+
+  const std::vector<HistoryEntry>& entries() const { return entries_; }
+  std::size_t size() const { return entries_.size(); }
+
+  // The most recent value written to `field` (the entry carries its tick and source).
+  const HistoryEntry* latest(std::string_view field) const;
+  // Every value of `field` written at or after `tick`, oldest first.
+  std::vector<const HistoryEntry*> since(std::string_view field, Tick tick) const;
+  // Every entry written by `source`, oldest first.
+  std::vector<const HistoryEntry*> by_source(ProcessId source) const;
+  // Every outcome, oldest first.
+  std::vector<const HistoryEntry*> outcomes() const;
+
+ private:
+  void index(std::size_t position);
+
+  std::vector<HistoryEntry> entries_;
+  std::map<std::string, std::vector<std::size_t>, std::less<>> by_field_;
+};
+
+}  // namespace osm

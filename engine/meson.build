@@ -1,0 +1,12 @@
+engine_lib = static_library('osm_engine',
+  'behavior_class.cpp',
+  'belief_context.cpp',
+  'engine.cpp',
+  'frame_pool.cpp',
+  'history.cpp',
+  'process_ref.cpp',
+  'resources.cpp',
+  'trace.cpp',
+  include_directories : inc)
+
+engine_dep = declare_dependency(link_with : engine_lib, include_directories : inc)

@@ -1,0 +1,28 @@
+// thesis §3.3.1, §3.3.3: a schema — an object, a location or a part of the robot's body — is
+// the set of behavior processes bound to it, its coordination process and its interaction
+// history.
+#pragma once
+#include <set>
+#include <string>
+
+#include "engine/history.hpp"
+#include "engine/ids.hpp"
+#include "engine/time.hpp"
+
+namespace osm {
+
+enum class SchemaType : std::uint8_t { Object, Location, Body };
+
+const char* to_string(SchemaType t);
+
+struct Schema {
+  SchemaId id = kNoSchema;
+  SchemaType type = SchemaType::Object;
+  std::string label;                     // e.g. "obj", "arm.forearm", "left-of"
+  ProcessId coordinator = kNoProcess;    // permanently bound coordination process
+  std::set<ProcessId> processes;         // every live process bound to it, coordinator included
+  InteractionHistory history;
+  Tick created_at = 0;
+};
+
+}  // namespace osm

@@ -1,0 +1,1 @@
+hal_dep = declare_dependency(include_directories : inc, dependencies : engine_dep)

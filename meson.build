@@ -1,0 +1,24 @@
+# OSM — a C++20 engine for the Object Schema Model (see README.md, docs/architecture.md).
+project('osm', 'cpp',
+  version : '0.1.0',
+  meson_version : '>= 1.0',
+  default_options : ['cpp_std=c++20', 'warning_level=3', 'buildtype=debug'])
+
+cxx = meson.get_compiler('cpp')
+
+# Symmetric transfer between coroutines only runs in constant stack space when sibling calls
+# are optimized, which Meson's default -O0 does not do (DESIGN.md, "g++ 12 traps").
+add_project_arguments('-foptimize-sibling-calls', language : 'cpp')
+if get_option('b_sanitize').contains('address')
+  add_project_arguments('--param=asan-stack=0', language : 'cpp')
+endif
+# Never -ffast-math: traces must be bit-reproducible.
+
+inc = include_directories('.')
+
+gtest = dependency('gtest', main : true, include_type : 'system')
+
+subdir('engine')
+subdir('hal')
+subdir('tools')
+subdir('tests')

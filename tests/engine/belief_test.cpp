@@ -1,0 +1,177 @@
+// The belief context (thesis §3.3): histories and their queries, the write-permission rule,
+// schema creation, deletion and merging, outcomes, potential processes.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "fixtures.hpp"
+
+namespace osm {
+namespace {
+
+using test::define;
+using test::define_coordination;
+using test::run;
+
+Behavior ColourTracker(ProcessRef self, std::vector<std::string> colours) {
+  for (const std::string& c : colours) {
+    // Read the binding each time: it follows the process through rebinding and merging.
+    self.write(self.binding("obj"), "color", c, 0.8);
+    co_await next_tick();
+  }
+  for (;;) co_await next_tick();
+}
+
+Behavior Trespasser(ProcessRef self, SchemaId other) {
+  self.write(other, "color", std::string("blue"));
+  co_return Outcome::success();
+}
+
+Behavior Collisions(ProcessRef self) {
+  self.write_own("contact", Vector{0.1, 0.2, 0.0});
+  co_await next_tick();
+  self.write_own("contact", Vector{0.3, 0.2, 0.0});
+  for (;;) co_await next_tick();
+}
+
+struct Belief : ::testing::Test {
+  Engine e;
+  void SetUp() override {
+    e.trace().keep_text(true);
+    define_coordination(e);
+    define(e, "Tracker",
+           [](ProcessRef s) { return ColourTracker(s, {"red", "red", "orange"}); }, {},
+           ProcessKind::Sensory, {{"obj", SchemaType::Object}});
+    define(e, "Collisions", Collisions, {}, ProcessKind::Sensory);
+  }
+};
+
+TEST_F(Belief, LatestSinceAndBySourceAnswerWithTicks) {
+  SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
+  ProcessId tracker = e.instantiate("Tracker", {obj});
+  run(e, 5);
+  const InteractionHistory& h = e.belief().schema(obj)->history;
+  const HistoryEntry* latest = h.latest("color");
+  ASSERT_NE(latest, nullptr);
+  EXPECT_EQ(std::get<std::string>(latest->attribute()->value), "orange");
+  EXPECT_EQ(latest->tick, 2);
+  EXPECT_EQ(latest->source, tracker);
+  EXPECT_EQ(latest->attribute()->confidence, 0.8);
+  EXPECT_EQ(h.since("color", 1).size(), 2u);
+  EXPECT_EQ(h.since("color", 3).size(), 0u) << "nothing new since tick 3: the data is stale";
+  EXPECT_EQ(h.by_source(tracker).size(), 3u);
+  EXPECT_EQ(h.latest("shape"), nullptr);
+}
+
+TEST_F(Belief, BoundProcessMayWriteOnlyToItsOwnSchemas) {
+  SchemaId mine = e.create_schema(SchemaType::Object, "obj", "Coord");
+  SchemaId other = e.create_schema(SchemaType::Object, "obj", "Coord");
+  define(e, "Trespasser", [other](ProcessRef s) { return Trespasser(s, other); }, {},
+         ProcessKind::Sensory, {{"obj", SchemaType::Object}});
+  ProcessId p = e.instantiate("Trespasser", {mine});
+  run(e, 2);
+  EXPECT_EQ(e.belief().schema(other)->history.size(), 0u);
+  EXPECT_NE(e.trace().text().find(R"("pid":)" + std::to_string(p) +
+                                  R"(,"ok":false,"reason":"exception: process )" + std::to_string(p) +
+                                  " (Trespasser) is not bound to schema " +
+                                  std::to_string(other)),
+            std::string::npos)
+      << e.trace().text();
+  // The engine itself refuses such a write from outside a behavior, too.
+  ProcessId tracker = e.instantiate("Tracker", {mine});
+  EXPECT_THROW(e.write(tracker, other, "color", std::string("x")), PermissionError);
+  EXPECT_THROW(e.write_own(tracker, "color", std::string("x")), PermissionError);
+}
+
+TEST_F(Belief, UnboundProcessWritesToItsOwnHistory) {
+  ProcessId c = e.instantiate("Collisions");
+  run(e, 3);
+  const InteractionHistory* h = e.belief().unbound_history(c);
+  ASSERT_NE(h, nullptr);
+  ASSERT_EQ(h->size(), 2u);
+  EXPECT_EQ(std::get<Vector>(h->latest("contact")->attribute()->value), (Vector{0.3, 0.2, 0.0}));
+  SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
+  EXPECT_THROW(e.write(c, obj, "contact", 1.0), PermissionError);
+}
+
+TEST_F(Belief, SchemaComesWithItsCoordinationProcess) {
+  SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
+  const Schema* s = e.belief().schema(obj);
+  ASSERT_NE(s, nullptr);
+  ASSERT_NE(s->coordinator, kNoProcess);
+  EXPECT_EQ(e.process(s->coordinator)->bindings, (std::vector<SchemaId>{obj}));
+  EXPECT_TRUE(s->processes.contains(s->coordinator));
+  EXPECT_THROW(e.rebind(s->coordinator, 0, kNoSchema), std::invalid_argument);
+  EXPECT_THROW(e.create_schema(SchemaType::Object, "obj", "Tracker"), std::invalid_argument);
+}
+
+TEST_F(Belief, DeletingASchemaEndsItsProcessesSafely) {
+  SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
+  ProcessId tracker = e.instantiate("Tracker", {obj});
+  run(e, 2);
+  const ProcessId coord = e.belief().schema(obj)->coordinator;
+  e.delete_schema(obj);
+  EXPECT_EQ(e.belief().schema(obj), nullptr);
+  EXPECT_TRUE(e.process(tracker)->finished());
+  EXPECT_EQ(e.process(tracker)->outcome.reason(), "schema 1 deleted");
+  EXPECT_TRUE(e.process(coord)->finished());
+  EXPECT_NO_THROW(run(e, 3));
+  EXPECT_EQ(e.live_processes(), 0u);
+}
+
+TEST_F(Belief, MergingRebindsProcessesAndKeepsBothHistories) {
+  SchemaId seen = e.create_schema(SchemaType::Object, "obj", "Coord");
+  SchemaId felt = e.create_schema(SchemaType::Object, "obj", "Coord");
+  ProcessId tracker = e.instantiate("Tracker", {felt});
+  run(e, 2);
+  e.merge_schemas(seen, felt);
+  EXPECT_EQ(e.belief().schema(felt), nullptr);
+  EXPECT_EQ(e.process(tracker)->bindings, (std::vector<SchemaId>{seen}));
+  EXPECT_TRUE(e.belief().schema(seen)->processes.contains(tracker));
+  EXPECT_EQ(e.belief().schema(seen)->history.size(), 2u);
+  run(e, 2);  // the tracker now writes to the kept schema
+  EXPECT_EQ(e.belief().schema(seen)->history.size(), 3u);
+  EXPECT_EQ(std::get<std::string>(e.belief().schema(seen)->history.latest("color")->attribute()->value),
+            "orange");
+}
+
+Behavior Attempt(ProcessRef self, bool succeed) {
+  co_await delay(milliseconds(20));
+  (void)self;
+  co_return succeed ? Outcome::success() : Outcome::failure("slipped");
+}
+
+TEST_F(Belief, ActionOutcomesGoToSchemaAndClassHistories) {
+  const BehaviorClass& grasp =
+      define(e, "Grasp", [](ProcessRef s) { return Attempt(s, false); }, {}, ProcessKind::Action,
+             {{"obj", SchemaType::Object}});
+  SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
+  e.instantiate("Grasp", {obj});
+  run(e, 5);
+  auto outcomes = e.belief().schema(obj)->history.outcomes();
+  ASSERT_EQ(outcomes.size(), 1u);
+  const OutcomeRecord& o = *outcomes[0]->outcome();
+  EXPECT_FALSE(o.success);
+  EXPECT_EQ(o.reason, "slipped");
+  EXPECT_EQ(o.elapsed, 2);
+  EXPECT_EQ(o.bindings, (std::vector<SchemaId>{obj}));
+  ASSERT_NE(e.belief().class_history(grasp.id), nullptr);
+  EXPECT_EQ(e.belief().class_history(grasp.id)->outcomes().size(), 1u);
+}
+
+TEST_F(Belief, PotentialProcessesPermuteDistinctSchemasOfTheRightTypes) {
+  const BehaviorClass& move =
+      define(e, "Move", [](ProcessRef s) { return Attempt(s, true); }, {}, ProcessKind::Action,
+             {{"x", SchemaType::Object}, {"y", std::nullopt}});
+  SchemaId o1 = e.create_schema(SchemaType::Object, "obj", "Coord");
+  SchemaId o2 = e.create_schema(SchemaType::Object, "obj", "Coord");
+  SchemaId l1 = e.create_schema(SchemaType::Location, "left-of", "Coord");
+  auto pp = e.potential_processes(move.id);
+  std::vector<std::vector<SchemaId>> got;
+  for (const PotentialProcess& p : pp) got.push_back(p.bindings);
+  EXPECT_EQ(got, (std::vector<std::vector<SchemaId>>{{o1, o2}, {o1, l1}, {o2, o1}, {o2, l1}}));
+}
+
+}  // namespace
+}  // namespace osm

@@ -1,0 +1,12 @@
+engine_tests = {
+  'behavior' : 'behavior_test.cpp',
+  'scheduler' : 'scheduler_test.cpp',
+  'resources' : 'resources_test.cpp',
+  'belief' : 'belief_test.cpp',
+  'trace' : 'trace_test.cpp',
+  'no_alloc' : 'no_alloc_test.cpp',
+}
+foreach name, src : engine_tests
+  exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest])
+  test(name, exe, suite : 'engine', protocol : 'gtest', timeout : 120)
+endforeach
