@@ -35,11 +35,13 @@ class [[nodiscard]] Behavior {
   struct promise_type;
   using Handle = std::coroutine_handle<promise_type>;
 
+  // Kept small so that it shares the frame's first cache line with the resume pointer: the
+  // outcome is written straight into the awaiting Behavior (or, for a root, the Process).
   struct promise_type {
-    Outcome result;
-    std::exception_ptr error;
-    std::coroutine_handle<> continuation;  // the awaiting parent; null for a process's root
     Process* process = nullptr;            // the process this coroutine runs in
+    std::coroutine_handle<> continuation;  // the awaiting parent; null for a process's root
+    Outcome* result = nullptr;             // where co_return puts the outcome
+    std::exception_ptr error;
 
     static void* operator new(std::size_t bytes) { return frame_pool::allocate(bytes); }
     static void operator delete(void* frame, std::size_t bytes) noexcept {
@@ -61,11 +63,12 @@ class [[nodiscard]] Behavior {
     };
     FinalAwaiter final_suspend() noexcept { return {}; }
 
-    void return_value(Outcome outcome) noexcept { result = std::move(outcome); }
+    void return_value(Outcome outcome) noexcept { *result = std::move(outcome); }
     void unhandled_exception() noexcept { error = std::current_exception(); }
   };
 
   Behavior(Behavior&& other) noexcept : handle_(std::exchange(other.handle_, {})) {}
+  // (Moving is only for before the behavior starts: a started one writes to `result_` here.)
   Behavior& operator=(Behavior&& other) noexcept {
     if (this != &other) {
       reset();
@@ -83,16 +86,21 @@ class [[nodiscard]] Behavior {
     promise_type& child = handle_.promise();
     child.continuation = parent;
     child.process = parent.promise().process;
+    child.result = &result_;
     return handle_;
   }
   Outcome await_resume() {
-    promise_type& child = handle_.promise();
-    if (child.error) std::rethrow_exception(child.error);
-    return std::move(child.result);
+    if (handle_.promise().error) std::rethrow_exception(handle_.promise().error);
+    return std::move(result_);
   }
 
-  // For the scheduler: give up ownership of the root frame to the process that runs it.
-  Handle release() noexcept { return std::exchange(handle_, {}); }
+  // For the scheduler: give up ownership of the root frame to the process that runs it; the
+  // root's outcome goes to `result`.
+  Handle release(Process& process, Outcome& result) noexcept {
+    handle_.promise().process = &process;
+    handle_.promise().result = &result;
+    return std::exchange(handle_, {});
+  }
 
  private:
   explicit Behavior(Handle h) noexcept : handle_(h) {}
@@ -102,6 +110,7 @@ class [[nodiscard]] Behavior {
   }
 
   Handle handle_;
+  Outcome result_;
 };
 
 }  // namespace osm

@@ -217,8 +217,7 @@ void Engine::activate(Process& p) {
   p.activated_at = now_;
   trace_.event(now_, "process.activated").num("pid", p.id);
   try {
-    Behavior::Handle root = p.cls->function(ProcessRef(*this, p.id)).release();
-    root.promise().process = &p;
+    Behavior::Handle root = p.cls->function(ProcessRef(*this, p.id)).release(p, p.outcome);
     p.root = root;
     p.resume_at = root;
   } catch (const std::exception& e) {
@@ -279,7 +278,8 @@ void Engine::resume_runnable() {
 void Engine::complete(Process& p) {
   Behavior::promise_type& promise = Behavior::Handle::from_address(p.root.address()).promise();
   if (!promise.error) {
-    finish(p, std::move(promise.result), Ending::Returned);
+    Outcome returned = std::move(p.outcome);  // where the root's co_return put it
+    finish(p, std::move(returned), Ending::Returned);
     return;
   }
   std::string reason = "exception";

@@ -2,7 +2,7 @@
 // behavior's frame, so every call allocates; a size-class free list makes that ~9 ns instead of
 // ~15 ns with plain new, and keeps frames of one size close together in memory).
 //
-// Frames are grouped in 64-byte size classes up to kMaxPooled bytes; larger frames go to
+// Frames are grouped in 16-byte size classes up to kMaxPooled bytes; larger frames go to
 // operator new. Freed blocks return to their class's free list and are reused; chunks are kept
 // for the life of the thread, so steady-state behavior calls allocate nothing from the system.
 // One pool per thread: engines on different threads never share a free list.
@@ -11,7 +11,7 @@
 
 namespace osm::frame_pool {
 
-constexpr std::size_t kGranule = 64;
+constexpr std::size_t kGranule = 16;
 constexpr std::size_t kMaxPooled = 4096;
 
 void* allocate(std::size_t bytes);

@@ -1,0 +1,228 @@
+// `osm demo`: the engine at work before there is a body — one object schema with its
+// coordination process and a visual tracker, an exploring action supported by curiosity, an
+// unbound collision detector whose report makes a collision response preempt the arm, and a
+// faulty sensor whose exception fails only itself (thesis §3.2, §3.3, §3.4.2). Every trace
+// event is narrated as it happens. The demo's loop stands in for the primary motivations,
+// which the planning perspective provides.
+#include <charconv>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "engine/awaitables.hpp"
+#include "engine/engine.hpp"
+#include "tools/cli/commands.hpp"
+
+namespace osm::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: osm demo [--ticks N] [--trace FILE] [--quiet]\n"
+    "\n"
+    "Runs the engine demo and narrates every trace event.\n"
+    "  --ticks N      ticks to run (default 150, 10 ms of sim time each)\n"
+    "  --trace FILE   also write the JSON Lines trace to FILE\n"
+    "  --quiet        print only the summary\n";
+
+// thesis §3.3.2: reconciles the tracker's reports into the schema's location attribute.
+Behavior ObjectCoordination(ProcessRef self) {
+  Tick seen = -1;
+  for (;;) {
+    const SchemaId me = self.binding(0);
+    const HistoryEntry* v = self.belief().schema(me)->history.latest("visual_location");
+    if (v != nullptr && v->tick != seen) {
+      seen = v->tick;
+      self.write(me, "location", v->attribute()->value);
+    }
+    co_await next_tick();
+  }
+}
+
+// thesis §4.7.2: reports where it sees its object every 50 ms; the object drifts slowly.
+Behavior VisTracker(ProcessRef self) {
+  for (int i = 0;; ++i) {
+    self.write(self.binding("obj"), "visual_location", Vector{0.30 + 0.002 * i, -0.10}, 0.9);
+    co_await delay(milliseconds(50));
+  }
+}
+
+// thesis §4.7.1: an unbound process; a scripted collision at 0.4 s.
+Behavior CollisionDetector(ProcessRef self) {
+  co_await delay(milliseconds(400));
+  self.write_own("collision", Vector{0.32, -0.08, 0.05});
+  for (;;) co_await next_tick();
+}
+
+Behavior Reach(ProcessRef) {
+  co_await delay(milliseconds(300));
+  co_return Outcome::success();
+}
+
+Behavior Lift(ProcessRef) {
+  co_await delay(milliseconds(200));
+  co_return Outcome::success(std::string("liftable"));
+}
+
+// thesis §1.1.2: curiosity explores an object by reaching for it and lifting it.
+Behavior Explore(ProcessRef self) {
+  Outcome reached = co_await Reach(self);
+  if (!reached.ok()) co_return reached;
+  co_return co_await Lift(self);
+}
+
+// thesis §3.4.1: move the hand away from a collision.
+Behavior Withdraw(ProcessRef) {
+  co_await delay(milliseconds(100));
+  co_return Outcome::success();
+}
+
+Behavior BrokenSensor(ProcessRef) {
+  co_await delay(milliseconds(200));
+  throw std::runtime_error("encoder read out of range");
+}
+
+void define_demo_classes(Engine& e) {
+  auto add = [&](std::string name, ProcessKind kind, std::vector<BindingSlot> slots,
+                 std::vector<std::string> resources, OnResourceLoss loss, BehaviorFunction f) {
+    BehaviorClass c;
+    c.name = std::move(name);
+    c.kind = kind;
+    c.slots = std::move(slots);
+    c.resources = std::move(resources);
+    c.on_resource_loss = loss;
+    c.function = std::move(f);
+    e.define(std::move(c));
+  };
+  const auto keep = OnResourceLoss::Suspend;
+  add("ObjectCoordination", ProcessKind::Coordination, {{"schema", SchemaType::Object}}, {}, keep,
+      ObjectCoordination);
+  add("VisTracker", ProcessKind::Sensory, {{"obj", SchemaType::Object}}, {}, keep, VisTracker);
+  add("CollisionDetector", ProcessKind::Sensory, {}, {}, keep, CollisionDetector);
+  add("Explore", ProcessKind::Action, {{"obj", SchemaType::Object}}, {"arm"}, keep, Explore);
+  add("Withdraw", ProcessKind::Action, {}, {"arm"}, OnResourceLoss::Fail, Withdraw);
+  add("BrokenSensor", ProcessKind::Sensory, {}, {}, keep, BrokenSensor);
+}
+
+// One trace record as a line for people: `t=0040  resource.granted  res=arm pid=6`.
+std::string narrate(std::string_view line) {
+  std::string out;
+  std::string_view tick, kind;
+  std::string fields;
+  std::size_t i = 1;  // past '{'
+  while (i < line.size() && line[i] == '"') {
+    const std::size_t key_end = line.find('"', i + 1);
+    const std::string_view key = line.substr(i + 1, key_end - i - 1);
+    std::size_t v = key_end + 2;  // past '":'
+    std::size_t end = v;
+    bool in_string = false;
+    for (; end < line.size(); ++end) {
+      const char c = line[end];
+      if (in_string) {
+        if (c == '\\') ++end;
+        else if (c == '"') in_string = false;
+      } else if (c == '"') {
+        in_string = true;
+      } else if (c == ',' || c == '}') {
+        if (line[v] != '[' || line[end - 1] == ']') break;
+      }
+    }
+    std::string_view value = line.substr(v, end - v);
+    if (key == "t") tick = value;
+    else if (key == "ev") kind = value.substr(1, value.size() - 2);
+    else fields += " " + std::string(key) + "=" + std::string(value);
+    i = end + 1;
+  }
+  char head[64];
+  std::snprintf(head, sizeof head, "t=%04d  %-20.*s", std::stoi(std::string(tick)),
+                static_cast<int>(kind.size()), kind.data());
+  out = head;
+  out += fields;
+  return out;
+}
+
+}  // namespace
+
+int demo(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  long ticks = 150;
+  std::string trace_path;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--quiet") {
+      quiet = true;
+    } else if (args[i] == "--ticks" && i + 1 < args.size()) {
+      const std::string_view v = args[++i];
+      auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), ticks);
+      if (ec != std::errc() || end != v.data() + v.size() || ticks < 0) {
+        std::fprintf(stderr, "osm demo: --ticks takes a whole number, not '%.*s'\n",
+                     static_cast<int>(v.size()), v.data());
+        return 2;
+      }
+    } else if (args[i] == "--trace" && i + 1 < args.size()) {
+      trace_path = args[++i];
+    } else {
+      std::fprintf(stderr, "osm demo: unexpected argument '%.*s'\n\n%s",
+                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
+      return 2;
+    }
+  }
+
+  std::FILE* trace_file = nullptr;
+  if (!trace_path.empty()) {
+    trace_file = std::fopen(trace_path.c_str(), "w");
+    if (trace_file == nullptr) {
+      std::fprintf(stderr, "osm demo: cannot write %s\n", trace_path.c_str());
+      return 2;
+    }
+  }
+
+  Engine engine;
+  engine.trace().keep_text(true);
+  engine.trace().write_to(trace_file);
+  define_demo_classes(engine);
+
+  const SchemaId obj = engine.create_schema(SchemaType::Object, "obj", "ObjectCoordination");
+  engine.instantiate("VisTracker", {obj});
+  const ProcessId detector = engine.instantiate("CollisionDetector");
+  engine.instantiate("BrokenSensor");
+  engine.instantiate("Explore", {obj}, 0.1);  // curiosity: a very low priority
+
+  std::size_t printed = 0;
+  Tick answered = -1;
+  for (long t = 0; t < ticks; ++t) {
+    // Stand-in for the collision motivation: a new collision report gets a withdrawal with a
+    // very high priority, which takes the arm from the exploration.
+    const InteractionHistory* h = engine.belief().unbound_history(detector);
+    const HistoryEntry* hit = h ? h->latest("collision") : nullptr;
+    if (hit != nullptr && hit->tick > answered) {
+      answered = hit->tick;
+      engine.instantiate("Withdraw", {}, 0.95);
+    }
+    engine.tick();
+    const std::string& text = engine.trace().text();
+    for (std::size_t nl; (nl = text.find('\n', printed)) != std::string::npos; printed = nl + 1) {
+      if (!quiet) std::printf("%s\n", narrate(std::string_view(text).substr(printed, nl - printed)).c_str());
+    }
+  }
+  if (trace_file != nullptr) std::fclose(trace_file);
+
+  const Schema& s = *engine.belief().schema(obj);
+  std::printf("\n%ld ticks (%.2f s of sim time), %llu trace events, trace hash %016llx\n", ticks,
+              static_cast<double>(engine.sim_time()) / 1e6,
+              static_cast<unsigned long long>(engine.trace().events()),
+              static_cast<unsigned long long>(engine.trace().hash()));
+  std::printf("object schema %u: %zu history entries", s.id, s.history.size());
+  for (const HistoryEntry* o : s.history.outcomes()) {
+    std::printf("; %s %s after %lld ticks", engine.classes().at(o->outcome()->cls).name.c_str(),
+                o->outcome()->success ? "succeeded" : "failed",
+                static_cast<long long>(o->outcome()->elapsed));
+  }
+  std::printf("\n");
+  return 0;
+}
+
+}  // namespace osm::cli

@@ -1,0 +1,45 @@
+// `osm`: the command line of the Object Schema Model engine.
+#include <cstdio>
+#include <string_view>
+#include <vector>
+
+#include "tools/cli/commands.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: osm SUBCOMMAND [ARGS...]\n"
+    "\n"
+    "subcommands:\n"
+    "  demo     run the engine demo and narrate what every behavior process does\n"
+    "  bench    measure the engine (osm bench scheduler --json)\n"
+    "\n"
+    "osm SUBCOMMAND --help shows a subcommand's options.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string_view> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string_view command = args.front();
+  const std::span<const std::string_view> rest(args.data() + 1, args.size() - 1);
+  if (command == "-h" || command == "--help" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (command == "demo") return osm::cli::demo(rest);
+  if (command == "bench") return osm::cli::bench(rest);
+  std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
+               command.data(), kUsage);
+  return 2;
+}
+
+bool osm::cli::wants_help(std::span<const std::string_view> args) {
+  for (std::string_view a : args) {
+    if (a == "-h" || a == "--help") return true;
+  }
+  return false;
+}
