@@ -5,9 +5,12 @@ namespace osm {
 
 const char* to_string(SchemaType t) {
   switch (t) {
-    case SchemaType::Object: return "object";
-    case SchemaType::Location: return "location";
-    case SchemaType::Body: return "body";
+    case SchemaType::Object:
+      return "object";
+    case SchemaType::Location:
+      return "location";
+    case SchemaType::Body:
+      return "body";
   }
   return "?";
 }

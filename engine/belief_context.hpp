@@ -27,7 +27,7 @@ class BeliefContext {
 
  private:
   SchemaId next_schema_ = 1;
-  std::map<SchemaId, Schema> schemas_;              // ordered: iteration order is id order
+  std::map<SchemaId, Schema> schemas_;               // ordered: iteration order is id order
   std::map<ProcessId, InteractionHistory> unbound_;  // H_u
   std::map<ClassId, InteractionHistory> by_class_;   // H_p
 };

@@ -10,10 +10,14 @@ namespace osm {
 
 const char* to_string(ProcessState s) {
   switch (s) {
-    case ProcessState::Instantiated: return "instantiated";
-    case ProcessState::Active: return "active";
-    case ProcessState::Suspended: return "suspended";
-    case ProcessState::Finished: return "finished";
+    case ProcessState::Instantiated:
+      return "instantiated";
+    case ProcessState::Active:
+      return "active";
+    case ProcessState::Suspended:
+      return "suspended";
+    case ProcessState::Finished:
+      return "finished";
   }
   return "?";
 }

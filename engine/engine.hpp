@@ -23,8 +23,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/belief_context.hpp"
 #include "engine/behavior_class.hpp"
+#include "engine/belief_context.hpp"
 #include "engine/ids.hpp"
 #include "engine/process.hpp"
 #include "engine/process_ref.hpp"
@@ -60,7 +60,9 @@ class Engine {
   Engine& operator=(const Engine&) = delete;
 
   // --- behavior classes and resources
-  const BehaviorClass& define(BehaviorClass cls) { return classes_.add(std::move(cls), resources_); }
+  const BehaviorClass& define(BehaviorClass cls) {
+    return classes_.add(std::move(cls), resources_);
+  }
   const BehaviorRegistry& classes() const { return classes_; }
   const ResourceTable& resources() const { return resources_; }
   ProcessId holder(std::string_view resource) const;
@@ -142,7 +144,7 @@ class Engine {
   std::vector<Process*> contenders_;                     // admitted and needing resources
   std::vector<Process*> finished_;                       // finished, awaiting reclamation
   std::vector<ProcessId> reclaim_buffer_;
-  Process* current_ = nullptr;                           // the process being resumed
+  Process* current_ = nullptr;  // the process being resumed
 };
 
 }  // namespace osm

@@ -56,13 +56,6 @@ std::size_t size_class(std::size_t bytes) { return (bytes - 1) / kGranule; }
 
 }  // namespace
 
-// Under AddressSanitizer frames bypass the pool, so that a use of a destroyed frame is reported.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kPooling = false;
-#else
-constexpr bool kPooling = true;
-#endif
-
 void* allocate(std::size_t bytes) {
   if (!kPooling || bytes > kMaxPooled || bytes == 0) return ::operator new(bytes);
   return pool().allocate(size_class(bytes));

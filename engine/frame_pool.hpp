@@ -14,6 +14,13 @@ namespace osm::frame_pool {
 constexpr std::size_t kGranule = 16;
 constexpr std::size_t kMaxPooled = 4096;
 
+// Under AddressSanitizer frames bypass the pool, so that a use of a destroyed frame is reported.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kPooling = false;
+#else
+inline constexpr bool kPooling = true;
+#endif
+
 void* allocate(std::size_t bytes);
 void release(void* block, std::size_t bytes) noexcept;
 

@@ -18,9 +18,9 @@ const char* to_string(SchemaType t);
 struct Schema {
   SchemaId id = kNoSchema;
   SchemaType type = SchemaType::Object;
-  std::string label;                     // e.g. "obj", "arm.forearm", "left-of"
-  ProcessId coordinator = kNoProcess;    // permanently bound coordination process
-  std::set<ProcessId> processes;         // every live process bound to it, coordinator included
+  std::string label;                   // e.g. "obj", "arm.forearm", "left-of"
+  ProcessId coordinator = kNoProcess;  // permanently bound coordination process
+  std::set<ProcessId> processes;       // every live process bound to it, coordinator included
   InteractionHistory history;
   Tick created_at = 0;
 };

@@ -41,8 +41,10 @@ struct Belief : ::testing::Test {
     e.trace().keep_text(true);
     define_coordination(e);
     define(e, "Tracker",
-           [](ProcessRef s) { return ColourTracker(s, {"red", "red", "orange"}); }, {},
-           ProcessKind::Sensory, {{"obj", SchemaType::Object}});
+           [](ProcessRef s) {
+             return ColourTracker(s, {"red", "red", "orange"});
+           },
+           {}, ProcessKind::Sensory, {{"obj", SchemaType::Object}});
     define(e, "Collisions", Collisions, {}, ProcessKind::Sensory);
   }
 };
@@ -72,11 +74,11 @@ TEST_F(Belief, BoundProcessMayWriteOnlyToItsOwnSchemas) {
   ProcessId p = e.instantiate("Trespasser", {mine});
   run(e, 2);
   EXPECT_EQ(e.belief().schema(other)->history.size(), 0u);
-  EXPECT_NE(e.trace().text().find(R"("pid":)" + std::to_string(p) +
-                                  R"(,"ok":false,"reason":"exception: process )" + std::to_string(p) +
-                                  " (Trespasser) is not bound to schema " +
-                                  std::to_string(other)),
-            std::string::npos)
+  EXPECT_NE(
+      e.trace().text().find(R"("pid":)" + std::to_string(p) +
+                            R"(,"ok":false,"reason":"exception: process )" + std::to_string(p) +
+                            " (Trespasser) is not bound to schema " + std::to_string(other)),
+      std::string::npos)
       << e.trace().text();
   // The engine itself refuses such a write from outside a behavior, too.
   ProcessId tracker = e.instantiate("Tracker", {mine});
@@ -132,8 +134,9 @@ TEST_F(Belief, MergingRebindsProcessesAndKeepsBothHistories) {
   EXPECT_EQ(e.belief().schema(seen)->history.size(), 2u);
   run(e, 2);  // the tracker now writes to the kept schema
   EXPECT_EQ(e.belief().schema(seen)->history.size(), 3u);
-  EXPECT_EQ(std::get<std::string>(e.belief().schema(seen)->history.latest("color")->attribute()->value),
-            "orange");
+  EXPECT_EQ(
+      std::get<std::string>(e.belief().schema(seen)->history.latest("color")->attribute()->value),
+      "orange");
 }
 
 Behavior Attempt(ProcessRef self, bool succeed) {
@@ -143,9 +146,8 @@ Behavior Attempt(ProcessRef self, bool succeed) {
 }
 
 TEST_F(Belief, ActionOutcomesGoToSchemaAndClassHistories) {
-  const BehaviorClass& grasp =
-      define(e, "Grasp", [](ProcessRef s) { return Attempt(s, false); }, {}, ProcessKind::Action,
-             {{"obj", SchemaType::Object}});
+  const BehaviorClass& grasp = define(e, "Grasp", [](ProcessRef s) { return Attempt(s, false); },
+                                      {}, ProcessKind::Action, {{"obj", SchemaType::Object}});
   SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
   e.instantiate("Grasp", {obj});
   run(e, 5);

@@ -38,6 +38,8 @@ Behavior Looping(ProcessRef self, int* flips) {
 }
 
 TEST(NoAlloc, SteadyStateTicksAllocateNothing) {
+  if (!frame_pool::kPooling)
+    GTEST_SKIP() << "under ASan every coroutine frame is a fresh allocation";
   Engine e;
   int flips = 0;
   define(e, "Loop", [&](ProcessRef s) { return Looping(s, &flips); });

@@ -27,8 +27,9 @@ struct Arena : ::testing::Test {
     define(e, "ArmA", [this](ProcessRef s) { return Counter(s, &a); }, {"arm"});
     define(e, "ArmB", [this](ProcessRef s) { return Counter(s, &b); }, {"arm"});
     define(e, "ArmHand", [this](ProcessRef s) { return Counter(s, &c); }, {"arm", "hand"});
-    define(e, "ArmFails", [this](ProcessRef s) { return Counter(s, &c); }, {"arm"},
-           ProcessKind::Action, {}, OnResourceLoss::Fail);
+    define(
+        e, "ArmFails", [this](ProcessRef s) { return Counter(s, &c); }, {"arm"},
+        ProcessKind::Action, {}, OnResourceLoss::Fail);
   }
 };
 

@@ -19,7 +19,8 @@ TEST(Scheduler, ResumesEveryRunnableProcessOnceInProcessIdOrder) {
   Engine e;
   std::vector<std::string> log;
   for (const char* name : {"c", "a", "b"}) {
-    define(e, name, [&log, n = std::string(name)](ProcessRef self) { return Ticker(self, &log, n); });
+    define(e, name,
+           [&log, n = std::string(name)](ProcessRef self) { return Ticker(self, &log, n); });
   }
   // Instantiation order, not name order, decides the ids.
   e.instantiate("b");

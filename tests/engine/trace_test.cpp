@@ -25,8 +25,14 @@ TEST(Trace, RecordsAreOneJsonObjectPerLine) {
   Trace t;
   t.keep_text(true);
   const std::vector<std::uint32_t> ids{3, 4};
-  t.event(7, "demo").num("n", -2).real("x", 0.1).str("s", "a\"b\n").value("v", Vector{1.5, 2})
-      .ids("ids", ids).flag("ok", true).real("bad", std::nan(""));
+  t.event(7, "demo")
+      .num("n", -2)
+      .real("x", 0.1)
+      .str("s", "a\"b\n")
+      .value("v", Vector{1.5, 2})
+      .ids("ids", ids)
+      .flag("ok", true)
+      .real("bad", std::nan(""));
   EXPECT_EQ(t.text(),
             "{\"t\":7,\"ev\":\"demo\",\"n\":-2,\"x\":0.1,\"s\":\"a\\\"b\\n\",\"v\":[1.5,2],"
             "\"ids\":[3,4],\"ok\":true,\"bad\":\"nan\"}\n");

@@ -84,8 +84,10 @@ struct Odd final : Stepper {
 double virtual_call(int n) {
   std::vector<std::unique_ptr<Stepper>> objects;
   for (int i = 0; i < n; ++i) {
-    if (i % 2) objects.push_back(std::make_unique<Odd>());
-    else objects.push_back(std::make_unique<Even>());
+    if (i % 2)
+      objects.push_back(std::make_unique<Odd>());
+    else
+      objects.push_back(std::make_unique<Even>());
   }
   const int ticks = std::max(20, 10'000'000 / n);
   return best_of(5, [&] {

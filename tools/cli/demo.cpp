@@ -119,8 +119,10 @@ std::string narrate(std::string_view line) {
     for (; end < line.size(); ++end) {
       const char c = line[end];
       if (in_string) {
-        if (c == '\\') ++end;
-        else if (c == '"') in_string = false;
+        if (c == '\\')
+          ++end;
+        else if (c == '"')
+          in_string = false;
       } else if (c == '"') {
         in_string = true;
       } else if (c == ',' || c == '}') {
@@ -128,9 +130,12 @@ std::string narrate(std::string_view line) {
       }
     }
     std::string_view value = line.substr(v, end - v);
-    if (key == "t") tick = value;
-    else if (key == "ev") kind = value.substr(1, value.size() - 2);
-    else fields += " " + std::string(key) + "=" + std::string(value);
+    if (key == "t")
+      tick = value;
+    else if (key == "ev")
+      kind = value.substr(1, value.size() - 2);
+    else
+      fields += " " + std::string(key) + "=" + std::string(value);
     i = end + 1;
   }
   char head[64];
@@ -205,7 +210,8 @@ int demo(std::span<const std::string_view> args) {
     engine.tick();
     const std::string& text = engine.trace().text();
     for (std::size_t nl; (nl = text.find('\n', printed)) != std::string::npos; printed = nl + 1) {
-      if (!quiet) std::printf("%s\n", narrate(std::string_view(text).substr(printed, nl - printed)).c_str());
+      if (!quiet)
+        std::printf("%s\n", narrate(std::string_view(text).substr(printed, nl - printed)).c_str());
     }
   }
   if (trace_file != nullptr) std::fclose(trace_file);
