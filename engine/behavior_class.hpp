@@ -44,17 +44,21 @@ struct BindingSlot {
 
 using BehaviorFunction = std::function<Behavior(ProcessRef)>;
 
+// Declared with designated initializers, e.g.
+//   engine.define({.name = "Tap", .kind = ProcessKind::Action, .slots = {{"obj",
+//   SchemaType::Object}},
+//                  .resources = {"arm"}, .function = Tap});
 struct BehaviorClass {
-  std::string name;
+  std::string name{};
   ProcessKind kind = ProcessKind::Action;
-  std::vector<BindingSlot> slots;
-  std::vector<std::string> resources;
+  std::vector<BindingSlot> slots{};
+  std::vector<std::string> resources{};
   OnResourceLoss on_resource_loss = OnResourceLoss::Suspend;
-  BehaviorFunction function;
+  BehaviorFunction function{};
 
   // Filled in at registration.
   ClassId id = 0;
-  std::vector<ResourceId> needs;
+  std::vector<ResourceId> needs{};
 
   std::optional<std::size_t> slot_index(std::string_view slot) const;
 };

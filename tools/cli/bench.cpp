@@ -46,18 +46,9 @@ Behavior Loop(ProcessRef) {
   for (;;) co_await next_tick();
 }
 
-BehaviorClass make_class(std::string name, BehaviorFunction f, std::vector<std::string> res = {}) {
-  BehaviorClass c;
-  c.name = std::move(name);
-  c.kind = ProcessKind::Sensory;
-  c.resources = std::move(res);
-  c.function = std::move(f);
-  return c;
-}
-
 double process_tick(int n) {
   Engine e;
-  e.define(make_class("Loop", Loop));
+  e.define({.name = "Loop", .function = Loop});
   for (int i = 0; i < n; ++i) e.instantiate("Loop");
   for (int i = 0; i < 5; ++i) e.tick();
   const int ticks = std::max(20, 10'000'000 / n);
@@ -114,7 +105,7 @@ Behavior Calls(ProcessRef, int count) {
 double child_call() {
   constexpr int kCalls = 1'000'000;
   Engine e;
-  e.define(make_class("Calls", [](ProcessRef s) { return Calls(s, kCalls); }));
+  e.define({.name = "Calls", .function = [](ProcessRef s) { return Calls(s, kCalls); }});
   e.instantiate("Calls");
   e.tick();  // admission and warm-up
   return best_of(5, [&] {
@@ -129,7 +120,9 @@ double arbitration() {
   constexpr int kResources = 100;
   Engine e;
   for (int r = 0; r < kResources; ++r) {
-    e.define(make_class("Bid" + std::to_string(r), Loop, {"res" + std::to_string(r)}));
+    e.define({.name = "Bid" + std::to_string(r),
+              .resources = {"res" + std::to_string(r)},
+              .function = Loop});
   }
   std::vector<ProcessId> ids;
   for (int i = 0; i < kProcesses; ++i) {

@@ -83,25 +83,27 @@ Behavior BrokenSensor(ProcessRef) {
 }
 
 void define_demo_classes(Engine& e) {
-  auto add = [&](std::string name, ProcessKind kind, std::vector<BindingSlot> slots,
-                 std::vector<std::string> resources, OnResourceLoss loss, BehaviorFunction f) {
-    BehaviorClass c;
-    c.name = std::move(name);
-    c.kind = kind;
-    c.slots = std::move(slots);
-    c.resources = std::move(resources);
-    c.on_resource_loss = loss;
-    c.function = std::move(f);
-    e.define(std::move(c));
-  };
-  const auto keep = OnResourceLoss::Suspend;
-  add("ObjectCoordination", ProcessKind::Coordination, {{"schema", SchemaType::Object}}, {}, keep,
-      ObjectCoordination);
-  add("VisTracker", ProcessKind::Sensory, {{"obj", SchemaType::Object}}, {}, keep, VisTracker);
-  add("CollisionDetector", ProcessKind::Sensory, {}, {}, keep, CollisionDetector);
-  add("Explore", ProcessKind::Action, {{"obj", SchemaType::Object}}, {"arm"}, keep, Explore);
-  add("Withdraw", ProcessKind::Action, {}, {"arm"}, OnResourceLoss::Fail, Withdraw);
-  add("BrokenSensor", ProcessKind::Sensory, {}, {}, keep, BrokenSensor);
+  using K = ProcessKind;
+  e.define({.name = "ObjectCoordination",
+            .kind = K::Coordination,
+            .slots = {{"schema", SchemaType::Object}},
+            .function = ObjectCoordination});
+  e.define({.name = "VisTracker",
+            .kind = K::Sensory,
+            .slots = {{"obj", SchemaType::Object}},
+            .function = VisTracker});
+  e.define({.name = "CollisionDetector", .kind = K::Sensory, .function = CollisionDetector});
+  e.define({.name = "Explore",
+            .kind = K::Action,
+            .slots = {{"obj", SchemaType::Object}},
+            .resources = {"arm"},
+            .function = Explore});
+  e.define({.name = "Withdraw",
+            .kind = K::Action,
+            .resources = {"arm"},
+            .on_resource_loss = OnResourceLoss::Fail,
+            .function = Withdraw});
+  e.define({.name = "BrokenSensor", .kind = K::Sensory, .function = BrokenSensor});
 }
 
 // One trace record as a line for people: `t=0040  resource.granted  res=arm pid=6`.

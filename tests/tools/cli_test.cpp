@@ -1,0 +1,81 @@
+// The `osm` command line (tools/cli): exit statuses, --help on every subcommand, and that the
+// demo's trace is the same bytes from one run of the program to the next.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+};
+
+Result osm(const std::string& args) {
+  const char* bin = std::getenv("OSM_BIN");
+  EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
+  const std::string command = std::string(bin ? bin : "osm") + " " + args + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  Result r{-1, {}};
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help"}) {
+    Result r = osm(sub);
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
+  }
+}
+
+TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
+  Result none = osm("");
+  EXPECT_EQ(none.status, 2);
+  Result unknown = osm("fly");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.out.find("unknown subcommand 'fly'"), std::string::npos);
+  Result ticks = osm("demo --ticks many");
+  EXPECT_EQ(ticks.status, 2);
+  EXPECT_NE(ticks.out.find("--ticks takes a whole number, not 'many'"), std::string::npos);
+  EXPECT_EQ(osm("bench nothing").status, 2);
+  EXPECT_EQ(osm("demo --trace /nonexistent-dir/t.jsonl").status, 2);
+}
+
+TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {
+  const std::string a = ::testing::TempDir() + "osm_demo_a.jsonl";
+  const std::string b = ::testing::TempDir() + "osm_demo_b.jsonl";
+  Result ra = osm("demo --quiet --trace " + a);
+  Result rb = osm("demo --quiet --trace " + b);
+  ASSERT_EQ(ra.status, 0) << ra.out;
+  ASSERT_EQ(rb.status, 0) << rb.out;
+  const std::string ta = slurp(a);
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, slurp(b));
+  EXPECT_EQ(ra.out, rb.out);
+  // What the demo is about happened: the collision response preempted the exploration, the
+  // faulty sensor failed alone, and the exploration still succeeded.
+  EXPECT_NE(ta.find(R"("ev":"process.suspended","pid":5)"), std::string::npos);
+  EXPECT_NE(ta.find(R"("pid":4,"ok":false,"reason":"exception: encoder read out of range")"),
+            std::string::npos);
+  EXPECT_NE(ra.out.find("Explore succeeded"), std::string::npos) << ra.out;
+}
+
+}  // namespace

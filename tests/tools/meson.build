@@ -1,0 +1,3 @@
+cli_test = executable('tools_cli_test', 'cli_test.cpp', dependencies : gtest)
+test('cli', cli_test, suite : 'tools', protocol : 'gtest', depends : osm_exe,
+  env : {'OSM_BIN' : osm_exe.full_path()}, timeout : 120)
