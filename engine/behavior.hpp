@@ -35,13 +35,12 @@ class [[nodiscard]] Behavior {
   struct promise_type;
   using Handle = std::coroutine_handle<promise_type>;
 
-  // Kept small so that it shares the frame's first cache line with the resume pointer: the
-  // outcome is written straight into the awaiting Behavior (or, for a root, the Process).
+  // Kept to three pointers so that a simple behavior's whole frame fits one cache line: the
+  // completion is written straight into the awaiting Behavior (or, for a root, the Process).
   struct promise_type {
     Process* process = nullptr;            // the process this coroutine runs in
     std::coroutine_handle<> continuation;  // the awaiting parent; null for a process's root
-    Outcome* result = nullptr;             // where co_return puts the outcome
-    std::exception_ptr error;
+    Completion* completion = nullptr;      // where co_return or an escaping exception goes
 
     static void* operator new(std::size_t bytes) { return frame_pool::allocate(bytes); }
     static void operator delete(void* frame, std::size_t bytes) noexcept {
@@ -63,12 +62,12 @@ class [[nodiscard]] Behavior {
     };
     FinalAwaiter final_suspend() noexcept { return {}; }
 
-    void return_value(Outcome outcome) noexcept { *result = std::move(outcome); }
-    void unhandled_exception() noexcept { error = std::current_exception(); }
+    void return_value(Outcome outcome) noexcept { completion->outcome = std::move(outcome); }
+    void unhandled_exception() noexcept { completion->error = std::current_exception(); }
   };
 
   Behavior(Behavior&& other) noexcept : handle_(std::exchange(other.handle_, {})) {}
-  // (Moving is only for before the behavior starts: a started one writes to `result_` here.)
+  // (Moving is only for before the behavior starts: a started one writes to `completion_`.)
   Behavior& operator=(Behavior&& other) noexcept {
     if (this != &other) {
       reset();
@@ -86,19 +85,19 @@ class [[nodiscard]] Behavior {
     promise_type& child = handle_.promise();
     child.continuation = parent;
     child.process = parent.promise().process;
-    child.result = &result_;
+    child.completion = &completion_;
     return handle_;
   }
   Outcome await_resume() {
-    if (handle_.promise().error) std::rethrow_exception(handle_.promise().error);
-    return std::move(result_);
+    if (completion_.error) std::rethrow_exception(completion_.error);
+    return std::move(completion_.outcome);
   }
 
   // For the scheduler: give up ownership of the root frame to the process that runs it; the
-  // root's outcome goes to `result`.
-  Handle release(Process& process, Outcome& result) noexcept {
+  // root's completion goes to `completion`.
+  Handle release(Process& process, Completion& completion) noexcept {
     handle_.promise().process = &process;
-    handle_.promise().result = &result;
+    handle_.promise().completion = &completion;
     return std::exchange(handle_, {});
   }
 
@@ -110,7 +109,7 @@ class [[nodiscard]] Behavior {
   }
 
   Handle handle_;
-  Outcome result_;
+  Completion completion_;
 };
 
 }  // namespace osm

@@ -221,7 +221,7 @@ void Engine::activate(Process& p) {
   p.activated_at = now_;
   trace_.event(now_, "process.activated").num("pid", p.id);
   try {
-    Behavior::Handle root = p.cls->function(ProcessRef(*this, p.id)).release(p, p.outcome);
+    Behavior::Handle root = p.cls->function(ProcessRef(*this, p.id)).release(p, p.returned);
     p.root = root;
     p.resume_at = root;
   } catch (const std::exception& e) {
@@ -280,15 +280,14 @@ void Engine::resume_runnable() {
 }
 
 void Engine::complete(Process& p) {
-  Behavior::promise_type& promise = Behavior::Handle::from_address(p.root.address()).promise();
-  if (!promise.error) {
-    Outcome returned = std::move(p.outcome);  // where the root's co_return put it
+  if (!p.returned.error) {
+    Outcome returned = std::move(p.returned.outcome);
     finish(p, std::move(returned), Ending::Returned);
     return;
   }
   std::string reason = "exception";
   try {
-    std::rethrow_exception(promise.error);
+    std::rethrow_exception(std::exchange(p.returned.error, {}));
   } catch (const std::exception& e) {
     reason += ": ";
     reason += e.what();

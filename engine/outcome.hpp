@@ -2,6 +2,7 @@
 // with a reason. Failure is a value, not an exception: returning it costs nanoseconds
 // (DESIGN.md "Coroutines").
 #pragma once
+#include <exception>
 #include <string>
 #include <utility>
 
@@ -27,6 +28,12 @@ class Outcome {
   bool ok_ = true;
   std::string reason_;
   Value value_;
+};
+
+// How a behavior function ended: the outcome it returned, or the exception that escaped it.
+struct Completion {
+  Outcome outcome;
+  std::exception_ptr error;
 };
 
 }  // namespace osm

@@ -53,7 +53,8 @@ struct Process {
   std::coroutine_handle<> root;  // the behavior function's frame, once active
   Tick created_at = 0;
   Tick activated_at = -1;
-  Outcome outcome;  // valid once finished
+  Completion returned;  // what the behavior function returned or threw
+  Outcome outcome;      // valid once finished
   std::string cancel_reason;
   std::vector<ProcessId> owned;
 
