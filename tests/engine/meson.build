@@ -5,6 +5,7 @@ engine_tests = {
   'belief' : 'belief_test.cpp',
   'trace' : 'trace_test.cpp',
   'no_alloc' : 'no_alloc_test.cpp',
+  'prediction' : 'prediction_test.cpp',
 }
 foreach name, src : engine_tests
   exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest])
