@@ -9,22 +9,15 @@ namespace osm {
 
 const char* to_string(ProcessKind k) {
   switch (k) {
-    case ProcessKind::Sensory:
-      return "sensory";
-    case ProcessKind::Action:
-      return "action";
-    case ProcessKind::PlanFragment:
-      return "plan_fragment";
-    case ProcessKind::Condition:
-      return "condition";
-    case ProcessKind::Translation:
-      return "translation";
-    case ProcessKind::Coordination:
-      return "coordination";
-    case ProcessKind::Reference:
-      return "reference";
-    case ProcessKind::ReactionControl:
-      return "reaction_control";
+    case ProcessKind::Sensory: return "sensory";
+    case ProcessKind::Action: return "action";
+    case ProcessKind::PlanFragment: return "plan_fragment";
+    case ProcessKind::Condition: return "condition";
+    case ProcessKind::Translation: return "translation";
+    case ProcessKind::Coordination: return "coordination";
+    case ProcessKind::Reference: return "reference";
+    case ProcessKind::ReactionControl: return "reaction_control";
+    case ProcessKind::Planner: return "planner";
   }
   return "?";
 }

@@ -29,6 +29,7 @@ enum class ProcessKind : std::uint8_t {
   Coordination,
   Reference,
   ReactionControl,
+  Planner,  // thesis §3.4.3: the process that holds the planner resource and backchains
 };
 
 const char* to_string(ProcessKind k);

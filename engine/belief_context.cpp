@@ -5,12 +5,9 @@ namespace osm {
 
 const char* to_string(SchemaType t) {
   switch (t) {
-    case SchemaType::Object:
-      return "object";
-    case SchemaType::Location:
-      return "location";
-    case SchemaType::Body:
-      return "body";
+    case SchemaType::Object: return "object";
+    case SchemaType::Location: return "location";
+    case SchemaType::Body: return "body";
   }
   return "?";
 }

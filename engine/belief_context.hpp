@@ -21,6 +21,7 @@ class BeliefContext {
 
   InteractionHistory& unbound_history(ProcessId process) { return unbound_[process]; }
   const InteractionHistory* unbound_history(ProcessId process) const;
+  const std::map<ProcessId, InteractionHistory>& unbound_histories() const { return unbound_; }
 
   InteractionHistory& class_history(ClassId cls) { return by_class_[cls]; }
   const InteractionHistory* class_history(ClassId cls) const;

@@ -10,14 +10,10 @@ namespace osm {
 
 const char* to_string(ProcessState s) {
   switch (s) {
-    case ProcessState::Instantiated:
-      return "instantiated";
-    case ProcessState::Active:
-      return "active";
-    case ProcessState::Suspended:
-      return "suspended";
-    case ProcessState::Finished:
-      return "finished";
+    case ProcessState::Instantiated: return "instantiated";
+    case ProcessState::Active: return "active";
+    case ProcessState::Suspended: return "suspended";
+    case ProcessState::Finished: return "finished";
   }
   return "?";
 }
@@ -190,6 +186,7 @@ std::vector<PotentialProcess> Engine::potential_processes(ClassId cls_id) const 
 void Engine::tick() {
   admit_pending();
   if (body_) body_->sense(now_);
+  if (flow_) flow_->assign_priorities();
   arbitrate();
   resume_runnable();
   if (body_) body_->actuate(now_);
@@ -442,6 +439,18 @@ void Engine::merge_schemas(SchemaId kept, SchemaId absorbed) {
   keep->history.absorb(gone->history);
   belief_.remove_schema(absorbed);
   trace_.event(now_, "schema.merged").num("kept", kept).num("absorbed", absorbed);
+}
+
+void Engine::set_parameter(std::string_view name, std::optional<double> value) {
+  auto rec = trace_.event(now_, "parameter.set");
+  rec.str("name", name);
+  if (value) {
+    rec.real("value", *value);
+    parameters_.set(name, *value);
+  } else {
+    rec.str("value", "default");
+    parameters_.erase(name);
+  }
 }
 
 // ---------------------------------------------------------------- history writes

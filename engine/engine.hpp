@@ -5,15 +5,17 @@
 //   1. admit the processes created since the last tick (a process created during tick t first
 //      runs at t+1); those that need no resources become active at once
 //   2. hal::Body::sense — the sensor snapshot for this tick
+//   2b. PriorityFlow::assign_priorities — the planning perspective recomputes every priority from
+//      the motivations down the plan hierarchies (planning.hpp)
 //   3. arbitrate resources by priority (resources.hpp); winners become active, losers are
 //      suspended or fail as their class says
 //   4. resume every runnable process once, in process-id order
 //   5. hal::Body::actuate — send this tick's commands
 //   6. reclaim finished processes
 //
-// Priorities are set by whoever supports a process (set_priority; the planning perspective
-// recomputes them every tick from the motivations). Nothing here reads a wall clock, an
-// unordered container or a random device: the same calls give the same trace, byte for byte.
+// Without a priority flow, priorities are whatever set_priority last said. Nothing here reads a
+// wall clock, an unordered container or a random device: the same calls give the same trace, byte
+// for byte.
 #pragma once
 #include <map>
 #include <memory>
@@ -26,6 +28,7 @@
 #include "engine/behavior_class.hpp"
 #include "engine/belief_context.hpp"
 #include "engine/ids.hpp"
+#include "engine/parameters.hpp"
 #include "engine/process.hpp"
 #include "engine/process_ref.hpp"
 #include "engine/resources.hpp"
@@ -39,6 +42,14 @@ namespace osm {
 class PermissionError : public std::logic_error {
  public:
   using std::logic_error::logic_error;
+};
+
+// The tick's priority stage (thesis §3.4.2–3.4.3): one object recomputes the priority of every
+// process it supports, after the sensor snapshot and before arbitration.
+class PriorityFlow {
+ public:
+  virtual ~PriorityFlow() = default;
+  virtual void assign_priorities() = 0;
 };
 
 struct EngineConfig {
@@ -110,6 +121,12 @@ class Engine {
   SimTime sim_time() const { return now_ * config_.tick_period; }
 
   void attach(hal::Body* body) { body_ = body; }
+  void attach(PriorityFlow* flow) { flow_ = flow; }
+
+  // Named thresholds of reactive processes (thesis §3.4.7); set_parameter traces the change,
+  // and a nullopt value restores the default (erases it).
+  const ParameterTable& parameters() const { return parameters_; }
+  void set_parameter(std::string_view name, std::optional<double> value);
   Trace& trace() { return trace_; }
   const Trace& trace() const { return trace_; }
 
@@ -135,6 +152,8 @@ class Engine {
   BeliefContext belief_;
   Trace trace_;
   hal::Body* body_ = nullptr;
+  PriorityFlow* flow_ = nullptr;
+  ParameterTable parameters_;
 
   Tick now_ = 0;
   ProcessId next_process_ = 1;

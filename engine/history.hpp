@@ -58,6 +58,11 @@ class InteractionHistory {
   std::vector<const HistoryEntry*> by_source(ProcessId source) const;
   // Every outcome, oldest first.
   std::vector<const HistoryEntry*> outcomes() const;
+  // Calls f(field, latest entry) for every attribute field, in field-name order.
+  template <class F>
+  void for_each_latest(F&& f) const {
+    for (const auto& [field, positions] : by_field_) f(field, entries_[positions.back()]);
+  }
 
  private:
   void index(std::size_t position);

@@ -1,13 +1,22 @@
+sqlite = dependency('sqlite3', include_type : 'system')
+
 engine_lib = static_library('osm_engine',
   'behavior_class.cpp',
   'belief_context.cpp',
   'engine.cpp',
   'frame_pool.cpp',
   'history.cpp',
+  'motivation.cpp',
+  'outcome_store.cpp',
+  'plan_execution.cpp',
+  'planner.cpp',
+  'planning.cpp',
   'prediction.cpp',
   'process_ref.cpp',
   'resources.cpp',
   'trace.cpp',
-  include_directories : inc)
+  include_directories : inc,
+  dependencies : sqlite)
 
-engine_dep = declare_dependency(link_with : engine_lib, include_directories : inc)
+engine_dep = declare_dependency(link_with : engine_lib, include_directories : inc,
+  dependencies : sqlite)

@@ -59,8 +59,8 @@ Prediction OutcomeStatistics::predict(std::string_view cls,
   };
 
   const OutcomeStats* base = find_joined({cls, {}, {}, {}});
-  const double base_likelihood = base ? backed_off(*base, config_.prior_likelihood)
-                                      : config_.prior_likelihood;
+  const double base_likelihood =
+      base ? backed_off(*base, config_.prior_likelihood) : config_.prior_likelihood;
   double likelihood = base_likelihood;
   if (base) consider_time(*base);
   for (const OutcomeKey& key : lookups) {
@@ -73,8 +73,8 @@ Prediction OutcomeStatistics::predict(std::string_view cls,
   Prediction p;
   p.likelihood = likelihood;
   p.outcome_time_s = outcome_time > 0 ? outcome_time : config_.default_outcome_time_s;
-  p.success_rate_s = likelihood > 0 ? p.outcome_time_s / likelihood
-                                    : std::numeric_limits<double>::infinity();
+  p.success_rate_s =
+      likelihood > 0 ? p.outcome_time_s / likelihood : std::numeric_limits<double>::infinity();
   p.k = 1.0 / (1.0 + p.success_rate_s / config_.patience_s);
   return p;
 }

@@ -20,12 +20,12 @@
 namespace osm {
 
 struct PredictionConfig {
-  std::uint32_t backoff_count = 5;      // tuples seen fewer times lean on the baseline
-  double prior_likelihood = 0.5;        // what the baseline leans on before it has data
-  std::uint32_t time_min_count = 5;     // successes needed before a tuple's time is trusted
-  double time_max_cv = 0.25;            // ... and the most relative spread it may have
-  double default_outcome_time_s = 10;   // t_s when no tuple's time is trusted
-  double patience_s = 300;              // tau
+  std::uint32_t backoff_count = 5;     // tuples seen fewer times lean on the baseline
+  double prior_likelihood = 0.5;       // what the baseline leans on before it has data
+  std::uint32_t time_min_count = 5;    // successes needed before a tuple's time is trusted
+  double time_max_cv = 0.25;           // ... and the most relative spread it may have
+  double default_outcome_time_s = 10;  // t_s when no tuple's time is trusted
+  double patience_s = 300;             // tau
 };
 
 // One lookup tuple. The baseline has empty slot, field and value.

@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # build
   meson ninja-build g++ pkg-config
+  # the persistent outcome store
+  libsqlite3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )
