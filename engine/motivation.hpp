@@ -16,9 +16,9 @@ namespace osm {
 class Planning;
 
 struct MotivationScores {
-  double collision = 0.95;  // very high
-  double curiosity = 0.1;   // very low
-  double social = 0.6;      // moderate: requested actions (thesis §4.10)
+  double collision = 0.95;          // very high
+  double curiosity = 0.1;           // very low
+  double social = 0.6;              // moderate: requested actions (thesis §4.10)
   double social_description = 0.7;  // descriptions of objects (thesis §4.10)
 };
 

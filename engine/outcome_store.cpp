@@ -30,36 +30,42 @@ void OutcomeStore::exec(const char* sql) const {
 
 OutcomeStore::OutcomeStore(std::string path) : path_(std::move(path)) {
   try {
-    if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE,
-                        nullptr) != SQLITE_OK) {
+    if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+        SQLITE_OK) {
       fail("cannot open the outcome store");
     }
     sqlite3_busy_timeout(db_, 2000);
     // The first read tells a garbage file ("file is not a database") from a database.
-    Statement probe;
-    if (sqlite3_prepare_v2(db_, "PRAGMA application_id", -1, &probe.s, nullptr) != SQLITE_OK ||
-        sqlite3_step(probe.s) != SQLITE_ROW) {
-      fail("not an OSM outcome store");
+    std::int64_t app = 0, table_count = 0;
+    {
+      Statement probe, tables;
+      if (sqlite3_prepare_v2(db_, "PRAGMA application_id", -1, &probe.s, nullptr) != SQLITE_OK ||
+          sqlite3_step(probe.s) != SQLITE_ROW) {
+        fail("not an OSM outcome store");
+      }
+      app = sqlite3_column_int64(probe.s, 0);
+      if (sqlite3_prepare_v2(db_, "SELECT count(*) FROM sqlite_master", -1, &tables.s, nullptr) !=
+              SQLITE_OK ||
+          sqlite3_step(tables.s) != SQLITE_ROW) {
+        fail("cannot read the schema");
+      }
+      table_count = sqlite3_column_int64(tables.s, 0);
     }
-    const std::int64_t app = sqlite3_column_int64(probe.s, 0);
-    Statement tables;
-    sqlite3_prepare_v2(db_, "SELECT count(*) FROM sqlite_master", -1, &tables.s, nullptr);
-    if (sqlite3_step(tables.s) != SQLITE_ROW) fail("cannot read the schema");
-    const std::int64_t table_count = sqlite3_column_int64(tables.s, 0);
     if (app != kApplicationId && (app != 0 || table_count != 0)) {
       throw StoreError(path_ + ": an SQLite database, but not an OSM outcome store");
     }
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=FULL");
     if (app == 0) {
-      exec("BEGIN IMMEDIATE;"
-           "CREATE TABLE outcome (id INTEGER PRIMARY KEY, class TEXT NOT NULL,"
-           "  success INTEGER NOT NULL, elapsed_s REAL NOT NULL);"
-           "CREATE TABLE outcome_tuple (outcome INTEGER NOT NULL REFERENCES outcome(id),"
-           "  slot TEXT NOT NULL, field TEXT NOT NULL, value TEXT NOT NULL);"
-           "PRAGMA application_id=1330859313;"
-           "PRAGMA user_version=1;"
-           "COMMIT;");
+      exec(
+          "BEGIN IMMEDIATE;"
+          "CREATE TABLE outcome (id INTEGER PRIMARY KEY, class TEXT NOT NULL,"
+          "  success INTEGER NOT NULL, elapsed_s REAL NOT NULL);"
+          "CREATE TABLE outcome_tuple (outcome INTEGER NOT NULL REFERENCES outcome(id),"
+          "  slot TEXT NOT NULL, field TEXT NOT NULL, value TEXT NOT NULL);"
+          "PRAGMA application_id=1330859313;"
+          "PRAGMA user_version=1;"
+          "COMMIT;");
     }
     if (sqlite3_prepare_v2(db_, "INSERT INTO outcome (class, success, elapsed_s) VALUES (?,?,?)",
                            -1, &insert_outcome_, nullptr) != SQLITE_OK ||
@@ -86,7 +92,9 @@ OutcomeStore::~OutcomeStore() {
 void OutcomeStore::append(std::span<const OutcomeKey> tuples, bool success, double elapsed_s) {
   if (tuples.empty()) return;
   auto text = [](sqlite3_stmt* s, int i, std::string_view v) {
-    sqlite3_bind_text(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    // An empty view may have no data pointer, which SQLite would take for NULL.
+    sqlite3_bind_text(s, i, v.empty() ? "" : v.data(), static_cast<int>(v.size()),
+                      SQLITE_TRANSIENT);
   };
   exec("BEGIN IMMEDIATE");
   try {

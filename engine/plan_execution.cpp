@@ -21,8 +21,8 @@ Behavior RunCondition(ProcessRef self, Planning* planning, const ConditionClass*
     const bool holds = cls->holds(self.belief(), bindings);
     planning->set_satisfied(self.id(), holds);
     if (written != holds) {
-      auto first = std::find_if(bindings.begin(), bindings.end(),
-                                [](SchemaId s) { return s != kNoSchema; });
+      auto first =
+          std::find_if(bindings.begin(), bindings.end(), [](SchemaId s) { return s != kNoSchema; });
       if (first != bindings.end()) self.write(*first, field, holds);
       written = holds;
     }
@@ -41,10 +41,9 @@ Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClas
     for (ProcessId c : current) planning->drop(c, "fragment ended");
     planning->set_step(self.id(), {});
     const Process& p = self.process();
-    planning->record_outcome(p.class_id, p.bindings, ok,
-                             static_cast<double>((engine.now() - p.activated_at) *
-                                                 engine.tick_period()) /
-                                 1e6);
+    planning->record_outcome(
+        p.class_id, p.bindings, ok,
+        static_cast<double>((engine.now() - p.activated_at) * engine.tick_period()) / 1e6);
   };
   for (std::size_t step = 0; step < cls->steps.size(); ++step) {
     std::vector<ProcessId> next;

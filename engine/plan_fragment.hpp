@@ -31,18 +31,18 @@ struct SlotMapping {
 using Step = std::vector<SlotMapping>;
 
 struct PlanFragmentClass {
-  std::string name;
-  std::vector<BindingSlot> slots;
-  std::vector<Step> steps;
-  std::vector<SlotMapping> effects;  // conditions made true by success
+  std::string name{};
+  std::vector<BindingSlot> slots{};
+  std::vector<Step> steps{};
+  std::vector<SlotMapping> effects{};  // conditions made true by success
 };
 
 using ConditionPredicate = std::function<bool(const BeliefContext&, std::span<const SchemaId>)>;
 
 struct ConditionClass {
-  std::string name;
-  std::vector<BindingSlot> slots;
-  ConditionPredicate holds;
+  std::string name{};
+  std::vector<BindingSlot> slots{};
+  ConditionPredicate holds{};
 };
 
 }  // namespace osm

@@ -38,7 +38,8 @@ Motivation& Planning::add(std::unique_ptr<Motivation> motivation) {
 
 ProcessId Planning::support(Motivation& motivation, std::string_view cls,
                             std::vector<SchemaId> bindings, double score) {
-  const ProcessId id = engine_.instantiate(cls, std::move(bindings));
+  // Owned by the planner process, so that a finished root is kept until its motivation is told.
+  const ProcessId id = engine_.instantiate(cls, std::move(bindings), 0, planner_);
   PlanNode& n = nodes_[id];
   n.motivation = &motivation;
   n.support = score;
@@ -84,7 +85,8 @@ void Planning::record_outcome(ClassId fragment, std::span<const SchemaId> bindin
       const std::string* text = std::get_if<std::string>(&e.attribute()->value);
       const bool* flag = std::get_if<bool>(&e.attribute()->value);
       if (field.starts_with("condition.") || (!text && !flag)) return;
-      keys.push_back({cls.name, slot, field, text ? std::string_view(*text) : (*flag ? "true" : "false")});
+      keys.push_back(
+          {cls.name, slot, field, text ? std::string_view(*text) : (*flag ? "true" : "false")});
     });
     ids.push_back(std::to_string(bindings[i]));
     keys.push_back({cls.name, slot, "id", ids.back()});
@@ -194,8 +196,9 @@ void Planning::revise() {
 
 void Planning::end_root(ProcessId root, bool achieved, const std::string& reason) {
   Motivation* m = nodes_.at(root).motivation;
-  if (const Process* p = engine_.process(root); p && !p->finished()) {
-    engine_.cancel(root, achieved ? "achieved" : reason);
+  if (const Process* p = engine_.process(root)) {
+    if (!p->finished()) engine_.cancel(root, achieved ? "achieved" : reason);
+    engine_.release(root);
   }
   forget(root);
   auto rec = engine_.trace().event(engine_.now(), "plan.root_ended");
@@ -226,7 +229,8 @@ ProcessId Planning::spawn_child(ProcessId parent, std::string_view cls,
 }
 
 void Planning::set_step(ProcessId fragment, std::vector<ProcessId> children) {
-  if (auto it = nodes_.find(fragment); it != nodes_.end()) it->second.children = std::move(children);
+  if (auto it = nodes_.find(fragment); it != nodes_.end())
+    it->second.children = std::move(children);
 }
 
 void Planning::drop(ProcessId id, const std::string& reason) {

@@ -36,15 +36,16 @@ class OutcomeStore;
 struct PlanningConfig {
   MotivationScores scores;
   PredictionConfig prediction;
-  double replace_ratio = 1.5;        // a suggestion replaces a running child whose t_r is this many times its own
-  double overtime_factor = 3.0;      // a child running this many times its predicted time is stopped
+  double replace_ratio =
+      1.5;  // a suggestion replaces a running child whose t_r is this many times its own
+  double overtime_factor = 3.0;  // a child running this many times its predicted time is stopped
   double min_adjusted_priority = 1e-3;  // suggestions below this are not worth attaching
 };
 
 // One process in a plan hierarchy.
 struct PlanNode {
   ProcessId parent = kNoProcess;
-  std::vector<ProcessId> children;  // a condition's attached child; a fragment's current step
+  std::vector<ProcessId> children;   // a condition's attached child; a fragment's current step
   Motivation* motivation = nullptr;  // roots: who supports it
   double support = 0;                // roots: the motivation's score
   double flow = 0;                   // the score that reached it this tick
@@ -131,9 +132,9 @@ class Planning : public PriorityFlow {
   OutcomeStore* store_ = nullptr;
   std::vector<std::unique_ptr<Motivation>> motivations_;
   std::vector<std::unique_ptr<ConditionClass>> conditions_;
-  std::vector<std::unique_ptr<FragmentDecl>> fragments_;       // definition order
+  std::vector<std::unique_ptr<FragmentDecl>> fragments_;  // definition order
   std::map<ClassId, const FragmentDecl*> fragment_by_class_;
-  std::map<ProcessId, PlanNode> nodes_;                        // id order
+  std::map<ProcessId, PlanNode> nodes_;  // id order
   ProcessId planner_ = kNoProcess;
   std::vector<ProcessId> scratch_ids_;
   mutable std::vector<OutcomeKey> scratch_keys_;

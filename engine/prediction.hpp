@@ -20,7 +20,7 @@
 namespace osm {
 
 struct PredictionConfig {
-  std::uint32_t backoff_count = 5;     // tuples seen fewer times lean on the baseline
+  std::uint32_t backoff_count = 2;     // tuples seen fewer times lean on the baseline
   double prior_likelihood = 0.5;       // what the baseline leans on before it has data
   std::uint32_t time_min_count = 5;    // successes needed before a tuple's time is trusted
   double time_max_cv = 0.25;           // ... and the most relative spread it may have

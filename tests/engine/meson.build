@@ -6,6 +6,8 @@ engine_tests = {
   'trace' : 'trace_test.cpp',
   'no_alloc' : 'no_alloc_test.cpp',
   'prediction' : 'prediction_test.cpp',
+  'planning' : 'planning_test.cpp',
+  'outcome_store' : 'outcome_store_test.cpp',
 }
 foreach name, src : engine_tests
   exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest])

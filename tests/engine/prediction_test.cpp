@@ -28,7 +28,7 @@ TEST(Prediction, ThesisWorkedExample) {
   for (int i = 0; i < 50; ++i) spread.push_back(5.0 + 10.0 * i);
   add_all(s, {cls, {}, {}, {}}, 50, spread);
   const std::vector<OutcomeKey> lookups = {
-      {cls, "object", "color", "red"},          {cls, "object", "shape", "square"},
+      {cls, "object", "color", "red"},           {cls, "object", "shape", "square"},
       {cls, "location", "out_of_reach", "true"}, {cls, "object", "id", "Obj1"},
       {cls, "location", "id", "Loc2"},
   };
@@ -45,7 +45,7 @@ TEST(Prediction, RareTuplesBackOffTowardsTheBaseline) {
   OutcomeStatistics s(PredictionConfig{.backoff_count = 5});
   const std::string_view cls = "Grasp";
   add_all(s, {cls, {}, {}, {}}, 2, {3, 3, 3, 3, 3, 3, 3, 3});  // 80 %
-  add_all(s, {cls, "object", "color", "blue"}, 1, {});        // one failure
+  add_all(s, {cls, "object", "color", "blue"}, 1, {});         // one failure
   const OutcomeKey blue{cls, "object", "color", "blue"};
   const Prediction p = s.predict(cls, {&blue, 1});
   // One failure seen, four more "virtual" trials at the baseline's 80 %.
