@@ -35,8 +35,10 @@ std::vector<Suggestion> Planning::suggestions(ProcessId condition) const {
   if (c == nullptr || cn == nullptr) return out;
   for (const auto& f : fragments_) {
     const PlanFragmentClass& decl = f->decl;
+    const std::size_t class_start = out.size();
     for (const SlotMapping& effect : decl.effects) {
       if (effect.cls != c->cls->name) continue;
+      const std::size_t effect_start = out.size();
       // The effect's slots take the condition's schemas; the rest are permuted over the schemas.
       std::vector<SchemaId> b(decl.slots.size(), kNoSchema);
       bool consistent = true;
@@ -48,9 +50,11 @@ std::vector<Suggestion> Planning::suggestions(ProcessId condition) const {
       if (!consistent) continue;
       auto fill = [&](auto&& self, std::size_t slot) -> void {
         if (slot == b.size()) {
-          const bool seen = std::any_of(out.begin(), out.end(), [&](const Suggestion& s) {
-            return s.cls == f->id && s.bindings == b;
-          });
+          // One effect never repeats a binding; two effects of one class may (Grouped(a, b)
+          // and Grouped(b, a) both met by the same move).
+          const bool seen = std::any_of(out.begin() + static_cast<std::ptrdiff_t>(class_start),
+                                        out.begin() + static_cast<std::ptrdiff_t>(effect_start),
+                                        [&](const Suggestion& s) { return s.bindings == b; });
           if (seen) return;
           Suggestion s{f->id, b, predict(f->id, b), 0};
           s.adjusted = cn->flow * s.prediction.k;

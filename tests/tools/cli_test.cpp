@@ -39,7 +39,8 @@ std::string slurp(const std::string& path) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help"}) {
+  for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help",
+                          "bench planner --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -72,8 +73,13 @@ TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {
   EXPECT_EQ(ra.out, rb.out);
   // What the demo is about happened: the collision response preempted the exploration, the
   // faulty sensor failed alone, and the exploration still succeeded.
-  EXPECT_NE(ta.find(R"("ev":"process.suspended","pid":5)"), std::string::npos);
-  EXPECT_NE(ta.find(R"("pid":4,"ok":false,"reason":"exception: encoder read out of range")"),
+  EXPECT_NE(ta.find(R"("ev":"plan.supported","pid":6,"motivation":"curiosity")"),
+            std::string::npos);
+  EXPECT_NE(ta.find(R"("ev":"plan.supported","pid":8,"motivation":"collision","score":0.95)"),
+            std::string::npos);
+  EXPECT_NE(ta.find(R"("ev":"process.suspended","pid":7)"), std::string::npos)
+      << "the exploring action lost the arm to the withdrawal";
+  EXPECT_NE(ta.find(R"("pid":5,"ok":false,"reason":"exception: encoder read out of range")"),
             std::string::npos);
   EXPECT_NE(ra.out.find("Explore succeeded"), std::string::npos) << ra.out;
 }

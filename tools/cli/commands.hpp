@@ -8,6 +8,13 @@ namespace osm::cli {
 
 int demo(std::span<const std::string_view> args);
 int bench(std::span<const std::string_view> args);
+int bench_scheduler(std::span<const std::string_view> args);
+int bench_planner(std::span<const std::string_view> args);
+
+// A benchmark's arguments: --help (prints `usage`, returns 0) or --json (sets `json`); anything
+// else is bad usage (returns 2). Returns -1 when the benchmark should run.
+int parse_bench_args(std::span<const std::string_view> args, const char* name, const char* usage,
+                     bool& json);
 
 // True when args ask for help (-h or --help anywhere).
 bool wants_help(std::span<const std::string_view> args);

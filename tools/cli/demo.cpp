@@ -1,9 +1,9 @@
 // `osm demo`: the engine at work before there is a body — one object schema with its
-// coordination process and a visual tracker, an exploring action supported by curiosity, an
-// unbound collision detector whose report makes a collision response preempt the arm, and a
-// faulty sensor whose exception fails only itself (thesis §3.2, §3.3, §3.4.2). Every trace
-// event is narrated as it happens. The demo's loop stands in for the primary motivations,
-// which the planning perspective provides.
+// coordination process and a visual tracker; the curiosity motivation exploring it through a
+// one-action plan fragment (deliberative pathway); an unbound collision detector whose report
+// makes the collision motivation's withdrawal preempt the arm (direct pathway); and a faulty
+// sensor whose exception fails only itself (thesis §3.2–3.4). Every trace event is narrated as
+// it happens.
 #include <charconv>
 #include <cstdio>
 #include <stdexcept>
@@ -12,6 +12,7 @@
 
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
+#include "engine/planning.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace osm::cli {
@@ -191,24 +192,18 @@ int demo(std::span<const std::string_view> args) {
   engine.trace().keep_text(true);
   engine.trace().write_to(trace_file);
   define_demo_classes(engine);
+  Planning planning(engine);
+  planning.wrap_action("ExploreObject", "Explore", {{"obj", SchemaType::Object}}, {}, {});
+  planning.add(std::make_unique<CuriosityMotivation>("ExploreObject"));
+  planning.add(std::make_unique<CollisionMotivation>("collision", "Withdraw"));
 
   const SchemaId obj = engine.create_schema(SchemaType::Object, "obj", "ObjectCoordination");
   engine.instantiate("VisTracker", {obj});
-  const ProcessId detector = engine.instantiate("CollisionDetector");
+  engine.instantiate("CollisionDetector");
   engine.instantiate("BrokenSensor");
-  engine.instantiate("Explore", {obj}, 0.1);  // curiosity: a very low priority
 
   std::size_t printed = 0;
-  Tick answered = -1;
   for (long t = 0; t < ticks; ++t) {
-    // Stand-in for the collision motivation: a new collision report gets a withdrawal with a
-    // very high priority, which takes the arm from the exploration.
-    const InteractionHistory* h = engine.belief().unbound_history(detector);
-    const HistoryEntry* hit = h ? h->latest("collision") : nullptr;
-    if (hit != nullptr && hit->tick > answered) {
-      answered = hit->tick;
-      engine.instantiate("Withdraw", {}, 0.95);
-    }
     engine.tick();
     const std::string& text = engine.trace().text();
     for (std::size_t nl; (nl = text.find('\n', printed)) != std::string::npos; printed = nl + 1) {
