@@ -58,6 +58,15 @@ TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
   EXPECT_NE(ticks.out.find("--ticks takes a whole number, not 'many'"), std::string::npos);
   EXPECT_EQ(osm("bench nothing").status, 2);
   EXPECT_EQ(osm("demo --trace /nonexistent-dir/t.jsonl").status, 2);
+  const std::string garbage = ::testing::TempDir() + "osm_cli_garbage.osmdb";
+  {
+    std::FILE* f = std::fopen(garbage.c_str(), "w");
+    std::fputs("these are not the outcomes you are looking for, not even close to a database", f);
+    std::fclose(f);
+  }
+  Result store = osm("demo --quiet --store " + garbage);
+  EXPECT_EQ(store.status, 2);
+  EXPECT_NE(store.out.find(garbage + ": not an OSM outcome store"), std::string::npos) << store.out;
 }
 
 TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {

@@ -6,12 +6,14 @@
 // it happens.
 #include <charconv>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
+#include "engine/outcome_store.hpp"
 #include "engine/planning.hpp"
 #include "tools/cli/commands.hpp"
 
@@ -19,11 +21,13 @@ namespace osm::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: osm demo [--ticks N] [--trace FILE] [--quiet]\n"
+    "usage: osm demo [--ticks N] [--trace FILE] [--store FILE] [--quiet]\n"
     "\n"
     "Runs the engine demo and narrates every trace event.\n"
     "  --ticks N      ticks to run (default 150, 10 ms of sim time each)\n"
     "  --trace FILE   also write the JSON Lines trace to FILE\n"
+    "  --store FILE   keep what the robot learns (outcome statistics) in the SQLite file FILE,\n"
+    "                 created if absent, and start from what it holds\n"
     "  --quiet        print only the summary\n";
 
 // thesis §3.3.2: reconciles the tracker's reports into the schema's location attribute.
@@ -157,7 +161,7 @@ int demo(std::span<const std::string_view> args) {
     return 0;
   }
   long ticks = 150;
-  std::string trace_path;
+  std::string trace_path, store_path;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--quiet") {
@@ -172,6 +176,8 @@ int demo(std::span<const std::string_view> args) {
       }
     } else if (args[i] == "--trace" && i + 1 < args.size()) {
       trace_path = args[++i];
+    } else if (args[i] == "--store" && i + 1 < args.size()) {
+      store_path = args[++i];
     } else {
       std::fprintf(stderr, "osm demo: unexpected argument '%.*s'\n\n%s",
                    static_cast<int>(args[i].size()), args[i].data(), kUsage);
@@ -192,7 +198,16 @@ int demo(std::span<const std::string_view> args) {
   engine.trace().keep_text(true);
   engine.trace().write_to(trace_file);
   define_demo_classes(engine);
+  std::unique_ptr<OutcomeStore> store;
+  try {
+    if (!store_path.empty()) store = std::make_unique<OutcomeStore>(store_path);
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "osm demo: %s\n", e.what());
+    if (trace_file != nullptr) std::fclose(trace_file);
+    return 2;
+  }
   Planning planning(engine);
+  planning.attach(store.get());
   planning.wrap_action("ExploreObject", "Explore", {{"obj", SchemaType::Object}}, {}, {});
   planning.add(std::make_unique<CuriosityMotivation>("ExploreObject"));
   planning.add(std::make_unique<CollisionMotivation>("collision", "Withdraw"));
