@@ -8,24 +8,8 @@
 namespace osm {
 
 Prediction Planning::predict(ClassId fragment, std::span<const SchemaId> bindings) const {
-  const BehaviorClass& cls = engine_.classes().at(fragment);
-  scratch_keys_.clear();
-  scratch_ids_text_.resize(std::max(scratch_ids_text_.size(), bindings.size()));
-  for (std::size_t i = 0; i < bindings.size() && i < cls.slots.size(); ++i) {
-    const Schema* s = engine_.belief().schema(bindings[i]);
-    if (s == nullptr) continue;
-    const std::string_view slot = cls.slots[i].name;
-    s->history.for_each_latest([&](std::string_view field, const HistoryEntry& e) {
-      const std::string* text = std::get_if<std::string>(&e.attribute()->value);
-      const bool* flag = std::get_if<bool>(&e.attribute()->value);
-      if (field.starts_with("condition.") || (!text && !flag)) return;
-      scratch_keys_.push_back(
-          {cls.name, slot, field, text ? std::string_view(*text) : (*flag ? "true" : "false")});
-    });
-    scratch_ids_text_[i] = std::to_string(bindings[i]);
-    scratch_keys_.push_back({cls.name, slot, "id", scratch_ids_text_[i]});
-  }
-  return statistics_.predict(cls.name, scratch_keys_);
+  lookup_keys(fragment, bindings, scratch_keys_, scratch_ids_text_);
+  return statistics_.predict(engine_.classes().at(fragment).name, scratch_keys_);
 }
 
 std::vector<Suggestion> Planning::suggestions(ProcessId condition) const {

@@ -71,12 +71,11 @@ void Planning::attach(OutcomeStore* store) {
   if (store_) store_->load(statistics_);
 }
 
-void Planning::record_outcome(ClassId fragment, std::span<const SchemaId> bindings, bool success,
-                              double elapsed_s) {
+void Planning::lookup_keys(ClassId fragment, std::span<const SchemaId> bindings,
+                           std::vector<OutcomeKey>& keys, std::vector<std::string>& ids) const {
   const BehaviorClass& cls = engine_.classes().at(fragment);
-  std::vector<OutcomeKey> keys;
-  std::vector<std::string> ids;
-  ids.reserve(bindings.size());
+  keys.clear();
+  ids.resize(std::max(ids.size(), bindings.size()));  // the `id` keys view these strings
   for (std::size_t i = 0; i < bindings.size() && i < cls.slots.size(); ++i) {
     const Schema* s = engine_.belief().schema(bindings[i]);
     if (s == nullptr) continue;
@@ -88,10 +87,17 @@ void Planning::record_outcome(ClassId fragment, std::span<const SchemaId> bindin
       keys.push_back(
           {cls.name, slot, field, text ? std::string_view(*text) : (*flag ? "true" : "false")});
     });
-    ids.push_back(std::to_string(bindings[i]));
-    keys.push_back({cls.name, slot, "id", ids.back()});
+    ids[i] = std::to_string(bindings[i]);
+    keys.push_back({cls.name, slot, "id", ids[i]});
   }
-  keys.push_back({cls.name, {}, {}, {}});
+}
+
+void Planning::record_outcome(ClassId fragment, std::span<const SchemaId> bindings, bool success,
+                              double elapsed_s) {
+  std::vector<OutcomeKey> keys;
+  std::vector<std::string> ids;
+  lookup_keys(fragment, bindings, keys, ids);
+  keys.push_back({engine_.classes().at(fragment).name, {}, {}, {}});
   for (const OutcomeKey& k : keys) statistics_.add(k, success, elapsed_s);
   if (store_) store_->append(keys, success, elapsed_s);
 }

@@ -125,6 +125,10 @@ class Planning : public PriorityFlow {
   void attach_child(ProcessId condition, const Suggestion& s, const char* why);
   void forget(ProcessId id);
   double elapsed_s(const Process& p) const;
+  // The attribute and id lookup tuples of a fragment bound to `bindings` (thesis §3.4.4); `ids`
+  // holds the strings the id tuples view.
+  void lookup_keys(ClassId fragment, std::span<const SchemaId> bindings,
+                   std::vector<OutcomeKey>& keys, std::vector<std::string>& ids) const;
 
   Engine& engine_;
   PlanningConfig config_;
