@@ -16,7 +16,7 @@ namespace detail {
 // The first tick at or after `delay` of simulated time from now (at least the next tick).
 Tick wake_tick_after(const Process& process, SimTime delay);
 
-inline void suspend_in(Behavior::Handle h) { h.promise().process->resume_at = h; }
+inline void suspend_in(Behavior::Handle h) { h.promise().run->resume_at = h; }
 }  // namespace detail
 
 // co_await next_tick(): yield until the scheduler's next cycle.
@@ -32,9 +32,9 @@ struct Delay {
   SimTime span;
   bool await_ready() const noexcept { return false; }
   void await_suspend(Behavior::Handle h) const {
-    Process& p = *h.promise().process;
-    p.wake_at = detail::wake_tick_after(p, span);
-    p.resume_at = h;
+    RunState& r = *h.promise().run;
+    r.wake_at = detail::wake_tick_after(*r.process, span);
+    r.resume_at = h;
   }
   void await_resume() const noexcept {}
 };
@@ -47,9 +47,9 @@ struct Until {
   Predicate predicate;
   bool await_ready() { return predicate(); }
   void await_suspend(Behavior::Handle h) {
-    Process& p = *h.promise().process;
-    p.wait = WaitPredicate{[](void* self) { return static_cast<Until*>(self)->predicate(); }, this};
-    p.resume_at = h;
+    RunState& r = *h.promise().run;
+    r.wait = WaitPredicate{[](void* self) { return static_cast<Until*>(self)->predicate(); }, this};
+    r.resume_at = h;
   }
   void await_resume() const noexcept {}
 };

@@ -38,7 +38,7 @@ class [[nodiscard]] Behavior {
   // Kept to three pointers so that a simple behavior's whole frame fits one cache line: the
   // completion is written straight into the awaiting Behavior (or, for a root, the Process).
   struct promise_type {
-    Process* process = nullptr;            // the process this coroutine runs in
+    RunState* run = nullptr;               // the process this coroutine runs in
     std::coroutine_handle<> continuation;  // the awaiting parent; null for a process's root
     Completion* completion = nullptr;      // where co_return or an escaping exception goes
 
@@ -55,7 +55,7 @@ class [[nodiscard]] Behavior {
       std::coroutine_handle<> await_suspend(Handle self) noexcept {
         promise_type& p = self.promise();
         if (p.continuation) return p.continuation;
-        p.process->root_done = true;
+        p.run->root_done = true;
         return std::noop_coroutine();
       }
       void await_resume() const noexcept {}
@@ -84,7 +84,7 @@ class [[nodiscard]] Behavior {
   Handle await_suspend(Handle parent) noexcept {
     promise_type& child = handle_.promise();
     child.continuation = parent;
-    child.process = parent.promise().process;
+    child.run = parent.promise().run;
     child.completion = &completion_;
     return handle_;
   }
@@ -96,7 +96,7 @@ class [[nodiscard]] Behavior {
   // For the scheduler: give up ownership of the root frame to the process that runs it; the
   // root's completion goes to `completion`.
   Handle release(Process& process, Completion& completion) noexcept {
-    handle_.promise().process = &process;
+    handle_.promise().run = process.run;
     handle_.promise().completion = &completion;
     return std::exchange(handle_, {});
   }

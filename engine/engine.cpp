@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <new>
 
 #include "engine/awaitables.hpp"
 
@@ -16,6 +17,15 @@ const char* to_string(ProcessState s) {
     case ProcessState::Finished: return "finished";
   }
   return "?";
+}
+
+Process::Process() : run(new (frame_pool::allocate(sizeof(RunState))) RunState{}) {
+  run->process = this;
+}
+
+Process::~Process() {
+  run->~RunState();
+  frame_pool::release(run, sizeof(RunState));
 }
 
 bool Process::is_bound_to(SchemaId s) const {
@@ -198,7 +208,7 @@ void Engine::admit_pending() {
   // Ids are handed out in increasing order, so appending keeps both lists in id order.
   for (Process* p : pending_) {
     if (p->finished()) continue;  // cancelled before it ever ran
-    run_list_.push_back(p);
+    run_list_.push_back(p->run);
     if (p->cls->needs.empty()) {
       activate(*p);
     } else {
@@ -209,8 +219,8 @@ void Engine::admit_pending() {
 }
 
 void Engine::activate(Process& p) {
-  const bool first = p.state == ProcessState::Instantiated;
-  p.state = ProcessState::Active;
+  const bool first = p.run->state == ProcessState::Instantiated;
+  p.run->state = ProcessState::Active;
   if (!first) {
     trace_.event(now_, "process.resumed").num("pid", p.id);
     return;
@@ -220,7 +230,7 @@ void Engine::activate(Process& p) {
   try {
     Behavior::Handle root = p.cls->function(ProcessRef(*this, p.id)).release(p, p.returned);
     p.root = root;
-    p.resume_at = root;
+    p.run->resume_at = root;
   } catch (const std::exception& e) {
     finish(p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
   }
@@ -235,11 +245,12 @@ void Engine::arbitrate() {
     }
     if (change.gained) {
       activate(p);
-    } else if (p.cls->on_resource_loss == OnResourceLoss::Fail && p.state == ProcessState::Active) {
+    } else if (p.cls->on_resource_loss == OnResourceLoss::Fail &&
+               p.run->state == ProcessState::Active) {
       finish(p, Outcome::failure("lost resource " + resources_.name(p.cls->needs.front())),
              Ending::Failed);
-    } else if (p.state == ProcessState::Active) {
-      p.state = ProcessState::Suspended;
+    } else if (p.run->state == ProcessState::Active) {
+      p.run->state = ProcessState::Suspended;
       trace_.event(now_, "process.suspended").num("pid", p.id);
     }
   }
@@ -247,31 +258,32 @@ void Engine::arbitrate() {
 
 void Engine::resume_runnable() {
   // Processes created while this runs wait in pending_, so run_list_ does not change size here.
-  for (Process* p : run_list_) {
-    if (p->state != ProcessState::Active) continue;
-    if (p->wake_at > now_) continue;
-    current_ = p;
-    if (p->wait) {
+  for (RunState* r : run_list_) {
+    if (r->state != ProcessState::Active) continue;
+    if (r->wake_at > now_) continue;
+    Process& p = *r->process;
+    current_ = &p;
+    if (r->wait) {
       bool ready = false;
       try {
-        ready = p->wait();
+        ready = r->wait();
       } catch (const std::exception& e) {
         current_ = nullptr;
-        finish(*p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
+        finish(p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
         continue;
       }
       if (!ready) {
         current_ = nullptr;
         continue;
       }
-      p->wait = {};
+      r->wait = {};
     }
-    p->resume_at.resume();
+    r->resume_at.resume();
     current_ = nullptr;
-    if (p->cancel_requested) {
-      finish(*p, Outcome::failure(p->cancel_reason), Ending::Cancelled);
-    } else if (p->root_done) {
-      complete(*p);
+    if (r->cancel_requested) {
+      finish(p, Outcome::failure(p.cancel_reason), Ending::Cancelled);
+    } else if (r->root_done) {
+      complete(p);
     }
   }
 }
@@ -297,25 +309,25 @@ void Engine::complete(Process& p) {
 void Engine::finish(Process& p, Outcome outcome, Ending ending) {
   if (p.finished()) return;
   if (&p == current_) {  // cannot destroy a running frame: defer to its next suspension
-    if (!p.cancel_requested) {
-      p.cancel_requested = true;
+    if (!p.run->cancel_requested) {
+      p.run->cancel_requested = true;
       p.cancel_reason = outcome.reason();
     }
     return;
   }
   const bool was_active = p.activated_at >= 0;
-  p.state = ProcessState::Finished;
+  p.run->state = ProcessState::Finished;
   p.outcome = std::move(outcome);
-  if (p.holds_resources) {
+  if (p.run->holds_resources) {
     arbiter_.release(p);
-    p.holds_resources = false;
+    p.run->holds_resources = false;
     for (ResourceId r : p.cls->needs) {
       trace_.event(now_, "resource.released").str("res", resources_.name(r)).num("pid", p.id);
     }
   }
   if (p.root) std::exchange(p.root, {}).destroy();  // RAII cleanup, innermost frame first
-  p.resume_at = {};
-  p.wait = {};
+  p.run->resume_at = {};
+  p.run->wait = {};
 
   {
     auto rec = trace_.event(now_, "process.finished");
@@ -362,7 +374,7 @@ void Engine::record_outcome(const Process& p) {
 
 void Engine::reclaim() {
   if (finished_.empty()) return;
-  std::erase_if(run_list_, [](const Process* p) { return p->finished(); });
+  std::erase_if(run_list_, [](const RunState* r) { return r->state == ProcessState::Finished; });
   std::erase_if(contenders_, [](const Process* p) { return p->finished(); });
   // A finished process is kept while a live owner may still read its outcome.
   std::vector<ProcessId>& doomed = reclaim_buffer_;

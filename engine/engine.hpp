@@ -159,7 +159,7 @@ class Engine {
   ProcessId next_process_ = 1;
   std::map<ProcessId, std::unique_ptr<Process>> table_;  // every process not yet reclaimed
   std::vector<Process*> pending_;                        // created since the last tick
-  std::vector<Process*> run_list_;                       // admitted, in id order
+  std::vector<RunState*> run_list_;                      // admitted, in id order
   std::vector<Process*> contenders_;                     // admitted and needing resources
   std::vector<Process*> finished_;                       // finished, awaiting reclamation
   std::vector<ProcessId> reclaim_buffer_;

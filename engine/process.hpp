@@ -1,11 +1,11 @@
 // thesis §3.2: a behavior process — an instance of a behavior class with bindings from its
-// slots to schemas, a state, a priority score in [0, 1] and an owner. The scheduler's hot fields
-// (what it reads for every process every tick) come first.
+// slots to schemas, a state, a priority score in [0, 1] and an owner.
 #pragma once
 #include <coroutine>
 #include <string>
 #include <vector>
 
+#include "engine/frame_pool.hpp"
 #include "engine/ids.hpp"
 #include "engine/outcome.hpp"
 #include "engine/time.hpp"
@@ -14,6 +14,7 @@ namespace osm {
 
 class Engine;
 struct BehaviorClass;
+struct Process;
 
 // thesis §3.2.1: instantiated (constructed, competing for resources), active (its behavior
 // function is running), suspended (it lost a resource and waits to win it back), finished.
@@ -30,15 +31,27 @@ struct WaitPredicate {
   bool operator()() const { return test(object); }
 };
 
-struct Process {
-  // Hot: read by the scheduler every tick.
+// What the scheduler reads for every process every tick, kept apart from the rest of the record
+// in 48 bytes drawn from the frame pool, so that these lie densely in memory and a tick over many
+// processes touches one such block and one frame each. Coroutine promises point here.
+struct RunState {
   std::coroutine_handle<> resume_at;  // innermost suspended coroutine of this process
   Tick wake_at = 0;                   // not resumed before this tick (the `delay` awaitable)
   WaitPredicate wait;                 // not resumed until this holds (the `until` awaitable)
+  Process* process = nullptr;
   ProcessState state = ProcessState::Instantiated;
   bool root_done = false;         // the behavior function returned (set by its final suspend)
   bool cancel_requested = false;  // self-cancellation, applied when it next suspends
   bool holds_resources = false;   // won every resource it needs at the last arbitration
+};
+
+struct Process {
+  Process();
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  RunState* const run;  // hot scheduling state
 
   // Identity and bindings.
   Engine* engine = nullptr;
@@ -58,8 +71,9 @@ struct Process {
   std::string cancel_reason;
   std::vector<ProcessId> owned;
 
-  bool runs() const { return state == ProcessState::Active; }
-  bool finished() const { return state == ProcessState::Finished; }
+  ProcessState state() const { return run->state; }
+  bool runs() const { return run->state == ProcessState::Active; }
+  bool finished() const { return run->state == ProcessState::Finished; }
   bool is_bound_to(SchemaId s) const;
 };
 

@@ -27,7 +27,7 @@ std::span<const Arbiter::Change> Arbiter::arbitrate(std::span<Process* const> co
   for (Process* p : contenders) {
     if (p->finished()) continue;
     if (p->priority <= 0.0) continue;
-    bids_.push_back({p->priority + (p->holds_resources ? holder_bonus_ : 0.0), p->id, p});
+    bids_.push_back({p->priority + (p->run->holds_resources ? holder_bonus_ : 0.0), p->id, p});
   }
   std::sort(bids_.begin(), bids_.end(), [](const Bid& a, const Bid& b) {
     return a.priority != b.priority ? a.priority > b.priority : a.id < b.id;
@@ -47,8 +47,8 @@ std::span<const Arbiter::Change> Arbiter::arbitrate(std::span<Process* const> co
     if (p->finished()) continue;
     const ResourceId first = p->cls->needs.front();
     const bool holds = holders_[first] == p->id;
-    if (holds != p->holds_resources) changes_.push_back({p, holds});
-    p->holds_resources = holds;
+    if (holds != p->run->holds_resources) changes_.push_back({p, holds});
+    p->run->holds_resources = holds;
   }
   return changes_;
 }

@@ -40,7 +40,7 @@ TEST_F(Arena, HighestPriorityWinsAndOnlyTheWinnerRuns) {
   EXPECT_EQ(e.holder("arm"), pb);
   EXPECT_EQ(a, 0);
   EXPECT_EQ(b, 5);
-  EXPECT_EQ(e.process(pa)->state, ProcessState::Instantiated);
+  EXPECT_EQ(e.process(pa)->state(), ProcessState::Instantiated);
 }
 
 TEST_F(Arena, EqualPrioritiesDoNotDither) {
@@ -70,12 +70,12 @@ TEST_F(Arena, SuspendedLoserResumesWhereItStopped) {
   run(e, 3);
   ProcessId pb = e.instantiate("ArmB", {}, 0.9);
   e.tick();
-  EXPECT_EQ(e.process(pa)->state, ProcessState::Suspended);
+  EXPECT_EQ(e.process(pa)->state(), ProcessState::Suspended);
   run(e, 4);
   EXPECT_EQ(a, 3);
   e.cancel(pb);
   run(e, 2);
-  EXPECT_EQ(e.process(pa)->state, ProcessState::Active);
+  EXPECT_EQ(e.process(pa)->state(), ProcessState::Active);
   EXPECT_EQ(a, 5) << "it went on counting from 3, not from a fresh start";
 }
 
@@ -98,7 +98,7 @@ TEST_F(Arena, AProcessRunsOnlyWhileItHoldsAllItsResources) {
   EXPECT_EQ(e.holder("arm"), arm);
   EXPECT_EQ(e.holder("hand"), kNoProcess) << "the loser takes none of its resources";
   EXPECT_EQ(c, 0);
-  EXPECT_EQ(e.process(both)->state, ProcessState::Instantiated);
+  EXPECT_EQ(e.process(both)->state(), ProcessState::Instantiated);
   e.set_priority(arm, 0.2);
   run(e, 2);
   EXPECT_EQ(e.holder("arm"), both);

@@ -32,17 +32,35 @@ Behavior Loop(ProcessRef) {
   for (;;) co_await next_tick();
 }
 
+// Each resume counts itself, as each virtual call of the floor does, so that the figure is known
+// to cover n resumes per tick.
+Behavior CountingLoop(ProcessRef, std::uint64_t* resumes) {
+  for (;;) {
+    ++*resumes;
+    co_await next_tick();
+  }
+}
+
 double process_tick(int n) {
   Engine e;
-  e.define({.name = "Loop", .function = Loop});
+  std::uint64_t resumes = 0;
+  e.define({.name = "Loop", .function = [&](ProcessRef s) { return CountingLoop(s, &resumes); }});
   for (int i = 0; i < n; ++i) e.instantiate("Loop");
   for (int i = 0; i < 5; ++i) e.tick();
   const int ticks = std::max(20, 10'000'000 / n);
-  return best_of(5, [&] {
+  const std::uint64_t before = resumes;
+  const double ns = best_of(5, [&] {
     const auto start = Clock::now();
     for (int i = 0; i < ticks; ++i) e.tick();
     return elapsed_ns(start) / (static_cast<double>(ticks) * n);
   });
+  if (resumes - before != 5ULL * ticks * n) {
+    std::fprintf(stderr, "osm bench scheduler: %llu resumes, expected %llu\n",
+                 static_cast<unsigned long long>(resumes - before),
+                 static_cast<unsigned long long>(5ULL * ticks * n));
+    return -1;
+  }
+  return ns;
 }
 
 struct Stepper {
@@ -148,6 +166,7 @@ int bench_scheduler(std::span<const std::string_view> args) {
 
   const double tick_1k = process_tick(1'000);
   const double tick_100k = process_tick(100'000);
+  if (tick_1k < 0 || tick_100k < 0) return 1;
   const double virt_1k = virtual_call(1'000);
   const double virt_100k = virtual_call(100'000);
   const double child = child_call();

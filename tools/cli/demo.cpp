@@ -185,9 +185,10 @@ int demo(std::span<const std::string_view> args) {
     }
   }
 
-  std::FILE* trace_file = nullptr;
+  // Declared before the engine, so closed after it: shutting down still traces.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_file(nullptr, &std::fclose);
   if (!trace_path.empty()) {
-    trace_file = std::fopen(trace_path.c_str(), "w");
+    trace_file.reset(std::fopen(trace_path.c_str(), "w"));
     if (trace_file == nullptr) {
       std::fprintf(stderr, "osm demo: cannot write %s\n", trace_path.c_str());
       return 2;
@@ -196,14 +197,13 @@ int demo(std::span<const std::string_view> args) {
 
   Engine engine;
   engine.trace().keep_text(true);
-  engine.trace().write_to(trace_file);
+  engine.trace().write_to(trace_file.get());
   define_demo_classes(engine);
   std::unique_ptr<OutcomeStore> store;
   try {
     if (!store_path.empty()) store = std::make_unique<OutcomeStore>(store_path);
   } catch (const StoreError& e) {
     std::fprintf(stderr, "osm demo: %s\n", e.what());
-    if (trace_file != nullptr) std::fclose(trace_file);
     return 2;
   }
   Planning planning(engine);
@@ -226,7 +226,6 @@ int demo(std::span<const std::string_view> args) {
         std::printf("%s\n", narrate(std::string_view(text).substr(printed, nl - printed)).c_str());
     }
   }
-  if (trace_file != nullptr) std::fclose(trace_file);
 
   const Schema& s = *engine.belief().schema(obj);
   std::printf("\n%ld ticks (%.2f s of sim time), %llu trace events, trace hash %016llx\n", ticks,
