@@ -1,2 +1,3 @@
 subdir('engine')
+subdir('hal')
 subdir('tools')

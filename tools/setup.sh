@@ -9,6 +9,8 @@ packages=(
   meson ninja-build g++ pkg-config
   # the persistent outcome store
   libsqlite3-dev
+  # the body: robot model, kinematics, physics, collision volumes, scenarios, rendering
+  liburdfdom-dev libeigen3-dev libode-dev libfcl-dev libccd-dev libyaml-cpp-dev libopencv-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

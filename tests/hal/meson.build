@@ -1,0 +1,8 @@
+hal_tests = {
+  'kinematics' : 'kinematics_test.cpp',
+}
+foreach name, src : hal_tests
+  exe = executable('hal_' + name + '_test', src, dependencies : [hal_dep, gtest],
+    cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test(name, exe, suite : 'hal', protocol : 'gtest', timeout : 300)
+endforeach
