@@ -20,5 +20,6 @@ gtest = dependency('gtest', main : true, include_type : 'system')
 
 subdir('engine')
 subdir('hal')
+subdir('sim')
 subdir('tools')
 subdir('tests')

@@ -1,3 +1,4 @@
 subdir('engine')
 subdir('hal')
+subdir('sim')
 subdir('tools')

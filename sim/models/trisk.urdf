@@ -82,11 +82,11 @@
   <!-- Fingers 1 and 2 turn about the approach axis with the spread; finger 3 opposes them. -->
   <joint name="spread_1" type="revolute">
     <parent link="palm"/><child link="finger_1_base"/>
-    <origin xyz="0.10 0.025 0.035"/><axis xyz="1 0 0"/>
+    <origin xyz="0.10 0.02 0.035"/><axis xyz="1 0 0"/>
     <limit lower="0" upper="1.5707963267948966" effort="2" velocity="1.0"/>
   </joint>
   <link name="finger_1_base">
-    <inertial><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+    <inertial><mass value="0.05"/><inertia ixx="5e-5" iyy="5e-5" izz="5e-5" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="finger_1" type="revolute">
     <parent link="finger_1_base"/><child link="finger_1_link"/>
@@ -94,19 +94,19 @@
     <limit lower="-0.3" upper="1.6" effort="3" velocity="1.5"/>
   </joint>
   <link name="finger_1_link">
-    <inertial><origin xyz="0.035 0 0"/><mass value="0.05"/>
-      <inertia ixx="1e-5" iyy="2e-5" izz="2e-5" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.018 0.014"/></geometry></collision>
+    <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
+      <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.03 0.02"/></geometry></collision>
   </link>
 
   <joint name="spread_2" type="revolute">
     <parent link="palm"/><child link="finger_2_base"/>
-    <origin xyz="0.10 -0.025 0.035"/><axis xyz="-1 0 0"/>
+    <origin xyz="0.10 -0.02 0.035"/><axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.5707963267948966" effort="2" velocity="1.0"/>
     <mimic joint="spread_1" multiplier="1" offset="0"/>
   </joint>
   <link name="finger_2_base">
-    <inertial><mass value="0.02"/><inertia ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0"/></inertial>
+    <inertial><mass value="0.05"/><inertia ixx="5e-5" iyy="5e-5" izz="5e-5" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="finger_2" type="revolute">
     <parent link="finger_2_base"/><child link="finger_2_link"/>
@@ -114,9 +114,9 @@
     <limit lower="-0.3" upper="1.6" effort="3" velocity="1.5"/>
   </joint>
   <link name="finger_2_link">
-    <inertial><origin xyz="0.035 0 0"/><mass value="0.05"/>
-      <inertia ixx="1e-5" iyy="2e-5" izz="2e-5" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.018 0.014"/></geometry></collision>
+    <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
+      <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.03 0.02"/></geometry></collision>
   </link>
 
   <joint name="finger_3" type="revolute">
@@ -125,9 +125,9 @@
     <limit lower="-0.3" upper="1.6" effort="3" velocity="1.5"/>
   </joint>
   <link name="finger_3_link">
-    <inertial><origin xyz="0.035 0 0"/><mass value="0.05"/>
-      <inertia ixx="1e-5" iyy="2e-5" izz="2e-5" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.018 0.014"/></geometry></collision>
+    <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
+      <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.03 0.02"/></geometry></collision>
   </link>
 
   <!-- The neck: pan and tilt, with the camera looking along its x axis. -->

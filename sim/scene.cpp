@@ -1,0 +1,473 @@
+// thesis §4.1 — the ODE scene; see scene.hpp.
+#include "sim/scene.hpp"
+
+#include <ode/ode.h>
+#include <urdf_model/model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <functional>
+#include <stdexcept>
+
+#include "engine/trace.hpp"
+
+namespace osm::sim {
+namespace {
+
+void init_ode_once() {
+  static const bool initialised = [] {
+    dInitODE2(0);
+    return true;
+  }();
+  (void)initialised;
+}
+
+Eigen::Isometry3d to_pose(const urdf::Pose& p) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  out.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+  return out;
+}
+
+void set_rotation(dBodyID b, const Eigen::Matrix3d& r) {
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
+    m[i * 4 + 3] = 0;
+  }
+  dBodySetRotation(b, m);
+}
+
+Eigen::Isometry3d body_pose(dBodyID b) {
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* r = dBodyGetRotation(b);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out.linear()(i, j) = r[i * 4 + j];
+  }
+  return out;
+}
+
+int finger_of(const std::string& link) {
+  if (link == "finger_1_link") return 0;
+  if (link == "finger_2_link") return 1;
+  if (link == "finger_3_link") return 2;
+  return -1;
+}
+
+}  // namespace
+
+struct Scene::Impl {
+  struct Tag {
+    enum Kind { Robot, Table, Object } kind;
+    int index;  // link or object slot
+  };
+  struct Link {
+    std::string name;
+    dBodyID body = nullptr;  // null for the torso and for massless frames
+    Eigen::Isometry3d com_from_link = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();  // massless: from `parent`
+    int parent = -1;  // massless frames hang off their parent link
+    bool hand = false;
+    int finger = -1;
+  };
+  struct Hinge {
+    Actuator act;
+    dJointID joint = nullptr;
+    dJointFeedback feedback{};
+    int child = -1;
+    Eigen::Vector3d axis_in_child = Eigen::Vector3d::UnitZ();
+    std::string mimic;        // the joint whose target it copies
+    bool continuous = false;  // its error is taken the short way round
+  };
+  struct Object {
+    ObjectSpec spec;
+    dBodyID body = nullptr;
+    dGeomID geom = nullptr;
+    int tag = -1;
+  };
+  struct Touch {
+    dJointID joint;
+    int feedback;
+    int finger;
+    bool finger_is_first;
+    Eigen::Vector3d point;
+    int object;  // object slot, or -1
+  };
+
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  std::vector<Link> links;
+  std::map<std::string, int> link_index;
+  std::vector<Hinge> hinges;
+  std::map<std::string, int> hinge_index;
+  std::vector<Object> objects;  // slots; a removed object leaves an empty slot
+  std::deque<Tag> tags;         // geom user data, stable addresses
+  std::vector<dGeomID> robot_geoms;
+  std::vector<dJointFeedback> contact_feedback;
+  std::vector<Touch> touches;
+  std::vector<int> hand_touched;  // object slots touched by the hand this step
+  SceneConfig config;
+
+  double friction(const Tag& t) const {
+    switch (t.kind) {
+      case Tag::Robot: return config.finger_friction;
+      case Tag::Table: return config.table_friction;
+      case Tag::Object: return objects[static_cast<std::size_t>(t.index)].spec.friction;
+    }
+    return 0.5;
+  }
+
+  void collide(dGeomID a, dGeomID b) {
+    const Tag& ta = *static_cast<const Tag*>(dGeomGetData(a));
+    const Tag& tb = *static_cast<const Tag*>(dGeomGetData(b));
+    if (ta.kind == Tag::Robot && tb.kind == Tag::Robot) return;  // no self-collision in physics
+    dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    if (!ba && !bb) return;  // two static geoms
+    dContact c[8];
+    const int n = dCollide(a, b, 8, &c[0].geom, sizeof(dContact));
+    for (int i = 0; i < n; ++i) {
+      c[i].surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
+      c[i].surface.mu = std::min(friction(ta), friction(tb));
+      c[i].surface.soft_cfm = 1e-3;
+      c[i].surface.soft_erp = 0.2;
+      dJointID j = dJointCreateContact(world, contact_group, &c[i]);
+      dJointAttach(j, ba, bb);
+      const Tag* robot = ta.kind == Tag::Robot ? &ta : (tb.kind == Tag::Robot ? &tb : nullptr);
+      const Tag* object = ta.kind == Tag::Object ? &ta : (tb.kind == Tag::Object ? &tb : nullptr);
+      if (robot == nullptr) continue;
+      const Link& link = links[static_cast<std::size_t>(robot->index)];
+      if (object && link.hand) hand_touched.push_back(object->index);
+      if (link.finger >= 0 && contact_feedback.size() < contact_feedback.capacity()) {
+        contact_feedback.push_back({});
+        touches.push_back({j, static_cast<int>(contact_feedback.size()) - 1, link.finger,
+                           robot == &ta,
+                           Eigen::Vector3d(c[i].geom.pos[0], c[i].geom.pos[1], c[i].geom.pos[2]),
+                           object ? object->index : -1});
+      }
+    }
+  }
+
+  static void near(void* data, dGeomID a, dGeomID b) { static_cast<Impl*>(data)->collide(a, b); }
+
+  Eigen::Isometry3d link_pose(int i) const {
+    const Link& l = links[static_cast<std::size_t>(i)];
+    if (l.body) return body_pose(l.body) * l.com_from_link.inverse();
+    if (l.parent >= 0) return link_pose(l.parent) * l.fixed;
+    return l.fixed;  // the torso: fixed in the world
+  }
+};
+
+Scene::Scene(const hal::RobotModel& model, SceneConfig config)
+    : impl_(std::make_unique<Impl>()), config_(config) {
+  init_ode_once();
+  dRandSetSeed(config.seed);
+  Impl& s = *impl_;
+  s.config = config;
+  s.world = dWorldCreate();
+  dWorldSetGravity(s.world, 0, 0, -9.81);
+  dWorldSetQuickStepNumIterations(s.world, config.solver_iterations);
+  dWorldSetERP(s.world, 0.2);
+  dWorldSetCFM(s.world, 1e-6);
+  s.space = dSimpleSpaceCreate(nullptr);
+  s.contact_group = dJointGroupCreate(0);
+  s.contact_feedback.reserve(256);
+
+  // The table: its top is z = 0.
+  s.tags.push_back({Impl::Tag::Table, 0});
+  dGeomID table = dCreateBox(s.space, 0.7, 1.0, 0.05);
+  dGeomSetPosition(table, 0.5, 0.0, -0.025);
+  dGeomSetData(table, &s.tags.back());
+
+  // The robot, link by link from the root, at zero joint angles.
+  const urdf::ModelInterface& m = model.urdf();
+  std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&, int)> build =
+      [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& frame, int parent) {
+        Impl::Link l;
+        l.name = link->name;
+        l.parent = parent;
+        l.finger = finger_of(link->name);
+        l.hand = l.finger >= 0 || link->name == "palm";
+        const bool root = parent < 0;
+        if (!root && link->inertial && link->inertial->mass > 0) {
+          const urdf::Inertial& in = *link->inertial;
+          l.com_from_link = to_pose(in.origin);
+          const Eigen::Isometry3d com = frame * l.com_from_link;
+          l.body = dBodyCreate(s.world);
+          dBodySetPosition(l.body, com.translation().x(), com.translation().y(),
+                           com.translation().z());
+          set_rotation(l.body, com.linear());
+          dMass mass;
+          dMassSetParameters(&mass, in.mass, 0, 0, 0, in.ixx, in.iyy, in.izz, in.ixy, in.ixz,
+                             in.iyz);
+          dBodySetMass(l.body, &mass);
+        } else if (root) {
+          l.fixed = frame;
+        } else {  // a massless frame: fixed to its parent link
+          l.fixed = link->parent_joint
+                        ? to_pose(link->parent_joint->parent_to_joint_origin_transform)
+                        : Eigen::Isometry3d::Identity();
+        }
+        const int index = static_cast<int>(s.links.size());
+        s.links.push_back(l);
+        s.link_index[l.name] = index;
+        for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+          if (!c || !c->geometry || c->geometry->type != urdf::Geometry::BOX) continue;
+          const auto& box = static_cast<const urdf::Box&>(*c->geometry);
+          dGeomID g = dCreateBox(s.space, box.dim.x, box.dim.y, box.dim.z);
+          s.tags.push_back({Impl::Tag::Robot, index});
+          dGeomSetData(g, &s.tags.back());
+          const Eigen::Isometry3d offset = l.com_from_link.inverse() * to_pose(c->origin);
+          if (l.body) {
+            dGeomSetBody(g, l.body);
+            dGeomSetOffsetPosition(g, offset.translation().x(), offset.translation().y(),
+                                   offset.translation().z());
+          } else {
+            const Eigen::Isometry3d world = frame * to_pose(c->origin);
+            dGeomSetPosition(g, world.translation().x(), world.translation().y(),
+                             world.translation().z());
+          }
+          s.robot_geoms.push_back(g);
+        }
+        for (const urdf::JointSharedPtr& j : link->child_joints) {
+          const urdf::LinkConstSharedPtr child = m.getLink(j->child_link_name);
+          const Eigen::Isometry3d child_frame =
+              frame * to_pose(j->parent_to_joint_origin_transform);
+          build(child, child_frame, index);
+          const int ci = s.link_index[child->name];
+          Impl::Link& cl = s.links[static_cast<std::size_t>(ci)];
+          if (j->type == urdf::Joint::FIXED || !cl.body) continue;
+          Impl::Hinge h;
+          h.child = ci;
+          h.act.name = j->name;
+          h.act.max_velocity = j->limits ? j->limits->velocity : 1.0;
+          h.act.max_effort = j->limits ? j->limits->effort : 1.0;
+          h.axis_in_child = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).normalized();
+          if (j->mimic) h.mimic = j->mimic->joint_name;
+          h.continuous = j->type == urdf::Joint::CONTINUOUS;
+          h.joint = dJointCreateHinge(s.world, nullptr);
+          dJointAttach(h.joint, cl.body, s.links[static_cast<std::size_t>(index)].body);
+          const Eigen::Vector3d at = child_frame.translation();
+          const Eigen::Vector3d axis = child_frame.linear() * h.axis_in_child;
+          dJointSetHingeAnchor(h.joint, at.x(), at.y(), at.z());
+          dJointSetHingeAxis(h.joint, axis.x(), axis.y(), axis.z());
+          if (j->type == urdf::Joint::REVOLUTE && j->limits) {
+            dJointSetHingeParam(h.joint, dParamLoStop, j->limits->lower);
+            dJointSetHingeParam(h.joint, dParamHiStop, j->limits->upper);
+          }
+          const int hi = static_cast<int>(s.hinges.size());
+          s.hinges.push_back(h);
+          s.hinge_index[j->name] = hi;
+          joint_names_.push_back(j->name);
+        }
+      };
+  build(m.getRoot(), Eigen::Isometry3d::Identity(), -1);
+  for (Impl::Hinge& h : s.hinges) dJointSetFeedback(h.joint, &h.feedback);
+}
+
+Scene::~Scene() {
+  dJointGroupDestroy(impl_->contact_group);
+  dSpaceDestroy(impl_->space);  // destroys its geoms
+  dWorldDestroy(impl_->world);  // destroys bodies and joints
+}
+
+void Scene::add_object(const ObjectSpec& spec) {
+  Impl& s = *impl_;
+  for (const Impl::Object& o : s.objects) {
+    if (o.body && o.spec.id == spec.id) {
+      throw std::invalid_argument("scene: object '" + spec.id + "' already exists");
+    }
+  }
+  Impl::Object o;
+  o.spec = spec;
+  o.body = dBodyCreate(s.world);
+  dMass mass;
+  double half_height = 0;
+  switch (spec.shape) {
+    case Shape::Box:
+      o.geom = dCreateBox(s.space, spec.size.x(), spec.size.y(), spec.size.z());
+      dMassSetBoxTotal(&mass, spec.mass, spec.size.x(), spec.size.y(), spec.size.z());
+      half_height = spec.size.z() / 2;
+      break;
+    case Shape::Sphere:
+      o.geom = dCreateSphere(s.space, spec.size.x());
+      dMassSetSphereTotal(&mass, spec.mass, spec.size.x());
+      half_height = spec.size.x();
+      break;
+    case Shape::Cylinder:
+      o.geom = dCreateCylinder(s.space, spec.size.x(), spec.size.z());
+      dMassSetCylinderTotal(&mass, spec.mass, 3, spec.size.x(), spec.size.z());
+      half_height = spec.size.z() / 2;
+      break;
+  }
+  dBodySetMass(o.body, &mass);
+  dGeomSetBody(o.geom, o.body);
+  const int slot = static_cast<int>(s.objects.size());
+  s.tags.push_back({Impl::Tag::Object, slot});
+  o.tag = static_cast<int>(s.tags.size()) - 1;
+  dGeomSetData(o.geom, &s.tags.back());
+  s.objects.push_back(o);
+  set_object_pose(spec.id, Eigen::Vector3d(spec.at.x(), spec.at.y(), half_height + 1e-4), spec.yaw);
+}
+
+void Scene::remove_object(const std::string& id) {
+  for (Impl::Object& o : impl_->objects) {
+    if (o.body && o.spec.id == id) {
+      dGeomDestroy(o.geom);
+      dBodyDestroy(o.body);
+      o.body = nullptr;
+      o.geom = nullptr;
+      return;
+    }
+  }
+  throw std::invalid_argument("scene: no object '" + id + "'");
+}
+
+void Scene::set_object_pose(const std::string& id, const Eigen::Vector3d& at, double yaw) {
+  for (Impl::Object& o : impl_->objects) {
+    if (o.body && o.spec.id == id) {
+      dBodySetPosition(o.body, at.x(), at.y(), at.z());
+      set_rotation(o.body, Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+      dBodySetLinearVel(o.body, 0, 0, 0);
+      dBodySetAngularVel(o.body, 0, 0, 0);
+      return;
+    }
+  }
+  throw std::invalid_argument("scene: no object '" + id + "'");
+}
+
+void Scene::set_object_velocity(const std::string& id, const Eigen::Vector3d& v) {
+  for (Impl::Object& o : impl_->objects) {
+    if (o.body && o.spec.id == id) {
+      dBodySetLinearVel(o.body, v.x(), v.y(), v.z());
+      return;
+    }
+  }
+  throw std::invalid_argument("scene: no object '" + id + "'");
+}
+
+Actuator& Scene::actuator(const std::string& joint) {
+  auto it = impl_->hinge_index.find(joint);
+  if (it == impl_->hinge_index.end())
+    throw std::invalid_argument("scene: no joint '" + joint + "'");
+  return impl_->hinges[static_cast<std::size_t>(it->second)].act;
+}
+
+double Scene::angle(const std::string& joint) const {
+  return dJointGetHingeAngle(
+      impl_->hinges.at(static_cast<std::size_t>(impl_->hinge_index.at(joint))).joint);
+}
+
+double Scene::rate(const std::string& joint) const {
+  return dJointGetHingeAngleRate(
+      impl_->hinges.at(static_cast<std::size_t>(impl_->hinge_index.at(joint))).joint);
+}
+
+double Scene::torque(const std::string& joint) const {
+  const Impl::Hinge& h = impl_->hinges.at(static_cast<std::size_t>(impl_->hinge_index.at(joint)));
+  const Eigen::Vector3d t(h.feedback.t1[0], h.feedback.t1[1], h.feedback.t1[2]);
+  const Eigen::Vector3d axis =
+      body_pose(impl_->links[static_cast<std::size_t>(h.child)].body).linear() * h.axis_in_child;
+  return t.dot(axis);
+}
+
+Eigen::Isometry3d Scene::link_pose(const std::string& link) const {
+  auto it = impl_->link_index.find(link);
+  if (it == impl_->link_index.end()) throw std::invalid_argument("scene: no link '" + link + "'");
+  return impl_->link_pose(it->second);
+}
+
+void Scene::step() {
+  Impl& s = *impl_;
+  for (Impl::Hinge& h : s.hinges) {
+    if (!h.mimic.empty())
+      h.act.target = s.hinges[static_cast<std::size_t>(s.hinge_index[h.mimic])].act.target;
+    double error = h.act.target - dJointGetHingeAngle(h.joint);
+    if (h.continuous) error = std::remainder(error, 2 * M_PI);
+    const double v = std::clamp(h.act.gain * error, -h.act.max_velocity, h.act.max_velocity);
+    dJointSetHingeParam(h.joint, dParamVel, v);
+    dJointSetHingeParam(h.joint, dParamFMax, h.act.max_effort);
+  }
+  s.contact_feedback.clear();
+  s.touches.clear();
+  s.hand_touched.clear();
+  dSpaceCollide(s.space, &s, &Impl::near);
+  for (const Impl::Touch& t : s.touches) {
+    dJointSetFeedback(t.joint, &s.contact_feedback[static_cast<std::size_t>(t.feedback)]);
+  }
+  dWorldQuickStep(s.world, config_.step_s);
+  ++steps_;
+
+  for (FingerContact& f : fingers_) f = FingerContact{};
+  std::array<double, 3> weight{};
+  for (const Impl::Touch& t : s.touches) {
+    const dJointFeedback& fb = s.contact_feedback[static_cast<std::size_t>(t.feedback)];
+    const dReal* f = t.finger_is_first ? fb.f1 : fb.f2;
+    const Eigen::Vector3d force(f[0], f[1], f[2]);
+    FingerContact& fc = fingers_[static_cast<std::size_t>(t.finger)];
+    fc.force += force;
+    fc.point += force.norm() * t.point;
+    weight[static_cast<std::size_t>(t.finger)] += force.norm();
+    fc.touching = true;
+    if (t.object >= 0) {
+      const std::string& id = s.objects[static_cast<std::size_t>(t.object)].spec.id;
+      if (std::find(fc.objects.begin(), fc.objects.end(), id) == fc.objects.end())
+        fc.objects.push_back(id);
+    }
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (weight[i] > 0) fingers_[i].point /= weight[i];
+  }
+  hand_contacts_.clear();
+  for (int slot : s.hand_touched) {
+    const std::string& id = s.objects[static_cast<std::size_t>(slot)].spec.id;
+    if (std::find(hand_contacts_.begin(), hand_contacts_.end(), id) == hand_contacts_.end()) {
+      hand_contacts_.push_back(id);
+    }
+  }
+  dJointGroupEmpty(s.contact_group);
+}
+
+std::vector<Scene::ObjectState> Scene::objects() const {
+  std::vector<ObjectState> out;
+  for (const Impl::Object& o : impl_->objects) {
+    if (!o.body) continue;
+    const dReal* v = dBodyGetLinearVel(o.body);
+    out.push_back({o.spec, body_pose(o.body), Eigen::Vector3d(v[0], v[1], v[2])});
+  }
+  return out;
+}
+
+std::optional<Scene::ObjectState> Scene::object(const std::string& id) const {
+  for (const ObjectState& o : objects()) {
+    if (o.spec.id == id) return o;
+  }
+  return std::nullopt;
+}
+
+std::uint64_t Scene::state_hash() const {
+  std::uint64_t h = fnv1a64({});
+  auto add = [&](const dReal* v, int n) {
+    h = fnv1a64(std::string_view(reinterpret_cast<const char*>(v), sizeof(dReal) * n), h);
+  };
+  auto body = [&](dBodyID b) {
+    add(dBodyGetPosition(b), 3);
+    add(dBodyGetQuaternion(b), 4);
+    add(dBodyGetLinearVel(b), 3);
+    add(dBodyGetAngularVel(b), 3);
+  };
+  for (const Impl::Link& l : impl_->links) {
+    if (l.body) body(l.body);
+  }
+  for (const Impl::Object& o : impl_->objects) {
+    if (o.body) body(o.body);
+  }
+  return h;
+}
+
+}  // namespace osm::sim
