@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace osm::hal {
@@ -77,6 +78,29 @@ Chain Chain::from_model(const urdf::ModelInterface& model, const std::string& ba
       cj.lower = -M_PI;
       cj.upper = M_PI;
     }
+    // The child link's mass, plus every branch off it the chain does not follow.
+    const std::string next_on_chain = chain.joints_.empty() ? "" : chain.joints_.back().name;
+    std::function<void(const urdf::LinkConstSharedPtr&, const Pose&)> lump =
+        [&](const urdf::LinkConstSharedPtr& l, const Pose& frame) {
+          if (l->inertial && l->inertial->mass > 0) {
+            if (l == link) {
+              const urdf::Inertial& in = *l->inertial;
+              const Eigen::Matrix3d r = to_pose(in.origin).linear();
+              Eigen::Matrix3d i;
+              i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+              cj.inertia = r * i * r.transpose();
+            }
+            const Eigen::Vector3d c = frame * to_pose(l->inertial->origin).translation();
+            cj.com = (cj.com * cj.mass + c * l->inertial->mass) / (cj.mass + l->inertial->mass);
+            cj.mass += l->inertial->mass;
+          }
+          for (const urdf::JointSharedPtr& child : l->child_joints) {
+            if (child->name == next_on_chain) continue;
+            lump(model.getLink(child->child_link_name),
+                 frame * to_pose(child->parent_to_joint_origin_transform));
+          }
+        };
+    lump(link, Pose::Identity());
     chain.joints_.push_back(cj);
     link = model.getLink(j->parent_link_name);
   }
@@ -127,6 +151,41 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> Chain::jacobian(std::span<const double>
     ++col;
   }
   return jac;
+}
+
+Eigen::VectorXd Chain::joint_torques(std::span<const double> q, std::span<const double> qdd) const {
+  const std::vector<Pose> f = frames(q);
+  const Eigen::Vector3d g(0, 0, -9.81);
+  const auto n = static_cast<Eigen::Index>(dof_);
+  Eigen::VectorXd acc = Eigen::VectorXd::Zero(n);
+  for (std::size_t i = 0; i < qdd.size() && i < dof_; ++i)
+    acc[static_cast<Eigen::Index>(i)] = qdd[i];
+  // Axes and anchors of the movable joints, in order, and the frame index each one is.
+  std::vector<Eigen::Vector3d> axes, anchors;
+  std::vector<std::size_t> at;
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    if (!joints_[k].movable) continue;
+    axes.push_back(f[k].linear() * joints_[k].axis);
+    anchors.push_back(f[k].translation());
+    at.push_back(k);
+  }
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
+  for (std::size_t d = 0; d < joints_.size(); ++d) {
+    const ChainJoint& body = joints_[d];
+    if (body.mass <= 0) continue;
+    const Eigen::Vector3d c = f[d] * body.com;
+    // Jacobians of this body's centre of mass and orientation: the joints at or before it.
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jv = Eigen::MatrixXd::Zero(3, n);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jw = Eigen::MatrixXd::Zero(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (at[static_cast<std::size_t>(i)] > d) break;
+      jv.col(i) = axes[static_cast<std::size_t>(i)].cross(c - anchors[static_cast<std::size_t>(i)]);
+      jw.col(i) = axes[static_cast<std::size_t>(i)];
+    }
+    const Eigen::Matrix3d inertia = f[d].linear() * body.inertia * f[d].linear().transpose();
+    tau += jv.transpose() * (body.mass * (jv * acc - g)) + jw.transpose() * (inertia * (jw * acc));
+  }
+  return tau;
 }
 
 std::vector<double> Chain::clamp(std::span<const double> q) const {

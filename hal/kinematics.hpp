@@ -35,6 +35,11 @@ struct ChainJoint {
   bool continuous = false;      // turns without limit: angles wrap to [-pi, pi]
   double lower = 0, upper = 0;  // radians
   double max_velocity = 0, max_effort = 0;
+  // The mass carried rigidly by the joint's child frame — the child link and, lumped at zero
+  // angles, every branch hanging off it that the chain does not follow (a hand's fingers).
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // in the child frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // the child link's own, about `com`
 };
 
 struct IkOptions {
@@ -67,6 +72,11 @@ class Chain {
   // The frame after each joint (fixed ones included), in the base frame.
   std::vector<Pose> frames(std::span<const double> q) const;
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(std::span<const double> q) const;
+  // The torque each movable joint must spend to give the chain the joint accelerations `qdd`
+  // against gravity (-z, 9.81 m/s²), in the sign convention of the joint axis: the masses'
+  // weight and inertia and the links' rotational inertia (velocity-product terms neglected).
+  // With `qdd` empty, the torque that holds the chain still.
+  Eigen::VectorXd joint_torques(std::span<const double> q, std::span<const double> qdd = {}) const;
   IkResult inverse(const Pose& target, std::span<const double> seed,
                    const IkOptions& options = {}) const;
   // Joint angles within limits (continuous joints wrapped).

@@ -2,6 +2,8 @@ eigen = dependency('eigen3', include_type : 'system')
 urdfdom = dependency('urdfdom', include_type : 'system')
 
 hal_lib = static_library('osm_hal',
+  'arm.cpp',
+  'hand.cpp',
   'kinematics.cpp',
   include_directories : inc,
   dependencies : [eigen, urdfdom])

@@ -111,7 +111,8 @@ struct Scene::Impl {
   std::vector<dGeomID> robot_geoms;
   std::vector<dJointFeedback> contact_feedback;
   std::vector<Touch> touches;
-  std::vector<int> hand_touched;  // object slots touched by the hand this step
+  std::vector<int> hand_touched;                   // object slots touched by the hand this step
+  std::vector<std::pair<int, int>> robot_touched;  // (link, object slot) this step
   SceneConfig config;
 
   double friction(const Tag& t) const {
@@ -134,7 +135,11 @@ struct Scene::Impl {
     for (int i = 0; i < n; ++i) {
       c[i].surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
       c[i].surface.mu = std::min(friction(ta), friction(tb));
-      c[i].surface.soft_cfm = 1e-3;
+      // Fingertips are padded (soft, for a stable grip); everything else is hard.
+      const bool finger =
+          (ta.kind == Tag::Robot && links[static_cast<std::size_t>(ta.index)].finger >= 0) ||
+          (tb.kind == Tag::Robot && links[static_cast<std::size_t>(tb.index)].finger >= 0);
+      c[i].surface.soft_cfm = finger ? 1e-3 : 1e-5;
       c[i].surface.soft_erp = 0.2;
       dJointID j = dJointCreateContact(world, contact_group, &c[i]);
       dJointAttach(j, ba, bb);
@@ -143,6 +148,7 @@ struct Scene::Impl {
       if (robot == nullptr) continue;
       const Link& link = links[static_cast<std::size_t>(robot->index)];
       if (object && link.hand) hand_touched.push_back(object->index);
+      if (object) robot_touched.emplace_back(robot->index, object->index);
       if (link.finger >= 0 && contact_feedback.size() < contact_feedback.capacity()) {
         contact_feedback.push_back({});
         touches.push_back({j, static_cast<int>(contact_feedback.size()) - 1, link.finger,
@@ -370,10 +376,17 @@ double Scene::rate(const std::string& joint) const {
 
 double Scene::torque(const std::string& joint) const {
   const Impl::Hinge& h = impl_->hinges.at(static_cast<std::size_t>(impl_->hinge_index.at(joint)));
+  // ODE reports the joint's force and torque on the child about the child's centre of mass; the
+  // load on the joint is the torque about its anchor.
+  const Eigen::Vector3d f(h.feedback.f1[0], h.feedback.f1[1], h.feedback.f1[2]);
   const Eigen::Vector3d t(h.feedback.t1[0], h.feedback.t1[1], h.feedback.t1[2]);
-  const Eigen::Vector3d axis =
-      body_pose(impl_->links[static_cast<std::size_t>(h.child)].body).linear() * h.axis_in_child;
-  return t.dot(axis);
+  dVector3 anchor;
+  dJointGetHingeAnchor(h.joint, anchor);
+  const Eigen::Isometry3d child = body_pose(impl_->links[static_cast<std::size_t>(h.child)].body);
+  const Eigen::Vector3d arm =
+      child.translation() - Eigen::Vector3d(anchor[0], anchor[1], anchor[2]);
+  const Eigen::Vector3d axis = child.linear() * h.axis_in_child;
+  return (t + arm.cross(f)).dot(axis);
 }
 
 Eigen::Isometry3d Scene::link_pose(const std::string& link) const {
@@ -396,6 +409,7 @@ void Scene::step() {
   s.contact_feedback.clear();
   s.touches.clear();
   s.hand_touched.clear();
+  s.robot_touched.clear();
   dSpaceCollide(s.space, &s, &Impl::near);
   for (const Impl::Touch& t : s.touches) {
     dJointSetFeedback(t.joint, &s.contact_feedback[static_cast<std::size_t>(t.feedback)]);
@@ -428,6 +442,14 @@ void Scene::step() {
     const std::string& id = s.objects[static_cast<std::size_t>(slot)].spec.id;
     if (std::find(hand_contacts_.begin(), hand_contacts_.end(), id) == hand_contacts_.end()) {
       hand_contacts_.push_back(id);
+    }
+  }
+  robot_contacts_.clear();
+  for (const auto& [link, slot] : s.robot_touched) {
+    std::pair<std::string, std::string> c{s.links[static_cast<std::size_t>(link)].name,
+                                          s.objects[static_cast<std::size_t>(slot)].spec.id};
+    if (std::find(robot_contacts_.begin(), robot_contacts_.end(), c) == robot_contacts_.end()) {
+      robot_contacts_.push_back(std::move(c));
     }
   }
   dJointGroupEmpty(s.contact_group);

@@ -104,6 +104,10 @@ class Scene {
   std::optional<ObjectState> object(const std::string& id) const;
   // Objects the hand (palm or fingers) touched this step.
   const std::vector<std::string>& hand_contacts() const { return hand_contacts_; }
+  // Every (robot link, object) pair in contact this step.
+  const std::vector<std::pair<std::string, std::string>>& robot_contacts() const {
+    return robot_contacts_;
+  }
 
   // FNV-1a over every body's position, orientation and velocities, in creation order.
   std::uint64_t state_hash() const;
@@ -116,6 +120,7 @@ class Scene {
   std::vector<std::string> joint_names_;
   std::array<FingerContact, 3> fingers_;
   std::vector<std::string> hand_contacts_;
+  std::vector<std::pair<std::string, std::string>> robot_contacts_;
 };
 
 }  // namespace osm::sim

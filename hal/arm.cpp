@@ -1,0 +1,101 @@
+// thesis §4.4.1 — the arm's host process; see arm.hpp.
+#include "hal/arm.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace osm::hal {
+
+Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
+    : joints_(joints), chain_(std::move(chain)), config_(config) {
+  const std::size_t n = chain_.dof();
+  q_.assign(n, 0);
+  qd_.assign(n, 0);
+  tau_.assign(n, 0);
+  for (const ChainJoint& j : chain_.joints()) {
+    if (j.movable) effort_.push_back(j.max_effort);
+  }
+  joints_.read(q_, qd_, tau_);
+  target_ = q_;
+  accel_.assign(n, 0);
+}
+
+void Arm::sense() { joints_.read(q_, qd_, tau_); }
+
+std::vector<double> Arm::torque_residuals() const {
+  const Eigen::VectorXd expected = chain_.joint_torques(q_, accel_);
+  std::vector<double> r(q_.size());
+  for (std::size_t i = 0; i < r.size(); ++i)
+    r[i] = tau_[i] - expected[static_cast<Eigen::Index>(i)];
+  return r;
+}
+
+const CommandState& Arm::move_to(const Pose& target, SimTime duration) {
+  IkResult ik = chain_.inverse(target, q_);
+  if (!ik.converged) {
+    stop("out of reach");
+    state_ = {
+        state_.id + 1, CommandStatus::Failed,
+        "out of reach (" + std::to_string(ik.position_error * 1000).substr(0, 5) + " mm short)"};
+    return state_;
+  }
+  return move_joints(std::move(ik.q), duration);
+}
+
+const CommandState& Arm::move_joints(std::vector<double> target, SimTime duration) {
+  target = chain_.clamp(target);
+  // Continuous joints go the short way round.
+  std::size_t i = 0;
+  for (const ChainJoint& j : chain_.joints()) {
+    if (!j.movable) continue;
+    if (j.continuous) target[i] = q_[i] + std::remainder(target[i] - q_[i], 2 * M_PI);
+    ++i;
+  }
+  if (state_.running()) state_.status = CommandStatus::Failed, state_.reason = "superseded";
+  from_ = target_;
+  to_ = std::move(target);
+  step_ = 0;
+  steps_ = std::max<long>(1, static_cast<long>(duration / config_.tick));
+  overtime_ = 0;
+  state_ = {state_.id + 1, CommandStatus::Running, {}};
+  return state_;
+}
+
+void Arm::stop(const std::string& reason) {
+  if (state_.running()) {
+    state_.status = CommandStatus::Failed;
+    state_.reason = reason;
+  }
+  target_ = q_;
+  from_.clear();
+  std::fill(accel_.begin(), accel_.end(), 0.0);
+}
+
+void Arm::actuate() {
+  if (state_.running() && !from_.empty()) {
+    if (step_ < steps_) {
+      ++step_;
+      const double phase = M_PI * static_cast<double>(step_) / steps_;
+      const double s = 0.5 - 0.5 * std::cos(phase);
+      const double period = static_cast<double>(steps_ * config_.tick) / 1e6;
+      const double sdd = 0.5 * (M_PI / period) * (M_PI / period) * std::cos(phase);
+      for (std::size_t i = 0; i < target_.size(); ++i) {
+        target_[i] = from_[i] + s * (to_[i] - from_[i]);
+        accel_[i] = sdd * (to_[i] - from_[i]);
+      }
+    } else {
+      std::fill(accel_.begin(), accel_.end(), 0.0);
+      double worst = 0;
+      for (std::size_t i = 0; i < q_.size(); ++i) worst = std::max(worst, std::abs(q_[i] - to_[i]));
+      if (worst < config_.arrival_tolerance) {
+        state_.status = CommandStatus::Succeeded;
+      } else if (++overtime_ * config_.tick > config_.settle_time) {
+        state_.status = CommandStatus::Failed;
+        state_.reason = "did not arrive: blocked";
+      }
+    }
+  }
+  joints_.command(target_, effort_);
+}
+
+}  // namespace osm::hal

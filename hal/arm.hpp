@@ -1,0 +1,58 @@
+// thesis §4.4.1: the arm's host process — it takes Cartesian targets (a position and a rotation
+// matrix for the tool) or joint targets, solves the inverse kinematics, and feeds the joints a
+// smooth trajectory (a cosine-profiled joint-space path, one point per tick); it also reports
+// the joint state, the forward kinematics and the torque each joint would need to hold still
+// against gravity, so that a residual shows an unexpected load (a collision, §4.7.1).
+//
+// A command fails at once if the target is out of reach, and fails if the joints have not
+// arrived `settle_time` after the trajectory ends (something is in the way).
+#pragma once
+#include <vector>
+
+#include "hal/command.hpp"
+#include "hal/devices.hpp"
+#include "hal/kinematics.hpp"
+
+namespace osm::hal {
+
+struct ArmConfig {
+  SimTime tick = milliseconds(10);
+  SimTime settle_time = milliseconds(1000);
+  double arrival_tolerance = 0.02;  // rad
+};
+
+class Arm {
+ public:
+  Arm(JointDevice& joints, Chain chain, ArmConfig config = {});
+
+  // The tick's two halves (called by the Body).
+  void sense();
+  void actuate();
+
+  const std::vector<double>& positions() const { return q_; }
+  const std::vector<double>& velocities() const { return qd_; }
+  const std::vector<double>& torques() const { return tau_; }
+  // Measured minus expected torque per joint: the expectation is what the model needs for the
+  // trajectory's commanded acceleration against gravity, so a residual means an external load.
+  std::vector<double> torque_residuals() const;
+  Pose tool_pose() const { return chain_.forward(q_); }
+  std::vector<Pose> frames() const { return chain_.frames(q_); }
+  const Chain& chain() const { return chain_; }
+
+  const CommandState& move_to(const Pose& target, SimTime duration);
+  const CommandState& move_joints(std::vector<double> target, SimTime duration);
+  // Hold the current position; a running command fails with `reason`.
+  void stop(const std::string& reason = "stopped");
+  const CommandState& command() const { return state_; }
+
+ private:
+  JointDevice& joints_;
+  Chain chain_;
+  ArmConfig config_;
+  std::vector<double> q_, qd_, tau_;
+  std::vector<double> from_, to_, target_, effort_, accel_;
+  long step_ = 0, steps_ = 0, overtime_ = 0;
+  CommandState state_;
+};
+
+}  // namespace osm::hal

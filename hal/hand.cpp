@@ -1,0 +1,97 @@
+// thesis §4.4.2 — the hand's host process; see hand.hpp.
+#include "hal/hand.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace osm::hal {
+
+Hand::Hand(JointDevice& joints, TouchDevice& touch, HandConfig config)
+    : joints_(joints), touch_(touch), config_(config) {
+  effort_.fill(config_.free_effort);
+  joints_.read(q_, qd_, tau_);
+  target_ = q_;
+}
+
+void Hand::sense() {
+  joints_.read(q_, qd_, tau_);
+  for (int i = 0; i < 3; ++i) tips_[static_cast<std::size_t>(i)] = touch_.fingertip(i);
+}
+
+const CommandState& Hand::start(Mode m) {
+  if (state_.running()) state_.status = CommandStatus::Failed, state_.reason = "superseded";
+  mode_ = m;
+  ticks_ = 0;
+  settled_ = 0;
+  state_ = {state_.id + 1, CommandStatus::Running, {}};
+  return state_;
+}
+
+const CommandState& Hand::open() {
+  for (int i = 0; i < 3; ++i) {
+    target_[static_cast<std::size_t>(i)] = config_.open_angle;
+    effort_[static_cast<std::size_t>(i)] = config_.free_effort;
+  }
+  return start(Mode::Open);
+}
+
+const CommandState& Hand::close(double grip_force) {
+  grip_ = grip_force;
+  for (int i = 0; i < 3; ++i) {
+    target_[static_cast<std::size_t>(i)] = config_.closed_angle;
+    // Finger 3 opposes both others: it pushes with their sum.
+    effort_[static_cast<std::size_t>(i)] = (i == 2 ? 2 : 1) * grip_ * config_.lever;
+  }
+  return start(Mode::Grip);
+}
+
+const CommandState& Hand::spread(Spread s) {
+  target_[3] = s == Spread::Grasp ? 0.0 : M_PI / 2;
+  effort_[3] = 2.0;
+  return start(Mode::Spread);
+}
+
+void Hand::actuate() {
+  ++ticks_;
+  switch (mode_) {
+    case Mode::Open:
+    case Mode::Spread: {
+      const std::size_t first = mode_ == Mode::Open ? 0 : 3, last = mode_ == Mode::Open ? 3 : 4;
+      bool arrived = true;
+      for (std::size_t i = first; i < last; ++i) arrived &= std::abs(q_[i] - target_[i]) < 0.03;
+      if (state_.running() && arrived) state_.status = CommandStatus::Succeeded;
+      if (state_.running() && ticks_ > config_.timeout_ticks) {
+        state_.status = CommandStatus::Failed;
+        state_.reason = "the fingers did not get there";
+      }
+      break;
+    }
+    case Mode::Grip: {
+      bool all_touch = true, all_within = true;
+      for (std::size_t i = 0; i < 3; ++i) {
+        const FingertipReading& t = tips_[i];
+        const double want = (i == 2 ? 2 : 1) * grip_;
+        const double felt = t.contact ? t.force.norm() : 0.0;
+        if (felt < config_.contact_force) {
+          all_touch = false;
+          continue;
+        }
+        effort_[i] = std::clamp(effort_[i] + config_.gain * (want - felt), 0.01, 5.0);
+        all_within &= std::abs(felt - want) <= 0.05 * want;
+      }
+      settled_ = all_touch && all_within ? settled_ + 1 : 0;
+      if (state_.running() && settled_ >= config_.settle_ticks) {
+        state_.status = CommandStatus::Succeeded;
+      }
+      if (state_.running() && ticks_ > config_.timeout_ticks) {
+        state_.status = CommandStatus::Failed;
+        state_.reason = all_touch ? "the grip force did not settle" : "closed on nothing";
+      }
+      break;
+    }
+    case Mode::Hold: break;
+  }
+  joints_.command(target_, effort_);
+}
+
+}  // namespace osm::hal

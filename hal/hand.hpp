@@ -1,0 +1,59 @@
+// thesis §4.4.2: the hand's host process — open the fingers, close them until the fingertips
+// feel the object and then hold a commanded grip force (an integral loop on each finger's effort
+// cap, driven by the fingertip force reading), and set the spread for a grasp (fingers 1 and 2
+// opposing finger 3) or for a tap (fingers together). Joint order on the device: finger 1,
+// finger 2, finger 3, spread.
+#pragma once
+#include <array>
+
+#include "hal/command.hpp"
+#include "hal/devices.hpp"
+
+namespace osm::hal {
+
+struct HandConfig {
+  double open_angle = -0.3;    // rad
+  double closed_angle = 1.6;   // as far as a finger goes
+  double free_effort = 0.5;    // N·m while moving freely
+  double contact_force = 0.3;  // N: a fingertip reading above this is contact
+  double lever = 0.05;         // m: hinge to contact, for the first effort guess
+  double gain = 0.005;         // N·m per N per tick: the grip loop
+  int settle_ticks = 30;       // a grip holds this long within 5 % before it is done
+  int timeout_ticks = 500;     // a close that finds nothing fails
+};
+
+class Hand {
+ public:
+  enum class Spread { Grasp, Tap };
+
+  Hand(JointDevice& joints, TouchDevice& touch, HandConfig config = {});
+  void sense();
+  void actuate();
+
+  const CommandState& open();
+  const CommandState& close(double grip_force);  // N per fingertip
+  const CommandState& spread(Spread s);
+  const CommandState& command() const { return state_; }
+
+  double finger(int i) const { return q_[static_cast<std::size_t>(i)]; }
+  double spread_angle() const { return q_[3]; }
+  const FingertipReading& fingertip(int i) const { return tips_[static_cast<std::size_t>(i)]; }
+  bool gripping() const { return mode_ == Mode::Grip; }
+
+ private:
+  enum class Mode { Hold, Open, Grip, Spread };
+  const CommandState& start(Mode m);
+
+  JointDevice& joints_;
+  TouchDevice& touch_;
+  HandConfig config_;
+  std::array<double, 4> q_{}, qd_{}, tau_{};
+  std::array<double, 4> target_{}, effort_{};
+  std::array<FingertipReading, 3> tips_{};
+  Mode mode_ = Mode::Hold;
+  double grip_ = 0;
+  int ticks_ = 0, settled_ = 0;
+  CommandState state_;
+};
+
+}  // namespace osm::hal

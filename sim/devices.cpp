@@ -1,0 +1,54 @@
+// The simulated HAL devices — see devices.hpp.
+#include "sim/devices.hpp"
+
+#include <cmath>
+
+namespace osm::sim {
+
+void SimJoints::read(std::span<double> q, std::span<double> qd, std::span<double> tau) const {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    q[i] = scene_.angle(names_[i]);
+    qd[i] = scene_.rate(names_[i]);
+    tau[i] = scene_.torque(names_[i]);
+  }
+}
+
+void SimJoints::command(std::span<const double> target, std::span<const double> max_effort) {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    Actuator& a = scene_.actuator(names_[i]);
+    a.target = target[i];
+    a.max_effort = max_effort[i];
+  }
+}
+
+void SimTouch::reset() {
+  touching_.fill(0);
+  samples_ = 0;
+}
+
+void SimTouch::sample() {
+  ++samples_;
+  const double a = 1.0 - std::exp(-scene_.config().step_s / filter_s_);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const FingerContact& c = scene_.finger_contact(static_cast<int>(i));
+    force_[i] += a * ((c.touching ? c.force : Eigen::Vector3d::Zero()) - force_[i]);
+    if (!c.touching) continue;
+    ++touching_[i];
+    point_[i] =
+        point_[i].isZero() ? c.point : Eigen::Vector3d(point_[i] + a * (c.point - point_[i]));
+  }
+}
+
+hal::FingertipReading SimTouch::fingertip(int finger) const {
+  const std::size_t i = static_cast<std::size_t>(finger);
+  const bool contact = samples_ > 0 && 2 * touching_[i] >= samples_;
+  return {contact, point_[i], contact ? force_[i] : Eigen::Vector3d::Zero()};
+}
+
+std::vector<std::string> SimSpeech::heard() {
+  std::vector<std::string> out(pending_.begin(), pending_.end());
+  pending_.clear();
+  return out;
+}
+
+}  // namespace osm::sim

@@ -1,0 +1,62 @@
+// The simulator's implementations of the HAL devices (hal/devices.hpp), over the ODE scene.
+#pragma once
+#include <array>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "hal/devices.hpp"
+#include "sim/scene.hpp"
+
+namespace osm::sim {
+
+// A group of the scene's hinges, by URDF joint name.
+class SimJoints : public hal::JointDevice {
+ public:
+  SimJoints(Scene& scene, std::vector<std::string> names)
+      : scene_(scene), names_(std::move(names)) {}
+  std::size_t size() const override { return names_.size(); }
+  void read(std::span<double> q, std::span<double> qd, std::span<double> tau) const override;
+  void command(std::span<const double> target, std::span<const double> max_effort) override;
+
+ private:
+  Scene& scene_;
+  std::vector<std::string> names_;
+};
+
+// Fingertip contact from the scene's contact feedback, in the robot's frame (the torso's frame
+// is the world's). Like a six-axis force-torque sensor it low-pass filters its signal: the force
+// and contact point are first-order filtered over the physics steps (time constant
+// `filter_s`), which also removes the contact solver's step-to-step jitter; the contact flag is
+// whether the finger touched in at least half the steps of the last tick.
+class SimTouch : public hal::TouchDevice {
+ public:
+  explicit SimTouch(const Scene& scene, double filter_s = 0.1)
+      : scene_(scene), filter_s_(filter_s) {}
+  hal::FingertipReading fingertip(int finger) const override;
+  void reset();   // at the start of a tick
+  void sample();  // after each physics step
+
+ private:
+  const Scene& scene_;
+  double filter_s_;
+  std::array<Eigen::Vector3d, 3> force_{}, point_{};
+  std::array<int, 3> touching_{};
+  int samples_ = 0;
+};
+
+// Text in and out: what the scenario says is queued for the robot to hear; what the robot says
+// is kept, with the sim time, for the narrative and the `said` expectations.
+class SimSpeech : public hal::SpeechDevice {
+ public:
+  std::vector<std::string> heard() override;
+  void say(const std::string& text) override { spoken_.push_back(text); }
+  void hear(const std::string& text) { pending_.push_back(text); }
+  const std::vector<std::string>& spoken() const { return spoken_; }
+
+ private:
+  std::deque<std::string> pending_;
+  std::vector<std::string> spoken_;
+};
+
+}  // namespace osm::sim
