@@ -67,6 +67,13 @@ Process& Engine::checked(ProcessId id, const char* what) {
   return *p;
 }
 
+bool Engine::has_active(std::string_view class_name) const {
+  for (const auto& [id, p] : table_) {
+    if (p->runs() && p->cls->name == class_name) return true;
+  }
+  return false;
+}
+
 ProcessId Engine::holder(std::string_view resource) const {
   for (std::size_t r = 0; r < resources_.size(); ++r) {
     if (resources_.name(static_cast<ResourceId>(r)) == resource) {

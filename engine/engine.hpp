@@ -93,6 +93,8 @@ class Engine {
   void release(ProcessId id);
   const Process* process(ProcessId id) const;
   std::size_t live_processes() const { return table_.size(); }
+  // Whether a process of the class is active now (scenario triggers, reports).
+  bool has_active(std::string_view class_name) const;
   ProcessId running() const { return current_ ? current_->id : kNoProcess; }
   std::vector<PotentialProcess> potential_processes(ClassId cls) const;
 

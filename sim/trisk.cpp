@@ -16,6 +16,10 @@ SimulatedTrisk::SimulatedTrisk(const hal::RobotModel& model, TriskConfig config)
       substeps_(static_cast<int>(
           std::lround(static_cast<double>(config.tick) / 1e6 / config.scene.step_s))) {}
 
+void SimulatedTrisk::fault_camera(double from_s, double until_s, bool dropout) {
+  camera_faults_.push_back({from_s, until_s, dropout});
+}
+
 void SimulatedTrisk::sense(Tick) {
   arm_.sense();
   hand_.sense();

@@ -32,6 +32,14 @@ class SimulatedTrisk : public hal::Body {
   SimSpeech& speech() { return speech_; }
   SimTime tick() const { return config_.tick; }
 
+  // Camera faults, in sim seconds: a dropout (no frames) or a burst of heavy pixel noise.
+  void fault_camera(double from_s, double until_s, bool dropout);
+  struct CameraFault {
+    double from_s, until_s;
+    bool dropout;
+  };
+  const std::vector<CameraFault>& camera_faults() const { return camera_faults_; }
+
  private:
   TriskConfig config_;
   Scene scene_;
@@ -41,6 +49,7 @@ class SimulatedTrisk : public hal::Body {
   hal::Arm arm_;
   hal::Hand hand_;
   int substeps_;
+  std::vector<CameraFault> camera_faults_;
 };
 
 }  // namespace osm::sim

@@ -1,4 +1,5 @@
 subdir('engine')
 subdir('hal')
 subdir('sim')
+subdir('scenarios')
 subdir('tools')

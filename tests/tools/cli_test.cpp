@@ -69,6 +69,42 @@ TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
   EXPECT_NE(store.out.find(garbage + ": not an OSM outcome store"), std::string::npos) << store.out;
 }
 
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+TEST(Cli, RunChecksAScenarioAndExitsByItsResult) {
+  Result ok =
+      osm(std::string("run --quiet ") + OSM_SOURCE_DIR + "/scenarios/checks/push-block.yaml");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_NE(ok.out.find("7 of 7 expectations met"), std::string::npos) << ok.out;
+
+  const std::string failing =
+      write_temp("osm_failing.yaml",
+                 "duration: 0.5\n"
+                 "scene:\n  objects:\n"
+                 "    - {id: a, shape: sphere, radius: 0.03, at: [0.4, 0]}\n"
+                 "expect:\n  - {moved: a, min: 0.2}\n");
+  Result bad = osm("run " + failing);
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  EXPECT_NE(bad.out.find("FAILED  " + failing + ":6 {moved: a, min: 0.2} — moved 0.000 m"),
+            std::string::npos)
+      << bad.out;
+
+  const std::string malformed = write_temp("osm_malformed.yaml", "duration: 1\nseed: -3\n");
+  Result wrong = osm("run " + malformed);
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.out.find(malformed + ":2: field 'seed': expected a whole number"),
+            std::string::npos)
+      << wrong.out;
+  EXPECT_EQ(osm("run /nonexistent/scenario.yaml").status, 2);
+  EXPECT_EQ(osm("run --help").status, 0);
+}
+
 TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {
   const std::string a = ::testing::TempDir() + "osm_demo_a.jsonl";
   const std::string b = ::testing::TempDir() + "osm_demo_b.jsonl";

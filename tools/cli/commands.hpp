@@ -7,6 +7,7 @@
 namespace osm::cli {
 
 int demo(std::span<const std::string_view> args);
+int run(std::span<const std::string_view> args);
 int bench(std::span<const std::string_view> args);
 int bench_scheduler(std::span<const std::string_view> args);
 int bench_planner(std::span<const std::string_view> args);

@@ -11,6 +11,7 @@ constexpr const char* kUsage =
     "usage: osm SUBCOMMAND [ARGS...]\n"
     "\n"
     "subcommands:\n"
+    "  run      run a scenario file with the simulated robot and check its expectations\n"
     "  demo     run the engine demo and narrate what every behavior process does\n"
     "  bench    measure the engine (osm bench scheduler --json)\n"
     "\n"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "demo") return osm::cli::demo(rest);
+  if (command == "run") return osm::cli::run(rest);
   if (command == "bench") return osm::cli::bench(rest);
   std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
                command.data(), kUsage);

@@ -1,4 +1,5 @@
-osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'bench.cpp', 'bench_scheduler.cpp',
+osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'bench_scheduler.cpp',
   'bench_planner.cpp',
-  dependencies : engine_dep,
+  dependencies : sim_dep,
+  cpp_args : ['-DOSM_MODEL_PATH="' + meson.project_source_root() / 'sim/models/trisk.urdf' + '"'],
   install : true)

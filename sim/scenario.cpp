@@ -1,0 +1,335 @@
+// Loading scenario files — see scenario.hpp.
+#include "sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "engine/trace.hpp"
+
+namespace osm::sim {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw ScenarioError(file_ + ":" + std::to_string(line) + ": " +
+                        (field.empty() ? "" : "field '" + field + "': ") + what);
+  }
+
+  // Refuses keys outside `known`, naming the first such key.
+  void only(const YAML::Node& map, const std::string& where, std::set<std::string> known) const {
+    if (!map.IsMap()) fail(map, where, "expected a mapping");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!known.contains(key)) fail(kv.first, key, "unknown field in " + where);
+    }
+  }
+
+  double number(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, key, "missing");
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected a number, not '" + scalar(n) + "'");
+    }
+  }
+
+  std::string text(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, key, "missing");
+    if (!n.IsScalar()) fail(n, key, "expected text");
+    return n.as<std::string>();
+  }
+
+  std::vector<double> numbers(const YAML::Node& map, const std::string& key,
+                              std::size_t count) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, key, "missing");
+    if (!n.IsSequence() || n.size() != count) {
+      fail(n, key, "expected a list of " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> out;
+    for (const auto& v : n) {
+      try {
+        out.push_back(v.as<double>());
+      } catch (const YAML::Exception&) {
+        fail(v, key, "expected a number, not '" + scalar(v) + "'");
+      }
+    }
+    return out;
+  }
+
+  std::vector<std::string> names(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node n = map[key];
+    if (!n.IsSequence()) fail(n.IsDefined() ? n : map, key, "expected a list of object ids");
+    std::vector<std::string> out;
+    for (const auto& v : n) out.push_back(v.as<std::string>());
+    return out;
+  }
+
+  static std::string scalar(const YAML::Node& n) {
+    return n.IsScalar() ? n.Scalar() : "(not text)";
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+ObjectSpec read_object(const Reader& r, const YAML::Node& n) {
+  r.only(n, "object",
+         {"id", "shape", "size", "radius", "length", "color", "mass", "friction", "at", "yaw"});
+  ObjectSpec o;
+  o.id = r.text(n, "id");
+  const std::string shape = r.text(n, "shape");
+  if (shape == "box") {
+    const auto s = r.numbers(n, "size", 3);
+    o.shape = Shape::Box;
+    o.size = {s[0], s[1], s[2]};
+  } else if (shape == "sphere") {
+    o.shape = Shape::Sphere;
+    o.size = {r.number(n, "radius"), 0, 0};
+  } else if (shape == "cylinder") {
+    o.shape = Shape::Cylinder;
+    o.size = {r.number(n, "radius"), 0, r.number(n, "length")};
+  } else {
+    r.fail(n["shape"], "shape", "expected box, sphere or cylinder, not '" + shape + "'");
+  }
+  if (n["color"]) o.color = r.text(n, "color");
+  if (n["mass"]) o.mass = r.number(n, "mass");
+  if (o.mass <= 0) r.fail(n["mass"], "mass", "must be positive");
+  if (n["friction"]) o.friction = r.number(n, "friction");
+  const auto at = r.numbers(n, "at", 2);
+  o.at = {at[0], at[1]};
+  if (n["yaw"]) o.yaw = r.number(n, "yaw");
+  return o;
+}
+
+Trigger read_trigger(const Reader& r, const YAML::Node& e) {
+  Trigger t;
+  if (e["at"]) {
+    t.kind = Trigger::Kind::At;
+    t.at_s = r.number(e, "at");
+    return t;
+  }
+  const YAML::Node w = e["when"];
+  if (!w) r.fail(e, "at", "an event needs `at` (seconds) or `when` (a condition)");
+  r.only(w, "when", {"hand_near", "within", "lifted", "active"});
+  if (w["hand_near"]) {
+    t.kind = Trigger::Kind::HandNear;
+    t.object = r.text(w, "hand_near");
+    t.within_m = r.number(w, "within");
+  } else if (w["lifted"]) {
+    t.kind = Trigger::Kind::Lifted;
+    t.object = r.text(w, "lifted");
+  } else if (w["active"]) {
+    t.kind = Trigger::Kind::Active;
+    t.cls = r.text(w, "active");
+  } else {
+    r.fail(w, "when", "expected hand_near, lifted or active");
+  }
+  return t;
+}
+
+Event read_event(const Reader& r, const YAML::Node& e) {
+  r.only(
+      e, "event",
+      {"at", "when", "say", "add_object", "remove_object", "move_object", "swap", "push", "fault"});
+  Event ev;
+  ev.line = e.Mark().line + 1;
+  ev.when = read_trigger(r, e);
+  if (e["say"]) {
+    ev.kind = Event::Kind::Say;
+    ev.text = r.text(e, "say");
+  } else if (e["add_object"]) {
+    ev.kind = Event::Kind::AddObject;
+    ev.object = read_object(r, e["add_object"]);
+  } else if (e["remove_object"]) {
+    ev.kind = Event::Kind::RemoveObject;
+    ev.id = r.text(e, "remove_object");
+  } else if (e["move_object"]) {
+    const YAML::Node m = e["move_object"];
+    r.only(m, "move_object", {"id", "to"});
+    ev.kind = Event::Kind::MoveObject;
+    ev.id = r.text(m, "id");
+    const auto to = r.numbers(m, "to", 2);
+    ev.to = {to[0], to[1]};
+  } else if (e["swap"]) {
+    const auto ids = r.names(e, "swap");
+    if (ids.size() != 2) r.fail(e["swap"], "swap", "expected two object ids");
+    ev.kind = Event::Kind::Swap;
+    ev.id = ids[0];
+    ev.other = ids[1];
+  } else if (e["push"]) {
+    const YAML::Node p = e["push"];
+    r.only(p, "push", {"id", "velocity"});
+    ev.kind = Event::Kind::Push;
+    ev.id = r.text(p, "id");
+    const auto v = r.numbers(p, "velocity", 3);
+    ev.velocity = {v[0], v[1], v[2]};
+  } else if (e["fault"]) {
+    const YAML::Node f = e["fault"];
+    r.only(f, "fault", {"camera_dropout", "noise_burst"});
+    if (f["camera_dropout"]) {
+      ev.kind = Event::Kind::CameraDropout;
+      ev.duration_s = r.number(f, "camera_dropout");
+    } else if (f["noise_burst"]) {
+      ev.kind = Event::Kind::NoiseBurst;
+      ev.duration_s = r.number(f, "noise_burst");
+    } else {
+      r.fail(f, "fault", "expected camera_dropout or noise_burst");
+    }
+  } else {
+    r.fail(e, "event",
+           "expected one of say, add_object, remove_object, move_object, swap, push, fault");
+  }
+  return ev;
+}
+
+Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated) {
+  r.only(x, "expectation",
+         {"touched", "in_order", "only", "lifted", "held", "never", "distance", "relation", "moved",
+          "said", "belief", "field", "value", "schemas", "max", "min", "within"});
+  Expectation e;
+  e.line = x.Mark().line + 1;
+  YAML::Emitter out;
+  out << YAML::Flow << x;
+  e.text = out.c_str();
+  if (x["within"]) e.within_s = r.number(x, "within");
+  if (x["max"]) e.max = r.number(x, "max");
+  if (x["min"]) e.min = r.number(x, "min");
+  if (x["never"]) {
+    if (negated) r.fail(x["never"], "never", "cannot be nested");
+    Expectation inner = read_expectation(r, x["never"], true);
+    inner.never = true;
+    inner.line = e.line;
+    inner.text = e.text;
+    return inner;
+  }
+  auto one = [&](const char* key, Expectation::Kind k) {
+    e.kind = k;
+    e.objects = {r.text(x, key)};
+  };
+  if (x["touched"]) {
+    e.kind = Expectation::Kind::Touched;
+    e.objects = r.names(x, "touched");
+    e.in_order = x["in_order"] && x["in_order"].as<bool>();
+    e.only = x["only"] && x["only"].as<bool>();
+  } else if (x["lifted"]) {
+    one("lifted", Expectation::Kind::Lifted);
+  } else if (x["held"]) {
+    one("held", Expectation::Kind::Held);
+  } else if (x["distance"]) {
+    e.kind = Expectation::Kind::Distance;
+    e.objects = r.names(x, "distance");
+    if (e.objects.size() != 2) r.fail(x["distance"], "distance", "expected two object ids");
+    if (!e.max && !e.min) r.fail(x, "distance", "needs max or min");
+  } else if (x["relation"]) {
+    const auto parts = r.names(x, "relation");
+    static const std::set<std::string> kinds = {"left_of",     "right_of", "behind",
+                                                "in_front_of", "beside",   "on"};
+    if (parts.size() != 3 || !kinds.contains(parts[1])) {
+      r.fail(x["relation"], "relation",
+             "expected [object, left_of|right_of|behind|in_front_of|beside|on, object]");
+    }
+    e.kind = Expectation::Kind::Relation;
+    e.objects = {parts[0], parts[2]};
+    e.relation = parts[1];
+  } else if (x["moved"]) {
+    one("moved", Expectation::Kind::Moved);
+    if (!e.max && !e.min) r.fail(x, "moved", "needs max or min");
+  } else if (x["said"]) {
+    e.kind = Expectation::Kind::Said;
+    e.pattern = r.text(x, "said");
+  } else if (x["belief"]) {
+    one("belief", Expectation::Kind::Belief);
+    e.field = r.text(x, "field");
+    e.value = r.text(x, "value");
+  } else if (x["schemas"]) {
+    e.kind = Expectation::Kind::Schemas;
+    const auto range = r.numbers(x, "schemas", 2);
+    e.min = range[0];
+    e.max = range[1];
+  } else {
+    r.fail(x, "expectation",
+           "expected one of touched, lifted, held, never, distance, relation, moved, said, belief, "
+           "schemas");
+  }
+  return e;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  const Reader r(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) +
+                        ": not valid YAML: " + e.msg);
+  }
+  r.only(root, "scenario", {"name", "seed", "duration", "history", "scene", "events", "expect"});
+  Scenario s;
+  s.file = file;
+  s.source_hash = fnv1a64(text);
+  s.name = root["name"] ? r.text(root, "name") : file;
+  if (root["seed"]) {
+    const double seed = r.number(root, "seed");
+    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint32_t>(seed))) {
+      r.fail(root["seed"], "seed", "expected a whole number");
+    }
+    s.seed = static_cast<std::uint32_t>(seed);
+  }
+  s.duration_s = r.number(root, "duration");
+  if (s.duration_s <= 0) r.fail(root["duration"], "duration", "must be positive");
+  if (root["history"]) s.history = r.text(root, "history");
+  std::set<std::string> ids;
+  if (root["scene"]) {
+    r.only(root["scene"], "scene", {"objects"});
+    for (const auto& o : root["scene"]["objects"]) {
+      s.objects.push_back(read_object(r, o));
+      if (!ids.insert(s.objects.back().id).second)
+        r.fail(o["id"], "id", "repeats an earlier object");
+    }
+  }
+  for (const auto& e : root["events"]) {
+    s.events.push_back(read_event(r, e));
+    if (s.events.back().kind == Event::Kind::AddObject) ids.insert(s.events.back().object.id);
+  }
+  for (const auto& x : root["expect"]) s.expectations.push_back(read_expectation(r, x, false));
+  // Every object an event or expectation names must exist at some point.
+  auto known = [&](const std::string& id, const YAML::Node& where, const char* field) {
+    if (!ids.contains(id))
+      r.fail(where, field, "no object '" + id + "' in the scene or added by an event");
+  };
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const Event& e = s.events[i];
+    const YAML::Node node = root["events"][i];
+    for (const std::string* id : {&e.id, &e.other, &e.when.object}) {
+      if (!id->empty()) known(*id, node, "id");
+    }
+  }
+  for (std::size_t i = 0; i < s.expectations.size(); ++i) {
+    for (const std::string& id : s.expectations[i].objects) known(id, root["expect"][i], "object");
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot read the scenario");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+}  // namespace osm::sim

@@ -1,0 +1,83 @@
+// A scenario file (YAML, read with yaml-cpp): the seed, duration, scene, optional history
+// database, timed or triggered events, and expectations checked against ground truth and the
+// robot's belief. See README.md "Scenarios" for the format. A malformed file is refused with a
+// ScenarioError naming the file, the line and the field.
+#pragma once
+#include <Eigen/Core>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sim/scene.hpp"
+
+namespace osm::sim {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// When an event fires: at a sim time, or the first tick a world condition holds.
+struct Trigger {
+  enum class Kind { At, HandNear, Lifted, Active } kind = Kind::At;
+  double at_s = 0;
+  std::string object;   // hand_near, lifted
+  double within_m = 0;  // hand_near
+  std::string cls;      // active: a behavior class with a running process
+};
+
+struct Event {
+  Trigger when;
+  enum class Kind {
+    Say,
+    AddObject,
+    RemoveObject,
+    MoveObject,
+    Swap,
+    Push,
+    CameraDropout,
+    NoiseBurst
+  };
+  Kind kind = Kind::Say;
+  std::string text;                   // say
+  ObjectSpec object;                  // add_object
+  std::string id, other;              // remove/move/push: id; swap: id and other
+  Eigen::Vector2d to{0, 0};           // move_object
+  Eigen::Vector3d velocity{0, 0, 0};  // push
+  double duration_s = 0;              // faults
+  int line = 0;
+};
+
+struct Expectation {
+  enum class Kind { Touched, Lifted, Held, Distance, Relation, Moved, Said, Belief, Schemas };
+  Kind kind = Kind::Touched;
+  bool never = false;                // negated over the whole run
+  std::optional<double> within_s;    // must hold at some time up to this
+  std::vector<std::string> objects;  // touched: list; others: one or two
+  bool in_order = false, only = false;
+  std::optional<double> max, min;
+  std::string relation;      // left_of, right_of, behind, in_front_of, beside, on
+  std::string pattern;       // said: a regular expression
+  std::string field, value;  // belief
+  int line = 0;
+  std::string text;  // the expectation as written, for the report
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::uint32_t seed = 1;
+  double duration_s = 10;
+  std::string history;  // path of an outcome store, relative to the file; empty: none
+  std::vector<ObjectSpec> objects;
+  std::vector<Event> events;
+  std::vector<Expectation> expectations;
+  std::uint64_t source_hash = 0;  // FNV-1a of the file's bytes
+};
+
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& text, const std::string& file);
+
+}  // namespace osm::sim

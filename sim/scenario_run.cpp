@@ -1,0 +1,340 @@
+// Running a scenario — see scenario_run.hpp.
+#include "sim/scenario_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <regex>
+
+#include "engine/engine.hpp"
+#include "engine/outcome_store.hpp"
+#include "engine/planning.hpp"
+#include "sim/trisk.hpp"
+
+namespace osm::sim {
+namespace {
+
+constexpr double kLiftedAbove = 0.03;   // m above where it came to rest
+constexpr double kTracksWithin = 0.05;  // m: a schema tracks the object nearest it within this
+
+std::string fmt(double v, int digits = 3) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string stamp(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "[%8.2f s] ", t);
+  return buf;
+}
+
+std::regex compile(const std::string& pattern) {
+  if (pattern.rfind("(?i)", 0) == 0) {
+    return std::regex(pattern.substr(4), std::regex::ECMAScript | std::regex::icase);
+  }
+  return std::regex(pattern, std::regex::ECMAScript);
+}
+
+// What the run has seen so far, for triggers and expectations.
+struct World {
+  SimulatedTrisk& trisk;
+  Engine& engine;
+  std::map<std::string, Eigen::Vector3d> start;  // where each object first came to rest
+  std::map<std::string, double> highest;         // highest z above its rest
+  std::vector<std::string> touched;              // first touches, in order
+
+  std::optional<Eigen::Vector3d> where(const std::string& id) const {
+    const auto o = trisk.scene().object(id);
+    if (!o) return std::nullopt;
+    return o->pose.translation();
+  }
+  bool lifted(const std::string& id) const {
+    auto it = highest.find(id);
+    return it != highest.end() && it->second > kLiftedAbove;
+  }
+  void observe() {
+    for (const auto& o : trisk.scene().objects()) {
+      const std::string& id = o.spec.id;
+      if (!start.contains(id)) start[id] = o.pose.translation();
+      highest[id] = std::max(highest[id], o.pose.translation().z() - start[id].z());
+    }
+    for (const std::string& id : trisk.scene().hand_contacts()) {
+      if (std::find(touched.begin(), touched.end(), id) == touched.end()) touched.push_back(id);
+    }
+  }
+};
+
+// Whether the expectation's condition holds now, and what was observed.
+bool holds(const Expectation& x, const World& w, std::string& observed) {
+  using K = Expectation::Kind;
+  auto in_range = [&](double v) { return (!x.max || v <= *x.max) && (!x.min || v >= *x.min); };
+  switch (x.kind) {
+    case K::Touched: {
+      observed = "touched [";
+      for (std::size_t i = 0; i < w.touched.size(); ++i) observed += (i ? ", " : "") + w.touched[i];
+      observed += "]";
+      std::vector<std::string> firsts;
+      for (const std::string& id : w.touched) {
+        if (std::find(x.objects.begin(), x.objects.end(), id) != x.objects.end())
+          firsts.push_back(id);
+        else if (x.only)
+          return false;
+      }
+      if (firsts.size() != x.objects.size()) return false;
+      return !x.in_order || firsts == x.objects;
+    }
+    case K::Lifted: {
+      const auto it = w.highest.find(x.objects[0]);
+      observed = "highest " + fmt(it == w.highest.end() ? 0 : it->second) + " m above rest";
+      return w.lifted(x.objects[0]);
+    }
+    case K::Held: {
+      const auto at = w.where(x.objects[0]);
+      const auto& hc = w.trisk.scene().hand_contacts();
+      const bool in_hand = std::find(hc.begin(), hc.end(), x.objects[0]) != hc.end();
+      const double up = at ? at->z() - w.start.at(x.objects[0]).z() : 0;
+      observed =
+          std::string(in_hand ? "in the hand" : "not in the hand") + ", " + fmt(up) + " m up";
+      return in_hand && up > kLiftedAbove;
+    }
+    case K::Distance: {
+      const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
+      if (!a || !b) return observed = "an object is gone", false;
+      const double d = (*a - *b).head<2>().norm();
+      observed = "distance " + fmt(d) + " m";
+      return in_range(d);
+    }
+    case K::Relation: {
+      const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
+      if (!a || !b) return observed = "an object is gone", false;
+      const Eigen::Vector3d d = *a - *b;  // x away from the robot, y to its left
+      observed = "offset (" + fmt(d.x()) + ", " + fmt(d.y()) + ", " + fmt(d.z()) + ") m";
+      if (x.relation == "left_of") return d.y() > 0.03 && std::abs(d.y()) > std::abs(d.x());
+      if (x.relation == "right_of") return d.y() < -0.03 && std::abs(d.y()) > std::abs(d.x());
+      if (x.relation == "behind") return d.x() > 0.03 && std::abs(d.x()) > std::abs(d.y());
+      if (x.relation == "in_front_of") return d.x() < -0.03 && std::abs(d.x()) > std::abs(d.y());
+      if (x.relation == "beside") return d.head<2>().norm() < 0.2 && std::abs(d.z()) < 0.03;
+      return d.z() > 0.02 && d.head<2>().norm() < 0.05;  // on
+    }
+    case K::Moved: {
+      const auto a = w.where(x.objects[0]);
+      if (!a) return observed = "the object is gone", false;
+      const double d = (*a - w.start.at(x.objects[0])).head<2>().norm();
+      observed = "moved " + fmt(d) + " m";
+      return in_range(d);
+    }
+    case K::Said: {
+      const std::regex re = compile(x.pattern);
+      const auto& said = w.trisk.speech().spoken();
+      observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
+      return std::any_of(said.begin(), said.end(),
+                         [&](const std::string& s) { return std::regex_search(s, re); });
+    }
+    case K::Belief: {
+      const auto at = w.where(x.objects[0]);
+      const Schema* best = nullptr;
+      double nearest = kTracksWithin;
+      for (const auto& [id, s] : w.engine.belief().schemas()) {
+        if (s.type != SchemaType::Object) continue;
+        const HistoryEntry* loc = s.history.latest("location");
+        const Vector* v = loc ? std::get_if<Vector>(&loc->attribute()->value) : nullptr;
+        if (!at || !v || v->size() < 2) continue;
+        const double d = std::hypot((*v)[0] - at->x(), (*v)[1] - at->y());
+        if (d <= nearest) nearest = d, best = &s;
+      }
+      if (best == nullptr) return observed = "no object schema tracks it", false;
+      const HistoryEntry* e = best->history.latest(x.field);
+      const std::string* value = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+      observed = "schema " + std::to_string(best->id) + " has " + x.field + " = " +
+                 (value ? *value : std::string("nothing"));
+      return value && *value == x.value;
+    }
+    case K::Schemas: {
+      const auto n =
+          std::count_if(w.engine.belief().schemas().begin(), w.engine.belief().schemas().end(),
+                        [](const auto& kv) { return kv.second.type == SchemaType::Object; });
+      observed = std::to_string(n) + " object schemas";
+      return in_range(static_cast<double>(n));
+    }
+  }
+  return false;
+}
+
+bool triggered(const Trigger& t, const World& w, double now_s) {
+  switch (t.kind) {
+    case Trigger::Kind::At: return now_s >= t.at_s;
+    case Trigger::Kind::HandNear: {
+      const auto at = w.where(t.object);
+      return at && (w.trisk.scene().link_pose("tool").translation() - *at).norm() <= t.within_m;
+    }
+    case Trigger::Kind::Lifted: return w.lifted(t.object);
+    case Trigger::Kind::Active: return w.engine.has_active(t.cls);
+  }
+  return false;
+}
+
+std::string describe(const Event& e) {
+  switch (e.kind) {
+    case Event::Kind::Say: return "say \"" + e.text + "\"";
+    case Event::Kind::AddObject: return "add_object " + e.object.id;
+    case Event::Kind::RemoveObject: return "remove_object " + e.id;
+    case Event::Kind::MoveObject: return "move_object " + e.id;
+    case Event::Kind::Swap: return "swap " + e.id + " " + e.other;
+    case Event::Kind::Push: return "push " + e.id;
+    case Event::Kind::CameraDropout: return "fault camera_dropout " + fmt(e.duration_s, 1) + " s";
+    case Event::Kind::NoiseBurst: return "fault noise_burst " + fmt(e.duration_s, 1) + " s";
+  }
+  return "?";
+}
+
+void apply(const Event& e, SimulatedTrisk& trisk, double now_s) {
+  Scene& scene = trisk.scene();
+  switch (e.kind) {
+    case Event::Kind::Say: trisk.speech().hear(e.text); break;
+    case Event::Kind::AddObject: scene.add_object(e.object); break;
+    case Event::Kind::RemoveObject: scene.remove_object(e.id); break;
+    case Event::Kind::MoveObject: {
+      const auto o = scene.object(e.id);
+      scene.set_object_pose(e.id, Eigen::Vector3d(e.to.x(), e.to.y(), o->pose.translation().z()),
+                            0);
+      break;
+    }
+    case Event::Kind::Swap: {
+      const auto a = scene.object(e.id), b = scene.object(e.other);
+      scene.set_object_pose(e.id, b->pose.translation() + Eigen::Vector3d(0, 0, 0.002), 0);
+      scene.set_object_pose(e.other, a->pose.translation() + Eigen::Vector3d(0, 0, 0.002), 0);
+      break;
+    }
+    case Event::Kind::Push: scene.set_object_velocity(e.id, e.velocity); break;
+    case Event::Kind::CameraDropout: trisk.fault_camera(now_s, now_s + e.duration_s, true); break;
+    case Event::Kind::NoiseBurst: trisk.fault_camera(now_s, now_s + e.duration_s, false); break;
+  }
+}
+
+}  // namespace
+
+bool RunReport::all_met() const {
+  return std::all_of(results.begin(), results.end(), [](const auto& r) { return r.met; });
+}
+
+RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
+                       const RunOptions& options) {
+  const std::uint32_t seed = options.seed.value_or(scenario.seed);
+  auto narrate = [&](const std::string& line) {
+    if (options.narrate) options.narrate(line);
+  };
+
+  Engine engine;
+  engine.trace().write_to(options.trace);
+  TriskConfig config;
+  config.scene.seed = seed;
+  SimulatedTrisk trisk(model, config);
+  engine.attach(&trisk);
+  std::unique_ptr<OutcomeStore> store;
+  if (!scenario.history.empty()) {
+    const std::string dir = scenario.file.substr(0, scenario.file.find_last_of('/') + 1);
+    store = std::make_unique<OutcomeStore>(
+        scenario.history.front() == '/' ? scenario.history : dir + scenario.history);
+  }
+  Planning planning(engine);
+  planning.attach(store.get());
+
+  engine.trace()
+      .event(0, "scenario.start")
+      .str("name", scenario.name)
+      .str("source",
+           [&] {
+             char buf[17];
+             std::snprintf(buf, sizeof buf, "%016llx",
+                           static_cast<unsigned long long>(scenario.source_hash));
+             return std::string(buf);
+           }())
+      .num("seed", seed);
+  for (const ObjectSpec& o : scenario.objects) trisk.scene().add_object(o);
+  narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
+          fmt(scenario.duration_s, 1) + " s)");
+
+  World world{trisk, engine, {}, {}, {}};
+  std::vector<bool> fired(scenario.events.size(), false);
+  std::vector<bool> seen(scenario.expectations.size(), false);  // held at some point in window
+  std::vector<std::string> observed(scenario.expectations.size());
+  std::size_t said = 0;
+  const auto ticks = static_cast<Tick>(
+      std::llround(scenario.duration_s * 1e6 / static_cast<double>(engine.tick_period())));
+  for (Tick t = 0; t < ticks; ++t) {
+    const double now_s = static_cast<double>(engine.sim_time()) / 1e6;
+    world.observe();
+    for (std::size_t i = 0; i < scenario.events.size(); ++i) {
+      const Event& e = scenario.events[i];
+      if (fired[i] || !triggered(e.when, world, now_s)) continue;
+      fired[i] = true;
+      apply(e, trisk, now_s);
+      engine.trace()
+          .event(engine.now(), "scenario.event")
+          .num("line", e.line)
+          .str("what", describe(e));
+      narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
+                                                         : "event: " + describe(e)));
+    }
+    engine.tick();
+    world.observe();
+    const auto& spoken = trisk.speech().spoken();
+    for (; said < spoken.size(); ++said) {
+      engine.trace().event(engine.now(), "speech.out").str("text", spoken[said]);
+      narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
+    }
+    const double after_s = static_cast<double>(engine.sim_time()) / 1e6;
+    for (std::size_t i = 0; i < scenario.expectations.size(); ++i) {
+      const Expectation& x = scenario.expectations[i];
+      const bool in_window = x.never || (x.within_s && after_s <= *x.within_s + 1e-9);
+      if (!in_window || seen[i]) continue;
+      std::string what;
+      if (holds(x, world, what)) {
+        seen[i] = true;
+        observed[i] = what + " at " + fmt(after_s, 2) + " s";
+      }
+    }
+  }
+
+  RunReport report;
+  for (std::size_t i = 0; i < scenario.expectations.size(); ++i) {
+    const Expectation& x = scenario.expectations[i];
+    ExpectationResult r{&x, false, {}};
+    std::string now_what;
+    if (x.never) {
+      r.met = !seen[i];
+      r.observed = seen[i] ? observed[i] : "never: " + (holds(x, world, now_what), now_what);
+    } else if (x.within_s) {
+      r.met = seen[i];
+      r.observed = seen[i] ? observed[i]
+                           : (holds(x, world, now_what), now_what) + " (by " + fmt(*x.within_s, 1) +
+                                 " s: not met)";
+    } else {
+      r.met = holds(x, world, now_what);
+      r.observed = now_what + " at the end";
+    }
+    narrate(std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +
+            std::to_string(x.line) + " " + x.text + " — " + r.observed);
+    report.results.push_back(std::move(r));
+  }
+  {
+    char state[17];
+    std::snprintf(state, sizeof state, "%016llx",
+                  static_cast<unsigned long long>(trisk.scene().state_hash()));
+    std::int64_t met = 0;
+    for (const auto& r : report.results) met += r.met;
+    engine.trace()
+        .event(engine.now(), "scenario.end")
+        .str("physics", state)
+        .num("met", met)
+        .num("expectations", static_cast<std::int64_t>(report.results.size()));
+  }
+  report.trace_hash = engine.trace().hash();
+  report.trace_events = engine.trace().events();
+  report.said = trisk.speech().spoken();
+  return report;
+}
+
+}  // namespace osm::sim

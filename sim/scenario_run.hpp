@@ -1,0 +1,41 @@
+// Running a scenario (thesis chapter 1's interactions as reproducible tests): the engine with
+// the simulated Trisk as its body, the scenario's objects in the scene, its events fired at
+// their time or when their condition first holds, and its expectations checked every tick
+// against ground truth (what the hand touched, where objects are) and the robot's belief. Only
+// this layer reads both.
+#pragma once
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hal/kinematics.hpp"
+#include "sim/scenario.hpp"
+
+namespace osm::sim {
+
+struct ExpectationResult {
+  const Expectation* expectation = nullptr;
+  bool met = false;
+  std::string observed;  // what was seen instead, or what met it
+};
+
+struct RunOptions {
+  std::optional<std::uint32_t> seed;                // overrides the scenario's
+  std::FILE* trace = nullptr;                       // JSON Lines trace
+  std::function<void(const std::string&)> narrate;  // a readable line per happening
+};
+
+struct RunReport {
+  std::vector<ExpectationResult> results;
+  std::uint64_t trace_hash = 0;
+  std::uint64_t trace_events = 0;
+  std::vector<std::string> said;  // the robot's speech output
+  bool all_met() const;
+};
+
+RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
+                       const RunOptions& options = {});
+
+}  // namespace osm::sim

@@ -1,0 +1,107 @@
+// The scenario runner (sim/scenario*.hpp) and every scenario in scenarios/: each runs with its
+// expectations met; the same scenario twice gives the same trace hash; a malformed scenario is
+// refused naming file, line and field; a failed expectation reports what was seen instead.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sim/scenario_run.hpp"
+
+namespace osm::sim {
+namespace {
+
+const std::string kRoot = OSM_SOURCE_DIR;
+
+const hal::RobotModel& model() {
+  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
+  return m;
+}
+
+std::vector<std::string> scenario_files() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(kRoot + "/scenarios")) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
+  const auto files = scenario_files();
+  ASSERT_FALSE(files.empty());
+  for (const std::string& f : files) {
+    const RunReport r = run_scenario(load_scenario(f), model());
+    for (const auto& x : r.results) {
+      EXPECT_TRUE(x.met) << f << ":" << x.expectation->line << " " << x.expectation->text << " — "
+                         << x.observed;
+    }
+  }
+}
+
+TEST(Scenarios, SameScenarioTwiceGivesTheSameTraceHash) {
+  const Scenario s = load_scenario(kRoot + "/scenarios/checks/push-block.yaml");
+  const RunReport a = run_scenario(s, model());
+  const RunReport b = run_scenario(s, model());
+  EXPECT_EQ(a.trace_hash, b.trace_hash);
+  EXPECT_GT(a.trace_events, 0u);
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
+  EXPECT_EQ(error_of("name: x\n"), "bad.yaml:1: field 'duration': missing");
+  EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, shape: box, size: [0.1, 0.1], "
+                     "at: [0.4, 0]}\n"),
+            "bad.yaml:4: field 'size': expected a list of 3 numbers");
+  EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, shape: cone, at: [0.4, 0]}\n"),
+            "bad.yaml:4: field 'shape': expected box, sphere or cylinder, not 'cone'");
+  EXPECT_EQ(error_of("duration: ten\n"),
+            "bad.yaml:1: field 'duration': expected a number, not 'ten'");
+  EXPECT_EQ(error_of("duration: 5\ncolour: red\n"),
+            "bad.yaml:2: field 'colour': unknown field in scenario");
+  EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: 1, push: {id: ghost, velocity: [1, 0, 0]}}\n"),
+            "bad.yaml:3: field 'id': no object 'ghost' in the scene or added by an event");
+  EXPECT_EQ(error_of("duration: 5\nexpect:\n  - {distance: [a, b]}\n"),
+            "bad.yaml:3: field 'distance': needs max or min");
+  EXPECT_EQ(error_of("duration: 5\nexpect: [{fly: a}]\n")
+                .rfind("bad.yaml:2: field 'fly': unknown field", 0),
+            0u);
+  EXPECT_EQ(error_of("duration: [5\n").rfind("bad.yaml:", 0), 0u)
+      << "invalid YAML names the file too";
+}
+
+TEST(Scenarios, FailedExpectationReportsWhatWasSeenInstead) {
+  const Scenario s = parse_scenario(
+      "duration: 1\n"
+      "scene:\n"
+      "  objects:\n"
+      "    - {id: a, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1, at: [0.45, 0]}\n"
+      "    - {id: b, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1, at: [0.45, 0.3]}\n"
+      "expect:\n"
+      "  - {distance: [a, b], max: 0.1}\n"
+      "  - {lifted: a}\n"
+      "  - {said: \"(?i)okay\"}\n",
+      "inline.yaml");
+  const RunReport r = run_scenario(s, model());
+  ASSERT_EQ(r.results.size(), 3u);
+  EXPECT_FALSE(r.all_met());
+  EXPECT_FALSE(r.results[0].met);
+  EXPECT_EQ(r.results[0].observed, "distance 0.300 m at the end");
+  EXPECT_FALSE(r.results[1].met);
+  EXPECT_EQ(r.results[1].observed.rfind("highest 0.000 m above rest", 0), 0u)
+      << r.results[1].observed;
+  EXPECT_EQ(r.results[2].observed, "said nothing at the end");
+}
+
+}  // namespace
+}  // namespace osm::sim
