@@ -32,7 +32,10 @@ class SimJoints : public hal::JointDevice {
 class SimTouch : public hal::TouchDevice {
  public:
   explicit SimTouch(const Scene& scene, double filter_s = 0.1)
-      : scene_(scene), filter_s_(filter_s) {}
+      : scene_(scene), filter_s_(filter_s) {
+    force_.fill(Eigen::Vector3d::Zero());  // Eigen leaves fixed-size vectors uninitialised
+    point_.fill(Eigen::Vector3d::Zero());
+  }
   hal::FingertipReading fingertip(int finger) const override;
   void reset();   // at the start of a tick
   void sample();  // after each physics step
