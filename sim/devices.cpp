@@ -45,6 +45,16 @@ hal::FingertipReading SimTouch::fingertip(int finger) const {
   return {contact, point_[i], contact ? force_[i] : Eigen::Vector3d::Zero()};
 }
 
+std::optional<hal::Frame> SimCamera::frame(Tick after) const {
+  if (latest_ && latest_->taken > after) return latest_;
+  return std::nullopt;
+}
+
+void SimCamera::capture(const Scene& scene, Tick now, double noise_scale) {
+  if (now % period_ != 0) return;
+  latest_ = renderer_.render(scene, scene.link_pose("camera"), now, rng_, noise_scale);
+}
+
 std::vector<std::string> SimSpeech::heard() {
   std::vector<std::string> out(pending_.begin(), pending_.end());
   pending_.clear();

@@ -2,10 +2,13 @@
 #pragma once
 #include <array>
 #include <deque>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "hal/devices.hpp"
+#include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 
 namespace osm::sim {
@@ -46,6 +49,24 @@ class SimTouch : public hal::TouchDevice {
   std::array<Eigen::Vector3d, 3> force_{}, point_{};
   std::array<int, 3> touching_{};
   int samples_ = 0;
+};
+
+// Frames rendered from the camera link's pose at the camera's rate (sim/renderer.hpp).
+class SimCamera : public hal::CameraDevice {
+ public:
+  SimCamera(RenderConfig config, int period_ticks, std::uint64_t seed)
+      : renderer_(config), period_(period_ticks), rng_(seed) {}
+  hal::Intrinsics intrinsics() const override { return renderer_.intrinsics(); }
+  std::optional<hal::Frame> frame(Tick after) const override;
+  // Renders a frame if one is due at `now`; `noise_scale` > 1 during a noise burst.
+  void capture(const Scene& scene, Tick now, double noise_scale);
+  const Renderer& renderer() const { return renderer_; }
+
+ private:
+  Renderer renderer_;
+  int period_;
+  std::mt19937_64 rng_;
+  std::optional<hal::Frame> latest_;
 };
 
 // Text in and out: what the scenario says is queued for the robot to hear; what the robot says

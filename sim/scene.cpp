@@ -226,6 +226,8 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
           if (!c || !c->geometry || c->geometry->type != urdf::Geometry::BOX) continue;
           const auto& box = static_cast<const urdf::Box&>(*c->geometry);
           dGeomID g = dCreateBox(s.space, box.dim.x, box.dim.y, box.dim.z);
+          link_boxes_.push_back(
+              {link->name, Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z), to_pose(c->origin)});
           s.tags.push_back({Impl::Tag::Robot, index});
           dGeomSetData(g, &s.tags.back());
           const Eigen::Isometry3d offset = l.com_from_link.inverse() * to_pose(c->origin);

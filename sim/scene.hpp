@@ -90,6 +90,14 @@ class Scene {
   double torque(const std::string& joint) const;  // about the joint axis, from joint feedback
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   Eigen::Isometry3d link_pose(const std::string& link) const;  // the URDF link frame
+  // The robot's collision boxes: link, edges, and pose in the link's frame (for the renderer
+  // and the collision volumes).
+  struct LinkBox {
+    std::string link;
+    Eigen::Vector3d size;
+    Eigen::Isometry3d offset;
+  };
+  const std::vector<LinkBox>& link_boxes() const { return link_boxes_; }
 
   // --- touch
   const FingerContact& finger_contact(int finger) const { return fingers_.at(finger); }  // 0..2
@@ -118,6 +126,7 @@ class Scene {
   SceneConfig config_;
   std::int64_t steps_ = 0;
   std::vector<std::string> joint_names_;
+  std::vector<LinkBox> link_boxes_;
   std::array<FingerContact, 3> fingers_;
   std::vector<std::string> hand_contacts_;
   std::vector<std::pair<std::string, std::string>> robot_contacts_;

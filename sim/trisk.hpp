@@ -2,6 +2,7 @@
 // and the host-side arm and hand over them. sense() reads every device; actuate() sends the
 // tick's commands and then advances the physics by one tick.
 #pragma once
+#include <array>
 #include <memory>
 
 #include "hal/arm.hpp"
@@ -16,7 +17,13 @@ namespace osm::sim {
 struct TriskConfig {
   SceneConfig scene;
   SimTime tick = milliseconds(10);
+  RenderConfig camera;
+  int camera_period_ticks = 10;  // 10 frames a second at 10 ms ticks
 };
+
+// Named neck poses (thesis §4.4.3): pan, tilt.
+inline constexpr std::array<double, 2> kLookAtTable = {0.0, 0.95};
+inline constexpr std::array<double, 2> kLookAtPerson = {0.0, -0.1};
 
 class SimulatedTrisk : public hal::Body {
  public:
@@ -29,6 +36,10 @@ class SimulatedTrisk : public hal::Body {
   const Scene& scene() const { return scene_; }
   hal::Arm& arm() { return arm_; }
   hal::Hand& hand() { return hand_; }
+  // The neck's host process parallels the arm's (§4.4.3): the same trajectory logic over the
+  // pan/tilt chain, whose tool frame is the camera.
+  hal::Arm& neck() { return neck_; }
+  SimCamera& camera() { return camera_; }
   SimSpeech& speech() { return speech_; }
   SimTime tick() const { return config_.tick; }
 
@@ -43,11 +54,13 @@ class SimulatedTrisk : public hal::Body {
  private:
   TriskConfig config_;
   Scene scene_;
-  SimJoints arm_joints_, hand_joints_;
+  SimJoints arm_joints_, hand_joints_, neck_joints_;
   SimTouch touch_;
   SimSpeech speech_;
+  SimCamera camera_;
   hal::Arm arm_;
   hal::Hand hand_;
+  hal::Arm neck_;
   int substeps_;
   std::vector<CameraFault> camera_faults_;
 };

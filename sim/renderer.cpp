@@ -1,0 +1,216 @@
+// The camera renderer — see renderer.hpp.
+#include "sim/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace osm::sim {
+namespace {
+
+// Layers are drawn in order — the floor, the table top, shadows on it, then everything else —
+// and each layer far to near.
+enum Layer { kFloorLayer, kTableLayer, kShadowLayer, kThingLayer };
+
+struct Face {
+  std::vector<cv::Point> points;
+  double depth = 0;       // mean distance along the optical axis
+  Eigen::Vector3d color;  // shaded, 0..255
+  Layer layer = kThingLayer;
+};
+
+const Eigen::Vector3d kLight = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
+const Eigen::Vector3d kTable(150, 115, 80);  // the table's own brown
+const Eigen::Vector3d kFloor(70, 70, 75);
+const Eigen::Vector3d kRobot(110, 110, 120);
+
+double shade(const Eigen::Vector3d& normal) {
+  return 0.55 + 0.45 * std::max(0.0, normal.dot(kLight));
+}
+
+}  // namespace
+
+Eigen::Vector3d color_rgb(const std::string& name) {
+  static const std::map<std::string, Eigen::Vector3d> colors = {
+      {"red", {200, 30, 30}},     {"green", {40, 160, 50}},   {"blue", {35, 60, 190}},
+      {"yellow", {220, 200, 40}}, {"white", {235, 235, 235}}, {"black", {25, 25, 25}},
+      {"gray", {128, 128, 128}},  {"grey", {128, 128, 128}},  {"orange", {230, 120, 30}},
+      {"purple", {120, 50, 150}}, {"brown", {110, 70, 40}},
+  };
+  auto it = colors.find(name);
+  return it == colors.end() ? Eigen::Vector3d(128, 128, 128) : it->second;
+}
+
+Renderer::Renderer(RenderConfig config) : config_(config) {
+  const double f = config.width / 2.0 / std::tan(config.fov_deg * M_PI / 360.0);
+  intrinsics_ = {f, f, config.width / 2.0, config.height / 2.0, config.width, config.height};
+}
+
+hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera, Tick taken,
+                            std::mt19937_64& rng, double noise_scale) const {
+  // The optical frame: z along the camera link's x, x to the right (-y), y down (-z).
+  Eigen::Matrix3d optical;
+  optical << 0, -1, 0,  //
+      0, 0, -1,         //
+      1, 0, 0;
+  const Eigen::Isometry3d world_to_cam = camera.inverse();
+  const hal::Intrinsics& k = intrinsics_;
+  auto to_cam = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return optical * (world_to_cam * p);
+  };
+  auto project = [&](const Eigen::Vector3d& c) {
+    return cv::Point(static_cast<int>(std::lround(k.fx * c.x() / c.z() + k.cx)),
+                     static_cast<int>(std::lround(k.fy * c.y() / c.z() + k.cy)));
+  };
+  const Eigen::Vector3d eye = camera.translation();
+  std::vector<Face> faces;
+  auto add_polygon = [&](const std::vector<Eigen::Vector3d>& world, const Eigen::Vector3d& normal,
+                         const Eigen::Vector3d& rgb, Layer layer = kThingLayer) {
+    if (normal.dot(world[0] - eye) >= 0) return;  // facing away
+    Face f{{}, 0, rgb * shade(normal), layer};
+    for (const Eigen::Vector3d& p : world) {
+      const Eigen::Vector3d c = to_cam(p);
+      if (c.z() < 0.02) return;  // behind or at the lens: not drawn
+      f.points.push_back(project(c));
+      f.depth += c.z() / static_cast<double>(world.size());
+    }
+    faces.push_back(std::move(f));
+  };
+  auto add_box = [&](const Eigen::Isometry3d& pose, const Eigen::Vector3d& size,
+                     const Eigen::Vector3d& rgb, Layer layer = kThingLayer) {
+    const Eigen::Vector3d h = size / 2;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int sign : {-1, 1}) {
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
+        n[axis] = sign;
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        std::vector<Eigen::Vector3d> corners;
+        for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+          Eigen::Vector3d c = Eigen::Vector3d::Zero();
+          c[axis] = sign * h[axis];
+          c[u] = a * h[u];
+          c[v] = b * h[v];
+          corners.push_back(pose * c);
+        }
+        add_polygon(corners, pose.linear() * n, rgb, layer);
+      }
+    }
+  };
+
+  // The floor far below, then the table top.
+  add_polygon({{-2, -3, -0.75}, {4, -3, -0.75}, {4, 3, -0.75}, {-2, 3, -0.75}},
+              Eigen::Vector3d::UnitZ(), kFloor, kFloorLayer);
+  add_box(Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, -0.025)), {0.7, 1.0, 0.05}, kTable,
+          kTableLayer);
+
+  cv::Mat img(k.height, k.width, CV_8UC3, cv::Scalar(kFloor.z(), kFloor.y(), kFloor.x()));
+  // Shadows lie on the table top, under everything else.
+  for (const Scene::ObjectState& o : scene.objects()) {
+    const Eigen::Vector3d p = o.pose.translation();
+    const double r =
+        o.spec.shape == Shape::Box ? o.spec.size.head<2>().norm() / 2 : o.spec.size.x();
+    const double height = std::max(0.0, p.z());
+    if (!config_.shadows || height > 0.5) continue;
+    Face s{{}, 0, kTable * 0.6, kShadowLayer};
+    for (int i = 0; i < 12; ++i) {
+      const double a = 2 * M_PI * i / 12;
+      const Eigen::Vector3d c = to_cam(Eigen::Vector3d(
+          p.x() + 0.01 + r * 1.1 * std::cos(a), p.y() + 0.01 + r * 1.1 * std::sin(a), 0.001));
+      if (c.z() < 0.02) break;
+      s.points.push_back(project(c));
+      s.depth += c.z() / 12;
+    }
+    if (s.points.size() == 12) faces.push_back(std::move(s));
+  }
+  // Objects and robot links.
+  for (const Scene::ObjectState& o : scene.objects()) {
+    const Eigen::Vector3d rgb = color_rgb(o.spec.color);
+    switch (o.spec.shape) {
+      case Shape::Box: add_box(o.pose, o.spec.size, rgb); break;
+      case Shape::Sphere: {
+        const Eigen::Vector3d c = to_cam(o.pose.translation());
+        if (c.z() < 0.05) break;
+        // A disc with a lit and a shaded half, drawn as one face per half.
+        const double radius = k.fx * o.spec.size.x() / c.z();
+        Face f{{}, c.z(), rgb * shade(kLight), kThingLayer};
+        for (int i = 0; i < 24; ++i) {
+          const double a = 2 * M_PI * i / 24;
+          f.points.push_back(project(c) +
+                             cv::Point(static_cast<int>(std::lround(radius * std::cos(a))),
+                                       static_cast<int>(std::lround(radius * std::sin(a)))));
+        }
+        faces.push_back(std::move(f));
+        break;
+      }
+      case Shape::Cylinder: {
+        const double r = o.spec.size.x(), len = o.spec.size.z();
+        constexpr int kSides = 12;
+        for (int i = 0; i < kSides; ++i) {
+          const double a0 = 2 * M_PI * i / kSides, a1 = 2 * M_PI * (i + 1) / kSides;
+          const double am = (a0 + a1) / 2;
+          auto at = [&](double a, double z) {
+            return o.pose * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z);
+          };
+          add_polygon({at(a0, -len / 2), at(a1, -len / 2), at(a1, len / 2), at(a0, len / 2)},
+                      o.pose.linear() * Eigen::Vector3d(std::cos(am), std::sin(am), 0), rgb);
+        }
+        std::vector<Eigen::Vector3d> top;
+        for (int i = 0; i < kSides; ++i) {
+          const double a = 2 * M_PI * i / kSides;
+          top.push_back(o.pose * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), len / 2));
+        }
+        add_polygon(top, o.pose.linear() * Eigen::Vector3d::UnitZ(), rgb);
+        break;
+      }
+    }
+  }
+  for (const auto& [link, size, offset] : scene.link_boxes()) {
+    add_box(scene.link_pose(link) * offset, size, kRobot);
+  }
+
+  std::stable_sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
+    return a.layer != b.layer ? a.layer < b.layer : a.depth > b.depth;
+  });
+  for (const Face& f : faces) {
+    cv::fillConvexPoly(img, f.points, cv::Scalar(f.color.z(), f.color.y(), f.color.x()),
+                       cv::LINE_8);
+  }
+
+  // Spurious blobs, then pixel noise, all from the seeded generator.
+  std::poisson_distribution<int> blobs(config_.blob_rate);
+  std::uniform_int_distribution<int> px(0, k.width - 1), py(0, k.height - 1), pr(2, 6), pc(0, 255);
+  for (int b = blobs(rng); b > 0; --b) {
+    cv::circle(img, {px(rng), py(rng)}, pr(rng), cv::Scalar(pc(rng), pc(rng), pc(rng)), cv::FILLED);
+  }
+  const double sigma = config_.pixel_noise * noise_scale;
+  std::normal_distribution<double> noise(0, sigma > 0 ? sigma : 1);
+  hal::Frame frame;
+  frame.width = k.width;
+  frame.height = k.height;
+  frame.taken = taken;
+  frame.rgb.resize(static_cast<std::size_t>(k.width * k.height * 3));
+  for (int y = 0; y < k.height; ++y) {
+    const cv::Vec3b* row = img.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < k.width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        double v = row[x][2 - c];
+        if (sigma > 0) v += noise(rng);
+        frame.rgb[static_cast<std::size_t>((y * k.width + x) * 3 + c)] =
+            static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+      }
+    }
+  }
+  return frame;
+}
+
+bool write_png(const hal::Frame& frame, const std::string& path) {
+  cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return cv::imwrite(path, bgr);
+}
+
+}  // namespace osm::sim

@@ -1,0 +1,47 @@
+// thesis §4.4.4, §4.5.2: the camera's pixels. A pinhole projection of the table, the objects and
+// the robot's links into an RGB image, drawn far to near (painter's algorithm, correct for these
+// convex, separated primitives), with Lambert shading from a light above, soft shadows of the
+// objects on the table, and seeded noise: per-pixel Gaussian noise, spurious blobs, and heavy
+// noise during a fault. These are the pixels the vision behaviors segment; nothing else about
+// the scene reaches the robot's eyes.
+#pragma once
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "hal/devices.hpp"
+#include "sim/scene.hpp"
+
+namespace osm::sim {
+
+struct RenderConfig {
+  int width = 320, height = 240;
+  double fov_deg = 60;       // horizontal
+  double pixel_noise = 3.0;  // standard deviation, in 0..255 units
+  double blob_rate = 0.0;    // expected spurious blobs per frame
+  bool shadows = true;
+};
+
+// The RGB value of a colour name (the scenario's and the segmenter's vocabulary).
+Eigen::Vector3d color_rgb(const std::string& name);
+
+class Renderer {
+ public:
+  explicit Renderer(RenderConfig config = {});
+  hal::Intrinsics intrinsics() const { return intrinsics_; }
+  // The view from `camera` (the URDF camera link: looking along its x axis, z up) at `taken`.
+  // `noise_scale` multiplies the pixel noise (a noise-burst fault).
+  hal::Frame render(const Scene& scene, const Eigen::Isometry3d& camera, Tick taken,
+                    std::mt19937_64& rng, double noise_scale = 1.0) const;
+  const RenderConfig& config() const { return config_; }
+
+ private:
+  RenderConfig config_;
+  hal::Intrinsics intrinsics_;
+};
+
+// Writes a frame as PNG (OpenCV's imwrite); false if it could not.
+bool write_png(const hal::Frame& frame, const std::string& path);
+
+}  // namespace osm::sim
