@@ -10,15 +10,15 @@
 #include <sstream>
 
 namespace osm::hal {
-namespace {
-
-Pose to_pose(const urdf::Pose& p) {
+Pose from_urdf(const urdf::Pose& p) {
   Pose out = Pose::Identity();
   out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   out.linear() =
       Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
   return out;
 }
+
+namespace {
 
 Pose joint_motion(const ChainJoint& j, double q) {
   Pose m = Pose::Identity();
@@ -60,7 +60,7 @@ Chain Chain::from_model(const urdf::ModelInterface& model, const std::string& ba
     if (!j) throw ModelError(source + ": link '" + tip + "' does not descend from '" + base + "'");
     ChainJoint cj;
     cj.name = j->name;
-    cj.origin = to_pose(j->parent_to_joint_origin_transform);
+    cj.origin = from_urdf(j->parent_to_joint_origin_transform);
     cj.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).normalized();
     cj.movable = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
     if (j->type == urdf::Joint::PRISMATIC || j->type == urdf::Joint::FLOATING ||
@@ -85,19 +85,19 @@ Chain Chain::from_model(const urdf::ModelInterface& model, const std::string& ba
           if (l->inertial && l->inertial->mass > 0) {
             if (l == link) {
               const urdf::Inertial& in = *l->inertial;
-              const Eigen::Matrix3d r = to_pose(in.origin).linear();
+              const Eigen::Matrix3d r = from_urdf(in.origin).linear();
               Eigen::Matrix3d i;
               i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
               cj.inertia = r * i * r.transpose();
             }
-            const Eigen::Vector3d c = frame * to_pose(l->inertial->origin).translation();
+            const Eigen::Vector3d c = frame * from_urdf(l->inertial->origin).translation();
             cj.com = (cj.com * cj.mass + c * l->inertial->mass) / (cj.mass + l->inertial->mass);
             cj.mass += l->inertial->mass;
           }
           for (const urdf::JointSharedPtr& child : l->child_joints) {
             if (child->name == next_on_chain) continue;
             lump(model.getLink(child->child_link_name),
-                 frame * to_pose(child->parent_to_joint_origin_transform));
+                 frame * from_urdf(child->parent_to_joint_origin_transform));
           }
         };
     lump(link, Pose::Identity());

@@ -15,7 +15,8 @@
 
 namespace urdf {
 class ModelInterface;
-}
+class Pose;
+}  // namespace urdf
 
 namespace osm::hal {
 
@@ -101,6 +102,9 @@ class RobotModel {
   std::shared_ptr<urdf::ModelInterface> model_;
   std::string path_;
 };
+
+// A URDF origin as an Eigen pose.
+Pose from_urdf(const urdf::Pose& p);
 
 // Orientation error as a rotation vector (axis × angle) taking `from` to `to`.
 Eigen::Vector3d rotation_error(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to);

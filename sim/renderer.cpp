@@ -26,6 +26,7 @@ const Eigen::Vector3d kLight = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
 const Eigen::Vector3d kTable(150, 115, 80);  // the table's own brown
 const Eigen::Vector3d kFloor(70, 70, 75);
 const Eigen::Vector3d kRobot(110, 110, 120);
+const Eigen::Vector3d kEquipment(90, 95, 100);
 
 double shade(const Eigen::Vector3d& normal) {
   return 0.55 + 0.45 * std::max(0.0, normal.dot(kLight));
@@ -100,11 +101,16 @@ hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera,
     }
   };
 
-  // The floor far below, then the table top.
+  // The floor far below, then the table top and the equipment.
   add_polygon({{-2, -3, -0.75}, {4, -3, -0.75}, {4, 3, -0.75}, {-2, 3, -0.75}},
               Eigen::Vector3d::UnitZ(), kFloor, kFloorLayer);
-  add_box(Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, -0.025)), {0.7, 1.0, 0.05}, kTable,
-          kTableLayer);
+  for (const hal::Fixture& f : scene.config().fixtures) {
+    if (f.name == "table") {
+      add_box(f.pose, f.size, kTable, kTableLayer);
+    } else {
+      add_box(f.pose, f.size, kEquipment);
+    }
+  }
 
   cv::Mat img(k.height, k.width, CV_8UC3, cv::Scalar(kFloor.z(), kFloor.y(), kFloor.x()));
   // Shadows lie on the table top, under everything else.

@@ -24,20 +24,16 @@ void init_ode_once() {
   (void)initialised;
 }
 
-Eigen::Isometry3d to_pose(const urdf::Pose& p) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  out.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
-  return out;
-}
-
-void set_rotation(dBodyID b, const Eigen::Matrix3d& r) {
-  dMatrix3 m;
+void to_ode(const Eigen::Matrix3d& r, dMatrix3 m) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
     m[i * 4 + 3] = 0;
   }
+}
+
+void set_rotation(dBodyID b, const Eigen::Matrix3d& r) {
+  dMatrix3 m;
+  to_ode(r, m);
   dBodySetRotation(b, m);
 }
 
@@ -63,7 +59,7 @@ int finger_of(const std::string& link) {
 
 struct Scene::Impl {
   struct Tag {
-    enum Kind { Robot, Table, Object } kind;
+    enum Kind { Robot, Fixture, Object } kind;
     int index;  // link or object slot
   };
   struct Link {
@@ -118,7 +114,7 @@ struct Scene::Impl {
   double friction(const Tag& t) const {
     switch (t.kind) {
       case Tag::Robot: return config.finger_friction;
-      case Tag::Table: return config.table_friction;
+      case Tag::Fixture: return config.table_friction;
       case Tag::Object: return objects[static_cast<std::size_t>(t.index)].spec.friction;
     }
     return 0.5;
@@ -184,11 +180,17 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
   s.contact_group = dJointGroupCreate(0);
   s.contact_feedback.reserve(256);
 
-  // The table: its top is z = 0.
-  s.tags.push_back({Impl::Tag::Table, 0});
-  dGeomID table = dCreateBox(s.space, 0.7, 1.0, 0.05);
-  dGeomSetPosition(table, 0.5, 0.0, -0.025);
-  dGeomSetData(table, &s.tags.back());
+  // The fixtures (the table's top is z = 0), static.
+  for (const hal::Fixture& f : config.fixtures) {
+    s.tags.push_back({Impl::Tag::Fixture, 0});
+    dGeomID g = dCreateBox(s.space, f.size.x(), f.size.y(), f.size.z());
+    dGeomSetPosition(g, f.pose.translation().x(), f.pose.translation().y(),
+                     f.pose.translation().z());
+    dMatrix3 r;
+    to_ode(f.pose.linear(), r);
+    dGeomSetRotation(g, r);
+    dGeomSetData(g, &s.tags.back());
+  }
 
   // The robot, link by link from the root, at zero joint angles.
   const urdf::ModelInterface& m = model.urdf();
@@ -202,7 +204,7 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
         const bool root = parent < 0;
         if (!root && link->inertial && link->inertial->mass > 0) {
           const urdf::Inertial& in = *link->inertial;
-          l.com_from_link = to_pose(in.origin);
+          l.com_from_link = hal::from_urdf(in.origin);
           const Eigen::Isometry3d com = frame * l.com_from_link;
           l.body = dBodyCreate(s.world);
           dBodySetPosition(l.body, com.translation().x(), com.translation().y(),
@@ -216,7 +218,7 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
           l.fixed = frame;
         } else {  // a massless frame: fixed to its parent link
           l.fixed = link->parent_joint
-                        ? to_pose(link->parent_joint->parent_to_joint_origin_transform)
+                        ? hal::from_urdf(link->parent_joint->parent_to_joint_origin_transform)
                         : Eigen::Isometry3d::Identity();
         }
         const int index = static_cast<int>(s.links.size());
@@ -226,17 +228,17 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
           if (!c || !c->geometry || c->geometry->type != urdf::Geometry::BOX) continue;
           const auto& box = static_cast<const urdf::Box&>(*c->geometry);
           dGeomID g = dCreateBox(s.space, box.dim.x, box.dim.y, box.dim.z);
-          link_boxes_.push_back(
-              {link->name, Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z), to_pose(c->origin)});
+          link_boxes_.push_back({link->name, Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z),
+                                 hal::from_urdf(c->origin)});
           s.tags.push_back({Impl::Tag::Robot, index});
           dGeomSetData(g, &s.tags.back());
-          const Eigen::Isometry3d offset = l.com_from_link.inverse() * to_pose(c->origin);
+          const Eigen::Isometry3d offset = l.com_from_link.inverse() * hal::from_urdf(c->origin);
           if (l.body) {
             dGeomSetBody(g, l.body);
             dGeomSetOffsetPosition(g, offset.translation().x(), offset.translation().y(),
                                    offset.translation().z());
           } else {
-            const Eigen::Isometry3d world = frame * to_pose(c->origin);
+            const Eigen::Isometry3d world = frame * hal::from_urdf(c->origin);
             dGeomSetPosition(g, world.translation().x(), world.translation().y(),
                              world.translation().z());
           }
@@ -245,7 +247,7 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
         for (const urdf::JointSharedPtr& j : link->child_joints) {
           const urdf::LinkConstSharedPtr child = m.getLink(j->child_link_name);
           const Eigen::Isometry3d child_frame =
-              frame * to_pose(j->parent_to_joint_origin_transform);
+              frame * hal::from_urdf(j->parent_to_joint_origin_transform);
           build(child, child_frame, index);
           const int ci = s.link_index[child->name];
           Impl::Link& cl = s.links[static_cast<std::size_t>(ci)];

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "hal/kinematics.hpp"
+#include "hal/workcell.hpp"
 
 namespace osm::sim {
 
@@ -43,7 +44,8 @@ struct SceneConfig {
   int solver_iterations = 20;
   std::uint32_t seed = 1;
   double finger_friction = 1.0;
-  double table_friction = 0.6;
+  double table_friction = 0.6;                                 // the fixtures'
+  std::vector<hal::Fixture> fixtures = hal::trisk_workcell();  // static boxes: table, equipment
 };
 
 // A named hinge of the robot, driven towards `target` at most `max_velocity`, with at most

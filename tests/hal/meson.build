@@ -1,4 +1,5 @@
 hal_tests = {
+  'collision_volumes' : 'collision_volumes_test.cpp',
   'kinematics' : 'kinematics_test.cpp',
 }
 foreach name, src : hal_tests

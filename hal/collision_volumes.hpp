@@ -1,0 +1,56 @@
+// thesis §4.7.1 "location-based collision detection": the robot's own body, as the boxes of its
+// URDF model posed by its joint angles, tested with FCL against the workcell's fixtures (table,
+// equipment) and against itself. The always-on collision process reads the joint states each tick,
+// sets them here and writes what check() reports to its history.
+//
+// Pairs checked: every link box against every fixture, and link boxes against each other when the
+// links are more than two links apart in the model's tree (neighbours overlap at their joints by
+// design) and not both in the hand (fingers meeting each other or the palm is a grasp, not a
+// collision). Everything is built once; check() allocates nothing in steady state.
+#pragma once
+#include <Eigen/Geometry>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hal/kinematics.hpp"
+#include "hal/workcell.hpp"
+
+namespace osm::hal {
+
+// Two volumes closer than the check's margin: the link, what it meets (a fixture or another
+// link), the point between them in the robot's frame, and their distance (≤ 0: in contact).
+struct VolumeContact {
+  const std::string* link;
+  const std::string* other;
+  bool self = false;  // `other` is a link of the robot
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double distance = 0;
+};
+
+class CollisionVolumes {
+ public:
+  CollisionVolumes(const RobotModel& model, std::vector<Fixture> fixtures = trisk_workcell());
+  ~CollisionVolumes();
+  CollisionVolumes(CollisionVolumes&&) noexcept;
+  CollisionVolumes& operator=(CollisionVolumes&&) noexcept;
+
+  // The indices of named joints, for set_angles (std::invalid_argument for an unknown name).
+  std::vector<int> joint_indices(std::span<const std::string> names) const;
+  // Sets joint angles and poses the volumes; mimic joints follow their leader.
+  void set_angles(std::span<const int> joints, std::span<const double> q);
+  // The pairs closer than `margin` (m) at the current angles,
+  // in a fixed order (self pairs, then fixtures, each in model order). Valid until the next call.
+  std::span<const VolumeContact> check(double margin = 0.0);
+
+  std::size_t pair_count() const;
+  // A link's pose from the current angles (for tests and the body schemas' projections).
+  Pose link_pose(const std::string& link) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace osm::hal
