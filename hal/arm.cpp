@@ -6,6 +6,16 @@
 
 namespace osm::hal {
 
+Pose from_above(const Eigen::Vector3d& at) {
+  Pose p = Pose::Identity();
+  const Eigen::Vector3d out = Eigen::Vector3d(at.x(), at.y(), 0).normalized();
+  p.linear().col(0) = out;
+  p.linear().col(2) = -Eigen::Vector3d::UnitZ();
+  p.linear().col(1) = p.linear().col(2).cross(out);
+  p.translation() = at;
+  return p;
+}
+
 Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
     : joints_(joints), chain_(std::move(chain)), config_(config) {
   const std::size_t n = chain_.dof();

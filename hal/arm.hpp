@@ -15,6 +15,10 @@
 
 namespace osm::hal {
 
+// The tool posed for a grasp or a tap from above at `at`: the approach axis (tool z) straight
+// down, the tool's x axis pointing away from the robot.
+Pose from_above(const Eigen::Vector3d& at);
+
 struct ArmConfig {
   SimTime tick = milliseconds(10);
   SimTime settle_time = milliseconds(1000);

@@ -22,6 +22,8 @@ struct Face {
   Layer layer = kThingLayer;
 };
 
+constexpr std::size_t kNoiseOffsets = 1 << 18;
+
 const Eigen::Vector3d kLight = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
 const Eigen::Vector3d kTable(150, 115, 80);  // the table's own brown
 const Eigen::Vector3d kFloor(70, 70, 75);
@@ -48,6 +50,10 @@ Eigen::Vector3d color_rgb(const std::string& name) {
 Renderer::Renderer(RenderConfig config) : config_(config) {
   const double f = config.width / 2.0 / std::tan(config.fov_deg * M_PI / 360.0);
   intrinsics_ = {f, f, config.width / 2.0, config.height / 2.0, config.width, config.height};
+  std::mt19937_64 rng(0x05a1);
+  std::normal_distribution<float> unit(0, 1);
+  noise_.resize(static_cast<std::size_t>(config.width * config.height * 3) + kNoiseOffsets);
+  for (float& n : noise_) n = unit(rng);
 }
 
 hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera, Tick taken,
@@ -112,7 +118,7 @@ hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera,
     }
   }
 
-  cv::Mat img(k.height, k.width, CV_8UC3, cv::Scalar(kFloor.z(), kFloor.y(), kFloor.x()));
+  cv::Mat img(k.height, k.width, CV_8UC3, cv::Scalar(kFloor.x(), kFloor.y(), kFloor.z()));  // RGB
   // Shadows lie on the table top, under everything else.
   for (const Scene::ObjectState& o : scene.objects()) {
     const Eigen::Vector3d p = o.pose.translation();
@@ -181,7 +187,7 @@ hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera,
     return a.layer != b.layer ? a.layer < b.layer : a.depth > b.depth;
   });
   for (const Face& f : faces) {
-    cv::fillConvexPoly(img, f.points, cv::Scalar(f.color.z(), f.color.y(), f.color.x()),
+    cv::fillConvexPoly(img, f.points, cv::Scalar(f.color.x(), f.color.y(), f.color.z()),
                        cv::LINE_8);
   }
 
@@ -191,23 +197,22 @@ hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera,
   for (int b = blobs(rng); b > 0; --b) {
     cv::circle(img, {px(rng), py(rng)}, pr(rng), cv::Scalar(pc(rng), pc(rng), pc(rng)), cv::FILLED);
   }
-  const double sigma = config_.pixel_noise * noise_scale;
-  std::normal_distribution<double> noise(0, sigma > 0 ? sigma : 1);
   hal::Frame frame;
   frame.width = k.width;
   frame.height = k.height;
   frame.taken = taken;
   frame.rgb.resize(static_cast<std::size_t>(k.width * k.height * 3));
-  for (int y = 0; y < k.height; ++y) {
-    const cv::Vec3b* row = img.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < k.width; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        double v = row[x][2 - c];
-        if (sigma > 0) v += noise(rng);
-        frame.rgb[static_cast<std::size_t>((y * k.width + x) * 3 + c)] =
-            static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
-      }
-    }
+  cv::Mat out(k.height, k.width, CV_8UC3, frame.rgb.data());
+  const double sigma = config_.pixel_noise * noise_scale;
+  if (sigma > 0) {
+    const std::size_t offset = std::uniform_int_distribution<std::size_t>(0, kNoiseOffsets)(rng);
+    const cv::Mat noise(k.height, k.width, CV_32FC3, const_cast<float*>(noise_.data() + offset));
+    cv::Mat noisy;
+    img.convertTo(noisy, CV_32FC3);
+    cv::scaleAdd(noise, sigma, noisy, noisy);
+    noisy.convertTo(out, CV_8UC3);  // rounded and saturated
+  } else {
+    img.copyTo(out);
   }
   return frame;
 }

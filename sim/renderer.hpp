@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "hal/devices.hpp"
 #include "sim/scene.hpp"
@@ -39,6 +40,9 @@ class Renderer {
  private:
   RenderConfig config_;
   hal::Intrinsics intrinsics_;
+  // Unit Gaussian samples, made once; each frame's pixel noise is a window of them at an offset
+  // drawn from the seeded generator (drawing 230 400 fresh samples a frame cost 2.5 ms).
+  std::vector<float> noise_;
 };
 
 // Writes a frame as PNG (OpenCV's imwrite); false if it could not.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hal/arm.hpp"
 #include "hal/collision_volumes.hpp"
 
 namespace osm::hal {
@@ -116,16 +117,11 @@ TEST_F(CollisionVolumesTest, MimicJointsFollowTheirLeader) {
 }
 
 TEST_F(CollisionVolumesTest, NoCollisionAnywhereOverTheTableWithTheHandAbove) {
-  Pose down = Pose::Identity();
   std::vector<double> seed = {0.0, 0.5, 1.5, 0.0, 1.0, 0.0};
   int poses = 0;
   for (double x = 0.30; x <= 0.701; x += 0.1) {
     for (double y = -0.30; y <= 0.301; y += 0.1) {
-      const Eigen::Vector3d out = Eigen::Vector3d(x, y, 0).normalized();
-      down.linear().col(0) = out;
-      down.linear().col(2) = -Eigen::Vector3d::UnitZ();
-      down.linear().col(1) = down.linear().col(2).cross(out);
-      down.translation() = Eigen::Vector3d(x, y, 0.08);
+      const Pose down = from_above({x, y, 0.08});
       const IkResult r = arm_.inverse(down, seed);
       ASSERT_TRUE(r.converged);
       const auto contacts = at(r.q);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "hal/arm.hpp"
 #include "hal/kinematics.hpp"
 
 namespace osm::hal {
@@ -40,7 +41,6 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
 
 TEST(Kinematics, InverseReachesTheWholeTableWorkspaceWithinFiveMillimetres) {
   const Chain arm = RobotModel::load(kModel).chain("torso", "tool");
-  Pose down = Pose::Identity();
   const std::vector<double> seed = {0.0, 0.5, 1.5, 0.0, 1.0, 0.0};
   int points = 0;
   double worst = 0;
@@ -48,11 +48,7 @@ TEST(Kinematics, InverseReachesTheWholeTableWorkspaceWithinFiveMillimetres) {
     for (double y = -0.30; y <= 0.301; y += 0.05) {
       for (double z : {0.03, 0.10, 0.20}) {
         // Approach axis (tool z) straight down, tool x pointing away from the robot.
-        const Eigen::Vector3d out = Eigen::Vector3d(x, y, 0).normalized();
-        down.linear().col(0) = out;
-        down.linear().col(2) = -Eigen::Vector3d::UnitZ();
-        down.linear().col(1) = down.linear().col(2).cross(out);
-        down.translation() = Eigen::Vector3d(x, y, z);
+        const Pose down = from_above({x, y, z});
         const IkResult r = arm.inverse(down, seed);
         const Pose reached = arm.forward(r.q);
         const double err = (reached.translation() - down.translation()).norm();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/arm.hpp"
 #include "hal/kinematics.hpp"
 #include "sim/scene.hpp"
 
@@ -37,15 +38,7 @@ struct Scripted {
   }
 
   // Tool pointing down at (x, y, z), tool x away from the robot.
-  static hal::Pose down_at(double x, double y, double z) {
-    hal::Pose p = hal::Pose::Identity();
-    const Eigen::Vector3d out = Eigen::Vector3d(x, y, 0).normalized();
-    p.linear().col(0) = out;
-    p.linear().col(2) = -Eigen::Vector3d::UnitZ();
-    p.linear().col(1) = p.linear().col(2).cross(out);
-    p.translation() = Eigen::Vector3d(x, y, z);
-    return p;
-  }
+  static hal::Pose down_at(double x, double y, double z) { return hal::from_above({x, y, z}); }
 
   // The IK solution for `target` nearest the current joints (continuous joints the short way).
   std::optional<std::vector<double>> solve(const hal::Pose& target) const {

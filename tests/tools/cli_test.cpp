@@ -40,10 +40,22 @@ std::string slurp(const std::string& path) {
 
 TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help",
-                          "bench planner --help"}) {
+                          "bench planner --help", "bench sim --help", "run --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
+  }
+}
+
+// The figures are the benchmark's business; the test holds it to its keys and to the scripted
+// pick-and-place actually placing the block.
+TEST(Cli, SimBenchmarkReportsItsFiguresAndPlacesTheBlock) {
+  Result r = osm("bench sim --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  for (const char* key :
+       {"\"physics_ms_per_sim_s\": ", "\"render_ms_320x240\": ", "\"render_ms_640x480\": ",
+        "\"real_time_factor\": ", "\"pick_and_place_ok\": true"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
 }
 

@@ -13,6 +13,8 @@ constexpr const char* kUsage =
     "  scheduler   process ticks against the virtual-call floor, child calls, arbitration\n"
     "  planner     planner cycles at 10, 100 and 1000 object schemas; predictions at 1e3 and\n"
     "              1e6 stored outcomes\n"
+    "  sim         physics per simulated second, camera frames, and the real-time factor of a\n"
+    "              scripted pick-and-place through the HAL\n"
     "\n"
     "osm bench BENCHMARK --help tells what each figure means.\n";
 
@@ -43,6 +45,7 @@ int bench(std::span<const std::string_view> args) {
   const std::span<const std::string_view> rest = args.subspan(1);
   if (args[0] == "scheduler") return bench_scheduler(rest);
   if (args[0] == "planner") return bench_planner(rest);
+  if (args[0] == "sim") return bench_sim(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);
   return 2;
