@@ -268,6 +268,43 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated)
 
 }  // namespace
 
+// robot: NAME, or {model: NAME, camera: {width, height, rate, noise}}
+void read_robot(const Reader& r, const YAML::Node& robot, Scenario& s) {
+  s.robot_line = robot.Mark().line + 1;
+  if (robot.IsScalar()) {
+    s.robot = robot.as<std::string>();
+    return;
+  }
+  r.only(robot, "robot", {"model", "camera"});
+  if (robot["model"]) {
+    s.robot = r.text(robot, "model");
+    s.robot_line = robot["model"].Mark().line + 1;
+  }
+  const YAML::Node camera = robot["camera"];
+  if (!camera) return;
+  r.only(camera, "camera", {"width", "height", "rate", "noise"});
+  auto pixels = [&](const char* key, int& out) {
+    if (!camera[key]) return;
+    const double v = r.number(camera, key);
+    if (v < 16 || v > 4096 || v != static_cast<int>(v)) {
+      r.fail(camera[key], key, "expected a whole number of pixels from 16 to 4096");
+    }
+    out = static_cast<int>(v);
+  };
+  pixels("width", s.camera.width);
+  pixels("height", s.camera.height);
+  if (camera["rate"]) {
+    s.camera_rate_hz = r.number(camera, "rate");
+    if (s.camera_rate_hz <= 0 || s.camera_rate_hz > 100) {
+      r.fail(camera["rate"], "rate", "frames a second: more than 0, at most 100 (one a tick)");
+    }
+  }
+  if (camera["noise"]) {
+    s.camera.pixel_noise = r.number(camera, "noise");
+    if (s.camera.pixel_noise < 0) r.fail(camera["noise"], "noise", "must not be negative");
+  }
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   const Reader r(file);
   YAML::Node root;
@@ -277,7 +314,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) +
                         ": not valid YAML: " + e.msg);
   }
-  r.only(root, "scenario", {"name", "seed", "duration", "history", "scene", "events", "expect"});
+  r.only(root, "scenario",
+         {"name", "seed", "duration", "history", "robot", "scene", "events", "expect"});
   Scenario s;
   s.file = file;
   s.source_hash = fnv1a64(text);
@@ -292,6 +330,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.duration_s = r.number(root, "duration");
   if (s.duration_s <= 0) r.fail(root["duration"], "duration", "must be positive");
   if (root["history"]) s.history = r.text(root, "history");
+  if (const YAML::Node robot = root["robot"]) read_robot(r, robot, s);
   std::set<std::string> ids;
   if (root["scene"]) {
     r.only(root["scene"], "scene", {"objects"});

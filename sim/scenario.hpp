@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 
 namespace osm::sim {
@@ -71,6 +72,11 @@ struct Scenario {
   std::uint32_t seed = 1;
   double duration_s = 10;
   std::string history;  // path of an outcome store, relative to the file; empty: none
+  // The robot: its model's name (a URDF in the models folder) and its camera.
+  std::string robot = "trisk";
+  int robot_line = 0;
+  RenderConfig camera;
+  double camera_rate_hz = 10;
   std::vector<ObjectSpec> objects;
   std::vector<Event> events;
   std::vector<Expectation> expectations;

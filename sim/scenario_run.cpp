@@ -230,6 +230,10 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
   engine.trace().write_to(options.trace);
   TriskConfig config;
   config.scene.seed = seed;
+  config.camera = scenario.camera;
+  config.camera_period_ticks =
+      std::max(1, static_cast<int>(std::lround(1e6 / static_cast<double>(config.tick) /
+                                               scenario.camera_rate_hz)));
   SimulatedTrisk trisk(model, config);
   engine.attach(&trisk);
   std::unique_ptr<OutcomeStore> store;
@@ -261,6 +265,7 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
   std::vector<bool> seen(scenario.expectations.size(), false);  // held at some point in window
   std::vector<std::string> observed(scenario.expectations.size());
   std::size_t said = 0;
+  Tick last_frame = -1;
   const auto ticks = static_cast<Tick>(
       std::llround(scenario.duration_s * 1e6 / static_cast<double>(engine.tick_period())));
   for (Tick t = 0; t < ticks; ++t) {
@@ -280,6 +285,16 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
     }
     engine.tick();
     world.observe();
+    if (!options.frames.empty()) {
+      if (const std::optional<hal::Frame> f = trisk.camera().frame(last_frame)) {
+        last_frame = f->taken;
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f->taken));
+        if (!write_png(*f, options.frames + name)) {
+          throw std::runtime_error("cannot write " + options.frames + name);
+        }
+      }
+    }
     const auto& spoken = trisk.speech().spoken();
     for (; said < spoken.size(); ++said) {
       engine.trace().event(engine.now(), "speech.out").str("text", spoken[said]);

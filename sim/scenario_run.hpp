@@ -25,6 +25,7 @@ struct RunOptions {
   std::optional<std::uint32_t> seed;                // overrides the scenario's
   std::FILE* trace = nullptr;                       // JSON Lines trace
   std::function<void(const std::string&)> narrate;  // a readable line per happening
+  std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
 };
 
 struct RunReport {

@@ -76,8 +76,25 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
   EXPECT_EQ(error_of("duration: 5\nexpect: [{fly: a}]\n")
                 .rfind("bad.yaml:2: field 'fly': unknown field", 0),
             0u);
+  EXPECT_EQ(error_of("duration: 5\nrobot:\n  camera: {width: 320, rate: 500}\n"),
+            "bad.yaml:3: field 'rate': frames a second: more than 0, at most 100 (one a tick)");
+  EXPECT_EQ(error_of("duration: 5\nrobot: {model: trisk, arms: 2}\n"),
+            "bad.yaml:2: field 'arms': unknown field in robot");
   EXPECT_EQ(error_of("duration: [5\n").rfind("bad.yaml:", 0), 0u)
       << "invalid YAML names the file too";
+}
+
+TEST(Scenarios, RobotBlockSetsTheModelAndTheCamera) {
+  const Scenario s = parse_scenario(
+      "duration: 1\nrobot:\n  model: trisk\n  camera: {width: 160, height: 120, rate: 5, noise: "
+      "0}\n",
+      "inline.yaml");
+  EXPECT_EQ(s.robot, "trisk");
+  EXPECT_EQ(s.robot_line, 3);
+  EXPECT_EQ(s.camera.width, 160);
+  EXPECT_EQ(s.camera.height, 120);
+  EXPECT_EQ(s.camera_rate_hz, 5);
+  EXPECT_EQ(s.camera.pixel_noise, 0);
 }
 
 TEST(Scenarios, FailedExpectationReportsWhatWasSeenInstead) {

@@ -2,6 +2,9 @@
 // demo's trace is the same bytes from one run of the program to the next.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -114,7 +117,41 @@ TEST(Cli, RunChecksAScenarioAndExitsByItsResult) {
             std::string::npos)
       << wrong.out;
   EXPECT_EQ(osm("run /nonexistent/scenario.yaml").status, 2);
+  const std::string no_robot = write_temp("osm_no_robot.yaml", "duration: 1\nrobot: hal9000\n");
+  Result robot = osm("run " + no_robot);
+  EXPECT_EQ(robot.status, 2);
+  EXPECT_NE(robot.out.find(no_robot + ":2: field 'robot': no robot model 'hal9000'"),
+            std::string::npos)
+      << robot.out;
   EXPECT_EQ(osm("run --help").status, 0);
+}
+
+// --frames writes the camera's frames as PNG at the scenario's camera rate and resolution.
+TEST(Cli, RunWritesCameraFramesOnRequest) {
+  const std::string scenario = write_temp(
+      "osm_frames.yaml", "duration: 1\nrobot: {camera: {width: 160, height: 120, rate: 5}}\n");
+  const std::string dir = ::testing::TempDir() + "osm_frames";
+  std::filesystem::remove_all(dir);
+  Result r = osm("run --quiet --frames " + dir + " " + scenario);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names.size(), 5u);  // 1 s at 5 frames a second
+  EXPECT_EQ(names[0], "frame-000000.png");
+  EXPECT_EQ(names[1], "frame-000020.png");  // every 20 ticks of 10 ms
+  const std::string png = slurp(dir + "/frame-000000.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 160);  // IHDR width and height
+  EXPECT_EQ(be32(20), 120);
 }
 
 TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {

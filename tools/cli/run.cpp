@@ -1,6 +1,7 @@
 // `osm run FILE.yaml`: run a scenario with the simulated Trisk and check its expectations.
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -11,12 +12,13 @@ namespace osm::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--quiet]\n"
+    "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--frames DIR] [--quiet]\n"
     "\n"
     "Runs a scenario (README.md \"Scenarios\") and checks its expectations against the\n"
     "simulated world and the robot's belief. Prints a narrative of what happens.\n"
     "  --trace FILE   write the JSON Lines trace to FILE\n"
     "  --seed N       override the scenario's seed\n"
+    "  --frames DIR   write every camera frame to DIR as PNG (made if missing)\n"
     "  --quiet        print only the results\n"
     "Exit status: 0 every expectation met, 1 some failed, 2 a bad scenario or bad usage.\n";
 
@@ -27,7 +29,7 @@ int run(std::span<const std::string_view> args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::string file, trace_path;
+  std::string file, trace_path, frames;
   std::optional<std::uint32_t> seed;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -35,6 +37,8 @@ int run(std::span<const std::string_view> args) {
       quiet = true;
     } else if (args[i] == "--trace" && i + 1 < args.size()) {
       trace_path = args[++i];
+    } else if (args[i] == "--frames" && i + 1 < args.size()) {
+      frames = args[++i];
     } else if (args[i] == "--seed" && i + 1 < args.size()) {
       const std::string_view v = args[++i];
       std::uint32_t n = 0;
@@ -59,7 +63,14 @@ int run(std::span<const std::string_view> args) {
   }
   try {
     const sim::Scenario scenario = sim::load_scenario(file);
-    const hal::RobotModel model = hal::RobotModel::load(OSM_MODEL_PATH);
+    const std::string models = std::filesystem::path(OSM_MODEL_PATH).parent_path().string();
+    const std::string model_path = models + "/" + scenario.robot + ".urdf";
+    if (scenario.robot.find('/') != std::string::npos || !std::filesystem::exists(model_path)) {
+      std::fprintf(stderr, "osm run: %s:%d: field 'robot': no robot model '%s' in %s\n",
+                   file.c_str(), scenario.robot_line, scenario.robot.c_str(), models.c_str());
+      return 2;
+    }
+    const hal::RobotModel model = hal::RobotModel::load(model_path);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(nullptr, &std::fclose);
     if (!trace_path.empty()) {
       trace.reset(std::fopen(trace_path.c_str(), "w"));
@@ -68,8 +79,17 @@ int run(std::span<const std::string_view> args) {
         return 2;
       }
     }
+    if (!frames.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(frames, ec);
+      if (ec || !std::filesystem::is_directory(frames)) {
+        std::fprintf(stderr, "osm run: cannot make the folder %s\n", frames.c_str());
+        return 2;
+      }
+    }
     sim::RunOptions options;
     options.seed = seed;
+    options.frames = frames;
     options.trace = trace.get();
     options.narrate = [&](const std::string& line) {
       const bool result = line.starts_with("met ") || line.starts_with("FAILED");
