@@ -140,6 +140,7 @@ void Trace::commit() {
   ++events_;
   if (keep_text_) text_ += line_;
   if (file_ != nullptr) std::fwrite(line_.data(), 1, line_.size(), file_);
+  if (listener_) listener_(line_);
 }
 
 }  // namespace osm

@@ -10,6 +10,7 @@
 #pragma once
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -56,6 +57,8 @@ class Trace {
   // written to a file the caller owns.
   void keep_text(bool keep) { keep_text_ = keep; }
   void write_to(std::FILE* file) { file_ = file; }
+  // Sees every record as written (the line, with its newline) — the scenario runner's narrative.
+  void listen(std::function<void(std::string_view)> listener) { listener_ = std::move(listener); }
 
   std::uint64_t hash() const { return hash_; }
   std::uint64_t events() const { return events_; }
@@ -67,6 +70,7 @@ class Trace {
   std::string line_;  // reused: building a record allocates nothing once warmed up
   std::string text_;
   std::FILE* file_ = nullptr;
+  std::function<void(std::string_view)> listener_;
   bool keep_text_ = false;
   std::uint64_t hash_ = fnv1a64({});
   std::uint64_t events_ = 0;

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <memory>
+#include <optional>
 #include <regex>
+#include <string_view>
 
 #include "engine/engine.hpp"
 #include "engine/outcome_store.hpp"
@@ -215,6 +218,25 @@ void apply(const Event& e, SimulatedTrisk& trisk, double now_s) {
 
 }  // namespace
 
+std::optional<std::string> narrative(std::string_view record, SimTime tick) {
+  static constexpr std::string_view kShown[] = {
+      "plan.supported",  "plan.attached",  "plan.discarded", "plan.unplannable", "plan.root_ended",
+      "history.outcome", "schema.created", "schema.merged",  "schema.deleted"};
+  const std::size_t ev = record.find(",\"ev\":\"");
+  if (record.rfind("{\"t\":", 0) != 0 || ev == std::string_view::npos) return std::nullopt;
+  const std::size_t kind_at = ev + 7, kind_end = record.find('"', kind_at);
+  const std::string_view kind = record.substr(kind_at, kind_end - kind_at);
+  if (std::find(std::begin(kShown), std::end(kShown), kind) == std::end(kShown)) {
+    return std::nullopt;
+  }
+  const double t = std::strtod(std::string(record.substr(5, ev - 5)).c_str(), nullptr) *
+                   static_cast<double>(tick) / 1e6;
+  std::string_view rest = record.substr(kind_end + 1);
+  while (!rest.empty() && (rest.back() == '\n' || rest.back() == '}')) rest.remove_suffix(1);
+  if (!rest.empty() && rest.front() == ',') rest.remove_prefix(1);
+  return stamp(t) + std::string(kind) + (rest.empty() ? "" : " " + std::string(rest));
+}
+
 bool RunReport::all_met() const {
   return std::all_of(results.begin(), results.end(), [](const auto& r) { return r.met; });
 }
@@ -228,6 +250,11 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
 
   Engine engine;
   engine.trace().write_to(options.trace);
+  if (options.narrate) {
+    engine.trace().listen([&options, tick = engine.tick_period()](std::string_view record) {
+      if (auto line = narrative(record, tick)) options.narrate(*line);
+    });
+  }
   TriskConfig config;
   config.scene.seed = seed;
   config.camera = scenario.camera;

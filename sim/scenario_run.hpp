@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hal/kinematics.hpp"
@@ -35,6 +36,10 @@ struct RunReport {
   std::vector<std::string> said;  // the robot's speech output
   bool all_met() const;
 };
+
+// The narrative line for a trace record a reader should see — plan changes, outcomes, new,
+// merged and deleted schemas — stamped with its sim time; nothing for the rest.
+std::optional<std::string> narrative(std::string_view record, SimTime tick);
 
 RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
                        const RunOptions& options = {});

@@ -97,6 +97,20 @@ TEST(Scenarios, RobotBlockSetsTheModelAndTheCamera) {
   EXPECT_EQ(s.camera.pixel_noise, 0);
 }
 
+TEST(Scenarios, NarrativeShowsPlanChangesAndOutcomesOnly) {
+  EXPECT_EQ(narrative(R"({"t":250,"ev":"plan.attached","parent":4,"pid":9,"class":"Lift"})"
+                      "\n",
+                      milliseconds(10)),
+            R"([    2.50 s] plan.attached "parent":4,"pid":9,"class":"Lift")");
+  EXPECT_EQ(
+      narrative(R"({"t":3,"ev":"schema.created","schema":2,"type":"object"})", milliseconds(10))
+          .value_or(""),
+      R"([    0.03 s] schema.created "schema":2,"type":"object")");
+  EXPECT_FALSE(
+      narrative(R"({"t":3,"ev":"resource.granted","res":"arm","pid":6})", milliseconds(10)));
+  EXPECT_FALSE(narrative("not a record", milliseconds(10)));
+}
+
 TEST(Scenarios, FailedExpectationReportsWhatWasSeenInstead) {
   const Scenario s = parse_scenario(
       "duration: 1\n"
