@@ -48,17 +48,21 @@ struct Frame {
   Tick taken = -1;
 };
 
+// The pinhole model with radial lens distortion (k1, k2 on the normalised image radius²); see
+// camera_geometry.hpp for projecting and for correcting the distortion.
 struct Intrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
   int width = 0, height = 0;
+  double k1 = 0, k2 = 0;
 };
 
 class CameraDevice {
  public:
   virtual ~CameraDevice() = default;
   virtual Intrinsics intrinsics() const = 0;
-  // The newest frame, if one has been taken since `after` (frames come at the camera's rate).
-  virtual std::optional<Frame> frame(Tick after) const = 0;
+  // The newest frame, if one has been taken since `after` (frames come at the camera's rate);
+  // valid until the next sense.
+  virtual const Frame* frame(Tick after) const = 0;
 };
 
 // Text in and out (§4.5.5; audio comes with the speech backend).

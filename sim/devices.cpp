@@ -45,9 +45,8 @@ hal::FingertipReading SimTouch::fingertip(int finger) const {
   return {contact, point_[i], contact ? force_[i] : Eigen::Vector3d::Zero()};
 }
 
-std::optional<hal::Frame> SimCamera::frame(Tick after) const {
-  if (latest_ && latest_->taken > after) return latest_;
-  return std::nullopt;
+const hal::Frame* SimCamera::frame(Tick after) const {
+  return latest_ && latest_->taken > after ? &*latest_ : nullptr;
 }
 
 void SimCamera::capture(const Scene& scene, Tick now, double noise_scale) {

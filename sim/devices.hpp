@@ -57,7 +57,7 @@ class SimCamera : public hal::CameraDevice {
   SimCamera(RenderConfig config, int period_ticks, std::uint64_t seed)
       : renderer_(config), period_(period_ticks), rng_(seed) {}
   hal::Intrinsics intrinsics() const override { return renderer_.intrinsics(); }
-  std::optional<hal::Frame> frame(Tick after) const override;
+  const hal::Frame* frame(Tick after) const override;
   // Renders a frame if one is due at `now`; `noise_scale` > 1 during a noise burst.
   void capture(const Scene& scene, Tick now, double noise_scale);
   const Renderer& renderer() const { return renderer_; }

@@ -22,7 +22,12 @@ struct RenderConfig {
   double pixel_noise = 3.0;  // standard deviation, in 0..255 units
   double blob_rate = 0.0;    // expected spurious blobs per frame
   bool shadows = true;
+  double k1 = -0.06, k2 = 0.0;  // radial lens distortion (barrel)
 };
+
+// What each pixel shows, for labelled training images: "none" (a spurious blob), "floor",
+// "table" (shadows included), "robot" (its links and the equipment), or an object's colour.
+const std::vector<std::string>& pixel_labels();
 
 // The RGB value of a colour name (the scenario's and the segmenter's vocabulary).
 Eigen::Vector3d color_rgb(const std::string& name);
@@ -33,8 +38,10 @@ class Renderer {
   hal::Intrinsics intrinsics() const { return intrinsics_; }
   // The view from `camera` (the URDF camera link: looking along its x axis, z up) at `taken`.
   // `noise_scale` multiplies the pixel noise (a noise-burst fault).
+  // With `labels`, also each pixel's index into pixel_labels(), row-major.
   hal::Frame render(const Scene& scene, const Eigen::Isometry3d& camera, Tick taken,
-                    std::mt19937_64& rng, double noise_scale = 1.0) const;
+                    std::mt19937_64& rng, double noise_scale = 1.0,
+                    std::vector<std::uint8_t>* labels = nullptr) const;
   const RenderConfig& config() const { return config_; }
 
  private:

@@ -94,14 +94,14 @@ ObjectSpec read_object(const Reader& r, const YAML::Node& n) {
     const auto s = r.numbers(n, "size", 3);
     o.shape = Shape::Box;
     o.size = {s[0], s[1], s[2]};
-  } else if (shape == "sphere") {
-    o.shape = Shape::Sphere;
+  } else if (shape == "sphere" || shape == "apple") {
+    o.shape = shape == "apple" ? Shape::Apple : Shape::Sphere;
     o.size = {r.number(n, "radius"), 0, 0};
   } else if (shape == "cylinder") {
     o.shape = Shape::Cylinder;
     o.size = {r.number(n, "radius"), 0, r.number(n, "length")};
   } else {
-    r.fail(n["shape"], "shape", "expected box, sphere or cylinder, not '" + shape + "'");
+    r.fail(n["shape"], "shape", "expected box, sphere, cylinder or apple, not '" + shape + "'");
   }
   if (n["color"]) o.color = r.text(n, "color");
   if (n["mass"]) o.mass = r.number(n, "mass");

@@ -313,7 +313,7 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
     engine.tick();
     world.observe();
     if (!options.frames.empty()) {
-      if (const std::optional<hal::Frame> f = trisk.camera().frame(last_frame)) {
+      if (const hal::Frame* f = trisk.camera().frame(last_frame)) {
         last_frame = f->taken;
         char name[32];
         std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f->taken));

@@ -305,6 +305,7 @@ void Scene::add_object(const ObjectSpec& spec) {
       half_height = spec.size.z() / 2;
       break;
     case Shape::Sphere:
+    case Shape::Apple:
       o.geom = dCreateSphere(s.space, spec.size.x());
       dMassSetSphereTotal(&mass, spec.mass, spec.size.x());
       half_height = spec.size.x();

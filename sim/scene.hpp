@@ -25,7 +25,8 @@
 
 namespace osm::sim {
 
-enum class Shape { Box, Sphere, Cylinder };
+// An apple is a sphere to the physics and two-lobed to the camera.
+enum class Shape { Box, Sphere, Cylinder, Apple };
 
 struct ObjectSpec {
   std::string id;

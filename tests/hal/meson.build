@@ -1,4 +1,5 @@
 hal_tests = {
+  'camera_geometry' : 'camera_geometry_test.cpp',
   'collision_volumes' : 'collision_volumes_test.cpp',
   'kinematics' : 'kinematics_test.cpp',
 }

@@ -64,7 +64,7 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
                      "at: [0.4, 0]}\n"),
             "bad.yaml:4: field 'size': expected a list of 3 numbers");
   EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, shape: cone, at: [0.4, 0]}\n"),
-            "bad.yaml:4: field 'shape': expected box, sphere or cylinder, not 'cone'");
+            "bad.yaml:4: field 'shape': expected box, sphere, cylinder or apple, not 'cone'");
   EXPECT_EQ(error_of("duration: ten\n"),
             "bad.yaml:1: field 'duration': expected a number, not 'ten'");
   EXPECT_EQ(error_of("duration: 5\ncolour: red\n"),

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/engine.hpp"
+#include "hal/camera_geometry.hpp"
 #include "scripted.hpp"
 #include "sim/trisk.hpp"
 
@@ -42,12 +43,12 @@ struct View {
     for (int i = 0; i < 120; ++i) engine.tick();
   }
 
-  // The pixel where the pinhole model puts a world point (ground truth, for the test only).
+  // The pixel where the camera model (pinhole and radial distortion) puts a world point, seen
+  // from the true camera pose (ground truth, for the test only).
   cv::Point pixel(const Eigen::Vector3d& p) const {
-    const hal::Intrinsics k = trisk->camera().intrinsics();
-    const Eigen::Vector3d c = trisk->scene().link_pose("camera").inverse() * p;  // x forward
-    return {static_cast<int>(k.cx - k.fx * c.y() / c.x()),
-            static_cast<int>(k.cy - k.fy * c.z() / c.x())};
+    const Eigen::Vector2d px =
+        *hal::project(trisk->camera().intrinsics(), trisk->scene().link_pose("camera"), p);
+    return {static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y()))};
   }
   Eigen::Vector3i rgb(const hal::Frame& f, cv::Point p) const {
     const std::size_t i = static_cast<std::size_t>((p.y * f.width + p.x) * 3);
@@ -59,7 +60,7 @@ struct Camera : View, ::testing::Test {};
 
 TEST_F(Camera, ObjectsAppearInTheirColoursWhereThePinholeModelPutsThem) {
   make();
-  const auto f = trisk->camera().frame(-1);
+  const hal::Frame* f = trisk->camera().frame(-1);
   ASSERT_TRUE(f);
   EXPECT_EQ(f->width, 320);
   EXPECT_EQ(f->height, 240);
