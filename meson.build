@@ -20,6 +20,7 @@ gtest = dependency('gtest', main : true, include_type : 'system')
 
 subdir('engine')
 subdir('hal')
+subdir('behaviors')
 subdir('sim')
 subdir('tools')
 subdir('tests')

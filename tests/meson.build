@@ -1,5 +1,6 @@
 subdir('engine')
 subdir('hal')
+subdir('behaviors')
 subdir('sim')
 subdir('scenarios')
 subdir('tools')

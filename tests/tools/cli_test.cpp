@@ -42,8 +42,9 @@ std::string slurp(const std::string& path) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help",
-                          "bench planner --help", "bench sim --help", "run --help"}) {
+  for (const char* sub :
+       {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
+        "bench sim --help", "run --help", "train --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -152,6 +153,23 @@ TEST(Cli, RunWritesCameraFramesOnRequest) {
   };
   EXPECT_EQ(be32(16), 160);  // IHDR width and height
   EXPECT_EQ(be32(20), 120);
+}
+
+TEST(Cli, TrainColorsWritesLabelledExamplesFromRenderedScenes) {
+  const std::string out = ::testing::TempDir() + "osm_colors.train";
+  Result r = osm("train colors --render 1 --per-label 20 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("\nbackground floor robot table\n"), std::string::npos) << text;
+  for (const char* label : {"\nred ", "\ngreen ", "\nblue ", "\nyellow ", "\nwhite ", "\nblack ",
+                            "\ngray ", "\ntable ", "\nfloor ", "\nrobot "}) {
+    std::size_t n = 0;
+    for (auto at = text.find(label); at != std::string::npos; at = text.find(label, at + 1)) ++n;
+    EXPECT_EQ(n, 20u) << label;
+  }
+  EXPECT_EQ(osm("train colors --out " + out).status, 2) << "no images and no --render";
+  EXPECT_EQ(osm("train shapes --render 1 --out " + out).status, 2);
+  EXPECT_EQ(osm("train colors --out " + out + " missing.png missing-labels.png").status, 2);
 }
 
 TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {

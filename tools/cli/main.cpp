@@ -14,6 +14,7 @@ constexpr const char* kUsage =
     "  run      run a scenario file with the simulated robot and check its expectations\n"
     "  demo     run the engine demo and narrate what every behavior process does\n"
     "  bench    measure the engine (osm bench scheduler --json)\n"
+    "  train    make a training file (osm train colors for the segmenter)\n"
     "\n"
     "osm SUBCOMMAND --help shows a subcommand's options.\n";
 
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   if (command == "demo") return osm::cli::demo(rest);
   if (command == "run") return osm::cli::run(rest);
   if (command == "bench") return osm::cli::bench(rest);
+  if (command == "train") return osm::cli::train(rest);
   std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
                command.data(), kUsage);
   return 2;

@@ -1,0 +1,76 @@
+// thesis §4.5.2 "Visual Segmentation": the colour categories. Each category is a Gaussian in YUV
+// fitted to labelled pixel examples; the Gaussians then classify every cell of a lookup table
+// over YUV space (64³ cells), so that classifying a pixel is one table read. Categories named
+// as `background` (the table, the floor, the robot's own paint) are recognised so that they are
+// not taken for objects, and never make regions.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace osm::vision {
+
+// A training file that could not be read: the message names the file and line.
+class ColorModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ColorExample {
+  std::string label;
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+
+// The examples of a training file, and which labels are background.
+struct ColorTraining {
+  std::vector<ColorExample> examples;
+  std::set<std::string> background;
+};
+
+// Training file: `background NAME…` lines, then `LABEL R G B` lines; `#` starts a comment.
+ColorTraining read_training(const std::string& path);
+void write_training(const std::string& path, const ColorTraining& training,
+                    const std::string& comment);
+
+// YUV (BT.601, full range, U and V offset by 128) of an RGB pixel, in integers.
+inline void to_yuv(int r, int g, int b, int& y, int& u, int& v) {
+  y = (77 * r + 150 * g + 29 * b) >> 8;
+  u = ((-43 * r - 85 * g + 128 * b) >> 8) + 128;
+  v = ((128 * r - 107 * g - 21 * b) >> 8) + 128;
+}
+
+class ColorModel {
+ public:
+  static constexpr std::uint8_t kNone = 0;  // no category fits
+
+  // Fits one Gaussian per label (at least 10 examples each) and fills the table.
+  static ColorModel train(const ColorTraining& training);
+  static ColorModel load(const std::string& path) { return train(read_training(path)); }
+
+  // The category of a pixel: kNone, or an index into names() (1-based).
+  std::uint8_t classify(int r, int g, int b) const {
+    int y, u, v;
+    to_yuv(r, g, b, y, u, v);
+    return table_[cell(y, u, v)];
+  }
+  const std::string& name(std::uint8_t category) const { return names_.at(category); }
+  std::uint8_t category(const std::string& name) const;  // kNone if unknown
+  bool is_object(std::uint8_t category) const {
+    return category != kNone && !background_[category];
+  }
+  std::size_t size() const { return names_.size() - 1; }  // categories
+
+ private:
+  static std::size_t cell(int y, int u, int v) {
+    auto q = [](int c) { return static_cast<std::size_t>(std::clamp(c, 0, 255) >> 2); };
+    return (q(y) << 12) | (q(u) << 6) | q(v);
+  }
+  std::vector<std::string> names_{"none"};
+  std::vector<bool> background_{false};
+  std::vector<std::uint8_t> table_;
+};
+
+}  // namespace osm::vision

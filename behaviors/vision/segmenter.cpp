@@ -1,0 +1,127 @@
+// thesis §4.5.2 — run-length segmentation into connected colour regions; see segmenter.hpp.
+#include "behaviors/vision/segmenter.hpp"
+
+#include <algorithm>
+
+namespace osm::vision {
+
+Segmenter::Segmenter(const ColorModel& colors, int min_area)
+    : colors_(colors), min_area_(min_area) {}
+
+int Segmenter::find(int i) {
+  while (runs_[static_cast<std::size_t>(i)].parent != i) {
+    Run& r = runs_[static_cast<std::size_t>(i)];
+    r.parent = runs_[static_cast<std::size_t>(r.parent)].parent;  // path halving
+    i = r.parent;
+  }
+  return i;
+}
+
+const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
+  width_ = frame.width;
+  height_ = frame.height;
+  runs_.clear();
+  row_start_.assign(static_cast<std::size_t>(height_) + 1, 0);
+  // Classify and run-length encode, joining each run to the runs above it that it touches.
+  for (int y = 0; y < height_; ++y) {
+    row_start_[static_cast<std::size_t>(y)] = static_cast<int>(runs_.size());
+    const std::uint8_t* px = frame.rgb.data() + static_cast<std::size_t>(y) * width_ * 3;
+    int x = 0;
+    while (x < width_) {
+      const std::uint8_t c = colors_.classify(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]);
+      if (!colors_.is_object(c)) {
+        ++x;
+        continue;
+      }
+      Run run{y, x, x, c, static_cast<int>(runs_.size()), 0, 0, 0};
+      while (x < width_ && colors_.classify(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]) == c) {
+        run.r += px[x * 3];
+        run.g += px[x * 3 + 1];
+        run.b += px[x * 3 + 2];
+        run.x1 = x++;
+      }
+      runs_.push_back(run);
+    }
+    if (y == 0) continue;
+    const int above0 = row_start_[static_cast<std::size_t>(y - 1)];
+    const int here0 = row_start_[static_cast<std::size_t>(y)];
+    const int here1 = static_cast<int>(runs_.size());
+    int a = above0;
+    for (int h = here0; h < here1; ++h) {
+      const Run& cur = runs_[static_cast<std::size_t>(h)];
+      while (a < here0 && runs_[static_cast<std::size_t>(a)].x1 < cur.x0) ++a;
+      for (int k = a; k < here0 && runs_[static_cast<std::size_t>(k)].x0 <= cur.x1; ++k) {
+        if (runs_[static_cast<std::size_t>(k)].color != cur.color) continue;
+        const int ra = find(k), rb = find(h);
+        if (ra != rb) runs_[static_cast<std::size_t>(std::max(ra, rb))].parent = std::min(ra, rb);
+      }
+    }
+  }
+  row_start_[static_cast<std::size_t>(height_)] = static_cast<int>(runs_.size());
+
+  // Gather each root's statistics; roots in run order are regions in raster order.
+  all_.clear();
+  region_of_.assign(runs_.size(), -1);
+  run_region_.assign(runs_.size(), -1);
+  for (std::size_t i = 0; i < runs_.size(); ++i) {
+    const int root = find(static_cast<int>(i));
+    int& slot = region_of_[static_cast<std::size_t>(root)];
+    const Run& run = runs_[i];
+    if (slot < 0) {
+      slot = static_cast<int>(all_.size());
+      all_.push_back({run.color, 0, 0, 0, run.x0, run.y, run.x1, run.y, 0, 0, 0, slot});
+    }
+    run_region_[i] = slot;
+    Region& reg = all_[static_cast<std::size_t>(slot)];
+    const int n = run.x1 - run.x0 + 1;
+    reg.area += n;
+    reg.cx += (run.x0 + run.x1) * 0.5 * n;
+    reg.cy += static_cast<double>(run.y) * n;
+    reg.x0 = std::min(reg.x0, run.x0);
+    reg.x1 = std::max(reg.x1, run.x1);
+    reg.y1 = run.y;
+    reg.r += run.r;
+    reg.g += run.g;
+    reg.b += run.b;
+  }
+  regions_.clear();
+  for (Region& reg : all_) {
+    const double n = reg.area;
+    reg.cx /= n;
+    reg.cy /= n;
+    reg.r /= n;
+    reg.g /= n;
+    reg.b /= n;
+    if (reg.area >= min_area_) regions_.push_back(reg);
+  }
+  return regions_;
+}
+
+bool Segmenter::contains(const Region& region, int x, int y) const {
+  if (y < 0 || y >= height_ || x < 0 || x >= width_) return false;
+  for (int i = row_start_[static_cast<std::size_t>(y)];
+       i < row_start_[static_cast<std::size_t>(y) + 1]; ++i) {
+    const Run& run = runs_[static_cast<std::size_t>(i)];
+    if (x >= run.x0 && x <= run.x1) return run_region_[static_cast<std::size_t>(i)] == region.label;
+  }
+  return false;
+}
+
+std::vector<std::pair<int, int>> Segmenter::boundary(const Region& region) const {
+  std::vector<std::pair<int, int>> out;
+  for (int y = region.y0; y <= region.y1; ++y) {
+    for (int i = row_start_[static_cast<std::size_t>(y)];
+         i < row_start_[static_cast<std::size_t>(y) + 1]; ++i) {
+      if (run_region_[static_cast<std::size_t>(i)] != region.label) continue;
+      const Run& run = runs_[static_cast<std::size_t>(i)];
+      for (int x = run.x0; x <= run.x1; ++x) {
+        const bool edge = x == run.x0 || x == run.x1 || !contains(region, x, y - 1) ||
+                          !contains(region, x, y + 1);
+        if (edge) out.emplace_back(x, y);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace osm::vision

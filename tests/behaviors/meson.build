@@ -1,0 +1,9 @@
+behaviors_tests = {
+  'segmenter' : 'segmenter_test.cpp',
+}
+foreach name, src : behaviors_tests
+  exe = executable('behaviors_' + name + '_test', src,
+    dependencies : [behaviors_dep, sim_dep, gtest],
+    cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test(name, exe, suite : 'behaviors', protocol : 'gtest', timeout : 300)
+endforeach

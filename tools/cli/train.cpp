@@ -1,0 +1,226 @@
+// `osm train colors`: the colour training file of the segmenter (thesis §4.5.2), from labelled
+// images — an image and a label image whose pixel values index the standard label list — or
+// from scenes the simulator renders and labels itself (the simulated stand-in for clicking on
+// camera images, as Trisk's trainers did).
+#include <cstdio>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "behaviors/vision/color_model.hpp"
+#include "hal/arm.hpp"
+#include "sim/renderer.hpp"
+#include "sim/trisk.hpp"
+#include "tools/cli/commands.hpp"
+
+namespace osm::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: osm train colors --out FILE [--per-label N] (--render SCENES [--seed S] | IMAGE "
+    "LABELS...)\n"
+    "\n"
+    "Writes the segmenter's colour training file: LABEL R G B examples sampled evenly from\n"
+    "labelled pixels (pixels on a label's border are left out).\n"
+    "  IMAGE LABELS     pairs of PNGs: an RGB image and an 8-bit label image of the same size\n"
+    "                   whose values index: none floor table robot red green blue yellow white\n"
+    "                   black gray orange purple brown (0 = none = unlabelled)\n"
+    "  --render SCENES  instead, render and label that many random scenes of objects in every\n"
+    "                   trained colour, with the arm over the table\n"
+    "  --seed S         the random scenes' seed (1)\n"
+    "  --per-label N    examples kept per label (300)\n"
+    "floor, table and robot are written as background categories.\n";
+
+const std::vector<std::string> kObjectColors = {"red",   "green", "blue", "yellow",
+                                                "white", "black", "gray"};
+
+struct Labelled {
+  std::vector<std::uint8_t> rgb, labels;
+  int width = 0, height = 0;
+};
+
+// Renders `count` random scenes, each with one object of every colour.
+std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
+  const hal::RobotModel model = hal::RobotModel::load(OSM_MODEL_PATH);
+  const hal::Chain arm = model.chain("torso", "tool");
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(0.32, 0.70), y(-0.25, 0.25), yaw(-1.5, 1.5),
+      size(0.03, 0.06), height(0.12, 0.35);
+  std::vector<Labelled> out;
+  for (int i = 0; i < count; ++i) {
+    sim::Scene scene(model, {.seed = static_cast<std::uint32_t>(seed + i)});
+    const std::vector<double> seed_q = {0.0, 0.5, 1.5, 0.0, 1.0, 0.0};
+    // The arm reaches down at one side of the table, in view but clear of the objects.
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const Eigen::Vector3d hand(0.35 + 0.1 * (i % 3), side * 0.38, height(rng));
+    const hal::IkResult ik = arm.inverse(hal::from_above(hand), seed_q);
+    const std::vector<std::string> joints = arm.movable_names();
+    for (std::size_t j = 0; j < joints.size(); ++j) scene.actuator(joints[j]).target = ik.q[j];
+    scene.actuator("neck_pan").target = sim::kLookAtTable[0];
+    scene.actuator("neck_tilt").target = sim::kLookAtTable[1];
+    for (int step = 0; step < 1000; ++step) scene.step();  // the arm in place first
+    std::vector<Eigen::Vector2d> placed;
+    for (std::size_t c = 0; c < kObjectColors.size(); ++c) {
+      Eigen::Vector2d at;
+      do at = {x(rng), y(rng)};
+      while (std::any_of(placed.begin(), placed.end(),
+                         [&](const Eigen::Vector2d& p) { return (p - at).norm() < 0.11; }));
+      placed.push_back(at);
+      const double s = size(rng);
+      const auto shape = static_cast<sim::Shape>((i + static_cast<int>(c)) % 4);
+      scene.add_object({.id = kObjectColors[c] + std::to_string(c),
+                        .shape = shape,
+                        .size = shape == sim::Shape::Box ? Eigen::Vector3d(s, s, s)
+                                : shape == sim::Shape::Cylinder
+                                    ? Eigen::Vector3d(s / 2, 0, s * 1.5)
+                                    : Eigen::Vector3d(s / 2 + 0.01, 0, 0),
+                        .color = kObjectColors[c],
+                        .at = at,
+                        .yaw = yaw(rng)});
+    }
+    for (int step = 0; step < 300; ++step) scene.step();
+    const sim::Renderer renderer;
+    std::mt19937_64 noise(seed * 7919 + static_cast<std::uint64_t>(i));
+    Labelled l;
+    const hal::Frame f =
+        renderer.render(scene, scene.link_pose("camera"), 0, noise, 1.0, &l.labels);
+    l.rgb = f.rgb;
+    l.width = f.width;
+    l.height = f.height;
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+bool read_labelled(const std::string& image, const std::string& labels, Labelled& out) {
+  const cv::Mat bgr = cv::imread(image, cv::IMREAD_COLOR);
+  const cv::Mat lab = cv::imread(labels, cv::IMREAD_GRAYSCALE);
+  if (bgr.empty()) return std::fprintf(stderr, "osm train: cannot read %s\n", image.c_str()), false;
+  if (lab.empty())
+    return std::fprintf(stderr, "osm train: cannot read %s\n", labels.c_str()), false;
+  if (lab.size() != bgr.size()) {
+    std::fprintf(stderr, "osm train: %s and %s differ in size\n", image.c_str(), labels.c_str());
+    return false;
+  }
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  out.width = rgb.cols;
+  out.height = rgb.rows;
+  out.rgb.assign(rgb.datastart, rgb.dataend);
+  out.labels.assign(lab.datastart, lab.dataend);
+  return true;
+}
+
+// Every labelled pixel away from its label's border, by label; then `per_label` evenly spaced.
+vision::ColorTraining sample(const std::vector<Labelled>& images, std::size_t per_label) {
+  const std::vector<std::string>& names = sim::pixel_labels();
+  std::map<std::string, std::vector<vision::ColorExample>> by_label;
+  for (const Labelled& l : images) {
+    for (int y = 1; y + 1 < l.height; ++y) {
+      for (int x = 1; x + 1 < l.width; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y * l.width + x);
+        const std::uint8_t k = l.labels[i];
+        if (k == 0 || k >= names.size()) continue;
+        const std::size_t w = static_cast<std::size_t>(l.width);
+        if (l.labels[i - 1] != k || l.labels[i + 1] != k || l.labels[i - w] != k ||
+            l.labels[i + w] != k) {
+          continue;
+        }
+        by_label[names[k]].push_back({names[k], l.rgb[i * 3], l.rgb[i * 3 + 1], l.rgb[i * 3 + 2]});
+      }
+    }
+  }
+  vision::ColorTraining t;
+  t.background = {"floor", "table", "robot"};
+  for (const auto& [label, all] : by_label) {
+    const std::size_t n = std::min(per_label, all.size());
+    for (std::size_t j = 0; j < n; ++j) t.examples.push_back(all[j * all.size() / n]);
+  }
+  return t;
+}
+
+}  // namespace
+
+int train(std::span<const std::string_view> args) {
+  if (wants_help(args) || args.empty()) {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] != "colors") {
+    std::fprintf(stderr, "osm train: unknown model '%.*s' (only 'colors')\n\n%s",
+                 static_cast<int>(args[0].size()), args[0].data(), kUsage);
+    return 2;
+  }
+  std::string out;
+  int scenes = 0;
+  std::uint32_t seed = 1;
+  std::size_t per_label = 300;
+  std::vector<std::string> files;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    auto number = [&](const char* flag, long lo, long hi, long& value) {
+      if (i + 1 >= args.size()) return false;
+      const std::string text(args[++i]);
+      char* end = nullptr;
+      value = std::strtol(text.c_str(), &end, 10);
+      if (*end != '\0' || value < lo || value > hi) {
+        std::fprintf(stderr, "osm train: %s takes a whole number from %ld to %ld, not '%s'\n", flag,
+                     lo, hi, text.c_str());
+        return false;
+      }
+      return true;
+    };
+    long v = 0;
+    if (args[i] == "--out" && i + 1 < args.size()) {
+      out = args[++i];
+    } else if (args[i] == "--render") {
+      if (!number("--render", 1, 1000, v)) return 2;
+      scenes = static_cast<int>(v);
+    } else if (args[i] == "--seed") {
+      if (!number("--seed", 0, 1L << 31, v)) return 2;
+      seed = static_cast<std::uint32_t>(v);
+    } else if (args[i] == "--per-label") {
+      if (!number("--per-label", 10, 100000, v)) return 2;
+      per_label = static_cast<std::size_t>(v);
+    } else if (!args[i].starts_with("-")) {
+      files.emplace_back(args[i]);
+    } else {
+      std::fprintf(stderr, "osm train: unexpected argument '%.*s'\n\n%s",
+                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
+      return 2;
+    }
+  }
+  if (out.empty() || (scenes == 0) == files.empty() || files.size() % 2 != 0) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  std::vector<Labelled> images;
+  if (scenes > 0) {
+    images = render_scenes(scenes, seed);
+  } else {
+    for (std::size_t i = 0; i < files.size(); i += 2) {
+      Labelled l;
+      if (!read_labelled(files[i], files[i + 1], l)) return 2;
+      images.push_back(std::move(l));
+    }
+  }
+  const vision::ColorTraining t = sample(images, per_label);
+  try {
+    vision::ColorModel::train(t);  // refuses a label with too few examples
+    write_training(
+        out, t,
+        scenes > 0 ? "osm train colors --render " + std::to_string(scenes) + " --seed " +
+                         std::to_string(seed)
+                   : "osm train colors from " + std::to_string(images.size()) + " labelled images");
+  } catch (const vision::ColorModelError& e) {
+    std::fprintf(stderr, "osm train: %s\n", e.what());
+    return 2;
+  }
+  std::printf("%zu examples of %zu labels written to %s\n", t.examples.size(),
+              t.examples.size() / std::max<std::size_t>(1, per_label), out.c_str());
+  return 0;
+}
+
+}  // namespace osm::cli
