@@ -1,6 +1,11 @@
 behaviors_lib = static_library('osm_behaviors',
+  'body_schemas.cpp',
+  'object_schemas.cpp',
+  'trisk.cpp',
+  'visual_tracking.cpp',
   'vision/color_model.cpp',
   'vision/segmenter.cpp',
+  'vision/vision.cpp',
   include_directories : inc,
   dependencies : [hal_dep])
 

@@ -47,6 +47,7 @@ struct CollisionVolumes::Impl {
   std::vector<Volume> volumes;
   std::vector<std::pair<int, int>> pairs;  // volume indices
   std::vector<VolumeContact> contacts;
+  std::vector<PosedBox> boxes;  // the robot's volumes, posed
   fcl::CollisionRequestd collision_request{1, true};
   fcl::CollisionResultd collision_result;
   fcl::DistanceRequestd distance_request{true};
@@ -67,10 +68,13 @@ struct CollisionVolumes::Impl {
       }
       poses[i] = p;
     }
-    for (Volume& v : volumes) {
+    for (std::size_t i = 0; i < volumes.size(); ++i) {
+      Volume& v = volumes[i];
       if (v.link < 0) continue;
-      v.object.setTransform(poses[static_cast<std::size_t>(v.link)] * v.offset);
+      const Pose p = poses[static_cast<std::size_t>(v.link)] * v.offset;
+      v.object.setTransform(p);
       v.object.computeAABB();
+      boxes[i].pose = p;
     }
   }
 
@@ -157,7 +161,11 @@ CollisionVolumes::CollisionVolumes(const RobotModel& model, std::vector<Fixture>
     }
     j.leader = it->second;
   }
-  for (Impl::Volume& v : s.volumes) v.name = &s.links[static_cast<std::size_t>(v.link)].name;
+  for (Impl::Volume& v : s.volumes) {
+    v.name = &s.links[static_cast<std::size_t>(v.link)].name;
+    const auto& box = static_cast<const fcl::Boxd&>(*v.object.collisionGeometry());
+    s.boxes.push_back({v.name, box.side, Pose::Identity()});
+  }
   const int robot_volumes = static_cast<int>(s.volumes.size());
   for (const Fixture& f : s.fixtures) {
     s.volumes.push_back(
@@ -228,6 +236,8 @@ std::span<const VolumeContact> CollisionVolumes::check(double margin) {
 }
 
 std::size_t CollisionVolumes::pair_count() const { return impl_->pairs.size(); }
+
+std::span<const PosedBox> CollisionVolumes::boxes() const { return impl_->boxes; }
 
 Pose CollisionVolumes::link_pose(const std::string& link) const {
   const auto it = impl_->link_index.find(link);

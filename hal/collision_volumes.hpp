@@ -29,6 +29,13 @@ struct VolumeContact {
   double distance = 0;
 };
 
+// One of the robot's collision boxes, posed by the current angles.
+struct PosedBox {
+  const std::string* link;
+  Eigen::Vector3d size;
+  Pose pose;
+};
+
 class CollisionVolumes {
  public:
   CollisionVolumes(const RobotModel& model, std::vector<Fixture> fixtures = trisk_workcell());
@@ -45,6 +52,8 @@ class CollisionVolumes {
   std::span<const VolumeContact> check(double margin = 0.0);
 
   std::size_t pair_count() const;
+  // The robot's boxes at the current angles (for projecting the body into the image).
+  std::span<const PosedBox> boxes() const;
   // A link's pose from the current angles (for tests and the body schemas' projections).
   Pose link_pose(const std::string& link) const;
 

@@ -248,6 +248,7 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
     if (options.narrate) options.narrate(line);
   };
 
+  std::shared_ptr<void> behaviors;  // outlives the engine: its processes use it to the end
   Engine engine;
   engine.trace().write_to(options.trace);
   if (options.narrate) {
@@ -284,6 +285,7 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
            }())
       .num("seed", seed);
   for (const ObjectSpec& o : scenario.objects) trisk.scene().add_object(o);
+  if (options.install) behaviors = options.install(engine, planning, trisk);
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
           fmt(scenario.duration_s, 1) + " s)");
 

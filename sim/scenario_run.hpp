@@ -6,13 +6,16 @@
 #pragma once
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "engine/planning.hpp"
 #include "hal/kinematics.hpp"
 #include "sim/scenario.hpp"
+#include "sim/trisk.hpp"
 
 namespace osm::sim {
 
@@ -22,11 +25,16 @@ struct ExpectationResult {
   std::string observed;  // what was seen instead, or what met it
 };
 
+// Puts the robot's behaviors on the engine (the runner knows none itself); what it returns is
+// kept alive until the engine and its processes are gone.
+using InstallBehaviors = std::function<std::shared_ptr<void>(Engine&, Planning&, SimulatedTrisk&)>;
+
 struct RunOptions {
   std::optional<std::uint32_t> seed;                // overrides the scenario's
   std::FILE* trace = nullptr;                       // JSON Lines trace
   std::function<void(const std::string&)> narrate;  // a readable line per happening
   std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
+  InstallBehaviors install;  // none: the body and the world alone
 };
 
 struct RunReport {

@@ -4,10 +4,25 @@
 #include <cmath>
 
 namespace osm::sim {
+namespace {
+
+// Drives the arm to its rest pose and lets it settle; returns the steps taken.
+int park(Scene& scene, const hal::Chain& arm) {
+  const std::vector<std::string> joints = arm.movable_names();
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    scene.actuator(joints[j]).target = hal::kArmHome[j];
+  const int steps = static_cast<int>(std::lround(2.5 / scene.config().step_s));
+  for (int i = 0; i < steps; ++i) scene.step();
+  return steps;
+}
+
+}  // namespace
 
 SimulatedTrisk::SimulatedTrisk(const hal::RobotModel& model, TriskConfig config)
     : config_(config),
+      model_(model),
       scene_(model, config.scene),
+      parking_steps_(park(scene_, model.chain("torso", "tool"))),
       arm_joints_(scene_, model.chain("torso", "tool").movable_names()),
       hand_joints_(scene_, {"finger_1", "finger_2", "finger_3", "spread_1"}),
       neck_joints_(scene_, {"neck_pan", "neck_tilt"}),

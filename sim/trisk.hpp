@@ -9,21 +9,19 @@
 #include "hal/body.hpp"
 #include "hal/hand.hpp"
 #include "hal/kinematics.hpp"
+#include "hal/robot.hpp"
 #include "sim/devices.hpp"
 #include "sim/scene.hpp"
 
 namespace osm::sim {
 
+// A robot starts with its arm at rest (hal::kArmHome), moved there before the scene's time 0.
 struct TriskConfig {
   SceneConfig scene;
   SimTime tick = milliseconds(10);
   RenderConfig camera;
   int camera_period_ticks = 10;  // 10 frames a second at 10 ms ticks
 };
-
-// Named neck poses (thesis §4.4.3): pan, tilt.
-inline constexpr std::array<double, 2> kLookAtTable = {0.0, 0.95};
-inline constexpr std::array<double, 2> kLookAtPerson = {0.0, -0.1};
 
 class SimulatedTrisk : public hal::Body {
  public:
@@ -42,6 +40,8 @@ class SimulatedTrisk : public hal::Body {
   SimCamera& camera() { return camera_; }
   SimSpeech& speech() { return speech_; }
   SimTime tick() const { return config_.tick; }
+  // What the behaviors get: the host processes and devices, nothing of the scene.
+  hal::Robot robot() { return {arm_, hand_, neck_, camera_, touch_, speech_, model_}; }
 
   // Camera faults, in sim seconds: a dropout (no frames) or a burst of heavy pixel noise.
   void fault_camera(double from_s, double until_s, bool dropout);
@@ -53,7 +53,9 @@ class SimulatedTrisk : public hal::Body {
 
  private:
   TriskConfig config_;
+  const hal::RobotModel& model_;
   Scene scene_;
+  int parking_steps_;  // the arm was driven to its rest pose before anything else
   SimJoints arm_joints_, hand_joints_, neck_joints_;
   SimTouch touch_;
   SimSpeech speech_;

@@ -1,5 +1,5 @@
-# A regression of the body and the runner: a block pushed across the table ends up near the
-# other one, the robot's hand touches nothing, and nothing is lifted.
+# A regression of the body, the runner and vision: a block pushed across the table ends up near
+# the other one, the robot's hand touches nothing, nothing is lifted, and the robot sees both.
 name: push-block
 seed: 3
 duration: 3
@@ -17,4 +17,6 @@ expect:
   - {never: {lifted: green_block}}
   - {never: {touched: [green_block]}}
   - {relation: [red_ball, left_of, green_block]}
-  - {schemas: [0, 0]}
+  - {schemas: [2, 2]}
+  - {belief: green_block, field: color, value: green}
+  - {belief: red_ball, field: color, value: red}

@@ -1,4 +1,5 @@
 behaviors_tests = {
+  'perception' : 'perception_test.cpp',
   'segmenter' : 'segmenter_test.cpp',
 }
 foreach name, src : behaviors_tests

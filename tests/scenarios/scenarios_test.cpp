@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 
 namespace osm::sim {
@@ -18,6 +19,17 @@ const std::string kRoot = OSM_SOURCE_DIR;
 const hal::RobotModel& model() {
   static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
   return m;
+}
+
+// The runner with the Trisk behaviors, as `osm run` uses it.
+RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
+  RunOptions o;
+  o.seed = seed;
+  o.install = [](Engine& engine, Planning&, SimulatedTrisk& body) {
+    return std::shared_ptr<void>(
+        behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors/vision/colors.train"));
+  };
+  return o;
 }
 
 std::vector<std::string> scenario_files() {
@@ -33,7 +45,7 @@ TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
   const auto files = scenario_files();
   ASSERT_FALSE(files.empty());
   for (const std::string& f : files) {
-    const RunReport r = run_scenario(load_scenario(f), model());
+    const RunReport r = run_scenario(load_scenario(f), model(), with_behaviors());
     for (const auto& x : r.results) {
       EXPECT_TRUE(x.met) << f << ":" << x.expectation->line << " " << x.expectation->text << " — "
                          << x.observed;
@@ -41,10 +53,21 @@ TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
   }
 }
 
+// issue 5: the ten-object perception scenario holds for five seeds (camera noise, physics).
+TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
+  const Scenario s = load_scenario(kRoot + "/scenarios/perception/ten_objects.yaml");
+  for (std::uint32_t seed = 11; seed <= 15; ++seed) {
+    const RunReport r = run_scenario(s, model(), with_behaviors(seed));
+    for (const auto& x : r.results) {
+      EXPECT_TRUE(x.met) << "seed " << seed << ": " << x.expectation->text << " — " << x.observed;
+    }
+  }
+}
+
 TEST(Scenarios, SameScenarioTwiceGivesTheSameTraceHash) {
   const Scenario s = load_scenario(kRoot + "/scenarios/checks/push-block.yaml");
-  const RunReport a = run_scenario(s, model());
-  const RunReport b = run_scenario(s, model());
+  const RunReport a = run_scenario(s, model(), with_behaviors());
+  const RunReport b = run_scenario(s, model(), with_behaviors());
   EXPECT_EQ(a.trace_hash, b.trace_hash);
   EXPECT_GT(a.trace_events, 0u);
 }

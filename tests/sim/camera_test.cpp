@@ -38,7 +38,7 @@ struct View {
                                .mass = 0.1,
                                .at = {0.60, 0.22}});
     engine.tick();
-    trisk->neck().move_joints({sim::kLookAtTable[0], sim::kLookAtTable[1]}, milliseconds(800));
+    trisk->neck().move_joints({hal::kLookAtTable[0], hal::kLookAtTable[1]}, milliseconds(800));
     trisk->arm().move_to(Scripted::down_at(0.30, -0.30, 0.30), milliseconds(800));  // out of view
     for (int i = 0; i < 120; ++i) engine.tick();
   }

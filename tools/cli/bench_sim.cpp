@@ -65,7 +65,7 @@ double physics_ms_per_sim_s(const hal::RobotModel& model) {
 double render_ms(const hal::RobotModel& model, int width, int height) {
   sim::Scene scene(model);
   add_objects(scene);
-  scene.actuator("neck_tilt").target = sim::kLookAtTable[1];
+  scene.actuator("neck_tilt").target = hal::kLookAtTable[1];
   for (int i = 0; i < 1000; ++i) scene.step();
   const sim::Renderer renderer({.width = width, .height = height});
   std::mt19937_64 rng(1);
@@ -100,7 +100,7 @@ PickAndPlace pick_and_place(const hal::RobotModel& model) {
   hal::Hand& hand = trisk.hand();
   const std::pair<const char*, std::function<const hal::CommandState&()>> steps[] = {
       {"look at the table",
-       [&]() -> auto& {return trisk.neck().move_joints({sim::kLookAtTable[0], sim::kLookAtTable[1]},
+       [&]() -> auto& {return trisk.neck().move_joints({hal::kLookAtTable[0], hal::kLookAtTable[1]},
                                                        milliseconds(800));
 }
 }  // namespace

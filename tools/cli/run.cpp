@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/cli/commands.hpp"
 
@@ -90,6 +91,9 @@ int run(std::span<const std::string_view> args) {
     sim::RunOptions options;
     options.seed = seed;
     options.frames = frames;
+    options.install = [](Engine& engine, Planning&, sim::SimulatedTrisk& body) {
+      return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), OSM_COLORS_PATH));
+    };
     options.trace = trace.get();
     options.narrate = [&](const std::string& line) {
       const bool result = line.starts_with("met ") || line.starts_with("FAILED");

@@ -59,8 +59,8 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
     const hal::IkResult ik = arm.inverse(hal::from_above(hand), seed_q);
     const std::vector<std::string> joints = arm.movable_names();
     for (std::size_t j = 0; j < joints.size(); ++j) scene.actuator(joints[j]).target = ik.q[j];
-    scene.actuator("neck_pan").target = sim::kLookAtTable[0];
-    scene.actuator("neck_tilt").target = sim::kLookAtTable[1];
+    scene.actuator("neck_pan").target = hal::kLookAtTable[0];
+    scene.actuator("neck_tilt").target = hal::kLookAtTable[1];
     for (int step = 0; step < 1000; ++step) scene.step();  // the arm in place first
     std::vector<Eigen::Vector2d> placed;
     for (std::size_t c = 0; c < kObjectColors.size(); ++c) {

@@ -1,0 +1,116 @@
+// thesis §4.8 "Coordination Processes" and §4.7.2 "Categorization Processes", "Coordinate
+// Transformation": the processes of each object schema. Its coordination process starts the
+// colour categoriser and the coordinate transform as soon as the schema exists (a visual
+// tracker created it), writes the reconciled location, and deletes the schema once its object
+// has had an unknown visual position for `forget_after` (it left the table in view).
+// The colour categoriser writes a semi-stable colour: a new category replaces the old only when
+// it holds a clear majority of the recent observations. The coordinate transform turns the
+// tracker's pixel position into a place on the table, from the camera's pose in its body schema.
+#include <algorithm>
+#include <deque>
+
+#include "behaviors/pose_value.hpp"
+#include "behaviors/trisk.hpp"
+#include "behaviors/vision/table_point.hpp"
+#include "engine/awaitables.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+const Vector* vector_of(const HistoryEntry* e) {
+  return e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
+}
+const std::string* text_of(const HistoryEntry* e) {
+  return e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+}
+
+Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
+  const SchemaId me = self.binding(0);
+  self.spawn("ColorCategorizer", {me});
+  self.spawn("CoordinateTransform", {me});
+  const SimTime tick = self.engine().tick_period();
+  Tick located = -1;
+  for (;;) {
+    const Schema* s = self.belief().schema(me);
+    const HistoryEntry* seen = s->history.latest("visual_location");
+    if (seen && seen->tick > located) {
+      located = seen->tick;
+      self.write(me, "location", seen->attribute()->value);
+    }
+    const HistoryEntry* position = s->history.latest("visual_position");
+    const std::string* unknown = text_of(position);
+    if (unknown && (self.now() - position->tick) * tick >= t->config.forget_after) {
+      self.engine().delete_schema(me);  // the object has left; this process ends with it
+    }
+    co_await next_tick();
+  }
+}
+
+Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
+  const SchemaId me = self.binding(0);
+  const std::size_t window = static_cast<std::size_t>(t->config.category_window);
+  std::deque<std::string> recent;
+  std::string current;
+  Tick read = -1;
+  for (;;) {
+    const HistoryEntry* e = self.belief().schema(me)->history.latest("visual_color");
+    if (const std::string* c = text_of(e); c && e->tick > read) {
+      read = e->tick;
+      recent.push_back(*c);
+      if (recent.size() > window) recent.pop_front();
+      const auto share = [&](const std::string& x) {
+        return static_cast<double>(std::count(recent.begin(), recent.end(), x));
+      };
+      const bool first = current.empty() && share(*c) >= 3;
+      const bool changed = !current.empty() && *c != current && recent.size() == window &&
+                           share(*c) >= t->config.category_switch * static_cast<double>(window);
+      if (first || changed) {
+        current = *c;
+        self.write(me, "color", current);
+      }
+    }
+    co_await next_tick();
+  }
+}
+
+Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
+  const SchemaId me = self.binding(0);
+  Tick read = -1;
+  for (;;) {
+    const Schema* s = self.belief().schema(me);
+    const Schema* camera = self.belief().schema(t->camera_schema);
+    const HistoryEntry* e = s->history.latest("visual_position");
+    const Vector* px = vector_of(e);
+    const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
+    const Vector* extent = vector_of(s->history.latest("visual_extent"));
+    if (px && pose && extent && e->tick > read) {
+      read = e->tick;
+      const hal::Pose cam = pose_of(*pose);
+      if (const auto p = vision::table_point(t->robot.camera.intrinsics(), cam, (*px)[0], (*px)[1],
+                                             (*extent)[0])) {
+        self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
+      }
+    }
+    co_await next_tick();
+  }
+}
+
+}  // namespace
+
+void define_object_schemas(Trisk& t) {
+  Trisk* p = &t;
+  t.engine.define({.name = "ObjectCoordination",
+                   .kind = ProcessKind::Coordination,
+                   .slots = {{"obj", SchemaType::Object}},
+                   .function = [p](ProcessRef self) { return ObjectCoordination(self, p); }});
+  t.engine.define({.name = "ColorCategorizer",
+                   .kind = ProcessKind::Sensory,
+                   .slots = {{"obj", SchemaType::Object}},
+                   .function = [p](ProcessRef self) { return ColorCategorizer(self, p); }});
+  t.engine.define({.name = "CoordinateTransform",
+                   .kind = ProcessKind::Translation,
+                   .slots = {{"obj", SchemaType::Object}},
+                   .function = [p](ProcessRef self) { return CoordinateTransform(self, p); }});
+}
+
+}  // namespace osm::behaviors

@@ -1,0 +1,21 @@
+// The perception's settings in one place (thesis §4.7.2: the preset size threshold, the
+// persistence period of provisional trackers, "several seconds" before a position is unknown,
+// the occlusion zone's margin, the categorisers' hysteresis).
+#pragma once
+#include "engine/time.hpp"
+
+namespace osm::behaviors {
+
+struct PerceptionConfig {
+  int min_region_area = 40;             // pixels: smaller regions are not reported
+  SimTime persist = milliseconds(600);  // a provisional tracker's region must last this long
+  SimTime lost_after = seconds(3);      // unseen (in view, not occluded): position unknown
+  SimTime forget_after = seconds(2);    // unknown this much longer: the object has left
+  double claim_within = 1.5;            // the largest claim distance a tracker accepts
+  double claim_metres = 0.04;           // position difference worth 1 in the claim distance
+  double occlusion_margin_px = 8;       // around the projected arm and hand
+  int category_window = 10;             // observations the categorisers look back over
+  double category_switch = 0.8;         // the share a new category needs to replace the old
+};
+
+}  // namespace osm::behaviors

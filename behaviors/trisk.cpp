@@ -1,0 +1,35 @@
+// thesis chapter 4 — the Trisk instance; see trisk.hpp.
+#include "behaviors/trisk.hpp"
+
+namespace osm::behaviors {
+
+Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, PerceptionConfig cfg)
+    : engine(e),
+      robot(r),
+      config(cfg),
+      colors(std::move(c)),
+      vision(r, colors, config),
+      volumes(r.model),
+      arm_joints(volumes.joint_indices(r.arm.chain().movable_names())),
+      hand_joints(volumes.joint_indices(
+          std::vector<std::string>{"finger_1", "finger_2", "finger_3", "spread_1"})) {}
+
+void Trisk::start() {
+  define_body_schemas(*this);
+  define_vision(*this);
+  define_object_schemas(*this);
+  arm_schema = engine.create_schema(SchemaType::Body, "arm", "BodyCoordination");
+  engine.instantiate("ArmProjection", {arm_schema});
+  camera_schema = engine.create_schema(SchemaType::Body, "camera", "CameraCoordination");
+  engine.instantiate("Segmentation");
+  engine.instantiate("LookAtTable", {}, 0.2);
+}
+
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& colors,
+                                   PerceptionConfig config) {
+  auto t = std::make_shared<Trisk>(engine, robot, vision::ColorModel::load(colors), config);
+  t->start();
+  return t;
+}
+
+}  // namespace osm::behaviors

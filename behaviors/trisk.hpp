@@ -1,0 +1,44 @@
+// thesis chapter 4: the Trisk instance of the Object Schema Model — the behavior classes that
+// turn the robot's senses into schemas and its schemas into action, over the HAL only. One
+// Trisk object holds what those processes share (the robot, the colour model, the segmentation
+// module, the robot's collision volumes) and outlives the engine's processes.
+#pragma once
+#include <memory>
+
+#include "behaviors/perception_config.hpp"
+#include "behaviors/vision/color_model.hpp"
+#include "behaviors/vision/vision.hpp"
+#include "engine/engine.hpp"
+#include "hal/collision_volumes.hpp"
+#include "hal/robot.hpp"
+
+namespace osm::behaviors {
+
+class Trisk {
+ public:
+  Trisk(Engine& engine, hal::Robot robot, vision::ColorModel colors, PerceptionConfig config = {});
+
+  // Defines the behavior classes and starts the always-on processes: the body schemas of the
+  // arm and the camera, segmentation, and looking at the table.
+  void start();
+
+  Engine& engine;
+  hal::Robot robot;
+  const PerceptionConfig config;
+  const vision::ColorModel colors;
+  vision::Vision vision;
+  hal::CollisionVolumes volumes;
+  std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
+  SchemaId arm_schema = kNoSchema, camera_schema = kNoSchema;
+};
+
+// A started Trisk instance with the colour model read from `colors` (a training file).
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& colors,
+                                   PerceptionConfig config = {});
+
+// The behavior classes, by the part of chapter 4 they implement.
+void define_body_schemas(Trisk& trisk);    // §4.7.1, §4.7.3
+void define_vision(Trisk& trisk);          // §4.7.2
+void define_object_schemas(Trisk& trisk);  // §4.8
+
+}  // namespace osm::behaviors

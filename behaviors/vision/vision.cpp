@@ -1,0 +1,153 @@
+// thesis §4.5.2, §4.7.2 — segmentation, locations and claiming; see vision.hpp.
+#include "behaviors/vision/vision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "behaviors/vision/table_point.hpp"
+
+namespace osm::vision {
+
+bool OcclusionZone::contains(const Eigen::Vector2d& p) const {
+  for (const auto& poly : polygons) {
+    const std::size_t n = poly.size();
+    if (n < 3) continue;
+    // Inside a convex polygon: on the same side of every edge; near it: within the margin.
+    bool inside = true;
+    double sign = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
+      const Eigen::Vector2d e = b - a, d = p - a;
+      const double cross = e.x() * d.y() - e.y() * d.x();
+      if (cross != 0) {
+        if (sign == 0) sign = cross;
+        if ((cross > 0) != (sign > 0)) inside = false;
+      }
+      const double t = std::clamp(d.dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
+      if ((a + t * e - p).norm() <= margin) return true;
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
+    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+  });
+  if (points.size() < 3) return points;
+  auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {  // lower chain
+    while (k >= 2 && turn(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && turn(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+OcclusionZone zone_from(const std::vector<double>& written, double margin) {
+  OcclusionZone zone;
+  zone.margin = margin;
+  std::size_t at = 1;
+  const std::size_t polygons = written.empty() ? 0 : static_cast<std::size_t>(written[0]);
+  for (std::size_t p = 0; p < polygons && at < written.size(); ++p) {
+    const std::size_t n = static_cast<std::size_t>(written[at++]);
+    std::vector<Eigen::Vector2d> poly;
+    for (std::size_t i = 0; i < n && at + 1 < written.size() + 1; ++i, at += 2) {
+      poly.emplace_back(written[at], written[at + 1]);
+    }
+    zone.polygons.push_back(std::move(poly));
+  }
+  return zone;
+}
+
+Vision::Vision(hal::Robot robot, const ColorModel& colors,
+               const behaviors::PerceptionConfig& config)
+    : robot_(robot), config_(config), segmenter_(colors, config.min_region_area) {}
+
+bool Vision::update(const OcclusionZone& zone) {
+  const hal::Frame* frame = robot_.camera.frame(frame_tick_);
+  if (frame == nullptr) return false;
+  frame_tick_ = frame->taken;
+  camera_ = robot_.neck.tool_pose();
+  zone_ = zone;
+  const hal::Intrinsics k = robot_.camera.intrinsics();
+  sightings_.clear();
+  for (const Region& r : segmenter_.segment(*frame)) {
+    Sighting s{r};
+    if (const auto p = table_point(k, camera_, r.cx, r.cy, r.x1 - r.x0 + 1)) {
+      s.table = *p;
+      s.located = true;
+    }
+    s.occluded = zone_.contains({r.cx, r.cy});
+    sightings_.push_back(s);
+  }
+  match();
+  return true;
+}
+
+double Vision::claim_distance(const Track& t, const Sighting& s) const {
+  if (!s.located) return 1e9;
+  const double position = (s.table - t.last.table).norm() / config_.claim_metres;
+  const double size = std::abs(std::log(s.region.area / std::max(1.0, double(t.last.region.area))));
+  const double color = s.region.color == t.last.region.color ? 0.0 : 1.0;
+  return position + 0.5 * size + color;
+}
+
+void Vision::match() {
+  candidates_.clear();
+  for (auto& [id, t] : tracks_) {
+    t.claimed = false;
+    for (std::size_t i = 0; i < sightings_.size(); ++i) {
+      const double d = claim_distance(t, sightings_[i]);
+      if (d <= config_.claim_within) candidates_.emplace_back(d, id, static_cast<int>(i));
+    }
+  }
+  std::sort(candidates_.begin(), candidates_.end());
+  taken_.assign(sightings_.size(), false);
+  for (const auto& [d, id, i] : candidates_) {
+    if (sightings_[static_cast<std::size_t>(i)].occluded) continue;  // untrustworthy data
+    Track& t = tracks_.at(id);
+    if (t.claimed || taken_[static_cast<std::size_t>(i)]) continue;
+    t.claimed = true;
+    taken_[static_cast<std::size_t>(i)] = true;
+    t.last = sightings_[static_cast<std::size_t>(i)];
+    t.seen = frame_tick_;
+  }
+  unclaimed_.clear();
+  for (std::size_t i = 0; i < sightings_.size(); ++i) {
+    if (!taken_[i] && !sightings_[i].occluded && sightings_[i].located) {
+      unclaimed_.push_back(static_cast<int>(i));
+    }
+  }
+}
+
+bool Vision::in_view(const Eigen::Vector3d& table_point) const {
+  const hal::Intrinsics k = robot_.camera.intrinsics();
+  const auto px = hal::project(k, robot_.neck.tool_pose(), table_point);
+  return px && px->x() >= 0 && px->y() >= 0 && px->x() < k.width && px->y() < k.height;
+}
+
+void Vision::add_track(ProcessId tracker, int sighting) {
+  Track t;
+  t.last = sightings_.at(static_cast<std::size_t>(sighting));
+  t.seen = t.born = frame_tick_;
+  t.claimed = true;
+  tracks_[tracker] = t;
+  unclaimed_.erase(std::remove(unclaimed_.begin(), unclaimed_.end(), sighting), unclaimed_.end());
+}
+
+const Track* Vision::track(ProcessId tracker) const {
+  const auto it = tracks_.find(tracker);
+  return it == tracks_.end() ? nullptr : &it->second;
+}
+
+}  // namespace osm::vision

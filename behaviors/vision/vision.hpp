@@ -1,0 +1,85 @@
+// thesis §4.5.2, §4.7.2: the segmentation module as the behavior processes share it. Each new
+// frame is segmented; every region gets its table location (from the camera's pose at the frame)
+// and whether it lies in the occlusion zone; then the tracks — what each visual tracker follows
+// — claim regions by a distance over colour, size and position, closest pairs first. Regions
+// left unclaimed outside the occlusion zone are offered for new trackers.
+#pragma once
+#include <Eigen/Geometry>
+#include <map>
+#include <vector>
+
+#include "behaviors/perception_config.hpp"
+#include "behaviors/vision/segmenter.hpp"
+#include "engine/ids.hpp"
+#include "hal/robot.hpp"
+
+namespace osm::vision {
+
+struct Sighting {
+  Region region;
+  Eigen::Vector3d table = Eigen::Vector3d::Zero();  // where it is on the table
+  bool located = false;                             // the ray met the table
+  bool occluded = false;                            // in the occlusion zone
+};
+
+struct Track {
+  Sighting last;         // the last region claimed
+  Tick seen = -1;        // the frame tick it was claimed at
+  Tick born = -1;        // the frame tick it was first seen
+  bool claimed = false;  // in the newest frame
+};
+
+// The occlusion zone: convex polygons in the image (the projected arm and hand) and a margin.
+struct OcclusionZone {
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  double margin = 0;
+  bool contains(const Eigen::Vector2d& p) const;
+};
+
+// The convex hull of points, counter-clockwise in image coordinates (monotone chain).
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);
+// The zone as the arm's projection writes it: [polygons, n1, u, v, …, n2, …].
+OcclusionZone zone_from(const std::vector<double>& written, double margin);
+
+class Vision {
+ public:
+  Vision(hal::Robot robot, const ColorModel& colors, const behaviors::PerceptionConfig& config);
+
+  // Segments the frame newer than the last one, if there is one, and matches it against the
+  // tracks. Returns whether there was a new frame.
+  bool update(const OcclusionZone& zone);
+  Tick frame_tick() const { return frame_tick_; }
+  const Eigen::Isometry3d& frame_camera() const { return camera_; }
+  const std::vector<Sighting>& sightings() const { return sightings_; }
+  // Sightings of the newest frame no track claimed, outside the occlusion zone.
+  const std::vector<int>& unclaimed() const { return unclaimed_; }
+  const OcclusionZone& zone() const { return zone_; }
+  bool in_view(const Eigen::Vector3d& table_point) const;
+
+  void add_track(ProcessId tracker, int sighting);
+  void remove_track(ProcessId tracker) { tracks_.erase(tracker); }
+  const Track* track(ProcessId tracker) const;
+
+  const Segmenter& segmenter() const { return segmenter_; }
+  const ColorModel& colors() const { return segmenter_.colors(); }
+  hal::Robot& robot() { return robot_; }
+  const behaviors::PerceptionConfig& config() const { return config_; }
+
+ private:
+  double claim_distance(const Track& t, const Sighting& s) const;
+  void match();
+
+  hal::Robot robot_;
+  const behaviors::PerceptionConfig& config_;
+  Segmenter segmenter_;
+  Tick frame_tick_ = -1;
+  Eigen::Isometry3d camera_ = Eigen::Isometry3d::Identity();
+  OcclusionZone zone_;
+  std::vector<Sighting> sightings_;
+  std::vector<int> unclaimed_;
+  std::map<ProcessId, Track> tracks_;  // ordered: ties go to the older tracker
+  std::vector<std::tuple<double, ProcessId, int>> candidates_;
+  std::vector<bool> taken_;
+};
+
+}  // namespace osm::vision

@@ -1,0 +1,96 @@
+// thesis §4.7.2 "Initial Segmentation", "Visual Trackers": the always-on segmentation process
+// and the visual trackers. Segmentation reports the regions of each new frame in its history and
+// gives every unclaimed region outside the occlusion zone a new tracker. A tracker is
+// provisional until its region has lasted `persist`; then it requests an object schema and binds
+// to it, and from then on writes its region's position, size, extent and colour, each stamped with
+// its tick. In the occlusion zone it takes no new data; unseen in view for `lost_after`, it writes
+// that its object's visual position is unknown.
+#include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+vision::OcclusionZone current_zone(const Trisk& t) {
+  const Schema* arm = t.engine.belief().schema(t.arm_schema);
+  const HistoryEntry* e = arm ? arm->history.latest("image_zone") : nullptr;
+  const Vector* v = e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
+  return v ? vision::zone_from(*v, t.config.occlusion_margin_px) : vision::OcclusionZone{};
+}
+
+Behavior Segmentation(ProcessRef self, Trisk* t) {
+  for (;;) {
+    if (t->vision.update(current_zone(*t))) {
+      Vector regions;  // cx, cy, area, colour per region
+      for (const vision::Sighting& s : t->vision.sightings()) {
+        regions.insert(regions.end(),
+                       {s.region.cx, s.region.cy, double(s.region.area), double(s.region.color)});
+      }
+      self.write_own("regions", std::move(regions));
+      const std::vector<int> fresh = t->vision.unclaimed();
+      for (int i : fresh) {
+        t->vision.add_track(self.engine().instantiate("VisualTracker", {kNoSchema}), i);
+      }
+    }
+    co_await next_tick();
+  }
+}
+
+// Takes the tracker's track out of the segmentation module however the tracker ends.
+struct TrackLease {
+  vision::Vision& vision;
+  ProcessId id;
+  ~TrackLease() { vision.remove_track(id); }
+};
+
+Behavior VisualTracker(ProcessRef self, Trisk* t) {
+  const TrackLease lease{t->vision, self.id()};
+  const PerceptionConfig& cfg = t->config;
+  const SimTime tick = self.engine().tick_period();
+  // Provisional: the region must persist.
+  for (;;) {
+    co_await next_tick();
+    const vision::Track* track = t->vision.track(self.id());
+    if (track == nullptr) co_return Outcome::failure("lost its track");
+    if ((t->vision.frame_tick() - track->seen) * tick > cfg.persist / 2) {
+      co_return Outcome::failure("transient region");
+    }
+    if ((track->seen - track->born) * tick >= cfg.persist) break;
+  }
+  const SchemaId obj = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
+  self.engine().rebind(self.id(), 0, obj);
+  Tick written = -1;
+  bool unknown = false;
+  for (;;) {
+    const vision::Track* track = t->vision.track(self.id());
+    const vision::Region& r = track->last.region;
+    if (track->seen > written) {
+      written = track->seen;
+      unknown = false;
+      self.write(obj, "visual_position", Vector{r.cx, r.cy});
+      self.write(obj, "visual_size", double(r.area));
+      self.write(obj, "visual_extent", Vector{double(r.x1 - r.x0 + 1), double(r.y1 - r.y0 + 1)});
+      self.write(obj, "visual_color", t->colors.name(r.color));
+    } else if (!unknown && (self.now() - track->seen) * tick >= cfg.lost_after &&
+               t->vision.in_view(track->last.table) && !t->vision.zone().contains({r.cx, r.cy})) {
+      unknown = true;
+      self.write(obj, "visual_position", std::string("unknown"));
+    }
+    co_await next_tick();
+  }
+}
+
+}  // namespace
+
+void define_vision(Trisk& t) {
+  Trisk* p = &t;
+  t.engine.define({.name = "Segmentation",
+                   .kind = ProcessKind::Sensory,
+                   .function = [p](ProcessRef self) { return Segmentation(self, p); }});
+  t.engine.define({.name = "VisualTracker",
+                   .kind = ProcessKind::Sensory,
+                   .slots = {{"obj", SchemaType::Object}},
+                   .function = [p](ProcessRef self) { return VisualTracker(self, p); }});
+}
+
+}  // namespace osm::behaviors

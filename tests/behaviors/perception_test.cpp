@@ -1,0 +1,159 @@
+// behaviors: objects become schemas from pixels (thesis §3.3.1 "New Schema Creation", §4.7.2) —
+// a schema for an object that appears, its visual position unknown once it is gone and then
+// the schema forgotten; none for a region that lasts one frame; the occlusion zone keeps an
+// object's schema and old data while the arm is over it; table locations within 1 cm of truth
+// across the workspace; colours right.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "behaviors/trisk.hpp"
+#include "sim/trisk.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+const std::string kSource = OSM_SOURCE_DIR;
+
+struct Perception : ::testing::Test {
+  hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
+  sim::SimulatedTrisk body{model};
+  std::shared_ptr<Trisk> trisk;  // outlives the engine: its processes use it to the end
+  Engine engine;
+
+  void SetUp() override {
+    engine.attach(&body);
+    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision/colors.train");
+  }
+  void run(double seconds) {
+    const int ticks = static_cast<int>(std::lround(seconds * 100));
+    for (int i = 0; i < ticks; ++i) engine.tick();
+  }
+  std::vector<const Schema*> objects() const {
+    std::vector<const Schema*> out;
+    for (const auto& [id, s] : engine.belief().schemas()) {
+      if (s.type == SchemaType::Object) out.push_back(&s);
+    }
+    return out;
+  }
+  static std::optional<Eigen::Vector3d> location(const Schema& s) {
+    const HistoryEntry* e = s.history.latest("location");
+    const Vector* v = e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
+    if (!v) return std::nullopt;
+    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+  }
+  // The object schema whose location is nearest the object's true position, within 5 cm.
+  const Schema* tracking(const std::string& object) const {
+    const Eigen::Vector3d truth = body.scene().object(object)->pose.translation();
+    const Schema* best = nullptr;
+    double nearest = 0.05;
+    for (const Schema* s : objects()) {
+      const auto at = location(*s);
+      if (at && (at->head<2>() - truth.head<2>()).norm() < nearest) {
+        nearest = (at->head<2>() - truth.head<2>()).norm();
+        best = s;
+      }
+    }
+    return best;
+  }
+  static std::string text(const Schema& s, const char* field) {
+    const HistoryEntry* e = s.history.latest(field);
+    const std::string* v = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+    return v ? *v : "";
+  }
+};
+
+TEST_F(Perception, AnObjectThatAppearsGetsASchemaAndIsForgottenWhenItGoes) {
+  run(1.5);
+  EXPECT_TRUE(objects().empty()) << "an empty table has no objects";
+  body.scene().add_object({.id = "cup",
+                           .shape = sim::Shape::Cylinder,
+                           .size = {0.03, 0, 0.06},
+                           .color = "blue",
+                           .at = {0.5, 0.1}});
+  run(2.0);
+  ASSERT_EQ(objects().size(), 1u);
+  const Schema* cup = tracking("cup");
+  ASSERT_NE(cup, nullptr);
+  EXPECT_EQ(text(*cup, "color"), "blue");
+  const SchemaId id = cup->id;
+  body.scene().remove_object("cup");
+  run(3.5);  // lost_after = 3 s
+  ASSERT_NE(engine.belief().schema(id), nullptr);
+  EXPECT_EQ(text(*engine.belief().schema(id), "visual_position"), "unknown");
+  run(2.5);  // forget_after = 2 s
+  EXPECT_EQ(engine.belief().schema(id), nullptr) << "the object left; its schema is deleted";
+  EXPECT_TRUE(objects().empty());
+}
+
+TEST_F(Perception, ARegionThatLastsOneFrameGetsNoSchema) {
+  run(1.5);
+  body.scene().add_object({.id = "flash", .color = "yellow", .at = {0.45, -0.1}});
+  run(0.1);  // one frame at 10 frames a second
+  body.scene().remove_object("flash");
+  run(3.0);
+  EXPECT_TRUE(objects().empty());
+  // The segmentation process did see it.
+  bool seen = false;
+  for (const auto& [pid, h] : engine.belief().unbound_histories()) {
+    for (const HistoryEntry* e : h.since("regions", 0)) {
+      seen = seen || !std::get<Vector>(e->attribute()->value).empty();
+    }
+  }
+  EXPECT_TRUE(seen);
+}
+
+TEST_F(Perception, TheArmOverAnObjectKeepsItsSchemaAndItsOldData) {
+  body.scene().add_object({.id = "block", .color = "green", .at = {0.45, 0.0}});
+  run(2.0);
+  const Schema* block = tracking("block");
+  ASSERT_NE(block, nullptr);
+  const SchemaId id = block->id;
+  // The hand comes down over the block, hides it for 6 s (longer than lost_after), and leaves.
+  body.arm().move_to(hal::from_above({0.45, 0.0, 0.12}), milliseconds(1500));
+  run(1.5);
+  const Tick arrived = engine.now();
+  run(6.0);
+  const Schema* still = engine.belief().schema(id);
+  ASSERT_NE(still, nullptr) << "the schema survives the occlusion";
+  EXPECT_NE(text(*still, "visual_position"), "unknown");
+  EXPECT_LT(still->history.latest("visual_position")->tick, arrived)
+      << "no new data was taken in the occlusion zone";
+  EXPECT_EQ(objects().size(), 1u) << "no tracker for the arm's own regions";
+  body.arm().move_joints({hal::kArmHome.begin(), hal::kArmHome.end()}, milliseconds(1500));
+  run(3.0);
+  ASSERT_NE(engine.belief().schema(id), nullptr);
+  EXPECT_GT(engine.belief().schema(id)->history.latest("visual_position")->tick, arrived + 600)
+      << "tracking resumes when the arm has gone";
+  EXPECT_EQ(objects().size(), 1u);
+}
+
+TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {
+  int n = 0;
+  for (double x = 0.30; x <= 0.701; x += 0.1) {
+    for (double y = -0.30; y <= 0.301; y += 0.15) {
+      body.scene().add_object(
+          {.id = "o" + std::to_string(n++),
+           .shape = n % 2 ? sim::Shape::Box : sim::Shape::Sphere,
+           .size = n % 2 ? Eigen::Vector3d(0.04, 0.04, 0.04) : Eigen::Vector3d(0.02, 0, 0),
+           .color = n % 3 ? "red" : "blue",
+           .at = {x, y}});
+    }
+  }
+  run(3.0);
+  EXPECT_EQ(objects().size(), static_cast<std::size_t>(n));
+  double worst = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::string id = "o" + std::to_string(i);
+    const Schema* s = tracking(id);
+    ASSERT_NE(s, nullptr) << id;
+    const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
+    const double err = (location(*s)->head<2>() - truth.head<2>()).norm();
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 0.01) << id << " at (" << truth.x() << ", " << truth.y() << ")";
+  }
+  RecordProperty("worst_location_error_mm", std::to_string(worst * 1000));
+}
+
+}  // namespace
+}  // namespace osm::behaviors
