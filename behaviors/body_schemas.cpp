@@ -21,7 +21,7 @@ bool moved(const Vector& a, std::span<const double> b, double tolerance) {
   return false;
 }
 
-// The arm's and hand's joint angles, written when they change.
+// The arm's and hand's joint angles, written when one changes by more than 0.3°.
 Behavior BodyCoordination(ProcessRef self, Trisk* t) {
   Vector last;
   for (;;) {
@@ -29,7 +29,7 @@ Behavior BodyCoordination(ProcessRef self, Trisk* t) {
     Vector now(q.begin(), q.end());
     for (int f = 0; f < 3; ++f) now.push_back(t->robot.hand.finger(f));
     now.push_back(t->robot.hand.spread_angle());
-    if (moved(last, now, 1e-3)) {
+    if (moved(last, now, 5e-3)) {
       self.write(self.binding(0), "joints", now);
       last = std::move(now);
     }

@@ -65,7 +65,18 @@ const CommandState& Arm::move_joints(std::vector<double> target, SimTime duratio
   from_ = target_;
   to_ = std::move(target);
   step_ = 0;
-  steps_ = std::max<long>(1, static_cast<long>(duration / config_.tick));
+  // A cosine profile peaks at π/2 · Δq / T: stretch T so that no joint passes 90 % of its
+  // velocity limit (a motor at its limit lags its trajectory, which reads as a collision).
+  double period = static_cast<double>(duration) / 1e6;
+  std::size_t k = 0;
+  for (const ChainJoint& j : chain_.joints()) {
+    if (!j.movable) continue;
+    if (j.max_velocity > 0) {
+      period = std::max(period, M_PI / 2 * std::abs(to_[k] - from_[k]) / (0.9 * j.max_velocity));
+    }
+    ++k;
+  }
+  steps_ = std::max<long>(1, std::lround(period * 1e6 / static_cast<double>(config_.tick)));
   overtime_ = 0;
   state_ = {state_.id + 1, CommandStatus::Running, {}};
   return state_;

@@ -43,6 +43,7 @@ class Arm {
   std::vector<Pose> frames() const { return chain_.frames(q_); }
   const Chain& chain() const { return chain_; }
 
+  // Moves take `duration`, or longer where a joint would pass 90 % of its velocity limit.
   const CommandState& move_to(const Pose& target, SimTime duration);
   const CommandState& move_joints(std::vector<double> target, SimTime duration);
   // Hold the current position; a running command fails with `reason`.

@@ -16,7 +16,7 @@ inline constexpr std::array<double, 2> kLookAtTable = {0.0, 0.95};
 inline constexpr std::array<double, 2> kLookAtPerson = {0.0, -0.1};
 // The arm at rest: turned to the robot's right and folded up, out of the camera's view of the
 // table.
-inline constexpr std::array<double, 6> kArmHome = {-1.57, -0.6, 2.2, 0.0, 0.0, 0.0};
+inline constexpr std::array<double, 6> kArmHome = {-1.57, -0.6, 1.6, 0.0, 0.0, 0.0};
 
 struct Robot {
   Arm& arm;

@@ -110,8 +110,10 @@ TEST_F(Perception, TheArmOverAnObjectKeepsItsSchemaAndItsOldData) {
   ASSERT_NE(block, nullptr);
   const SchemaId id = block->id;
   // The hand comes down over the block, hides it for 6 s (longer than lost_after), and leaves.
-  body.arm().move_to(hal::from_above({0.45, 0.0, 0.12}), milliseconds(1500));
-  run(1.5);
+  const hal::CommandState& over =
+      body.arm().move_to(hal::from_above({0.45, 0.0, 0.12}), seconds(1));
+  while (over.running()) engine.tick();
+  ASSERT_TRUE(over.done()) << over.reason;
   const Tick arrived = engine.now();
   run(6.0);
   const Schema* still = engine.belief().schema(id);

@@ -97,7 +97,7 @@ TEST(Cli, RunChecksAScenarioAndExitsByItsResult) {
   Result ok =
       osm(std::string("run --quiet ") + OSM_SOURCE_DIR + "/scenarios/checks/push-block.yaml");
   EXPECT_EQ(ok.status, 0) << ok.out;
-  EXPECT_NE(ok.out.find("7 of 7 expectations met"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("9 of 9 expectations met"), std::string::npos) << ok.out;
 
   const std::string failing =
       write_temp("osm_failing.yaml",
