@@ -42,7 +42,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     if (unknown && (self.now() - position->tick) * tick >= t->config.forget_after) {
       self.engine().delete_schema(me);  // the object has left; this process ends with it
     }
-    co_await next_tick();
+    co_await next_frame(t, t->vision.frame_tick());
   }
 }
 
@@ -69,7 +69,7 @@ Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
         self.write(me, "color", current);
       }
     }
-    co_await next_tick();
+    co_await next_frame(t, t->vision.frame_tick());
   }
 }
 
@@ -91,7 +91,7 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
         self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
       }
     }
-    co_await next_tick();
+    co_await next_frame(t, t->vision.frame_tick());
   }
 }
 

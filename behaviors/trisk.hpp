@@ -8,6 +8,7 @@
 #include "behaviors/perception_config.hpp"
 #include "behaviors/vision/color_model.hpp"
 #include "behaviors/vision/vision.hpp"
+#include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
 #include "hal/collision_volumes.hpp"
 #include "hal/robot.hpp"
@@ -31,6 +32,12 @@ class Trisk {
   std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
   SchemaId arm_schema = kNoSchema, camera_schema = kNoSchema;
 };
+
+// co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
+// (the per-object vision processes have nothing new to read before then).
+inline auto next_frame(const Trisk* t, Tick seen) {
+  return until([t, seen] { return t->vision.frame_tick() > seen; });
+}
 
 // A started Trisk instance with the colour model read from `colors` (a training file).
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& colors,

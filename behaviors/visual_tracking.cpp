@@ -49,7 +49,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
   const SimTime tick = self.engine().tick_period();
   // Provisional: the region must persist.
   for (;;) {
-    co_await next_tick();
+    co_await next_frame(t, t->vision.frame_tick());
     const vision::Track* track = t->vision.track(self.id());
     if (track == nullptr) co_return Outcome::failure("lost its track");
     if ((t->vision.frame_tick() - track->seen) * tick > cfg.persist / 2) {
@@ -76,7 +76,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
       unknown = true;
       self.write(obj, "visual_position", std::string("unknown"));
     }
-    co_await next_tick();
+    co_await next_frame(t, t->vision.frame_tick());
   }
 }
 

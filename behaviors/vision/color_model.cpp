@@ -93,6 +93,7 @@ ColorModel ColorModel::train(const ColorTraining& training) {
                          a(1, 2), std::log(cov.determinant())});
     m.names_.push_back(label);
     m.background_.push_back(training.background.contains(label));
+    m.object_[m.names_.size() - 1] = !m.background_.back();
   }
   // Each cell takes the most likely category, if its centre is within the Gaussian's reach
   // (a Mahalanobis distance of 4.5: beyond it, the colour is nothing the robot has been taught).
@@ -112,6 +113,17 @@ ColorModel ColorModel::train(const ColorTraining& training) {
           }
         }
         m.table_[cell(qy * 4, qu * 4, qv * 4)] = chosen;
+      }
+    }
+  }
+  m.by_rgb_.assign(std::size_t{1} << 18, kNone);
+  for (int r = 0; r < 64; ++r) {
+    for (int g = 0; g < 64; ++g) {
+      for (int b = 0; b < 64; ++b) {
+        int y, u, v;
+        to_yuv(r * 4 + 2, g * 4 + 2, b * 4 + 2, y, u, v);
+        m.by_rgb_[(static_cast<std::size_t>(r) << 12) | (static_cast<std::size_t>(g) << 6) |
+                  static_cast<std::size_t>(b)] = m.table_[cell(y, u, v)];
       }
     }
   }

@@ -1,10 +1,13 @@
 // thesis §4.5.2 "Visual Segmentation": the colour categories. Each category is a Gaussian in YUV
 // fitted to labelled pixel examples; the Gaussians then classify every cell of a lookup table
-// over YUV space (64³ cells), so that classifying a pixel is one table read. Categories named
+// over YUV space (64³ cells). The camera delivers RGB, so that table is resampled once onto 64³
+// RGB cells: classifying a pixel is one table read. Categories named
 // as `background` (the table, the floor, the robot's own paint) are recognised so that they are
 // not taken for objects, and never make regions.
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <set>
 #include <stdexcept>
@@ -52,15 +55,14 @@ class ColorModel {
 
   // The category of a pixel: kNone, or an index into names() (1-based).
   std::uint8_t classify(int r, int g, int b) const {
-    int y, u, v;
-    to_yuv(r, g, b, y, u, v);
-    return table_[cell(y, u, v)];
+    return by_rgb_[(static_cast<std::size_t>(r >> 2) << 12) |
+                   (static_cast<std::size_t>(g >> 2) << 6) | static_cast<std::size_t>(b >> 2)];
   }
+  // The category of a YUV colour (the table the Gaussians filled).
+  std::uint8_t classify_yuv(int y, int u, int v) const { return table_[cell(y, u, v)]; }
   const std::string& name(std::uint8_t category) const { return names_.at(category); }
   std::uint8_t category(const std::string& name) const;  // kNone if unknown
-  bool is_object(std::uint8_t category) const {
-    return category != kNone && !background_[category];
-  }
+  bool is_object(std::uint8_t category) const { return object_[category]; }
   std::size_t size() const { return names_.size() - 1; }  // categories
 
  private:
@@ -70,7 +72,9 @@ class ColorModel {
   }
   std::vector<std::string> names_{"none"};
   std::vector<bool> background_{false};
-  std::vector<std::uint8_t> table_;
+  std::array<bool, 256> object_{};    // per category: neither none nor background
+  std::vector<std::uint8_t> table_;   // over YUV
+  std::vector<std::uint8_t> by_rgb_;  // the same, resampled at RGB cell centres
 };
 
 }  // namespace osm::vision

@@ -21,24 +21,27 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
   width_ = frame.width;
   height_ = frame.height;
   runs_.clear();
+  row_.resize(static_cast<std::size_t>(width_));
   row_start_.assign(static_cast<std::size_t>(height_) + 1, 0);
   // Classify and run-length encode, joining each run to the runs above it that it touches.
   for (int y = 0; y < height_; ++y) {
     row_start_[static_cast<std::size_t>(y)] = static_cast<int>(runs_.size());
     const std::uint8_t* px = frame.rgb.data() + static_cast<std::size_t>(y) * width_ * 3;
-    int x = 0;
-    while (x < width_) {
-      const std::uint8_t c = colors_.classify(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]);
+    for (int x = 0; x < width_; ++x) {
+      row_[static_cast<std::size_t>(x)] = colors_.classify(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]);
+    }
+    for (int x = 0; x < width_;) {
+      const std::uint8_t c = row_[static_cast<std::size_t>(x)];
       if (!colors_.is_object(c)) {
         ++x;
         continue;
       }
       Run run{y, x, x, c, static_cast<int>(runs_.size()), 0, 0, 0};
-      while (x < width_ && colors_.classify(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]) == c) {
+      for (; x < width_ && row_[static_cast<std::size_t>(x)] == c; ++x) {
         run.r += px[x * 3];
         run.g += px[x * 3 + 1];
         run.b += px[x * 3 + 2];
-        run.x1 = x++;
+        run.x1 = x;
       }
       runs_.push_back(run);
     }

@@ -48,6 +48,7 @@ class Segmenter {
   const ColorModel& colors_;
   int min_area_;
   int width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> row_;  // the categories of the row being encoded
   std::vector<Run> runs_;
   std::vector<int> row_start_;   // first run of each row; row_start_[height] = runs_.size()
   std::vector<int> region_of_;   // per root run: index into regions_, or -1

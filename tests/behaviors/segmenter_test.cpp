@@ -63,6 +63,18 @@ TEST(ColorModel, ClassifiesTheTrainedColoursAndKnowsTheBackground) {
   EXPECT_EQ(m.classify(255, 0, 255), ColorModel::kNone) << "magenta was never taught";
 }
 
+// The RGB table is the YUV table resampled: they agree on (nearly) every trained example.
+TEST(ColorModel, TheRgbTableAgreesWithTheYuvTable) {
+  const ColorTraining t = read_training(kSource + "/behaviors/vision/colors.train");
+  std::size_t agree = 0;
+  for (const ColorExample& e : t.examples) {
+    int y, u, v;
+    to_yuv(e.r, e.g, e.b, y, u, v);
+    agree += colors().classify(e.r, e.g, e.b) == colors().classify_yuv(y, u, v);
+  }
+  EXPECT_GT(static_cast<double>(agree), 0.98 * static_cast<double>(t.examples.size()));
+}
+
 TEST(Segmenter, FindsEveryObjectInItsColourWhereTheCameraSeesIt) {
   const hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
   const std::vector<std::string> names = {"red",   "green", "blue", "yellow",

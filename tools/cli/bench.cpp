@@ -15,6 +15,8 @@ constexpr const char* kUsage =
     "              1e6 stored outcomes\n"
     "  sim         physics per simulated second, camera frames, and the real-time factor of a\n"
     "              scripted pick-and-place through the HAL\n"
+    "  perception  segmenting a ten-object frame at 320x240 and 640x480; the vision behaviors'\n"
+    "              cost per simulated second\n"
     "\n"
     "osm bench BENCHMARK --help tells what each figure means.\n";
 
@@ -46,6 +48,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "scheduler") return bench_scheduler(rest);
   if (args[0] == "planner") return bench_planner(rest);
   if (args[0] == "sim") return bench_sim(rest);
+  if (args[0] == "perception") return bench_perception(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);
   return 2;
