@@ -5,6 +5,7 @@ behaviors_lib = static_library('osm_behaviors',
   'visual_tracking.cpp',
   'vision/color_model.cpp',
   'vision/segmenter.cpp',
+  'vision/shape_context.cpp',
   'vision/vision.cpp',
   include_directories : inc,
   dependencies : [hal_dep])

@@ -1,14 +1,14 @@
 // thesis §4.8 "Coordination Processes" and §4.7.2 "Categorization Processes", "Coordinate
 // Transformation": the processes of each object schema. Its coordination process starts the
-// colour categoriser and the coordinate transform as soon as the schema exists (a visual
+// colour and shape categorisers and the coordinate transform as soon as the schema exists (a visual
 // tracker created it), writes the reconciled location, and deletes the schema once its object
 // has had an unknown visual position for `forget_after` (it left the table in view).
-// The colour categoriser writes a semi-stable colour: a new category replaces the old only when
-// it holds a clear majority of the recent observations. The coordinate transform turns the
-// tracker's pixel position into a place on the table, from the camera's pose in its body schema.
-#include <algorithm>
-#include <deque>
+// The colour and shape categorisers write semi-stable categories (category_vote.hpp); the shape
+// categoriser passes the object's region to the shape recognizer (§4.5.4). The coordinate transform
+// turns the tracker's pixel position into a place on the table, from the camera's pose in its body
+// schema.
 
+#include "behaviors/category_vote.hpp"
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/vision/table_point.hpp"
@@ -27,6 +27,7 @@ const std::string* text_of(const HistoryEntry* e) {
 Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   self.spawn("ColorCategorizer", {me});
+  self.spawn("ShapeCategorizer", {me});
   self.spawn("CoordinateTransform", {me});
   const SimTime tick = self.engine().tick_period();
   Tick located = -1;
@@ -48,26 +49,43 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
 
 Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
-  const std::size_t window = static_cast<std::size_t>(t->config.category_window);
-  std::deque<std::string> recent;
-  std::string current;
+  CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
   Tick read = -1;
   for (;;) {
     const HistoryEntry* e = self.belief().schema(me)->history.latest("visual_color");
     if (const std::string* c = text_of(e); c && e->tick > read) {
       read = e->tick;
-      recent.push_back(*c);
-      if (recent.size() > window) recent.pop_front();
-      const auto share = [&](const std::string& x) {
-        return static_cast<double>(std::count(recent.begin(), recent.end(), x));
-      };
-      const bool first = current.empty() && share(*c) >= 3;
-      const bool changed = !current.empty() && *c != current && recent.size() == window &&
-                           share(*c) >= t->config.category_switch * static_cast<double>(window);
-      if (first || changed) {
-        current = *c;
-        self.write(me, "color", current);
-      }
+      if (const auto settled = vote.observe(*c)) self.write(me, "color", *settled);
+    }
+    co_await next_frame(t, t->vision.frame_tick());
+  }
+}
+
+// The visual tracker bound to the schema, if it has one.
+ProcessId tracker_of(const Engine& engine, SchemaId schema) {
+  const Schema* s = engine.belief().schema(schema);
+  if (s == nullptr) return kNoProcess;
+  for (ProcessId pid : s->processes) {
+    const Process* p = engine.process(pid);
+    if (p && p->cls->name == "VisualTracker") return pid;
+  }
+  return kNoProcess;
+}
+
+// Passes the object's region to the shape recognizer whenever its tracker claimed one outside
+// the occlusion zone in the newest frame — every frame until a shape is settled, then every
+// `kSettledEvery` frames — and writes the settled shape.
+Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
+  constexpr int kSettledEvery = 10;
+  const SchemaId me = self.binding(0);
+  CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
+  for (int frames = 0;; ++frames) {
+    const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
+    const bool fresh = track && track->seen == t->vision.frame_tick() && !track->last.occluded;
+    if (fresh && (vote.current().empty() || frames % kSettledEvery == 0)) {
+      const vision::ShapeGuess guess =
+          t->shapes.recognize(t->vision.segmenter().boundary(track->last.region));
+      if (const auto settled = vote.observe(guess.label)) self.write(me, "shape", *settled);
     }
     co_await next_frame(t, t->vision.frame_tick());
   }
@@ -107,6 +125,10 @@ void define_object_schemas(Trisk& t) {
                    .kind = ProcessKind::Sensory,
                    .slots = {{"obj", SchemaType::Object}},
                    .function = [p](ProcessRef self) { return ColorCategorizer(self, p); }});
+  t.engine.define({.name = "ShapeCategorizer",
+                   .kind = ProcessKind::Sensory,
+                   .slots = {{"obj", SchemaType::Object}},
+                   .function = [p](ProcessRef self) { return ShapeCategorizer(self, p); }});
   t.engine.define({.name = "CoordinateTransform",
                    .kind = ProcessKind::Translation,
                    .slots = {{"obj", SchemaType::Object}},

@@ -3,11 +3,13 @@
 
 namespace osm::behaviors {
 
-Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, PerceptionConfig cfg)
+Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s,
+             PerceptionConfig cfg)
     : engine(e),
       robot(r),
       config(cfg),
       colors(std::move(c)),
+      shapes(std::move(s)),
       vision(r, colors, config),
       volumes(r.model),
       arm_joints(volumes.joint_indices(r.arm.chain().movable_names())),
@@ -25,9 +27,11 @@ void Trisk::start() {
   engine.instantiate("LookAtTable", {}, 0.2);
 }
 
-std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& colors,
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
                                    PerceptionConfig config) {
-  auto t = std::make_shared<Trisk>(engine, robot, vision::ColorModel::load(colors), config);
+  auto t =
+      std::make_shared<Trisk>(engine, robot, vision::ColorModel::load(training + "/colors.train"),
+                              vision::ShapeModel::load(training + "/shapes.train"), config);
   t->start();
   return t;
 }

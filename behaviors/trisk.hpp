@@ -7,6 +7,7 @@
 
 #include "behaviors/perception_config.hpp"
 #include "behaviors/vision/color_model.hpp"
+#include "behaviors/vision/shape_context.hpp"
 #include "behaviors/vision/vision.hpp"
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
@@ -17,7 +18,8 @@ namespace osm::behaviors {
 
 class Trisk {
  public:
-  Trisk(Engine& engine, hal::Robot robot, vision::ColorModel colors, PerceptionConfig config = {});
+  Trisk(Engine& engine, hal::Robot robot, vision::ColorModel colors, vision::ShapeModel shapes,
+        PerceptionConfig config = {});
 
   // Defines the behavior classes and starts the always-on processes: the body schemas of the
   // arm and the camera, segmentation, and looking at the table.
@@ -27,6 +29,7 @@ class Trisk {
   hal::Robot robot;
   const PerceptionConfig config;
   const vision::ColorModel colors;
+  const vision::ShapeModel shapes;
   vision::Vision vision;
   hal::CollisionVolumes volumes;
   std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
@@ -39,8 +42,9 @@ inline auto next_frame(const Trisk* t, Tick seen) {
   return until([t, seen] { return t->vision.frame_tick() > seen; });
 }
 
-// A started Trisk instance with the colour model read from `colors` (a training file).
-std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& colors,
+// A started Trisk instance, its colour and shape models read from the training files in
+// `training` (colors.train, shapes.train: behaviors/vision/ in the source tree).
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
                                    PerceptionConfig config = {});
 
 // The behavior classes, by the part of chapter 4 they implement.

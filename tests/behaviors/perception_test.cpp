@@ -23,7 +23,7 @@ struct Perception : ::testing::Test {
 
   void SetUp() override {
     engine.attach(&body);
-    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision/colors.train");
+    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision");
   }
   void run(double seconds) {
     const int ticks = static_cast<int>(std::lround(seconds * 100));

@@ -27,7 +27,7 @@ RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
   o.seed = seed;
   o.install = [](Engine& engine, Planning&, SimulatedTrisk& body) {
     return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors/vision/colors.train"));
+        behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors/vision"));
   };
   return o;
 }

@@ -168,7 +168,15 @@ TEST(Cli, TrainColorsWritesLabelledExamplesFromRenderedScenes) {
     EXPECT_EQ(n, 20u) << label;
   }
   EXPECT_EQ(osm("train colors --out " + out).status, 2) << "no images and no --render";
-  EXPECT_EQ(osm("train shapes --render 1 --out " + out).status, 2);
+  EXPECT_EQ(osm("train sounds --render 1 --out " + out).status, 2);
+  EXPECT_EQ(osm("train shapes --out " + out + " a.png b.png").status, 2) << "shapes: --render only";
+  const std::string shapes = ::testing::TempDir() + "osm_shapes.train";
+  Result s = osm("train shapes --render 1 --out " + shapes);
+  ASSERT_EQ(s.status, 0) << s.out;
+  const std::string examples = slurp(shapes);
+  for (const char* label : {"\nblock ", "\nball ", "\ncylinder ", "\napple "}) {
+    EXPECT_NE(examples.find(label), std::string::npos) << label << " in " << examples;
+  }
   EXPECT_EQ(osm("train colors --out " + out + " missing.png missing-labels.png").status, 2);
 }
 

@@ -72,7 +72,7 @@ Run run_scene(const hal::RobotModel& model, bool with_vision, double sim_s) {
   std::shared_ptr<behaviors::Trisk> trisk;  // outlives the engine
   Engine engine;
   engine.attach(&body);
-  if (with_vision) trisk = behaviors::start_trisk(engine, body.robot(), OSM_COLORS_PATH);
+  if (with_vision) trisk = behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR);
   const auto ticks = static_cast<int>(sim_s * 100);
   const auto start = Clock::now();
   for (int i = 0; i < ticks; ++i) engine.tick();
@@ -87,7 +87,7 @@ int bench_perception(std::span<const std::string_view> args) {
   bool json = false;
   if (const int rc = parse_bench_args(args, "perception", kUsage, json); rc >= 0) return rc;
   const hal::RobotModel model = hal::RobotModel::load(OSM_MODEL_PATH);
-  const vision::ColorModel colors = vision::ColorModel::load(OSM_COLORS_PATH);
+  const vision::ColorModel colors = vision::ColorModel::load(OSM_TRAINING_DIR "/colors.train");
   const double small = segment_ms(model, colors, 320, 240);
   const double large = segment_ms(model, colors, 640, 480);
   constexpr double kSimS = 10;

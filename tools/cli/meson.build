@@ -2,5 +2,5 @@ osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'ben
   'bench_planner.cpp', 'bench_sim.cpp', 'bench_perception.cpp', 'train.cpp',
   dependencies : [sim_dep, behaviors_dep],
   cpp_args : ['-DOSM_MODEL_PATH="' + meson.project_source_root() / 'sim/models/trisk.urdf' + '"',
-    '-DOSM_COLORS_PATH="' + meson.project_source_root() / 'behaviors/vision/colors.train' + '"'],
+    '-DOSM_TRAINING_DIR="' + meson.project_source_root() / 'behaviors/vision' + '"'],
   install : true)

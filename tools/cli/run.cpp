@@ -92,7 +92,7 @@ int run(std::span<const std::string_view> args) {
     options.seed = seed;
     options.frames = frames;
     options.install = [](Engine& engine, Planning&, sim::SimulatedTrisk& body) {
-      return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), OSM_COLORS_PATH));
+      return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR));
     };
     options.trace = trace.get();
     options.narrate = [&](const std::string& line) {

@@ -1,7 +1,9 @@
-// `osm train colors`: the colour training file of the segmenter (thesis §4.5.2), from labelled
-// images — an image and a label image whose pixel values index the standard label list — or
-// from scenes the simulator renders and labels itself (the simulated stand-in for clicking on
-// camera images, as Trisk's trainers did).
+// `osm train colors|shapes`: the training files of the segmenter's colour categories (thesis
+// §4.5.2) and of the shape recognizer (§4.5.4). Colours come from labelled images — an image and
+// a label image whose pixel values index the standard label list — or from scenes the simulator
+// renders and labels itself (the simulated stand-in for clicking on camera images, as Trisk's
+// trainers did); shapes come from rendered scenes, each object's region segmented with the
+// colour model and its edge sampled.
 #include <cstdio>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -11,7 +13,10 @@
 #include <vector>
 
 #include "behaviors/vision/color_model.hpp"
+#include "behaviors/vision/segmenter.hpp"
+#include "behaviors/vision/shape_context.hpp"
 #include "hal/arm.hpp"
+#include "hal/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/trisk.hpp"
 #include "tools/cli/commands.hpp"
@@ -22,7 +27,11 @@ namespace {
 constexpr const char* kUsage =
     "usage: osm train colors --out FILE [--per-label N] (--render SCENES [--seed S] | IMAGE "
     "LABELS...)\n"
+    "       osm train shapes --out FILE --render SCENES [--seed S]\n"
     "\n"
+    "shapes: writes the shape recognizer's training file: per object of a rendered scene, its\n"
+    "label (block, ball, cylinder, apple) and its region's sampled edge points.\n"
+    "colors:\n"
     "Writes the segmenter's colour training file: LABEL R G B examples sampled evenly from\n"
     "labelled pixels (pixels on a label's border are left out).\n"
     "  IMAGE LABELS     pairs of PNGs: an RGB image and an 8-bit label image of the same size\n"
@@ -40,7 +49,18 @@ const std::vector<std::string> kObjectColors = {"red",   "green", "blue", "yello
 struct Labelled {
   std::vector<std::uint8_t> rgb, labels;
   int width = 0, height = 0;
+  std::vector<std::pair<std::string, Eigen::Vector2d>> objects;  // shape label, centre pixel
 };
+
+const char* shape_label(sim::Shape s) {
+  switch (s) {
+    case sim::Shape::Box: return "block";
+    case sim::Shape::Sphere: return "ball";
+    case sim::Shape::Cylinder: return "cylinder";
+    case sim::Shape::Apple: return "apple";
+  }
+  return "";
+}
 
 // Renders `count` random scenes, each with one object of every colour.
 std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
@@ -48,7 +68,7 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
   const hal::Chain arm = model.chain("torso", "tool");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> x(0.32, 0.70), y(-0.25, 0.25), yaw(-1.5, 1.5),
-      size(0.03, 0.06), height(0.12, 0.35);
+      size(0.03, 0.06), height(0.12, 0.35), aspect(1.0, 2.0);
   std::vector<Labelled> out;
   for (int i = 0; i < count; ++i) {
     sim::Scene scene(model, {.seed = static_cast<std::uint32_t>(seed + i)});
@@ -75,7 +95,7 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
                         .shape = shape,
                         .size = shape == sim::Shape::Box ? Eigen::Vector3d(s, s, s)
                                 : shape == sim::Shape::Cylinder
-                                    ? Eigen::Vector3d(s / 2, 0, s * 1.5)
+                                    ? Eigen::Vector3d(s / 2, 0, s * aspect(rng))
                                     : Eigen::Vector3d(s / 2 + 0.01, 0, 0),
                         .color = kObjectColors[c],
                         .at = at,
@@ -90,6 +110,12 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
     l.rgb = f.rgb;
     l.width = f.width;
     l.height = f.height;
+    for (const sim::Scene::ObjectState& o : scene.objects()) {
+      if (const auto px = hal::project(renderer.intrinsics(), scene.link_pose("camera"),
+                                       o.pose.translation())) {
+        l.objects.emplace_back(shape_label(o.spec.shape), *px);
+      }
+    }
     out.push_back(std::move(l));
   }
   return out;
@@ -142,6 +168,27 @@ vision::ColorTraining sample(const std::vector<Labelled>& images, std::size_t pe
   return t;
 }
 
+// Each object's region (the one under its centre), its edge sampled.
+std::vector<vision::ShapeExample> shape_examples(const std::vector<Labelled>& images) {
+  const vision::ColorModel colors = vision::ColorModel::load(OSM_TRAINING_DIR "/colors.train");
+  vision::Segmenter segmenter(colors);
+  std::vector<vision::ShapeExample> out;
+  for (const Labelled& l : images) {
+    const hal::Frame frame{l.width, l.height, l.rgb, 0};
+    const std::vector<vision::Region>& regions = segmenter.segment(frame);
+    for (const auto& [label, px] : l.objects) {
+      const int x = static_cast<int>(std::lround(px.x())),
+                y = static_cast<int>(std::lround(px.y()));
+      for (const vision::Region& r : regions) {
+        if (!segmenter.contains(r, x, y)) continue;
+        out.push_back({label, vision::sample_edge(segmenter.boundary(r))});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int train(std::span<const std::string_view> args) {
@@ -149,8 +196,9 @@ int train(std::span<const std::string_view> args) {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
   }
-  if (args[0] != "colors") {
-    std::fprintf(stderr, "osm train: unknown model '%.*s' (only 'colors')\n\n%s",
+  const bool shapes = args[0] == "shapes";
+  if (args[0] != "colors" && !shapes) {
+    std::fprintf(stderr, "osm train: unknown model '%.*s' (colors or shapes)\n\n%s",
                  static_cast<int>(args[0].size()), args[0].data(), kUsage);
     return 2;
   }
@@ -192,7 +240,8 @@ int train(std::span<const std::string_view> args) {
       return 2;
     }
   }
-  if (out.empty() || (scenes == 0) == files.empty() || files.size() % 2 != 0) {
+  if (out.empty() || (scenes == 0) == files.empty() || files.size() % 2 != 0 ||
+      (shapes && scenes == 0)) {
     std::fputs(kUsage, stderr);
     return 2;
   }
@@ -205,6 +254,14 @@ int train(std::span<const std::string_view> args) {
       if (!read_labelled(files[i], files[i + 1], l)) return 2;
       images.push_back(std::move(l));
     }
+  }
+  if (shapes) {
+    const std::vector<vision::ShapeExample> examples = shape_examples(images);
+    write_shape_examples(
+        out, examples,
+        "osm train shapes --render " + std::to_string(scenes) + " --seed " + std::to_string(seed));
+    std::printf("%zu shape examples written to %s\n", examples.size(), out.c_str());
+    return 0;
   }
   const vision::ColorTraining t = sample(images, per_label);
   try {
