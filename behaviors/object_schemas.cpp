@@ -8,6 +8,9 @@
 // turns the tracker's pixel position into a place on the table, from the camera's pose in its body
 // schema.
 
+#include <algorithm>
+#include <cmath>
+
 #include "behaviors/category_vote.hpp"
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
@@ -72,17 +75,24 @@ ProcessId tracker_of(const Engine& engine, SchemaId schema) {
   return kNoProcess;
 }
 
-// Passes the object's region to the shape recognizer whenever its tracker claimed one outside
-// the occlusion zone in the newest frame — every frame until a shape is settled, then every
-// `kSettledEvery` frames — and writes the settled shape.
+// Passes the object's region to the shape recognizer when its tracker claimed one outside the
+// occlusion zone in the newest frame — every such frame until a shape is settled, then only when
+// the region's size or extent has changed by a fifth since it was last recognised (a shape does
+// not change while its silhouette does not) — and writes the settled shape.
 Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
-  constexpr int kSettledEvery = 10;
   const SchemaId me = self.binding(0);
   CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
-  for (int frames = 0;; ++frames) {
+  vision::Region recognised;
+  auto changed = [&](const vision::Region& r) {
+    auto apart = [](double a, double b) { return std::abs(a - b) > 0.2 * std::max(a, b); };
+    return apart(r.area, recognised.area) || apart(r.x1 - r.x0, recognised.x1 - recognised.x0) ||
+           apart(r.y1 - r.y0, recognised.y1 - recognised.y0);
+  };
+  for (;;) {
     const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
     const bool fresh = track && track->seen == t->vision.frame_tick() && !track->last.occluded;
-    if (fresh && (vote.current().empty() || frames % kSettledEvery == 0)) {
+    if (fresh && (vote.current().empty() || changed(track->last.region))) {
+      recognised = track->last.region;
       const vision::ShapeGuess guess =
           t->shapes.recognize(t->vision.segmenter().boundary(track->last.region));
       if (const auto settled = vote.observe(guess.label)) self.write(me, "shape", *settled);

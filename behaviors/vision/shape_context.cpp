@@ -135,7 +135,7 @@ ShapeModel::ShapeModel(const std::vector<ShapeExample>& examples) {
 }
 
 ShapeGuess ShapeModel::recognize(const std::vector<std::pair<int, int>>& edge) const {
-  constexpr std::size_t kShortlist = 5;  // examples per category compared in full
+  constexpr std::size_t kShortlist = 3;  // examples per category compared in full
   const ShapeContext sc = shape_context(edge);
   std::vector<double> nearest(labels_.size(), 1e300);
   std::vector<std::pair<double, std::size_t>> order;

@@ -2,9 +2,13 @@
 //
 //  segment_ms_320x240        classifying and segmenting one rendered frame, at each size
 //  segment_ms_640x480
+//  shape_ms                  one shape recognition (a block's region against the trained examples)
 //  perception_ms_per_sim_s   the vision behaviors' share of the tick (segmentation, trackers,
 //                            categorisers, transforms, body schemas) per simulated second at
-//                            10 frames a second: a run with them less the same run without
+//                            10 frames a second, from 5 s to 15 s: a run with them less the same
+//                            run without
+//  perception_ms_per_sim_s_first_5s   the same over the first 5 s, while the schemas are made
+//                            and their shapes recognised
 //  schemas                   object schemas at the end of that run (10 expected)
 #include <cstdio>
 #include <memory>
@@ -12,6 +16,7 @@
 
 #include "behaviors/trisk.hpp"
 #include "behaviors/vision/segmenter.hpp"
+#include "behaviors/vision/shape_context.hpp"
 #include "sim/trisk.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
@@ -40,8 +45,7 @@ void add_ten_objects(sim::Scene& scene) {
   }
 }
 
-double segment_ms(const hal::RobotModel& model, const vision::ColorModel& colors, int width,
-                  int height) {
+hal::Frame ten_object_frame(const hal::RobotModel& model, int width, int height) {
   sim::Scene scene(model);
   add_ten_objects(scene);
   scene.actuator("neck_tilt").target = hal::kLookAtTable[1];
@@ -49,34 +53,59 @@ double segment_ms(const hal::RobotModel& model, const vision::ColorModel& colors
   for (int i = 0; i < 1000; ++i) scene.step();
   const sim::Renderer renderer({.width = width, .height = height});
   std::mt19937_64 rng(1);
-  const hal::Frame frame = renderer.render(scene, scene.link_pose("camera"), 0, rng);
-  vision::Segmenter segmenter(colors);
-  constexpr int kFrames = 50;
+  return renderer.render(scene, scene.link_pose("camera"), 0, rng);
+}
+
+// The mean wall milliseconds of `f`, best of three rounds of `times`.
+template <class F>
+double mean_ms(int times, F&& f) {
   return best_of(3,
                  [&] {
                    const auto start = Clock::now();
-                   for (int i = 0; i < kFrames; ++i) segmenter.segment(frame);
-                   return elapsed_ns(start) / kFrames;
+                   for (int i = 0; i < times; ++i) f();
+                   return elapsed_ns(start) / times;
                  }) /
          1e6;
 }
 
+double segment_ms(const hal::RobotModel& model, const vision::ColorModel& colors, int width,
+                  int height) {
+  const hal::Frame frame = ten_object_frame(model, width, height);
+  vision::Segmenter segmenter(colors);
+  return mean_ms(50, [&] { segmenter.segment(frame); });
+}
+
+double shape_ms(const hal::RobotModel& model, const vision::ColorModel& colors) {
+  const vision::ShapeModel shapes = vision::ShapeModel::load(OSM_TRAINING_DIR "/shapes.train");
+  vision::Segmenter segmenter(colors);
+  const std::vector<vision::Region>& regions = segmenter.segment(ten_object_frame(model, 320, 240));
+  if (regions.empty()) return 0;
+  const std::vector<std::pair<int, int>> edge = segmenter.boundary(regions.front());
+  return mean_ms(20, [&] { shapes.recognize(edge); });
+}
+
 struct Run {
-  double wall_ms = 0;
+  double first_ms = 0, steady_ms = 0;  // wall time of the first kFirstS, and of the next kSteadyS
   std::size_t schemas = 0;
 };
 
-Run run_scene(const hal::RobotModel& model, bool with_vision, double sim_s) {
+constexpr double kFirstS = 5, kSteadyS = 10;
+
+Run run_scene(const hal::RobotModel& model, bool with_vision) {
   sim::SimulatedTrisk body(model);
   add_ten_objects(body.scene());
   std::shared_ptr<behaviors::Trisk> trisk;  // outlives the engine
   Engine engine;
   engine.attach(&body);
   if (with_vision) trisk = behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR);
-  const auto ticks = static_cast<int>(sim_s * 100);
-  const auto start = Clock::now();
-  for (int i = 0; i < ticks; ++i) engine.tick();
-  Run r{elapsed_ns(start) / 1e6, 0};
+  auto run_for = [&](double sim_s) {
+    const auto start = Clock::now();
+    for (int i = 0; i < static_cast<int>(sim_s * 100); ++i) engine.tick();
+    return elapsed_ns(start) / 1e6;
+  };
+  Run r;
+  r.first_ms = run_for(kFirstS);
+  r.steady_ms = run_for(kSteadyS);
   for (const auto& [id, s] : engine.belief().schemas()) r.schemas += s.type == SchemaType::Object;
   return r;
 }
@@ -90,26 +119,31 @@ int bench_perception(std::span<const std::string_view> args) {
   const vision::ColorModel colors = vision::ColorModel::load(OSM_TRAINING_DIR "/colors.train");
   const double small = segment_ms(model, colors, 320, 240);
   const double large = segment_ms(model, colors, 640, 480);
-  constexpr double kSimS = 10;
-  double with_ms = 1e300, without_ms = 1e300;
-  std::size_t schemas = 0;
+  const double shape = shape_ms(model, colors);
+  Run with{1e300, 1e300}, without{1e300, 1e300};
   for (int i = 0; i < 3; ++i) {
-    const Run a = run_scene(model, true, kSimS);
-    with_ms = std::min(with_ms, a.wall_ms);
-    schemas = a.schemas;
-    without_ms = std::min(without_ms, run_scene(model, false, kSimS).wall_ms);
+    const Run a = run_scene(model, true), b = run_scene(model, false);
+    with = {std::min(with.first_ms, a.first_ms), std::min(with.steady_ms, a.steady_ms), a.schemas};
+    without = {std::min(without.first_ms, b.first_ms), std::min(without.steady_ms, b.steady_ms)};
   }
-  const double perception = std::max(0.0, with_ms - without_ms) / kSimS;
+  const std::size_t schemas = with.schemas;
+  const double perception = std::max(0.0, with.steady_ms - without.steady_ms) / kSteadyS;
+  const double first = std::max(0.0, with.first_ms - without.first_ms) / kFirstS;
   if (json) {
     std::printf(
-        "{\"segment_ms_320x240\": %.3f, \"segment_ms_640x480\": %.3f, "
-        "\"perception_ms_per_sim_s\": %.2f, \"schemas\": %zu}\n",
-        small, large, perception, schemas);
+        "{\"segment_ms_320x240\": %.3f, \"segment_ms_640x480\": %.3f, \"shape_ms\": %.3f, "
+        "\"perception_ms_per_sim_s\": %.2f, \"perception_ms_per_sim_s_first_5s\": %.2f, "
+        "\"schemas\": %zu}\n",
+        small, large, shape, perception, first, schemas);
   } else {
     std::printf("segment 320x240     %8.3f ms a frame\n", small);
     std::printf("segment 640x480     %8.3f ms a frame\n", large);
+    std::printf("shape recognition   %8.3f ms\n", shape);
     std::printf("perception          %8.2f ms per simulated second (%zu object schemas)\n",
                 perception, schemas);
+    std::printf(
+        "  the first 5 s     %8.2f ms per simulated second (schemas made, shapes settled)\n",
+        first);
   }
   return schemas == 10 ? 0 : 1;
 }
