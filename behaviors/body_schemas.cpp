@@ -102,23 +102,19 @@ Behavior LookAtTable(ProcessRef, Trisk* t) {
 
 void define_body_schemas(Trisk& t) {
   using K = ProcessKind;
-  Trisk* p = &t;
-  t.engine.define({.name = "BodyCoordination",
-                   .kind = K::Coordination,
-                   .slots = {{"body", SchemaType::Body}},
-                   .function = [p](ProcessRef self) { return BodyCoordination(self, p); }});
-  t.engine.define({.name = "CameraCoordination",
-                   .kind = K::Coordination,
-                   .slots = {{"body", SchemaType::Body}},
-                   .function = [p](ProcessRef self) { return CameraCoordination(self, p); }});
-  t.engine.define({.name = "ArmProjection",
-                   .kind = K::Translation,
-                   .slots = {{"body", SchemaType::Body}},
-                   .function = [p](ProcessRef self) { return ArmProjection(self, p); }});
-  t.engine.define({.name = "LookAtTable",
-                   .kind = K::Action,
-                   .resources = {"neck"},
-                   .function = [p](ProcessRef self) { return LookAtTable(self, p); }});
+  define(
+      t,
+      {.name = "BodyCoordination", .kind = K::Coordination, .slots = {{"body", SchemaType::Body}}},
+      BodyCoordination);
+  define(t,
+         {.name = "CameraCoordination",
+          .kind = K::Coordination,
+          .slots = {{"body", SchemaType::Body}}},
+         CameraCoordination);
+  define(t,
+         {.name = "ArmProjection", .kind = K::Translation, .slots = {{"body", SchemaType::Body}}},
+         ArmProjection);
+  define(t, {.name = "LookAtTable", .kind = K::Action, .resources = {"neck"}}, LookAtTable);
 }
 
 }  // namespace osm::behaviors

@@ -126,23 +126,26 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
 }  // namespace
 
 void define_object_schemas(Trisk& t) {
-  Trisk* p = &t;
-  t.engine.define({.name = "ObjectCoordination",
-                   .kind = ProcessKind::Coordination,
-                   .slots = {{"obj", SchemaType::Object}},
-                   .function = [p](ProcessRef self) { return ObjectCoordination(self, p); }});
-  t.engine.define({.name = "ColorCategorizer",
-                   .kind = ProcessKind::Sensory,
-                   .slots = {{"obj", SchemaType::Object}},
-                   .function = [p](ProcessRef self) { return ColorCategorizer(self, p); }});
-  t.engine.define({.name = "ShapeCategorizer",
-                   .kind = ProcessKind::Sensory,
-                   .slots = {{"obj", SchemaType::Object}},
-                   .function = [p](ProcessRef self) { return ShapeCategorizer(self, p); }});
-  t.engine.define({.name = "CoordinateTransform",
-                   .kind = ProcessKind::Translation,
-                   .slots = {{"obj", SchemaType::Object}},
-                   .function = [p](ProcessRef self) { return CoordinateTransform(self, p); }});
+  define(t,
+         {.name = "ObjectCoordination",
+          .kind = ProcessKind::Coordination,
+          .slots = {{"obj", SchemaType::Object}}},
+         ObjectCoordination);
+  define(t,
+         {.name = "ColorCategorizer",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"obj", SchemaType::Object}}},
+         ColorCategorizer);
+  define(t,
+         {.name = "ShapeCategorizer",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"obj", SchemaType::Object}}},
+         ShapeCategorizer);
+  define(t,
+         {.name = "CoordinateTransform",
+          .kind = ProcessKind::Translation,
+          .slots = {{"obj", SchemaType::Object}}},
+         CoordinateTransform);
 }
 
 }  // namespace osm::behaviors

@@ -16,6 +16,11 @@ Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s
       hand_joints(volumes.joint_indices(
           std::vector<std::string>{"finger_1", "finger_2", "finger_3", "spread_1"})) {}
 
+void define(Trisk& trisk, BehaviorClass cls, Behavior (*function)(ProcessRef, Trisk*)) {
+  cls.function = [t = &trisk, function](ProcessRef self) { return function(self, t); };
+  trisk.engine.define(std::move(cls));
+}
+
 void Trisk::start() {
   define_body_schemas(*this);
   define_vision(*this);

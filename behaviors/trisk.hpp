@@ -47,6 +47,9 @@ inline auto next_frame(const Trisk* t, Tick seen) {
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
                                    PerceptionConfig config = {});
 
+// Registers a behavior class whose function also gets the shared Trisk instance.
+void define(Trisk& trisk, BehaviorClass cls, Behavior (*function)(ProcessRef, Trisk*));
+
 // The behavior classes, by the part of chapter 4 they implement.
 void define_body_schemas(Trisk& trisk);    // §4.7.1, §4.7.3
 void define_vision(Trisk& trisk);          // §4.7.2

@@ -83,14 +83,12 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
 }  // namespace
 
 void define_vision(Trisk& t) {
-  Trisk* p = &t;
-  t.engine.define({.name = "Segmentation",
-                   .kind = ProcessKind::Sensory,
-                   .function = [p](ProcessRef self) { return Segmentation(self, p); }});
-  t.engine.define({.name = "VisualTracker",
-                   .kind = ProcessKind::Sensory,
-                   .slots = {{"obj", SchemaType::Object}},
-                   .function = [p](ProcessRef self) { return VisualTracker(self, p); }});
+  define(t, {.name = "Segmentation", .kind = ProcessKind::Sensory}, Segmentation);
+  define(t,
+         {.name = "VisualTracker",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"obj", SchemaType::Object}}},
+         VisualTracker);
 }
 
 }  // namespace osm::behaviors
