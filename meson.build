@@ -17,6 +17,8 @@ endif
 inc = include_directories('.')
 
 gtest = dependency('gtest', main : true, include_type : 'system')
+# The camera's pixels: rendered by sim/, seen by behaviors/.
+opencv = dependency('opencv4', include_type : 'system')
 
 subdir('engine')
 subdir('hal')

@@ -29,6 +29,7 @@ const std::string* text_of(const HistoryEntry* e) {
 
 Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
+  const ProcessId mean_shift = self.spawn("MeanShift", {me});
   self.spawn("ColorCategorizer", {me});
   self.spawn("ShapeCategorizer", {me});
   self.spawn("CoordinateTransform", {me});
@@ -40,6 +41,15 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     if (seen && seen->tick > located) {
       located = seen->tick;
       self.write(me, "location", seen->attribute()->value);
+    }
+    // §4.8: the mean-shift processes compete with the priority of the actions on their object.
+    double acting = 0;
+    for (ProcessId pid : s->processes) {
+      const Process* p = self.engine().process(pid);
+      if (p && p->cls->kind == ProcessKind::Action) acting = std::max(acting, p->priority);
+    }
+    if (const Process* m = self.engine().process(mean_shift); m && m->priority != acting) {
+      self.engine().set_priority(mean_shift, acting);
     }
     const HistoryEntry* position = s->history.latest("visual_position");
     const std::string* unknown = text_of(position);
@@ -101,13 +111,50 @@ Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
   }
 }
 
+// §4.5.3, §4.7.2: while it holds the mean-shift module, follows its object: the template comes
+// from the object's tracker's region (fresh, outside the occlusion zone) when it first gets the
+// module or after losing the object; each frame it writes the position and its confidence.
+Behavior MeanShift(ProcessRef self, Trisk* t) {
+  const SchemaId me = self.binding(0);
+  bool following = false;
+  for (;;) {
+    co_await next_frame(t, t->vision.frame_tick());
+    const hal::Frame* frame = t->robot.camera.frame(t->vision.frame_tick() - 1);
+    if (frame == nullptr) continue;
+    if (t->mean_shift_holder != self.id()) following = false;  // another object had the module
+    if (!following) {
+      const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
+      if (track && track->seen == t->vision.frame_tick() && !track->last.occluded) {
+        t->mean_shift.set_template(*frame, track->last.region);
+        t->mean_shift_holder = self.id();
+        following = true;
+      }
+      continue;
+    }
+    const vision::MeanShiftResult r = t->mean_shift.track(*frame);
+    self.write(me, "meanshift_confidence", r.confidence);
+    if (!r.ok) {
+      following = false;
+      continue;
+    }
+    self.write(me, "meanshift_position", Vector{r.x, r.y});
+  }
+}
+
 Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   Tick read = -1;
   for (;;) {
     const Schema* s = self.belief().schema(me);
     const Schema* camera = self.belief().schema(t->camera_schema);
+    // The mean-shift position, when it is of this frame and confident, else the tracker's.
     const HistoryEntry* e = s->history.latest("visual_position");
+    const HistoryEntry* ms = s->history.latest("meanshift_position");
+    const HistoryEntry* conf = s->history.latest("meanshift_confidence");
+    if (ms && conf && ms->tick == self.now() && conf->tick == ms->tick &&
+        std::get<double>(conf->attribute()->value) >= t->config.meanshift_trusted) {
+      e = ms;
+    }
     const Vector* px = vector_of(e);
     const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
     const Vector* extent = vector_of(s->history.latest("visual_extent"));
@@ -141,6 +188,12 @@ void define_object_schemas(Trisk& t) {
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          ShapeCategorizer);
+  define(t,
+         {.name = "MeanShift",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"obj", SchemaType::Object}},
+          .resources = {"meanshift"}},
+         MeanShift);
   define(t,
          {.name = "CoordinateTransform",
           .kind = ProcessKind::Translation,

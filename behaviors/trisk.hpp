@@ -7,6 +7,7 @@
 
 #include "behaviors/perception_config.hpp"
 #include "behaviors/vision/color_model.hpp"
+#include "behaviors/vision/mean_shift.hpp"
 #include "behaviors/vision/shape_context.hpp"
 #include "behaviors/vision/vision.hpp"
 #include "engine/awaitables.hpp"
@@ -31,6 +32,8 @@ class Trisk {
   const vision::ColorModel colors;
   const vision::ShapeModel shapes;
   vision::Vision vision;
+  vision::MeanShiftTracker mean_shift;       // the one mean-shift module (§4.5.3)
+  ProcessId mean_shift_holder = kNoProcess;  // whose template it holds
   hal::CollisionVolumes volumes;
   std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
   SchemaId arm_schema = kNoSchema, camera_schema = kNoSchema;

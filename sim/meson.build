@@ -1,6 +1,5 @@
 ode = dependency('ode', include_type : 'system')
 yamlcpp = dependency('yaml-cpp', include_type : 'system')
-opencv = dependency('opencv4', include_type : 'system')
 
 sim_lib = static_library('osm_sim',
   'devices.cpp',

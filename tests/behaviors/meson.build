@@ -1,4 +1,5 @@
 behaviors_tests = {
+  'mean_shift' : 'mean_shift_test.cpp',
   'perception' : 'perception_test.cpp',
   'segmenter' : 'segmenter_test.cpp',
   'shape' : 'shape_test.cpp',

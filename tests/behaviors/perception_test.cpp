@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
 #include "sim/trisk.hpp"
 
 namespace osm::behaviors {
@@ -128,6 +129,52 @@ TEST_F(Perception, TheArmOverAnObjectKeepsItsSchemaAndItsOldData) {
   EXPECT_GT(engine.belief().schema(id)->history.latest("visual_position")->tick, arrived + 600)
       << "tracking resumes when the arm has gone";
   EXPECT_EQ(objects().size(), 1u);
+}
+
+Behavior Idle(ProcessRef) {
+  for (;;) co_await next_tick();
+}
+
+// §4.5.3, §4.8: the mean-shift module goes to the object an action targets; it follows the
+// object as it is carried, and the object's location follows it.
+TEST_F(Perception, MeanShiftFollowsTheObjectAnActionTargets) {
+  body.scene().add_object({.id = "cup",
+                           .shape = sim::Shape::Cylinder,
+                           .size = {0.03, 0, 0.08},
+                           .color = "blue",
+                           .at = {0.40, -0.20}});
+  body.scene().add_object({.id = "ball",
+                           .shape = sim::Shape::Sphere,
+                           .size = {0.03, 0, 0},
+                           .color = "red",
+                           .at = {0.55, 0.10}});
+  run(2.0);
+  const Schema* cup = tracking("cup");
+  const Schema* ball = tracking("ball");
+  ASSERT_NE(cup, nullptr);
+  ASSERT_NE(ball, nullptr);
+  EXPECT_EQ(engine.holder("meanshift"), kNoProcess) << "no action, no mean shift";
+  engine.define({.name = "Carry",
+                 .kind = ProcessKind::Action,
+                 .slots = {{"obj", SchemaType::Object}},
+                 .function = Idle});
+  engine.instantiate("Carry", {cup->id}, 0.6);
+  run(0.5);
+  const ProcessId holder = engine.holder("meanshift");
+  ASSERT_NE(holder, kNoProcess);
+  EXPECT_TRUE(cup->processes.contains(holder));
+  for (int i = 0; i < 20; ++i) {  // carried 1 cm every 100 ms
+    const Eigen::Vector3d at = body.scene().object("cup")->pose.translation();
+    body.scene().set_object_pose("cup", {at.x(), at.y() + 0.01, at.z()}, 0);
+    run(0.1);
+  }
+  const HistoryEntry* confidence = cup->history.latest("meanshift_confidence");
+  ASSERT_NE(confidence, nullptr);
+  EXPECT_GE(std::get<double>(confidence->attribute()->value), 0.5);
+  EXPECT_GE(cup->history.latest("meanshift_position")->tick, engine.now() - 10);
+  const Eigen::Vector3d truth = body.scene().object("cup")->pose.translation();
+  EXPECT_LT((location(*cup)->head<2>() - truth.head<2>()).norm(), 0.015);
+  EXPECT_EQ(ball->history.latest("meanshift_position"), nullptr);
 }
 
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {

@@ -2,6 +2,7 @@
 //
 //  segment_ms_320x240        classifying and segmenting one rendered frame, at each size
 //  segment_ms_640x480
+//  meanshift_ms              one mean-shift step (an object's template followed in the next frame)
 //  shape_ms                  one shape recognition (a block's region against the trained examples)
 //  perception_ms_per_sim_s   the vision behaviors' share of the tick (segmentation, trackers,
 //                            categorisers, transforms, body schemas) per simulated second at
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "behaviors/trisk.hpp"
+#include "behaviors/vision/mean_shift.hpp"
 #include "behaviors/vision/segmenter.hpp"
 #include "behaviors/vision/shape_context.hpp"
 #include "sim/trisk.hpp"
@@ -75,6 +77,16 @@ double segment_ms(const hal::RobotModel& model, const vision::ColorModel& colors
   return mean_ms(50, [&] { segmenter.segment(frame); });
 }
 
+double meanshift_ms(const hal::RobotModel& model, const vision::ColorModel& colors) {
+  vision::Segmenter segmenter(colors);
+  const hal::Frame frame = ten_object_frame(model, 320, 240);
+  const std::vector<vision::Region>& regions = segmenter.segment(frame);
+  if (regions.empty()) return 0;
+  vision::MeanShiftTracker tracker;
+  tracker.set_template(frame, regions.front());
+  return mean_ms(50, [&] { tracker.track(frame); });
+}
+
 double shape_ms(const hal::RobotModel& model, const vision::ColorModel& colors) {
   const vision::ShapeModel shapes = vision::ShapeModel::load(OSM_TRAINING_DIR "/shapes.train");
   vision::Segmenter segmenter(colors);
@@ -120,6 +132,7 @@ int bench_perception(std::span<const std::string_view> args) {
   const double small = segment_ms(model, colors, 320, 240);
   const double large = segment_ms(model, colors, 640, 480);
   const double shape = shape_ms(model, colors);
+  const double meanshift = meanshift_ms(model, colors);
   Run with{1e300, 1e300}, without{1e300, 1e300};
   for (int i = 0; i < 3; ++i) {
     const Run a = run_scene(model, true), b = run_scene(model, false);
@@ -131,13 +144,15 @@ int bench_perception(std::span<const std::string_view> args) {
   const double first = std::max(0.0, with.first_ms - without.first_ms) / kFirstS;
   if (json) {
     std::printf(
-        "{\"segment_ms_320x240\": %.3f, \"segment_ms_640x480\": %.3f, \"shape_ms\": %.3f, "
+        "{\"segment_ms_320x240\": %.3f, \"segment_ms_640x480\": %.3f, \"meanshift_ms\": %.3f, "
+        "\"shape_ms\": %.3f, "
         "\"perception_ms_per_sim_s\": %.2f, \"perception_ms_per_sim_s_first_5s\": %.2f, "
         "\"schemas\": %zu}\n",
-        small, large, shape, perception, first, schemas);
+        small, large, meanshift, shape, perception, first, schemas);
   } else {
     std::printf("segment 320x240     %8.3f ms a frame\n", small);
     std::printf("segment 640x480     %8.3f ms a frame\n", large);
+    std::printf("mean-shift step     %8.3f ms\n", meanshift);
     std::printf("shape recognition   %8.3f ms\n", shape);
     std::printf("perception          %8.2f ms per simulated second (%zu object schemas)\n",
                 perception, schemas);
