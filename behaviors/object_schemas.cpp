@@ -1,13 +1,13 @@
-// thesis §4.8 "Coordination Processes" and §4.7.2 "Categorization Processes", "Coordinate
-// Transformation": the processes of each object schema. Its coordination process starts the
-// colour and shape categorisers and the coordinate transform as soon as the schema exists (a visual
-// tracker created it), writes the reconciled location, and deletes the schema once its object
-// has had an unknown visual position for `forget_after` (it left the table in view).
-// The colour and shape categorisers write semi-stable categories (category_vote.hpp); the shape
-// categoriser passes the object's region to the shape recognizer (§4.5.4). The coordinate transform
-// turns the tracker's pixel position into a place on the table, from the camera's pose in its body
-// schema.
-
+// thesis §4.8 "Coordination Processes", §4.7.2 "Categorization Processes", "Coordinate
+// Transformation", §4.5.3: the processes of each object schema. Its coordination process starts
+// the mean-shift process, the colour and shape categorisers and the coordinate transform as soon
+// as the schema exists (a visual tracker created it), gives the mean-shift process the priority
+// of the actions on its object, writes the reconciled location, and deletes the schema once its
+// object has had an unknown visual position for `forget_after` (it left the table in view).
+// The categorisers write semi-stable categories (category_vote.hpp); the shape categoriser passes
+// the object's region to the shape recognizer (§4.5.4). The coordinate transform turns the
+// tracker's (or a confident mean-shift) pixel position into a place on the table, from the
+// camera's pose in its body schema.
 #include <algorithm>
 #include <cmath>
 
