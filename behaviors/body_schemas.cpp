@@ -2,7 +2,7 @@
 // schemas of the arm (with the hand) and of the camera. Each has a coordination process that
 // writes the part's state to its history; the arm's coordinate-transformation process projects
 // the arm's and hand's volumes into the camera image — the occlusion zone the visual trackers
-// read. LookAtTable turns the camera to the table and holds it there.
+// read.
 #include <cmath>
 
 #include "behaviors/pose_value.hpp"
@@ -90,14 +90,6 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
   }
 }
 
-Behavior LookAtTable(ProcessRef, Trisk* t) {
-  const hal::CommandState& c =
-      t->robot.neck.move_joints({hal::kLookAtTable[0], hal::kLookAtTable[1]}, milliseconds(800));
-  while (c.running()) co_await next_tick();
-  if (!c.done()) co_return Outcome::failure("the neck did not reach the table pose: " + c.reason);
-  for (;;) co_await next_tick();  // and hold the neck there
-}
-
 }  // namespace
 
 void define_body_schemas(Trisk& t) {
@@ -114,7 +106,6 @@ void define_body_schemas(Trisk& t) {
   define(t,
          {.name = "ArmProjection", .kind = K::Translation, .slots = {{"body", SchemaType::Body}}},
          ArmProjection);
-  define(t, {.name = "LookAtTable", .kind = K::Action, .resources = {"neck"}}, LookAtTable);
 }
 
 }  // namespace osm::behaviors

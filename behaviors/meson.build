@@ -1,5 +1,6 @@
 behaviors_lib = static_library('osm_behaviors',
   'body_schemas.cpp',
+  'looking.cpp',
   'object_schemas.cpp',
   'trisk.cpp',
   'visual_tracking.cpp',

@@ -16,7 +16,10 @@ struct PerceptionConfig {
   double occlusion_margin_px = 8;       // around the projected arm and hand
   int category_window = 10;             // observations the categorisers look back over
   double category_switch = 0.8;         // the share a new category needs to replace the old
-  double meanshift_trusted = 0.5;       // mean-shift confidence preferred over the segmenter's
+  SimTime attend_person = seconds(2);   // facing the person after hearing or saying something
+  double look_at_table_priority = 0.2;
+  double look_at_person_priority = 0.5;
+  double meanshift_trusted = 0.5;  // mean-shift confidence preferred over the segmenter's
 };
 
 }  // namespace osm::behaviors

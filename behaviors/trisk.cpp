@@ -25,11 +25,14 @@ void Trisk::start() {
   define_body_schemas(*this);
   define_vision(*this);
   define_object_schemas(*this);
+  define_looking(*this);
   arm_schema = engine.create_schema(SchemaType::Body, "arm", "BodyCoordination");
   engine.instantiate("ArmProjection", {arm_schema});
   camera_schema = engine.create_schema(SchemaType::Body, "camera", "CameraCoordination");
   engine.instantiate("Segmentation");
-  engine.instantiate("LookAtTable", {}, 0.2);
+  engine.instantiate("LookAtTable", {}, config.look_at_table_priority);
+  engine.instantiate("Hearing");
+  engine.instantiate("Speaking");
 }
 
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,

@@ -3,7 +3,9 @@
 // Trisk object holds what those processes share (the robot, the colour model, the segmentation
 // module, the robot's collision volumes) and outlives the engine's processes.
 #pragma once
+#include <deque>
 #include <memory>
+#include <string>
 
 #include "behaviors/perception_config.hpp"
 #include "behaviors/vision/color_model.hpp"
@@ -23,7 +25,7 @@ class Trisk {
         PerceptionConfig config = {});
 
   // Defines the behavior classes and starts the always-on processes: the body schemas of the
-  // arm and the camera, segmentation, and looking at the table.
+  // arm and the camera, segmentation, hearing and speaking, and looking at the table.
   void start();
 
   Engine& engine;
@@ -37,6 +39,11 @@ class Trisk {
   hal::CollisionVolumes volumes;
   std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
   SchemaId arm_schema = kNoSchema, camera_schema = kNoSchema;
+  Tick attend_until = 0;           // the robot faces the person until then (§4.7.3)
+  std::deque<std::string> to_say;  // what Speaking will say, in order
+
+  // Says `text` to the person, facing them (the language perspective's speech output).
+  void say(std::string text) { to_say.push_back(std::move(text)); }
 };
 
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
@@ -57,5 +64,6 @@ void define(Trisk& trisk, BehaviorClass cls, Behavior (*function)(ProcessRef, Tr
 void define_body_schemas(Trisk& trisk);    // §4.7.1, §4.7.3
 void define_vision(Trisk& trisk);          // §4.7.2
 void define_object_schemas(Trisk& trisk);  // §4.8
+void define_looking(Trisk& trisk);         // §4.7.3
 
 }  // namespace osm::behaviors

@@ -177,6 +177,50 @@ TEST_F(Perception, MeanShiftFollowsTheObjectAnActionTargets) {
   EXPECT_EQ(ball->history.latest("meanshift_position"), nullptr);
 }
 
+bool facing(const hal::Arm& neck, const std::array<double, 2>& pose) {
+  return std::abs(neck.positions()[0] - pose[0]) < 0.05 &&
+         std::abs(neck.positions()[1] - pose[1]) < 0.05;
+}
+
+// §4.7.3: spoken to, the robot looks at the person, then back at the table; what was out of
+// view meanwhile is not taken for gone.
+TEST_F(Perception, SpokenToItLooksAtThePersonAndBack) {
+  body.scene().add_object({.id = "block", .color = "yellow", .at = {0.45, 0.1}});
+  run(2.0);
+  ASSERT_EQ(objects().size(), 1u);
+  const SchemaId block = objects()[0]->id;
+  body.speech().hear("hello robot");
+  run(2.2);  // the tilt turns at most 0.9 rad/s
+  EXPECT_TRUE(facing(body.neck(), hal::kLookAtPerson));
+  bool heard = false;
+  for (const auto& [pid, h] : engine.belief().unbound_histories()) {
+    const HistoryEntry* e = h.latest("heard");
+    heard = heard || (e && std::get<std::string>(e->attribute()->value) == "hello robot");
+  }
+  EXPECT_TRUE(heard);
+  run(2.0);  // the table out of view for more than lost_after
+  EXPECT_FALSE(facing(body.neck(), hal::kLookAtTable));
+  ASSERT_NE(engine.belief().schema(block), nullptr);
+  EXPECT_NE(text(*engine.belief().schema(block), "visual_position"), "unknown");
+  run(3.5);
+  EXPECT_TRUE(facing(body.neck(), hal::kLookAtTable));
+  run(1.0);
+  EXPECT_GT(engine.belief().schema(block)->history.latest("visual_position")->tick,
+            engine.now() - 20)
+      << "seen again";
+}
+
+// Speech output: said once the robot faces the person.
+TEST_F(Perception, ItSaysThingsFacingThePerson) {
+  run(1.5);
+  trisk->say("okay");
+  run(0.5);
+  EXPECT_TRUE(body.speech().spoken().empty()) << "not before it faces the person";
+  run(1.7);
+  ASSERT_EQ(body.speech().spoken(), std::vector<std::string>{"okay"});
+  EXPECT_TRUE(facing(body.neck(), hal::kLookAtPerson));
+}
+
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {
   int n = 0;
   for (double x = 0.30; x <= 0.701; x += 0.1) {

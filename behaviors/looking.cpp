@@ -1,0 +1,97 @@
+// thesis §4.7.3 "Other Motor and Sensory Processes": the neck looks down at the table when the
+// robot needs to see objects, and forward at the person when it is spoken to or speaking.
+// LookAtTable (always on, low priority) keeps the camera on the table whenever it holds the neck;
+// LookAtPerson (higher priority) takes the neck, and holds it `attend_person` after it faces the
+// person or after the last thing heard or said, whichever is later (`Trisk::attend_until`). Hearing
+// writes each utterance to its history and attends to the speaker; Speaking says what Trisk::say()
+// queued once the robot faces the person. While the camera is off the table nothing there is
+// in view, so no tracker takes its object for gone.
+#include <cmath>
+
+#include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+bool facing(const hal::Arm& neck, const std::array<double, 2>& pose) {
+  const std::vector<double>& q = neck.positions();
+  return std::abs(q[0] - pose[0]) < 0.03 && std::abs(q[1] - pose[1]) < 0.03;
+}
+
+Behavior TurnNeck(ProcessRef, Trisk* t, std::array<double, 2> pose) {
+  const hal::CommandState& c = t->robot.neck.move_joints({pose[0], pose[1]}, milliseconds(800));
+  while (c.running()) co_await next_tick();
+  if (!c.done()) co_return Outcome::failure("the neck did not turn: " + c.reason);
+  co_return Outcome::success();
+}
+
+Behavior LookAtTable(ProcessRef self, Trisk* t) {
+  for (;;) {
+    if (!facing(t->robot.neck, hal::kLookAtTable)) {  // at the start, or after the person
+      const std::array<double, 2> table = hal::kLookAtTable;
+      const Outcome turned = co_await TurnNeck(self, t, table);
+      if (!turned.ok()) co_return turned;
+    }
+    co_await next_tick();
+  }
+}
+
+Behavior LookAtPerson(ProcessRef self, Trisk* t) {
+  const std::array<double, 2> person = hal::kLookAtPerson;
+  const Outcome turned = co_await TurnNeck(self, t, person);
+  if (!turned.ok()) co_return turned;
+  t->attend_until =
+      std::max(t->attend_until, self.now() + t->config.attend_person / self.engine().tick_period());
+  while (self.now() < t->attend_until) co_await next_tick();
+  co_return Outcome::success();
+}
+
+void attend(ProcessRef self, Trisk* t) {
+  t->attend_until =
+      std::max(t->attend_until, self.now() + t->config.attend_person / self.engine().tick_period());
+  if (!self.engine().has_active("LookAtPerson")) {
+    self.engine().instantiate("LookAtPerson", {}, t->config.look_at_person_priority);
+  }
+}
+
+Behavior Hearing(ProcessRef self, Trisk* t) {
+  for (;;) {
+    for (std::string& utterance : t->robot.speech.heard()) {
+      self.write_own("heard", std::move(utterance));
+      attend(self, t);
+    }
+    co_await next_tick();
+  }
+}
+
+Behavior Speaking(ProcessRef self, Trisk* t) {
+  const SimTime tick = self.engine().tick_period();
+  for (;;) {
+    if (!t->to_say.empty()) {
+      attend(self, t);
+      const Tick asked = self.now();
+      while (!facing(t->robot.neck, hal::kLookAtPerson) &&
+             (self.now() - asked) * tick < seconds(2)) {
+        co_await next_tick();
+      }
+      attend(self, t);  // keep facing the person while speaking
+      t->robot.speech.say(t->to_say.front());
+      self.write_own("said", t->to_say.front());
+      t->to_say.pop_front();
+    }
+    co_await next_tick();
+  }
+}
+
+}  // namespace
+
+void define_looking(Trisk& t) {
+  using K = ProcessKind;
+  define(t, {.name = "LookAtTable", .kind = K::Action, .resources = {"neck"}}, LookAtTable);
+  define(t, {.name = "LookAtPerson", .kind = K::Action, .resources = {"neck"}}, LookAtPerson);
+  define(t, {.name = "Hearing", .kind = K::Sensory}, Hearing);
+  define(t, {.name = "Speaking", .kind = K::Sensory}, Speaking);
+}
+
+}  // namespace osm::behaviors
