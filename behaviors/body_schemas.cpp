@@ -21,17 +21,18 @@ bool moved(const Vector& a, std::span<const double> b, double tolerance) {
   return false;
 }
 
-// The arm's and hand's joint angles, written when one changes by more than 0.3°.
+// The arm's and hand's joint angles, written when one changes by more than 0.3°. The buffers
+// are reused: a still arm costs no allocation.
 Behavior BodyCoordination(ProcessRef self, Trisk* t) {
-  Vector last;
+  Vector last, now;
   for (;;) {
     const std::vector<double>& q = t->robot.arm.positions();
-    Vector now(q.begin(), q.end());
+    now.assign(q.begin(), q.end());
     for (int f = 0; f < 3; ++f) now.push_back(t->robot.hand.finger(f));
     now.push_back(t->robot.hand.spread_angle());
     if (moved(last, now, 5e-3)) {
       self.write(self.binding(0), "joints", now);
-      last = std::move(now);
+      last = now;
     }
     co_await next_tick();
   }
@@ -39,12 +40,12 @@ Behavior BodyCoordination(ProcessRef self, Trisk* t) {
 
 // The camera's pose, written when it changes.
 Behavior CameraCoordination(ProcessRef self, Trisk* t) {
-  Vector last;
+  Vector last, now;
   for (;;) {
-    Vector now = to_value(t->robot.neck.tool_pose());
+    to_value(t->robot.neck.tool_pose(), now);
     if (moved(last, now, 1e-4)) {
       self.write(self.binding(0), "pose", now);
-      last = std::move(now);
+      last = now;
     }
     co_await next_tick();
   }

@@ -5,12 +5,12 @@
 
 namespace osm::behaviors {
 
-inline Vector to_value(const hal::Pose& p) {
-  Vector v = {p.translation().x(), p.translation().y(), p.translation().z()};
+// Into `v`, reusing its storage (no allocation once it has held a pose).
+inline void to_value(const hal::Pose& p, Vector& v) {
+  v.assign({p.translation().x(), p.translation().y(), p.translation().z()});
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) v.push_back(p.linear()(r, c));
   }
-  return v;
 }
 
 inline hal::Pose pose_of(const Vector& v) {

@@ -20,7 +20,7 @@ vision::OcclusionZone current_zone(const Trisk& t) {
 
 Behavior Segmentation(ProcessRef self, Trisk* t) {
   for (;;) {
-    if (t->vision.update(current_zone(*t))) {
+    if (t->vision.has_new_frame() && t->vision.update(current_zone(*t))) {
       Vector regions;  // cx, cy, area, colour per region
       for (const vision::Sighting& s : t->vision.sightings()) {
         regions.insert(regions.end(),

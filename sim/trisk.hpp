@@ -49,7 +49,6 @@ class SimulatedTrisk : public hal::Body {
     double from_s, until_s;
     bool dropout;
   };
-  const std::vector<CameraFault>& camera_faults() const { return camera_faults_; }
 
  private:
   TriskConfig config_;

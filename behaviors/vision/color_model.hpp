@@ -63,7 +63,6 @@ class ColorModel {
   const std::string& name(std::uint8_t category) const { return names_.at(category); }
   std::uint8_t category(const std::string& name) const;  // kNone if unknown
   bool is_object(std::uint8_t category) const { return object_[category]; }
-  std::size_t size() const { return names_.size() - 1; }  // categories
 
  private:
   static std::size_t cell(int y, int u, int v) {

@@ -27,14 +27,11 @@ class Segmenter {
 
   // The regions of at least min_area pixels, in raster order of their first pixel.
   const std::vector<Region>& segment(const hal::Frame& frame);
-  const std::vector<Region>& regions() const { return regions_; }
   // Whether pixel (x, y) of the last frame belongs to `region`.
   bool contains(const Region& region, int x, int y) const;
   // The boundary pixels of `region` (pixels of it with a 4-neighbour outside it), in raster
   // order — the edge points for shape recognition.
   std::vector<std::pair<int, int>> boundary(const Region& region) const;
-  const ColorModel& colors() const { return colors_; }
-  int min_area() const { return min_area_; }
 
  private:
   struct Run {

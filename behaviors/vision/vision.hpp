@@ -48,8 +48,9 @@ class Vision {
   // Segments the frame newer than the last one, if there is one, and matches it against the
   // tracks. Returns whether there was a new frame.
   bool update(const OcclusionZone& zone);
+  // Whether the camera has a frame newer than the last one segmented.
+  bool has_new_frame() const { return robot_.camera.frame(frame_tick_) != nullptr; }
   Tick frame_tick() const { return frame_tick_; }
-  const Eigen::Isometry3d& frame_camera() const { return camera_; }
   const std::vector<Sighting>& sightings() const { return sightings_; }
   // Sightings of the newest frame no track claimed, outside the occlusion zone.
   const std::vector<int>& unclaimed() const { return unclaimed_; }
@@ -61,9 +62,6 @@ class Vision {
   const Track* track(ProcessId tracker) const;
 
   const Segmenter& segmenter() const { return segmenter_; }
-  const ColorModel& colors() const { return segmenter_.colors(); }
-  hal::Robot& robot() { return robot_; }
-  const behaviors::PerceptionConfig& config() const { return config_; }
 
  private:
   double claim_distance(const Track& t, const Sighting& s) const;
