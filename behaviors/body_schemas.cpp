@@ -1,8 +1,8 @@
-// thesis §4.7.1 "Robot State Processes", §4.7.2 "Coordinate Transformation", §4.7.3: the body
-// schemas of the arm (with the hand) and of the camera. Each has a coordination process that
-// writes the part's state to its history; the arm's coordinate-transformation process projects
-// the arm's and hand's volumes into the camera image — the occlusion zone the visual trackers
-// read.
+// thesis §3.3.3, §4.7.1 "Robot State Processes", §4.7.2 "Coordinate Transformation", §4.7.3: the
+// body schemas — the arm, the hand, each fingertip, the neck and the camera. Each has a
+// coordination process that writes the part's state to its history; the arm's
+// coordinate-transformation process projects the arm's and hand's volumes into the camera image
+// — the occlusion zone the visual trackers read.
 #include <cmath>
 
 #include "behaviors/pose_value.hpp"
@@ -21,19 +21,66 @@ bool moved(const Vector& a, std::span<const double> b, double tolerance) {
   return false;
 }
 
-// The arm's and hand's joint angles, written when one changes by more than 0.3°. The buffers
-// are reused: a still arm costs no allocation.
-Behavior BodyCoordination(ProcessRef self, Trisk* t) {
+// Writes `now` to the part's `field` when it differs from what was last written by more than
+// `tolerance`. The buffers are reused: a still part costs no allocation.
+void write_if_moved(ProcessRef self, const char* field, Vector& last, const Vector& now,
+                    double tolerance) {
+  if (!moved(last, now, tolerance)) return;
+  self.write(self.binding(0), field, now);
+  last = now;
+}
+
+// The arm's joint angles, written when one changes by more than 0.3°.
+Behavior ArmCoordination(ProcessRef self, Trisk* t) {
   Vector last, now;
   for (;;) {
     const std::vector<double>& q = t->robot.arm.positions();
     now.assign(q.begin(), q.end());
-    for (int f = 0; f < 3; ++f) now.push_back(t->robot.hand.finger(f));
-    now.push_back(t->robot.hand.spread_angle());
-    if (moved(last, now, 5e-3)) {
-      self.write(self.binding(0), "joints", now);
+    write_if_moved(self, "joints", last, now, 5e-3);
+    co_await next_tick();
+  }
+}
+
+// The hand: its finger and spread angles (`joints`: finger 1, 2, 3, spread) and the tool's pose
+// (`tool`, from the arm's forward kinematics).
+Behavior HandCoordination(ProcessRef self, Trisk* t) {
+  Vector last_joints, joints, last_tool, tool;
+  for (;;) {
+    joints.clear();
+    for (int f = 0; f < 3; ++f) joints.push_back(t->robot.hand.finger(f));
+    joints.push_back(t->robot.hand.spread_angle());
+    write_if_moved(self, "joints", last_joints, joints, 5e-3);
+    to_value(t->robot.arm.tool_pose(), tool);
+    write_if_moved(self, "tool", last_tool, tool, 1e-3);
+    co_await next_tick();
+  }
+}
+
+// One fingertip (its schema's label names it): `force` [N] and the contact point, whenever the
+// force changes by 0.1 N or the contact moves by 2 mm.
+Behavior FingerCoordination(ProcessRef self, Trisk* t) {
+  const std::string& label = self.belief().schema(self.binding(0))->label;
+  const int finger = label.back() - '1';
+  Vector last, now;
+  for (;;) {
+    const hal::FingertipReading& r = t->robot.hand.fingertip(finger);
+    now.assign({r.force.norm(), r.point.x(), r.point.y(), r.point.z()});
+    if (!r.contact) now.resize(1);
+    if (moved(last, now, last.size() == now.size() && now.size() > 1 ? 2e-3 : 0.1)) {
+      self.write(self.binding(0), "touch", now);
       last = now;
     }
+    co_await next_tick();
+  }
+}
+
+// The neck's pan and tilt.
+Behavior NeckCoordination(ProcessRef self, Trisk* t) {
+  Vector last, now;
+  for (;;) {
+    const std::vector<double>& q = t->robot.neck.positions();
+    now.assign(q.begin(), q.end());
+    write_if_moved(self, "angles", last, now, 5e-3);
     co_await next_tick();
   }
 }
@@ -43,10 +90,7 @@ Behavior CameraCoordination(ProcessRef self, Trisk* t) {
   Vector last, now;
   for (;;) {
     to_value(t->robot.neck.tool_pose(), now);
-    if (moved(last, now, 1e-4)) {
-      self.write(self.binding(0), "pose", now);
-      last = now;
-    }
+    write_if_moved(self, "pose", last, now, 1e-4);
     co_await next_tick();
   }
 }
@@ -54,19 +98,22 @@ Behavior CameraCoordination(ProcessRef self, Trisk* t) {
 // The arm's and hand's boxes projected into the image: per box the convex hull of its corners,
 // written as [boxes, n1, u, v, …, n2, …] whenever the arm or the camera moves.
 Behavior ArmProjection(ProcessRef self, Trisk* t) {
-  Tick arm_seen = -1, camera_seen = -1;
+  Tick arm_seen = -1, hand_seen = -1, camera_seen = -1;
   std::vector<Eigen::Vector2d> corners;
   for (;;) {
     const Schema* arm = self.belief().schema(t->arm_schema);
+    const Schema* hand = self.belief().schema(t->hand_schema);
     const Schema* camera = self.belief().schema(t->camera_schema);
     const HistoryEntry* joints = arm ? arm->history.latest("joints") : nullptr;
+    const HistoryEntry* fingers = hand ? hand->history.latest("joints") : nullptr;
     const HistoryEntry* pose = camera ? camera->history.latest("pose") : nullptr;
-    if (joints && pose && (joints->tick != arm_seen || pose->tick != camera_seen)) {
+    if (joints && fingers && pose &&
+        (joints->tick != arm_seen || fingers->tick != hand_seen || pose->tick != camera_seen)) {
       arm_seen = joints->tick;
+      hand_seen = fingers->tick;
       camera_seen = pose->tick;
-      const Vector& q = std::get<Vector>(joints->attribute()->value);
-      t->volumes.set_angles(t->arm_joints, std::span(q).first(6));
-      t->volumes.set_angles(t->hand_joints, std::span(q).subspan(6));
+      t->volumes.set_angles(t->arm_joints, std::get<Vector>(joints->attribute()->value));
+      t->volumes.set_angles(t->hand_joints, std::get<Vector>(fingers->attribute()->value));
       const hal::Pose cam = pose_of(std::get<Vector>(pose->attribute()->value));
       const hal::Intrinsics intr = t->robot.camera.intrinsics();
       Vector zone = {0};
@@ -95,15 +142,14 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
 
 void define_body_schemas(Trisk& t) {
   using K = ProcessKind;
-  define(
-      t,
-      {.name = "BodyCoordination", .kind = K::Coordination, .slots = {{"body", SchemaType::Body}}},
-      BodyCoordination);
-  define(t,
-         {.name = "CameraCoordination",
-          .kind = K::Coordination,
-          .slots = {{"body", SchemaType::Body}}},
-         CameraCoordination);
+  const auto coordination = [&](const char* name, Behavior (*fn)(ProcessRef, Trisk*)) {
+    define(t, {.name = name, .kind = K::Coordination, .slots = {{"body", SchemaType::Body}}}, fn);
+  };
+  coordination("ArmCoordination", ArmCoordination);
+  coordination("HandCoordination", HandCoordination);
+  coordination("FingerCoordination", FingerCoordination);
+  coordination("NeckCoordination", NeckCoordination);
+  coordination("CameraCoordination", CameraCoordination);
   define(t,
          {.name = "ArmProjection", .kind = K::Translation, .slots = {{"body", SchemaType::Body}}},
          ArmProjection);

@@ -1,9 +1,11 @@
 // thesis §4.8 "Coordination Processes", §4.7.2 "Categorization Processes", "Coordinate
 // Transformation", §4.5.3: the processes of each object schema. Its coordination process starts
-// the mean-shift process, the colour and shape categorisers and the coordinate transform as soon
-// as the schema exists (a visual tracker created it), gives the mean-shift process the priority
-// of the actions on its object, writes the reconciled location, and deletes the schema once its
-// object has had an unknown visual position for `forget_after` (it left the table in view).
+// the mean-shift process, the colour and shape categorisers, the coordinate transform and the
+// touch tracker as soon as the schema exists (a visual or touch tracker created it), gives the
+// mean-shift process the priority of the actions on its object, writes the reconciled location
+// from vision and touch, detaches a grasp that vision contradicts (Interaction 5), and deletes
+// the schema once its object has had an unknown visual position for `forget_after` (it left the
+// table in view) while not in the hand.
 // The categorisers write semi-stable categories (category_vote.hpp); the shape categoriser passes
 // the object's region to the shape recognizer (§4.5.4). The coordinate transform turns the
 // tracker's (or a confident mean-shift) pixel position into a place on the table, from the
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behaviors/belief_read.hpp"
 #include "behaviors/category_vote.hpp"
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
@@ -20,27 +23,43 @@
 namespace osm::behaviors {
 namespace {
 
-const Vector* vector_of(const HistoryEntry* e) {
-  return e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
-}
-const std::string* text_of(const HistoryEntry* e) {
-  return e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
-}
-
 Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   const ProcessId mean_shift = self.spawn("MeanShift", {me});
   self.spawn("ColorCategorizer", {me});
   self.spawn("ShapeCategorizer", {me});
   self.spawn("CoordinateTransform", {me});
+  self.spawn("TouchTracker", {me});
   const SimTime tick = self.engine().tick_period();
   Tick located = -1;
   for (;;) {
     const Schema* s = self.belief().schema(me);
     const HistoryEntry* seen = s->history.latest("visual_location");
-    if (seen && seen->tick > located) {
-      located = seen->tick;
-      self.write(me, "location", seen->attribute()->value);
+    const HistoryEntry* touched = s->history.latest("touch_location");
+    const HistoryEntry* held = s->history.latest("held");
+    const bool holding = flag_of(held).value_or(false);
+    // §4.8: one reconciled location — touch while the hand holds the object, else the newest of
+    // vision and touch. Vision newer than the grasp and far from the hand while the hand is
+    // still at the table means the hand holds something else (Interaction 5): the grasp is no
+    // longer this object's, and a provisional touch tracker makes a schema for what it holds.
+    const HistoryEntry* use = nullptr;
+    if (holding && touched) {
+      const auto hand = point_of(touched);
+      const auto eye = point_of(seen);
+      if (eye && seen->tick > held->tick && hand->z() < t->actions.approach_height / 2 &&
+          (*eye - *hand).head<2>().norm() > t->actions.disagree && t->grasp.target == me) {
+        t->grasp.target = kNoSchema;
+        self.engine().instantiate("ProvisionalTouchTracker");
+        use = seen;
+      } else {
+        use = touched;
+      }
+    } else if (seen || touched) {
+      use = !touched || (seen && seen->tick >= touched->tick) ? seen : touched;
+    }
+    if (use && use->tick > located) {
+      located = use->tick;
+      self.write(me, "location", use->attribute()->value);
     }
     // §4.8: the mean-shift processes compete with the priority of the actions on their object.
     double acting = 0;
@@ -53,7 +72,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     }
     const HistoryEntry* position = s->history.latest("visual_position");
     const std::string* unknown = text_of(position);
-    if (unknown && (self.now() - position->tick) * tick >= t->config.forget_after) {
+    if (unknown && !holding && (self.now() - position->tick) * tick >= t->config.forget_after) {
       self.engine().delete_schema(me);  // the object has left; this process ends with it
     }
     co_await next_frame(t, t->vision.frame_tick());
@@ -148,7 +167,8 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     const Schema* s = self.belief().schema(me);
     const Schema* camera = self.belief().schema(t->camera_schema);
     // The mean-shift position, when it is of this frame and confident, else the tracker's.
-    const HistoryEntry* e = s->history.latest("visual_position");
+    const HistoryEntry* visual = s->history.latest("visual_position");
+    const HistoryEntry* e = visual;
     const HistoryEntry* ms = s->history.latest("meanshift_position");
     const HistoryEntry* conf = s->history.latest("meanshift_confidence");
     if (ms && conf && ms->tick == self.now() && conf->tick == ms->tick &&
@@ -161,9 +181,17 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     if (px && pose && extent && e->tick > read) {
       read = e->tick;
       const hal::Pose cam = pose_of(*pose);
-      if (const auto p = vision::table_point(t->robot.camera.intrinsics(), cam, (*px)[0], (*px)[1],
-                                             (*extent)[0])) {
+      const hal::Intrinsics intr = t->robot.camera.intrinsics();
+      if (const auto p = vision::table_point(intr, cam, (*px)[0], (*px)[1], (*extent)[0])) {
         self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
+        const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
+        if (track && e == visual && track->seen == t->vision.frame_tick() &&
+            !track->last.occluded) {
+          if (const auto yaw = vision::table_yaw(
+                  intr, cam, t->vision.segmenter().boundary(track->last.region), p->z())) {
+            self.write(me, "visual_yaw", *yaw);
+          }
+        }
       }
     }
     co_await next_frame(t, t->vision.frame_tick());

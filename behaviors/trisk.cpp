@@ -4,10 +4,11 @@
 namespace osm::behaviors {
 
 Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s,
-             PerceptionConfig cfg)
+             PerceptionConfig cfg, ActionConfig act)
     : engine(e),
       robot(r),
       config(cfg),
+      actions(act),
       colors(std::move(c)),
       shapes(std::move(s)),
       vision(r, colors, config),
@@ -16,31 +17,47 @@ Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s
       hand_joints(volumes.joint_indices(
           std::vector<std::string>{"finger_1", "finger_2", "finger_3", "spread_1"})) {}
 
-void define(Trisk& trisk, BehaviorClass cls, Behavior (*function)(ProcessRef, Trisk*)) {
+void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function) {
   cls.function = [t = &trisk, function](ProcessRef self) { return function(self, t); };
   trisk.engine.define(std::move(cls));
 }
 
-void Trisk::start() {
+void Trisk::start(Planning* planning, const std::vector<std::string>& motivations) {
   define_body_schemas(*this);
   define_vision(*this);
   define_object_schemas(*this);
   define_looking(*this);
-  arm_schema = engine.create_schema(SchemaType::Body, "arm", "BodyCoordination");
+  define_contact(*this);
+  define_touch_tracking(*this);
+  define_actions(*this);
+  if (planning) define_plans(*this, *planning, motivations);
+  // §3.3.3: a body schema per part, each kept by its coordination process.
+  arm_schema = engine.create_schema(SchemaType::Body, "arm", "ArmCoordination");
   engine.instantiate("ArmProjection", {arm_schema});
+  hand_schema = engine.create_schema(SchemaType::Body, "hand", "HandCoordination");
+  for (std::size_t f = 0; f < finger_schemas.size(); ++f) {
+    finger_schemas[f] =
+        engine.create_schema(SchemaType::Body, "finger_" + std::to_string(f + 1), "FingerCoordination");
+  }
+  neck_schema = engine.create_schema(SchemaType::Body, "neck", "NeckCoordination");
   camera_schema = engine.create_schema(SchemaType::Body, "camera", "CameraCoordination");
   engine.instantiate("Segmentation");
   engine.instantiate("LookAtTable", {}, config.look_at_table_priority);
   engine.instantiate("Hearing");
   engine.instantiate("Speaking");
+  for (const char* detector : {"LocationCollision", "TorqueCollision", "TouchContact"}) {
+    contact_sources.push_back(engine.instantiate(detector));
+  }
+  grasp_detector = engine.instantiate("GraspDetection");
 }
 
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
+                                   Planning* planning, const std::vector<std::string>& motivations,
                                    PerceptionConfig config) {
   auto t =
       std::make_shared<Trisk>(engine, robot, vision::ColorModel::load(training + "/colors.train"),
                               vision::ShapeModel::load(training + "/shapes.train"), config);
-  t->start();
+  t->start(planning, motivations);
   return t;
 }
 

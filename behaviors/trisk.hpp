@@ -3,10 +3,12 @@
 // Trisk object holds what those processes share (the robot, the colour model, the segmentation
 // module, the robot's collision volumes) and outlives the engine's processes.
 #pragma once
+#include <array>
 #include <deque>
 #include <memory>
 #include <string>
 
+#include "behaviors/action_config.hpp"
 #include "behaviors/perception_config.hpp"
 #include "behaviors/vision/color_model.hpp"
 #include "behaviors/vision/mean_shift.hpp"
@@ -14,6 +16,7 @@
 #include "behaviors/vision/vision.hpp"
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
+#include "engine/planning.hpp"
 #include "hal/collision_volumes.hpp"
 #include "hal/robot.hpp"
 
@@ -22,15 +25,29 @@ namespace osm::behaviors {
 class Trisk {
  public:
   Trisk(Engine& engine, hal::Robot robot, vision::ColorModel colors, vision::ShapeModel shapes,
-        PerceptionConfig config = {});
+        PerceptionConfig config = {}, ActionConfig actions = {});
 
-  // Defines the behavior classes and starts the always-on processes: the body schemas of the
-  // arm and the camera, segmentation, hearing and speaking, and looking at the table.
-  void start();
+  // Defines the behavior classes and starts the always-on processes: the body schemas,
+  // segmentation, hearing and speaking, looking at the table, and the contact, collision and
+  // grasp detectors; with `planning`, also the conditions and plan fragments of §4.9 and the
+  // primary motivations named in `motivations` (collision, curiosity, social).
+  void start(Planning* planning = nullptr, const std::vector<std::string>& motivations = kAll);
+  static inline const std::vector<std::string> kAll = {"collision", "curiosity", "social"};
+
+  // What the grasp-detection process sees (§4.7.1): whether the fingertips hold something, since
+  // when, where (the mean of the contact points) and which object schema it is, if known.
+  struct Grasp {
+    bool holding = false;
+    Tick since = -1;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    double tool_z = 0;  // the tool's height when the grasp began (PutDown returns to it)
+    SchemaId target = kNoSchema;
+  };
 
   Engine& engine;
   hal::Robot robot;
   const PerceptionConfig config;
+  const ActionConfig actions;
   const vision::ColorModel colors;
   const vision::ShapeModel shapes;
   vision::Vision vision;
@@ -38,7 +55,13 @@ class Trisk {
   ProcessId mean_shift_holder = kNoProcess;  // whose template it holds
   hal::CollisionVolumes volumes;
   std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
-  SchemaId arm_schema = kNoSchema, camera_schema = kNoSchema;
+  SchemaId arm_schema = kNoSchema, hand_schema = kNoSchema, neck_schema = kNoSchema,
+           camera_schema = kNoSchema;
+  std::array<SchemaId, 3> finger_schemas{};
+  std::vector<ProcessId> contact_sources;  // the unbound contact and collision detectors
+  ProcessId grasp_detector = kNoProcess;
+  Grasp grasp;
+  SocialMotivation* social = nullptr;  // requests from the person (with planning)
   Tick attend_until = 0;           // the robot faces the person until then (§4.7.3)
   std::deque<std::string> to_say;  // what Speaking will say, in order
 
@@ -55,15 +78,23 @@ inline auto next_frame(const Trisk* t, Tick seen) {
 // A started Trisk instance, its colour and shape models read from the training files in
 // `training` (colors.train, shapes.train: behaviors/vision/ in the source tree).
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
+                                   Planning* planning = nullptr,
+                                   const std::vector<std::string>& motivations = Trisk::kAll,
                                    PerceptionConfig config = {});
 
 // Registers a behavior class whose function also gets the shared Trisk instance.
-void define(Trisk& trisk, BehaviorClass cls, Behavior (*function)(ProcessRef, Trisk*));
+using TriskBehavior = Behavior (*)(ProcessRef, Trisk*);
+void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function);
 
 // The behavior classes, by the part of chapter 4 they implement.
 void define_body_schemas(Trisk& trisk);    // §4.7.1, §4.7.3
 void define_vision(Trisk& trisk);          // §4.7.2
 void define_object_schemas(Trisk& trisk);  // §4.8
 void define_looking(Trisk& trisk);         // §4.7.3
+void define_contact(Trisk& trisk);         // §4.7.1 contact, collision, grasp detection
+void define_touch_tracking(Trisk& trisk);  // §4.7.1 touch trackers
+void define_actions(Trisk& trisk);         // §4.7.1 object-directed actions
+// §4.9 conditions and plan fragments, and the motivations that use them
+void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations);
 
 }  // namespace osm::behaviors

@@ -6,9 +6,11 @@
 
 namespace osm::hal {
 
-Pose from_above(const Eigen::Vector3d& at) {
+Pose from_above(const Eigen::Vector3d& at) { return from_above(at, std::atan2(at.y(), at.x())); }
+
+Pose from_above(const Eigen::Vector3d& at, double yaw) {
   Pose p = Pose::Identity();
-  const Eigen::Vector3d out = Eigen::Vector3d(at.x(), at.y(), 0).normalized();
+  const Eigen::Vector3d out(std::cos(yaw), std::sin(yaw), 0);
   p.linear().col(0) = out;
   p.linear().col(2) = -Eigen::Vector3d::UnitZ();
   p.linear().col(1) = p.linear().col(2).cross(out);

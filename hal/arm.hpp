@@ -18,6 +18,8 @@ namespace osm::hal {
 // The tool posed for a grasp or a tap from above at `at`: the approach axis (tool z) straight
 // down, the tool's x axis pointing away from the robot.
 Pose from_above(const Eigen::Vector3d& at);
+// The same with the tool's x axis (the fingers' closing direction) at `yaw` about the vertical.
+Pose from_above(const Eigen::Vector3d& at, double yaw);
 
 struct ArmConfig {
   SimTime tick = milliseconds(10);

@@ -315,7 +315,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
                         ": not valid YAML: " + e.msg);
   }
   r.only(root, "scenario",
-         {"name", "seed", "duration", "history", "robot", "scene", "events", "expect"});
+         {"name", "seed", "duration", "history", "robot", "motivations", "scene", "events",
+          "expect"});
   Scenario s;
   s.file = file;
   s.source_hash = fnv1a64(text);
@@ -330,6 +331,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.duration_s = r.number(root, "duration");
   if (s.duration_s <= 0) r.fail(root["duration"], "duration", "must be positive");
   if (root["history"]) s.history = r.text(root, "history");
+  if (root["motivations"]) {
+    s.motivations.clear();
+    for (const std::string& m : r.names(root, "motivations")) {
+      if (m != "collision" && m != "curiosity" && m != "social") {
+        r.fail(root["motivations"], "motivations",
+               "'" + m + "' is not a motivation (collision, curiosity, social)");
+      }
+      s.motivations.push_back(m);
+    }
+  }
   if (const YAML::Node robot = root["robot"]) read_robot(r, robot, s);
   std::set<std::string> ids;
   if (root["scene"]) {

@@ -72,6 +72,8 @@ struct Scenario {
   std::uint32_t seed = 1;
   double duration_s = 10;
   std::string history;  // path of an outcome store, relative to the file; empty: none
+  // The primary motivations the robot runs with (thesis §3.4.1).
+  std::vector<std::string> motivations = {"collision", "curiosity", "social"};
   // The robot: its model's name (a URDF in the models folder) and its camera.
   std::string robot = "trisk";
   int robot_line = 0;

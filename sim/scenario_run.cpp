@@ -285,7 +285,7 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
            }())
       .num("seed", seed);
   for (const ObjectSpec& o : scenario.objects) trisk.scene().add_object(o);
-  if (options.install) behaviors = options.install(engine, planning, trisk);
+  if (options.install) behaviors = options.install(engine, planning, trisk, scenario);
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
           fmt(scenario.duration_s, 1) + " s)");
 

@@ -27,7 +27,8 @@ struct ExpectationResult {
 
 // Puts the robot's behaviors on the engine (the runner knows none itself); what it returns is
 // kept alive until the engine and its processes are gone.
-using InstallBehaviors = std::function<std::shared_ptr<void>(Engine&, Planning&, SimulatedTrisk&)>;
+using InstallBehaviors =
+    std::function<std::shared_ptr<void>(Engine&, Planning&, SimulatedTrisk&, const Scenario&)>;
 
 struct RunOptions {
   std::optional<std::uint32_t> seed;                // overrides the scenario's

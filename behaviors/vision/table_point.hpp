@@ -3,12 +3,16 @@
 // centroid of an object's silhouette is close to the image of its centre, which stands above
 // the table by about half the object's width. The region's width in pixels measures a ball's
 // diameter but up to 1.4 times a block's side (seen corner on), so the centre is taken at 0.42
-// of the measured width: within a fifth of the truth for either.
+// of the measured width: within a fifth of the truth for either. The same plane gives the yaw of
+// a block's faces (for turning the hand to them before a grasp).
 #pragma once
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <opencv2/imgproc.hpp>
+#include <utility>
+#include <vector>
 
 #include "hal/camera_geometry.hpp"
 
@@ -27,6 +31,24 @@ inline std::optional<Eigen::Vector3d> table_point(const hal::Intrinsics& k,
     if (!p) return p;
   }
   return p;
+}
+
+// The yaw of an object's faces on the table, in [-π/4, π/4): the smallest rectangle around its
+// silhouette's boundary, each pixel taken to the plane `height` above the table. Nothing for a
+// silhouette of fewer than five pixels off the plane's horizon.
+inline std::optional<double> table_yaw(const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
+                                       const std::vector<std::pair<int, int>>& boundary,
+                                       double height) {
+  std::vector<cv::Point2f> on_table;
+  for (const auto& [u, v] : boundary) {
+    if (const auto p = hal::on_plane(k, camera, {u, v}, height)) {
+      on_table.emplace_back(static_cast<float>(p->x()), static_cast<float>(p->y()));
+    }
+  }
+  if (on_table.size() < 5) return std::nullopt;
+  const cv::RotatedRect r = cv::minAreaRect(on_table);
+  const double a = r.angle * M_PI / 180.0;
+  return std::remainder(a, M_PI / 2);
 }
 
 }  // namespace osm::vision

@@ -2,6 +2,7 @@
 # the other one, the robot's hand touches nothing, nothing is lifted, and the robot sees both.
 name: push-block
 seed: 3
+motivations: [collision, social]
 duration: 3
 scene:
   objects:

@@ -4,6 +4,7 @@
 # taller than they are wide: a squat cylinder seen from above is a disc, and is taken for one.)
 name: ten-objects
 seed: 1
+motivations: [collision, social]
 duration: 16
 scene:
   objects:

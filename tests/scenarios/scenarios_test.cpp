@@ -25,9 +25,9 @@ const hal::RobotModel& model() {
 RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
   RunOptions o;
   o.seed = seed;
-  o.install = [](Engine& engine, Planning&, SimulatedTrisk& body) {
-    return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors/vision"));
+  o.install = [](Engine& engine, Planning& planning, SimulatedTrisk& body, const Scenario& s) {
+    return std::shared_ptr<void>(behaviors::start_trisk(
+        engine, body.robot(), kRoot + "/behaviors/vision", &planning, s.motivations));
   };
   return o;
 }

@@ -1,0 +1,327 @@
+// thesis §4.7.1 "Object-Directed Actions", "Contact and collision": the action processes that
+// take the arm and the hand (resources "arm" and "hand") and command them through the HAL, each
+// watching its command to succeed or fail — and the engine writes every action's outcome and
+// elapsed time to the histories of the schemas it is bound to (thesis §3.3.1).
+//
+//  MoveTo(obj)        the open hand to a grasp from above: over the object, then down to it
+//  MoveToSide(obj)    the hand to a grasp from the side: short of the object, then in to it
+//  MoveAbove(obj)     the hand `approach_height` over the object
+//  LiftUp(obj)        the held object up to `lift_height`           (fails if it slips out)
+//  CarryTo(obj, tgt)  the held object over a place `beside` the target   (fails if it slips)
+//  PutDown(obj)       the held object down to where it was grasped        (fails if it slips)
+//  TapDown(obj)       the closed hand down onto the object until a fingertip touches it
+//  MoveToPerson       the hand held out to the person (HandMe)
+//  RetractHome        the arm back to its rest pose, out of the camera's view
+//  CloseHand, OpenHand, SpreadForGrasp, SpreadForTap — the hand's commands
+//  AvoidCollision     the hand `withdraw` away from the newest collision point (the collision
+//                     motivation's response, §4.7.1)
+//  Weigh(obj)         a sensory process of the lifting steps: the load on the fingertips while
+//                     the object is lifted, categorised light or heavy (§4.7.2); an object that
+//                     slips out of the grip is heavy
+// A moving action that loses the arm fails (it cannot resume mid-motion) and stops the arm.
+#include <cmath>
+
+#include "behaviors/belief_read.hpp"
+#include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+using Eigen::Vector3d;
+
+// Stops the arm's command if it is still the one issued when the action's frame is destroyed
+// (the action was cancelled or lost the arm).
+struct StopArmOnExit {
+  hal::Arm& arm;
+  std::uint64_t command;
+  ~StopArmOnExit() {
+    if (arm.command().id == command && arm.command().running()) arm.stop("interrupted");
+  }
+};
+
+bool holding(const Trisk& t, SchemaId obj) { return t.grasp.holding && t.grasp.target == obj; }
+
+// One arm motion to `target`; with `held` set it fails as soon as that object leaves the grasp.
+Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, SchemaId held) {
+  const hal::CommandState& c = t->robot.arm.move_to(target, duration);
+  const StopArmOnExit guard{t->robot.arm, c.id};
+  while (c.running()) {
+    if (held != kNoSchema && !holding(*t, held)) {
+      t->robot.arm.stop("slipped");
+      co_return Outcome::failure("it slipped out of the hand");
+    }
+    co_await next_tick();
+  }
+  if (!c.done()) co_return Outcome::failure("the arm did not get there: " + c.reason);
+  co_return Outcome::success();
+}
+
+// The tool kept as it is, moved to `to`.
+hal::Pose moved_to(const hal::Pose& from, const Vector3d& to) {
+  hal::Pose p = from;
+  p.translation() = to;
+  return p;
+}
+
+double yaw_of(const hal::Pose& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); }
+
+// The fingers' closing direction for a grasp of `obj` at `at`: square to the faces vision saw
+// (`visual_yaw`), of the four such the one nearest pointing away from the robot; pointing away
+// from the robot when vision gave no yaw.
+double grasp_yaw(const BeliefContext& b, SchemaId obj, const Vector3d& at) {
+  const double radial = std::atan2(at.y(), at.x());
+  const Schema* s = b.schema(obj);
+  const HistoryEntry* e = s ? s->history.latest("visual_yaw") : nullptr;
+  const double* faces = e ? std::get_if<double>(&e->attribute()->value) : nullptr;
+  if (faces == nullptr) return radial;
+  return radial + std::remainder(*faces - radial, M_PI / 2);
+}
+
+// To a pose at `to` from above: up first when the hand is low and far from it (so it does not
+// sweep the table), across at the approach height, then down.
+Behavior Reach(ProcessRef self, Trisk* t, Vector3d to, double yaw, SchemaId held) {
+  const ActionConfig& a = t->actions;
+  const Vector3d at = t->robot.arm.tool_pose().translation();
+  const bool near = (at - to).head<2>().norm() < a.at_object;
+  if (!near) {
+    if (at.z() < a.approach_height - 0.03) {
+      const hal::Pose up = moved_to(t->robot.arm.tool_pose(), {at.x(), at.y(), a.approach_height});
+      const Outcome rose = co_await MoveArm(self, t, up, a.short_move, held);
+      if (!rose.ok()) co_return rose;
+    }
+    const hal::Pose over =
+        hal::from_above({to.x(), to.y(), std::max(to.z(), a.approach_height)}, yaw);
+    const Outcome across = co_await MoveArm(self, t, over, a.move_time, held);
+    if (!across.ok()) co_return across;
+  }
+  const hal::Pose there = hal::from_above(to, yaw);
+  co_return co_await MoveArm(self, t, there, a.short_move, held);
+}
+
+std::optional<Vector3d> object_at(ProcessRef self, std::size_t slot) {
+  return location_of(self.belief(), self.binding(slot));
+}
+
+Behavior MoveTo(ProcessRef self, Trisk* t) {
+  const auto at = object_at(self, 0);
+  if (!at) co_return Outcome::failure("the object has no location");
+  const Vector3d grasp(at->x(), at->y(), t->actions.grasp_height);
+  co_return co_await Reach(self, t, grasp, grasp_yaw(self.belief(), self.binding(0), *at),
+                           kNoSchema);
+}
+
+Behavior MoveAbove(ProcessRef self, Trisk* t) {
+  const auto at = object_at(self, 0);
+  if (!at) co_return Outcome::failure("the object has no location");
+  const Vector3d over(at->x(), at->y(), t->actions.approach_height);
+  co_return co_await Reach(self, t, over, std::atan2(at->y(), at->x()), kNoSchema);
+}
+
+// The tool horizontal, pointing away from the robot through the object, fingers closing
+// sideways.
+hal::Pose from_side(const Vector3d& at) {
+  const Vector3d out = Vector3d(at.x(), at.y(), 0).normalized();
+  hal::Pose p = hal::Pose::Identity();
+  p.linear().col(2) = out;
+  p.linear().col(0) = Vector3d(-out.y(), out.x(), 0);
+  p.linear().col(1) = out.cross(p.linear().col(0));
+  p.translation() = at;
+  return p;
+}
+
+Behavior MoveToSide(ProcessRef self, Trisk* t) {
+  const ActionConfig& a = t->actions;
+  const auto at = object_at(self, 0);
+  if (!at) co_return Outcome::failure("the object has no location");
+  const Vector3d grasp(at->x(), at->y(), a.side_height);
+  const Vector3d out = Vector3d(at->x(), at->y(), 0).normalized();
+  const hal::Pose high = from_side(grasp - a.side_standoff * out + Vector3d(0, 0, 0.1));
+  const hal::Pose start = from_side(grasp - a.side_standoff * out);
+  const hal::Pose in = from_side(grasp);
+  const Outcome above = co_await MoveArm(self, t, high, a.move_time, kNoSchema);
+  if (!above.ok()) co_return above;
+  const Outcome short_of = co_await MoveArm(self, t, start, a.short_move, kNoSchema);
+  if (!short_of.ok()) co_return short_of;
+  co_return co_await MoveArm(self, t, in, a.short_move, kNoSchema);
+}
+
+Behavior LiftUp(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
+  const hal::Pose now = t->robot.arm.tool_pose();
+  const Vector3d at = now.translation();
+  const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.lift_height + 0.03});
+  co_return co_await MoveArm(self, t, up, t->actions.move_time, obj);
+}
+
+Behavior CarryTo(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  const auto target = object_at(self, 1);
+  if (!target) co_return Outcome::failure("the target has no location");
+  if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
+  const Vector3d from = t->robot.arm.tool_pose().translation();
+  Eigen::Vector2d side = (from - *target).head<2>();
+  side = side.norm() > 1e-3 ? side.normalized() : Eigen::Vector2d(-1, 0);
+  const Vector3d place(target->x() + t->actions.beside * side.x(),
+                       target->y() + t->actions.beside * side.y(), from.z());
+  const hal::Pose over = hal::from_above(place, yaw_of(t->robot.arm.tool_pose()));
+  co_return co_await MoveArm(self, t, over, t->actions.move_time, obj);
+}
+
+Behavior PutDown(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
+  const hal::Pose now = t->robot.arm.tool_pose();
+  const Vector3d at = now.translation();
+  const hal::Pose down = moved_to(now, {at.x(), at.y(), t->grasp.tool_z + 0.005});
+  co_return co_await MoveArm(self, t, down, t->actions.move_time, obj);
+}
+
+bool any_contact(const Trisk& t) {
+  for (int f = 0; f < 3; ++f) {
+    if (t.robot.hand.fingertip(f).force.norm() > t.actions.touch_contact) return true;
+  }
+  return false;
+}
+
+// Down onto the object's top until a fingertip touches it (the Tap fragment's reaction control
+// makes that touch a collision, and the collision reaction withdraws the hand).
+Behavior TapDown(ProcessRef self, Trisk* t) {
+  const auto at = object_at(self, 0);
+  if (!at) co_return Outcome::failure("the object has no location");
+  const Vector3d over(at->x(), at->y(), t->actions.approach_height);
+  const Outcome reached = co_await Reach(self, t, over, std::atan2(at->y(), at->x()), kNoSchema);
+  if (!reached.ok()) co_return reached;
+  const hal::Pose down = hal::from_above({at->x(), at->y(), 0.0});
+  const hal::CommandState& c = t->robot.arm.move_to(down, t->actions.move_time);
+  const StopArmOnExit guard{t->robot.arm, c.id};
+  while (c.running() && !any_contact(*t)) co_await next_tick();
+  if (!any_contact(*t)) co_return Outcome::failure("touched nothing");
+  t->robot.arm.stop("touched");
+  co_return Outcome::success();
+}
+
+Behavior MoveToPerson(ProcessRef self, Trisk* t) {
+  hal::Pose out = hal::from_above({0.45, -0.35, 0.35});
+  co_return co_await MoveArm(self, t, out, t->actions.move_time, kNoSchema);
+}
+
+Behavior RetractHome(ProcessRef self, Trisk* t) {
+  const hal::Pose now = t->robot.arm.tool_pose();
+  const Vector3d at = now.translation();
+  if (at.z() < t->actions.approach_height - 0.03 && at.x() > 0.2) {
+    const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.approach_height});
+    const Outcome rose = co_await MoveArm(self, t, up, t->actions.short_move, kNoSchema);
+    if (!rose.ok()) co_return rose;
+  }
+  const hal::CommandState& c = t->robot.arm.move_joints(
+      std::vector<double>(hal::kArmHome.begin(), hal::kArmHome.end()), seconds(2));
+  const StopArmOnExit guard{t->robot.arm, c.id};
+  while (c.running()) co_await next_tick();
+  if (!c.done()) co_return Outcome::failure("the arm did not get home: " + c.reason);
+  co_return Outcome::success();
+}
+
+Behavior AwaitHand(const hal::CommandState& c) {
+  while (c.running()) co_await next_tick();
+  if (!c.done()) co_return Outcome::failure(c.reason);
+  co_return Outcome::success();
+}
+
+// Closes until the fingertips feel the object: done when the grip settles, or when the grasp
+// detector has held a grasp for `grasp_settled` (an object gripped off-centre never settles
+// evenly, yet is held).
+Behavior CloseHand(ProcessRef self, Trisk* t) {
+  const hal::CommandState& c = t->robot.hand.close(t->actions.grip_force);
+  const Tick settled = t->actions.grasp_settled / self.engine().tick_period();
+  while (c.running() && !(t->grasp.holding && self.now() - t->grasp.since >= settled)) {
+    co_await next_tick();
+  }
+  if (c.failed() && !t->grasp.holding) co_return Outcome::failure(c.reason);
+  co_return Outcome::success();
+}
+Behavior OpenHand(ProcessRef, Trisk* t) { co_return co_await AwaitHand(t->robot.hand.open()); }
+Behavior SpreadForGrasp(ProcessRef, Trisk* t) {
+  co_return co_await AwaitHand(t->robot.hand.spread(hal::Hand::Spread::Grasp));
+}
+Behavior SpreadForTap(ProcessRef, Trisk* t) {
+  co_return co_await AwaitHand(t->robot.hand.spread(hal::Hand::Spread::Tap));
+}
+
+Behavior AvoidCollision(ProcessRef self, Trisk* t) {
+  const HistoryEntry* newest = nullptr;
+  for (ProcessId source : t->contact_sources) {
+    const InteractionHistory* h = self.belief().unbound_history(source);
+    const HistoryEntry* e = h ? h->latest("collision") : nullptr;
+    if (e && (!newest || e->tick > newest->tick)) newest = e;
+  }
+  const hal::Pose now = t->robot.arm.tool_pose();
+  const auto contact = point_of(newest);
+  Vector3d away = contact ? Vector3d(now.translation() - *contact) : Vector3d::UnitZ();
+  away.z() = std::max(away.z(), 0.0);  // never further down into the table
+  away = away.norm() > 1e-3 ? away.normalized() : Vector3d::UnitZ();
+  const hal::Pose clear = moved_to(now, now.translation() + t->actions.withdraw * away);
+  co_return co_await MoveArm(self, t, clear, t->actions.short_move, kNoSchema);
+}
+
+Behavior Weigh(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  const double start_z = t->robot.arm.tool_pose().translation().z();
+  auto slipped = [&] { return !holding(*t, obj); };
+  while (!slipped() && t->robot.arm.tool_pose().translation().z() < start_z + 0.05) {
+    co_await next_tick();
+  }
+  double load = 0;
+  int samples = 0;
+  for (; samples < 30 && !slipped(); ++samples) {
+    double up = 0;
+    for (int f = 0; f < 3; ++f) up += t->robot.hand.fingertip(f).force.z();
+    load += std::abs(up);
+    co_await next_tick();
+  }
+  const bool heavy = slipped() || load / std::max(samples, 1) > t->actions.heavy_newtons;
+  if (samples > 0) self.write(obj, "load", load / samples);
+  self.write(obj, "weight", std::string(heavy ? "heavy" : "light"));
+  co_return Outcome::success();
+}
+
+}  // namespace
+
+void define_actions(Trisk& t) {
+  using K = ProcessKind;
+  const std::vector<BindingSlot> object = {{"obj", SchemaType::Object}};
+  const auto arm = [&](const char* name, std::vector<BindingSlot> slots,
+                       Behavior (*fn)(ProcessRef, Trisk*)) {
+    define(t,
+           {.name = name,
+            .kind = K::Action,
+            .slots = std::move(slots),
+            .resources = {"arm"},
+            .on_resource_loss = OnResourceLoss::Fail},
+           fn);
+  };
+  arm("MoveTo", object, MoveTo);
+  arm("MoveToSide", object, MoveToSide);
+  arm("MoveAbove", object, MoveAbove);
+  arm("LiftUp", object, LiftUp);
+  arm("CarryTo", {{"obj", SchemaType::Object}, {"target", SchemaType::Object}}, CarryTo);
+  arm("PutDown", object, PutDown);
+  arm("TapDown", object, TapDown);
+  arm("MoveToPerson", {}, MoveToPerson);
+  arm("RetractHome", {}, RetractHome);
+  arm("AvoidCollision", {}, AvoidCollision);
+  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"CloseHand", CloseHand}, std::pair<const char*, TriskBehavior>{"OpenHand", OpenHand},
+                          std::pair<const char*, TriskBehavior>{"SpreadForGrasp", SpreadForGrasp},
+                          std::pair<const char*, TriskBehavior>{"SpreadForTap", SpreadForTap}}) {
+    define(t,
+           {.name = name,
+            .kind = K::Action,
+            .resources = {"hand"},
+            .on_resource_loss = OnResourceLoss::Fail},
+           fn);
+  }
+  define(t, {.name = "Weigh", .kind = K::Sensory, .slots = object}, Weigh);
+}
+
+}  // namespace osm::behaviors

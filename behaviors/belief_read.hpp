@@ -1,0 +1,57 @@
+// Reading the belief context (thesis §3.3.1): the typed value of a history entry, and the
+// attributes the Trisk processes look up most — an object's location, the hand's tool point.
+#pragma once
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "engine/belief_context.hpp"
+
+namespace osm::behaviors {
+
+inline const Vector* vector_of(const HistoryEntry* e) {
+  return e && e->attribute() ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
+}
+inline const std::string* text_of(const HistoryEntry* e) {
+  return e && e->attribute() ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+}
+inline std::optional<bool> flag_of(const HistoryEntry* e) {
+  const bool* b = e && e->attribute() ? std::get_if<bool>(&e->attribute()->value) : nullptr;
+  return b ? std::optional<bool>(*b) : std::nullopt;
+}
+inline std::optional<Eigen::Vector3d> point_of(const HistoryEntry* e) {
+  const Vector* v = vector_of(e);
+  if (!v || v->size() < 3) return std::nullopt;
+  return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+}
+
+// A point as a history value.
+inline Vector point_value(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+// The schema's latest value of `field` as a point, if it has one.
+inline std::optional<Eigen::Vector3d> point_of(const BeliefContext& b, SchemaId s,
+                                               std::string_view field) {
+  const Schema* schema = b.schema(s);
+  return schema ? point_of(schema->history.latest(field)) : std::nullopt;
+}
+
+// The reconciled location of an object schema (its coordination process writes it, §4.8).
+inline std::optional<Eigen::Vector3d> location_of(const BeliefContext& b, SchemaId s) {
+  return point_of(b, s, "location");
+}
+
+// The object schema whose location is nearest `p` and within `within` metres.
+inline SchemaId nearest_object(const BeliefContext& b, const Eigen::Vector3d& p, double within) {
+  SchemaId best = kNoSchema;
+  double nearest = within;
+  for (const auto& [id, schema] : b.schemas()) {
+    if (schema.type != SchemaType::Object) continue;
+    const auto at = point_of(schema.history.latest("location"));
+    if (!at) continue;
+    const double d = (*at - p).norm();
+    if (d <= nearest) nearest = d, best = id;
+  }
+  return best;
+}
+
+}  // namespace osm::behaviors

@@ -1,0 +1,155 @@
+// thesis §4.7.1 "Contact and collision", "Touch-Tracking Processes": the always-on unbound
+// processes that watch the arm and hand for contact.
+//
+//  - LocationCollision: the arm's and hand's collision volumes (FCL) against the table, the
+//    equipment and the robot itself; a new contact writes `collision` = the point between them.
+//  - TorqueCollision: a joint torque residual over `torque_collision` (N·m); the contact point is
+//    taken to be the wrist (most such collisions are the arm moving down onto something).
+//  - TouchContact: a fingertip force over `touch_contact` writes `contact` = the point; one over
+//    the `touch_collision` parameter (a reaction-control process may change it, §3.4.7) while
+//    the hand holds nothing writes `collision`. A contact on the inside of a fingertip writes
+//    `inside_contact` too (a person handing the robot something).
+//  - GraspDetection: fingertips 1 or 2 and the opposing fingertip 3 in contact, pressing inwards,
+//    for three ticks is a grasp. Its object is the one a running Grasp fragment is bound to; a
+//    grasp with no such target starts a provisional touch tracker (touch_tracking.cpp).
+// Each writes only when something begins, so a history holds events, not samples.
+#include <cmath>
+
+#include "behaviors/belief_read.hpp"
+#include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+Behavior LocationCollision(ProcessRef self, Trisk* t) {
+  std::array<double, 4> fingers{};
+  bool touching = false;
+  for (;;) {
+    t->volumes.set_angles(t->arm_joints, t->robot.arm.positions());
+    for (int f = 0; f < 3; ++f) fingers[static_cast<std::size_t>(f)] = t->robot.hand.finger(f);
+    fingers[3] = t->robot.hand.spread_angle();
+    t->volumes.set_angles(t->hand_joints, fingers);
+    const std::span<const hal::VolumeContact> contacts = t->volumes.check(t->actions.volume_margin);
+    if (!contacts.empty() && !touching) {
+      self.write_own("collision", point_value(contacts.front().point));
+      self.write_own("collision_with", *contacts.front().other);
+    }
+    touching = !contacts.empty();
+    co_await next_tick();
+  }
+}
+
+Behavior TorqueCollision(ProcessRef self, Trisk* t) {
+  bool over = false;
+  for (;;) {
+    double worst = 0;
+    for (double r : t->robot.arm.torque_residuals()) worst = std::max(worst, std::abs(r));
+    const bool now_over = worst > t->actions.torque_collision;
+    if (now_over && !over) {
+      const hal::Pose tool = t->robot.arm.tool_pose();
+      // The wrist: the tool frame is 0.15 m beyond it along the approach axis.
+      self.write_own("collision", point_value(tool * Eigen::Vector3d(0, 0, -0.15)));
+      self.write_own("residual", worst);
+    }
+    over = now_over;
+    co_await next_tick();
+  }
+}
+
+// Whether fingertip `f`'s force presses it outwards from the hand's axis: something is between
+// the fingers.
+bool inside(const Trisk& t, int f) {
+  const hal::FingertipReading& r = t.robot.hand.fingertip(f);
+  const hal::Pose tool = t.robot.arm.tool_pose();
+  const Eigen::Vector3d axis = tool.linear().col(2);
+  Eigen::Vector3d out = r.point - tool.translation();
+  out -= out.dot(axis) * axis;
+  return out.norm() > 1e-4 && r.force.dot(out) > 0;  // the finger is pushed back outwards
+}
+
+Behavior TouchContact(ProcessRef self, Trisk* t) {
+  std::array<bool, 3> touching{}, colliding{};
+  for (;;) {
+    const double collision =
+        self.engine().parameters().get("touch_collision", t->actions.touch_collision);
+    for (int f = 0; f < 3; ++f) {
+      const std::size_t i = static_cast<std::size_t>(f);
+      const hal::FingertipReading& r = t->robot.hand.fingertip(f);
+      const double force = r.contact ? r.force.norm() : 0.0;
+      const bool touch = force > t->actions.touch_contact;
+      const bool hit = force > collision && !t->grasp.holding;
+      if (touch && !touching[i]) {
+        self.write_own("contact", point_value(r.point));
+        if (inside(*t, f)) self.write_own("inside_contact", point_value(r.point));
+      }
+      if (hit && !colliding[i]) self.write_own("collision", point_value(r.point));
+      touching[i] = touch;
+      colliding[i] = hit;
+    }
+    co_await next_tick();
+  }
+}
+
+// The object a running Grasp fragment is bound to (a targeted grasp), if any.
+SchemaId grasp_target(const Engine& engine) {
+  for (const auto& [id, schema] : engine.belief().schemas()) {
+    if (schema.type != SchemaType::Object) continue;
+    for (ProcessId pid : schema.processes) {
+      const Process* p = engine.process(pid);
+      if (p && !p->finished() && p->cls->kind == ProcessKind::PlanFragment &&
+          p->cls->name.starts_with("Grasp")) {
+        return id;
+      }
+    }
+  }
+  return kNoSchema;
+}
+
+Behavior GraspDetection(ProcessRef self, Trisk* t) {
+  int pattern = 0;  // consecutive ticks with the grasp pattern
+  for (;;) {
+    const hal::Hand& hand = t->robot.hand;
+    auto pressing = [&](int f) {
+      return hand.fingertip(f).contact &&
+             hand.fingertip(f).force.norm() > t->actions.touch_contact && inside(*t, f);
+    };
+    const bool now = pressing(2) && (pressing(0) || pressing(1));
+    pattern = now ? pattern + 1 : 0;
+    Trisk::Grasp& g = t->grasp;
+    if (pattern >= 3) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (int f = 0; f < 3; ++f) {
+        if (pressing(f)) sum += hand.fingertip(f).point, ++n;
+      }
+      g.point = sum / n;
+      if (!g.holding) {
+        g.holding = true;
+        g.since = self.now();
+        g.tool_z = t->robot.arm.tool_pose().translation().z();
+        g.target = grasp_target(self.engine());
+        self.write_own("grasping", true);
+        self.write_own("grasp_point", point_value(g.point));
+        if (g.target == kNoSchema) self.engine().instantiate("ProvisionalTouchTracker");
+      }
+    } else if (!now && g.holding) {
+      g = {};
+      self.write_own("grasping", false);
+    }
+    co_await next_tick();
+  }
+}
+
+}  // namespace
+
+void define_contact(Trisk& t) {
+  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"LocationCollision", LocationCollision},
+                          std::pair<const char*, TriskBehavior>{"TorqueCollision", TorqueCollision},
+                          std::pair<const char*, TriskBehavior>{"TouchContact", TouchContact},
+                          std::pair<const char*, TriskBehavior>{"GraspDetection", GraspDetection}}) {
+    define(t, {.name = name, .kind = ProcessKind::Sensory}, fn);
+  }
+}
+
+}  // namespace osm::behaviors

@@ -1,0 +1,210 @@
+// thesis §4.9 "Planning and Talking": the conditions and plan fragments of the Trisk instance,
+// and the primary motivations that use them (§3.4.1). Conditions read only the belief context —
+// the hand's body schema (`tool`, `joints`), the grasp detector's history, the objects'
+// locations and `held` flags — never the robot directly.
+//
+// Conditions: AtObject(obj) — the open hand at the object's grasp point; IsGrasping(obj) — the
+// hand holds it; HandEmpty — the hand open and holding nothing; PickUp(obj) — held at least
+// `lift_height` above the table; AtLocation(obj, place) — the object within `at_location` of the
+// place's location; Grouped(x, y) — within `beside` + 4 cm of each other on the table; HandClear —
+// the hand at the approach height or higher; LookingAtTable — the neck turned to the table.
+//
+// Fragments (steps in brackets; a condition repeated in the next step is sustained):
+//   Release           [OpenHand]                                   → HandEmpty
+//   MoveToObject(o)   [HandEmpty] [HandEmpty, SpreadForGrasp] [MoveTo(o)]          → AtObject(o)
+//   Grasp(o)          [AtObject(o)] [CloseHand, AllowFingerContact]              → IsGrasping(o)
+//   GraspFromSide(o)  [HandEmpty] [HandEmpty, SpreadForGrasp] [MoveToSide(o)]
+//                     [CloseHand, AllowFingerContact]                            → IsGrasping(o)
+//   Lift(o)           [IsGrasping(o)] [IsGrasping(o), LiftUp(o), Weigh(o)]         → PickUp(o)
+//   MoveObjectTo(o,t) [IsGrasping(o)] [IsGrasping(o), LiftUp(o), Weigh(o)]
+//                     [IsGrasping(o), CarryTo(o, t)] [PutDown(o)] [OpenHand]
+//                                                          → Grouped(o, t), Grouped(t, o)
+//   Explore(o)        [PickUp(o)] [PutDown(o)] [OpenHand] [RetractHome]   (curiosity, §4.9)
+//   HandMe(o)         [PickUp(o)] [MoveToPerson] [OpenHand] [RetractHome]
+//   Tap(o)            [HandEmpty] [SpreadForTap] [TapDown(o), WithdrawOnContact] [RetractHome]
+//   Group(x, y)       [Grouped(x, y)] [RetractHome]
+//   Look              [LookAtTable]                                       → LookingAtTable
+//   SetHeavy(o), SetLight(o)   [DescribeHeavy(o)] / [DescribeLight(o)]: the weight, told
+// AllowFingerContact raises the touch-collision threshold so that closing on an object is not a
+// collision; WithdrawOnContact lowers it to the contact force so that a tap's touch is one.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "behaviors/belief_read.hpp"
+#include "behaviors/trisk.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+using Eigen::Vector3d;
+using Slots = std::span<const SchemaId>;
+
+const Vector* latest_vector(const BeliefContext& b, SchemaId s, std::string_view field) {
+  const Schema* schema = b.schema(s);
+  return schema ? vector_of(schema->history.latest(field)) : nullptr;
+}
+
+bool hand_open(const Trisk& t, const BeliefContext& b) {
+  const Vector* q = latest_vector(b, t.hand_schema, "joints");
+  if (q == nullptr || q->size() < 3) return false;
+  for (int f = 0; f < 3; ++f) {
+    if ((*q)[static_cast<std::size_t>(f)] > -0.1) return false;  // open is -0.3 rad
+  }
+  return true;
+}
+
+bool grasping(const Trisk& t, const BeliefContext& b) {
+  const InteractionHistory* h = b.unbound_history(t.grasp_detector);
+  return h && flag_of(h->latest("grasping")).value_or(false);
+}
+
+bool held(const BeliefContext& b, SchemaId obj) {
+  const Schema* s = b.schema(obj);
+  return s && flag_of(s->history.latest("held")).value_or(false);
+}
+
+Behavior DescribeWeight(ProcessRef self, std::string weight) {
+  self.write(self.binding(0), "weight", weight);
+  co_return Outcome::success();
+}
+
+}  // namespace
+
+void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations) {
+  Trisk* t = &trisk;
+  const ActionConfig& a = trisk.actions;
+  const BindingSlot obj{"obj", SchemaType::Object};
+  const BindingSlot target{"target", SchemaType::Object};
+  const BindingSlot x{"x", SchemaType::Object}, y{"y", SchemaType::Object};
+
+  // --- conditions
+  planning.define(ConditionClass{
+      .name = "AtObject", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
+        const auto tool = point_of(b, t->hand_schema, "tool");
+        const auto at = location_of(b, s[0]);
+        return tool && at && hand_open(*t, b) &&
+               (*tool - *at).head<2>().norm() < t->actions.at_object &&
+               std::abs(tool->z() - t->actions.grasp_height) < t->actions.at_object;
+      }});
+  planning.define(ConditionClass{
+      .name = "IsGrasping", .slots = {obj}, .holds = [](const BeliefContext& b, Slots s) {
+        return held(b, s[0]);
+      }});
+  planning.define(ConditionClass{
+      .name = "HandEmpty", .holds = [t](const BeliefContext& b, Slots) {
+        return hand_open(*t, b) && !grasping(*t, b);
+      }});
+  planning.define(ConditionClass{
+      .name = "PickUp", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
+        const auto at = location_of(b, s[0]);
+        return at && held(b, s[0]) && at->z() >= t->actions.lift_height - 0.01;
+      }});
+  planning.define(ConditionClass{
+      .name = "AtLocation",
+      .slots = {obj, {"place", std::nullopt}},
+      .holds = [t](const BeliefContext& b, Slots s) {
+        const auto at = location_of(b, s[0]), place = location_of(b, s[1]);
+        return at && place && (*at - *place).norm() < t->actions.at_location;
+      }});
+  planning.define(ConditionClass{
+      .name = "Grouped", .slots = {x, y}, .holds = [t](const BeliefContext& b, Slots s) {
+        const auto p = location_of(b, s[0]), q = location_of(b, s[1]);
+        return p && q && !held(b, s[0]) && !held(b, s[1]) &&
+               (*p - *q).head<2>().norm() < t->actions.beside + 0.04;
+      }});
+  planning.define(ConditionClass{
+      .name = "HandClear", .holds = [t](const BeliefContext& b, Slots) {
+        const auto tool = point_of(b, t->hand_schema, "tool");
+        return tool && tool->z() >= t->actions.approach_height - 0.02;
+      }});
+  planning.define(ConditionClass{
+      .name = "LookingAtTable", .holds = [t](const BeliefContext& b, Slots) {
+        const Vector* q = latest_vector(b, t->neck_schema, "angles");
+        return q && q->size() == 2 && std::abs((*q)[0] - hal::kLookAtTable[0]) < 0.05 &&
+               std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
+      }});
+
+  // --- reaction control (§3.4.7) and the told weights (SetX)
+  planning.define_reaction_control("AllowFingerContact", "touch_collision", 1e9);
+  planning.define_reaction_control("WithdrawOnContact", "touch_collision", a.touch_contact);
+  for (const char* weight : {"heavy", "light"}) {
+    const std::string w = weight;
+    trisk.engine.define({.name = w == "heavy" ? "DescribeHeavy" : "DescribeLight",
+                         .kind = ProcessKind::Sensory,
+                         .slots = {obj},
+                         .function = [w](ProcessRef self) { return DescribeWeight(self, w); }});
+  }
+
+  // --- plan fragments
+  const std::vector<std::string> o = {"obj"};
+  planning.define(PlanFragmentClass{
+      .name = "Release", .steps = {{{"OpenHand", {}}}}, .effects = {{"HandEmpty", {}}}});
+  planning.define(PlanFragmentClass{
+      .name = "MoveToObject",
+      .slots = {obj},
+      .steps = {{{"HandEmpty", {}}}, {{"HandEmpty", {}}, {"SpreadForGrasp", {}}}, {{"MoveTo", o}}},
+      .effects = {{"AtObject", o}}});
+  const Step close = {{"CloseHand", {}}, {"AllowFingerContact", {}}};
+  planning.define(PlanFragmentClass{.name = "Grasp",
+                                    .slots = {obj},
+                                    .steps = {{{"AtObject", o}}, close},
+                                    .effects = {{"IsGrasping", o}}});
+  planning.define(PlanFragmentClass{
+      .name = "GraspFromSide",
+      .slots = {obj},
+      .steps = {{{"HandEmpty", {}}},
+                {{"HandEmpty", {}}, {"SpreadForGrasp", {}}},
+                {{"MoveToSide", o}},
+                close},
+      .effects = {{"IsGrasping", o}}});
+  const Step lift = {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}};
+  planning.define(PlanFragmentClass{.name = "Lift",
+                                    .slots = {obj},
+                                    .steps = {{{"IsGrasping", o}}, lift},
+                                    .effects = {{"PickUp", o}}});
+  planning.define(PlanFragmentClass{
+      .name = "MoveObjectTo",
+      .slots = {obj, target},
+      .steps = {{{"IsGrasping", o}},
+                lift,
+                {{"IsGrasping", o}, {"CarryTo", {"obj", "target"}}},
+                {{"PutDown", o}},
+                {{"OpenHand", {}}}},
+      .effects = {{"Grouped", {"obj", "target"}}, {"Grouped", {"target", "obj"}}}});
+  planning.define(PlanFragmentClass{
+      .name = "Explore",
+      .slots = {obj},
+      .steps = {{{"PickUp", o}}, {{"PutDown", o}}, {{"OpenHand", {}}}, {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{
+      .name = "HandMe",
+      .slots = {obj},
+      .steps = {{{"PickUp", o}}, {{"MoveToPerson", {}}}, {{"OpenHand", {}}}, {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{
+      .name = "Tap",
+      .slots = {obj},
+      .steps = {{{"HandEmpty", {}}},
+                {{"SpreadForTap", {}}},
+                {{"TapDown", o}, {"WithdrawOnContact", {}}},
+                {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{.name = "Group",
+                                    .slots = {x, y},
+                                    .steps = {{{"Grouped", {"x", "y"}}}, {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{.name = "SetHeavy", .slots = {obj}, .steps = {{{"DescribeHeavy", o}}}});
+  planning.define(PlanFragmentClass{.name = "SetLight", .slots = {obj}, .steps = {{{"DescribeLight", o}}}});
+
+  // --- the primary motivations (§3.4.1)
+  const auto wanted = [&](const char* m) {
+    return std::find(motivations.begin(), motivations.end(), m) != motivations.end();
+  };
+  if (wanted("collision")) {
+    planning.add(std::make_unique<CollisionMotivation>("collision", "AvoidCollision"));
+  }
+  if (wanted("curiosity")) planning.add(std::make_unique<CuriosityMotivation>("Explore"));
+  if (wanted("social")) {
+    trisk.social =
+        static_cast<SocialMotivation*>(&planning.add(std::make_unique<SocialMotivation>()));
+  }
+}
+
+}  // namespace osm::behaviors

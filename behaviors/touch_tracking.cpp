@@ -1,0 +1,73 @@
+// thesis §4.7.1 "Touch-Tracking Processes": touch as a source of object locations.
+//
+// TouchTracker (one per object schema): while the grasp detector reports a grasp of its object,
+// it writes the hand's grasp point as `touch_location` every tick and `held` = true (false when
+// the grasp ends); otherwise it claims the contact and collision points the detectors report
+// that are nearer its object's location than any other object's (within `claim_contact`), and
+// above the table surface, as `touch_location`.
+// ProvisionalTouchTracker (unbound): started by a grasp of no known object; if the grasp lasts
+// `grasp_persist`, it requests a new object schema and makes the grasp that object's (whose own
+// touch tracker then follows the hand). A shorter grasp is noise: it ends with a failure.
+#include "behaviors/belief_read.hpp"
+#include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+Behavior TouchTracker(ProcessRef self, Trisk* t) {
+  Tick read = self.now();
+  bool held = false;
+  for (;;) {
+    const SchemaId me = self.binding(0);
+    const Trisk::Grasp& g = t->grasp;
+    if (g.holding && g.target == me) {
+      if (!held) self.write(me, "held", true);
+      held = true;
+      self.write(me, "touch_location", point_value(g.point));
+    } else {
+      if (held) self.write(me, "held", false);
+      held = false;
+      for (ProcessId source : t->contact_sources) {
+        const InteractionHistory* h = self.belief().unbound_history(source);
+        if (h == nullptr) continue;
+        for (const char* field : {"contact", "collision"}) {
+          for (const HistoryEntry* e : h->since(field, read + 1)) {
+            const auto p = point_of(e);
+            if (!p || p->z() <= t->actions.table_surface) continue;  // the table's
+            if (nearest_object(self.belief(), *p, t->actions.claim_contact) == me) {
+              self.write(me, "touch_location", point_value(*p));
+            }
+          }
+        }
+      }
+    }
+    read = self.now();
+    co_await next_tick();
+  }
+}
+
+Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
+  const Tick start = self.now();
+  const SimTime tick = self.engine().tick_period();
+  while (t->grasp.holding && t->grasp.target == kNoSchema) {
+    if ((self.now() - start) * tick >= t->actions.grasp_persist) {
+      t->grasp.target = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
+      co_return Outcome::success();
+    }
+    co_await next_tick();
+  }
+  co_return Outcome::failure("the grasp did not last");
+}
+
+}  // namespace
+
+void define_touch_tracking(Trisk& t) {
+  define(t,
+         {.name = "TouchTracker", .kind = ProcessKind::Sensory, .slots = {{"obj", SchemaType::Object}}},
+         TouchTracker);
+  define(t, {.name = "ProvisionalTouchTracker", .kind = ProcessKind::Sensory},
+         ProvisionalTouchTracker);
+}
+
+}  // namespace osm::behaviors
