@@ -9,7 +9,7 @@ namespace osm::behaviors {
 
 struct ActionConfig {
   // --- contact and collision (§4.7.1)
-  double torque_collision = 25.0;  // N·m of residual at any arm joint
+  double torque_collision = 35.0;  // N·m of residual at any arm joint (free motion: to ~27)
   double touch_contact = 0.3;      // N on a fingertip: a touch contact
   double touch_collision = 6.0;    // N: a collision (parameter "touch_collision", §3.4.7)
   double volume_margin = 0.0;      // m: the location-based check's clearance
@@ -34,6 +34,8 @@ struct ActionConfig {
   double at_location = 0.05;      // m: AtLocation's tolerance
   SimTime move_time = milliseconds(1500);   // a reach
   SimTime short_move = milliseconds(700);   // a descent, a lift, a withdrawal
+  // --- requests (§3.5.1)
+  SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
 };
 
 }  // namespace osm::behaviors

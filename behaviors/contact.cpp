@@ -10,7 +10,7 @@
 //    the hand holds nothing writes `collision`. A contact on the inside of a fingertip writes
 //    `inside_contact` too (a person handing the robot something).
 //  - GraspDetection: fingertips 1 or 2 and the opposing fingertip 3 in contact, pressing inwards,
-//    for three ticks is a grasp. Its object is the one a running Grasp fragment is bound to; a
+//    for three ticks is a grasp; it ends when that pattern has been gone for five. Its object is the one a running Grasp fragment is bound to; a
 //    grasp with no such target starts a provisional touch tracker (touch_tracking.cpp).
 // Each writes only when something begins, so a history holds events, not samples.
 #include <cmath>
@@ -107,7 +107,7 @@ SchemaId grasp_target(const Engine& engine) {
 }
 
 Behavior GraspDetection(ProcessRef self, Trisk* t) {
-  int pattern = 0;  // consecutive ticks with the grasp pattern
+  int pattern = 0, gone = 0;  // consecutive ticks with, and without, the grasp pattern
   for (;;) {
     const hal::Hand& hand = t->robot.hand;
     auto pressing = [&](int f) {
@@ -116,6 +116,7 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
     };
     const bool now = pressing(2) && (pressing(0) || pressing(1));
     pattern = now ? pattern + 1 : 0;
+    gone = now ? 0 : gone + 1;
     Trisk::Grasp& g = t->grasp;
     if (pattern >= 3) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -133,7 +134,7 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
         self.write_own("grasp_point", point_value(g.point));
         if (g.target == kNoSchema) self.engine().instantiate("ProvisionalTouchTracker");
       }
-    } else if (!now && g.holding) {
+    } else if (gone >= 5 && g.holding) {
       g = {};
       self.write_own("grasping", false);
     }

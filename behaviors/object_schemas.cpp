@@ -72,7 +72,8 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     }
     const HistoryEntry* position = s->history.latest("visual_position");
     const std::string* unknown = text_of(position);
-    if (unknown && !holding && (self.now() - position->tick) * tick >= t->config.forget_after) {
+    const Tick evidence = std::max(position ? position->tick : 0, touched ? touched->tick : 0);
+    if (unknown && !holding && (self.now() - evidence) * tick >= t->config.forget_after) {
       self.engine().delete_schema(me);  // the object has left; this process ends with it
     }
     co_await next_frame(t, t->vision.frame_tick());

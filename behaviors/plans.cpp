@@ -18,7 +18,7 @@
 //   Lift(o)           [IsGrasping(o)] [IsGrasping(o), LiftUp(o), Weigh(o)]         → PickUp(o)
 //   MoveObjectTo(o,t) [IsGrasping(o)] [IsGrasping(o), LiftUp(o), Weigh(o)]
 //                     [IsGrasping(o), CarryTo(o, t)] [PutDown(o)] [OpenHand]
-//                                                          → Grouped(o, t), Grouped(t, o)
+//                                                          → Grouped(t, o), Grouped(o, t)
 //   Explore(o)        [PickUp(o)] [PutDown(o)] [OpenHand] [RetractHome]   (curiosity, §4.9)
 //   HandMe(o)         [PickUp(o)] [MoveToPerson] [OpenHand] [RetractHome]
 //   Tap(o)            [HandEmpty] [SpreadForTap] [TapDown(o), WithdrawOnContact] [RetractHome]
@@ -171,7 +171,7 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
                 {{"IsGrasping", o}, {"CarryTo", {"obj", "target"}}},
                 {{"PutDown", o}},
                 {{"OpenHand", {}}}},
-      .effects = {{"Grouped", {"obj", "target"}}, {"Grouped", {"target", "obj"}}}});
+      .effects = {{"Grouped", {"target", "obj"}}, {"Grouped", {"obj", "target"}}}});
   planning.define(PlanFragmentClass{
       .name = "Explore",
       .slots = {obj},

@@ -30,7 +30,11 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   define_contact(*this);
   define_touch_tracking(*this);
   define_actions(*this);
-  if (planning) define_plans(*this, *planning, motivations);
+  this->planning = planning;
+  if (planning) {
+    define_plans(*this, *planning, motivations);
+    define_commands(*this);
+  }
   // §3.3.3: a body schema per part, each kept by its coordination process.
   arm_schema = engine.create_schema(SchemaType::Body, "arm", "ArmCoordination");
   engine.instantiate("ArmProjection", {arm_schema});
@@ -43,7 +47,8 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   camera_schema = engine.create_schema(SchemaType::Body, "camera", "CameraCoordination");
   engine.instantiate("Segmentation");
   engine.instantiate("LookAtTable", {}, config.look_at_table_priority);
-  engine.instantiate("Hearing");
+  hearing = engine.instantiate("Hearing");
+  if (planning) engine.instantiate("Commands");
   engine.instantiate("Speaking");
   for (const char* detector : {"LocationCollision", "TorqueCollision", "TouchContact"}) {
     contact_sources.push_back(engine.instantiate(detector));

@@ -61,7 +61,9 @@ class Trisk {
   std::vector<ProcessId> contact_sources;  // the unbound contact and collision detectors
   ProcessId grasp_detector = kNoProcess;
   Grasp grasp;
+  Planning* planning = nullptr;
   SocialMotivation* social = nullptr;  // requests from the person (with planning)
+  ProcessId hearing = kNoProcess;
   Tick attend_until = 0;           // the robot faces the person until then (§4.7.3)
   std::deque<std::string> to_say;  // what Speaking will say, in order
 
@@ -95,6 +97,7 @@ void define_contact(Trisk& trisk);         // §4.7.1 contact, collision, grasp 
 void define_touch_tracking(Trisk& trisk);  // §4.7.1 touch trackers
 void define_actions(Trisk& trisk);         // §4.7.1 object-directed actions
 // §4.9 conditions and plan fragments, and the motivations that use them
+void define_commands(Trisk& trisk);        // §3.5.2 directives, the simplest form
 void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations);
 
 }  // namespace osm::behaviors

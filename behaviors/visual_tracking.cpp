@@ -5,6 +5,7 @@
 // to it, and from then on writes its region's position, size, extent and colour, each stamped with
 // its tick. In the occlusion zone it takes no new data; unseen in view for `lost_after`, it writes
 // that its object's visual position is unknown.
+#include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
 
@@ -64,6 +65,14 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
   for (;;) {
     const vision::Track* track = t->vision.track(self.id());
     const vision::Region& r = track->last.region;
+    // §4.7.2: in the hand, the object is where the hand is; look for it there once it is let go.
+    const Schema* schema = self.belief().schema(obj);
+    const bool held = schema && flag_of(schema->history.latest("held")).value_or(false);
+    if (held) {
+      if (const auto at = point_of(schema->history.latest("location"))) {
+        t->vision.expect_at(self.id(), {at->x(), at->y(), track->last.table.z()});
+      }
+    }
     if (track->seen > written) {
       written = track->seen;
       unknown = false;
@@ -71,7 +80,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
       self.write(obj, "visual_size", double(r.area));
       self.write(obj, "visual_extent", Vector{double(r.x1 - r.x0 + 1), double(r.y1 - r.y0 + 1)});
       self.write(obj, "visual_color", t->colors.name(r.color));
-    } else if (!unknown && (self.now() - track->seen) * tick >= cfg.lost_after &&
+    } else if (!unknown && !held && (self.now() - track->seen) * tick >= cfg.lost_after &&
                t->vision.in_view(track->last.table) && !t->vision.zone().contains({r.cx, r.cy})) {
       unknown = true;
       self.write(obj, "visual_position", std::string("unknown"));

@@ -396,6 +396,7 @@ void Engine::reclaim() {
   for (ProcessId id : doomed) {
     Process& p = *table_.at(id);
     if (Process* owner = find(p.owner)) std::erase(owner->owned, id);
+    std::erase(pending_, &p);  // created and ended within this tick: never admitted
     table_.erase(id);
   }
 }

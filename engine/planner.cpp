@@ -60,9 +60,14 @@ std::vector<Suggestion> Planning::suggestions(ProcessId condition) const {
       fill(fill, 0);
     }
   }
-  // Ties keep the enumeration order: fragment classes as defined, bindings in schema-id order.
-  std::stable_sort(out.begin(), out.end(), [](const Suggestion& a, const Suggestion& b) {
-    return a.prediction.k > b.prediction.k;
+  // Ties keep the enumeration order: fragment classes as defined, bindings in schema-id order —
+  // except that the child that last failed at this condition goes after its equals.
+  auto failed_here = [cn](const Suggestion& s) {
+    return s.cls == cn->failed_cls && s.bindings == cn->failed_bindings;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const Suggestion& a, const Suggestion& b) {
+    if (a.prediction.k != b.prediction.k) return a.prediction.k > b.prediction.k;
+    return !failed_here(a) && failed_here(b);
   });
   return out;
 }

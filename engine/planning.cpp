@@ -173,6 +173,10 @@ void Planning::revise() {
             .num("condition", id)
             .num("pid", child)
             .flag("ok", c && c->outcome.ok());
+        if (c && !c->outcome.ok()) {
+          n.failed_cls = c->class_id;
+          n.failed_bindings = c->bindings;
+        }
         drop(child, "discarded");
         n.children.clear();
       } else if (const PlanNode* cn = node(child);

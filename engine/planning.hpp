@@ -16,8 +16,8 @@
 // expected time to success t_r is `replace_ratio` times shorter (a new attribute changes the
 // predictions at once) — then backchains the unsatisfied childless condition with the
 // highest priority (ties: lowest process id) — the suggestion with the highest priority × k
-// (ties: fragment classes in definition order, then bindings in schema-id order) is
-// instantiated and attached.
+// (ties: fragment classes in definition order, then bindings in schema-id order, the child that
+// last failed at the condition last) is instantiated and attached.
 #pragma once
 #include <map>
 #include <memory>
@@ -52,6 +52,8 @@ struct PlanNode {
   bool satisfied = false;            // conditions: the last evaluation
   bool unplannable = false;          // conditions: no suggestion worth attaching
   Prediction predicted;              // fragments attached by the planner: the prediction then
+  ClassId failed_cls = 0;            // conditions: the child that last failed here, which goes
+  std::vector<SchemaId> failed_bindings;  // after suggestions predicted as well as it
 };
 
 struct Suggestion {

@@ -150,4 +150,8 @@ const Track* Vision::track(ProcessId tracker) const {
   return it == tracks_.end() ? nullptr : &it->second;
 }
 
+void Vision::expect_at(ProcessId tracker, const Eigen::Vector3d& table) {
+  if (auto it = tracks_.find(tracker); it != tracks_.end()) it->second.last.table = table;
+}
+
 }  // namespace osm::vision

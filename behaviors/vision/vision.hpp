@@ -60,6 +60,8 @@ class Vision {
   void add_track(ProcessId tracker, int sighting);
   void remove_track(ProcessId tracker) { tracks_.erase(tracker); }
   const Track* track(ProcessId tracker) const;
+  // The object moved out of sight (in the hand): claim its region near `table` from now on.
+  void expect_at(ProcessId tracker, const Eigen::Vector3d& table);
 
   const Segmenter& segmenter() const { return segmenter_; }
 
