@@ -15,25 +15,25 @@ struct ActionConfig {
   double volume_margin = 0.0;      // m: the location-based check's clearance
   double withdraw = 0.10;          // m: the collision reaction moves the hand this far away
   // --- touch tracking (§4.7.1)
-  double claim_contact = 0.08;    // m: a contact this near an object's location may be its own
-  double table_surface = 0.005;   // m: contacts at or below this height are the table's
+  double claim_contact = 0.08;   // m: a contact this near an object's location may be its own
+  double table_surface = 0.005;  // m: contacts at or below this height are the table's
   SimTime grasp_persist = milliseconds(500);  // a provisional touch tracker's wait
   double disagree = 0.06;  // m: touch and vision this far apart are two objects (§4.8)
   // --- weight (§4.7.2)
   double heavy_newtons = 2.5;  // the load held in the hand above which an object is heavy
   // --- actions (§4.7.1 "Object-Directed Actions", §4.9)
-  double grip_force = 4.0;        // N per fingertip
+  double grip_force = 4.0;                    // N per fingertip
   SimTime grasp_settled = milliseconds(300);  // a grasp held this long closes the hand
-  double grasp_height = 0.03;     // m: the tool above the table for a grasp from above
-  double approach_height = 0.16;  // m: the tool above the table before descending
-  double lift_height = 0.15;      // m: PickUp holds the object at least this high
-  double side_height = 0.05;      // m: the tool above the table for a grasp from the side
-  double side_standoff = 0.12;    // m: where a side approach starts, short of the object
-  double beside = 0.08;           // m: MoveObjectTo puts the object this far from the target
-  double at_object = 0.03;        // m: AtObject's tolerance
-  double at_location = 0.05;      // m: AtLocation's tolerance
-  SimTime move_time = milliseconds(1500);   // a reach
-  SimTime short_move = milliseconds(700);   // a descent, a lift, a withdrawal
+  double grasp_height = 0.03;                 // m: the tool above the table for a grasp from above
+  double approach_height = 0.16;              // m: the tool above the table before descending
+  double lift_height = 0.15;                  // m: PickUp holds the object at least this high
+  double side_height = 0.05;    // m: the tool above the table for a grasp from the side
+  double side_standoff = 0.12;  // m: where a side approach starts, short of the object
+  double beside = 0.08;         // m: MoveObjectTo puts the object this far from the target
+  double at_object = 0.03;      // m: AtObject's tolerance
+  double at_location = 0.05;    // m: AtLocation's tolerance
+  SimTime move_time = milliseconds(1500);  // a reach
+  SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal
   // --- requests (§3.5.1)
   SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
 };

@@ -311,7 +311,8 @@ void define_actions(Trisk& t) {
   arm("MoveToPerson", {}, MoveToPerson);
   arm("RetractHome", {}, RetractHome);
   arm("AvoidCollision", {}, AvoidCollision);
-  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"CloseHand", CloseHand}, std::pair<const char*, TriskBehavior>{"OpenHand", OpenHand},
+  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"CloseHand", CloseHand},
+                          std::pair<const char*, TriskBehavior>{"OpenHand", OpenHand},
                           std::pair<const char*, TriskBehavior>{"SpreadForGrasp", SpreadForGrasp},
                           std::pair<const char*, TriskBehavior>{"SpreadForTap", SpreadForTap}}) {
     define(t,

@@ -35,7 +35,9 @@ std::optional<Directive> parse(const std::string& utterance) {
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
   static const std::vector<std::pair<std::vector<std::string>, std::string>> kVerbs = {
-      {{"group"}, "Group"}, {{"pick", "up"}, "PickUp"}, {{"hand", "me"}, "HandMe"},
+      {{"group"}, "Group"},
+      {{"pick", "up"}, "PickUp"},
+      {{"hand", "me"}, "HandMe"},
       {{"touch"}, "Tap"}};
   for (const auto& [verb, fragment] : kVerbs) {
     if (words.size() < verb.size() || !std::equal(verb.begin(), verb.end(), words.begin())) {
@@ -65,7 +67,8 @@ SchemaId referent(const BeliefContext& b, const std::string& phrase) {
   const std::string shape = phrase.substr(phrase.find(' ') + 1);
   SchemaId found = kNoSchema;
   for (const auto& [id, s] : b.schemas()) {
-    if (s.type != SchemaType::Object || !has(s, "color", color) || !has(s, "shape", shape)) continue;
+    if (s.type != SchemaType::Object || !has(s, "color", color) || !has(s, "shape", shape))
+      continue;
     if (found != kNoSchema) return kNoSchema;  // not unique
     found = id;
   }

@@ -10,8 +10,9 @@
 //    the hand holds nothing writes `collision`. A contact on the inside of a fingertip writes
 //    `inside_contact` too (a person handing the robot something).
 //  - GraspDetection: fingertips 1 or 2 and the opposing fingertip 3 in contact, pressing inwards,
-//    for three ticks is a grasp; it ends when that pattern has been gone for five. Its object is the one a running Grasp fragment is bound to; a
-//    grasp with no such target starts a provisional touch tracker (touch_tracking.cpp).
+//    for three ticks is a grasp; it ends when that pattern has been gone for five. Its object is
+//    the one a running Grasp fragment is bound to; a grasp with no such target starts a provisional
+//    touch tracker (touch_tracking.cpp).
 // Each writes only when something begins, so a history holds events, not samples.
 #include <cmath>
 
@@ -145,10 +146,11 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
 }  // namespace
 
 void define_contact(Trisk& t) {
-  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"LocationCollision", LocationCollision},
-                          std::pair<const char*, TriskBehavior>{"TorqueCollision", TorqueCollision},
-                          std::pair<const char*, TriskBehavior>{"TouchContact", TouchContact},
-                          std::pair<const char*, TriskBehavior>{"GraspDetection", GraspDetection}}) {
+  for (auto [name, fn] :
+       {std::pair<const char*, TriskBehavior>{"LocationCollision", LocationCollision},
+        std::pair<const char*, TriskBehavior>{"TorqueCollision", TorqueCollision},
+        std::pair<const char*, TriskBehavior>{"TouchContact", TouchContact},
+        std::pair<const char*, TriskBehavior>{"GraspDetection", GraspDetection}}) {
     define(t, {.name = name, .kind = ProcessKind::Sensory}, fn);
   }
 }

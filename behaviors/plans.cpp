@@ -91,33 +91,31 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
       .name = "IsGrasping", .slots = {obj}, .holds = [](const BeliefContext& b, Slots s) {
         return held(b, s[0]);
       }});
-  planning.define(ConditionClass{
-      .name = "HandEmpty", .holds = [t](const BeliefContext& b, Slots) {
-        return hand_open(*t, b) && !grasping(*t, b);
-      }});
+  planning.define(ConditionClass{.name = "HandEmpty", .holds = [t](const BeliefContext& b, Slots) {
+                                   return hand_open(*t, b) && !grasping(*t, b);
+                                 }});
   planning.define(ConditionClass{
       .name = "PickUp", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
         const auto at = location_of(b, s[0]);
         return at && held(b, s[0]) && at->z() >= t->actions.lift_height - 0.01;
       }});
-  planning.define(ConditionClass{
-      .name = "AtLocation",
-      .slots = {obj, {"place", std::nullopt}},
-      .holds = [t](const BeliefContext& b, Slots s) {
-        const auto at = location_of(b, s[0]), place = location_of(b, s[1]);
-        return at && place && (*at - *place).norm() < t->actions.at_location;
-      }});
+  planning.define(
+      ConditionClass{.name = "AtLocation",
+                     .slots = {obj, {"place", std::nullopt}},
+                     .holds = [t](const BeliefContext& b, Slots s) {
+                       const auto at = location_of(b, s[0]), place = location_of(b, s[1]);
+                       return at && place && (*at - *place).norm() < t->actions.at_location;
+                     }});
   planning.define(ConditionClass{
       .name = "Grouped", .slots = {x, y}, .holds = [t](const BeliefContext& b, Slots s) {
         const auto p = location_of(b, s[0]), q = location_of(b, s[1]);
         return p && q && !held(b, s[0]) && !held(b, s[1]) &&
                (*p - *q).head<2>().norm() < t->actions.beside + 0.04;
       }});
-  planning.define(ConditionClass{
-      .name = "HandClear", .holds = [t](const BeliefContext& b, Slots) {
-        const auto tool = point_of(b, t->hand_schema, "tool");
-        return tool && tool->z() >= t->actions.approach_height - 0.02;
-      }});
+  planning.define(ConditionClass{.name = "HandClear", .holds = [t](const BeliefContext& b, Slots) {
+                                   const auto tool = point_of(b, t->hand_schema, "tool");
+                                   return tool && tool->z() >= t->actions.approach_height - 0.02;
+                                 }});
   planning.define(ConditionClass{
       .name = "LookingAtTable", .holds = [t](const BeliefContext& b, Slots) {
         const Vector* q = latest_vector(b, t->neck_schema, "angles");
@@ -150,14 +148,13 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
                                     .slots = {obj},
                                     .steps = {{{"AtObject", o}}, close},
                                     .effects = {{"IsGrasping", o}}});
-  planning.define(PlanFragmentClass{
-      .name = "GraspFromSide",
-      .slots = {obj},
-      .steps = {{{"HandEmpty", {}}},
-                {{"HandEmpty", {}}, {"SpreadForGrasp", {}}},
-                {{"MoveToSide", o}},
-                close},
-      .effects = {{"IsGrasping", o}}});
+  planning.define(PlanFragmentClass{.name = "GraspFromSide",
+                                    .slots = {obj},
+                                    .steps = {{{"HandEmpty", {}}},
+                                              {{"HandEmpty", {}}, {"SpreadForGrasp", {}}},
+                                              {{"MoveToSide", o}},
+                                              close},
+                                    .effects = {{"IsGrasping", o}}});
   const Step lift = {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}};
   planning.define(PlanFragmentClass{.name = "Lift",
                                     .slots = {obj},
@@ -179,19 +176,21 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
   planning.define(PlanFragmentClass{
       .name = "HandMe",
       .slots = {obj},
-      .steps = {{{"PickUp", o}}, {{"MoveToPerson", {}}}, {{"OpenHand", {}}}, {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{
-      .name = "Tap",
-      .slots = {obj},
-      .steps = {{{"HandEmpty", {}}},
-                {{"SpreadForTap", {}}},
-                {{"TapDown", o}, {"WithdrawOnContact", {}}},
-                {{"RetractHome", {}}}}});
+      .steps = {
+          {{"PickUp", o}}, {{"MoveToPerson", {}}}, {{"OpenHand", {}}}, {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{.name = "Tap",
+                                    .slots = {obj},
+                                    .steps = {{{"HandEmpty", {}}},
+                                              {{"SpreadForTap", {}}},
+                                              {{"TapDown", o}, {"WithdrawOnContact", {}}},
+                                              {{"RetractHome", {}}}}});
   planning.define(PlanFragmentClass{.name = "Group",
                                     .slots = {x, y},
                                     .steps = {{{"Grouped", {"x", "y"}}}, {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{.name = "SetHeavy", .slots = {obj}, .steps = {{{"DescribeHeavy", o}}}});
-  planning.define(PlanFragmentClass{.name = "SetLight", .slots = {obj}, .steps = {{{"DescribeLight", o}}}});
+  planning.define(
+      PlanFragmentClass{.name = "SetHeavy", .slots = {obj}, .steps = {{{"DescribeHeavy", o}}}});
+  planning.define(
+      PlanFragmentClass{.name = "SetLight", .slots = {obj}, .steps = {{{"DescribeLight", o}}}});
 
   // --- the primary motivations (§3.4.1)
   const auto wanted = [&](const char* m) {

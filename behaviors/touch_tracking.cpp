@@ -64,7 +64,9 @@ Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
 
 void define_touch_tracking(Trisk& t) {
   define(t,
-         {.name = "TouchTracker", .kind = ProcessKind::Sensory, .slots = {{"obj", SchemaType::Object}}},
+         {.name = "TouchTracker",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"obj", SchemaType::Object}}},
          TouchTracker);
   define(t, {.name = "ProvisionalTouchTracker", .kind = ProcessKind::Sensory},
          ProvisionalTouchTracker);

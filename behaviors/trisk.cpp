@@ -40,8 +40,8 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   engine.instantiate("ArmProjection", {arm_schema});
   hand_schema = engine.create_schema(SchemaType::Body, "hand", "HandCoordination");
   for (std::size_t f = 0; f < finger_schemas.size(); ++f) {
-    finger_schemas[f] =
-        engine.create_schema(SchemaType::Body, "finger_" + std::to_string(f + 1), "FingerCoordination");
+    finger_schemas[f] = engine.create_schema(SchemaType::Body, "finger_" + std::to_string(f + 1),
+                                             "FingerCoordination");
   }
   neck_schema = engine.create_schema(SchemaType::Body, "neck", "NeckCoordination");
   camera_schema = engine.create_schema(SchemaType::Body, "camera", "CameraCoordination");

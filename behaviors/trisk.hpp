@@ -97,7 +97,7 @@ void define_contact(Trisk& trisk);         // §4.7.1 contact, collision, grasp 
 void define_touch_tracking(Trisk& trisk);  // §4.7.1 touch trackers
 void define_actions(Trisk& trisk);         // §4.7.1 object-directed actions
 // §4.9 conditions and plan fragments, and the motivations that use them
-void define_commands(Trisk& trisk);        // §3.5.2 directives, the simplest form
+void define_commands(Trisk& trisk);  // §3.5.2 directives, the simplest form
 void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations);
 
 }  // namespace osm::behaviors

@@ -45,14 +45,14 @@ struct PlanningConfig {
 // One process in a plan hierarchy.
 struct PlanNode {
   ProcessId parent = kNoProcess;
-  std::vector<ProcessId> children;   // a condition's attached child; a fragment's current step
-  Motivation* motivation = nullptr;  // roots: who supports it
-  double support = 0;                // roots: the motivation's score
-  double flow = 0;                   // the score that reached it this tick
-  bool satisfied = false;            // conditions: the last evaluation
-  bool unplannable = false;          // conditions: no suggestion worth attaching
-  Prediction predicted;              // fragments attached by the planner: the prediction then
-  ClassId failed_cls = 0;            // conditions: the child that last failed here, which goes
+  std::vector<ProcessId> children;        // a condition's attached child; a fragment's current step
+  Motivation* motivation = nullptr;       // roots: who supports it
+  double support = 0;                     // roots: the motivation's score
+  double flow = 0;                        // the score that reached it this tick
+  bool satisfied = false;                 // conditions: the last evaluation
+  bool unplannable = false;               // conditions: no suggestion worth attaching
+  Prediction predicted;                   // fragments attached by the planner: the prediction then
+  ClassId failed_cls = 0;                 // conditions: the child that last failed here, which goes
   std::vector<SchemaId> failed_bindings;  // after suggestions predicted as well as it
 };
 

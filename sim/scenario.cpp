@@ -314,9 +314,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) +
                         ": not valid YAML: " + e.msg);
   }
-  r.only(root, "scenario",
-         {"name", "seed", "duration", "history", "robot", "motivations", "scene", "events",
-          "expect"});
+  r.only(
+      root, "scenario",
+      {"name", "seed", "duration", "history", "robot", "motivations", "scene", "events", "expect"});
   Scenario s;
   s.file = file;
   s.source_hash = fnv1a64(text);

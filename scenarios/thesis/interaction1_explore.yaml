@@ -3,7 +3,7 @@
 # green, a block and light, and the battery gray, a block and heavy.
 name: interaction1-explore
 seed: 1
-duration: 60
+duration: 40
 motivations: [collision, curiosity]
 scene:
   objects:

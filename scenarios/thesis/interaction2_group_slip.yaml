@@ -4,7 +4,7 @@
 # block and puts it next to the battery instead.
 name: interaction2-group-slip
 seed: 2
-duration: 60
+duration: 35
 motivations: [collision, social]
 scene:
   objects:

@@ -61,6 +61,27 @@ TEST(Planning, Interaction2FailedFragmentMakesTheOtherObjectsFragmentNext) {
   EXPECT_DOUBLE_EQ((*test::location(w.engine.belief(), gray))[1], 0.10);
 }
 
+// Two blocks alike to the eye: the first failure blames what they share (colour) as much as
+// what tells them apart, so both moves are predicted alike; the planner then tries the other
+// one rather than repeating the move that just failed.
+TEST(Planning, ChildThatJustFailedGoesAfterAnEquallyPredictedOne) {
+  TableWorld w;
+  const SchemaId a = w.object("blue", 0.3, 0.1);
+  const SchemaId b = w.object("blue", 0.3, -0.2);
+  w.heavy.insert(a);
+  w.social->request(*w.planning, "Group", {a, b});
+  w.run_until_answered(400);
+  ASSERT_EQ(w.social->results().size(), 1u);
+  EXPECT_TRUE(w.social->results()[0].achieved) << w.social->results()[0].reason;
+  const auto attached = w.events("plan.attached");
+  ASSERT_EQ(attached.size(), 2u) << w.engine.trace().text();
+  const auto bind = [](SchemaId x, SchemaId y) {
+    return "\"bind\":[" + std::to_string(x) + "," + std::to_string(y) + "]";
+  };
+  EXPECT_TRUE(has(attached[0], bind(a, b))) << attached[0];
+  EXPECT_TRUE(has(attached[1], bind(b, a))) << attached[1];
+}
+
 // Interaction 3, in a new engine that remembers Interaction 2 through the outcome store:
 // "Group the red apple and the blue block." (Blue, not the thesis's green: Interaction 2's one
 // failure was moving the battery *to* the green block, which would already decide here.) The

@@ -149,6 +149,37 @@ TEST(Scheduler, OwnedProcessesEndWithTheirOwner) {
   EXPECT_EQ(e.live_processes(), 0u);
 }
 
+// A process that starts a child and ends in the same tick: the child, created and cancelled
+// before it was ever admitted, is reclaimed without being run or left in the scheduler's lists.
+Behavior Hasty(ProcessRef self, ProcessId* child) {
+  co_await next_tick();
+  *child = self.spawn("Counted");
+  co_return Outcome::success();
+}
+
+Behavior Counted(ProcessRef, int* ran) {
+  for (;;) {
+    ++*ran;
+    co_await next_tick();
+  }
+}
+
+TEST(Scheduler, ProcessCreatedAndEndedInOneTickIsNeverAdmitted) {
+  Engine e;
+  ProcessId child = 0;
+  int ran = 0;
+  define(e, "Hasty", [&](ProcessRef self) { return Hasty(self, &child); });
+  define(e, "Counted", [&](ProcessRef self) { return Counted(self, &ran); });
+  define(e, "Forever", Forever);
+  e.instantiate("Hasty");
+  e.instantiate("Forever");
+  run(e, 5);
+  ASSERT_NE(child, kNoProcess);
+  EXPECT_EQ(e.process(child), nullptr);
+  EXPECT_EQ(ran, 0);
+  EXPECT_EQ(e.live_processes(), 1u) << "only Forever";
+}
+
 TEST(Scheduler, UnknownClassOrWrongBindingsIsRejectedClearly) {
   Engine e;
   define(e, "Forever", Forever);

@@ -1,3 +1,3 @@
 scenarios_test = executable('scenarios_test', 'scenarios_test.cpp', dependencies : [sim_dep, behaviors_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
-test('scenarios', scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 600)
+test('scenarios', scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800)

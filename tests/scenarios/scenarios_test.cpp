@@ -64,6 +64,25 @@ TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
   }
 }
 
+// issue 6: the thesis's interactions hold for five seeds (physics, camera noise), so they are
+// not tuned to one. (In the sanitizer build, where every run is several times slower, the one
+// run of EveryScenarioMeetsItsExpectations checks them.)
+TEST(Scenarios, ThesisInteractionsPassForFiveSeeds) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "seed sweep: debug build only";
+#endif
+  for (const char* name : {"interaction1_explore", "interaction2_group_slip"}) {
+    const Scenario s = load_scenario(kRoot + "/scenarios/thesis/" + name + ".yaml");
+    for (std::uint32_t seed = 11; seed <= 15; ++seed) {
+      const RunReport r = run_scenario(s, model(), with_behaviors(seed));
+      for (const auto& x : r.results) {
+        EXPECT_TRUE(x.met) << name << " seed " << seed << ": " << x.expectation->text << " — "
+                           << x.observed;
+      }
+    }
+  }
+}
+
 TEST(Scenarios, SameScenarioTwiceGivesTheSameTraceHash) {
   const Scenario s = load_scenario(kRoot + "/scenarios/checks/push-block.yaml");
   const RunReport a = run_scenario(s, model(), with_behaviors());

@@ -93,8 +93,8 @@ int run(std::span<const std::string_view> args) {
     options.frames = frames;
     options.install = [](Engine& engine, Planning& planning, sim::SimulatedTrisk& body,
                          const sim::Scenario& s) {
-      return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR,
-                                                          &planning, s.motivations));
+      return std::shared_ptr<void>(
+          behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR, &planning, s.motivations));
     };
     options.trace = trace.get();
     options.narrate = [&](const std::string& line) {
