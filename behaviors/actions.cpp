@@ -49,7 +49,8 @@ Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, Schem
   while (c.running()) {
     if (held != kNoSchema && !holding(*t, held)) {
       t->robot.arm.stop("slipped");
-      co_return Outcome::failure("it slipped out of the hand");
+      co_return Outcome::failure(t->grasp.holding ? "the hand holds something else"
+                                                  : "it slipped out of the hand");
     }
     co_await next_tick();
   }
@@ -258,10 +259,14 @@ Behavior AvoidCollision(ProcessRef self, Trisk* t) {
   }
   const hal::Pose now = t->robot.arm.tool_pose();
   const auto contact = point_of(newest);
+  // Away from the contact; straight up when the contact is above the hand (a torque-based
+  // collision, placed at the wrist: the arm was coming down onto something).
   Vector3d away = contact ? Vector3d(now.translation() - *contact) : Vector3d::UnitZ();
-  away.z() = std::max(away.z(), 0.0);  // never further down into the table
-  away = away.norm() > 1e-3 ? away.normalized() : Vector3d::UnitZ();
-  const hal::Pose clear = moved_to(now, now.translation() + t->actions.withdraw * away);
+  away = away.z() >= 0 && away.norm() > 1e-3 ? away.normalized() : Vector3d::UnitZ();
+  hal::Pose clear = moved_to(now, now.translation() + t->actions.withdraw * away);
+  if (!t->robot.arm.chain().inverse(clear, t->robot.arm.positions()).converged) {
+    clear = moved_to(now, now.translation() + t->actions.withdraw * Vector3d::UnitZ());
+  }
   co_return co_await MoveArm(self, t, clear, t->actions.short_move, kNoSchema);
 }
 

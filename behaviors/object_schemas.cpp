@@ -49,6 +49,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
       if (eye && seen->tick > held->tick && hand->z() < t->actions.approach_height / 2 &&
           (*eye - *hand).head<2>().norm() > t->actions.disagree && t->grasp.target == me) {
         t->grasp.target = kNoSchema;
+        t->grasp.detached = true;
         self.engine().instantiate("ProvisionalTouchTracker");
         use = seen;
       } else {

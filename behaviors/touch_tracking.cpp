@@ -5,8 +5,9 @@
 // the grasp ends); otherwise it claims the contact and collision points the detectors report
 // that are nearer its object's location than any other object's (within `claim_contact`), and
 // above the table surface, as `touch_location`.
-// ProvisionalTouchTracker (unbound): started by a grasp of no known object; if the grasp lasts
-// `grasp_persist`, it requests a new object schema and makes the grasp that object's (whose own
+// ProvisionalTouchTracker (unbound): started by a grasp of no known object (or one detached from
+// its object, §4.8); once the grasp has lasted `grasp_persist` (a detached grasp at once: it was
+// real), it requests a new object schema and makes the grasp that object's (whose own
 // touch tracker then follows the hand). A shorter grasp is noise: it ends with a failure.
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
@@ -48,10 +49,9 @@ Behavior TouchTracker(ProcessRef self, Trisk* t) {
 }
 
 Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
-  const Tick start = self.now();
   const SimTime tick = self.engine().tick_period();
   while (t->grasp.holding && t->grasp.target == kNoSchema) {
-    if ((self.now() - start) * tick >= t->actions.grasp_persist) {
+    if (t->grasp.detached || (self.now() - t->grasp.since) * tick >= t->actions.grasp_persist) {
       t->grasp.target = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
       co_return Outcome::success();
     }

@@ -50,7 +50,8 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   hearing = engine.instantiate("Hearing");
   if (planning) engine.instantiate("Commands");
   engine.instantiate("Speaking");
-  for (const char* detector : {"LocationCollision", "TorqueCollision", "TouchContact"}) {
+  // In this order: of simultaneous collisions the collision reaction takes the touch's point.
+  for (const char* detector : {"TouchContact", "LocationCollision", "TorqueCollision"}) {
     contact_sources.push_back(engine.instantiate(detector));
   }
   grasp_detector = engine.instantiate("GraspDetection");

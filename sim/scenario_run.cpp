@@ -138,7 +138,7 @@ bool holds(const Expectation& x, const World& w, std::string& observed) {
     case K::Belief: {
       const auto at = w.where(x.objects[0]);
       const Schema* best = nullptr;
-      double nearest = kTracksWithin;
+      double nearest = x.max.value_or(kTracksWithin);
       for (const auto& [id, s] : w.engine.belief().schemas()) {
         if (s.type != SchemaType::Object) continue;
         const HistoryEntry* loc = s.history.latest("location");

@@ -96,9 +96,14 @@ bool Vision::update(const OcclusionZone& zone) {
 
 double Vision::claim_distance(const Track& t, const Sighting& s) const {
   if (!s.located) return 1e9;
-  const double position = (s.table - t.last.table).norm() / config_.claim_metres;
+  // An object last seen where the arm now hides it may reappear further away (moved under the
+  // hand, Interaction 5): its position counts a quarter as much.
+  const bool hidden = zone_.contains({t.last.region.cx, t.last.region.cy});
+  const double position =
+      (s.table - t.last.table).norm() / (config_.claim_metres * (hidden ? 4.0 : 1.0));
   const double size = std::abs(std::log(s.region.area / std::max(1.0, double(t.last.region.area))));
-  const double color = s.region.color == t.last.region.color ? 0.0 : 1.0;
+  // A region of another colour is another object (a swapped one, Interaction 5).
+  const double color = s.region.color == t.last.region.color ? 0.0 : 2.0;
   return position + 0.5 * size + color;
 }
 

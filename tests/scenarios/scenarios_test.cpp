@@ -65,20 +65,41 @@ TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
 }
 
 // issue 6: the thesis's interactions hold for five seeds (physics, camera noise), so they are
-// not tuned to one. (In the sanitizer build, where every run is several times slower, the one
-// run of EveryScenarioMeetsItsExpectations checks them.)
-TEST(Scenarios, ThesisInteractionsPassForFiveSeeds) {
+// not tuned to one, and each goes the way the thesis tells it: the battery's slip fails the
+// MoveObjectTo (Interaction 2), a collision is answered by the collision reaction (4), the
+// touch tracker claims the contact (4), and the disagreement makes a schema (5). (In the
+// sanitizer build, where every run is several times slower, the one run of
+// EveryScenarioMeetsItsExpectations checks them.)
+TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "seed sweep: debug build only";
 #endif
-  for (const char* name : {"interaction1_explore", "interaction2_group_slip"}) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"interaction1_explore", {"\"class\":\"Explore\",\"pid\"", "\"ok\":true"}},
+      {"interaction2_group_slip",
+       {"\"class\":\"MoveObjectTo\",\"pid\"",
+        "\"ok\":false,\"reason\":\"step 2: LiftUp failed: "
+        "it slipped out of the hand\""}},
+      {"interaction4_collision_claim", {"\"class\":\"AvoidCollision\",\"pid\""}},
+      {"interaction5_swap", {"\"class\":\"LiftUp\"", "the hand holds something else"}},
+  };
+  for (const auto& [name, told] : cases) {
     const Scenario s = load_scenario(kRoot + "/scenarios/thesis/" + name + ".yaml");
     for (std::uint32_t seed = 11; seed <= 15; ++seed) {
-      const RunReport r = run_scenario(s, model(), with_behaviors(seed));
+      RunOptions o = with_behaviors(seed);
+      std::vector<std::string> narrative;
+      o.narrate = [&](const std::string& line) { narrative.push_back(line); };
+      const RunReport r = run_scenario(s, model(), o);
       for (const auto& x : r.results) {
         EXPECT_TRUE(x.met) << name << " seed " << seed << ": " << x.expectation->text << " — "
                            << x.observed;
       }
+      const bool happened = std::any_of(narrative.begin(), narrative.end(), [&](const auto& l) {
+        return std::all_of(told.begin(), told.end(),
+                           [&](const std::string& part) { return l.find(part) != l.npos; });
+      });
+      EXPECT_TRUE(happened) << name << " seed " << seed << ": no narrative line with "
+                            << told.front();
     }
   }
 }
