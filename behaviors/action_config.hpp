@@ -34,6 +34,7 @@ struct ActionConfig {
   double at_location = 0.05;    // m: AtLocation's tolerance
   SimTime move_time = milliseconds(1500);  // a reach
   SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal
+  double straight_step = 0.05;             // m: the steps of a straight lift or put-down
   // --- requests (§3.5.1)
   SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
 };

@@ -6,9 +6,9 @@
 //  MoveTo(obj)        the open hand to a grasp from above: over the object, then down to it
 //  MoveToSide(obj)    the hand to a grasp from the side: short of the object, then in to it
 //  MoveAbove(obj)     the hand `approach_height` over the object
-//  LiftUp(obj)        the held object up to `lift_height`           (fails if it slips out)
+//  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
 //  CarryTo(obj, tgt)  the held object over a place `beside` the target   (fails if it slips)
-//  PutDown(obj)       the held object down to where it was grasped        (fails if it slips)
+//  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
 //  TapDown(obj)       the closed hand down onto the object until a fingertip touches it
 //  MoveToPerson       the hand held out to the person (HandMe)
 //  RetractHome        the arm back to its rest pose, out of the camera's view
@@ -55,6 +55,24 @@ Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, Schem
     co_await next_tick();
   }
   if (!c.done()) co_return Outcome::failure("the arm did not get there: " + c.reason);
+  co_return Outcome::success();
+}
+
+// A straight move of the tool to `target`, in steps of at most `straight_step` (each a short
+// joint-space move from where the arm is, so that the wrist cannot swing over to another
+// solution on the way and tip what the hand holds).
+Behavior MoveStraight(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration,
+                      SchemaId held) {
+  const hal::Pose from = t->robot.arm.tool_pose();
+  const Vector3d delta = target.translation() - from.translation();
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(delta.norm() / t->actions.straight_step)));
+  for (int i = 1; i <= steps; ++i) {
+    hal::Pose via = target;
+    via.translation() = from.translation() + delta * (static_cast<double>(i) / steps);
+    const Outcome moved = co_await MoveArm(self, t, via, duration / steps, held);
+    if (!moved.ok()) co_return moved;
+  }
   co_return Outcome::success();
 }
 
@@ -153,7 +171,7 @@ Behavior LiftUp(ProcessRef self, Trisk* t) {
   const hal::Pose now = t->robot.arm.tool_pose();
   const Vector3d at = now.translation();
   const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.lift_height + 0.03});
-  co_return co_await MoveArm(self, t, up, t->actions.move_time, obj);
+  co_return co_await MoveStraight(self, t, up, t->actions.move_time, obj);
 }
 
 Behavior CarryTo(ProcessRef self, Trisk* t) {
@@ -176,7 +194,7 @@ Behavior PutDown(ProcessRef self, Trisk* t) {
   const hal::Pose now = t->robot.arm.tool_pose();
   const Vector3d at = now.translation();
   const hal::Pose down = moved_to(now, {at.x(), at.y(), t->grasp.tool_z + 0.005});
-  co_return co_await MoveArm(self, t, down, t->actions.move_time, obj);
+  co_return co_await MoveStraight(self, t, down, t->actions.move_time, obj);
 }
 
 bool any_contact(const Trisk& t) {

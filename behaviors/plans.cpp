@@ -184,6 +184,8 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
                                               {{"SpreadForTap", {}}},
                                               {{"TapDown", o}, {"WithdrawOnContact", {}}},
                                               {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{
+      .name = "Look", .steps = {{{"LookAtTable", {}}}}, .effects = {{"LookingAtTable", {}}}});
   planning.define(PlanFragmentClass{.name = "Group",
                                     .slots = {x, y},
                                     .steps = {{{"Grouped", {"x", "y"}}}, {{"RetractHome", {}}}}});

@@ -268,30 +268,36 @@ void Engine::resume_runnable() {
   for (RunState* r : run_list_) {
     if (r->state != ProcessState::Active) continue;
     if (r->wake_at > now_) continue;
-    Process& p = *r->process;
-    current_ = &p;
-    if (r->wait) {
-      bool ready = false;
-      try {
-        ready = r->wait();
-      } catch (const std::exception& e) {
-        current_ = nullptr;
-        finish(p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
-        continue;
-      }
-      if (!ready) {
-        current_ = nullptr;
-        continue;
-      }
-      r->wait = {};
+    if (observer_) observer_->before(*r->process);
+    resume(*r);
+    if (observer_) observer_->after(*r->process);  // finished ones live to the tick's end
+  }
+}
+
+void Engine::resume(RunState& r) {
+  Process& p = *r.process;
+  current_ = &p;
+  if (r.wait) {
+    bool ready = false;
+    try {
+      ready = r.wait();
+    } catch (const std::exception& e) {
+      current_ = nullptr;
+      finish(p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
+      return;
     }
-    r->resume_at.resume();
-    current_ = nullptr;
-    if (r->cancel_requested) {
-      finish(p, Outcome::failure(p.cancel_reason), Ending::Cancelled);
-    } else if (r->root_done) {
-      complete(p);
+    if (!ready) {
+      current_ = nullptr;
+      return;
     }
+    r.wait = {};
+  }
+  r.resume_at.resume();
+  current_ = nullptr;
+  if (r.cancel_requested) {
+    finish(p, Outcome::failure(p.cancel_reason), Ending::Cancelled);
+  } else if (r.root_done) {
+    complete(p);
   }
 }
 

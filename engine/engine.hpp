@@ -52,6 +52,15 @@ class PriorityFlow {
   virtual void assign_priorities() = 0;
 };
 
+// Told of each process's turn in the resume stage, before and after it (a profiler's hook: the
+// engine reads no clock, and nothing in the tick depends on the observer).
+class ResumeObserver {
+ public:
+  virtual ~ResumeObserver() = default;
+  virtual void before(const Process& process) = 0;
+  virtual void after(const Process& process) = 0;
+};
+
 struct EngineConfig {
   SimTime tick_period = milliseconds(10);
   double holder_bonus = 0.05;  // thesis §3.4.2: against dithering between equal priorities
@@ -124,6 +133,7 @@ class Engine {
 
   void attach(hal::Body* body) { body_ = body; }
   void attach(PriorityFlow* flow) { flow_ = flow; }
+  void observe(ResumeObserver* observer) { observer_ = observer; }
 
   // Named thresholds of reactive processes (thesis §3.4.7); set_parameter traces the change,
   // and a nullopt value restores the default (erases it).
@@ -138,6 +148,7 @@ class Engine {
   void admit_pending();
   void arbitrate();
   void resume_runnable();
+  void resume(RunState& r);
   void reclaim();
   void activate(Process& p);
   void complete(Process& p);
@@ -155,6 +166,7 @@ class Engine {
   Trace trace_;
   hal::Body* body_ = nullptr;
   PriorityFlow* flow_ = nullptr;
+  ResumeObserver* observer_ = nullptr;
   ParameterTable parameters_;
 
   Tick now_ = 0;

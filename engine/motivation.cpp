@@ -3,23 +3,36 @@
 
 #include "engine/planning.hpp"
 
+#include <algorithm>
+
 namespace osm {
+
+// The newest `field` entry of any unbound process's history (thesis §4.7.1: the collision
+// detectors write to their own).
+static const HistoryEntry* newest_entry(Planning& planning, const std::string& field) {
+  const HistoryEntry* newest = nullptr;
+  for (const auto& [pid, history] : planning.engine().belief().unbound_histories()) {
+    const HistoryEntry* e = history.latest(field);
+    if (e && (!newest || e->tick > newest->tick)) newest = e;
+  }
+  return newest;
+}
 
 void CollisionMotivation::examine(Planning& planning) {
   if (active_ != kNoProcess) return;  // one withdrawal at a time
-  // Unbound collision detectors write to their own histories (thesis §4.7.1).
-  const HistoryEntry* newest = nullptr;
-  for (const auto& [pid, history] : planning.engine().belief().unbound_histories()) {
-    const HistoryEntry* e = history.latest(field_);
-    if (e && e->tick > answered_ && (!newest || e->tick > newest->tick)) newest = e;
-  }
-  if (newest == nullptr) return;
+  const HistoryEntry* newest = newest_entry(planning, field_);
+  if (newest == nullptr || newest->tick <= answered_) return;
   answered_ = newest->tick;
   active_ = planning.support(*this, response_, {}, planning.config().scores.collision);
 }
 
-void CollisionMotivation::root_ended(Planning&, ProcessId root, bool, const std::string&) {
-  if (root == active_) active_ = kNoProcess;
+void CollisionMotivation::root_ended(Planning& planning, ProcessId root, bool, const std::string&) {
+  if (root != active_) return;
+  active_ = kNoProcess;
+  // What the withdrawal itself bumped into on its way out is answered by it.
+  if (const HistoryEntry* newest = newest_entry(planning, field_)) {
+    answered_ = std::max(answered_, newest->tick);
+  }
 }
 
 void CuriosityMotivation::examine(Planning& planning) {

@@ -35,7 +35,8 @@ class Motivation {
 };
 
 // Reads the `field` entries of every unbound process's history; each new one gets a
-// `response` action supported with the collision score (direct pathway).
+// `response` action supported with the collision score (direct pathway) — one at a time, and
+// what is written while a response runs is taken as answered by it.
 class CollisionMotivation : public Motivation {
  public:
   CollisionMotivation(std::string field, std::string response)

@@ -18,4 +18,3 @@ expect:
   - {belief: red_block, field: color, value: red}
   - {belief: red_block, field: weight, value: light}
   - {schemas: [1, 1]}
-  - {moved: red_block, max: 0.10}

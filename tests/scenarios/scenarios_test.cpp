@@ -45,7 +45,8 @@ TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
   const auto files = scenario_files();
   ASSERT_FALSE(files.empty());
   for (const std::string& f : files) {
-    const RunReport r = run_scenario(load_scenario(f), model(), with_behaviors());
+    const Scenario s = load_scenario(f);  // the report points into it
+    const RunReport r = run_scenario(s, model(), with_behaviors());
     for (const auto& x : r.results) {
       EXPECT_TRUE(x.met) << f << ":" << x.expectation->line << " " << x.expectation->text << " — "
                          << x.observed;

@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "              scripted pick-and-place through the HAL\n"
     "  perception  segmenting a ten-object frame at 320x240 and 640x480; the vision behaviors'\n"
     "              cost per simulated second\n"
+    "  scenario    FILE.yaml: a scenario run's real-time factor and where its time goes\n"
     "\n"
     "osm bench BENCHMARK --help tells what each figure means.\n";
 
@@ -49,6 +50,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "planner") return bench_planner(rest);
   if (args[0] == "sim") return bench_sim(rest);
   if (args[0] == "perception") return bench_perception(rest);
+  if (args[0] == "scenario") return bench_scenario(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);
   return 2;

@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/scenario_setup.hpp"
 
 namespace osm::cli {
 namespace {
@@ -64,14 +64,7 @@ int run(std::span<const std::string_view> args) {
   }
   try {
     const sim::Scenario scenario = sim::load_scenario(file);
-    const std::string models = std::filesystem::path(OSM_MODEL_PATH).parent_path().string();
-    const std::string model_path = models + "/" + scenario.robot + ".urdf";
-    if (scenario.robot.find('/') != std::string::npos || !std::filesystem::exists(model_path)) {
-      std::fprintf(stderr, "osm run: %s:%d: field 'robot': no robot model '%s' in %s\n",
-                   file.c_str(), scenario.robot_line, scenario.robot.c_str(), models.c_str());
-      return 2;
-    }
-    const hal::RobotModel model = hal::RobotModel::load(model_path);
+    const hal::RobotModel model = scenario_model(scenario);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(nullptr, &std::fclose);
     if (!trace_path.empty()) {
       trace.reset(std::fopen(trace_path.c_str(), "w"));
@@ -91,11 +84,7 @@ int run(std::span<const std::string_view> args) {
     sim::RunOptions options;
     options.seed = seed;
     options.frames = frames;
-    options.install = [](Engine& engine, Planning& planning, sim::SimulatedTrisk& body,
-                         const sim::Scenario& s) {
-      return std::shared_ptr<void>(
-          behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR, &planning, s.motivations));
-    };
+    options.install = trisk_behaviors();
     options.trace = trace.get();
     options.narrate = [&](const std::string& line) {
       const bool result = line.starts_with("met ") || line.starts_with("FAILED");

@@ -1,0 +1,98 @@
+// behaviors: touch (thesis §4.7.1) — the fingertips' contacts are written as contact points, a
+// grasp of nothing the robot was reaching for is detected and, once it has lasted half a
+// second, becomes a new object schema that the hand's position locates and that is `held`; the
+// grasp's end is seen too. The arm and hand are driven through the HAL, as a person or a
+// controller outside the planner would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "behaviors/belief_read.hpp"
+#include "behaviors/trisk.hpp"
+#include "sim/trisk.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+const std::string kSource = OSM_SOURCE_DIR;
+
+struct Touch : ::testing::Test {
+  hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
+  sim::SimulatedTrisk body{model};
+  std::shared_ptr<Trisk> trisk;  // outlives the engine: its processes use it to the end
+  Engine engine;
+
+  void SetUp() override {
+    engine.attach(&body);
+    body.scene().add_object({.id = "block",
+                             .shape = sim::Shape::Box,
+                             .size = {0.05, 0.05, 0.05},
+                             .color = "green",
+                             .mass = 0.1,
+                             .at = {0.45, 0.0}});
+    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision");
+  }
+  void run(double seconds) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds * 100)); ++i) engine.tick();
+  }
+  void until_done(const hal::CommandState& c) {
+    for (int i = 0; i < 500 && c.running(); ++i) engine.tick();
+  }
+  const InteractionHistory& own(ProcessId p) const { return *engine.belief().unbound_history(p); }
+  // Down onto the block from above and close the hand on it.
+  void grasp_block() {
+    until_done(body.robot().hand.open());
+    until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.16}, 0.0), seconds(2)));
+    until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.03}, 0.0), seconds(1)));
+    ASSERT_TRUE(body.robot().arm.command().done()) << body.robot().arm.command().reason;
+    body.robot().hand.close(4.0);
+  }
+};
+
+TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
+  run(0.5);
+  grasp_block();
+  Tick grasped = -1;
+  for (int i = 0; i < 300 && grasped < 0; ++i) {
+    engine.tick();
+    if (trisk->grasp.holding) grasped = trisk->grasp.since;
+  }
+  ASSERT_GE(grasped, 0) << "the grasp detector saw the grasp";
+  EXPECT_EQ(trisk->grasp.target, kNoSchema) << "no Grasp fragment was running";
+  const auto contacts = own(trisk->contact_sources.front()).since("contact", 0);
+  ASSERT_GE(contacts.size(), 2u) << "fingertip contacts were written";
+  for (const HistoryEntry* e : contacts) EXPECT_GT(point_of(e)->z(), 0.0);
+
+  run(0.3);
+  EXPECT_EQ(trisk->grasp.target, kNoSchema) << "not yet half a second";
+  run(0.5);
+  const SchemaId made = trisk->grasp.target;
+  ASSERT_NE(made, kNoSchema) << "the provisional touch tracker requested a schema";
+  const Schema& s = *engine.belief().schema(made);
+  EXPECT_GE(s.created_at - grasped, 50);
+  run(0.1);
+  EXPECT_TRUE(flag_of(s.history.latest("held")).value_or(false));
+  const auto at = location_of(engine.belief(), made);
+  ASSERT_TRUE(at.has_value());
+  const Eigen::Vector3d block = body.scene().object("block")->pose.translation();
+  EXPECT_LT((at->head<2>() - block.head<2>()).norm(), 0.03) << "located by the hand";
+
+  until_done(body.robot().hand.open());
+  run(0.2);
+  EXPECT_FALSE(trisk->grasp.holding);
+  EXPECT_FALSE(flag_of(own(trisk->grasp_detector).latest("grasping")).value_or(true));
+  EXPECT_FALSE(flag_of(s.history.latest("held")).value_or(true));
+}
+
+TEST_F(Touch, AHandClosingOnNothingIsNoGrasp) {
+  run(0.5);
+  until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.25, 0.10}, 0.0), seconds(2)));
+  body.robot().hand.close(4.0);
+  run(2.0);
+  EXPECT_FALSE(trisk->grasp.holding);
+  const InteractionHistory* h = engine.belief().unbound_history(trisk->grasp_detector);
+  EXPECT_TRUE(h == nullptr || h->latest("grasping") == nullptr);
+}
+
+}  // namespace
+}  // namespace osm::behaviors

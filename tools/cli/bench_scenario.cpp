@@ -1,0 +1,147 @@
+// `osm bench scenario FILE`: what a scenario run costs, and where the time goes.
+//
+//  real_time_factor   simulated seconds per wall second for the whole run
+//  wall_s, sim_s      the run's wall time and simulated time
+//  physics_share      the share of the wall time in the physics (the body's actuate half:
+//                     the arm's, hand's and neck's host processes and the ODE steps)
+//  render_share       ... in sensing (the host processes' reads and rendering camera frames)
+//  perception_share   ... in the vision processes (segmentation, visual trackers, mean shift,
+//                     categorisers, coordinate transforms, the arm's projection)
+//  engine_share       ... in everything else: the scheduler, the planning perspective, every
+//                     other behavior process, the runner's checks
+//  met                expectations met, of `expectations`
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include "sim/scenario_run.hpp"
+#include "sim/trisk.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/cli/scenario_setup.hpp"
+#include "tools/cli/timing.hpp"
+
+namespace osm::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: osm bench scenario FILE.yaml [--json]\n"
+    "\n"
+    "Runs the scenario with the Trisk behaviors and reports its real-time factor and the\n"
+    "shares of the wall time spent in physics, sensing and rendering, the vision processes\n"
+    "and the rest (the engine).\n"
+    "  --json   print one JSON object instead of a table\n"
+    "Exit status: 0 measured (whatever the expectations), 2 a bad scenario or bad usage.\n";
+
+// The simulated body with each half of the tick timed.
+class TimedBody : public hal::Body {
+ public:
+  explicit TimedBody(sim::SimulatedTrisk& body) : body_(body) {}
+  void sense(Tick now) override {
+    const Clock::time_point t = Clock::now();
+    body_.sense(now);
+    sense_ns += elapsed_ns(t);
+  }
+  void actuate(Tick now) override {
+    const Clock::time_point t = Clock::now();
+    body_.actuate(now);
+    actuate_ns += elapsed_ns(t);
+  }
+  double sense_ns = 0, actuate_ns = 0;
+
+ private:
+  sim::SimulatedTrisk& body_;
+};
+
+// The time each vision process takes at its turn in the tick.
+class VisionTimer : public ResumeObserver {
+ public:
+  void before(const Process& p) override {
+    timing_ = kVision.contains(p.cls->name);
+    if (timing_) start_ = Clock::now();
+  }
+  void after(const Process&) override {
+    if (timing_) ns += elapsed_ns(start_);
+  }
+  double ns = 0;
+
+ private:
+  static inline const std::set<std::string> kVision = {
+      "Segmentation",     "VisualTracker",       "MeanShift",    "ColorCategorizer",
+      "ShapeCategorizer", "CoordinateTransform", "ArmProjection"};
+  bool timing_ = false;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+int bench_scenario(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  std::string file;
+  bool json = false;
+  for (std::string_view a : args) {
+    if (a == "--json") {
+      json = true;
+    } else if (file.empty() && !a.starts_with("-")) {
+      file = a;
+    } else {
+      std::fprintf(stderr, "osm bench scenario: unexpected argument '%.*s'\n\n%s",
+                   static_cast<int>(a.size()), a.data(), kUsage);
+      return 2;
+    }
+  }
+  if (file.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  try {
+    const sim::Scenario scenario = sim::load_scenario(file);
+    const hal::RobotModel model = scenario_model(scenario);
+    std::unique_ptr<TimedBody> timed;
+    VisionTimer vision;
+    sim::RunOptions options;
+    const sim::InstallBehaviors install = trisk_behaviors();
+    options.install = [&](Engine& engine, Planning& planning, sim::SimulatedTrisk& body,
+                          const sim::Scenario& s) {
+      timed = std::make_unique<TimedBody>(body);
+      engine.attach(timed.get());
+      engine.observe(&vision);
+      return install(engine, planning, body, s);
+    };
+    const Clock::time_point start = Clock::now();
+    const sim::RunReport report = sim::run_scenario(scenario, model, options);
+    const double wall_ns = elapsed_ns(start);
+    const double wall_s = wall_ns / 1e9;
+    const double rtf = scenario.duration_s / wall_s;
+    const double physics = timed->actuate_ns / wall_ns, render = timed->sense_ns / wall_ns;
+    const double perception = vision.ns / wall_ns;
+    const double engine = 1.0 - physics - render - perception;
+    std::size_t met = 0;
+    for (const auto& r : report.results) met += r.met;
+    if (json) {
+      std::printf(
+          "{\"scenario\": \"%s\", \"real_time_factor\": %.2f, \"wall_s\": %.3f, \"sim_s\": %.1f, "
+          "\"physics_share\": %.3f, \"render_share\": %.3f, \"perception_share\": %.3f, "
+          "\"engine_share\": %.3f, \"met\": %zu, \"expectations\": %zu}\n",
+          scenario.name.c_str(), rtf, wall_s, scenario.duration_s, physics, render, perception,
+          engine, met, report.results.size());
+    } else {
+      std::printf("scenario          %s (%zu of %zu expectations met)\n", scenario.name.c_str(),
+                  met, report.results.size());
+      std::printf("real-time factor  %8.2f (%.1f s simulated in %.2f s)\n", rtf,
+                  scenario.duration_s, wall_s);
+      std::printf("physics           %7.1f %%\n", 100 * physics);
+      std::printf("sensing, render   %7.1f %%\n", 100 * render);
+      std::printf("perception        %7.1f %%\n", 100 * perception);
+      std::printf("engine, rest      %7.1f %%\n", 100 * engine);
+    }
+    return 0;
+  } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "osm bench scenario: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace osm::cli

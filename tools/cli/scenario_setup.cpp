@@ -1,0 +1,29 @@
+// What `osm run` and `osm bench scenario` share — see scenario_setup.hpp.
+#include "tools/cli/scenario_setup.hpp"
+
+#include <filesystem>
+#include <memory>
+
+#include "behaviors/trisk.hpp"
+
+namespace osm::cli {
+
+hal::RobotModel scenario_model(const sim::Scenario& scenario) {
+  const std::string models = std::filesystem::path(OSM_MODEL_PATH).parent_path().string();
+  const std::string path = models + "/" + scenario.robot + ".urdf";
+  if (scenario.robot.find('/') != std::string::npos || !std::filesystem::exists(path)) {
+    throw sim::ScenarioError(scenario.file + ":" + std::to_string(scenario.robot_line) +
+                             ": field 'robot': no robot model '" + scenario.robot + "' in " +
+                             models);
+  }
+  return hal::RobotModel::load(path);
+}
+
+sim::InstallBehaviors trisk_behaviors() {
+  return [](Engine& engine, Planning& planning, sim::SimulatedTrisk& body, const sim::Scenario& s) {
+    return std::shared_ptr<void>(
+        behaviors::start_trisk(engine, body.robot(), OSM_TRAINING_DIR, &planning, s.motivations));
+  };
+}
+
+}  // namespace osm::cli

@@ -1,0 +1,17 @@
+// What `osm run` and `osm bench scenario` share: the robot model a scenario names, and the Trisk
+// behaviors installed on the scenario runner's engine with the scenario's motivations.
+#pragma once
+#include "hal/kinematics.hpp"
+#include "sim/scenario.hpp"
+#include "sim/scenario_run.hpp"
+
+namespace osm::cli {
+
+// The model `robot:` names, from the models folder; a sim::ScenarioError naming the file, line
+// and field if there is none.
+hal::RobotModel scenario_model(const sim::Scenario& scenario);
+
+// start_trisk() with the training files of the source tree and the scenario's motivations.
+sim::InstallBehaviors trisk_behaviors();
+
+}  // namespace osm::cli
