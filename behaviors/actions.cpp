@@ -165,13 +165,17 @@ Behavior MoveToSide(ProcessRef self, Trisk* t) {
   co_return co_await MoveArm(self, t, in, a.short_move, kNoSchema);
 }
 
-Behavior LiftUp(ProcessRef self, Trisk* t) {
+// The held object (the process's first binding) straight up or down until the tool is at `z`.
+Behavior MoveHeldTo(ProcessRef self, Trisk* t, double z) {
   const SchemaId obj = self.binding(0);
   if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
   const hal::Pose now = t->robot.arm.tool_pose();
-  const Vector3d at = now.translation();
-  const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.lift_height + 0.03});
-  co_return co_await MoveStraight(self, t, up, t->actions.move_time, obj);
+  const hal::Pose there = moved_to(now, {now.translation().x(), now.translation().y(), z});
+  co_return co_await MoveStraight(self, t, there, t->actions.move_time, obj);
+}
+
+Behavior LiftUp(ProcessRef self, Trisk* t) {
+  co_return co_await MoveHeldTo(self, t, t->actions.lift_height + 0.03);
 }
 
 Behavior CarryTo(ProcessRef self, Trisk* t) {
@@ -189,12 +193,7 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
 }
 
 Behavior PutDown(ProcessRef self, Trisk* t) {
-  const SchemaId obj = self.binding(0);
-  if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
-  const hal::Pose now = t->robot.arm.tool_pose();
-  const Vector3d at = now.translation();
-  const hal::Pose down = moved_to(now, {at.x(), at.y(), t->grasp.tool_z + 0.005});
-  co_return co_await MoveStraight(self, t, down, t->actions.move_time, obj);
+  co_return co_await MoveHeldTo(self, t, t->grasp.tool_z + 0.005);
 }
 
 bool any_contact(const Trisk& t) {

@@ -38,6 +38,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     const HistoryEntry* touched = s->history.latest("touch_location");
     const HistoryEntry* held = s->history.latest("held");
     const bool holding = flag_of(held).value_or(false);
+    const Tick touched_at = touched ? touched->tick : 0;  // (entries move when one is written)
     // §4.8: one reconciled location — touch while the hand holds the object, else the newest of
     // vision and touch. Vision newer than the grasp and far from the hand while the hand is
     // still at the table means the hand holds something else (Interaction 5): the grasp is no
@@ -73,7 +74,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     }
     const HistoryEntry* position = s->history.latest("visual_position");
     const std::string* unknown = text_of(position);
-    const Tick evidence = std::max(position ? position->tick : 0, touched ? touched->tick : 0);
+    const Tick evidence = std::max(position ? position->tick : 0, touched_at);
     if (unknown && !holding && (self.now() - evidence) * tick >= t->config.forget_after) {
       self.engine().delete_schema(me);  // the object has left; this process ends with it
     }
@@ -183,11 +184,12 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     if (px && pose && extent && e->tick > read) {
       read = e->tick;
       const hal::Pose cam = pose_of(*pose);
+      const bool from_tracker = e == visual;  // (before a write moves the entries)
       const hal::Intrinsics intr = t->robot.camera.intrinsics();
       if (const auto p = vision::table_point(intr, cam, (*px)[0], (*px)[1], (*extent)[0])) {
         self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
         const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
-        if (track && e == visual && track->seen == t->vision.frame_tick() &&
+        if (track && from_tracker && track->seen == t->vision.frame_tick() &&
             !track->last.occluded) {
           if (const auto yaw = vision::table_yaw(
                   intr, cam, t->vision.segmenter().boundary(track->last.region), p->z())) {
