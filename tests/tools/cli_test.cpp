@@ -2,6 +2,8 @@
 // demo's trace is the same bytes from one run of the program to the next.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -42,9 +44,9 @@ std::string slurp(const std::string& path) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub :
-       {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
-        "bench sim --help", "run --help", "train --help"}) {
+  for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help",
+                          "bench planner --help", "bench sim --help", "bench perception --help",
+                          "bench scenario --help", "run --help", "train --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -61,6 +63,31 @@ TEST(Cli, SimBenchmarkReportsItsFiguresAndPlacesTheBlock) {
         "\"real_time_factor\": ", "\"pick_and_place_ok\": true"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
+}
+
+// The scenario benchmark: its keys, shares that add up to the whole run, and the scenario's
+// own result; a missing or malformed scenario is bad input.
+TEST(Cli, ScenarioBenchmarkSplitsTheRunsTimeAndRunsTheScenario) {
+  Result r = osm("bench scenario " + std::string(OSM_SOURCE_DIR) +
+                 "/scenarios/checks/push-block.yaml --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  double sum = 0;
+  for (const char* key : {"physics_share", "render_share", "perception_share", "engine_share"}) {
+    const std::size_t at = r.out.find(std::string("\"") + key + "\": ");
+    ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
+    const double share = std::stod(r.out.substr(at + std::strlen(key) + 4));
+    EXPECT_GT(share, 0.0) << key;
+    sum += share;
+  }
+  EXPECT_NEAR(sum, 1.0, 0.002);
+  for (const char* key : {"\"real_time_factor\": ", "\"wall_s\": ", "\"sim_s\": 3.0",
+                          "\"met\": 9, \"expectations\": 9"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  EXPECT_EQ(osm("bench scenario").status, 2);
+  Result missing = osm("bench scenario /nonexistent/scenario.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("/nonexistent/scenario.yaml"), std::string::npos) << missing.out;
 }
 
 TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
