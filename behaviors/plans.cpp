@@ -24,6 +24,8 @@
 //   Tap(o)            [HandEmpty] [SpreadForTap] [TapDown(o), WithdrawOnContact] [RetractHome]
 //   Group(x, y)       [Grouped(x, y)] [RetractHome]
 //   Look              [LookAtTable]                                       → LookingAtTable
+//   TakeOffered       [CloseHand, AllowFingerContact]   (curiosity, when something is pressed
+//                     into the idle hand: the grasp detector makes it a schema)
 //   SetHeavy(o), SetLight(o)   [DescribeHeavy(o)] / [DescribeLight(o)]: the weight, told
 // AllowFingerContact raises the touch-collision threshold so that closing on an object is not a
 // collision; WithdrawOnContact lowers it to the contact force so that a tap's touch is one.
@@ -184,6 +186,7 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
                                               {{"SpreadForTap", {}}},
                                               {{"TapDown", o}, {"WithdrawOnContact", {}}},
                                               {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{.name = "TakeOffered", .steps = {close}});
   planning.define(PlanFragmentClass{
       .name = "Look", .steps = {{{"LookAtTable", {}}}}, .effects = {{"LookingAtTable", {}}}});
   planning.define(PlanFragmentClass{.name = "Group",
@@ -201,7 +204,9 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
   if (wanted("collision")) {
     planning.add(std::make_unique<CollisionMotivation>("collision", "AvoidCollision"));
   }
-  if (wanted("curiosity")) planning.add(std::make_unique<CuriosityMotivation>("Explore"));
+  if (wanted("curiosity")) {
+    planning.add(std::make_unique<CuriosityMotivation>("Explore", "TakeOffered", "inside_contact"));
+  }
   if (wanted("social")) {
     trisk.social =
         static_cast<SocialMotivation*>(&planning.add(std::make_unique<SocialMotivation>()));

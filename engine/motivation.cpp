@@ -36,7 +36,17 @@ void CollisionMotivation::root_ended(Planning& planning, ProcessId root, bool, c
 }
 
 void CuriosityMotivation::examine(Planning& planning) {
-  if (active_ != kNoProcess) return;
+  if (!take_.empty() && taking_ == kNoProcess) {
+    const HistoryEntry* offer = newest_entry(planning, offered_);
+    if (offer && offer->tick > offer_answered_) {
+      offer_answered_ = offer->tick;
+      if (planning.roots().empty()) {  // idle: nothing else is being done
+        taking_ = planning.support(*this, take_, {}, planning.config().scores.curiosity);
+        return;
+      }
+    }
+  }
+  if (active_ != kNoProcess || taking_ != kNoProcess) return;
   for (const auto& [id, schema] : planning.engine().belief().schemas()) {
     if (schema.type != SchemaType::Object || explored_.contains(id)) continue;
     target_ = id;
@@ -46,6 +56,7 @@ void CuriosityMotivation::examine(Planning& planning) {
 }
 
 void CuriosityMotivation::root_ended(Planning&, ProcessId root, bool, const std::string&) {
+  if (root == taking_) taking_ = kNoProcess;
   if (root != active_) return;
   explored_.insert(target_);  // explored, whatever the outcome: the history holds what happened
   active_ = kNoProcess;

@@ -52,20 +52,25 @@ class CollisionMotivation : public Motivation {
 };
 
 // Explores every object schema once, oldest first, one at a time: supports `explore` (a plan
-// fragment with one object slot) with the curiosity score (deliberative pathway).
+// fragment with one object slot) with the curiosity score (deliberative pathway). With `take`,
+// also: while the robot is idle (no root at all), a new `offered` entry in an unbound
+// process's history (an object pressed into the hand, thesis §4.7.1) gets `take` (no slots)
+// with the curiosity score.
 class CuriosityMotivation : public Motivation {
  public:
-  explicit CuriosityMotivation(std::string explore) : explore_(std::move(explore)) {}
+  explicit CuriosityMotivation(std::string explore, std::string take = {}, std::string offered = {})
+      : explore_(std::move(explore)), take_(std::move(take)), offered_(std::move(offered)) {}
   std::string_view name() const override { return "curiosity"; }
   void examine(Planning& planning) override;
   void root_ended(Planning&, ProcessId root, bool, const std::string&) override;
   bool explored(SchemaId s) const { return explored_.contains(s); }
 
  private:
-  std::string explore_;
+  std::string explore_, take_, offered_;
   std::set<SchemaId> explored_;
-  ProcessId active_ = kNoProcess;
+  ProcessId active_ = kNoProcess, taking_ = kNoProcess;
   SchemaId target_ = kNoSchema;
+  Tick offer_answered_ = -1;
 };
 
 // Requests from the person (the language perspective makes them): each is a root supported

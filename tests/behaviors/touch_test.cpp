@@ -1,8 +1,8 @@
 // behaviors: touch (thesis §4.7.1) — the fingertips' contacts are written as contact points, a
 // grasp of nothing the robot was reaching for is detected and, once it has lasted half a
 // second, becomes a new object schema that the hand's position locates and that is `held`; the
-// grasp's end is seen too. The arm and hand are driven through the HAL, as a person or a
-// controller outside the planner would.
+// grasp's end is seen too; something pressed into the idle hand is grasped (curiosity). The arm
+// and hand are driven through the HAL, as a person or a controller outside the planner would.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +92,48 @@ TEST_F(Touch, AHandClosingOnNothingIsNoGrasp) {
   EXPECT_FALSE(trisk->grasp.holding);
   const InteractionHistory* h = engine.belief().unbound_history(trisk->grasp_detector);
   EXPECT_TRUE(h == nullptr || h->latest("grasping") == nullptr);
+}
+
+// §4.7.1: "a touch-based contact point detected on the inside surface of a fingertip leads to
+// ... a grasping motion with low priority score, supported by the curiosity motivation" — a
+// person handing the idle robot an object. Here the object is put down against the inside of
+// finger 3 of the open hand (held at the table by a controller), and nothing else is going on.
+TEST(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
+  const hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
+  sim::SimulatedTrisk body{model};
+  std::shared_ptr<Trisk> trisk;
+  Engine engine;
+  Planning planning(engine);
+  engine.attach(&body);
+  trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision", &planning,
+                      {"collision", "curiosity"});
+  const auto until_done = [&](const hal::CommandState& c) {
+    for (int i = 0; i < 500 && c.running(); ++i) engine.tick();
+  };
+  until_done(body.robot().hand.open());
+  until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.16}, 0.0), seconds(2)));
+  until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.03}, 0.0), seconds(1)));
+  for (int i = 0; i < 50; ++i) engine.tick();
+  EXPECT_TRUE(planning.roots().empty()) << "idle";
+  EXPECT_FALSE(trisk->grasp.holding);
+  body.scene().add_object({.id = "gift",
+                           .shape = sim::Shape::Box,
+                           .size = {0.05, 0.05, 0.05},
+                           .color = "green",
+                           .mass = 0.1,
+                           .at = {0.462, 0.0}});  // against finger 3, on the far side
+  SchemaId made = kNoSchema;
+  for (int i = 0; i < 300 && made == kNoSchema; ++i) {
+    engine.tick();
+    made = trisk->grasp.target;
+  }
+  const InteractionHistory* touch = engine.belief().unbound_history(trisk->contact_sources.front());
+  ASSERT_NE(touch, nullptr);
+  EXPECT_NE(touch->latest("inside_contact"), nullptr);
+  ASSERT_NE(made, kNoSchema) << "the hand closed on it and the grasp became a schema";
+  EXPECT_TRUE(body.robot().hand.gripping());
+  for (int i = 0; i < 10; ++i) engine.tick();
+  EXPECT_TRUE(flag_of(engine.belief().schema(made)->history.latest("held")).value_or(false));
 }
 
 }  // namespace
