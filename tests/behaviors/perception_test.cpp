@@ -7,29 +7,14 @@
 
 #include <cmath>
 
-#include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
-#include "sim/trisk.hpp"
+#include "trisk_world.hpp"
 
 namespace osm::behaviors {
 namespace {
 
-const std::string kSource = OSM_SOURCE_DIR;
-
-struct Perception : ::testing::Test {
-  hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
-  sim::SimulatedTrisk body{model};
-  std::shared_ptr<Trisk> trisk;  // outlives the engine: its processes use it to the end
-  Engine engine;
-
-  void SetUp() override {
-    engine.attach(&body);
-    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision");
-  }
-  void run(double seconds) {
-    const int ticks = static_cast<int>(std::lround(seconds * 100));
-    for (int i = 0; i < ticks; ++i) engine.tick();
-  }
+struct Perception : TriskWorld {
+  void SetUp() override { start(); }
   std::vector<const Schema*> objects() const {
     std::vector<const Schema*> out;
     for (const auto& [id, s] : engine.belief().schemas()) {

@@ -8,43 +8,25 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
-#include "behaviors/trisk.hpp"
-#include "sim/trisk.hpp"
+#include "trisk_world.hpp"
 
 namespace osm::behaviors {
 namespace {
 
-const std::string kSource = OSM_SOURCE_DIR;
-
-struct Touch : ::testing::Test {
-  hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
-  sim::SimulatedTrisk body{model};
-  std::shared_ptr<Trisk> trisk;  // outlives the engine: its processes use it to the end
-  Engine engine;
-
+struct Touch : TriskWorld {
   void SetUp() override {
-    engine.attach(&body);
     body.scene().add_object({.id = "block",
                              .shape = sim::Shape::Box,
                              .size = {0.05, 0.05, 0.05},
                              .color = "green",
                              .mass = 0.1,
                              .at = {0.45, 0.0}});
-    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision");
-  }
-  void run(double seconds) {
-    for (int i = 0; i < static_cast<int>(std::lround(seconds * 100)); ++i) engine.tick();
-  }
-  void until_done(const hal::CommandState& c) {
-    for (int i = 0; i < 500 && c.running(); ++i) engine.tick();
+    start();
   }
   const InteractionHistory& own(ProcessId p) const { return *engine.belief().unbound_history(p); }
   // Down onto the block from above and close the hand on it.
   void grasp_block() {
-    until_done(body.robot().hand.open());
-    until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.16}, 0.0), seconds(2)));
-    until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.03}, 0.0), seconds(1)));
-    ASSERT_TRUE(body.robot().arm.command().done()) << body.robot().arm.command().reason;
+    lower_open_hand(0.45, 0.0);
     body.robot().hand.close(4.0);
   }
 };
@@ -98,23 +80,14 @@ TEST_F(Touch, AHandClosingOnNothingIsNoGrasp) {
 // ... a grasping motion with low priority score, supported by the curiosity motivation" — a
 // person handing the idle robot an object. Here the object is put down against the inside of
 // finger 3 of the open hand (held at the table by a controller), and nothing else is going on.
-TEST(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
-  const hal::RobotModel model = hal::RobotModel::load(kSource + "/sim/models/trisk.urdf");
-  sim::SimulatedTrisk body{model};
-  std::shared_ptr<Trisk> trisk;
-  Engine engine;
-  Planning planning(engine);
-  engine.attach(&body);
-  trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision", &planning,
-                      {"collision", "curiosity"});
-  const auto until_done = [&](const hal::CommandState& c) {
-    for (int i = 0; i < 500 && c.running(); ++i) engine.tick();
-  };
-  until_done(body.robot().hand.open());
-  until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.16}, 0.0), seconds(2)));
-  until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.0, 0.03}, 0.0), seconds(1)));
+struct TouchOffer : TriskWorld {
+  void SetUp() override { start({"collision", "curiosity"}); }
+};
+
+TEST_F(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
+  lower_open_hand(0.45, 0.0);
   for (int i = 0; i < 50; ++i) engine.tick();
-  EXPECT_TRUE(planning.roots().empty()) << "idle";
+  EXPECT_TRUE(planning->roots().empty()) << "idle";
   EXPECT_FALSE(trisk->grasp.holding);
   body.scene().add_object({.id = "gift",
                            .shape = sim::Shape::Box,
