@@ -34,11 +34,9 @@ Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
 
 void Arm::sense() { joints_.read(q_, qd_, tau_); }
 
-std::vector<double> Arm::torque_residuals() const {
-  const Eigen::VectorXd expected = chain_.joint_torques(q_, accel_);
-  std::vector<double> r(q_.size());
-  for (std::size_t i = 0; i < r.size(); ++i)
-    r[i] = tau_[i] - expected[static_cast<Eigen::Index>(i)];
+ChainVector Arm::torque_residuals() const {
+  ChainVector r = chain_.joint_torques(q_, accel_);
+  for (Eigen::Index i = 0; i < r.size(); ++i) r[i] = tau_[static_cast<std::size_t>(i)] - r[i];
   return r;
 }
 

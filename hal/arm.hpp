@@ -40,7 +40,7 @@ class Arm {
   const std::vector<double>& torques() const { return tau_; }
   // Measured minus expected torque per joint: the expectation is what the model needs for the
   // trajectory's commanded acceleration against gravity, so a residual means an external load.
-  std::vector<double> torque_residuals() const;
+  ChainVector torque_residuals() const;  // allocates nothing
   Pose tool_pose() const { return chain_.forward(q_); }
   std::vector<Pose> frames() const { return chain_.frames(q_); }
   const Chain& chain() const { return chain_; }

@@ -107,6 +107,10 @@ Chain Chain::from_model(const urdf::ModelInterface& model, const std::string& ba
   std::reverse(chain.joints_.begin(), chain.joints_.end());
   chain.dof_ = static_cast<std::size_t>(std::count_if(
       chain.joints_.begin(), chain.joints_.end(), [](const ChainJoint& j) { return j.movable; }));
+  if (chain.dof_ > static_cast<std::size_t>(kMaxChainDof)) {
+    throw ModelError(source + ": " + std::to_string(chain.dof_) + " movable joints from '" + base +
+                     "' to '" + tip + "' (at most " + std::to_string(kMaxChainDof) + ")");
+  }
   return chain;
 }
 
@@ -153,37 +157,39 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> Chain::jacobian(std::span<const double>
   return jac;
 }
 
-Eigen::VectorXd Chain::joint_torques(std::span<const double> q, std::span<const double> qdd) const {
-  const std::vector<Pose> f = frames(q);
+ChainVector Chain::joint_torques(std::span<const double> q, std::span<const double> qdd) const {
+  using Columns = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxChainDof>;
   const Eigen::Vector3d g(0, 0, -9.81);
   const auto n = static_cast<Eigen::Index>(dof_);
-  Eigen::VectorXd acc = Eigen::VectorXd::Zero(n);
+  ChainVector acc = ChainVector::Zero(n);
   for (std::size_t i = 0; i < qdd.size() && i < dof_; ++i)
     acc[static_cast<Eigen::Index>(i)] = qdd[i];
-  // Axes and anchors of the movable joints, in order, and the frame index each one is.
-  std::vector<Eigen::Vector3d> axes, anchors;
-  std::vector<std::size_t> at;
-  for (std::size_t k = 0; k < joints_.size(); ++k) {
-    if (!joints_[k].movable) continue;
-    axes.push_back(f[k].linear() * joints_[k].axis);
-    anchors.push_back(f[k].translation());
-    at.push_back(k);
-  }
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
-  for (std::size_t d = 0; d < joints_.size(); ++d) {
-    const ChainJoint& body = joints_[d];
-    if (body.mass <= 0) continue;
-    const Eigen::Vector3d c = f[d] * body.com;
-    // Jacobians of this body's centre of mass and orientation: the joints at or before it.
-    Eigen::Matrix<double, 3, Eigen::Dynamic> jv = Eigen::MatrixXd::Zero(3, n);
-    Eigen::Matrix<double, 3, Eigen::Dynamic> jw = Eigen::MatrixXd::Zero(3, n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (at[static_cast<std::size_t>(i)] > d) break;
-      jv.col(i) = axes[static_cast<std::size_t>(i)].cross(c - anchors[static_cast<std::size_t>(i)]);
-      jw.col(i) = axes[static_cast<std::size_t>(i)];
+  // One pass down the chain: the frame after each joint, and the axes and anchors of the movable
+  // joints so far — the ones that move this body.
+  Columns axes(3, n), anchors(3, n), jv(3, n), jw(3, n);
+  ChainVector tau = ChainVector::Zero(n);
+  Pose frame = Pose::Identity();
+  Eigen::Index moved = 0;
+  for (const ChainJoint& body : joints_) {
+    frame = frame * body.origin *
+            joint_motion(body, body.movable ? q[static_cast<std::size_t>(moved)] : 0.0);
+    if (body.movable) {
+      axes.col(moved) = frame.linear() * body.axis;
+      anchors.col(moved) = frame.translation();
+      ++moved;
     }
-    const Eigen::Matrix3d inertia = f[d].linear() * body.inertia * f[d].linear().transpose();
-    tau += jv.transpose() * (body.mass * (jv * acc - g)) + jw.transpose() * (inertia * (jw * acc));
+    if (body.mass <= 0) continue;
+    const Eigen::Vector3d c = frame * body.com;
+    // Jacobians of this body's centre of mass and orientation.
+    jv.setZero();
+    jw.setZero();
+    for (Eigen::Index i = 0; i < moved; ++i) {
+      jv.col(i) = axes.col(i).cross(c - anchors.col(i));
+      jw.col(i) = axes.col(i);
+    }
+    const Eigen::Matrix3d inertia = frame.linear() * body.inertia * frame.linear().transpose();
+    tau.noalias() += jv.transpose() * (body.mass * (jv * acc - g));
+    tau.noalias() += jw.transpose() * (inertia * (jw * acc));
   }
   return tau;
 }

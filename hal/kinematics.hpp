@@ -59,9 +59,15 @@ struct IkResult {
   bool converged = false;
 };
 
+// At most this many movable joints in a chain, so that per-tick dynamics (the torque residual
+// of every tick) work in fixed-capacity vectors and allocate nothing.
+inline constexpr int kMaxChainDof = 12;
+using ChainVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxChainDof, 1>;
+
 class Chain {
  public:
-  // The joints from `base` down to `tip`; throws ModelError naming what is missing.
+  // The joints from `base` down to `tip`; throws ModelError naming what is missing (or a chain
+  // of more than kMaxChainDof movable joints).
   static Chain from_model(const urdf::ModelInterface& model, const std::string& base,
                           const std::string& tip, const std::string& source);
 
@@ -77,7 +83,7 @@ class Chain {
   // against gravity (-z, 9.81 m/s²), in the sign convention of the joint axis: the masses'
   // weight and inertia and the links' rotational inertia (velocity-product terms neglected).
   // With `qdd` empty, the torque that holds the chain still.
-  Eigen::VectorXd joint_torques(std::span<const double> q, std::span<const double> qdd = {}) const;
+  ChainVector joint_torques(std::span<const double> q, std::span<const double> qdd = {}) const;
   IkResult inverse(const Pose& target, std::span<const double> seed,
                    const IkOptions& options = {}) const;
   // Joint angles within limits (continuous joints wrapped).

@@ -39,6 +39,32 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// The torque that holds the arm still is the gradient of its potential energy: each body's mass
+// times g times the height of its centre of mass.
+TEST(Kinematics, HoldingTorqueIsTheGradientOfThePotentialEnergy) {
+  const Chain arm = RobotModel::load(kModel).chain("torso", "tool");
+  const auto potential = [&](const std::vector<double>& q) {
+    const std::vector<Pose> frames = arm.frames(q);
+    double v = 0;
+    for (std::size_t d = 0; d < frames.size(); ++d) {
+      const ChainJoint& body = arm.joints()[d];
+      v += body.mass * 9.81 * (frames[d] * body.com).z();
+    }
+    return v;
+  };
+  const std::vector<double> q = {0.3, -0.4, 1.1, 0.2, 0.7, -0.5};
+  const ChainVector tau = arm.joint_torques(q);
+  ASSERT_EQ(tau.size(), 6);
+  EXPECT_GT(tau.norm(), 1.0);  // the arm does weigh something
+  for (std::size_t i = 0; i < 6; ++i) {
+    std::vector<double> up = q, down = q;
+    up[i] += 1e-6;
+    down[i] -= 1e-6;
+    const double gradient = (potential(up) - potential(down)) / 2e-6;
+    EXPECT_NEAR(tau[static_cast<Eigen::Index>(i)], gradient, 1e-4) << arm.movable_names()[i];
+  }
+}
+
 TEST(Kinematics, InverseReachesTheWholeTableWorkspaceWithinFiveMillimetres) {
   const Chain arm = RobotModel::load(kModel).chain("torso", "tool");
   const std::vector<double> seed = {0.0, 0.5, 1.5, 0.0, 1.0, 0.0};

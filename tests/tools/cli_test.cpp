@@ -72,7 +72,8 @@ TEST(Cli, ScenarioBenchmarkSplitsTheRunsTimeAndRunsTheScenario) {
                  "/scenarios/checks/push-block.yaml --json");
   ASSERT_EQ(r.status, 0) << r.out;
   double sum = 0;
-  for (const char* key : {"physics_share", "render_share", "perception_share", "engine_share"}) {
+  for (const char* key :
+       {"physics_share", "render_share", "perception_share", "engine_share", "setup_share"}) {
     const std::size_t at = r.out.find(std::string("\"") + key + "\": ");
     ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
     const double share = std::stod(r.out.substr(at + std::strlen(key) + 4));

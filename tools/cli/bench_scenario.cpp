@@ -7,8 +7,10 @@
 //  render_share       ... in sensing (the host processes' reads and rendering camera frames)
 //  perception_share   ... in the vision processes (segmentation, visual trackers, mean shift,
 //                     categorisers, coordinate transforms, the arm's projection)
-//  engine_share       ... in everything else: the scheduler, the planning perspective, every
-//                     other behavior process, the runner's checks
+//  engine_share       ... in the rest of the tick: the scheduler, the planning perspective and
+//                     every other behavior process
+//  setup_share        ... outside the ticks: building the scene and the behaviors (training
+//                     the colour models), the runner's events, checks and trace
 //  met                expectations met, of `expectations`
 #include <cstdio>
 #include <set>
@@ -27,29 +29,33 @@ constexpr const char* kUsage =
     "usage: osm bench scenario FILE.yaml [--json]\n"
     "\n"
     "Runs the scenario with the Trisk behaviors and reports its real-time factor and the\n"
-    "shares of the wall time spent in physics, sensing and rendering, the vision processes\n"
-    "and the rest (the engine).\n"
+    "shares of the wall time spent in physics, sensing and rendering, the vision processes,\n"
+    "the rest of the tick (the engine) and outside the ticks (setup, the runner's checks).\n"
     "  --json   print one JSON object instead of a table\n"
     "Exit status: 0 measured (whatever the expectations), 2 a bad scenario or bad usage.\n";
 
-// The simulated body with each half of the tick timed.
+// The simulated body with each half of the tick timed, and the time between them (the engine's
+// part of the tick: priorities, arbitration and every process's turn).
 class TimedBody : public hal::Body {
  public:
   explicit TimedBody(sim::SimulatedTrisk& body) : body_(body) {}
   void sense(Tick now) override {
     const Clock::time_point t = Clock::now();
     body_.sense(now);
+    sensed_ = Clock::now();
     sense_ns += elapsed_ns(t);
   }
   void actuate(Tick now) override {
+    inside_ns += elapsed_ns(sensed_);
     const Clock::time_point t = Clock::now();
     body_.actuate(now);
     actuate_ns += elapsed_ns(t);
   }
-  double sense_ns = 0, actuate_ns = 0;
+  double sense_ns = 0, actuate_ns = 0, inside_ns = 0;
 
  private:
   sim::SimulatedTrisk& body_;
+  Clock::time_point sensed_;
 };
 
 // The time each vision process takes at its turn in the tick.
@@ -117,16 +123,18 @@ int bench_scenario(std::span<const std::string_view> args) {
     const double rtf = scenario.duration_s / wall_s;
     const double physics = timed->actuate_ns / wall_ns, render = timed->sense_ns / wall_ns;
     const double perception = vision.ns / wall_ns;
-    const double engine = 1.0 - physics - render - perception;
+    const double engine = timed->inside_ns / wall_ns - perception;
+    const double setup = 1.0 - physics - render - perception - engine;
     std::size_t met = 0;
     for (const auto& r : report.results) met += r.met;
     if (json) {
       std::printf(
           "{\"scenario\": \"%s\", \"real_time_factor\": %.2f, \"wall_s\": %.3f, \"sim_s\": %.1f, "
           "\"physics_share\": %.3f, \"render_share\": %.3f, \"perception_share\": %.3f, "
-          "\"engine_share\": %.3f, \"met\": %zu, \"expectations\": %zu}\n",
+          "\"engine_share\": %.3f, \"setup_share\": %.3f, \"met\": %zu, \"expectations\": "
+          "%zu}\n",
           scenario.name.c_str(), rtf, wall_s, scenario.duration_s, physics, render, perception,
-          engine, met, report.results.size());
+          engine, setup, met, report.results.size());
     } else {
       std::printf("scenario          %s (%zu of %zu expectations met)\n", scenario.name.c_str(),
                   met, report.results.size());
@@ -135,7 +143,8 @@ int bench_scenario(std::span<const std::string_view> args) {
       std::printf("physics           %7.1f %%\n", 100 * physics);
       std::printf("sensing, render   %7.1f %%\n", 100 * render);
       std::printf("perception        %7.1f %%\n", 100 * perception);
-      std::printf("engine, rest      %7.1f %%\n", 100 * engine);
+      std::printf("engine            %7.1f %%\n", 100 * engine);
+      std::printf("setup, runner     %7.1f %%\n", 100 * setup);
     }
     return 0;
   } catch (const sim::ScenarioError& e) {
