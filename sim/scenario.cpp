@@ -3,7 +3,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -266,8 +269,6 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated)
   return e;
 }
 
-}  // namespace
-
 // robot: NAME, or {model: NAME, camera: {width, height, rate, noise}}
 void read_robot(const Reader& r, const YAML::Node& robot, Scenario& s) {
   s.robot_line = robot.Mark().line + 1;
@@ -305,7 +306,56 @@ void read_robot(const Reader& r, const YAML::Node& robot, Scenario& s) {
   }
 }
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
+// A chain of `after:` scenarios is at most this long.
+constexpr std::size_t kMaxAfter = 8;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot read the scenario");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// `before`: the files whose `after:` led here (a cycle or too long a chain is refused).
+Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before);
+
+void read_after(const Reader& r, const YAML::Node& root, Scenario& s,
+                std::vector<std::string>& before) {
+  const YAML::Node node = root["after"];
+  if (root["history"]) {
+    r.fail(node, "after",
+           "cannot be given with 'history' (the run starts from the database the other scenario "
+           "writes)");
+  }
+  const std::string other = r.text(root, "after");
+  const std::string dir = s.file.substr(0, s.file.find_last_of('/') + 1);
+  const std::string path = other.starts_with('/') ? other : dir + other;
+  std::error_code ec;
+  const std::string key = std::filesystem::weakly_canonical(path, ec).string();
+  if (std::find(before.begin(), before.end(), key) != before.end()) {
+    r.fail(node, "after", "'" + other + "' leads back to this scenario");
+  }
+  if (before.size() >= kMaxAfter) {
+    r.fail(node, "after", "more than " + std::to_string(kMaxAfter) + " scenarios in a chain");
+  }
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const ScenarioError&) {
+    r.fail(node, "after", "cannot read the scenario '" + path + "'");
+  }
+  before.push_back(key);
+  auto first = std::make_shared<Scenario>(parse(text, path, before));
+  before.pop_back();
+  if (first->robot != s.robot) {
+    r.fail(node, "after",
+           "'" + other + "' runs the robot '" + first->robot + "', this one '" + s.robot + "'");
+  }
+  s.after = std::move(first);
+}
+
+Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before) {
   const Reader r(file);
   YAML::Node root;
   try {
@@ -314,9 +364,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) +
                         ": not valid YAML: " + e.msg);
   }
-  r.only(
-      root, "scenario",
-      {"name", "seed", "duration", "history", "robot", "motivations", "scene", "events", "expect"});
+  r.only(root, "scenario",
+         {"name", "seed", "duration", "history", "after", "robot", "motivations", "scene", "events",
+          "expect"});
   Scenario s;
   s.file = file;
   s.source_hash = fnv1a64(text);
@@ -342,6 +392,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     }
   }
   if (const YAML::Node robot = root["robot"]) read_robot(r, robot, s);
+  if (root["after"]) read_after(r, root, s, before);
   std::set<std::string> ids;
   if (root["scene"]) {
     r.only(root["scene"], "scene", {"objects"});
@@ -374,12 +425,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return s;
 }
 
-Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot read the scenario");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  std::error_code ec;
+  std::vector<std::string> before = {std::filesystem::weakly_canonical(file, ec).string()};
+  return parse(text, file, before);
 }
+
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_file(path), path); }
 
 }  // namespace osm::sim

@@ -1,9 +1,11 @@
 // A scenario file (YAML, read with yaml-cpp): the seed, duration, scene, optional history
-// database, timed or triggered events, and expectations checked against ground truth and the
-// robot's belief. See README.md "Scenarios" for the format. A malformed file is refused with a
-// ScenarioError naming the file, the line and the field.
+// database (or the scenario whose database it starts from), timed or triggered events, and
+// expectations checked against ground truth and the robot's belief. See README.md "Scenarios" for
+// the format. A malformed file is refused with a ScenarioError naming the file, the line and the
+// field.
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -72,6 +74,9 @@ struct Scenario {
   std::uint32_t seed = 1;
   double duration_s = 10;
   std::string history;  // path of an outcome store, relative to the file; empty: none
+  // A scenario run first; this one starts from the outcome database that run writes (thesis
+  // Interaction 3 starts from what Interaction 2 learned). Exclusive with `history`.
+  std::shared_ptr<const Scenario> after;
   // The primary motivations the robot runs with (thesis §3.4.1).
   std::vector<std::string> motivations = {"collision", "curiosity", "social"};
   // The robot: its model's name (a URDF in the models folder) and its camera.

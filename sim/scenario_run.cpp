@@ -4,11 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <regex>
 #include <string_view>
+
+#include <unistd.h>
 
 #include "engine/engine.hpp"
 #include "engine/outcome_store.hpp"
@@ -241,8 +244,43 @@ bool RunReport::all_met() const {
   return std::all_of(results.begin(), results.end(), [](const auto& r) { return r.met; });
 }
 
-RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
-                       const RunOptions& options) {
+namespace {
+
+// The outcome database a chain of `after:` runs shares: a fresh file in the temporary folder,
+// removed (with SQLite's journal files) when the chain ends, so every run of the chain starts
+// from the same database and nothing outside is touched.
+class ScratchStore {
+ public:
+  ScratchStore() {
+    static int made = 0;
+    path_ = (std::filesystem::temp_directory_path() /
+             ("osm-outcomes-" + std::to_string(::getpid()) + "-" + std::to_string(++made) + ".db"))
+                .string();
+    remove();
+  }
+  ~ScratchStore() { remove(); }
+  ScratchStore(const ScratchStore&) = delete;
+  ScratchStore& operator=(const ScratchStore&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  void remove() const {
+    std::error_code ec;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      std::filesystem::remove(path_ + suffix, ec);
+  }
+  std::string path_;
+};
+
+std::string hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+// One run, its outcomes going to the store at `store` (none if empty).
+RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
+                  const std::string& store_path) {
   const std::uint32_t seed = options.seed.value_or(scenario.seed);
   auto narrate = [&](const std::string& line) {
     if (options.narrate) options.narrate(line);
@@ -265,25 +303,16 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
   SimulatedTrisk trisk(model, config);
   engine.attach(&trisk);
   std::unique_ptr<OutcomeStore> store;
-  if (!scenario.history.empty()) {
-    const std::string dir = scenario.file.substr(0, scenario.file.find_last_of('/') + 1);
-    store = std::make_unique<OutcomeStore>(
-        scenario.history.front() == '/' ? scenario.history : dir + scenario.history);
-  }
+  if (!store_path.empty()) store = std::make_unique<OutcomeStore>(store_path);
   Planning planning(engine);
   planning.attach(store.get());
 
-  engine.trace()
-      .event(0, "scenario.start")
-      .str("name", scenario.name)
-      .str("source",
-           [&] {
-             char buf[17];
-             std::snprintf(buf, sizeof buf, "%016llx",
-                           static_cast<unsigned long long>(scenario.source_hash));
-             return std::string(buf);
-           }())
-      .num("seed", seed);
+  {
+    Trace::Record start = engine.trace().event(0, "scenario.start");
+    start.str("name", scenario.name).str("source", hex(scenario.source_hash)).num("seed", seed);
+    if (scenario.after) start.str("after", hex(scenario.after->source_hash));
+    start.num("outcomes", store ? store->outcomes() : 0);  // what the robot remembers
+  }
   for (const ObjectSpec& o : scenario.objects) trisk.scene().add_object(o);
   if (options.install) behaviors = options.install(engine, planning, trisk, scenario);
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
@@ -364,9 +393,7 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
     report.results.push_back(std::move(r));
   }
   {
-    char state[17];
-    std::snprintf(state, sizeof state, "%016llx",
-                  static_cast<unsigned long long>(trisk.scene().state_hash()));
+    const std::string state = hex(trisk.scene().state_hash());
     std::int64_t met = 0;
     for (const auto& r : report.results) met += r.met;
     engine.trace()
@@ -378,6 +405,37 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
   report.trace_hash = engine.trace().hash();
   report.trace_events = engine.trace().events();
   report.said = trisk.speech().spoken();
+  return report;
+}
+
+}  // namespace
+
+RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
+                       const RunOptions& options) {
+  std::vector<const Scenario*> first;  // the `after:` chain, the earliest last
+  for (const Scenario* s = scenario.after.get(); s != nullptr; s = s->after.get())
+    first.push_back(s);
+  if (first.empty()) {
+    std::string store;
+    if (!scenario.history.empty()) {
+      const std::string dir = scenario.file.substr(0, scenario.file.find_last_of('/') + 1);
+      store = scenario.history.front() == '/' ? scenario.history : dir + scenario.history;
+    }
+    return run_one(scenario, model, options, store);
+  }
+  // The earlier runs with their own seeds, traced nowhere: what they write is the start.
+  const ScratchStore scratch;
+  RunOptions quiet = options;
+  quiet.seed.reset();
+  quiet.trace = nullptr;
+  quiet.frames.clear();
+  std::vector<ExpectationResult> earlier;
+  for (auto s = first.rbegin(); s != first.rend(); ++s) {
+    RunReport r = run_one(**s, model, quiet, scratch.path());
+    earlier.insert(earlier.end(), r.results.begin(), r.results.end());
+  }
+  RunReport report = run_one(scenario, model, options, scratch.path());
+  report.results.insert(report.results.begin(), earlier.begin(), earlier.end());
   return report;
 }
 

@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
+
+#include <unistd.h>
 
 namespace osm::sim {
 namespace {
@@ -30,6 +34,10 @@ RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
         engine, body.robot(), kRoot + "/behaviors/vision", &planning, s.motivations));
   };
   return o;
+}
+
+void write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
 }
 
 std::vector<std::string> scenario_files() {
@@ -111,6 +119,74 @@ TEST(Scenarios, SameScenarioTwiceGivesTheSameTraceHash) {
   const RunReport b = run_scenario(s, model(), with_behaviors());
   EXPECT_EQ(a.trace_hash, b.trace_hash);
   EXPECT_GT(a.trace_events, 0u);
+}
+
+// A scenario with `after:` runs the other first and starts from the outcome database it wrote
+// (thesis Interaction 3 starts from what Interaction 2 learned): the earlier run's outcomes are
+// in the trace's start record and its expectations in the report; the database is private to
+// the chain, so a second run gives the same trace, and it is gone afterwards.
+TEST(Scenarios, AfterStartsFromTheDatabaseTheEarlierRunWrote) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "osm-after";
+  std::filesystem::create_directories(dir);
+  write(dir / "first.yaml",
+        "seed: 2\nduration: 14\nmotivations: [collision, social]\nscene:\n  objects:\n"
+        "    - {id: battery, shape: box, size: [0.05, 0.05, 0.05], color: gray, mass: 2.5, at: "
+        "[0.50, -0.12]}\n"
+        "    - {id: green_block, shape: box, size: [0.05, 0.05, 0.05], color: green, mass: 0.1, "
+        "at: [0.40, 0.18]}\n"
+        "events:\n  - {at: 2.0, say: \"touch the green block\"}\n"
+        "expect:\n  - {touched: [green_block]}\n");
+  write(dir / "then.yaml", "duration: 0.5\nafter: first.yaml\nexpect:\n  - {schemas: [0, 0]}\n");
+  const Scenario s = load_scenario((dir / "then.yaml").string());
+  ASSERT_TRUE(s.after);
+  const auto run = [&] {
+    std::FILE* trace = std::tmpfile();
+    RunOptions o = with_behaviors();
+    o.trace = trace;
+    const RunReport r = run_scenario(s, model(), o);
+    std::rewind(trace);
+    std::string start(512, '\0');
+    start.resize(std::fread(start.data(), 1, start.size(), trace));
+    std::fclose(trace);
+    return std::pair{r, start};
+  };
+  const auto [a, start] = run();
+  ASSERT_EQ(a.results.size(), 2u);
+  EXPECT_EQ(a.results[0].expectation->text, "{touched: [green_block]}");
+  EXPECT_TRUE(a.all_met()) << a.results[0].observed;
+  // The Tap fragment's outcome, written by the first run, is what the second remembers.
+  EXPECT_NE(start.find("\"outcomes\":1}"), std::string::npos) << start;
+  EXPECT_NE(start.find("\"after\":\""), std::string::npos) << start;
+  const auto [b, again] = run();
+  EXPECT_EQ(a.trace_hash, b.trace_hash);
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
+    EXPECT_NE(e.path().filename().string().rfind("osm-outcomes-" + std::to_string(::getpid()), 0),
+              0u)
+        << e.path() << " left behind";
+  }
+  // Bad chains are refused naming the file, the line and the field.
+  write(dir / "loop.yaml", "duration: 1\nafter: loop.yaml\n");
+  write(dir / "both.yaml", "duration: 1\nhistory: h.db\nafter: first.yaml\n");
+  write(dir / "lost.yaml", "duration: 1\nafter: nowhere.yaml\n");
+  const auto refusal = [&](const char* name) {
+    try {
+      load_scenario((dir / name).string());
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(refusal("loop.yaml"), (dir / "loop.yaml").string() +
+                                      ":2: field 'after': 'loop.yaml' leads back to this scenario");
+  EXPECT_EQ(refusal("both.yaml")
+                .rfind((dir / "both.yaml").string() + ":3: field 'after': cannot be "
+                                                      "given with 'history'",
+                       0),
+            0u);
+  EXPECT_EQ(refusal("lost.yaml"), (dir / "lost.yaml").string() +
+                                      ":2: field 'after': cannot read the scenario '" +
+                                      (dir / "nowhere.yaml").string() + "'");
 }
 
 std::string error_of(const std::string& yaml) {

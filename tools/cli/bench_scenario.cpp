@@ -1,7 +1,7 @@
 // `osm bench scenario FILE`: what a scenario run costs, and where the time goes.
 //
 //  real_time_factor   simulated seconds per wall second for the whole run
-//  wall_s, sim_s      the run's wall time and simulated time
+//  wall_s, sim_s      the run's wall time and simulated time (with the scenarios it runs after)
 //  physics_share      the share of the wall time in the physics (the body's actuate half:
 //                     the arm's, hand's and neck's host processes and the ODE steps)
 //  render_share       ... in sensing (the host processes' reads and rendering camera frames)
@@ -105,14 +105,14 @@ int bench_scenario(std::span<const std::string_view> args) {
   try {
     const sim::Scenario scenario = sim::load_scenario(file);
     const hal::RobotModel model = scenario_model(scenario);
-    std::unique_ptr<TimedBody> timed;
+    std::vector<std::unique_ptr<TimedBody>> timed;  // one per run (a scenario's `after:` runs too)
     VisionTimer vision;
     sim::RunOptions options;
     const sim::InstallBehaviors install = trisk_behaviors();
     options.install = [&](Engine& engine, Planning& planning, sim::SimulatedTrisk& body,
                           const sim::Scenario& s) {
-      timed = std::make_unique<TimedBody>(body);
-      engine.attach(timed.get());
+      timed.push_back(std::make_unique<TimedBody>(body));
+      engine.attach(timed.back().get());
       engine.observe(&vision);
       return install(engine, planning, body, s);
     };
@@ -120,10 +120,19 @@ int bench_scenario(std::span<const std::string_view> args) {
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
     const double wall_ns = elapsed_ns(start);
     const double wall_s = wall_ns / 1e9;
-    const double rtf = scenario.duration_s / wall_s;
-    const double physics = timed->actuate_ns / wall_ns, render = timed->sense_ns / wall_ns;
+    double sim_s = 0;
+    for (const sim::Scenario* s = &scenario; s != nullptr; s = s->after.get())
+      sim_s += s->duration_s;
+    const double rtf = sim_s / wall_s;
+    double actuate_ns = 0, sense_ns = 0, inside_ns = 0;
+    for (const auto& t : timed) {
+      actuate_ns += t->actuate_ns;
+      sense_ns += t->sense_ns;
+      inside_ns += t->inside_ns;
+    }
+    const double physics = actuate_ns / wall_ns, render = sense_ns / wall_ns;
     const double perception = vision.ns / wall_ns;
-    const double engine = timed->inside_ns / wall_ns - perception;
+    const double engine = inside_ns / wall_ns - perception;
     const double setup = 1.0 - physics - render - perception - engine;
     std::size_t met = 0;
     for (const auto& r : report.results) met += r.met;
@@ -133,13 +142,12 @@ int bench_scenario(std::span<const std::string_view> args) {
           "\"physics_share\": %.3f, \"render_share\": %.3f, \"perception_share\": %.3f, "
           "\"engine_share\": %.3f, \"setup_share\": %.3f, \"met\": %zu, \"expectations\": "
           "%zu}\n",
-          scenario.name.c_str(), rtf, wall_s, scenario.duration_s, physics, render, perception,
-          engine, setup, met, report.results.size());
+          scenario.name.c_str(), rtf, wall_s, sim_s, physics, render, perception, engine, setup,
+          met, report.results.size());
     } else {
       std::printf("scenario          %s (%zu of %zu expectations met)\n", scenario.name.c_str(),
                   met, report.results.size());
-      std::printf("real-time factor  %8.2f (%.1f s simulated in %.2f s)\n", rtf,
-                  scenario.duration_s, wall_s);
+      std::printf("real-time factor  %8.2f (%.1f s simulated in %.2f s)\n", rtf, sim_s, wall_s);
       std::printf("physics           %7.1f %%\n", 100 * physics);
       std::printf("sensing, render   %7.1f %%\n", 100 * render);
       std::printf("perception        %7.1f %%\n", 100 * perception);
