@@ -8,6 +8,7 @@ const char* to_string(SchemaType t) {
     case SchemaType::Object: return "object";
     case SchemaType::Location: return "location";
     case SchemaType::Body: return "body";
+    case SchemaType::Reference: return "reference";
   }
   return "?";
 }

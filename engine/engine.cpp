@@ -103,7 +103,10 @@ ProcessId Engine::instantiate(std::string_view class_name, std::vector<SchemaId>
       throw std::invalid_argument("binding slot '" + cls->slots[i].name + "' of '" + cls->name +
                                   "': no schema " + std::to_string(bindings[i]));
     }
-    if (cls->slots[i].type && *cls->slots[i].type != s->type) {
+    // A reference stands in for an object (thesis §3.5.1).
+    const bool stands_in =
+        s->type == SchemaType::Reference && cls->slots[i].type == SchemaType::Object;
+    if (cls->slots[i].type && *cls->slots[i].type != s->type && !stands_in) {
       throw std::invalid_argument("binding slot '" + cls->slots[i].name + "' of '" + cls->name +
                                   "' takes a " + to_string(*cls->slots[i].type) + " schema");
     }
@@ -428,13 +431,14 @@ SchemaId Engine::create_schema(SchemaType type, std::string label,
   return id;
 }
 
-void Engine::delete_schema(SchemaId id) {
+void Engine::delete_schema(SchemaId id, std::string reason) {
   Schema* s = belief_.schema(id);
   if (s == nullptr) throw std::invalid_argument("delete_schema: no schema " + std::to_string(id));
+  if (reason.empty()) reason = "schema " + std::to_string(id) + " deleted";
   const std::vector<ProcessId> bound(s->processes.begin(), s->processes.end());
   for (ProcessId pid : bound) {
     if (Process* p = find(pid)) {
-      finish(*p, Outcome::failure("schema " + std::to_string(id) + " deleted"), Ending::Cancelled);
+      finish(*p, Outcome::failure(reason), Ending::Cancelled);
       // A process still running finishes when it next suspends; until then it sees no schema.
       std::replace(p->bindings.begin(), p->bindings.end(), id, kNoSchema);
     }
@@ -449,22 +453,38 @@ void Engine::merge_schemas(SchemaId kept, SchemaId absorbed) {
   if (keep == nullptr || gone == nullptr || kept == absorbed) {
     throw std::invalid_argument("merge_schemas: needs two different existing schemas");
   }
-  const std::vector<ProcessId> bound(gone->processes.begin(), gone->processes.end());
-  for (ProcessId pid : bound) {
-    Process* p = find(pid);
-    if (p == nullptr) continue;
-    if (pid == gone->coordinator) {
-      finish(*p, Outcome::failure("schema " + std::to_string(absorbed) + " merged"),
-             Ending::Cancelled);
-      std::replace(p->bindings.begin(), p->bindings.end(), absorbed, kNoSchema);
-      continue;
-    }
-    std::replace(p->bindings.begin(), p->bindings.end(), absorbed, kept);
-    keep->processes.insert(pid);
-  }
+  move_bindings(*gone, *keep, "schema " + std::to_string(absorbed) + " merged");
   keep->history.absorb(gone->history);
   belief_.remove_schema(absorbed);
   trace_.event(now_, "schema.merged").num("kept", kept).num("absorbed", absorbed);
+}
+
+void Engine::resolve_reference(SchemaId reference, SchemaId referent) {
+  Schema* ref = belief_.schema(reference);
+  Schema* obj = belief_.schema(referent);
+  if (ref == nullptr || ref->type != SchemaType::Reference || obj == nullptr ||
+      obj->type != SchemaType::Object) {
+    throw std::invalid_argument("resolve_reference: needs a reference schema and an object schema");
+  }
+  move_bindings(*ref, *obj, {});
+  belief_.remove_schema(reference);
+  trace_.event(now_, "schema.resolved").num("reference", reference).num("referent", referent);
+}
+
+void Engine::move_bindings(Schema& from, Schema& to, const std::string& coordinator_reason) {
+  const std::vector<ProcessId> bound(from.processes.begin(), from.processes.end());
+  for (ProcessId pid : bound) {
+    Process* p = find(pid);
+    if (p == nullptr) continue;
+    if (pid == from.coordinator) {
+      if (!coordinator_reason.empty())
+        finish(*p, Outcome::failure(coordinator_reason), Ending::Cancelled);
+      std::replace(p->bindings.begin(), p->bindings.end(), from.id, kNoSchema);
+      continue;
+    }
+    std::replace(p->bindings.begin(), p->bindings.end(), from.id, to.id);
+    to.processes.insert(pid);
+  }
 }
 
 void Engine::set_parameter(std::string_view name, std::optional<double> value) {

@@ -112,11 +112,17 @@ class Engine {
   // permanently bound to the new schema). `requester` is traced.
   SchemaId create_schema(SchemaType type, std::string label, std::string_view coordination_class,
                          ProcessId requester = kNoProcess);
-  // Its coordination process and every process bound to it are cancelled.
-  void delete_schema(SchemaId id);
+  // Its coordination process and every process bound to it are cancelled, failing with
+  // `reason` (default "schema N deleted").
+  void delete_schema(SchemaId id, std::string reason = {});
   // `absorbed` disappears into `kept`: its processes are rebound to `kept`, its history merged,
   // its coordination process cancelled.
   void merge_schemas(SchemaId kept, SchemaId absorbed);
+  // thesis §3.5.1, Figure 3-7: the reference schema `reference` has found `referent` (an object
+  // schema): every process bound to it but its reference process is rebound to the referent,
+  // and the reference schema is gone (its history with it). The reference process, now
+  // unbound, ends by itself.
+  void resolve_reference(SchemaId reference, SchemaId referent);
   const BeliefContext& belief() const { return belief_; }
 
   // --- history writes, permission-checked (see ProcessRef::write)
@@ -154,6 +160,9 @@ class Engine {
   void complete(Process& p);
   enum class Ending { Returned, Failed, Cancelled };
   void finish(Process& p, Outcome outcome, Ending ending);
+  // Every process bound to `from` but its coordinator is bound to `to` instead; the coordinator
+  // is left bound to nothing, and cancelled with `coordinator_reason` unless that is empty.
+  void move_bindings(Schema& from, Schema& to, const std::string& coordinator_reason);
   void record_outcome(const Process& p);
   void append_attribute(InteractionHistory& h, Trace::Record& rec, ProcessId writer,
                         std::string_view field, Value value, std::optional<double> confidence);

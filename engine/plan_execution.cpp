@@ -33,21 +33,36 @@ Behavior RunCondition(ProcessRef self, Planning* planning, const ConditionClass*
 // Runs the steps of a declared fragment in order: a step's children are instantiated (a
 // condition carried over from the previous step with the same bindings stays the same,
 // sustained, process), the fragment waits until every child is satisfied, then ends the
-// children the next step does not keep. Any child failure fails the fragment.
+// children the next step does not keep. Any child failure fails the fragment. A fragment bound
+// to reference schemas first waits on a Resolved condition for each (thesis §3.5.2: "the
+// resolution of the reference process becomes the first precondition"); their resolution
+// rebinds the fragment, so the steps are bound to the referents.
 Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClass* cls) {
   Engine& engine = self.engine();
+  Step resolved;  // step 0: Resolved(r) for each reference bound
+  {
+    const std::vector<SchemaId>& bound = self.process().bindings;
+    for (std::size_t i = 0; i < bound.size() && i < cls->slots.size(); ++i) {
+      const Schema* s = self.belief().schema(bound[i]);
+      if (s && s->type == SchemaType::Reference) {
+        resolved.push_back({std::string(Planning::kResolved), {cls->slots[i].name}});
+      }
+    }
+  }
+  const std::size_t first = resolved.empty() ? 1 : 0;
   std::vector<ProcessId> current;
-  auto finish = [&](bool ok) {
+  auto finish = [&](bool ok, bool tried) {
     for (ProcessId c : current) planning->drop(c, "fragment ended");
     planning->set_step(self.id(), {});
+    if (!tried) return;  // its references never resolved: nothing learned
     const Process& p = self.process();
     planning->record_outcome(
         p.class_id, p.bindings, ok,
         static_cast<double>((engine.now() - p.activated_at) * engine.tick_period()) / 1e6);
   };
-  for (std::size_t step = 0; step < cls->steps.size(); ++step) {
+  for (std::size_t step = first; step <= cls->steps.size(); ++step) {
     std::vector<ProcessId> next;
-    for (const SlotMapping& child : cls->steps[step]) {
+    for (const SlotMapping& child : step == 0 ? resolved : cls->steps[step - 1]) {
       std::vector<SchemaId> b = map_slots(child, self.process().bindings, cls->slots);
       auto sustained = std::find_if(current.begin(), current.end(), [&](ProcessId c) {
         const Process* p = engine.process(c);
@@ -66,14 +81,15 @@ Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClas
     for (std::string reason;;) {
       const Planning::StepState state = planning->step_state(self.id(), &reason);
       if (state == Planning::StepState::Failed) {
-        finish(false);
-        co_return Outcome::failure("step " + std::to_string(step + 1) + ": " + reason);
+        finish(false, step > 0);
+        co_return Outcome::failure(step == 0 ? reason
+                                             : "step " + std::to_string(step) + ": " + reason);
       }
       if (state == Planning::StepState::Done) break;
       co_await next_tick();
     }
   }
-  finish(true);
+  finish(true, true);
   co_return Outcome::success();
 }
 
@@ -129,6 +145,13 @@ Planning::Planning(Engine& engine, PlanningConfig config)
                   .function = [this](ProcessRef self) { return RunPlanner(self, this); }});
   planner_ = engine_.instantiate("Planner");
   engine_.attach(this);
+  // thesis §3.5.1: a fragment bound to a reference process cannot proceed until it resolves.
+  define(ConditionClass{.name = std::string(kResolved),
+                        .slots = {{"ref", std::nullopt}},
+                        .holds = [](const BeliefContext& b, std::span<const SchemaId> s) {
+                          const Schema* x = s.empty() ? nullptr : b.schema(s[0]);
+                          return x != nullptr && x->type != SchemaType::Reference;
+                        }});
 }
 
 const BehaviorClass& Planning::define(ConditionClass cls) {

@@ -116,7 +116,8 @@ void Planning::plan_cycle() {
   ProcessId target = kNoProcess;
   double best_flow = 0;
   for (const auto& [id, n] : nodes_) {
-    if (n.satisfied || n.unplannable || !n.children.empty() || n.flow <= best_flow) continue;
+    if (n.satisfied || n.unplannable || n.awaiting || !n.children.empty() || n.flow <= best_flow)
+      continue;
     if (engine_.process(id)->cls->kind != ProcessKind::Condition) continue;
     target = id;
     best_flow = n.flow;
@@ -124,6 +125,10 @@ void Planning::plan_cycle() {
   if (target == kNoProcess) return;
   const std::vector<Suggestion> s = suggestions(target);
   if (s.empty() || s.front().adjusted < config_.min_adjusted_priority) {
+    if (engine_.process(target)->cls->name == kResolved) {
+      nodes_.at(target).awaiting = true;  // its reference process resolves it, or fails
+      return;
+    }
     nodes_.at(target).unplannable = true;
     engine_.trace()
         .event(engine_.now(), "plan.unplannable")

@@ -51,6 +51,7 @@ struct PlanNode {
   double flow = 0;                        // the score that reached it this tick
   bool satisfied = false;                 // conditions: the last evaluation
   bool unplannable = false;               // conditions: no suggestion worth attaching
+  bool awaiting = false;                  // Resolved with no suggestion: left to its reference
   Prediction predicted;                   // fragments attached by the planner: the prediction then
   ClassId failed_cls = 0;                 // conditions: the child that last failed here, which goes
   std::vector<SchemaId> failed_bindings;  // after suggestions predicted as well as it
@@ -72,6 +73,8 @@ class Planning : public PriorityFlow {
 
   Engine& engine() { return engine_; }
   const PlanningConfig& config() const { return config_; }
+  // The built-in condition that a reference schema has resolved (thesis §3.5.1).
+  static constexpr std::string_view kResolved = "Resolved";
 
   // --- declarations
   const BehaviorClass& define(ConditionClass cls);

@@ -1,6 +1,8 @@
 // thesis §3.3.1, §3.3.3: a schema — an object, a location or a part of the robot's body — is
 // the set of behavior processes bound to it, its coordination process and its interaction
-// history.
+// history. A reference schema (§3.5.1) stands in for an object schema not yet identified: its
+// coordinator is a reference process, processes bind to it as if it were an object, and when
+// it resolves they are rebound to the referent (Engine::resolve_reference).
 #pragma once
 #include <set>
 #include <string>
@@ -11,7 +13,7 @@
 
 namespace osm {
 
-enum class SchemaType : std::uint8_t { Object, Location, Body };
+enum class SchemaType : std::uint8_t { Object, Location, Body, Reference };
 
 const char* to_string(SchemaType t);
 

@@ -27,6 +27,8 @@ std::string temp_path(const std::string& name) {
   return path;
 }
 
+ClassId group_class(const TableWorld& w) { return w.engine.classes().find("Group")->id; }
+
 // Interaction 2: "Group the gray block and the green block." The gray block (a battery) is
 // heavy: lifting it fails, and the failure changes the prediction so that the green block is
 // moved instead.
@@ -128,6 +130,56 @@ TEST(Planning, Interaction3AttributeSwitchesThePlanWithinOnePlannerCycle) {
   ASSERT_EQ(w.social->results().size(), 1u);
   EXPECT_TRUE(w.social->results()[0].achieved);
   EXPECT_TRUE(w.grouped(apple, block));
+}
+
+// thesis §3.5.1, Figure 3-7: "Group the green block and the gray block" bound to two reference
+// schemas. The fragment waits on Resolved for each; when the references resolve, every process
+// bound to them is rebound to the referents, so the plan below Group is built on the objects.
+// A reference that finds nothing is deleted: what is bound to it fails with its reason, and the
+// fragment, never bound to an object, teaches the statistics nothing.
+TEST(Planning, ReferenceStandsInForItsReferentUntilItResolves) {
+  TableWorld w;
+  const SchemaId gray = w.object("gray", 0.30, 0.10);
+  const SchemaId green = w.object("green", 0.30, -0.20);
+  w.heavy.insert(gray);
+  const SchemaId ref_green =
+      w.engine.create_schema(SchemaType::Reference, "the green block", "Coord");
+  const SchemaId ref_gray =
+      w.engine.create_schema(SchemaType::Reference, "the gray block", "Coord");
+  const ProcessId group = w.social->request(*w.planning, "Group", {ref_green, ref_gray});
+  test::run(w.engine, 20);
+  const PlanNode* n = w.planning->node(group);
+  ASSERT_NE(n, nullptr) << w.engine.trace().text();
+  ASSERT_EQ(n->children.size(), 2u);  // Resolved(ref) for each, and nothing else yet
+  for (ProcessId c : n->children) EXPECT_EQ(w.engine.process(c)->cls->name, "Resolved");
+  EXPECT_TRUE(w.events("plan.attached").empty());
+  w.engine.resolve_reference(ref_green, green);
+  w.engine.resolve_reference(ref_gray, gray);
+  EXPECT_EQ(w.engine.process(group)->bindings, (std::vector<SchemaId>{green, gray}));
+  EXPECT_EQ(w.engine.belief().schema(ref_green), nullptr);
+  ASSERT_EQ(w.events("schema.resolved").size(), 2u);
+  w.run_until_answered(2000);
+  ASSERT_EQ(w.social->results().size(), 1u);
+  EXPECT_TRUE(w.social->results()[0].achieved) << w.social->results()[0].reason;
+  EXPECT_TRUE(w.grouped(gray, green));
+  const auto attached = w.events("plan.attached");
+  ASSERT_FALSE(attached.empty());
+  EXPECT_TRUE(has(attached[0], "\"class\":\"MoveObjectTo\"")) << attached[0];
+
+  // A reference that finds nothing.
+  const std::vector<SchemaId> pair = {green, gray};
+  const double before = w.planning->predict(group_class(w), pair).likelihood;
+  const SchemaId ref_blue =
+      w.engine.create_schema(SchemaType::Reference, "the blue block", "Coord");
+  w.social->request(*w.planning, "Group", {ref_blue, green});
+  test::run(w.engine, 10);
+  w.engine.delete_schema(ref_blue, "I can't find the blue block");
+  w.run_until_answered(50);
+  ASSERT_EQ(w.social->results().size(), 2u);
+  EXPECT_FALSE(w.social->results()[1].achieved);
+  EXPECT_TRUE(has(w.social->results()[1].reason, "I can't find the blue block"))
+      << w.social->results()[1].reason;
+  EXPECT_EQ(w.planning->predict(group_class(w), pair).likelihood, before);
 }
 
 TEST(Planning, OnlyLeavesHoldPriority) {
