@@ -8,8 +8,10 @@ engine_tests = {
   'prediction' : 'prediction_test.cpp',
   'planning' : 'planning_test.cpp',
   'outcome_store' : 'outcome_store_test.cpp',
+  'parser' : 'parser_test.cpp',
 }
 foreach name, src : engine_tests
-  exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest])
+  exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest],
+    cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
   test(name, exe, suite : 'engine', protocol : 'gtest', timeout : 120)
 endforeach

@@ -1,0 +1,137 @@
+// The language perspective's parser (engine/grammar, lexicon, parser): Trisk's grammar and
+// lexicon parse the thesis's utterances into verb, noun-phrase and description tokens; the
+// choice among parses is deterministic; unknown words, ungrammatical and overlong utterances
+// get a result that says what went wrong; bad grammar and lexicon files are refused naming the
+// file and the line.
+#include <gtest/gtest.h>
+
+#include "engine/parser.hpp"
+
+namespace osm {
+namespace {
+
+const std::string kLanguage = std::string(OSM_SOURCE_DIR) + "/behaviors/language/";
+
+const Parser& trisk() {
+  static const Parser p(Grammar::load(kLanguage + "grammar.cfg"),
+                        Lexicon::load(kLanguage + "lexicon.txt"));
+  return p;
+}
+
+std::vector<std::string> texts(const std::vector<const ParseNode*>& nodes) {
+  std::vector<std::string> out;
+  for (const ParseNode* n : nodes) out.push_back(n->text);
+  return out;
+}
+
+TEST(Parser, DirectiveHasAVerbTokenAndItsNounPhrases) {
+  const ParseResult r = trisk().parse("Group the green block and the gray block.");
+  ASSERT_TRUE(r.ok()) << r.message;
+  const ParseNode* d = r.tree->child("Directive");
+  ASSERT_NE(d, nullptr);
+  const ParseNode* verb = d->child("Verb");
+  ASSERT_NE(verb, nullptr);
+  EXPECT_EQ(verb->entry->feature("fragment"), "Group");
+  EXPECT_EQ(texts(d->all("NP")), (std::vector<std::string>{"the green block", "the gray block"}));
+  // The description tokens of the first noun phrase: its colour and its shape.
+  const ParseNode* np = d->all("NP").front();
+  ASSERT_EQ(np->all("Color").size(), 1u);
+  EXPECT_EQ(np->all("Color").front()->entry->feature("color"), "green");
+  EXPECT_EQ(np->all("Shape").front()->entry->feature("shape"), "block");
+  EXPECT_EQ(np->child("Det")->entry->feature("definite"), "yes");
+}
+
+TEST(Parser, MultiWordVerbsAndSynonymsAreOneToken) {
+  const ParseResult r = trisk().parse("please pick up the grey cube");
+  ASSERT_TRUE(r.ok()) << r.message;
+  const ParseNode* verb = r.tree->child("Directive")->child("Verb");
+  EXPECT_EQ(verb->text, "pick up");
+  EXPECT_EQ(verb->entry->feature("fragment"), "PickUp");
+  const ParseNode* np = r.tree->child("Directive")->all("NP").front();
+  EXPECT_EQ(np->all("Color").front()->entry->feature("color"), "gray");
+  EXPECT_EQ(np->all("Shape").front()->entry->feature("shape"), "block");
+}
+
+TEST(Parser, DescriptionLinksANounPhraseToAProperty) {
+  const ParseResult r = trisk().parse("The red apple is heavy.");
+  ASSERT_TRUE(r.ok()) << r.message;
+  const ParseNode* d = r.tree->child("Description");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->child("NP")->text, "the red apple");
+  const ParseNode* weight = d->child("Property")->child("Weight");
+  ASSERT_NE(weight, nullptr);
+  EXPECT_EQ(weight->entry->feature("set"), "SetHeavy");
+}
+
+TEST(Parser, BadUtterancesSayWhatWentWrong) {
+  const ParseResult unknown = trisk().parse("touch the purple block");
+  EXPECT_EQ(unknown.status, ParseResult::Status::UnknownWord);
+  EXPECT_EQ(unknown.word, "purple");
+  EXPECT_EQ(unknown.message, "I don't know the word \"purple\"");
+
+  const ParseResult odd = trisk().parse("the block touch the ball");
+  EXPECT_EQ(odd.status, ParseResult::Status::Ungrammatical);
+  EXPECT_EQ(odd.word, "touch");
+  EXPECT_EQ(odd.message, "I didn't understand \"the block touch the ball\" from \"touch\" on");
+
+  const ParseResult short_ = trisk().parse("touch the red");
+  EXPECT_EQ(short_.status, ParseResult::Status::Ungrammatical);
+  EXPECT_NE(short_.message.find("stops too soon"), std::string::npos) << short_.message;
+
+  EXPECT_EQ(trisk().parse(" ... ").status, ParseResult::Status::Empty);
+
+  std::string many = "touch the red ball";
+  for (int i = 0; i < 10; ++i) many += " and the red ball";
+  const ParseResult long_ = trisk().parse(many);
+  EXPECT_EQ(long_.status, ParseResult::Status::TooLong);
+  EXPECT_EQ(long_.message, "that is too long for me: 44 words, and I take at most 30");
+  const Parser roomy(trisk().grammar(), trisk().lexicon(), ParserConfig{.max_words = 50});
+  EXPECT_TRUE(roomy.parse(many).ok());
+}
+
+// An ambiguous grammar: "x y z" is both (x y) z and x (y z); the earlier top rule wins.
+TEST(Parser, ChoiceAmongParsesFollowsRuleOrder) {
+  const Lexicon lex = Lexicon::parse("x : X\ny : Y\nz : Z\n", "l.txt");
+  const auto top = [&](const std::string& grammar) {
+    const Parser p(Grammar::parse(grammar, "g.cfg"), lex);
+    const ParseResult r = p.parse("x y z");
+    EXPECT_TRUE(r.ok()) << r.message;
+    return r.tree->children.front().category;
+  };
+  EXPECT_EQ(top("S -> Left | Right\nLeft -> XY Z\nRight -> X YZ\nXY -> X Y\nYZ -> Y Z\n"), "Left");
+  EXPECT_EQ(top("S -> Right | Left\nLeft -> XY Z\nRight -> X YZ\nXY -> X Y\nYZ -> Y Z\n"), "Right");
+  // A left-recursive rule parses too.
+  const Parser list(Grammar::parse("S -> S X | X\n", "g.cfg"), lex);
+  EXPECT_TRUE(list.parse("x x x x").ok());
+}
+
+std::string refusal(const std::string& grammar, const std::string& lexicon) {
+  try {
+    Parser(Grammar::parse(grammar, "bad.cfg"), Lexicon::parse(lexicon, "bad.txt"));
+  } catch (const LanguageError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(Parser, BadGrammarOrLexiconNamesFileAndLine) {
+  const std::string lex = "x : X\n";
+  EXPECT_EQ(refusal("S -> X\nT X\n", lex), "bad.cfg:2: expected 'SYMBOL -> SYMBOLS | SYMBOLS ...'");
+  EXPECT_EQ(refusal("# rules\nS -> X | | X\n", lex), "bad.cfg:2: an empty alternative for 'S'");
+  EXPECT_EQ(refusal("S -> X\n\nS -> Y\n", lex),
+            "bad.cfg:3: 'Y' heads no rule and is no category of bad.txt");
+  EXPECT_EQ(refusal("# nothing\n", lex), "bad.cfg: no rules");
+  EXPECT_EQ(refusal("S -> X\n", "x X\n"), "bad.txt:1: expected 'WORDS : CATEGORY [KEY=VALUE ...]'");
+  EXPECT_EQ(refusal("S -> X\n", "x : X\nRed : X\n"), "bad.txt:2: 'Red' is not a lower-case word");
+  EXPECT_EQ(refusal("S -> X\n", "x : X color\n"), "bad.txt:1: expected KEY=VALUE, not 'color'");
+  EXPECT_EQ(refusal("S -> X\n", "x : X\n"), "(accepted)");
+  try {
+    Grammar::load("/nonexistent/grammar.cfg");
+    ADD_FAILURE() << "a missing file was accepted";
+  } catch (const LanguageError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/grammar.cfg: cannot read the file");
+  }
+}
+
+}  // namespace
+}  // namespace osm
