@@ -1,7 +1,7 @@
 behaviors_lib = static_library('osm_behaviors',
   'actions.cpp',
   'body_schemas.cpp',
-  'commands.cpp',
+  'language.cpp',
   'contact.cpp',
   'looking.cpp',
   'object_schemas.cpp',

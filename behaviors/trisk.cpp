@@ -3,7 +3,7 @@
 
 namespace osm::behaviors {
 
-Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s,
+Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s, Parser p,
              PerceptionConfig cfg, ActionConfig act)
     : engine(e),
       robot(r),
@@ -11,6 +11,7 @@ Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s
       actions(act),
       colors(std::move(c)),
       shapes(std::move(s)),
+      parser(std::move(p)),
       vision(r, colors, config),
       volumes(r.model),
       arm_joints(volumes.joint_indices(r.arm.chain().movable_names())),
@@ -33,7 +34,7 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   this->planning = planning;
   if (planning) {
     define_plans(*this, *planning, motivations);
-    define_commands(*this);
+    define_language(*this, *planning);
   }
   // §3.3.3: a body schema per part, each kept by its coordination process.
   arm_schema = engine.create_schema(SchemaType::Body, "arm", "ArmCoordination");
@@ -48,7 +49,7 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   engine.instantiate("Segmentation");
   engine.instantiate("LookAtTable", {}, config.look_at_table_priority);
   hearing = engine.instantiate("Hearing");
-  if (planning) engine.instantiate("Commands");
+  if (planning) engine.instantiate("Language");
   engine.instantiate("Speaking");
   // In this order: of simultaneous collisions the collision reaction takes the touch's point.
   for (const char* detector : {"TouchContact", "LocationCollision", "TorqueCollision"}) {
@@ -57,12 +58,15 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   grasp_detector = engine.instantiate("GraspDetection");
 }
 
-std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& data,
                                    Planning* planning, const std::vector<std::string>& motivations,
                                    PerceptionConfig config) {
-  auto t =
-      std::make_shared<Trisk>(engine, robot, vision::ColorModel::load(training + "/colors.train"),
-                              vision::ShapeModel::load(training + "/shapes.train"), config);
+  auto t = std::make_shared<Trisk>(engine, robot,
+                                   vision::ColorModel::load(data + "/vision/colors.train"),
+                                   vision::ShapeModel::load(data + "/vision/shapes.train"),
+                                   Parser(Grammar::load(data + "/language/grammar.cfg"),
+                                          Lexicon::load(data + "/language/lexicon.txt")),
+                                   config);
   t->start(planning, motivations);
   return t;
 }

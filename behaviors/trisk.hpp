@@ -16,6 +16,7 @@
 #include "behaviors/vision/vision.hpp"
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
+#include "engine/parser.hpp"
 #include "engine/planning.hpp"
 #include "hal/collision_volumes.hpp"
 #include "hal/robot.hpp"
@@ -25,12 +26,13 @@ namespace osm::behaviors {
 class Trisk {
  public:
   Trisk(Engine& engine, hal::Robot robot, vision::ColorModel colors, vision::ShapeModel shapes,
-        PerceptionConfig config = {}, ActionConfig actions = {});
+        Parser parser, PerceptionConfig config = {}, ActionConfig actions = {});
 
   // Defines the behavior classes and starts the always-on processes: the body schemas,
   // segmentation, hearing and speaking, looking at the table, and the contact, collision and
-  // grasp detectors; with `planning`, also the conditions and plan fragments of §4.9 and the
-  // primary motivations named in `motivations` (collision, curiosity, social).
+  // grasp detectors; with `planning`, also the conditions and plan fragments of §4.9, the
+  // primary motivations named in `motivations` (collision, curiosity, social) and the language
+  // processes (§3.5).
   void start(Planning* planning = nullptr, const std::vector<std::string>& motivations = kAll);
   static inline const std::vector<std::string> kAll = {"collision", "curiosity", "social"};
 
@@ -51,6 +53,7 @@ class Trisk {
   const ActionConfig actions;
   const vision::ColorModel colors;
   const vision::ShapeModel shapes;
+  const Parser parser;  // the language perspective's grammar and lexicon (§3.5)
   vision::Vision vision;
   vision::MeanShiftTracker mean_shift;       // the one mean-shift module (§4.5.3)
   ProcessId mean_shift_holder = kNoProcess;  // whose template it holds
@@ -78,9 +81,10 @@ inline auto next_frame(const Trisk* t, Tick seen) {
   return until([t, seen] { return t->vision.frame_tick() > seen; });
 }
 
-// A started Trisk instance, its colour and shape models read from the training files in
-// `training` (colors.train, shapes.train: behaviors/vision/ in the source tree).
-std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& training,
+// A started Trisk instance, its models read from the files below `data` (behaviors/ in the
+// source tree): vision/colors.train, vision/shapes.train, language/grammar.cfg and
+// language/lexicon.txt.
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& data,
                                    Planning* planning = nullptr,
                                    const std::vector<std::string>& motivations = Trisk::kAll,
                                    PerceptionConfig config = {});
@@ -98,7 +102,7 @@ void define_contact(Trisk& trisk);         // §4.7.1 contact, collision, grasp 
 void define_touch_tracking(Trisk& trisk);  // §4.7.1 touch trackers
 void define_actions(Trisk& trisk);         // §4.7.1 object-directed actions
 // §4.9 conditions and plan fragments, and the motivations that use them
-void define_commands(Trisk& trisk);  // §3.5.2 directives, the simplest form
 void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations);
+void define_language(Trisk& trisk, Planning& planning);  // §3.5 parser, references, verbs
 
 }  // namespace osm::behaviors

@@ -5,8 +5,9 @@
 // Among several parses, the one whose top rule comes first in the grammar is taken; below the
 // top, each constituent is the first derivation the chart found (it is filled in a fixed order,
 // rules in file order, and each item keeps the first way it was made) — so the choice is
-// deterministic, and the grammar's author steers it by rule order. An utterance longer than `max_words` tokens, with a
-// word the lexicon lacks, or outside the grammar gets a result saying so (never an exception).
+// deterministic, and the grammar's author steers it by rule order. An utterance longer than
+// `max_words` tokens, with a word the lexicon lacks, or outside the grammar gets a result saying so
+// (never an exception).
 #pragma once
 #include <optional>
 #include <string>

@@ -33,8 +33,8 @@ Behavior RunCondition(ProcessRef self, Planning* planning, const ConditionClass*
 // Runs the steps of a declared fragment in order: a step's children are instantiated (a
 // condition carried over from the previous step with the same bindings stays the same,
 // sustained, process), the fragment waits until every child is satisfied, then ends the
-// children the next step does not keep. Any child failure fails the fragment. A fragment bound
-// to reference schemas first waits on a Resolved condition for each (thesis §3.5.2: "the
+// children the next step does not keep. Any child failure fails the fragment. A fragment with
+// reference schemas in object slots first waits on a Resolved condition for each (§3.5.2: "the
 // resolution of the reference process becomes the first precondition"); their resolution
 // rebinds the fragment, so the steps are bound to the referents.
 Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClass* cls) {
@@ -44,21 +44,25 @@ Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClas
     const std::vector<SchemaId>& bound = self.process().bindings;
     for (std::size_t i = 0; i < bound.size() && i < cls->slots.size(); ++i) {
       const Schema* s = self.belief().schema(bound[i]);
-      if (s && s->type == SchemaType::Reference) {
+      if (s && s->type == SchemaType::Reference && cls->slots[i].type == SchemaType::Object) {
         resolved.push_back({std::string(Planning::kResolved), {cls->slots[i].name}});
       }
     }
   }
   const std::size_t first = resolved.empty() ? 1 : 0;
   std::vector<ProcessId> current;
-  auto finish = [&](bool ok, bool tried) {
+  auto finish = [&](bool ok, bool tried, ProcessId failed) {
+    // What the failing child acted on (read before the children are dropped).
+    const Process* f = engine.process(failed);
+    const std::vector<SchemaId> involved = f ? f->bindings : std::vector<SchemaId>{};
     for (ProcessId c : current) planning->drop(c, "fragment ended");
     planning->set_step(self.id(), {});
     if (!tried) return;  // its references never resolved: nothing learned
     const Process& p = self.process();
     planning->record_outcome(
         p.class_id, p.bindings, ok,
-        static_cast<double>((engine.now() - p.activated_at) * engine.tick_period()) / 1e6);
+        static_cast<double>((engine.now() - p.activated_at) * engine.tick_period()) / 1e6,
+        involved);
   };
   for (std::size_t step = first; step <= cls->steps.size(); ++step) {
     std::vector<ProcessId> next;
@@ -79,9 +83,10 @@ Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClas
     current = next;
     planning->set_step(self.id(), current);
     for (std::string reason;;) {
-      const Planning::StepState state = planning->step_state(self.id(), &reason);
+      ProcessId failed = kNoProcess;
+      const Planning::StepState state = planning->step_state(self.id(), &reason, &failed);
       if (state == Planning::StepState::Failed) {
-        finish(false, step > 0);
+        finish(false, step > 0, failed);
         co_return Outcome::failure(step == 0 ? reason
                                              : "step " + std::to_string(step) + ": " + reason);
       }
@@ -89,7 +94,7 @@ Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClas
       co_await next_tick();
     }
   }
-  finish(true, true);
+  finish(true, true, kNoProcess);
   co_return Outcome::success();
 }
 

@@ -99,7 +99,10 @@ void Planning::plan_cycle() {
     }
   }
   for (ProcessId id : scratch_ids_) {
-    const ProcessId child = nodes_.at(id).children.front();
+    // A replacement earlier in this pass may have dropped this condition with its ancestor.
+    const auto it = nodes_.find(id);
+    if (it == nodes_.end() || it->second.children.empty()) continue;
+    const ProcessId child = it->second.children.front();
     const Process* c = engine_.process(child);
     if (c == nullptr || c->finished()) continue;
     const std::vector<Suggestion> s = suggestions(id);

@@ -93,13 +93,29 @@ void Planning::lookup_keys(ClassId fragment, std::span<const SchemaId> bindings,
 }
 
 void Planning::record_outcome(ClassId fragment, std::span<const SchemaId> bindings, bool success,
-                              double elapsed_s) {
+                              double elapsed_s, std::span<const SchemaId> involved) {
   std::vector<OutcomeKey> keys;
   std::vector<std::string> ids;
-  lookup_keys(fragment, bindings, keys, ids);
+  std::vector<SchemaId> charged(bindings.begin(), bindings.end());
+  if (!involved.empty()) {
+    for (SchemaId& s : charged) {
+      if (std::find(involved.begin(), involved.end(), s) == involved.end()) s = kNoSchema;
+    }
+  }
+  lookup_keys(fragment, charged, keys, ids);
   keys.push_back({engine_.classes().at(fragment).name, {}, {}, {}});
   for (const OutcomeKey& k : keys) statistics_.add(k, success, elapsed_s);
   if (store_) store_->append(keys, success, elapsed_s);
+}
+
+bool Planning::makes_true(const Process& fragment, const Process& condition) const {
+  const auto decl = fragment_by_class_.find(fragment.class_id);
+  if (decl == fragment_by_class_.end()) return false;
+  const PlanFragmentClass& f = decl->second->decl;
+  return std::any_of(f.effects.begin(), f.effects.end(), [&](const SlotMapping& e) {
+    return e.cls == condition.cls->name &&
+           map_slots(e, fragment.bindings, f.slots) == condition.bindings;
+  });
 }
 
 double Planning::elapsed_s(const Process& p) const {
@@ -110,6 +126,11 @@ double Planning::elapsed_s(const Process& p) const {
 // ---------------------------------------------------------------- the priority stage
 
 void Planning::assign_priorities() {
+  // A fault in the planner fails its process (and the roots it owns); planning runs on with a
+  // new one.
+  if (const Process* p = engine_.process(planner_); p == nullptr || p->finished()) {
+    planner_ = engine_.instantiate("Planner");
+  }
   for (auto& m : motivations_) m->examine(*this);
   revise();
   for (auto& [id, n] : nodes_) {
@@ -165,6 +186,10 @@ void Planning::revise() {
       const ProcessId child = n.children.front();
       const Process* c = engine_.process(child);
       if (n.satisfied) {  // true mid-execution: stop the child, pass priority back up
+        // A fragment that made its effect true has succeeded at what it was attached for.
+        if (c && !c->finished() && makes_true(*c, *p)) {
+          record_outcome(c->class_id, c->bindings, true, elapsed_s(*c));
+        }
         drop(child, "condition became true");
         n.children.clear();
       } else if (c == nullptr || c->finished()) {  // failed (or done yet not true): re-plan
@@ -251,13 +276,15 @@ void Planning::drop(ProcessId id, const std::string& reason) {
   forget(id);
 }
 
-Planning::StepState Planning::step_state(ProcessId fragment, std::string* reason) const {
+Planning::StepState Planning::step_state(ProcessId fragment, std::string* reason,
+                                         ProcessId* failed) const {
   const PlanNode* n = node(fragment);
   if (n == nullptr) return StepState::Waiting;
   StepState state = StepState::Done;
   for (ProcessId c : n->children) {
     const Process* p = engine_.process(c);
     const PlanNode* cn = node(c);
+    if (failed) *failed = c;
     if (p == nullptr || cn == nullptr) {
       *reason = "child " + std::to_string(c) + " vanished";
       return StepState::Failed;

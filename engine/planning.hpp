@@ -103,10 +103,13 @@ class Planning : public PriorityFlow {
   const OutcomeStatistics& statistics() const { return statistics_; }
 
   // --- learning: outcomes go to the statistics, and to the store when one is attached (every
-  // outcome the store already holds is loaded into the statistics).
+  // outcome the store already holds is loaded into the statistics). With `involved`, only the
+  // slots bound to those schemas get the outcome's attribute tuples (the baseline always does):
+  // a failure is charged to what the failing step acted on — a battery slipping out of the hand
+  // says nothing about the block it was to go next to.
   void attach(OutcomeStore* store);
   void record_outcome(ClassId fragment, std::span<const SchemaId> bindings, bool success,
-                      double elapsed_s);
+                      double elapsed_s, std::span<const SchemaId> involved = {});
 
   void assign_priorities() override;
 
@@ -116,7 +119,8 @@ class Planning : public PriorityFlow {
   void set_step(ProcessId fragment, std::vector<ProcessId> children);
   void drop(ProcessId id, const std::string& reason);
   enum class StepState { Waiting, Done, Failed };
-  StepState step_state(ProcessId fragment, std::string* reason) const;
+  // On Failed, `reason` says why and `failed` (if given) is the child that failed.
+  StepState step_state(ProcessId fragment, std::string* reason, ProcessId* failed = nullptr) const;
   void plan_cycle();
 
  private:
@@ -130,6 +134,8 @@ class Planning : public PriorityFlow {
   void attach_child(ProcessId condition, const Suggestion& s, const char* why);
   void forget(ProcessId id);
   double elapsed_s(const Process& p) const;
+  // Whether `condition` (class and bindings) is among the effects `fragment` declares.
+  bool makes_true(const Process& fragment, const Process& condition) const;
   // The attribute and id lookup tuples of a fragment bound to `bindings` (thesis §3.4.4); `ids`
   // holds the strings the id tuples view.
   void lookup_keys(ClassId fragment, std::span<const SchemaId> bindings,

@@ -224,7 +224,7 @@ void apply(const Event& e, SimulatedTrisk& trisk, double now_s) {
 std::optional<std::string> narrative(std::string_view record, SimTime tick) {
   static constexpr std::string_view kShown[] = {
       "plan.supported",  "plan.attached",  "plan.discarded", "plan.unplannable", "plan.root_ended",
-      "history.outcome", "schema.created", "schema.merged",  "schema.deleted"};
+      "history.outcome", "schema.created", "schema.merged",  "schema.deleted", "schema.resolved"};
   const std::size_t ev = record.find(",\"ev\":\"");
   if (record.rfind("{\"t\":", 0) != 0 || ev == std::string_view::npos) return std::nullopt;
   const std::size_t kind_at = ev + 7, kind_end = record.find('"', kind_at);

@@ -16,6 +16,8 @@
 namespace osm::sim {
 namespace {
 
+constexpr double kAppleRollingDamping = 0.05;  // of the angular velocity, each ODE step
+
 void init_ode_once() {
   static const bool initialised = [] {
     dInitODE2(0);
@@ -317,6 +319,9 @@ void Scene::add_object(const ObjectSpec& spec) {
       break;
   }
   dBodySetMass(o.body, &mass);
+  // An apple is no ball: its uneven, flattened bottom stops it rolling away when nudged (a
+  // sphere collider with rolling resistance).
+  if (spec.shape == Shape::Apple) dBodySetAngularDamping(o.body, kAppleRollingDamping);
   dGeomSetBody(o.geom, o.body);
   const int slot = static_cast<int>(s.objects.size());
   s.tags.push_back({Impl::Tag::Object, slot});

@@ -28,7 +28,7 @@ struct TriskWorld : ::testing::Test {
   void start(const std::vector<std::string>& motivations = {}) {
     engine.attach(&body);
     if (!motivations.empty()) planning = std::make_unique<Planning>(engine);
-    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors/vision", planning.get(),
+    trisk = start_trisk(engine, body.robot(), kSource + "/behaviors", planning.get(),
                         motivations);
   }
   void run(double seconds) {

@@ -31,7 +31,7 @@ RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
   o.seed = seed;
   o.install = [](Engine& engine, Planning& planning, SimulatedTrisk& body, const Scenario& s) {
     return std::shared_ptr<void>(behaviors::start_trisk(
-        engine, body.robot(), kRoot + "/behaviors/vision", &planning, s.motivations));
+        engine, body.robot(), kRoot + "/behaviors", &planning, s.motivations));
   };
   return o;
 }
@@ -75,7 +75,8 @@ TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
 
 // issue 6: the thesis's interactions hold for five seeds (physics, camera noise), so they are
 // not tuned to one, and each goes the way the thesis tells it: the battery's slip fails the
-// MoveObjectTo (Interaction 2), a collision is answered by the collision reaction (4), the
+// MoveObjectTo (Interaction 2), the told weight switches the running plan (3, starting from what
+// Interaction 2 learned), a collision is answered by the collision reaction (4), the
 // touch tracker claims the contact (4), and the disagreement makes a schema (5). (In the
 // sanitizer build, where every run is several times slower, the one run of
 // EveryScenarioMeetsItsExpectations checks them.)
@@ -89,6 +90,7 @@ TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
        {"\"class\":\"MoveObjectTo\",\"pid\"",
         "\"ok\":false,\"reason\":\"step 2: LiftUp failed: "
         "it slipped out of the hand\""}},
+      {"interaction3_apple", {"\"class\":\"MoveObjectTo\"", "\"why\":\"replaced\""}},
       {"interaction4_collision_claim", {"\"class\":\"AvoidCollision\",\"pid\""}},
       {"interaction5_swap", {"\"class\":\"LiftUp\"", "the hand holds something else"}},
   };

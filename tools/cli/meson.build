@@ -3,5 +3,5 @@ osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'ben
   'bench_scenario.cpp', 'scenario_setup.cpp', 'train.cpp',
   dependencies : [sim_dep, behaviors_dep],
   cpp_args : ['-DOSM_MODEL_PATH="' + meson.project_source_root() / 'sim/models/trisk.urdf' + '"',
-    '-DOSM_TRAINING_DIR="' + meson.project_source_root() / 'behaviors/vision' + '"'],
+    '-DOSM_BEHAVIORS_DIR="' + meson.project_source_root() / 'behaviors' + '"'],
   install : true)

@@ -170,7 +170,8 @@ vision::ColorTraining sample(const std::vector<Labelled>& images, std::size_t pe
 
 // Each object's region (the one under its centre), its edge sampled.
 std::vector<vision::ShapeExample> shape_examples(const std::vector<Labelled>& images) {
-  const vision::ColorModel colors = vision::ColorModel::load(OSM_TRAINING_DIR "/colors.train");
+  const vision::ColorModel colors =
+      vision::ColorModel::load(OSM_BEHAVIORS_DIR "/vision/colors.train");
   vision::Segmenter segmenter(colors);
   std::vector<vision::ShapeExample> out;
   for (const Labelled& l : images) {

@@ -1,0 +1,61 @@
+// Matching a noun phrase's description tokens to object schemas — see reference.hpp.
+#include "engine/reference.hpp"
+
+#include <algorithm>
+
+namespace osm {
+
+NounPhrase read_noun_phrase(const Lexicon& lexicon, std::string_view phrase,
+                            std::span<const std::string> fields) {
+  NounPhrase out;
+  for (const Token& token : lexicon.tokenize(phrase).tokens) {
+    for (const LexicalEntry* e : token.entries) {
+      if (e->feature("definite") == "yes") out.definite = true;
+      const std::size_t before = out.tokens.size();
+      for (const std::string& f : fields) {
+        if (!e->feature(f).empty()) out.tokens.push_back({f, e->feature(f)});
+      }
+      if (out.tokens.size() > before) break;
+    }
+  }
+  return out;
+}
+
+ReferentSearch find_referent(const BeliefContext& belief, std::span<const DescriptionToken> tokens,
+                             bool definite, bool settle) {
+  // Each uncontradicted object schema with the number of tokens it confirms.
+  std::vector<std::pair<SchemaId, std::size_t>> matches;
+  for (const auto& [id, s] : belief.schemas()) {
+    if (s.type != SchemaType::Object) continue;
+    std::size_t confirmed = 0;
+    bool contradicted = false;
+    for (const DescriptionToken& t : tokens) {
+      const HistoryEntry* e = s.history.latest(t.field);
+      const std::string* v =
+          e && e->attribute() ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+      if (v == nullptr) continue;
+      if (*v == t.value) {
+        ++confirmed;
+      } else {
+        contradicted = true;
+      }
+    }
+    if (!contradicted) matches.emplace_back(id, confirmed);
+  }
+  std::size_t best = 0;
+  for (const auto& m : matches) best = std::max(best, m.second);
+  if (!settle && best < tokens.size()) return {};
+  if (settle && best == 0 && !tokens.empty()) return {};
+  ReferentSearch out;
+  for (const auto& [id, confirmed] : matches) {
+    if (confirmed != best) continue;
+    if (out.referent != kNoSchema) {
+      if (definite) return {kNoSchema, true};
+      break;
+    }
+    out.referent = id;
+  }
+  return out;
+}
+
+}  // namespace osm

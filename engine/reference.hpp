@@ -1,0 +1,42 @@
+// thesis §3.5.1: how a reference process finds its referent — the description tokens of its
+// noun phrase ("green", "block") matched against the categorical attributes in the object
+// schemas' interaction histories (`color`, `shape`, `weight`, ...). A schema matches when no
+// token contradicts it (its latest value of that field differs); it matches fully when every
+// token is confirmed. "The" needs a unique best match; "a" takes the first (lowest id).
+#pragma once
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/belief_context.hpp"
+#include "engine/lexicon.hpp"
+
+namespace osm {
+
+struct DescriptionToken {
+  std::string field, value;  // e.g. color = green
+  bool operator==(const DescriptionToken&) const = default;
+};
+
+// A noun phrase as its reference process holds it: its description tokens — for each word, the
+// features named in `fields` of its first lexicon entry that has any — and whether its
+// determiner is definite (a `definite=yes` feature).
+struct NounPhrase {
+  std::vector<DescriptionToken> tokens;
+  bool definite = false;
+};
+NounPhrase read_noun_phrase(const Lexicon& lexicon, std::string_view phrase,
+                            std::span<const std::string> fields);
+
+struct ReferentSearch {
+  SchemaId referent = kNoSchema;
+  bool ambiguous = false;  // more than one best match for a definite phrase
+};
+
+// The referent among the object schemas. With `settle` false only full matches count (the
+// robot may yet see more); with it true a unique uncontradicted partial match will do (the
+// time to look is up).
+ReferentSearch find_referent(const BeliefContext& belief, std::span<const DescriptionToken> tokens,
+                             bool definite, bool settle);
+
+}  // namespace osm
