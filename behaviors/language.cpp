@@ -6,7 +6,8 @@
 //    schema per noun phrase; a description — "the red apple is heavy" — requests the weight's
 //    SetX fragment the same way, at the description score (0.7). The robot says "okay"; an
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
-//    things gets a reply naming what was not understood, and nothing else changes.
+//    things gets a reply naming what was not understood, and nothing else changes. A request
+//    that fails gets "I can't do that: " and the innermost reason.
 //  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
 //    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
 //    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While
@@ -28,43 +29,158 @@ namespace {
 // The history fields a description token may name: the categorical attributes.
 const std::array<std::string, 3> kAttributes = {"color", "shape", "weight"};
 
-bool table_in_view(const Trisk& t, const BeliefContext& b) {
-  const Schema* neck = b.schema(t.neck_schema);
-  const Vector* q = neck ? vector_of(neck->history.latest("joints")) : nullptr;
-  return q && q->size() == 2 && std::abs((*q)[0] - hal::kLookAtTable[0]) < 0.05 &&
-         std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
+// One request to the social motivation: a fragment and the noun phrases it is bound to.
+struct Request {
+  std::string fragment;
+  std::vector<std::string> phrases;
+  bool description = false;  // a SetX: requested at once, never queued
+};
+
+// What an understood utterance asks for: requests to make one after another (§5.2.1: "touch
+// the x and the y" is a sequential plan), or a correction of the last one, or a reply.
+struct Understood {
+  std::vector<Request> sequence;
+  std::string correction;  // "no, the red square": the noun phrase that replaces the last one
+  std::string reply;       // when nothing can be done
+};
+
+// The requests of a verb (or gerund) and its objects: one per object for a one-object verb,
+// one for all of them for a verb of more.
+bool requests_of(const ParseNode& verb, const ParseNode& objects, std::vector<Request>& out,
+                 std::string& reply) {
+  const std::vector<const ParseNode*> phrases = objects.all("NP");
+  const std::string& fragment = verb.entry->feature("fragment");
+  const std::size_t wanted = std::stoul(verb.entry->feature("objects"));
+  if (wanted == 1) {
+    for (const ParseNode* np : phrases) out.push_back({fragment, {np->text}});
+    return true;
+  }
+  if (phrases.size() != wanted) {
+    reply = "I can " + verb.text + " " + std::to_string(wanted) + " things at a time";
+    return false;
+  }
+  Request r{fragment, {}};
+  for (const ParseNode* np : phrases) r.phrases.push_back(np->text);
+  out.push_back(std::move(r));
+  return true;
 }
 
-// Requests what an understood utterance asks for; what to say back.
-std::string interpret(ProcessRef self, Trisk* t, const ParseNode& utterance) {
-  const ParseNode* directive = utterance.child("Directive");
-  const ParseNode* description = utterance.child("Description");
-  std::vector<const ParseNode*> phrases;
-  std::string fragment;
-  if (directive) {
-    const LexicalEntry& verb = *directive->child("Verb")->entry;
-    phrases = directive->all("NP");
-    fragment = verb.feature("fragment");
-    const std::size_t wanted = std::stoul(verb.feature("objects"));
-    if (phrases.size() != wanted) {
-      return "I can " + directive->child("Verb")->text + " " +
-             (wanted == 1 ? "one thing" : std::to_string(wanted) + " things") + " at a time";
+Understood understand(const ParseNode& utterance) {
+  Understood u;
+  const ParseNode* top = &utterance.children.front();
+  if (top->category == "Description") {
+    const std::string& set = top->child("Property")->all("Weight").front()->entry->feature("set");
+    u.sequence.push_back({set, {top->child("NP")->text}, true});
+    return u;
+  }
+  if (top->category == "Correction") {
+    u.correction = top->child("NP")->text;
+    return u;
+  }
+  // Directives in the order they are to be done: "before touching x, touch y" does y first.
+  std::vector<const ParseNode*> directives;
+  if (top->category == "Sequence") {
+    for (const ParseNode& c : top->children) {
+      if (c.category == "Directive" || c.category == "Done") directives.push_back(&c);
     }
-  } else if (description) {
-    phrases = {description->child("NP")};
-    fragment = description->child("Property")->all("Weight").front()->entry->feature("set");
+    // "before touching x, touch y" and "touch y after touching x": the x first.
+    if (top->child("Before") || top->child("After")) {
+      std::reverse(directives.begin(), directives.end());
+    }
+  } else {
+    directives.push_back(top);
   }
-  if (fragment.empty() || !t->social || !t->planning) return "I can't do that";
+  for (const ParseNode* d : directives) {
+    const ParseNode* verb = d->child("Verb") ? d->child("Verb") : d->child("Gerund");
+    if (!requests_of(*verb, *d->child("Objects"), u.sequence, u.reply)) return u;
+  }
+  if (const ParseNode* c = utterance.child("Correction")) {  // "touch the blue … no, the red"
+    u.sequence.back().phrases.back() = c->child("NP")->text;
+  }
+  return u;
+}
+
+// The interpreter's state: the sequences being carried out, one request at a time.
+struct Conversation {
+  struct Running {
+    std::vector<Request> rest;  // still to do, in order
+    Request current;
+    ProcessId root = kNoProcess;
+  };
+  std::vector<Running> running;
+  std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
+  std::size_t answered = 0;          // social results looked at
+};
+
+ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   std::vector<SchemaId> references;
-  for (const ParseNode* np : phrases) {
-    references.push_back(self.request_schema(SchemaType::Reference, np->text, "Reference"));
+  for (const std::string& phrase : r.phrases) {
+    references.push_back(self.request_schema(SchemaType::Reference, phrase, "Reference"));
   }
-  t->social->request(*t->planning, fragment, std::move(references), description != nullptr);
+  return t->social->request(*t->planning, r.fragment, std::move(references), r.description);
+}
+
+// Acts on an understood utterance; what to say back.
+std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
+  if (!u.reply.empty()) return u.reply;
+  if (!t->social || !t->planning) return "I can't do that";
+  if (!u.correction.empty()) {
+    if (c.running.empty()) return "I am not doing anything to correct";
+    Conversation::Running& r = c.running.back();
+    c.withdrawn.push_back(r.root);
+    self.engine().cancel(r.root, "corrected");
+    r.current.phrases.back() = u.correction;
+    r.root = request(self, t, r.current);
+    return "okay";
+  }
+  if (u.sequence.front().description) {
+    request(self, t, u.sequence.front());
+    return "okay";
+  }
+  Conversation::Running r;
+  r.current = u.sequence.front();
+  r.rest.assign(u.sequence.begin() + 1, u.sequence.end());
+  r.root = request(self, t, r.current);
+  c.running.push_back(std::move(r));
   return "okay";
+}
+
+// Why a request failed, for a person: the innermost reason of the failure chain
+// ("step 2: LiftUp failed: it slipped out of the hand" → "it slipped out of the hand").
+std::string innermost(const std::string& reason) {
+  static const std::string kFailed = "failed: ";
+  const std::size_t at = reason.rfind(kFailed);
+  return at == std::string::npos ? reason : reason.substr(at + kFailed.size());
+}
+
+// Follows the ends of requests: the next of a sequence once one is achieved; "I can't do that"
+// with the reason once one fails (a reference that found nothing has said so already).
+void follow(ProcessRef self, Trisk* t, Conversation& c) {
+  for (; t->social && c.answered < t->social->results().size(); ++c.answered) {
+    const SocialMotivation::Result r = t->social->results()[c.answered];
+    const auto withdrawn = std::find(c.withdrawn.begin(), c.withdrawn.end(), r.root);
+    if (withdrawn != c.withdrawn.end()) {
+      c.withdrawn.erase(withdrawn);
+      continue;
+    }
+    const auto seq = std::find_if(c.running.begin(), c.running.end(),
+                                  [&](const Conversation::Running& s) { return s.root == r.root; });
+    if (!r.achieved && !r.reason.starts_with("I "))
+      t->say("I can't do that: " + innermost(r.reason));
+    if (seq == c.running.end()) continue;
+    if (r.achieved && !seq->rest.empty()) {
+      seq->current = seq->rest.front();
+      seq->rest.erase(seq->rest.begin());
+      seq->root = request(self, t, seq->current);
+    } else {
+      c.running.erase(seq);
+    }
+  }
 }
 
 Behavior Language(ProcessRef self, Trisk* t) {
   Tick read = -1;
+  Conversation conversation;
   for (;;) {
     if (const InteractionHistory* heard = self.belief().unbound_history(t->hearing)) {
       std::vector<std::string> utterances;  // read before anything writes to a history
@@ -75,13 +191,14 @@ Behavior Language(ProcessRef self, Trisk* t) {
         const ParseResult r = t->parser.parse(u);
         if (r.ok()) {
           self.write_own("understood", r.tree->text);
-          t->say(interpret(self, t, *r.tree));
+          t->say(act(self, t, conversation, understand(*r.tree)));
         } else {
           self.write_own("not_understood", r.message);
           t->say(r.message);
         }
       }
     }
+    follow(self, t, conversation);
     co_await next_tick();
   }
 }
@@ -93,6 +210,11 @@ Behavior Reference(ProcessRef self, Trisk* t) {
   const SimTime tick = self.engine().tick_period();
   Tick looked = 0;  // ticks with the table in view
   for (;;) {
+    // Nothing bound to it any more (its request was corrected or cancelled): not needed.
+    if (self.belief().schema(me)->processes.size() <= 1) {
+      self.engine().delete_schema(me, "no longer needed");
+      co_return Outcome::success();
+    }
     const bool settle = looked * tick >= t->actions.resolve_for;
     const ReferentSearch found = find_referent(self.belief(), np.tokens, np.definite, settle);
     if (found.referent != kNoSchema) {
@@ -106,7 +228,7 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       self.engine().delete_schema(me, reply);
       co_return Outcome::failure(reply);
     }
-    if (table_in_view(*t, self.belief())) ++looked;
+    if (looking_at_table(*t, self.belief())) ++looked;
     co_await next_tick();
   }
 }

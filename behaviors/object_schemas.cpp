@@ -76,7 +76,8 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     const std::string* unknown = text_of(position);
     const Tick evidence = std::max(position ? position->tick : 0, touched_at);
     if (unknown && !holding && (self.now() - evidence) * tick >= t->config.forget_after) {
-      self.engine().delete_schema(me);  // the object has left; this process ends with it
+      self.engine().delete_schema(me,
+                                  "it is gone");  // the object has left; this process ends with it
     }
     co_await next_frame(t, t->vision.frame_tick());
   }

@@ -73,6 +73,12 @@ Behavior DescribeWeight(ProcessRef self, std::string weight) {
 
 }  // namespace
 
+bool looking_at_table(const Trisk& t, const BeliefContext& b) {
+  const Vector* q = latest_vector(b, t.neck_schema, "angles");
+  return q && q->size() == 2 && std::abs((*q)[0] - hal::kLookAtTable[0]) < 0.05 &&
+         std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
+}
+
 void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations) {
   Trisk* t = &trisk;
   const ActionConfig& a = trisk.actions;
@@ -119,11 +125,8 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
                                    return tool && tool->z() >= t->actions.approach_height - 0.02;
                                  }});
   planning.define(ConditionClass{
-      .name = "LookingAtTable", .holds = [t](const BeliefContext& b, Slots) {
-        const Vector* q = latest_vector(b, t->neck_schema, "angles");
-        return q && q->size() == 2 && std::abs((*q)[0] - hal::kLookAtTable[0]) < 0.05 &&
-               std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
-      }});
+      .name = "LookingAtTable",
+      .holds = [t](const BeliefContext& b, Slots) { return looking_at_table(*t, b); }});
 
   // --- reaction control (§3.4.7) and the told weights (SetX)
   planning.define_reaction_control("AllowFingerContact", "touch_collision", 1e9);

@@ -103,6 +103,9 @@ void define_touch_tracking(Trisk& trisk);  // §4.7.1 touch trackers
 void define_actions(Trisk& trisk);         // §4.7.1 object-directed actions
 // §4.9 conditions and plan fragments, and the motivations that use them
 void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations);
+// Whether the neck's body schema says the camera looks at the table (the LookingAtTable
+// condition).
+bool looking_at_table(const Trisk& t, const BeliefContext& b);
 void define_language(Trisk& trisk, Planning& planning);  // §3.5 parser, references, verbs
 
 }  // namespace osm::behaviors

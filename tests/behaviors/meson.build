@@ -3,6 +3,7 @@ behaviors_tests = {
   'perception' : 'perception_test.cpp',
   'segmenter' : 'segmenter_test.cpp',
   'shape' : 'shape_test.cpp',
+  'language' : 'language_test.cpp',
   'touch' : 'touch_test.cpp',
 }
 foreach name, src : behaviors_tests

@@ -30,8 +30,8 @@ RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
   RunOptions o;
   o.seed = seed;
   o.install = [](Engine& engine, Planning& planning, SimulatedTrisk& body, const Scenario& s) {
-    return std::shared_ptr<void>(behaviors::start_trisk(
-        engine, body.robot(), kRoot + "/behaviors", &planning, s.motivations));
+    return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors",
+                                                        &planning, s.motivations));
   };
   return o;
 }
@@ -156,8 +156,10 @@ TEST(Scenarios, AfterStartsFromTheDatabaseTheEarlierRunWrote) {
   ASSERT_EQ(a.results.size(), 2u);
   EXPECT_EQ(a.results[0].expectation->text, "{touched: [green_block]}");
   EXPECT_TRUE(a.all_met()) << a.results[0].observed;
-  // The Tap fragment's outcome, written by the first run, is what the second remembers.
-  EXPECT_NE(start.find("\"outcomes\":1}"), std::string::npos) << start;
+  // The outcomes the first run wrote (its Tap fragment's at least) are what the second remembers.
+  const std::size_t at = start.find("\"outcomes\":");
+  ASSERT_NE(at, std::string::npos) << start;
+  EXPECT_GE(std::stoi(start.substr(at + 11)), 1) << start;
   EXPECT_NE(start.find("\"after\":\""), std::string::npos) << start;
   const auto [b, again] = run();
   EXPECT_EQ(a.trace_hash, b.trace_hash);

@@ -1,0 +1,78 @@
+// The Trisk language processes (behaviors/language.cpp, thesis §3.5): what the robot says back
+// to utterances it cannot act on — an unknown word, an ungrammatical utterance, a verb with the
+// wrong number of things — and that none of them requests anything; and a noun phrase that
+// matches no object fails its request with the robot saying so, while one that matches is
+// resolved to its object.
+#include <algorithm>
+
+#include "trisk_world.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+struct Language : TriskWorld {
+  void SetUp() override {
+    body.scene().add_object({.id = "red_ball",
+                             .shape = sim::Shape::Sphere,
+                             .size = {0.03, 0, 0},
+                             .color = "red",
+                             .mass = 0.05,
+                             .at = {0.45, 0.15}});
+    engine.trace().keep_text(true);
+    start({"social"});
+    run(2.0);  // the ball becomes an object schema
+  }
+  // What the robot says within `seconds` after `utterance`.
+  std::vector<std::string> reply(const std::string& utterance, double seconds = 3.0) {
+    const std::size_t before = body.speech().spoken().size();
+    body.speech().hear(utterance);
+    run(seconds);
+    const auto& all = body.speech().spoken();
+    return {all.begin() + static_cast<std::ptrdiff_t>(before), all.end()};
+  }
+  std::size_t count(const std::string& event) const {
+    const std::string& t = engine.trace().text();
+    std::size_t n = 0;
+    for (std::size_t at = t.find(event); at != std::string::npos; at = t.find(event, at + 1)) ++n;
+    return n;
+  }
+};
+
+TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
+  EXPECT_EQ(reply("touch the purple ball"),
+            (std::vector<std::string>{"I don't know the word \"purple\""}));
+  EXPECT_EQ(reply("the ball touch"),
+            (std::vector<std::string>{"I didn't understand \"the ball touch\" from \"touch\" on"}));
+  EXPECT_EQ(reply("group the red ball"),
+            (std::vector<std::string>{"I can group 2 things at a time"}));
+  EXPECT_EQ(count("\"ev\":\"plan.supported\""), 0u);
+  EXPECT_EQ(count("\"type\":\"reference\""), 0u);
+}
+
+TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannotFindIt) {
+  // A definite phrase whose words the ball's schema confirms: resolved at once.
+  EXPECT_EQ(reply("the red ball is heavy", 2.5), (std::vector<std::string>{"okay"}));
+  EXPECT_EQ(count("\"ev\":\"schema.resolved\""), 1u);
+  const auto ball =
+      std::find_if(engine.belief().schemas().begin(), engine.belief().schemas().end(),
+                   [](const auto& kv) { return kv.second.type == SchemaType::Object; });
+  ASSERT_NE(ball, engine.belief().schemas().end());
+  const HistoryEntry* weight = ball->second.history.latest("weight");
+  ASSERT_NE(weight, nullptr);
+  EXPECT_EQ(std::get<std::string>(weight->attribute()->value), "heavy");
+  // Nothing on the table is blue: after looking for 5 s the robot says so and the request fails.
+  const std::vector<std::string> said = reply("touch the blue ball", 12.0);
+  EXPECT_NE(std::find(said.begin(), said.end(), "I can't find the blue ball"), said.end())
+      << (said.empty() ? "(nothing said)" : said.back());
+  ASSERT_FALSE(trisk->social->results().empty());
+  const auto& last = trisk->social->results().back();
+  EXPECT_FALSE(last.achieved);
+  EXPECT_NE(last.reason.find("I can't find the blue ball"), std::string::npos) << last.reason;
+  EXPECT_EQ(std::count_if(said.begin(), said.end(),
+                          [](const std::string& s) { return s.starts_with("I can't do that"); }),
+            0)
+      << "the reference has said why already";
+}
+
+}  // namespace
+}  // namespace osm::behaviors
