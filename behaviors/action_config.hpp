@@ -27,11 +27,12 @@ struct ActionConfig {
   double grasp_height = 0.03;                 // m: the tool above the table for a grasp from above
   double approach_height = 0.16;              // m: the tool above the table before descending
   double lift_height = 0.15;                  // m: PickUp holds the object at least this high
-  double side_height = 0.05;    // m: the tool above the table for a grasp from the side
-  double side_standoff = 0.12;  // m: where a side approach starts, short of the object
-  double beside = 0.08;         // m: MoveObjectTo puts the object this far from the target
-  double at_object = 0.03;      // m: AtObject's tolerance
-  double at_location = 0.05;    // m: AtLocation's tolerance
+  double side_height = 0.05;     // m: the tool above the table for a grasp from the side
+  double side_standoff = 0.12;   // m: where a side approach starts, short of the object
+  double beside = 0.08;          // m: MoveObjectTo puts the object this far from the target
+  double at_object = 0.03;       // m: AtObject's tolerance
+  double at_location = 0.05;     // m: AtLocation's tolerance
+  double place_distance = 0.15;  // m: a named place ("left of the block") from its landmark
   SimTime move_time = milliseconds(1500);  // a reach
   SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal
   double straight_step = 0.05;             // m: the steps of a straight lift or put-down

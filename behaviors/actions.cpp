@@ -7,7 +7,8 @@
 //  MoveToSide(obj)    the hand to a grasp from the side: short of the object, then in to it
 //  MoveAbove(obj)     the hand `approach_height` over the object
 //  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
-//  CarryTo(obj, tgt)  the held object over a place `beside` the target   (fails if it slips)
+//  CarryTo(obj, tgt)  the held object over a place `beside` the target object, or over the
+//                     target place itself                                (fails if it slips)
 //  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
 //  TapDown(obj)       the closed hand down onto the object until a fingertip touches it
 //  MoveToPerson       the hand held out to the person (HandMe)
@@ -184,10 +185,12 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   if (!target) co_return Outcome::failure("the target has no location");
   if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
   const Vector3d from = t->robot.arm.tool_pose().translation();
+  // Beside an object, on the side the hand comes from; onto a place itself.
+  const Schema* to = self.belief().schema(self.binding(1));
+  const double offset = to && to->type == SchemaType::Location ? 0.0 : t->actions.beside;
   Eigen::Vector2d side = (from - *target).head<2>();
   side = side.norm() > 1e-3 ? side.normalized() : Eigen::Vector2d(-1, 0);
-  const Vector3d place(target->x() + t->actions.beside * side.x(),
-                       target->y() + t->actions.beside * side.y(), from.z());
+  const Vector3d place(target->x() + offset * side.x(), target->y() + offset * side.y(), from.z());
   const hal::Pose over = hal::from_above(place, yaw_of(t->robot.arm.tool_pose()));
   co_return co_await MoveArm(self, t, over, t->actions.move_time, obj);
 }
@@ -327,7 +330,7 @@ void define_actions(Trisk& t) {
   arm("MoveToSide", object, MoveToSide);
   arm("MoveAbove", object, MoveAbove);
   arm("LiftUp", object, LiftUp);
-  arm("CarryTo", {{"obj", SchemaType::Object}, {"target", SchemaType::Object}}, CarryTo);
+  arm("CarryTo", {{"obj", SchemaType::Object}, {"target", std::nullopt}}, CarryTo);
   arm("PutDown", object, PutDown);
   arm("TapDown", object, TapDown);
   arm("MoveToPerson", {}, MoveToPerson);

@@ -34,14 +34,29 @@ struct Request {
   std::string fragment;
   std::vector<std::string> phrases;
   bool description = false;  // a SetX: requested at once, never queued
+  // A place ("to the left of the green block"): its relation or direction, and the landmark's
+  // noun phrase (empty for a bare direction: the object itself is the landmark).
+  std::string place{}, landmark{};
 };
+
+// The place a Place node names.
+void read_place(const ParseNode& place, Request& r) {
+  if (const ParseNode* rel = place.child("Relation")) {
+    r.place = rel->entry->feature("relation");
+    r.landmark = place.child("NP")->text;
+  } else {
+    r.place = place.child("Direction")->entry->feature("direction");
+    r.landmark.clear();
+  }
+}
 
 // What an understood utterance asks for: requests to make one after another (§5.2.1: "touch
 // the x and the y" is a sequential plan), or a correction of the last one, or a reply.
 struct Understood {
   std::vector<Request> sequence;
   std::string correction;  // "no, the red square": the noun phrase that replaces the last one
-  std::string reply;       // when nothing can be done
+  const ParseNode* corrected_place = nullptr;  // "no, to the right": the place that replaces it
+  std::string reply;                           // when nothing can be done
 };
 
 // The requests of a verb (or gerund) and its objects: one per object for a one-object verb,
@@ -50,6 +65,10 @@ bool requests_of(const ParseNode& verb, const ParseNode& objects, std::vector<Re
                  std::string& reply) {
   const std::vector<const ParseNode*> phrases = objects.all("NP");
   const std::string& fragment = verb.entry->feature("fragment");
+  if (verb.entry->feature("place") == "yes") {
+    reply = "where should I " + verb.text + " it?";
+    return false;
+  }
   const std::size_t wanted = std::stoul(verb.entry->feature("objects"));
   if (wanted == 1) {
     for (const ParseNode* np : phrases) out.push_back({fragment, {np->text}});
@@ -74,7 +93,8 @@ Understood understand(const ParseNode& utterance) {
     return u;
   }
   if (top->category == "Correction") {
-    u.correction = top->child("NP")->text;
+    if (const ParseNode* np = top->child("NP")) u.correction = np->text;
+    u.corrected_place = top->child("Place");
     return u;
   }
   // Directives in the order they are to be done: "before touching x, touch y" does y first.
@@ -92,10 +112,21 @@ Understood understand(const ParseNode& utterance) {
   }
   for (const ParseNode* d : directives) {
     const ParseNode* verb = d->child("Verb") ? d->child("Verb") : d->child("Gerund");
-    if (!requests_of(*verb, *d->child("Objects"), u.sequence, u.reply)) return u;
+    if (const ParseNode* place = d->child("Place")) {  // "move the red block to the left"
+      if (verb->entry->feature("place") != "yes") {
+        u.reply = "I can't " + verb->text + " something somewhere";
+        return u;
+      }
+      Request r{verb->entry->feature("fragment"), {d->child("NP")->text}};
+      read_place(*place, r);
+      u.sequence.push_back(std::move(r));
+    } else if (!requests_of(*verb, *d->child("Objects"), u.sequence, u.reply)) {
+      return u;
+    }
   }
   if (const ParseNode* c = utterance.child("Correction")) {  // "touch the blue … no, the red"
-    u.sequence.back().phrases.back() = c->child("NP")->text;
+    if (const ParseNode* np = c->child("NP")) u.sequence.back().phrases.back() = np->text;
+    if (const ParseNode* place = c->child("Place")) read_place(*place, u.sequence.back());
   }
   return u;
 }
@@ -117,6 +148,12 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   for (const std::string& phrase : r.phrases) {
     references.push_back(self.request_schema(SchemaType::Reference, phrase, "Reference"));
   }
+  if (!r.place.empty()) {  // Move(obj, place, landmark)
+    references.push_back(self.request_schema(SchemaType::Location, r.place, "PlaceCoordination"));
+    references.push_back(r.landmark.empty()
+                             ? references.front()
+                             : self.request_schema(SchemaType::Reference, r.landmark, "Reference"));
+  }
   return t->social->request(*t->planning, r.fragment, std::move(references), r.description);
 }
 
@@ -124,12 +161,14 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
 std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (!u.reply.empty()) return u.reply;
   if (!t->social || !t->planning) return "I can't do that";
-  if (!u.correction.empty()) {
+  if (!u.correction.empty() || u.corrected_place) {
     if (c.running.empty()) return "I am not doing anything to correct";
     Conversation::Running& r = c.running.back();
+    if (u.corrected_place && r.current.place.empty()) return "I am not putting anything anywhere";
     c.withdrawn.push_back(r.root);
     self.engine().cancel(r.root, "corrected");
-    r.current.phrases.back() = u.correction;
+    if (!u.correction.empty()) r.current.phrases.back() = u.correction;
+    if (u.corrected_place) read_place(*u.corrected_place, r.current);
     r.root = request(self, t, r.current);
     return "okay";
   }
@@ -191,7 +230,9 @@ Behavior Language(ProcessRef self, Trisk* t) {
         const ParseResult r = t->parser.parse(u);
         if (r.ok()) {
           self.write_own("understood", r.tree->text);
-          t->say(act(self, t, conversation, understand(*r.tree)));
+          const ParseNode& top = r.tree->children.front();
+          t->say(top.category == "Question" ? answer(*t, self.belief(), top)
+                                            : act(self, t, conversation, understand(*r.tree)));
         } else {
           self.write_own("not_understood", r.message);
           t->say(r.message);

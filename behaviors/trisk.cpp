@@ -35,6 +35,7 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   if (planning) {
     define_plans(*this, *planning, motivations);
     define_language(*this, *planning);
+    define_places(*this, *planning);
   }
   // §3.3.3: a body schema per part, each kept by its coordination process.
   arm_schema = engine.create_schema(SchemaType::Body, "arm", "ArmCoordination");

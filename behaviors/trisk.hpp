@@ -107,5 +107,10 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
 // condition).
 bool looking_at_table(const Trisk& t, const BeliefContext& b);
 void define_language(Trisk& trisk, Planning& planning);  // §3.5 parser, references, verbs
+void define_places(Trisk& trisk, Planning& planning);    // §4.9 places the person names
+// §3.5.2 speech output: an object's description from its categories ("the red block"), and
+// the answer to a question from the belief context.
+std::string describe(const Schema& object);
+std::string answer(const Trisk& t, const BeliefContext& belief, const ParseNode& question);
 
 }  // namespace osm::behaviors

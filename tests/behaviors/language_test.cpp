@@ -74,5 +74,30 @@ TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannot
       << "the reference has said why already";
 }
 
+// "Move the red ball to the left." … "No, to the right." (thesis §5.2.2): the running request
+// is withdrawn — its place, a location schema labelled "left", goes with it — and made again
+// with a place labelled "right"; the withdrawn request's end is not reported as a failure.
+TEST_F(Language, ACorrectedPlaceRevisesTheRunningRequest) {
+  EXPECT_EQ(reply("move the red ball to the left", 2.5), (std::vector<std::string>{"okay"}));
+  EXPECT_EQ(count("\"type\":\"location\",\"label\":\"left\""), 1u);
+  const std::vector<std::string> said = reply("no, to the right", 2.5);
+  EXPECT_EQ(said, (std::vector<std::string>{"okay"}));
+  EXPECT_EQ(count("\"type\":\"location\",\"label\":\"right\""), 1u);
+  EXPECT_EQ(count("\"achieved\":false,\"reason\":\"corrected\""), 1u);
+  EXPECT_EQ(count("\"motivation\":\"social\",\"score\""), 2u);
+  // The place of the first request is gone; the second's is 15 cm to the ball's right.
+  std::size_t places = 0;
+  for (const auto& [id, s] : engine.belief().schemas()) {
+    if (s.type != SchemaType::Location) continue;
+    ++places;
+    EXPECT_EQ(s.label, "right");
+  }
+  EXPECT_EQ(places, 1u);
+  // Without a running request there is nothing to correct; a place needs a verb that takes one.
+  EXPECT_EQ(reply("touch the red ball to the left", 1.0),
+            (std::vector<std::string>{"I can't touch something somewhere"}));
+  EXPECT_EQ(reply("move the red ball", 2.5), (std::vector<std::string>{"where should I move it?"}));
+}
+
 }  // namespace
 }  // namespace osm::behaviors
