@@ -89,6 +89,16 @@ TEST(Parser, BadUtterancesSayWhatWentWrong) {
   EXPECT_TRUE(roomy.parse(many).ok());
 }
 
+// A 500-word utterance is refused with a reply, quickly, whatever it says.
+TEST(Parser, FiveHundredWordsAreRefusedCleanly) {
+  std::string many = "touch the red ball";
+  for (int i = 0; i < 124; ++i) many += " and the red ball";
+  const ParseResult r = trisk().parse(many);
+  EXPECT_EQ(r.status, ParseResult::Status::TooLong);
+  EXPECT_FALSE(r.tree);
+  EXPECT_EQ(r.message, "that is too long for me: 500 words, and I take at most 30");
+}
+
 // An ambiguous grammar: "x y z" is both (x y) z and x (y z); the earlier top rule wins.
 TEST(Parser, ChoiceAmongParsesFollowsRuleOrder) {
   const Lexicon lex = Lexicon::parse("x : X\ny : Y\nz : Z\n", "l.txt");

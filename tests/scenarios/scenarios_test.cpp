@@ -90,7 +90,7 @@ TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
        {"\"class\":\"MoveObjectTo\",\"pid\"",
         "\"ok\":false,\"reason\":\"step 2: LiftUp failed: "
         "it slipped out of the hand\""}},
-      {"interaction3_apple", {"\"class\":\"MoveObjectTo\"", "\"why\":\"replaced\""}},
+      {"interaction3_heavy_apple", {"\"class\":\"MoveObjectTo\"", "\"why\":\"replaced\""}},
       {"interaction4_collision_claim", {"\"class\":\"AvoidCollision\",\"pid\""}},
       {"interaction5_swap", {"\"class\":\"LiftUp\"", "the hand holds something else"}},
   };

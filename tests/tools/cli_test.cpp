@@ -44,9 +44,10 @@ std::string slurp(const std::string& path) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"--help", "demo --help", "bench --help", "bench scheduler --help",
-                          "bench planner --help", "bench sim --help", "bench perception --help",
-                          "bench scenario --help", "run --help", "train --help"}) {
+  for (const char* sub :
+       {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
+        "bench sim --help", "bench perception --help", "bench scenario --help",
+        "bench language --help", "run --help", "train --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -63,6 +64,19 @@ TEST(Cli, SimBenchmarkReportsItsFiguresAndPlacesTheBlock) {
         "\"real_time_factor\": ", "\"pick_and_place_ok\": true"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
+}
+
+// The language benchmark: its keys, each a positive time.
+TEST(Cli, LanguageBenchmarkReportsItsFigures) {
+  Result r = osm("bench language --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* key :
+       {"us_per_parse_5w", "us_per_parse_15w", "us_per_parse_40w", "us_per_resolution_100"}) {
+    const std::size_t at = r.out.find(std::string("\"") + key + "\":");
+    ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
+    EXPECT_GT(std::stod(r.out.substr(at + std::strlen(key) + 3)), 0.0) << key;
+  }
+  EXPECT_EQ(osm("bench language --fast").status, 2);
 }
 
 // The scenario benchmark: its keys, shares that add up to the whole run, and the scenario's

@@ -18,6 +18,8 @@ constexpr const char* kUsage =
     "  perception  segmenting a ten-object frame at 320x240 and 640x480; the vision behaviors'\n"
     "              cost per simulated second\n"
     "  scenario    FILE.yaml: a scenario run's real-time factor and where its time goes\n"
+    "  language    parsing utterances of 5, 15 and 40 words; resolving a noun phrase among\n"
+    "              100 object schemas\n"
     "\n"
     "osm bench BENCHMARK --help tells what each figure means.\n";
 
@@ -51,6 +53,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "sim") return bench_sim(rest);
   if (args[0] == "perception") return bench_perception(rest);
   if (args[0] == "scenario") return bench_scenario(rest);
+  if (args[0] == "language") return bench_language(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);
   return 2;

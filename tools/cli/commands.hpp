@@ -14,6 +14,7 @@ int bench_planner(std::span<const std::string_view> args);
 int bench_sim(std::span<const std::string_view> args);
 int bench_perception(std::span<const std::string_view> args);
 int bench_scenario(std::span<const std::string_view> args);
+int bench_language(std::span<const std::string_view> args);
 int train(std::span<const std::string_view> args);
 
 // A benchmark's arguments: --help (prints `usage`, returns 0) or --json (sets `json`); anything

@@ -11,7 +11,8 @@ namespace osm::cli {
 // and field if there is none.
 hal::RobotModel scenario_model(const sim::Scenario& scenario);
 
-// start_trisk() with the training and language files of the source tree and the scenario's motivations.
+// start_trisk() with the training and language files of the source tree and the scenario's
+// motivations.
 sim::InstallBehaviors trisk_behaviors();
 
 }  // namespace osm::cli

@@ -1,0 +1,93 @@
+// Understanding Trisk's utterances (behaviors/understanding.hpp, thesis §3.5.2, §5.2.1–5.2.2):
+// every sequencing form gives its requests in the order meant, every correction form what it
+// replaces, places their relation and landmark, and what cannot be done a reply.
+#include <gtest/gtest.h>
+
+#include "behaviors/understanding.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+const std::string kLanguage = std::string(OSM_SOURCE_DIR) + "/behaviors/language/";
+
+const Parser& trisk() {
+  static const Parser p(Grammar::load(kLanguage + "grammar.cfg"),
+                        Lexicon::load(kLanguage + "lexicon.txt"));
+  return p;
+}
+
+// "Fragment(phrase, phrase)" for each request, and the reply, if any.
+std::vector<std::string> requests(const std::string& utterance) {
+  const ParseResult r = trisk().parse(utterance);
+  if (!r.ok()) return {"unparsed: " + r.message};
+  const Understood u = understand(*r.tree);
+  std::vector<std::string> out;
+  for (const Request& q : u.sequence) {
+    std::string s = q.fragment + "(";
+    for (std::size_t i = 0; i < q.phrases.size(); ++i) s += (i ? ", " : "") + q.phrases[i];
+    if (!q.place.empty()) s += ", " + q.place + (q.landmark.empty() ? "" : " " + q.landmark);
+    out.push_back(s + ")");
+  }
+  if (!u.correction.empty()) out.push_back("correct to " + u.correction);
+  if (!u.reply.empty()) out.push_back("reply: " + u.reply);
+  return out;
+}
+
+using V = std::vector<std::string>;
+
+TEST(Understanding, DirectivesAndDescriptions) {
+  EXPECT_EQ(requests("touch the red block"), V{"Tap(the red block)"});
+  EXPECT_EQ(requests("please pick up the green ball"), V{"PickUp(the green ball)"});
+  EXPECT_EQ(requests("group the green block and the red apple"),
+            V{"Group(the green block, the red apple)"});
+  EXPECT_EQ(requests("the red apple is heavy"), V{"SetHeavy(the red apple)"});
+  EXPECT_EQ(requests("group the red ball"), V{"reply: I can group 2 things at a time"});
+}
+
+TEST(Understanding, EverySequencingFormGivesTheOrderMeant) {
+  const V red_then_green = {"Tap(the red block)", "Tap(the green block)"};
+  EXPECT_EQ(requests("touch the red block and the green block"), red_then_green);
+  EXPECT_EQ(requests("touch the red block and then the green block"), red_then_green);
+  EXPECT_EQ(requests("touch the red block then the green block"), red_then_green);
+  EXPECT_EQ(requests("touch the red block and then touch the green block"), red_then_green);
+  EXPECT_EQ(requests("touch the red block then touch the green block"), red_then_green);
+  EXPECT_EQ(requests("first touch the red block then touch the green block"), red_then_green);
+  EXPECT_EQ(requests("first touch the red block and then touch the green block"), red_then_green);
+  EXPECT_EQ(requests("before touching the green block, touch the red block"), red_then_green);
+  EXPECT_EQ(requests("touch the green block after touching the red block"), red_then_green);
+  EXPECT_EQ(requests("pick up the red block and then touch the green block"),
+            (V{"PickUp(the red block)", "Tap(the green block)"}));
+}
+
+TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
+  EXPECT_EQ(requests("touch the blue block... no, the red block"), V{"Tap(the red block)"});
+  EXPECT_EQ(requests("no, the red block"), V{"correct to the red block"});
+  EXPECT_EQ(requests("move the red block to the left... no, to the right"),
+            V{"Move(the red block, right)"});
+  const ParseResult later = trisk().parse("no, to the right");
+  ASSERT_TRUE(later.ok()) << later.message;
+  const Understood u = understand(*later.tree);
+  ASSERT_NE(u.corrected_place, nullptr);
+  Request r{"Move", {"the red block"}};
+  read_place(*u.corrected_place, r);
+  EXPECT_EQ(r.place, "right");
+  EXPECT_EQ(r.landmark, "");
+}
+
+TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
+  EXPECT_EQ(requests("move the green block to the left of the red block"),
+            V{"Move(the green block, left_of the red block)"});
+  EXPECT_EQ(requests("put the green block behind the red block"),
+            V{"Move(the green block, behind the red block)"});
+  EXPECT_EQ(requests("put the green block in front of the red block"),
+            V{"Move(the green block, in_front_of the red block)"});
+  EXPECT_EQ(requests("put the green block next to the red block"),
+            V{"Move(the green block, beside the red block)"});
+  EXPECT_EQ(requests("move the green block to the right"), V{"Move(the green block, right)"});
+  EXPECT_EQ(requests("move the green block"), V{"reply: where should I move it?"});
+  EXPECT_EQ(requests("touch the green block to the left"),
+            V{"reply: I can't touch something somewhere"});
+}
+
+}  // namespace
+}  // namespace osm::behaviors
