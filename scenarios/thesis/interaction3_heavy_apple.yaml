@@ -4,7 +4,7 @@
 # grasps it the person says "The red apple is heavy."; the told weight lowers the predicted
 # success of moving the apple, the planner switches to moving the green block, and the robot
 # puts the green block next to the apple.
-name: interaction3-apple
+name: interaction3-heavy-apple
 after: interaction2_group_slip.yaml
 seed: 3
 duration: 35
