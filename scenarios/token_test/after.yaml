@@ -13,3 +13,4 @@ events:
   - {at: 2.0, say: "Touch the blue block after touching the red block."}
 expect:
   - {within: 38, touched: [red_block, blue_block], in_order: true, only: true}
+  - {never: {said: "can't"}}

@@ -13,3 +13,4 @@ events:
   - {at: 2.0, say: "Before touching the green block, touch the red block."}
 expect:
   - {within: 38, touched: [red_block, green_block], in_order: true, only: true}
+  - {never: {said: "can't"}}

@@ -15,3 +15,4 @@ expect:
   - {said: "^okay$"}
   - {within: 38, touched: [red_block, green_block], in_order: true}
   - {never: {touched: [blue_block]}}
+  - {never: {said: "can't"}}
