@@ -7,11 +7,22 @@
 
 namespace osm {
 
-std::vector<std::string> words_of(const std::string& line) {
-  std::istringstream in(line.substr(0, line.find('#')));
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
+std::vector<LanguageLine> lines_of(const std::string& text) {
+  std::vector<LanguageLine> out;
+  std::istringstream in(text);
+  int line_no = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    std::istringstream words(line.substr(0, line.find('#')));
+    LanguageLine l{{}, line_no};
+    for (std::string w; words >> w;) l.words.push_back(w);
+    if (!l.words.empty()) out.push_back(std::move(l));
+  }
   return out;
+}
+
+void fail_at(const std::string& file, int line, const std::string& what) {
+  throw LanguageError(file + ":" + std::to_string(line) + ": " + what);
 }
 
 std::string read_language_file(const std::string& path) {
@@ -27,15 +38,8 @@ Grammar Grammar::load(const std::string& path) { return parse(read_language_file
 Grammar Grammar::parse(const std::string& text, const std::string& file) {
   Grammar g;
   g.file_ = file;
-  std::istringstream in(text);
-  int line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    const std::vector<std::string> w = words_of(line);
-    if (w.empty()) continue;
-    const auto fail = [&](const std::string& what) {
-      throw LanguageError(file + ":" + std::to_string(line_no) + ": " + what);
-    };
+  for (const auto& [w, line_no] : lines_of(text)) {
+    const auto fail = [&](const std::string& what) { fail_at(file, line_no, what); };
     if (w.size() < 3 || w[1] != "->") fail("expected 'SYMBOL -> SYMBOLS | SYMBOLS ...'");
     if (w[0] == "|" || w[0] == "->") fail("expected a symbol before '->'");
     GrammarRule rule{w[0], {}, line_no};

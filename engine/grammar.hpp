@@ -39,8 +39,14 @@ class Grammar {
   std::vector<GrammarRule> rules_;  // file order: the parser's preference among parses
 };
 
-// The words of a line, split on blanks, up to a '#'.
-std::vector<std::string> words_of(const std::string& line);
+// A language file's non-empty lines (comments from '#' dropped), each split on blanks, with its
+// line number; and the error for one of them.
+struct LanguageLine {
+  std::vector<std::string> words;
+  int line = 0;
+};
+std::vector<LanguageLine> lines_of(const std::string& text);
+[[noreturn]] void fail_at(const std::string& file, int line, const std::string& what);
 // The text of a file; a LanguageError naming it when it cannot be read.
 std::string read_language_file(const std::string& path);
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <sstream>
 
 namespace osm {
 
@@ -18,15 +17,8 @@ Lexicon Lexicon::load(const std::string& path) { return parse(read_language_file
 Lexicon Lexicon::parse(const std::string& text, const std::string& file) {
   Lexicon lex;
   lex.file_ = file;
-  std::istringstream in(text);
-  int line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    const std::vector<std::string> w = words_of(line);
-    if (w.empty()) continue;
-    const auto fail = [&](const std::string& what) {
-      throw LanguageError(file + ":" + std::to_string(line_no) + ": " + what);
-    };
+  for (const auto& [w, line_no] : lines_of(text)) {
+    const auto fail = [&](const std::string& what) { fail_at(file, line_no, what); };
     const auto colon = std::find(w.begin(), w.end(), ":");
     if (colon == w.begin() || colon == w.end() || colon + 1 == w.end()) {
       fail("expected 'WORDS : CATEGORY [KEY=VALUE ...]'");

@@ -4,17 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "behaviors/understanding.hpp"
+#include "tests/trisk_language.hpp"
 
 namespace osm::behaviors {
 namespace {
 
-const std::string kLanguage = std::string(OSM_SOURCE_DIR) + "/behaviors/language/";
-
-const Parser& trisk() {
-  static const Parser p(Grammar::load(kLanguage + "grammar.cfg"),
-                        Lexicon::load(kLanguage + "lexicon.txt"));
-  return p;
-}
+const Parser& trisk() { return test::trisk_parser(); }
 
 // "Fragment(phrase, phrase)" for each request, and the reply, if any.
 std::vector<std::string> requests(const std::string& utterance) {

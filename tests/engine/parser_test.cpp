@@ -6,17 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "engine/parser.hpp"
+#include "tests/trisk_language.hpp"
 
 namespace osm {
 namespace {
 
-const std::string kLanguage = std::string(OSM_SOURCE_DIR) + "/behaviors/language/";
-
-const Parser& trisk() {
-  static const Parser p(Grammar::load(kLanguage + "grammar.cfg"),
-                        Lexicon::load(kLanguage + "lexicon.txt"));
-  return p;
-}
+const Parser& trisk() { return test::trisk_parser(); }
 
 std::vector<std::string> texts(const std::vector<const ParseNode*>& nodes) {
   std::vector<std::string> out;
