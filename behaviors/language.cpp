@@ -16,8 +16,6 @@
 //  - LookForReferent(ref): [LookingAtTable] [LookingAtTable, AwaitReferent(ref)] → Resolved(ref)
 //    — a fragment waiting on a reference plans to look at the table first (§3.5.1: the
 //    reference "competes to create a plan hierarchy to look at the table").
-#include <array>
-#include <cmath>
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
@@ -26,9 +24,6 @@
 
 namespace osm::behaviors {
 namespace {
-
-// The history fields a description token may name: the categorical attributes.
-const std::array<std::string, 3> kAttributes = {"color", "shape", "weight"};
 
 // The interpreter's state: the sequences being carried out, one request at a time.
 struct Conversation {
@@ -146,7 +141,7 @@ Behavior Language(ProcessRef self, Trisk* t) {
 Behavior Reference(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   const std::string phrase = self.belief().schema(me)->label;
-  const NounPhrase np = read_noun_phrase(t->parser.lexicon(), phrase, kAttributes);
+  const NounPhrase np = read_noun_phrase(t->parser.lexicon(), phrase, kCategories);
   const SimTime tick = self.engine().tick_period();
   Tick looked = 0;  // ticks with the table in view
   for (;;) {

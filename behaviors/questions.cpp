@@ -24,15 +24,13 @@
 namespace osm::behaviors {
 namespace {
 
-const std::array<std::string, 3> kAttributes = {"color", "shape", "weight"};
-
 const std::string* category(const Schema& s, const std::string& field) {
   return text_of(s.history.latest(field));
 }
 
 // The referent of a noun phrase now, or null.
 const Schema* referent(const Trisk& t, const BeliefContext& b, const std::string& phrase) {
-  const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kAttributes);
+  const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kCategories);
   const ReferentSearch found = find_referent(b, np.tokens, np.definite, true);
   return b.schema(found.referent);
 }

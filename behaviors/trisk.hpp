@@ -75,6 +75,10 @@ class Trisk {
   void say(std::string text) { to_say.push_back(std::move(text)); }
 };
 
+// The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
+// the colour and shape categorisers and the weighing write.
+inline const std::array<std::string, 3> kCategories = {"color", "shape", "weight"};
+
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
 // (the per-object vision processes have nothing new to read before then).
 inline auto next_frame(const Trisk* t, Tick seen) {
