@@ -1,7 +1,7 @@
 // thesis §4.8 "Coordination Processes", §4.7.2 "Categorization Processes", "Coordinate
 // Transformation", §4.5.3: the processes of each object schema. Its coordination process starts
-// the mean-shift process, the colour and shape categorisers, the coordinate transform and the
-// touch tracker as soon as the schema exists (a visual or touch tracker created it), gives the
+// the mean-shift process, the colour, shape and size categorisers, the coordinate transform and
+// the touch tracker as soon as the schema exists (a visual or touch tracker created it), gives the
 // mean-shift process the priority of the actions on its object, writes the reconciled location
 // from vision and touch, detaches a grasp that vision contradicts (Interaction 5), and deletes
 // the schema once its object has had an unknown visual position for `forget_after` (it left the
@@ -28,6 +28,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
   const ProcessId mean_shift = self.spawn("MeanShift", {me});
   self.spawn("ColorCategorizer", {me});
   self.spawn("ShapeCategorizer", {me});
+  self.spawn("SizeCategorizer", {me});
   self.spawn("CoordinateTransform", {me});
   self.spawn("TouchTracker", {me});
   const SimTime tick = self.engine().tick_period();
@@ -92,6 +93,25 @@ Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
     if (const std::string* c = text_of(e); c && e->tick > read) {
       read = e->tick;
       if (const auto settled = vote.observe(*c)) self.write(me, "color", *settled);
+    }
+    co_await next_frame(t, t->vision.frame_tick());
+  }
+}
+
+// §4.7.2, §5.2: the size category from the width the coordinate transform measured — "large"
+// from `large_width` up, else "small" — settled like the colour.
+Behavior SizeCategorizer(ProcessRef self, Trisk* t) {
+  const SchemaId me = self.binding(0);
+  CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
+  Tick read = -1;
+  for (;;) {
+    const HistoryEntry* e = self.belief().schema(me)->history.latest("visual_width");
+    if (e && e->tick > read) {
+      read = e->tick;
+      const bool large = std::get<double>(e->attribute()->value) >= t->config.large_width;
+      if (const auto settled = vote.observe(large ? "large" : "small")) {
+        self.write(me, "size", *settled);
+      }
     }
     co_await next_frame(t, t->vision.frame_tick());
   }
@@ -192,9 +212,10 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
         const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
         if (track && from_tracker && track->seen == t->vision.frame_tick() &&
             !track->last.occluded) {
-          if (const auto yaw = vision::table_yaw(
+          if (const auto f = vision::table_footprint(
                   intr, cam, t->vision.segmenter().boundary(track->last.region), p->z())) {
-            self.write(me, "visual_yaw", *yaw);
+            self.write(me, "visual_yaw", f->yaw);
+            self.write(me, "visual_width", f->width);
           }
         }
       }
@@ -221,6 +242,11 @@ void define_object_schemas(Trisk& t) {
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          ShapeCategorizer);
+  define(t,
+         {.name = "SizeCategorizer",
+          .kind = ProcessKind::Translation,
+          .slots = {{"obj", SchemaType::Object}}},
+         SizeCategorizer);
   define(t,
          {.name = "MeanShift",
           .kind = ProcessKind::Sensory,

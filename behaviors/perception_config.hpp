@@ -16,6 +16,7 @@ struct PerceptionConfig {
   double occlusion_margin_px = 8;       // around the projected arm and hand
   int category_window = 10;             // observations the categorisers look back over
   double category_switch = 0.8;         // the share a new category needs to replace the old
+  double large_width = 0.048;            // metres across: from here an object is "large" (§5.2)
   SimTime attend_person = seconds(2);   // facing the person after hearing or saying something
   double look_at_table_priority = 0.2;
   double look_at_person_priority = 0.5;

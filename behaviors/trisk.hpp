@@ -76,8 +76,8 @@ class Trisk {
 };
 
 // The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
-// the colour and shape categorisers and the weighing write.
-inline const std::array<std::string, 3> kCategories = {"color", "shape", "weight"};
+// the colour, size and shape categorisers and the weighing write.
+inline const std::array<std::string, 4> kCategories = {"color", "size", "shape", "weight"};
 
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
 // (the per-object vision processes have nothing new to read before then).

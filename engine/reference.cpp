@@ -21,6 +21,16 @@ NounPhrase read_noun_phrase(const Lexicon& lexicon, std::string_view phrase,
   return out;
 }
 
+bool DescriptionToken::admits(std::string_view v) const {
+  std::string_view rest = value;
+  for (;;) {
+    const std::size_t bar = rest.find('|');
+    if (rest.substr(0, bar) == v) return true;
+    if (bar == rest.npos) return false;
+    rest.remove_prefix(bar + 1);
+  }
+}
+
 ReferentSearch find_referent(const BeliefContext& belief, std::span<const DescriptionToken> tokens,
                              bool definite, bool settle) {
   // Each uncontradicted object schema with the number of tokens it confirms.
@@ -34,7 +44,7 @@ ReferentSearch find_referent(const BeliefContext& belief, std::span<const Descri
       const std::string* v =
           e && e->attribute() ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
       if (v == nullptr) continue;
-      if (*v == t.value) {
+      if (t.admits(*v)) {
         ++confirmed;
       } else {
         contradicted = true;

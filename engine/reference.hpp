@@ -2,10 +2,11 @@
 // noun phrase ("green", "block") matched against the categorical attributes in the object
 // schemas' interaction histories (`color`, `shape`, `weight`, ...). A schema matches when no
 // token contradicts it (its latest value of that field differs); it matches fully when every
-// token is confirmed. "The" needs a unique best match; "a" takes the first (lowest id).
+// token is confirmed (a token's value may name alternatives, `a|b`). "The" needs a unique best match; "a" takes the first (lowest id).
 #pragma once
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/belief_context.hpp"
@@ -14,8 +15,11 @@
 namespace osm {
 
 struct DescriptionToken {
-  std::string field, value;  // e.g. color = green
+  std::string field, value;  // e.g. color = green; alternatives as shape = cylinder|ball
   bool operator==(const DescriptionToken&) const = default;
+  // Whether an attribute value confirms the token: it is the value or one of its alternatives
+  // (a "circle" is whatever round silhouette the shape recognizer names).
+  bool admits(std::string_view v) const;
 };
 
 // A noun phrase as its reference process holds it: its description tokens — for each word, the

@@ -4,7 +4,7 @@
 // the table by about half the object's width. The region's width in pixels measures a ball's
 // diameter but up to 1.4 times a block's side (seen corner on), so the centre is taken at 0.42
 // of the measured width: within a fifth of the truth for either. The same plane gives the yaw of
-// a block's faces (for turning the hand to them before a grasp).
+// a block's faces (for turning the hand to them before a grasp) and the object's width.
 #pragma once
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -33,12 +33,20 @@ inline std::optional<Eigen::Vector3d> table_point(const hal::Intrinsics& k,
   return p;
 }
 
-// The yaw of an object's faces on the table, in [-π/4, π/4): the smallest rectangle around its
-// silhouette's boundary, each pixel taken to the plane `height` above the table. Nothing for a
-// silhouette of fewer than five pixels off the plane's horizon.
-inline std::optional<double> table_yaw(const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
-                                       const std::vector<std::pair<int, int>>& boundary,
-                                       double height) {
+// An object's footprint on the table: the smallest rectangle around its silhouette's boundary,
+// each pixel taken to the plane `height` above the table. `yaw` is its faces' yaw in
+// [-π/4, π/4); `width` its shorter side, which the faces seen beyond the top do not stretch (a
+// block's width whatever its yaw, a disc's diameter).
+struct Footprint {
+  double yaw = 0;
+  double width = 0;
+};
+
+// Nothing for a silhouette of fewer than five pixels off the plane's horizon.
+inline std::optional<Footprint> table_footprint(const hal::Intrinsics& k,
+                                                const Eigen::Isometry3d& camera,
+                                                const std::vector<std::pair<int, int>>& boundary,
+                                                double height) {
   std::vector<cv::Point2f> on_table;
   for (const auto& [u, v] : boundary) {
     if (const auto p = hal::on_plane(k, camera, {u, v}, height)) {
@@ -48,7 +56,7 @@ inline std::optional<double> table_yaw(const hal::Intrinsics& k, const Eigen::Is
   if (on_table.size() < 5) return std::nullopt;
   const cv::RotatedRect r = cv::minAreaRect(on_table);
   const double a = r.angle * M_PI / 180.0;
-  return std::remainder(a, M_PI / 2);
+  return Footprint{std::remainder(a, M_PI / 2), std::min(r.size.width, r.size.height)};
 }
 
 }  // namespace osm::vision

@@ -206,6 +206,44 @@ TEST_F(Perception, ItSaysThingsFacingThePerson) {
   EXPECT_TRUE(facing(body.neck(), hal::kLookAtPerson));
 }
 
+// §5.2: Token Test tokens — large and small discs and cubes, at every yaw — across the nearer
+// part of the workspace get the size their width on the table says and their colour, and most
+// get a round or square shape.
+TEST_F(Perception, TokensAreLargeOrSmallAndMostlyRoundOrSquare) {
+  const char* colors[] = {"red", "yellow", "green", "blue", "white"};
+  int n = 0;
+  for (double x = 0.36; x <= 0.561; x += 0.1) {
+    for (double y = -0.24; y <= 0.241; y += 0.12) {
+      const bool large = (n / 2) % 2 == 0, disc = n % 2 == 0;
+      body.scene().add_object(
+          {.id = "o" + std::to_string(n),
+           .shape = disc ? sim::Shape::Cylinder : sim::Shape::Box,
+           .size = disc ? (large ? Eigen::Vector3d(0.03, 0, 0.03) : Eigen::Vector3d(0.018, 0, 0.025))
+                        : Eigen::Vector3d::Constant(large ? 0.05 : 0.03),
+           .color = colors[(n + n / 5) % 5],
+           .at = {x, y},
+           .yaw = 0.4 * n});
+      ++n;
+    }
+  }
+  run(3.0);
+  ASSERT_EQ(objects().size(), static_cast<std::size_t>(n));
+  int wrong_shapes = 0;
+  for (int i = 0; i < n; ++i) {
+    const Schema* s = tracking("o" + std::to_string(i));
+    ASSERT_NE(s, nullptr) << i;
+    EXPECT_EQ(text(*s, "size"), (i / 2) % 2 == 0 ? "large" : "small") << i;
+    const std::string shape = text(*s, "shape");
+    const bool right = i % 2 == 0 ? shape == "cylinder" || shape == "ball" : shape == "block";
+    if (!right) ++wrong_shapes;
+    EXPECT_EQ(text(*s, "color"), colors[(i + i / 5) % 5]) << i;
+  }
+  // Silhouettes of 6 to 15 pixels (the camera is 320 x 240): the shape recognizer names about
+  // one token in eight wrongly (docs/architecture.md, "Sizes and shapes"); here no more than 2.
+  EXPECT_LE(wrong_shapes, 2);
+  RecordProperty("wrong_token_shapes", wrong_shapes);
+}
+
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {
   int n = 0;
   for (double x = 0.30; x <= 0.701; x += 0.1) {

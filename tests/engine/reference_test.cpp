@@ -1,7 +1,7 @@
 // Matching a noun phrase to its referent (engine/reference.hpp, thesis §3.5.1): the
 // description tokens read through the lexicon; a full match, a contradiction, a definite
-// phrase with two equal matches, an indefinite one, and partial matches once the time to look
-// is up.
+// phrase with two equal matches, an indefinite one, partial matches once the time to look
+// is up, and a word that admits alternative values.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -19,7 +19,7 @@ struct References : ::testing::Test {
   Lexicon lexicon = Lexicon::parse(
       "the : Det definite=yes\na : Det definite=no\nred : Color color=red\n"
       "green : Color color=green\nblock : Shape shape=block\nball : Shape shape=ball\n"
-      "heavy : Weight weight=heavy\nthing : Thing\n",
+      "heavy : Weight weight=heavy\nthing : Thing\ncircle : Shape shape=cylinder|ball\n",
       "lexicon.txt");
   References() { test::define_coordination(engine); }
 
@@ -65,6 +65,21 @@ TEST_F(References, APartialMatchWillDoOnlyOnceTheTimeToLookIsUp) {
   EXPECT_EQ(find("the heavy red block", true).referent, unweighed);
   EXPECT_EQ(find("the heavy block", true).referent, unweighed);  // the light one contradicts
   EXPECT_EQ(find("the heavy ball", true).referent, kNoSchema);   // nothing confirms anything
+}
+
+// "circle" admits either round silhouette the recognizer may name, and nothing else.
+TEST_F(References, AWordWithAlternativesIsConfirmedByAnyOfThem) {
+  const SchemaId disc = object({{"color", "red"}, {"shape", "cylinder"}});
+  const SchemaId round = object({{"color", "green"}, {"shape", "ball"}});
+  object({{"color", "green"}, {"shape", "block"}});
+  EXPECT_EQ(find("the red circle").referent, disc);
+  EXPECT_EQ(find("the green circle").referent, round);
+  EXPECT_TRUE(find("the circle").ambiguous);
+  const DescriptionToken circle{"shape", "cylinder|ball"};
+  EXPECT_TRUE(circle.admits("ball"));
+  EXPECT_FALSE(circle.admits("block"));
+  EXPECT_FALSE(circle.admits("cyl"));
+  EXPECT_FALSE(circle.admits("cylinder|ball"));
 }
 
 }  // namespace

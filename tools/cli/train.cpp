@@ -68,7 +68,7 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
   const hal::Chain arm = model.chain("torso", "tool");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> x(0.32, 0.70), y(-0.25, 0.25), yaw(-1.5, 1.5),
-      size(0.03, 0.06), height(0.12, 0.35), aspect(1.0, 2.0);
+      size(0.025, 0.065), height(0.12, 0.35), aspect(0.3, 2.0);
   std::vector<Labelled> out;
   for (int i = 0; i < count; ++i) {
     sim::Scene scene(model, {.seed = static_cast<std::uint32_t>(seed + i)});
@@ -96,7 +96,7 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
                         .size = shape == sim::Shape::Box ? Eigen::Vector3d(s, s, s)
                                 : shape == sim::Shape::Cylinder
                                     ? Eigen::Vector3d(s / 2, 0, s * aspect(rng))
-                                    : Eigen::Vector3d(s / 2 + 0.01, 0, 0),
+                                    : Eigen::Vector3d(s / 2 + 0.005, 0, 0),
                         .color = kObjectColors[c],
                         .at = at,
                         .yaw = yaw(rng)});
