@@ -3,6 +3,7 @@
 // coordination process that writes the part's state to its history; the arm's
 // coordinate-transformation process projects the arm's and hand's volumes into the camera image
 // — the occlusion zone the visual trackers read.
+#include <array>
 #include <cmath>
 
 #include "behaviors/pose_value.hpp"
@@ -117,16 +118,30 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
       const hal::Pose cam = pose_of(std::get<Vector>(pose->attribute()->value));
       const hal::Intrinsics intr = t->robot.camera.intrinsics();
       Vector zone = {0};
+      const Eigen::Isometry3d to_optical = hal::optical_from_link() * cam.inverse();
       for (const hal::PosedBox& box : t->volumes.boxes()) {
         if (*box.link == "torso") continue;  // below the camera, never over the table
-        corners.clear();
+        // The box's corners in the optical frame, clipped to the part in front of the camera
+        // (the upper arm passes beside the camera and can be half behind it): the corners in
+        // front and where the edges cross the near plane.
+        std::array<Eigen::Vector3d, 8> c;
         for (int k = 0; k < 8; ++k) {
-          const Eigen::Vector3d corner((k & 1 ? 0.5 : -0.5) * box.size.x(),
-                                       (k & 2 ? 0.5 : -0.5) * box.size.y(),
-                                       (k & 4 ? 0.5 : -0.5) * box.size.z());
-          if (const auto px = hal::project(intr, cam, box.pose * corner)) corners.push_back(*px);
+          c[k] = to_optical * (box.pose * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * box.size.x(),
+                                                          (k & 2 ? 0.5 : -0.5) * box.size.y(),
+                                                          (k & 4 ? 0.5 : -0.5) * box.size.z()));
         }
-        if (corners.size() < 8) continue;  // partly behind the camera: not over the table
+        corners.clear();
+        constexpr double kNear = 0.02;  // m
+        for (int k = 0; k < 8; ++k) {
+          if (c[k].z() >= kNear) corners.push_back(hal::pixel_of(intr, c[k]));
+          for (int bit = 1; bit < 8; bit <<= 1) {
+            const int j = k | bit;
+            if (j == k || (c[k].z() >= kNear) == (c[j].z() >= kNear)) continue;
+            const double f = (kNear - c[k].z()) / (c[j].z() - c[k].z());
+            corners.push_back(hal::pixel_of(intr, c[k] + f * (c[j] - c[k])));
+          }
+        }
+        if (corners.size() < 3) continue;  // wholly behind the camera
         const std::vector<Eigen::Vector2d> hull = vision::convex_hull(corners);
         zone[0] += 1;
         zone.push_back(static_cast<double>(hull.size()));

@@ -5,9 +5,10 @@
 //
 // Conditions: AtObject(obj) — the open hand at the object's grasp point; IsGrasping(obj) — the
 // hand holds it; HandEmpty — the hand open and holding nothing; PickUp(obj) — held at least
-// `lift_height` above the table; AtLocation(obj, place) — the object within `at_location` of the
-// place's location; Grouped(x, y) — within `beside` + 4 cm of each other on the table; HandClear —
-// the hand at the approach height or higher; LookingAtTable — the neck turned to the table.
+// `lift_height` above the table; AtLocation(obj, place) — the object, let go, within
+// `at_location` of the place's location on the table; Grouped(x, y) — within `beside` + 4 cm of
+// each other on the table; HandClear — the hand at the approach height or higher;
+// LookingAtTable — the neck turned to the table.
 //
 // Fragments (steps in brackets; a condition repeated in the next step is sustained):
 //   Release           [OpenHand]                                   → HandEmpty
@@ -112,7 +113,8 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
                      .slots = {obj, {"place", std::nullopt}},
                      .holds = [t](const BeliefContext& b, Slots s) {
                        const auto at = location_of(b, s[0]), place = location_of(b, s[1]);
-                       return at && place && (*at - *place).norm() < t->actions.at_location;
+                       return at && place && !held(b, s[0]) &&
+                              (*at - *place).head<2>().norm() < t->actions.at_location;
                      }});
   planning.define(ConditionClass{
       .name = "Grouped", .slots = {x, y}, .holds = [t](const BeliefContext& b, Slots s) {

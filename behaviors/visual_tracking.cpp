@@ -5,6 +5,8 @@
 // to it, and from then on writes its region's position, size, extent and colour, each stamped with
 // its tick. In the occlusion zone it takes no new data; unseen in view for `lost_after`, it writes
 // that its object's visual position is unknown.
+#include <algorithm>
+
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
@@ -81,7 +83,8 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
       self.write(obj, "visual_extent", Vector{double(r.x1 - r.x0 + 1), double(r.y1 - r.y0 + 1)});
       self.write(obj, "visual_color", t->colors.name(r.color));
     } else if (!unknown && !held && (self.now() - track->seen) * tick >= cfg.lost_after &&
-               t->vision.in_view(track->last.table) && !t->vision.zone().contains({r.cx, r.cy})) {
+               t->vision.in_view(track->last.table) &&
+               !t->vision.zone().contains({r.cx, r.cy}, 0.5 * std::max(r.x1 - r.x0, r.y1 - r.y0))) {
       unknown = true;
       self.write(obj, "visual_position", std::string("unknown"));
     }

@@ -25,7 +25,9 @@ Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
   qd_.assign(n, 0);
   tau_.assign(n, 0);
   for (const ChainJoint& j : chain_.joints()) {
-    if (j.movable) effort_.push_back(j.max_effort);
+    if (!j.movable) continue;
+    effort_.push_back(j.max_effort);
+    continuous_.push_back(j.continuous);
   }
   joints_.read(q_, qd_, tau_);
   target_ = q_;
@@ -54,11 +56,13 @@ const CommandState& Arm::move_to(const Pose& target, SimTime duration) {
 
 const CommandState& Arm::move_joints(std::vector<double> target, SimTime duration) {
   target = chain_.clamp(target);
-  // Continuous joints go the short way round.
+  // Continuous joints go the short way round from where the trajectory starts (the last
+  // target: a measured angle is wrapped to ±π, and one a hair past π would send the wrist the
+  // long way round, turning whatever the hand holds).
   std::size_t i = 0;
   for (const ChainJoint& j : chain_.joints()) {
     if (!j.movable) continue;
-    if (j.continuous) target[i] = q_[i] + std::remainder(target[i] - q_[i], 2 * M_PI);
+    if (j.continuous) target[i] = target_[i] + std::remainder(target[i] - target_[i], 2 * M_PI);
     ++i;
   }
   if (state_.running()) state_.status = CommandStatus::Failed, state_.reason = "superseded";
@@ -106,8 +110,11 @@ void Arm::actuate() {
       }
     } else {
       std::fill(accel_.begin(), accel_.end(), 0.0);
-      double worst = 0;
-      for (std::size_t i = 0; i < q_.size(); ++i) worst = std::max(worst, std::abs(q_[i] - to_[i]));
+      double worst = 0;  // (a continuous joint's error the short way round)
+      for (std::size_t i = 0; i < q_.size(); ++i) {
+        const double e = q_[i] - to_[i];
+        worst = std::max(worst, std::abs(continuous_[i] ? std::remainder(e, 2 * M_PI) : e));
+      }
       if (worst < config_.arrival_tolerance) {
         state_.status = CommandStatus::Succeeded;
       } else if (++overtime_ * config_.tick > config_.settle_time) {

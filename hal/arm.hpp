@@ -58,6 +58,7 @@ class Arm {
   ArmConfig config_;
   std::vector<double> q_, qd_, tau_;
   std::vector<double> from_, to_, target_, effort_, accel_;
+  std::vector<bool> continuous_;  // per movable joint
   long step_ = 0, steps_ = 0, overtime_ = 0;
   CommandState state_;
 };

@@ -8,7 +8,7 @@
 
 namespace osm::vision {
 
-bool OcclusionZone::contains(const Eigen::Vector2d& p) const {
+bool OcclusionZone::contains(const Eigen::Vector2d& p, double reach) const {
   for (const auto& poly : polygons) {
     const std::size_t n = poly.size();
     if (n < 3) continue;
@@ -24,7 +24,7 @@ bool OcclusionZone::contains(const Eigen::Vector2d& p) const {
         if ((cross > 0) != (sign > 0)) inside = false;
       }
       const double t = std::clamp(d.dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
-      if ((a + t * e - p).norm() <= margin) return true;
+      if ((a + t * e - p).norm() <= margin + reach) return true;
     }
     if (inside) return true;
   }

@@ -33,7 +33,9 @@ struct Track {
 struct OcclusionZone {
   std::vector<std::vector<Eigen::Vector2d>> polygons;
   double margin = 0;
-  bool contains(const Eigen::Vector2d& p) const;
+  // Whether the zone covers p, or comes within `reach` of it (a region's half extent: the zone
+  // covers part of that object).
+  bool contains(const Eigen::Vector2d& p, double reach = 0) const;
 };
 
 // The convex hull of points, counter-clockwise in image coordinates (monotone chain).

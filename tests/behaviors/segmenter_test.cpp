@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "behaviors/vision/segmenter.hpp"
+#include "behaviors/vision/vision.hpp"
 #include "hal/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
@@ -143,6 +144,17 @@ TEST(Segmenter, RegionPixelsAndBoundary) {
   EXPECT_TRUE(s.contains(r, 3, 2));
   EXPECT_FALSE(s.contains(r, 2, 2));
   EXPECT_EQ(s.boundary(r).size(), 2u * 10 + 2u * 4);
+}
+
+// The occlusion zone covers a point inside one of its polygons or within the margin of one,
+// and — given a region's half extent as reach — a region the zone overlaps only in part.
+TEST(OcclusionZone, CoversPointsInsideNearAndRegionsItOverlaps) {
+  const OcclusionZone zone{{{{100, 100}, {140, 100}, {140, 200}, {100, 200}}}, 8};
+  EXPECT_TRUE(zone.contains({120, 150}));
+  EXPECT_TRUE(zone.contains({146, 150}));    // within the margin
+  EXPECT_FALSE(zone.contains({155, 150}));   // beyond it
+  EXPECT_TRUE(zone.contains({155, 150}, 8));  // a region 16 px wide reaches under the zone
+  EXPECT_FALSE(zone.contains({175, 150}, 8));
 }
 
 }  // namespace

@@ -1,3 +1,9 @@
 scenarios_test = executable('scenarios_test', 'scenarios_test.cpp', dependencies : [sim_dep, behaviors_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
-test('scenarios', scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800)
+# Three tests of one suite, so that the Token Test halves run beside the rest.
+test('scenarios', scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,
+  args : ['--gtest_filter=-*TokenTestHalf*'], priority : 10)
+foreach half : ['0', '1']
+  test('token_test_' + half, scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,
+    args : ['--gtest_filter=*TokenTestHalf*/' + half])
+endforeach

@@ -49,18 +49,38 @@ std::vector<std::string> scenario_files() {
   return out;
 }
 
+void expect_met(const std::string& file) {
+  const Scenario s = load_scenario(file);  // the report points into it
+  const RunReport r = run_scenario(s, model(), with_behaviors());
+  for (const auto& x : r.results) {
+    EXPECT_TRUE(x.met) << file << ":" << x.expectation->line << " " << x.expectation->text
+                       << " — " << x.observed;
+  }
+}
+
+bool in_token_test(const std::string& file) { return file.find("/token_test/") != file.npos; }
+
 TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
   const auto files = scenario_files();
   ASSERT_FALSE(files.empty());
   for (const std::string& f : files) {
-    const Scenario s = load_scenario(f);  // the report points into it
-    const RunReport r = run_scenario(s, model(), with_behaviors());
-    for (const auto& x : r.results) {
-      EXPECT_TRUE(x.met) << f << ":" << x.expectation->line << " " << x.expectation->text << " — "
-                         << x.observed;
-    }
+    if (!in_token_test(f)) expect_met(f);
   }
 }
+
+// The Token Test scenarios, in two halves (alternate files) that meson runs side by side.
+struct TokenTestHalf : ::testing::TestWithParam<int> {};
+TEST_P(TokenTestHalf, EveryScenarioMeetsItsExpectations) {
+  std::vector<std::string> files;
+  for (const std::string& f : scenario_files()) {
+    if (in_token_test(f)) files.push_back(f);
+  }
+  ASSERT_GE(files.size(), 40u);  // issue 7: at least 40
+  for (std::size_t i = static_cast<std::size_t>(GetParam()); i < files.size(); i += 2) {
+    expect_met(files[i]);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Scenarios, TokenTestHalf, ::testing::Values(0, 1));
 
 // issue 5: the ten-object perception scenario holds for five seeds (camera noise, physics).
 TEST(Scenarios, TenObjectsPassesForFiveSeeds) {

@@ -50,6 +50,30 @@ TEST_F(Body, ArmReachesACartesianTargetAndSaysSo) {
   EXPECT_EQ(far.reason.rfind("out of reach", 0), 0u) << far.reason;
 }
 
+// The wrist roll is continuous and its sensed angle wraps at ±π: a move from just below π to
+// just past it goes the short way (not a turn of the whole wrist round, with whatever the hand
+// holds) and is reported arrived.
+TEST_F(Body, AContinuousJointCrossingPiGoesTheShortWayAndArrives) {
+  engine.tick();
+  std::vector<double> q = trisk.arm().positions();
+  constexpr std::size_t kWristRoll = 3;
+  q[kWristRoll] = M_PI - 0.1;
+  trisk.arm().move_joints(q, milliseconds(1500));
+  wait(&hal::Arm::command);
+  ASSERT_TRUE(trisk.arm().command().done()) << trisk.arm().command().reason;
+  q[kWristRoll] = M_PI + 0.1;
+  trisk.arm().move_joints(q, milliseconds(500));
+  double nearest_zero = M_PI;
+  int n = 0;
+  while (trisk.arm().command().running() && n < 600) {
+    engine.tick(), ++n;
+    nearest_zero = std::min(nearest_zero, std::abs(trisk.arm().positions()[kWristRoll]));
+  }
+  EXPECT_TRUE(trisk.arm().command().done()) << trisk.arm().command().reason;
+  EXPECT_GT(nearest_zero, 2.8) << "the wrist turned the long way round";
+  EXPECT_LT(n, 150) << "ticks to arrive";
+}
+
 TEST_F(Body, FingertipForcesReadWithinFivePercentOfTheCommandedGrip) {
   trisk.scene().add_object({.id = "block",
                             .shape = sim::Shape::Box,

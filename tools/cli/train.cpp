@@ -68,7 +68,7 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
   const hal::Chain arm = model.chain("torso", "tool");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> x(0.32, 0.70), y(-0.25, 0.25), yaw(-1.5, 1.5),
-      size(0.025, 0.065), height(0.12, 0.35), aspect(0.3, 2.0);
+      size(0.025, 0.065), height(0.12, 0.35), aspect(1.0, 2.0);
   std::vector<Labelled> out;
   for (int i = 0; i < count; ++i) {
     sim::Scene scene(model, {.seed = static_cast<std::uint32_t>(seed + i)});

@@ -1,0 +1,23 @@
+# Token Test Part V (thesis §5.2, Section 4; §4.9): "Put the blue square in front of the yellow
+# circle." — the square is carried to a place 15 cm in front of the yellow circle from the robot's
+# point of view and let go there; nothing else moves.
+name: token-part5-put-in-front-of
+seed: 201
+duration: 32
+motivations: [collision, social]
+scene:
+  objects:
+    - {id: large_blue_square, shape: box, size: [0.05, 0.05, 0.05], color: blue, mass: 0.08, at: [0.45, 0.16], yaw: 0.0}
+    - {id: large_yellow_circle, shape: cylinder, radius: 0.03, length: 0.03, color: yellow, mass: 0.08, at: [0.56, 0.00]}
+    - {id: large_white_circle, shape: cylinder, radius: 0.03, length: 0.03, color: white, mass: 0.08, at: [0.42, -0.16]}
+    - {id: large_green_square, shape: box, size: [0.05, 0.05, 0.05], color: green, mass: 0.08, at: [0.58, 0.18], yaw: -0.4}
+events:
+  - {at: 2.0, say: "Put the blue square in front of the yellow circle."}
+expect:
+  - {said: "^okay$"}
+  - {relation: [large_blue_square, in_front_of, large_yellow_circle]}
+  - {distance: [large_blue_square, large_yellow_circle], min: 0.08, max: 0.22}
+  - {moved: large_yellow_circle, max: 0.03}
+  - {moved: large_white_circle, max: 0.03}
+  - {moved: large_green_square, max: 0.03}
+  - {never: {said: "can't"}}
