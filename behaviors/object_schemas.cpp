@@ -9,7 +9,8 @@
 // The categorisers write semi-stable categories (category_vote.hpp); the shape categoriser passes
 // the object's region to the shape recognizer (§4.5.4). The coordinate transform turns the
 // tracker's (or a confident mean-shift) pixel position into a place on the table, from the
-// camera's pose in its body schema.
+// camera's pose in its body schema, and takes no position from a region cut by the image's edge
+// once the object has been located whole.
 #include <algorithm>
 #include <cmath>
 
@@ -187,6 +188,7 @@ Behavior MeanShift(ProcessRef self, Trisk* t) {
 Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   Tick read = -1;
+  bool seen_whole = false;  // located from a region the image's edge did not cut
   for (;;) {
     const Schema* s = self.belief().schema(me);
     const Schema* camera = self.belief().schema(t->camera_schema);
@@ -202,14 +204,22 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     const Vector* px = vector_of(e);
     const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
     const Vector* extent = vector_of(s->history.latest("visual_extent"));
-    if (px && pose && extent && e->tick > read) {
+    // A region cut by the image's edge (the neck turning away, the object leaving the view) has
+    // its centroid pulled inside: once the object has been located whole, such a region does not
+    // move it (one that only ever shows cut at the edge is located as it shows).
+    const hal::Intrinsics intr = t->robot.camera.intrinsics();
+    const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
+    const bool cut = e == visual && track &&
+                     (track->last.region.x0 <= 0 || track->last.region.y0 <= 0 ||
+                      track->last.region.x1 >= intr.width - 1 ||
+                      track->last.region.y1 >= intr.height - 1);
+    if (px && pose && extent && e->tick > read && !(cut && seen_whole)) {
+      seen_whole = seen_whole || (e == visual && !cut);
       read = e->tick;
       const hal::Pose cam = pose_of(*pose);
       const bool from_tracker = e == visual;  // (before a write moves the entries)
-      const hal::Intrinsics intr = t->robot.camera.intrinsics();
       if (const auto p = vision::table_point(intr, cam, (*px)[0], (*px)[1], (*extent)[0])) {
         self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
-        const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
         if (track && from_tracker && track->seen == t->vision.frame_tick() &&
             !track->last.occluded) {
           if (const auto f = vision::table_footprint(

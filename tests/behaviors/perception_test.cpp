@@ -195,6 +195,28 @@ TEST_F(Perception, SpokenToItLooksAtThePersonAndBack) {
       << "seen again";
 }
 
+// As the neck tilts up to the person the objects slide out at the image's bottom edge: the cut
+// regions do not move them (their centroids would read them a few centimetres nearer).
+TEST_F(Perception, TurningAwayLeavesObjectsWhereTheyWere) {
+  body.scene().add_object({.id = "near", .color = "red", .at = {0.45, 0.0}});
+  body.scene().add_object({.id = "far", .color = "blue", .at = {0.56, -0.15}});
+  run(2.0);
+  ASSERT_EQ(objects().size(), 2u);
+  const Schema* near = tracking("near");
+  const Schema* far = tracking("far");
+  ASSERT_TRUE(near && far);
+  const SchemaId ids[] = {near->id, far->id};
+  const Eigen::Vector3d before[] = {*location(*near), *location(*far)};
+  body.speech().hear("hello robot");
+  run(2.5);
+  ASSERT_TRUE(facing(body.neck(), hal::kLookAtPerson));
+  for (int i = 0; i < 2; ++i) {
+    const Schema* s = engine.belief().schema(ids[i]);
+    ASSERT_NE(s, nullptr);
+    EXPECT_LT((location(*s)->head<2>() - before[i].head<2>()).norm(), 0.01) << i;
+  }
+}
+
 // Speech output: said once the robot faces the person.
 TEST_F(Perception, ItSaysThingsFacingThePerson) {
   run(1.5);
