@@ -85,37 +85,37 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
   }
 }
 
-Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
+// A categoriser (§4.7.2): each new entry of the object's `observed` field, named by `name_of`,
+// is a vote; the settled category is written as `category`.
+template <typename NameOf>
+Behavior Categorize(ProcessRef self, Trisk* t, const char* observed, const char* category,
+                    NameOf name_of) {
   const SchemaId me = self.binding(0);
   CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
   Tick read = -1;
   for (;;) {
-    const HistoryEntry* e = self.belief().schema(me)->history.latest("visual_color");
-    if (const std::string* c = text_of(e); c && e->tick > read) {
+    const HistoryEntry* e = self.belief().schema(me)->history.latest(observed);
+    if (e && e->tick > read) {
       read = e->tick;
-      if (const auto settled = vote.observe(*c)) self.write(me, "color", *settled);
+      if (const auto settled = vote.observe(name_of(e->attribute()->value))) {
+        self.write(me, category, *settled);
+      }
     }
     co_await next_frame(t, t->vision.frame_tick());
   }
 }
 
-// §4.7.2, §5.2: the size category from the width the coordinate transform measured — "large"
-// from `large_width` up, else "small" — settled like the colour.
+Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
+  return Categorize(self, t, "visual_color", "color",
+                    [](const Value& v) { return std::get<std::string>(v); });
+}
+
+// §5.2: the size category from the width the coordinate transform measured — "large" from
+// `large_width` up, else "small".
 Behavior SizeCategorizer(ProcessRef self, Trisk* t) {
-  const SchemaId me = self.binding(0);
-  CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
-  Tick read = -1;
-  for (;;) {
-    const HistoryEntry* e = self.belief().schema(me)->history.latest("visual_width");
-    if (e && e->tick > read) {
-      read = e->tick;
-      const bool large = std::get<double>(e->attribute()->value) >= t->config.large_width;
-      if (const auto settled = vote.observe(large ? "large" : "small")) {
-        self.write(me, "size", *settled);
-      }
-    }
-    co_await next_frame(t, t->vision.frame_tick());
-  }
+  return Categorize(self, t, "visual_width", "size", [t](const Value& v) {
+    return std::string(std::get<double>(v) >= t->config.large_width ? "large" : "small");
+  });
 }
 
 // The visual tracker bound to the schema, if it has one.
