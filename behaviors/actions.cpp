@@ -9,7 +9,8 @@
 //  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
 //  CarryTo(obj, tgt)  the held object over a place `beside` the target object, or over the
 //                     target place itself                                (fails if it slips)
-//  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
+//  PutDown(obj)       the held object straight down until it rests on the table or on another
+//                     object, felt at the fingertips; writes its `support`  (fails if it slips)
 //  TapDown(obj)       the closed hand down onto the object until a fingertip touches it
 //  MoveToPerson       the hand held out to the person (HandMe)
 //  RetractHome        the arm back to its rest pose, out of the camera's view
@@ -43,8 +44,18 @@ struct StopArmOnExit {
 
 bool holding(const Trisk& t, SchemaId obj) { return t.grasp.holding && t.grasp.target == obj; }
 
+// The vertical force on the fingertips: the weight of what hangs in the grip.
+double vertical_load(const Trisk& t) {
+  double up = 0;
+  for (int f = 0; f < 3; ++f) up += t.robot.hand.fingertip(f).force.z();
+  return std::abs(up);
+}
+
 // One arm motion to `target`; with `held` set it fails as soon as that object leaves the grasp.
-Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, SchemaId held) {
+// With `rests_below` set, it ends early, done, once the vertical load falls under it (what the
+// hand carries has come to rest on something).
+Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, SchemaId held,
+                 std::optional<double> rests_below = std::nullopt) {
   const hal::CommandState& c = t->robot.arm.move_to(target, duration);
   const StopArmOnExit guard{t->robot.arm, c.id};
   while (c.running()) {
@@ -52,6 +63,10 @@ Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, Schem
       t->robot.arm.stop("slipped");
       co_return Outcome::failure(t->grasp.holding ? "the hand holds something else"
                                                   : "it slipped out of the hand");
+    }
+    if (rests_below && vertical_load(*t) < *rests_below) {
+      t->robot.arm.stop("resting");
+      co_return Outcome::success();
     }
     co_await next_tick();
   }
@@ -63,7 +78,7 @@ Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, Schem
 // joint-space move from where the arm is, so that the wrist cannot swing over to another
 // solution on the way and tip what the hand holds).
 Behavior MoveStraight(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration,
-                      SchemaId held) {
+                      SchemaId held, std::optional<double> rests_below = std::nullopt) {
   const hal::Pose from = t->robot.arm.tool_pose();
   const Vector3d delta = target.translation() - from.translation();
   const int steps =
@@ -71,8 +86,9 @@ Behavior MoveStraight(ProcessRef self, Trisk* t, hal::Pose target, SimTime durat
   for (int i = 1; i <= steps; ++i) {
     hal::Pose via = target;
     via.translation() = from.translation() + delta * (static_cast<double>(i) / steps);
-    const Outcome moved = co_await MoveArm(self, t, via, duration / steps, held);
+    const Outcome moved = co_await MoveArm(self, t, via, duration / steps, held, rests_below);
     if (!moved.ok()) co_return moved;
+    if (rests_below && vertical_load(*t) < *rests_below) break;
   }
   co_return Outcome::success();
 }
@@ -195,8 +211,27 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   co_return co_await MoveArm(self, t, over, t->actions.move_time, obj);
 }
 
+// Down until the held object rests on something: the table, or the top of another object ("put
+// the red block on the blue block"). The fingertips feel it as the vertical load falling under
+// `rest_load` of what they carried; an object too light to feel goes down to the height it was
+// grasped from. The height it rests at is written as its `support` (the coordinate transform's
+// plane, §4.7.2).
 Behavior PutDown(ProcessRef self, Trisk* t) {
-  co_return co_await MoveHeldTo(self, t, t->grasp.tool_z + 0.005);
+  const SchemaId obj = self.binding(0);
+  if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
+  const ActionConfig& a = t->actions;
+  const double carried = vertical_load(*t);
+  const std::optional<double> rests_below =
+      carried >= a.felt_load ? std::optional<double>(a.rest_load * carried) : std::nullopt;
+  const double above_bottom = t->grasp.tool_z - support_of(self.belief(), obj);
+  const hal::Pose now = t->robot.arm.tool_pose();
+  const Vector3d at = now.translation();
+  const hal::Pose down = moved_to(now, {at.x(), at.y(), above_bottom + 0.005});
+  const Outcome put = co_await MoveStraight(self, t, down, a.move_time, obj, rests_below);
+  if (!put.ok()) co_return put;
+  const double rests_at = t->robot.arm.tool_pose().translation().z() - above_bottom;
+  self.write(obj, "support", rests_at >= a.min_support ? rests_at : 0.0);
+  co_return Outcome::success();
 }
 
 bool any_contact(const Trisk& t) {
@@ -300,9 +335,7 @@ Behavior Weigh(ProcessRef self, Trisk* t) {
   double load = 0;
   int samples = 0;
   for (; samples < 30 && !slipped(); ++samples) {
-    double up = 0;
-    for (int f = 0; f < 3; ++f) up += t->robot.hand.fingertip(f).force.z();
-    load += std::abs(up);
+    load += vertical_load(*t);
     co_await next_tick();
   }
   const bool heavy = slipped() || load / std::max(samples, 1) > t->actions.heavy_newtons;

@@ -1,5 +1,6 @@
 // Reading the belief context (thesis §3.3.1): the typed value of a history entry, and the
-// attributes the Trisk processes look up most — an object's location, the hand's tool point.
+// attributes the Trisk processes look up most — an object's location and support, the hand's
+// tool point.
 #pragma once
 #include <Eigen/Core>
 #include <optional>
@@ -38,6 +39,14 @@ inline std::optional<Eigen::Vector3d> point_of(const BeliefContext& b, SchemaId 
 // The reconciled location of an object schema (its coordination process writes it, §4.8).
 inline std::optional<Eigen::Vector3d> location_of(const BeliefContext& b, SchemaId s) {
   return point_of(b, s, "location");
+}
+
+// The height of what an object stands on (PutDown writes it; the table, 0, until then).
+inline double support_of(const BeliefContext& b, SchemaId s) {
+  const Schema* schema = b.schema(s);
+  const HistoryEntry* e = schema ? schema->history.latest("support") : nullptr;
+  const double* h = e && e->attribute() ? std::get_if<double>(&e->attribute()->value) : nullptr;
+  return h ? *h : 0.0;
 }
 
 // The object schema whose location is nearest `p` and within `within` metres.

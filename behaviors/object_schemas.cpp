@@ -9,8 +9,9 @@
 // The categorisers write semi-stable categories (category_vote.hpp); the shape categoriser passes
 // the object's region to the shape recognizer (§4.5.4). The coordinate transform turns the
 // tracker's (or a confident mean-shift) pixel position into a place on the table, from the
-// camera's pose in its body schema, and takes no position from a region cut by the image's edge
-// once the object has been located whole.
+// camera's pose in its body schema (on the plane of the object's `support`: the table, or the top
+// of the object it was put on), and takes no position from a region cut by the image's edge once
+// the object has been located whole.
 #include <algorithm>
 #include <cmath>
 
@@ -218,7 +219,8 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
       read = e->tick;
       const hal::Pose cam = pose_of(*pose);
       const bool from_tracker = e == visual;  // (before a write moves the entries)
-      if (const auto p = vision::table_point(intr, cam, (*px)[0], (*px)[1], (*extent)[0])) {
+      if (const auto p = vision::table_point(intr, cam, (*px)[0], (*px)[1], (*extent)[0],
+                                             support_of(self.belief(), me))) {
         self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
         if (track && from_tracker && track->seen == t->vision.frame_tick() &&
             !track->last.occluded) {

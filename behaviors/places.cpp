@@ -25,7 +25,8 @@ std::optional<Eigen::Vector2d> direction_of(const std::string& label) {
   static const std::map<std::string, Eigen::Vector2d> kDirections = {
       {"left_of", {0, 1}},      {"left", {0, 1}},     {"right_of", {0, -1}},
       {"right", {0, -1}},       {"behind", {1, 0}},   {"back", {1, 0}},
-      {"in_front_of", {-1, 0}}, {"forward", {-1, 0}}, {"beside", {0, 1}}};
+      {"in_front_of", {-1, 0}}, {"forward", {-1, 0}}, {"beside", {0, 1}},
+      {"on", {0, 0}}};
   const auto it = kDirections.find(label);
   if (it == kDirections.end()) return std::nullopt;
   return it->second;

@@ -75,6 +75,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
         t->vision.expect_at(self.id(), {at->x(), at->y(), track->last.table.z()});
       }
     }
+    t->vision.set_support(self.id(), support_of(self.belief(), obj));
     if (track->seen > written) {
       written = track->seen;
       unknown = false;

@@ -4,7 +4,8 @@
 // the table by about half the object's width. The region's width in pixels measures a ball's
 // diameter but up to 1.4 times a block's side (seen corner on), so the centre is taken at 0.42
 // of the measured width: within a fifth of the truth for either. The same plane gives the yaw of
-// a block's faces (for turning the hand to them before a grasp) and the object's width.
+// a block's faces (for turning the hand to them before a grasp) and the object's width. An object
+// the robot put on another stands on that one's top (`support` above the table, §4.9).
 #pragma once
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -20,14 +21,15 @@ namespace osm::vision {
 
 inline std::optional<Eigen::Vector3d> table_point(const hal::Intrinsics& k,
                                                   const Eigen::Isometry3d& camera, double u,
-                                                  double v, double width_px) {
-  std::optional<Eigen::Vector3d> p = hal::on_plane(k, camera, {u, v}, 0.0);
+                                                  double v, double width_px,
+                                                  double support = 0.0) {
+  std::optional<Eigen::Vector3d> p = hal::on_plane(k, camera, {u, v}, support);
   if (!p) return p;
   for (int i = 0; i < 3; ++i) {  // the height depends on the distance, which depends on it
     const double range = (*p - camera.translation()).norm();
     const double width = width_px * range / k.fx;
     const double centre = std::clamp(0.42 * width, 0.01, 0.08);
-    p = hal::on_plane(k, camera, {u, v}, centre);
+    p = hal::on_plane(k, camera, {u, v}, support + centre);
     if (!p) return p;
   }
   return p;

@@ -94,13 +94,20 @@ bool Vision::update(const OcclusionZone& zone) {
   return true;
 }
 
+Eigen::Vector3d Vision::located_on(const Sighting& s, double support) const {
+  if (support <= 0) return s.table;
+  const auto p = table_point(robot_.camera.intrinsics(), camera_, s.region.cx, s.region.cy,
+                             s.region.x1 - s.region.x0 + 1, support);
+  return p ? *p : s.table;
+}
+
 double Vision::claim_distance(const Track& t, const Sighting& s) const {
   if (!s.located) return 1e9;
   // An object last seen where the arm now hides it may reappear further away (moved under the
   // hand, Interaction 5): its position counts a quarter as much.
   const bool hidden = zone_.contains({t.last.region.cx, t.last.region.cy});
-  const double position =
-      (s.table - t.last.table).norm() / (config_.claim_metres * (hidden ? 4.0 : 1.0));
+  const double position = (located_on(s, t.support) - t.last.table).norm() /
+                          (config_.claim_metres * (hidden ? 4.0 : 1.0));
   const double size = std::abs(std::log(s.region.area / std::max(1.0, double(t.last.region.area))));
   // A region of another colour is another object (a swapped one, Interaction 5).
   const double color = s.region.color == t.last.region.color ? 0.0 : 2.0;
@@ -125,6 +132,7 @@ void Vision::match() {
     t.claimed = true;
     taken_[static_cast<std::size_t>(i)] = true;
     t.last = sightings_[static_cast<std::size_t>(i)];
+    t.last.table = located_on(t.last, t.support);
     t.seen = frame_tick_;
   }
   unclaimed_.clear();
@@ -157,6 +165,13 @@ const Track* Vision::track(ProcessId tracker) const {
 
 void Vision::expect_at(ProcessId tracker, const Eigen::Vector3d& table) {
   if (auto it = tracks_.find(tracker); it != tracks_.end()) it->second.last.table = table;
+}
+
+void Vision::set_support(ProcessId tracker, double height) {
+  if (auto it = tracks_.find(tracker); it != tracks_.end()) {
+    it->second.last.table.z() += height - it->second.support;  // expected on the new plane
+    it->second.support = height;
+  }
 }
 
 }  // namespace osm::vision

@@ -1,7 +1,8 @@
 // thesis §4.5.2, §4.7.2: the segmentation module as the behavior processes share it. Each new
 // frame is segmented; every region gets its table location (from the camera's pose at the frame)
 // and whether it lies in the occlusion zone; then the tracks — what each visual tracker follows
-// — claim regions by a distance over colour, size and position, closest pairs first. Regions
+// — claim regions by a distance over colour, size and position, closest pairs first (a track
+// whose object stands on another locates sightings on that one's top). Regions
 // left unclaimed outside the occlusion zone are offered for new trackers.
 #pragma once
 #include <Eigen/Geometry>
@@ -23,7 +24,8 @@ struct Sighting {
 };
 
 struct Track {
-  Sighting last;         // the last region claimed
+  Sighting last;         // the last region claimed (its table point on the track's support)
+  double support = 0;    // the height its object stands on (the table, or what it was put on)
   Tick seen = -1;        // the frame tick it was claimed at
   Tick born = -1;        // the frame tick it was first seen
   bool claimed = false;  // in the newest frame
@@ -64,11 +66,16 @@ class Vision {
   const Track* track(ProcessId tracker) const;
   // The object moved out of sight (in the hand): claim its region near `table` from now on.
   void expect_at(ProcessId tracker, const Eigen::Vector3d& table);
+  // Its object stands `height` above the table (put on another object): sightings are located on
+  // that plane for it.
+  void set_support(ProcessId tracker, double height);
 
   const Segmenter& segmenter() const { return segmenter_; }
 
  private:
   double claim_distance(const Track& t, const Sighting& s) const;
+  // Where `s` is for an object standing `support` above the table.
+  Eigen::Vector3d located_on(const Sighting& s, double support) const;
   void match();
 
   hal::Robot robot_;

@@ -2,7 +2,7 @@
 // a schema for an object that appears, its visual position unknown once it is gone and then
 // the schema forgotten; none for a region that lasts one frame; the occlusion zone keeps an
 // object's schema and old data while the arm is over it; table locations within 1 cm of truth
-// across the workspace; colours right.
+// across the workspace, and on the top of another object for one put there; colours right.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,6 +264,31 @@ TEST_F(Perception, TokensAreLargeOrSmallAndMostlyRoundOrSquare) {
   // one token in five wrongly (docs/architecture.md, "Sizes and shapes"); here 3 of the 15.
   EXPECT_LE(wrong_shapes, 3);
   RecordProperty("wrong_token_shapes", wrong_shapes);
+}
+
+// §4.9 "put X on Y": an object standing on another is seen further off on the table plane; once
+// its history says what it stands on (PutDown writes `support`), the same schema is located on
+// that one's top, and its tracker keeps claiming it.
+TEST_F(Perception, AnObjectOnAnotherIsLocatedOnItsSupport) {
+  body.scene().add_object({.id = "under", .color = "blue", .at = {0.45, 0.0}});
+  body.scene().add_object({.id = "top", .color = "red", .at = {0.45, 0.2}});
+  body.scene().set_object_pose("top", {0.45, 0.0, 0.075}, 0.0);
+  run(2.0);
+  const Eigen::Vector3d truth = body.scene().object("top")->pose.translation();
+  ASSERT_GT(truth.z(), 0.07) << "it stands on the other block";
+  const Schema* top = nullptr;
+  for (const Schema* s : objects()) {
+    if (text(*s, "color") == "red") top = s;
+  }
+  ASSERT_NE(top, nullptr);
+  const SchemaId id = top->id;
+  EXPECT_GT((location(*top)->head<2>() - truth.head<2>()).norm(), 0.02) << "on the table plane";
+  engine.write(*top->processes.begin(), id, "support", 0.05);
+  run(1.0);
+  const Schema* s = engine.belief().schema(id);
+  ASSERT_NE(s, nullptr);
+  EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01);
+  EXPECT_EQ(objects().size(), 2u) << "no second schema for the same block";
 }
 
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {

@@ -78,6 +78,10 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
             V{"Move(the green block, in_front_of the red block)"});
   EXPECT_EQ(requests("put the green block next to the red block"),
             V{"Move(the green block, beside the red block)"});
+  EXPECT_EQ(requests("put the green block on the red block"),
+            V{"Move(the green block, on the red block)"});
+  EXPECT_EQ(requests("put the green block on top of the red block"),
+            V{"Move(the green block, on the red block)"});
   EXPECT_EQ(requests("move the green block to the right"), V{"Move(the green block, right)"});
   EXPECT_EQ(requests("move the green block"), V{"reply: where should I move it?"});
   EXPECT_EQ(requests("touch the green block to the left"),
