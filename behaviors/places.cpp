@@ -2,12 +2,14 @@
 // places the person names.
 //
 //  - A place is a location schema labelled with its relation (`left_of`, `right_of`, `behind`,
-//    `in_front_of`, `beside`) or direction (`left`, `right`, `forward`, `back`); its
+//    `in_front_of`, `beside`, `on`) or direction (`left`, `right`, `forward`, `back`); its
 //    coordination process keeps it while something is bound to it.
 //  - Locate(place, landmark), a sensory process: once the landmark has a location, writes the
 //    place's `location` — `place_distance` (15 cm) from the landmark in the named direction, from
 //    the robot's point of view (x away from the robot, y to its left). For a bare direction the
 //    landmark is the object itself, at the moment it is located: "to the left" of where it was.
+//    `on` is the landmark's own location: PutDown then lowers the object until it rests on the
+//    landmark's top.
 //  - PutAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
 //    [IsGrasping(obj), CarryTo(obj, place)] [PutDown(obj)] [OpenHand]   → AtLocation(obj, place)
 //  - Move(obj, place, landmark): [Locate(place, landmark)] [AtLocation(obj, place)] [RetractHome]
