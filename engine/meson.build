@@ -19,6 +19,7 @@ engine_lib = static_library('osm_engine',
   'process_ref.cpp',
   'resources.cpp',
   'trace.cpp',
+  'trace_reader.cpp',
   include_directories : inc,
   dependencies : sqlite)
 

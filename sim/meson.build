@@ -7,6 +7,7 @@ sim_lib = static_library('osm_sim',
   'scenario_run.cpp',
   'renderer.cpp',
   'scene.cpp',
+  'trace_digest.cpp',
   'trisk.cpp',
   include_directories : inc,
   dependencies : [hal_dep, ode, yamlcpp, opencv])

@@ -289,8 +289,10 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   std::shared_ptr<void> behaviors;  // outlives the engine: its processes use it to the end
   Engine engine;
   engine.trace().write_to(options.trace);
-  if (options.narrate) {
+  if (options.narrate || options.record) {
     engine.trace().listen([&options, tick = engine.tick_period()](std::string_view record) {
+      if (options.record) options.record(record);
+      if (!options.narrate) return;
       if (auto line = narrative(record, tick)) options.narrate(*line);
     });
   }
@@ -326,6 +328,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   Tick last_frame = -1;
   const auto ticks = static_cast<Tick>(
       std::llround(scenario.duration_s * 1e6 / static_cast<double>(engine.tick_period())));
+  const Tick per_second = std::max<Tick>(1, 1'000'000 / engine.tick_period());
   for (Tick t = 0; t < ticks; ++t) {
     const double now_s = static_cast<double>(engine.sim_time()) / 1e6;
     world.observe();
@@ -343,15 +346,19 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     }
     engine.tick();
     world.observe();
-    if (!options.frames.empty()) {
+    if (!options.frames.empty() || options.frame) {
       if (const hal::Frame* f = trisk.camera().frame(last_frame)) {
         last_frame = f->taken;
+        if (options.frame) options.frame(engine, *f, trisk.camera().intrinsics());
         char name[32];
         std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f->taken));
-        if (!write_png(*f, options.frames + name)) {
+        if (!options.frames.empty() && !write_png(*f, options.frames + name)) {
           throw std::runtime_error("cannot write " + options.frames + name);
         }
       }
+    }
+    if (options.progress && (t + 1) % per_second == 0) {
+      options.progress(static_cast<double>(t + 1) / per_second, scenario.duration_s);
     }
     const auto& spoken = trisk.speech().spoken();
     for (; said < spoken.size(); ++said) {
@@ -429,6 +436,9 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
   quiet.seed.reset();
   quiet.trace = nullptr;
   quiet.frames.clear();
+  quiet.record = nullptr;
+  quiet.frame = nullptr;
+  quiet.progress = nullptr;
   std::vector<ExpectationResult> earlier;
   for (auto s = first.rbegin(); s != first.rend(); ++s) {
     RunReport r = run_one(**s, model, quiet, scratch.path());

@@ -34,6 +34,12 @@ struct RunOptions {
   std::optional<std::uint32_t> seed;                // overrides the scenario's
   std::FILE* trace = nullptr;                       // JSON Lines trace
   std::function<void(const std::string&)> narrate;  // a readable line per happening
+  std::function<void(std::string_view)> record;     // every trace record, as written
+  // Every new camera frame, after the tick that took it, with the engine (its belief context)
+  // as it is then — reports and videos draw the robot's belief over it.
+  std::function<void(const Engine&, const hal::Frame&, const hal::Intrinsics&)> frame;
+  // Once per simulated second: how far the run is (sim seconds) of how long it is.
+  std::function<void(double now_s, double duration_s)> progress;
   std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
   InstallBehaviors install;  // none: the body and the world alone
 };

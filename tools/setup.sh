@@ -13,6 +13,8 @@ packages=(
   liburdfdom-dev libeigen3-dev libode-dev libfcl-dev libccd-dev libyaml-cpp-dev libopencv-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the scenario report's browser test (osm run --report), headless
+  chromium
 )
 
 missing=()

@@ -1,5 +1,6 @@
 // The scenario runner (sim/scenario*.hpp) and every scenario in scenarios/: each runs with its
-// expectations met; the same scenario twice gives the same trace hash; a malformed scenario is
+// expectations met and the trace whose digest tests/golden/ holds (sim/trace_digest.hpp); the
+// same scenario twice gives the same trace hash; a malformed scenario is
 // refused naming file, line and field; a failed expectation reports what was seen instead.
 #include <gtest/gtest.h>
 
@@ -7,11 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
+#include "sim/trace_digest.hpp"
 
 #include <unistd.h>
 
@@ -49,13 +52,40 @@ std::vector<std::string> scenario_files() {
   return out;
 }
 
+// issue 8: the trace is the one tests/golden/ holds the digest of — unless the digest was made
+// on a machine whose floating point rounds differently (then it cannot be compared, and says so).
+void expect_golden(const std::string& file, const TraceDigest& now) {
+  const std::string path = golden_path(kRoot + "/tests/golden", kRoot + "/scenarios", file);
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << file << ": no golden digest " << path << " (osm golden update " << file
+                  << " makes it)";
+  std::stringstream text;
+  text << in.rdbuf();
+  const TraceDigest golden = parse_digest(text.str(), path);
+  if (golden.platform != now.platform) {
+    std::printf("note: %s was made where floating point differs (platform %016llx, here %016llx)"
+                "; not compared\n",
+                path.c_str(), static_cast<unsigned long long>(golden.platform),
+                static_cast<unsigned long long>(now.platform));
+    return;
+  }
+  std::string diff;
+  for (const std::string& line : golden_differences(golden, now)) diff += "\n  " + line;
+  EXPECT_TRUE(diff.empty()) << file << ": the trace is not the golden one:" << diff
+                            << "\n  (a deliberate change: osm golden update " << file << ")";
+}
+
 void expect_met(const std::string& file) {
   const Scenario s = load_scenario(file);  // the report points into it
-  const RunReport r = run_scenario(s, model(), with_behaviors());
+  RunOptions o = with_behaviors();
+  TraceDigester digester;
+  o.record = [&](std::string_view r) { digester.add(r); };
+  const RunReport r = run_scenario(s, model(), o);
   for (const auto& x : r.results) {
     EXPECT_TRUE(x.met) << file << ":" << x.expectation->line << " " << x.expectation->text
                        << " — " << x.observed;
   }
+  expect_golden(file, digester.finish());
 }
 
 bool in_token_test(const std::string& file) { return file.find("/token_test/") != file.npos; }
@@ -133,6 +163,43 @@ TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
                             << told.front();
     }
   }
+}
+
+// issue 8: a behaviour that changes (here the size categoriser's threshold) makes another trace
+// from the moment it acts, and the golden comparison says so: the hashes, the first second that
+// differs (after the start, which is the same), and any kinds of record whose counts changed.
+TEST(Scenarios, TheGoldenDigestCatchesAChangedBehaviour) {
+  const Scenario s = load_scenario(kRoot + "/scenarios/thesis/interaction1_explore.yaml");
+  const auto digest = [&](behaviors::PerceptionConfig config) {
+    RunOptions o = with_behaviors();
+    o.install = [config](Engine& engine, Planning& planning, SimulatedTrisk& body,
+                         const Scenario& sc) {
+      return std::shared_ptr<void>(behaviors::start_trisk(
+          engine, body.robot(), kRoot + "/behaviors", &planning, sc.motivations, config));
+    };
+    TraceDigester digester;
+    o.record = [&](std::string_view r) { digester.add(r); };
+    run_scenario(s, model(), o);
+    return digester.finish();
+  };
+  const TraceDigest as_built = digest({});
+  behaviors::PerceptionConfig changed;
+  changed.large_width = 0.2;  // every object small
+  const TraceDigest other = digest(changed);
+  EXPECT_TRUE(golden_differences(as_built, as_built).empty());
+  const std::vector<std::string> diff = golden_differences(as_built, other);
+  ASSERT_GE(diff.size(), 2u);
+  EXPECT_EQ(diff[0].rfind("trace hash ", 0), 0u) << diff[0];
+  EXPECT_EQ(diff[1].rfind("first differs between ", 0), 0u) << diff[1];
+  EXPECT_EQ(diff[1].find("between 0 s"), std::string::npos) << "the start is the same: " << diff[1];
+  for (std::size_t i = 2; i < diff.size(); ++i) {  // kinds whose counts changed, if any did
+    EXPECT_NE(diff[i].find(": "), std::string::npos) << diff[i];
+  }
+  // The digest's text reads back as itself.
+  const TraceDigest back = parse_digest(to_text(other), "digest");
+  EXPECT_TRUE(golden_differences(other, back).empty());
+  EXPECT_EQ(back.kinds, other.kinds);
+  EXPECT_EQ(back.seconds, other.seconds);
 }
 
 TEST(Scenarios, SameScenarioTwiceGivesTheSameTraceHash) {

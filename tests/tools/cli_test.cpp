@@ -2,52 +2,26 @@
 // demo's trace is the same bytes from one run of the program to the next.
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
-
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "osm_process.hpp"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result osm(const std::string& args) {
-  const char* bin = std::getenv("OSM_BIN");
-  EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
-  const std::string command = std::string(bin ? bin : "osm") + " " + args + " 2>&1";
-  std::FILE* pipe = popen(command.c_str(), "r");
-  Result r{-1, {}};
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using osm_tools_test::osm;
+using osm_tools_test::Result;
+using osm_tools_test::slurp;
+using osm_tools_test::write_temp;
 
 TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub :
        {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
         "bench sim --help", "bench perception --help", "bench scenario --help",
-        "bench language --help", "run --help", "train --help"}) {
+        "bench language --help", "run --help", "train --help", "replay --help",
+        "golden --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -125,14 +99,6 @@ TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
   Result store = osm("demo --quiet --store " + garbage);
   EXPECT_EQ(store.status, 2);
   EXPECT_NE(store.out.find(garbage + ": not an OSM outcome store"), std::string::npos) << store.out;
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  std::fputs(text.c_str(), f);
-  std::fclose(f);
-  return path;
 }
 
 TEST(Cli, RunChecksAScenarioAndExitsByItsResult) {

@@ -11,7 +11,10 @@ constexpr const char* kUsage =
     "usage: osm SUBCOMMAND [ARGS...]\n"
     "\n"
     "subcommands:\n"
-    "  run      run a scenario file with the simulated robot and check its expectations\n"
+    "  run      run a scenario file (or every one in a folder) with the simulated robot and\n"
+    "           check its expectations\n"
+    "  replay   run a trace's scenario again and check that the trace is the same\n"
+    "  golden   check or update the golden trace digests of the scenarios\n"
     "  demo     run the engine demo and narrate what every behavior process does\n"
     "  bench    measure the engine (osm bench scheduler --json)\n"
     "  train    make a training file (osm train colors for the segmenter)\n"
@@ -36,6 +39,8 @@ int main(int argc, char** argv) {
   if (command == "run") return osm::cli::run(rest);
   if (command == "bench") return osm::cli::bench(rest);
   if (command == "train") return osm::cli::train(rest);
+  if (command == "golden") return osm::cli::golden(rest);
+  if (command == "replay") return osm::cli::replay(rest);
   std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
                command.data(), kUsage);
   return 2;

@@ -1,7 +1,14 @@
+# The build a trace was made by: the source's git description, the build type and the compiler.
+build_id = vcs_tag(command : ['git', '-C', meson.project_source_root(), 'describe', '--always',
+    '--dirty'], fallback : meson.project_version(), input : 'build_id.hpp.in',
+  output : 'build_id.hpp')
 osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'bench_scheduler.cpp',
   'bench_planner.cpp', 'bench_sim.cpp', 'bench_perception.cpp',
   'bench_scenario.cpp', 'bench_language.cpp', 'scenario_setup.cpp', 'train.cpp',
-  dependencies : [sim_dep, behaviors_dep],
+  'golden.cpp', 'replay.cpp', 'trace_header.cpp', 'batch.cpp', build_id,
+  dependencies : [sim_dep, behaviors_dep, report_dep],
   cpp_args : ['-DOSM_MODEL_PATH="' + meson.project_source_root() / 'sim/models/trisk.urdf' + '"',
-    '-DOSM_BEHAVIORS_DIR="' + meson.project_source_root() / 'behaviors' + '"'],
+    '-DOSM_BEHAVIORS_DIR="' + meson.project_source_root() / 'behaviors' + '"',
+    '-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"',
+    '-DOSM_BUILD_FLAVOUR="' + get_option('buildtype') + ' g++ ' + cxx.version() + '"'],
   install : true)

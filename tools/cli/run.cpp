@@ -1,27 +1,57 @@
-// `osm run FILE.yaml`: run a scenario with the simulated Trisk and check its expectations.
+// `osm run FILE.yaml`: run a scenario with the simulated Trisk and check its expectations (a
+// folder: tools/cli/batch.hpp).
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sim/scenario_run.hpp"
+#include "tools/cli/batch.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
+#include "tools/cli/trace_header.hpp"
+#include "tools/report/report.hpp"
+#include "tools/report/video.hpp"
 
 namespace osm::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--frames DIR] [--quiet]\n"
+    "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--frames DIR] [--report DIR]\n"
+    "                        [--video FILE.mp4] [--quiet] [--progress]\n"
+    "       osm run DIR [--jobs N] [--junit FILE] [--seed N]\n"
     "\n"
     "Runs a scenario (README.md \"Scenarios\") and checks its expectations against the\n"
     "simulated world and the robot's belief. Prints a narrative of what happens.\n"
-    "  --trace FILE   write the JSON Lines trace to FILE\n"
+    "  --trace FILE   write the JSON Lines trace to FILE (its first line a header naming the\n"
+    "                 scenario, seed and build, for osm replay)\n"
     "  --seed N       override the scenario's seed\n"
     "  --frames DIR   write every camera frame to DIR as PNG (made if missing)\n"
     "  --quiet        print only the results\n"
+    "  --progress     print '@progress SIM_S DURATION_S' once per simulated second\n"
+    "  --report DIR   write an HTML report of the run to DIR/index.html (frames in DIR/frames)\n"
+    "  --video FILE   write the camera view with the belief overlay as an MPEG-4 video\n"
+    "With a folder, runs every scenario below it, each in its own process, with a progress bar\n"
+    "and a summary table (pass/fail, sim seconds, wall seconds, real-time factor):\n"
+    "  --jobs N       run N scenarios at once (default 1)\n"
+    "  --junit FILE   also write the results as JUnit XML\n"
     "Exit status: 0 every expectation met, 1 some failed, 2 a bad scenario or bad usage.\n";
+
+// A whole number option's value; nothing (and a message) if it is not one.
+template <typename T>
+std::optional<T> whole(std::string_view option, std::string_view v) {
+  T n = 0;
+  auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (ec != std::errc() || end != v.data() + v.size()) {
+    std::fprintf(stderr, "osm run: %.*s takes a whole number, not '%.*s'\n",
+                 static_cast<int>(option.size()), option.data(), static_cast<int>(v.size()),
+                 v.data());
+    return std::nullopt;
+  }
+  return n;
+}
 
 }  // namespace
 
@@ -30,26 +60,34 @@ int run(std::span<const std::string_view> args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::string file, trace_path, frames;
+  std::string file, trace_path, frames, report_dir, video_path;
   std::optional<std::uint32_t> seed;
-  bool quiet = false;
+  bool quiet = false, progress = false;
+  BatchOptions batch;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--quiet") {
       quiet = true;
+    } else if (args[i] == "--progress") {
+      progress = true;
     } else if (args[i] == "--trace" && i + 1 < args.size()) {
       trace_path = args[++i];
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
       frames = args[++i];
+    } else if (args[i] == "--report" && i + 1 < args.size()) {
+      report_dir = args[++i];
+    } else if (args[i] == "--video" && i + 1 < args.size()) {
+      video_path = args[++i];
+    } else if (args[i] == "--junit" && i + 1 < args.size()) {
+      batch.junit = args[++i];
     } else if (args[i] == "--seed" && i + 1 < args.size()) {
-      const std::string_view v = args[++i];
-      std::uint32_t n = 0;
-      auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-      if (ec != std::errc() || end != v.data() + v.size()) {
-        std::fprintf(stderr, "osm run: --seed takes a whole number, not '%.*s'\n",
-                     static_cast<int>(v.size()), v.data());
-        return 2;
-      }
-      seed = n;
+      seed = whole<std::uint32_t>(args[i], args[i + 1]);
+      if (!seed) return 2;
+      ++i;
+    } else if (args[i] == "--jobs" && i + 1 < args.size()) {
+      const auto n = whole<int>(args[i], args[i + 1]);
+      if (!n || *n < 1) return 2;
+      batch.jobs = *n;
+      ++i;
     } else if (file.empty() && !args[i].starts_with("-")) {
       file = args[i];
     } else {
@@ -62,6 +100,16 @@ int run(std::span<const std::string_view> args) {
     std::fputs(kUsage, stderr);
     return 2;
   }
+  if (std::filesystem::is_directory(file)) {
+    if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty()) {
+      std::fputs("osm run: --trace, --frames, --report and --video are for one scenario, not a "
+                 "folder\n",
+                 stderr);
+      return 2;
+    }
+    batch.seed = seed;
+    return run_batch(file, batch);
+  }
   try {
     const sim::Scenario scenario = sim::load_scenario(file);
     const hal::RobotModel model = scenario_model(scenario);
@@ -72,6 +120,11 @@ int run(std::span<const std::string_view> args) {
         std::fprintf(stderr, "osm run: cannot write %s\n", trace_path.c_str());
         return 2;
       }
+      char source[17];
+      std::snprintf(source, sizeof source, "%016llx",
+                    static_cast<unsigned long long>(scenario.source_hash));
+      std::fputs(header_line({file, source, seed.value_or(scenario.seed), build_id()}).c_str(),
+                 trace.get());
     }
     if (!frames.empty()) {
       std::error_code ec;
@@ -86,11 +139,29 @@ int run(std::span<const std::string_view> args) {
     options.frames = frames;
     options.install = trisk_behaviors();
     options.trace = trace.get();
+    std::optional<report::Report> report_out;
+    if (!report_dir.empty()) report_out.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
+    std::optional<report::OverlayVideo> video;
+    if (!video_path.empty()) video.emplace(video_path, scenario.camera_rate_hz);
+    if (report_out) options.record = [&](std::string_view r) { report_out->record(r); };
+    if (report_out || video) {
+      options.frame = [&](const Engine& e, const hal::Frame& f, const hal::Intrinsics& k) {
+        if (report_out) report_out->frame(e, f, k);
+        if (video) video->frame(e, f, k);
+      };
+    }
+    if (progress) {
+      options.progress = [](double now_s, double duration_s) {
+        std::printf("@progress %.0f %.1f\n", now_s, duration_s);
+        std::fflush(stdout);
+      };
+    }
     options.narrate = [&](const std::string& line) {
       const bool result = line.starts_with("met ") || line.starts_with("FAILED");
       if (!quiet || result) std::printf("%s\n", line.c_str());
     };
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
+    if (report_out) report_out->finish(report);
     std::size_t met = 0;
     for (const auto& r : report.results) met += r.met;
     std::printf("%zu of %zu expectations met; %llu trace events, trace hash %016llx\n", met,

@@ -1,0 +1,160 @@
+// issue 8: the tools for people who run scenarios — `osm replay` passes for its own trace and
+// finds the first divergence of an altered one; `osm golden` passes for the committed digests
+// and fails for a changed run; `osm run DIR` runs a folder in parallel with a summary table and
+// JUnit XML; `--video` writes an MPEG-4 file; and the HTML report, opened in headless Chromium,
+// shows a timeline, a plan tree and a frame with its overlay.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "osm_process.hpp"
+
+namespace {
+
+using osm_tools_test::osm;
+using osm_tools_test::Result;
+using osm_tools_test::slurp;
+using osm_tools_test::write_temp;
+
+const std::string kScenarios = std::string(OSM_SOURCE_DIR) + "/scenarios";
+
+std::string fresh_dir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Replay, ATraceReplaysToTheSameRecords) {
+  const std::string trace = ::testing::TempDir() + "osm_replay.trace";
+  ASSERT_EQ(osm("run --quiet --trace " + trace + " " + kScenarios + "/checks/push-block.yaml").status,
+            0);
+  const std::string text = slurp(trace);
+  ASSERT_TRUE(text.starts_with("{\"trace\":\"osm\",\"scenario\":")) << text.substr(0, 200);
+  Result r = osm("replay " + trace);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("the same 986 records"), std::string::npos) << r.out;  // and the teardown's
+}
+
+TEST(Replay, AnAlteredTraceDivergesAtTheRecordThatWasChanged) {
+  const std::string trace = ::testing::TempDir() + "osm_replay_altered.trace";
+  ASSERT_EQ(osm("run --quiet --trace " + trace + " " + kScenarios + "/checks/push-block.yaml").status,
+            0);
+  // Change record 400 (line 401, after the header): its tick stays, a value changes.
+  std::string text = slurp(trace);
+  std::size_t at = 0;
+  for (int line = 0; line < 400; ++line) at = text.find('\n', at) + 1;
+  const std::size_t end = text.find('\n', at);
+  const std::string original = text.substr(at, end - at);
+  const std::size_t tick_end = original.find(',');
+  const std::string tick = original.substr(5, tick_end - 5);  // {"t":TICK,
+  const std::string altered = original.substr(0, original.size() - 1) + ",\"x\":1}";
+  text.replace(at, end - at, altered);
+  const std::string bad = write_temp("osm_replay_bad.trace", text);
+  Result r = osm("replay " + bad);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("diverges at record 400 (tick " + tick + ","), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  recorded: " + altered + "\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  replayed: " + original + "\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the 5 records before it"), std::string::npos) << r.out;
+  // A trace with no header, and a scenario changed since, are bad input.
+  EXPECT_EQ(osm("replay " + write_temp("osm_noheader.trace", original + "\n")).status, 2);
+}
+
+TEST(Golden, TheCommittedDigestMatchesAndAChangedRunDoesNot) {
+  Result same = osm("golden check " + kScenarios + "/checks/push-block.yaml");
+  EXPECT_EQ(same.status, 0) << same.out;
+  EXPECT_NE(same.out.find("1 scenarios, 0 changed"), std::string::npos) << same.out;
+
+  const std::string dir = fresh_dir("osm_golden");
+  const std::string scenario = dir + "/push.yaml";
+  std::string text = slurp(kScenarios + "/checks/push-block.yaml");
+  write_temp("osm_golden/push.yaml", text);
+  ASSERT_EQ(osm("golden update " + scenario + " --dir " + dir + "/g").status, 0);
+  ASSERT_TRUE(std::filesystem::exists(dir + "/g/push.golden"));
+  EXPECT_EQ(osm("golden check " + scenario + " --dir " + dir + "/g").status, 0);
+  // The push comes harder: the trace is another one from the push on.
+  const std::size_t v = text.find("velocity: [");
+  ASSERT_NE(v, std::string::npos) << text;
+  text.insert(v + 11, "1");
+  write_temp("osm_golden/push.yaml", text);
+  Result changed = osm("golden check " + scenario + " --dir " + dir + "/g");
+  EXPECT_EQ(changed.status, 1) << changed.out;
+  EXPECT_NE(changed.out.find("CHANGED"), std::string::npos) << changed.out;
+  EXPECT_NE(changed.out.find("first differs between"), std::string::npos) << changed.out;
+  Result updated = osm("golden update " + scenario + " --dir " + dir + "/g");
+  EXPECT_EQ(updated.status, 0) << updated.out;
+  EXPECT_NE(updated.out.find("trace hash "), std::string::npos) << updated.out;
+  EXPECT_EQ(osm("golden check " + scenario + " --dir " + dir + "/g").status, 0);
+}
+
+TEST(Batch, AFolderRunsInParallelWithASummaryAndJUnit) {
+  const std::string dir = fresh_dir("osm_batch");
+  std::filesystem::create_directories(dir + "/more");
+  std::filesystem::copy_file(kScenarios + "/checks/push-block.yaml", dir + "/push.yaml");
+  write_temp("osm_batch/more/failing.yaml",
+             "duration: 0.5\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: "
+             "[0.4, 0]}\nexpect:\n  - {moved: a, min: 0.2}\n");
+  const std::string junit = dir + "/results.xml";
+  Result r = osm("run " + dir + " --jobs 2 --junit " + junit);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("scenario"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("more/failing.yaml"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2 scenarios: 1 passed, 1 failed, 0 could not run"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("[========================] 2/2"), std::string::npos) << r.out;
+  const std::string xml = slurp(junit);
+  EXPECT_NE(xml.find("<testsuites name=\"osm\" tests=\"2\" failures=\"1\" errors=\"0\""),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"more\" name=\"failing.yaml\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<failure message=\"0 of 1 expectations met"), std::string::npos) << xml;
+  EXPECT_EQ(osm("run " + dir + " --jobs 0").status, 2);
+  EXPECT_EQ(osm("run " + fresh_dir("osm_batch_empty")).status, 2);
+}
+
+TEST(Video, TheOverlaidViewIsWrittenAsMpeg4) {
+  const std::string out = ::testing::TempDir() + "osm_video.mp4";
+  std::filesystem::remove(out);
+  ASSERT_EQ(osm("run --quiet --video " + out + " " + kScenarios + "/checks/push-block.yaml").status,
+            0);
+  const std::string mp4 = slurp(out);
+  ASSERT_GT(mp4.size(), 10000u);
+  EXPECT_EQ(mp4.substr(4, 4), "ftyp");  // an ISO base media file
+}
+
+// The report in a real browser: Chromium runs the page's script from disk (no network) and the
+// page says what it drew.
+TEST(Report, HeadlessChromiumShowsTheTimelineAPlanTreeAndAnOverlaidFrame) {
+  const std::string dir = fresh_dir("osm_report");
+  Result run = osm("run --quiet --report " + dir + " " + kScenarios + "/token_test/part1_01.yaml");
+  ASSERT_EQ(run.status, 0) << run.out;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/index.html"));
+  const std::string profile = fresh_dir("osm_report_profile");
+  const std::string command =
+      "chromium --headless --no-sandbox --disable-gpu --user-data-dir=" + profile +
+      " --virtual-time-budget=10000 --dump-dom file://" + dir + "/index.html 2>/dev/null";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string dom;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) dom.append(buf, n);
+  ASSERT_EQ(pclose(pipe), 0) << "chromium (tools/setup.sh installs it)";
+  const std::size_t body = dom.find("<body");
+  ASSERT_NE(body, std::string::npos) << dom.substr(0, 500);
+  const std::string tag = dom.substr(body, dom.find('>', body) - body);
+  const auto count = [&](const std::string& name) {
+    const std::size_t at = tag.find(name + "=\"");
+    return at == std::string::npos ? -1 : std::stoi(tag.substr(at + name.size() + 2));
+  };
+  EXPECT_GE(count("data-timeline"), 3) << tag;    // heard, supported, said, …
+  EXPECT_GE(count("data-plan-nodes"), 3) << tag;  // a motivation's plan, a condition, a step
+  EXPECT_GE(count("data-frames"), 10) << tag;
+  EXPECT_EQ(count("data-frame-width"), 640) << tag;  // the overlay is drawn at twice 320
+  EXPECT_NE(dom.find("<ul class=\"plan-tree\"><li>"), std::string::npos);
+  EXPECT_NE(dom.find("Touch the red square"), std::string::npos) << "the heard utterance";
+}
+
+}  // namespace

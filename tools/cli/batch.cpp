@@ -1,0 +1,296 @@
+// `osm run DIR`: every scenario below DIR, each in its own `osm run FILE --quiet --progress`
+// process (up to --jobs at once), with a progress bar (the scenarios running, their sim time,
+// the ETA from the sim seconds done so far), a summary table — pass/fail, sim seconds, wall
+// seconds, real-time factor — and, with --junit, a JUnit XML file for CI systems. Wall time is
+// read here, outside every engine: each scenario's run stays deterministic.
+#include "tools/cli/batch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "sim/scenario.hpp"
+
+namespace osm::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Job {
+  std::string file;
+  double duration_s = 0;  // of the run and the runs it comes after
+  pid_t pid = -1;
+  int out = -1;           // the child's stdout
+  std::string pending;    // a partial line
+  double sim_s = 0;       // progress of the run now going
+  double done_runs_s = 0;  // earlier runs of an `after:` chain, finished
+  Clock::time_point started;
+  double wall_s = 0;
+  int status = -1;  // the child's exit status once it ended
+  std::vector<std::string> failed;  // its FAILED lines
+  std::string summary;              // its last line ("N of M expectations met; …")
+  std::string errors;               // what it said when it could not run (exit 2)
+};
+
+double chain_duration(const sim::Scenario& s) {
+  double d = s.duration_s;
+  for (const sim::Scenario* a = s.after.get(); a != nullptr; a = a->after.get()) d += a->duration_s;
+  return d;
+}
+
+void start(Job& j, const BatchOptions& o) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("cannot make a pipe");
+  j.started = Clock::now();
+  j.pid = fork();
+  if (j.pid < 0) throw std::runtime_error("cannot start a process");
+  if (j.pid == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    std::vector<std::string> args = {"osm", "run", j.file, "--quiet", "--progress"};
+    if (o.seed) args.insert(args.end(), {"--seed", std::to_string(*o.seed)});
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  j.out = fds[0];
+}
+
+// One line the child printed.
+void take(Job& j, const std::string& line) {
+  double now = 0, of = 0;
+  if (std::sscanf(line.c_str(), "@progress %lf %lf", &now, &of) == 2) {
+    if (now < j.sim_s) j.done_runs_s += j.sim_s;  // the next run of an `after:` chain began
+    j.sim_s = now;
+  } else if (line.starts_with("FAILED")) {
+    j.failed.push_back(line);
+  } else if (line.find(" expectations met;") != std::string::npos) {
+    j.summary = line;
+  } else if (!line.starts_with("met ")) {
+    j.errors += line + "\n";
+  }
+}
+
+bool read_from(Job& j) {
+  char buf[4096];
+  const ssize_t n = read(j.out, buf, sizeof buf);
+  if (n <= 0) return false;
+  j.pending.append(buf, static_cast<std::size_t>(n));
+  for (std::size_t nl; (nl = j.pending.find('\n')) != std::string::npos;) {
+    take(j, j.pending.substr(0, nl));
+    j.pending.erase(0, nl + 1);
+  }
+  return true;
+}
+
+std::string clock_text(double s) {
+  char buf[32];
+  const int t = static_cast<int>(s + 0.5);
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%dh%02dm", t / 3600, t / 60 % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%dm%02ds", t / 60, t % 60);
+  }
+  return buf;
+}
+
+std::string shown(const std::string& file, const std::string& dir) {
+  const std::string rel = std::filesystem::path(file).lexically_relative(dir).string();
+  return rel.empty() || rel.starts_with("..") ? file : rel;
+}
+
+const char* result_of(const Job& j) {
+  return j.status == 0 ? "pass" : j.status == 1 ? "FAIL" : "ERROR";
+}
+
+// The bar, redrawn in place on a terminal; elsewhere (a CI log) one line per finished scenario.
+void progress_bar(const std::vector<Job>& jobs, std::size_t finished, double total_s,
+                  Clock::time_point began, const std::string& dir, bool tty, const Job* ended) {
+  double done = 0;
+  std::string running;
+  for (const Job& j : jobs) {
+    if (j.status >= 0) {
+      done += j.duration_s;
+    } else if (j.pid > 0) {
+      done += j.done_runs_s + j.sim_s;
+      char part[160];
+      std::snprintf(part, sizeof part, " %s %.0f/%.0f s",
+                    std::filesystem::path(j.file).stem().c_str(), j.done_runs_s + j.sim_s,
+                    j.duration_s);
+      running += part;
+    }
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - began).count();
+  const double share = total_s > 0 ? std::min(1.0, done / total_s) : 1.0;
+  constexpr int kWidth = 24;
+  std::string bar(static_cast<std::size_t>(share * kWidth), '=');
+  bar.resize(kWidth, ' ');
+  const std::string eta = done > 0 && wall > 0.5 ? clock_text((total_s - done) * wall / done) : "?";
+  if (tty) {
+    std::fprintf(stderr, "\r\033[K[%s] %zu/%zu  ETA %s |%s", bar.c_str(), finished, jobs.size(),
+                 eta.c_str(), running.c_str());
+  } else if (ended != nullptr) {
+    std::fprintf(stderr, "[%s] %zu/%zu  %-5s %s  ETA %s\n", bar.c_str(), finished, jobs.size(),
+                 result_of(*ended),
+                 shown(ended->file, dir).c_str(), eta.c_str());
+  }
+  std::fflush(stderr);
+}
+
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default:
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
+    }
+  }
+  return out;
+}
+
+bool write_junit(const std::string& path, const std::vector<Job>& jobs, const std::string& dir,
+                 double wall_s) {
+  const auto failures = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status == 1; });
+  const auto errors = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status > 1; });
+  std::ofstream out(path);
+  char time[32];
+  std::snprintf(time, sizeof time, "%.3f", wall_s);
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<testsuites name=\"osm\" tests=\"" << jobs.size() << "\" failures=\"" << failures
+      << "\" errors=\"" << errors << "\" time=\"" << time << "\">\n"
+      << "  <testsuite name=\"" << xml_escaped(dir) << "\" tests=\"" << jobs.size()
+      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\"" << time
+      << "\">\n";
+  for (const Job& j : jobs) {
+    const std::filesystem::path rel = shown(j.file, dir);
+    std::string classname = rel.parent_path().string();
+    std::replace(classname.begin(), classname.end(), '/', '.');
+    std::snprintf(time, sizeof time, "%.3f", j.wall_s);
+    out << "    <testcase classname=\"" << xml_escaped(classname.empty() ? "scenarios" : classname)
+        << "\" name=\"" << xml_escaped(rel.filename().string()) << "\" time=\"" << time << "\">";
+    if (j.status == 1) {
+      std::string text;
+      for (const std::string& f : j.failed) text += f + "\n";
+      out << "\n      <failure message=\"" << xml_escaped(j.summary) << "\">" << xml_escaped(text)
+          << "</failure>\n    ";
+    } else if (j.status != 0) {
+      out << "\n      <error message=\"the scenario could not run\">" << xml_escaped(j.errors)
+          << "</error>\n    ";
+    }
+    out << "</testcase>\n";
+  }
+  out << "  </testsuite>\n</testsuites>\n";
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int run_batch(const std::string& dir, const BatchOptions& o) {
+  std::vector<Job> jobs;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    Job& j = jobs.emplace_back();
+    j.file = e.path().string();
+  }
+  std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.file < b.file; });
+  if (jobs.empty()) {
+    std::fprintf(stderr, "osm run: no scenarios (*.yaml) below %s\n", dir.c_str());
+    return 2;
+  }
+  double total_s = 0;
+  for (Job& j : jobs) {
+    try {
+      j.duration_s = chain_duration(sim::load_scenario(j.file));
+    } catch (const std::exception&) {
+      j.duration_s = 0;  // its own run says what is wrong with it
+    }
+    total_s += j.duration_s;
+  }
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const Clock::time_point began = Clock::now();
+  std::size_t next = 0, finished = 0;
+  std::vector<pollfd> fds;
+  std::vector<std::size_t> owner;
+  while (finished < jobs.size()) {
+    std::size_t running = 0;
+    for (const Job& j : jobs) running += j.pid > 0 && j.status < 0;
+    while (running < static_cast<std::size_t>(std::max(1, o.jobs)) && next < jobs.size()) {
+      start(jobs[next++], o);
+      ++running;
+    }
+    fds.clear();
+    owner.clear();
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (jobs[i].out >= 0) {
+        fds.push_back({jobs[i].out, POLLIN, 0});
+        owner.push_back(i);
+      }
+    }
+    poll(fds.data(), fds.size(), 500);
+    const Job* ended = nullptr;
+    for (std::size_t k = 0; k < fds.size(); ++k) {
+      if ((fds[k].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+      Job& j = jobs[owner[k]];
+      if (read_from(j)) continue;
+      close(j.out);  // its output ended: the child is done
+      j.out = -1;
+      if (!j.pending.empty()) take(j, j.pending);
+      int raw = 0;
+      waitpid(j.pid, &raw, 0);
+      j.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 2;
+      j.wall_s = std::chrono::duration<double>(Clock::now() - j.started).count();
+      ++finished;
+      ended = &j;
+      if (!tty) progress_bar(jobs, finished, total_s, began, dir, tty, ended);
+    }
+    if (tty) progress_bar(jobs, finished, total_s, began, dir, tty, ended);
+  }
+  if (tty) std::fputs("\n", stderr);
+  const double wall = std::chrono::duration<double>(Clock::now() - began).count();
+
+  std::size_t width = 8;
+  for (const Job& j : jobs) width = std::max(width, shown(j.file, dir).size());
+  std::printf("%-*s  %-6s %8s %8s %8s\n", static_cast<int>(width), "scenario", "result", "sim s",
+              "wall s", "x real");
+  std::size_t passed = 0, failed = 0, errors = 0;
+  for (const Job& j : jobs) {
+    (j.status == 0 ? passed : j.status == 1 ? failed : errors) += 1;
+    std::printf("%-*s  %-6s %8.1f %8.1f %8.1f\n", static_cast<int>(width),
+                shown(j.file, dir).c_str(), result_of(j), j.duration_s, j.wall_s,
+                j.wall_s > 0 ? j.duration_s / j.wall_s : 0.0);
+  }
+  std::printf("%zu scenarios: %zu passed, %zu failed, %zu could not run; %.1f s simulated in "
+              "%.1f s (%.1f x real time, %d jobs)\n",
+              jobs.size(), passed, failed, errors, total_s, wall, wall > 0 ? total_s / wall : 0.0,
+              std::max(1, o.jobs));
+  for (const Job& j : jobs) {
+    for (const std::string& f : j.failed) std::printf("%s\n", f.c_str());
+    if (j.status > 1) std::printf("%s: %s", j.file.c_str(), j.errors.c_str());
+  }
+  if (!o.junit.empty() && !write_junit(o.junit, jobs, dir, wall)) {
+    std::fprintf(stderr, "osm run: cannot write %s\n", o.junit.c_str());
+    return 2;
+  }
+  return errors > 0 ? 2 : failed > 0 ? 1 : 0;
+}
+
+}  // namespace osm::cli

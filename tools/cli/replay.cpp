@@ -1,0 +1,159 @@
+// `osm replay TRACE`: runs the scenario named in a trace's header (tools/cli/trace_header.hpp)
+// again with its seed and checks, record by record, that the new trace is the recorded one; on
+// divergence it prints the first record that differs, its tick, and the records before it.
+#include <charconv>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/trace_reader.hpp"
+#include "sim/scenario_run.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/cli/scenario_setup.hpp"
+#include "tools/cli/trace_header.hpp"
+
+namespace osm::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: osm replay TRACE [--scenario FILE] [--context N]\n"
+    "\n"
+    "Runs the scenario named in the header of TRACE (a trace `osm run --trace` wrote) with the\n"
+    "same seed and compares the new trace with it record by record.\n"
+    "  --scenario FILE   the scenario file, if it is no longer where the header says\n"
+    "  --context N       how many records before a divergence to print (default 5)\n"
+    "Exit status: 0 the same trace, 1 it diverges, 2 bad usage, an unreadable trace or a\n"
+    "scenario that changed since the trace was made.\n";
+
+constexpr double kTicksPerSecond = 100;
+
+// The first difference between the recorded trace and the new one.
+struct Divergence {
+  std::size_t index = 0;  // the record's position, from 1
+  std::string recorded, replayed;  // either empty where that trace had ended
+  std::deque<std::string> before;  // the records before it, the same in both
+};
+
+std::string tick_of(const std::string& record) {
+  const auto r = TraceRecord::parse(record);
+  if (!r || r->tick() < 0) return "no tick";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "tick %lld, %.2f s", static_cast<long long>(r->tick()),
+                static_cast<double>(r->tick()) / kTicksPerSecond);
+  return buf;
+}
+
+}  // namespace
+
+int replay(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  std::string trace_path, scenario_path;
+  std::size_t context = 5;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--scenario" && i + 1 < args.size()) {
+      scenario_path = args[++i];
+    } else if (args[i] == "--context" && i + 1 < args.size()) {
+      const std::string_view v = args[++i];
+      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), context);
+      if (ec != std::errc() || p != v.data() + v.size()) {
+        std::fprintf(stderr, "osm replay: --context takes a whole number, not '%.*s'\n",
+                     static_cast<int>(v.size()), v.data());
+        return 2;
+      }
+    } else if (trace_path.empty() && !args[i].starts_with("-")) {
+      trace_path = args[i];
+    } else {
+      std::fprintf(stderr, "osm replay: unexpected argument '%.*s'\n\n%s",
+                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
+      return 2;
+    }
+  }
+  if (trace_path.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  std::ifstream in(trace_path);
+  if (!in) {
+    std::fprintf(stderr, "osm replay: cannot read %s\n", trace_path.c_str());
+    return 2;
+  }
+  std::string first;
+  std::getline(in, first);
+  const std::optional<TraceHeader> header = parse_header(first);
+  if (!header) {
+    std::fprintf(stderr,
+                 "osm replay: %s:1: not a trace header (a trace written by osm run --trace "
+                 "starts with one)\n",
+                 trace_path.c_str());
+    return 2;
+  }
+  std::vector<std::string> recorded;
+  for (std::string line; std::getline(in, line);) recorded.push_back(std::move(line));
+  if (scenario_path.empty()) scenario_path = header->scenario;
+  try {
+    const sim::Scenario scenario = sim::load_scenario(scenario_path);
+    char source[17];
+    std::snprintf(source, sizeof source, "%016llx",
+                  static_cast<unsigned long long>(scenario.source_hash));
+    if (header->source != source) {
+      std::fprintf(stderr,
+                   "osm replay: %s has changed since the trace was made (source %s, now %s)\n",
+                   scenario_path.c_str(), header->source.c_str(), source);
+      return 2;
+    }
+    if (header->build != build_id()) {
+      std::fprintf(stderr, "osm replay: note: the trace was made by build '%s', this is '%s'\n",
+                   header->build.c_str(), build_id().c_str());
+    }
+    std::optional<Divergence> diverged;
+    std::deque<std::string> window;
+    std::size_t n = 0;
+    sim::RunOptions options;
+    options.seed = header->seed;
+    options.install = trisk_behaviors();
+    options.record = [&](std::string_view r) {
+      if (diverged) return;
+      const std::string_view line = r.substr(0, r.size() - (r.ends_with('\n') ? 1 : 0));
+      if (n < recorded.size() && recorded[n] == line) {
+        window.emplace_back(line);
+        if (window.size() > context) window.pop_front();
+        ++n;
+        return;
+      }
+      diverged = Divergence{n + 1, n < recorded.size() ? recorded[n] : "", std::string(line),
+                            window};
+    };
+    sim::run_scenario(scenario, scenario_model(scenario), options);
+    if (!diverged && n < recorded.size()) {
+      diverged = Divergence{n + 1, recorded[n], "", window};
+    }
+    if (!diverged) {
+      std::printf("osm replay: the same %zu records\n", n);
+      return 0;
+    }
+    const Divergence& d = *diverged;
+    std::printf("osm replay: the trace diverges at record %zu (%s):\n", d.index,
+                tick_of(d.recorded.empty() ? d.replayed : d.recorded).c_str());
+    std::printf("  recorded: %s\n", d.recorded.empty() ? "(the trace ends)" : d.recorded.c_str());
+    std::printf("  replayed: %s\n", d.replayed.empty() ? "(the run ends)" : d.replayed.c_str());
+    if (!d.before.empty()) {
+      std::printf("the %zu records before it, the same in both:\n", d.before.size());
+      for (const std::string& b : d.before) std::printf("  %s\n", b.c_str());
+    }
+    return 1;
+  } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "osm replay: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "osm replay: %s: %s\n", scenario_path.c_str(), e.what());
+    return 2;
+  }
+}
+
+}  // namespace osm::cli

@@ -1,0 +1,20 @@
+// thesis Figure 4-6: the belief context drawn over the segmenter's view. From the engine's
+// belief context only (what the robot believes, never the simulator's truth): the regions of the
+// last segmentation, each object schema's tracked region with its category labels (one not seen
+// now dashed where its believed location projects), the occlusion zone the arm's projection
+// wrote, the hand's tool point, and recent fingertip contacts — over the camera frame, scaled up
+// for reading.
+#pragma once
+#include <opencv2/core.hpp>
+
+#include "engine/engine.hpp"
+#include "hal/camera_geometry.hpp"
+#include "hal/devices.hpp"
+
+namespace osm::report {
+
+// The frame (RGB) with the overlay, as a BGR image `scale` times its size.
+cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k,
+                       int scale = 2);
+
+}  // namespace osm::report

@@ -1,0 +1,21 @@
+// The overlay video — see video.hpp.
+#include "tools/report/video.hpp"
+
+#include <stdexcept>
+
+#include "tools/report/overlay.hpp"
+
+namespace osm::report {
+
+void OverlayVideo::frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k) {
+  const cv::Mat img = belief_overlay(engine, f, k);
+  if (!writer_.isOpened() &&
+      !writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, img.size())) {
+    throw std::runtime_error("cannot write the video " + path_ +
+                             " (OpenCV's VideoWriter with the mp4v codec)");
+  }
+  writer_.write(img);
+  ++frames_;
+}
+
+}  // namespace osm::report

@@ -1,0 +1,28 @@
+// `osm run FILE --video OUT.mp4`: the camera's view with the belief overlay (overlay.hpp), one
+// video frame per camera frame at the camera's rate, through OpenCV's VideoWriter (MPEG-4 part 2,
+// "mp4v", which Debian's OpenCV writes through FFmpeg).
+#pragma once
+#include <opencv2/videoio.hpp>
+#include <string>
+
+#include "engine/engine.hpp"
+#include "hal/camera_geometry.hpp"
+#include "hal/devices.hpp"
+
+namespace osm::report {
+
+class OverlayVideo {
+ public:
+  OverlayVideo(std::string path, double fps) : path_(std::move(path)), fps_(fps) {}
+  // Appends the frame (std::runtime_error if the file cannot be opened for writing).
+  void frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k);
+  int frames() const { return frames_; }
+
+ private:
+  std::string path_;
+  double fps_;
+  cv::VideoWriter writer_;
+  int frames_ = 0;
+};
+
+}  // namespace osm::report
