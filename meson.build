@@ -9,8 +9,18 @@ cxx = meson.get_compiler('cpp')
 # Symmetric transfer between coroutines only runs in constant stack space when sibling calls
 # are optimized, which Meson's default -O0 does not do (DESIGN.md, "g++ 12 traps").
 add_project_arguments('-foptimize-sibling-calls', language : 'cpp')
-if get_option('b_sanitize').contains('address')
+if get_option('b_sanitize').contains('address') and cxx.get_id() == 'gcc'
   add_project_arguments('--param=asan-stack=0', language : 'cpp')
+endif
+# libFuzzer targets (tests/fuzz, tools/fuzz): clang, with coverage in everything they link.
+if get_option('fuzz')
+  if cxx.get_id() != 'clang'
+    error('-Dfuzz=true needs clang (CXX=clang++); tools/fuzz sets up such a build')
+  endif
+  # (With AddressSanitizer only: clang 14 cannot emit coverage for coroutines built with
+  # UndefinedBehaviorSanitizer too — "Cannot represent a difference across sections"; the gcc
+  # ASan+UBSan build of tools/test covers UBSan.)
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : 'cpp')
 endif
 # Never -ffast-math: traces must be bit-reproducible.
 

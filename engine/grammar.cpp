@@ -38,8 +38,9 @@ Grammar Grammar::load(const std::string& path) { return parse(read_language_file
 Grammar Grammar::parse(const std::string& text, const std::string& file) {
   Grammar g;
   g.file_ = file;
-  for (const auto& [w, line_no] : lines_of(text)) {
-    const auto fail = [&](const std::string& what) { fail_at(file, line_no, what); };
+  for (const auto& line : lines_of(text)) {
+    const auto& [w, line_no] = line;
+    const auto fail = [&, at = line_no](const std::string& what) { fail_at(file, at, what); };
     if (w.size() < 3 || w[1] != "->") fail("expected 'SYMBOL -> SYMBOLS | SYMBOLS ...'");
     if (w[0] == "|" || w[0] == "->") fail("expected a symbol before '->'");
     GrammarRule rule{w[0], {}, line_no};

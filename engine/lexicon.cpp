@@ -17,8 +17,9 @@ Lexicon Lexicon::load(const std::string& path) { return parse(read_language_file
 Lexicon Lexicon::parse(const std::string& text, const std::string& file) {
   Lexicon lex;
   lex.file_ = file;
-  for (const auto& [w, line_no] : lines_of(text)) {
-    const auto fail = [&](const std::string& what) { fail_at(file, line_no, what); };
+  for (const auto& line : lines_of(text)) {
+    const auto& [w, line_no] = line;
+    const auto fail = [&, at = line_no](const std::string& what) { fail_at(file, at, what); };
     const auto colon = std::find(w.begin(), w.end(), ":");
     if (colon == w.begin() || colon == w.end() || colon + 1 == w.end()) {
       fail("expected 'WORDS : CATEGORY [KEY=VALUE ...]'");

@@ -38,10 +38,14 @@ RobotModel RobotModel::load(const std::string& path) {
   if (!in) throw ModelError(path + ": cannot read the robot model");
   std::stringstream text;
   text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+RobotModel RobotModel::parse(const std::string& text, const std::string& source) {
   RobotModel m;
-  m.path_ = path;
-  m.model_ = urdf::parseURDF(text.str());
-  if (!m.model_) throw ModelError(path + ": not a valid URDF robot model");
+  m.path_ = source;
+  m.model_ = urdf::parseURDF(text);
+  if (!m.model_) throw ModelError(source + ": not a valid URDF robot model");
   return m;
 }
 

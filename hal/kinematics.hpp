@@ -100,6 +100,8 @@ class Chain {
 class RobotModel {
  public:
   static RobotModel load(const std::string& path);
+  // From URDF text; `source` names it in errors (ModelError).
+  static RobotModel parse(const std::string& text, const std::string& source);
   const urdf::ModelInterface& urdf() const { return *model_; }
   const std::string& path() const { return path_; }
   Chain chain(const std::string& base, const std::string& tip) const;

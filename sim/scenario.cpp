@@ -30,6 +30,7 @@ class Reader {
   void only(const YAML::Node& map, const std::string& where, std::set<std::string> known) const {
     if (!map.IsMap()) fail(map, where, "expected a mapping");
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(kv.first, where, "expected a field name, not a list or mapping");
       const std::string key = kv.first.as<std::string>();
       if (!known.contains(key)) fail(kv.first, key, "unknown field in " + where);
     }
@@ -430,7 +431,11 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   std::error_code ec;
   std::vector<std::string> before = {std::filesystem::weakly_canonical(file, ec).string()};
-  return parse(text, file, before);
+  try {
+    return parse(text, file, before);
+  } catch (const YAML::Exception& e) {  // what the checks above did not foresee (fuzzing)
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 Scenario load_scenario(const std::string& path) { return parse_scenario(read_file(path), path); }

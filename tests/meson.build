@@ -4,3 +4,6 @@ subdir('behaviors')
 subdir('sim')
 subdir('scenarios')
 subdir('tools')
+if get_option('fuzz')
+  subdir('fuzz')
+endif

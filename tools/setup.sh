@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The one place OSM's Debian packages are installed (README, .ci/run and every wrapper in tools/
 # call it). Idempotent: it installs only what is missing, and runs `apt-get update` first when
-# anything is. Needs root (or sudo) only when something is missing.
+# anything is. Needs root (or sudo) only when something is missing. `tools/setup.sh --fuzz` adds
+# what tools/fuzz needs.
 set -euo pipefail
 
 packages=(
@@ -16,6 +17,11 @@ packages=(
   # the scenario report's browser test (osm run --report), headless
   chromium
 )
+
+# tools/fuzz also needs clang and its libFuzzer runtime.
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -289,6 +289,14 @@ std::string error_of(const std::string& yaml) {
   return "(accepted)";
 }
 
+// Found by tools/fuzz scenario (issue 10): a mapping key that is itself a list escaped as a
+// yaml-cpp exception instead of a ScenarioError.
+TEST(Scenarios, AKeyThatIsAListIsRefusedWithItsLine) {
+  EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, [0.4, 0]: 1}\n"),
+            "bad.yaml:4: field 'object': expected a field name, not a list or mapping");
+  EXPECT_EQ(error_of("duration: 5\n[a]: 1\n").rfind("bad.yaml:2: ", 0), 0u);
+}
+
 TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
   EXPECT_EQ(error_of("name: x\n"), "bad.yaml:1: field 'duration': missing");
   EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, shape: box, size: [0.1, 0.1], "

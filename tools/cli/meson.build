@@ -2,6 +2,7 @@
 build_id = vcs_tag(command : ['git', '-C', meson.project_source_root(), 'describe', '--always',
     '--dirty'], fallback : meson.project_version(), input : 'build_id.hpp.in',
   output : 'build_id.hpp')
+build_flavour = '-DOSM_BUILD_FLAVOUR="' + get_option('buildtype') + ' ' + cxx.get_id() + ' ' + cxx.version() + '"'
 osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'bench_scheduler.cpp',
   'bench_planner.cpp', 'bench_sim.cpp', 'bench_perception.cpp',
   'bench_scenario.cpp', 'bench_language.cpp', 'scenario_setup.cpp', 'train.cpp',
@@ -10,5 +11,5 @@ osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'ben
   cpp_args : ['-DOSM_MODEL_PATH="' + meson.project_source_root() / 'sim/models/trisk.urdf' + '"',
     '-DOSM_BEHAVIORS_DIR="' + meson.project_source_root() / 'behaviors' + '"',
     '-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"',
-    '-DOSM_BUILD_FLAVOUR="' + get_option('buildtype') + ' g++ ' + cxx.version() + '"'],
+    build_flavour],
   install : true)
