@@ -38,7 +38,7 @@ struct ActionConfig {
   double straight_step = 0.05;             // m: the steps of a straight lift or put-down
   double felt_load = 0.3;   // N: PutDown feels an object come to rest when it carries this much
   double rest_load = 0.4;   // ... and the load falls under this share of what it carried
-  double min_support = 0.01;  // m: an object resting lower than this stands on the table
+  double min_support = 0.02;  // m: an object resting lower than this stands on the table
   // --- requests (§3.5.1)
   SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
 };

@@ -9,7 +9,8 @@
 //  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
 //  CarryTo(obj, tgt)  the held object over a place `beside` the target object, or over the
 //                     target place itself                                (fails if it slips)
-//  PutDown(obj)       the held object straight down until it rests on the table or on another
+//  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
+//  LowerToRest(obj)   the held object straight down until it rests on the table or on another
 //                     object, felt at the fingertips; writes its `support`  (fails if it slips)
 //  TapDown(obj)       the closed hand down onto the object until a fingertip touches it
 //  MoveToPerson       the hand held out to the person (HandMe)
@@ -211,12 +212,21 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   co_return co_await MoveArm(self, t, over, t->actions.move_time, obj);
 }
 
-// Down until the held object rests on something: the table, or the top of another object ("put
-// the red block on the blue block"). The fingertips feel it as the vertical load falling under
-// `rest_load` of what they carried; an object too light to feel goes down to the height it was
-// grasped from. The height it rests at is written as its `support` (the coordinate transform's
-// plane, §4.7.2).
+// Down to the height it was grasped from, onto the table (Explore, MoveObjectTo); it stands on the
+// table again.
 Behavior PutDown(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  const Outcome put = co_await MoveHeldTo(self, t, t->grasp.tool_z + 0.005);
+  if (put.ok() && support_of(self.belief(), obj) != 0.0) self.write(obj, "support", 0.0);
+  co_return put;
+}
+
+// Down until the held object rests on something: the table, or the top of another object ("put
+// the red block on the blue block", PutAt). The fingertips feel it as the vertical load falling
+// under `rest_load` of what they carried; an object too light to feel goes down to the height it
+// was grasped from. The height it rests at is written as its `support` (the coordinate
+// transform's plane, §4.7.2).
+Behavior LowerToRest(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
   const ActionConfig& a = t->actions;
@@ -365,6 +375,7 @@ void define_actions(Trisk& t) {
   arm("LiftUp", object, LiftUp);
   arm("CarryTo", {{"obj", SchemaType::Object}, {"target", std::nullopt}}, CarryTo);
   arm("PutDown", object, PutDown);
+  arm("LowerToRest", object, LowerToRest);
   arm("TapDown", object, TapDown);
   arm("MoveToPerson", {}, MoveToPerson);
   arm("RetractHome", {}, RetractHome);

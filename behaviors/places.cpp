@@ -8,10 +8,11 @@
 //    place's `location` — `place_distance` (15 cm) from the landmark in the named direction, from
 //    the robot's point of view (x away from the robot, y to its left). For a bare direction the
 //    landmark is the object itself, at the moment it is located: "to the left" of where it was.
-//    `on` is the landmark's own location: PutDown then lowers the object until it rests on the
-//    landmark's top.
+//    `on` is the landmark's own location: LowerToRest then lowers the object until it rests on
+//    the landmark's top.
 //  - PutAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
-//    [IsGrasping(obj), CarryTo(obj, place)] [PutDown(obj)] [OpenHand]   → AtLocation(obj, place)
+//    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] [OpenHand]
+//    → AtLocation(obj, place)
 //  - Move(obj, place, landmark): [Locate(place, landmark)] [AtLocation(obj, place)] [RetractHome]
 //    — the verb "move" / "put": what the person asks for.
 #include <map>
@@ -82,7 +83,7 @@ void define_places(Trisk& trisk, Planning& planning) {
                                     .steps = {{{"IsGrasping", o}},
                                               {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}},
                                               {{"IsGrasping", o}, {"CarryTo", {"obj", "place"}}},
-                                              {{"PutDown", o}},
+                                              {{"LowerToRest", o}},
                                               {{"OpenHand", {}}}},
                                     .effects = {{"AtLocation", {"obj", "place"}}}});
   planning.define(PlanFragmentClass{.name = "Move",
