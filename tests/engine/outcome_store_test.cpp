@@ -1,11 +1,12 @@
 // The persistent outcome store (engine/outcome_store.hpp): round trip, crash safety under
-// SIGKILL mid-write, and refusal of files that are not outcome stores.
+// SIGKILL mid-write at 20 points of a long run, and refusal of files that are not outcome stores.
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -50,50 +51,70 @@ TEST(OutcomeStore, RoundTripAcrossInstances) {
       << "schema ids name objects of one run only";
 }
 
-TEST(OutcomeStore, SigkillMidWriteLosesNoCommittedOutcome) {
-  const std::string path = fresh("crash.osmdb");
-  { OutcomeStore create(path); }
+// Opens a process that appends outcomes to the store at `path` for ever, reporting each one
+// committed on `report` (write(2): unbuffered, so what the parent reads was said before any
+// kill), and kills it with SIGKILL once it has reported `after` of them. Returns the count it
+// last reported.
+long kill_mid_write(const std::string& path, long after) {
   int ready[2];
-  ASSERT_EQ(pipe(ready), 0);
+  if (pipe(ready) != 0) return -1;
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
+  if (child < 0) return -1;
   if (child == 0) {
     close(ready[0]);
     OutcomeStore store(path);
-    for (long i = 0;; ++i) {
+    for (long i = 1;; ++i) {
       store.append(tuples(i % 2 ? "red" : "blue"), i % 3 == 0, 1.0);
-      // Report each committed outcome; the parent kills us at some point after 200.
       if (write(ready[1], &i, sizeof i) != sizeof i) _exit(3);
     }
   }
   close(ready[1]);
-  long committed = -1, n;
-  while (read(ready[0], &n, sizeof n) == sizeof n) {
-    committed = n;
-    if (committed >= 200) break;
-  }
+  long committed = 0, n;
+  while (committed < after && read(ready[0], &n, sizeof n) == sizeof n) committed = n;
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
   while (read(ready[0], &n, sizeof n) == sizeof n) committed = n;  // reported before it died
   close(ready[0]);
-  ASSERT_TRUE(WIFSIGNALED(status));
-  ASSERT_GE(committed, 200);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL ? committed : -1;
+}
 
-  OutcomeStore again(path);
-  EXPECT_GE(again.outcomes(), committed + 1) << "every reported outcome was committed";
-  EXPECT_LE(again.outcomes(), committed + 2) << "at most the one being written besides";
-  OutcomeStatistics stats;
-  again.load(stats);
-  EXPECT_EQ(static_cast<std::int64_t>(stats.find({"Lift", {}, {}, {}})->count), again.outcomes());
+std::string integrity(const std::string& path) {
   sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  if (sqlite3_open(path.c_str(), &db) != SQLITE_OK) return "cannot open";
   sqlite3_stmt* q = nullptr;
   sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &q, nullptr);
-  ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
-  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)), "ok");
+  std::string out = sqlite3_step(q) == SQLITE_ROW
+                        ? reinterpret_cast<const char*>(sqlite3_column_text(q, 0))
+                        : "no answer";
   sqlite3_finalize(q);
   sqlite3_close(db);
+  return out;
+}
+
+// issue 10, crash-safe learning: killed with SIGKILL at 20 random points (seeded) of one long
+// run of writes, the store reopens intact every time and holds every outcome the writer had
+// been told was committed — and at most the one it was writing besides.
+TEST(OutcomeStore, TwentySigkillsMidWriteLoseNoCommittedOutcome) {
+  const std::string path = fresh("crash.osmdb");
+  { OutcomeStore create(path); }
+  std::uint32_t rng = 12345;  // a fixed LCG: the same kill points every run
+  std::int64_t held = 0;
+  for (int kill_no = 0; kill_no < 20; ++kill_no) {
+    rng = rng * 1664525u + 1013904223u;
+    const long after = 1 + static_cast<long>(rng >> 24);  // 1 to 256 more outcomes
+    const long committed = kill_mid_write(path, after);
+    ASSERT_GE(committed, after) << "kill " << kill_no;
+    EXPECT_EQ(integrity(path), "ok") << "kill " << kill_no;
+    OutcomeStore again(path);
+    EXPECT_GE(again.outcomes(), held + committed) << "kill " << kill_no << ": a reported outcome lost";
+    EXPECT_LE(again.outcomes(), held + committed + 1) << "kill " << kill_no;
+    OutcomeStatistics stats;
+    again.load(stats);
+    EXPECT_EQ(static_cast<std::int64_t>(stats.find({"Lift", {}, {}, {}})->count), again.outcomes());
+    held = again.outcomes();
+  }
+  RecordProperty("outcomes_held_after_20_kills", std::to_string(held));
 }
 
 TEST(OutcomeStore, GarbageFileIsRefusedNamingIt) {
