@@ -138,6 +138,7 @@ void Trace::commit() {
   line_ += "}\n";
   hash_ = fnv1a64(line_, hash_);
   ++events_;
+  bytes_ += line_.size();
   if (keep_text_) text_ += line_;
   if (file_ != nullptr) std::fwrite(line_.data(), 1, line_.size(), file_);
   if (listener_) listener_(line_);

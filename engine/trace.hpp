@@ -62,6 +62,7 @@ class Trace {
 
   std::uint64_t hash() const { return hash_; }
   std::uint64_t events() const { return events_; }
+  std::uint64_t bytes() const { return bytes_; }  // of every record, written anywhere or not
   const std::string& text() const { return text_; }
 
  private:
@@ -74,6 +75,7 @@ class Trace {
   bool keep_text_ = false;
   std::uint64_t hash_ = fnv1a64({});
   std::uint64_t events_ = 0;
+  std::uint64_t bytes_ = 0;
 };
 
 }  // namespace osm

@@ -319,10 +319,11 @@ std::string read_file(const std::string& path) {
 }
 
 // `before`: the files whose `after:` led here (a cycle or too long a chain is refused).
-Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before);
+Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before,
+               const ScenarioLimits& limits);
 
 void read_after(const Reader& r, const YAML::Node& root, Scenario& s,
-                std::vector<std::string>& before) {
+                std::vector<std::string>& before, const ScenarioLimits& limits) {
   const YAML::Node node = root["after"];
   if (root["history"]) {
     r.fail(node, "after",
@@ -347,7 +348,7 @@ void read_after(const Reader& r, const YAML::Node& root, Scenario& s,
     r.fail(node, "after", "cannot read the scenario '" + path + "'");
   }
   before.push_back(key);
-  auto first = std::make_shared<Scenario>(parse(text, path, before));
+  auto first = std::make_shared<Scenario>(parse(text, path, before, limits));
   before.pop_back();
   if (first->robot != s.robot) {
     r.fail(node, "after",
@@ -356,8 +357,13 @@ void read_after(const Reader& r, const YAML::Node& root, Scenario& s,
   s.after = std::move(first);
 }
 
-Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before) {
+Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before,
+               const ScenarioLimits& limits) {
   const Reader r(file);
+  if (text.size() > limits.max_bytes) {
+    throw ScenarioError(file + ": " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                        std::to_string(limits.max_bytes) + " for a scenario");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -393,7 +399,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
     }
   }
   if (const YAML::Node robot = root["robot"]) read_robot(r, robot, s);
-  if (root["after"]) read_after(r, root, s, before);
+  if (root["after"]) read_after(r, root, s, before, limits);
   std::set<std::string> ids;
   if (root["scene"]) {
     r.only(root["scene"], "scene", {"objects"});
@@ -408,6 +414,19 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
     if (s.events.back().kind == Event::Kind::AddObject) ids.insert(s.events.back().object.id);
   }
   for (const auto& x : root["expect"]) s.expectations.push_back(read_expectation(r, x, false));
+  // issue 10: the limits, each named with where it was passed.
+  const auto at_most = [&](std::size_t n, std::size_t limit, const YAML::Node& where,
+                           const char* field, const char* what) {
+    if (n > limit) {
+      r.fail(where, field,
+             std::to_string(n) + " " + what + ", more than the limit of " + std::to_string(limit));
+    }
+  };
+  at_most(ids.size(), limits.max_objects, root["scene"] ? root["scene"] : root["events"], "objects",
+          "objects in the scene and added by events");
+  at_most(s.events.size(), limits.max_events, root["events"], "events", "events");
+  at_most(s.expectations.size(), limits.max_expectations, root["expect"], "expect",
+          "expectations");
   // Every object an event or expectation names must exist at some point.
   auto known = [&](const std::string& id, const YAML::Node& where, const char* field) {
     if (!ids.contains(id))
@@ -428,16 +447,19 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
+Scenario parse_scenario(const std::string& text, const std::string& file,
+                        const ScenarioLimits& limits) {
   std::error_code ec;
   std::vector<std::string> before = {std::filesystem::weakly_canonical(file, ec).string()};
   try {
-    return parse(text, file, before);
+    return parse(text, file, before, limits);
   } catch (const YAML::Exception& e) {  // what the checks above did not foresee (fuzzing)
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 
-Scenario load_scenario(const std::string& path) { return parse_scenario(read_file(path), path); }
+Scenario load_scenario(const std::string& path, const ScenarioLimits& limits) {
+  return parse_scenario(read_file(path), path, limits);
+}
 
 }  // namespace osm::sim

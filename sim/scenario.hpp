@@ -4,6 +4,7 @@
 // the format. A malformed file is refused with a ScenarioError naming the file, the line and the
 // field.
 #pragma once
+#include <cstddef>
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
@@ -90,7 +91,17 @@ struct Scenario {
   std::uint64_t source_hash = 0;  // FNV-1a of the file's bytes
 };
 
-Scenario load_scenario(const std::string& path);
-Scenario parse_scenario(const std::string& text, const std::string& file);
+// issue 10: how big a scenario may be. Past a limit the scenario is refused (a ScenarioError
+// naming the file, the line and the limit), before anything runs; `osm run --max-objects` etc.
+struct ScenarioLimits {
+  std::size_t max_bytes = 1 << 20;     // the file (and each file it comes `after:`)
+  std::size_t max_objects = 100;       // in the scene and added by events
+  std::size_t max_events = 10000;
+  std::size_t max_expectations = 1000;
+};
+
+Scenario load_scenario(const std::string& path, const ScenarioLimits& limits = {});
+Scenario parse_scenario(const std::string& text, const std::string& file,
+                        const ScenarioLimits& limits = {});
 
 }  // namespace osm::sim

@@ -345,6 +345,11 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
                                                          : "event: " + describe(e)));
     }
     engine.tick();
+    if (engine.trace().bytes() > options.max_trace_bytes) {
+      throw RunLimitError(scenario.file + ": the trace passed the limit of " +
+                          std::to_string(options.max_trace_bytes >> 20) + " MB at " +
+                          fmt(now_s, 2) + " s (osm run --max-trace-mb)");
+    }
     world.observe();
     if (!options.frames.empty() || options.frame) {
       if (const hal::Frame* f = trisk.camera().frame(last_frame)) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,14 @@ struct RunOptions {
   std::function<void(double now_s, double duration_s)> progress;
   std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
   InstallBehaviors install;  // none: the body and the world alone
+  // issue 10: a run whose trace grows past this ends with a RunLimitError (before it fills a disk).
+  std::uint64_t max_trace_bytes = std::uint64_t{512} << 20;
+};
+
+// A run stopped at a limit of RunOptions; says which, at what simulated time.
+class RunLimitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct RunReport {

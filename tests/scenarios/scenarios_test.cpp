@@ -297,6 +297,47 @@ TEST(Scenarios, AKeyThatIsAListIsRefusedWithItsLine) {
   EXPECT_EQ(error_of("duration: 5\n[a]: 1\n").rfind("bad.yaml:2: ", 0), 0u);
 }
 
+// issue 10: a scenario past a limit is refused before it runs, naming the file, line and limit;
+// a run whose trace passes its limit stops with an error saying when.
+TEST(Scenarios, LimitsRefuseTooBigAScenarioAndStopTooBigATrace) {
+  ScenarioLimits small;
+  small.max_objects = 2;
+  small.max_events = 1;
+  small.max_bytes = 400;
+  const std::string three =
+      "duration: 1\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.02, at: [0.4, 0]}\n    - {id: b, shape: sphere, radius: 0.02, at: [0.4, "
+      "0.1]}\n    - {id: c, shape: sphere, radius: 0.02, at: [0.4, -0.1]}\n";
+  try {
+    parse_scenario(three, "big.yaml", small);
+    ADD_FAILURE() << "three objects accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "big.yaml:3: field 'objects': 3 objects in the scene and "
+                                     "added by events, more than the limit of 2");
+  }
+  EXPECT_NO_THROW(parse_scenario(three, "big.yaml"));  // the default limit is 100
+  EXPECT_THROW(parse_scenario("duration: 1\nevents:\n  - {at: 0.1, say: hi}\n  - {at: 0.2, say: "
+                              "ho}\n", "big.yaml", small),
+               ScenarioError);
+  const std::string padded = "duration: 1\n#" + std::string(500, 'x') + "\n";
+  try {
+    parse_scenario(padded, "big.yaml", small);
+    ADD_FAILURE() << "a 500-byte file accepted under a 400-byte limit";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "big.yaml: 514 bytes, more than the limit of 400 for a scenario");
+  }
+  const Scenario s = load_scenario(kRoot + "/scenarios/checks/push-block.yaml");
+  RunOptions o = with_behaviors();
+  o.max_trace_bytes = 100'000;
+  try {
+    run_scenario(s, model(), o);
+    ADD_FAILURE() << "the run passed its trace limit";
+  } catch (const RunLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("push-block.yaml: the trace passed the limit of 0 MB at "),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
   EXPECT_EQ(error_of("name: x\n"), "bad.yaml:1: field 'duration': missing");
   EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, shape: box, size: [0.1, 0.1], "

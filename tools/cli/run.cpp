@@ -31,6 +31,9 @@ constexpr const char* kUsage =
     "  --frames DIR   write every camera frame to DIR as PNG (made if missing)\n"
     "  --quiet        print only the results\n"
     "  --progress     print '@progress SIM_S DURATION_S' once per simulated second\n"
+    "  --max-objects N, --max-scenario-kb N, --max-trace-mb N\n"
+    "                 limits (default 100 objects, 1024 KB, 512 MB): a scenario past one is\n"
+    "                 refused, a run whose trace passes it stops, each with exit status 2\n"
     "  --report DIR   write an HTML report of the run to DIR/index.html (frames in DIR/frames)\n"
     "  --video FILE   write the camera view with the belief overlay as an MPEG-4 video\n"
     "With a folder, runs every scenario below it, each in its own process, with a progress bar\n"
@@ -64,6 +67,8 @@ int run(std::span<const std::string_view> args) {
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
   BatchOptions batch;
+  sim::ScenarioLimits limits;
+  std::uint64_t max_trace_bytes = sim::RunOptions{}.max_trace_bytes;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--quiet") {
       quiet = true;
@@ -82,6 +87,15 @@ int run(std::span<const std::string_view> args) {
     } else if (args[i] == "--seed" && i + 1 < args.size()) {
       seed = whole<std::uint32_t>(args[i], args[i + 1]);
       if (!seed) return 2;
+      ++i;
+    } else if ((args[i] == "--max-objects" || args[i] == "--max-scenario-kb" ||
+                args[i] == "--max-trace-mb") &&
+               i + 1 < args.size()) {
+      const auto n = whole<std::size_t>(args[i], args[i + 1]);
+      if (!n || *n == 0) return 2;
+      if (args[i] == "--max-objects") limits.max_objects = *n;
+      if (args[i] == "--max-scenario-kb") limits.max_bytes = *n << 10;
+      if (args[i] == "--max-trace-mb") max_trace_bytes = std::uint64_t{*n} << 20;
       ++i;
     } else if (args[i] == "--jobs" && i + 1 < args.size()) {
       const auto n = whole<int>(args[i], args[i + 1]);
@@ -111,7 +125,7 @@ int run(std::span<const std::string_view> args) {
     return run_batch(file, batch);
   }
   try {
-    const sim::Scenario scenario = sim::load_scenario(file);
+    const sim::Scenario scenario = sim::load_scenario(file, limits);
     const hal::RobotModel model = scenario_model(scenario);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(nullptr, &std::fclose);
     if (!trace_path.empty()) {
@@ -136,6 +150,7 @@ int run(std::span<const std::string_view> args) {
     }
     sim::RunOptions options;
     options.seed = seed;
+    options.max_trace_bytes = max_trace_bytes;
     options.frames = frames;
     options.install = trisk_behaviors();
     options.trace = trace.get();
@@ -169,6 +184,9 @@ int run(std::span<const std::string_view> args) {
                 static_cast<unsigned long long>(report.trace_hash));
     return report.all_met() ? 0 : 1;
   } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "osm run: %s\n", e.what());
+    return 2;
+  } catch (const sim::RunLimitError& e) {
     std::fprintf(stderr, "osm run: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
