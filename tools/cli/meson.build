@@ -6,7 +6,7 @@ build_flavour = '-DOSM_BUILD_FLAVOUR="' + get_option('buildtype') + ' ' + cxx.ge
 osm_exe = executable('osm', 'main.cpp', 'demo.cpp', 'run.cpp', 'bench.cpp', 'bench_scheduler.cpp',
   'bench_planner.cpp', 'bench_sim.cpp', 'bench_perception.cpp',
   'bench_scenario.cpp', 'bench_language.cpp', 'scenario_setup.cpp', 'train.cpp',
-  'golden.cpp', 'replay.cpp', 'trace_header.cpp', 'batch.cpp', build_id,
+  'golden.cpp', 'replay.cpp', 'trace_header.cpp', 'batch.cpp', 'soak.cpp', build_id,
   dependencies : [sim_dep, behaviors_dep, report_dep],
   cpp_args : ['-DOSM_MODEL_PATH="' + meson.project_source_root() / 'sim/models/trisk.urdf' + '"',
     '-DOSM_BEHAVIORS_DIR="' + meson.project_source_root() / 'behaviors' + '"',
