@@ -9,6 +9,26 @@ namespace osm {
 void InteractionHistory::append(HistoryEntry entry) {
   entries_.push_back(std::move(entry));
   index(entries_.size() - 1);
+  if (const Attribute* a = entries_.back().attribute()) {
+    if (by_field_.find(a->field)->second.size() >= 2 * kKeepPerField) compact();
+  }
+}
+
+void InteractionHistory::compact() {
+  keep_.assign(entries_.size(), false);
+  for (const auto& [field, positions] : by_field_) {
+    const std::size_t from = positions.size() > kKeepPerField ? positions.size() - kKeepPerField : 0;
+    for (std::size_t j = from; j < positions.size(); ++j) keep_[positions[j]] = true;
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (!keep_[i] && !entries_[i].outcome()) continue;
+    if (kept != i) entries_[kept] = std::move(entries_[i]);
+    ++kept;
+  }
+  entries_.erase(entries_.begin() + static_cast<std::ptrdiff_t>(kept), entries_.end());
+  for (auto& [field, positions] : by_field_) positions.clear();
+  for (std::size_t i = 0; i < entries_.size(); ++i) index(i);
 }
 
 void InteractionHistory::index(std::size_t position) {

@@ -1,7 +1,12 @@
-// thesis §3.3.1 "Interaction Histories", "Attributes and Outcomes": an append-only log of what
-// processes observed (attributes: field = value, with tick, source process and optional
-// confidence) and of how behaviors ended (outcomes: class, bindings, success, elapsed ticks).
-// Queries answer with the tick of the data, so a reader can tell stale data from fresh.
+// thesis §3.3.1 "Interaction Histories", "Attributes and Outcomes": a log of what processes
+// observed (attributes: field = value, with tick, source process and optional confidence) and of
+// how behaviors ended (outcomes: class, bindings, success, elapsed ticks). Queries answer with
+// the tick of the data, so a reader can tell stale data from fresh.
+//
+// Retention (issue 10, so that hours of running stay in bounded memory): every outcome is kept,
+// and of each attribute field its newest `kKeepPerField` values; when a field has twice that
+// many, the history is compacted in place (its entries keep their order). No reader looks
+// further back than that: the planner and the language read the latest values and the outcomes.
 #pragma once
 #include <map>
 #include <optional>
@@ -41,6 +46,8 @@ struct HistoryEntry {
 
 class InteractionHistory {
  public:
+  static constexpr std::size_t kKeepPerField = 128;
+
   void append(HistoryEntry entry);
 
   // Merges another history in (schema merging): entries are interleaved by tick, those of
@@ -52,7 +59,7 @@ class InteractionHistory {
 
   // The most recent value written to `field` (the entry carries its tick and source).
   const HistoryEntry* latest(std::string_view field) const;
-  // Every value of `field` written at or after `tick`, oldest first.
+  // Every value of `field` written at or after `tick` and still kept, oldest first.
   std::vector<const HistoryEntry*> since(std::string_view field, Tick tick) const;
   // Every entry written by `source`, oldest first.
   std::vector<const HistoryEntry*> by_source(ProcessId source) const;
@@ -66,8 +73,10 @@ class InteractionHistory {
 
  private:
   void index(std::size_t position);
+  void compact();  // to the newest kKeepPerField values of each field, and every outcome
 
   std::vector<HistoryEntry> entries_;
+  std::vector<bool> keep_;  // compact()'s marks, kept for its capacity
   std::map<std::string, std::vector<std::size_t>, std::less<>> by_field_;
 };
 

@@ -66,6 +66,29 @@ TEST_F(Belief, LatestSinceAndBySourceAnswerWithTicks) {
   EXPECT_EQ(h.latest("shape"), nullptr);
 }
 
+// issue 10: a history written for hours stays bounded — each field's newest values and every
+// outcome are kept, in order, and the latest of every field is still the latest.
+TEST(History, KeepsEveryOutcomeAndEachFieldsNewestValues) {
+  InteractionHistory h;
+  const std::size_t keep = InteractionHistory::kKeepPerField;
+  h.append({.tick = 0, .source = 1, .data = Attribute{"color", std::string("red"), {}}});
+  for (Tick t = 1; t <= 5000; ++t) {
+    h.append({.tick = t, .source = 2, .data = Attribute{"location", Vector{double(t), 0, 0}, {}}});
+    if (t % 1000 == 0) h.append({.tick = t, .source = 3, .data = OutcomeRecord{.cls = 7}});
+  }
+  EXPECT_LE(h.size(), 2 * keep + 1 + 5);
+  EXPECT_EQ(h.outcomes().size(), 5u);
+  ASSERT_NE(h.latest("color"), nullptr) << "a field written once long ago keeps its value";
+  EXPECT_EQ(std::get<std::string>(h.latest("color")->attribute()->value), "red");
+  EXPECT_EQ(h.latest("location")->tick, 5000);
+  const auto recent = h.since("location", 0);
+  ASSERT_GE(recent.size(), keep);
+  for (std::size_t i = 1; i < recent.size(); ++i) EXPECT_EQ(recent[i]->tick, recent[i - 1]->tick + 1);
+  for (std::size_t i = 1; i < h.entries().size(); ++i) {
+    EXPECT_LE(h.entries()[i - 1].tick, h.entries()[i].tick) << "in order";
+  }
+}
+
 TEST_F(Belief, BoundProcessMayWriteOnlyToItsOwnSchemas) {
   SchemaId mine = e.create_schema(SchemaType::Object, "obj", "Coord");
   SchemaId other = e.create_schema(SchemaType::Object, "obj", "Coord");
