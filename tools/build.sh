@@ -8,4 +8,8 @@ dir=$1; shift
 if [[ ! -f "$root/$dir/build.ninja" ]]; then
   meson setup "$root/$dir" "$root" "$@" >/dev/null
 fi
-meson compile -C "$root/$dir" >/dev/null
+# Quiet when it builds; the compiler's messages when it does not.
+if ! out=$(meson compile -C "$root/$dir" 2>&1); then
+  printf '%s\n' "$out" >&2
+  exit 1
+fi

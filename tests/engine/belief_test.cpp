@@ -72,9 +72,11 @@ TEST(History, KeepsEveryOutcomeAndEachFieldsNewestValues) {
   InteractionHistory h;
   const std::size_t keep = InteractionHistory::kKeepPerField;
   h.append({.tick = 0, .source = 1, .data = Attribute{"color", std::string("red"), {}}});
+  OutcomeRecord done;
+  done.cls = 7;
   for (Tick t = 1; t <= 5000; ++t) {
     h.append({.tick = t, .source = 2, .data = Attribute{"location", Vector{double(t), 0, 0}, {}}});
-    if (t % 1000 == 0) h.append({.tick = t, .source = 3, .data = OutcomeRecord{.cls = 7}});
+    if (t % 1000 == 0) h.append({.tick = t, .source = 3, .data = done});
   }
   EXPECT_LE(h.size(), 2 * keep + 1 + 5);
   EXPECT_EQ(h.outcomes().size(), 5u);
