@@ -21,7 +21,7 @@ TEST(Cli, EverySubcommandHasHelp) {
        {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
         "bench sim --help", "bench perception --help", "bench scenario --help",
         "bench language --help", "run --help", "train --help", "replay --help",
-        "golden --help"}) {
+        "golden --help", "soak --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
