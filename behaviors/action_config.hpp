@@ -32,15 +32,19 @@ struct ActionConfig {
   double beside = 0.08;          // m: MoveObjectTo puts the object this far from the target
   double at_object = 0.03;       // m: AtObject's tolerance
   double at_location = 0.05;     // m: AtLocation's tolerance
+  double tap_span = 0.045;       // m: a tapped object narrower than this fits between fingertips
+  double tap_fingertips = 0.019;  // m: the tapping fingertips below the tool (measured on the table)
   double place_distance = 0.15;  // m: a named place ("left of the block") from its landmark
   SimTime move_time = milliseconds(1500);  // a reach
   SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal
+  SimTime reading_wait = seconds(2);       // a motion waits this long for a joint reading back
   double straight_step = 0.05;             // m: the steps of a straight lift or put-down
   double felt_load = 0.3;   // N: PutDown feels an object come to rest when it carries this much
   double rest_load = 0.4;   // ... and the load falls under this share of what it carried
   double min_support = 0.02;  // m: an object resting lower than this stands on the table
   // --- requests (§3.5.1)
   SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
+  double give_up_priority = 0.2;      // the arm goes home after a request failed, at this priority
 };
 
 }  // namespace osm::behaviors

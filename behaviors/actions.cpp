@@ -12,7 +12,8 @@
 //  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
 //  LowerToRest(obj)   the held object straight down until it rests on the table or on another
 //                     object, felt at the fingertips; writes its `support`  (fails if it slips)
-//  TapDown(obj)       the closed hand down onto the object until a fingertip touches it
+//  TapDown(obj)       the closed hand down onto the object until a fingertip touches it (fails
+//                     if the fingertips felt only the table under a wide object: it is not there)
 //  MoveToPerson       the hand held out to the person (HandMe)
 //  RetractHome        the arm back to its rest pose, out of the camera's view
 //  CloseHand, OpenHand, SpreadForGrasp, SpreadForTap — the hand's commands
@@ -22,6 +23,8 @@
 //                     the object is lifted, categorised light or heavy (§4.7.2); an object that
 //                     slips out of the grip is heavy
 // A moving action that loses the arm fails (it cannot resume mid-motion) and stops the arm.
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
@@ -55,8 +58,18 @@ double vertical_load(const Trisk& t) {
 // One arm motion to `target`; with `held` set it fails as soon as that object leaves the grasp.
 // With `rests_below` set, it ends early, done, once the vertical load falls under it (what the
 // hand carries has come to rest on something).
-Behavior MoveArm(ProcessRef, Trisk* t, hal::Pose target, SimTime duration, SchemaId held,
+// A joint that reads nothing (a fault) may come back: a motion waits for it up to `reading_wait`.
+Behavior AwaitArmReadings(ProcessRef self, Trisk* t) {
+  for (SimTime waited = 0; !t->robot.arm.sensing() && waited < t->actions.reading_wait;
+       waited += self.engine().tick_period()) {
+    co_await next_tick();
+  }
+  co_return Outcome::success();
+}
+
+Behavior MoveArm(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration, SchemaId held,
                  std::optional<double> rests_below = std::nullopt) {
+  co_await AwaitArmReadings(self, t);
   const hal::CommandState& c = t->robot.arm.move_to(target, duration);
   const StopArmOnExit guard{t->robot.arm, c.id};
   while (c.running()) {
@@ -265,7 +278,14 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
   while (c.running() && !any_contact(*t)) co_await next_tick();
   if (!any_contact(*t)) co_return Outcome::failure("touched nothing");
   t->robot.arm.stop("touched");
-  co_return Outcome::success();
+  // The fingertips stopped far below the object's top (under half its centre's height): they
+  // felt the table, so the object is not there — told only for an object wider than the tapping
+  // fingertips' spread (a narrower one fits between them, and they land on the table beside it).
+  // (The fingertips' reported contact point lags a new contact; the tool's height does not.)
+  const double width = number_of(self.belief(), self.binding(0), "visual_width").value_or(0.0);
+  const double felt_at = t->robot.arm.tool_pose().translation().z() - t->actions.tap_fingertips;
+  if (width < t->actions.tap_span || felt_at >= 0.5 * at->z()) co_return Outcome::success();
+  co_return Outcome::failure("touched the table: nothing there");
 }
 
 Behavior MoveToPerson(ProcessRef self, Trisk* t) {
@@ -281,6 +301,7 @@ Behavior RetractHome(ProcessRef self, Trisk* t) {
     const Outcome rose = co_await MoveArm(self, t, up, t->actions.short_move, kNoSchema);
     if (!rose.ok()) co_return rose;
   }
+  co_await AwaitArmReadings(self, t);
   const hal::CommandState& c = t->robot.arm.move_joints(
       std::vector<double>(hal::kArmHome.begin(), hal::kArmHome.end()), seconds(2));
   const StopArmOnExit guard{t->robot.arm, c.id};
@@ -342,14 +363,18 @@ Behavior Weigh(ProcessRef self, Trisk* t) {
   while (!slipped() && t->robot.arm.tool_pose().translation().z() < start_z + 0.05) {
     co_await next_tick();
   }
-  double load = 0;
-  int samples = 0;
-  for (; samples < 30 && !slipped(); ++samples) {
-    load += vertical_load(*t);
+  // The median load over 30 ticks: a fingertip reading's spike (a sensor fault) moves it little.
+  std::array<double, 30> loads{};
+  std::size_t samples = 0;
+  for (; samples < loads.size() && !slipped(); ++samples) {
+    loads[samples] = vertical_load(*t);
     co_await next_tick();
   }
-  const bool heavy = slipped() || load / std::max(samples, 1) > t->actions.heavy_newtons;
-  if (samples > 0) self.write(obj, "load", load / samples);
+  const auto middle = loads.begin() + static_cast<std::ptrdiff_t>(samples / 2);
+  std::nth_element(loads.begin(), middle, loads.begin() + static_cast<std::ptrdiff_t>(samples));
+  const double load = samples > 0 ? *middle : 0.0;
+  const bool heavy = slipped() || load > t->actions.heavy_newtons;
+  if (samples > 0) self.write(obj, "load", load);
   self.write(obj, "weight", std::string(heavy ? "heavy" : "light"));
   co_return Outcome::success();
 }

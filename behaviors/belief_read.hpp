@@ -41,12 +41,17 @@ inline std::optional<Eigen::Vector3d> location_of(const BeliefContext& b, Schema
   return point_of(b, s, "location");
 }
 
+// The newest number in a schema's field, if any.
+inline std::optional<double> number_of(const BeliefContext& b, SchemaId s, const char* field) {
+  const Schema* schema = b.schema(s);
+  const HistoryEntry* e = schema ? schema->history.latest(field) : nullptr;
+  const double* v = e && e->attribute() ? std::get_if<double>(&e->attribute()->value) : nullptr;
+  return v ? std::optional<double>(*v) : std::nullopt;
+}
+
 // The height of what an object stands on (PutDown writes it; the table, 0, until then).
 inline double support_of(const BeliefContext& b, SchemaId s) {
-  const Schema* schema = b.schema(s);
-  const HistoryEntry* e = schema ? schema->history.latest("support") : nullptr;
-  const double* h = e && e->attribute() ? std::get_if<double>(&e->attribute()->value) : nullptr;
-  return h ? *h : 0.0;
+  return number_of(b, s, "support").value_or(0.0);
 }
 
 // The object schema whose location is nearest `p` and within `within` metres.

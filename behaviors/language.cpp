@@ -7,7 +7,7 @@
 //    SetX fragment the same way, at the description score (0.7). The robot says "okay"; an
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
 //    things gets a reply naming what was not understood, and nothing else changes. A request
-//    that fails gets "I can't do that: " and the innermost reason.
+//    that fails gets "I can't do that: " and the innermost reason, and the hand goes home.
 //  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
 //    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
 //    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While
@@ -98,8 +98,12 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
     }
     const auto seq = std::find_if(c.running.begin(), c.running.end(),
                                   [&](const Conversation::Running& s) { return s.root == r.root; });
-    if (!r.achieved && !r.reason.starts_with("I "))
+    if (!r.achieved && !r.reason.starts_with("I ")) {
       t->say("I can't do that: " + innermost(r.reason));
+      // Giving up, the hand goes home: out of the camera's view of the table, so what became
+      // of the object is seen again.
+      self.engine().instantiate("RetractHome", {}, t->actions.give_up_priority);
+    }
     if (seq == c.running.end()) continue;
     if (r.achieved && !seq->rest.empty()) {
       seq->current = seq->rest.front();

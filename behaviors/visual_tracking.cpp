@@ -83,11 +83,14 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
       self.write(obj, "visual_size", double(r.area));
       self.write(obj, "visual_extent", Vector{double(r.x1 - r.x0 + 1), double(r.y1 - r.y0 + 1)});
       self.write(obj, "visual_color", t->colors.name(r.color));
-    } else if (!unknown && !held && (self.now() - track->seen) * tick >= cfg.lost_after &&
-               t->vision.in_view(track->last.table) &&
-               !t->vision.zone().contains({r.cx, r.cy}, 0.5 * std::max(r.x1 - r.x0, r.y1 - r.y0))) {
-      unknown = true;
-      self.write(obj, "visual_position", std::string("unknown"));
+    } else if (!unknown && !held && (self.now() - track->seen) * tick >= cfg.lost_after) {
+      // Unseen where the camera now looks, and not behind the arm: the zone is tested at where
+      // the object's place is in this frame (the camera may have turned since it was seen).
+      const auto px = t->vision.image_point(track->last.table);
+      if (px && !t->vision.zone().contains(*px, 0.5 * std::max(r.x1 - r.x0, r.y1 - r.y0))) {
+        unknown = true;
+        self.write(obj, "visual_position", std::string("unknown"));
+      }
     }
     co_await next_frame(t, t->vision.frame_tick());
   }

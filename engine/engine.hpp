@@ -137,6 +137,8 @@ class Engine {
   SimTime tick_period() const { return config_.tick_period; }
   SimTime sim_time() const { return now_ * config_.tick_period; }
 
+  // The body must outlive the engine: processes destroyed with it (cancelled at teardown) may
+  // still stop a motion on the way out.
   void attach(hal::Body* body) { body_ = body; }
   void attach(PriorityFlow* flow) { flow_ = flow; }
   void observe(ResumeObserver* observer) { observer_ = observer; }

@@ -19,7 +19,10 @@ Pose from_above(const Eigen::Vector3d& at, double yaw) {
 }
 
 Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
-    : joints_(joints), chain_(std::move(chain)), config_(config) {
+    : joints_(joints),
+      chain_(std::move(chain)),
+      config_(config),
+      reading_(chain_.dof(), config.reading_timeout_ticks) {
   const std::size_t n = chain_.dof();
   q_.assign(n, 0);
   qd_.assign(n, 0);
@@ -28,13 +31,17 @@ Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
     if (!j.movable) continue;
     effort_.push_back(j.max_effort);
     continuous_.push_back(j.continuous);
+    names_.push_back(j.name);
   }
-  joints_.read(q_, qd_, tau_);
+  reading_.read(joints_, q_, qd_, tau_);
   target_ = q_;
   accel_.assign(n, 0);
 }
 
-void Arm::sense() { joints_.read(q_, qd_, tau_); }
+void Arm::sense() {
+  const std::optional<std::size_t> lost = reading_.read(joints_, q_, qd_, tau_);
+  if (lost && state_.running()) stop("no reading from joint " + names_[*lost]);
+}
 
 ChainVector Arm::torque_residuals() const {
   ChainVector r = chain_.joint_torques(q_, accel_);

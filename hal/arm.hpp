@@ -4,13 +4,15 @@
 // the joint state, the forward kinematics and the torque each joint would need to hold still
 // against gravity, so that a residual shows an unexpected load (a collision, §4.7.1).
 //
-// A command fails at once if the target is out of reach, and fails if the joints have not
-// arrived `settle_time` after the trajectory ends (something is in the way).
+// A command fails at once if the target is out of reach, fails if the joints have not arrived
+// `settle_time` after the trajectory ends (something is in the way), and fails if a joint's
+// reading is not a number for `reading_timeout_ticks` (joint_reading.hpp; the arm then holds).
 #pragma once
 #include <vector>
 
 #include "hal/command.hpp"
 #include "hal/devices.hpp"
+#include "hal/joint_reading.hpp"
 #include "hal/kinematics.hpp"
 
 namespace osm::hal {
@@ -25,6 +27,7 @@ struct ArmConfig {
   SimTime tick = milliseconds(10);
   SimTime settle_time = milliseconds(1000);
   double arrival_tolerance = 0.02;  // rad
+  int reading_timeout_ticks = 10;   // a joint reading NaN this long fails the running command
 };
 
 class Arm {
@@ -36,6 +39,8 @@ class Arm {
   void actuate();
 
   const std::vector<double>& positions() const { return q_; }
+  // Whether every joint read a number this tick (else positions() keeps its last good values).
+  bool sensing() const { return reading_.all_good(); }
   const std::vector<double>& velocities() const { return qd_; }
   const std::vector<double>& torques() const { return tau_; }
   // Measured minus expected torque per joint: the expectation is what the model needs for the
@@ -59,6 +64,8 @@ class Arm {
   std::vector<double> q_, qd_, tau_;
   std::vector<double> from_, to_, target_, effort_, accel_;
   std::vector<bool> continuous_;  // per movable joint
+  std::vector<std::string> names_;  // per movable joint
+  JointReading reading_;
   long step_ = 0, steps_ = 0, overtime_ = 0;
   CommandState state_;
 };

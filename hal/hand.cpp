@@ -7,14 +7,20 @@
 namespace osm::hal {
 
 Hand::Hand(JointDevice& joints, TouchDevice& touch, HandConfig config)
-    : joints_(joints), touch_(touch), config_(config) {
+    : joints_(joints),
+      touch_(touch),
+      config_(config),
+      reading_(joints.size(), config.reading_timeout_ticks) {
   effort_.fill(config_.free_effort);
-  joints_.read(q_, qd_, tau_);
+  reading_.read(joints_, q_, qd_, tau_);
   target_ = q_;
 }
 
 void Hand::sense() {
-  joints_.read(q_, qd_, tau_);
+  if (reading_.read(joints_, q_, qd_, tau_) && state_.running()) {
+    state_.status = CommandStatus::Failed;
+    state_.reason = "no reading from a finger";
+  }
   for (int i = 0; i < 3; ++i) tips_[static_cast<std::size_t>(i)] = touch_.fingertip(i);
 }
 
@@ -76,7 +82,10 @@ void Hand::actuate() {
           all_touch = false;
           continue;
         }
-        effort_[i] = std::clamp(effort_[i] + config_.gain * (want - felt), 0.01, 5.0);
+        // The error is bounded by what the finger should feel, so a spike in the reading (a
+        // sensor fault) cannot throw the effort away in one tick.
+        const double error = std::clamp(want - felt, -want, want);
+        effort_[i] = std::clamp(effort_[i] + config_.gain * error, 0.01, 5.0);
         all_within &= std::abs(felt - want) <= 0.05 * want;
       }
       settled_ = all_touch && all_within ? settled_ + 1 : 0;

@@ -1,13 +1,16 @@
 // thesis §4.4.2: the hand's host process — open the fingers, close them until the fingertips
 // feel the object and then hold a commanded grip force (an integral loop on each finger's effort
-// cap, driven by the fingertip force reading), and set the spread for a grasp (fingers 1 and 2
-// opposing finger 3) or for a tap (fingers together). Joint order on the device: finger 1,
-// finger 2, finger 3, spread.
+// cap, driven by the fingertip force reading, its error per tick bounded by the force wanted so
+// that a spike in the reading cannot throw the grip away), and set the spread for a grasp
+// (fingers 1 and 2 opposing finger 3) or for a tap (fingers together). Joint order on the
+// device: finger 1, finger 2, finger 3, spread. A finger joint reading NaN keeps its last good
+// value (joint_reading.hpp).
 #pragma once
 #include <array>
 
 #include "hal/command.hpp"
 #include "hal/devices.hpp"
+#include "hal/joint_reading.hpp"
 
 namespace osm::hal {
 
@@ -20,6 +23,7 @@ struct HandConfig {
   double gain = 0.005;         // N·m per N per tick: the grip loop
   int settle_ticks = 30;       // a grip holds this long within 5 % before it is done
   int timeout_ticks = 500;     // a close that finds nothing fails
+  int reading_timeout_ticks = 10;  // a finger reading NaN this long fails the command
 };
 
 class Hand {
@@ -50,6 +54,7 @@ class Hand {
   std::array<double, 4> q_{}, qd_{}, tau_{};
   std::array<double, 4> target_{}, effort_{};
   std::array<FingertipReading, 3> tips_{};
+  JointReading reading_;
   Mode mode_ = Mode::Hold;
   double grip_ = 0;
   int ticks_ = 0, settled_ = 0;

@@ -2,15 +2,30 @@
 #include "sim/devices.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace osm::sim {
 
 void SimJoints::read(std::span<double> q, std::span<double> qd, std::span<double> tau) const {
   for (std::size_t i = 0; i < names_.size(); ++i) {
-    q[i] = scene_.angle(names_[i]);
-    qd[i] = scene_.rate(names_[i]);
-    tau[i] = scene_.torque(names_[i]);
+    switch (reading_[i]) {
+      case Reading::Good:
+        q[i] = scene_.angle(names_[i]);
+        qd[i] = scene_.rate(names_[i]);
+        tau[i] = scene_.torque(names_[i]);
+        break;
+      case Reading::NaN: q[i] = qd[i] = tau[i] = std::numeric_limits<double>::quiet_NaN(); break;
+      case Reading::Frozen: q[i] = frozen_[i][0], qd[i] = frozen_[i][1], tau[i] = frozen_[i][2];
+    }
   }
+}
+
+void SimJoints::set_reading(std::size_t i, Reading r) {
+  if (r == reading_[i]) return;
+  if (r == Reading::Frozen) {
+    frozen_[i] = {scene_.angle(names_[i]), scene_.rate(names_[i]), scene_.torque(names_[i])};
+  }
+  reading_[i] = r;
 }
 
 void SimJoints::command(std::span<const double> target, std::span<const double> max_effort) {
@@ -39,10 +54,22 @@ void SimTouch::sample() {
   }
 }
 
+void SimTouch::spikes(bool on) {
+  for (Eigen::Vector3d& s : spike_) {
+    s.setZero();
+    if (!on || std::uniform_int_distribution<int>(0, 3)(rng_) != 0) continue;
+    std::normal_distribution<double> axis;
+    Eigen::Vector3d d(axis(rng_), axis(rng_), axis(rng_));
+    s = d.normalized() * std::uniform_real_distribution<double>(5.0, 30.0)(rng_);
+  }
+}
+
 hal::FingertipReading SimTouch::fingertip(int finger) const {
   const std::size_t i = static_cast<std::size_t>(finger);
   const bool contact = samples_ > 0 && 2 * touching_[i] >= samples_;
-  return {contact, point_[i], contact ? force_[i] : Eigen::Vector3d::Zero()};
+  const Eigen::Vector3d force = contact ? force_[i] : Eigen::Vector3d::Zero();
+  if (!spike_[i].isZero()) return {true, point_[i], force + spike_[i]};
+  return {contact, point_[i], force};
 }
 
 const hal::Frame* SimCamera::frame(Tick after) const {

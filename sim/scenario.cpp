@@ -13,7 +13,23 @@
 #include "engine/trace.hpp"
 
 namespace osm::sim {
+
+const char* fault_name(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::CameraDropout: return "camera_dropout";
+    case FaultKind::NoiseBurst: return "noise_burst";
+    case FaultKind::ForceSpikes: return "force_spikes";
+    case FaultKind::JointNaN: return "joint_nan";
+    case FaultKind::JointFrozen: return "joint_frozen";
+  }
+  return "?";
+}
+
 namespace {
+
+constexpr FaultKind kFaults[] = {FaultKind::CameraDropout, FaultKind::NoiseBurst,
+                                 FaultKind::ForceSpikes, FaultKind::JointNaN,
+                                 FaultKind::JointFrozen};
 
 class Reader {
  public:
@@ -181,16 +197,21 @@ Event read_event(const Reader& r, const YAML::Node& e) {
     ev.velocity = {v[0], v[1], v[2]};
   } else if (e["fault"]) {
     const YAML::Node f = e["fault"];
-    r.only(f, "fault", {"camera_dropout", "noise_burst"});
-    if (f["camera_dropout"]) {
-      ev.kind = Event::Kind::CameraDropout;
-      ev.duration_s = r.number(f, "camera_dropout");
-    } else if (f["noise_burst"]) {
-      ev.kind = Event::Kind::NoiseBurst;
-      ev.duration_s = r.number(f, "noise_burst");
-    } else {
-      r.fail(f, "fault", "expected camera_dropout or noise_burst");
+    r.only(f, "fault",
+           {"camera_dropout", "noise_burst", "force_spikes", "joint_nan", "joint_frozen", "joint"});
+    ev.kind = Event::Kind::Fault;
+    const auto kind = std::find_if(std::begin(kFaults), std::end(kFaults),
+                                   [&](FaultKind k) { return bool(f[fault_name(k)]); });
+    if (kind == std::end(kFaults)) {
+      r.fail(f, "fault",
+             "expected camera_dropout, noise_burst, force_spikes, joint_nan or joint_frozen");
     }
+    ev.fault = *kind;
+    ev.duration_s = r.number(f, fault_name(*kind));
+    if (ev.duration_s <= 0) r.fail(f[fault_name(*kind)], fault_name(*kind), "must be positive");
+    const bool joint = *kind == FaultKind::JointNaN || *kind == FaultKind::JointFrozen;
+    if (joint) ev.joint = r.text(f, "joint");
+    if (!joint && f["joint"]) r.fail(f["joint"], "joint", "only a joint fault names a joint");
   } else {
     r.fail(e, "event",
            "expected one of say, add_object, remove_object, move_object, swap, push, fault");

@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "sim/fault.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 
@@ -41,8 +42,7 @@ struct Event {
     MoveObject,
     Swap,
     Push,
-    CameraDropout,
-    NoiseBurst
+    Fault
   };
   Kind kind = Kind::Say;
   std::string text;                   // say
@@ -50,9 +50,14 @@ struct Event {
   std::string id, other;              // remove/move/push: id; swap: id and other
   Eigen::Vector2d to{0, 0};           // move_object
   Eigen::Vector3d velocity{0, 0, 0};  // push
-  double duration_s = 0;              // faults
+  FaultKind fault = FaultKind::CameraDropout;
+  double duration_s = 0;  // a fault lasts this long from when the event fires
+  std::string joint;      // a joint fault's joint
   int line = 0;
 };
+
+// The scenario format's name of a fault ("camera_dropout", "joint_nan", …).
+const char* fault_name(FaultKind kind);
 
 struct Expectation {
   enum class Kind { Touched, Lifted, Held, Distance, Relation, Moved, Said, Belief, Schemas };

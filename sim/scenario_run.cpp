@@ -135,8 +135,11 @@ bool holds(const Expectation& x, const World& w, std::string& observed) {
       const std::regex re = compile(x.pattern);
       const auto& said = w.trisk.speech().spoken();
       observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
-      return std::any_of(said.begin(), said.end(),
-                         [&](const std::string& s) { return std::regex_search(s, re); });
+      const auto times = std::count_if(said.begin(), said.end(),
+                                       [&](const std::string& s) { return std::regex_search(s, re); });
+      if (!x.min && !x.max) return times > 0;
+      observed += ", " + std::to_string(times) + " times in all";
+      return in_range(static_cast<double>(times));
     }
     case K::Belief: {
       const auto at = w.where(x.objects[0]);
@@ -189,8 +192,9 @@ std::string describe(const Event& e) {
     case Event::Kind::MoveObject: return "move_object " + e.id;
     case Event::Kind::Swap: return "swap " + e.id + " " + e.other;
     case Event::Kind::Push: return "push " + e.id;
-    case Event::Kind::CameraDropout: return "fault camera_dropout " + fmt(e.duration_s, 1) + " s";
-    case Event::Kind::NoiseBurst: return "fault noise_burst " + fmt(e.duration_s, 1) + " s";
+    case Event::Kind::Fault:
+      return std::string("fault ") + fault_name(e.fault) + (e.joint.empty() ? "" : " " + e.joint) +
+             " " + fmt(e.duration_s, 1) + " s";
   }
   return "?";
 }
@@ -214,8 +218,7 @@ void apply(const Event& e, SimulatedTrisk& trisk, double now_s) {
       break;
     }
     case Event::Kind::Push: scene.set_object_velocity(e.id, e.velocity); break;
-    case Event::Kind::CameraDropout: trisk.fault_camera(now_s, now_s + e.duration_s, true); break;
-    case Event::Kind::NoiseBurst: trisk.fault_camera(now_s, now_s + e.duration_s, false); break;
+    case Event::Kind::Fault: trisk.inject({e.fault, now_s, now_s + e.duration_s, e.joint}); break;
   }
 }
 
@@ -286,6 +289,19 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (options.narrate) options.narrate(line);
   };
 
+  TriskConfig config;
+  config.scene.seed = seed;
+  config.camera = scenario.camera;
+  config.camera_period_ticks =
+      std::max(1, static_cast<int>(std::lround(1e6 / static_cast<double>(config.tick) /
+                                               scenario.camera_rate_hz)));
+  SimulatedTrisk trisk(model, config);  // outlives the engine (Engine::attach)
+  for (const Event& e : scenario.events) {
+    if (e.kind == Event::Kind::Fault && !e.joint.empty() && !trisk.senses_joint(e.joint)) {
+      throw ScenarioError(scenario.file + ":" + std::to_string(e.line) + ": field 'joint': no joint '" +
+                          e.joint + "' in the arm, the hand or the neck of " + scenario.robot);
+    }
+  }
   std::shared_ptr<void> behaviors;  // outlives the engine: its processes use it to the end
   Engine engine;
   engine.trace().write_to(options.trace);
@@ -296,13 +312,6 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       if (auto line = narrative(record, tick)) options.narrate(*line);
     });
   }
-  TriskConfig config;
-  config.scene.seed = seed;
-  config.camera = scenario.camera;
-  config.camera_period_ticks =
-      std::max(1, static_cast<int>(std::lround(1e6 / static_cast<double>(config.tick) /
-                                               scenario.camera_rate_hz)));
-  SimulatedTrisk trisk(model, config);
   engine.attach(&trisk);
   std::unique_ptr<OutcomeStore> store;
   if (!store_path.empty()) store = std::make_unique<OutcomeStore>(store_path);

@@ -11,6 +11,7 @@
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"
 #include "sim/devices.hpp"
+#include "sim/fault.hpp"
 #include "sim/scene.hpp"
 
 namespace osm::sim {
@@ -43,12 +44,10 @@ class SimulatedTrisk : public hal::Body {
   // What the behaviors get: the host processes and devices, nothing of the scene.
   hal::Robot robot() { return {arm_, hand_, neck_, camera_, touch_, speech_, model_}; }
 
-  // Camera faults, in sim seconds: a dropout (no frames) or a burst of heavy pixel noise.
-  void fault_camera(double from_s, double until_s, bool dropout);
-  struct CameraFault {
-    double from_s, until_s;
-    bool dropout;
-  };
+  // A fault in a device for a while (sim/fault.hpp); a joint fault's joint must be sensed.
+  void inject(const Fault& fault) { faults_.push_back(fault); }
+  // Whether `joint` is one of the arm's, the hand's or the neck's.
+  bool senses_joint(const std::string& joint) const;
 
  private:
   TriskConfig config_;
@@ -63,7 +62,7 @@ class SimulatedTrisk : public hal::Body {
   hal::Hand hand_;
   hal::Arm neck_;
   int substeps_;
-  std::vector<CameraFault> camera_faults_;
+  std::vector<Fault> faults_;
 };
 
 }  // namespace osm::sim

@@ -143,10 +143,11 @@ void Vision::match() {
   }
 }
 
-bool Vision::in_view(const Eigen::Vector3d& table_point) const {
+std::optional<Eigen::Vector2d> Vision::image_point(const Eigen::Vector3d& table_point) const {
   const hal::Intrinsics k = robot_.camera.intrinsics();
   const auto px = hal::project(k, robot_.neck.tool_pose(), table_point);
-  return px && px->x() >= 0 && px->y() >= 0 && px->x() < k.width && px->y() < k.height;
+  if (!px || px->x() < 0 || px->y() < 0 || px->x() >= k.width || px->y() >= k.height) return {};
+  return px;
 }
 
 void Vision::add_track(ProcessId tracker, int sighting) {

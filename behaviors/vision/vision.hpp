@@ -7,6 +7,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "behaviors/perception_config.hpp"
@@ -59,7 +60,9 @@ class Vision {
   // Sightings of the newest frame no track claimed, outside the occlusion zone.
   const std::vector<int>& unclaimed() const { return unclaimed_; }
   const OcclusionZone& zone() const { return zone_; }
-  bool in_view(const Eigen::Vector3d& table_point) const;
+  // Where a point on the table is in the image from the camera's current pose; none if outside
+  // the frame or behind the camera.
+  std::optional<Eigen::Vector2d> image_point(const Eigen::Vector3d& table_point) const;
 
   void add_track(ProcessId tracker, int sighting);
   void remove_track(ProcessId tracker) { tracks_.erase(tracker); }

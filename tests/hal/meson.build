@@ -3,6 +3,7 @@ hal_tests = {
   'collision_volumes' : 'collision_volumes_test.cpp',
   'kinematics' : 'kinematics_test.cpp',
   'no_alloc' : 'no_alloc_test.cpp',
+  'readings' : 'readings_test.cpp',
 }
 foreach name, src : hal_tests
   exe = executable('hal_' + name + '_test', src, dependencies : [hal_dep, gtest],

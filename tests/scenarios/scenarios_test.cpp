@@ -297,6 +297,65 @@ TEST(Scenarios, AKeyThatIsAListIsRefusedWithItsLine) {
   EXPECT_EQ(error_of("duration: 5\n[a]: 1\n").rfind("bad.yaml:2: ", 0), 0u);
 }
 
+// issue 10: faults are read with their durations and joints; a joint fault must name a joint the
+// robot senses, which is checked before the run starts.
+TEST(Scenarios, AFaultNamesItsJointAndTheJointMustBeTheRobots) {
+  const std::string head = "duration: 1\nevents:\n";
+  EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {joint_nan: 0.5}}\n").rfind("bad.yaml:3: ", 0),
+            0u);
+  EXPECT_NE(error_of(head + "  - {at: 0.5, fault: {joint_nan: 0.5}}\n").find("'joint'"),
+            std::string::npos);
+  EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {force_spikes: 1, joint: elbow}}\n"),
+            "bad.yaml:3: field 'joint': only a joint fault names a joint");
+  EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {noise_burst: 0}}\n"),
+            "bad.yaml:3: field 'noise_burst': must be positive");
+  EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {sparks: 1}}\n").rfind("bad.yaml:3: ", 0), 0u);
+  const Scenario ok = parse_scenario(head + "  - {at: 0.5, fault: {joint_frozen: 0.25, joint: elbow}}\n",
+                                     "ok.yaml");
+  ASSERT_EQ(ok.events.size(), 1u);
+  EXPECT_EQ(ok.events[0].fault, FaultKind::JointFrozen);
+  EXPECT_DOUBLE_EQ(ok.events[0].duration_s, 0.25);
+  EXPECT_EQ(ok.events[0].joint, "elbow");
+  const Scenario knee =
+      parse_scenario(head + "  - {at: 0.5, fault: {joint_nan: 1, joint: knee}}\n", "knee.yaml");
+  try {
+    run_scenario(knee, model());
+    ADD_FAILURE() << "a fault on a joint the robot does not have ran";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(),
+                 "knee.yaml:3: field 'joint': no joint 'knee' in the arm, the hand or the neck of "
+                 "trisk");
+  }
+}
+
+// A run that ends while the arm is moving tears down cleanly: the processes cancelled with the
+// engine stop the arm, which must still exist (the body outlives the engine; the sanitizer run
+// catches a use after free here).
+TEST(Scenarios, ARunEndingMidMotionCancelsItsProcessesWithTheBodyStillThere) {
+  const Scenario s = parse_scenario(
+      "duration: 5\n"
+      "motivations: [collision, social]\n"
+      "scene:\n"
+      "  objects:\n"
+      "    - {id: red, shape: box, size: [0.05, 0.05, 0.05], color: red, mass: 0.08, at: [0.45, 0]}\n"
+      "events:\n"
+      "  - {at: 1.0, say: \"Touch the red block.\"}\n",
+      "inline.yaml");
+  RunOptions o = with_behaviors();
+  bool ended = false;
+  std::vector<std::string> after_end;
+  o.record = [&](std::string_view r) {
+    if (ended) after_end.emplace_back(r);
+    ended |= r.find("\"scenario.end\"") != std::string_view::npos;
+  };
+  run_scenario(s, model(), o);
+  bool cancelled_action = false;
+  for (const std::string& r : after_end) {
+    cancelled_action |= r.find("\"cancelled\"") != std::string::npos;
+  }
+  EXPECT_TRUE(cancelled_action) << after_end.size() << " records after the end";
+}
+
 // issue 10: a scenario past a limit is refused before it runs, naming the file, line and limit;
 // a run whose trace passes its limit stops with an error saying when.
 TEST(Scenarios, LimitsRefuseTooBigAScenarioAndStopTooBigATrace) {

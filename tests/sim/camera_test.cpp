@@ -96,7 +96,7 @@ TEST_F(Camera, FramesAreDeterministicForASeedAndNoisyAcrossSeeds) {
 TEST_F(Camera, DropoutStopsFramesAndANoiseBurstSpoilsThem) {
   make();
   const double now = static_cast<double>(engine.sim_time()) / 1e6;
-  trisk->fault_camera(now, now + 0.5, true);
+  trisk->inject({sim::FaultKind::CameraDropout, now, now + 0.5, {}});
   const Tick last = trisk->camera().frame(-1)->taken;
   for (int i = 0; i < 40; ++i) engine.tick();
   EXPECT_FALSE(trisk->camera().frame(last)) << "no new frame during the dropout";
@@ -111,7 +111,7 @@ TEST_F(Camera, DropoutStopsFramesAndANoiseBurstSpoilsThem) {
   };
   const double calm = spread(*trisk->camera().frame(-1));
   const double t = static_cast<double>(engine.sim_time()) / 1e6;
-  trisk->fault_camera(t, t + 0.3, false);
+  trisk->inject({sim::FaultKind::NoiseBurst, t, t + 0.3, {}});
   for (int i = 0; i < 11; ++i) engine.tick();
   EXPECT_GT(spread(*trisk->camera().frame(-1)), 5 * calm);
 }

@@ -2,6 +2,7 @@ sim_tests = {
   'scene' : 'scene_test.cpp',
   'body' : 'body_test.cpp',
   'camera' : 'camera_test.cpp',
+  'faults' : 'faults_test.cpp',
 }
 foreach name, src : sim_tests
   exe = executable('sim_' + name + '_test', src, dependencies : [sim_dep, gtest],

@@ -1,0 +1,93 @@
+// Issue 10: the simulated devices' injected faults — a joint reads NaN or stays frozen while the
+// fault lasts and reads true again after it; fingertip force spikes come only during their fault,
+// the same for the same seed; and the hand's host process drops them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scripted.hpp"
+#include "sim/trisk.hpp"
+
+namespace osm {
+namespace {
+
+struct Faults : ::testing::Test {
+  hal::RobotModel model = hal::RobotModel::load(test::model_path());
+
+  static double seconds_at(const sim::SimulatedTrisk& t, Tick now) {
+    return static_cast<double>(now * t.tick()) / 1e6;
+  }
+  static void step(sim::SimulatedTrisk& t, Tick& now) {
+    t.sense(now);
+    t.actuate(now);
+    ++now;
+  }
+};
+
+TEST_F(Faults, AFrozenJointReadsWhatItReadWhenTheFaultBeganThenTheTruthAgain) {
+  sim::SimulatedTrisk trisk(model);
+  Tick now = 0;
+  step(trisk, now);
+  const double t0 = seconds_at(trisk, now);
+  trisk.inject({sim::FaultKind::JointFrozen, t0, t0 + 0.5, "shoulder_yaw"});
+  step(trisk, now);
+  const double frozen = trisk.arm().positions()[0];
+  trisk.arm().move_joints({frozen + 0.3, -0.6, 1.4, 0, 0.8, 0}, milliseconds(400));
+  for (int i = 0; i < 45; ++i) step(trisk, now);
+  EXPECT_DOUBLE_EQ(trisk.arm().positions()[0], frozen) << "the encoder says nothing moved";
+  EXPECT_GT(std::abs(trisk.scene().angle("shoulder_yaw") - frozen), 0.1) << "but it did";
+  for (int i = 0; i < 10; ++i) step(trisk, now);
+  // (read before the tick's physics steps, so within a tick's motion)
+  EXPECT_NEAR(trisk.arm().positions()[0], trisk.scene().angle("shoulder_yaw"), 0.02);
+}
+
+TEST_F(Faults, ANaNJointIsNeverSeenByTheArmAndTheNeckReadsOnUndisturbed) {
+  sim::SimulatedTrisk trisk(model);
+  Tick now = 0;
+  step(trisk, now);
+  const double t0 = seconds_at(trisk, now);
+  trisk.inject({sim::FaultKind::JointNaN, t0, t0 + 0.3, "elbow"});
+  for (int i = 0; i < 20; ++i) {
+    step(trisk, now);
+    for (double q : trisk.arm().positions()) ASSERT_TRUE(std::isfinite(q));
+    EXPECT_FALSE(trisk.arm().sensing());
+    EXPECT_NEAR(trisk.neck().positions()[0], trisk.scene().angle("neck_pan"), 0.02);
+  }
+  for (int i = 0; i < 15; ++i) step(trisk, now);
+  EXPECT_TRUE(trisk.arm().sensing());
+  EXPECT_TRUE(trisk.senses_joint("elbow"));
+  EXPECT_FALSE(trisk.senses_joint("knee"));
+}
+
+// The raw fingertip readings (the touch device) and what the hand makes of them.
+TEST_F(Faults, ForceSpikesComeOnlyDuringTheirFaultTheSameForASeedAndTheHandDropsThem) {
+  auto spikes = [&](std::uint64_t seed, double& worst_in_hand) {
+    sim::TriskConfig c;
+    c.scene.seed = seed;
+    sim::SimulatedTrisk trisk(model, c);
+    Tick now = 0;
+    std::vector<int> ticks;  // at which some fingertip read more than 4 N
+    trisk.inject({sim::FaultKind::ForceSpikes, 0.2, 0.7, {}});
+    worst_in_hand = 0;
+    for (int i = 0; i < 100; ++i) {
+      step(trisk, now);
+      for (int f = 0; f < 3; ++f) {
+        if (trisk.robot().touch.fingertip(f).force.norm() > 4) ticks.push_back(i);
+        worst_in_hand = std::max(worst_in_hand, trisk.hand().fingertip(f).force.norm());
+      }
+    }
+    return ticks;
+  };
+  double worst = 0, worst_again = 0;
+  const std::vector<int> a = spikes(7, worst), b = spikes(7, worst_again);
+  EXPECT_EQ(a, b);
+  ASSERT_GE(a.size(), 20u) << "a quarter of 150 fingertip readings, roughly";
+  EXPECT_GE(a.front(), 20);
+  EXPECT_LT(a.back(), 71);
+  EXPECT_LT(worst, 4.0) << "the hand's host process dropped every unconfirmed spike";
+  double other = 0;
+  EXPECT_NE(spikes(8, other), a);
+}
+
+}  // namespace
+}  // namespace osm
