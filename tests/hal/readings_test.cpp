@@ -1,11 +1,13 @@
-// Issue 10: the host processes' guard against faulty joint readings — a joint reading NaN keeps
-// its last good value and, kept up, fails the arm's motion naming the joint.
+// Issue 10: the host processes' guard against faulty readings — a joint reading NaN keeps its
+// last good value and, kept up, fails the arm's motion naming the joint; a fingertip force spike
+// moves the hand's grip effort by no more than the force wanted.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "hal/arm.hpp"
+#include "hal/hand.hpp"
 #include "hal/joint_reading.hpp"
 
 namespace osm::hal {
@@ -15,14 +17,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Joints that report what the test sets and remember the last command.
 struct ScriptedJoints : JointDevice {
-  std::vector<double> q, target;
-  explicit ScriptedJoints(std::size_t n) : q(n, 0.1), target(n, 0) {}
+  std::vector<double> q, target, effort;
+  explicit ScriptedJoints(std::size_t n) : q(n, 0.1), target(n, 0), effort(n, 0) {}
   std::size_t size() const override { return q.size(); }
   void read(std::span<double> pq, std::span<double> pqd, std::span<double> ptau) const override {
     for (std::size_t i = 0; i < q.size(); ++i) pq[i] = q[i], pqd[i] = 0, ptau[i] = 0;
   }
-  void command(std::span<const double> t, std::span<const double>) override {
+  void command(std::span<const double> t, std::span<const double> e) override {
     target.assign(t.begin(), t.end());
+    effort.assign(e.begin(), e.end());
   }
 };
 
@@ -62,6 +65,34 @@ TEST(JointReadingTest, TheArmHoldsAndFailsItsMotionNamingTheJointThatReadsNothin
   for (double q : arm.positions()) EXPECT_TRUE(std::isfinite(q));
   for (double t : device.target) EXPECT_TRUE(std::isfinite(t)) << "the commanded targets too";
   EXPECT_FALSE(arm.sensing());
+}
+
+// Fingertips that press with the force the test sets.
+struct ScriptedTouch : TouchDevice {
+  std::array<double, 3> newtons{};
+  FingertipReading fingertip(int f) const override {
+    const double n = newtons[static_cast<std::size_t>(f)];
+    return {n > 0, Eigen::Vector3d(0.45, 0, 0.03), Eigen::Vector3d(n, 0, 0)};
+  }
+};
+
+// The grip loop's error per tick is bounded by the force wanted: a 30 N spike on a finger that
+// should feel 4 N lowers its effort by gain × 4, not gain × 26.
+TEST(HandGrip, ASpikeInAFingertipReadingMovesTheEffortNoMoreThanTheForceWanted) {
+  ScriptedJoints fingers(4);
+  ScriptedTouch touch;
+  const HandConfig config;
+  Hand hand(fingers, touch, config);
+  hand.close(4.0);
+  touch.newtons = {4.0, 4.0, 8.0};  // what each finger wants: the grip settles where it is
+  for (int i = 0; i < 5; ++i) hand.sense(), hand.actuate();
+  const double before = fingers.effort[0];
+  touch.newtons[0] = 30.0;
+  hand.sense(), hand.actuate();
+  EXPECT_NEAR(before - fingers.effort[0], config.gain * 4.0, 1e-12);
+  touch.newtons[0] = 4.0;
+  hand.sense(), hand.actuate();
+  EXPECT_NEAR(before - fingers.effort[0], config.gain * 4.0, 1e-12) << "and holds after it";
 }
 
 }  // namespace

@@ -59,34 +59,29 @@ TEST_F(Faults, ANaNJointIsNeverSeenByTheArmAndTheNeckReadsOnUndisturbed) {
   EXPECT_FALSE(trisk.senses_joint("knee"));
 }
 
-// The raw fingertip readings (the touch device) and what the hand makes of them.
-TEST_F(Faults, ForceSpikesComeOnlyDuringTheirFaultTheSameForASeedAndTheHandDropsThem) {
-  auto spikes = [&](std::uint64_t seed, double& worst_in_hand) {
+// The fingertip readings (the touch device) during a force-spike fault.
+TEST_F(Faults, ForceSpikesComeOnlyDuringTheirFaultAndTheSameForASeed) {
+  auto spikes = [&](std::uint64_t seed) {
     sim::TriskConfig c;
     c.scene.seed = seed;
     sim::SimulatedTrisk trisk(model, c);
     Tick now = 0;
     std::vector<int> ticks;  // at which some fingertip read more than 4 N
     trisk.inject({sim::FaultKind::ForceSpikes, 0.2, 0.7, {}});
-    worst_in_hand = 0;
     for (int i = 0; i < 100; ++i) {
       step(trisk, now);
       for (int f = 0; f < 3; ++f) {
         if (trisk.robot().touch.fingertip(f).force.norm() > 4) ticks.push_back(i);
-        worst_in_hand = std::max(worst_in_hand, trisk.hand().fingertip(f).force.norm());
       }
     }
     return ticks;
   };
-  double worst = 0, worst_again = 0;
-  const std::vector<int> a = spikes(7, worst), b = spikes(7, worst_again);
-  EXPECT_EQ(a, b);
+  const std::vector<int> a = spikes(7);
+  EXPECT_EQ(spikes(7), a);
   ASSERT_GE(a.size(), 20u) << "a quarter of 150 fingertip readings, roughly";
   EXPECT_GE(a.front(), 20);
   EXPECT_LT(a.back(), 71);
-  EXPECT_LT(worst, 4.0) << "the hand's host process dropped every unconfirmed spike";
-  double other = 0;
-  EXPECT_NE(spikes(8, other), a);
+  EXPECT_NE(spikes(8), a);
 }
 
 }  // namespace
