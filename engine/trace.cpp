@@ -2,6 +2,7 @@
 #include "engine/trace.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 
 namespace osm {
@@ -12,6 +13,12 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state) {
     state *= 0x100000001b3ULL;
   }
   return state;
+}
+
+std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
 }
 
 void append_json_string(std::string& out, std::string_view text) {

@@ -21,6 +21,8 @@
 namespace osm {
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state = 0xcbf29ce484222325ULL);
+// A 64-bit hash as the traces and digests write it: 16 lowercase hex digits.
+std::string hex64(std::uint64_t v);
 
 // Appends `text` to `out` as a JSON string literal.
 void append_json_string(std::string& out, std::string_view text);

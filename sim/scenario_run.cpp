@@ -275,11 +275,6 @@ class ScratchStore {
   std::string path_;
 };
 
-std::string hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 // One run, its outcomes going to the store at `store` (none if empty).
 RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
@@ -320,8 +315,8 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
 
   {
     Trace::Record start = engine.trace().event(0, "scenario.start");
-    start.str("name", scenario.name).str("source", hex(scenario.source_hash)).num("seed", seed);
-    if (scenario.after) start.str("after", hex(scenario.after->source_hash));
+    start.str("name", scenario.name).str("source", hex64(scenario.source_hash)).num("seed", seed);
+    if (scenario.after) start.str("after", hex64(scenario.after->source_hash));
     start.num("outcomes", store ? store->outcomes() : 0);  // what the robot remembers
   }
   for (const ObjectSpec& o : scenario.objects) trisk.scene().add_object(o);
@@ -414,7 +409,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     report.results.push_back(std::move(r));
   }
   {
-    const std::string state = hex(trisk.scene().state_hash());
+    const std::string state = hex64(trisk.scene().state_hash());
     std::int64_t met = 0;
     for (const auto& r : report.results) met += r.met;
     engine.trace()

@@ -14,11 +14,6 @@
 namespace osm::sim {
 namespace {
 
-std::string hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 }  // namespace
 
@@ -70,11 +65,11 @@ std::uint64_t platform_probe() {
 }
 
 std::string to_text(const TraceDigest& d) {
-  std::string out = "hash " + hex(d.hash) + "\nevents " + std::to_string(d.events) +
-                    "\nplatform " + hex(d.platform) + "\n";
+  std::string out = "hash " + hex64(d.hash) + "\nevents " + std::to_string(d.events) +
+                    "\nplatform " + hex64(d.platform) + "\n";
   for (const auto& [kind, n] : d.kinds) out += "kind " + kind + " " + std::to_string(n) + "\n";
   for (std::size_t i = 0; i < d.seconds.size(); ++i) {
-    out += "second " + std::to_string(i) + " " + hex(d.seconds[i]) + "\n";
+    out += "second " + std::to_string(i) + " " + hex64(d.seconds[i]) + "\n";
   }
   return out;
 }
@@ -142,7 +137,7 @@ std::string golden_path(const std::string& golden_dir, const std::string& scenar
 std::vector<std::string> golden_differences(const TraceDigest& golden, const TraceDigest& now) {
   std::vector<std::string> out;
   if (golden.hash == now.hash) return out;
-  out.push_back("trace hash " + hex(golden.hash) + " -> " + hex(now.hash) + ", " +
+  out.push_back("trace hash " + hex64(golden.hash) + " -> " + hex64(now.hash) + ", " +
                 std::to_string(golden.events) + " -> " + std::to_string(now.events) + " records");
   std::size_t s = 0;
   while (s < golden.seconds.size() && s < now.seconds.size() && golden.seconds[s] == now.seconds[s]) {

@@ -98,13 +98,11 @@ int replay(std::span<const std::string_view> args) {
   if (scenario_path.empty()) scenario_path = header->scenario;
   try {
     const sim::Scenario scenario = sim::load_scenario(scenario_path);
-    char source[17];
-    std::snprintf(source, sizeof source, "%016llx",
-                  static_cast<unsigned long long>(scenario.source_hash));
+    const std::string source = hex64(scenario.source_hash);
     if (header->source != source) {
       std::fprintf(stderr,
                    "osm replay: %s has changed since the trace was made (source %s, now %s)\n",
-                   scenario_path.c_str(), header->source.c_str(), source);
+                   scenario_path.c_str(), header->source.c_str(), source.c_str());
       return 2;
     }
     if (header->build != build_id()) {

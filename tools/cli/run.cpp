@@ -134,10 +134,9 @@ int run(std::span<const std::string_view> args) {
         std::fprintf(stderr, "osm run: cannot write %s\n", trace_path.c_str());
         return 2;
       }
-      char source[17];
-      std::snprintf(source, sizeof source, "%016llx",
-                    static_cast<unsigned long long>(scenario.source_hash));
-      std::fputs(header_line({file, source, seed.value_or(scenario.seed), build_id()}).c_str(),
+      std::fputs(header_line({file, hex64(scenario.source_hash), seed.value_or(scenario.seed),
+                              build_id()})
+                     .c_str(),
                  trace.get());
     }
     if (!frames.empty()) {

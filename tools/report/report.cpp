@@ -252,11 +252,7 @@ void Report::finish(const sim::RunReport& run) {
   const std::string data =
       "{\"name\":" + json_text(name_) + ",\"seed\":" + std::to_string(seed_) +
       ",\"duration\":" + std::to_string(duration_s_) + ",\"end\":" + std::to_string(last_tick_) +
-      ",\"hash\":" + json_text([&] {
-        char h[17];
-        std::snprintf(h, sizeof h, "%016llx", static_cast<unsigned long long>(run.trace_hash));
-        return std::string(h);
-      }()) +
+      ",\"hash\":" + json_text(hex64(run.trace_hash)) +
       ",\n\"timeline\":" + joined(timeline_) + ",\n\"snapshots\":" + joined(snapshots_) +
       ",\n\"roots\":" + joined(roots) + ",\n\"resources\":" + joined(resources_) +
       ",\n\"processes\":" + processes + ",\n\"schemas\":" + joined(schemas) +
