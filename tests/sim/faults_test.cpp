@@ -14,22 +14,24 @@ namespace {
 struct Faults : ::testing::Test {
   hal::RobotModel model = hal::RobotModel::load(test::model_path());
 
-  static double seconds_at(const sim::SimulatedTrisk& t, Tick now) {
-    return static_cast<double>(now * t.tick()) / 1e6;
-  }
   static void step(sim::SimulatedTrisk& t, Tick& now) {
     t.sense(now);
     t.actuate(now);
     ++now;
+  }
+  // One tick, then a fault on `joint` from now for `seconds`.
+  static void fault_after_a_tick(sim::SimulatedTrisk& t, Tick& now, sim::FaultKind kind,
+                                 double seconds, const std::string& joint) {
+    step(t, now);
+    const double t0 = static_cast<double>(now * t.tick()) / 1e6;
+    t.inject({kind, t0, t0 + seconds, joint});
   }
 };
 
 TEST_F(Faults, AFrozenJointReadsWhatItReadWhenTheFaultBeganThenTheTruthAgain) {
   sim::SimulatedTrisk trisk(model);
   Tick now = 0;
-  step(trisk, now);
-  const double t0 = seconds_at(trisk, now);
-  trisk.inject({sim::FaultKind::JointFrozen, t0, t0 + 0.5, "shoulder_yaw"});
+  fault_after_a_tick(trisk, now, sim::FaultKind::JointFrozen, 0.5, "shoulder_yaw");
   step(trisk, now);
   const double frozen = trisk.arm().positions()[0];
   trisk.arm().move_joints({frozen + 0.3, -0.6, 1.4, 0, 0.8, 0}, milliseconds(400));
@@ -44,9 +46,7 @@ TEST_F(Faults, AFrozenJointReadsWhatItReadWhenTheFaultBeganThenTheTruthAgain) {
 TEST_F(Faults, ANaNJointIsNeverSeenByTheArmAndTheNeckReadsOnUndisturbed) {
   sim::SimulatedTrisk trisk(model);
   Tick now = 0;
-  step(trisk, now);
-  const double t0 = seconds_at(trisk, now);
-  trisk.inject({sim::FaultKind::JointNaN, t0, t0 + 0.3, "elbow"});
+  fault_after_a_tick(trisk, now, sim::FaultKind::JointNaN, 0.3, "elbow");
   for (int i = 0; i < 20; ++i) {
     step(trisk, now);
     for (double q : trisk.arm().positions()) ASSERT_TRUE(std::isfinite(q));
