@@ -8,6 +8,7 @@ hal_lib = static_library('osm_hal',
   'collision_volumes.cpp',
   'hand.cpp',
   'kinematics.cpp',
+  'trisk_body.cpp',
   include_directories : inc,
   dependencies : [eigen, urdfdom, fcl])
 

@@ -3,6 +3,7 @@ yamlcpp = dependency('yaml-cpp', include_type : 'system')
 
 sim_lib = static_library('osm_sim',
   'devices.cpp',
+  'hardware.cpp',
   'scenario.cpp',
   'scenario_run.cpp',
   'renderer.cpp',
