@@ -34,5 +34,20 @@ subdir('engine')
 subdir('hal')
 subdir('behaviors')
 subdir('sim')
+
+# The embedding API (docs/embedding.md): `meson install` puts the four libraries, their headers
+# (include/osm), the behaviors' models and the robot's URDF (share/osm) and osm.pc in place.
+# The libraries are static, so their dependencies are public. The flags are spelled out: given
+# the library objects, Meson would add FCL's CMake link paths and -isystem/usr/include; and
+# FCL's own pkg-config file would force -std=c++11 on its users (DESIGN.md).
+import('pkgconfig').generate(
+  name : 'osm',
+  description : 'The Object Schema Model engine, the Trisk behaviors, the HAL and the simulator',
+  libraries : ['-L${libdir}', '-losm_sim', '-losm_behaviors', '-losm_hal', '-losm_engine',
+    '-lfcl', '-lccd'],
+  requires : ['eigen3', 'opencv4', 'sqlite3', 'ode', 'yaml-cpp', 'urdfdom'],
+  subdirs : 'osm',
+  variables : ['pkgdatadir=${prefix}/' + get_option('datadir') / 'osm'])
+
 subdir('tools')
 subdir('tests')

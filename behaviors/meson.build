@@ -18,7 +18,32 @@ behaviors_lib = static_library('osm_behaviors',
   'vision/shape_context.cpp',
   'vision/vision.cpp',
   include_directories : inc,
-  dependencies : [hal_dep, opencv])
+  dependencies : [hal_dep, opencv],
+  install : true)
 
 behaviors_dep = declare_dependency(link_with : behaviors_lib, include_directories : inc,
   dependencies : [hal_dep, opencv])
+
+# The embedding API (docs/embedding.md): headers under include/osm/behaviors.
+install_headers(
+  'action_config.hpp',
+  'belief_read.hpp',
+  'category_vote.hpp',
+  'perception_config.hpp',
+  'pose_value.hpp',
+  'trisk.hpp',
+  'understanding.hpp',
+  subdir : 'osm/behaviors')
+install_headers(
+  'vision/color_model.hpp',
+  'vision/mean_shift.hpp',
+  'vision/segmenter.hpp',
+  'vision/shape_context.hpp',
+  'vision/table_point.hpp',
+  'vision/vision.hpp',
+  subdir : 'osm/behaviors/vision')
+# The behaviors' models, read by start_trisk from share/osm/behaviors.
+install_data('vision/colors.train', 'vision/shapes.train',
+  install_dir : get_option('datadir') / 'osm/behaviors/vision')
+install_data('language/grammar.cfg', 'language/lexicon.txt',
+  install_dir : get_option('datadir') / 'osm/behaviors/language')

@@ -69,6 +69,7 @@ std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::
                                           Lexicon::load(data + "/language/lexicon.txt")),
                                    config);
   t->start(planning, motivations);
+  engine.keep(t);  // its processes use it to the end
   return t;
 }
 

@@ -87,7 +87,7 @@ inline auto next_frame(const Trisk* t, Tick seen) {
 
 // A started Trisk instance, its models read from the files below `data` (behaviors/ in the
 // source tree): vision/colors.train, vision/shapes.train, language/grammar.cfg and
-// language/lexicon.txt.
+// language/lexicon.txt. The engine keeps it (Engine::keep) as long as its processes run.
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& data,
                                    Planning* planning = nullptr,
                                    const std::vector<std::string>& motivations = Trisk::kAll,

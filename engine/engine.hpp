@@ -142,6 +142,9 @@ class Engine {
   void attach(hal::Body* body) { body_ = body; }
   void attach(PriorityFlow* flow) { flow_ = flow; }
   void observe(ResumeObserver* observer) { observer_ = observer; }
+  // Keeps what the processes share (a behavior library's state, behaviors/trisk.hpp) until
+  // after their frames are destroyed, so it outlives them whatever order its owners go in.
+  void keep(std::shared_ptr<const void> shared) { kept_.push_back(std::move(shared)); }
 
   // Named thresholds of reactive processes (thesis §3.4.7); set_parameter traces the change,
   // and a nullopt value restores the default (erases it).
@@ -175,6 +178,7 @@ class Engine {
   Arbiter arbiter_;
   BeliefContext belief_;
   Trace trace_;
+  std::vector<std::shared_ptr<const void>> kept_;  // released after every frame (~Engine)
   hal::Body* body_ = nullptr;
   PriorityFlow* flow_ = nullptr;
   ResumeObserver* observer_ = nullptr;

@@ -21,7 +21,39 @@ engine_lib = static_library('osm_engine',
   'trace.cpp',
   'trace_reader.cpp',
   include_directories : inc,
-  dependencies : sqlite)
+  dependencies : sqlite,
+  install : true)
 
 engine_dep = declare_dependency(link_with : engine_lib, include_directories : inc,
   dependencies : sqlite)
+
+# The embedding API (docs/embedding.md): headers under include/osm/engine.
+install_headers(
+  'awaitables.hpp',
+  'behavior.hpp',
+  'behavior_class.hpp',
+  'belief_context.hpp',
+  'engine.hpp',
+  'frame_pool.hpp',
+  'grammar.hpp',
+  'history.hpp',
+  'ids.hpp',
+  'lexicon.hpp',
+  'motivation.hpp',
+  'outcome.hpp',
+  'outcome_store.hpp',
+  'parameters.hpp',
+  'parser.hpp',
+  'plan_fragment.hpp',
+  'planning.hpp',
+  'prediction.hpp',
+  'process.hpp',
+  'process_ref.hpp',
+  'reference.hpp',
+  'resources.hpp',
+  'schema.hpp',
+  'time.hpp',
+  'trace.hpp',
+  'trace_reader.hpp',
+  'value.hpp',
+  subdir : 'osm/engine')

@@ -33,7 +33,6 @@ Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
     continuous_.push_back(j.continuous);
     names_.push_back(j.name);
   }
-  reading_.read(joints_, q_, qd_, tau_);
   target_ = q_;
   accel_.assign(n, 0);
 }
@@ -41,6 +40,10 @@ Arm::Arm(JointDevice& joints, Chain chain, ArmConfig config)
 void Arm::sense() {
   const std::optional<std::size_t> lost = reading_.read(joints_, q_, qd_, tau_);
   if (lost && state_.running()) stop("no reading from joint " + names_[*lost]);
+  if (!holding_ && reading_.complete()) {
+    target_ = q_;  // the first full reading: hold there
+    holding_ = true;
+  }
 }
 
 ChainVector Arm::torque_residuals() const {
@@ -104,6 +107,7 @@ void Arm::stop(const std::string& reason) {
 }
 
 void Arm::actuate() {
+  if (!holding_) return;  // nothing read yet, so nothing to command
   if (state_.running() && !from_.empty()) {
     if (step_ < steps_) {
       ++step_;

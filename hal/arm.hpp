@@ -40,7 +40,7 @@ class Arm {
 
   const std::vector<double>& positions() const { return q_; }
   // Whether every joint read a number this tick (else positions() keeps its last good values).
-  bool sensing() const { return reading_.all_good(); }
+  bool sensing() const { return reading_.complete() && reading_.all_good(); }
   const std::vector<double>& velocities() const { return qd_; }
   const std::vector<double>& torques() const { return tau_; }
   // Measured minus expected torque per joint: the expectation is what the model needs for the
@@ -66,6 +66,7 @@ class Arm {
   std::vector<bool> continuous_;  // per movable joint
   std::vector<std::string> names_;  // per movable joint
   JointReading reading_;
+  bool holding_ = false;  // commanding, from the first full reading on
   long step_ = 0, steps_ = 0, overtime_ = 0;
   CommandState state_;
 };

@@ -12,14 +12,16 @@ Hand::Hand(JointDevice& joints, TouchDevice& touch, HandConfig config)
       config_(config),
       reading_(joints.size(), config.reading_timeout_ticks) {
   effort_.fill(config_.free_effort);
-  reading_.read(joints_, q_, qd_, tau_);
-  target_ = q_;
 }
 
 void Hand::sense() {
   if (reading_.read(joints_, q_, qd_, tau_) && state_.running()) {
     state_.status = CommandStatus::Failed;
     state_.reason = "no reading from a finger";
+  }
+  if (!holding_ && reading_.complete()) {
+    if (mode_ == Mode::Hold) target_ = q_;  // the first full reading: hold there
+    holding_ = true;
   }
   for (int i = 0; i < 3; ++i) tips_[static_cast<std::size_t>(i)] = touch_.fingertip(i);
 }
@@ -58,6 +60,7 @@ const CommandState& Hand::spread(Spread s) {
 }
 
 void Hand::actuate() {
+  if (!holding_) return;  // nothing read yet, so nothing to command
   ++ticks_;
   switch (mode_) {
     case Mode::Open:

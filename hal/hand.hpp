@@ -55,6 +55,7 @@ class Hand {
   std::array<double, 4> target_{}, effort_{};
   std::array<FingertipReading, 3> tips_{};
   JointReading reading_;
+  bool holding_ = false;  // commanding, from the first full reading on
   Mode mode_ = Mode::Hold;
   double grip_ = 0;
   int ticks_ = 0, settled_ = 0;

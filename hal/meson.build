@@ -8,9 +8,28 @@ hal_lib = static_library('osm_hal',
   'collision_volumes.cpp',
   'hand.cpp',
   'kinematics.cpp',
+  'snapshot_body.cpp',
   'trisk_body.cpp',
   include_directories : inc,
-  dependencies : [eigen, urdfdom, fcl])
+  dependencies : [eigen, urdfdom, fcl],
+  install : true)
 
 hal_dep = declare_dependency(link_with : hal_lib, include_directories : inc,
   dependencies : [engine_dep, eigen, urdfdom, fcl])
+
+# The embedding API (docs/embedding.md): headers under include/osm/hal.
+install_headers(
+  'arm.hpp',
+  'body.hpp',
+  'camera_geometry.hpp',
+  'collision_volumes.hpp',
+  'command.hpp',
+  'devices.hpp',
+  'hand.hpp',
+  'joint_reading.hpp',
+  'kinematics.hpp',
+  'robot.hpp',
+  'snapshot_body.hpp',
+  'trisk_body.hpp',
+  'workcell.hpp',
+  subdir : 'osm/hal')

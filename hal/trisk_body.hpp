@@ -48,7 +48,9 @@ class TriskBody : public Body {
   Hand& hand() { return hand_; }
   Arm& neck() { return neck_; }
   // What the behaviors get (behaviors/trisk.hpp).
-  Robot robot() { return {arm_, hand_, neck_, devices_.camera, devices_.touch, devices_.speech, model_}; }
+  Robot robot() {
+    return {arm_, hand_, neck_, devices_.camera, devices_.touch, devices_.speech, model_};
+  }
 
  private:
   const RobotModel& model_;

@@ -4,7 +4,9 @@
 namespace osm::sim {
 
 SimulatedTrisk::SimulatedTrisk(const hal::RobotModel& model, TriskConfig config)
-    : tick_(config.tick), hardware_(model, config), body_(model, hardware_.devices(), config.tick) {}
+    : tick_(config.tick),
+      hardware_(model, config),
+      body_(model, hardware_.devices(), config.tick) {}
 
 void SimulatedTrisk::sense(Tick now) {
   hardware_.sense(now);

@@ -1,2 +1,3 @@
 subdir('report')
 subdir('cli')
+subdir('embedding')

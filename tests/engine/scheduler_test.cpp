@@ -2,6 +2,7 @@
 // awaitables, fault isolation, ownership, and the body's place in the tick.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -212,6 +213,37 @@ TEST(Scheduler, BodyIsSensedBeforeAndActuatedAfterTheProcessesRun) {
   run(e, 2);
   EXPECT_EQ(log, (std::vector<std::string>{"sense@0", "run", "actuate@0", "sense@1", "run",
                                            "actuate@1"}));
+}
+
+// Shared state a behavior library hands the engine (Engine::keep): its last owner lets go first,
+// and the frames' RAII cleanup at the engine's end still finds it alive.
+struct Shared {
+  std::vector<std::string>* log;
+};
+struct Cleanup {
+  const Shared* shared;
+  ~Cleanup() { shared->log->push_back("cleanup"); }
+};
+Behavior UsesShared(ProcessRef, const Shared* shared) {
+  Cleanup on_exit{shared};
+  for (;;) co_await next_tick();
+}
+
+TEST(Scheduler, WhatTheEngineKeepsOutlivesEveryFrame) {
+  std::vector<std::string> log;
+  auto shared = std::make_shared<Shared>(Shared{&log});
+  std::weak_ptr<Shared> watch = shared;
+  {
+    Engine e;
+    define(e, "U", [s = shared.get()](ProcessRef self) { return UsesShared(self, s); });
+    e.keep(shared);
+    e.instantiate("U");
+    run(e, 2);
+    shared.reset();  // the library's handle goes before the engine does
+    EXPECT_FALSE(watch.expired());
+  }
+  EXPECT_EQ(log, std::vector<std::string>{"cleanup"});
+  EXPECT_TRUE(watch.expired());  // and the engine let go at its end
 }
 
 }  // namespace

@@ -10,3 +10,8 @@ foreach name, src : hal_tests
     cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
   test(name, exe, suite : 'hal', protocol : 'gtest', timeout : 300)
 endforeach
+# The embedding seam against the simulator and the Trisk behaviors.
+snapshot_body_test = executable('hal_snapshot_body_test', 'snapshot_body_test.cpp',
+  dependencies : [sim_dep, behaviors_dep, gtest],
+  cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('snapshot_body', snapshot_body_test, suite : 'hal', protocol : 'gtest', timeout : 600)
