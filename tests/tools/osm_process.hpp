@@ -1,5 +1,5 @@
-// What the tools tests share: running the `osm` binary under test (OSM_BIN) as a process and
-// collecting its output and exit status, and reading and writing temporary files.
+// What the tools tests share: running the `osm` binary under test (OSM_BIN), or any command, as a
+// process and collecting its output and exit status, and reading and writing temporary files.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -18,11 +18,9 @@ struct Result {
   std::string out;
 };
 
-// `osm ARGS` with stderr joined to stdout.
-inline Result osm(const std::string& args) {
-  const char* bin = std::getenv("OSM_BIN");
-  EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
-  const std::string command = std::string(bin ? bin : "osm") + " " + args + " 2>&1";
+// A shell command, with stderr joined to stdout.
+inline Result shell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   std::FILE* pipe = popen(command.c_str(), "r");
   Result r{-1, {}};
   if (pipe == nullptr) return r;
@@ -31,6 +29,13 @@ inline Result osm(const std::string& args) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+// `osm ARGS` with stderr joined to stdout.
+inline Result osm(const std::string& args) {
+  const char* bin = std::getenv("OSM_BIN");
+  EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
+  return shell(std::string(bin ? bin : "osm") + " " + args);
 }
 
 inline std::string slurp(const std::string& path) {

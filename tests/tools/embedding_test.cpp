@@ -1,0 +1,82 @@
+// The embedding API as a user gets it (docs/embedding.md): `meson install` puts headers, the
+// libraries, the data and osm.pc in place; the example controller compiles against the installed
+// osm.pc alone, runs the engine at 100 Hz on the wall clock over the simulated hardware, hears
+// its request and sees both blocks; and the controller the docs show is that very file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "osm_process.hpp"
+
+namespace {
+
+using osm_tools_test::shell;
+using osm_tools_test::slurp;
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  EXPECT_NE(v, nullptr) << name << " is set by tests/tools/meson.build";
+  return v ? v : "";
+}
+
+const std::string kSource = OSM_SOURCE_DIR;
+
+TEST(Embedding, TheDocsShowTheExampleControllerWhichIsUnderFiftyLines) {
+  const std::string controller = slurp(kSource + "/tools/embedding/controller.cpp");
+  ASSERT_FALSE(controller.empty());
+  EXPECT_LT(std::count(controller.begin(), controller.end(), '\n'), 50);
+  EXPECT_NE(slurp(kSource + "/docs/embedding.md").find("```cpp\n" + controller + "```"),
+            std::string::npos)
+      << "docs/embedding.md shows tools/embedding/controller.cpp verbatim";
+}
+
+TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / "osm-install";
+  fs::remove_all(root);
+  const auto install =
+      shell("meson install -C '" + env("OSM_BUILD_DIR") + "' --destdir '" + root.string() +
+            "' --no-rebuild --quiet");
+  ASSERT_EQ(install.status, 0) << install.out;
+
+  // Relocate the install: osm.pc names its prefix, which is inside the destdir here.
+  const fs::path prefix = root / fs::path(env("OSM_PREFIX")).relative_path();
+  const fs::path pc = prefix / env("OSM_LIBDIR") / "pkgconfig" / "osm.pc";
+  std::string text = slurp(pc.string());
+  const std::string line = "prefix=" + env("OSM_PREFIX") + "\n";
+  ASSERT_EQ(text.rfind(line, 0), 0u) << text;
+  text.replace(0, line.size(), "prefix=" + prefix.string() + "\n");
+  const fs::path pcdir = root / "pkgconfig";
+  fs::create_directories(pcdir);
+  osm_tools_test::write_temp("osm-install/pkgconfig/osm.pc", text);
+  const std::string pkg = "PKG_CONFIG_PATH='" + pcdir.string() + "' pkg-config ";
+
+  const auto data = shell(pkg + "--variable=pkgdatadir osm");
+  ASSERT_EQ(data.status, 0) << data.out;
+  const std::string datadir = data.out.substr(0, data.out.find('\n'));
+  for (const char* f : {"/behaviors/vision/colors.train", "/behaviors/language/grammar.cfg",
+                        "/sim/models/trisk.urdf"}) {
+    EXPECT_TRUE(fs::exists(datadir + f)) << datadir + f;
+  }
+  EXPECT_TRUE(fs::exists(prefix / "include/osm/hal/snapshot_body.hpp"));
+
+  const std::string sanitize = env("OSM_SANITIZE");
+  const std::string exe = (root / "controller").string();
+  const auto build = shell(env("OSM_CXX") + " -std=c++20 " +
+                           (sanitize == "none" ? "" : "-fsanitize=" + sanitize + " ") + "'" +
+                           kSource + "/tools/embedding/controller.cpp' -DOSM_DATA_DIR='\"" +
+                           datadir + "\"' $(" + pkg + "--cflags --libs osm) -o '" + exe + "'");
+  ASSERT_EQ(build.status, 0) << build.out;
+
+  // Eight seconds of wall clock; what it prints depends on the ticks, never on the clock.
+  const auto run = shell("'" + exe + "' 8 'touch the green block'");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(run.out.find("s: okay\n"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("800 ticks at 100 Hz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("the red block;"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("the green block;"), std::string::npos) << run.out;
+}
+
+}  // namespace
