@@ -33,3 +33,4 @@ install_headers(
   'trisk_body.hpp',
   'workcell.hpp',
   subdir : 'osm/hal')
+subdir('speech')

@@ -99,6 +99,8 @@ class Reader {
     return n.IsScalar() ? n.Scalar() : "(not text)";
   }
   const std::string& file() const { return file_; }
+  // The file's folder, with its slash ("" for a file in the working directory).
+  std::string dir() const { return file_.substr(0, file_.find_last_of('/') + 1); }
 
  private:
   std::string file_;
@@ -162,13 +164,22 @@ Trigger read_trigger(const Reader& r, const YAML::Node& e) {
 Event read_event(const Reader& r, const YAML::Node& e) {
   r.only(
       e, "event",
-      {"at", "when", "say", "add_object", "remove_object", "move_object", "swap", "push", "fault"});
+      {"at", "when", "say", "say_audio", "add_object", "remove_object", "move_object", "swap",
+       "push", "fault"});
   Event ev;
   ev.line = e.Mark().line + 1;
   ev.when = read_trigger(r, e);
   if (e["say"]) {
     ev.kind = Event::Kind::Say;
     ev.text = r.text(e, "say");
+  } else if (e["say_audio"]) {
+    // What the person says as recorded audio, a WAV file beside the scenario (issue 9).
+    ev.kind = Event::Kind::SayAudio;
+    const std::string wav = r.text(e, "say_audio");
+    ev.text = wav.starts_with('/') ? wav : r.dir() + wav;
+    if (!std::filesystem::is_regular_file(ev.text)) {
+      r.fail(e["say_audio"], "say_audio", "no file " + ev.text);
+    }
   } else if (e["add_object"]) {
     ev.kind = Event::Kind::AddObject;
     ev.object = read_object(r, e["add_object"]);
@@ -214,7 +225,8 @@ Event read_event(const Reader& r, const YAML::Node& e) {
     if (!joint && f["joint"]) r.fail(f["joint"], "joint", "only a joint fault names a joint");
   } else {
     r.fail(e, "event",
-           "expected one of say, add_object, remove_object, move_object, swap, push, fault");
+           "expected one of say, say_audio, add_object, remove_object, move_object, swap, push, "
+           "fault");
   }
   return ev;
 }

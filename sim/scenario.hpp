@@ -37,6 +37,7 @@ struct Event {
   Trigger when;
   enum class Kind {
     Say,
+    SayAudio,
     AddObject,
     RemoveObject,
     MoveObject,
@@ -45,7 +46,7 @@ struct Event {
     Fault
   };
   Kind kind = Kind::Say;
-  std::string text;                   // say
+  std::string text;                   // say; say_audio: the WAV file's path
   ObjectSpec object;                  // add_object
   std::string id, other;              // remove/move/push: id; swap: id and other
   Eigen::Vector2d to{0, 0};           // move_object

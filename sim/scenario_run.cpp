@@ -187,6 +187,7 @@ bool triggered(const Trigger& t, const World& w, double now_s) {
 std::string describe(const Event& e) {
   switch (e.kind) {
     case Event::Kind::Say: return "say \"" + e.text + "\"";
+    case Event::Kind::SayAudio: return "say_audio " + e.text;
     case Event::Kind::AddObject: return "add_object " + e.object.id;
     case Event::Kind::RemoveObject: return "remove_object " + e.id;
     case Event::Kind::MoveObject: return "move_object " + e.id;
@@ -203,6 +204,7 @@ void apply(const Event& e, SimulatedTrisk& trisk, double now_s) {
   Scene& scene = trisk.scene();
   switch (e.kind) {
     case Event::Kind::Say: trisk.speech().hear(e.text); break;
+    case Event::Kind::SayAudio: break;  // decoded by the run (RunOptions::listen)
     case Event::Kind::AddObject: scene.add_object(e.object); break;
     case Event::Kind::RemoveObject: scene.remove_object(e.id); break;
     case Event::Kind::MoveObject: {
@@ -292,6 +294,11 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
                                                scenario.camera_rate_hz)));
   SimulatedTrisk trisk(model, config);  // outlives the engine (Engine::attach)
   for (const Event& e : scenario.events) {
+    if (e.kind == Event::Kind::SayAudio && !options.listen) {
+      throw ScenarioError(scenario.file + ":" + std::to_string(e.line) +
+                          ": field 'say_audio': this build has no speech recognizer (meson "
+                          "option speech; tools/setup.sh installs pocketsphinx)");
+    }
     if (e.kind == Event::Kind::Fault && !e.joint.empty() && !trisk.senses_joint(e.joint)) {
       throw ScenarioError(scenario.file + ":" + std::to_string(e.line) + ": field 'joint': no joint '" +
                           e.joint + "' in the arm, the hand or the neck of " + scenario.robot);
@@ -347,6 +354,12 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
           .str("what", describe(e));
       narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
                                                          : "event: " + describe(e)));
+      if (e.kind == Event::Kind::SayAudio) {
+        const std::string words = options.listen(e.text);
+        engine.trace().event(engine.now(), "speech.recognized").str("words", words);
+        narrate(stamp(now_s) + "person says (heard from audio) \"" + words + "\"");
+        trisk.speech().hear(words);
+      }
     }
     engine.tick();
     if (engine.trace().bytes() > options.max_trace_bytes) {
@@ -372,6 +385,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     const auto& spoken = trisk.speech().spoken();
     for (; said < spoken.size(); ++said) {
       engine.trace().event(engine.now(), "speech.out").str("text", spoken[said]);
+      if (options.speak) options.speak(spoken[said], now_s);
       narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
     }
     const double after_s = static_cast<double>(engine.sim_time()) / 1e6;

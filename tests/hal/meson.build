@@ -15,3 +15,10 @@ snapshot_body_test = executable('hal_snapshot_body_test', 'snapshot_body_test.cp
   dependencies : [sim_dep, behaviors_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('snapshot_body', snapshot_body_test, suite : 'hal', protocol : 'gtest', timeout : 600)
+# Speech in and out from audio, when built with it.
+if speech_enabled
+  speech_test = executable('hal_speech_test', 'speech_test.cpp',
+    dependencies : [speech_dep, sim_dep, gtest],
+    cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test('speech', speech_test, suite : 'hal', protocol : 'gtest', timeout : 900)
+endif

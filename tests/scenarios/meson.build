@@ -1,4 +1,4 @@
-scenarios_test = executable('scenarios_test', 'scenarios_test.cpp', dependencies : [sim_dep, behaviors_dep, gtest],
+scenarios_test = executable('scenarios_test', 'scenarios_test.cpp', dependencies : [sim_dep, behaviors_dep, speech_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
 # Three tests of one suite, so that the Token Test halves run beside the rest.
 test('scenarios', scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,

@@ -15,6 +15,9 @@
 #include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/trace_digest.hpp"
+#ifdef OSM_SPEECH
+#include "hal/speech/recognizer.hpp"
+#endif
 
 #include <unistd.h>
 
@@ -36,7 +39,20 @@ RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
     return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors",
                                                         &planning, s.motivations));
   };
+#ifdef OSM_SPEECH
+  o.listen = [](const std::string& wav) {
+    static const auto ears = hal::speech::trisk_recognizer(kRoot + "/behaviors/language");
+    return ears->decode(hal::speech::read_wav(wav));
+  };
+#endif
   return o;
+}
+
+// A scenario whose person speaks from recorded audio (say_audio) needs a build with speech.
+bool speaks_audio(const std::string& file) {
+  const Scenario s = load_scenario(file);
+  return std::any_of(s.events.begin(), s.events.end(),
+                     [](const Event& e) { return e.kind == Event::Kind::SayAudio; });
 }
 
 void write(const std::filesystem::path& path, const std::string& text) {
@@ -76,8 +92,9 @@ void expect_golden(const std::string& file, const TraceDigest& now) {
 }
 
 void expect_met(const std::string& file) {
-  const Scenario s = load_scenario(file);  // the report points into it
   RunOptions o = with_behaviors();
+  if (!o.listen && speaks_audio(file)) return;  // a build without speech refuses it
+  const Scenario s = load_scenario(file);  // the report points into it
   TraceDigester digester;
   o.record = [&](std::string_view r) { digester.add(r); };
   const RunReport r = run_scenario(s, model(), o);
@@ -419,6 +436,9 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
             "bad.yaml:3: field 'rate': frames a second: more than 0, at most 100 (one a tick)");
   EXPECT_EQ(error_of("duration: 5\nrobot: {model: trisk, arms: 2}\n"),
             "bad.yaml:2: field 'arms': unknown field in robot");
+  EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: 1, say_audio: nowhere.wav}\n")
+                .rfind("bad.yaml:3: field 'say_audio': no file ", 0),
+            0u);
   EXPECT_EQ(error_of("duration: [5\n").rfind("bad.yaml:", 0), 0u)
       << "invalid YAML names the file too";
 }

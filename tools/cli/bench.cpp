@@ -20,6 +20,8 @@ constexpr const char* kUsage =
     "  scenario    FILE.yaml: a scenario run's real-time factor and where its time goes\n"
     "  language    parsing utterances of 5, 15 and 40 words; resolving a noun phrase among\n"
     "              100 object schemas\n"
+    "  speech      the Token Test's utterances spoken by espeak-ng and decoded by pocketsphinx:\n"
+    "              the share heard exactly, decoding time per second of audio\n"
     "\n"
     "osm bench BENCHMARK --help tells what each figure means.\n";
 
@@ -54,6 +56,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "perception") return bench_perception(rest);
   if (args[0] == "scenario") return bench_scenario(rest);
   if (args[0] == "language") return bench_language(rest);
+  if (args[0] == "speech") return bench_speech(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);
   return 2;

@@ -108,6 +108,7 @@ int bench_scenario(std::span<const std::string_view> args) {
     std::vector<std::unique_ptr<TimedBody>> timed;  // one per run (a scenario's `after:` runs too)
     VisionTimer vision;
     sim::RunOptions options;
+    options.listen = trisk_listener();
     const sim::InstallBehaviors install = trisk_behaviors();
     options.install = [&](Engine& engine, Planning& planning, sim::SimulatedTrisk& body,
                           const sim::Scenario& s) {

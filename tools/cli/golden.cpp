@@ -67,6 +67,7 @@ sim::TraceDigest digest_of_run(const std::string& file) {
   const sim::Scenario scenario = sim::load_scenario(file);
   sim::RunOptions options;
   options.install = trisk_behaviors();
+  options.listen = trisk_listener();
   sim::TraceDigester digester;
   options.record = [&](std::string_view r) { digester.add(r); };
   sim::run_scenario(scenario, scenario_model(scenario), options);

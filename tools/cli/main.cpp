@@ -19,6 +19,8 @@ constexpr const char* kUsage =
     "  demo     run the engine demo and narrate what every behavior process does\n"
     "  bench    measure the engine (osm bench scheduler --json)\n"
     "  train    make a training file (osm train colors for the segmenter)\n"
+    "  listen   print the words the speech recognizer hears in WAV recordings\n"
+    "  speak    speak a sentence into a WAV file\n"
     "\n"
     "osm SUBCOMMAND --help shows a subcommand's options.\n";
 
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
   if (command == "golden") return osm::cli::golden(rest);
   if (command == "replay") return osm::cli::replay(rest);
   if (command == "soak") return osm::cli::soak(rest);
+  if (command == "listen") return osm::cli::listen(rest);
+  if (command == "speak") return osm::cli::speak(rest);
   std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
                command.data(), kUsage);
   return 2;

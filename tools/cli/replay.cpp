@@ -115,6 +115,7 @@ int replay(std::span<const std::string_view> args) {
     sim::RunOptions options;
     options.seed = header->seed;
     options.install = trisk_behaviors();
+    options.listen = trisk_listener();
     options.record = [&](std::string_view r) {
       if (diverged) return;
       const std::string_view line = r.substr(0, r.size() - (r.ends_with('\n') ? 1 : 0));

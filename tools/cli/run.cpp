@@ -11,6 +11,7 @@
 #include "tools/cli/batch.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
+#include "tools/cli/speech.hpp"
 #include "tools/cli/trace_header.hpp"
 #include "tools/report/report.hpp"
 #include "tools/report/video.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--frames DIR] [--report DIR]\n"
-    "                        [--video FILE.mp4] [--quiet] [--progress]\n"
+    "                        [--video FILE.mp4] [--speak DIR] [--quiet] [--progress]\n"
     "       osm run DIR [--jobs N] [--junit FILE] [--seed N]\n"
     "\n"
     "Runs a scenario (README.md \"Scenarios\") and checks its expectations against the\n"
@@ -36,6 +37,8 @@ constexpr const char* kUsage =
     "                 refused, a run whose trace passes it stops, each with exit status 2\n"
     "  --report DIR   write an HTML report of the run to DIR/index.html (frames in DIR/frames)\n"
     "  --video FILE   write the camera view with the belief overlay as an MPEG-4 video\n"
+    "  --speak DIR    speak each of the robot's utterances with espeak-ng into\n"
+    "                 DIR/said-NNN-SECONDSs.wav (made if missing)\n"
     "With a folder, runs every scenario below it, each in its own process, with a progress bar\n"
     "and a summary table (pass/fail, sim seconds, wall seconds, real-time factor):\n"
     "  --jobs N       run N scenarios at once (default 1)\n"
@@ -63,7 +66,7 @@ int run(std::span<const std::string_view> args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::string file, trace_path, frames, report_dir, video_path;
+  std::string file, trace_path, frames, report_dir, video_path, speak_dir;
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
   BatchOptions batch;
@@ -78,6 +81,8 @@ int run(std::span<const std::string_view> args) {
       trace_path = args[++i];
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
       frames = args[++i];
+    } else if (args[i] == "--speak" && i + 1 < args.size()) {
+      speak_dir = args[++i];
     } else if (args[i] == "--report" && i + 1 < args.size()) {
       report_dir = args[++i];
     } else if (args[i] == "--video" && i + 1 < args.size()) {
@@ -115,9 +120,10 @@ int run(std::span<const std::string_view> args) {
     return 2;
   }
   if (std::filesystem::is_directory(file)) {
-    if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty()) {
-      std::fputs("osm run: --trace, --frames, --report and --video are for one scenario, not a "
-                 "folder\n",
+    if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty() ||
+        !speak_dir.empty()) {
+      std::fputs("osm run: --trace, --frames, --report, --video and --speak are for one "
+                 "scenario, not a folder\n",
                  stderr);
       return 2;
     }
@@ -139,11 +145,12 @@ int run(std::span<const std::string_view> args) {
                      .c_str(),
                  trace.get());
     }
-    if (!frames.empty()) {
+    for (const std::string& dir : {frames, speak_dir}) {
+      if (dir.empty()) continue;
       std::error_code ec;
-      std::filesystem::create_directories(frames, ec);
-      if (ec || !std::filesystem::is_directory(frames)) {
-        std::fprintf(stderr, "osm run: cannot make the folder %s\n", frames.c_str());
+      std::filesystem::create_directories(dir, ec);
+      if (ec || !std::filesystem::is_directory(dir)) {
+        std::fprintf(stderr, "osm run: cannot make the folder %s\n", dir.c_str());
         return 2;
       }
     }
@@ -152,6 +159,15 @@ int run(std::span<const std::string_view> args) {
     options.max_trace_bytes = max_trace_bytes;
     options.frames = frames;
     options.install = trisk_behaviors();
+    options.listen = trisk_listener();
+    if (!speak_dir.empty()) {
+      options.speak = speaker(speak_dir);
+      if (!options.speak) {
+        std::fputs("osm run: --speak: this osm was built without speech (meson option speech)\n",
+                   stderr);
+        return 2;
+      }
+    }
     options.trace = trace.get();
     std::optional<report::Report> report_out;
     if (!report_dir.empty()) report_out.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));

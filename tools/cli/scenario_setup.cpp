@@ -5,6 +5,9 @@
 #include <memory>
 
 #include "behaviors/trisk.hpp"
+#ifdef OSM_SPEECH
+#include "hal/speech/recognizer.hpp"
+#endif
 
 namespace osm::cli {
 
@@ -24,6 +27,18 @@ sim::InstallBehaviors trisk_behaviors() {
     return std::shared_ptr<void>(
         behaviors::start_trisk(engine, body.robot(), OSM_BEHAVIORS_DIR, &planning, s.motivations));
   };
+}
+
+std::function<std::string(const std::string& wav)> trisk_listener() {
+#ifdef OSM_SPEECH
+  auto ears = std::make_shared<std::unique_ptr<hal::speech::Recognizer>>();
+  return [ears](const std::string& wav) {
+    if (!*ears) *ears = hal::speech::trisk_recognizer(OSM_BEHAVIORS_DIR "/language");
+    return (*ears)->decode(hal::speech::read_wav(wav));
+  };
+#else
+  return {};
+#endif
 }
 
 }  // namespace osm::cli

@@ -1,6 +1,9 @@
 // What `osm run` and `osm bench scenario` share: the robot model a scenario names, and the Trisk
 // behaviors installed on the scenario runner's engine with the scenario's motivations.
 #pragma once
+#include <functional>
+#include <string>
+
 #include "hal/kinematics.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_run.hpp"
@@ -14,5 +17,9 @@ hal::RobotModel scenario_model(const sim::Scenario& scenario);
 // start_trisk() with the training and language files of the source tree and the scenario's
 // motivations.
 sim::InstallBehaviors trisk_behaviors();
+
+// The speech recognizer for say_audio events (hal/speech, Trisk's grammar and lexicon), made at
+// the first event; nothing when this build has no speech.
+std::function<std::string(const std::string& wav)> trisk_listener();
 
 }  // namespace osm::cli

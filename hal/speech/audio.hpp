@@ -1,0 +1,32 @@
+// thesis §4.5.5: the audio the speech backends pass around — 16-bit mono PCM at a sample rate,
+// read from and written to WAV files, and resampled (the recognizer's acoustic model takes
+// 16 kHz; espeak-ng speaks at 22.05 kHz).
+#pragma once
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace osm::hal::speech {
+
+class SpeechError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Audio {
+  int rate = 16000;  // samples a second
+  std::vector<std::int16_t> samples;
+  double seconds() const { return static_cast<double>(samples.size()) / rate; }
+};
+
+// A PCM WAV file of 16-bit samples, mono or (mixed down) stereo; SpeechError naming the file
+// and what is wrong otherwise.
+Audio read_wav(const std::string& path);
+void write_wav(const std::string& path, const Audio& audio);
+
+// Band-limited resampling (a windowed-sinc low-pass at the lower Nyquist frequency).
+Audio resample(const Audio& audio, int rate);
+
+}  // namespace osm::hal::speech

@@ -1,0 +1,172 @@
+// Speech in and out from audio (hal/speech; thesis §4.5.5): the recognizer's grammar is the
+// parser's, WAV files and resampling keep the signal, bad input is named, and the closed loop —
+// every utterance of the Token Test spoken by espeak-ng and decoded by pocketsphinx — hears at
+// least 95 % of them word for word.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/grammar.hpp"
+#include "engine/lexicon.hpp"
+#include "hal/speech/closed_loop.hpp"
+#include "hal/speech/recognizer.hpp"
+#include "hal/speech/recognizer_grammar.hpp"
+#include "sim/scenario.hpp"
+
+namespace osm::hal::speech {
+namespace {
+
+const std::string kLanguage = std::string(OSM_SOURCE_DIR) + "/behaviors/language";
+const std::vector<std::string> kDictionaries = {kLanguage + "/pronunciations.dict",
+                                                RecognizerModel{}.cmudict};
+
+RecognizerGrammar trisk_grammar() {
+  return recognizer_grammar(Grammar::load(kLanguage + "/grammar.cfg"),
+                            Lexicon::load(kLanguage + "/lexicon.txt"), kDictionaries);
+}
+
+// The words the JSGF text names (everything outside <rule> references and punctuation).
+std::set<std::string> jsgf_words(const std::string& jsgf) {
+  std::set<std::string> out;
+  std::istringstream lines(jsgf);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    std::istringstream tokens(line.substr(eq + 3));
+    for (std::string t; tokens >> t;) {
+      if (t.back() == ';') t.pop_back();
+      if (!t.empty() && t[0] != '<' && t[0] != '/' && t != "|") out.insert(t);
+    }
+  }
+  return out;
+}
+
+TEST(RecognizerGrammar, TheRecognizerKnowsExactlyTheParsersWordsLessSpellingVariants) {
+  const RecognizerGrammar g = trisk_grammar();
+  EXPECT_NE(g.jsgf.find("public <Utterance> = <Directive> | <Sequence>"), std::string::npos)
+      << g.jsgf;
+  // Each meaning equally likely: "the" weighs as much as "a" and "an" together.
+  EXPECT_NE(g.jsgf.find("<Det> = /1.0000/ the | /0.5000/ a | /0.5000/ an;"), std::string::npos)
+      << g.jsgf;
+  EXPECT_NE(g.jsgf.find("<Verb> = /0.5000/ touch | /0.5000/ tap | /0.5000/ pick up"),
+            std::string::npos)
+      << g.jsgf;
+  const Lexicon lexicon = Lexicon::load(kLanguage + "/lexicon.txt");
+  std::set<std::string> lexicon_words;
+  for (const LexicalEntry& e : lexicon.entries())
+    lexicon_words.insert(e.words.begin(), e.words.end());
+  const std::set<std::string> heard = jsgf_words(g.jsgf);
+  for (const std::string& w : heard) EXPECT_TRUE(lexicon_words.count(w)) << w;
+  // "colour" and "grey" sound like "color" and "gray" and mean the same: left out.
+  for (const char* variant : {"colour", "grey"}) EXPECT_FALSE(heard.count(variant)) << variant;
+  for (const char* kept : {"color", "gray", "liftable", "graspable"})
+    EXPECT_TRUE(heard.count(kept)) << kept;
+  // and the dictionary has a pronunciation for every word heard, the project's own too
+  for (const std::string& w : heard) EXPECT_NE(g.dictionary.find(w + " "), std::string::npos) << w;
+  EXPECT_NE(g.dictionary.find("liftable L IH F T AH B AH L\n"), std::string::npos);
+}
+
+TEST(RecognizerGrammar, AWordWithNoPronunciationIsNamedWithItsLexiconLine) {
+  const Lexicon lexicon = Lexicon::parse(
+      "the : Det definite=yes\nblock : Shape shape=block\nzorbly : Color color=zorbly\n", "x.txt");
+  const Grammar grammar = Grammar::parse("Utterance -> Det Color Shape\n", "g.cfg");
+  try {
+    recognizer_grammar(grammar, lexicon, kDictionaries);
+    FAIL() << "accepted a word nobody can pronounce";
+  } catch (const SpeechError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("x.txt:3: no pronunciation for 'zorbly' in ", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(Audio, AWavFileReadsBackAsWritten) {
+  Audio a{16000, {}};
+  for (int i = 0; i < 1000; ++i) a.samples.push_back(static_cast<std::int16_t>(i * 37 - 15000));
+  const std::string path = ::testing::TempDir() + "osm-speech-roundtrip.wav";
+  write_wav(path, a);
+  const Audio b = read_wav(path);
+  EXPECT_EQ(b.rate, 16000);
+  EXPECT_EQ(b.samples, a.samples);
+}
+
+TEST(Audio, ANonWavFileIsRefusedNamingIt) {
+  const std::string path = ::testing::TempDir() + "osm-speech-not.wav";
+  std::ofstream(path) << "hello, this is text";
+  try {
+    read_wav(path);
+    FAIL() << "read text as audio";
+  } catch (const SpeechError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": not a WAV file (no RIFF/WAVE header)");
+  }
+  EXPECT_THROW(read_wav(path + ".missing"), SpeechError);
+}
+
+TEST(Audio, ResamplingKeepsATonesPitchAndLoudness) {
+  Audio a{22050, {}};
+  for (int i = 0; i < 22050; ++i)
+    a.samples.push_back(static_cast<std::int16_t>(10000 * std::sin(2 * M_PI * 1000 * i / 22050.0)));
+  const Audio b = resample(a, 16000);
+  ASSERT_EQ(b.rate, 16000);
+  ASSERT_EQ(b.samples.size(), 16000u);
+  double worst = 0;
+  for (std::size_t i = 100; i + 100 < b.samples.size(); ++i) {
+    worst =
+        std::max(worst, std::abs(10000 * std::sin(2 * M_PI * 1000 * i / 16000.0) - b.samples[i]));
+  }
+  EXPECT_LT(worst, 20.0);  // of 10 000
+  // and a tone above the new Nyquist frequency (9 kHz) is filtered out, not folded down
+  Audio high{22050, {}};
+  for (int i = 0; i < 22050; ++i)
+    high.samples.push_back(
+        static_cast<std::int16_t>(10000 * std::sin(2 * M_PI * 9000 * i / 22050.0)));
+  const Audio c = resample(high, 16000);
+  int loudest = 0;
+  for (std::size_t i = 100; i + 100 < c.samples.size(); ++i)
+    loudest = std::max(loudest, std::abs(int{c.samples[i]}));
+  EXPECT_LT(loudest, 500);
+}
+
+// Every say event of the Token Test scenarios.
+std::vector<std::string> token_test_utterances() {
+  std::vector<std::string> files;
+  for (const auto& f :
+       std::filesystem::directory_iterator(std::string(OSM_SOURCE_DIR) + "/scenarios/token_test"))
+    if (f.path().extension() == ".yaml") files.push_back(f.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> texts;
+  for (const std::string& f : files) {
+    for (const sim::Event& e : sim::load_scenario(f).events)
+      if (e.kind == sim::Event::Kind::Say) texts.push_back(e.text);
+  }
+  return texts;
+}
+
+TEST(SpeechClosedLoop, AtLeast95PercentOfTheTokenTestIsHeardWordForWord) {
+  const std::vector<std::string> texts = token_test_utterances();
+  ASSERT_GE(texts.size(), 60u);
+  Synthesizer voice;
+  auto ears = trisk_recognizer(kLanguage);
+  const ClosedLoop loop = closed_loop(voice, *ears, texts);
+  std::size_t missed = 0;
+  for (const Trial& t : loop.trials) {
+    if (t.exact()) continue;
+    ++missed;
+    std::printf("missed: said \"%s\", heard \"%s\"\n", t.said.c_str(), t.heard.c_str());
+  }
+  const double share = static_cast<double>(loop.exact()) / static_cast<double>(texts.size());
+  std::printf("%zu of %zu utterances heard exactly (%.1f %%)\n", loop.exact(), texts.size(),
+              100 * share);
+  EXPECT_GE(share, 0.95);
+  // What the recognizer hears is always a sentence of the grammar, and the same every time.
+  EXPECT_EQ(ears->decode(voice.speak(texts.front())), loop.trials.front().heard);
+}
+
+}  // namespace
+}  // namespace osm::hal::speech

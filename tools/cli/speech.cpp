@@ -1,0 +1,98 @@
+// `osm listen FILE.wav…` and `osm speak TEXT FILE.wav`: speech in and out from audio (thesis
+// §4.5.5; hal/speech) — what the robot would hear in a recording, and an utterance spoken to a
+// WAV file (for a scenario's say_audio event). And the speaker behind `osm run --speak DIR`.
+#include <cstdio>
+#include <string>
+
+#include "tools/cli/commands.hpp"
+#include "tools/cli/speech.hpp"
+#ifdef OSM_SPEECH
+#include "hal/speech/recognizer.hpp"
+#include "hal/speech/synthesizer.hpp"
+#endif
+
+namespace osm::cli {
+namespace {
+
+constexpr const char* kListenUsage =
+    "usage: osm listen FILE.wav [FILE.wav ...]\n"
+    "\n"
+    "Decodes each recording (16-bit PCM WAV, any rate) with the speech recognizer over Trisk's\n"
+    "grammar and lexicon, and prints the words heard, one line a file (empty: nothing heard).\n"
+    "Exit status: 0 decoded, 2 bad usage, an unreadable file or a build without speech.\n";
+
+constexpr const char* kSpeakUsage =
+    "usage: osm speak TEXT FILE.wav\n"
+    "\n"
+    "Speaks TEXT with espeak-ng into FILE.wav (16 kHz, 16-bit mono), e.g. for a scenario's\n"
+    "say_audio event. Exit status: 0 written, 2 bad usage or a build without speech.\n";
+
+constexpr const char* kNoSpeech =
+    "this osm was built without speech (meson option speech; tools/setup.sh installs "
+    "pocketsphinx and espeak-ng)\n";
+
+}  // namespace
+
+#ifdef OSM_SPEECH
+
+int listen(std::span<const std::string_view> args) {
+  if (wants_help(args) || args.empty()) {
+    std::fputs(kListenUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    auto ears = hal::speech::trisk_recognizer(OSM_BEHAVIORS_DIR "/language");
+    for (std::string_view file : args) {
+      std::printf("%s\n", ears->decode(hal::speech::read_wav(std::string(file))).c_str());
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "osm listen: %s\n", e.what());
+    return 2;
+  }
+}
+
+int speak(std::span<const std::string_view> args) {
+  if (wants_help(args) || args.size() != 2) {
+    std::fputs(kSpeakUsage, args.size() != 2 && !wants_help(args) ? stderr : stdout);
+    return wants_help(args) ? 0 : 2;
+  }
+  try {
+    hal::speech::Synthesizer voice;
+    hal::speech::write_wav(std::string(args[1]), voice.speak(std::string(args[0])));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "osm speak: %s\n", e.what());
+    return 2;
+  }
+}
+
+std::function<void(const std::string&, double)> speaker(const std::string& dir) {
+  auto voice = std::make_shared<hal::speech::Synthesizer>();
+  auto count = std::make_shared<int>(0);
+  return [voice, count, dir](const std::string& text, double now_s) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/said-%03d-%07.2fs.wav", ++*count, now_s);
+    hal::speech::write_wav(dir + name, voice->speak(text));
+  };
+}
+
+#else
+
+int listen(std::span<const std::string_view> args) {
+  if (wants_help(args)) return std::fputs(kListenUsage, stdout), 0;
+  std::fprintf(stderr, "osm listen: %s", kNoSpeech);
+  return 2;
+}
+
+int speak(std::span<const std::string_view> args) {
+  if (wants_help(args)) return std::fputs(kSpeakUsage, stdout), 0;
+  std::fprintf(stderr, "osm speak: %s", kNoSpeech);
+  return 2;
+}
+
+std::function<void(const std::string&, double)> speaker(const std::string&) { return {}; }
+
+#endif
+
+}  // namespace osm::cli
