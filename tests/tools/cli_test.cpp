@@ -21,7 +21,7 @@ TEST(Cli, EverySubcommandHasHelp) {
        {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
         "bench sim --help", "bench perception --help", "bench scenario --help",
         "bench language --help", "run --help", "train --help", "replay --help",
-        "golden --help", "soak --help"}) {
+        "golden --help", "soak --help", "listen --help", "speak --help", "bench speech --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -186,6 +186,44 @@ TEST(Cli, TrainColorsWritesLabelledExamplesFromRenderedScenes) {
     EXPECT_NE(examples.find(label), std::string::npos) << label << " in " << examples;
   }
   EXPECT_EQ(osm("train colors --out " + out + " missing.png missing-labels.png").status, 2);
+}
+
+// Speech from and to audio (issue 9): what a recording says, a sentence spoken into a file and
+// heard back, the robot's utterances spoken into a folder, and bad input named. A build without
+// speech refuses each with exit status 2.
+TEST(Cli, ListenSpeakAndRunSpeakWorkWithAudioFiles) {
+  const std::string wav = std::string(OSM_SOURCE_DIR) + "/scenarios/speech/touch_green_and_red.wav";
+  Result heard = osm("listen " + wav);
+  if (heard.status == 2 && heard.out.find("built without speech") != std::string::npos) {
+    GTEST_SKIP() << heard.out;
+  }
+  ASSERT_EQ(heard.status, 0) << heard.out;
+  EXPECT_EQ(heard.out, "touch the green block and the red block\n");
+
+  const std::string spoken = ::testing::TempDir() + "osm-speak.wav";
+  ASSERT_EQ(osm("speak 'What color is the ball?' " + spoken).status, 0);
+  EXPECT_EQ(osm("listen " + spoken).out, "what color is the ball\n");
+
+  const std::string text = write_temp("osm-not-audio.wav", "words, not audio");
+  Result bad = osm("listen " + text);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find(text + ": not a WAV file"), std::string::npos) << bad.out;
+  EXPECT_EQ(osm("speak 'only one argument'").status, 2);
+
+  const std::string dir = ::testing::TempDir() + "osm-said";
+  std::filesystem::remove_all(dir);
+  const std::string scenario =
+      write_temp("osm_asks.yaml", "duration: 3\nmotivations: [social]\nevents:\n"
+                                  "  - {at: 0.5, say: \"What did you touch?\"}\n");
+  Result run = osm("run " + scenario + " --quiet --speak " + dir);
+  ASSERT_EQ(run.status, 0) << run.out;
+  std::size_t files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(f.path().filename().string().rfind("said-001-", 0), 0u) << f.path();
+    EXPECT_GT(std::filesystem::file_size(f.path()), 10000u);  // a spoken answer, not a header
+    ++files;
+  }
+  EXPECT_EQ(files, 1u);
 }
 
 TEST(Cli, DemoTraceIsIdenticalAcrossRuns) {
