@@ -175,10 +175,10 @@ Event read_event(const Reader& r, const YAML::Node& e) {
   } else if (e["say_audio"]) {
     // What the person says as recorded audio, a WAV file beside the scenario (issue 9).
     ev.kind = Event::Kind::SayAudio;
-    const std::string wav = r.text(e, "say_audio");
-    ev.text = wav.starts_with('/') ? wav : r.dir() + wav;
-    if (!std::filesystem::is_regular_file(ev.text)) {
-      r.fail(e["say_audio"], "say_audio", "no file " + ev.text);
+    ev.text = r.text(e, "say_audio");  // (the trace names it so, wherever the file is run from)
+    ev.audio = ev.text.starts_with('/') ? ev.text : r.dir() + ev.text;
+    if (!std::filesystem::is_regular_file(ev.audio)) {
+      r.fail(e["say_audio"], "say_audio", "no file " + ev.audio);
     }
   } else if (e["add_object"]) {
     ev.kind = Event::Kind::AddObject;

@@ -46,7 +46,8 @@ struct Event {
     Fault
   };
   Kind kind = Kind::Say;
-  std::string text;                   // say; say_audio: the WAV file's path
+  std::string text;                   // say; say_audio: the WAV file as written
+  std::string audio;                  // say_audio: that file, found beside the scenario
   ObjectSpec object;                  // add_object
   std::string id, other;              // remove/move/push: id; swap: id and other
   Eigen::Vector2d to{0, 0};           // move_object

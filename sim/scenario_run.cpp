@@ -355,7 +355,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
                                                          : "event: " + describe(e)));
       if (e.kind == Event::Kind::SayAudio) {
-        const std::string words = options.listen(e.text);
+        const std::string words = options.listen(e.audio);
         engine.trace().event(engine.now(), "speech.recognized").str("words", words);
         narrate(stamp(now_s) + "person says (heard from audio) \"" + words + "\"");
         trisk.speech().hear(words);
