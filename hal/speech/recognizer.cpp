@@ -19,6 +19,7 @@ namespace {
 struct GrammarFiles {
   std::filesystem::path dir;
   explicit GrammarFiles(const RecognizerGrammar& g) {
+    // mkdtemp replaces the six X's with a unique name
     std::string pattern = (std::filesystem::temp_directory_path() / "osm-asr-XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr)
       throw SpeechError("cannot make a temporary folder for the recognizer");

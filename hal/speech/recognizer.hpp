@@ -41,7 +41,6 @@ class Recognizer {
   std::string decode(const Audio& utterance);
 
  private:
-  std::string dictionary_file_;
   ps_decoder_s* decoder_ = nullptr;
   void* config_ = nullptr;
 };
