@@ -4,14 +4,11 @@
 // host-side logic (inverse kinematics, trajectories, grip control) is built once on top of them
 // (arm.hpp, hand.hpp) and runs the same against either.
 #pragma once
-#include <Eigen/Geometry>
-#include <cstdint>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "engine/time.hpp"
+#include "hal/sensor_readings.hpp"
 
 namespace osm::hal {
 
@@ -27,33 +24,10 @@ class JointDevice {
   virtual void command(std::span<const double> target, std::span<const double> max_effort) = 0;
 };
 
-// One fingertip's six-axis force-torque reading, reduced to contact (§4.5.1): where the contact
-// is and the force on the finger, in the robot's frame.
-struct FingertipReading {
-  bool contact = false;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-};
-
 class TouchDevice {
  public:
   virtual ~TouchDevice() = default;
   virtual FingertipReading fingertip(int finger) const = 0;  // 0, 1, 2
-};
-
-// An RGB frame, row-major, 3 bytes a pixel, with the tick it was taken at.
-struct Frame {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-  Tick taken = -1;
-};
-
-// The pinhole model with radial lens distortion (k1, k2 on the normalised image radius²); see
-// camera_geometry.hpp for projecting and for correcting the distortion.
-struct Intrinsics {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  int width = 0, height = 0;
-  double k1 = 0, k2 = 0;
 };
 
 class CameraDevice {

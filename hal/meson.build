@@ -29,8 +29,11 @@ install_headers(
   'joint_reading.hpp',
   'kinematics.hpp',
   'robot.hpp',
+  'sensor_readings.hpp',
+  'snapshot.hpp',
   'snapshot_body.hpp',
   'trisk_body.hpp',
   'workcell.hpp',
   subdir : 'osm/hal')
 subdir('speech')
+subdir('ros')

@@ -12,36 +12,14 @@
 //
 // Feeding and collecting copy into buffers sized once, so a steady cycle allocates nothing.
 #pragma once
-#include <array>
 #include <string>
 #include <vector>
 
 #include "hal/devices.hpp"
+#include "hal/snapshot.hpp"
 #include "hal/trisk_body.hpp"
 
 namespace osm::hal {
-
-struct JointState {
-  std::vector<double> q, qd, tau;  // rad, rad/s, N·m; in joint_names() order
-};
-// Empty until the device's joints have all been read once (there is no position to hold before).
-struct JointCommand {
-  std::vector<double> target, max_effort;  // rad, N·m
-};
-
-struct SensorSnapshot {
-  JointState arm, hand, neck;
-  std::array<FingertipReading, 3> fingertips{};
-  // The newest camera frame; it is new to the engine when its `taken` tick is later than the
-  // last one fed (-1: none yet).
-  Frame frame;
-  std::vector<std::string> heard;  // what the person said since the last snapshot
-};
-
-struct Commands {
-  JointCommand arm, hand, neck;
-  std::vector<std::string> said;  // what the robot said this tick
-};
 
 // A snapshot with every joint state sized for `model`.
 SensorSnapshot sized_snapshot(const RobotModel& model);

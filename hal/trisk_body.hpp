@@ -15,6 +15,7 @@
 #include "hal/hand.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"
+#include "hal/snapshot.hpp"
 
 namespace osm::hal {
 
@@ -29,11 +30,7 @@ struct TriskDevices {
   SpeechDevice& speech;
 };
 
-// The URDF joints of each joint device, in the device's order: the arm's chain from the torso
-// to the tool, the three fingers and the spread, the neck's pan and tilt.
-struct JointNames {
-  std::vector<std::string> arm, hand, neck;
-};
+// The URDF joints of each joint device, in the device's order (JointNames, snapshot.hpp).
 JointNames joint_names(const RobotModel& model);
 
 class TriskBody : public Body {

@@ -44,6 +44,7 @@ class TriskHardware {
   const Scene& scene() const { return scene_; }
   SimCamera& camera() { return camera_; }
   SimSpeech& speech() { return speech_; }
+  const SimSpeech& speech() const { return speech_; }
   // A fault in a device for a while (sim/fault.hpp); a joint fault's joint must be sensed.
   void inject(const Fault& fault) { faults_.push_back(fault); }
   // Whether `joint` is one of the arm's, the hand's or the neck's.

@@ -6,6 +6,7 @@ sim_lib = static_library('osm_sim',
   'hardware.cpp',
   'scenario.cpp',
   'scenario_run.cpp',
+  'scenario_world.cpp',
   'renderer.cpp',
   'scene.cpp',
   'trace_digest.cpp',
@@ -25,9 +26,27 @@ install_headers(
   'renderer.hpp',
   'scenario.hpp',
   'scenario_run.hpp',
+  'scenario_world.hpp',
   'scene.hpp',
   'trace_digest.hpp',
   'trisk.hpp',
   subdir : 'osm/sim')
 # The robot's model, share/osm/sim/models/trisk.urdf.
 install_data('models/trisk.urdf', install_dir : get_option('datadir') / 'osm/sim/models')
+
+# issue 9: the simulator node and a scenario's world in it, over ROS (hal/ros).
+if ros_enabled
+  sim_ros_lib = static_library('osm_sim_ros',
+    'ros/protocol.cpp',
+    'ros/remote_world.cpp',
+    'ros/sim_node.cpp',
+    include_directories : inc,
+    dependencies : [sim_dep, ros_dep],
+    install : true)
+  sim_ros_dep = declare_dependency(link_with : sim_ros_lib, include_directories : inc,
+    dependencies : [sim_dep, ros_dep])
+  install_headers('ros/protocol.hpp', 'ros/remote_world.hpp', 'ros/sim_node.hpp',
+    subdir : 'osm/sim/ros')
+else
+  sim_ros_dep = declare_dependency()
+endif

@@ -16,7 +16,7 @@
 #include "engine/engine.hpp"
 #include "engine/outcome_store.hpp"
 #include "engine/planning.hpp"
-#include "sim/trisk.hpp"
+#include "sim/scenario_world.hpp"
 
 namespace osm::sim {
 namespace {
@@ -44,36 +44,35 @@ std::regex compile(const std::string& pattern) {
 }
 
 // What the run has seen so far, for triggers and expectations.
-struct World {
-  SimulatedTrisk& trisk;
+struct Watch {
+  const GroundTruth& truth;
   Engine& engine;
   std::map<std::string, Eigen::Vector3d> start;  // where each object first came to rest
   std::map<std::string, double> highest;         // highest z above its rest
   std::vector<std::string> touched;              // first touches, in order
 
   std::optional<Eigen::Vector3d> where(const std::string& id) const {
-    const auto o = trisk.scene().object(id);
-    if (!o) return std::nullopt;
-    return o->pose.translation();
+    const GroundTruth::Object* o = truth.object(id);
+    if (o == nullptr) return std::nullopt;
+    return o->at;
   }
   bool lifted(const std::string& id) const {
     auto it = highest.find(id);
     return it != highest.end() && it->second > kLiftedAbove;
   }
   void observe() {
-    for (const auto& o : trisk.scene().objects()) {
-      const std::string& id = o.spec.id;
-      if (!start.contains(id)) start[id] = o.pose.translation();
-      highest[id] = std::max(highest[id], o.pose.translation().z() - start[id].z());
+    for (const GroundTruth::Object& o : truth.objects) {
+      if (!start.contains(o.id)) start[o.id] = o.at;
+      highest[o.id] = std::max(highest[o.id], o.at.z() - start[o.id].z());
     }
-    for (const std::string& id : trisk.scene().hand_contacts()) {
+    for (const std::string& id : truth.hand_contacts) {
       if (std::find(touched.begin(), touched.end(), id) == touched.end()) touched.push_back(id);
     }
   }
 };
 
 // Whether the expectation's condition holds now, and what was observed.
-bool holds(const Expectation& x, const World& w, std::string& observed) {
+bool holds(const Expectation& x, const Watch& w, std::string& observed) {
   using K = Expectation::Kind;
   auto in_range = [&](double v) { return (!x.max || v <= *x.max) && (!x.min || v >= *x.min); };
   switch (x.kind) {
@@ -98,7 +97,7 @@ bool holds(const Expectation& x, const World& w, std::string& observed) {
     }
     case K::Held: {
       const auto at = w.where(x.objects[0]);
-      const auto& hc = w.trisk.scene().hand_contacts();
+      const auto& hc = w.truth.hand_contacts;
       const bool in_hand = std::find(hc.begin(), hc.end(), x.objects[0]) != hc.end();
       const double up = at ? at->z() - w.start.at(x.objects[0]).z() : 0;
       observed =
@@ -133,7 +132,7 @@ bool holds(const Expectation& x, const World& w, std::string& observed) {
     }
     case K::Said: {
       const std::regex re = compile(x.pattern);
-      const auto& said = w.trisk.speech().spoken();
+      const auto& said = w.truth.spoken;
       observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
       const auto times = std::count_if(said.begin(), said.end(),
                                        [&](const std::string& s) { return std::regex_search(s, re); });
@@ -171,12 +170,12 @@ bool holds(const Expectation& x, const World& w, std::string& observed) {
   return false;
 }
 
-bool triggered(const Trigger& t, const World& w, double now_s) {
+bool triggered(const Trigger& t, const Watch& w, double now_s) {
   switch (t.kind) {
     case Trigger::Kind::At: return now_s >= t.at_s;
     case Trigger::Kind::HandNear: {
       const auto at = w.where(t.object);
-      return at && (w.trisk.scene().link_pose("tool").translation() - *at).norm() <= t.within_m;
+      return at && (w.truth.tool - *at).norm() <= t.within_m;
     }
     case Trigger::Kind::Lifted: return w.lifted(t.object);
     case Trigger::Kind::Active: return w.engine.has_active(t.cls);
@@ -198,30 +197,6 @@ std::string describe(const Event& e) {
              " " + fmt(e.duration_s, 1) + " s";
   }
   return "?";
-}
-
-void apply(const Event& e, SimulatedTrisk& trisk, double now_s) {
-  Scene& scene = trisk.scene();
-  switch (e.kind) {
-    case Event::Kind::Say: trisk.speech().hear(e.text); break;
-    case Event::Kind::SayAudio: break;  // decoded by the run (RunOptions::listen)
-    case Event::Kind::AddObject: scene.add_object(e.object); break;
-    case Event::Kind::RemoveObject: scene.remove_object(e.id); break;
-    case Event::Kind::MoveObject: {
-      const auto o = scene.object(e.id);
-      scene.set_object_pose(e.id, Eigen::Vector3d(e.to.x(), e.to.y(), o->pose.translation().z()),
-                            0);
-      break;
-    }
-    case Event::Kind::Swap: {
-      const auto a = scene.object(e.id), b = scene.object(e.other);
-      scene.set_object_pose(e.id, b->pose.translation() + Eigen::Vector3d(0, 0, 0.002), 0);
-      scene.set_object_pose(e.other, a->pose.translation() + Eigen::Vector3d(0, 0, 0.002), 0);
-      break;
-    }
-    case Event::Kind::Push: scene.set_object_velocity(e.id, e.velocity); break;
-    case Event::Kind::Fault: trisk.inject({e.fault, now_s, now_s + e.duration_s, e.joint}); break;
-  }
 }
 
 }  // namespace
@@ -286,25 +261,28 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (options.narrate) options.narrate(line);
   };
 
-  TriskConfig config;
-  config.scene.seed = seed;
-  config.camera = scenario.camera;
-  config.camera_period_ticks =
-      std::max(1, static_cast<int>(std::lround(1e6 / static_cast<double>(config.tick) /
-                                               scenario.camera_rate_hz)));
-  SimulatedTrisk trisk(model, config);  // outlives the engine (Engine::attach)
+  const hal::JointNames joints = hal::joint_names(model);
   for (const Event& e : scenario.events) {
     if (e.kind == Event::Kind::SayAudio && !options.listen) {
       throw ScenarioError(scenario.file + ":" + std::to_string(e.line) +
                           ": field 'say_audio': this build has no speech recognizer (meson "
                           "option speech; tools/setup.sh installs pocketsphinx)");
     }
-    if (e.kind == Event::Kind::Fault && !e.joint.empty() && !trisk.senses_joint(e.joint)) {
+    const auto senses = [&](const std::vector<std::string>& names) {
+      return std::find(names.begin(), names.end(), e.joint) != names.end();
+    };
+    if (e.kind == Event::Kind::Fault && !e.joint.empty() && !senses(joints.arm) &&
+        !senses(joints.hand) && !senses(joints.neck)) {
       throw ScenarioError(scenario.file + ":" + std::to_string(e.line) + ": field 'joint': no joint '" +
                           e.joint + "' in the arm, the hand or the neck of " + scenario.robot);
     }
   }
-  std::shared_ptr<void> behaviors;  // outlives the engine: its processes use it to the end
+  // The world outlives the engine (Engine::attach), and the behaviors do: its processes use
+  // them to the end.
+  const std::unique_ptr<ScenarioWorld> world =
+      options.world ? options.world(scenario, model, seed)
+                    : std::make_unique<SimulatedWorld>(scenario, model, seed);
+  std::shared_ptr<void> behaviors;
   Engine engine;
   engine.trace().write_to(options.trace);
   if (options.narrate || options.record) {
@@ -314,7 +292,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       if (auto line = narrative(record, tick)) options.narrate(*line);
     });
   }
-  engine.attach(&trisk);
+  engine.attach(&world->body());
   std::unique_ptr<OutcomeStore> store;
   if (!store_path.empty()) store = std::make_unique<OutcomeStore>(store_path);
   Planning planning(engine);
@@ -326,12 +304,11 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (scenario.after) start.str("after", hex64(scenario.after->source_hash));
     start.num("outcomes", store ? store->outcomes() : 0);  // what the robot remembers
   }
-  for (const ObjectSpec& o : scenario.objects) trisk.scene().add_object(o);
-  if (options.install) behaviors = options.install(engine, planning, trisk, scenario);
+  if (options.install) behaviors = options.install(engine, planning, *world, scenario);
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
           fmt(scenario.duration_s, 1) + " s)");
 
-  World world{trisk, engine, {}, {}, {}};
+  Watch watch{world->truth(), engine, {}, {}, {}};
   std::vector<bool> fired(scenario.events.size(), false);
   std::vector<bool> seen(scenario.expectations.size(), false);  // held at some point in window
   std::vector<std::string> observed(scenario.expectations.size());
@@ -342,24 +319,24 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   const Tick per_second = std::max<Tick>(1, 1'000'000 / engine.tick_period());
   for (Tick t = 0; t < ticks; ++t) {
     const double now_s = static_cast<double>(engine.sim_time()) / 1e6;
-    world.observe();
+    watch.observe();
     for (std::size_t i = 0; i < scenario.events.size(); ++i) {
       const Event& e = scenario.events[i];
-      if (fired[i] || !triggered(e.when, world, now_s)) continue;
+      if (fired[i] || !triggered(e.when, watch, now_s)) continue;
       fired[i] = true;
-      apply(e, trisk, now_s);
       engine.trace()
           .event(engine.now(), "scenario.event")
           .num("line", e.line)
           .str("what", describe(e));
       narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
                                                          : "event: " + describe(e)));
+      std::string heard;
       if (e.kind == Event::Kind::SayAudio) {
-        const std::string words = options.listen(e.audio);
-        engine.trace().event(engine.now(), "speech.recognized").str("words", words);
-        narrate(stamp(now_s) + "person says (heard from audio) \"" + words + "\"");
-        trisk.speech().hear(words);
+        heard = options.listen(e.audio);
+        engine.trace().event(engine.now(), "speech.recognized").str("words", heard);
+        narrate(stamp(now_s) + "person says (heard from audio) \"" + heard + "\"");
       }
+      world->fire(i, heard, now_s);
     }
     engine.tick();
     if (engine.trace().bytes() > options.max_trace_bytes) {
@@ -367,11 +344,12 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
                           std::to_string(options.max_trace_bytes >> 20) + " MB at " +
                           fmt(now_s, 2) + " s (osm run --max-trace-mb)");
     }
-    world.observe();
+    watch.observe();
     if (!options.frames.empty() || options.frame) {
-      if (const hal::Frame* f = trisk.camera().frame(last_frame)) {
+      const hal::CameraDevice& camera = world->robot().camera;
+      if (const hal::Frame* f = camera.frame(last_frame)) {
         last_frame = f->taken;
-        if (options.frame) options.frame(engine, *f, trisk.camera().intrinsics());
+        if (options.frame) options.frame(engine, *f, camera.intrinsics());
         char name[32];
         std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f->taken));
         if (!options.frames.empty() && !write_png(*f, options.frames + name)) {
@@ -382,7 +360,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (options.progress && (t + 1) % per_second == 0) {
       options.progress(static_cast<double>(t + 1) / per_second, scenario.duration_s);
     }
-    const auto& spoken = trisk.speech().spoken();
+    const auto& spoken = world->truth().spoken;
     for (; said < spoken.size(); ++said) {
       engine.trace().event(engine.now(), "speech.out").str("text", spoken[said]);
       if (options.speak) options.speak(spoken[said], now_s);
@@ -394,7 +372,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       const bool in_window = x.never || (x.within_s && after_s <= *x.within_s + 1e-9);
       if (!in_window || seen[i]) continue;
       std::string what;
-      if (holds(x, world, what)) {
+      if (holds(x, watch, what)) {
         seen[i] = true;
         observed[i] = what + " at " + fmt(after_s, 2) + " s";
       }
@@ -408,14 +386,14 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     std::string now_what;
     if (x.never) {
       r.met = !seen[i];
-      r.observed = seen[i] ? observed[i] : "never: " + (holds(x, world, now_what), now_what);
+      r.observed = seen[i] ? observed[i] : "never: " + (holds(x, watch, now_what), now_what);
     } else if (x.within_s) {
       r.met = seen[i];
       r.observed = seen[i] ? observed[i]
-                           : (holds(x, world, now_what), now_what) + " (by " + fmt(*x.within_s, 1) +
+                           : (holds(x, watch, now_what), now_what) + " (by " + fmt(*x.within_s, 1) +
                                  " s: not met)";
     } else {
-      r.met = holds(x, world, now_what);
+      r.met = holds(x, watch, now_what);
       r.observed = now_what + " at the end";
     }
     narrate(std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +
@@ -423,7 +401,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     report.results.push_back(std::move(r));
   }
   {
-    const std::string state = hex64(trisk.scene().state_hash());
+    const std::string state = hex64(world->truth().physics);
     std::int64_t met = 0;
     for (const auto& r : report.results) met += r.met;
     engine.trace()
@@ -434,7 +412,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   }
   report.trace_hash = engine.trace().hash();
   report.trace_events = engine.trace().events();
-  report.said = trisk.speech().spoken();
+  report.said = world->truth().spoken;
   return report;
 }
 

@@ -16,7 +16,7 @@
 #include "engine/planning.hpp"
 #include "hal/kinematics.hpp"
 #include "sim/scenario.hpp"
-#include "sim/trisk.hpp"
+#include "sim/scenario_world.hpp"
 
 namespace osm::sim {
 
@@ -29,7 +29,7 @@ struct ExpectationResult {
 // Puts the robot's behaviors on the engine (the runner knows none itself); what it returns is
 // kept alive until the engine and its processes are gone.
 using InstallBehaviors =
-    std::function<std::shared_ptr<void>(Engine&, Planning&, SimulatedTrisk&, const Scenario&)>;
+    std::function<std::shared_ptr<void>(Engine&, Planning&, ScenarioWorld&, const Scenario&)>;
 
 struct RunOptions {
   std::optional<std::uint32_t> seed;                // overrides the scenario's
@@ -43,6 +43,9 @@ struct RunOptions {
   std::function<void(double now_s, double duration_s)> progress;
   std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
   InstallBehaviors install;  // none: the body and the world alone
+  // issue 9: the world each run takes place in; none: the simulator in this process
+  // (SimulatedWorld). sim/ros's puts it in the simulator node's process, over ROS.
+  MakeWorld world;
   // issue 9, speech from audio: the words a recognizer hears in a say_audio event's WAV file
   // (hal/speech; tools/cli sets it when built with speech). Without it such a scenario is
   // refused before it runs.

@@ -35,8 +35,8 @@ const hal::RobotModel& model() {
 RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
   RunOptions o;
   o.seed = seed;
-  o.install = [](Engine& engine, Planning& planning, SimulatedTrisk& body, const Scenario& s) {
-    return std::shared_ptr<void>(behaviors::start_trisk(engine, body.robot(), kRoot + "/behaviors",
+  o.install = [](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& s) {
+    return std::shared_ptr<void>(behaviors::start_trisk(engine, world.robot(), kRoot + "/behaviors",
                                                         &planning, s.motivations));
   };
 #ifdef OSM_SPEECH
@@ -189,10 +189,10 @@ TEST(Scenarios, TheGoldenDigestCatchesAChangedBehaviour) {
   const Scenario s = load_scenario(kRoot + "/scenarios/thesis/interaction1_explore.yaml");
   const auto digest = [&](behaviors::PerceptionConfig config) {
     RunOptions o = with_behaviors();
-    o.install = [config](Engine& engine, Planning& planning, SimulatedTrisk& body,
+    o.install = [config](Engine& engine, Planning& planning, ScenarioWorld& world,
                          const Scenario& sc) {
       return std::shared_ptr<void>(behaviors::start_trisk(
-          engine, body.robot(), kRoot + "/behaviors", &planning, sc.motivations, config));
+          engine, world.robot(), kRoot + "/behaviors", &planning, sc.motivations, config));
     };
     TraceDigester digester;
     o.record = [&](std::string_view r) { digester.add(r); };

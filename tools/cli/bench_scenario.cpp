@@ -38,7 +38,7 @@ constexpr const char* kUsage =
 // part of the tick: priorities, arbitration and every process's turn).
 class TimedBody : public hal::Body {
  public:
-  explicit TimedBody(sim::SimulatedTrisk& body) : body_(body) {}
+  explicit TimedBody(hal::Body& body) : body_(body) {}
   void sense(Tick now) override {
     const Clock::time_point t = Clock::now();
     body_.sense(now);
@@ -54,7 +54,7 @@ class TimedBody : public hal::Body {
   double sense_ns = 0, actuate_ns = 0, inside_ns = 0;
 
  private:
-  sim::SimulatedTrisk& body_;
+  hal::Body& body_;
   Clock::time_point sensed_;
 };
 
@@ -110,12 +110,12 @@ int bench_scenario(std::span<const std::string_view> args) {
     sim::RunOptions options;
     options.listen = trisk_listener();
     const sim::InstallBehaviors install = trisk_behaviors();
-    options.install = [&](Engine& engine, Planning& planning, sim::SimulatedTrisk& body,
+    options.install = [&](Engine& engine, Planning& planning, sim::ScenarioWorld& world,
                           const sim::Scenario& s) {
-      timed.push_back(std::make_unique<TimedBody>(body));
+      timed.push_back(std::make_unique<TimedBody>(world.body()));
       engine.attach(timed.back().get());
       engine.observe(&vision);
-      return install(engine, planning, body, s);
+      return install(engine, planning, world, s);
     };
     const Clock::time_point start = Clock::now();
     const sim::RunReport report = sim::run_scenario(scenario, model, options);

@@ -21,6 +21,7 @@ constexpr const char* kUsage =
     "  train    make a training file (osm train colors for the segmenter)\n"
     "  listen   print the words the speech recognizer hears in WAV recordings\n"
     "  speak    speak a sentence into a WAV file\n"
+    "  sim-node run the simulator as a ROS node, for osm run --hal ros (docs/ros.md)\n"
     "\n"
     "osm SUBCOMMAND --help shows a subcommand's options.\n";
 
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   if (command == "soak") return osm::cli::soak(rest);
   if (command == "listen") return osm::cli::listen(rest);
   if (command == "speak") return osm::cli::speak(rest);
+  if (command == "sim-node") return osm::cli::sim_node(rest);
   std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
                command.data(), kUsage);
   return 2;

@@ -10,6 +10,7 @@
 #include "sim/scenario_run.hpp"
 #include "tools/cli/batch.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/ros.hpp"
 #include "tools/cli/scenario_setup.hpp"
 #include "tools/cli/speech.hpp"
 #include "tools/cli/trace_header.hpp"
@@ -22,6 +23,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--frames DIR] [--report DIR]\n"
     "                        [--video FILE.mp4] [--speak DIR] [--quiet] [--progress]\n"
+    "                        [--hal sim|ros [--topics FILE] [--sim-node child|external]\n"
+    "                         [--ros-wait-ms N]]\n"
     "       osm run DIR [--jobs N] [--junit FILE] [--seed N]\n"
     "\n"
     "Runs a scenario (README.md \"Scenarios\") and checks its expectations against the\n"
@@ -39,6 +42,12 @@ constexpr const char* kUsage =
     "  --video FILE   write the camera view with the belief overlay as an MPEG-4 video\n"
     "  --speak DIR    speak each of the robot's utterances with espeak-ng into\n"
     "                 DIR/said-NNN-SECONDSs.wav (made if missing)\n"
+    "  --hal ros      the engine here, the simulator in another process: the robot's readings\n"
+    "                 and commands over ROS topics, in lockstep, the same trace as --hal sim\n"
+    "                 (the default: both in this process). Needs a ROS master (ROS_MASTER_URI;\n"
+    "                 docs/ros.md). --topics FILE names the topics (default hal/ros/topics.yaml);\n"
+    "                 --sim-node external uses an osm sim-node already running (else one is\n"
+    "                 started and stopped); --ros-wait-ms N bounds each tick's wait (10000)\n"
     "With a folder, runs every scenario below it, each in its own process, with a progress bar\n"
     "and a summary table (pass/fail, sim seconds, wall seconds, real-time factor):\n"
     "  --jobs N       run N scenarios at once (default 1)\n"
@@ -70,6 +79,7 @@ int run(std::span<const std::string_view> args) {
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
   BatchOptions batch;
+  RosOptions ros;
   sim::ScenarioLimits limits;
   std::uint64_t max_trace_bytes = sim::RunOptions{}.max_trace_bytes;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -87,6 +97,19 @@ int run(std::span<const std::string_view> args) {
       report_dir = args[++i];
     } else if (args[i] == "--video" && i + 1 < args.size()) {
       video_path = args[++i];
+    } else if (args[i] == "--hal" && i + 1 < args.size() &&
+               (args[i + 1] == "sim" || args[i + 1] == "ros")) {
+      ros.on = args[++i] == "ros";
+    } else if (args[i] == "--topics" && i + 1 < args.size()) {
+      ros.topics = args[++i];
+    } else if (args[i] == "--sim-node" && i + 1 < args.size() &&
+               (args[i + 1] == "child" || args[i + 1] == "external")) {
+      ros.external_sim = args[++i] == "external";
+    } else if (args[i] == "--ros-wait-ms" && i + 1 < args.size()) {
+      const auto n = whole<int>(args[i], args[i + 1]);
+      if (!n || *n < 1) return 2;
+      ros.wait_ms = *n;
+      ++i;
     } else if (args[i] == "--junit" && i + 1 < args.size()) {
       batch.junit = args[++i];
     } else if (args[i] == "--seed" && i + 1 < args.size()) {
@@ -121,9 +144,9 @@ int run(std::span<const std::string_view> args) {
   }
   if (std::filesystem::is_directory(file)) {
     if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty() ||
-        !speak_dir.empty()) {
-      std::fputs("osm run: --trace, --frames, --report, --video and --speak are for one "
-                 "scenario, not a folder\n",
+        !speak_dir.empty() || ros.on) {
+      std::fputs("osm run: --trace, --frames, --report, --video, --speak and --hal ros are for "
+                 "one scenario, not a folder\n",
                  stderr);
       return 2;
     }
@@ -190,6 +213,11 @@ int run(std::span<const std::string_view> args) {
       const bool result = line.starts_with("met ") || line.starts_with("FAILED");
       if (!quiet || result) std::printf("%s\n", line.c_str());
     };
+    std::optional<RosRun> over_ros;
+    if (ros.on) {
+      over_ros.emplace(ros);
+      options.world = over_ros->worlds();
+    }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
     if (report_out) report_out->finish(report);
     std::size_t met = 0;

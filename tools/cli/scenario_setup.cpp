@@ -23,9 +23,9 @@ hal::RobotModel scenario_model(const sim::Scenario& scenario) {
 }
 
 sim::InstallBehaviors trisk_behaviors() {
-  return [](Engine& engine, Planning& planning, sim::SimulatedTrisk& body, const sim::Scenario& s) {
+  return [](Engine& engine, Planning& planning, sim::ScenarioWorld& world, const sim::Scenario& s) {
     return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, body.robot(), OSM_BEHAVIORS_DIR, &planning, s.motivations));
+        behaviors::start_trisk(engine, world.robot(), OSM_BEHAVIORS_DIR, &planning, s.motivations));
   };
 }
 

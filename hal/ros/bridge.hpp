@@ -1,0 +1,109 @@
+// issue 9 (thesis §4.2–4.3: Trisk's hardware modules ran on networked computers): the HAL over
+// ROS 1 topics, as the two ends of the link between the engine's process and the robot's (its
+// drivers, or the simulator node, sim/ros). One cycle's readings and commands
+// (hal/snapshot.hpp) travel as sensor_msgs/JointState (arm, hand, neck), sensor_msgs/Image and
+// CameraInfo, geometry_msgs/WrenchStamped and PointStamped per fingertip (a contact is a
+// nonzero force; the torque is the contact point × the force), trajectory_msgs/JointTrajectory
+// (one point: the targets and the effort caps) and std_msgs/String (speech in and out).
+//
+// Two paces. Free-running (a real robot): each end takes the newest message on each topic.
+// Lockstep (reproducible runs): the robot's end marks which readings make up tick t
+// (lockstep.sensed), the engine's end waits for exactly those, ticks, and marks which commands
+// answer it (lockstep.commanded); the robot's end waits for them before it steps. Message
+// stamps carry the tick (t × the tick period). The wall clock bounds the waiting only — it
+// decides whether a run fails (a RosError says what did not come), never what a tick computes.
+//
+// Compiled as C++17 (ROS's generated headers need it); this header is plain C++ for both sides.
+#pragma once
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/time.hpp"
+#include "hal/ros/topics.hpp"
+#include "hal/snapshot.hpp"
+
+namespace osm::hal::ros {
+
+using Wait = std::chrono::milliseconds;
+
+// This process in the ROS graph, as `node` (the master from ROS_MASTER_URI, this host's address
+// from ROS_IP or ROS_HOSTNAME, as ROS has them). One a process; the ends below need it to live.
+class Graph {
+ public:
+  // RosError if no master answers within `wait`.
+  Graph(const std::string& node, Wait wait);
+  ~Graph();
+  // Until ROS shuts down (a node of the same name joins, or the master says so).
+  static bool running();
+  Graph(const Graph&) = delete;
+  Graph& operator=(const Graph&) = delete;
+};
+
+// The engine's end: subscribes to the readings, publishes the commands.
+class RobotEnd {
+ public:
+  RobotEnd(const RosTopics& topics, const JointNames& joints, SimTime tick);
+  ~RobotEnd();
+  RobotEnd(const RobotEnd&) = delete;
+  RobotEnd& operator=(const RobotEnd&) = delete;
+
+  // Forgets what was received: a new run starts at tick 0.
+  void restart();
+  // The camera's intrinsics from the first camera_info since restart(); RosError after `wait`.
+  Intrinsics camera(Wait wait);
+  // Lockstep: the readings that make up tick `now` (heard: just this tick's); RosError naming
+  // what did not come within `wait`, or a reading that does not fit the robot.
+  void sensed(Tick now, SensorSnapshot& into, Wait wait);
+  // Free-running: the newest reading of each topic; a frame (stamped `now`) if one came since.
+  void latest(Tick now, SensorSnapshot& into);
+  // Tick `now`'s commands; in lockstep, first waits until the robot's end listens, and then
+  // marks them complete.
+  void command(Tick now, const Commands& commands, bool lockstep, Wait wait);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The robot's end: publishes the readings, subscribes to the commands.
+class HardwareEnd {
+ public:
+  HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick);
+  ~HardwareEnd();
+  HardwareEnd(const HardwareEnd&) = delete;
+  HardwareEnd& operator=(const HardwareEnd&) = delete;
+
+  // A new run: the camera's intrinsics (latched, and again with every frame), nothing received.
+  void restart(const Intrinsics& camera);
+  // Tick `now`'s readings, with the frame if it is newer than the last published; in lockstep,
+  // first waits until the engine's end listens, and then marks them complete.
+  void publish(Tick now, const SensorSnapshot& snapshot, bool lockstep, Wait wait);
+  // Lockstep: the commands that answer tick `now` (a device not commanded: empty).
+  void commanded(Tick now, Commands& into, Wait wait);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Text each way on a topic of its own (the scenario harness's control and world, sim/ros).
+class TextLink {
+ public:
+  TextLink(const std::string& send_topic, const std::string& receive_topic);
+  ~TextLink();
+  TextLink(const TextLink&) = delete;
+  TextLink& operator=(const TextLink&) = delete;
+
+  // Waits until the other side listens; RosError after `wait`.
+  void send(const std::string& text, Wait wait);
+  // The next text received, in order; nothing within `wait`.
+  std::optional<std::string> receive(Wait wait);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace osm::hal::ros

@@ -1,0 +1,33 @@
+# issue 9: the HAL over ROS 1 (Debian's roscpp and message packages), a feature option
+# (-Dros=auto|enabled|disabled); tools/setup.sh installs them, so it is on by default.
+ros_names = ['roscpp', 'std_msgs', 'sensor_msgs', 'geometry_msgs', 'trajectory_msgs']
+ros_deps = []
+foreach name : ros_names
+  ros_deps += dependency(name, required : get_option('ros'), include_type : 'system')
+endforeach
+ros_enabled = true
+foreach d : ros_deps
+  ros_enabled = ros_enabled and d.found()
+endforeach
+if ros_enabled
+  # ROS's generated message headers need C++17; only the bridge sees them.
+  ros_bridge_lib = static_library('osm_ros_bridge',
+    'bridge.cpp',
+    'topics.cpp',
+    include_directories : inc,
+    dependencies : ros_deps + [eigen, dependency('yaml-cpp', include_type : 'system')],
+    override_options : ['cpp_std=c++17'],
+    install : true)
+  ros_lib = static_library('osm_ros',
+    'ros_body.cpp',
+    include_directories : inc,
+    dependencies : [hal_dep],
+    install : true)
+  ros_dep = declare_dependency(link_with : [ros_lib, ros_bridge_lib],
+    include_directories : inc, dependencies : [hal_dep] + ros_deps,
+    compile_args : '-DOSM_ROS=1')
+  install_headers('bridge.hpp', 'ros_body.hpp', 'topics.hpp', subdir : 'osm/hal/ros')
+  install_data('topics.yaml', install_dir : get_option('datadir') / 'osm/hal/ros')
+else
+  ros_dep = declare_dependency()
+endif

@@ -1,0 +1,26 @@
+// The HAL backend over ROS 1 — see ros_body.hpp.
+#include "hal/ros/ros_body.hpp"
+
+namespace osm::hal::ros {
+
+RosBody::RosBody(const RobotModel& model, RobotEnd& end, Intrinsics camera, Pace pace,
+                 SimTime tick, Wait wait)
+    : end_(end), pace_(pace), wait_(wait), snapshot_(sized_snapshot(model)),
+      body_(model, camera, tick) {}
+
+void RosBody::sense(Tick now) {
+  if (pace_ == Pace::Lockstep) {
+    end_.sensed(now, snapshot_, wait_);
+  } else {
+    end_.latest(now, snapshot_);
+  }
+  body_.feed(snapshot_);
+  body_.sense(now);
+}
+
+void RosBody::actuate(Tick now) {
+  body_.actuate(now);
+  end_.command(now, body_.commands(), pace_ == Pace::Lockstep, wait_);
+}
+
+}  // namespace osm::hal::ros

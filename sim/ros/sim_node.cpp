@@ -1,0 +1,127 @@
+// The simulator node — see sim_node.hpp.
+#include "sim/ros/sim_node.hpp"
+
+#include <memory>
+
+#include "hal/snapshot_body.hpp"
+#include "sim/hardware.hpp"
+#include "sim/ros/protocol.hpp"
+#include "sim/scenario_world.hpp"
+
+namespace osm::sim::ros {
+namespace {
+
+using hal::ros::RosError;
+
+// One run: the scenario's simulated hardware, and what crosses the link each tick.
+struct Run {
+  Run(const std::string& file, std::uint32_t seed, const ModelOf& model_of)
+      : scenario(load_scenario(file)),
+        model(model_of(scenario)),
+        config(trisk_config(scenario, seed)),
+        hardware(model, config),
+        snapshot(hal::sized_snapshot(model)) {
+    for (const ObjectSpec& o : scenario.objects) hardware.scene().add_object(o);
+    observe(hardware, truth);
+  }
+
+  const Scenario scenario;
+  const hal::RobotModel model;
+  const TriskConfig config;
+  TriskHardware hardware;
+  GroundTruth truth;
+  std::size_t said = 0;  // of truth.spoken, sent
+  hal::SensorSnapshot snapshot;
+  hal::Commands commands;
+};
+
+class Node {
+ public:
+  Node(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,
+       std::FILE* log)
+      : topics_(topics), model_of_(model_of), wait_(wait), log_(log),
+        control_(topics.world, topics.control) {}
+
+  void answer(const std::string& text) {
+    try {
+      const Control c = read_control(text);
+      switch (c.kind) {
+        case Control::Kind::Begin: begin(c); break;
+        case Control::Kind::Tick: tick(c); break;
+        case Control::Kind::End:
+          if (run_) std::fprintf(log_, "osm sim-node: %s ended\n", run_->scenario.name.c_str());
+          run_.reset();
+          break;
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(log_, "osm sim-node: %s\n", e.what());
+      run_.reset();
+      try {
+        control_.send(error_message(e.what()), wait_);
+      } catch (const std::exception& lost) {
+        std::fprintf(log_, "osm sim-node: %s\n", lost.what());
+      }
+    }
+    std::fflush(log_);
+  }
+  std::optional<std::string> receive() { return control_.receive(hal::ros::Wait(500)); }
+
+ private:
+  void begin(const Control& c) {
+    run_.reset();
+    run_ = std::make_unique<Run>(c.file, c.seed, model_of_);
+    if (!end_) {
+      end_ = std::make_unique<hal::ros::HardwareEnd>(topics_, hal::joint_names(run_->model),
+                                                      run_->config.tick);
+    }
+    end_->restart(run_->hardware.camera().intrinsics());
+    std::fprintf(log_, "osm sim-node: %s (seed %u)\n", run_->scenario.name.c_str(), c.seed);
+    send_world(0);
+  }
+
+  void tick(const Control& c) {
+    if (!run_) throw RosError("scenario control: a tick before any run began");
+    Run& r = *run_;
+    const double now_s = static_cast<double>(c.tick * r.config.tick) / 1e6;
+    for (const Fired& f : c.fired) {
+      if (f.event >= r.scenario.events.size()) {
+        throw RosError("scenario control: no event " + std::to_string(f.event) + " in " +
+                       r.scenario.file);
+      }
+      apply(r.scenario.events[f.event], f.heard, r.hardware, now_s);
+    }
+    r.hardware.sense(c.tick);
+    hal::read(r.hardware.devices(), r.snapshot.frame.taken, r.snapshot);
+    end_->publish(c.tick, r.snapshot, /*lockstep=*/true, wait_);
+    end_->commanded(c.tick, r.commands, wait_);
+    hal::send(r.commands, r.hardware.devices());
+    r.hardware.step();
+    observe(r.hardware, r.truth);
+    send_world(c.tick + 1);
+  }
+
+  void send_world(Tick tick) {
+    control_.send(world_message(tick, run_->truth, run_->said), wait_);
+    run_->said = run_->truth.spoken.size();
+  }
+
+  const hal::ros::RosTopics& topics_;
+  const ModelOf& model_of_;
+  hal::ros::Wait wait_;
+  std::FILE* log_;
+  hal::ros::TextLink control_;
+  std::unique_ptr<hal::ros::HardwareEnd> end_;  // made for the first run's robot
+  std::unique_ptr<Run> run_;
+};
+
+}  // namespace
+
+void serve(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,
+           std::FILE* log) {
+  Node node(topics, model_of, wait, log);
+  while (hal::ros::Graph::running()) {
+    if (const std::optional<std::string> text = node.receive()) node.answer(*text);
+  }
+}
+
+}  // namespace osm::sim::ros

@@ -1,0 +1,24 @@
+// issue 9 (thesis §4.2–4.3): the simulator node — the ODE scene and the simulated devices of
+// a scenario run (sim/hardware.hpp) in a process of their own, exposed over the same ROS topics
+// as a real Trisk's drivers would be (hal/ros/bridge.hpp, in lockstep), with the scenario
+// harness's control and ground truth (protocol.hpp). `osm sim-node` runs it; `osm run FILE
+// --hal ros` starts one.
+#pragma once
+#include <cstdio>
+#include <functional>
+
+#include "hal/kinematics.hpp"
+#include "hal/ros/bridge.hpp"
+#include "sim/scenario.hpp"
+
+namespace osm::sim::ros {
+
+// The robot model a scenario names (tools/cli's scenario_model).
+using ModelOf = std::function<hal::RobotModel(const Scenario&)>;
+
+// Answers one run after another (a run's failure ends that run, not the node) until ROS shuts
+// down; a line per run and per failure to `log`. The Graph must be joined first.
+void serve(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,
+           std::FILE* log);
+
+}  // namespace osm::sim::ros

@@ -1,0 +1,82 @@
+// A scenario's world — see scenario_world.hpp.
+#include "sim/scenario_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace osm::sim {
+
+const GroundTruth::Object* GroundTruth::object(const std::string& id) const {
+  const auto it = std::find_if(objects.begin(), objects.end(),
+                               [&](const Object& o) { return o.id == id; });
+  return it == objects.end() ? nullptr : &*it;
+}
+
+TriskConfig trisk_config(const Scenario& scenario, std::uint32_t seed) {
+  TriskConfig config;
+  config.scene.seed = seed;
+  config.camera = scenario.camera;
+  config.camera_period_ticks =
+      std::max(1, static_cast<int>(std::lround(1e6 / static_cast<double>(config.tick) /
+                                               scenario.camera_rate_hz)));
+  return config;
+}
+
+void apply(const Event& e, const std::string& heard, TriskHardware& hardware, double now_s) {
+  Scene& scene = hardware.scene();
+  switch (e.kind) {
+    case Event::Kind::Say: hardware.speech().hear(e.text); break;
+    case Event::Kind::SayAudio: hardware.speech().hear(heard); break;
+    case Event::Kind::AddObject: scene.add_object(e.object); break;
+    case Event::Kind::RemoveObject: scene.remove_object(e.id); break;
+    case Event::Kind::MoveObject: {
+      const auto o = scene.object(e.id);
+      scene.set_object_pose(e.id, Eigen::Vector3d(e.to.x(), e.to.y(), o->pose.translation().z()),
+                            0);
+      break;
+    }
+    case Event::Kind::Swap: {
+      const auto a = scene.object(e.id), b = scene.object(e.other);
+      scene.set_object_pose(e.id, b->pose.translation() + Eigen::Vector3d(0, 0, 0.002), 0);
+      scene.set_object_pose(e.other, a->pose.translation() + Eigen::Vector3d(0, 0, 0.002), 0);
+      break;
+    }
+    case Event::Kind::Push: scene.set_object_velocity(e.id, e.velocity); break;
+    case Event::Kind::Fault: hardware.inject({e.fault, now_s, now_s + e.duration_s, e.joint}); break;
+  }
+}
+
+void observe(const TriskHardware& hardware, GroundTruth& truth) {
+  const Scene& scene = hardware.scene();
+  const std::vector<Scene::ObjectState> objects = scene.objects();
+  truth.objects.resize(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    truth.objects[i].id = objects[i].spec.id;
+    truth.objects[i].at = objects[i].pose.translation();
+  }
+  truth.hand_contacts = scene.hand_contacts();
+  truth.tool = scene.link_pose("tool").translation();
+  const std::vector<std::string>& spoken = hardware.speech().spoken();
+  truth.spoken.insert(truth.spoken.end(), spoken.begin() + static_cast<std::ptrdiff_t>(
+                                                               truth.spoken.size()),
+                      spoken.end());
+  truth.physics = scene.state_hash();
+}
+
+SimulatedWorld::SimulatedWorld(const Scenario& scenario, const hal::RobotModel& model,
+                               std::uint32_t seed)
+    : scenario_(scenario), trisk_(model, trisk_config(scenario, seed)) {
+  for (const ObjectSpec& o : scenario.objects) trisk_.scene().add_object(o);
+  observe(trisk_.hardware(), truth_);
+}
+
+void SimulatedWorld::fire(std::size_t index, const std::string& heard, double now_s) {
+  apply(scenario_.events.at(index), heard, trisk_.hardware(), now_s);
+}
+
+void SimulatedWorld::actuate(Tick now) {
+  trisk_.actuate(now);
+  observe(trisk_.hardware(), truth_);
+}
+
+}  // namespace osm::sim

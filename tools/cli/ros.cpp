@@ -1,0 +1,138 @@
+// `osm sim-node`, and ROS for `osm run --hal ros` — see ros.hpp.
+#include "tools/cli/ros.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "tools/cli/commands.hpp"
+#include "tools/cli/scenario_setup.hpp"
+#ifdef OSM_ROS
+#include "hal/ros/bridge.hpp"
+#include "sim/ros/remote_world.hpp"
+#include "sim/ros/sim_node.hpp"
+#endif
+
+namespace osm::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: osm sim-node [--topics FILE] [--ros-wait-ms N]\n"
+    "\n"
+    "Runs the simulator as a ROS node (docs/ros.md): the ODE scene and the simulated Trisk's\n"
+    "devices of each scenario run that `osm run FILE --hal ros --sim-node external` begins,\n"
+    "over the HAL's ROS topics, in lockstep with the engine. Runs until stopped. The master is\n"
+    "ROS_MASTER_URI's; this host's address ROS_IP's or ROS_HOSTNAME's.\n"
+    "  --topics FILE     the topics' names (default: hal/ros/topics.yaml)\n"
+    "  --ros-wait-ms N   the longest a tick waits for the engine (default 10000)\n"
+    "Exit status: 0 when ROS shuts it down, 2 no master, a bad topics file or bad usage.\n";
+
+}  // namespace
+
+std::string default_topics_file() { return OSM_SOURCE_DIR "/hal/ros/topics.yaml"; }
+
+#ifdef OSM_ROS
+
+struct RosRun::Impl {
+  pid_t node = -1;
+  std::unique_ptr<hal::ros::Graph> graph;
+  std::unique_ptr<sim::ros::SimulatorLink> link;
+};
+
+RosRun::RosRun(const RosOptions& o) : impl_(std::make_unique<Impl>()) {
+  const std::string topics = o.topics.empty() ? default_topics_file() : o.topics;
+  const hal::ros::RosTopics names = hal::ros::load_topics(topics);  // before a node is started
+  if (!o.external_sim) {
+    // Before this process joins ROS (and has its threads): the node is this program.
+    const std::string wait = std::to_string(o.wait_ms);
+    std::vector<const char*> argv = {"osm",    "sim-node",    "--topics", topics.c_str(),
+                                     "--ros-wait-ms", wait.c_str(), nullptr};
+    impl_->node = ::fork();
+    if (impl_->node == 0) {
+      ::execv("/proc/self/exe", const_cast<char* const*>(argv.data()));
+      std::perror("osm run: cannot start osm sim-node");
+      ::_exit(127);
+    }
+    if (impl_->node < 0) throw std::runtime_error("cannot start osm sim-node (fork)");
+  }
+  impl_->graph = std::make_unique<hal::ros::Graph>("osm_run", hal::ros::Wait(o.wait_ms));
+  impl_->link = std::make_unique<sim::ros::SimulatorLink>(names, hal::ros::Wait(o.wait_ms));
+}
+
+RosRun::~RosRun() {
+  impl_->link.reset();
+  impl_->graph.reset();
+  if (impl_->node > 0) {
+    ::kill(impl_->node, SIGTERM);
+    int status = 0;
+    ::waitpid(impl_->node, &status, 0);
+  }
+}
+
+sim::MakeWorld RosRun::worlds() { return impl_->link->worlds(); }
+
+int sim_node(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  std::string topics = default_topics_file();
+  int wait_ms = RosOptions{}.wait_ms;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--topics" && i + 1 < args.size()) {
+      topics = args[++i];
+    } else if (args[i] == "--ros-wait-ms" && i + 1 < args.size()) {
+      const std::string_view v = args[++i];
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), wait_ms);
+      if (ec != std::errc() || end != v.data() + v.size() || wait_ms <= 0) {
+        std::fprintf(stderr, "osm sim-node: --ros-wait-ms takes a whole number of ms\n");
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "osm sim-node: unexpected argument '%.*s'\n\n%s",
+                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
+      return 2;
+    }
+  }
+  try {
+    const hal::ros::RosTopics names = hal::ros::load_topics(topics);
+    const hal::ros::Graph graph("osm_sim", hal::ros::Wait(wait_ms));
+    std::fprintf(stderr, "osm sim-node: ready\n");
+    sim::ros::serve(names, scenario_model, hal::ros::Wait(wait_ms), stderr);
+    return 0;
+  } catch (const hal::ros::RosError& e) {
+    std::fprintf(stderr, "osm sim-node: %s\n", e.what());
+    return 2;
+  }
+}
+
+#else
+
+struct RosRun::Impl {};
+
+RosRun::RosRun(const RosOptions&) {
+  throw std::runtime_error("--hal ros: this osm was built without ROS (meson option ros; "
+                           "tools/setup.sh installs roscpp)");
+}
+RosRun::~RosRun() = default;
+sim::MakeWorld RosRun::worlds() { return {}; }
+
+int sim_node(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  std::fputs("osm sim-node: this osm was built without ROS (meson option ros; tools/setup.sh "
+             "installs roscpp)\n",
+             stderr);
+  return 2;
+}
+
+#endif
+
+}  // namespace osm::cli
