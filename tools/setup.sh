@@ -14,6 +14,9 @@ packages=(
   liburdfdom-dev libeigen3-dev libode-dev libfcl-dev libccd-dev libyaml-cpp-dev libopencv-dev
   # speech in and out from audio (hal/speech): pocketsphinx with its US English model, espeak-ng
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng-data
+  # the HAL over ROS 1 (hal/ros, sim/ros): roscpp, the message packages, and rosmaster for its test
+  libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev
+  python3-rosmaster
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the scenario report's browser test (osm run --report), headless

@@ -13,17 +13,21 @@ class Reader {
   // The name at `field` (dotted, from `node`, which is at `prefix`), a non-empty scalar.
   std::string name(const YAML::Node& node, const std::string& field,
                    const std::string& prefix = "") {
-    YAML::Node at = node;
+    YAML::Node at = node, key_node = node;
     std::string::size_type from = 0;
     for (;;) {
       const auto dot = field.find('.', from);
       const std::string key = field.substr(from, dot - from);
       if (!at.IsMap() || !at[key]) fail(at, prefix + field, "missing");
+      for (const auto& kv : at) {
+        if (kv.first.Scalar() == key) key_node.reset(kv.first);
+      }
       at.reset(at[key]);  // (operator= would change the node, not move to it)
       if (dot == std::string::npos) break;
       from = dot + 1;
     }
-    if (!at.IsScalar() || at.Scalar().empty()) fail(at, prefix + field, "not a name");
+    // (An empty value's own place is where the next line begins: name the key's.)
+    if (!at.IsScalar() || at.Scalar().empty()) fail(key_node, prefix + field, "not a name");
     return at.Scalar();
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const char* what) {

@@ -22,3 +22,10 @@ if speech_enabled
     cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
   test('speech', speech_test, suite : 'hal', protocol : 'gtest', timeout : 900)
 endif
+# The HAL over ROS, when built with it: a private rosmaster, osm run --hal ros and osm sim-node.
+if ros_enabled
+  ros_test = executable('hal_ros_test', 'ros_test.cpp', dependencies : [ros_dep, gtest],
+    cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test('ros', ros_test, suite : 'hal', protocol : 'gtest', depends : osm_exe,
+    env : {'OSM_BIN' : osm_exe.full_path()}, timeout : 900, is_parallel : false)
+endif

@@ -10,3 +10,9 @@ foreach name, src : sim_tests
   test(name, exe, suite : 'sim', protocol : 'gtest', timeout : 600,
     env : {'OSM_SIM_TEST_BIN' : exe.full_path()})
 endforeach
+# The scenario harness's messages over ROS (sim/ros), when built with it.
+if ros_enabled
+  ros_protocol_test = executable('sim_ros_protocol_test', 'ros_protocol_test.cpp',
+    dependencies : [sim_ros_dep, gtest])
+  test('ros_protocol', ros_protocol_test, suite : 'sim', protocol : 'gtest', timeout : 60)
+endif

@@ -39,6 +39,16 @@ std::string default_topics_file() { return OSM_SOURCE_DIR "/hal/ros/topics.yaml"
 #ifdef OSM_ROS
 
 struct RosRun::Impl {
+  // Also when RosRun's constructor throws: the node it started is stopped and reaped.
+  ~Impl() {
+    link.reset();
+    graph.reset();
+    if (node > 0) {
+      ::kill(node, SIGTERM);
+      int status = 0;
+      ::waitpid(node, &status, 0);
+    }
+  }
   pid_t node = -1;
   std::unique_ptr<hal::ros::Graph> graph;
   std::unique_ptr<sim::ros::SimulatorLink> link;
@@ -64,15 +74,7 @@ RosRun::RosRun(const RosOptions& o) : impl_(std::make_unique<Impl>()) {
   impl_->link = std::make_unique<sim::ros::SimulatorLink>(names, hal::ros::Wait(o.wait_ms));
 }
 
-RosRun::~RosRun() {
-  impl_->link.reset();
-  impl_->graph.reset();
-  if (impl_->node > 0) {
-    ::kill(impl_->node, SIGTERM);
-    int status = 0;
-    ::waitpid(impl_->node, &status, 0);
-  }
-}
+RosRun::~RosRun() = default;
 
 sim::MakeWorld RosRun::worlds() { return impl_->link->worlds(); }
 

@@ -1,0 +1,197 @@
+// issue 9: the HAL over ROS 1 (hal/ros, sim/ros). The test starts its own rosmaster on
+// 127.0.0.1 at a free port with a private ROS_HOME, runs `osm run FILE --hal ros` (the engine
+// here, the simulator in an osm sim-node it starts) and stops exactly the processes it started.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hal/ros/topics.hpp"
+#include "tests/tools/osm_process.hpp"
+
+namespace {
+
+using osm_tools_test::slurp;
+using osm_tools_test::write_temp;
+
+const std::string kRoot = OSM_SOURCE_DIR;
+
+int free_port() {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t n = sizeof a;
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), n);
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
+bool accepts(int port) {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(s);
+  return ok;
+}
+
+// A process in a process group of its own, its output in `log`.
+pid_t start(const std::vector<std::string>& argv, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  return pid;
+}
+
+struct Outcome {
+  int status = -1;
+  std::string out;
+  bool group_left = true;  // a process of its group outlived it
+};
+
+// `osm ARGS...` to its end; whether it left a process of its own behind.
+Outcome osm(std::vector<std::string> args, const std::string& name) {
+  const char* bin = std::getenv("OSM_BIN");
+  EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
+  args.insert(args.begin(), bin ? bin : "osm");
+  const std::string log = ::testing::TempDir() + name + ".log";
+  const pid_t pid = start(args, log);
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(log);
+  r.group_left = ::kill(-pid, 0) == 0 || errno != ESRCH;
+  if (r.group_left) ::kill(-pid, SIGKILL);
+  return r;
+}
+
+class RosBackend : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    char home[] = "/tmp/osm-ros-home-XXXXXX";  // mkdtemp's template
+    ros_home_ = ::mkdtemp(home);
+    port_ = free_port();
+    ::setenv("ROS_HOME", ros_home_.c_str(), 1);
+    ::setenv("ROS_LOG_DIR", (ros_home_ + "/log").c_str(), 1);
+    ::setenv("ROS_IP", "127.0.0.1", 1);
+    ::unsetenv("ROS_HOSTNAME");
+    ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port_)).c_str(), 1);
+    master_ = start({"rosmaster", "--core", "-p", std::to_string(port_)}, ros_home_ + "/master.log");
+    for (int i = 0; i < 400 && !accepts(port_); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // until it listens, ≤ 20 s
+    }
+  }
+  static void TearDownTestSuite() {
+    ::kill(-master_, SIGTERM);
+    int raw = 0;
+    ::waitpid(master_, &raw, 0);
+    std::error_code ec;
+    std::filesystem::remove_all(ros_home_, ec);
+  }
+  void SetUp() override { ASSERT_TRUE(accepts(port_)) << slurp(ros_home_ + "/master.log"); }
+
+  static inline std::string ros_home_;
+  static inline int port_ = 0;
+  static inline pid_t master_ = -1;
+};
+
+// Done when: the engine and the simulator in two processes run a thesis scenario to the same
+// trace, byte for byte, as the two in one process (lockstep: the same readings each tick).
+TEST_F(RosBackend, AScenarioOverRosGivesTheInProcessTraceByteForByte) {
+  const std::string scenario = kRoot + "/scenarios/token_test/touch_two.yaml";
+  const std::string here = ::testing::TempDir() + "ros-here.jsonl";
+  const std::string over = ::testing::TempDir() + "ros-over.jsonl";
+  const Outcome local = osm({"run", scenario, "--quiet", "--trace", here}, "ros-here");
+  const Outcome ros = osm({"run", scenario, "--quiet", "--trace", over, "--hal", "ros"}, "ros-over");
+  ASSERT_EQ(local.status, 0) << local.out;
+  EXPECT_EQ(ros.status, 0) << ros.out;
+  EXPECT_NE(ros.out.find("4 of 4 expectations met"), std::string::npos) << ros.out;
+  EXPECT_NE(ros.out.find("osm sim-node: token-touch-two (seed 5)"), std::string::npos) << ros.out;
+  const std::string a = slurp(here), b = slurp(over);
+  EXPECT_GT(a.size(), 100'000u);
+  EXPECT_TRUE(a == b) << "the traces differ (" << a.size() << " and " << b.size() << " bytes)";
+  EXPECT_FALSE(ros.group_left) << "osm run left its simulator node running";
+}
+
+// A scenario chain (`after:`) is runs one after another — the robot remembering the earlier
+// ones' outcomes — each in the same node.
+TEST_F(RosBackend, AScenarioChainRunsInTheSameNodeRunAfterRun) {
+  const std::string chained = kRoot + "/scenarios/token_test/questions.yaml";
+  const Outcome local = osm({"run", chained, "--quiet"}, "ros-chain-here");
+  const Outcome ros = osm({"run", chained, "--quiet", "--hal", "ros"}, "ros-chain-over");
+  ASSERT_EQ(local.status, 0) << local.out;
+  EXPECT_EQ(ros.status, 0) << ros.out;
+  const auto hash = [](const std::string& out) { return out.substr(out.rfind("trace hash")); };
+  EXPECT_EQ(hash(ros.out), hash(local.out)) << ros.out;
+  EXPECT_NE(ros.out.find("osm sim-node: cannot-lift"), std::string::npos) << ros.out;
+  EXPECT_NE(ros.out.find("osm sim-node: token-questions"), std::string::npos) << ros.out;
+}
+
+// Never hang: with no simulator node, the run fails within its wait and says what is missing.
+TEST_F(RosBackend, NoSimulatorNodeFailsTheRunWithAClearError) {
+  const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
+                     "--sim-node", "external", "--ros-wait-ms", "1500"},
+                    "ros-no-node");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("nobody listens on /osm/scenario/control"), std::string::npos) << r.out;
+}
+
+TEST_F(RosBackend, NoMasterIsAClearError) {
+  const std::string uri = std::getenv("ROS_MASTER_URI");
+  ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(free_port())).c_str(), 1);
+  const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
+                     "--ros-wait-ms", "500"},
+                    "ros-no-master");
+  ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("no ROS master answers at http://127.0.0.1:"), std::string::npos) << r.out;
+  EXPECT_FALSE(r.group_left) << "osm run left its simulator node running";
+}
+
+// The topics' names come from one file; a wrong one is named with its line and field.
+TEST(RosTopics, TheFileNamesEveryTopicAndAWrongOneIsNamedWithItsLineAndField) {
+  const osm::hal::ros::RosTopics t = osm::hal::ros::load_topics(kRoot + "/hal/ros/topics.yaml");
+  EXPECT_EQ(t.arm.state, "/trisk/arm/joint_states");
+  EXPECT_EQ(t.fingertips[2].contact, "/trisk/hand/finger_3/contact");
+  EXPECT_EQ(t.world, "/osm/scenario/world");
+  std::string text = slurp(kRoot + "/hal/ros/topics.yaml");
+  text.replace(text.find("  command: /trisk/neck/command"), 30, "  command: ");
+  const std::string bad = write_temp("bad-topics.yaml", text);
+  try {
+    osm::hal::ros::load_topics(bad);
+    FAIL() << "a missing name was taken";
+  } catch (const osm::hal::ros::RosError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ":12: field 'neck.command'"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
