@@ -40,14 +40,18 @@ subdir('sim')
 # The libraries are static, so their dependencies are public. The flags are spelled out: given
 # the library objects, Meson would add FCL's CMake link paths and -isystem/usr/include; and
 # FCL's own pkg-config file would force -std=c++11 on its users (DESIGN.md).
-# With speech, libosm_speech (hal/speech) and its two libraries come too.
+# With speech, libosm_speech (hal/speech) and its two libraries come too; with ROS, hal/ros's
+# and sim/ros's libraries and roscpp with the message packages.
 import('pkgconfig').generate(
   name : 'osm',
   description : 'The Object Schema Model engine, the Trisk behaviors, the HAL and the simulator',
-  libraries : ['-L${libdir}'] + (speech_enabled ? ['-losm_speech'] : []) + ['-losm_sim',
-    '-losm_behaviors', '-losm_hal', '-losm_engine', '-lfcl', '-lccd'],
+  libraries : ['-L${libdir}'] + (speech_enabled ? ['-losm_speech'] : []) +
+    (ros_enabled ? ['-losm_sim_ros'] : []) + ['-losm_sim', '-losm_behaviors'] +
+    (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal', '-losm_engine',
+    '-lfcl', '-lccd'],
   requires : ['eigen3', 'opencv4', 'sqlite3', 'ode', 'yaml-cpp', 'urdfdom'] +
-    (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []),
+    (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []) +
+    (ros_enabled ? ros_names : []),
   subdirs : 'osm',
   variables : ['pkgdatadir=${prefix}/' + get_option('datadir') / 'osm'])
 

@@ -3,23 +3,16 @@
 // here, the simulator in an osm sim-node it starts) and stops exactly the processes it started.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "hal/ros/topics.hpp"
+#include "tests/hal/ros_master.hpp"
 #include "tests/tools/osm_process.hpp"
 
 namespace {
@@ -28,47 +21,6 @@ using osm_tools_test::slurp;
 using osm_tools_test::write_temp;
 
 const std::string kRoot = OSM_SOURCE_DIR;
-
-int free_port() {
-  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t n = sizeof a;
-  ::bind(s, reinterpret_cast<sockaddr*>(&a), n);
-  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(s);
-  return ntohs(a.sin_port);
-}
-
-bool accepts(int port) {
-  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool ok = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(s);
-  return ok;
-}
-
-// A process in a process group of its own, its output in `log`.
-pid_t start(const std::vector<std::string>& argv, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execvp(args[0], args.data());
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
-  return pid;
-}
 
 struct Outcome {
   int status = -1;
@@ -82,7 +34,7 @@ Outcome osm(std::vector<std::string> args, const std::string& name) {
   EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
   args.insert(args.begin(), bin ? bin : "osm");
   const std::string log = ::testing::TempDir() + name + ".log";
-  const pid_t pid = start(args, log);
+  const pid_t pid = ros_test::start(args, log);
   int raw = 0;
   ::waitpid(pid, &raw, 0);
   Outcome r;
@@ -93,35 +45,7 @@ Outcome osm(std::vector<std::string> args, const std::string& name) {
   return r;
 }
 
-class RosBackend : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    char home[] = "/tmp/osm-ros-home-XXXXXX";  // mkdtemp's template
-    ros_home_ = ::mkdtemp(home);
-    port_ = free_port();
-    ::setenv("ROS_HOME", ros_home_.c_str(), 1);
-    ::setenv("ROS_LOG_DIR", (ros_home_ + "/log").c_str(), 1);
-    ::setenv("ROS_IP", "127.0.0.1", 1);
-    ::unsetenv("ROS_HOSTNAME");
-    ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port_)).c_str(), 1);
-    master_ = start({"rosmaster", "--core", "-p", std::to_string(port_)}, ros_home_ + "/master.log");
-    for (int i = 0; i < 400 && !accepts(port_); ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // until it listens, ≤ 20 s
-    }
-  }
-  static void TearDownTestSuite() {
-    ::kill(-master_, SIGTERM);
-    int raw = 0;
-    ::waitpid(master_, &raw, 0);
-    std::error_code ec;
-    std::filesystem::remove_all(ros_home_, ec);
-  }
-  void SetUp() override { ASSERT_TRUE(accepts(port_)) << slurp(ros_home_ + "/master.log"); }
-
-  static inline std::string ros_home_;
-  static inline int port_ = 0;
-  static inline pid_t master_ = -1;
-};
+class RosBackend : public ros_test::WithMaster {};
 
 // Done when: the engine and the simulator in two processes run a thesis scenario to the same
 // trace, byte for byte, as the two in one process (lockstep: the same readings each tick).
@@ -166,7 +90,7 @@ TEST_F(RosBackend, NoSimulatorNodeFailsTheRunWithAClearError) {
 
 TEST_F(RosBackend, NoMasterIsAClearError) {
   const std::string uri = std::getenv("ROS_MASTER_URI");
-  ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(free_port())).c_str(), 1);
+  ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(ros_test::free_port())).c_str(), 1);
   const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
                      "--ros-wait-ms", "500"},
                     "ros-no-master");
