@@ -146,6 +146,52 @@ struct Problems {
   }
 };
 
+// The topics a tick still waits for, for the error that says so.
+class Missing {
+ public:
+  void need(bool came, const std::string& topic) {
+    if (!came) names_ += (names_.empty() ? "" : ", ") + topic;
+  }
+  const std::string& names() const { return names_; }
+
+ private:
+  std::string names_;
+};
+
+// What both ends have: the topics' names, the tick clock, a callback queue of their own (spun
+// only while the end waits), the last lockstep mark from the other end, and what did not fit.
+struct End {
+  End(const RosTopics& t, SimTime tick) : topics(t), clock(tick) { nh.setCallbackQueue(&queue); }
+
+  // Lockstep: spins until `missing(now)` names nothing; a RosError naming what stayed missing
+  // within `wait` (`other`: who should have sent it), or what did not fit.
+  void await(Tick now, const std::function<Missing(Tick)>& missing, Wait wait,
+             const char* other) {
+    const bool came = spin_until(
+        queue, [&] { return !problems.first.empty() || missing(now).names().empty(); }, wait);
+    problems.raise();
+    if (!came) {
+      throw RosError("tick " + std::to_string(now) + ": nothing within " +
+                     std::to_string(wait.count()) + " ms on " + missing(now).names() + " (is " +
+                     other + " running?)");
+    }
+  }
+  // A new run: what was on its way belongs to the run before.
+  void restart() {
+    queue.callAvailable();
+    mark = {};
+    problems = {};
+  }
+
+  RosTopics topics;
+  Clock clock;
+  ::ros::CallbackQueue queue;
+  ::ros::NodeHandle nh;
+  std::vector<::ros::Subscriber> subs;
+  Mark mark;
+  Problems problems;
+};
+
 }  // namespace
 
 // ——— Graph ———
@@ -171,7 +217,7 @@ bool Graph::running() { return ::ros::ok(); }
 
 // ——— RobotEnd ———
 
-struct RobotEnd::Impl {
+struct RobotEnd::Impl : End {
   struct Joints {
     JointOrder order;
     JointState state;
@@ -183,10 +229,8 @@ struct RobotEnd::Impl {
   };
 
   Impl(const RosTopics& t, const JointNames& j, SimTime tick)
-      : clock(tick), arm{JointOrder(j.arm), {}, -1}, hand{JointOrder(j.hand), {}, -1},
+      : End(t, tick), arm{JointOrder(j.arm), {}, -1}, hand{JointOrder(j.hand), {}, -1},
         neck{JointOrder(j.neck), {}, -1} {
-    nh.setCallbackQueue(&queue);
-    topics = t;
     for (Joints* j : {&arm, &hand, &neck}) unread(*j);
     for (auto [topic, joints] : {std::pair{&t.arm.state, &arm}, {&t.hand.state, &hand},
                                  {&t.neck.state, &neck}}) {
@@ -282,11 +326,9 @@ struct RobotEnd::Impl {
     for (std::size_t i = 0; i < 3; ++i) into.fingertips[i] = tips[i].reading;
   }
   // What tick `now` still waits for, for the error that says so.
-  std::string missing(Tick now) const {
-    std::string m;
-    auto add = [&](bool ok, const std::string& what) {
-      if (!ok) m += (m.empty() ? "" : ", ") + what;
-    };
+  Missing missing(Tick now) const {
+    Missing m;
+    const auto add = [&](bool came, const std::string& topic) { m.need(came, topic); };
     add(mark.tick == now, topics.sensed);
     add(arm.at == now, topics.arm.state);
     add(hand.at == now, topics.hand.state);
@@ -302,11 +344,6 @@ struct RobotEnd::Impl {
     return m;
   }
 
-  RosTopics topics;
-  Clock clock;
-  ::ros::CallbackQueue queue;
-  ::ros::NodeHandle nh;
-  std::vector<::ros::Subscriber> subs;
   ::ros::Publisher arm_pub, hand_pub, neck_pub, said_pub, commanded_pub;
   Joints arm, hand, neck;
   std::array<Tip, 3> tips;
@@ -314,8 +351,6 @@ struct RobotEnd::Impl {
   bool fresh_frame = false;
   std::optional<Intrinsics> camera;
   std::deque<std::string> heard;
-  Mark mark;
-  Problems problems;
 };
 
 RobotEnd::RobotEnd(const RosTopics& topics, const JointNames& joints, SimTime tick)
@@ -325,15 +360,13 @@ RobotEnd::~RobotEnd() = default;
 
 void RobotEnd::restart() {
   Impl& i = *impl_;
-  i.queue.callAvailable();  // what was on its way belongs to the run before
+  i.End::restart();
   for (Impl::Joints* j : {&i.arm, &i.hand, &i.neck}) Impl::unread(*j);
   for (Impl::Tip& t : i.tips) t = {};
   i.frame = {};
   i.fresh_frame = false;
   i.camera.reset();
   i.heard.clear();
-  i.mark = {};
-  i.problems = {};
 }
 
 Intrinsics RobotEnd::camera(Wait wait) {
@@ -347,14 +380,8 @@ Intrinsics RobotEnd::camera(Wait wait) {
 
 void RobotEnd::sensed(Tick now, SensorSnapshot& into, Wait wait) {
   Impl& i = *impl_;
-  const bool came =
-      spin_until(i.queue, [&] { return !i.problems.first.empty() || i.missing(now).empty(); }, wait);
-  i.problems.raise();
-  if (!came) {
-    throw RosError("tick " + std::to_string(now) + ": nothing within " +
-                   std::to_string(wait.count()) + " ms on " + i.missing(now) +
-                   " (is the simulator node, or the robot's driver, running?)");
-  }
+  i.await(now, [&i](Tick t) { return i.missing(t); }, wait,
+          "the simulator node, or the robot's driver,");
   i.copy_readings(into);
   if (count(i.mark, 0) > 0) into.frame = i.frame;
   into.heard.clear();
@@ -417,7 +444,7 @@ void RobotEnd::command(Tick now, const Commands& commands, bool lockstep, Wait w
 
 // ——— HardwareEnd ———
 
-struct HardwareEnd::Impl {
+struct HardwareEnd::Impl : End {
   struct Joints {
     JointOrder order;
     JointCommand command;
@@ -426,9 +453,8 @@ struct HardwareEnd::Impl {
   };
 
   Impl(const RosTopics& t, const JointNames& j, SimTime tick)
-      : topics(t), clock(tick), arm{JointOrder(j.arm), {}, -1, {}},
-        hand{JointOrder(j.hand), {}, -1, {}}, neck{JointOrder(j.neck), {}, -1, {}} {
-    nh.setCallbackQueue(&queue);
+      : End(t, tick), arm{JointOrder(j.arm), {}, -1, {}}, hand{JointOrder(j.hand), {}, -1, {}},
+        neck{JointOrder(j.neck), {}, -1, {}} {
     for (auto [device, joints] : {std::pair{&t.arm, &arm}, {&t.hand, &hand}, {&t.neck, &neck}}) {
       joints->pub = nh.advertise<sensor_msgs::JointState>(device->state, kQueue);
       subs.push_back(listen<trajectory_msgs::JointTrajectory>(
@@ -480,11 +506,9 @@ struct HardwareEnd::Impl {
     }
     return all;
   }
-  std::string missing(Tick now) const {
-    std::string m;
-    auto add = [&](bool ok, const std::string& what) {
-      if (!ok) m += (m.empty() ? "" : ", ") + what;
-    };
+  Missing missing(Tick now) const {
+    Missing m;
+    const auto add = [&](bool came, const std::string& topic) { m.need(came, topic); };
     add(mark.tick == now, topics.commanded);
     if (mark.tick != now) return m;
     add(count(mark, 0) == 0 || arm.at == now, topics.arm.command);
@@ -494,19 +518,12 @@ struct HardwareEnd::Impl {
     return m;
   }
 
-  RosTopics topics;
-  Clock clock;
-  ::ros::CallbackQueue queue;
-  ::ros::NodeHandle nh;
-  std::vector<::ros::Subscriber> subs;
   Joints arm, hand, neck;
   std::array<::ros::Publisher, 3> wrench_pubs, contact_pubs;
   ::ros::Publisher image_pub, info_pub, heard_pub, sensed_pub;
   Intrinsics camera;
   Tick last_frame = -1;
   std::deque<std::string> said;
-  Mark mark;
-  Problems problems;
 };
 
 HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick)
@@ -516,12 +533,10 @@ HardwareEnd::~HardwareEnd() = default;
 
 void HardwareEnd::restart(const Intrinsics& camera) {
   Impl& i = *impl_;
-  i.queue.callAvailable();
+  i.End::restart();
   for (Impl::Joints* j : {&i.arm, &i.hand, &i.neck}) j->at = -1;
   i.last_frame = -1;
   i.said.clear();
-  i.mark = {};
-  i.problems = {};
   i.camera = camera;
   i.publish_camera(i.clock.stamp(0));
 }
@@ -588,14 +603,7 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s, bool lockstep, Wait
 
 void HardwareEnd::commanded(Tick now, Commands& into, Wait wait) {
   Impl& i = *impl_;
-  const bool came =
-      spin_until(i.queue, [&] { return !i.problems.first.empty() || i.missing(now).empty(); }, wait);
-  i.problems.raise();
-  if (!came) {
-    throw RosError("tick " + std::to_string(now) + ": nothing within " +
-                   std::to_string(wait.count()) + " ms on " + i.missing(now) +
-                   " (is the engine's process running?)");
-  }
+  i.await(now, [&i](Tick t) { return i.missing(t); }, wait, "the engine's process");
   int n = 0;
   for (auto [command, joints] : {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand},
                                  {&into.neck, &i.neck}}) {
