@@ -1,7 +1,8 @@
 // The embedding API as a user gets it (docs/embedding.md): `meson install` puts headers, the
 // libraries, the data and osm.pc in place; the example controller compiles against the installed
 // osm.pc alone, runs the engine at 100 Hz on the wall clock over the simulated hardware, hears
-// its request and sees both blocks; and the controller the docs show is that very file.
+// its request and sees both blocks; the controller the docs show is that very file; and the
+// installed osm runs from the installed data.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -77,6 +78,31 @@ TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
   EXPECT_NE(run.out.find("800 ticks at 100 Hz"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("the red block;"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("the green block;"), std::string::npos) << run.out;
+}
+
+// The installed `osm` reads the installed data (PREFIX/share/osm), not the source tree's.
+TEST(Embedding, TheInstalledOsmRunsAScenarioFromTheInstalledData) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / "osm-install-cli";
+  fs::remove_all(root);
+  const auto install =
+      shell("meson install -C '" + env("OSM_BUILD_DIR") + "' --destdir '" + root.string() +
+            "' --no-rebuild --quiet");
+  ASSERT_EQ(install.status, 0) << install.out;
+  const fs::path prefix = root / fs::path(env("OSM_PREFIX")).relative_path();
+  const std::string osm = "'" + (prefix / "bin/osm").string() + "' run '" + kSource +
+                          "/scenarios/token_test/touch_two.yaml' --quiet";
+  const auto run = shell(osm);
+  EXPECT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(run.out.find("4 of 4 expectations met"), std::string::npos) << run.out;
+
+  const fs::path colors = prefix / "share/osm/behaviors/vision/colors.train";
+  ASSERT_TRUE(fs::remove(colors));
+  const auto without = shell(osm);
+  EXPECT_EQ(without.status, 2) << without.out;
+  EXPECT_NE(without.out.find(colors.string() + ": cannot read the colour training file"),
+            std::string::npos)
+      << without.out;
 }
 
 }  // namespace

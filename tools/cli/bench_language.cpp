@@ -15,6 +15,7 @@
 #include "engine/engine.hpp"
 #include "engine/parser.hpp"
 #include "engine/reference.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
 
@@ -28,7 +29,7 @@ constexpr const char* kUsage =
     "of 5, 15 and 40 words, and resolving a noun phrase among 100 object schemas.\n"
     "  --json   print one JSON object instead of a table\n";
 
-const std::string kDir = OSM_BEHAVIORS_DIR "/language/";
+const std::string kDir = behaviors_dir() + "/language/";
 
 // Utterances of 5, 15 and 40 words (one token each) that the grammar accepts.
 const char* const kUtterance5 = "touch the heavy red block";

@@ -20,6 +20,7 @@
 #include "behaviors/vision/segmenter.hpp"
 #include "behaviors/vision/shape_context.hpp"
 #include "sim/trisk.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
 
@@ -89,7 +90,7 @@ double meanshift_ms(const hal::RobotModel& model, const vision::ColorModel& colo
 
 double shape_ms(const hal::RobotModel& model, const vision::ColorModel& colors) {
   const vision::ShapeModel shapes =
-      vision::ShapeModel::load(OSM_BEHAVIORS_DIR "/vision/shapes.train");
+      vision::ShapeModel::load(behaviors_dir() + "/vision/shapes.train");
   vision::Segmenter segmenter(colors);
   const std::vector<vision::Region>& regions = segmenter.segment(ten_object_frame(model, 320, 240));
   if (regions.empty()) return 0;
@@ -110,7 +111,7 @@ Run run_scene(const hal::RobotModel& model, bool with_vision) {
   std::shared_ptr<behaviors::Trisk> trisk;  // outlives the engine
   Engine engine;
   engine.attach(&body);
-  if (with_vision) trisk = behaviors::start_trisk(engine, body.robot(), OSM_BEHAVIORS_DIR);
+  if (with_vision) trisk = behaviors::start_trisk(engine, body.robot(), behaviors_dir());
   auto run_for = [&](double sim_s) {
     const auto start = Clock::now();
     for (int i = 0; i < static_cast<int>(sim_s * 100); ++i) engine.tick();
@@ -128,9 +129,9 @@ Run run_scene(const hal::RobotModel& model, bool with_vision) {
 int bench_perception(std::span<const std::string_view> args) {
   bool json = false;
   if (const int rc = parse_bench_args(args, "perception", kUsage, json); rc >= 0) return rc;
-  const hal::RobotModel model = hal::RobotModel::load(OSM_MODEL_PATH);
+  const hal::RobotModel model = hal::RobotModel::load(model_path());
   const vision::ColorModel colors =
-      vision::ColorModel::load(OSM_BEHAVIORS_DIR "/vision/colors.train");
+      vision::ColorModel::load(behaviors_dir() + "/vision/colors.train");
   const double small = segment_ms(model, colors, 320, 240);
   const double large = segment_ms(model, colors, 640, 480);
   const double shape = shape_ms(model, colors);

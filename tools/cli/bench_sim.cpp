@@ -16,6 +16,7 @@
 
 #include "engine/engine.hpp"
 #include "sim/trisk.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
 
@@ -162,7 +163,7 @@ return result;
 int bench_sim(std::span<const std::string_view> args) {
   bool json = false;
   if (const int rc = parse_bench_args(args, "sim", kUsage, json); rc >= 0) return rc;
-  const hal::RobotModel model = hal::RobotModel::load(OSM_MODEL_PATH);
+  const hal::RobotModel model = hal::RobotModel::load(model_path());
   const double physics = physics_ms_per_sim_s(model);
   const double small = render_ms(model, 320, 240);
   const double large = render_ms(model, 640, 480);

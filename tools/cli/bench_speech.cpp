@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/scenario.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/closed_loop.hpp"
@@ -46,7 +47,7 @@ int bench_speech(std::span<const std::string_view> args) {
       if (e.kind == sim::Event::Kind::Say) texts.push_back(e.text);
   }
   hal::speech::Synthesizer voice;
-  auto ears = hal::speech::trisk_recognizer(OSM_BEHAVIORS_DIR "/language");
+  auto ears = hal::speech::trisk_recognizer(behaviors_dir() + "/language");
   const hal::speech::ClosedLoop loop = hal::speech::closed_loop(voice, *ears, texts);
   const double share = static_cast<double>(loop.exact()) / static_cast<double>(texts.size());
   if (json) {

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/scenario_setup.hpp"
 #ifdef OSM_ROS
 #include "hal/ros/bridge.hpp"
@@ -34,7 +35,7 @@ constexpr const char* kUsage =
 
 }  // namespace
 
-std::string default_topics_file() { return OSM_SOURCE_DIR "/hal/ros/topics.yaml"; }
+std::string default_topics_file() { return data_dir() + "/hal/ros/topics.yaml"; }
 
 #ifdef OSM_ROS
 

@@ -8,11 +8,12 @@
 #ifdef OSM_SPEECH
 #include "hal/speech/recognizer.hpp"
 #endif
+#include "tools/cli/data.hpp"
 
 namespace osm::cli {
 
 hal::RobotModel scenario_model(const sim::Scenario& scenario) {
-  const std::string models = std::filesystem::path(OSM_MODEL_PATH).parent_path().string();
+  const std::string models = models_dir();
   const std::string path = models + "/" + scenario.robot + ".urdf";
   if (scenario.robot.find('/') != std::string::npos || !std::filesystem::exists(path)) {
     throw sim::ScenarioError(scenario.file + ":" + std::to_string(scenario.robot_line) +
@@ -25,7 +26,7 @@ hal::RobotModel scenario_model(const sim::Scenario& scenario) {
 sim::InstallBehaviors trisk_behaviors() {
   return [](Engine& engine, Planning& planning, sim::ScenarioWorld& world, const sim::Scenario& s) {
     return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, world.robot(), OSM_BEHAVIORS_DIR, &planning, s.motivations));
+        behaviors::start_trisk(engine, world.robot(), behaviors_dir(), &planning, s.motivations));
   };
 }
 
@@ -33,7 +34,7 @@ std::function<std::string(const std::string& wav)> trisk_listener() {
 #ifdef OSM_SPEECH
   auto ears = std::make_shared<std::unique_ptr<hal::speech::Recognizer>>();
   return [ears](const std::string& wav) {
-    if (!*ears) *ears = hal::speech::trisk_recognizer(OSM_BEHAVIORS_DIR "/language");
+    if (!*ears) *ears = hal::speech::trisk_recognizer(behaviors_dir() + "/language");
     return (*ears)->decode(hal::speech::read_wav(wav));
   };
 #else

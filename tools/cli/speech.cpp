@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/speech.hpp"
 #ifdef OSM_SPEECH
@@ -41,7 +42,7 @@ int listen(std::span<const std::string_view> args) {
     return args.empty() ? 2 : 0;
   }
   try {
-    auto ears = hal::speech::trisk_recognizer(OSM_BEHAVIORS_DIR "/language");
+    auto ears = hal::speech::trisk_recognizer(behaviors_dir() + "/language");
     for (std::string_view file : args) {
       std::printf("%s\n", ears->decode(hal::speech::read_wav(std::string(file))).c_str());
     }

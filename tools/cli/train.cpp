@@ -19,6 +19,7 @@
 #include "hal/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/trisk.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace osm::cli {
@@ -64,7 +65,7 @@ const char* shape_label(sim::Shape s) {
 
 // Renders `count` random scenes, each with one object of every colour.
 std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
-  const hal::RobotModel model = hal::RobotModel::load(OSM_MODEL_PATH);
+  const hal::RobotModel model = hal::RobotModel::load(model_path());
   const hal::Chain arm = model.chain("torso", "tool");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> x(0.32, 0.70), y(-0.25, 0.25), yaw(-1.5, 1.5),
@@ -171,7 +172,7 @@ vision::ColorTraining sample(const std::vector<Labelled>& images, std::size_t pe
 // Each object's region (the one under its centre), its edge sampled.
 std::vector<vision::ShapeExample> shape_examples(const std::vector<Labelled>& images) {
   const vision::ColorModel colors =
-      vision::ColorModel::load(OSM_BEHAVIORS_DIR "/vision/colors.train");
+      vision::ColorModel::load(behaviors_dir() + "/vision/colors.train");
   vision::Segmenter segmenter(colors);
   std::vector<vision::ShapeExample> out;
   for (const Labelled& l : images) {
