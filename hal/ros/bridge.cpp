@@ -534,7 +534,10 @@ HardwareEnd::~HardwareEnd() = default;
 void HardwareEnd::restart(const Intrinsics& camera) {
   Impl& i = *impl_;
   i.End::restart();
-  for (Impl::Joints* j : {&i.arm, &i.hand, &i.neck}) j->at = -1;
+  for (Impl::Joints* j : {&i.arm, &i.hand, &i.neck}) {
+    j->at = -1;
+    j->command = {};
+  }
   i.last_frame = -1;
   i.said.clear();
   i.camera = camera;
@@ -619,6 +622,22 @@ void HardwareEnd::commanded(Tick now, Commands& into, Wait wait) {
     into.said.push_back(std::move(i.said.front()));
     i.said.pop_front();
   }
+}
+
+void HardwareEnd::latest(Commands& into) {
+  Impl& i = *impl_;
+  i.queue.callAvailable();
+  i.problems.raise();
+  for (auto [command, joints] : {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand},
+                                 {&into.neck, &i.neck}}) {
+    *command = joints->command;
+  }
+  into.said.assign(i.said.begin(), i.said.end());
+  i.said.clear();
+}
+
+void HardwareEnd::await_listeners(Wait wait) {
+  wait_for_listeners(impl_->queue, impl_->publishers(), wait);
 }
 
 // ——— TextLink ———

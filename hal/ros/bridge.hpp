@@ -82,6 +82,10 @@ class HardwareEnd {
   void publish(Tick now, const SensorSnapshot& snapshot, bool lockstep, Wait wait);
   // Lockstep: the commands that answer tick `now` (a device not commanded: empty).
   void commanded(Tick now, Commands& into, Wait wait);
+  // Free-running: the newest command of each device (none yet: empty), what was said since.
+  void latest(Commands& into);
+  // Waits until the engine's end listens to every reading; RosError after `wait`.
+  void await_listeners(Wait wait);
 
  private:
   struct Impl;

@@ -1,7 +1,11 @@
 // The simulator node — see sim_node.hpp.
 #include "sim/ros/sim_node.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
+#include <thread>
+#include <vector>
 
 #include "hal/snapshot_body.hpp"
 #include "sim/hardware.hpp"
@@ -115,6 +119,57 @@ class Node {
 };
 
 }  // namespace
+
+void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
+              const hal::RobotModel& model, double seconds, hal::ros::Wait wait, std::FILE* log) {
+  const TriskConfig config = trisk_config(scenario, scenario.seed);
+  TriskHardware hardware(model, config);
+  for (const ObjectSpec& o : scenario.objects) hardware.scene().add_object(o);
+  hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick);
+  end.restart(hardware.camera().intrinsics());
+  end.await_listeners(wait);
+  std::fprintf(log, "osm sim-node: %s, free-running for %.1f s\n", scenario.name.c_str(),
+               seconds);
+  std::fflush(log);
+  hal::SensorSnapshot snapshot = hal::sized_snapshot(model);
+  hal::Commands commands;
+  GroundTruth truth;
+  std::vector<std::string> touched;  // first touches, in order
+  std::vector<bool> fired(scenario.events.size(), false);
+  const auto period = std::chrono::microseconds(config.tick);
+  auto next = std::chrono::steady_clock::now();
+  const auto ticks = static_cast<Tick>(seconds * 1e6 / static_cast<double>(config.tick));
+  for (Tick t = 0; t < ticks; ++t) {
+    const double now_s = static_cast<double>(t * config.tick) / 1e6;
+    for (std::size_t i = 0; i < scenario.events.size(); ++i) {
+      const Event& e = scenario.events[i];
+      if (fired[i] || e.when.kind != Trigger::Kind::At || now_s < e.when.at_s ||
+          e.kind == Event::Kind::SayAudio) {
+        continue;  // (a recording needs the runner's recognizer: not free-running)
+      }
+      fired[i] = true;
+      apply(e, "", hardware, now_s);
+    }
+    hardware.sense(t);
+    hal::read(hardware.devices(), snapshot.frame.taken, snapshot);
+    end.publish(t, snapshot, /*lockstep=*/false, wait);
+    end.latest(commands);
+    hal::send(commands, hardware.devices());
+    hardware.step();
+    observe(hardware, truth);
+    for (const std::string& id : truth.hand_contacts) {
+      if (std::find(touched.begin(), touched.end(), id) == touched.end()) touched.push_back(id);
+    }
+    for (const std::string& text : commands.said) {
+      std::fprintf(log, "osm sim-node: %.2f s: the robot says \"%s\"\n", now_s, text.c_str());
+      std::fflush(log);
+    }
+    std::this_thread::sleep_until(next += period);
+  }
+  std::string list;
+  for (const std::string& id : touched) list += (list.empty() ? "" : ", ") + id;
+  std::fprintf(log, "osm sim-node: the hand touched [%s]\n", list.c_str());
+}
 
 void serve(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,
            std::FILE* log) {

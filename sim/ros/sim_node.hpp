@@ -2,7 +2,7 @@
 // a scenario run (sim/hardware.hpp) in a process of their own, exposed over the same ROS topics
 // as a real Trisk's drivers would be (hal/ros/bridge.hpp, in lockstep), with the scenario
 // harness's control and ground truth (protocol.hpp). `osm sim-node` runs it; `osm run FILE
-// --hal ros` starts one.
+// --hal ros` starts one. Free-running, it runs one scenario's scene on the wall clock.
 #pragma once
 #include <cstdio>
 #include <functional>
@@ -20,5 +20,13 @@ using ModelOf = std::function<hal::RobotModel(const Scenario&)>;
 // down; a line per run and per failure to `log`. The Graph must be joined first.
 void serve(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,
            std::FILE* log);
+
+// Free-running: the scenario's scene and its timed (`at:`) events on the wall clock at the tick
+// rate for `seconds`, over the HAL's topics, for an engine on a clock of its own (a controller
+// over hal::ros::RosBody: tools/embedding/ros_controller.cpp). The clock starts once the
+// engine listens (RosError after `wait`). Logs what the robot says and, at the end, what the
+// hand touched.
+void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
+              const hal::RobotModel& model, double seconds, hal::ros::Wait wait, std::FILE* log);
 
 }  // namespace osm::sim::ros

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <string>
@@ -79,6 +80,37 @@ TEST_F(RosBackend, AScenarioChainRunsInTheSameNodeRunAfterRun) {
   EXPECT_NE(ros.out.find("osm sim-node: token-questions"), std::string::npos) << ros.out;
 }
 
+// Free-running, as over a real robot: a controller on its own 100 Hz clock over the topics
+// (tools/embedding/ros_controller) and the simulator node free-running on the wall clock as a
+// robot's drivers would; asked by voice, the robot taps the block it was asked to, and no other.
+TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
+  const std::string scenario = write_temp(
+      "ros-free.yaml",
+      "name: free-running\nseed: 3\nduration: 30\nscene:\n  objects:\n"
+      "    - {id: red_block, shape: box, size: [0.05, 0.05, 0.05], color: red, mass: 0.1, "
+      "at: [0.45, 0.1]}\n"
+      "    - {id: green_block, shape: box, size: [0.05, 0.05, 0.05], color: green, mass: 0.1, "
+      "at: [0.45, -0.1]}\n"
+      "events:\n  - {at: 3.0, say: \"Touch the green block.\"}\n");
+  const char* bin = std::getenv("OSM_BIN");
+  const char* controller = std::getenv("OSM_ROS_CONTROLLER");
+  ASSERT_TRUE(bin && controller) << "tests/hal/meson.build sets OSM_BIN and OSM_ROS_CONTROLLER";
+  const std::string node_log = ::testing::TempDir() + "ros-free-node.log";
+  const std::string engine_log = ::testing::TempDir() + "ros-free-engine.log";
+  const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario}, node_log);
+  const pid_t engine = ros_test::start({controller, "30"}, engine_log);
+  int node_status = 0, engine_status = 0;
+  ::waitpid(engine, &engine_status, 0);
+  ::waitpid(node, &node_status, 0);
+  const std::string robot = slurp(engine_log), world = slurp(node_log);
+  EXPECT_TRUE(WIFEXITED(engine_status) && WEXITSTATUS(engine_status) == 0) << robot;
+  EXPECT_TRUE(WIFEXITED(node_status) && WEXITSTATUS(node_status) == 0) << world;
+  EXPECT_NE(robot.find("3000 ticks at 100 Hz"), std::string::npos) << robot;
+  EXPECT_NE(robot.find("the green block;"), std::string::npos) << robot;
+  EXPECT_NE(world.find("the robot says \"okay\""), std::string::npos) << world;
+  EXPECT_NE(world.find("the hand touched [green_block]"), std::string::npos) << world;
+}
+
 // Never hang: with no simulator node, the run fails within its wait and says what is missing.
 TEST_F(RosBackend, NoSimulatorNodeFailsTheRunWithAClearError) {
   const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
@@ -98,6 +130,14 @@ TEST_F(RosBackend, NoMasterIsAClearError) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("no ROS master answers at http://127.0.0.1:"), std::string::npos) << r.out;
   EXPECT_FALSE(r.group_left) << "osm run left its simulator node running";
+}
+
+TEST(RosController, TheDocsShowTheRosControllerWhichIsUnderFiftyLines) {
+  const std::string controller = slurp(kRoot + "/tools/embedding/ros_controller.cpp");
+  ASSERT_FALSE(controller.empty());
+  EXPECT_LT(std::count(controller.begin(), controller.end(), '\n'), 50);
+  EXPECT_NE(slurp(kRoot + "/docs/ros.md").find("```cpp\n" + controller + "```"), std::string::npos)
+      << "docs/ros.md shows tools/embedding/ros_controller.cpp verbatim";
 }
 
 // The topics' names come from one file; a wrong one is named with its line and field.

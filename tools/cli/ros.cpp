@@ -2,6 +2,7 @@
 #include "tools/cli/ros.hpp"
 
 #include <charconv>
+#include <cstdlib>
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
@@ -24,6 +25,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: osm sim-node [--topics FILE] [--ros-wait-ms N]\n"
+    "       osm sim-node --free-running FILE.yaml [--seconds S] [--topics FILE]\n"
     "\n"
     "Runs the simulator as a ROS node (docs/ros.md): the ODE scene and the simulated Trisk's\n"
     "devices of each scenario run that `osm run FILE --hal ros --sim-node external` begins,\n"
@@ -31,6 +33,12 @@ constexpr const char* kUsage =
     "ROS_MASTER_URI's; this host's address ROS_IP's or ROS_HOSTNAME's.\n"
     "  --topics FILE     the topics' names (default: hal/ros/topics.yaml)\n"
     "  --ros-wait-ms N   the longest a tick waits for the engine (default 10000)\n"
+    "  --free-running FILE.yaml\n"
+    "                    instead, the scenario's scene and its timed events on the wall clock\n"
+    "                    for S seconds (default its duration), as a robot's drivers would run,\n"
+    "                    for an engine on its own clock (tools/embedding/ros_controller); it\n"
+    "                    starts when the engine listens, and prints what the robot says and,\n"
+    "                    at the end, what the hand touched\n"
     "Exit status: 0 when ROS shuts it down, 2 no master, a bad topics file or bad usage.\n";
 
 }  // namespace
@@ -84,10 +92,21 @@ int sim_node(std::span<const std::string_view> args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::string topics = default_topics_file();
+  std::string topics = default_topics_file(), free_running;
   int wait_ms = RosOptions{}.wait_ms;
+  double seconds = -1;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--topics" && i + 1 < args.size()) {
+    if (args[i] == "--free-running" && i + 1 < args.size()) {
+      free_running = args[++i];
+    } else if (args[i] == "--seconds" && i + 1 < args.size()) {
+      const std::string v(args[++i]);
+      char* end = nullptr;
+      seconds = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(seconds > 0)) {
+        std::fprintf(stderr, "osm sim-node: --seconds takes a number of seconds above 0\n");
+        return 2;
+      }
+    } else if (args[i] == "--topics" && i + 1 < args.size()) {
       topics = args[++i];
     } else if (args[i] == "--ros-wait-ms" && i + 1 < args.size()) {
       const std::string_view v = args[++i];
@@ -105,10 +124,17 @@ int sim_node(std::span<const std::string_view> args) {
   try {
     const hal::ros::RosTopics names = hal::ros::load_topics(topics);
     const hal::ros::Graph graph("osm_sim", hal::ros::Wait(wait_ms));
+    if (!free_running.empty()) {
+      const sim::Scenario scenario = sim::load_scenario(free_running);
+      sim::ros::run_free(names, scenario, scenario_model(scenario),
+                         seconds > 0 ? seconds : scenario.duration_s, hal::ros::Wait(wait_ms),
+                         stderr);
+      return 0;
+    }
     std::fprintf(stderr, "osm sim-node: ready\n");
     sim::ros::serve(names, scenario_model, hal::ros::Wait(wait_ms), stderr);
     return 0;
-  } catch (const hal::ros::RosError& e) {
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "osm sim-node: %s\n", e.what());
     return 2;
   }
