@@ -134,8 +134,8 @@ bool holds(const Expectation& x, const Watch& w, std::string& observed) {
       const std::regex re = compile(x.pattern);
       const auto& said = w.truth.spoken;
       observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
-      const auto times = std::count_if(said.begin(), said.end(),
-                                       [&](const std::string& s) { return std::regex_search(s, re); });
+      const auto times = std::count_if(
+          said.begin(), said.end(), [&](const std::string& s) { return std::regex_search(s, re); });
       if (!x.min && !x.max) return times > 0;
       observed += ", " + std::to_string(times) + " times in all";
       return in_range(static_cast<double>(times));
@@ -204,7 +204,7 @@ std::string describe(const Event& e) {
 std::optional<std::string> narrative(std::string_view record, SimTime tick) {
   static constexpr std::string_view kShown[] = {
       "plan.supported",  "plan.attached",  "plan.discarded", "plan.unplannable", "plan.root_ended",
-      "history.outcome", "schema.created", "schema.merged",  "schema.deleted", "schema.resolved"};
+      "history.outcome", "schema.created", "schema.merged",  "schema.deleted",   "schema.resolved"};
   const std::size_t ev = record.find(",\"ev\":\"");
   if (record.rfind("{\"t\":", 0) != 0 || ev == std::string_view::npos) return std::nullopt;
   const std::size_t kind_at = ev + 7, kind_end = record.find('"', kind_at);
@@ -252,7 +252,6 @@ class ScratchStore {
   std::string path_;
 };
 
-
 // One run, its outcomes going to the store at `store` (none if empty).
 RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
                   const std::string& store_path) {
@@ -273,8 +272,9 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     };
     if (e.kind == Event::Kind::Fault && !e.joint.empty() && !senses(joints.arm) &&
         !senses(joints.hand) && !senses(joints.neck)) {
-      throw ScenarioError(scenario.file + ":" + std::to_string(e.line) + ": field 'joint': no joint '" +
-                          e.joint + "' in the arm, the hand or the neck of " + scenario.robot);
+      throw ScenarioError(scenario.file + ":" + std::to_string(e.line) +
+                          ": field 'joint': no joint '" + e.joint +
+                          "' in the arm, the hand or the neck of " + scenario.robot);
     }
   }
   // The world outlives the engine (Engine::attach), and the behaviors do: its processes use

@@ -7,8 +7,8 @@
 namespace osm::sim {
 
 const GroundTruth::Object* GroundTruth::object(const std::string& id) const {
-  const auto it = std::find_if(objects.begin(), objects.end(),
-                               [&](const Object& o) { return o.id == id; });
+  const auto it =
+      std::find_if(objects.begin(), objects.end(), [&](const Object& o) { return o.id == id; });
   return it == objects.end() ? nullptr : &*it;
 }
 
@@ -42,7 +42,9 @@ void apply(const Event& e, const std::string& heard, TriskHardware& hardware, do
       break;
     }
     case Event::Kind::Push: scene.set_object_velocity(e.id, e.velocity); break;
-    case Event::Kind::Fault: hardware.inject({e.fault, now_s, now_s + e.duration_s, e.joint}); break;
+    case Event::Kind::Fault:
+      hardware.inject({e.fault, now_s, now_s + e.duration_s, e.joint});
+      break;
   }
 }
 
@@ -57,8 +59,8 @@ void observe(const TriskHardware& hardware, GroundTruth& truth) {
   truth.hand_contacts = scene.hand_contacts();
   truth.tool = scene.link_pose("tool").translation();
   const std::vector<std::string>& spoken = hardware.speech().spoken();
-  truth.spoken.insert(truth.spoken.end(), spoken.begin() + static_cast<std::ptrdiff_t>(
-                                                               truth.spoken.size()),
+  truth.spoken.insert(truth.spoken.end(),
+                      spoken.begin() + static_cast<std::ptrdiff_t>(truth.spoken.size()),
                       spoken.end());
   truth.physics = scene.state_hash();
 }

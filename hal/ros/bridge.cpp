@@ -1,10 +1,10 @@
 // The HAL over ROS 1 topics — see bridge.hpp. Compiled as C++17.
 #include "hal/ros/bridge.hpp"
 
-#include <ros/callback_queue.h>
-#include <ros/ros.h>
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
@@ -165,8 +165,7 @@ struct End {
 
   // Lockstep: spins until `missing(now)` names nothing; a RosError naming what stayed missing
   // within `wait` (`other`: who should have sent it), or what did not fit.
-  void await(Tick now, const std::function<Missing(Tick)>& missing, Wait wait,
-             const char* other) {
+  void await(Tick now, const std::function<Missing(Tick)>& missing, Wait wait, const char* other) {
     const bool came = spin_until(
         queue, [&] { return !problems.first.empty() || missing(now).names().empty(); }, wait);
     problems.raise();
@@ -229,15 +228,16 @@ struct RobotEnd::Impl : End {
   };
 
   Impl(const RosTopics& t, const JointNames& j, SimTime tick)
-      : End(t, tick), arm{JointOrder(j.arm), {}, -1}, hand{JointOrder(j.hand), {}, -1},
+      : End(t, tick),
+        arm{JointOrder(j.arm), {}, -1},
+        hand{JointOrder(j.hand), {}, -1},
         neck{JointOrder(j.neck), {}, -1} {
     for (Joints* j : {&arm, &hand, &neck}) unread(*j);
-    for (auto [topic, joints] : {std::pair{&t.arm.state, &arm}, {&t.hand.state, &hand},
-                                 {&t.neck.state, &neck}}) {
+    for (auto [topic, joints] :
+         {std::pair{&t.arm.state, &arm}, {&t.hand.state, &hand}, {&t.neck.state, &neck}}) {
       subs.push_back(listen<sensor_msgs::JointState>(
-          nh, *topic, kQueue, [this, topic = *topic, joints = joints](const auto& m) {
-            on_state(topic, m, *joints);
-          }));
+          nh, *topic, kQueue,
+          [this, topic = *topic, joints = joints](const auto& m) { on_state(topic, m, *joints); }));
     }
     for (std::size_t i = 0; i < 3; ++i) {
       subs.push_back(listen<geometry_msgs::WrenchStamped>(
@@ -252,14 +252,14 @@ struct RobotEnd::Impl : End {
             tips[i].contact_at = clock.tick(m.header.stamp);
           }));
     }
-    subs.push_back(listen<sensor_msgs::Image>(
-        nh, t.image, 4, [this](const auto& m) { on_image(m); }));
-    subs.push_back(listen<sensor_msgs::CameraInfo>(
-        nh, t.camera_info, 4, [this](const auto& m) { on_camera(m); }));
-    subs.push_back(listen<std_msgs::String>(
-        nh, t.heard, kQueue, [this](const auto& m) { heard.push_back(m.data); }));
-    subs.push_back(listen<std_msgs::String>(
-        nh, t.sensed, kQueue, [this](const auto& m) { mark = decode(m.data); }));
+    subs.push_back(
+        listen<sensor_msgs::Image>(nh, t.image, 4, [this](const auto& m) { on_image(m); }));
+    subs.push_back(listen<sensor_msgs::CameraInfo>(nh, t.camera_info, 4,
+                                                   [this](const auto& m) { on_camera(m); }));
+    subs.push_back(listen<std_msgs::String>(nh, t.heard, kQueue,
+                                            [this](const auto& m) { heard.push_back(m.data); }));
+    subs.push_back(listen<std_msgs::String>(nh, t.sensed, kQueue,
+                                            [this](const auto& m) { mark = decode(m.data); }));
     arm_pub = nh.advertise<trajectory_msgs::JointTrajectory>(t.arm.command, kQueue);
     hand_pub = nh.advertise<trajectory_msgs::JointTrajectory>(t.hand.command, kQueue);
     neck_pub = nh.advertise<trajectory_msgs::JointTrajectory>(t.neck.command, kQueue);
@@ -371,7 +371,8 @@ void RobotEnd::restart() {
 
 Intrinsics RobotEnd::camera(Wait wait) {
   Impl& i = *impl_;
-  if (!spin_until(i.queue, [&] { return i.camera.has_value(); }, wait)) {
+  if (!spin_until(
+          i.queue, [&] { return i.camera.has_value(); }, wait)) {
     throw RosError("no camera intrinsics on " + i.topics.camera_info + " within " +
                    std::to_string(wait.count()) + " ms");
   }
@@ -380,8 +381,9 @@ Intrinsics RobotEnd::camera(Wait wait) {
 
 void RobotEnd::sensed(Tick now, SensorSnapshot& into, Wait wait) {
   Impl& i = *impl_;
-  i.await(now, [&i](Tick t) { return i.missing(t); }, wait,
-          "the simulator node, or the robot's driver,");
+  i.await(
+      now, [&i](Tick t) { return i.missing(t); }, wait,
+      "the simulator node, or the robot's driver,");
   i.copy_readings(into);
   if (count(i.mark, 0) > 0) into.frame = i.frame;
   into.heard.clear();
@@ -408,9 +410,8 @@ void RobotEnd::latest(Tick now, SensorSnapshot& into) {
 void RobotEnd::command(Tick now, const Commands& commands, bool lockstep, Wait wait) {
   Impl& i = *impl_;
   if (lockstep) {
-    wait_for_listeners(i.queue, {&i.arm_pub, &i.hand_pub, &i.neck_pub, &i.said_pub,
-                                 &i.commanded_pub},
-                       wait);
+    wait_for_listeners(i.queue,
+                       {&i.arm_pub, &i.hand_pub, &i.neck_pub, &i.said_pub, &i.commanded_pub}, wait);
   }
   long long sent[3] = {0, 0, 0};
   int n = 0;
@@ -453,12 +454,15 @@ struct HardwareEnd::Impl : End {
   };
 
   Impl(const RosTopics& t, const JointNames& j, SimTime tick)
-      : End(t, tick), arm{JointOrder(j.arm), {}, -1, {}}, hand{JointOrder(j.hand), {}, -1, {}},
+      : End(t, tick),
+        arm{JointOrder(j.arm), {}, -1, {}},
+        hand{JointOrder(j.hand), {}, -1, {}},
         neck{JointOrder(j.neck), {}, -1, {}} {
     for (auto [device, joints] : {std::pair{&t.arm, &arm}, {&t.hand, &hand}, {&t.neck, &neck}}) {
       joints->pub = nh.advertise<sensor_msgs::JointState>(device->state, kQueue);
       subs.push_back(listen<trajectory_msgs::JointTrajectory>(
-          nh, device->command, kQueue, [this, topic = device->command, joints = joints](const auto& m) {
+          nh, device->command, kQueue,
+          [this, topic = device->command, joints = joints](const auto& m) {
             on_command(topic, m, *joints);
           }));
     }
@@ -470,10 +474,10 @@ struct HardwareEnd::Impl : End {
     info_pub = nh.advertise<sensor_msgs::CameraInfo>(t.camera_info, 4, /*latch=*/true);
     heard_pub = nh.advertise<std_msgs::String>(t.heard, kQueue);
     sensed_pub = nh.advertise<std_msgs::String>(t.sensed, kQueue);
-    subs.push_back(listen<std_msgs::String>(
-        nh, t.said, kQueue, [this](const auto& m) { said.push_back(m.data); }));
-    subs.push_back(listen<std_msgs::String>(
-        nh, t.commanded, kQueue, [this](const auto& m) { mark = decode(m.data); }));
+    subs.push_back(listen<std_msgs::String>(nh, t.said, kQueue,
+                                            [this](const auto& m) { said.push_back(m.data); }));
+    subs.push_back(listen<std_msgs::String>(nh, t.commanded, kQueue,
+                                            [this](const auto& m) { mark = decode(m.data); }));
   }
 
   void on_command(const std::string& topic, const trajectory_msgs::JointTrajectory& m, Joints& j) {
@@ -498,7 +502,7 @@ struct HardwareEnd::Impl : End {
     info_pub.publish(m);
   }
   std::vector<::ros::Publisher*> publishers() {
-    std::vector<::ros::Publisher*> all = {&arm.pub, &hand.pub, &neck.pub, &image_pub,
+    std::vector<::ros::Publisher*> all = {&arm.pub,  &hand.pub,  &neck.pub,  &image_pub,
                                           &info_pub, &heard_pub, &sensed_pub};
     for (std::size_t i = 0; i < 3; ++i) {
       all.push_back(&wrench_pubs[i]);
@@ -606,10 +610,11 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s, bool lockstep, Wait
 
 void HardwareEnd::commanded(Tick now, Commands& into, Wait wait) {
   Impl& i = *impl_;
-  i.await(now, [&i](Tick t) { return i.missing(t); }, wait, "the engine's process");
+  i.await(
+      now, [&i](Tick t) { return i.missing(t); }, wait, "the engine's process");
   int n = 0;
-  for (auto [command, joints] : {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand},
-                                 {&into.neck, &i.neck}}) {
+  for (auto [command, joints] :
+       {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand}, {&into.neck, &i.neck}}) {
     if (count(i.mark, static_cast<std::size_t>(n++)) > 0) {
       *command = joints->command;
     } else {
@@ -628,8 +633,8 @@ void HardwareEnd::latest(Commands& into) {
   Impl& i = *impl_;
   i.queue.callAvailable();
   i.problems.raise();
-  for (auto [command, joints] : {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand},
-                                 {&into.neck, &i.neck}}) {
+  for (auto [command, joints] :
+       {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand}, {&into.neck, &i.neck}}) {
     *command = joints->command;
   }
   into.said.assign(i.said.begin(), i.said.end());
@@ -655,8 +660,8 @@ TextLink::TextLink(const std::string& send_topic, const std::string& receive_top
   Impl& i = *impl_;
   i.nh.setCallbackQueue(&i.queue);
   i.pub = i.nh.advertise<std_msgs::String>(send_topic, kQueue);
-  i.sub = listen<std_msgs::String>(
-      i.nh, receive_topic, kQueue, [&i](const auto& m) { i.received.push_back(m.data); });
+  i.sub = listen<std_msgs::String>(i.nh, receive_topic, kQueue,
+                                   [&i](const auto& m) { i.received.push_back(m.data); });
 }
 
 TextLink::~TextLink() = default;
@@ -670,7 +675,9 @@ void TextLink::send(const std::string& text, Wait wait) {
 
 std::optional<std::string> TextLink::receive(Wait wait) {
   Impl& i = *impl_;
-  if (!spin_until(i.queue, [&] { return !i.received.empty(); }, wait)) return std::nullopt;
+  if (!spin_until(
+          i.queue, [&] { return !i.received.empty(); }, wait))
+    return std::nullopt;
   std::string text = std::move(i.received.front());
   i.received.pop_front();
   return text;

@@ -3,9 +3,12 @@
 
 namespace osm::hal::ros {
 
-RosBody::RosBody(const RobotModel& model, RobotEnd& end, Intrinsics camera, Pace pace,
-                 SimTime tick, Wait wait)
-    : end_(end), pace_(pace), wait_(wait), snapshot_(sized_snapshot(model)),
+RosBody::RosBody(const RobotModel& model, RobotEnd& end, Intrinsics camera, Pace pace, SimTime tick,
+                 Wait wait)
+    : end_(end),
+      pace_(pace),
+      wait_(wait),
+      snapshot_(sized_snapshot(model)),
       body_(model, camera, tick) {}
 
 void RosBody::sense(Tick now) {

@@ -101,9 +101,10 @@ Control read_control(const std::string& text) {
 std::string world_message(Tick tick, const GroundTruth& truth, std::size_t said_before) {
   char hash[24];
   std::snprintf(hash, sizeof hash, "%016" PRIx64, truth.physics);
-  std::string m = "world " + std::to_string(tick) + "\nphysics " + hash + "\ntool " +
-                  point(truth.tool) + "\n";
-  for (const GroundTruth::Object& o : truth.objects) m += "object " + point(o.at) + " " + o.id + "\n";
+  std::string m =
+      "world " + std::to_string(tick) + "\nphysics " + hash + "\ntool " + point(truth.tool) + "\n";
+  for (const GroundTruth::Object& o : truth.objects)
+    m += "object " + point(o.at) + " " + o.id + "\n";
   for (const std::string& id : truth.hand_contacts) m += "contact " + id + "\n";
   for (std::size_t i = said_before; i < truth.spoken.size(); ++i) {
     m += "said " + one_line(truth.spoken[i]) + "\n";

@@ -26,7 +26,8 @@ hal::ros::RobotEnd& SimulatorLink::end(const hal::RobotModel& model, SimTime tic
     end_ = std::make_unique<hal::ros::RobotEnd>(topics_, names, tick);
     joints_ = all;
   } else if (all != joints_) {
-    throw RosError("the runs of a scenario chain over ROS need one robot; this one's joints differ");
+    throw RosError(
+        "the runs of a scenario chain over ROS need one robot; this one's joints differ");
   }
   end_->restart();
   return *end_;

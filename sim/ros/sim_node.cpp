@@ -43,7 +43,10 @@ class Node {
  public:
   Node(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,
        std::FILE* log)
-      : topics_(topics), model_of_(model_of), wait_(wait), log_(log),
+      : topics_(topics),
+        model_of_(model_of),
+        wait_(wait),
+        log_(log),
         control_(topics.world, topics.control) {}
 
   void answer(const std::string& text) {
@@ -76,7 +79,7 @@ class Node {
     run_ = std::make_unique<Run>(c.file, c.seed, model_of_);
     if (!end_) {
       end_ = std::make_unique<hal::ros::HardwareEnd>(topics_, hal::joint_names(run_->model),
-                                                      run_->config.tick);
+                                                     run_->config.tick);
     }
     end_->restart(run_->hardware.camera().intrinsics());
     std::fprintf(log_, "osm sim-node: %s (seed %u)\n", run_->scenario.name.c_str(), c.seed);
@@ -128,8 +131,7 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
   hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick);
   end.restart(hardware.camera().intrinsics());
   end.await_listeners(wait);
-  std::fprintf(log, "osm sim-node: %s, free-running for %.1f s\n", scenario.name.c_str(),
-               seconds);
+  std::fprintf(log, "osm sim-node: %s, free-running for %.1f s\n", scenario.name.c_str(), seconds);
   std::fflush(log);
   hal::SensorSnapshot snapshot = hal::sized_snapshot(model);
   hal::Commands commands;

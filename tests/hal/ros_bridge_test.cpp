@@ -2,10 +2,10 @@
 // the engine's end takes whatever other nodes publish — joints named in their own order, BGR
 // images, wrenches — and publishes trajectories a driver can take. The drivers here are plain
 // roscpp publishers, so this test is C++17, like the bridge.
-#include <ros/callback_queue.h>
-#include <ros/ros.h>
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/String.h>

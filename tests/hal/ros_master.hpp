@@ -74,7 +74,8 @@ class WithMaster : public ::testing::Test {
     ::setenv("ROS_IP", "127.0.0.1", 1);
     ::unsetenv("ROS_HOSTNAME");
     ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port_)).c_str(), 1);
-    master_ = start({"rosmaster", "--core", "-p", std::to_string(port_)}, ros_home_ + "/master.log");
+    master_ =
+        start({"rosmaster", "--core", "-p", std::to_string(port_)}, ros_home_ + "/master.log");
     for (int i = 0; i < 400 && !accepts(port_); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));  // until it listens, ≤ 20 s
     }
@@ -86,7 +87,9 @@ class WithMaster : public ::testing::Test {
     std::error_code ec;
     std::filesystem::remove_all(ros_home_, ec);
   }
-  void SetUp() override { ASSERT_TRUE(accepts(port_)) << osm_tools_test::slurp(ros_home_ + "/master.log"); }
+  void SetUp() override {
+    ASSERT_TRUE(accepts(port_)) << osm_tools_test::slurp(ros_home_ + "/master.log");
+  }
 
   static inline std::string ros_home_;
   static inline int port_ = 0;

@@ -55,7 +55,8 @@ TEST_F(RosBackend, AScenarioOverRosGivesTheInProcessTraceByteForByte) {
   const std::string here = ::testing::TempDir() + "ros-here.jsonl";
   const std::string over = ::testing::TempDir() + "ros-over.jsonl";
   const Outcome local = osm({"run", scenario, "--quiet", "--trace", here}, "ros-here");
-  const Outcome ros = osm({"run", scenario, "--quiet", "--trace", over, "--hal", "ros"}, "ros-over");
+  const Outcome ros =
+      osm({"run", scenario, "--quiet", "--trace", over, "--hal", "ros"}, "ros-over");
   ASSERT_EQ(local.status, 0) << local.out;
   EXPECT_EQ(ros.status, 0) << ros.out;
   EXPECT_NE(ros.out.find("4 of 4 expectations met"), std::string::npos) << ros.out;
@@ -114,18 +115,19 @@ TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
 // Never hang: with no simulator node, the run fails within its wait and says what is missing.
 TEST_F(RosBackend, NoSimulatorNodeFailsTheRunWithAClearError) {
   const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
-                     "--sim-node", "external", "--ros-wait-ms", "1500"},
-                    "ros-no-node");
+                         "--sim-node", "external", "--ros-wait-ms", "1500"},
+                        "ros-no-node");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("nobody listens on /osm/scenario/control"), std::string::npos) << r.out;
 }
 
 TEST_F(RosBackend, NoMasterIsAClearError) {
   const std::string uri = std::getenv("ROS_MASTER_URI");
-  ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(ros_test::free_port())).c_str(), 1);
+  ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(ros_test::free_port())).c_str(),
+           1);
   const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
-                     "--ros-wait-ms", "500"},
-                    "ros-no-master");
+                         "--ros-wait-ms", "500"},
+                        "ros-no-master");
   ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("no ROS master answers at http://127.0.0.1:"), std::string::npos) << r.out;

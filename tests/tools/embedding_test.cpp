@@ -24,6 +24,17 @@ std::string env(const char* name) {
 
 const std::string kSource = OSM_SOURCE_DIR;
 
+// The build installed into a fresh destdir under the temporary folder; its prefix there.
+std::filesystem::path install_into(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(root);
+  const auto install = shell("meson install -C '" + env("OSM_BUILD_DIR") + "' --destdir '" +
+                             root.string() + "' --no-rebuild --quiet");
+  EXPECT_EQ(install.status, 0) << install.out;
+  return root / fs::path(env("OSM_PREFIX")).relative_path();
+}
+
 TEST(Embedding, TheDocsShowTheExampleControllerWhichIsUnderFiftyLines) {
   const std::string controller = slurp(kSource + "/tools/embedding/controller.cpp");
   ASSERT_FALSE(controller.empty());
@@ -36,14 +47,10 @@ TEST(Embedding, TheDocsShowTheExampleControllerWhichIsUnderFiftyLines) {
 TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(::testing::TempDir()) / "osm-install";
-  fs::remove_all(root);
-  const auto install =
-      shell("meson install -C '" + env("OSM_BUILD_DIR") + "' --destdir '" + root.string() +
-            "' --no-rebuild --quiet");
-  ASSERT_EQ(install.status, 0) << install.out;
+  const fs::path prefix = install_into("osm-install");
+  ASSERT_FALSE(HasFailure());
 
   // Relocate the install: osm.pc names its prefix, which is inside the destdir here.
-  const fs::path prefix = root / fs::path(env("OSM_PREFIX")).relative_path();
   const fs::path pc = prefix / env("OSM_LIBDIR") / "pkgconfig" / "osm.pc";
   std::string text = slurp(pc.string());
   const std::string line = "prefix=" + env("OSM_PREFIX") + "\n";
@@ -83,13 +90,8 @@ TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
 // The installed `osm` reads the installed data (PREFIX/share/osm), not the source tree's.
 TEST(Embedding, TheInstalledOsmRunsAScenarioFromTheInstalledData) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::path(::testing::TempDir()) / "osm-install-cli";
-  fs::remove_all(root);
-  const auto install =
-      shell("meson install -C '" + env("OSM_BUILD_DIR") + "' --destdir '" + root.string() +
-            "' --no-rebuild --quiet");
-  ASSERT_EQ(install.status, 0) << install.out;
-  const fs::path prefix = root / fs::path(env("OSM_PREFIX")).relative_path();
+  const fs::path prefix = install_into("osm-install-cli");
+  ASSERT_FALSE(HasFailure());
   const std::string osm = "'" + (prefix / "bin/osm").string() + "' run '" + kSource +
                           "/scenarios/token_test/touch_two.yaml' --quiet";
   const auto run = shell(osm);

@@ -2,8 +2,8 @@
 #include "tools/cli/ros.hpp"
 
 #include <charconv>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -69,7 +69,7 @@ RosRun::RosRun(const RosOptions& o) : impl_(std::make_unique<Impl>()) {
   if (!o.external_sim) {
     // Before this process joins ROS (and has its threads): the node is this program.
     const std::string wait = std::to_string(o.wait_ms);
-    std::vector<const char*> argv = {"osm",    "sim-node",    "--topics", topics.c_str(),
+    std::vector<const char*> argv = {"osm",           "sim-node",   "--topics", topics.c_str(),
                                      "--ros-wait-ms", wait.c_str(), nullptr};
     impl_->node = ::fork();
     if (impl_->node == 0) {
@@ -145,8 +145,9 @@ int sim_node(std::span<const std::string_view> args) {
 struct RosRun::Impl {};
 
 RosRun::RosRun(const RosOptions&) {
-  throw std::runtime_error("--hal ros: this osm was built without ROS (meson option ros; "
-                           "tools/setup.sh installs roscpp)");
+  throw std::runtime_error(
+      "--hal ros: this osm was built without ROS (meson option ros; "
+      "tools/setup.sh installs roscpp)");
 }
 RosRun::~RosRun() = default;
 sim::MakeWorld RosRun::worlds() { return {}; }
@@ -156,9 +157,10 @@ int sim_node(std::span<const std::string_view> args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::fputs("osm sim-node: this osm was built without ROS (meson option ros; tools/setup.sh "
-             "installs roscpp)\n",
-             stderr);
+  std::fputs(
+      "osm sim-node: this osm was built without ROS (meson option ros; tools/setup.sh "
+      "installs roscpp)\n",
+      stderr);
   return 2;
 }
 
