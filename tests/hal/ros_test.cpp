@@ -5,11 +5,14 @@
 
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hal/ros/topics.hpp"
@@ -23,6 +26,13 @@ using osm_tools_test::write_temp;
 
 const std::string kRoot = OSM_SOURCE_DIR;
 
+// A name of this process's own for a file in the temporary folder (the debug and the ASan
+// builds' tests may run at once), and its path.
+std::string unique(const std::string& name) {
+  return "osm-ros-" + std::to_string(::getpid()) + "-" + name;
+}
+std::string scratch(const std::string& name) { return ::testing::TempDir() + unique(name); }
+
 struct Outcome {
   int status = -1;
   std::string out;
@@ -34,7 +44,7 @@ Outcome osm(std::vector<std::string> args, const std::string& name) {
   const char* bin = std::getenv("OSM_BIN");
   EXPECT_NE(bin, nullptr) << "OSM_BIN names the osm binary under test";
   args.insert(args.begin(), bin ? bin : "osm");
-  const std::string log = ::testing::TempDir() + name + ".log";
+  const std::string log = scratch(name + ".log");
   const pid_t pid = ros_test::start(args, log);
   int raw = 0;
   ::waitpid(pid, &raw, 0);
@@ -52,8 +62,8 @@ class RosBackend : public ros_test::WithMaster {};
 // trace, byte for byte, as the two in one process (lockstep: the same readings each tick).
 TEST_F(RosBackend, AScenarioOverRosGivesTheInProcessTraceByteForByte) {
   const std::string scenario = kRoot + "/scenarios/token_test/touch_two.yaml";
-  const std::string here = ::testing::TempDir() + "ros-here.jsonl";
-  const std::string over = ::testing::TempDir() + "ros-over.jsonl";
+  const std::string here = scratch("ros-here.jsonl");
+  const std::string over = scratch("ros-over.jsonl");
   const Outcome local = osm({"run", scenario, "--quiet", "--trace", here}, "ros-here");
   const Outcome ros =
       osm({"run", scenario, "--quiet", "--trace", over, "--hal", "ros"}, "ros-over");
@@ -86,7 +96,7 @@ TEST_F(RosBackend, AScenarioChainRunsInTheSameNodeRunAfterRun) {
 // robot's drivers would; asked by voice, the robot taps the block it was asked to, and no other.
 TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
   const std::string scenario = write_temp(
-      "ros-free.yaml",
+      unique("ros-free.yaml"),
       "name: free-running\nseed: 3\nduration: 30\nscene:\n  objects:\n"
       "    - {id: red_block, shape: box, size: [0.05, 0.05, 0.05], color: red, mass: 0.1, "
       "at: [0.45, 0.1]}\n"
@@ -96,8 +106,8 @@ TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
   const char* bin = std::getenv("OSM_BIN");
   const char* controller = std::getenv("OSM_ROS_CONTROLLER");
   ASSERT_TRUE(bin && controller) << "tests/hal/meson.build sets OSM_BIN and OSM_ROS_CONTROLLER";
-  const std::string node_log = ::testing::TempDir() + "ros-free-node.log";
-  const std::string engine_log = ::testing::TempDir() + "ros-free-engine.log";
+  const std::string node_log = scratch("ros-free-node.log");
+  const std::string engine_log = scratch("ros-free-engine.log");
   const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario}, node_log);
   const pid_t engine = ros_test::start({controller, "30"}, engine_log);
   int node_status = 0, engine_status = 0;
@@ -119,6 +129,31 @@ TEST_F(RosBackend, NoSimulatorNodeFailsTheRunWithAClearError) {
                         "ros-no-node");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("nobody listens on /osm/scenario/control"), std::string::npos) << r.out;
+}
+
+// Never hang: a node that dies mid-run fails the run within its wait, saying what stayed silent.
+TEST_F(RosBackend, ANodeThatDiesMidRunFailsTheRunWithinItsWait) {
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const std::string node_log = scratch("ros-dying-node.log");
+  const std::string run_log = scratch("ros-dying-run.log");
+  const pid_t node = ros_test::start({bin, "sim-node"}, node_log);
+  const pid_t run =
+      ros_test::start({bin, "run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",
+                       "--sim-node", "external", "--ros-wait-ms", "5000", "--progress", "--quiet"},
+                      run_log);
+  for (int i = 0; i < 1200 && slurp(run_log).find("@progress 2 ") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // until 2 s are run, ≤ 60 s
+  }
+  ::kill(-node, SIGKILL);
+  int raw = 0;
+  ::waitpid(node, &raw, 0);
+  ::waitpid(run, &raw, 0);
+  const std::string out = slurp(run_log);
+  EXPECT_NE(out.find("@progress 2 "), std::string::npos) << out << slurp(node_log);
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 2) << out;
+  EXPECT_NE(out.find("within 5000 ms"), std::string::npos) << out;
+  EXPECT_EQ(out.find("expectations met"), std::string::npos) << out;
 }
 
 TEST_F(RosBackend, NoMasterIsAClearError) {
@@ -150,7 +185,7 @@ TEST(RosTopics, TheFileNamesEveryTopicAndAWrongOneIsNamedWithItsLineAndField) {
   EXPECT_EQ(t.world, "/osm/scenario/world");
   std::string text = slurp(kRoot + "/hal/ros/topics.yaml");
   text.replace(text.find("  command: /trisk/neck/command"), 30, "  command: ");
-  const std::string bad = write_temp("bad-topics.yaml", text);
+  const std::string bad = write_temp(unique("bad-topics.yaml"), text);
   try {
     osm::hal::ros::load_topics(bad);
     FAIL() << "a missing name was taken";
