@@ -49,7 +49,7 @@ import('pkgconfig').generate(
     (ros_enabled ? ['-losm_sim_ros'] : []) + ['-losm_sim', '-losm_behaviors'] +
     (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal', '-losm_engine',
     '-lfcl', '-lccd'],
-  requires : ['eigen3', 'opencv4', 'sqlite3', 'ode', 'yaml-cpp', 'urdfdom'] +
+  requires : ['eigen3', 'opencv4', 'sqlite3', 'ode', 'yaml-cpp', 're2', 'urdfdom'] +
     (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []) +
     (ros_enabled ? ros_names : []),
   subdirs : 'osm',

@@ -25,15 +25,22 @@ struct ActionConfig {
   double grip_force = 4.0;                    // N per fingertip
   SimTime grasp_settled = milliseconds(300);  // a grasp held this long closes the hand
   double grasp_height = 0.03;                 // m: the tool above the table for a grasp from above
+  SimTime look_again = milliseconds(1500);    // a grasp of what was only felt waits to see it
   double approach_height = 0.16;              // m: the tool above the table before descending
   double lift_height = 0.15;                  // m: PickUp holds the object at least this high
   double side_height = 0.05;     // m: the tool above the table for a grasp from the side
   double side_standoff = 0.12;   // m: where a side approach starts, short of the object
   double beside = 0.08;          // m: MoveObjectTo puts the object this far from the target
-  double at_object = 0.03;       // m: AtObject's tolerance
+  double at_object = 0.03;  // m: AtObject's tolerance across the table, and about the grasp's
+                            // height for an object 5 cm high (the fingertips near its top);
+                            // that less 2 cm under the top of a lower one, down to
+  double at_grasp_low = 0.01;  // m: this (a flat token, 2.5 cm high, is held near the table)
   double at_location = 0.05;     // m: AtLocation's tolerance
-  double tap_span = 0.045;       // m: a tapped object narrower than this fits between fingertips
-  double tap_fingertips = 0.019;  // m: the tapping fingertips below the tool (measured on the table)
+  double tap_clearance = 0.005;  // m: the pointing hand's room from the neighbours at the touch
+  double tap_overshoot = 0.015;  // m: the fingertip this far below the top and nothing: not there
+  int tap_attempts = 3;          // times a tap looks again and comes down before it gives up
+  double grasp_margin = 0.008;   // m: the opened fingertips at least this far beyond its side
+  double grasp_clearance = 0.005;  // m: ... and, opened wider, this far from the neighbours
   double place_distance = 0.15;  // m: a named place ("left of the block") from its landmark
   SimTime move_time = milliseconds(1500);  // a reach
   SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal

@@ -3,7 +3,8 @@
 // watching its command to succeed or fail — and the engine writes every action's outcome and
 // elapsed time to the histories of the schemas it is bound to (thesis §3.3.1).
 //
-//  MoveTo(obj)        the open hand to a grasp from above: over the object, then down to it
+//  MoveTo(obj)        the open hand to a grasp from above: over the object, then down to it,
+//                     turned to leave the most room from its neighbours
 //  MoveToSide(obj)    the hand to a grasp from the side: short of the object, then in to it
 //  MoveAbove(obj)     the hand `approach_height` over the object
 //  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
@@ -12,11 +13,13 @@
 //  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
 //  LowerToRest(obj)   the held object straight down until it rests on the table or on another
 //                     object, felt at the fingertips; writes its `support`  (fails if it slips)
-//  TapDown(obj)       the closed hand down onto the object until a fingertip touches it (fails
-//                     if the fingertips felt only the table under a wide object: it is not there)
+//  TapDown(obj)       the pointing hand down onto the object's top until the pointing fingertip
+//                     touches it, turned to leave the most room from the neighbours (fails if
+//                     another finger felt something, or the fingertip found the table)
 //  MoveToPerson       the hand held out to the person (HandMe)
 //  RetractHome        the arm back to its rest pose, out of the camera's view
-//  CloseHand, OpenHand, SpreadForGrasp, SpreadForTap — the hand's commands
+//  CloseHand, OpenHand, SpreadForGrasp, PointFinger — the hand's commands
+//  ShapeForGrasp(obj) the spread for a grasp, the fingers opened just wide enough for the object
 //  AvoidCollision     the hand `withdraw` away from the newest collision point (the collision
 //                     motivation's response, §4.7.1)
 //  Weigh(obj)         a sensory process of the lifting steps: the load on the fingertips while
@@ -28,6 +31,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/hand_clearance.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
 
@@ -153,12 +157,68 @@ std::optional<Vector3d> object_at(ProcessRef self, std::size_t slot) {
   return location_of(self.belief(), self.binding(slot));
 }
 
+// The fingertip onto the object's top, the hand turned every 30° from square to the reach, for
+// the most room from the neighbours (hand_clearance.hpp).
+std::optional<Aim> aim_tap(Trisk& t, const BeliefContext& b, SchemaId obj, const Vector3d& at,
+                           double top, const Fingertip& tip) {
+  std::vector<hal::Pose> turns;
+  for (int k = 0; k < 12; ++k) {
+    hal::Pose touch = hal::from_above(Vector3d::Zero(), std::atan2(at.y(), at.x()) + k * M_PI / 6);
+    touch.translation() = Vector3d(at.x(), at.y(), top) -
+                          touch.linear() * Vector3d(tip.across.x(), tip.across.y(), tip.beyond);
+    turns.push_back(touch);
+  }
+  const hal::HandConfig& hand = t.robot.hand.config();
+  return roomiest(t, neighbours(b, obj, at), turns,
+                  {hand.closed_angle, hand.closed_angle, hand.point_angle, 0.0});
+}
+
+// Waits up to `look_again` for vision to locate the object anew (after `since`).
+Behavior LookAgain(ProcessRef self, Trisk* t, Tick since) {
+  const SchemaId obj = self.binding(0);
+  for (SimTime waited = 0; waited < t->actions.look_again; waited += self.engine().tick_period()) {
+    const Schema* s = self.belief().schema(obj);
+    const HistoryEntry* seen = s ? s->history.latest("visual_location") : nullptr;
+    if (seen && seen->tick > since) break;
+    co_await next_tick();
+  }
+  co_return Outcome::success();
+}
+
+// The tool poses of a grasp from above: the fingers closing square to the faces vision saw (a
+// block: its four faces' directions, the nearest pointing away from the robot first) or at any
+// turn (every 15°).
+std::vector<hal::Pose> grasp_turns(const BeliefContext& b, SchemaId obj, const Vector3d& at,
+                                   double grasp_height) {
+  const Vector3d grasp(at.x(), at.y(), grasp_height);
+  const Schema* s = b.schema(obj);
+  const std::string* shape = text_of(s->history.latest("shape"));
+  const bool faces = shape && *shape == "block" && s->history.latest("visual_yaw");
+  const double first = grasp_yaw(b, obj, at);
+  std::vector<hal::Pose> turns;
+  for (int k = 0; k < (faces ? 4 : 24); ++k) {
+    turns.push_back(hal::from_above(grasp, first + k * (faces ? M_PI / 2 : M_PI / 12)));
+  }
+  return turns;
+}
+
+// The open hand to a grasp from above, turned to leave the hand, opened as it is, the most room
+// from the neighbours, down to `grasp_height`. An object last placed by touch (a fingertip that
+// met its edge) is looked at again first.
 Behavior MoveTo(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  const Schema* s = self.belief().schema(obj);
+  const HistoryEntry* felt = s ? s->history.latest("touch_location") : nullptr;
+  const HistoryEntry* seen = s ? s->history.latest("visual_location") : nullptr;
+  if (felt && (!seen || felt->tick > seen->tick)) co_await LookAgain(self, t, felt->tick);
   const auto at = object_at(self, 0);
   if (!at) co_return Outcome::failure("the object has no location");
-  const Vector3d grasp(at->x(), at->y(), t->actions.grasp_height);
-  co_return co_await Reach(self, t, grasp, grasp_yaw(self.belief(), self.binding(0), *at),
-                           kNoSchema);
+  const hal::Hand& hand = t->robot.hand;
+  const auto aim = roomiest(*t, neighbours(self.belief(), obj, *at),
+                            grasp_turns(self.belief(), obj, *at, t->actions.grasp_height),
+                            {hand.finger(0), hand.finger(1), hand.finger(2), hand.spread_angle()});
+  if (!aim) co_return Outcome::failure("I cannot reach it");
+  co_return co_await Reach(self, t, aim->tool.translation(), yaw_of(aim->tool), kNoSchema);
 }
 
 Behavior MoveAbove(ProcessRef self, Trisk* t) {
@@ -264,28 +324,62 @@ bool any_contact(const Trisk& t) {
   return false;
 }
 
-// Down onto the object's top until a fingertip touches it (the Tap fragment's reaction control
-// makes that touch a collision, and the collision reaction withdraws the hand).
+Behavior RetractHome(ProcessRef self, Trisk* t);
+
+// Down onto the object's top until the pointing fingertip touches it (the Tap fragment's reaction
+// control makes that touch a collision, and the collision reaction withdraws the hand). The hand
+// comes down turned for the most room from the neighbours, and the touch counts only if the
+// pointing finger felt it near the object's top. A fingertip that goes `tap_overshoot` below
+// where the top should be and feels nothing has found nothing there: the hand stops (before it
+// meets the table), goes out of the camera's way, looks again and comes down where the object is
+// seen now, up to `tap_attempts` times. Where the fingertip stopped is written as the object's `touch_height`.
 Behavior TapDown(ProcessRef self, Trisk* t) {
-  const auto at = object_at(self, 0);
-  if (!at) co_return Outcome::failure("the object has no location");
-  const Vector3d over(at->x(), at->y(), t->actions.approach_height);
-  const Outcome reached = co_await Reach(self, t, over, std::atan2(at->y(), at->x()), kNoSchema);
-  if (!reached.ok()) co_return reached;
-  const hal::Pose down = hal::from_above({at->x(), at->y(), 0.0});
-  const hal::CommandState& c = t->robot.arm.move_to(down, t->actions.move_time);
-  const StopArmOnExit guard{t->robot.arm, c.id};
-  while (c.running() && !any_contact(*t)) co_await next_tick();
-  if (!any_contact(*t)) co_return Outcome::failure("touched nothing");
+  const SchemaId obj = self.binding(0);
+  const ActionConfig& a = t->actions;
+  const Fingertip tip = pointing_fingertip(*t);
+  for (int attempt = 1;; ++attempt) {
+    const auto at = object_at(self, 0);
+    if (!at) co_return Outcome::failure("the object has no location");
+    const double support = support_of(self.belief(), obj);
+    const double top = support + 2 * (at->z() - support);
+    const auto aim = aim_tap(*t, self.belief(), obj, *at, top, tip);
+    if (!aim) co_return Outcome::failure("I cannot reach it");
+    if (aim->clearance < a.tap_clearance) {
+      co_return Outcome::failure("there is no room for my finger beside it");
+    }
+    hal::Pose over = aim->tool;
+    over.translation().z() = std::max(a.approach_height, over.translation().z() + 0.05);
+    const Outcome reached = co_await Reach(self, t, over.translation(), yaw_of(over), kNoSchema);
+    if (!reached.ok()) co_return reached;
+    hal::Pose down = aim->tool;
+    down.translation().z() -= std::min(a.tap_overshoot, top - support - 0.005);
+    {
+      const hal::CommandState& c = t->robot.arm.move_to(down, a.move_time);
+      const StopArmOnExit guard{t->robot.arm, c.id};
+      while (c.running() && !any_contact(*t)) co_await next_tick();
+    }
+    if (any_contact(*t)) break;
+    if (attempt == a.tap_attempts) {
+      co_return Outcome::failure("I reached for it " + std::to_string(attempt) +
+                                 " times where I saw it and " + std::string(kFoundNothing));
+    }
+    // Out of the camera's way, to see where it is now.
+    const Tick missed = self.now();
+    const Outcome away = co_await RetractHome(self, t);
+    if (!away.ok()) co_return away;
+    co_await LookAgain(self, t, missed);
+  }
   t->robot.arm.stop("touched");
-  // The fingertips stopped far below the object's top (under half its centre's height): they
-  // felt the table, so the object is not there — told only for an object wider than the tapping
-  // fingertips' spread (a narrower one fits between them, and they land on the table beside it).
+  for (int f = 0; f < 3; ++f) {
+    if (f != kPointingFinger && t->robot.hand.fingertip(f).force.norm() > a.touch_contact) {
+      co_return Outcome::failure("my hand touched something beside it");
+    }
+  }
   // (The fingertips' reported contact point lags a new contact; the tool's height does not.)
-  const double width = number_of(self.belief(), self.binding(0), "visual_width").value_or(0.0);
-  const double felt_at = t->robot.arm.tool_pose().translation().z() - t->actions.tap_fingertips;
-  if (width < t->actions.tap_span || felt_at >= 0.5 * at->z()) co_return Outcome::success();
-  co_return Outcome::failure("touched the table: nothing there");
+  const double support = support_of(self.belief(), obj);
+  const double felt_at = t->robot.arm.tool_pose().translation().z() - tip.beyond;
+  self.write(obj, "touch_height", felt_at - support);
+  co_return Outcome::success();
 }
 
 Behavior MoveToPerson(ProcessRef self, Trisk* t) {
@@ -293,21 +387,27 @@ Behavior MoveToPerson(ProcessRef self, Trisk* t) {
   co_return co_await MoveArm(self, t, out, t->actions.move_time, kNoSchema);
 }
 
+// Home, out of the camera's view of the table. A retraction that loses the arm (the collision
+// reaction takes it) is suspended, not failed: when it has the arm again it goes on home.
 Behavior RetractHome(ProcessRef self, Trisk* t) {
-  const hal::Pose now = t->robot.arm.tool_pose();
-  const Vector3d at = now.translation();
-  if (at.z() < t->actions.approach_height - 0.03 && at.x() > 0.2) {
-    const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.approach_height});
-    const Outcome rose = co_await MoveArm(self, t, up, t->actions.short_move, kNoSchema);
-    if (!rose.ok()) co_return rose;
+  for (;;) {
+    const hal::Pose now = t->robot.arm.tool_pose();
+    const Vector3d at = now.translation();
+    if (at.z() < t->actions.approach_height - 0.03 && at.x() > 0.2) {
+      const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.approach_height});
+      const Outcome rose = co_await MoveArm(self, t, up, t->actions.short_move, kNoSchema);
+      if (!rose.ok()) co_return rose;
+    }
+    co_await AwaitArmReadings(self, t);
+    const hal::CommandState& c = t->robot.arm.move_joints(
+        std::vector<double>(hal::kArmHome.begin(), hal::kArmHome.end()), seconds(2));
+    const std::uint64_t mine = c.id;
+    const StopArmOnExit guard{t->robot.arm, mine};
+    while (c.id == mine && c.running()) co_await next_tick();
+    if (c.id != mine) continue;  // another process moved the arm meanwhile: from where it is now
+    if (!c.done()) co_return Outcome::failure("the arm did not get home: " + c.reason);
+    co_return Outcome::success();
   }
-  co_await AwaitArmReadings(self, t);
-  const hal::CommandState& c = t->robot.arm.move_joints(
-      std::vector<double>(hal::kArmHome.begin(), hal::kArmHome.end()), seconds(2));
-  const StopArmOnExit guard{t->robot.arm, c.id};
-  while (c.running()) co_await next_tick();
-  if (!c.done()) co_return Outcome::failure("the arm did not get home: " + c.reason);
-  co_return Outcome::success();
 }
 
 Behavior AwaitHand(const hal::CommandState& c) {
@@ -330,10 +430,35 @@ Behavior CloseHand(ProcessRef self, Trisk* t) {
 }
 Behavior OpenHand(ProcessRef, Trisk* t) { co_return co_await AwaitHand(t->robot.hand.open()); }
 Behavior SpreadForGrasp(ProcessRef, Trisk* t) {
-  co_return co_await AwaitHand(t->robot.hand.spread(hal::Hand::Spread::Grasp));
+  co_return co_await AwaitHand(t->robot.hand.spread_for_grasp());
 }
-Behavior SpreadForTap(ProcessRef, Trisk* t) {
-  co_return co_await AwaitHand(t->robot.hand.spread(hal::Hand::Spread::Tap));
+Behavior PointFinger(ProcessRef, Trisk* t) { co_return co_await AwaitHand(t->robot.hand.point()); }
+// Spread for a grasp and open the fingers as wide as the neighbours leave room for, at least
+// `grasp_margin` beyond the object's longer side (a block's top) or its width: wide open for an
+// object on its own, which forgives an error in where it is believed to be; just wide enough on
+// a Token Test board.
+Behavior ShapeForGrasp(ProcessRef self, Trisk* t) {
+  const Outcome spread = co_await AwaitHand(t->robot.hand.spread_for_grasp());
+  if (!spread.ok()) co_return spread;
+  const SchemaId obj = self.binding(0);
+  const BeliefContext& b = self.belief();
+  const auto at = object_at(self, 0);
+  const double width =
+      number_of(b, obj, "visual_length").value_or(number_of(b, obj, "visual_width").value_or(0.08));
+  const hal::HandConfig& hand = t->robot.hand.config();
+  double opening = opening_for(*t, width, t->actions.grasp_margin);
+  if (at) {
+    const std::vector<hal::Obstacle> around = neighbours(b, obj, *at);
+    const std::vector<hal::Pose> turns = grasp_turns(b, obj, *at, t->actions.grasp_height);
+    for (double q = hand.open_angle; q < opening; q += 0.05) {
+      const auto aim = roomiest(*t, around, turns, {q, q, q, 0.0});
+      if (aim && aim->clearance >= t->actions.grasp_clearance) {
+        opening = q;
+        break;
+      }
+    }
+  }
+  co_return co_await AwaitHand(t->robot.hand.open_to(opening));
 }
 
 Behavior AvoidCollision(ProcessRef self, Trisk* t) {
@@ -403,12 +528,17 @@ void define_actions(Trisk& t) {
   arm("LowerToRest", object, LowerToRest);
   arm("TapDown", object, TapDown);
   arm("MoveToPerson", {}, MoveToPerson);
-  arm("RetractHome", {}, RetractHome);
+  define(t,
+         {.name = "RetractHome",
+          .kind = K::Action,
+          .resources = {"arm"},
+          .on_resource_loss = OnResourceLoss::Suspend},
+         RetractHome);
   arm("AvoidCollision", {}, AvoidCollision);
   for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"CloseHand", CloseHand},
                           std::pair<const char*, TriskBehavior>{"OpenHand", OpenHand},
                           std::pair<const char*, TriskBehavior>{"SpreadForGrasp", SpreadForGrasp},
-                          std::pair<const char*, TriskBehavior>{"SpreadForTap", SpreadForTap}}) {
+                          std::pair<const char*, TriskBehavior>{"PointFinger", PointFinger}}) {
     define(t,
            {.name = name,
             .kind = K::Action,
@@ -416,6 +546,13 @@ void define_actions(Trisk& t) {
             .on_resource_loss = OnResourceLoss::Fail},
            fn);
   }
+  define(t,
+         {.name = "ShapeForGrasp",
+          .kind = K::Action,
+          .slots = object,
+          .resources = {"hand"},
+          .on_resource_loss = OnResourceLoss::Fail},
+         ShapeForGrasp);
   define(t, {.name = "Weigh", .kind = K::Sensory, .slots = object}, Weigh);
 }
 

@@ -92,14 +92,14 @@ Behavior TouchContact(ProcessRef self, Trisk* t) {
   }
 }
 
-// The object a running Grasp fragment is bound to (a targeted grasp), if any.
+// The object a running fragment that grasps its object is bound to (a targeted grasp), if any.
 SchemaId grasp_target(const Engine& engine) {
   for (const auto& [id, schema] : engine.belief().schemas()) {
     if (schema.type != SchemaType::Object) continue;
     for (ProcessId pid : schema.processes) {
       const Process* p = engine.process(pid);
       if (p && !p->finished() && p->cls->kind == ProcessKind::PlanFragment &&
-          p->cls->name.starts_with("Grasp")) {
+          p->cls->has_trait(kGraspsItsObject)) {
         return id;
       }
     }

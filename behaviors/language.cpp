@@ -7,7 +7,9 @@
 //    SetX fragment the same way, at the description score (0.7). The robot says "okay"; an
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
 //    things gets a reply naming what was not understood, and nothing else changes. A request
-//    that fails gets "I can't do that: " and the innermost reason, and the hand goes home.
+//    whose object was not where it was believed (gone from view, or not found by the hand) is
+//    made once more, its noun phrases resolved anew; a request that fails gets "I can't do
+//    that: " and the innermost reason, and the hand goes home.
 //  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
 //    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
 //    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While
@@ -31,6 +33,7 @@ struct Conversation {
     std::vector<Request> rest;  // still to do, in order
     Request current;
     ProcessId root = kNoProcess;
+    bool retried = false;  // made again once because its object was not where it was believed
   };
   std::vector<Running> running;
   std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
@@ -83,7 +86,10 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
 std::string innermost(const std::string& reason) {
   static const std::string kFailed = "failed: ";
   const std::size_t at = reason.rfind(kFailed);
-  return at == std::string::npos ? reason : reason.substr(at + kFailed.size());
+  const std::string inner = at == std::string::npos ? reason : reason.substr(at + kFailed.size());
+  // The engine's words for a preempted action, in a person's.
+  if (inner.starts_with("lost resource ")) return "something else needed my " + inner.substr(14);
+  return inner;
 }
 
 // Follows the ends of requests: the next of a sequence once one is achieved; "I can't do that"
@@ -98,6 +104,13 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
     }
     const auto seq = std::find_if(c.running.begin(), c.running.end(),
                                   [&](const Conversation::Running& s) { return s.root == r.root; });
+    // Its object was not where it was believed: look for it again, once.
+    const bool lost = r.reason.ends_with(kObjectGone) || r.reason.ends_with(kFoundNothing);
+    if (!r.achieved && lost && seq != c.running.end() && !seq->retried) {
+      seq->retried = true;
+      seq->root = request(self, t, seq->current);
+      continue;
+    }
     if (!r.achieved && !r.reason.starts_with("I ")) {
       t->say("I can't do that: " + innermost(r.reason));
       // Giving up, the hand goes home: out of the camera's view of the table, so what became
@@ -142,6 +155,50 @@ Behavior Language(ProcessRef self, Trisk* t) {
   }
 }
 
+// What to say when a definite noun phrase fits several objects equally: which attribute tells
+// them apart ("there is a large one and a small one"), or which of the phrase's words the robot
+// cannot tell of them ("I can't tell which one is small"), rather than picking one.
+std::string ambiguity(const BeliefContext& b, const Lexicon& lexicon, const NounPhrase& np,
+                      const std::string& phrase, const ReferentSearch& found) {
+  const std::string start = "I don't know which one you mean by " + phrase;
+  auto value = [&](SchemaId id, const std::string& field) -> std::string {
+    const Schema* s = b.schema(id);
+    const std::string* v = s ? text_of(s->history.latest(field)) : nullptr;
+    return v ? *v : std::string();
+  };
+  for (const std::string& field : kCategories) {
+    const bool named = std::any_of(np.tokens.begin(), np.tokens.end(),
+                                   [&](const DescriptionToken& d) { return d.field == field; });
+    if (named) continue;
+    std::vector<std::string> seen;
+    for (SchemaId id : found.candidates) {
+      const std::string v = value(id, field);
+      if (!v.empty() && std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
+    }
+    if (seen.size() < 2) continue;
+    std::string which;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      which += std::string(i == 0 ? "" : i + 1 == seen.size() ? " and " : ", ") + "a " + seen[i] +
+               (field == "shape" ? "" : " one");
+    }
+    return start + ": there is " + which;
+  }
+  for (const DescriptionToken& d : np.tokens) {
+    const bool unsure = std::any_of(found.candidates.begin(), found.candidates.end(),
+                                    [&](SchemaId id) { return !d.admits(value(id, d.field)); });
+    if (!unsure) continue;
+    for (const Token& word : lexicon.tokenize(phrase).tokens) {  // the phrase's own word for it
+      for (const LexicalEntry* e : word.entries) {
+        if (e->feature(d.field) == d.value) {
+          return start + ": I can't tell which one is " + (d.field == "shape" ? "a " : "") +
+                 word.text;
+        }
+      }
+    }
+  }
+  return start;
+}
+
 Behavior Reference(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   const std::string phrase = self.belief().schema(me)->label;
@@ -161,7 +218,8 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       co_return Outcome::success();
     }
     if (settle) {
-      const std::string reply = found.ambiguous ? "I don't know which one you mean by " + phrase
+      const std::string reply = found.ambiguous
+                                    ? ambiguity(self.belief(), t->parser.lexicon(), np, phrase, found)
                                                 : "I can't find " + phrase;
       t->say(reply);
       self.engine().delete_schema(me, reply);

@@ -20,6 +20,7 @@
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/vision/table_point.hpp"
+#include "behaviors/vision/top_face.hpp"
 #include "engine/awaitables.hpp"
 
 namespace osm::behaviors {
@@ -79,8 +80,8 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     const std::string* unknown = text_of(position);
     const Tick evidence = std::max(position ? position->tick : 0, touched_at);
     if (unknown && !holding && (self.now() - evidence) * tick >= t->config.forget_after) {
-      self.engine().delete_schema(me,
-                                  "it is gone");  // the object has left; this process ends with it
+      // The object has left; this process ends with it.
+      self.engine().delete_schema(me, std::string(kObjectGone));
     }
     co_await next_frame(t, t->vision.frame_tick());
   }
@@ -130,10 +131,25 @@ ProcessId tracker_of(const Engine& engine, SchemaId schema) {
   return kNoProcess;
 }
 
-// Passes the object's region to the shape recognizer when its tracker claimed one outside the
-// occlusion zone in the newest frame — every such frame until a shape is settled, then only when
-// the region's size or extent has changed by a fifth since it was last recognised (a shape does
-// not change while its silhouette does not) — and writes the settled shape.
+// What the newest view of the object's top says of its shape (the coordinate transform writes
+// `visual_sides` and `visual_squareness` from the lit top, top_face.hpp): Unknown unless both
+// are of the frame before `frame` or later.
+vision::TopShape top_shape(const Schema& s, const PerceptionConfig& config, Tick since) {
+  const HistoryEntry* sides = s.history.latest("visual_sides");
+  if (sides == nullptr || sides->tick < since) return vision::TopShape::Unknown;
+  const double side_share = std::get<double>(sides->attribute()->value);
+  if (side_share < config.sides_seen) return vision::TopShape::None;
+  const HistoryEntry* square = s.history.latest("visual_squareness");
+  if (square == nullptr || square->tick < since) return vision::TopShape::Unknown;
+  return vision::top_shape(side_share, std::get<double>(square->attribute()->value),
+                           config.sides_seen, config.square_top);
+}
+
+// Passes the object's region to the shape recognizer, with what its top shows, when its tracker
+// claimed one outside the occlusion zone in the newest frame — every such frame until a shape is
+// settled, then only when the region's size or extent has changed by a fifth since it was last
+// recognised (a shape does not change while its silhouette does not) — and writes the settled
+// shape.
 Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
@@ -143,15 +159,19 @@ Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
     return apart(r.area, recognised.area) || apart(r.x1 - r.x0, recognised.x1 - recognised.x0) ||
            apart(r.y1 - r.y0, recognised.y1 - recognised.y0);
   };
+  Tick previous_frame = -1;
   for (;;) {
     const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
     const bool fresh = track && track->seen == t->vision.frame_tick() && !track->last.occluded;
     if (fresh && (vote.current().empty() || changed(track->last.region))) {
       recognised = track->last.region;
+      const vision::TopShape top =
+          top_shape(*self.belief().schema(me), t->config, previous_frame);
       const vision::ShapeGuess guess =
-          t->shapes.recognize(t->vision.segmenter().boundary(track->last.region));
+          t->shapes.recognize(t->vision.segmenter().boundary(track->last.region), top);
       if (const auto settled = vote.observe(guess.label)) self.write(me, "shape", *settled);
     }
+    previous_frame = t->vision.frame_tick();
     co_await next_frame(t, t->vision.frame_tick());
   }
 }
@@ -186,10 +206,44 @@ Behavior MeanShift(ProcessRef self, Trisk* t) {
   }
 }
 
+// How high an object's top is above its support: as vision measured it where its foot showed, or
+// as a tap felt it; else the median of what was measured of the objects whose shape and size
+// categories are its own (the other large circles on the board).
+std::optional<double> measured_height(const BeliefContext& b, SchemaId me) {
+  auto own = [&](SchemaId s) {
+    const auto seen = number_of(b, s, "visual_height");
+    return seen ? seen : number_of(b, s, "touch_height");
+  };
+  if (const auto h = own(me)) return h;
+  const Schema* s = b.schema(me);
+  const std::string* shape = text_of(s->history.latest("shape"));
+  const std::string* size = text_of(s->history.latest("size"));
+  if (!shape || !size) return std::nullopt;
+  std::vector<double> kind;
+  for (const auto& [id, other] : b.schemas()) {
+    if (id == me || other.type != SchemaType::Object) continue;
+    const std::string* o_shape = text_of(other.history.latest("shape"));
+    const std::string* o_size = text_of(other.history.latest("size"));
+    if (!o_shape || !o_size || *o_shape != *shape || *o_size != *size) continue;
+    if (const auto h = own(id)) kind.push_back(*h);
+  }
+  if (kind.empty()) return std::nullopt;
+  std::nth_element(kind.begin(), kind.begin() + static_cast<std::ptrdiff_t>(kind.size() / 2),
+                   kind.end());
+  return kind[kind.size() / 2];
+}
+
 Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   Tick read = -1;
   bool seen_whole = false;  // located from a region the image's edge did not cut
+  // The last view of a flat top: its region's box centre (a mean-shift position is a box's
+  // centre) and where it located the object.
+  struct TopView {
+    Eigen::Vector2d box;
+    Eigen::Vector3d at;
+  };
+  std::optional<TopView> last_top;
   for (;;) {
     const Schema* s = self.belief().schema(me);
     const Schema* camera = self.belief().schema(t->camera_schema);
@@ -217,18 +271,63 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     if (px && pose && extent && e->tick > read && !(cut && seen_whole)) {
       seen_whole = seen_whole || (e == visual && !cut);
       read = e->tick;
+      // (Copied: a write moves the history's entries.)
+      const Eigen::Vector2d position((*px)[0], (*px)[1]);
+      const double extent_x = (*extent)[0];
+      const bool from_tracker = e == visual;
       const hal::Pose cam = pose_of(*pose);
-      const bool from_tracker = e == visual;  // (before a write moves the entries)
-      if (const auto p = vision::table_point(intr, cam, (*px)[0], (*px)[1], (*extent)[0],
-                                             support_of(self.belief(), me))) {
-        self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
-        if (track && from_tracker && track->seen == t->vision.frame_tick() &&
-            !track->last.occluded) {
-          if (const auto f = vision::table_footprint(
-                  intr, cam, t->vision.segmenter().boundary(track->last.region), p->z())) {
-            self.write(me, "visual_yaw", f->yaw);
-            self.write(me, "visual_width", f->width);
-          }
+      const double support = support_of(self.belief(), me);
+      // The region of this frame, unoccluded: its top, where the colour shows it.
+      const vision::Region* region =
+          from_tracker && track && track->seen == t->vision.frame_tick() && !track->last.occluded
+              ? &track->last.region
+              : nullptr;
+      const vision::Segmenter& segmenter = t->vision.segmenter();
+      const std::optional<vision::TopFace> top =
+          region ? vision::top_face(segmenter, *region) : std::nullopt;
+      if (top) self.write(me, "visual_sides", top->side_share);
+      // A flat top above shaded sides (a ball, lit all over, has none): the object is located,
+      // measured and turned by it.
+      const bool flat = top && top->side_share >= t->config.sides_seen;
+      if (flat) {
+        if (const auto h = vision::top_height(segmenter, *region, intr, cam, support)) {
+          self.write(me, "visual_height", *h);
+        }
+      }
+      // The top's height: measured by eye or felt by a tap; never measured (its foot always
+      // hidden), that of the objects of its kind that were, else its width; without a flat top,
+      // the centre from the silhouette's width (table_point.hpp).
+      const std::optional<double> height = measured_height(self.belief(), me);
+      const std::optional<double> width = number_of(self.belief(), me, "visual_width");
+      const double h = height ? *height : width.value_or(0.0);
+      std::optional<Eigen::Vector3d> p;
+      if (flat && (height || width)) {
+        if (const auto on_top = hal::on_plane(intr, cam, top->pixel, support + h)) {
+          p = Eigen::Vector3d(on_top->x(), on_top->y(), support + h / 2);
+          const Eigen::Vector2d box(region->x0 + region->x1, region->y0 + region->y1);
+          last_top = TopView{box / 2, *p};
+        }
+      } else if (last_top) {
+        // Followed by mean shift (or seen without its top): moved as far as its box's centre
+        // moved, at its middle height.
+        const auto was = hal::on_plane(intr, cam, last_top->box, last_top->at.z());
+        const auto now = hal::on_plane(intr, cam, position, last_top->at.z());
+        if (was && now) p = last_top->at + (*now - *was);
+      } else {
+        p = vision::table_point(intr, cam, position.x(), position.y(), extent_x, support);
+      }
+      if (p) self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
+      if (flat) {
+        if (const auto o = vision::top_outline(segmenter, *region, intr, cam, support + h)) {
+          self.write(me, "visual_yaw", o->yaw);
+          self.write(me, "visual_width", o->width);
+          self.write(me, "visual_length", o->length);
+          self.write(me, "visual_squareness", o->squareness);
+        }
+      } else if (region && p) {
+        if (const auto f = vision::table_footprint(intr, cam, segmenter.boundary(*region), p->z())) {
+          self.write(me, "visual_yaw", f->yaw);
+          self.write(me, "visual_width", f->width);
         }
       }
     }

@@ -6,6 +6,8 @@
 
 namespace osm::behaviors {
 
+// Settings in pixels are for an image 320 pixels wide, and scale with the camera's width
+// (`pixel_scale`): an object covers four times the pixels at 640.
 struct PerceptionConfig {
   int min_region_area = 40;             // pixels: smaller regions are not reported
   SimTime persist = milliseconds(600);  // a provisional tracker's region must last this long
@@ -16,11 +18,18 @@ struct PerceptionConfig {
   double occlusion_margin_px = 8;       // around the projected arm and hand
   int category_window = 10;             // observations the categorisers look back over
   double category_switch = 0.8;         // the share a new category needs to replace the old
-  double large_width = 0.048;            // metres across: from here an object is "large" (§5.2)
+  double large_width = 0.043;  // metres across its top: from here an object is "large" (§5.2)
+  double square_top = 0.87;    // a top filling this much of its smallest rectangle is square
+                               // (a square fills 1, a disc π/4)
+  double sides_seen = 0.05;    // the share of a region in shade from which it has sides below a
+                               // flat top (a ball, lit all over, has none)
   SimTime attend_person = seconds(2);   // facing the person after hearing or saying something
   double look_at_table_priority = 0.2;
   double look_at_person_priority = 0.5;
   double meanshift_trusted = 0.5;  // mean-shift confidence preferred over the segmenter's
 };
+
+// How many of the camera's pixels make one of the settings' pixels across.
+inline double pixel_scale(int image_width) { return image_width / 320.0; }
 
 }  // namespace osm::behaviors

@@ -12,7 +12,7 @@
 //
 // Fragments (steps in brackets; a condition repeated in the next step is sustained):
 //   Release           [OpenHand]                                   → HandEmpty
-//   MoveToObject(o)   [HandEmpty] [HandEmpty, SpreadForGrasp] [MoveTo(o)]          → AtObject(o)
+//   MoveToObject(o)   [HandEmpty] [HandEmpty, ShapeForGrasp(o)] [MoveTo(o)]        → AtObject(o)
 //   Grasp(o)          [AtObject(o)] [CloseHand, AllowFingerContact]              → IsGrasping(o)
 //   GraspFromSide(o)  [HandEmpty] [HandEmpty, SpreadForGrasp] [MoveToSide(o)]
 //                     [CloseHand, AllowFingerContact]                            → IsGrasping(o)
@@ -22,7 +22,7 @@
 //                                                          → Grouped(t, o), Grouped(o, t)
 //   Explore(o)        [PickUp(o)] [PutDown(o)] [OpenHand] [RetractHome]   (curiosity, §4.9)
 //   HandMe(o)         [PickUp(o)] [MoveToPerson] [OpenHand] [RetractHome]
-//   Tap(o)            [HandEmpty] [SpreadForTap] [TapDown(o), WithdrawOnContact] [RetractHome]
+//   Tap(o)            [HandEmpty] [PointFinger] [TapDown(o), WithdrawOnContact] [RetractHome]
 //   Group(x, y)       [Grouped(x, y)] [RetractHome]
 //   Look              [LookAtTable]                                       → LookingAtTable
 //   TakeOffered       [CloseHand, AllowFingerContact]   (curiosity, when something is pressed
@@ -52,7 +52,8 @@ bool hand_open(const Trisk& t, const BeliefContext& b) {
   const Vector* q = latest_vector(b, t.hand_schema, "joints");
   if (q == nullptr || q->size() < 3) return false;
   for (int f = 0; f < 3; ++f) {
-    if ((*q)[static_cast<std::size_t>(f)] > -0.1) return false;  // open is -0.3 rad
+    // Open is -0.3 rad; opened for a grasp among neighbours, up to a little past straight.
+    if ((*q)[static_cast<std::size_t>(f)] > 0.25) return false;
   }
   return true;
 }
@@ -90,11 +91,14 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
   // --- conditions
   planning.define(ConditionClass{
       .name = "AtObject", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
+        const ActionConfig& a = t->actions;
         const auto tool = point_of(b, t->hand_schema, "tool");
         const auto at = location_of(b, s[0]);
-        return tool && at && hand_open(*t, b) &&
-               (*tool - *at).head<2>().norm() < t->actions.at_object &&
-               std::abs(tool->z() - t->actions.grasp_height) < t->actions.at_object;
+        if (!tool || !at || !hand_open(*t, b)) return false;
+        const double top = 2 * (at->z() - support_of(b, s[0]));
+        const double within = std::clamp(top - 0.02, a.at_grasp_low, a.at_object);
+        return (*tool - *at).head<2>().norm() < a.at_object &&
+               std::abs(tool->z() - a.grasp_height) < within;
       }});
   planning.define(ConditionClass{
       .name = "IsGrasping", .slots = {obj}, .holds = [](const BeliefContext& b, Slots s) {
@@ -148,20 +152,22 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
   planning.define(PlanFragmentClass{
       .name = "MoveToObject",
       .slots = {obj},
-      .steps = {{{"HandEmpty", {}}}, {{"HandEmpty", {}}, {"SpreadForGrasp", {}}}, {{"MoveTo", o}}},
+      .steps = {{{"HandEmpty", {}}}, {{"HandEmpty", {}}, {"ShapeForGrasp", o}}, {{"MoveTo", o}}},
       .effects = {{"AtObject", o}}});
   const Step close = {{"CloseHand", {}}, {"AllowFingerContact", {}}};
   planning.define(PlanFragmentClass{.name = "Grasp",
                                     .slots = {obj},
                                     .steps = {{{"AtObject", o}}, close},
-                                    .effects = {{"IsGrasping", o}}});
+                                    .effects = {{"IsGrasping", o}},
+                                    .traits = {std::string(kGraspsItsObject)}});
   planning.define(PlanFragmentClass{.name = "GraspFromSide",
                                     .slots = {obj},
                                     .steps = {{{"HandEmpty", {}}},
                                               {{"HandEmpty", {}}, {"SpreadForGrasp", {}}},
                                               {{"MoveToSide", o}},
                                               close},
-                                    .effects = {{"IsGrasping", o}}});
+                                    .effects = {{"IsGrasping", o}},
+                                    .traits = {std::string(kGraspsItsObject)}});
   const Step lift = {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}};
   planning.define(PlanFragmentClass{.name = "Lift",
                                     .slots = {obj},
@@ -188,7 +194,7 @@ void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::strin
   planning.define(PlanFragmentClass{.name = "Tap",
                                     .slots = {obj},
                                     .steps = {{{"HandEmpty", {}}},
-                                              {{"SpreadForTap", {}}},
+                                              {{"PointFinger", {}}},
                                               {{"TapDown", o}, {"WithdrawOnContact", {}}},
                                               {{"RetractHome", {}}}}});
   planning.define(PlanFragmentClass{.name = "TakeOffered", .steps = {close}});

@@ -4,7 +4,8 @@
 // it writes the hand's grasp point as `touch_location` every tick and `held` = true (false when
 // the grasp ends); otherwise it claims the contact and collision points the detectors report
 // that are nearer its object's location than any other object's (within `claim_contact`), and
-// above the table surface, as `touch_location`.
+// above the table surface, as `touch_location` (the object's centre taken half way down from
+// the contact, as vision's location is the centre).
 // ProvisionalTouchTracker (unbound): started by a grasp of no known object (or one detached from
 // its object, §4.8); once the grasp has lasted `grasp_persist` (a detached grasp at once: it was
 // real), it requests a new object schema and makes the grasp that object's (whose own
@@ -37,7 +38,9 @@ Behavior TouchTracker(ProcessRef self, Trisk* t) {
             const auto p = point_of(e);
             if (!p || p->z() <= t->actions.table_surface) continue;  // the table's
             if (nearest_object(self.belief(), *p, t->actions.claim_contact) == me) {
-              self.write(me, "touch_location", point_value(*p));
+              const double support = support_of(self.belief(), me);
+              const Eigen::Vector3d centre(p->x(), p->y(), support + (p->z() - support) / 2);
+              self.write(me, "touch_location", point_value(centre));
             }
           }
         }

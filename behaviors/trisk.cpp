@@ -1,6 +1,9 @@
 // thesis chapter 4 — the Trisk instance; see trisk.hpp.
 #include "behaviors/trisk.hpp"
 
+#include <cstdlib>
+#include <stdexcept>
+
 namespace osm::behaviors {
 
 Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s, Parser p,
@@ -14,6 +17,7 @@ Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s
       parser(std::move(p)),
       vision(r, colors, config),
       volumes(r.model),
+      reach_volumes(r.model),
       arm_joints(volumes.joint_indices(r.arm.chain().movable_names())),
       hand_joints(volumes.joint_indices(
           std::vector<std::string>{"finger_1", "finger_2", "finger_3", "spread_1"})) {}
@@ -22,6 +26,34 @@ void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function) {
   cls.function = [t = &trisk, function](ProcessRef self) { return function(self, t); };
   trisk.engine.define(std::move(cls));
 }
+
+namespace {
+
+// The lexicon's words that name what a request asks for (a verb's `fragment=`, a weight's `set=`)
+// name a defined plan fragment or condition, with at least as many slots as the objects the word
+// takes.
+void check_lexicon(const Engine& engine, const Lexicon& lexicon) {
+  for (const LexicalEntry& e : lexicon.entries()) {
+    for (const char* key : {"fragment", "set"}) {
+      const std::string& name = e.feature(key);
+      if (name.empty()) continue;
+      const BehaviorClass* cls = engine.classes().find(name);
+      const std::string where =
+          lexicon.file() + ":" + std::to_string(e.line) + ": " + key + "=" + name;
+      if (cls == nullptr ||
+          (cls->kind != ProcessKind::PlanFragment && cls->kind != ProcessKind::Condition)) {
+        throw std::invalid_argument(where + " is neither a plan fragment nor a condition");
+      }
+      const std::string& objects = e.feature("objects");
+      if (!objects.empty() && std::strtoul(objects.c_str(), nullptr, 10) > cls->slots.size()) {
+        throw std::invalid_argument(where + " takes " + objects + " objects; the fragment has " +
+                                    std::to_string(cls->slots.size()) + " slots");
+      }
+    }
+  }
+}
+
+}  // namespace
 
 void Trisk::start(Planning* planning, const std::vector<std::string>& motivations) {
   define_body_schemas(*this);
@@ -36,6 +68,9 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
     define_plans(*this, *planning, motivations);
     define_language(*this, *planning);
     define_places(*this, *planning);
+    // The names every declaration gives, checked before anything runs.
+    planning->check();
+    check_lexicon(engine, parser.lexicon());
   }
   // §3.3.3: a body schema per part, each kept by its coordination process.
   arm_schema = engine.create_schema(SchemaType::Body, "arm", "ArmCoordination");

@@ -7,6 +7,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "behaviors/action_config.hpp"
 #include "behaviors/perception_config.hpp"
@@ -58,6 +59,9 @@ class Trisk {
   vision::MeanShiftTracker mean_shift;       // the one mean-shift module (§4.5.3)
   ProcessId mean_shift_holder = kNoProcess;  // whose template it holds
   hal::CollisionVolumes volumes;
+  // The arm's volumes where an action means to put it (posed only by the process holding the
+  // arm), to ask how much room the hand has there.
+  hal::CollisionVolumes reach_volumes;
   std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
   SchemaId arm_schema = kNoSchema, hand_schema = kNoSchema, neck_schema = kNoSchema,
            camera_schema = kNoSchema;
@@ -74,6 +78,16 @@ class Trisk {
   // Says `text` to the person, facing them (the language perspective's speech output).
   void say(std::string text) { to_say.push_back(std::move(text)); }
 };
+
+// Why an action failed when its object was not where the robot believed it: the object's schema
+// was deleted (it left the camera's view of the table), or a tap found nothing where it was
+// seen. A request that fails so is made once more, its noun phrases resolved anew (language.cpp).
+inline constexpr std::string_view kObjectGone = "it is gone";
+inline constexpr std::string_view kFoundNothing = "found nothing there";
+
+// The trait of the plan fragments that close the hand on the object they are bound to (Grasp,
+// GraspFromSide): while one runs, the grasp detector knows which object the hand holds.
+inline constexpr std::string_view kGraspsItsObject = "grasps its object";
 
 // The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
 // the colour, size and shape categorisers and the weighing write.

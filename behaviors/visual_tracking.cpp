@@ -18,7 +18,9 @@ vision::OcclusionZone current_zone(const Trisk& t) {
   const Schema* arm = t.engine.belief().schema(t.arm_schema);
   const HistoryEntry* e = arm ? arm->history.latest("image_zone") : nullptr;
   const Vector* v = e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
-  return v ? vision::zone_from(*v, t.config.occlusion_margin_px) : vision::OcclusionZone{};
+  const double margin =
+      t.config.occlusion_margin_px * pixel_scale(t.robot.camera.intrinsics().width);
+  return v ? vision::zone_from(*v, margin) : vision::OcclusionZone{};
 }
 
 Behavior Segmentation(ProcessRef self, Trisk* t) {

@@ -1,6 +1,7 @@
 // thesis §3.2.1 — see behavior_class.hpp.
 #include "engine/behavior_class.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/resources.hpp"
@@ -27,6 +28,10 @@ std::optional<std::size_t> BehaviorClass::slot_index(std::string_view slot) cons
     if (slots[i].name == slot) return i;
   }
   return std::nullopt;
+}
+
+bool BehaviorClass::has_trait(std::string_view trait) const {
+  return std::find(traits.begin(), traits.end(), trait) != traits.end();
 }
 
 const BehaviorClass& BehaviorRegistry::add(BehaviorClass cls, ResourceTable& resources) {

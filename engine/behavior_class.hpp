@@ -56,12 +56,16 @@ struct BehaviorClass {
   std::vector<std::string> resources{};
   OnResourceLoss on_resource_loss = OnResourceLoss::Suspend;
   BehaviorFunction function{};
+  // What an instance declares it does, for processes that look for such processes by what they
+  // do rather than by name (e.g. Trisk's "grasps its object", behaviors/trisk.hpp).
+  std::vector<std::string> traits{};
 
   // Filled in at registration.
   ClassId id = 0;
   std::vector<ResourceId> needs{};
 
   std::optional<std::size_t> slot_index(std::string_view slot) const;
+  bool has_trait(std::string_view trait) const;
 };
 
 class ResourceTable;

@@ -4,13 +4,13 @@
 //
 //   1. admit the processes created since the last tick (a process created during tick t first
 //      runs at t+1); those that need no resources become active at once
-//   2. hal::Body::sense — the sensor snapshot for this tick
+//   2. Body::sense — the sensor snapshot for this tick
 //   2b. PriorityFlow::assign_priorities — the planning perspective recomputes every priority from
 //      the motivations down the plan hierarchies (planning.hpp)
 //   3. arbitrate resources by priority (resources.hpp); winners become active, losers are
 //      suspended or fail as their class says
 //   4. resume every runnable process once, in process-id order
-//   5. hal::Body::actuate — send this tick's commands
+//   5. Body::actuate — send this tick's commands
 //   6. reclaim finished processes
 //
 // Without a priority flow, priorities are whatever set_priority last said. Nothing here reads a
@@ -34,7 +34,7 @@
 #include "engine/resources.hpp"
 #include "engine/time.hpp"
 #include "engine/trace.hpp"
-#include "hal/body.hpp"
+#include "engine/body.hpp"
 
 namespace osm {
 
@@ -139,7 +139,7 @@ class Engine {
 
   // The body must outlive the engine: processes destroyed with it (cancelled at teardown) may
   // still stop a motion on the way out.
-  void attach(hal::Body* body) { body_ = body; }
+  void attach(Body* body) { body_ = body; }
   void attach(PriorityFlow* flow) { flow_ = flow; }
   void observe(ResumeObserver* observer) { observer_ = observer; }
   // Keeps what the processes share (a behavior library's state, behaviors/trisk.hpp) until
@@ -179,7 +179,7 @@ class Engine {
   BeliefContext belief_;
   Trace trace_;
   std::vector<std::shared_ptr<const void>> kept_;  // released after every frame (~Engine)
-  hal::Body* body_ = nullptr;
+  Body* body_ = nullptr;
   PriorityFlow* flow_ = nullptr;
   ResumeObserver* observer_ = nullptr;
   ParameterTable parameters_;

@@ -3,7 +3,7 @@
 // how behaviors ended (outcomes: class, bindings, success, elapsed ticks). Queries answer with
 // the tick of the data, so a reader can tell stale data from fresh.
 //
-// Retention (issue 10, so that hours of running stay in bounded memory): every outcome is kept,
+// Retention (so that hours of running stay in bounded memory): every outcome is kept,
 // and of each attribute field its newest `kKeepPerField` values; when a field has twice that
 // many, the history is compacted in place (its entries keep their order). No reader looks
 // further back than that: the planner and the language read the latest values and the outcomes.

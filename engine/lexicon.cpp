@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "engine/utf8.hpp"
+
 namespace osm {
 
 const std::string& LexicalEntry::feature(const std::string& key) const {
@@ -45,19 +47,54 @@ Lexicon Lexicon::parse(const std::string& text, const std::string& file) {
   return lex;
 }
 
+namespace {
+
+// Outside ASCII, what separates words rather than spelling them: Latin-1's punctuation and
+// signs, general punctuation (dashes, quotes, ellipsis, spaces), CJK punctuation.
+bool separates(char32_t cp) {
+  return (cp >= 0x80 && cp <= 0xBF && cp != 0xAA && cp != 0xB5 && cp != 0xBA) || cp == 0xD7 ||
+         cp == 0xF7 || (cp >= 0x2000 && cp <= 0x206F) || (cp >= 0x3000 && cp <= 0x303F);
+}
+
+}  // namespace
+
 std::vector<std::string> Lexicon::words(std::string_view utterance) {
   std::vector<std::string> out;
   std::string word;
-  for (char c : utterance) {
-    const auto u = static_cast<unsigned char>(c);
-    if (std::isalnum(u) || c == '\'') {
-      word += static_cast<char>(std::tolower(u));
-    } else if (!word.empty()) {
-      out.push_back(std::move(word));
-      word.clear();
+  const auto split = [&] {
+    if (!word.empty()) out.push_back(std::move(word));
+    word.clear();
+  };
+  for (std::size_t i = 0; i < utterance.size();) {
+    const auto u = static_cast<unsigned char>(utterance[i]);
+    if (u < 0x80) {
+      if (std::isalnum(u) || u == '\'') {
+        word += static_cast<char>(std::tolower(u));
+      } else {
+        split();
+      }
+      ++i;
+      continue;
     }
+    // Any other script's letters are a word's too (one the lexicon lacks, named in the reply,
+    // never dropped); a byte that is not UTF-8 stays in its word as it is.
+    char32_t cp = 0;
+    const std::size_t n = utf8_sequence(utterance, i, cp);
+    if (n == 0) {
+      word += utterance[i];
+      ++i;
+      continue;
+    }
+    if (cp == 0x2018 || cp == 0x2019) {
+      word += '\'';  // a typographic apostrophe
+    } else if (separates(cp)) {
+      split();
+    } else {
+      word.append(utterance.substr(i, n));
+    }
+    i += n;
   }
-  if (!word.empty()) out.push_back(std::move(word));
+  split();
   return out;
 }
 

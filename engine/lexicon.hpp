@@ -44,7 +44,8 @@ class Lexicon {
   static Lexicon load(const std::string& path);
   static Lexicon parse(const std::string& text, const std::string& file);
 
-  // Lower-cased words (letters, digits and apostrophes; anything else separates them).
+  // Lower-cased words: ASCII letters, digits and apostrophes (’ too), and every letter of other
+  // scripts as it is; spaces and punctuation (ASCII or not) separate them.
   static std::vector<std::string> words(std::string_view utterance);
   Tokens tokenize(std::string_view utterance) const;
   bool has_category(const std::string& category) const;

@@ -20,6 +20,7 @@ engine_lib = static_library('osm_engine',
   'resources.cpp',
   'trace.cpp',
   'trace_reader.cpp',
+  'utf8.cpp',
   include_directories : inc,
   dependencies : sqlite,
   install : true)
@@ -32,6 +33,7 @@ install_headers(
   'awaitables.hpp',
   'behavior.hpp',
   'behavior_class.hpp',
+  'body.hpp',
   'belief_context.hpp',
   'engine.hpp',
   'frame_pool.hpp',
@@ -55,5 +57,6 @@ install_headers(
   'time.hpp',
   'trace.hpp',
   'trace_reader.hpp',
+  'utf8.hpp',
   'value.hpp',
   subdir : 'osm/engine')

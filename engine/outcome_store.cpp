@@ -54,6 +54,24 @@ OutcomeStore::OutcomeStore(std::string path) : path_(std::move(path)) {
     if (app != kApplicationId && (app != 0 || table_count != 0)) {
       throw StoreError(path_ + ": an SQLite database, but not an OSM outcome store");
     }
+    // A damaged store is refused before anything is learnt from it or written to it, and one
+    // that cannot be written (SQLite opens a write-protected file read-only) now, not at the
+    // first outcome seconds into a run.
+    {
+      Statement check;
+      if (sqlite3_prepare_v2(db_, "PRAGMA quick_check", -1, &check.s, nullptr) != SQLITE_OK) {
+        fail("cannot check the store");
+      }
+      const bool row = sqlite3_step(check.s) == SQLITE_ROW;
+      const auto* text = row ? sqlite3_column_text(check.s, 0) : nullptr;
+      const std::string verdict = text ? reinterpret_cast<const char*>(text) : sqlite3_errmsg(db_);
+      if (verdict != "ok") {
+        throw StoreError(path_ + ": fails SQLite's integrity check (" + verdict + ")");
+      }
+    }
+    if (sqlite3_db_readonly(db_, "main") == 1) {
+      throw StoreError(path_ + ": cannot be written (the file is read-only)");
+    }
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=FULL");
     if (app == 0) {

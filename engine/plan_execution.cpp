@@ -181,11 +181,47 @@ const BehaviorClass& Planning::define(PlanFragmentClass cls) {
       {.name = decl->name,
        .kind = ProcessKind::PlanFragment,
        .slots = decl->slots,
-       .function = [this, decl](ProcessRef self) { return RunFragment(self, this, decl); }});
+       .function = [this, decl](ProcessRef self) { return RunFragment(self, this, decl); },
+       .traits = decl->traits});
   owned->id = registered.id;
   fragment_by_class_[registered.id] = owned.get();
   fragments_.push_back(std::move(owned));
   return registered;
+}
+
+namespace {
+
+void check_child(const BehaviorRegistry& classes, const std::string& where, const SlotMapping& m,
+                 bool effect) {
+  const BehaviorClass* cls = classes.find(m.cls);
+  if (cls == nullptr) {
+    throw std::invalid_argument(where + " names '" + m.cls + "', which is not a defined class");
+  }
+  if (effect && cls->kind != ProcessKind::Condition) {
+    throw std::invalid_argument(where + " names '" + m.cls + "' (kind " + to_string(cls->kind) +
+                                "), which is not a condition");
+  }
+  if (m.bind.size() != cls->slots.size()) {
+    throw std::invalid_argument(where + " binds " + std::to_string(m.bind.size()) +
+                                " schemas to '" + m.cls + "', which has " +
+                                std::to_string(cls->slots.size()) + " slots");
+  }
+}
+
+}  // namespace
+
+void Planning::check() const {
+  for (const auto& f : fragments_) {
+    const std::string owner = "plan fragment '" + f->decl.name + "'";
+    for (std::size_t i = 0; i < f->decl.steps.size(); ++i) {
+      for (const SlotMapping& child : f->decl.steps[i]) {
+        check_child(engine_.classes(), owner + ", step " + std::to_string(i + 1), child, false);
+      }
+    }
+    for (const SlotMapping& effect : f->decl.effects) {
+      check_child(engine_.classes(), owner + ", effect", effect, true);
+    }
+  }
 }
 
 const BehaviorClass& Planning::wrap_action(std::string name, std::string action,

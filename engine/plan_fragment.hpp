@@ -35,6 +35,7 @@ struct PlanFragmentClass {
   std::vector<BindingSlot> slots{};
   std::vector<Step> steps{};
   std::vector<SlotMapping> effects{};  // conditions made true by success
+  std::vector<std::string> traits{};   // the class's traits (BehaviorClass::traits)
 };
 
 using ConditionPredicate = std::function<bool(const BeliefContext&, std::span<const SchemaId>)>;

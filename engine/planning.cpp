@@ -201,6 +201,7 @@ void Planning::revise() {
         if (c && !c->outcome.ok()) {
           n.failed_cls = c->class_id;
           n.failed_bindings = c->bindings;
+          n.failed_reason = c->cls->name + " failed: " + c->outcome.reason();
         }
         drop(child, "discarded");
         n.children.clear();
@@ -224,9 +225,15 @@ void Planning::revise() {
     } else if (p->finished()) {
       end_root(id, p->outcome.ok(), p->outcome.reason());
     } else if (condition && n.unplannable) {
-      end_root(id, false, "no plan for " + p->cls->name);
+      end_root(id, false, unplannable_reason(*p, n));
     }
   }
+}
+
+std::string unplannable_reason(const Process& condition, const PlanNode& n) {
+  std::string reason = "no plan for " + condition.cls->name;
+  if (!n.failed_reason.empty()) reason += "; the last try: " + n.failed_reason;
+  return reason;
 }
 
 void Planning::end_root(ProcessId root, bool achieved, const std::string& reason) {
@@ -296,7 +303,7 @@ Planning::StepState Planning::step_state(ProcessId fragment, std::string* reason
     switch (p->cls->kind) {
       case ProcessKind::Condition:
         if (cn->unplannable) {
-          *reason = "no plan for " + p->cls->name;
+          *reason = unplannable_reason(*p, *cn);
           return StepState::Failed;
         }
         if (!cn->satisfied) state = StepState::Waiting;

@@ -54,8 +54,13 @@ struct PlanNode {
   bool awaiting = false;                  // Resolved with no suggestion: left to its reference
   Prediction predicted;                   // fragments attached by the planner: the prediction then
   ClassId failed_cls = 0;                 // conditions: the child that last failed here, which goes
-  std::vector<SchemaId> failed_bindings;  // after suggestions predicted as well as it
+  std::vector<SchemaId> failed_bindings;  // after suggestions predicted as well as it,
+  std::string failed_reason;              // and why (an unplannable condition reports it)
 };
+
+// Why a condition cannot be planned: "no plan for NAME", and the failure of the child that last
+// tried, if one did ("no plan for PickUp; the last try: Lift failed: step 2: ...").
+std::string unplannable_reason(const Process& condition, const PlanNode& n);
 
 struct Suggestion {
   ClassId cls = 0;
@@ -88,6 +93,11 @@ class Planning : public PriorityFlow {
   // restores the default when it loses priority or ends (thesis §3.4.7).
   const BehaviorClass& define_reaction_control(std::string name, std::string parameter,
                                                double value);
+  // The check pass, once every class is defined: throws std::invalid_argument naming the
+  // fragment, the step and the name when a fragment's child or effect is not a defined class,
+  // an effect is not a condition, or a mapping binds a different number of schemas than the
+  // class has slots. (A fragment's slot names are checked when it is defined.)
+  void check() const;
 
   // --- motivations and roots
   Motivation& add(std::unique_ptr<Motivation> motivation);

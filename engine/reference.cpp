@@ -58,13 +58,15 @@ ReferentSearch find_referent(const BeliefContext& belief, std::span<const Descri
   if (settle && best == 0 && !tokens.empty()) return {};
   ReferentSearch out;
   for (const auto& [id, confirmed] : matches) {
-    if (confirmed != best) continue;
-    if (out.referent != kNoSchema) {
-      if (definite) return {kNoSchema, true};
-      break;
-    }
-    out.referent = id;
+    if (confirmed == best) out.candidates.push_back(id);
   }
+  if (out.candidates.empty()) return out;
+  if (definite && out.candidates.size() > 1) {
+    out.ambiguous = true;
+    return out;
+  }
+  out.referent = out.candidates.front();
+  out.candidates.clear();
   return out;
 }
 

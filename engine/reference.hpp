@@ -34,7 +34,8 @@ NounPhrase read_noun_phrase(const Lexicon& lexicon, std::string_view phrase,
 
 struct ReferentSearch {
   SchemaId referent = kNoSchema;
-  bool ambiguous = false;  // more than one best match for a definite phrase
+  bool ambiguous = false;             // more than one best match for a definite phrase
+  std::vector<SchemaId> candidates;   // ... those best matches, in id order
 };
 
 // The referent among the object schemas. With `settle` false only full matches count (the

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cmath>
 
+#include "engine/utf8.hpp"
+
 namespace osm {
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state) {
@@ -24,7 +26,19 @@ std::string hex64(std::uint64_t v) {
 void append_json_string(std::string& out, std::string_view text) {
   static constexpr char kHex[] = "0123456789abcdef";
   out.push_back('"');
-  for (unsigned char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x80) {  // well-formed UTF-8 as it is; a byte that is not, U+FFFD (valid JSON)
+      char32_t cp = 0;
+      const std::size_t n = utf8_sequence(text, i, cp);
+      if (n == 0) {
+        out += "\\ufffd";
+      } else {
+        out.append(text.substr(i, n));
+        i += n - 1;
+      }
+      continue;
+    }
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;

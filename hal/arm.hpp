@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "hal/command.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "hal/joint_reading.hpp"
 #include "hal/kinematics.hpp"
 

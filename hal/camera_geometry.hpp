@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 
 namespace osm::hal {
 
@@ -34,7 +34,12 @@ inline Eigen::Vector2d distort(const Intrinsics& k, const Eigen::Vector2d& n) {
 }
 inline Eigen::Vector2d undistort(const Intrinsics& k, const Eigen::Vector2d& d) {
   Eigen::Vector2d n = d;
-  for (int i = 0; i < 20; ++i) n = d / radial_factor(k, n.squaredNorm());
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector2d next = d / radial_factor(k, n.squaredNorm());
+    const bool settled = (next - n).squaredNorm() < 1e-24;
+    n = next;
+    if (settled) break;
+  }
   return n;
 }
 

@@ -2,6 +2,7 @@
 #include "hal/collision_volumes.hpp"
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -233,6 +235,27 @@ std::span<const VolumeContact> CollisionVolumes::check(double margin) {
     if (s.near(va, vb, margin, c)) s.contacts.push_back(c);
   }
   return s.contacts;
+}
+
+double CollisionVolumes::hand_clearance(std::span<const Obstacle> obstacles) const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : obstacles) {
+    std::shared_ptr<fcl::CollisionGeometryd> shape;
+    if (o.round) {
+      shape = std::make_shared<fcl::Cylinderd>(o.size.x() / 2, o.size.z());
+    } else {
+      shape = std::make_shared<fcl::Boxd>(o.size);
+    }
+    const fcl::CollisionObjectd object(shape, o.pose);
+    for (const Impl::Volume& v : impl_->volumes) {
+      if (v.link < 0 || !impl_->links[static_cast<std::size_t>(v.link)].hand) continue;
+      fcl::DistanceRequestd request;
+      request.enable_signed_distance = true;
+      fcl::DistanceResultd result;
+      least = std::min(least, fcl::distance(&v.object, &object, request, result));
+    }
+  }
+  return least;
 }
 
 std::size_t CollisionVolumes::pair_count() const { return impl_->pairs.size(); }

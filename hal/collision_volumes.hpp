@@ -7,6 +7,8 @@
 // links are more than two links apart in the model's tree (neighbours overlap at their joints by
 // design) and not both in the hand (fingers meeting each other or the palm is a grasp, not a
 // collision). Everything is built once; check() allocates nothing in steady state.
+// An action can also pose the volumes where it means to put the arm and ask how much room the
+// hand has there from objects it believes stand on the table (hand_clearance).
 #pragma once
 #include <Eigen/Geometry>
 #include <memory>
@@ -36,6 +38,14 @@ struct PosedBox {
   Pose pose;
 };
 
+// An object believed to stand on the table, as a volume to keep clear of: a box of `size`, or
+// (`round`) an upright cylinder `size.x()` across and `size.z()` high; `pose` its centre.
+struct Obstacle {
+  Pose pose = Pose::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  bool round = false;
+};
+
 class CollisionVolumes {
  public:
   CollisionVolumes(const RobotModel& model, std::vector<Fixture> fixtures = trisk_workcell());
@@ -50,6 +60,10 @@ class CollisionVolumes {
   // The pairs closer than `margin` (m) at the current angles,
   // in a fixed order (self pairs, then fixtures, each in model order). Valid until the next call.
   std::span<const VolumeContact> check(double margin = 0.0);
+
+  // The least distance from the hand's volumes (palm and fingers) at the current angles to the
+  // obstacles; negative where one overlaps; +infinity without obstacles.
+  double hand_clearance(std::span<const Obstacle> obstacles) const;
 
   std::size_t pair_count() const;
   // The robot's boxes at the current angles (for projecting the body into the image).

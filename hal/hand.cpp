@@ -35,9 +35,11 @@ const CommandState& Hand::start(Mode m) {
   return state_;
 }
 
-const CommandState& Hand::open() {
+const CommandState& Hand::open() { return open_to(config_.open_angle); }
+
+const CommandState& Hand::open_to(double angle) {
   for (int i = 0; i < 3; ++i) {
-    target_[static_cast<std::size_t>(i)] = config_.open_angle;
+    target_[static_cast<std::size_t>(i)] = std::clamp(angle, config_.open_angle, config_.closed_angle);
     effort_[static_cast<std::size_t>(i)] = config_.free_effort;
   }
   return start(Mode::Open);
@@ -53,10 +55,16 @@ const CommandState& Hand::close(double grip_force) {
   return start(Mode::Grip);
 }
 
-const CommandState& Hand::spread(Spread s) {
-  target_[3] = s == Spread::Grasp ? 0.0 : M_PI / 2;
+const CommandState& Hand::spread_for_grasp() {
+  target_[3] = 0.0;
   effort_[3] = 2.0;
   return start(Mode::Spread);
+}
+
+const CommandState& Hand::point() {
+  target_ = {config_.closed_angle, config_.closed_angle, config_.point_angle, 0.0};
+  effort_ = {config_.free_effort, config_.free_effort, config_.free_effort, 2.0};
+  return start(Mode::Point);
 }
 
 void Hand::actuate() {
@@ -64,8 +72,9 @@ void Hand::actuate() {
   ++ticks_;
   switch (mode_) {
     case Mode::Open:
-    case Mode::Spread: {
-      const std::size_t first = mode_ == Mode::Open ? 0 : 3, last = mode_ == Mode::Open ? 3 : 4;
+    case Mode::Spread:
+    case Mode::Point: {
+      const std::size_t first = mode_ == Mode::Spread ? 3 : 0, last = mode_ == Mode::Open ? 3 : 4;
       bool arrived = true;
       for (std::size_t i = first; i < last; ++i) arrived &= std::abs(q_[i] - target_[i]) < 0.03;
       if (state_.running() && arrived) state_.status = CommandStatus::Succeeded;

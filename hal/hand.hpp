@@ -1,15 +1,17 @@
 // thesis §4.4.2: the hand's host process — open the fingers, close them until the fingertips
 // feel the object and then hold a commanded grip force (an integral loop on each finger's effort
 // cap, driven by the fingertip force reading, its error per tick bounded by the force wanted so
-// that a spike in the reading cannot throw the grip away), and set the spread for a grasp
-// (fingers 1 and 2 opposing finger 3) or for a tap (fingers together). Joint order on the
-// device: finger 1, finger 2, finger 3, spread. A finger joint reading NaN keeps its last good
+// that a spike in the reading cannot throw the grip away), set the spread for a grasp (fingers 1
+// and 2 opposing finger 3), and point: fingers 1 and 2 curled in, finger 3 bent until its tip
+// lies on the approach axis, so that one fingertip, well below the rest of the hand, touches what
+// the hand comes down on (a token among others 2 cm away). Joint order on the device: finger 1,
+// finger 2, finger 3, spread. A finger joint reading NaN keeps its last good
 // value (joint_reading.hpp).
 #pragma once
 #include <array>
 
 #include "hal/command.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "hal/joint_reading.hpp"
 
 namespace osm::hal {
@@ -17,6 +19,7 @@ namespace osm::hal {
 struct HandConfig {
   double open_angle = -0.3;    // rad
   double closed_angle = 1.6;   // as far as a finger goes
+  double point_angle = 0.524;  // finger 3 pointing: its tip on the approach axis (asin(3.5/7))
   double free_effort = 0.5;    // N·m while moving freely
   double contact_force = 0.3;  // N: a fingertip reading above this is contact
   double lever = 0.05;         // m: hinge to contact, for the first effort guess
@@ -28,16 +31,20 @@ struct HandConfig {
 
 class Hand {
  public:
-  enum class Spread { Grasp, Tap };
 
   Hand(JointDevice& joints, TouchDevice& touch, HandConfig config = {});
   void sense();
   void actuate();
 
   const CommandState& open();
+  // The fingers opened to `angle` only (between the open and the closed angle): just wide enough
+  // for an object among others.
+  const CommandState& open_to(double angle);
   const CommandState& close(double grip_force);  // N per fingertip
-  const CommandState& spread(Spread s);
+  const CommandState& spread_for_grasp();
+  const CommandState& point();
   const CommandState& command() const { return state_; }
+  const HandConfig& config() const { return config_; }
 
   double finger(int i) const { return q_[static_cast<std::size_t>(i)]; }
   double spread_angle() const { return q_[3]; }
@@ -45,7 +52,7 @@ class Hand {
   bool gripping() const { return mode_ == Mode::Grip; }
 
  private:
-  enum class Mode { Hold, Open, Grip, Spread };
+  enum class Mode { Hold, Open, Grip, Spread, Point };
   const CommandState& start(Mode m);
 
   JointDevice& joints_;

@@ -1,4 +1,4 @@
-// Issue 10 (thesis §4.4: the host processes over the hardware modules): a joint device's reading
+// Thesis §4.4 (the host processes over the hardware modules): a joint device's reading
 // checked before the host processes use it. A value that is not a number — a dropped encoder
 // packet, a driver fault — keeps that joint's last good reading, so nothing downstream (the
 // kinematics, the trajectory, the body schemas) ever sees a NaN; a joint that has read nothing
@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 
 namespace osm::hal {
 

@@ -20,11 +20,10 @@ hal_dep = declare_dependency(link_with : hal_lib, include_directories : inc,
 # The embedding API (docs/embedding.md): headers under include/osm/hal.
 install_headers(
   'arm.hpp',
-  'body.hpp',
   'camera_geometry.hpp',
   'collision_volumes.hpp',
   'command.hpp',
-  'devices.hpp',
+  'device_interfaces.hpp',
   'hand.hpp',
   'joint_reading.hpp',
   'kinematics.hpp',

@@ -5,7 +5,7 @@
 #include <array>
 
 #include "hal/arm.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "hal/hand.hpp"
 #include "hal/kinematics.hpp"
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "hal/snapshot.hpp"
 #include "hal/trisk_body.hpp"
 

@@ -1,4 +1,4 @@
-// thesis §4.4: the Trisk body over any devices — the hardware interface modules (devices.hpp),
+// thesis §4.4: the Trisk body over any devices — the hardware interface modules (device_interfaces.hpp),
 // given by whoever drives the robot, and the host processes the behaviors use over them: the
 // arm's and the neck's trajectories and kinematics (arm.hpp) and the hand's grip control
 // (hand.hpp). The simulator builds one over its simulated devices (sim/trisk.hpp); a robot
@@ -10,8 +10,8 @@
 
 #include "engine/time.hpp"
 #include "hal/arm.hpp"
-#include "hal/body.hpp"
-#include "hal/devices.hpp"
+#include "engine/body.hpp"
+#include "hal/device_interfaces.hpp"
 #include "hal/hand.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"

@@ -1,4 +1,4 @@
-// Issue 10: the faults a scenario can inject into the simulated robot's devices, each for a
+// The faults a scenario can inject into the simulated robot's devices, each for a
 // while (sim seconds): the camera gives no frames, or very noisy ones; the fingertips report
 // force spikes; one joint reads NaN, or stays frozen at what it read when the fault began.
 #pragma once

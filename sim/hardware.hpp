@@ -11,7 +11,7 @@
 
 #include "hal/kinematics.hpp"
 #include "hal/trisk_body.hpp"
-#include "sim/devices.hpp"
+#include "sim/simulated_devices.hpp"
 #include "sim/fault.hpp"
 #include "sim/scene.hpp"
 

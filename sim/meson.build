@@ -1,26 +1,30 @@
 ode = dependency('ode', include_type : 'system')
 yamlcpp = dependency('yaml-cpp', include_type : 'system')
+re2 = dependency('re2', include_type : 'system')
 
 sim_lib = static_library('osm_sim',
-  'devices.cpp',
+  'board.cpp',
+  'simulated_devices.cpp',
   'hardware.cpp',
   'scenario.cpp',
   'scenario_run.cpp',
   'scenario_world.cpp',
   'renderer.cpp',
   'scene.cpp',
+  'token_trial.cpp',
   'trace_digest.cpp',
   'trisk.cpp',
   include_directories : inc,
-  dependencies : [hal_dep, ode, yamlcpp, opencv],
+  dependencies : [hal_dep, ode, yamlcpp, re2, opencv],
   install : true)
 
 sim_dep = declare_dependency(link_with : sim_lib, include_directories : inc,
-  dependencies : [hal_dep, ode, yamlcpp, opencv])
+  dependencies : [hal_dep, ode, yamlcpp, re2, opencv])
 
 # The embedding API (docs/embedding.md): headers under include/osm/sim.
 install_headers(
-  'devices.hpp',
+  'board.hpp',
+  'simulated_devices.hpp',
   'fault.hpp',
   'hardware.hpp',
   'renderer.hpp',
@@ -28,13 +32,14 @@ install_headers(
   'scenario_run.hpp',
   'scenario_world.hpp',
   'scene.hpp',
+  'token_trial.hpp',
   'trace_digest.hpp',
   'trisk.hpp',
   subdir : 'osm/sim')
 # The robot's model, share/osm/sim/models/trisk.urdf.
 install_data('models/trisk.urdf', install_dir : get_option('datadir') / 'osm/sim/models')
 
-# issue 9: the simulator node and a scenario's world in it, over ROS (hal/ros).
+# The simulator node and a scenario's world in it, over ROS (hal/ros).
 if ros_enabled
   sim_ros_lib = static_library('osm_sim_ros',
     'ros/protocol.cpp',

@@ -134,7 +134,15 @@ hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera,
     }
   }
 
-  cv::Mat img(k.height, k.width, CV_8UC3, cv::Scalar(kFloor.x(), kFloor.y(), kFloor.z()));  // RGB
+  // RGB, the floor's colour where nothing is drawn: one row filled, then copied (OpenCV's fill of
+  // a three-channel image by a scalar took a tenth of a scenario's run at 640 x 480).
+  cv::Mat img(k.height, k.width, CV_8UC3);
+  for (int x = 0; x < k.width; ++x) {
+    img.at<cv::Vec3b>(0, x) = cv::Vec3b(static_cast<std::uint8_t>(kFloor.x()),
+                                        static_cast<std::uint8_t>(kFloor.y()),
+                                        static_cast<std::uint8_t>(kFloor.z()));
+  }
+  for (int y = 1; y < k.height; ++y) img.row(0).copyTo(img.row(y));
   // Shadows lie on the table top, under everything else.
   for (const Scene::ObjectState& o : scene.objects()) {
     const Eigen::Vector3d p = o.pose.translation();
@@ -238,11 +246,18 @@ hal::Frame Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera,
   const double sigma = config_.pixel_noise * noise_scale;
   if (sigma > 0) {
     const std::size_t offset = std::uniform_int_distribution<std::size_t>(0, kNoiseOffsets)(rng);
-    const cv::Mat noise(k.height, k.width, CV_32FC3, const_cast<float*>(noise_.data() + offset));
-    cv::Mat noisy;
-    img.convertTo(noisy, CV_32FC3);
-    cv::scaleAdd(noise, sigma, noisy, noisy);
-    noisy.convertTo(out, CV_8UC3);  // rounded and saturated
+    // One pass: each value plus its noise, rounded and saturated.
+    const float* noise = noise_.data() + offset;
+    const std::uint8_t* clean = img.data;
+    const float scale = static_cast<float>(sigma);
+    std::uint8_t* noisy = frame.rgb.data();
+    const std::size_t n = frame.rgb.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      float v = static_cast<float>(clean[i]) + scale * noise[i] + 0.5f;
+      v = v < 0.0f ? 0.0f : v;
+      v = v > 255.0f ? 255.0f : v;
+      noisy[i] = static_cast<std::uint8_t>(static_cast<int>(v));
+    }
   } else {
     img.copyTo(out);
   }

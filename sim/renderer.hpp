@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "sim/scene.hpp"
 
 namespace osm::sim {
 
 struct RenderConfig {
-  int width = 320, height = 240;
+  int width = 640, height = 480;
   double fov_deg = 60;       // horizontal
   double pixel_noise = 3.0;  // standard deviation, in 0..255 units
   double blob_rate = 0.0;    // expected spurious blobs per frame

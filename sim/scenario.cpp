@@ -1,16 +1,22 @@
 // Loading scenario files — see scenario.hpp.
 #include "sim/scenario.hpp"
 
+#include <re2/re2.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/trace.hpp"
+#include "hal/workcell.hpp"
 
 namespace osm::sim {
 
@@ -31,6 +37,32 @@ constexpr FaultKind kFaults[] = {FaultKind::CameraDropout, FaultKind::NoiseBurst
                                  FaultKind::ForceSpikes, FaultKind::JointNaN,
                                  FaultKind::JointFrozen};
 
+// The values a number field may take: from `lo` to `hi` in `unit` (above `lo` when `above`).
+struct Range {
+  double lo, hi;
+  const char* unit;
+  bool above = false;
+  bool holds(double v) const { return (above ? v > lo : v >= lo) && v <= hi; }
+  std::string text() const {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, above ? "more than %g and at most %g%s%s" : "from %g to %g%s%s",
+                  lo, hi, *unit ? " " : "", unit);
+    return buf;
+  }
+};
+
+// The ranges of the README's format tables: what the table holds, what the arm and the physics
+// mean by a value.
+constexpr Range kEdge{0, 0.5, "m", true};       // a box's edge, a cylinder's length
+constexpr Range kRadius{0, 0.25, "m", true};    // a sphere's or cylinder's radius
+constexpr Range kMass{0, 20, "kg", true};
+constexpr Range kFriction{0, 10, ""};
+constexpr Range kYaw{-7, 7, "rad"};             // a turn and a bit either way
+constexpr Range kSpeed{-10, 10, "m/s"};         // a push's velocity, each axis
+constexpr Range kDuration{0, 86400, "s", true};  // a run: up to a day
+constexpr Range kNear{0, 1, "m", true};         // hand_near's distance
+constexpr Range kNoise{0, 255, ""};             // pixel noise, 0..255 units
+
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -42,24 +74,62 @@ class Reader {
                         (field.empty() ? "" : "field '" + field + "': ") + what);
   }
 
-  // Refuses keys outside `known`, naming the first such key.
+  // Refuses keys outside `known`, naming the first such key, and a key given twice (YAML would
+  // keep the first silently).
   void only(const YAML::Node& map, const std::string& where, std::set<std::string> known) const {
     if (!map.IsMap()) fail(map, where, "expected a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : map) {
       if (!kv.first.IsScalar()) fail(kv.first, where, "expected a field name, not a list or mapping");
       const std::string key = kv.first.as<std::string>();
       if (!known.contains(key)) fail(kv.first, key, "unknown field in " + where);
+      if (!seen.insert(key).second) fail(kv.first, key, "given twice in one " + where);
     }
   }
 
+  // At most one of the keys `kinds` is in `map` (`rule` says why, e.g. "an event does one
+  // thing"); a second is an error naming both.
+  void at_most_one(const YAML::Node& map, const char* rule,
+                   std::initializer_list<const char*> kinds) const {
+    const char* found = nullptr;
+    for (const char* k : kinds) {
+      if (!map[k]) continue;
+      if (found) fail(map[k], k, std::string(rule) + "; '" + found + "' is given too");
+      found = k;
+    }
+  }
+
+  // A regular expression, compiled by RE2: matching takes time linear in the text, whatever the
+  // pattern (std::regex backtracks — `(z|zz)+y` never returned — and recursed past the stack on
+  // a long utterance), and a pattern that does not compile is an error here, with its line.
+  std::shared_ptr<const re2::RE2> pattern(const YAML::Node& map, const std::string& key,
+                                          const std::string& text) const {
+    RE2::Options options;
+    options.set_log_errors(false);
+    options.set_max_mem(8 << 20);
+    auto re = std::make_shared<const RE2>(text, options);
+    if (!re->ok()) fail(map[key], key, "not a regular expression: " + re->error());
+    return re;
+  }
+
+  // The list under `key` (none when it is not given); anything else is an error.
+  YAML::Node list(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node n = map[key];
+    if (n && !n.IsSequence() && !n.IsNull()) fail(n, key, "expected a list");
+    return n;
+  }
+
+  // A finite number (NaN and infinity are refused, as no field means anything by them).
   double number(const YAML::Node& map, const std::string& key) const {
     const YAML::Node n = map[key];
     if (!n) fail(map, key, "missing");
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, not '" + scalar(n) + "'");
-    }
+    return finite(n, key);
+  }
+  // A finite number in `range`.
+  double number(const YAML::Node& map, const std::string& key, const Range& range) const {
+    const double v = number(map, key);
+    if (!range.holds(v)) fail(map[key], key, "must be " + range.text() + ", not " + scalar(map[key]));
+    return v;
   }
 
   std::string text(const YAML::Node& map, const std::string& key) const {
@@ -77,11 +147,16 @@ class Reader {
       fail(n, key, "expected a list of " + std::to_string(count) + " numbers");
     }
     std::vector<double> out;
-    for (const auto& v : n) {
-      try {
-        out.push_back(v.as<double>());
-      } catch (const YAML::Exception&) {
-        fail(v, key, "expected a number, not '" + scalar(v) + "'");
+    for (const auto& v : n) out.push_back(finite(v, key));
+    return out;
+  }
+  // `count` finite numbers, each in `range`.
+  std::vector<double> numbers(const YAML::Node& map, const std::string& key, std::size_t count,
+                              const Range& range) const {
+    std::vector<double> out = numbers(map, key, count);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!range.holds(out[i])) {
+        fail(map[key][i], key, "each must be " + range.text() + ", not " + scalar(map[key][i]));
       }
     }
     return out;
@@ -98,6 +173,16 @@ class Reader {
   static std::string scalar(const YAML::Node& n) {
     return n.IsScalar() ? n.Scalar() : "(not text)";
   }
+  double finite(const YAML::Node& n, const std::string& key) const {
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected a number, not '" + scalar(n) + "'");
+    }
+    if (!std::isfinite(v)) fail(n, key, "expected a finite number, not '" + scalar(n) + "'");
+    return v;
+  }
   const std::string& file() const { return file_; }
   // The file's folder, with its slash ("" for a file in the working directory).
   std::string dir() const { return file_.substr(0, file_.find_last_of('/') + 1); }
@@ -106,6 +191,33 @@ class Reader {
   std::string file_;
 };
 
+// The table top's extent: the workcell's table (hal/workcell.hpp).
+struct TableTop {
+  Range x, y;
+};
+const TableTop& table_top() {
+  static const TableTop top = [] {
+    for (const hal::Fixture& f : hal::trisk_workcell()) {
+      if (f.name != "table") continue;
+      const Eigen::Vector3d c = f.pose.translation();
+      return TableTop{{c.x() - f.size.x() / 2, c.x() + f.size.x() / 2, "m"},
+                      {c.y() - f.size.y() / 2, c.y() + f.size.y() / 2, "m"}};
+    }
+    throw std::logic_error("the workcell has no table");
+  }();
+  return top;
+}
+
+// [x, y] on the table top.
+Eigen::Vector2d table_point(const Reader& r, const YAML::Node& map, const std::string& key) {
+  const auto at = r.numbers(map, key, 2);
+  const TableTop& top = table_top();
+  if (!top.x.holds(at[0]) || !top.y.holds(at[1])) {
+    r.fail(map[key], key, "must be on the table: x " + top.x.text() + ", y " + top.y.text());
+  }
+  return {at[0], at[1]};
+}
+
 ObjectSpec read_object(const Reader& r, const YAML::Node& n) {
   r.only(n, "object",
          {"id", "shape", "size", "radius", "length", "color", "mass", "friction", "at", "yaw"});
@@ -113,42 +225,42 @@ ObjectSpec read_object(const Reader& r, const YAML::Node& n) {
   o.id = r.text(n, "id");
   const std::string shape = r.text(n, "shape");
   if (shape == "box") {
-    const auto s = r.numbers(n, "size", 3);
+    const auto s = r.numbers(n, "size", 3, kEdge);
     o.shape = Shape::Box;
     o.size = {s[0], s[1], s[2]};
   } else if (shape == "sphere" || shape == "apple") {
     o.shape = shape == "apple" ? Shape::Apple : Shape::Sphere;
-    o.size = {r.number(n, "radius"), 0, 0};
+    o.size = {r.number(n, "radius", kRadius), 0, 0};
   } else if (shape == "cylinder") {
     o.shape = Shape::Cylinder;
-    o.size = {r.number(n, "radius"), 0, r.number(n, "length")};
+    o.size = {r.number(n, "radius", kRadius), 0, r.number(n, "length", kEdge)};
   } else {
     r.fail(n["shape"], "shape", "expected box, sphere, cylinder or apple, not '" + shape + "'");
   }
   if (n["color"]) o.color = r.text(n, "color");
-  if (n["mass"]) o.mass = r.number(n, "mass");
-  if (o.mass <= 0) r.fail(n["mass"], "mass", "must be positive");
-  if (n["friction"]) o.friction = r.number(n, "friction");
-  const auto at = r.numbers(n, "at", 2);
-  o.at = {at[0], at[1]};
-  if (n["yaw"]) o.yaw = r.number(n, "yaw");
+  if (n["mass"]) o.mass = r.number(n, "mass", kMass);
+  if (n["friction"]) o.friction = r.number(n, "friction", kFriction);
+  o.at = table_point(r, n, "at");
+  if (n["yaw"]) o.yaw = r.number(n, "yaw", kYaw);
   return o;
 }
 
-Trigger read_trigger(const Reader& r, const YAML::Node& e) {
+// An event fires within the run: `at` from 0 to `duration` seconds.
+Trigger read_trigger(const Reader& r, const YAML::Node& e, double duration) {
   Trigger t;
   if (e["at"]) {
     t.kind = Trigger::Kind::At;
-    t.at_s = r.number(e, "at");
+    t.at_s = r.number(e, "at", Range{0, duration, "s (the run's duration)"});
     return t;
   }
   const YAML::Node w = e["when"];
   if (!w) r.fail(e, "at", "an event needs `at` (seconds) or `when` (a condition)");
   r.only(w, "when", {"hand_near", "within", "lifted", "active"});
+  r.at_most_one(w, "a trigger waits for one thing", {"hand_near", "lifted", "active"});
   if (w["hand_near"]) {
     t.kind = Trigger::Kind::HandNear;
     t.object = r.text(w, "hand_near");
-    t.within_m = r.number(w, "within");
+    t.within_m = r.number(w, "within", kNear);
   } else if (w["lifted"]) {
     t.kind = Trigger::Kind::Lifted;
     t.object = r.text(w, "lifted");
@@ -161,19 +273,23 @@ Trigger read_trigger(const Reader& r, const YAML::Node& e) {
   return t;
 }
 
-Event read_event(const Reader& r, const YAML::Node& e) {
+Event read_event(const Reader& r, const YAML::Node& e, double duration) {
   r.only(
       e, "event",
       {"at", "when", "say", "say_audio", "add_object", "remove_object", "move_object", "swap",
        "push", "fault"});
+  r.at_most_one(e, "an event does one thing",
+                {"say", "say_audio", "add_object", "remove_object", "move_object", "swap", "push",
+                 "fault"});
+  r.at_most_one(e, "an event has one trigger", {"at", "when"});
   Event ev;
   ev.line = e.Mark().line + 1;
-  ev.when = read_trigger(r, e);
+  ev.when = read_trigger(r, e, duration);
   if (e["say"]) {
     ev.kind = Event::Kind::Say;
     ev.text = r.text(e, "say");
   } else if (e["say_audio"]) {
-    // What the person says as recorded audio, a WAV file beside the scenario (issue 9).
+    // What the person says as recorded audio, a WAV file beside the scenario.
     ev.kind = Event::Kind::SayAudio;
     ev.text = r.text(e, "say_audio");  // (the trace names it so, wherever the file is run from)
     ev.audio = ev.text.starts_with('/') ? ev.text : r.dir() + ev.text;
@@ -191,8 +307,7 @@ Event read_event(const Reader& r, const YAML::Node& e) {
     r.only(m, "move_object", {"id", "to"});
     ev.kind = Event::Kind::MoveObject;
     ev.id = r.text(m, "id");
-    const auto to = r.numbers(m, "to", 2);
-    ev.to = {to[0], to[1]};
+    ev.to = table_point(r, m, "to");
   } else if (e["swap"]) {
     const auto ids = r.names(e, "swap");
     if (ids.size() != 2) r.fail(e["swap"], "swap", "expected two object ids");
@@ -204,13 +319,15 @@ Event read_event(const Reader& r, const YAML::Node& e) {
     r.only(p, "push", {"id", "velocity"});
     ev.kind = Event::Kind::Push;
     ev.id = r.text(p, "id");
-    const auto v = r.numbers(p, "velocity", 3);
+    const auto v = r.numbers(p, "velocity", 3, kSpeed);
     ev.velocity = {v[0], v[1], v[2]};
   } else if (e["fault"]) {
     const YAML::Node f = e["fault"];
     r.only(f, "fault",
            {"camera_dropout", "noise_burst", "force_spikes", "joint_nan", "joint_frozen", "joint"});
     ev.kind = Event::Kind::Fault;
+    r.at_most_one(f, "a fault event injects one fault",
+                  {"camera_dropout", "noise_burst", "force_spikes", "joint_nan", "joint_frozen"});
     const auto kind = std::find_if(std::begin(kFaults), std::end(kFaults),
                                    [&](FaultKind k) { return bool(f[fault_name(k)]); });
     if (kind == std::end(kFaults)) {
@@ -218,8 +335,7 @@ Event read_event(const Reader& r, const YAML::Node& e) {
              "expected camera_dropout, noise_burst, force_spikes, joint_nan or joint_frozen");
     }
     ev.fault = *kind;
-    ev.duration_s = r.number(f, fault_name(*kind));
-    if (ev.duration_s <= 0) r.fail(f[fault_name(*kind)], fault_name(*kind), "must be positive");
+    ev.duration_s = r.number(f, fault_name(*kind), Range{0, duration, "s", true});
     const bool joint = *kind == FaultKind::JointNaN || *kind == FaultKind::JointFrozen;
     if (joint) ev.joint = r.text(f, "joint");
     if (!joint && f["joint"]) r.fail(f["joint"], "joint", "only a joint fault names a joint");
@@ -231,21 +347,25 @@ Event read_event(const Reader& r, const YAML::Node& e) {
   return ev;
 }
 
-Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated) {
+Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated, double duration) {
   r.only(x, "expectation",
          {"touched", "in_order", "only", "lifted", "held", "never", "distance", "relation", "moved",
           "said", "belief", "field", "value", "schemas", "max", "min", "within"});
+  r.at_most_one(x, "an expectation checks one thing",
+                {"touched", "lifted", "held", "never", "distance", "relation", "moved", "said",
+                 "belief", "schemas"});
   Expectation e;
   e.line = x.Mark().line + 1;
   YAML::Emitter out;
   out << YAML::Flow << x;
   e.text = out.c_str();
-  if (x["within"]) e.within_s = r.number(x, "within");
-  if (x["max"]) e.max = r.number(x, "max");
-  if (x["min"]) e.min = r.number(x, "min");
+  if (x["within"]) e.within_s = r.number(x, "within", Range{0, duration, "s (the run's duration)"});
+  if (x["max"]) e.max = r.number(x, "max", Range{0, 1e6, ""});
+  if (x["min"]) e.min = r.number(x, "min", Range{0, 1e6, ""});
+  if (e.min && e.max && *e.min > *e.max) r.fail(x["min"], "min", "is more than max: never met");
   if (x["never"]) {
     if (negated) r.fail(x["never"], "never", "cannot be nested");
-    Expectation inner = read_expectation(r, x["never"], true);
+    Expectation inner = read_expectation(r, x["never"], true, duration);
     inner.never = true;
     inner.line = e.line;
     inner.text = e.text;
@@ -267,7 +387,9 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated)
   } else if (x["distance"]) {
     e.kind = Expectation::Kind::Distance;
     e.objects = r.names(x, "distance");
-    if (e.objects.size() != 2) r.fail(x["distance"], "distance", "expected two object ids");
+    if (e.objects.size() != 2 || e.objects[0] == e.objects[1]) {
+      r.fail(x["distance"], "distance", "expected two different object ids");
+    }
     if (!e.max && !e.min) r.fail(x, "distance", "needs max or min");
   } else if (x["relation"]) {
     const auto parts = r.names(x, "relation");
@@ -286,13 +408,18 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated)
   } else if (x["said"]) {
     e.kind = Expectation::Kind::Said;
     e.pattern = r.text(x, "said");
+    e.said = r.pattern(x, "said", e.pattern);
   } else if (x["belief"]) {
     one("belief", Expectation::Kind::Belief);
     e.field = r.text(x, "field");
     e.value = r.text(x, "value");
   } else if (x["schemas"]) {
     e.kind = Expectation::Kind::Schemas;
-    const auto range = r.numbers(x, "schemas", 2);
+    const auto range = r.numbers(x, "schemas", 2, Range{0, 1e6, ""});
+    if (range[0] != std::floor(range[0]) || range[1] != std::floor(range[1]) ||
+        range[0] > range[1]) {
+      r.fail(x["schemas"], "schemas", "expected [MIN, MAX], whole numbers, MIN at most MAX");
+    }
     e.min = range[0];
     e.max = range[1];
   } else {
@@ -301,6 +428,30 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated)
            "schemas");
   }
   return e;
+}
+
+// board: {tokens: all|large, gap: M, at: [x, y]}
+BoardSpec read_board(const Reader& r, const YAML::Node& n) {
+  r.only(n, "board", {"tokens", "gap", "at"});
+  BoardSpec b;
+  if (n["tokens"]) {
+    const std::string which = r.text(n, "tokens");
+    if (which != "all" && which != "large") {
+      r.fail(n["tokens"], "tokens", "expected all (20 tokens) or large (the 10 large ones)");
+    }
+    b.tokens = which == "all" ? BoardSpec::Tokens::All : BoardSpec::Tokens::Large;
+  }
+  if (n["gap"]) {
+    b.gap = r.number(n, "gap", Range{0, 0.1, "m"});
+  }
+  if (n["at"]) {
+    const auto at = r.numbers(n, "at", 2);
+    if (!(std::abs(at[0] - 0.45) <= 0.25 && std::abs(at[1]) <= 0.4)) {
+      r.fail(n["at"], "at", "the board's centre must be on the table: x 0.2 to 0.7, y -0.4 to 0.4");
+    }
+    b.at = {at[0], at[1]};
+  }
+  return b;
 }
 
 // robot: NAME, or {model: NAME, camera: {width, height, rate, noise}}
@@ -329,14 +480,10 @@ void read_robot(const Reader& r, const YAML::Node& robot, Scenario& s) {
   pixels("width", s.camera.width);
   pixels("height", s.camera.height);
   if (camera["rate"]) {
-    s.camera_rate_hz = r.number(camera, "rate");
-    if (s.camera_rate_hz <= 0 || s.camera_rate_hz > 100) {
-      r.fail(camera["rate"], "rate", "frames a second: more than 0, at most 100 (one a tick)");
-    }
+    s.camera_rate_hz = r.number(camera, "rate", Range{0.1, 100, "frames a second"});
   }
   if (camera["noise"]) {
-    s.camera.pixel_noise = r.number(camera, "noise");
-    if (s.camera.pixel_noise < 0) r.fail(camera["noise"], "noise", "must not be negative");
+    s.camera.pixel_noise = r.number(camera, "noise", kNoise);
   }
 }
 
@@ -418,8 +565,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
     }
     s.seed = static_cast<std::uint32_t>(seed);
   }
-  s.duration_s = r.number(root, "duration");
-  if (s.duration_s <= 0) r.fail(root["duration"], "duration", "must be positive");
+  s.duration_s = r.number(root, "duration", kDuration);
   if (root["history"]) s.history = r.text(root, "history");
   if (root["motivations"]) {
     s.motivations.clear();
@@ -435,19 +581,29 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
   if (root["after"]) read_after(r, root, s, before, limits);
   std::set<std::string> ids;
   if (root["scene"]) {
-    r.only(root["scene"], "scene", {"objects"});
-    for (const auto& o : root["scene"]["objects"]) {
+    r.only(root["scene"], "scene", {"objects", "board"});
+    for (const auto& o : r.list(root["scene"], "objects")) {
       s.objects.push_back(read_object(r, o));
       if (!ids.insert(s.objects.back().id).second)
         r.fail(o["id"], "id", "repeats an earlier object");
     }
+    if (const YAML::Node board = root["scene"]["board"]) {
+      s.board = read_board(r, board);
+      for (const TokenKind& k : board_tokens(s.board->tokens)) {
+        if (!ids.insert(k.id()).second) {
+          r.fail(board, "board", "the board's token '" + k.id() + "' is also an object of the scene");
+        }
+      }
+    }
   }
-  for (const auto& e : root["events"]) {
-    s.events.push_back(read_event(r, e));
+  for (const auto& e : r.list(root, "events")) {
+    s.events.push_back(read_event(r, e, s.duration_s));
     if (s.events.back().kind == Event::Kind::AddObject) ids.insert(s.events.back().object.id);
   }
-  for (const auto& x : root["expect"]) s.expectations.push_back(read_expectation(r, x, false));
-  // issue 10: the limits, each named with where it was passed.
+  for (const auto& x : r.list(root, "expect")) {
+    s.expectations.push_back(read_expectation(r, x, false, s.duration_s));
+  }
+  // The limits, each named with where it was passed.
   const auto at_most = [&](std::size_t n, std::size_t limit, const YAML::Node& where,
                            const char* field, const char* what) {
     if (n > limit) {
@@ -489,6 +645,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   } catch (const YAML::Exception& e) {  // what the checks above did not foresee (fuzzing)
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+}
+
+std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t seed) {
+  std::vector<ObjectSpec> out = scenario.objects;
+  if (scenario.board) {
+    for (ObjectSpec& o : lay_out_board(*scenario.board, seed)) out.push_back(std::move(o));
+  }
+  return out;
 }
 
 Scenario load_scenario(const std::string& path, const ScenarioLimits& limits) {

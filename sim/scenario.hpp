@@ -13,9 +13,14 @@
 #include <variant>
 #include <vector>
 
+#include "sim/board.hpp"
 #include "sim/fault.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
+
+namespace re2 {
+class RE2;
+}
 
 namespace osm::sim {
 
@@ -70,7 +75,8 @@ struct Expectation {
   bool in_order = false, only = false;
   std::optional<double> max, min;
   std::string relation;      // left_of, right_of, behind, in_front_of, beside, on
-  std::string pattern;       // said: a regular expression
+  std::string pattern;       // said: a regular expression (RE2 syntax)
+  std::shared_ptr<const re2::RE2> said;  // the pattern, compiled when the file loads
   std::string field, value;  // belief
   int line = 0;
   std::string text;  // the expectation as written, for the report
@@ -93,12 +99,14 @@ struct Scenario {
   RenderConfig camera;
   double camera_rate_hz = 10;
   std::vector<ObjectSpec> objects;
+  // A Token Test board laid out from the run's seed (scene: {board: …}), beside `objects`.
+  std::optional<BoardSpec> board;
   std::vector<Event> events;
   std::vector<Expectation> expectations;
   std::uint64_t source_hash = 0;  // FNV-1a of the file's bytes
 };
 
-// issue 10: how big a scenario may be. Past a limit the scenario is refused (a ScenarioError
+// How big a scenario may be. Past a limit the scenario is refused (a ScenarioError
 // naming the file, the line and the limit), before anything runs; `osm run --max-objects` etc.
 struct ScenarioLimits {
   std::size_t max_bytes = 1 << 20;     // the file (and each file it comes `after:`)
@@ -106,6 +114,9 @@ struct ScenarioLimits {
   std::size_t max_events = 10000;
   std::size_t max_expectations = 1000;
 };
+
+// What is on the table at the start of a run with `seed`: the objects, then the board's tokens.
+std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t seed);
 
 Scenario load_scenario(const std::string& path, const ScenarioLimits& limits = {});
 Scenario parse_scenario(const std::string& text, const std::string& file,

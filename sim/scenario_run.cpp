@@ -1,6 +1,8 @@
 // Running a scenario — see scenario_run.hpp.
 #include "sim/scenario_run.hpp"
 
+#include <re2/re2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -8,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <string_view>
 
 #include <unistd.h>
@@ -36,13 +37,6 @@ std::string stamp(double t) {
   return buf;
 }
 
-std::regex compile(const std::string& pattern) {
-  if (pattern.rfind("(?i)", 0) == 0) {
-    return std::regex(pattern.substr(4), std::regex::ECMAScript | std::regex::icase);
-  }
-  return std::regex(pattern, std::regex::ECMAScript);
-}
-
 // What the run has seen so far, for triggers and expectations.
 struct Watch {
   const GroundTruth& truth;
@@ -50,6 +44,7 @@ struct Watch {
   std::map<std::string, Eigen::Vector3d> start;  // where each object first came to rest
   std::map<std::string, double> highest;         // highest z above its rest
   std::vector<std::string> touched;              // first touches, in order
+  std::vector<double> touched_at;                // ... and when (simulated seconds)
 
   std::optional<Eigen::Vector3d> where(const std::string& id) const {
     const GroundTruth::Object* o = truth.object(id);
@@ -60,13 +55,16 @@ struct Watch {
     auto it = highest.find(id);
     return it != highest.end() && it->second > kLiftedAbove;
   }
-  void observe() {
+  void observe(double now_s) {
     for (const GroundTruth::Object& o : truth.objects) {
       if (!start.contains(o.id)) start[o.id] = o.at;
       highest[o.id] = std::max(highest[o.id], o.at.z() - start[o.id].z());
     }
     for (const std::string& id : truth.hand_contacts) {
-      if (std::find(touched.begin(), touched.end(), id) == touched.end()) touched.push_back(id);
+      if (std::find(touched.begin(), touched.end(), id) == touched.end()) {
+        touched.push_back(id);
+        touched_at.push_back(now_s);
+      }
     }
   }
 };
@@ -131,11 +129,10 @@ bool holds(const Expectation& x, const Watch& w, std::string& observed) {
       return in_range(d);
     }
     case K::Said: {
-      const std::regex re = compile(x.pattern);
       const auto& said = w.truth.spoken;
       observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
       const auto times = std::count_if(
-          said.begin(), said.end(), [&](const std::string& s) { return std::regex_search(s, re); });
+          said.begin(), said.end(), [&](const std::string& s) { return RE2::PartialMatch(s, *x.said); });
       if (!x.min && !x.max) return times > 0;
       observed += ", " + std::to_string(times) + " times in all";
       return in_range(static_cast<double>(times));
@@ -308,7 +305,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
           fmt(scenario.duration_s, 1) + " s)");
 
-  Watch watch{world->truth(), engine, {}, {}, {}};
+  Watch watch{world->truth(), engine, {}, {}, {}, {}};
   std::vector<bool> fired(scenario.events.size(), false);
   std::vector<bool> seen(scenario.expectations.size(), false);  // held at some point in window
   std::vector<std::string> observed(scenario.expectations.size());
@@ -319,7 +316,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   const Tick per_second = std::max<Tick>(1, 1'000'000 / engine.tick_period());
   for (Tick t = 0; t < ticks; ++t) {
     const double now_s = static_cast<double>(engine.sim_time()) / 1e6;
-    watch.observe();
+    watch.observe(now_s);
     for (std::size_t i = 0; i < scenario.events.size(); ++i) {
       const Event& e = scenario.events[i];
       if (fired[i] || !triggered(e.when, watch, now_s)) continue;
@@ -339,12 +336,13 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       world->fire(i, heard, now_s);
     }
     engine.tick();
+    const double after_s = static_cast<double>(engine.sim_time()) / 1e6;
     if (engine.trace().bytes() > options.max_trace_bytes) {
       throw RunLimitError(scenario.file + ": the trace passed the limit of " +
                           std::to_string(options.max_trace_bytes >> 20) + " MB at " +
                           fmt(now_s, 2) + " s (osm run --max-trace-mb)");
     }
-    watch.observe();
+    watch.observe(after_s);
     if (!options.frames.empty() || options.frame) {
       const hal::CameraDevice& camera = world->robot().camera;
       if (const hal::Frame* f = camera.frame(last_frame)) {
@@ -366,7 +364,6 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       if (options.speak) options.speak(spoken[said], now_s);
       narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
     }
-    const double after_s = static_cast<double>(engine.sim_time()) / 1e6;
     for (std::size_t i = 0; i < scenario.expectations.size(); ++i) {
       const Expectation& x = scenario.expectations[i];
       const bool in_window = x.never || (x.within_s && after_s <= *x.within_s + 1e-9);
@@ -413,6 +410,9 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   report.trace_hash = engine.trace().hash();
   report.trace_events = engine.trace().events();
   report.said = world->truth().spoken;
+  for (std::size_t i = 0; i < watch.touched.size(); ++i) {
+    report.touched.push_back({watch.touched[i], watch.touched_at[i]});
+  }
   return report;
 }
 

@@ -43,16 +43,16 @@ struct RunOptions {
   std::function<void(double now_s, double duration_s)> progress;
   std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
   InstallBehaviors install;  // none: the body and the world alone
-  // issue 9: the world each run takes place in; none: the simulator in this process
+  // The world each run takes place in; none: the simulator in this process
   // (SimulatedWorld). sim/ros's puts it in the simulator node's process, over ROS.
   MakeWorld world;
-  // issue 9, speech from audio: the words a recognizer hears in a say_audio event's WAV file
+  // Speech from audio: the words a recognizer hears in a say_audio event's WAV file
   // (hal/speech; tools/cli sets it when built with speech). Without it such a scenario is
   // refused before it runs.
   std::function<std::string(const std::string& wav)> listen;
   // Each of the robot's utterances as it is said, with the simulated time (osm run --speak).
   std::function<void(const std::string& text, double now_s)> speak;
-  // issue 10: a run whose trace grows past this ends with a RunLimitError (before it fills a disk).
+  // A run whose trace grows past this ends with a RunLimitError (before it fills a disk).
   std::uint64_t max_trace_bytes = std::uint64_t{512} << 20;
 };
 
@@ -67,6 +67,11 @@ struct RunReport {
   std::uint64_t trace_hash = 0;
   std::uint64_t trace_events = 0;
   std::vector<std::string> said;  // the robot's speech output
+  struct Touch {
+    std::string id;
+    double at_s = 0;
+  };
+  std::vector<Touch> touched;  // what the hand touched first, in order, and when
   bool all_met() const;
 };
 

@@ -68,7 +68,7 @@ void observe(const TriskHardware& hardware, GroundTruth& truth) {
 SimulatedWorld::SimulatedWorld(const Scenario& scenario, const hal::RobotModel& model,
                                std::uint32_t seed)
     : scenario_(scenario), trisk_(model, trisk_config(scenario, seed)) {
-  for (const ObjectSpec& o : scenario.objects) trisk_.scene().add_object(o);
+  for (const ObjectSpec& o : scene_objects(scenario, seed)) trisk_.scene().add_object(o);
   observe(trisk_.hardware(), truth_);
 }
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/body.hpp"
+#include "engine/body.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"
 #include "sim/hardware.hpp"
@@ -39,7 +39,7 @@ struct GroundTruth {
 class ScenarioWorld {
  public:
   virtual ~ScenarioWorld() = default;
-  virtual hal::Body& body() = 0;   // what the engine attaches
+  virtual Body& body() = 0;   // what the engine attaches
   virtual hal::Robot robot() = 0;  // what the behaviors get
   // The scenario's event `index` at `now_s`, before the tick; a say_audio event with the words
   // the recognizer heard.
@@ -63,10 +63,10 @@ void apply(const Event& event, const std::string& heard, TriskHardware& hardware
 void observe(const TriskHardware& hardware, GroundTruth& truth);
 
 // The simulator in the runner's process, the scenario's objects placed.
-class SimulatedWorld : public ScenarioWorld, private hal::Body {
+class SimulatedWorld : public ScenarioWorld, private Body {
  public:
   SimulatedWorld(const Scenario& scenario, const hal::RobotModel& model, std::uint32_t seed);
-  hal::Body& body() override { return *this; }
+  Body& body() override { return *this; }
   hal::Robot robot() override { return trisk_.robot(); }
   void fire(std::size_t index, const std::string& heard, double now_s) override;
 

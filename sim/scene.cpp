@@ -127,7 +127,8 @@ struct Scene::Impl {
     const Tag& tb = *static_cast<const Tag*>(dGeomGetData(b));
     if (ta.kind == Tag::Robot && tb.kind == Tag::Robot) return;  // no self-collision in physics
     dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
-    if (!ba && !bb) return;  // two static geoms
+    // Nothing between two static geoms, or two at rest (asleep), or one asleep on a static one.
+    if ((!ba || !dBodyIsEnabled(ba)) && (!bb || !dBodyIsEnabled(bb))) return;
     dContact c[8];
     const int n = dCollide(a, b, 8, &c[0].geom, sizeof(dContact));
     for (int i = 0; i < n; ++i) {
@@ -178,7 +179,16 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
   dWorldSetQuickStepNumIterations(s.world, config.solver_iterations);
   dWorldSetERP(s.world, 0.2);
   dWorldSetCFM(s.world, 1e-6);
-  s.space = dSimpleSpaceCreate(nullptr);
+  // A hash space: near pairs from a grid of cells rather than every pair of geoms (the cost of a
+  // step grew with every object on the table); like the simple space, it reports pairs in a
+  // fixed order.
+  s.space = dHashSpaceCreate(nullptr);
+  // Resting objects sleep (auto-disable): they leave the solver until something touches them.
+  // The robot's links never do: their motors must act at once.
+  dWorldSetAutoDisableFlag(s.world, 1);
+  dWorldSetAutoDisableLinearThreshold(s.world, 0.005);
+  dWorldSetAutoDisableAngularThreshold(s.world, 0.02);
+  dWorldSetAutoDisableSteps(s.world, 25);
   s.contact_group = dJointGroupCreate(0);
   s.contact_feedback.reserve(256);
 
@@ -216,6 +226,7 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
           dMassSetParameters(&mass, in.mass, 0, 0, 0, in.ixx, in.iyy, in.izz, in.ixy, in.ixz,
                              in.iyz);
           dBodySetMass(l.body, &mass);
+          dBodySetAutoDisableFlag(l.body, 0);
         } else if (root) {
           l.fixed = frame;
         } else {  // a massless frame: fixed to its parent link
@@ -338,6 +349,10 @@ void Scene::remove_object(const std::string& id) {
       dBodyDestroy(o.body);
       o.body = nullptr;
       o.geom = nullptr;
+      // What rested on it wakes, and falls.
+      for (Impl::Object& other : impl_->objects) {
+        if (other.body) dBodyEnable(other.body);
+      }
       return;
     }
   }
@@ -351,6 +366,7 @@ void Scene::set_object_pose(const std::string& id, const Eigen::Vector3d& at, do
       set_rotation(o.body, Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix());
       dBodySetLinearVel(o.body, 0, 0, 0);
       dBodySetAngularVel(o.body, 0, 0, 0);
+      dBodyEnable(o.body);
       return;
     }
   }
@@ -361,6 +377,7 @@ void Scene::set_object_velocity(const std::string& id, const Eigen::Vector3d& v)
   for (Impl::Object& o : impl_->objects) {
     if (o.body && o.spec.id == id) {
       dBodySetLinearVel(o.body, v.x(), v.y(), v.z());
+      dBodyEnable(o.body);
       return;
     }
   }

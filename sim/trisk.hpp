@@ -1,18 +1,18 @@
-// The simulated Trisk as the engine's body (hal::Body): the simulated hardware (hardware.hpp)
+// The simulated Trisk as the engine's body (Body): the simulated hardware (hardware.hpp)
 // under the host processes (hal/trisk_body.hpp). sense() samples the devices and lets the host
 // processes read them; actuate() sends the tick's commands and then advances the physics by one
 // tick.
 #pragma once
 #include <string>
 
-#include "hal/body.hpp"
+#include "engine/body.hpp"
 #include "hal/robot.hpp"
 #include "hal/trisk_body.hpp"
 #include "sim/hardware.hpp"
 
 namespace osm::sim {
 
-class SimulatedTrisk : public hal::Body {
+class SimulatedTrisk : public Body {
  public:
   SimulatedTrisk(const hal::RobotModel& model, TriskConfig config = {});
 

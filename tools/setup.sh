@@ -12,6 +12,8 @@ packages=(
   libsqlite3-dev
   # the body: robot model, kinematics, physics, collision volumes, scenarios, rendering
   liburdfdom-dev libeigen3-dev libode-dev libfcl-dev libccd-dev libyaml-cpp-dev libopencv-dev
+  # the scenarios' `said:` patterns, matched in linear time (no backtracking)
+  libre2-dev
   # speech in and out from audio (hal/speech): pocketsphinx with its US English model, espeak-ng
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng-data
   # the HAL over ROS 1 (hal/ros, sim/ros): roscpp, the message packages, and rosmaster for its test

@@ -10,6 +10,30 @@
 #include <sstream>
 
 namespace osm::vision {
+namespace {
+
+// Two-means on the examples' brightness: the midpoint between the lit and the shaded mode, or 0
+// where the two lie closer than `min_apart`.
+int lit_threshold(const std::vector<Eigen::Vector3d>& yuv, int min_apart) {
+  double lo = 255, hi = 0;
+  for (const auto& s : yuv) lo = std::min(lo, s.x()), hi = std::max(hi, s.x());
+  for (int iteration = 0; iteration < 32; ++iteration) {
+    const double mid = (lo + hi) / 2;
+    double sum[2] = {0, 0};
+    int n[2] = {0, 0};
+    for (const auto& s : yuv) {
+      const int side = s.x() >= mid ? 1 : 0;
+      sum[side] += s.x();
+      ++n[side];
+    }
+    if (n[0] == 0 || n[1] == 0) return 0;
+    lo = sum[0] / n[0];
+    hi = sum[1] / n[1];
+  }
+  return hi - lo >= min_apart ? static_cast<int>(std::lround((lo + hi) / 2)) : 0;
+}
+
+}  // namespace
 
 ColorTraining read_training(const std::string& path) {
   std::ifstream in(path);
@@ -62,7 +86,7 @@ ColorModel ColorModel::train(const ColorTraining& training) {
     by_label[e.label].emplace_back(y, u, v);
   }
   if (by_label.empty()) throw ColorModelError("colour training: no examples");
-  if (by_label.size() > 250) throw ColorModelError("colour training: more than 250 categories");
+  if (by_label.size() > 126) throw ColorModelError("colour training: more than 126 categories");
   struct Gaussian {
     double my, mu, mv;                    // mean
     double ayy, auu, avv, ayu, ayv, auv;  // inverse covariance (symmetric)
@@ -94,6 +118,9 @@ ColorModel ColorModel::train(const ColorTraining& training) {
     m.names_.push_back(label);
     m.background_.push_back(training.background.contains(label));
     m.object_[m.names_.size() - 1] = !m.background_.back();
+    if (m.object_[m.names_.size() - 1]) {
+      m.lit_from_[m.names_.size() - 1] = lit_threshold(samples, kMinShading);
+    }
   }
   // Each cell takes the most likely category, if its centre is within the Gaussian's reach
   // (a Mahalanobis distance of 4.5: beyond it, the colour is nothing the robot has been taught).
@@ -122,8 +149,10 @@ ColorModel ColorModel::train(const ColorTraining& training) {
       for (int b = 0; b < 64; ++b) {
         int y, u, v;
         to_yuv(r * 4 + 2, g * 4 + 2, b * 4 + 2, y, u, v);
+        const std::uint8_t c = m.table_[cell(y, u, v)];
+        const bool shaded = m.lit_from_[c] > 0 && y < m.lit_from_[c];
         m.by_rgb_[(static_cast<std::size_t>(r) << 12) | (static_cast<std::size_t>(g) << 6) |
-                  static_cast<std::size_t>(b)] = m.table_[cell(y, u, v)];
+                  static_cast<std::size_t>(b)] = static_cast<std::uint8_t>(c | (shaded ? kShaded : 0));
       }
     }
   }

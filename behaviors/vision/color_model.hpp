@@ -4,6 +4,11 @@
 // RGB cells: classifying a pixel is one table read. Categories named
 // as `background` (the table, the floor, the robot's own paint) are recognised so that they are
 // not taken for objects, and never make regions.
+// Shading: the light comes from above, so an object's top is brighter than its sides. Each
+// object colour's examples fall into two brightness modes (lit tops, shaded sides), split by
+// two-means on Y; the table also marks each cell lit or shaded by the midpoint between them. A
+// colour whose modes lie closer than `kMinShading` (black: its sides are about as dark as its
+// top) has no shaded cells.
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
@@ -48,6 +53,8 @@ inline void to_yuv(int r, int g, int b, int& y, int& u, int& v) {
 class ColorModel {
  public:
   static constexpr std::uint8_t kNone = 0;  // no category fits
+  static constexpr std::uint8_t kShaded = 0x80;  // the surface bit: a colour's shaded side
+  static constexpr int kMinShading = 15;         // Y units between the lit and shaded modes
 
   // Fits one Gaussian per label (at least 10 examples each) and fills the table.
   static ColorModel train(const ColorTraining& training);
@@ -55,9 +62,15 @@ class ColorModel {
 
   // The category of a pixel: kNone, or an index into names() (1-based).
   std::uint8_t classify(int r, int g, int b) const {
+    return static_cast<std::uint8_t>(surface(r, g, b) & ~kShaded);
+  }
+  // The category with the surface bit: kShaded set where the pixel is the colour's shaded side.
+  std::uint8_t surface(int r, int g, int b) const {
     return by_rgb_[(static_cast<std::size_t>(r >> 2) << 12) |
                    (static_cast<std::size_t>(g >> 2) << 6) | static_cast<std::size_t>(b >> 2)];
   }
+  // Whether a category's pixels tell a lit top from shaded sides.
+  bool shows_shading(std::uint8_t category) const { return lit_from_[category] > 0; }
   // The category of a YUV colour (the table the Gaussians filled).
   std::uint8_t classify_yuv(int y, int u, int v) const { return table_[cell(y, u, v)]; }
   const std::string& name(std::uint8_t category) const { return names_.at(category); }
@@ -72,6 +85,7 @@ class ColorModel {
   std::vector<std::string> names_{"none"};
   std::vector<bool> background_{false};
   std::array<bool, 256> object_{};    // per category: neither none nor background
+  std::array<int, 256> lit_from_{};   // per object category: Y from which it is lit; 0: always
   std::vector<std::uint8_t> table_;   // over YUV
   std::vector<std::uint8_t> by_rgb_;  // the same, resampled at RGB cell centres
 };

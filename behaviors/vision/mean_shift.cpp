@@ -38,16 +38,36 @@ void profile(const hal::Frame& frame, cv::Rect rect, cv::Mat& edges, cv::Mat& co
 
 }  // namespace
 
-void MeanShiftTracker::set_template(const hal::Frame& frame, const Region& region) {
-  const cv::Rect rect(region.x0, region.y0, region.x1 - region.x0 + 1, region.y1 - region.y0 + 1);
+const hal::Frame& MeanShiftTracker::reduced(const hal::Frame& frame) {
+  shrink_ = std::max(1, frame.width / 320);
+  if (shrink_ == 1) return frame;
+  const cv::Mat full(frame.height, frame.width, CV_8UC3,
+                     const_cast<std::uint8_t*>(frame.rgb.data()));
+  small_.width = frame.width / shrink_;
+  small_.height = frame.height / shrink_;
+  small_.taken = frame.taken;
+  small_.rgb.resize(static_cast<std::size_t>(small_.width * small_.height * 3));
+  cv::Mat out(small_.height, small_.width, CV_8UC3, small_.rgb.data());
+  cv::resize(full(cv::Rect(0, 0, small_.width * shrink_, small_.height * shrink_)), out,
+             out.size(), 0, 0, cv::INTER_AREA);
+  return small_;
+}
+
+void MeanShiftTracker::set_template(const hal::Frame& camera_frame, const Region& region) {
+  const hal::Frame& frame = reduced(camera_frame);
+  const int x0 = region.x0 / shrink_, y0 = region.y0 / shrink_;
+  const cv::Rect rect = cv::Rect(x0, y0, std::max(1, region.x1 / shrink_ - x0 + 1),
+                                 std::max(1, region.y1 / shrink_ - y0 + 1)) &
+                        cv::Rect(0, 0, frame.width, frame.height);
   profile(frame, rect, template_edges_, template_colors_);
   x_ = rect.x;
   y_ = rect.y;
 }
 
-MeanShiftResult MeanShiftTracker::track(const hal::Frame& frame) {
+MeanShiftResult MeanShiftTracker::track(const hal::Frame& camera_frame) {
   MeanShiftResult out;
   if (!has_template()) return out;
+  const hal::Frame& frame = reduced(camera_frame);
   const int tw = template_edges_.cols, th = template_edges_.rows, s = config_.search;
   const cv::Rect area(static_cast<int>(std::lround(x_)) - s, static_cast<int>(std::lround(y_)) - s,
                       tw + 2 * s, th + 2 * s);
@@ -86,8 +106,9 @@ MeanShiftResult MeanShiftTracker::track(const hal::Frame& frame) {
       likelihood.at<float>(static_cast<int>(std::lround(cy)), static_cast<int>(std::lround(cx)));
   x_ = area.x + cx;
   y_ = area.y + cy;
-  out.x = x_ + (tw - 1) / 2.0;
-  out.y = y_ + (th - 1) / 2.0;
+  // The template's centre, in the camera's pixels.
+  out.x = (x_ + (tw - 1) / 2.0) * shrink_ + (shrink_ - 1) / 2.0;
+  out.y = (y_ + (th - 1) / 2.0) * shrink_ + (shrink_ - 1) / 2.0;
   out.ok = out.confidence >= config_.confidence_floor;
   if (out.ok) {  // the object's look drifts as it moves: the template follows it a little
     const cv::Rect at(static_cast<int>(std::lround(cx)), static_cast<int>(std::lround(cy)), tw, th);

@@ -28,11 +28,11 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     row_start_[static_cast<std::size_t>(y)] = static_cast<int>(runs_.size());
     const std::uint8_t* px = frame.rgb.data() + static_cast<std::size_t>(y) * width_ * 3;
     for (int x = 0; x < width_; ++x) {
-      row_[static_cast<std::size_t>(x)] = colors_.classify(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]);
+      row_[static_cast<std::size_t>(x)] = colors_.surface(px[x * 3], px[x * 3 + 1], px[x * 3 + 2]);
     }
     for (int x = 0; x < width_;) {
       const std::uint8_t c = row_[static_cast<std::size_t>(x)];
-      if (!colors_.is_object(c)) {
+      if (!colors_.is_object(c & ~ColorModel::kShaded)) {
         ++x;
         continue;
       }
@@ -54,7 +54,9 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
       const Run& cur = runs_[static_cast<std::size_t>(h)];
       while (a < here0 && runs_[static_cast<std::size_t>(a)].x1 < cur.x0) ++a;
       for (int k = a; k < here0 && runs_[static_cast<std::size_t>(k)].x0 <= cur.x1; ++k) {
-        if (runs_[static_cast<std::size_t>(k)].color != cur.color) continue;
+        const std::uint8_t above = runs_[static_cast<std::size_t>(k)].color;
+        if (((above ^ cur.color) & ~ColorModel::kShaded) != 0) continue;  // another colour
+        if ((above & ColorModel::kShaded) && !(cur.color & ColorModel::kShaded)) continue;
         const int ra = find(k), rb = find(h);
         if (ra != rb) runs_[static_cast<std::size_t>(std::max(ra, rb))].parent = std::min(ra, rb);
       }
@@ -72,7 +74,8 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     const Run& run = runs_[i];
     if (slot < 0) {
       slot = static_cast<int>(all_.size());
-      all_.push_back({run.color, 0, 0, 0, run.x0, run.y, run.x1, run.y, 0, 0, 0, slot});
+      all_.push_back({static_cast<std::uint8_t>(run.color & ~ColorModel::kShaded), 0, 0, 0,
+                      run.x0, run.y, run.x1, run.y, 0, 0, 0, slot});
     }
     run_region_[i] = slot;
     Region& reg = all_[static_cast<std::size_t>(slot)];
@@ -86,6 +89,11 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     reg.r += run.r;
     reg.g += run.g;
     reg.b += run.b;
+    if (!(run.color & ColorModel::kShaded)) {
+      reg.top_area += n;
+      reg.tcx += (run.x0 + run.x1) * 0.5 * n;
+      reg.tcy += static_cast<double>(run.y) * n;
+    }
   }
   regions_.clear();
   for (Region& reg : all_) {
@@ -95,22 +103,43 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     reg.r /= n;
     reg.g /= n;
     reg.b /= n;
+    if (reg.top_area > 0) {
+      reg.tcx /= reg.top_area;
+      reg.tcy /= reg.top_area;
+    }
     if (reg.area >= min_area_) regions_.push_back(reg);
   }
   return regions_;
 }
 
-bool Segmenter::contains(const Region& region, int x, int y) const {
-  if (y < 0 || y >= height_ || x < 0 || x >= width_) return false;
-  for (int i = row_start_[static_cast<std::size_t>(y)];
-       i < row_start_[static_cast<std::size_t>(y) + 1]; ++i) {
-    const Run& run = runs_[static_cast<std::size_t>(i)];
-    if (x >= run.x0 && x <= run.x1) return run_region_[static_cast<std::size_t>(i)] == region.label;
-  }
-  return false;
+int Segmenter::run_at(int x, int y) const {
+  if (y < 0 || y >= height_ || x < 0 || x >= width_) return -1;
+  // A row's runs are in order along it: the last one starting at or before x.
+  const auto first = runs_.begin() + row_start_[static_cast<std::size_t>(y)];
+  const auto last = runs_.begin() + row_start_[static_cast<std::size_t>(y) + 1];
+  const auto after = std::upper_bound(first, last, x, [](int v, const Run& r) { return v < r.x0; });
+  if (after == first || (after - 1)->x1 < x) return -1;
+  return static_cast<int>(after - 1 - runs_.begin());
 }
 
-std::vector<std::pair<int, int>> Segmenter::boundary(const Region& region) const {
+bool Segmenter::contains(const Region& region, int x, int y) const {
+  const int i = run_at(x, y);
+  return i >= 0 && run_region_[static_cast<std::size_t>(i)] == region.label;
+}
+
+bool Segmenter::lit(const Region& region, int x, int y) const {
+  const int i = run_at(x, y);
+  return i >= 0 && run_region_[static_cast<std::size_t>(i)] == region.label &&
+         !(runs_[static_cast<std::size_t>(i)].color & ColorModel::kShaded);
+}
+
+std::uint8_t Segmenter::surface_at(int x, int y) const {
+  const int i = run_at(x, y);
+  return i < 0 ? ColorModel::kNone : runs_[static_cast<std::size_t>(i)].color;
+}
+
+template <typename Inside>
+std::vector<std::pair<int, int>> Segmenter::edge_of(const Region& region, Inside inside) const {
   std::vector<std::pair<int, int>> out;
   for (int y = region.y0; y <= region.y1; ++y) {
     for (int i = row_start_[static_cast<std::size_t>(y)];
@@ -118,13 +147,22 @@ std::vector<std::pair<int, int>> Segmenter::boundary(const Region& region) const
       if (run_region_[static_cast<std::size_t>(i)] != region.label) continue;
       const Run& run = runs_[static_cast<std::size_t>(i)];
       for (int x = run.x0; x <= run.x1; ++x) {
-        const bool edge = x == run.x0 || x == run.x1 || !contains(region, x, y - 1) ||
-                          !contains(region, x, y + 1);
+        if (!inside(x, y)) continue;
+        const bool edge =
+            !inside(x - 1, y) || !inside(x + 1, y) || !inside(x, y - 1) || !inside(x, y + 1);
         if (edge) out.emplace_back(x, y);
       }
     }
   }
   return out;
+}
+
+std::vector<std::pair<int, int>> Segmenter::boundary(const Region& region) const {
+  return edge_of(region, [&](int x, int y) { return contains(region, x, y); });
+}
+
+std::vector<std::pair<int, int>> Segmenter::top_boundary(const Region& region) const {
+  return edge_of(region, [&](int x, int y) { return lit(region, x, y); });
 }
 
 }  // namespace osm::vision

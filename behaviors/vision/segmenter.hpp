@@ -3,12 +3,16 @@
 // touch across rows are joined (union-find), and each connected region reports its colour,
 // size, centroid, bounding box and mean RGB. Background categories and unclassified pixels make
 // no regions. Buffers are kept between frames: steady-state segmentation allocates nothing.
+// Runs also keep the colour's surface (its lit top or its shaded sides, color_model.hpp), and a
+// lit run is not joined to a shaded run above it: from above, an object's sides hang below its
+// top, so a top under a shaded side is a nearer object's, hiding the foot of a farther one of the
+// same colour — the two stay two regions. Each region reports its lit part, the top face.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "behaviors/vision/color_model.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 
 namespace osm::vision {
 
@@ -19,28 +23,41 @@ struct Region {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box, inclusive
   double r = 0, g = 0, b = 0;          // mean colour
   int label = 0;                       // the region's index in the last segmentation's label map
+  int top_area = 0;                    // lit pixels (all of them for a colour without shading)
+  double tcx = 0, tcy = 0;             // their centroid
 };
 
 class Segmenter {
  public:
   explicit Segmenter(const ColorModel& colors, int min_area = 40);
 
+  const ColorModel& colors() const { return colors_; }
   // The regions of at least min_area pixels, in raster order of their first pixel.
   const std::vector<Region>& segment(const hal::Frame& frame);
-  // Whether pixel (x, y) of the last frame belongs to `region`.
+  // Whether pixel (x, y) of the last frame belongs to `region`; with `lit`, to its top face.
   bool contains(const Region& region, int x, int y) const;
+  bool lit(const Region& region, int x, int y) const;
+  // The category of pixel (x, y) with its surface bit (ColorModel::surface), kNone for the
+  // background and outside the frame.
+  std::uint8_t surface_at(int x, int y) const;
   // The boundary pixels of `region` (pixels of it with a 4-neighbour outside it), in raster
   // order — the edge points for shape recognition.
   std::vector<std::pair<int, int>> boundary(const Region& region) const;
+  // The boundary pixels of the region's top face.
+  std::vector<std::pair<int, int>> top_boundary(const Region& region) const;
 
  private:
   struct Run {
     int y, x0, x1;  // inclusive
-    std::uint8_t color;
+    std::uint8_t color;  // the category with its surface bit
     int parent;
     double r, g, b;  // colour sums
   };
   int find(int i);
+  // The run covering pixel (x, y), or -1.
+  int run_at(int x, int y) const;
+  template <typename Inside>
+  std::vector<std::pair<int, int>> edge_of(const Region& region, Inside inside) const;
 
   const ColorModel& colors_;
   int min_area_;

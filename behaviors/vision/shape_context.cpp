@@ -90,33 +90,58 @@ double shape_distance(const ShapeContext& a, const ShapeContext& b) {
   return (one_way(a, b) + one_way(b, a)) / 2;
 }
 
-std::vector<ShapeExample> read_shape_examples(const std::string& path) {
+const char* top_name(TopShape top) {
+  switch (top) {
+    case TopShape::Square: return "square";
+    case TopShape::Round: return "round";
+    case TopShape::None: return "none";
+    case TopShape::Unknown: break;
+  }
+  return "unknown";
+}
+
+ShapeTraining read_shape_training(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ShapeModelError(path + ": cannot read the shape training file");
-  std::vector<ShapeExample> out;
+  ShapeTraining out;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     std::istringstream words(line);
     ShapeExample e;
     if (!(words >> e.label)) continue;
+    if (e.label == "top") {
+      std::string label, top, extra;
+      words >> label >> top;
+      const TopShape tops[] = {TopShape::Square, TopShape::Round, TopShape::None};
+      const auto* t = std::find_if(std::begin(tops), std::end(tops),
+                                   [&](TopShape s) { return top == top_name(s); });
+      if (label.empty() || t == std::end(tops) || (words >> extra)) {
+        throw ShapeModelError(path + ":" + std::to_string(number) +
+                              ": expected top LABEL square|round|none");
+      }
+      out.tops[label] = *t;
+      continue;
+    }
     for (int x, y; words >> x >> y;) e.edge.emplace_back(x, y);
     if (!words.eof() || e.edge.size() < 8) {
       throw ShapeModelError(path + ":" + std::to_string(number) +
                             ": expected LABEL and at least 8 pairs of whole-number x y");
     }
-    out.push_back(std::move(e));
+    out.examples.push_back(std::move(e));
   }
   return out;
 }
 
-void write_shape_examples(const std::string& path, const std::vector<ShapeExample>& examples,
+void write_shape_training(const std::string& path, const ShapeTraining& training,
                           const std::string& comment) {
   std::ofstream out(path);
   if (!out) throw ShapeModelError(path + ": cannot write");
-  out << "# OSM shape training examples (thesis §4.5.4): LABEL then sampled edge points x y.\n";
+  out << "# OSM shape training examples (thesis §4.5.4): each category's top, then LABEL and\n"
+         "# sampled edge points x y.\n";
   if (!comment.empty()) out << "# " << comment << "\n";
-  for (const ShapeExample& e : examples) {
+  for (const auto& [label, top] : training.tops) out << "top " << label << ' ' << top_name(top) << "\n";
+  for (const ShapeExample& e : training.examples) {
     out << e.label;
     for (const auto& [x, y] : e.edge) out << ' ' << x << ' ' << y;
     out << "\n";
@@ -124,22 +149,28 @@ void write_shape_examples(const std::string& path, const std::vector<ShapeExampl
   if (!out) throw ShapeModelError(path + ": cannot write");
 }
 
-ShapeModel::ShapeModel(const std::vector<ShapeExample>& examples) {
+ShapeModel::ShapeModel(const ShapeTraining& training) {
   std::map<std::string, std::vector<ShapeContext>> by_label;  // sorted: stable order
-  for (const ShapeExample& e : examples) by_label[e.label].push_back(shape_context(e.edge));
+  for (const ShapeExample& e : training.examples) by_label[e.label].push_back(shape_context(e.edge));
   if (by_label.empty()) throw ShapeModelError("shape training: no examples");
   for (auto& [label, contexts] : by_label) {
     labels_.push_back(label);
     examples_.push_back(std::move(contexts));
+    const auto top = training.tops.find(label);
+    tops_.push_back(top == training.tops.end() ? TopShape::Unknown : top->second);
   }
 }
 
-ShapeGuess ShapeModel::recognize(const std::vector<std::pair<int, int>>& edge) const {
+ShapeGuess ShapeModel::recognize(const std::vector<std::pair<int, int>>& edge,
+                                 TopShape top) const {
   constexpr std::size_t kShortlist = 3;  // examples per category compared in full
+  const bool narrowed =
+      top != TopShape::Unknown && std::find(tops_.begin(), tops_.end(), top) != tops_.end();
   const ShapeContext sc = shape_context(edge);
   std::vector<double> nearest(labels_.size(), 1e300);
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t l = 0; l < labels_.size(); ++l) {
+    if (narrowed && tops_[l] != top) continue;
     order.clear();
     for (std::size_t i = 0; i < examples_[l].size(); ++i) {
       order.emplace_back(chi2(sc.overall, examples_[l][i].overall), i);
@@ -155,6 +186,7 @@ ShapeGuess ShapeModel::recognize(const std::vector<std::pair<int, int>>& edge) c
   double sum = 0;
   std::size_t best = 0;
   for (std::size_t l = 0; l < nearest.size(); ++l) {
+    if (nearest[l] >= 1e300) continue;
     sum += std::exp(-(nearest[l] - lowest) / 0.02);
     if (nearest[l] < nearest[best]) best = l;
   }

@@ -7,9 +7,14 @@
 // are from their best matches (χ², both ways). Categories are trained from example shapes;
 // recognition gives a probability per category from the distance to each category's nearest example
 // (the full distance is taken to the few examples per category whose mean histograms are nearest).
+// Each category may also declare its top (a block's is square, a cylinder's round, a ball has
+// none apart from its sides): what the region's lit top shows (top_face.hpp) then narrows the
+// categories the silhouette is compared with — a cue that holds at a dozen pixels, where
+// silhouettes alone confuse a cube with a disc.
 #pragma once
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -40,9 +45,20 @@ struct ShapeExample {
   std::vector<std::pair<int, int>> edge;  // sampled edge points
 };
 
-// Training file: one example a line, `LABEL x1 y1 x2 y2 …`; `#` starts a comment.
-std::vector<ShapeExample> read_shape_examples(const std::string& path);
-void write_shape_examples(const std::string& path, const std::vector<ShapeExample>& examples,
+// What a region's lit top shows: a square or a round flat top above shaded sides, no flat top
+// (lit all over: a ball), or nothing to tell (a colour whose shading does not show).
+enum class TopShape { Unknown, Square, Round, None };
+const char* top_name(TopShape top);  // "square", "round", "none", "unknown"
+
+struct ShapeTraining {
+  std::vector<ShapeExample> examples;
+  std::map<std::string, TopShape> tops;  // the categories that declare their top
+};
+
+// Training file: `top LABEL square|round|none` lines, then one example a line,
+// `LABEL x1 y1 x2 y2 …`; `#` starts a comment.
+ShapeTraining read_shape_training(const std::string& path);
+void write_shape_training(const std::string& path, const ShapeTraining& training,
                           const std::string& comment);
 
 struct ShapeGuess {
@@ -52,15 +68,19 @@ struct ShapeGuess {
 
 class ShapeModel {
  public:
-  explicit ShapeModel(const std::vector<ShapeExample>& examples);
-  static ShapeModel load(const std::string& path) { return ShapeModel(read_shape_examples(path)); }
-  // The most likely category and its probability (a softmax over the nearest distances).
-  ShapeGuess recognize(const std::vector<std::pair<int, int>>& edge) const;
+  explicit ShapeModel(const ShapeTraining& training);
+  static ShapeModel load(const std::string& path) { return ShapeModel(read_shape_training(path)); }
+  // The most likely category and its probability (a softmax over the nearest distances), among
+  // the categories whose declared top is `top` (all of them when it is Unknown, or when none
+  // declares it).
+  ShapeGuess recognize(const std::vector<std::pair<int, int>>& edge,
+                       TopShape top = TopShape::Unknown) const;
   const std::vector<std::string>& labels() const { return labels_; }
 
  private:
   std::vector<std::string> labels_;
   std::vector<std::vector<ShapeContext>> examples_;  // by label
+  std::vector<TopShape> tops_;                       // by label
 };
 
 // kShapePoints of `edge`, ordered by angle around their centre and evenly spaced.

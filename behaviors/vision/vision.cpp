@@ -71,7 +71,11 @@ OcclusionZone zone_from(const std::vector<double>& written, double margin) {
 
 Vision::Vision(hal::Robot robot, const ColorModel& colors,
                const behaviors::PerceptionConfig& config)
-    : robot_(robot), config_(config), segmenter_(colors, config.min_region_area) {}
+    : robot_(robot),
+      config_(config),
+      segmenter_(colors, static_cast<int>(std::lround(
+                             config.min_region_area *
+                             std::pow(behaviors::pixel_scale(robot.camera.intrinsics().width), 2)))) {}
 
 bool Vision::update(const OcclusionZone& zone) {
   const hal::Frame* frame = robot_.camera.frame(frame_tick_);
@@ -88,6 +92,7 @@ bool Vision::update(const OcclusionZone& zone) {
       s.located = true;
     }
     s.occluded = zone_.contains({r.cx, r.cy});
+    s.cut = r.x0 <= 0 || r.y0 <= 0 || r.x1 >= frame->width - 1 || r.y1 >= frame->height - 1;
     sightings_.push_back(s);
   }
   match();
@@ -126,18 +131,20 @@ void Vision::match() {
   std::sort(candidates_.begin(), candidates_.end());
   taken_.assign(sightings_.size(), false);
   for (const auto& [d, id, i] : candidates_) {
-    if (sightings_[static_cast<std::size_t>(i)].occluded) continue;  // untrustworthy data
+    const Sighting& s = sightings_[static_cast<std::size_t>(i)];
+    if (s.occluded) continue;  // untrustworthy data
     Track& t = tracks_.at(id);
-    if (t.claimed || taken_[static_cast<std::size_t>(i)]) continue;
+    if (t.claimed || taken_[static_cast<std::size_t>(i)] || (s.cut && t.whole)) continue;
     t.claimed = true;
+    t.whole = t.whole || !s.cut;
     taken_[static_cast<std::size_t>(i)] = true;
-    t.last = sightings_[static_cast<std::size_t>(i)];
+    t.last = s;
     t.last.table = located_on(t.last, t.support);
     t.seen = frame_tick_;
   }
   unclaimed_.clear();
   for (std::size_t i = 0; i < sightings_.size(); ++i) {
-    if (!taken_[i] && !sightings_[i].occluded && sightings_[i].located) {
+    if (!taken_[i] && !sightings_[i].occluded && !sightings_[i].cut && sightings_[i].located) {
       unclaimed_.push_back(static_cast<int>(i));
     }
   }
@@ -155,6 +162,7 @@ void Vision::add_track(ProcessId tracker, int sighting) {
   t.last = sightings_.at(static_cast<std::size_t>(sighting));
   t.seen = t.born = frame_tick_;
   t.claimed = true;
+  t.whole = !t.last.cut;
   tracks_[tracker] = t;
   unclaimed_.erase(std::remove(unclaimed_.begin(), unclaimed_.end(), sighting), unclaimed_.end());
 }

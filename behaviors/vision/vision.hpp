@@ -2,8 +2,10 @@
 // frame is segmented; every region gets its table location (from the camera's pose at the frame)
 // and whether it lies in the occlusion zone; then the tracks — what each visual tracker follows
 // — claim regions by a distance over colour, size and position, closest pairs first (a track
-// whose object stands on another locates sightings on that one's top). Regions
-// left unclaimed outside the occlusion zone are offered for new trackers.
+// whose object stands on another locates sightings on that one's top). A region the image's edge
+// cuts (the camera turning, an object at the edge of the view) is not the whole silhouette: a
+// track that has seen its object whole does not take it, and it starts no tracker. Regions left
+// unclaimed outside the occlusion zone and the edge are offered for new trackers.
 #pragma once
 #include <Eigen/Geometry>
 #include <map>
@@ -22,6 +24,7 @@ struct Sighting {
   Eigen::Vector3d table = Eigen::Vector3d::Zero();  // where it is on the table
   bool located = false;                             // the ray met the table
   bool occluded = false;                            // in the occlusion zone
+  bool cut = false;                                 // cut by the image's edge
 };
 
 struct Track {
@@ -30,6 +33,7 @@ struct Track {
   Tick seen = -1;        // the frame tick it was claimed at
   Tick born = -1;        // the frame tick it was first seen
   bool claimed = false;  // in the newest frame
+  bool whole = false;    // claimed a sighting the image's edge did not cut
 };
 
 // The occlusion zone: convex polygons in the image (the projected arm and hand) and a margin.

@@ -1,4 +1,4 @@
-// issue 9 (thesis §4.2–4.3: Trisk's hardware modules ran on networked computers): the HAL over
+// Thesis §4.2–4.3 (Trisk's hardware modules ran on networked computers): the HAL over
 // ROS 1 topics, as the two ends of the link between the engine's process and the robot's (its
 // drivers, or the simulator node, sim/ros). One cycle's readings and commands
 // (hal/snapshot.hpp) travel as sensor_msgs/JointState (arm, hand, neck), sensor_msgs/Image and

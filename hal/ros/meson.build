@@ -1,4 +1,4 @@
-# issue 9: the HAL over ROS 1 (Debian's roscpp and message packages), a feature option
+# The HAL over ROS 1 (Debian's roscpp and message packages), a feature option
 # (-Dros=auto|enabled|disabled); tools/setup.sh installs them, so it is on by default.
 ros_names = ['roscpp', 'std_msgs', 'sensor_msgs', 'geometry_msgs', 'trajectory_msgs']
 ros_deps = []

@@ -1,4 +1,4 @@
-// issue 9 (thesis §4.2–4.4): the HAL backend over ROS 1 — the Trisk body whose devices are
+// Thesis §4.2–4.4: the HAL backend over ROS 1 — the Trisk body whose devices are
 // topics (bridge.hpp): each tick takes the readings from the robot's end, lets the host
 // processes run over them (snapshot_body.hpp) and publishes what the tick commanded.
 //
@@ -10,7 +10,7 @@
 // Free-running (a real robot) takes the newest reading of each topic; lockstep (a simulator
 // node, sim/ros) waits for the readings of exactly this tick, so a run is reproducible.
 #pragma once
-#include "hal/body.hpp"
+#include "engine/body.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"
 #include "hal/ros/bridge.hpp"

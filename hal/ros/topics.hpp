@@ -1,4 +1,4 @@
-// issue 9 (thesis §4.2–4.3, Trisk's hardware modules on networked computers): the names of the
+// Thesis §4.2–4.3, Trisk's hardware modules on networked computers: the names of the
 // ROS topics the HAL runs over, read from one file (hal/ros/topics.yaml). C++17, for the bridge.
 #pragma once
 #include <array>

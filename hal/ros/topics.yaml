@@ -1,4 +1,4 @@
-# issue 9: the ROS topics of the Trisk's HAL (hal/ros, docs/ros.md). Rename them here, or give
+# The ROS topics of the Trisk's HAL (hal/ros, docs/ros.md). Rename them here, or give
 # another file of this shape to `osm run --hal ros --topics FILE` and `osm sim-node --topics FILE`.
 frame: torso  # the frame fingertip wrenches and contact points are expressed in
 arm:

@@ -25,6 +25,10 @@ void put16(std::string& out, std::uint16_t v) {
 
 }  // namespace
 
+// The sample rates a recording of speech has (telephone 8 kHz to studio 96 kHz); anything else
+// is a broken header, which would make resampling take minutes or nothing.
+constexpr std::uint32_t kMinRate = 8000, kMaxRate = 96000;
+
 Audio read_wav(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SpeechError(path + ": cannot read the file");
@@ -41,10 +45,20 @@ Audio read_wav(const std::string& path) {
     const std::size_t size = u32(b + at + 4), body = at + 8;
     if (body + size > bytes.size()) throw SpeechError(path + ": chunk '" + id + "' is cut short");
     if (id == "fmt " && size >= 16) {
-      if (u16(b + body) != 1)
-        throw SpeechError(path + ": not PCM (format " + std::to_string(u16(b + body)) + ")");
+      // PCM, or WAVE_FORMAT_EXTENSIBLE (what ffmpeg writes) whose sub-format is PCM.
+      const unsigned format = u16(b + body);
+      const bool extensible_pcm = format == 0xFFFE && size >= 40 && u16(b + body + 24) == 1;
+      if (format != 1 && !extensible_pcm) {
+        throw SpeechError(path + ": not PCM (format " + std::to_string(format) + ")");
+      }
       channels = u16(b + body + 2);
-      audio.rate = static_cast<int>(u32(b + body + 4));
+      const std::uint32_t rate = u32(b + body + 4);
+      if (rate < kMinRate || rate > kMaxRate) {
+        throw SpeechError(path + ": a sample rate of " + std::to_string(rate) +
+                          " a second; only " + std::to_string(kMinRate) + " to " +
+                          std::to_string(kMaxRate) + " is read");
+      }
+      audio.rate = static_cast<int>(rate);
       bits = u16(b + body + 14);
       have_format = true;
     } else if (id == "data") {

@@ -1,4 +1,4 @@
-// Issue 9, thesis §4.5.5: speech out into speech in — each utterance spoken by the synthesizer,
+// Thesis §4.5.5: speech out into speech in — each utterance spoken by the synthesizer,
 // heard by the recognizer, and compared with the words said (Lexicon::words: lower case, no
 // punctuation). The speech suite's test and `osm bench speech` run it over the Token Test's
 // utterances.

@@ -1,9 +1,10 @@
-# Issue 10, a fault: the red block is taken away while the hand reaches to touch it. The
-# fingertips come down on the table, where a block this wide would have stopped them higher, so
-# the tap fails with that reason, spoken; the hand goes home, and the block's schema is forgotten.
+# A fault: the red block is taken away while the hand reaches to touch it. The pointing fingertip
+# goes below where the block's top was and feels nothing, so the hand stops above the table, goes
+# out of the camera's way and looks again; the block's schema is forgotten (it is gone), the
+# robot looks for a red block once more, finds none, and says so.
 name: fault-removed-while-reaching
 seed: 304
-duration: 20
+duration: 24
 motivations: [collision, social]
 scene:
   objects:
@@ -14,5 +15,6 @@ events:
   - {when: {hand_near: red_block, within: 0.15}, remove_object: red_block}
 expect:
   - {never: {touched: [blue_block]}}
-  - {within: 19, said: "^I can't do that"}
+  - {within: 23, said: "^I can't find the red block$"}
+  - {never: {touched: [red_block]}}
   - {schemas: [1, 1]}

@@ -6,13 +6,7 @@ seed: 106
 duration: 22
 motivations: [collision, social]
 scene:
-  objects:
-    - {id: large_blue_circle, shape: cylinder, radius: 0.03, length: 0.03, color: blue, mass: 0.08, at: [0.40, 0.05]}
-    - {id: large_green_circle, shape: cylinder, radius: 0.03, length: 0.03, color: green, mass: 0.08, at: [0.56, 0.05]}
-    - {id: large_blue_square, shape: box, size: [0.05, 0.05, 0.05], color: blue, mass: 0.08, at: [0.56, -0.05], yaw: -0.6}
-    - {id: large_red_circle, shape: cylinder, radius: 0.03, length: 0.03, color: red, mass: 0.08, at: [0.40, -0.05]}
-    - {id: large_white_square, shape: box, size: [0.05, 0.05, 0.05], color: white, mass: 0.08, at: [0.56, 0.15], yaw: 0.5}
-    - {id: large_green_square, shape: box, size: [0.05, 0.05, 0.05], color: green, mass: 0.08, at: [0.48, -0.15], yaw: 0.5}
+  board: {tokens: large, gap: 0.02}   # the Token Test's board, laid out from the seed
 events:
   - {at: 2.0, say: "Touch the blue circle."}
 expect:

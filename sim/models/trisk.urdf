@@ -79,10 +79,13 @@
   </joint>
   <link name="tool"/>
 
-  <!-- Fingers 1 and 2 turn about the approach axis with the spread; finger 3 opposes them. -->
+  <!-- Fingers 1 and 2 turn about the approach axis with the spread; finger 3 opposes them. The
+       fingers are 7 cm long, 2 cm wide and 1.2 cm thick, their knuckles 3.5 cm off the approach
+       axis: opened to -0.3 rad they span 11 cm (objects up to 8 cm across); opened just enough
+       for a Token Test token, the hand fits between its neighbours 2 cm away. -->
   <joint name="spread_1" type="revolute">
     <parent link="palm"/><child link="finger_1_base"/>
-    <origin xyz="0.10 0.02 0.035"/><axis xyz="1 0 0"/>
+    <origin xyz="0.10 0.013 0.035"/><axis xyz="1 0 0"/>
     <limit lower="0" upper="1.5707963267948966" effort="2" velocity="1.0"/>
   </joint>
   <link name="finger_1_base">
@@ -96,12 +99,12 @@
   <link name="finger_1_link">
     <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
       <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.03 0.02"/></geometry></collision>
+    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry></collision>
   </link>
 
   <joint name="spread_2" type="revolute">
     <parent link="palm"/><child link="finger_2_base"/>
-    <origin xyz="0.10 -0.02 0.035"/><axis xyz="-1 0 0"/>
+    <origin xyz="0.10 -0.013 0.035"/><axis xyz="-1 0 0"/>
     <limit lower="0" upper="1.5707963267948966" effort="2" velocity="1.0"/>
     <mimic joint="spread_1" multiplier="1" offset="0"/>
   </joint>
@@ -116,7 +119,7 @@
   <link name="finger_2_link">
     <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
       <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.03 0.02"/></geometry></collision>
+    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry></collision>
   </link>
 
   <joint name="finger_3" type="revolute">
@@ -127,7 +130,7 @@
   <link name="finger_3_link">
     <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
       <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.03 0.02"/></geometry></collision>
+    <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry></collision>
   </link>
 
   <!-- The neck: pan and tilt, with the camera looking along its x axis. -->

@@ -1,4 +1,4 @@
-// issue 9: the scenario harness's messages between the runner (remote_world.hpp) and the
+// The scenario harness's messages between the runner (remote_world.hpp) and the
 // simulator node (sim_node.hpp), as text on two std_msgs/String topics (scenario.control and
 // scenario.world in hal/ros/topics.yaml). Only the harness reads them — the robot's readings
 // and commands go over the HAL's own topics (hal/ros/bridge.hpp).

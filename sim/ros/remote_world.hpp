@@ -1,4 +1,4 @@
-// issue 9: a scenario's world in another process — the simulator node (sim_node.hpp) — over
+// A scenario's world in another process — the simulator node (sim_node.hpp) — over
 // ROS. The engine sees it through the HAL's topics alone (hal/ros/ros_body.hpp, in lockstep),
 // the runner fires events into it and reads its ground truth over the harness's two topics
 // (protocol.hpp). A run gives the trace it gives with the simulator in the runner's process.
@@ -33,7 +33,7 @@ class SimulatorLink {
   std::vector<std::string> joints_;          // its joints, which every run's robot must have
 };
 
-class RemoteWorld : public ScenarioWorld, private hal::Body {
+class RemoteWorld : public ScenarioWorld, private Body {
  public:
   // Starts the run in the node; a RosError names what went wrong (the node's own errors too).
   RemoteWorld(SimulatorLink& link, const Scenario& scenario, const hal::RobotModel& model,
@@ -42,7 +42,7 @@ class RemoteWorld : public ScenarioWorld, private hal::Body {
   RemoteWorld(const RemoteWorld&) = delete;
   RemoteWorld& operator=(const RemoteWorld&) = delete;
 
-  hal::Body& body() override { return *this; }
+  Body& body() override { return *this; }
   hal::Robot robot() override { return body_->robot(); }
   void fire(std::size_t index, const std::string& heard, double now_s) override;
 

@@ -25,7 +25,7 @@ struct Run {
         config(trisk_config(scenario, seed)),
         hardware(model, config),
         snapshot(hal::sized_snapshot(model)) {
-    for (const ObjectSpec& o : scenario.objects) hardware.scene().add_object(o);
+    for (const ObjectSpec& o : scene_objects(scenario, seed)) hardware.scene().add_object(o);
     observe(hardware, truth);
   }
 
@@ -127,7 +127,7 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
               const hal::RobotModel& model, double seconds, hal::ros::Wait wait, std::FILE* log) {
   const TriskConfig config = trisk_config(scenario, scenario.seed);
   TriskHardware hardware(model, config);
-  for (const ObjectSpec& o : scenario.objects) hardware.scene().add_object(o);
+  for (const ObjectSpec& o : scene_objects(scenario, scenario.seed)) hardware.scene().add_object(o);
   hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick);
   end.restart(hardware.camera().intrinsics());
   end.await_listeners(wait);

@@ -1,4 +1,4 @@
-// issue 9 (thesis §4.2–4.3): the simulator node — the ODE scene and the simulated devices of
+// Thesis §4.2–4.3: the simulator node — the ODE scene and the simulated devices of
 // a scenario run (sim/hardware.hpp) in a process of their own, exposed over the same ROS topics
 // as a real Trisk's drivers would be (hal/ros/bridge.hpp, in lockstep), with the scenario
 // harness's control and ground truth (protocol.hpp). `osm sim-node` runs it; `osm run FILE

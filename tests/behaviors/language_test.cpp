@@ -4,6 +4,9 @@
 // matches no object fails its request with the robot saying so, while one that matches is
 // resolved to its object.
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "trisk_world.hpp"
 
@@ -97,6 +100,38 @@ TEST_F(Language, ACorrectedPlaceRevisesTheRunningRequest) {
   EXPECT_EQ(reply("touch the red ball to the left", 1.0),
             (std::vector<std::string>{"I can't touch something somewhere"}));
   EXPECT_EQ(reply("move the red ball", 2.5), (std::vector<std::string>{"where should I move it?"}));
+}
+
+// The names the lexicon gives are checked when the instance starts: a verb naming a fragment
+// that is not defined fails then, naming the file, the line and the name (not mid-scenario,
+// when somebody first says the word).
+struct LexiconCheck : TriskWorld {};
+TEST_F(LexiconCheck, AVerbNamingAnUnknownFragmentFailsAtStartNamingTheLine) {
+  namespace fs = std::filesystem;
+  const fs::path data = fs::path(::testing::TempDir()) / "lexicon-check";
+  fs::remove_all(data);
+  fs::create_directories(data);
+  fs::copy(kSource + "/behaviors/vision", data / "vision", fs::copy_options::recursive);
+  fs::copy(kSource + "/behaviors/language", data / "language", fs::copy_options::recursive);
+  std::stringstream lexicon;
+  lexicon << std::ifstream(data / "language/lexicon.txt").rdbuf();
+  std::string text = lexicon.str();
+  const std::string verb = "touch : Verb fragment=Tap objects=1";
+  const std::size_t at = text.find(verb);
+  ASSERT_NE(at, std::string::npos);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  text.replace(at, verb.size(), "touch : Verb fragment=Tapp objects=1");
+  std::ofstream(data / "language/lexicon.txt") << text;
+  engine.attach(&body);
+  planning = std::make_unique<Planning>(engine);
+  try {
+    trisk = start_trisk(engine, body.robot(), data.string(), planning.get(), {"social"});
+    FAIL() << "the misspelt fragment was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), (data / "language/lexicon.txt").string() + ":" +
+                                         std::to_string(line) +
+                                         ": fragment=Tapp is neither a plan fragment nor a condition");
+  }
 }
 
 }  // namespace

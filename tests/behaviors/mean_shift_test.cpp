@@ -1,7 +1,7 @@
 // behaviors/vision/mean_shift: a template from the segmenter's region is followed across the
-// table — the object carried a centimetre a frame past other objects — within 3 px of where the
-// camera model puts it, with good confidence; and a vanished object is not claimed with
-// confidence.
+// table — the object carried a centimetre a frame past other objects — within 1 % of the image's
+// width (3 px at 320 pixels across, where the tracker follows it) of where the camera model puts
+// it, with good confidence; and a vanished object is not claimed with confidence.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,7 +83,7 @@ TEST_F(MeanShift, FollowsACarriedObjectPastOthers) {
     ASSERT_TRUE(r.ok) << "frame " << i << " confidence " << r.confidence;
     worst = std::max(worst, std::hypot(r.x - truth.x(), r.y - truth.y()));
   }
-  EXPECT_LT(worst, 3.0);
+  EXPECT_LT(worst, 0.01 * renderer.intrinsics().width);
   RecordProperty("worst_px", std::to_string(worst));
 }
 

@@ -5,6 +5,7 @@ behaviors_tests = {
   'shape' : 'shape_test.cpp',
   'language' : 'language_test.cpp',
   'touch' : 'touch_test.cpp',
+  'hand' : 'hand_test.cpp',
   'understanding' : 'understanding_test.cpp',
 }
 foreach name, src : behaviors_tests

@@ -2,12 +2,14 @@
 // a schema for an object that appears, its visual position unknown once it is gone and then
 // the schema forgotten; none for a region that lasts one frame; the occlusion zone keeps an
 // object's schema and old data while the arm is over it; table locations within 1 cm of truth
-// across the workspace, and on the top of another object for one put there; colours right.
+// across the workspace, and on the top of another object for one put there; colours right; every
+// token of a Token Test board named and located right.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "engine/awaitables.hpp"
+#include "sim/board.hpp"
 #include "trisk_world.hpp"
 
 namespace osm::behaviors {
@@ -231,40 +233,35 @@ TEST_F(Perception, ItSaysThingsFacingThePerson) {
 // §5.2: Token Test tokens — large and small discs and cubes, at every yaw — across the nearer
 // part of the workspace get the size their width on the table says and their colour, and most
 // get a round or square shape.
-TEST_F(Perception, TokensAreLargeOrSmallAndMostlyRoundOrSquare) {
-  const char* colors[] = {"red", "yellow", "green", "blue", "white"};
-  int n = 0;
-  for (double x = 0.36; x <= 0.561; x += 0.1) {
-    for (double y = -0.24; y <= 0.241; y += 0.12) {
-      const bool large = (n / 2) % 2 == 0, disc = n % 2 == 0;
-      body.scene().add_object(
-          {.id = "o" + std::to_string(n),
-           .shape = disc ? sim::Shape::Cylinder : sim::Shape::Box,
-           .size = disc ? (large ? Eigen::Vector3d(0.03, 0, 0.03) : Eigen::Vector3d(0.018, 0, 0.025))
-                        : Eigen::Vector3d::Constant(large ? 0.05 : 0.03),
-           .color = colors[(n + n / 5) % 5],
-           .at = {x, y},
-           .yaw = 0.4 * n});
-      ++n;
-    }
-  }
+// thesis §5.2: on Token Test boards laid out from seeds the test chose — dense (2 cm between
+// neighbouring circles) and sparse — every token's colour, size and shape are right once the
+// robot has looked, and it is located within a centimetre (the tops seen apart from the sides:
+// vision/top_face.hpp).
+struct TokenBoard : Perception, ::testing::WithParamInterface<std::pair<std::uint32_t, double>> {};
+
+TEST_P(TokenBoard, EveryTokenIsNamedAndLocatedRight) {
+  const auto [seed, gap] = GetParam();
+  const std::vector<sim::ObjectSpec> board = sim::lay_out_board({.gap = gap}, seed);
+  for (const sim::ObjectSpec& o : board) body.scene().add_object(o);
   run(3.0);
-  ASSERT_EQ(objects().size(), static_cast<std::size_t>(n));
-  int wrong_shapes = 0;
-  for (int i = 0; i < n; ++i) {
-    const Schema* s = tracking("o" + std::to_string(i));
-    ASSERT_NE(s, nullptr) << i;
-    EXPECT_EQ(text(*s, "size"), (i / 2) % 2 == 0 ? "large" : "small") << i;
-    const std::string shape = text(*s, "shape");
-    const bool right = i % 2 == 0 ? shape == "cylinder" || shape == "ball" : shape == "block";
-    if (!right) ++wrong_shapes;
-    EXPECT_EQ(text(*s, "color"), colors[(i + i / 5) % 5]) << i;
+  EXPECT_EQ(objects().size(), board.size());
+  double worst = 0;
+  for (const sim::ObjectSpec& o : board) {
+    const sim::TokenKind kind = *sim::token_of(o.id);
+    const Schema* s = tracking(o.id);
+    ASSERT_NE(s, nullptr) << o.id;
+    EXPECT_EQ(text(*s, "color"), kind.color) << o.id;
+    EXPECT_EQ(text(*s, "size"), kind.large ? "large" : "small") << o.id;
+    EXPECT_EQ(text(*s, "shape"), kind.square ? "block" : "cylinder") << o.id;
+    const double err = (location(*s)->head<2>() - o.at).norm();
+    EXPECT_LT(err, 0.01) << o.id;
+    worst = std::max(worst, err);
   }
-  // Silhouettes of 6 to 15 pixels (the camera is 320 x 240): the shape recognizer names about
-  // one token in five wrongly (docs/architecture.md, "Sizes and shapes"); here 3 of the 15.
-  EXPECT_LE(wrong_shapes, 3);
-  RecordProperty("wrong_token_shapes", wrong_shapes);
+  RecordProperty("worst_location_error_mm", std::to_string(worst * 1000));
 }
+INSTANTIATE_TEST_SUITE_P(Boards, TokenBoard,
+                         ::testing::Values(std::pair{2024u, 0.02}, std::pair{2025u, 0.02},
+                                           std::pair{2026u, 0.04}));
 
 // §4.9 "put X on Y": an object standing on another is seen further off on the table plane; once
 // its history says what it stands on (PutDown writes `support`), the same schema is located on

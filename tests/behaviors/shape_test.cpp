@@ -1,6 +1,6 @@
 // behaviors/vision/shape_context: shape categories from rendered regions — block, ball,
 // cylinder and apple recognised over varied positions, turns, sizes and colours that the
-// training scenes did not have.
+// training scenes did not have, from the silhouette and what its lit top shows (top_face.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include "behaviors/vision/segmenter.hpp"
 #include "behaviors/vision/shape_context.hpp"
+#include "behaviors/vision/top_face.hpp"
 #include "hal/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
@@ -100,8 +101,18 @@ TEST(ShapeModel, RecognisesBlockBallCylinderAndAppleOverVariedPoses) {
                                 static_cast<int>(std::lround(px.y())))) {
           continue;
         }
+        // What the top shows, as the shape categoriser is told it: measured on the plane of the
+        // top as the coordinate transform measures it.
         const std::string& truth = names.at(o.spec.shape);
-        const ShapeGuess guess = shapes.recognize(segmenter.boundary(r));
+        TopShape top = TopShape::Unknown;
+        if (const auto face = top_face(segmenter, r)) {
+          const Eigen::Isometry3d camera = scene.link_pose("camera");
+          const double height =
+              top_height(segmenter, r, renderer.intrinsics(), camera, 0.0).value_or(0.0);
+          const auto outline = top_outline(segmenter, r, renderer.intrinsics(), camera, height);
+          top = top_shape(face->side_share, outline ? outline->squareness : 0.0, 0.05, 0.87);
+        }
+        const ShapeGuess guess = shapes.recognize(segmenter.boundary(r), top);
         score[truth].first += guess.label == truth;
         score[truth].second += 1;
       }

@@ -66,7 +66,7 @@ TEST_F(Belief, LatestSinceAndBySourceAnswerWithTicks) {
   EXPECT_EQ(h.latest("shape"), nullptr);
 }
 
-// issue 10: a history written for hours stays bounded — each field's newest values and every
+// A history written for hours stays bounded — each field's newest values and every
 // outcome are kept, in order, and the latest of every field is still the latest.
 TEST(History, KeepsEveryOutcomeAndEachFieldsNewestValues) {
   InteractionHistory h;

@@ -92,7 +92,7 @@ std::string integrity(const std::string& path) {
   return out;
 }
 
-// issue 10, crash-safe learning: killed with SIGKILL at 20 random points (seeded) of one long
+// Crash-safe learning: killed with SIGKILL at 20 random points (seeded) of one long
 // run of writes, the store reopens intact every time and holds every outcome the writer had
 // been told was committed — and at most the one it was writing besides.
 TEST(OutcomeStore, TwentySigkillsMidWriteLoseNoCommittedOutcome) {
@@ -117,20 +117,44 @@ TEST(OutcomeStore, TwentySigkillsMidWriteLoseNoCommittedOutcome) {
   RecordProperty("outcomes_held_after_20_kills", std::to_string(held));
 }
 
+// Why opening the store at `path` was refused ("opened" if it was not).
+std::string refusal(const std::string& path) {
+  try {
+    OutcomeStore store(path);
+  } catch (const StoreError& e) {
+    return e.what();
+  }
+  return "opened";
+}
+
 TEST(OutcomeStore, GarbageFileIsRefusedNamingIt) {
   const std::string path = fresh("garbage.osmdb");
   {
     std::ofstream out(path, std::ios::binary);
     for (int i = 0; i < 4096; ++i) out.put(static_cast<char>((i * 7919) % 251));
   }
-  try {
+  const std::string what = refusal(path);
+  EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+  EXPECT_NE(what.find("not an OSM outcome store"), std::string::npos) << what;
+}
+
+// A store whose pages are damaged (here one page overwritten) fails SQLite's integrity check and
+// is refused when opened, naming the file — not read from, nor written to.
+TEST(OutcomeStore, ADamagedStoreIsRefusedWhenOpened) {
+  const std::string path = fresh("damaged.osmdb");
+  {
     OutcomeStore store(path);
-    FAIL() << "expected a StoreError";
-  } catch (const StoreError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
-    EXPECT_NE(what.find("not an OSM outcome store"), std::string::npos) << what;
+    for (int i = 0; i < 300; ++i) store.append(tuples(i % 2 ? "red" : "green"), i % 3 == 0, 1.0);
   }
+  {
+    std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+    file.seekg(0, std::ios::end);
+    ASSERT_GT(file.tellg(), std::streamoff{4 * 4096}) << "the store has more than three pages";
+    file.seekp(2 * 4096);
+    for (int i = 0; i < 4096; ++i) file.put(static_cast<char>((i * 131) % 256));
+  }
+  const std::string what = refusal(path);
+  EXPECT_EQ(what.rfind(path + ": fails SQLite's integrity check (", 0), 0u) << what;
 }
 
 TEST(OutcomeStore, ForeignSqliteDatabaseIsRefused) {

@@ -85,6 +85,21 @@ TEST(Parser, BadUtterancesSayWhatWentWrong) {
 }
 
 // A 500-word utterance is refused with a reply, quickly, whatever it says.
+// A word of any script is a word: one the lexicon lacks is named in the reply, never dropped
+// (the robot once touched the red square when told "touch the синий square"); typographic
+// punctuation separates words, and ’ is an apostrophe; a byte that is not UTF-8 stays in its word.
+TEST(Parser, AWordOutsideAsciiIsNamedNotDropped) {
+  const ParseResult cyrillic = trisk().parse("Touch the синий square.");
+  EXPECT_EQ(cyrillic.status, ParseResult::Status::UnknownWord);
+  EXPECT_EQ(cyrillic.word, "синий");
+  EXPECT_EQ(cyrillic.message, "I don't know the word \"синий\"");
+  EXPECT_EQ(Lexicon::words("the red circle\u2019s \u2014 “ok”\u00a0now"),
+            (std::vector<std::string>{"the", "red", "circle's", "ok", "now"}));
+  EXPECT_EQ(Lexicon::words("touch the r\xff" "ed block"),
+            (std::vector<std::string>{"touch", "the", "r\xff" "ed", "block"}));
+  EXPECT_EQ(trisk().parse("touch the r\xff" "ed block").status, ParseResult::Status::UnknownWord);
+}
+
 TEST(Parser, FiveHundredWordsAreRefusedCleanly) {
   std::string many = "touch the red ball";
   for (int i = 0; i < 124; ++i) many += " and the red ball";

@@ -425,6 +425,36 @@ TEST(Planning, BadFragmentDeclarationIsRefusedNamingTheSlot) {
   }
 }
 
+// The check pass, once every class is defined: a name that no class has, an effect that is not a
+// condition, a mapping that binds too few schemas — each fails before anything runs, naming the
+// fragment, where in it, and the name.
+std::string check_error(const PlanFragmentClass& fragment) {
+  TableWorld w;
+  w.planning->check();  // the world's own declarations pass
+  w.planning->define(fragment);
+  try {
+    w.planning->check();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Planning, TheCheckPassNamesAnUnknownChildAWrongEffectAndASlotMismatch) {
+  const std::vector<BindingSlot> x = {{"x", SchemaType::Object}};
+  EXPECT_EQ(check_error({.name = "Typo", .slots = x, .steps = {{{"Lfit", {"x"}}}}}),
+            "plan fragment 'Typo', step 1 names 'Lfit', which is not a defined class");
+  EXPECT_EQ(check_error({.name = "NotACondition",
+                         .slots = x,
+                         .steps = {{{"Lift", {"x"}}}},
+                         .effects = {{"Lift", {"x"}}}}),
+            "plan fragment 'NotACondition', effect names 'Lift' (kind action), which is not a "
+            "condition");
+  EXPECT_EQ(check_error({.name = "Short", .slots = x, .steps = {{}, {{"Place", {"x"}}}}}),
+            "plan fragment 'Short', step 2 binds 1 schemas to 'Place', which has 2 slots");
+  EXPECT_EQ(check_error({.name = "Fine", .slots = x, .steps = {{{"Lift", {"x"}}}}}), "no error");
+}
+
 Behavior Detector(ProcessRef self) {
   co_await delay(milliseconds(200));
   self.write_own("collision", Vector{0.3, 0.0, 0.1});

@@ -193,7 +193,7 @@ TEST(Scheduler, UnknownClassOrWrongBindingsIsRejectedClearly) {
   EXPECT_THROW(e.instantiate("Forever", {1}), std::invalid_argument);
 }
 
-class RecordingBody : public hal::Body {
+class RecordingBody : public Body {
  public:
   explicit RecordingBody(std::vector<std::string>* log) : log_(log) {}
   void sense(Tick t) override { log_->push_back("sense@" + std::to_string(t)); }

@@ -84,6 +84,17 @@ std::string scripted_run(int variant) {
   return e.trace().text();
 }
 
+// A trace is valid UTF-8 whatever a string held: well-formed UTF-8 as it is, every byte that
+// is not (a stray continuation, a cut sequence, an overlong form, a surrogate) as U+FFFD.
+TEST(Trace, StringsThatAreNotUtf8BecomeReplacementCharacters) {
+  std::string out;
+  append_json_string(out, "син\xff\x80ий \xe2\x82 \xc0\xaf \xed\xa0\x80 ok");
+  EXPECT_EQ(out, "\"син\\ufffd\\ufffdий \\ufffd\\ufffd \\ufffd\\ufffd \\ufffd\\ufffd\\ufffd ok\"");
+  out.clear();
+  append_json_string(out, "\xf0\x9f\x99\x82 \xc3\xa9");
+  EXPECT_EQ(out, "\"\xf0\x9f\x99\x82 \xc3\xa9\"");
+}
+
 TEST(Trace, SameRunTwiceGivesIdenticalBytes) {
   const std::string first = scripted_run(0);
   const std::string second = scripted_run(0);

@@ -1,4 +1,4 @@
-// libFuzzer target (issue 10): any bytes as a grammar file (engine/grammar.hpp): the rules, or a
+// libFuzzer target: any bytes as a grammar file (engine/grammar.hpp): the rules, or a
 // LanguageError naming the file and line, never a crash.
 #include <cstddef>
 #include <cstdint>

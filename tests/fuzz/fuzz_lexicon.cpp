@@ -1,4 +1,4 @@
-// libFuzzer target (issue 10): any bytes as a lexicon file (engine/lexicon.hpp), and a parser
+// libFuzzer target: any bytes as a lexicon file (engine/lexicon.hpp), and a parser
 // built from it with Trisk's grammar: entries, or a LanguageError naming the file, never a crash.
 #include <cstddef>
 #include <cstdint>

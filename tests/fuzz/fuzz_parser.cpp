@@ -1,4 +1,4 @@
-// libFuzzer target (issue 10): any bytes as an utterance to Trisk's parser (thesis §3.5, the
+// libFuzzer target: any bytes as an utterance to Trisk's parser (thesis §3.5, the
 // grammar and lexicon of behaviors/language): a parse or a clear refusal, never a crash.
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// libFuzzer target (issue 10): any bytes as a scenario file (sim/scenario.hpp): a scenario, or a
+// libFuzzer target: any bytes as a scenario file (sim/scenario.hpp): a scenario, or a
 // ScenarioError naming the file, line and field, never a crash and never another exception.
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// libFuzzer target (issue 10): any bytes as a trace line (engine/trace_reader.hpp), a trace header
+// libFuzzer target: any bytes as a trace line (engine/trace_reader.hpp), a trace header
 // (tools/cli/trace_header.hpp) and a golden digest (sim/trace_digest.hpp): read or refused, never
 // a crash; a record read back gives the same values when read again.
 #include <cstddef>

@@ -1,4 +1,4 @@
-// libFuzzer target (issue 10): any bytes as the robot's URDF model (hal/kinematics.hpp): the arm
+// libFuzzer target: any bytes as the robot's URDF model (hal/kinematics.hpp): the arm
 // and neck chains the simulated Trisk builds, or a ModelError, never a crash.
 #include <cstddef>
 #include <cstdint>

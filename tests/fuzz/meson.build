@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 10), built only with -Dfuzz=true and clang (tools/fuzz sets that up):
+# libFuzzer targets, built only with -Dfuzz=true and clang (tools/fuzz sets that up):
 # each reads one kind of input the project loads, with its seed corpus in corpus/NAME.
 fuzz_source = '-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'
 foreach name, deps : {

@@ -5,6 +5,7 @@
 #include <urdf_model/model.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hal/arm.hpp"
@@ -100,6 +101,45 @@ TEST_F(CollisionVolumesTest, ClearanceWithinTheMarginIsTheHeightOfTheLowestCorne
   ASSERT_GT(lowest, 0.0);
   ASSERT_LT(lowest, 0.1);
   EXPECT_NEAR(reported, lowest, 1e-3);
+}
+
+// The room the hand has from objects believed on the table (an action's check before it comes
+// down among them): the distance from the hand's nearest volume to a block beside it, negative
+// when it overlaps, and nothing to keep clear of without obstacles.
+TEST_F(CollisionVolumesTest, HandClearanceIsTheDistanceToTheNearestObstacle) {
+  Pose down = Pose::Identity();
+  down.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  down.translation() = Eigen::Vector3d(0.5, 0.0, 0.06);
+  const IkResult r = arm_.inverse(down, std::vector<double>{0.0, 0.5, 1.5, 0.0, 1.0, 0.0});
+  ASSERT_TRUE(r.converged);
+  volumes_.set_angles(arm_joints_, r.q);
+  EXPECT_TRUE(std::isinf(volumes_.hand_clearance({})));
+  // The hand's extent across y (the palm's half width, the fingers' spread) from the boxes.
+  double reach_y = 0;
+  for (const PosedBox& b : volumes_.boxes()) {
+    if (*b.link != "palm" && b.link->find("finger") == std::string::npos) continue;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d c((k & 1 ? 0.5 : -0.5) * b.size.x(), (k & 2 ? 0.5 : -0.5) * b.size.y(),
+                              (k & 4 ? 0.5 : -0.5) * b.size.z());
+      reach_y = std::max(reach_y, (b.pose * c).y());
+    }
+  }
+  Obstacle block;  // tall, so that only the distance across counts
+  block.size = {0.05, 0.05, 0.5};
+  block.pose.translation() = Eigen::Vector3d(0.5, reach_y + 0.02 + 0.025, 0.25);
+  const std::array<Obstacle, 1> beside = {block};
+  EXPECT_NEAR(volumes_.hand_clearance(beside), 0.02, 2e-3);
+  block.pose.translation().y() = reach_y + 0.025 - 0.01;  // 1 cm into the hand's side
+  const std::array<Obstacle, 1> overlapping = {block};
+  EXPECT_LT(volumes_.hand_clearance(overlapping), 0.0);
+  Obstacle disc;  // a cylinder far off: its distance, not the box's
+  disc.round = true;
+  disc.size = {0.06, 0.06, 0.03};
+  disc.pose.translation() = Eigen::Vector3d(0.5, reach_y + 0.1 + 0.03, 0.015);
+  const std::array<Obstacle, 2> both = {disc, block};
+  EXPECT_LT(volumes_.hand_clearance(both), 0.0) << "the least of all";
+  const std::array<Obstacle, 1> far = {disc};
+  EXPECT_GT(volumes_.hand_clearance(far), 0.05);
 }
 
 TEST_F(CollisionVolumesTest, MimicJointsFollowTheirLeader) {

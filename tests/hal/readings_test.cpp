@@ -1,4 +1,4 @@
-// Issue 10: the host processes' guard against faulty readings — a joint reading NaN keeps its
+// The host processes' guard against faulty readings — a joint reading NaN keeps its
 // last good value and, kept up, fails the arm's motion naming the joint; a fingertip force spike
 // moves the hand's grip effort by no more than the force wanted.
 #include <gtest/gtest.h>

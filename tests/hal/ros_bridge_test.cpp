@@ -1,4 +1,4 @@
-// issue 9: the HAL's ROS bridge free-running, as over a real robot's drivers (hal/ros/bridge.hpp):
+// The HAL's ROS bridge free-running, as over a real robot's drivers (hal/ros/bridge.hpp):
 // the engine's end takes whatever other nodes publish — joints named in their own order, BGR
 // images, wrenches — and publishes trajectories a driver can take. The drivers here are plain
 // roscpp publishers, so this test is C++17, like the bridge.

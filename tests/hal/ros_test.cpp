@@ -1,4 +1,4 @@
-// issue 9: the HAL over ROS 1 (hal/ros, sim/ros). The test starts its own rosmaster on
+// The HAL over ROS 1 (hal/ros, sim/ros). The test starts its own rosmaster on
 // 127.0.0.1 at a free port with a private ROS_HOME, runs `osm run FILE --hal ros` (the engine
 // here, the simulator in an osm sim-node it starts) and stops exactly the processes it started.
 #include <gtest/gtest.h>

@@ -108,6 +108,58 @@ TEST(Audio, ANonWavFileIsRefusedNamingIt) {
   EXPECT_THROW(read_wav(path + ".missing"), SpeechError);
 }
 
+// A header's sample rate is trusted only within what recordings of speech have: a rate of 1 (or
+// 0, or 2^32 - 1) would make resampling run for minutes, or hear nothing.
+TEST(Audio, ASampleRateNoRecordingHasIsRefusedNamingIt) {
+  const std::string path = ::testing::TempDir() + "osm-speech-rate.wav";
+  for (int rate : {0, 1, 4000, -1}) {
+    write_wav(path, Audio{rate, std::vector<std::int16_t>(100, 7)});
+    try {
+      read_wav(path);
+      ADD_FAILURE() << "read a rate of " << rate;
+    } catch (const SpeechError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                path + ": a sample rate of " + std::to_string(static_cast<std::uint32_t>(rate)) +
+                    " a second; only 8000 to 96000 is read");
+    }
+  }
+  write_wav(path, Audio{8000, std::vector<std::int16_t>(100, 7)});
+  EXPECT_EQ(read_wav(path).rate, 8000);
+}
+
+// WAVE_FORMAT_EXTENSIBLE holding 16-bit PCM (what ffmpeg writes for ordinary files) is read as
+// PCM; another sub-format is refused.
+TEST(Audio, AnExtensibleWavHoldingPcmIsRead) {
+  const auto le = [](std::string& out, std::uint32_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  const auto file = [&](std::uint16_t sub_format) {
+    std::string fmt;
+    // format, channels, rate, bytes a second, block, bits, extension size, valid bits, channel
+    // mask, and the sub-format GUID (its first two bytes the sub-format's code).
+    for (auto [v, bytes] : {std::pair{0xFFFEu, 2}, {1u, 2}, {16000u, 4}, {32000u, 4}, {2u, 2},
+                            {16u, 2}, {22u, 2}, {16u, 2}, {4u, 4}, {unsigned{sub_format}, 2}}) {
+      le(fmt, v, bytes);
+    }
+    fmt += std::string("\x00\x00\x00\x00\x10\x00\x80\x00\x00\xAA\x00\x38\x9B\x71", 14);
+    std::string data;
+    for (std::int16_t s : {100, -200, 300}) le(data, static_cast<std::uint16_t>(s), 2);
+    std::string out = "RIFF";
+    le(out, static_cast<std::uint32_t>(4 + 8 + fmt.size() + 8 + data.size()), 4);
+    out += "WAVEfmt ";
+    le(out, static_cast<std::uint32_t>(fmt.size()), 4);
+    out += fmt + "data";
+    le(out, static_cast<std::uint32_t>(data.size()), 4);
+    const std::string path = ::testing::TempDir() + "osm-speech-extensible.wav";
+    std::ofstream(path, std::ios::binary) << out + data;
+    return path;
+  };
+  const Audio a = read_wav(file(1));
+  EXPECT_EQ(a.rate, 16000);
+  EXPECT_EQ(a.samples, (std::vector<std::int16_t>{100, -200, 300}));
+  EXPECT_THROW(read_wav(file(3)), SpeechError);  // IEEE float
+}
+
 TEST(Audio, ResamplingKeepsATonesPitchAndLoudness) {
   Audio a{22050, {}};
   for (int i = 0; i < 22050; ++i)

@@ -3,17 +3,20 @@
 // same scenario twice gives the same trace hash; a malformed scenario is
 // refused naming file, line and field; a failed expectation reports what was seen instead.
 #include <gtest/gtest.h>
+#include <re2/re2.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
+#include "sim/token_trial.hpp"
 #include "sim/trace_digest.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/recognizer.hpp"
@@ -68,7 +71,7 @@ std::vector<std::string> scenario_files() {
   return out;
 }
 
-// issue 8: the trace is the one tests/golden/ holds the digest of — unless the digest was made
+// The trace is the one tests/golden/ holds the digest of — unless the digest was made
 // on a machine whose floating point rounds differently (then it cannot be compared, and says so).
 void expect_golden(const std::string& file, const TraceDigest& now) {
   const std::string path = golden_path(kRoot + "/tests/golden", kRoot + "/scenarios", file);
@@ -115,21 +118,28 @@ TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
   }
 }
 
-// The Token Test scenarios, in two halves (alternate files) that meson runs side by side.
+// The Token Test scenarios, in two halves (alternate files) that meson runs side by side. The
+// sanitizer build, which finds memory and undefined-behaviour faults rather than behaviour ones,
+// runs a sample: every other file of each half (the debug build runs them all).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kTokenStride = 4;
+#else
+constexpr std::size_t kTokenStride = 2;
+#endif
 struct TokenTestHalf : ::testing::TestWithParam<int> {};
 TEST_P(TokenTestHalf, EveryScenarioMeetsItsExpectations) {
   std::vector<std::string> files;
   for (const std::string& f : scenario_files()) {
     if (in_token_test(f)) files.push_back(f);
   }
-  ASSERT_GE(files.size(), 40u);  // issue 7: at least 40
-  for (std::size_t i = static_cast<std::size_t>(GetParam()); i < files.size(); i += 2) {
+  ASSERT_GE(files.size(), 40u);
+  for (std::size_t i = static_cast<std::size_t>(GetParam()); i < files.size(); i += kTokenStride) {
     expect_met(files[i]);
   }
 }
 INSTANTIATE_TEST_SUITE_P(Scenarios, TokenTestHalf, ::testing::Values(0, 1));
 
-// issue 5: the ten-object perception scenario holds for five seeds (camera noise, physics).
+// The ten-object perception scenario holds for five seeds (camera noise, physics).
 TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
   const Scenario s = load_scenario(kRoot + "/scenarios/perception/ten_objects.yaml");
   for (std::uint32_t seed = 11; seed <= 15; ++seed) {
@@ -140,7 +150,7 @@ TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
   }
 }
 
-// issue 6: the thesis's interactions hold for five seeds (physics, camera noise), so they are
+// The thesis's interactions hold for five seeds (physics, camera noise), so they are
 // not tuned to one, and each goes the way the thesis tells it: the battery's slip fails the
 // MoveObjectTo (Interaction 2), the told weight switches the running plan (3, starting from what
 // Interaction 2 learned), a collision is answered by the collision reaction (4), the
@@ -182,7 +192,48 @@ TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
   }
 }
 
-// issue 8: a behaviour that changes (here the size categoriser's threshold) makes another trace
+// thesis §5.2: Parts I-IV of the Token Test on boards laid out from seeds the test chose, dense
+// (2 cm between neighbouring circles) and sparse, each item's tokens drawn from the seed: the
+// hand touches exactly the tokens named, in order. (`osm bench tokens` measures many more boards.)
+TEST(Scenarios, TokenTestPartsOneToFourOnBoardsTheTestChose) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "board sample: debug build only";
+#endif
+  struct Part {
+    const char* name;
+    BoardSpec::Tokens tokens;
+    std::size_t touches;  // tokens named in the item
+    bool sizes;           // named with their size
+    double gap;
+  };
+  const Part parts[] = {{"I", BoardSpec::Tokens::Large, 1, false, 0.02},
+                        {"II", BoardSpec::Tokens::All, 1, true, 0.02},
+                        {"III", BoardSpec::Tokens::Large, 2, false, 0.02},
+                        {"IV", BoardSpec::Tokens::All, 2, true, 0.02},
+                        {"II sparse", BoardSpec::Tokens::All, 1, true, 0.04},
+                        {"IV sparse", BoardSpec::Tokens::All, 2, true, 0.04}};
+  std::uint32_t seed = 7001;
+  for (const Part& part : parts) {
+    std::vector<TokenKind> tokens = board_tokens(part.tokens);
+    std::mt19937_64 pick(seed);
+    for (std::size_t i = tokens.size() - 1; i > 0; --i) {
+      std::swap(tokens[i], tokens[static_cast<std::size_t>(pick() % (i + 1))]);
+    }
+    tokens.resize(part.touches);
+    const TokenTrial trial =
+        touch_trial({.tokens = part.tokens, .gap = part.gap}, seed, tokens, part.sizes);
+    const Scenario s = trial_scenario(trial);
+    const RunReport r = run_scenario(s, model(), with_behaviors());
+    std::string touched;
+    for (const auto& t : r.touched) touched += " " + t.id;
+    EXPECT_TRUE(r.all_met()) << "Part " << part.name << ", board " << seed << ": \"" << trial.say
+                             << "\" touched" << touched << "; said \""
+                             << (r.said.empty() ? "" : r.said.back()) << "\"";
+    ++seed;
+  }
+}
+
+// A behaviour that changes (here the size categoriser's threshold) makes another trace
 // from the moment it acts, and the golden comparison says so: the hashes, the first second that
 // differs (after the start, which is the same), and any kinds of record whose counts changed.
 TEST(Scenarios, TheGoldenDigestCatchesAChangedBehaviour) {
@@ -306,7 +357,7 @@ std::string error_of(const std::string& yaml) {
   return "(accepted)";
 }
 
-// Found by tools/fuzz scenario (issue 10): a mapping key that is itself a list escaped as a
+// Found by tools/fuzz scenario: a mapping key that is itself a list escaped as a
 // yaml-cpp exception instead of a ScenarioError.
 TEST(Scenarios, AKeyThatIsAListIsRefusedWithItsLine) {
   EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: a, [0.4, 0]: 1}\n"),
@@ -314,7 +365,7 @@ TEST(Scenarios, AKeyThatIsAListIsRefusedWithItsLine) {
   EXPECT_EQ(error_of("duration: 5\n[a]: 1\n").rfind("bad.yaml:2: ", 0), 0u);
 }
 
-// issue 10: faults are read with their durations and joints; a joint fault must name a joint the
+// Faults are read with their durations and joints; a joint fault must name a joint the
 // robot senses, which is checked before the run starts.
 TEST(Scenarios, AFaultNamesItsJointAndTheJointMustBeTheRobots) {
   const std::string head = "duration: 1\nevents:\n";
@@ -325,7 +376,7 @@ TEST(Scenarios, AFaultNamesItsJointAndTheJointMustBeTheRobots) {
   EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {force_spikes: 1, joint: elbow}}\n"),
             "bad.yaml:3: field 'joint': only a joint fault names a joint");
   EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {noise_burst: 0}}\n"),
-            "bad.yaml:3: field 'noise_burst': must be positive");
+            "bad.yaml:3: field 'noise_burst': must be more than 0 and at most 1 s, not 0");
   EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {sparks: 1}}\n").rfind("bad.yaml:3: ", 0), 0u);
   const Scenario ok = parse_scenario(head + "  - {at: 0.5, fault: {joint_frozen: 0.25, joint: elbow}}\n",
                                      "ok.yaml");
@@ -373,7 +424,7 @@ TEST(Scenarios, ARunEndingMidMotionCancelsItsProcessesWithTheBodyStillThere) {
   EXPECT_TRUE(cancelled_action) << after_end.size() << " records after the end";
 }
 
-// issue 10: a scenario past a limit is refused before it runs, naming the file, line and limit;
+// A scenario past a limit is refused before it runs, naming the file, line and limit;
 // a run whose trace passes its limit stops with an error saying when.
 TEST(Scenarios, LimitsRefuseTooBigAScenarioAndStopTooBigATrace) {
   ScenarioLimits small;
@@ -433,7 +484,7 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
                 .rfind("bad.yaml:2: field 'fly': unknown field", 0),
             0u);
   EXPECT_EQ(error_of("duration: 5\nrobot:\n  camera: {width: 320, rate: 500}\n"),
-            "bad.yaml:3: field 'rate': frames a second: more than 0, at most 100 (one a tick)");
+            "bad.yaml:3: field 'rate': must be from 0.1 to 100 frames a second, not 500");
   EXPECT_EQ(error_of("duration: 5\nrobot: {model: trisk, arms: 2}\n"),
             "bad.yaml:2: field 'arms': unknown field in robot");
   EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: 1, say_audio: nowhere.wav}\n")
@@ -441,6 +492,81 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
             0u);
   EXPECT_EQ(error_of("duration: [5\n").rfind("bad.yaml:", 0), 0u)
       << "invalid YAML names the file too";
+}
+
+// Every number is checked when the scenario loads: finite (NaN and infinity name no size, time
+// or rate), in the range the README's tables give, and events and expectations within the run.
+TEST(Scenarios, NumbersOutsideTheirRangeAreRefusedAtLoadNamingTheField) {
+  const std::string head = "duration: 5\nscene:\n  objects:\n    - ";
+  const auto object = [&](const std::string& fields) { return error_of(head + "{id: a, " + fields + "}\n"); };
+  EXPECT_EQ(object("shape: box, size: [0.05, 0, 0.05], at: [0.4, 0]"),
+            "bad.yaml:4: field 'size': each must be more than 0 and at most 0.5 m, not 0");
+  EXPECT_EQ(object("shape: box, size: [0.05, .nan, 0.05], at: [0.4, 0]"),
+            "bad.yaml:4: field 'size': expected a finite number, not '.nan'");
+  EXPECT_EQ(object("shape: box, size: [3, 3, 3], at: [0.4, 0]"),
+            "bad.yaml:4: field 'size': each must be more than 0 and at most 0.5 m, not 3");
+  EXPECT_EQ(object("shape: sphere, radius: -0.02, at: [0.4, 0]"),
+            "bad.yaml:4: field 'radius': must be more than 0 and at most 0.25 m, not -0.02");
+  EXPECT_EQ(object("shape: sphere, radius: 0.02, mass: 1e308, at: [0.4, 0]"),
+            "bad.yaml:4: field 'mass': must be more than 0 and at most 20 kg, not 1e308");
+  EXPECT_EQ(object("shape: sphere, radius: 0.02, yaw: .inf, at: [0.4, 0]"),
+            "bad.yaml:4: field 'yaw': expected a finite number, not '.inf'");
+  EXPECT_EQ(object("shape: sphere, radius: 0.02, at: [2.4, 0]"),
+            "bad.yaml:4: field 'at': must be on the table: x from 0.15 to 0.85 m, y from -0.5 to "
+            "0.5 m");
+  EXPECT_EQ(object("shape: sphere, radius: 0.02, friction: -1, at: [0.4, 0]"),
+            "bad.yaml:4: field 'friction': must be from 0 to 10, not -1");
+  EXPECT_EQ(error_of("duration: .nan\n"),
+            "bad.yaml:1: field 'duration': expected a finite number, not '.nan'");
+  EXPECT_EQ(error_of("duration: 1e308\n"),
+            "bad.yaml:1: field 'duration': must be more than 0 and at most 86400 s, not 1e308");
+  EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: .nan, say: hi}\n"),
+            "bad.yaml:3: field 'at': expected a finite number, not '.nan'");
+  EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: 7, say: hi}\n"),
+            "bad.yaml:3: field 'at': must be from 0 to 5 s (the run's duration), not 7");
+  EXPECT_EQ(error_of("duration: 5\nrobot:\n  camera: {rate: 1e-300}\n"),
+            "bad.yaml:3: field 'rate': must be from 0.1 to 100 frames a second, not 1e-300");
+  EXPECT_EQ(error_of("duration: 5\nexpect:\n  - {said: hi, min: 3, max: 1}\n"),
+            "bad.yaml:3: field 'min': is more than max: never met");
+  EXPECT_EQ(error_of("duration: 5\nexpect:\n  - {schemas: [5, 1]}\n"),
+            "bad.yaml:3: field 'schemas': expected [MIN, MAX], whole numbers, MIN at most MAX");
+  EXPECT_EQ(error_of("duration: 5\nexpect:\n  - {within: -3, said: hi}\n"),
+            "bad.yaml:3: field 'within': must be from 0 to 5 s (the run's duration), not -3");
+}
+
+// The file's shape is checked too: a scalar or a mapping where a list belongs, an entry doing
+// two things (one would be dropped), a field given twice (YAML keeps the first) are refused.
+TEST(Scenarios, AListThatIsNotOneAnEntryWithTwoKindsAndARepeatedFieldAreRefused) {
+  EXPECT_EQ(error_of("duration: 5\nevents: 5\n"), "bad.yaml:2: field 'events': expected a list");
+  EXPECT_EQ(error_of("duration: 5\nevents: {at: 1, say: hi}\n"),
+            "bad.yaml:2: field 'events': expected a list");
+  EXPECT_EQ(error_of("duration: 5\nscene:\n  objects: 7\n"),
+            "bad.yaml:3: field 'objects': expected a list");
+  EXPECT_EQ(error_of("duration: 5\nscene:\n  objects:\n    - {id: r, shape: sphere, radius: 0.02, "
+                     "at: [0.4, 0]}\nevents:\n  - {at: 1, say: hi, remove_object: r}\n"),
+            "bad.yaml:6: field 'remove_object': an event does one thing; 'say' is given too");
+  EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: 1, fault: {noise_burst: 1, "
+                     "camera_dropout: 1}}\n"),
+            "bad.yaml:3: field 'noise_burst': a fault event injects one fault; 'camera_dropout' "
+            "is given too");
+  EXPECT_EQ(error_of("duration: 5\nexpect:\n  - {said: hi, schemas: [1, 2]}\n"),
+            "bad.yaml:3: field 'schemas': an expectation checks one thing; 'said' is given too");
+  EXPECT_EQ(error_of("duration: 5\nduration: 6\n"),
+            "bad.yaml:2: field 'duration': given twice in one scenario");
+}
+
+// A `said:` pattern is compiled when the file loads (an error names its line), and matching is
+// linear in the text: a pattern that backtracking matchers never finish on, over a long
+// utterance, is answered at once (std::regex overflowed the stack on it).
+TEST(Scenarios, ASaidPatternIsCheckedAtLoadAndMatchedWithoutBacktracking) {
+  EXPECT_EQ(error_of("duration: 5\nexpect:\n  - {said: \"(okay\"}\n")
+                .rfind("bad.yaml:3: field 'said': not a regular expression: missing )", 0),
+            0u);
+  const Scenario s = parse_scenario("duration: 5\nexpect:\n  - {said: \"(z|zz)+y\"}\n", "ok.yaml");
+  ASSERT_EQ(s.expectations.size(), 1u);
+  ASSERT_TRUE(s.expectations[0].said);
+  EXPECT_FALSE(RE2::PartialMatch(std::string(20000, 'z'), *s.expectations[0].said));
+  EXPECT_TRUE(RE2::PartialMatch(std::string(20000, 'z') + "y", *s.expectations[0].said));
 }
 
 TEST(Scenarios, RobotBlockSetsTheModelAndTheCamera) {

@@ -62,8 +62,8 @@ TEST_F(Camera, ObjectsAppearInTheirColoursWhereThePinholeModelPutsThem) {
   make();
   const hal::Frame* f = trisk->camera().frame(-1);
   ASSERT_TRUE(f);
-  EXPECT_EQ(f->width, 320);
-  EXPECT_EQ(f->height, 240);
+  EXPECT_EQ(f->width, 640);  // the robot's camera (sim::RenderConfig)
+  EXPECT_EQ(f->height, 480);
   const Eigen::Vector3i red = rgb(*f, pixel(trisk->scene().object("red")->pose.translation()));
   const Eigen::Vector3i green = rgb(*f, pixel(trisk->scene().object("green")->pose.translation()));
   const Eigen::Vector3i table = rgb(*f, pixel({0.35, 0.28, 0.0}));
@@ -121,8 +121,8 @@ TEST_F(Camera, AFrameWritesAsPng) {
   const std::string path = ::testing::TempDir() + "osm_camera.png";
   ASSERT_TRUE(sim::write_png(*trisk->camera().frame(-1), path));
   const cv::Mat back = cv::imread(path);
-  EXPECT_EQ(back.cols, 320);
-  EXPECT_EQ(back.rows, 240);
+  EXPECT_EQ(back.cols, 640);
+  EXPECT_EQ(back.rows, 480);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Issue 10: the simulated devices' injected faults — a joint reads NaN or stays frozen while the
+// The simulated devices' injected faults — a joint reads NaN or stays frozen while the
 // fault lasts and reads true again after it; fingertip force spikes come only during their fault,
 // the same for the same seed; and the hand's host process drops them.
 #include <gtest/gtest.h>

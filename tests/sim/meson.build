@@ -1,4 +1,5 @@
 sim_tests = {
+  'board' : 'board_test.cpp',
   'scene' : 'scene_test.cpp',
   'body' : 'body_test.cpp',
   'camera' : 'camera_test.cpp',

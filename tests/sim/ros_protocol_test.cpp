@@ -1,4 +1,4 @@
-// issue 9: the scenario harness's messages between the runner and the simulator node
+// The scenario harness's messages between the runner and the simulator node
 // (sim/ros/protocol.hpp) carry the ground truth to the last bit, and say what is wrong.
 #include <gtest/gtest.h>
 

@@ -21,7 +21,8 @@ TEST(Cli, EverySubcommandHasHelp) {
        {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
         "bench sim --help", "bench perception --help", "bench scenario --help",
         "bench language --help", "run --help", "train --help", "replay --help",
-        "golden --help", "soak --help", "listen --help", "speak --help", "bench speech --help"}) {
+        "golden --help", "soak --help", "listen --help", "speak --help", "bench speech --help",
+        "bench tokens --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -77,6 +78,30 @@ TEST(Cli, ScenarioBenchmarkSplitsTheRunsTimeAndRunsTheScenario) {
   Result missing = osm("bench scenario /nonexistent/scenario.yaml");
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.out.find("/nonexistent/scenario.yaml"), std::string::npos) << missing.out;
+}
+
+// The Token Test board benchmark: its keys, shares in [0, 1], the trials asked for; bad
+// arguments named.
+TEST(Cli, TokensBenchmarkReportsItsFigures) {
+  Result r = osm("bench tokens --boards 1 --touches 1 --seed 5 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* key : {"color_accuracy", "shape_accuracy", "size_accuracy", "touch_success",
+                          "touched_other_rate", "location_error_p95_m", "sim_s_per_touch",
+                          "real_time_factor"}) {
+    const std::size_t at = r.out.find(std::string("\"") + key + "\": ");
+    ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
+    const double v = std::stod(r.out.substr(at + std::strlen(key) + 4));
+    EXPECT_GE(v, 0.0) << key;
+    if (std::string(key).find("accuracy") != std::string::npos || key[0] == 't') {
+      EXPECT_LE(v, 1.0) << key;
+    }
+  }
+  EXPECT_NE(r.out.find("\"tokens\": 20"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"touch_trials\": 1"), std::string::npos) << r.out;
+  Result bad = osm("bench tokens --gap 0.5");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("cannot take '--gap 0.5'"), std::string::npos) << bad.out;
+  EXPECT_EQ(osm("bench tokens --boards 0").status, 2);
 }
 
 TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
@@ -135,6 +160,27 @@ TEST(Cli, RunChecksAScenarioAndExitsByItsResult) {
   EXPECT_EQ(osm("run --help").status, 0);
 }
 
+// Writes fail loudly: a trace that cannot be written whole (here /dev/full, as a full disk) is
+// exit 2 naming the file, not a pass with a cut trace; --trace naming the scenario itself is
+// refused before anything is overwritten.
+TEST(Cli, RunRefusesATraceItCannotWriteAndNeverOverwritesTheScenario) {
+  const std::string text =
+      "duration: 0.5\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: [0.4, "
+      "0]}\n";
+  const std::string scenario = write_temp("osm_write_fails.yaml", text);
+  if (std::filesystem::exists("/dev/full")) {
+    const Result full = osm("run --quiet " + scenario + " --trace /dev/full");
+    EXPECT_EQ(full.status, 2) << full.out;
+    EXPECT_NE(full.out.find("osm run: writing the trace to /dev/full failed"), std::string::npos)
+        << full.out;
+  }
+  const Result self = osm("run --quiet " + scenario + " --trace " + scenario);
+  EXPECT_EQ(self.status, 2) << self.out;
+  EXPECT_NE(self.out.find("is the scenario file; it would be overwritten"), std::string::npos)
+      << self.out;
+  EXPECT_EQ(slurp(scenario), text);
+}
+
 // --frames writes the camera's frames as PNG at the scenario's camera rate and resolution.
 TEST(Cli, RunWritesCameraFramesOnRequest) {
   const std::string scenario = write_temp(
@@ -188,7 +234,7 @@ TEST(Cli, TrainColorsWritesLabelledExamplesFromRenderedScenes) {
   EXPECT_EQ(osm("train colors --out " + out + " missing.png missing-labels.png").status, 2);
 }
 
-// Speech from and to audio (issue 9): what a recording says, a sentence spoken into a file and
+// Speech from and to audio: what a recording says, a sentence spoken into a file and
 // heard back, the robot's utterances spoken into a folder, and bad input named. A build without
 // speech refuses each with exit status 2.
 TEST(Cli, ListenSpeakAndRunSpeakWorkWithAudioFiles) {

@@ -1,4 +1,4 @@
-// issue 10, crash-safe learning: `osm run` of a long scenario that learns (its outcome store a
+// Crash-safe learning: `osm run` of a long scenario that learns (its outcome store a
 // `history:` file) is killed with SIGKILL at 20 random points (seeded simulated seconds, read
 // from its --progress lines), and after every kill the store opens again — a short run on it
 // starts, and its trace says how many outcomes it remembers — never fewer than before. (That no

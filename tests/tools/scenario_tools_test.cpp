@@ -1,10 +1,11 @@
-// issue 8: the tools for people who run scenarios — `osm replay` passes for its own trace and
+// The tools for people who run scenarios — `osm replay` passes for its own trace and
 // finds the first divergence of an altered one; `osm golden` passes for the committed digests
 // and fails for a changed run; `osm run DIR` runs a folder in parallel with a summary table and
 // JUnit XML; `--video` writes an MPEG-4 file; and the HTML report, opened in headless Chromium,
 // shows a timeline, a plan tree and a frame with its overlay.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -34,7 +35,24 @@ TEST(Replay, ATraceReplaysToTheSameRecords) {
   ASSERT_TRUE(text.starts_with("{\"trace\":\"osm\",\"scenario\":")) << text.substr(0, 200);
   Result r = osm("replay " + trace);
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("the same 986 records"), std::string::npos) << r.out;  // and the teardown's
+  // Every record of the trace: its lines but the header.
+  const auto records = std::count(text.begin(), text.end(), '\n') - 1;
+  EXPECT_NE(r.out.find("the same " + std::to_string(records) + " records"), std::string::npos)
+      << r.out;
+}
+
+// A trace moved with its scenario to another folder replays: the header's path no longer
+// resolves, and the scenario is found beside the trace.
+TEST(Replay, ATraceMovedWithItsScenarioFindsItBesideIt) {
+  const std::string made = fresh_dir("osm_replay_made"), moved = fresh_dir("osm_replay_moved");
+  std::filesystem::copy_file(kScenarios + "/checks/push-block.yaml", made + "/push-block.yaml");
+  ASSERT_EQ(osm("run --quiet --trace " + made + "/run.trace " + made + "/push-block.yaml").status, 0);
+  for (const char* f : {"/run.trace", "/push-block.yaml"}) {
+    std::filesystem::rename(made + f, moved + f);
+  }
+  const Result r = osm("replay " + moved + "/run.trace");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("the same "), std::string::npos) << r.out;
 }
 
 TEST(Replay, AnAlteredTraceDivergesAtTheRecordThatWasChanged) {
@@ -152,7 +170,7 @@ TEST(Report, HeadlessChromiumShowsTheTimelineAPlanTreeAndAnOverlaidFrame) {
   EXPECT_GE(count("data-timeline"), 3) << tag;    // heard, supported, said, …
   EXPECT_GE(count("data-plan-nodes"), 3) << tag;  // a motivation's plan, a condition, a step
   EXPECT_GE(count("data-frames"), 10) << tag;
-  EXPECT_EQ(count("data-frame-width"), 640) << tag;  // the overlay is drawn at twice 320
+  EXPECT_EQ(count("data-frame-width"), 640) << tag;  // the camera's 640 x 480, as it is
   EXPECT_NE(dom.find("<ul class=\"plan-tree\"><li>"), std::string::npos);
   EXPECT_NE(dom.find("Touch the red square"), std::string::npos) << "the heard utterance";
 }

@@ -20,6 +20,8 @@ constexpr const char* kUsage =
     "  scenario    FILE.yaml: a scenario run's real-time factor and where its time goes\n"
     "  language    parsing utterances of 5, 15 and 40 words; resolving a noun phrase among\n"
     "              100 object schemas\n"
+    "  tokens      random Token Test boards: whether every token is named right, and touch\n"
+    "              trials scored right only if the named token alone was touched\n"
     "  speech      the Token Test's utterances spoken by espeak-ng and decoded by pocketsphinx:\n"
     "              the share heard exactly, decoding time per second of audio\n"
     "\n"
@@ -56,6 +58,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "perception") return bench_perception(rest);
   if (args[0] == "scenario") return bench_scenario(rest);
   if (args[0] == "language") return bench_language(rest);
+  if (args[0] == "tokens") return bench_tokens(rest);
   if (args[0] == "speech") return bench_speech(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);

@@ -36,9 +36,9 @@ constexpr const char* kUsage =
 
 // The simulated body with each half of the tick timed, and the time between them (the engine's
 // part of the tick: priorities, arbitration and every process's turn).
-class TimedBody : public hal::Body {
+class TimedBody : public Body {
  public:
-  explicit TimedBody(hal::Body& body) : body_(body) {}
+  explicit TimedBody(Body& body) : body_(body) {}
   void sense(Tick now) override {
     const Clock::time_point t = Clock::now();
     body_.sense(now);
@@ -54,7 +54,7 @@ class TimedBody : public hal::Body {
   double sense_ns = 0, actuate_ns = 0, inside_ns = 0;
 
  private:
-  hal::Body& body_;
+  Body& body_;
   Clock::time_point sensed_;
 };
 

@@ -1,4 +1,4 @@
-// `osm bench speech`: the speech closed loop (issue 9; thesis §4.5.5) over every utterance of the
+// `osm bench speech`: the speech closed loop (thesis §4.5.5) over every utterance of the
 // Token Test scenarios — spoken by espeak-ng, decoded by pocketsphinx with the grammar made from
 // Trisk's own (hal/speech/closed_loop.hpp).
 //

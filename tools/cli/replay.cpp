@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -23,7 +24,8 @@ constexpr const char* kUsage =
     "\n"
     "Runs the scenario named in the header of TRACE (a trace `osm run --trace` wrote) with the\n"
     "same seed and compares the new trace with it record by record.\n"
-    "  --scenario FILE   the scenario file, if it is no longer where the header says\n"
+    "  --scenario FILE   the scenario file, if it is no longer where the header says (without\n"
+    "                    it, a scenario of that name beside TRACE is taken)\n"
     "  --context N       how many records before a divergence to print (default 5)\n"
     "Exit status: 0 the same trace, 1 it diverges, 2 bad usage, an unreadable trace or a\n"
     "scenario that changed since the trace was made.\n";
@@ -44,6 +46,19 @@ std::string tick_of(const std::string& record) {
   std::snprintf(buf, sizeof buf, "tick %lld, %.2f s", static_cast<long long>(r->tick()),
                 static_cast<double>(r->tick()) / kTicksPerSecond);
   return buf;
+}
+
+// The scenario a trace's header names, as written when it resolves from here; otherwise
+// relative to the trace's folder, or beside the trace (a trace moved with its scenario, or
+// replayed from another folder than the run's).
+std::string recorded_scenario(const std::string& recorded, const std::string& trace_path) {
+  namespace fs = std::filesystem;
+  if (fs::exists(recorded)) return recorded;
+  const fs::path folder = fs::path(trace_path).parent_path();
+  for (const fs::path& candidate : {folder / recorded, folder / fs::path(recorded).filename()}) {
+    if (fs::exists(candidate)) return candidate.string();
+  }
+  return recorded;  // the load names it as missing
 }
 
 }  // namespace
@@ -95,7 +110,7 @@ int replay(std::span<const std::string_view> args) {
   }
   std::vector<std::string> recorded;
   for (std::string line; std::getline(in, line);) recorded.push_back(std::move(line));
-  if (scenario_path.empty()) scenario_path = header->scenario;
+  if (scenario_path.empty()) scenario_path = recorded_scenario(header->scenario, trace_path);
   try {
     const sim::Scenario scenario = sim::load_scenario(scenario_path);
     const std::string source = hex64(scenario.source_hash);

@@ -1,4 +1,4 @@
-// issue 9: what `osm run FILE --hal ros` needs of ROS (tools/cli/ros.cpp): the robot in this
+// What `osm run FILE --hal ros` needs of ROS (tools/cli/ros.cpp): the robot in this
 // process, the simulator in an `osm sim-node` it starts (or one already running elsewhere).
 #pragma once
 #include <memory>

@@ -1,7 +1,9 @@
 // `osm run FILE.yaml`: run a scenario with the simulated Trisk and check its expectations (a
 // folder: tools/cli/batch.hpp).
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -158,6 +160,12 @@ int run(std::span<const std::string_view> args) {
     const hal::RobotModel model = scenario_model(scenario);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(nullptr, &std::fclose);
     if (!trace_path.empty()) {
+      std::error_code same_ec;
+      if (std::filesystem::equivalent(trace_path, file, same_ec)) {
+        std::fprintf(stderr, "osm run: --trace %s is the scenario file; it would be overwritten\n",
+                     trace_path.c_str());
+        return 2;
+      }
       trace.reset(std::fopen(trace_path.c_str(), "w"));
       if (!trace) {
         std::fprintf(stderr, "osm run: cannot write %s\n", trace_path.c_str());
@@ -220,6 +228,12 @@ int run(std::span<const std::string_view> args) {
     }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
     if (report_out) report_out->finish(report);
+    // A trace that could not be written whole (a full disk, /dev/full) is an error, not a pass.
+    if (trace && (std::fflush(trace.get()) != 0 || std::ferror(trace.get()))) {
+      std::fprintf(stderr, "osm run: writing the trace to %s failed: %s\n", trace_path.c_str(),
+                   std::strerror(errno));
+      return 2;
+    }
     std::size_t met = 0;
     for (const auto& r : report.results) met += r.met;
     std::printf("%zu of %zu expectations met; %llu trace events, trace hash %016llx\n", met,

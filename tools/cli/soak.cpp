@@ -1,4 +1,4 @@
-// `osm soak --hours H`: a long run (issue 10) — the curiosity and collision motivations with
+// `osm soak --hours H`: a long run — the curiosity and collision motivations with
 // objects put on the table and taken away at random (seeded) times for H simulated hours, as one
 // generated scenario on the scenario runner. Every --every simulated minutes it prints the
 // process's resident memory, the live processes and schemas, and the interaction histories'

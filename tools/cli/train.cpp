@@ -169,6 +169,19 @@ vision::ColorTraining sample(const std::vector<Labelled>& images, std::size_t pe
   return t;
 }
 
+// What each rendered shape's top is: a box's square, a cylinder's round; a ball and an apple
+// have none apart from their sides.
+std::map<std::string, vision::TopShape> shape_tops() {
+  std::map<std::string, vision::TopShape> tops;
+  for (const sim::Shape s : {sim::Shape::Box, sim::Shape::Sphere, sim::Shape::Cylinder,
+                             sim::Shape::Apple}) {
+    tops[shape_label(s)] = s == sim::Shape::Box        ? vision::TopShape::Square
+                           : s == sim::Shape::Cylinder ? vision::TopShape::Round
+                                                       : vision::TopShape::None;
+  }
+  return tops;
+}
+
 // Each object's region (the one under its centre), its edge sampled.
 std::vector<vision::ShapeExample> shape_examples(const std::vector<Labelled>& images) {
   const vision::ColorModel colors =
@@ -258,11 +271,11 @@ int train(std::span<const std::string_view> args) {
     }
   }
   if (shapes) {
-    const std::vector<vision::ShapeExample> examples = shape_examples(images);
-    write_shape_examples(
-        out, examples,
+    const vision::ShapeTraining training{shape_examples(images), shape_tops()};
+    write_shape_training(
+        out, training,
         "osm train shapes --render " + std::to_string(scenes) + " --seed " + std::to_string(seed));
-    std::printf("%zu shape examples written to %s\n", examples.size(), out.c_str());
+    std::printf("%zu shape examples written to %s\n", training.examples.size(), out.c_str());
     return 0;
   }
   const vision::ColorTraining t = sample(images, per_label);

@@ -1,6 +1,7 @@
 // The belief context over the camera's view — see overlay.hpp.
 #include "tools/report/overlay.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -66,6 +67,7 @@ cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal:
                     const_cast<std::uint8_t*>(frame.rgb.data()));
   cv::Mat img;
   cv::cvtColor(rgb, img, cv::COLOR_RGB2BGR);
+  if (scale <= 0) scale = std::max(1, (640 + frame.width - 1) / frame.width);
   cv::resize(img, img, {}, scale, scale, cv::INTER_NEAREST);
   const BeliefContext& b = engine.belief();
   const Tick now = engine.now();

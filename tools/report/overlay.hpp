@@ -9,12 +9,13 @@
 
 #include "engine/engine.hpp"
 #include "hal/camera_geometry.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 
 namespace osm::report {
 
-// The frame (RGB) with the overlay, as a BGR image `scale` times its size.
+// The frame (RGB) with the overlay, as a BGR image `scale` times its size (by default as many
+// times as makes it at least 640 pixels wide: twice a 320 x 240 frame, a 640 x 480 one as it is).
 cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k,
-                       int scale = 2);
+                       int scale = 0);
 
 }  // namespace osm::report

@@ -18,7 +18,7 @@
 
 #include "engine/engine.hpp"
 #include "hal/camera_geometry.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_run.hpp"
 

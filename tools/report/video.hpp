@@ -7,7 +7,7 @@
 
 #include "engine/engine.hpp"
 #include "hal/camera_geometry.hpp"
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 
 namespace osm::report {
 

@@ -1,5 +1,5 @@
 // The simulated HAL devices — see devices.hpp.
-#include "sim/devices.hpp"
+#include "sim/simulated_devices.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// The simulator's implementations of the HAL devices (hal/devices.hpp), over the ODE scene.
+// The simulator's implementations of the HAL devices (hal/device_interfaces.hpp), over the ODE scene.
 #pragma once
 #include <array>
 #include <deque>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/devices.hpp"
+#include "hal/device_interfaces.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 

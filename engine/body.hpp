@@ -6,7 +6,7 @@
 #pragma once
 #include "engine/time.hpp"
 
-namespace osm::hal {
+namespace osm {
 
 class Body {
  public:
@@ -17,4 +17,4 @@ class Body {
   virtual void actuate(Tick now) = 0;
 };
 
-}  // namespace osm::hal
+}  // namespace osm

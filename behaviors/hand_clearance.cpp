@@ -1,0 +1,100 @@
+// thesis §4.7.1 — the hand among the neighbours; see hand_clearance.hpp.
+#include "behaviors/hand_clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "behaviors/belief_read.hpp"
+
+namespace osm::behaviors {
+namespace {
+
+using Eigen::Vector3d;
+
+// The corners of finger 3's box in the tool frame with the finger at `angle`.
+std::array<Vector3d, 8> finger_corners(const Trisk& t, double angle) {
+  const hal::RobotModel& model = t.robot.model;
+  const hal::Pose tool = model.chain("palm", "tool").forward({});
+  const std::array<double, 1> q = {angle};
+  const hal::Pose finger = tool.inverse() * model.chain("palm", "finger_3_link").forward(q);
+  const hal::PosedBox* box = nullptr;
+  for (const hal::PosedBox& b : t.volumes.boxes()) {
+    if (*b.link == "finger_3_link") box = &b;
+  }
+  // The box in its link's frame: the offset the volumes pose it with.
+  const hal::Pose offset = t.volumes.link_pose("finger_3_link").inverse() * box->pose;
+  std::array<Vector3d, 8> out;
+  for (int c = 0; c < 8; ++c) {
+    const Vector3d corner((c & 1 ? 0.5 : -0.5) * box->size.x(), (c & 2 ? 0.5 : -0.5) * box->size.y(),
+                          (c & 4 ? 0.5 : -0.5) * box->size.z());
+    out[static_cast<std::size_t>(c)] = finger * offset * corner;
+  }
+  return out;
+}
+
+}  // namespace
+
+Fingertip pointing_fingertip(const Trisk& t) {
+  Fingertip tip;
+  tip.beyond = -1e9;
+  const auto corners = finger_corners(t, t.robot.hand.config().point_angle);
+  for (int c = 0; c < 8; ++c) {
+    const Vector3d& p = corners[static_cast<std::size_t>(c)];
+    tip.beyond = std::max(tip.beyond, p.z());
+    if (c & 1) tip.across += p.head<2>() / 4;  // the end away from the knuckle
+  }
+  return tip;
+}
+
+double opening_for(const Trisk& t, double width, double margin) {
+  const hal::HandConfig& hand = t.robot.hand.config();
+  double angle = hand.open_angle;
+  for (double q = hand.open_angle; q <= hand.closed_angle; q += 0.01) {
+    double nearest = 1e9;  // of the fingertip's corners (the end away from the knuckle) to the axis
+    const auto corners = finger_corners(t, q);
+    for (int c = 1; c < 8; c += 2) {
+      nearest = std::min(nearest, corners[static_cast<std::size_t>(c)].head<2>().norm());
+    }
+    if (nearest < width / 2 + margin) break;
+    angle = q;
+  }
+  return angle;
+}
+
+std::vector<hal::Obstacle> neighbours(const BeliefContext& b, SchemaId obj, const Vector3d& at) {
+  std::vector<hal::Obstacle> out;
+  for (const auto& [id, s] : b.schemas()) {
+    if (id == obj || s.type != SchemaType::Object) continue;
+    const auto p = point_of(s.history.latest("location"));
+    if (!p || (*p - at).head<2>().norm() > 0.2) continue;
+    const double width = number_of(b, id, "visual_width").value_or(0.05);
+    const double support = support_of(b, id);
+    const double height = std::max(0.01, 2 * (p->z() - support));
+    const std::string* shape = text_of(s.history.latest("shape"));
+    hal::Obstacle o;
+    o.round = !shape || *shape != "block";
+    o.size = {width, width, height};
+    o.pose = hal::Pose(
+        Eigen::AngleAxisd(number_of(b, id, "visual_yaw").value_or(0.0), Vector3d::UnitZ()));
+    o.pose.translation() = Vector3d(p->x(), p->y(), support + height / 2);
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::optional<Aim> roomiest(Trisk& t, std::span<const hal::Obstacle> obstacles,
+                            std::span<const hal::Pose> candidates,
+                            const std::array<double, 4>& hand) {
+  t.reach_volumes.set_angles(t.hand_joints, hand);
+  std::optional<Aim> best;
+  for (const hal::Pose& tool : candidates) {
+    const hal::IkResult ik = t.robot.arm.chain().inverse(tool, t.robot.arm.positions());
+    if (!ik.converged) continue;
+    t.reach_volumes.set_angles(t.arm_joints, ik.q);
+    const double room = t.reach_volumes.hand_clearance(obstacles);
+    if (!best || room > best->clearance) best = Aim{tool, room};
+  }
+  return best;
+}
+
+}  // namespace osm::behaviors

@@ -1,0 +1,55 @@
+// thesis §4.7.2 "Coordinate Transformation", §4.5.4: what the lit top of a region tells about its
+// object. The light comes from above, so a block's or a disc's top is the region's lit part and
+// its sides the shaded part below it (segmenter.hpp). Taken to the plane of the top, the top's
+// outline is the object's true horizontal section, whatever the perspective: its smallest
+// rectangle gives the yaw of a block's faces and the object's width, and how much of that
+// rectangle the outline fills tells a square top (1) from a round one (π/4) — a cue that holds
+// at a dozen pixels, where silhouettes alone do not. The top's height is measured where the
+// side below it reaches the table in plain view: the ray through the top's near edge passes
+// above the side's foot at that height.
+#pragma once
+#include <Eigen/Geometry>
+#include <optional>
+
+#include "behaviors/vision/segmenter.hpp"
+#include "behaviors/vision/shape_context.hpp"
+#include "hal/camera_geometry.hpp"
+
+namespace osm::vision {
+
+struct TopFace {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // the top's centroid in the image
+  double side_share = 0;  // the region's pixels that are shaded sides (0: no top seen apart)
+};
+
+// The region's top, if its colour shows shading and it has a lit part apart from a shaded one.
+std::optional<TopFace> top_face(const Segmenter& segmenter, const Region& region);
+
+// The height of the top above `support` (the plane the object stands on), measured in the
+// columns around the top's centroid where the side's foot is seen against the background (not
+// against a nearer object hiding it): the median of those columns' measurements.
+std::optional<double> top_height(const Segmenter& segmenter, const Region& region,
+                                 const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
+                                 double support);
+
+// The top's outline on the plane `height` above the table: the smallest rectangle around it.
+struct TopOutline {
+  double yaw = 0;         // of the rectangle, in [-π/4, π/4)
+  double width = 0;       // its shorter side (m)
+  double length = 0;      // its longer side
+  double squareness = 0;  // the outline's convex area over the rectangle's: 1 square, π/4 round
+};
+std::optional<TopOutline> top_outline(const Segmenter& segmenter, const Region& region,
+                                      const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
+                                      double height);
+
+// What the top says of the shape: no flat top when less than `sides_seen` of the region is in
+// shade (a ball), else a square top when its outline fills `square_top` of its rectangle, else
+// a round one.
+inline TopShape top_shape(double side_share, double squareness, double sides_seen,
+                          double square_top) {
+  if (side_share < sides_seen) return TopShape::None;
+  return squareness >= square_top ? TopShape::Square : TopShape::Round;
+}
+
+}  // namespace osm::vision
