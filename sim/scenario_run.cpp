@@ -167,6 +167,15 @@ bool holds(const Expectation& x, const Watch& w, std::string& observed) {
   return false;
 }
 
+// An `active:` trigger names one of the robot's behavior classes, or it could never fire.
+void check_triggers(const Scenario& s, const BehaviorRegistry& classes) {
+  for (const Event& e : s.events) {
+    if (e.when.kind != Trigger::Kind::Active || classes.find(e.when.cls) != nullptr) continue;
+    throw ScenarioError(s.file + ":" + std::to_string(e.line) + ": field 'active': no behavior class '" +
+                        e.when.cls + "' in the robot, so the event could never fire");
+  }
+}
+
 bool triggered(const Trigger& t, const Watch& w, double now_s) {
   switch (t.kind) {
     case Trigger::Kind::At: return now_s >= t.at_s;
@@ -301,7 +310,10 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (scenario.after) start.str("after", hex64(scenario.after->source_hash));
     start.num("outcomes", store ? store->outcomes() : 0);  // what the robot remembers
   }
-  if (options.install) behaviors = options.install(engine, planning, *world, scenario);
+  if (options.install) {
+    behaviors = options.install(engine, planning, *world, scenario);
+    check_triggers(scenario, engine.classes());
+  }
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
           fmt(scenario.duration_s, 1) + " s)");
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace osm::sim {
 
@@ -10,6 +11,18 @@ const GroundTruth::Object* GroundTruth::object(const std::string& id) const {
   const auto it =
       std::find_if(objects.begin(), objects.end(), [&](const Object& o) { return o.id == id; });
   return it == objects.end() ? nullptr : &*it;
+}
+
+void place_objects(const Scenario& scenario, std::uint32_t seed, Scene& scene) {
+  for (const ObjectSpec& o : scene_objects(scenario, seed)) scene.add_object(o);
+  constexpr double kDepth = 0.002;  // m: more than touching, as neighbours placed edge to edge do
+  if (const std::optional<Scene::Overlap> o = scene.overlap(kDepth)) {
+    char depth[32];
+    std::snprintf(depth, sizeof depth, "%.0f", o->depth * 1000);
+    throw ScenarioError(scenario.file + ": field 'scene': objects '" + o->a + "' and '" + o->b +
+                        "' overlap by " + depth + " mm where they are placed (the physics would " +
+                        "throw them apart)");
+  }
 }
 
 TriskConfig trisk_config(const Scenario& scenario, std::uint32_t seed) {
@@ -68,7 +81,7 @@ void observe(const TriskHardware& hardware, GroundTruth& truth) {
 SimulatedWorld::SimulatedWorld(const Scenario& scenario, const hal::RobotModel& model,
                                std::uint32_t seed)
     : scenario_(scenario), trisk_(model, trisk_config(scenario, seed)) {
-  for (const ObjectSpec& o : scene_objects(scenario, seed)) trisk_.scene().add_object(o);
+  place_objects(scenario, seed, trisk_.scene());
   observe(trisk_.hardware(), truth_);
 }
 

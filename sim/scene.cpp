@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <functional>
@@ -17,10 +19,25 @@ namespace osm::sim {
 namespace {
 
 constexpr double kAppleRollingDamping = 0.05;  // of the angular velocity, each ODE step
+// Far faster than anything on Trisk's table moves (a scenario's push is at most 10 m/s a component,
+// and a block pushed at 10 m/s into a fixture was seen to rebound at 20): an object this fast is
+// the physics diverging.
+constexpr double kMaxObjectSpeed = 100;  // m/s
+
+// ODE reports a bad argument or an inconsistency of its own through these handlers and then
+// exits or aborts; ours throw, so the run fails with ODE's words and the engine's context.
+[[noreturn]] void ode_failed(int code, const char* format, va_list args) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, format, args);
+  throw PhysicsError("the physics (ODE) failed: " + std::string(text) + " (ODE error " +
+                     std::to_string(code) + ")");
+}
 
 void init_ode_once() {
   static const bool initialised = [] {
     dInitODE2(0);
+    dSetErrorHandler(ode_failed);
+    dSetDebugHandler(ode_failed);
     return true;
   }();
   (void)initialised;
@@ -342,6 +359,25 @@ void Scene::add_object(const ObjectSpec& spec) {
   set_object_pose(spec.id, Eigen::Vector3d(spec.at.x(), spec.at.y(), half_height + 1e-4), spec.yaw);
 }
 
+std::optional<Scene::Overlap> Scene::overlap(double depth) const {
+  const Impl& s = *impl_;
+  std::array<dContactGeom, 8> contacts{};
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.objects.size(); ++j) {
+      const Impl::Object &a = s.objects[i], &b = s.objects[j];
+      if (a.geom == nullptr || b.geom == nullptr) continue;
+      const int n = dCollide(a.geom, b.geom, static_cast<int>(contacts.size()), contacts.data(),
+                             sizeof(dContactGeom));
+      double deepest = 0;
+      for (int k = 0; k < n; ++k) {
+        deepest = std::max(deepest, static_cast<double>(contacts[static_cast<std::size_t>(k)].depth));
+      }
+      if (deepest > depth) return Overlap{a.spec.id, b.spec.id, deepest};
+    }
+  }
+  return std::nullopt;
+}
+
 void Scene::remove_object(const std::string& id) {
   for (Impl::Object& o : impl_->objects) {
     if (o.body && o.spec.id == id) {
@@ -443,6 +479,16 @@ void Scene::step() {
   }
   dWorldQuickStep(s.world, config_.step_s);
   ++steps_;
+  for (const Impl::Object& o : s.objects) {
+    if (o.body == nullptr) continue;
+    const dReal* v = dBodyGetLinearVel(o.body);
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (speed <= kMaxObjectSpeed) continue;  // (NaN is not)
+    char text[160];
+    std::snprintf(text, sizeof text, "' moved at %.1f m/s at %.3f s (nothing on the table moves "
+                  "faster than %.0f m/s)", speed, time(), kMaxObjectSpeed);
+    throw PhysicsError("the physics diverged: object '" + o.spec.id + text);
+  }
 
   for (FingerContact& f : fingers_) f = FingerContact{};
   std::array<double, 3> weight{};

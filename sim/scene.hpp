@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,13 @@ struct FingerContact {
   std::vector<std::string> objects;  // ids of the objects it touches
 };
 
+// ODE's own errors (a bad argument, an internal inconsistency), and a physics that diverged (an
+// object faster than anything on the table moves): the run stops with what happened.
+class PhysicsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Scene {
  public:
   Scene(const hal::RobotModel& model, SceneConfig config = {});
@@ -79,6 +87,13 @@ class Scene {
   void remove_object(const std::string& id);
   void set_object_pose(const std::string& id, const Eigen::Vector3d& at, double yaw);
   void set_object_velocity(const std::string& id, const Eigen::Vector3d& v);
+  // The first two objects that overlap by more than `depth` (m), if any: placed so at the start
+  // of a scene, the physics would throw them apart.
+  struct Overlap {
+    std::string a, b;
+    double depth = 0;
+  };
+  std::optional<Overlap> overlap(double depth) const;
 
   // One physics step.
   void step();

@@ -641,10 +641,6 @@ void HardwareEnd::latest(Commands& into) {
   i.said.clear();
 }
 
-void HardwareEnd::await_listeners(Wait wait) {
-  wait_for_listeners(impl_->queue, impl_->publishers(), wait);
-}
-
 // ——— TextLink ———
 
 struct TextLink::Impl {

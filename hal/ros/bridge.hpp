@@ -84,8 +84,6 @@ class HardwareEnd {
   void commanded(Tick now, Commands& into, Wait wait);
   // Free-running: the newest command of each device (none yet: empty), what was said since.
   void latest(Commands& into);
-  // Waits until the engine's end listens to every reading; RosError after `wait`.
-  void await_listeners(Wait wait);
 
  private:
   struct Impl;

@@ -25,7 +25,7 @@ struct Run {
         config(trisk_config(scenario, seed)),
         hardware(model, config),
         snapshot(hal::sized_snapshot(model)) {
-    for (const ObjectSpec& o : scene_objects(scenario, seed)) hardware.scene().add_object(o);
+    place_objects(scenario, seed, hardware.scene());
     observe(hardware, truth);
   }
 
@@ -127,10 +127,9 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
               const hal::RobotModel& model, double seconds, hal::ros::Wait wait, std::FILE* log) {
   const TriskConfig config = trisk_config(scenario, scenario.seed);
   TriskHardware hardware(model, config);
-  for (const ObjectSpec& o : scene_objects(scenario, scenario.seed)) hardware.scene().add_object(o);
+  place_objects(scenario, scenario.seed, hardware.scene());
   hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick);
   end.restart(hardware.camera().intrinsics());
-  end.await_listeners(wait);
   std::fprintf(log, "osm sim-node: %s, free-running for %.1f s\n", scenario.name.c_str(), seconds);
   std::fflush(log);
   hal::SensorSnapshot snapshot = hal::sized_snapshot(model);
@@ -140,6 +139,7 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
   std::vector<bool> fired(scenario.events.size(), false);
   const auto period = std::chrono::microseconds(config.tick);
   auto next = std::chrono::steady_clock::now();
+  Tick late = 0;
   const auto ticks = static_cast<Tick>(seconds * 1e6 / static_cast<double>(config.tick));
   for (Tick t = 0; t < ticks; ++t) {
     const double now_s = static_cast<double>(t * config.tick) / 1e6;
@@ -166,10 +166,20 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
       std::fprintf(log, "osm sim-node: %.2f s: the robot says \"%s\"\n", now_s, text.c_str());
       std::fflush(log);
     }
-    std::this_thread::sleep_until(next += period);
+    // A tick that ran late is not made up for by a burst of ticks (the robot would move faster
+    // than its controller could see): the simulated time falls behind the wall clock instead.
+    const auto now = std::chrono::steady_clock::now();
+    next += period;
+    if (now > next) {
+      ++late;
+      next = now;
+    }
+    std::this_thread::sleep_until(next);
   }
   std::string list;
   for (const std::string& id : touched) list += (list.empty() ? "" : ", ") + id;
+  std::fprintf(log, "osm sim-node: %lld of %lld ticks late\n", static_cast<long long>(late),
+               static_cast<long long>(ticks));
   std::fprintf(log, "osm sim-node: the hand touched [%s]\n", list.c_str());
 }
 

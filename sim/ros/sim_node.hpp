@@ -23,9 +23,10 @@ void serve(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros:
 
 // Free-running: the scenario's scene and its timed (`at:`) events on the wall clock at the tick
 // rate for `seconds`, over the HAL's topics, for an engine on a clock of its own (a controller
-// over hal::ros::RosBody: tools/embedding/ros_controller.cpp). The clock starts once the
-// engine listens (RosError after `wait`). Logs what the robot says and, at the end, what the
-// hand touched.
+// over hal::ros::RosBody: tools/embedding/ros_controller.cpp). It publishes from the start,
+// whether or not anything listens; a tick that runs late puts the simulated time behind the wall
+// clock (no burst of ticks to catch up). Logs what the robot says and, at the end, how many ticks
+// ran late and what the hand touched.
 void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
               const hal::RobotModel& model, double seconds, hal::ros::Wait wait, std::FILE* log);
 

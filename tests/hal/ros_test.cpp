@@ -94,7 +94,12 @@ TEST_F(RosBackend, AScenarioChainRunsInTheSameNodeRunAfterRun) {
 // Free-running, as over a real robot: a controller on its own 100 Hz clock over the topics
 // (tools/embedding/ros_controller) and the simulator node free-running on the wall clock as a
 // robot's drivers would; asked by voice, the robot taps the block it was asked to, and no other.
+// Both on the wall clock: the assertion holds only where both keep their 100 Hz.
 TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a sanitizer build's controller cannot keep 100 Hz on the wall clock (its "
+                  "vision runs several times slower); the lockstep tests cover these paths";
+#endif
   const std::string scenario = write_temp(
       unique("ros-free.yaml"),
       "name: free-running\nseed: 3\nduration: 30\nscene:\n  objects:\n"
@@ -108,8 +113,9 @@ TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
   ASSERT_TRUE(bin && controller) << "tests/hal/meson.build sets OSM_BIN and OSM_ROS_CONTROLLER";
   const std::string node_log = scratch("ros-free-node.log");
   const std::string engine_log = scratch("ros-free-engine.log");
-  const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario}, node_log);
+  // The controller first: the node publishes from its first tick, listened to or not.
   const pid_t engine = ros_test::start({controller, "30"}, engine_log);
+  const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario}, node_log);
   int node_status = 0, engine_status = 0;
   ::waitpid(engine, &engine_status, 0);
   ::waitpid(node, &node_status, 0);

@@ -396,6 +396,45 @@ TEST(Scenarios, AFaultNamesItsJointAndTheJointMustBeTheRobots) {
   }
 }
 
+// Two boxes placed at one spot would fly metres apart: refused before anything runs.
+TEST(Scenarios, ObjectsPlacedInOneAnotherAreRefusedBeforeTheRun) {
+  const Scenario s = parse_scenario(
+      "duration: 1\nscene:\n  objects:\n"
+      "    - {id: a, shape: box, size: [0.05, 0.05, 0.05], at: [0.45, 0]}\n"
+      "    - {id: b, shape: box, size: [0.05, 0.05, 0.05], at: [0.46, 0]}\n",
+      "stacked.yaml");
+  try {
+    run_scenario(s, model());
+    ADD_FAILURE() << "two boxes in one another were taken";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(),
+                 "stacked.yaml: field 'scene': objects 'a' and 'b' overlap by 40 mm where they are "
+                 "placed (the physics would throw them apart)");
+  }
+}
+
+// An event waiting for a behavior class the robot does not have could never fire: refused.
+TEST(Scenarios, AnActiveTriggerNamingNoClassIsRefusedWithItsLine) {
+  const Scenario s = parse_scenario(
+      "duration: 1\nscene:\n  objects: []\nevents:\n"
+      "  - {when: {active: CloseHnad}, say: \"Touch it.\"}\n",
+      "typo.yaml");
+  try {
+    run_scenario(s, model(), with_behaviors());
+    ADD_FAILURE() << "an event waiting for a class nobody has was taken";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(),
+                 "typo.yaml:5: field 'active': no behavior class 'CloseHnad' in the robot, so the "
+                 "event could never fire");
+  }
+  // The class spelt right runs.
+  const Scenario right = parse_scenario(
+      "duration: 0.1\nscene:\n  objects: []\nevents:\n"
+      "  - {when: {active: CloseHand}, say: \"Touch it.\"}\n",
+      "right.yaml");
+  EXPECT_NO_THROW(run_scenario(right, model(), with_behaviors()));
+}
+
 // A run that ends while the arm is moving tears down cleanly: the processes cancelled with the
 // engine stop the arm, which must still exist (the body outlives the engine; the sanitizer run
 // catches a use after free here).

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "scripted.hpp"
@@ -120,6 +121,57 @@ std::uint64_t scripted_hash() {
   for (std::int64_t i = 0; i < left; ++i) s.scene.step();
   EXPECT_EQ(s.scene.steps(), 10'000);
   return s.scene.state_hash();
+}
+
+sim::ObjectSpec block(const std::string& id, double x, double y) {
+  return {.id = id, .shape = sim::Shape::Box, .size = {0.05, 0.05, 0.05}, .at = {x, y}};
+}
+
+// What ODE refuses (a scenario's loader refuses it first) is an error the run can report, not an
+// abort of the process.
+TEST(Scene, WhatOdeRefusesIsAnErrorNotAnAbort) {
+  Scripted s;
+  sim::ObjectSpec negative = block("cube", 0.45, 0);
+  negative.mass = -1;
+  try {
+    s.scene.add_object(negative);
+    ADD_FAILURE() << "a negative mass was taken";
+  } catch (const sim::PhysicsError& e) {
+    EXPECT_NE(std::string(e.what()).find("the physics (ODE) failed: "), std::string::npos)
+        << e.what();
+  }
+}
+
+// Two objects placed in one another are found before anything runs; objects side by side are not.
+TEST(Scene, ObjectsPlacedInOneAnotherAreFound) {
+  Scripted s;
+  s.scene.add_object(block("a", 0.45, 0));
+  s.scene.add_object(block("b", 0.50, 0));  // edge to edge
+  EXPECT_FALSE(s.scene.overlap(0.002).has_value());
+  s.scene.add_object(block("c", 0.45, 0.03));  // 2 cm into a
+  const std::optional<sim::Scene::Overlap> o = s.scene.overlap(0.002);
+  ASSERT_TRUE(o.has_value());
+  EXPECT_EQ(o->a, "a");
+  EXPECT_EQ(o->b, "c");
+  EXPECT_NEAR(o->depth, 0.02, 0.005);
+}
+
+// A physics that diverges (here: an object thrown faster than anything on the table moves)
+// stops the run with what happened, instead of flying on silently.
+TEST(Scene, AnObjectFasterThanAnythingOnTheTableStopsTheRun) {
+  Scripted s;
+  s.scene.add_object(block("a", 0.45, 0));
+  s.scene.set_object_velocity("a", {0, 0, 10});
+  EXPECT_NO_THROW(s.run(0.01));
+  s.scene.set_object_velocity("a", {0, 0, 150});
+  try {
+    s.run(0.01);
+    ADD_FAILURE() << "an object at 150 m/s went on";
+  } catch (const sim::PhysicsError& e) {
+    EXPECT_NE(std::string(e.what()).find("the physics diverged: object 'a' moved at "),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Scene, StateHashIsIdenticalAcrossRunsAndProcesses) {

@@ -171,9 +171,25 @@ TEST(Cli, RunRefusesATraceItCannotWriteAndNeverOverwritesTheScenario) {
   if (std::filesystem::exists("/dev/full")) {
     const Result full = osm("run --quiet " + scenario + " --trace /dev/full");
     EXPECT_EQ(full.status, 2) << full.out;
-    EXPECT_NE(full.out.find("osm run: writing the trace to /dev/full failed"), std::string::npos)
+    EXPECT_NE(full.out.find("osm run: writing the trace failed: cannot write /dev/full: "),
+              std::string::npos)
         << full.out;
   }
+  // A run stopped part way (here: its trace passed --max-trace-mb) leaves the file that was at
+  // the trace's path as it was, and no part-written file beside it.
+  const std::string kept = write_temp("osm_kept.trace", "an earlier trace\n");
+  const Result cut = osm(std::string("run --quiet ") + OSM_SOURCE_DIR +
+                         "/scenarios/thesis/interaction1_explore.yaml --trace " +
+                         kept + " --max-trace-mb 1");
+  EXPECT_EQ(cut.status, 2) << cut.out;
+  EXPECT_EQ(slurp(kept), "an earlier trace\n");
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(kept).parent_path())) {
+    EXPECT_EQ(e.path().filename().string().find("osm_kept.trace.partial"), std::string::npos)
+        << e.path();
+  }
+  // Written whole, it replaces the earlier one.
+  EXPECT_EQ(osm("run --quiet " + scenario + " --trace " + kept).status, 0);
+  EXPECT_TRUE(slurp(kept).starts_with("{\"trace\":\"osm\""));
   const Result self = osm("run --quiet " + scenario + " --trace " + scenario);
   EXPECT_EQ(self.status, 2) << self.out;
   EXPECT_NE(self.out.find("is the scenario file; it would be overwritten"), std::string::npos)

@@ -5,9 +5,13 @@
 // shows a timeline, a plan tree and a frame with its overlay.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "osm_process.hpp"
 
@@ -128,9 +132,55 @@ TEST(Batch, AFolderRunsInParallelWithASummaryAndJUnit) {
       << xml;
   EXPECT_NE(xml.find("<testcase classname=\"more\" name=\"failing.yaml\""), std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("<failure message=\"0 of 1 expectations met"), std::string::npos) << xml;
+  // A file directly in the folder is of the folder; the suite says when it ran.
+  EXPECT_NE(xml.find("<testcase classname=\"osm_batch\" name=\"push.yaml\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("\" timestamp=\"20"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<failure type=\"expectations not met\" message=\"0 of 1 expectations met"),
+            std::string::npos)
+      << xml;
+  // Each run's narrative is its output.
+  const std::size_t out = xml.find("<system-out>", xml.find("name=\"failing.yaml\""));
+  ASSERT_NE(out, std::string::npos) << xml;
+  const std::string narrative = xml.substr(out, xml.find("</system-out>", out) - out);
+  EXPECT_NE(narrative.find("FAILED"), std::string::npos) << xml;
   EXPECT_EQ(osm("run " + dir + " --jobs 0").status, 2);
   EXPECT_EQ(osm("run " + fresh_dir("osm_batch_empty")).status, 2);
+}
+
+// The pid of a process whose command line holds `part`, or 0.
+pid_t process_with(const std::string& part) {
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = slurp(e.path().string() + "/cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(part) != std::string::npos) return static_cast<pid_t>(std::stoi(name));
+  }
+  return 0;
+}
+
+// A run that a signal ends is named by its signal in the summary, the table and the JUnit file.
+TEST(Batch, ARunEndedByASignalIsNamedByIt) {
+  const std::string dir = fresh_dir("osm_batch_signal");
+  write_temp("osm_batch_signal/long.yaml", "duration: 3000\nscene:\n  objects: []\n");
+  const std::string junit = dir + "/results.xml";
+  Result r;
+  std::thread batch([&] { r = osm("run " + dir + " --junit " + junit); });
+  const std::string child = dir + "/long.yaml --progress";  // the run's own process
+  pid_t pid = 0;
+  for (int i = 0; i < 600 && (pid = process_with(child)) == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // until it runs, ≤ 60 s
+  }
+  if (pid != 0) ::kill(pid, SIGSEGV);
+  batch.join();
+  ASSERT_NE(pid, 0) << "the batch never started its run: " << r.out;
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("long.yaml  SIGSEGV"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ended by SIGSEGV (Segmentation fault)"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(junit).find("<error type=\"SIGSEGV\" message=\"ended by SIGSEGV"),
+            std::string::npos)
+      << slurp(junit);
 }
 
 TEST(Video, TheOverlaidViewIsWrittenAsMpeg4) {

@@ -1,15 +1,18 @@
 // `osm run DIR`: every scenario below DIR, each in its own `osm run FILE --quiet --progress`
 // process (up to --jobs at once), with a progress bar (the scenarios running, their sim time,
-// the ETA from the sim seconds done so far), a summary table — pass/fail, sim seconds, wall
-// seconds, real-time factor — and, with --junit, a JUnit XML file for CI systems. Wall time is
-// read here, outside every engine: each scenario's run stays deterministic.
+// the ETA from the sim seconds done so far), a summary table — pass/fail (or the signal that
+// ended a run), sim seconds, wall seconds, real-time factor — and, with --junit, a JUnit XML file
+// for CI systems (each run's narrative in its <system-out>). Wall time is read here, outside every
+// engine: each scenario's run stays deterministic.
 #include "tools/cli/batch.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +22,7 @@
 #include <unistd.h>
 
 #include "sim/scenario.hpp"
+#include "tools/report/output_file.hpp"
 
 namespace osm::cli {
 namespace {
@@ -35,10 +39,11 @@ struct Job {
   double done_runs_s = 0;  // earlier runs of an `after:` chain, finished
   Clock::time_point started;
   double wall_s = 0;
-  int status = -1;  // the child's exit status once it ended
+  int status = -1;  // the child's exit status once it ended (2 if a signal ended it)
+  int signal = 0;   // the signal that ended it, if one did
   std::vector<std::string> failed;  // its FAILED lines
   std::string summary;              // its last line ("N of M expectations met; …")
-  std::string errors;               // what it said when it could not run (exit 2)
+  std::string output;               // everything it printed but progress: its narrative
 };
 
 double chain_duration(const sim::Scenario& s) {
@@ -58,7 +63,7 @@ void start(Job& j, const BatchOptions& o) {
     dup2(fds[1], STDERR_FILENO);
     close(fds[0]);
     close(fds[1]);
-    std::vector<std::string> args = {"osm", "run", j.file, "--quiet", "--progress"};
+    std::vector<std::string> args = {"osm", "run", j.file, "--progress"};
     if (o.seed) args.insert(args.end(), {"--seed", std::to_string(*o.seed)});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -76,13 +81,11 @@ void take(Job& j, const std::string& line) {
   if (std::sscanf(line.c_str(), "@progress %lf %lf", &now, &of) == 2) {
     if (now < j.sim_s) j.done_runs_s += j.sim_s;  // the next run of an `after:` chain began
     j.sim_s = now;
-  } else if (line.starts_with("FAILED")) {
-    j.failed.push_back(line);
-  } else if (line.find(" expectations met;") != std::string::npos) {
-    j.summary = line;
-  } else if (!line.starts_with("met ")) {
-    j.errors += line + "\n";
+    return;
   }
+  if (line.starts_with("FAILED")) j.failed.push_back(line);
+  if (line.find(" expectations met;") != std::string::npos) j.summary = line;
+  j.output += line + "\n";
 }
 
 bool read_from(Job& j) {
@@ -113,8 +116,24 @@ std::string shown(const std::string& file, const std::string& dir) {
   return rel.empty() || rel.starts_with("..") ? file : rel;
 }
 
-const char* result_of(const Job& j) {
+// "pass", "FAIL", the signal that ended the run ("SIGSEGV"), or "ERROR" (it could not run).
+std::string result_of(const Job& j) {
+  if (j.signal != 0) {
+    const char* abbrev = sigabbrev_np(j.signal);
+    return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(j.signal);
+  }
   return j.status == 0 ? "pass" : j.status == 1 ? "FAIL" : "ERROR";
+}
+
+// What a run that did not end with a result said: its signal, or its last line.
+std::string why_not(const Job& j) {
+  if (j.signal != 0) {
+    return "ended by " + result_of(j) + " (" + strsignal(j.signal) + ") after " +
+           std::to_string(static_cast<int>(j.done_runs_s + j.sim_s)) + " simulated s";
+  }
+  std::string last = j.output;
+  while (!last.empty() && last.back() == '\n') last.pop_back();
+  return last.substr(last.rfind('\n') + 1);
 }
 
 // The bar, redrawn in place on a terminal; elsewhere (a CI log) one line per finished scenario.
@@ -145,8 +164,7 @@ void progress_bar(const std::vector<Job>& jobs, std::size_t finished, double tot
                  eta.c_str(), running.c_str());
   } else if (ended != nullptr) {
     std::fprintf(stderr, "[%s] %zu/%zu  %-5s %s  ETA %s\n", bar.c_str(), finished, jobs.size(),
-                 result_of(*ended),
-                 shown(ended->file, dir).c_str(), eta.c_str());
+                 result_of(*ended).c_str(), shown(ended->file, dir).c_str(), eta.c_str());
   }
   std::fflush(stderr);
 }
@@ -166,11 +184,25 @@ std::string xml_escaped(const std::string& s) {
   return out;
 }
 
-bool write_junit(const std::string& path, const std::vector<Job>& jobs, const std::string& dir,
-                 double wall_s) {
+// The moment the batch began, as JUnit's `timestamp` has it (local time, ISO 8601).
+std::string iso_time(std::time_t t) {
+  std::tm local{};
+  localtime_r(&t, &local);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &local);
+  return buf;
+}
+
+// std::runtime_error if it cannot be written whole.
+void write_junit(const std::string& path, const std::vector<Job>& jobs, const std::string& dir,
+                 double wall_s, std::time_t began) {
   const auto failures = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status == 1; });
   const auto errors = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status > 1; });
-  std::ofstream out(path);
+  // A scenario directly in DIR is of the folder DIR names.
+  std::filesystem::path folder = std::filesystem::absolute(dir).lexically_normal();
+  if (folder.filename().empty()) folder = folder.parent_path();  // DIR/ names DIR
+  const std::string top = folder.filename().string();
+  std::ostringstream out;
   char time[32];
   std::snprintf(time, sizeof time, "%.3f", wall_s);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -178,27 +210,28 @@ bool write_junit(const std::string& path, const std::vector<Job>& jobs, const st
       << "\" errors=\"" << errors << "\" time=\"" << time << "\">\n"
       << "  <testsuite name=\"" << xml_escaped(dir) << "\" tests=\"" << jobs.size()
       << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\"" << time
-      << "\">\n";
+      << "\" timestamp=\"" << iso_time(began) << "\">\n";
   for (const Job& j : jobs) {
     const std::filesystem::path rel = shown(j.file, dir);
     std::string classname = rel.parent_path().string();
     std::replace(classname.begin(), classname.end(), '/', '.');
     std::snprintf(time, sizeof time, "%.3f", j.wall_s);
-    out << "    <testcase classname=\"" << xml_escaped(classname.empty() ? "scenarios" : classname)
-        << "\" name=\"" << xml_escaped(rel.filename().string()) << "\" time=\"" << time << "\">";
+    out << "    <testcase classname=\"" << xml_escaped(classname.empty() ? top : classname)
+        << "\" name=\"" << xml_escaped(rel.filename().string()) << "\" time=\"" << time << "\">\n";
     if (j.status == 1) {
       std::string text;
       for (const std::string& f : j.failed) text += f + "\n";
-      out << "\n      <failure message=\"" << xml_escaped(j.summary) << "\">" << xml_escaped(text)
-          << "</failure>\n    ";
+      out << "      <failure type=\"expectations not met\" message=\"" << xml_escaped(j.summary)
+          << "\">" << xml_escaped(text) << "</failure>\n";
     } else if (j.status != 0) {
-      out << "\n      <error message=\"the scenario could not run\">" << xml_escaped(j.errors)
-          << "</error>\n    ";
+      out << "      <error type=\"" << (j.signal != 0 ? result_of(j) : "could not run")
+          << "\" message=\"" << xml_escaped(why_not(j)) << "\">" << xml_escaped(j.output)
+          << "</error>\n";
     }
-    out << "</testcase>\n";
+    out << "      <system-out>" << xml_escaped(j.output) << "</system-out>\n    </testcase>\n";
   }
   out << "  </testsuite>\n</testsuites>\n";
-  return static_cast<bool>(out);
+  report::write_whole(path, out.str());
 }
 
 }  // namespace
@@ -226,6 +259,7 @@ int run_batch(const std::string& dir, const BatchOptions& o) {
   }
   const bool tty = isatty(STDERR_FILENO) != 0;
   const Clock::time_point began = Clock::now();
+  const std::time_t began_at = std::time(nullptr);
   std::size_t next = 0, finished = 0;
   std::vector<pollfd> fds;
   std::vector<std::size_t> owner;
@@ -256,6 +290,7 @@ int run_batch(const std::string& dir, const BatchOptions& o) {
       int raw = 0;
       waitpid(j.pid, &raw, 0);
       j.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 2;
+      j.signal = WIFSIGNALED(raw) ? WTERMSIG(raw) : 0;
       j.wall_s = std::chrono::duration<double>(Clock::now() - j.started).count();
       ++finished;
       ended = &j;
@@ -274,7 +309,7 @@ int run_batch(const std::string& dir, const BatchOptions& o) {
   for (const Job& j : jobs) {
     (j.status == 0 ? passed : j.status == 1 ? failed : errors) += 1;
     std::printf("%-*s  %-6s %8.1f %8.1f %8.1f\n", static_cast<int>(width),
-                shown(j.file, dir).c_str(), result_of(j), j.duration_s, j.wall_s,
+                shown(j.file, dir).c_str(), result_of(j).c_str(), j.duration_s, j.wall_s,
                 j.wall_s > 0 ? j.duration_s / j.wall_s : 0.0);
   }
   std::printf("%zu scenarios: %zu passed, %zu failed, %zu could not run; %.1f s simulated in "
@@ -283,11 +318,16 @@ int run_batch(const std::string& dir, const BatchOptions& o) {
               std::max(1, o.jobs));
   for (const Job& j : jobs) {
     for (const std::string& f : j.failed) std::printf("%s\n", f.c_str());
-    if (j.status > 1) std::printf("%s: %s", j.file.c_str(), j.errors.c_str());
+    if (j.signal != 0) std::printf("%s: %s\n", j.file.c_str(), why_not(j).c_str());
+    if (j.status > 1 && j.signal == 0) std::printf("%s: %s", j.file.c_str(), j.output.c_str());
   }
-  if (!o.junit.empty() && !write_junit(o.junit, jobs, dir, wall)) {
-    std::fprintf(stderr, "osm run: cannot write %s\n", o.junit.c_str());
-    return 2;
+  if (!o.junit.empty()) {
+    try {
+      write_junit(o.junit, jobs, dir, wall, began_at);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "osm run: %s\n", e.what());
+      return 2;
+    }
   }
   return errors > 0 ? 2 : failed > 0 ? 1 : 0;
 }

@@ -13,6 +13,7 @@
 #include "sim/trace_digest.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
+#include "tools/report/output_file.hpp"
 
 namespace osm::cli {
 namespace {
@@ -126,12 +127,12 @@ int golden(std::span<const std::string_view> args) {
       for (const std::string& line : diff) std::printf("    %s\n", line.c_str());
       if (update && !diff.empty()) {
         std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-        std::ofstream out(path);
-        out << "# the golden trace digest of " << std::filesystem::path(file).filename().string()
-            << " (osm golden update)\n"
-            << sim::to_text(now);
-        if (!out) {
-          std::fprintf(stderr, "osm golden: cannot write %s\n", path.c_str());
+        try {
+          report::write_whole(path, "# the golden trace digest of " +
+                                        std::filesystem::path(file).filename().string() +
+                                        " (osm golden update)\n" + sim::to_text(now));
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "osm golden: %s\n", e.what());
           return 2;
         }
       }

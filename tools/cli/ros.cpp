@@ -36,9 +36,10 @@ constexpr const char* kUsage =
     "  --free-running FILE.yaml\n"
     "                    instead, the scenario's scene and its timed events on the wall clock\n"
     "                    for S seconds (default its duration), as a robot's drivers would run,\n"
-    "                    for an engine on its own clock (tools/embedding/ros_controller); it\n"
-    "                    starts when the engine listens, and prints what the robot says and,\n"
-    "                    at the end, what the hand touched\n"
+    "                    for an engine on its own clock (tools/embedding/ros_controller),\n"
+    "                    publishing whether or not anything listens; prints what the robot\n"
+    "                    says and, at the end, how many ticks ran late and what the hand\n"
+    "                    touched\n"
     "Exit status: 0 when ROS shuts it down, 2 no master, a bad topics file or bad usage.\n";
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "tools/cli/scenario_setup.hpp"
 #include "tools/cli/speech.hpp"
 #include "tools/cli/trace_header.hpp"
+#include "tools/report/output_file.hpp"
 #include "tools/report/report.hpp"
 #include "tools/report/video.hpp"
 
@@ -158,7 +159,7 @@ int run(std::span<const std::string_view> args) {
   try {
     const sim::Scenario scenario = sim::load_scenario(file, limits);
     const hal::RobotModel model = scenario_model(scenario);
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace(nullptr, &std::fclose);
+    std::optional<report::OutputFile> trace;  // renamed over --trace FILE once written whole
     if (!trace_path.empty()) {
       std::error_code same_ec;
       if (std::filesystem::equivalent(trace_path, file, same_ec)) {
@@ -166,15 +167,11 @@ int run(std::span<const std::string_view> args) {
                      trace_path.c_str());
         return 2;
       }
-      trace.reset(std::fopen(trace_path.c_str(), "w"));
-      if (!trace) {
-        std::fprintf(stderr, "osm run: cannot write %s\n", trace_path.c_str());
-        return 2;
-      }
+      trace.emplace(trace_path);
       std::fputs(header_line({file, hex64(scenario.source_hash), seed.value_or(scenario.seed),
                               build_id()})
                      .c_str(),
-                 trace.get());
+                 trace->get());
     }
     for (const std::string& dir : {frames, speak_dir}) {
       if (dir.empty()) continue;
@@ -199,7 +196,7 @@ int run(std::span<const std::string_view> args) {
         return 2;
       }
     }
-    options.trace = trace.get();
+    options.trace = trace ? trace->get() : nullptr;
     std::optional<report::Report> report_out;
     if (!report_dir.empty()) report_out.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
     std::optional<report::OverlayVideo> video;
@@ -228,11 +225,15 @@ int run(std::span<const std::string_view> args) {
     }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
     if (report_out) report_out->finish(report);
-    // A trace that could not be written whole (a full disk, /dev/full) is an error, not a pass.
-    if (trace && (std::fflush(trace.get()) != 0 || std::ferror(trace.get()))) {
-      std::fprintf(stderr, "osm run: writing the trace to %s failed: %s\n", trace_path.c_str(),
-                   std::strerror(errno));
-      return 2;
+    // A trace that could not be written whole (a full disk, /dev/full) is an error, not a pass,
+    // and leaves what was at its path before.
+    if (trace) {
+      try {
+        trace->commit();
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "osm run: writing the trace failed: %s\n", e.what());
+        return 2;
+      }
     }
     std::size_t met = 0;
     for (const auto& r : report.results) met += r.met;

@@ -8,6 +8,7 @@
 
 #include "engine/trace.hpp"
 #include "engine/trace_reader.hpp"
+#include "tools/report/output_file.hpp"
 #include "tools/report/overlay.hpp"
 
 namespace osm::report {
@@ -265,9 +266,7 @@ void Report::finish(const sim::RunReport& run) {
   std::string page = kReportPage;
   const std::size_t at = page.find("/*DATA*/");
   page.replace(at, 8, safe);
-  std::ofstream out(dir_ + "/index.html");
-  out << page;
-  if (!out) throw std::runtime_error("cannot write " + dir_ + "/index.html");
+  write_whole(dir_ + "/index.html", page);
 }
 
 }  // namespace osm::report
