@@ -21,8 +21,8 @@ namespace {
 constexpr double kAppleRollingDamping = 0.05;  // of the angular velocity, each ODE step
 // Far faster than anything on Trisk's table moves (a scenario's push is at most 10 m/s a component,
 // and a block pushed at 10 m/s into a fixture was seen to rebound at 20): an object this fast is
-// the physics diverging.
-constexpr double kMaxObjectSpeed = 100;  // m/s
+// the physics diverging. Falling is not counted: nothing is below the table.
+constexpr double kMaxObjectSpeed = 100;  // m/s, across or upwards
 
 // ODE reports a bad argument or an inconsistency of its own through these handlers and then
 // exits or aborts; ours throw, so the run fails with ODE's words and the engine's context.
@@ -481,9 +481,11 @@ void Scene::step() {
   ++steps_;
   for (const Impl::Object& o : s.objects) {
     if (o.body == nullptr) continue;
+    // Across and up: an object knocked off the table falls with nothing below it, as fast as
+    // gravity makes it.
     const dReal* v = dBodyGetLinearVel(o.body);
+    if (std::hypot(v[0], v[1]) <= kMaxObjectSpeed && v[2] <= kMaxObjectSpeed) continue;  // NaN: not
     const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (speed <= kMaxObjectSpeed) continue;  // (NaN is not)
     char text[160];
     std::snprintf(text, sizeof text, "' moved at %.1f m/s at %.3f s (nothing on the table moves "
                   "faster than %.0f m/s)", speed, time(), kMaxObjectSpeed);

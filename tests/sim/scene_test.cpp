@@ -163,6 +163,9 @@ TEST(Scene, AnObjectFasterThanAnythingOnTheTableStopsTheRun) {
   s.scene.add_object(block("a", 0.45, 0));
   s.scene.set_object_velocity("a", {0, 0, 10});
   EXPECT_NO_THROW(s.run(0.01));
+  s.scene.add_object(block("falling", 0.45, 0.3));
+  s.scene.set_object_velocity("falling", {0, 0, -150});  // as after 15 s off the table
+  EXPECT_NO_THROW(s.run(0.01));
   s.scene.set_object_velocity("a", {0, 0, 150});
   try {
     s.run(0.01);
