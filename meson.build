@@ -2,7 +2,10 @@
 project('osm', 'cpp',
   version : '0.1.0',
   meson_version : '>= 1.0',
-  default_options : ['cpp_std=c++20', 'warning_level=3', 'buildtype=debug'])
+  default_options : ['cpp_std=c++20', 'warning_level=3', 'buildtype=debug',
+    # osm.pc names its prefix relative to itself, so a staged (--destdir) or moved install works
+    # through PKG_CONFIG_PATH.
+    'pkgconfig.relocatable=true'])
 
 cxx = meson.get_compiler('cpp')
 
@@ -53,6 +56,9 @@ import('pkgconfig').generate(
     (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []) +
     (ros_enabled ? ros_names : []),
   subdirs : 'osm',
+  # OpenCV's headers (which ours include) as system headers: their deprecation warnings are not
+  # the user's to see in a -Wall -Wextra build (with -isystem given, GCC ignores the same -I).
+  extra_cflags : ['-isystem', opencv.get_variable(pkgconfig : 'includedir')],
   variables : ['pkgdatadir=${prefix}/' + get_option('datadir') / 'osm'])
 
 subdir('tools')

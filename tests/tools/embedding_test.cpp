@@ -50,36 +50,40 @@ TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
   const fs::path prefix = install_into("osm-install");
   ASSERT_FALSE(HasFailure());
 
-  // Relocate the install: osm.pc names its prefix, which is inside the destdir here.
-  const fs::path pc = prefix / env("OSM_LIBDIR") / "pkgconfig" / "osm.pc";
-  std::string text = slurp(pc.string());
-  const std::string line = "prefix=" + env("OSM_PREFIX") + "\n";
-  ASSERT_EQ(text.rfind(line, 0), 0u) << text;
-  text.replace(0, line.size(), "prefix=" + prefix.string() + "\n");
-  const fs::path pcdir = root / "pkgconfig";
-  fs::create_directories(pcdir);
-  osm_tools_test::write_temp("osm-install/pkgconfig/osm.pc", text);
-  const std::string pkg = "PKG_CONFIG_PATH='" + pcdir.string() + "' pkg-config ";
+  // osm.pc names its prefix relative to itself: the staged tree works through PKG_CONFIG_PATH.
+  const fs::path pcdir = prefix / env("OSM_LIBDIR") / "pkgconfig";
+  const std::string text = slurp((pcdir / "osm.pc").string());
+  EXPECT_TRUE(text.starts_with("prefix=${pcfiledir}/")) << text;
+  const std::string pkg_path = "PKG_CONFIG_PATH='" + pcdir.string() + "' ";
+  const std::string pkg = pkg_path + "pkg-config ";
 
   const auto data = shell(pkg + "--variable=pkgdatadir osm");
   ASSERT_EQ(data.status, 0) << data.out;
-  const std::string datadir = data.out.substr(0, data.out.find('\n'));
+  const std::string datadir = fs::canonical(data.out.substr(0, data.out.find('\n'))).string();
+  EXPECT_EQ(datadir, fs::canonical(prefix / "share/osm").string());
   for (const char* f : {"/behaviors/vision/colors.train", "/behaviors/language/grammar.cfg",
                         "/sim/models/trisk.urdf"}) {
     EXPECT_TRUE(fs::exists(datadir + f)) << datadir + f;
   }
   EXPECT_TRUE(fs::exists(prefix / "include/osm/hal/snapshot_body.hpp"));
 
+  // The compile line exactly as docs/embedding.md shows it, warnings on.
+  const std::string docs = slurp(kSource + "/docs/embedding.md");
+  const std::size_t at = docs.find("\nc++ -std=c++20 ");
+  ASSERT_NE(at, std::string::npos) << "docs/embedding.md shows the compile line";
+  std::string line = docs.substr(at + 1, docs.find('\n', at + 1) - at - 1);
   const std::string sanitize = env("OSM_SANITIZE");
   const std::string exe = (root / "controller").string();
-  const auto build = shell(env("OSM_CXX") + " -std=c++20 " +
-                           (sanitize == "none" ? "" : "-fsanitize=" + sanitize + " ") + "'" +
-                           kSource + "/tools/embedding/controller.cpp' -DOSM_DATA_DIR='\"" +
-                           datadir + "\"' $(" + pkg + "--cflags --libs osm) -o '" + exe + "'");
-  ASSERT_EQ(build.status, 0) << build.out;
+  line.replace(0, 3, env("OSM_CXX") + (sanitize == "none" ? "" : " -fsanitize=" + sanitize));
+  line.replace(line.find("my_controller.cpp"), 17, "'" + kSource + "/tools/embedding/controller.cpp'");
+  line.replace(line.find("pkg-config "), 11, pkg);
+  line.replace(line.rfind("my_controller"), 13, "'" + exe + "'");
+  const auto build = shell(line);
+  ASSERT_EQ(build.status, 0) << line << "\n" << build.out;
+  EXPECT_EQ(build.out.find("warning:"), std::string::npos) << "OSM's headers warned:\n" << build.out;
 
   // Eight seconds of wall clock; what it prints depends on the ticks, never on the clock.
-  const auto run = shell("'" + exe + "' 8 'touch the green block'");
+  const auto run = shell("OSM_DATA_DIR='" + datadir + "' '" + exe + "' 8 'touch the green block'");
   ASSERT_EQ(run.status, 0) << run.out;
   EXPECT_NE(run.out.find("s: okay\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("800 ticks at 100 Hz"), std::string::npos) << run.out;

@@ -5,13 +5,14 @@
 #include <string>
 #include <thread>
 
+#include "behaviors/data_dir.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/planning.hpp"
 #include "hal/ros/ros_body.hpp"
 
 int main(int argc, char** argv) {
   using namespace osm;
-  const std::string data = OSM_DATA_DIR;  // where `meson install` put share/osm
+  const std::string data = behaviors::data_dir();  // where `meson install` put share/osm
   const int ticks = 100 * (argc > 1 ? std::atoi(argv[1]) : 20);
   const hal::RobotModel model = hal::RobotModel::load(data + "/sim/models/trisk.urdf");
   const hal::ros::Wait wait(10'000);
