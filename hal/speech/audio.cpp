@@ -23,6 +23,34 @@ void put16(std::string& out, std::uint16_t v) {
   out += static_cast<char>(v >> 8);
 }
 
+constexpr unsigned kPcm = 1, kFloat = 3;  // WAVE format codes
+
+// One sample at `p`, little-endian, as a fraction of full scale (8-bit PCM is unsigned).
+double sample(const unsigned char* p, int bits, bool floating) {
+  if (floating && bits == 32) {
+    const std::uint32_t u = u32(p);
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    return std::isfinite(f) ? f : 0.0;
+  }
+  if (floating) {
+    const std::uint64_t u = u32(p) | (static_cast<std::uint64_t>(u32(p + 4)) << 32);
+    double d;
+    std::memcpy(&d, &u, sizeof d);
+    return std::isfinite(d) ? d : 0.0;
+  }
+  switch (bits) {
+    case 8: return (p[0] - 128) / 128.0;
+    case 16: return static_cast<std::int16_t>(u16(p)) / 32768.0;
+    case 24: {
+      const std::int32_t v = static_cast<std::int32_t>((p[0] << 8) | (p[1] << 16) |
+                                                       (static_cast<std::uint32_t>(p[2]) << 24)) >> 8;
+      return v / 8388608.0;
+    }
+    default: return static_cast<std::int32_t>(u32(p)) / 2147483648.0;
+  }
+}
+
 }  // namespace
 
 // The sample rates a recording of speech has (telephone 8 kHz to studio 96 kHz); anything else
@@ -38,6 +66,7 @@ Audio read_wav(const std::string& path) {
     throw SpeechError(path + ": not a WAV file (no RIFF/WAVE header)");
   }
   int channels = 0, bits = 0;
+  bool floating = false;
   Audio audio;
   bool have_format = false;
   for (std::size_t at = 12; at + 8 <= bytes.size();) {
@@ -45,12 +74,14 @@ Audio read_wav(const std::string& path) {
     const std::size_t size = u32(b + at + 4), body = at + 8;
     if (body + size > bytes.size()) throw SpeechError(path + ": chunk '" + id + "' is cut short");
     if (id == "fmt " && size >= 16) {
-      // PCM, or WAVE_FORMAT_EXTENSIBLE (what ffmpeg writes) whose sub-format is PCM.
+      // PCM or IEEE float, plain or as WAVE_FORMAT_EXTENSIBLE's sub-format (what ffmpeg writes).
       const unsigned format = u16(b + body);
-      const bool extensible_pcm = format == 0xFFFE && size >= 40 && u16(b + body + 24) == 1;
-      if (format != 1 && !extensible_pcm) {
-        throw SpeechError(path + ": not PCM (format " + std::to_string(format) + ")");
+      const unsigned kind = format == 0xFFFE && size >= 40 ? u16(b + body + 24) : format;
+      if (kind != kPcm && kind != kFloat) {
+        throw SpeechError(path + ": neither PCM nor IEEE float (format " + std::to_string(format) +
+                          (format == 0xFFFE ? ", sub-format " + std::to_string(kind) : "") + ")");
       }
+      floating = kind == kFloat;
       channels = u16(b + body + 2);
       const std::uint32_t rate = u32(b + body + 4);
       if (rate < kMinRate || rate > kMaxRate) {
@@ -63,18 +94,26 @@ Audio read_wav(const std::string& path) {
       have_format = true;
     } else if (id == "data") {
       if (!have_format) throw SpeechError(path + ": data before the format chunk");
-      if (bits != 16 || channels < 1 || channels > 2) {
-        throw SpeechError(path + ": " + std::to_string(bits) + "-bit, " + std::to_string(channels) +
-                          " channels; only 16-bit mono or stereo is read");
+      const bool known = floating ? bits == 32 || bits == 64
+                                  : bits == 8 || bits == 16 || bits == 24 || bits == 32;
+      if (!known || channels < 1 || channels > 2) {
+        throw SpeechError(path + ": " + std::to_string(bits) + "-bit " +
+                          (floating ? "float" : "PCM") + ", " + std::to_string(channels) +
+                          " channels; only 8-, 16-, 24- or 32-bit PCM or 32- or 64-bit float, "
+                          "mono or stereo, is read");
       }
-      const std::size_t frames = size / (2 * static_cast<std::size_t>(channels));
+      const std::size_t width = static_cast<std::size_t>(bits) / 8;
+      const std::size_t frames = size / (width * static_cast<std::size_t>(channels));
       audio.samples.resize(frames);
       for (std::size_t i = 0; i < frames; ++i) {
-        int sum = 0;
+        double sum = 0;  // of the channels, full scale ±1
         for (int c = 0; c < channels; ++c) {
-          sum += static_cast<std::int16_t>(u16(b + body + 2 * (i * channels + c)));
+          sum += sample(b + body + width * (i * static_cast<std::size_t>(channels) +
+                                            static_cast<std::size_t>(c)),
+                        bits, floating);
         }
-        audio.samples[i] = static_cast<std::int16_t>(sum / channels);
+        const double scaled = std::clamp(sum / channels * 32768, -32768.0, 32767.0);
+        audio.samples[i] = static_cast<std::int16_t>(std::lround(scaled));
       }
       return audio;
     }

@@ -21,9 +21,9 @@ struct Audio {
   double seconds() const { return static_cast<double>(samples.size()) / rate; }
 };
 
-// A PCM WAV file (plain, or WAVE_FORMAT_EXTENSIBLE holding PCM) of 16-bit samples, mono or
-// (mixed down) stereo, at 8 000 to 96 000 samples a second; SpeechError naming the file and what
-// is wrong otherwise.
+// A WAV file of PCM (8-, 16-, 24- or 32-bit) or IEEE float (32- or 64-bit) samples, plain or
+// as WAVE_FORMAT_EXTENSIBLE's sub-format, mono or (mixed down) stereo, at 8 000 to 96 000 samples
+// a second, as 16-bit samples; SpeechError naming the file and what is wrong otherwise.
 Audio read_wav(const std::string& path);
 void write_wav(const std::string& path, const Audio& audio);
 

@@ -66,9 +66,16 @@ Recognizer::~Recognizer() {
 }
 
 std::string Recognizer::decode(const Audio& utterance) {
+  if (utterance.rate < kModelRate) {
+    throw SpeechError("a sample rate of " + std::to_string(utterance.rate) +
+                      " a second is too low to be heard well: the recognizer needs at least " +
+                      std::to_string(kModelRate) + " (its acoustic model was trained on " +
+                      "speech up to 8 kHz, and this recording holds sound up to " +
+                      std::to_string(utterance.rate / 2) + " Hz only)");
+  }
   // 0.3 s of silence either side, as a recording has around the speech (synthesized speech has
   // none, and the decoder's first and last frames need it).
-  Audio pcm = resample(utterance, 16000);
+  Audio pcm = resample(utterance, kModelRate);
   pcm.samples.insert(pcm.samples.begin(), 4800, 0);
   pcm.samples.insert(pcm.samples.end(), 4800, 0);
   if (ps_start_utt(decoder_) < 0) throw SpeechError("pocketsphinx: cannot start an utterance");
@@ -77,6 +84,15 @@ std::string Recognizer::decode(const Audio& utterance) {
   std::int32_t score = 0;
   const char* hyp = ps_get_hyp(decoder_, &score);
   return hyp ? hyp : "";
+}
+
+std::string Recognizer::decode_file(const std::string& wav) {
+  const Audio audio = read_wav(wav);
+  try {
+    return decode(audio);
+  } catch (const SpeechError& e) {
+    throw SpeechError(wav + ": " + e.what());
+  }
 }
 
 std::unique_ptr<Recognizer> trisk_recognizer(const std::string& language,

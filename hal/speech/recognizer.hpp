@@ -36,9 +36,16 @@ class Recognizer {
   Recognizer(const Recognizer&) = delete;
   Recognizer& operator=(const Recognizer&) = delete;
 
-  // The words of one utterance (lower case, single spaces; empty if it heard none). Audio at
-  // another rate is resampled to 16 kHz first, and framed in 0.3 s of silence.
+  // The acoustic model's sample rate. Audio recorded at a lower rate (telephone speech at 8 kHz)
+  // lacks the upper half of the band the model listens to and is decoded wrongly: refused.
+  static constexpr int kModelRate = 16000;
+
+  // The words of one utterance (lower case, single spaces; empty if it heard none). Audio at a
+  // higher rate is resampled to 16 kHz first, and framed in 0.3 s of silence; audio at a lower
+  // rate is a SpeechError saying the rate it needs.
   std::string decode(const Audio& utterance);
+  // The same for a WAV file (read_wav); errors name the file.
+  std::string decode_file(const std::string& wav);
 
  private:
   ps_decoder_s* decoder_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -127,37 +128,86 @@ TEST(Audio, ASampleRateNoRecordingHasIsRefusedNamingIt) {
   EXPECT_EQ(read_wav(path).rate, 8000);
 }
 
-// WAVE_FORMAT_EXTENSIBLE holding 16-bit PCM (what ffmpeg writes for ordinary files) is read as
-// PCM; another sub-format is refused.
-TEST(Audio, AnExtensibleWavHoldingPcmIsRead) {
+// A WAV file of `format` (1 PCM, 3 float, 0xFFFE extensible holding `sub_format`) with `bits`
+// a sample, mono at 16 kHz, holding `samples` (each already `bits` wide, little-endian).
+std::string wav_file(const std::string& name, unsigned format, unsigned sub_format, unsigned bits,
+                     const std::string& samples) {
   const auto le = [](std::string& out, std::uint32_t v, int bytes) {
     for (int i = 0; i < bytes; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
   };
-  const auto file = [&](std::uint16_t sub_format) {
-    std::string fmt;
-    // format, channels, rate, bytes a second, block, bits, extension size, valid bits, channel
-    // mask, and the sub-format GUID (its first two bytes the sub-format's code).
-    for (auto [v, bytes] : {std::pair{0xFFFEu, 2}, {1u, 2}, {16000u, 4}, {32000u, 4}, {2u, 2},
-                            {16u, 2}, {22u, 2}, {16u, 2}, {4u, 4}, {unsigned{sub_format}, 2}}) {
-      le(fmt, v, bytes);
-    }
+  std::string fmt;
+  // format, channels, rate, bytes a second, block, bits; extensible: extension size, valid bits,
+  // channel mask, and the sub-format GUID (its first two bytes the sub-format's code).
+  for (auto [v, bytes] : {std::pair{format, 2}, {1u, 2}, {16000u, 4}, {16000u * bits / 8, 4},
+                          {bits / 8, 2}, {bits, 2}}) {
+    le(fmt, v, bytes);
+  }
+  if (format == 0xFFFE) {
+    for (auto [v, bytes] : {std::pair{22u, 2}, {bits, 2}, {4u, 4}, {sub_format, 2}}) le(fmt, v, bytes);
     fmt += std::string("\x00\x00\x00\x00\x10\x00\x80\x00\x00\xAA\x00\x38\x9B\x71", 14);
-    std::string data;
-    for (std::int16_t s : {100, -200, 300}) le(data, static_cast<std::uint16_t>(s), 2);
-    std::string out = "RIFF";
-    le(out, static_cast<std::uint32_t>(4 + 8 + fmt.size() + 8 + data.size()), 4);
-    out += "WAVEfmt ";
-    le(out, static_cast<std::uint32_t>(fmt.size()), 4);
-    out += fmt + "data";
-    le(out, static_cast<std::uint32_t>(data.size()), 4);
-    const std::string path = ::testing::TempDir() + "osm-speech-extensible.wav";
-    std::ofstream(path, std::ios::binary) << out + data;
-    return path;
+  }
+  std::string out = "RIFF";
+  le(out, static_cast<std::uint32_t>(4 + 8 + fmt.size() + 8 + samples.size()), 4);
+  out += "WAVEfmt ";
+  le(out, static_cast<std::uint32_t>(fmt.size()), 4);
+  out += fmt + "data";
+  le(out, static_cast<std::uint32_t>(samples.size()), 4);
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << out + samples;
+  return path;
+}
+
+std::string bytes_of(std::initializer_list<std::uint32_t> values, int width) {
+  std::string out;
+  for (std::uint32_t v : values)
+    for (int i = 0; i < width; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+  return out;
+}
+
+// What ffmpeg and recorders write: WAVE_FORMAT_EXTENSIBLE holding PCM, 24-bit PCM, 32-bit float —
+// each read as the same 16-bit samples; another sub-format is refused naming it.
+TEST(Audio, ExtensibleTwentyFourBitAndFloatWavsAreRead) {
+  const std::vector<std::int16_t> expect{100, -200, 16384};
+  const std::string pcm16 = bytes_of({100, static_cast<std::uint16_t>(-200), 16384}, 2);
+  EXPECT_EQ(read_wav(wav_file("osm-ext.wav", 0xFFFE, 1, 16, pcm16)).samples, expect);
+  const std::string pcm24 =
+      bytes_of({100u << 8, static_cast<std::uint32_t>(-200 * 256) & 0xFFFFFF, 16384u << 8}, 3);
+  EXPECT_EQ(read_wav(wav_file("osm-24.wav", 1, 0, 24, pcm24)).samples, expect);
+  const auto bits = [](float f) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
   };
-  const Audio a = read_wav(file(1));
-  EXPECT_EQ(a.rate, 16000);
-  EXPECT_EQ(a.samples, (std::vector<std::int16_t>{100, -200, 300}));
-  EXPECT_THROW(read_wav(file(3)), SpeechError);  // IEEE float
+  const std::string f32 = bytes_of({bits(100 / 32768.f), bits(-200 / 32768.f), bits(0.5f)}, 4);
+  EXPECT_EQ(read_wav(wav_file("osm-f32.wav", 3, 0, 32, f32)).samples, expect);
+  EXPECT_EQ(read_wav(wav_file("osm-ext-f32.wav", 0xFFFE, 3, 32, f32)).samples, expect);
+  try {
+    read_wav(wav_file("osm-alaw.wav", 0xFFFE, 6, 8, "abc"));
+    ADD_FAILURE() << "A-law read as PCM";
+  } catch (const SpeechError& e) {
+    EXPECT_NE(std::string(e.what()).find("neither PCM nor IEEE float (format 65534, sub-format 6)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// 8 kHz audio holds nothing above 4 kHz, where the 16 kHz model listens: refused with the rate
+// it needs, not decoded wrongly.
+TEST(Recognizer, AudioBelowTheModelsRateIsRefusedSayingTheRateItNeeds) {
+  const std::string path = ::testing::TempDir() + "osm-speech-8k.wav";
+  write_wav(path, Audio{8000, std::vector<std::int16_t>(8000, 0)});
+  auto ears = trisk_recognizer(kLanguage);
+  try {
+    ears->decode_file(path);
+    ADD_FAILURE() << "8 kHz audio was decoded";
+  } catch (const SpeechError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": a sample rate of 8000 a second is too low to "
+                                          "be heard well: the recognizer needs at least 16000", 0),
+              0u)
+        << e.what();
+  }
+  write_wav(path, Audio{22050, std::vector<std::int16_t>(22050, 0)});
+  EXPECT_EQ(ears->decode_file(path), "");  // silence, at a rate it resamples
 }
 
 TEST(Audio, ResamplingKeepsATonesPitchAndLoudness) {

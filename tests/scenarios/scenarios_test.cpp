@@ -45,7 +45,7 @@ RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
 #ifdef OSM_SPEECH
   o.listen = [](const std::string& wav) {
     static const auto ears = hal::speech::trisk_recognizer(kRoot + "/behaviors/language");
-    return ears->decode(hal::speech::read_wav(wav));
+    return ears->decode_file(wav);
   };
 #endif
   return o;

@@ -35,7 +35,7 @@ std::function<std::string(const std::string& wav)> trisk_listener() {
   auto ears = std::make_shared<std::unique_ptr<hal::speech::Recognizer>>();
   return [ears](const std::string& wav) {
     if (!*ears) *ears = hal::speech::trisk_recognizer(behaviors_dir() + "/language");
-    return (*ears)->decode(hal::speech::read_wav(wav));
+    return (*ears)->decode_file(wav);
   };
 #else
   return {};

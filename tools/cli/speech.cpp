@@ -18,9 +18,12 @@ namespace {
 constexpr const char* kListenUsage =
     "usage: osm listen FILE.wav [FILE.wav ...]\n"
     "\n"
-    "Decodes each recording (16-bit PCM WAV, any rate) with the speech recognizer over Trisk's\n"
-    "grammar and lexicon, and prints the words heard, one line a file (empty: nothing heard).\n"
-    "Exit status: 0 decoded, 2 bad usage, an unreadable file or a build without speech.\n";
+    "Decodes each recording (WAV: 8- to 32-bit PCM or 32/64-bit float, mono or stereo, at\n"
+    "16 000 to 96 000 samples a second) with the speech recognizer over Trisk's grammar and\n"
+    "lexicon, and prints the words heard, one line a file (empty: nothing heard). A recording\n"
+    "at a lower rate (8 kHz telephone audio) is refused: the recognizer needs 16 kHz.\n"
+    "Exit status: 0 decoded, 2 bad usage, an unreadable or refused file or a build without\n"
+    "speech.\n";
 
 constexpr const char* kSpeakUsage =
     "usage: osm speak TEXT FILE.wav\n"
@@ -44,7 +47,7 @@ int listen(std::span<const std::string_view> args) {
   try {
     auto ears = hal::speech::trisk_recognizer(behaviors_dir() + "/language");
     for (std::string_view file : args) {
-      std::printf("%s\n", ears->decode(hal::speech::read_wav(std::string(file))).c_str());
+      std::printf("%s\n", ears->decode_file(std::string(file)).c_str());
     }
     return 0;
   } catch (const std::exception& e) {
