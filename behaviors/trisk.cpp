@@ -1,8 +1,13 @@
 // thesis chapter 4 — the Trisk instance; see trisk.hpp.
 #include "behaviors/trisk.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <stdexcept>
+#include <string_view>
+
+#include "behaviors/history_fields.hpp"
 
 namespace osm::behaviors {
 
@@ -29,11 +34,37 @@ void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function) {
 
 namespace {
 
+// The features the grammar's readers take from a word (understanding, questions, reference);
+// every other feature of a word names the history field a description word matches.
+constexpr std::array<std::string_view, 8> kGrammarFeatures = {
+    "definite", "direction", "field", "fragment", "objects", "place", "relation", "set"};
+
+// A word's features are the grammar's or name a category a reference process matches (one of
+// the history fields, history_fields.hpp); a question's `field=` names a history field.
+void check_features(const Lexicon& lexicon, const LexicalEntry& e) {
+  for (const auto& [key, value] : e.features) {
+    const std::string where = lexicon.file() + ":" + std::to_string(e.line) + ": " + key + "=" + value;
+    const bool grammar =
+        std::find(kGrammarFeatures.begin(), kGrammarFeatures.end(), key) != kGrammarFeatures.end();
+    const bool category = std::find(kCategories.begin(), kCategories.end(), key) != kCategories.end();
+    if (!grammar && !category) {
+      throw std::invalid_argument(where + ": no history field '" + key +
+                                  "' a description matches (behaviors/history_fields.hpp), and " +
+                                  "no feature the grammar reads");
+    }
+    if (key == "field" && history_field(value) == nullptr) {
+      throw std::invalid_argument(where + ": no history field '" + value +
+                                  "' (behaviors/history_fields.hpp)");
+    }
+  }
+}
+
 // The lexicon's words that name what a request asks for (a verb's `fragment=`, a weight's `set=`)
 // name a defined plan fragment or condition, with at least as many slots as the objects the word
-// takes.
+// takes; every feature is checked (check_features).
 void check_lexicon(const Engine& engine, const Lexicon& lexicon) {
   for (const LexicalEntry& e : lexicon.entries()) {
+    check_features(lexicon, e);
     for (const char* key : {"fragment", "set"}) {
       const std::string& name = e.feature(key);
       if (name.empty()) continue;

@@ -53,9 +53,11 @@ struct Range {
 
 // The ranges of the README's format tables: what the table holds, what the arm and the physics
 // mean by a value.
-constexpr Range kEdge{0, 0.5, "m", true};       // a box's edge, a cylinder's length
-constexpr Range kRadius{0, 0.25, "m", true};    // a sphere's or cylinder's radius
-constexpr Range kMass{0, 20, "kg", true};
+// The least size and mass are what ODE can take: a radius or mass of 1e-300 is more than 0, but its
+// inertia underflows to 0 and ODE refuses the body (found by tools/fuzz scenario).
+constexpr Range kEdge{0.001, 0.5, "m"};     // a box's edge, a cylinder's length
+constexpr Range kRadius{0.001, 0.25, "m"};  // a sphere's or cylinder's radius
+constexpr Range kMass{0.001, 20, "kg"};
 constexpr Range kFriction{0, 10, ""};
 constexpr Range kYaw{-7, 7, "rad"};             // a turn and a bit either way
 constexpr Range kSpeed{-10, 10, "m/s"};         // a push's velocity, each axis

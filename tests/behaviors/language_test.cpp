@@ -105,33 +105,54 @@ TEST_F(Language, ACorrectedPlaceRevisesTheRunningRequest) {
 // The names the lexicon gives are checked when the instance starts: a verb naming a fragment
 // that is not defined fails then, naming the file, the line and the name (not mid-scenario,
 // when somebody first says the word).
-struct LexiconCheck : TriskWorld {};
-TEST_F(LexiconCheck, AVerbNamingAnUnknownFragmentFailsAtStartNamingTheLine) {
-  namespace fs = std::filesystem;
-  const fs::path data = fs::path(::testing::TempDir()) / "lexicon-check";
-  fs::remove_all(data);
-  fs::create_directories(data);
-  fs::copy(kSource + "/behaviors/vision", data / "vision", fs::copy_options::recursive);
-  fs::copy(kSource + "/behaviors/language", data / "language", fs::copy_options::recursive);
-  std::stringstream lexicon;
-  lexicon << std::ifstream(data / "language/lexicon.txt").rdbuf();
-  std::string text = lexicon.str();
-  const std::string verb = "touch : Verb fragment=Tap objects=1";
-  const std::size_t at = text.find(verb);
-  ASSERT_NE(at, std::string::npos);
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
-  text.replace(at, verb.size(), "touch : Verb fragment=Tapp objects=1");
-  std::ofstream(data / "language/lexicon.txt") << text;
-  engine.attach(&body);
-  planning = std::make_unique<Planning>(engine);
-  try {
-    trisk = start_trisk(engine, body.robot(), data.string(), planning.get(), {"social"});
-    FAIL() << "the misspelt fragment was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), (data / "language/lexicon.txt").string() + ":" +
-                                         std::to_string(line) +
-                                         ": fragment=Tapp is neither a plan fragment nor a condition");
+// The Trisk instance started over a copy of the language data with one lexicon line changed;
+// what the start refused, prefixed by the file and line it named.
+struct LexiconCheck : TriskWorld {
+  std::string refusal(const std::string& from, const std::string& to) {
+    namespace fs = std::filesystem;
+    const fs::path data = fs::path(::testing::TempDir()) / "lexicon-check";
+    fs::remove_all(data);
+    fs::create_directories(data);
+    fs::copy(kSource + "/behaviors/vision", data / "vision", fs::copy_options::recursive);
+    fs::copy(kSource + "/behaviors/language", data / "language", fs::copy_options::recursive);
+    std::stringstream lexicon;
+    lexicon << std::ifstream(data / "language/lexicon.txt").rdbuf();
+    std::string text = lexicon.str();
+    const std::size_t at = text.find("\n" + from + "\n");
+    if (at == std::string::npos) return "no line '" + from + "' in the lexicon";
+    const auto line = 2 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    text.replace(at + 1, from.size(), to);
+    std::ofstream(data / "language/lexicon.txt") << text;
+    engine.attach(&body);
+    planning = std::make_unique<Planning>(engine);
+    try {
+      trisk = start_trisk(engine, body.robot(), data.string(), planning.get(), {"social"});
+      return "accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string where = (data / "language/lexicon.txt").string() + ":" + std::to_string(line) + ": ";
+      const std::string what = e.what();
+      return what.starts_with(where) ? what.substr(where.size()) : "elsewhere: " + what;
+    }
   }
+};
+
+TEST_F(LexiconCheck, AVerbNamingAnUnknownFragmentFailsAtStartNamingTheLine) {
+  EXPECT_EQ(refusal("touch : Verb fragment=Tap objects=1", "touch : Verb fragment=Tapp objects=1"),
+            "fragment=Tapp is neither a plan fragment nor a condition");
+}
+
+// A description word's feature names the history field it matches (history_fields.hpp): a
+// misspelt one, which would match nothing, fails at start.
+TEST_F(LexiconCheck, AMisspeltHistoryFieldFailsAtStartNamingTheLine) {
+  EXPECT_EQ(refusal("red : Color color=red", "red : Color colr=red"),
+            "colr=red: no history field 'colr' a description matches "
+            "(behaviors/history_fields.hpp), and no feature the grammar reads");
+}
+
+// A question's `field=` ("what colour is it") names the history field it reads.
+TEST_F(LexiconCheck, AQuestionAskingAfterNoHistoryFieldFailsAtStartNamingTheLine) {
+  EXPECT_EQ(refusal("color : Attribute field=color", "color : Attribute field=colour"),
+            "field=colour: no history field 'colour' (behaviors/history_fields.hpp)");
 }
 
 }  // namespace

@@ -539,15 +539,18 @@ TEST(Scenarios, NumbersOutsideTheirRangeAreRefusedAtLoadNamingTheField) {
   const std::string head = "duration: 5\nscene:\n  objects:\n    - ";
   const auto object = [&](const std::string& fields) { return error_of(head + "{id: a, " + fields + "}\n"); };
   EXPECT_EQ(object("shape: box, size: [0.05, 0, 0.05], at: [0.4, 0]"),
-            "bad.yaml:4: field 'size': each must be more than 0 and at most 0.5 m, not 0");
+            "bad.yaml:4: field 'size': each must be from 0.001 to 0.5 m, not 0");
   EXPECT_EQ(object("shape: box, size: [0.05, .nan, 0.05], at: [0.4, 0]"),
             "bad.yaml:4: field 'size': expected a finite number, not '.nan'");
   EXPECT_EQ(object("shape: box, size: [3, 3, 3], at: [0.4, 0]"),
-            "bad.yaml:4: field 'size': each must be more than 0 and at most 0.5 m, not 3");
+            "bad.yaml:4: field 'size': each must be from 0.001 to 0.5 m, not 3");
   EXPECT_EQ(object("shape: sphere, radius: -0.02, at: [0.4, 0]"),
-            "bad.yaml:4: field 'radius': must be more than 0 and at most 0.25 m, not -0.02");
+            "bad.yaml:4: field 'radius': must be from 0.001 to 0.25 m, not -0.02");
   EXPECT_EQ(object("shape: sphere, radius: 0.02, mass: 1e308, at: [0.4, 0]"),
-            "bad.yaml:4: field 'mass': must be more than 0 and at most 20 kg, not 1e308");
+            "bad.yaml:4: field 'mass': must be from 0.001 to 20 kg, not 1e308");
+  // More than 0, but too small for the physics: its inertia underflows (a fuzzer's finding).
+  EXPECT_EQ(object("shape: sphere, radius: 1e-300, at: [0.4, 0]"),
+            "bad.yaml:4: field 'radius': must be from 0.001 to 0.25 m, not 1e-300");
   EXPECT_EQ(object("shape: sphere, radius: 0.02, yaw: .inf, at: [0.4, 0]"),
             "bad.yaml:4: field 'yaw': expected a finite number, not '.inf'");
   EXPECT_EQ(object("shape: sphere, radius: 0.02, at: [2.4, 0]"),

@@ -69,7 +69,8 @@ TEST(Cli, ScenarioBenchmarkSplitsTheRunsTimeAndRunsTheScenario) {
     EXPECT_GT(share, 0.0) << key;
     sum += share;
   }
-  EXPECT_NEAR(sum, 1.0, 0.002);
+  // Five shares printed to three places: each rounded by up to 0.0005.
+  EXPECT_NEAR(sum, 1.0, 5 * 0.0005 + 1e-9);
   for (const char* key : {"\"real_time_factor\": ", "\"wall_s\": ", "\"sim_s\": 3.0",
                           "\"met\": 9, \"expectations\": 9"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;

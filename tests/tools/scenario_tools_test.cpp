@@ -183,7 +183,9 @@ TEST(Batch, ARunEndedByASignalIsNamedByIt) {
       << slurp(junit);
 }
 
-TEST(Video, TheOverlaidViewIsWrittenAsMpeg4) {
+// H.264 in MP4 (an "avc1" sample entry with its "avcC" configuration), which browsers play; not
+// MPEG-4 part 2 ("mp4v"), which Chromium refuses.
+TEST(Video, TheOverlaidViewIsWrittenAsH264) {
   const std::string out = ::testing::TempDir() + "osm_video.mp4";
   std::filesystem::remove(out);
   ASSERT_EQ(osm("run --quiet --video " + out + " " + kScenarios + "/checks/push-block.yaml").status,
@@ -191,6 +193,8 @@ TEST(Video, TheOverlaidViewIsWrittenAsMpeg4) {
   const std::string mp4 = slurp(out);
   ASSERT_GT(mp4.size(), 10000u);
   EXPECT_EQ(mp4.substr(4, 4), "ftyp");  // an ISO base media file
+  EXPECT_NE(mp4.find("avcC"), std::string::npos);
+  EXPECT_EQ(mp4.find("mp4v"), std::string::npos);
 }
 
 // The report in a real browser: Chromium runs the page's script from disk (no network) and the
@@ -221,6 +225,9 @@ TEST(Report, HeadlessChromiumShowsTheTimelineAPlanTreeAndAnOverlaidFrame) {
   EXPECT_GE(count("data-plan-nodes"), 3) << tag;  // a motivation's plan, a condition, a step
   EXPECT_GE(count("data-frames"), 10) << tag;
   EXPECT_EQ(count("data-frame-width"), 640) << tag;  // the camera's 640 x 480, as it is
+  // The run's video, decoded and played by the browser in the page's <video> element.
+  EXPECT_NE(tag.find("data-video=\"640x480 "), std::string::npos) << tag;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/video.mp4"));
   EXPECT_NE(dom.find("<ul class=\"plan-tree\"><li>"), std::string::npos);
   EXPECT_NE(dom.find("Touch the red square"), std::string::npos) << "the heard utterance";
 }

@@ -41,7 +41,11 @@ std::string joined(const std::vector<std::string>& items) {
 }  // namespace
 
 Report::Report(std::string dir, const sim::Scenario& scenario, std::uint32_t seed)
-    : dir_(std::move(dir)), name_(scenario.name), seed_(seed), duration_s_(scenario.duration_s) {
+    : dir_(std::move(dir)),
+      name_(scenario.name),
+      seed_(seed),
+      duration_s_(scenario.duration_s),
+      video_(dir_ + "/video.mp4", scenario.camera_rate_hz) {
   std::error_code ec;
   std::filesystem::create_directories(dir_ + "/frames", ec);
   if (ec || !std::filesystem::is_directory(dir_ + "/frames")) {
@@ -195,6 +199,7 @@ void Report::record(std::string_view line) {
 }
 
 void Report::frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k) {
+  video_.frame(engine, f, k);
   if (f.taken < last_frame_ + kFrameEvery && last_event_ <= last_frame_) return;
   last_frame_ = f.taken;
   char name[40];
@@ -206,6 +211,7 @@ void Report::frame(const Engine& engine, const hal::Frame& f, const hal::Intrins
 }
 
 void Report::finish(const sim::RunReport& run) {
+  video_.close();
   if (tree_changed_ >= 0) snapshot(tree_changed_);
   for (const auto& [res, held] : holding_) {
     resources_.push_back("[" + json_text(res) + "," + std::to_string(held.first) + "," +
@@ -254,6 +260,7 @@ void Report::finish(const sim::RunReport& run) {
       "{\"name\":" + json_text(name_) + ",\"seed\":" + std::to_string(seed_) +
       ",\"duration\":" + std::to_string(duration_s_) + ",\"end\":" + std::to_string(last_tick_) +
       ",\"hash\":" + json_text(hex64(run.trace_hash)) +
+      ",\"video\":" + (video_.frames() > 0 ? "\"video.mp4\"" : "null") +
       ",\n\"timeline\":" + joined(timeline_) + ",\n\"snapshots\":" + joined(snapshots_) +
       ",\n\"roots\":" + joined(roots) + ",\n\"resources\":" + joined(resources_) +
       ",\n\"processes\":" + processes + ",\n\"schemas\":" + joined(schemas) +

@@ -1,7 +1,8 @@
 // thesis Figures 1-4, 3-1 (plan hierarchies) and 4-6 (the belief context over the camera's view):
 // `osm run FILE --report DIR` writes a self-contained HTML report of one run — DIR/index.html
 // (no network: the page's script and styles are inline, the run's data a JSON object in it) and
-// DIR/frames/*.png (written by OpenCV). It shows, on one time slider: the timeline of speech in
+// DIR/frames/*.png (written by OpenCV) and DIR/video.mp4 (every camera frame with the overlay,
+// H.264: tools/report/video.hpp). It shows, on one time slider: the timeline of speech in
 // and out, motivations, plan outcomes and schema changes; the plan hierarchy under each
 // motivation at every change, drawn as a tree; which process held each resource over time; each
 // object schema's interaction history (attributes and outcomes over time, with the process that
@@ -21,6 +22,7 @@
 #include "hal/device_interfaces.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_run.hpp"
+#include "tools/report/video.hpp"
 
 namespace osm::report {
 
@@ -75,6 +77,7 @@ class Report {
   std::vector<std::string> resources_;  // JSON arrays [resource, pid, from, to]
   std::map<std::string, std::pair<std::int64_t, std::int64_t>, std::less<>> holding_;
   std::vector<std::string> frames_;  // JSON arrays [tick, file]
+  OverlayVideo video_;               // DIR/video.mp4: every frame, played in the page
   std::int64_t last_tick_ = 0, tree_changed_ = -1, last_frame_ = -1000000, last_event_ = -1;
 };
 

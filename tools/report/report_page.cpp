@@ -2,7 +2,8 @@
 // opens from disk with no network. The script draws everything from the run's data object: a
 // time slider moves the frame, the plan tree and the marks on the timeline and the resource
 // chart together (index.html#t=TICK opens at that tick). When drawn, the body carries counts for tests (data-timeline, data-plan-nodes,
-// data-frames) and the frame's width once its image has loaded (data-frame-width).
+// data-frames), the frame's width once its image has loaded (data-frame-width) and, once the
+// browser has decoded the run's video, its size and length (data-video: "640x480 40.0 s").
 #include "tools/report/report.hpp"
 
 namespace osm::report {
@@ -41,7 +42,8 @@ details { margin-bottom: 6px; } summary { cursor: pointer; }
 <div id="summary"></div>
 <div class="panel"><input type="range" id="slider" min="0" value="0"> <span id="now"></span></div>
 <div class="row">
-  <div class="panel"><h2>Camera view with the belief context</h2><img id="frame" alt="camera frame with overlay"></div>
+  <div class="panel"><h2>Camera view with the belief context</h2><img id="frame" alt="camera frame with overlay">
+    <h2>The run as a video</h2><video id="video" controls muted preload="auto" width="640"></video></div>
   <div class="panel"><h2>Timeline</h2><ol id="timeline"></ol></div>
 </div>
 <div class="row">
@@ -109,6 +111,7 @@ function show(t) {
   $('now').textContent = secs(t);
   const frame = latest(DATA.frames, t);
   if (frame && $('frame').getAttribute('src') !== frame[1]) $('frame').setAttribute('src', frame[1]);
+  if (DATA.video && Math.abs($('video').currentTime - t * TICK) > 0.2) $('video').currentTime = t * TICK;
   drawPlan(t);
   drawResources(t);
   document.querySelectorAll('#timeline li').forEach((li) => li.classList.toggle('future', +li.dataset.t > t));
@@ -147,6 +150,12 @@ function init() {
            '</summary><table><tr><th>field</th><th>at</th><th>value</th><th>written by</th></tr>' + rows + '</table></details>';
   }).join('');
   $('frame').addEventListener('load', () => { document.body.dataset.frameWidth = $('frame').naturalWidth; });
+  if (DATA.video) {
+    const v = $('video');
+    v.addEventListener('loadeddata', () => { document.body.dataset.video = v.videoWidth + 'x' + v.videoHeight + ' ' + v.duration.toFixed(1) + ' s'; });
+    v.addEventListener('error', () => { document.body.dataset.videoError = String(v.error && v.error.code); });
+    v.src = DATA.video;
+  }
   document.body.dataset.timeline = DATA.timeline.length;
   document.body.dataset.frames = DATA.frames.length;
   // Start at the tick the address names (index.html#t=700), else where the plan hierarchy is

@@ -10,9 +10,10 @@ namespace osm::report {
 void OverlayVideo::frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k) {
   const cv::Mat img = belief_overlay(engine, f, k);
   if (!writer_.isOpened() &&
-      !writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, img.size())) {
+      !writer_.open(path_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_,
+                    img.size())) {
     throw std::runtime_error("cannot write the video " + path_ +
-                             " (OpenCV's VideoWriter with the mp4v codec)");
+                             " (OpenCV's VideoWriter through FFmpeg, H.264)");
   }
   writer_.write(img);
   ++frames_;

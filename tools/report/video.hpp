@@ -1,6 +1,7 @@
-// `osm run FILE --video OUT.mp4`: the camera's view with the belief overlay (overlay.hpp), one
-// video frame per camera frame at the camera's rate, through OpenCV's VideoWriter (MPEG-4 part 2,
-// "mp4v", which Debian's OpenCV writes through FFmpeg).
+// `osm run FILE --video OUT.mp4` (and the report's DIR/video.mp4): the camera's view with the
+// belief overlay (overlay.hpp), one video frame per camera frame at the camera's rate, as H.264 in
+// MP4 ("avc1": Debian's OpenCV writes it through FFmpeg's libx264), which browsers play in a
+// <video> element (MPEG-4 part 2, "mp4v", they refuse).
 #pragma once
 #include <opencv2/videoio.hpp>
 #include <string>
@@ -17,6 +18,8 @@ class OverlayVideo {
   // Appends the frame (std::runtime_error if the file cannot be opened for writing).
   void frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k);
   int frames() const { return frames_; }
+  // Finishes the file (also done when it is destroyed).
+  void close() { writer_.release(); }
 
  private:
   std::string path_;

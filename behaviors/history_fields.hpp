@@ -1,0 +1,81 @@
+// thesis §3.2.3, §4.4–4.7: the fields of the interaction histories the Trisk behaviors share —
+// every one a behavior process writes, the kind of value it holds and what it means. Processes
+// talk through these (the belief context), never past it; the lexicon's description words and
+// questions name fields by these names, and Trisk::start refuses a name not here (a misspelt
+// field in the language data fails at start, naming its line). The `history_fields` test runs
+// scenarios and checks every field written is here, with its type. A vector field may also hold
+// the text "unknown": a tracker that lost its object says so (thesis §4.6).
+#pragma once
+#include <array>
+#include <string_view>
+
+namespace osm::behaviors {
+
+enum class FieldType { Flag, Number, Vector, Text };
+
+struct HistoryField {
+  std::string_view name;
+  FieldType type;
+  std::string_view meaning;
+};
+
+inline constexpr std::array<HistoryField, 41> kHistoryFields = {{
+    // object schemas: what the camera sees (visual tracking, the top-face cues)
+    {"visual_location", FieldType::Vector, "where on the table the camera sees it (m)"},
+    {"visual_position", FieldType::Vector, "its region's centre in the image (pixels)"},
+    {"visual_extent", FieldType::Vector, "its region's width and height in the image (pixels)"},
+    {"visual_size", FieldType::Number, "its region's area (pixels)"},
+    {"visual_color", FieldType::Text, "the colour class of its region"},
+    {"visual_width", FieldType::Number, "its width on the table (m)"},
+    {"visual_length", FieldType::Number, "its length on the table (m)"},
+    {"visual_height", FieldType::Number, "its height above the table (m)"},
+    {"visual_yaw", FieldType::Number, "its turn about the vertical (rad)"},
+    {"visual_sides", FieldType::Number, "the share of its region that is side faces"},
+    {"visual_squareness", FieldType::Number, "how well a square fits its top face"},
+    {"meanshift_position", FieldType::Vector, "where the mean-shift tracker holds it (pixels)"},
+    {"meanshift_confidence", FieldType::Number, "the tracker's confidence"},
+    // object schemas: what touch and the hand found
+    {"touch_location", FieldType::Vector, "where the fingertips met it (m)"},
+    {"touch_height", FieldType::Number, "how high above its support a tap met it (m)"},
+    {"held", FieldType::Flag, "the hand holds it"},
+    {"support", FieldType::Number, "the height it rests at when on another object (m)"},
+    {"load", FieldType::Number, "the arm's extra torque while lifting it"},
+    // object schemas: the reconciled location and the categories (the reference processes read
+    // these)
+    {"location", FieldType::Vector, "where the robot believes it is (m)"},
+    {"color", FieldType::Text, "its colour category"},
+    {"size", FieldType::Text, "its size category"},
+    {"shape", FieldType::Text, "its shape category"},
+    {"weight", FieldType::Text, "heavy or light, found by lifting"},
+    // body schemas
+    {"joints", FieldType::Vector, "the arm's or hand's joint angles (rad)"},
+    {"tool", FieldType::Vector, "the hand's tool frame: position and axes"},
+    {"touch", FieldType::Vector, "a fingertip's force (N) and, in contact, its point (m)"},
+    {"angles", FieldType::Vector, "the neck's pan and tilt (rad)"},
+    {"pose", FieldType::Vector, "the camera's pose"},
+    {"image_zone", FieldType::Vector, "the image rectangle the arm hides"},
+    {"grasping", FieldType::Flag, "the hand's grasp holds something"},
+    {"grasp_point", FieldType::Vector, "where the grasp closed (m)"},
+    // the contact processes (unbound)
+    {"contact", FieldType::Vector, "a fingertip began to touch something, there (m)"},
+    {"inside_contact", FieldType::Vector, "a fingertip was pushed outwards, there (m)"},
+    {"collision", FieldType::Vector, "the arm or hand collided, there (m)"},
+    {"collision_with", FieldType::Text, "what the collision volumes met"},
+    {"residual", FieldType::Number, "the joint torque residual that made a collision (N m)"},
+    {"regions", FieldType::Vector, "the segmented regions of the last frame"},
+    // speech
+    {"heard", FieldType::Text, "an utterance heard"},
+    {"said", FieldType::Text, "an utterance spoken"},
+    {"understood", FieldType::Text, "the parse of an utterance acted on"},
+    {"not_understood", FieldType::Text, "an utterance that could not be acted on"},
+}};
+
+// The field named so, or nullptr.
+constexpr const HistoryField* history_field(std::string_view name) {
+  for (const HistoryField& f : kHistoryFields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+}  // namespace osm::behaviors
