@@ -4,7 +4,9 @@
 // questions name fields by these names, and Trisk::start refuses a name not here (a misspelt
 // field in the language data fails at start, naming its line). The `history_fields` test runs
 // scenarios and checks every field written is here, with its type. A vector field may also hold
-// the text "unknown": a tracker that lost its object says so (thesis §4.6).
+// the text "unknown": a tracker that lost its object says so (thesis §4.6). Beside these, the
+// planner records whether each condition held as `condition.NAME` (kConditionField,
+// engine/plan_fragment.hpp).
 #pragma once
 #include <array>
 #include <string_view>

@@ -14,7 +14,7 @@ namespace {
 // Evaluates its predicate every tick; writes the boolean to its first bound schema's history
 // whenever it changes.
 Behavior RunCondition(ProcessRef self, Planning* planning, const ConditionClass* cls) {
-  const std::string field = "condition." + cls->name;
+  const std::string field = std::string(kConditionField) + cls->name;
   std::optional<bool> written;
   for (;;) {
     const std::vector<SchemaId>& bindings = self.process().bindings;

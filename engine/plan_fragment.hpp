@@ -14,12 +14,17 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/behavior_class.hpp"
 #include "engine/belief_context.hpp"
 
 namespace osm {
+
+// A running condition writes whether it holds to its first bound schema's history as the field
+// "condition.NAME".
+inline constexpr std::string_view kConditionField = "condition.";
 
 // A child of a step, or an effect: a class and, for each of its slots in order, the name of the
 // fragment slot whose schema fills it.

@@ -83,7 +83,7 @@ void Planning::lookup_keys(ClassId fragment, std::span<const SchemaId> bindings,
     s->history.for_each_latest([&](std::string_view field, const HistoryEntry& e) {
       const std::string* text = std::get_if<std::string>(&e.attribute()->value);
       const bool* flag = std::get_if<bool>(&e.attribute()->value);
-      if (field.starts_with("condition.") || (!text && !flag)) return;
+      if (field.starts_with(kConditionField) || (!text && !flag)) return;
       keys.push_back(
           {cls.name, slot, field, text ? std::string_view(*text) : (*flag ? "true" : "false")});
     });

@@ -6,6 +6,7 @@ behaviors_tests = {
   'language' : 'language_test.cpp',
   'touch' : 'touch_test.cpp',
   'hand' : 'hand_test.cpp',
+  'history_fields' : 'history_fields_test.cpp',
   'understanding' : 'understanding_test.cpp',
 }
 foreach name, src : behaviors_tests
