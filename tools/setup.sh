@@ -19,6 +19,8 @@ packages=(
   # the HAL over ROS 1 (hal/ros, sim/ros): roscpp, the message packages, and rosmaster for its test
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev
   python3-rosmaster
+  # the ROS command-line tools the ROS tests drive the simulator node with (rostopic, rosnode)
+  python3-rostopic python3-rosnode python3-sensor-msgs
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the scenario report's browser test (osm run --report), headless

@@ -195,9 +195,16 @@ struct End {
 
 // ——— Graph ———
 
-Graph::Graph(const std::string& node, Wait wait) {
-  ::ros::M_string remappings;
-  ::ros::init(remappings, node, ::ros::init_options::NoSigintHandler);
+Graph::Graph(const std::string& node, Wait wait, const std::vector<std::string>& remappings) {
+  ::ros::M_string names;
+  for (const std::string& r : remappings) {
+    const std::size_t at = r.find(":=");
+    if (at == std::string::npos || at == 0 || at + 2 == r.size()) {
+      throw RosError("'" + r + "' is no ROS remapping (FROM:=TO)");
+    }
+    names[r.substr(0, at)] = r.substr(at + 2);
+  }
+  ::ros::init(names, node, ::ros::init_options::NoSigintHandler);
   const ::ros::WallTime deadline =
       ::ros::WallTime::now() + ::ros::WallDuration(static_cast<double>(wait.count()) / 1e3);
   while (!::ros::master::check()) {

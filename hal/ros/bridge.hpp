@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/time.hpp"
 #include "hal/ros/topics.hpp"
@@ -32,8 +33,9 @@ using Wait = std::chrono::milliseconds;
 // from ROS_IP or ROS_HOSTNAME, as ROS has them). One a process; the ends below need it to live.
 class Graph {
  public:
-  // RosError if no master answers within `wait`.
-  Graph(const std::string& node, Wait wait);
+  // RosError if no master answers within `wait`. `remappings` are ROS's own command-line
+  // arguments ("FROM:=TO", "__name:=NAME", "__ns:=NS"), as every ROS node takes them.
+  Graph(const std::string& node, Wait wait, const std::vector<std::string>& remappings = {});
   ~Graph();
   // Until ROS shuts down (a node of the same name joins, or the master says so).
   static bool running();

@@ -128,6 +128,39 @@ TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
   EXPECT_NE(world.find("the hand touched [green_block]"), std::string::npos) << world;
 }
 
+// The simulator node alone is an ordinary ROS driver: it publishes whether or not anyone listens,
+// takes ROS's own remappings and node name, and ROS's command-line tools see it.
+TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) {
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const std::string scenario = write_temp(
+      unique("ros-alone.yaml"),
+      "name: alone\nduration: 60\nscene:\n  objects:\n"
+      "    - {id: red_block, shape: box, size: [0.05, 0.05, 0.05], color: red, at: [0.45, 0.1]}\n");
+  const std::string log = scratch("ros-alone-node.log");
+  const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario, "__name:=sim2",
+                                      "/trisk/arm/joint_states:=/sim2/arm_joints"},
+                                     log);
+  const auto echo = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /sim2/arm_joints");
+  const auto info = osm_tools_test::shell("timeout 60 rosnode info /sim2");
+  const auto hand = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /trisk/hand/joint_states");
+  ::kill(-node, SIGKILL);
+  int raw = 0;
+  ::waitpid(node, &raw, 0);
+  EXPECT_EQ(echo.status, 0) << echo.out << slurp(log);
+  EXPECT_NE(echo.out.find("position: ["), std::string::npos) << echo.out;
+  EXPECT_NE(echo.out.find("name: \n  - shoulder_yaw"), std::string::npos) << echo.out;
+  EXPECT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("Node [/sim2]"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("/sim2/arm_joints"), std::string::npos) << info.out;
+  EXPECT_EQ(hand.status, 0) << hand.out;
+  EXPECT_NE(hand.out.find("position: ["), std::string::npos) << hand.out;
+  // A remapping that is none is bad usage.
+  const Outcome bad = osm({"sim-node", "--free-running", scenario, ":=x"}, "ros-bad-remap");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("':=x' is no ROS remapping (FROM:=TO)"), std::string::npos) << bad.out;
+}
+
 // Never hang: with no simulator node, the run fails within its wait and says what is missing.
 TEST_F(RosBackend, NoSimulatorNodeFailsTheRunWithAClearError) {
   const Outcome r = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--hal", "ros",

@@ -24,8 +24,8 @@ namespace osm::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: osm sim-node [--topics FILE] [--ros-wait-ms N]\n"
-    "       osm sim-node --free-running FILE.yaml [--seconds S] [--topics FILE]\n"
+    "usage: osm sim-node [--topics FILE] [--ros-wait-ms N] [FROM:=TO ...]\n"
+    "       osm sim-node --free-running FILE.yaml [--seconds S] [--topics FILE] [FROM:=TO ...]\n"
     "\n"
     "Runs the simulator as a ROS node (docs/ros.md): the ODE scene and the simulated Trisk's\n"
     "devices of each scenario run that `osm run FILE --hal ros --sim-node external` begins,\n"
@@ -40,7 +40,10 @@ constexpr const char* kUsage =
     "                    publishing whether or not anything listens; prints what the robot\n"
     "                    says and, at the end, how many ticks ran late and what the hand\n"
     "                    touched\n"
-    "Exit status: 0 when ROS shuts it down, 2 no master, a bad topics file or bad usage.\n";
+    "  FROM:=TO          ROS's own remappings: a topic's name (/trisk/arm/joint_states:=/arm),\n"
+    "                    the node's (__name:=sim2, default osm_sim), its namespace (__ns:=NS)\n"
+    "Exit status: 0 when ROS shuts it down or a free run ends, 2 no master within the wait,\n"
+    "a bad topics file, scenario or remapping, or bad usage.\n";
 
 }  // namespace
 
@@ -96,8 +99,11 @@ int sim_node(std::span<const std::string_view> args) {
   std::string topics = default_topics_file(), free_running;
   int wait_ms = RosOptions{}.wait_ms;
   double seconds = -1;
+  std::vector<std::string> remappings;  // ROS's own: FROM:=TO, __name:=NAME
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--free-running" && i + 1 < args.size()) {
+    if (args[i].find(":=") != std::string_view::npos) {
+      remappings.emplace_back(args[i]);
+    } else if (args[i] == "--free-running" && i + 1 < args.size()) {
       free_running = args[++i];
     } else if (args[i] == "--seconds" && i + 1 < args.size()) {
       const std::string v(args[++i]);
@@ -124,7 +130,7 @@ int sim_node(std::span<const std::string_view> args) {
   }
   try {
     const hal::ros::RosTopics names = hal::ros::load_topics(topics);
-    const hal::ros::Graph graph("osm_sim", hal::ros::Wait(wait_ms));
+    const hal::ros::Graph graph("osm_sim", hal::ros::Wait(wait_ms), remappings);
     if (!free_running.empty()) {
       const sim::Scenario scenario = sim::load_scenario(free_running);
       sim::ros::run_free(names, scenario, scenario_model(scenario),
