@@ -25,10 +25,13 @@ class TraceRecord {
   std::int64_t tick() const { return integer("t").value_or(-1); }
   std::string_view kind() const;
 
- private:
   struct Field {
-    std::string_view key, value;
+    std::string_view key, value;  // the value as written
   };
+  // Every field, in the order written.
+  const std::vector<Field>& fields() const { return fields_; }
+
+ private:
   std::vector<Field> fields_;
 };
 

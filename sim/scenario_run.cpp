@@ -1,8 +1,6 @@
 // Running a scenario — see scenario_run.hpp.
 #include "sim/scenario_run.hpp"
 
-#include <re2/re2.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -17,154 +15,17 @@
 #include "engine/engine.hpp"
 #include "engine/outcome_store.hpp"
 #include "engine/planning.hpp"
+#include "engine/trace_reader.hpp"
+#include "sim/judge.hpp"
 #include "sim/scenario_world.hpp"
 
 namespace osm::sim {
 namespace {
 
-constexpr double kLiftedAbove = 0.03;   // m above where it came to rest
-constexpr double kTracksWithin = 0.05;  // m: a schema tracks the object nearest it within this
-
-std::string fmt(double v, int digits = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 std::string stamp(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "[%8.2f s] ", t);
   return buf;
-}
-
-// What the run has seen so far, for triggers and expectations.
-struct Watch {
-  const GroundTruth& truth;
-  Engine& engine;
-  std::map<std::string, Eigen::Vector3d> start;  // where each object first came to rest
-  std::map<std::string, double> highest;         // highest z above its rest
-  std::vector<std::string> touched;              // first touches, in order
-  std::vector<double> touched_at;                // ... and when (simulated seconds)
-
-  std::optional<Eigen::Vector3d> where(const std::string& id) const {
-    const GroundTruth::Object* o = truth.object(id);
-    if (o == nullptr) return std::nullopt;
-    return o->at;
-  }
-  bool lifted(const std::string& id) const {
-    auto it = highest.find(id);
-    return it != highest.end() && it->second > kLiftedAbove;
-  }
-  void observe(double now_s) {
-    for (const GroundTruth::Object& o : truth.objects) {
-      if (!start.contains(o.id)) start[o.id] = o.at;
-      highest[o.id] = std::max(highest[o.id], o.at.z() - start[o.id].z());
-    }
-    for (const std::string& id : truth.hand_contacts) {
-      if (std::find(touched.begin(), touched.end(), id) == touched.end()) {
-        touched.push_back(id);
-        touched_at.push_back(now_s);
-      }
-    }
-  }
-};
-
-// Whether the expectation's condition holds now, and what was observed.
-bool holds(const Expectation& x, const Watch& w, std::string& observed) {
-  using K = Expectation::Kind;
-  auto in_range = [&](double v) { return (!x.max || v <= *x.max) && (!x.min || v >= *x.min); };
-  switch (x.kind) {
-    case K::Touched: {
-      observed = "touched [";
-      for (std::size_t i = 0; i < w.touched.size(); ++i) observed += (i ? ", " : "") + w.touched[i];
-      observed += "]";
-      std::vector<std::string> firsts;
-      for (const std::string& id : w.touched) {
-        if (std::find(x.objects.begin(), x.objects.end(), id) != x.objects.end())
-          firsts.push_back(id);
-        else if (x.only)
-          return false;
-      }
-      if (firsts.size() != x.objects.size()) return false;
-      return !x.in_order || firsts == x.objects;
-    }
-    case K::Lifted: {
-      const auto it = w.highest.find(x.objects[0]);
-      observed = "highest " + fmt(it == w.highest.end() ? 0 : it->second) + " m above rest";
-      return w.lifted(x.objects[0]);
-    }
-    case K::Held: {
-      const auto at = w.where(x.objects[0]);
-      const auto& hc = w.truth.hand_contacts;
-      const bool in_hand = std::find(hc.begin(), hc.end(), x.objects[0]) != hc.end();
-      const double up = at ? at->z() - w.start.at(x.objects[0]).z() : 0;
-      observed =
-          std::string(in_hand ? "in the hand" : "not in the hand") + ", " + fmt(up) + " m up";
-      return in_hand && up > kLiftedAbove;
-    }
-    case K::Distance: {
-      const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
-      if (!a || !b) return observed = "an object is gone", false;
-      const double d = (*a - *b).head<2>().norm();
-      observed = "distance " + fmt(d) + " m";
-      return in_range(d);
-    }
-    case K::Relation: {
-      const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
-      if (!a || !b) return observed = "an object is gone", false;
-      const Eigen::Vector3d d = *a - *b;  // x away from the robot, y to its left
-      observed = "offset (" + fmt(d.x()) + ", " + fmt(d.y()) + ", " + fmt(d.z()) + ") m";
-      if (x.relation == "left_of") return d.y() > 0.03 && std::abs(d.y()) > std::abs(d.x());
-      if (x.relation == "right_of") return d.y() < -0.03 && std::abs(d.y()) > std::abs(d.x());
-      if (x.relation == "behind") return d.x() > 0.03 && std::abs(d.x()) > std::abs(d.y());
-      if (x.relation == "in_front_of") return d.x() < -0.03 && std::abs(d.x()) > std::abs(d.y());
-      if (x.relation == "beside") return d.head<2>().norm() < 0.2 && std::abs(d.z()) < 0.03;
-      return d.z() > 0.02 && d.head<2>().norm() < 0.05;  // on
-    }
-    case K::Moved: {
-      const auto a = w.where(x.objects[0]);
-      if (!a) return observed = "the object is gone", false;
-      const double d = (*a - w.start.at(x.objects[0])).head<2>().norm();
-      observed = "moved " + fmt(d) + " m";
-      return in_range(d);
-    }
-    case K::Said: {
-      const auto& said = w.truth.spoken;
-      observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
-      const auto times = std::count_if(
-          said.begin(), said.end(), [&](const std::string& s) { return RE2::PartialMatch(s, *x.said); });
-      if (!x.min && !x.max) return times > 0;
-      observed += ", " + std::to_string(times) + " times in all";
-      return in_range(static_cast<double>(times));
-    }
-    case K::Belief: {
-      const auto at = w.where(x.objects[0]);
-      const Schema* best = nullptr;
-      double nearest = x.max.value_or(kTracksWithin);
-      for (const auto& [id, s] : w.engine.belief().schemas()) {
-        if (s.type != SchemaType::Object) continue;
-        const HistoryEntry* loc = s.history.latest("location");
-        const Vector* v = loc ? std::get_if<Vector>(&loc->attribute()->value) : nullptr;
-        if (!at || !v || v->size() < 2) continue;
-        const double d = std::hypot((*v)[0] - at->x(), (*v)[1] - at->y());
-        if (d <= nearest) nearest = d, best = &s;
-      }
-      if (best == nullptr) return observed = "no object schema tracks it", false;
-      const HistoryEntry* e = best->history.latest(x.field);
-      const std::string* value = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
-      observed = "schema " + std::to_string(best->id) + " has " + x.field + " = " +
-                 (value ? *value : std::string("nothing"));
-      return value && *value == x.value;
-    }
-    case K::Schemas: {
-      const auto n =
-          std::count_if(w.engine.belief().schemas().begin(), w.engine.belief().schemas().end(),
-                        [](const auto& kv) { return kv.second.type == SchemaType::Object; });
-      observed = std::to_string(n) + " object schemas";
-      return in_range(static_cast<double>(n));
-    }
-  }
-  return false;
 }
 
 // An `active:` trigger names one of the robot's behavior classes, or it could never fire.
@@ -174,19 +35,6 @@ void check_triggers(const Scenario& s, const BehaviorRegistry& classes) {
     throw ScenarioError(s.file + ":" + std::to_string(e.line) + ": field 'active': no behavior class '" +
                         e.when.cls + "' in the robot, so the event could never fire");
   }
-}
-
-bool triggered(const Trigger& t, const Watch& w, double now_s) {
-  switch (t.kind) {
-    case Trigger::Kind::At: return now_s >= t.at_s;
-    case Trigger::Kind::HandNear: {
-      const auto at = w.where(t.object);
-      return at && (w.truth.tool - *at).norm() <= t.within_m;
-    }
-    case Trigger::Kind::Lifted: return w.lifted(t.object);
-    case Trigger::Kind::Active: return w.engine.has_active(t.cls);
-  }
-  return false;
 }
 
 std::string describe(const Event& e) {
@@ -200,7 +48,7 @@ std::string describe(const Event& e) {
     case Event::Kind::Push: return "push " + e.id;
     case Event::Kind::Fault:
       return std::string("fault ") + fault_name(e.fault) + (e.joint.empty() ? "" : " " + e.joint) +
-             " " + fmt(e.duration_s, 1) + " s";
+             " " + fixed(e.duration_s, 1) + " s";
   }
   return "?";
 }
@@ -211,19 +59,18 @@ std::optional<std::string> narrative(std::string_view record, SimTime tick) {
   static constexpr std::string_view kShown[] = {
       "plan.supported",  "plan.attached",  "plan.discarded", "plan.unplannable", "plan.root_ended",
       "history.outcome", "schema.created", "schema.merged",  "schema.deleted",   "schema.resolved"};
-  const std::size_t ev = record.find(",\"ev\":\"");
-  if (record.rfind("{\"t\":", 0) != 0 || ev == std::string_view::npos) return std::nullopt;
-  const std::size_t kind_at = ev + 7, kind_end = record.find('"', kind_at);
-  const std::string_view kind = record.substr(kind_at, kind_end - kind_at);
-  if (std::find(std::begin(kShown), std::end(kShown), kind) == std::end(kShown)) {
+  const std::optional<TraceRecord> r = TraceRecord::parse(record);
+  if (!r || r->tick() < 0 ||
+      std::find(std::begin(kShown), std::end(kShown), r->kind()) == std::end(kShown)) {
     return std::nullopt;
   }
-  const double t = std::strtod(std::string(record.substr(5, ev - 5)).c_str(), nullptr) *
-                   static_cast<double>(tick) / 1e6;
-  std::string_view rest = record.substr(kind_end + 1);
-  while (!rest.empty() && (rest.back() == '\n' || rest.back() == '}')) rest.remove_suffix(1);
-  if (!rest.empty() && rest.front() == ',') rest.remove_prefix(1);
-  return stamp(t) + std::string(kind) + (rest.empty() ? "" : " " + std::string(rest));
+  std::string rest;  // the fields after the tick and the kind, as written
+  for (const TraceRecord::Field& f : r->fields()) {
+    if (f.key == "t" || f.key == "ev") continue;
+    rest += (rest.empty() ? "\"" : ",\"") + std::string(f.key) + "\":" + std::string(f.value);
+  }
+  const double t = static_cast<double>(r->tick()) * static_cast<double>(tick) / 1e6;
+  return stamp(t) + std::string(r->kind()) + (rest.empty() ? "" : " " + rest);
 }
 
 bool RunReport::all_met() const {
@@ -315,12 +162,10 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     check_triggers(scenario, engine.classes());
   }
   narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
-          fmt(scenario.duration_s, 1) + " s)");
+          fixed(scenario.duration_s, 1) + " s)");
 
-  Watch watch{world->truth(), engine, {}, {}, {}, {}};
+  Judge judge(scenario, world->truth(), engine);
   std::vector<bool> fired(scenario.events.size(), false);
-  std::vector<bool> seen(scenario.expectations.size(), false);  // held at some point in window
-  std::vector<std::string> observed(scenario.expectations.size());
   std::size_t said = 0;
   Tick last_frame = -1;
   const auto ticks = static_cast<Tick>(
@@ -328,10 +173,10 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   const Tick per_second = std::max<Tick>(1, 1'000'000 / engine.tick_period());
   for (Tick t = 0; t < ticks; ++t) {
     const double now_s = static_cast<double>(engine.sim_time()) / 1e6;
-    watch.observe(now_s);
+    judge.observe(now_s);
     for (std::size_t i = 0; i < scenario.events.size(); ++i) {
       const Event& e = scenario.events[i];
-      if (fired[i] || !triggered(e.when, watch, now_s)) continue;
+      if (fired[i] || !judge.triggered(e.when, now_s)) continue;
       fired[i] = true;
       engine.trace()
           .event(engine.now(), "scenario.event")
@@ -352,9 +197,9 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (engine.trace().bytes() > options.max_trace_bytes) {
       throw RunLimitError(scenario.file + ": the trace passed the limit of " +
                           std::to_string(options.max_trace_bytes >> 20) + " MB at " +
-                          fmt(now_s, 2) + " s (osm run --max-trace-mb)");
+                          fixed(now_s, 2) + " s (osm run --max-trace-mb)");
     }
-    watch.observe(after_s);
+    judge.observe(after_s);
     if (!options.frames.empty() || options.frame) {
       const hal::CameraDevice& camera = world->robot().camera;
       if (const hal::Frame* f = camera.frame(last_frame)) {
@@ -376,38 +221,14 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       if (options.speak) options.speak(spoken[said], now_s);
       narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
     }
-    for (std::size_t i = 0; i < scenario.expectations.size(); ++i) {
-      const Expectation& x = scenario.expectations[i];
-      const bool in_window = x.never || (x.within_s && after_s <= *x.within_s + 1e-9);
-      if (!in_window || seen[i]) continue;
-      std::string what;
-      if (holds(x, watch, what)) {
-        seen[i] = true;
-        observed[i] = what + " at " + fmt(after_s, 2) + " s";
-      }
-    }
+    judge.check(after_s);
   }
 
   RunReport report;
-  for (std::size_t i = 0; i < scenario.expectations.size(); ++i) {
-    const Expectation& x = scenario.expectations[i];
-    ExpectationResult r{&x, false, {}};
-    std::string now_what;
-    if (x.never) {
-      r.met = !seen[i];
-      r.observed = seen[i] ? observed[i] : "never: " + (holds(x, watch, now_what), now_what);
-    } else if (x.within_s) {
-      r.met = seen[i];
-      r.observed = seen[i] ? observed[i]
-                           : (holds(x, watch, now_what), now_what) + " (by " + fmt(*x.within_s, 1) +
-                                 " s: not met)";
-    } else {
-      r.met = holds(x, watch, now_what);
-      r.observed = now_what + " at the end";
-    }
+  report.results = judge.results();
+  for (const ExpectationResult& r : report.results) {
     narrate(std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +
-            std::to_string(x.line) + " " + x.text + " — " + r.observed);
-    report.results.push_back(std::move(r));
+            std::to_string(r.expectation->line) + " " + r.expectation->text + " — " + r.observed);
   }
   {
     const std::string state = hex64(world->truth().physics);
@@ -422,9 +243,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   report.trace_hash = engine.trace().hash();
   report.trace_events = engine.trace().events();
   report.said = world->truth().spoken;
-  for (std::size_t i = 0; i < watch.touched.size(); ++i) {
-    report.touched.push_back({watch.touched[i], watch.touched_at[i]});
-  }
+  report.touched = judge.touches();
   return report;
 }
 

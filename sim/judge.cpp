@@ -1,0 +1,223 @@
+// Judging a scenario run — see judge.hpp.
+#include "sim/judge.hpp"
+
+#include <re2/re2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+namespace osm::sim {
+namespace {
+
+constexpr double kLiftedAbove = 0.03;   // m above where it came to rest
+constexpr double kTracksWithin = 0.05;  // m: a schema tracks the object nearest it within this
+
+}  // namespace
+
+std::string fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// What the run has seen so far, for triggers and expectations.
+struct Judge::Watch {
+  const GroundTruth& truth;
+  const Engine& engine;
+  std::map<std::string, Eigen::Vector3d> start;  // where each object first came to rest
+  std::map<std::string, double> highest;         // highest z above its rest
+  std::vector<std::string> touched;              // first touches, in order
+  std::vector<double> touched_at;                // ... and when (simulated seconds)
+
+  std::optional<Eigen::Vector3d> where(const std::string& id) const {
+    const GroundTruth::Object* o = truth.object(id);
+    if (o == nullptr) return std::nullopt;
+    return o->at;
+  }
+  bool lifted(const std::string& id) const {
+    auto it = highest.find(id);
+    return it != highest.end() && it->second > kLiftedAbove;
+  }
+  void observe(double now_s) {
+    for (const GroundTruth::Object& o : truth.objects) {
+      if (!start.contains(o.id)) start[o.id] = o.at;
+      highest[o.id] = std::max(highest[o.id], o.at.z() - start[o.id].z());
+    }
+    for (const std::string& id : truth.hand_contacts) {
+      if (std::find(touched.begin(), touched.end(), id) == touched.end()) {
+        touched.push_back(id);
+        touched_at.push_back(now_s);
+      }
+    }
+  }
+};
+
+bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
+  using K = Expectation::Kind;
+  auto in_range = [&](double v) { return (!x.max || v <= *x.max) && (!x.min || v >= *x.min); };
+  switch (x.kind) {
+    case K::Touched: {
+      observed = "touched [";
+      for (std::size_t i = 0; i < w.touched.size(); ++i) observed += (i ? ", " : "") + w.touched[i];
+      observed += "]";
+      std::vector<std::string> firsts;
+      for (const std::string& id : w.touched) {
+        if (std::find(x.objects.begin(), x.objects.end(), id) != x.objects.end())
+          firsts.push_back(id);
+        else if (x.only)
+          return false;
+      }
+      if (firsts.size() != x.objects.size()) return false;
+      return !x.in_order || firsts == x.objects;
+    }
+    case K::Lifted: {
+      const auto it = w.highest.find(x.objects[0]);
+      observed = "highest " + fixed(it == w.highest.end() ? 0 : it->second) + " m above rest";
+      return w.lifted(x.objects[0]);
+    }
+    case K::Held: {
+      const auto at = w.where(x.objects[0]);
+      const auto& hc = w.truth.hand_contacts;
+      const bool in_hand = std::find(hc.begin(), hc.end(), x.objects[0]) != hc.end();
+      const double up = at ? at->z() - w.start.at(x.objects[0]).z() : 0;
+      observed =
+          std::string(in_hand ? "in the hand" : "not in the hand") + ", " + fixed(up) + " m up";
+      return in_hand && up > kLiftedAbove;
+    }
+    case K::Distance: {
+      const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
+      if (!a || !b) return observed = "an object is gone", false;
+      const double d = (*a - *b).head<2>().norm();
+      observed = "distance " + fixed(d) + " m";
+      return in_range(d);
+    }
+    case K::Relation: {
+      const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
+      if (!a || !b) return observed = "an object is gone", false;
+      const Eigen::Vector3d d = *a - *b;  // x away from the robot, y to its left
+      observed = "offset (" + fixed(d.x()) + ", " + fixed(d.y()) + ", " + fixed(d.z()) + ") m";
+      if (x.relation == "left_of") return d.y() > 0.03 && std::abs(d.y()) > std::abs(d.x());
+      if (x.relation == "right_of") return d.y() < -0.03 && std::abs(d.y()) > std::abs(d.x());
+      if (x.relation == "behind") return d.x() > 0.03 && std::abs(d.x()) > std::abs(d.y());
+      if (x.relation == "in_front_of") return d.x() < -0.03 && std::abs(d.x()) > std::abs(d.y());
+      if (x.relation == "beside") return d.head<2>().norm() < 0.2 && std::abs(d.z()) < 0.03;
+      return d.z() > 0.02 && d.head<2>().norm() < 0.05;  // on
+    }
+    case K::Moved: {
+      const auto a = w.where(x.objects[0]);
+      if (!a) return observed = "the object is gone", false;
+      const double d = (*a - w.start.at(x.objects[0])).head<2>().norm();
+      observed = "moved " + fixed(d) + " m";
+      return in_range(d);
+    }
+    case K::Said: {
+      const auto& said = w.truth.spoken;
+      observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
+      const auto times = std::count_if(
+          said.begin(), said.end(), [&](const std::string& s) { return RE2::PartialMatch(s, *x.said); });
+      if (!x.min && !x.max) return times > 0;
+      observed += ", " + std::to_string(times) + " times in all";
+      return in_range(static_cast<double>(times));
+    }
+    case K::Belief: {
+      const auto at = w.where(x.objects[0]);
+      const Schema* best = nullptr;
+      double nearest = x.max.value_or(kTracksWithin);
+      for (const auto& [id, s] : w.engine.belief().schemas()) {
+        if (s.type != SchemaType::Object) continue;
+        const HistoryEntry* loc = s.history.latest("location");
+        const Vector* v = loc ? std::get_if<Vector>(&loc->attribute()->value) : nullptr;
+        if (!at || !v || v->size() < 2) continue;
+        const double d = std::hypot((*v)[0] - at->x(), (*v)[1] - at->y());
+        if (d <= nearest) nearest = d, best = &s;
+      }
+      if (best == nullptr) return observed = "no object schema tracks it", false;
+      const HistoryEntry* e = best->history.latest(x.field);
+      const std::string* value = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+      observed = "schema " + std::to_string(best->id) + " has " + x.field + " = " +
+                 (value ? *value : std::string("nothing"));
+      return value && *value == x.value;
+    }
+    case K::Schemas: {
+      const auto n =
+          std::count_if(w.engine.belief().schemas().begin(), w.engine.belief().schemas().end(),
+                        [](const auto& kv) { return kv.second.type == SchemaType::Object; });
+      observed = std::to_string(n) + " object schemas";
+      return in_range(static_cast<double>(n));
+    }
+  }
+  return false;
+}
+
+Judge::Judge(const Scenario& scenario, const GroundTruth& truth, const Engine& engine)
+    : scenario_(scenario),
+      watch_(std::make_unique<Watch>(Watch{truth, engine, {}, {}, {}, {}})),
+      seen_(scenario.expectations.size(), false),
+      observed_(scenario.expectations.size()) {}
+
+Judge::~Judge() = default;
+
+void Judge::observe(double now_s) { watch_->observe(now_s); }
+
+bool Judge::triggered(const Trigger& t, double now_s) const {
+  const Watch& w = *watch_;
+  switch (t.kind) {
+    case Trigger::Kind::At: return now_s >= t.at_s;
+    case Trigger::Kind::HandNear: {
+      const auto at = w.where(t.object);
+      return at && (w.truth.tool - *at).norm() <= t.within_m;
+    }
+    case Trigger::Kind::Lifted: return w.lifted(t.object);
+    case Trigger::Kind::Active: return w.engine.has_active(t.cls);
+  }
+  return false;
+}
+
+
+void Judge::check(double now_s) {
+  for (std::size_t i = 0; i < scenario_.expectations.size(); ++i) {
+    const Expectation& x = scenario_.expectations[i];
+    const bool in_window = x.never || (x.within_s && now_s <= *x.within_s + 1e-9);
+    if (!in_window || seen_[i]) continue;
+    std::string what;
+    if (holds(x, *watch_, what)) {
+      seen_[i] = true;
+      observed_[i] = what + " at " + fixed(now_s, 2) + " s";
+    }
+  }
+}
+
+std::vector<ExpectationResult> Judge::results() const {
+  std::vector<ExpectationResult> out;
+  for (std::size_t i = 0; i < scenario_.expectations.size(); ++i) {
+    const Expectation& x = scenario_.expectations[i];
+    ExpectationResult r{&x, false, {}};
+    std::string now_what;
+    if (x.never) {
+      r.met = !seen_[i];
+      r.observed = seen_[i] ? observed_[i] : "never: " + (holds(x, *watch_, now_what), now_what);
+    } else if (x.within_s) {
+      r.met = seen_[i];
+      r.observed = seen_[i] ? observed_[i]
+                            : (holds(x, *watch_, now_what), now_what) + " (by " +
+                                  fixed(*x.within_s, 1) + " s: not met)";
+    } else {
+      r.met = holds(x, *watch_, now_what);
+      r.observed = now_what + " at the end";
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<RunReport::Touch> Judge::touches() const {
+  std::vector<RunReport::Touch> out;
+  for (std::size_t i = 0; i < watch_->touched.size(); ++i) {
+    out.push_back({watch_->touched[i], watch_->touched_at[i]});
+  }
+  return out;
+}
+
+}  // namespace osm::sim
