@@ -13,7 +13,10 @@ if ros_enabled
   # ROS's generated message headers need C++17; only the bridge sees them.
   ros_bridge_lib = static_library('osm_ros_bridge',
     'bridge.cpp',
+    'hardware_end.cpp',
+    'robot_end.cpp',
     'topics.cpp',
+    'wire.cpp',
     include_directories : inc,
     dependencies : ros_deps + [eigen, dependency('yaml-cpp', include_type : 'system')],
     override_options : ['cpp_std=c++17'],

@@ -1,0 +1,228 @@
+// The robot's end of the HAL over ROS — see bridge.hpp. Compiled as C++17.
+#include "hal/ros/wire.hpp"
+
+#include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/String.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <tuple>
+
+namespace osm::hal::ros {
+
+using wire::count;
+using wire::decode;
+using wire::encode;
+using wire::End;
+using wire::JointOrder;
+using wire::kQueue;
+using wire::listen;
+using wire::Missing;
+using wire::wait_for_listeners;
+
+// ——— HardwareEnd ———
+
+struct HardwareEnd::Impl : End {
+  struct Joints {
+    JointOrder order;
+    JointCommand command;
+    Tick at = -1;
+    ::ros::Publisher pub;
+  };
+
+  Impl(const RosTopics& t, const JointNames& j, SimTime tick)
+      : End(t, tick),
+        arm{JointOrder(j.arm), {}, -1, {}},
+        hand{JointOrder(j.hand), {}, -1, {}},
+        neck{JointOrder(j.neck), {}, -1, {}} {
+    for (auto [device, joints] : {std::pair{&t.arm, &arm}, {&t.hand, &hand}, {&t.neck, &neck}}) {
+      joints->pub = nh.advertise<sensor_msgs::JointState>(device->state, kQueue);
+      subs.push_back(listen<trajectory_msgs::JointTrajectory>(
+          nh, device->command, kQueue,
+          [this, topic = device->command, joints = joints](const auto& m) {
+            on_command(topic, m, *joints);
+          }));
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      wrench_pubs[i] = nh.advertise<geometry_msgs::WrenchStamped>(t.fingertips[i].wrench, kQueue);
+      contact_pubs[i] = nh.advertise<geometry_msgs::PointStamped>(t.fingertips[i].contact, kQueue);
+    }
+    image_pub = nh.advertise<sensor_msgs::Image>(t.image, 4);
+    info_pub = nh.advertise<sensor_msgs::CameraInfo>(t.camera_info, 4, /*latch=*/true);
+    heard_pub = nh.advertise<std_msgs::String>(t.heard, kQueue);
+    sensed_pub = nh.advertise<std_msgs::String>(t.sensed, kQueue);
+    subs.push_back(listen<std_msgs::String>(nh, t.said, kQueue,
+                                            [this](const auto& m) { said.push_back(m.data); }));
+    subs.push_back(listen<std_msgs::String>(nh, t.commanded, kQueue,
+                                            [this](const auto& m) { mark = decode(m.data); }));
+  }
+
+  void on_command(const std::string& topic, const trajectory_msgs::JointTrajectory& m, Joints& j) {
+    std::string wrong = j.order.map(m.joint_names);
+    if (wrong.empty() && m.points.empty()) wrong = "no trajectory point";
+    if (wrong.empty()) wrong = j.order.take(m.points.front().positions, j.command.target);
+    if (wrong.empty()) wrong = j.order.take(m.points.front().effort, j.command.max_effort);
+    problems.note(topic, wrong);
+    j.at = clock.tick(m.header.stamp);
+  }
+  void publish_camera(const ::ros::Time& stamp) {
+    sensor_msgs::CameraInfo m;
+    m.header.stamp = stamp;
+    m.header.frame_id = "camera";
+    m.width = static_cast<std::uint32_t>(camera.width);
+    m.height = static_cast<std::uint32_t>(camera.height);
+    m.distortion_model = "plumb_bob";
+    m.D = {camera.k1, camera.k2, 0.0, 0.0, 0.0};
+    m.K = {camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0};
+    m.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+    m.P = {camera.fx, 0.0, camera.cx, 0.0, 0.0, camera.fy, camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+    info_pub.publish(m);
+  }
+  std::vector<::ros::Publisher*> publishers() {
+    std::vector<::ros::Publisher*> all = {&arm.pub,  &hand.pub,  &neck.pub,  &image_pub,
+                                          &info_pub, &heard_pub, &sensed_pub};
+    for (std::size_t i = 0; i < 3; ++i) {
+      all.push_back(&wrench_pubs[i]);
+      all.push_back(&contact_pubs[i]);
+    }
+    return all;
+  }
+  Missing missing(Tick now) const {
+    Missing m;
+    const auto add = [&](bool came, const std::string& topic) { m.need(came, topic); };
+    add(mark.tick == now, topics.commanded);
+    if (mark.tick != now) return m;
+    add(count(mark, 0) == 0 || arm.at == now, topics.arm.command);
+    add(count(mark, 1) == 0 || hand.at == now, topics.hand.command);
+    add(count(mark, 2) == 0 || neck.at == now, topics.neck.command);
+    add(static_cast<long long>(said.size()) >= count(mark, 3), topics.said);
+    return m;
+  }
+
+  Joints arm, hand, neck;
+  std::array<::ros::Publisher, 3> wrench_pubs, contact_pubs;
+  ::ros::Publisher image_pub, info_pub, heard_pub, sensed_pub;
+  Intrinsics camera;
+  Tick last_frame = -1;
+  std::deque<std::string> said;
+};
+
+HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick)
+    : impl_(std::make_unique<Impl>(topics, joints, tick)) {}
+
+HardwareEnd::~HardwareEnd() = default;
+
+void HardwareEnd::restart(const Intrinsics& camera) {
+  Impl& i = *impl_;
+  i.End::restart();
+  for (Impl::Joints* j : {&i.arm, &i.hand, &i.neck}) {
+    j->at = -1;
+    j->command = {};
+  }
+  i.last_frame = -1;
+  i.said.clear();
+  i.camera = camera;
+  i.publish_camera(i.clock.stamp(0));
+}
+
+void HardwareEnd::publish(Tick now, const SensorSnapshot& s, bool lockstep, Wait wait) {
+  Impl& i = *impl_;
+  if (lockstep) wait_for_listeners(i.queue, i.publishers(), wait);
+  const ::ros::Time stamp = i.clock.stamp(now);
+  for (auto [state, joints] : {std::pair{&s.arm, &i.arm}, {&s.hand, &i.hand}, {&s.neck, &i.neck}}) {
+    sensor_msgs::JointState m;
+    m.header.stamp = stamp;
+    m.name = joints->order.ours();
+    m.position = state->q;
+    m.velocity = state->qd;
+    m.effort = state->tau;
+    joints->pub.publish(m);
+  }
+  for (std::size_t f = 0; f < 3; ++f) {
+    const FingertipReading& r = s.fingertips[f];
+    const Eigen::Vector3d force = r.contact ? r.force : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d torque = r.point.cross(force);
+    geometry_msgs::WrenchStamped w;
+    w.header.stamp = stamp;
+    w.header.frame_id = i.topics.frame;
+    w.wrench.force.x = force.x();
+    w.wrench.force.y = force.y();
+    w.wrench.force.z = force.z();
+    w.wrench.torque.x = torque.x();
+    w.wrench.torque.y = torque.y();
+    w.wrench.torque.z = torque.z();
+    i.wrench_pubs[f].publish(w);
+    geometry_msgs::PointStamped p;
+    p.header = w.header;
+    p.point.x = r.point.x();
+    p.point.y = r.point.y();
+    p.point.z = r.point.z();
+    i.contact_pubs[f].publish(p);
+  }
+  const bool frame = s.frame.taken > i.last_frame;
+  if (frame) {
+    sensor_msgs::Image m;
+    m.header.stamp = i.clock.stamp(s.frame.taken);
+    m.header.frame_id = "camera";
+    m.width = static_cast<std::uint32_t>(s.frame.width);
+    m.height = static_cast<std::uint32_t>(s.frame.height);
+    m.encoding = "rgb8";
+    m.step = m.width * 3;
+    m.data = s.frame.rgb;
+    i.image_pub.publish(m);
+    i.publish_camera(m.header.stamp);
+    i.last_frame = s.frame.taken;
+  }
+  for (const std::string& text : s.heard) {
+    std_msgs::String m;
+    m.data = text;
+    i.heard_pub.publish(m);
+  }
+  if (lockstep) {
+    std_msgs::String m;
+    m.data = encode(now, {frame ? 1 : 0, static_cast<long long>(s.heard.size())});
+    i.sensed_pub.publish(m);
+  }
+}
+
+void HardwareEnd::commanded(Tick now, Commands& into, Wait wait) {
+  Impl& i = *impl_;
+  i.await(
+      now, [&i](Tick t) { return i.missing(t); }, wait, "the engine's process");
+  int n = 0;
+  for (auto [command, joints] :
+       {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand}, {&into.neck, &i.neck}}) {
+    if (count(i.mark, static_cast<std::size_t>(n++)) > 0) {
+      *command = joints->command;
+    } else {
+      command->target.clear();
+      command->max_effort.clear();
+    }
+  }
+  into.said.clear();
+  for (long long k = count(i.mark, 3); k > 0; --k) {
+    into.said.push_back(std::move(i.said.front()));
+    i.said.pop_front();
+  }
+}
+
+void HardwareEnd::latest(Commands& into) {
+  Impl& i = *impl_;
+  i.queue.callAvailable();
+  i.problems.raise();
+  for (auto [command, joints] :
+       {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand}, {&into.neck, &i.neck}}) {
+    *command = joints->command;
+  }
+  into.said.assign(i.said.begin(), i.said.end());
+  i.said.clear();
+}
+
+}  // namespace osm::hal::ros

@@ -1,0 +1,156 @@
+// The wire between the HAL's two ROS ends (bridge.hpp; robot_end.cpp, hardware_end.cpp): the
+// tick clock of the stamps, joints matched by name, the lockstep marks, waiting on a callback
+// queue of one's own, and what both ends share. Private to hal/ros, compiled as C++17 (ROS's
+// generated headers need it).
+#pragma once
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <algorithm>
+#include <functional>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "hal/ros/bridge.hpp"
+
+namespace osm::hal::ros::wire {
+
+
+constexpr std::uint32_t kQueue = 1000;  // messages a topic may hold before it is spun
+
+// Message stamps carry ticks: tick × the tick period.
+class Clock {
+ public:
+  explicit Clock(SimTime tick) : tick_ns_(static_cast<std::uint64_t>(tick) * 1000) {}
+  ::ros::Time stamp(Tick t) const {
+    ::ros::Time s;
+    s.fromNSec(static_cast<std::uint64_t>(t) * tick_ns_);
+    return s;
+  }
+  Tick tick(const ::ros::Time& s) const { return static_cast<Tick>(s.toNSec() / tick_ns_); }
+
+ private:
+  std::uint64_t tick_ns_;
+};
+
+// Calls the queue's callbacks as they come until `done` or `wait` has passed.
+bool spin_until(::ros::CallbackQueue& queue, const std::function<bool()>& done, Wait wait);
+
+// Waits until every publisher has a subscriber: a message published before is lost.
+void wait_for_listeners(::ros::CallbackQueue& queue, const std::vector<::ros::Publisher*>& pubs,
+                        Wait wait);
+
+// A joint device's joints in a message that names them: where each of ours is in it.
+class JointOrder {
+ public:
+  explicit JointOrder(std::vector<std::string> ours) : ours_(std::move(ours)) {}
+  std::size_t size() const { return ours_.size(); }
+  // Empty if every joint of ours is there; else what is wrong.
+  std::string map(const std::vector<std::string>& names) {
+    if (names == seen_) return {};
+    index_.clear();
+    for (const std::string& j : ours_) {
+      const auto at = std::find(names.begin(), names.end(), j);
+      if (at == names.end()) return "no joint '" + j + "' in the message";
+      index_.push_back(static_cast<std::size_t>(at - names.begin()));
+    }
+    seen_ = names;
+    return {};
+  }
+  // Ours from the message's `values` (as many as its names), or 0 if it gives none.
+  std::string take(const std::vector<double>& values, std::vector<double>& into) const {
+    into.resize(ours_.size());
+    if (values.empty()) {
+      std::fill(into.begin(), into.end(), 0.0);
+      return {};
+    }
+    if (values.size() != seen_.size()) {
+      return std::to_string(values.size()) + " values for " + std::to_string(seen_.size()) +
+             " joints";
+    }
+    for (std::size_t i = 0; i < ours_.size(); ++i) into[i] = values[index_[i]];
+    return {};
+  }
+  const std::vector<std::string>& ours() const { return ours_; }
+
+ private:
+  std::vector<std::string> ours_, seen_;
+  std::vector<std::size_t> index_;
+};
+
+// Subscribes `take` (called with the message) to `topic`, on `nh`'s queue.
+template <class M, class F>
+::ros::Subscriber listen(::ros::NodeHandle& nh, const std::string& topic, std::uint32_t queue,
+                         F take) {
+  return nh.subscribe<M>(topic, queue,
+                         boost::function<void(const boost::shared_ptr<const M>&)>(
+                             [take](const boost::shared_ptr<const M>& m) { take(*m); }));
+}
+
+// A lockstep mark: the tick and how many of each kind of message make it up.
+struct Mark {
+  Tick tick = -1;
+  std::vector<long long> counts;
+};
+std::string encode(Tick t, std::initializer_list<long long> counts);
+Mark decode(const std::string& text);
+long long count(const Mark& m, std::size_t i);
+
+// Something received that does not fit the robot: kept, and thrown where the tick waits.
+struct Problems {
+  std::string first;
+  void note(const std::string& topic, const std::string& what) {
+    if (first.empty() && !what.empty()) first = topic + ": " + what;
+  }
+  void raise() const {
+    if (!first.empty()) throw RosError(first);
+  }
+};
+
+// The topics a tick still waits for, for the error that says so.
+class Missing {
+ public:
+  void need(bool came, const std::string& topic) {
+    if (!came) names_ += (names_.empty() ? "" : ", ") + topic;
+  }
+  const std::string& names() const { return names_; }
+
+ private:
+  std::string names_;
+};
+
+// What both ends have: the topics' names, the tick clock, a callback queue of their own (spun
+// only while the end waits), the last lockstep mark from the other end, and what did not fit.
+struct End {
+  End(const RosTopics& t, SimTime tick) : topics(t), clock(tick) { nh.setCallbackQueue(&queue); }
+
+  // Lockstep: spins until `missing(now)` names nothing; a RosError naming what stayed missing
+  // within `wait` (`other`: who should have sent it), or what did not fit.
+  void await(Tick now, const std::function<Missing(Tick)>& missing, Wait wait, const char* other) {
+    const bool came = spin_until(
+        queue, [&] { return !problems.first.empty() || missing(now).names().empty(); }, wait);
+    problems.raise();
+    if (!came) {
+      throw RosError("tick " + std::to_string(now) + ": nothing within " +
+                     std::to_string(wait.count()) + " ms on " + missing(now).names() + " (is " +
+                     other + " running?)");
+    }
+  }
+  // A new run: what was on its way belongs to the run before.
+  void restart() {
+    queue.callAvailable();
+    mark = {};
+    problems = {};
+  }
+
+  RosTopics topics;
+  Clock clock;
+  ::ros::CallbackQueue queue;
+  ::ros::NodeHandle nh;
+  std::vector<::ros::Subscriber> subs;
+  Mark mark;
+  Problems problems;
+};
+
+}  // namespace osm::hal::ros::wire
