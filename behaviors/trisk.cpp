@@ -43,10 +43,12 @@ constexpr std::array<std::string_view, 8> kGrammarFeatures = {
 // the history fields, history_fields.hpp); a question's `field=` names a history field.
 void check_features(const Lexicon& lexicon, const LexicalEntry& e) {
   for (const auto& [key, value] : e.features) {
-    const std::string where = lexicon.file() + ":" + std::to_string(e.line) + ": " + key + "=" + value;
+    const std::string where =
+        lexicon.file() + ":" + std::to_string(e.line) + ": " + key + "=" + value;
     const bool grammar =
         std::find(kGrammarFeatures.begin(), kGrammarFeatures.end(), key) != kGrammarFeatures.end();
-    const bool category = std::find(kCategories.begin(), kCategories.end(), key) != kCategories.end();
+    const bool category =
+        std::find(kCategories.begin(), kCategories.end(), key) != kCategories.end();
     if (!grammar && !category) {
       throw std::invalid_argument(where + ": no history field '" + key +
                                   "' a description matches (behaviors/history_fields.hpp), and " +

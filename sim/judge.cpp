@@ -115,8 +115,9 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
     case K::Said: {
       const auto& said = w.truth.spoken;
       observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
-      const auto times = std::count_if(
-          said.begin(), said.end(), [&](const std::string& s) { return RE2::PartialMatch(s, *x.said); });
+      const auto times = std::count_if(said.begin(), said.end(), [&](const std::string& s) {
+        return RE2::PartialMatch(s, *x.said);
+      });
       if (!x.min && !x.max) return times > 0;
       observed += ", " + std::to_string(times) + " times in all";
       return in_range(static_cast<double>(times));
@@ -174,7 +175,6 @@ bool Judge::triggered(const Trigger& t, double now_s) const {
   }
   return false;
 }
-
 
 void Judge::check(double now_s) {
   for (std::size_t i = 0; i < scenario_.expectations.size(); ++i) {

@@ -59,11 +59,11 @@ constexpr Range kEdge{0.001, 0.5, "m"};     // a box's edge, a cylinder's length
 constexpr Range kRadius{0.001, 0.25, "m"};  // a sphere's or cylinder's radius
 constexpr Range kMass{0.001, 20, "kg"};
 constexpr Range kFriction{0, 10, ""};
-constexpr Range kYaw{-7, 7, "rad"};             // a turn and a bit either way
-constexpr Range kSpeed{-10, 10, "m/s"};         // a push's velocity, each axis
+constexpr Range kYaw{-7, 7, "rad"};              // a turn and a bit either way
+constexpr Range kSpeed{-10, 10, "m/s"};          // a push's velocity, each axis
 constexpr Range kDuration{0, 86400, "s", true};  // a run: up to a day
-constexpr Range kNear{0, 1, "m", true};         // hand_near's distance
-constexpr Range kNoise{0, 255, ""};             // pixel noise, 0..255 units
+constexpr Range kNear{0, 1, "m", true};          // hand_near's distance
+constexpr Range kNoise{0, 255, ""};              // pixel noise, 0..255 units
 
 class Reader {
  public:
@@ -82,7 +82,8 @@ class Reader {
     if (!map.IsMap()) fail(map, where, "expected a mapping");
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) fail(kv.first, where, "expected a field name, not a list or mapping");
+      if (!kv.first.IsScalar())
+        fail(kv.first, where, "expected a field name, not a list or mapping");
       const std::string key = kv.first.as<std::string>();
       if (!known.contains(key)) fail(kv.first, key, "unknown field in " + where);
       if (!seen.insert(key).second) fail(kv.first, key, "given twice in one " + where);
@@ -130,7 +131,8 @@ class Reader {
   // A finite number in `range`.
   double number(const YAML::Node& map, const std::string& key, const Range& range) const {
     const double v = number(map, key);
-    if (!range.holds(v)) fail(map[key], key, "must be " + range.text() + ", not " + scalar(map[key]));
+    if (!range.holds(v))
+      fail(map[key], key, "must be " + range.text() + ", not " + scalar(map[key]));
     return v;
   }
 
@@ -276,13 +278,12 @@ Trigger read_trigger(const Reader& r, const YAML::Node& e, double duration) {
 }
 
 Event read_event(const Reader& r, const YAML::Node& e, double duration) {
-  r.only(
-      e, "event",
-      {"at", "when", "say", "say_audio", "add_object", "remove_object", "move_object", "swap",
-       "push", "fault"});
-  r.at_most_one(e, "an event does one thing",
-                {"say", "say_audio", "add_object", "remove_object", "move_object", "swap", "push",
-                 "fault"});
+  r.only(e, "event",
+         {"at", "when", "say", "say_audio", "add_object", "remove_object", "move_object", "swap",
+          "push", "fault"});
+  r.at_most_one(
+      e, "an event does one thing",
+      {"say", "say_audio", "add_object", "remove_object", "move_object", "swap", "push", "fault"});
   r.at_most_one(e, "an event has one trigger", {"at", "when"});
   Event ev;
   ev.line = e.Mark().line + 1;
@@ -543,8 +544,9 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
                const ScenarioLimits& limits) {
   const Reader r(file);
   if (text.size() > limits.max_bytes) {
-    throw ScenarioError(file + ": " + std::to_string(text.size()) + " bytes, more than the limit of " +
-                        std::to_string(limits.max_bytes) + " for a scenario");
+    throw ScenarioError(file + ": " + std::to_string(text.size()) +
+                        " bytes, more than the limit of " + std::to_string(limits.max_bytes) +
+                        " for a scenario");
   }
   YAML::Node root;
   try {
@@ -593,7 +595,8 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
       s.board = read_board(r, board);
       for (const TokenKind& k : board_tokens(s.board->tokens)) {
         if (!ids.insert(k.id()).second) {
-          r.fail(board, "board", "the board's token '" + k.id() + "' is also an object of the scene");
+          r.fail(board, "board",
+                 "the board's token '" + k.id() + "' is also an object of the scene");
         }
       }
     }
@@ -616,8 +619,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
   at_most(ids.size(), limits.max_objects, root["scene"] ? root["scene"] : root["events"], "objects",
           "objects in the scene and added by events");
   at_most(s.events.size(), limits.max_events, root["events"], "events", "events");
-  at_most(s.expectations.size(), limits.max_expectations, root["expect"], "expect",
-          "expectations");
+  at_most(s.expectations.size(), limits.max_expectations, root["expect"], "expect", "expectations");
   // Every object an event or expectation names must exist at some point.
   auto known = [&](const std::string& id, const YAML::Node& where, const char* field) {
     if (!ids.contains(id))

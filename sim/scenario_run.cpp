@@ -32,8 +32,9 @@ std::string stamp(double t) {
 void check_triggers(const Scenario& s, const BehaviorRegistry& classes) {
   for (const Event& e : s.events) {
     if (e.when.kind != Trigger::Kind::Active || classes.find(e.when.cls) != nullptr) continue;
-    throw ScenarioError(s.file + ":" + std::to_string(e.line) + ": field 'active': no behavior class '" +
-                        e.when.cls + "' in the robot, so the event could never fire");
+    throw ScenarioError(s.file + ":" + std::to_string(e.line) +
+                        ": field 'active': no behavior class '" + e.when.cls +
+                        "' in the robot, so the event could never fire");
   }
 }
 

@@ -39,7 +39,7 @@ struct GroundTruth {
 class ScenarioWorld {
  public:
   virtual ~ScenarioWorld() = default;
-  virtual Body& body() = 0;   // what the engine attaches
+  virtual Body& body() = 0;        // what the engine attaches
   virtual hal::Robot robot() = 0;  // what the behaviors get
   // The scenario's event `index` at `now_s`, before the tick; a say_audio event with the words
   // the recognizer heard.

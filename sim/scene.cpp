@@ -370,7 +370,8 @@ std::optional<Scene::Overlap> Scene::overlap(double depth) const {
                              sizeof(dContactGeom));
       double deepest = 0;
       for (int k = 0; k < n; ++k) {
-        deepest = std::max(deepest, static_cast<double>(contacts[static_cast<std::size_t>(k)].depth));
+        deepest =
+            std::max(deepest, static_cast<double>(contacts[static_cast<std::size_t>(k)].depth));
       }
       if (deepest > depth) return Overlap{a.spec.id, b.spec.id, deepest};
     }
@@ -487,8 +488,10 @@ void Scene::step() {
     if (std::hypot(v[0], v[1]) <= kMaxObjectSpeed && v[2] <= kMaxObjectSpeed) continue;  // NaN: not
     const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     char text[160];
-    std::snprintf(text, sizeof text, "' moved at %.1f m/s at %.3f s (nothing on the table moves "
-                  "faster than %.0f m/s)", speed, time(), kMaxObjectSpeed);
+    std::snprintf(text, sizeof text,
+                  "' moved at %.1f m/s at %.3f s (nothing on the table moves "
+                  "faster than %.0f m/s)",
+                  speed, time(), kMaxObjectSpeed);
     throw PhysicsError("the physics diverged: object '" + o.spec.id + text);
   }
 

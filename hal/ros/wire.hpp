@@ -16,7 +16,6 @@
 
 namespace osm::hal::ros::wire {
 
-
 constexpr std::uint32_t kQueue = 1000;  // messages a topic may hold before it is spun
 
 // Message stamps carry ticks: tick × the tick period.

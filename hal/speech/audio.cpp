@@ -44,7 +44,8 @@ double sample(const unsigned char* p, int bits, bool floating) {
     case 16: return static_cast<std::int16_t>(u16(p)) / 32768.0;
     case 24: {
       const std::int32_t v = static_cast<std::int32_t>((p[0] << 8) | (p[1] << 16) |
-                                                       (static_cast<std::uint32_t>(p[2]) << 24)) >> 8;
+                                                       (static_cast<std::uint32_t>(p[2]) << 24)) >>
+                             8;
       return v / 8388608.0;
     }
     default: return static_cast<std::int32_t>(u32(p)) / 2147483648.0;
@@ -85,17 +86,17 @@ Audio read_wav(const std::string& path) {
       channels = u16(b + body + 2);
       const std::uint32_t rate = u32(b + body + 4);
       if (rate < kMinRate || rate > kMaxRate) {
-        throw SpeechError(path + ": a sample rate of " + std::to_string(rate) +
-                          " a second; only " + std::to_string(kMinRate) + " to " +
-                          std::to_string(kMaxRate) + " is read");
+        throw SpeechError(path + ": a sample rate of " + std::to_string(rate) + " a second; only " +
+                          std::to_string(kMinRate) + " to " + std::to_string(kMaxRate) +
+                          " is read");
       }
       audio.rate = static_cast<int>(rate);
       bits = u16(b + body + 14);
       have_format = true;
     } else if (id == "data") {
       if (!have_format) throw SpeechError(path + ": data before the format chunk");
-      const bool known = floating ? bits == 32 || bits == 64
-                                  : bits == 8 || bits == 16 || bits == 24 || bits == 32;
+      const bool known =
+          floating ? bits == 32 || bits == 64 : bits == 8 || bits == 16 || bits == 24 || bits == 32;
       if (!known || channels < 1 || channels > 2) {
         throw SpeechError(path + ": " + std::to_string(bits) + "-bit " +
                           (floating ? "float" : "PCM") + ", " + std::to_string(channels) +
@@ -108,9 +109,10 @@ Audio read_wav(const std::string& path) {
       for (std::size_t i = 0; i < frames; ++i) {
         double sum = 0;  // of the channels, full scale ±1
         for (int c = 0; c < channels; ++c) {
-          sum += sample(b + body + width * (i * static_cast<std::size_t>(channels) +
-                                            static_cast<std::size_t>(c)),
-                        bits, floating);
+          sum += sample(
+              b + body +
+                  width * (i * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)),
+              bits, floating);
         }
         const double scaled = std::clamp(sum / channels * 32768, -32768.0, 32767.0);
         audio.samples[i] = static_cast<std::int16_t>(std::lround(scaled));

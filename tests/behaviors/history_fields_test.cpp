@@ -61,9 +61,9 @@ TEST(HistoryFields, EveryFieldTheBehaviorsWriteIsListedWithItsType) {
     const std::size_t v = record.find("\"value\":", end) + 8;
     seen[std::string(record.substr(f, end - f))].insert(type_of(std::string(record.substr(v))));
   };
-  for (const char* file : {"thesis/interaction2_group_slip.yaml",
-                           "thesis/interaction4_collision_claim.yaml",
-                           "token_test/board_pick_up_large_circle.yaml"}) {
+  for (const char* file :
+       {"thesis/interaction2_group_slip.yaml", "thesis/interaction4_collision_claim.yaml",
+        "token_test/board_pick_up_large_circle.yaml"}) {
     const sim::RunReport r =
         sim::run_scenario(sim::load_scenario(kSource + "/scenarios/" + file), model, options);
     EXPECT_TRUE(r.all_met()) << file;
@@ -74,8 +74,8 @@ TEST(HistoryFields, EveryFieldTheBehaviorsWriteIsListedWithItsType) {
     const HistoryField* declared = history_field(field);
     ASSERT_NE(declared, nullptr) << "'" << field << "' is written but not in history_fields.hpp";
     for (const std::string& t : types) {
-      const bool fits = t == type_name(declared->type) ||
-                        (t == "unknown" && declared->type == FieldType::Vector);
+      const bool fits =
+          t == type_name(declared->type) || (t == "unknown" && declared->type == FieldType::Vector);
       EXPECT_TRUE(fits) << field << " holds a " << t << "; history_fields.hpp says "
                         << type_name(declared->type);
     }

@@ -120,7 +120,8 @@ struct LexiconCheck : TriskWorld {
     std::string text = lexicon.str();
     const std::size_t at = text.find("\n" + from + "\n");
     if (at == std::string::npos) return "no line '" + from + "' in the lexicon";
-    const auto line = 2 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    const auto line =
+        2 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
     text.replace(at + 1, from.size(), to);
     std::ofstream(data / "language/lexicon.txt") << text;
     engine.attach(&body);
@@ -129,7 +130,8 @@ struct LexiconCheck : TriskWorld {
       trisk = start_trisk(engine, body.robot(), data.string(), planning.get(), {"social"});
       return "accepted";
     } catch (const std::invalid_argument& e) {
-      const std::string where = (data / "language/lexicon.txt").string() + ":" + std::to_string(line) + ": ";
+      const std::string where =
+          (data / "language/lexicon.txt").string() + ":" + std::to_string(line) + ": ";
       const std::string what = e.what();
       return what.starts_with(where) ? what.substr(where.size()) : "elsewhere: " + what;
     }

@@ -24,10 +24,28 @@ extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, st
 
 namespace {
 
-constexpr std::array<std::string_view, 22> kEdges = {
-    ".nan", ".inf", "-.inf", "0", "-0", "-1", "1e308", "-1e308", "1e-300", "4294967296",
-    "99999999999999999999", "0.0000001", "7", "-7", "[]", "{}", "[1, 2, 3]", "[.nan, .nan]",
-    "{a: 1}", "\"\"", "x", "null"};
+constexpr std::array<std::string_view, 22> kEdges = {".nan",
+                                                     ".inf",
+                                                     "-.inf",
+                                                     "0",
+                                                     "-0",
+                                                     "-1",
+                                                     "1e308",
+                                                     "-1e308",
+                                                     "1e-300",
+                                                     "4294967296",
+                                                     "99999999999999999999",
+                                                     "0.0000001",
+                                                     "7",
+                                                     "-7",
+                                                     "[]",
+                                                     "{}",
+                                                     "[1, 2, 3]",
+                                                     "[.nan, .nan]",
+                                                     "{a: 1}",
+                                                     "\"\"",
+                                                     "x",
+                                                     "null"};
 
 // Where the values are: after ": ", after "[" or ", " inside a flow list.
 std::size_t value_start(std::string_view text, std::size_t from) {
@@ -64,7 +82,7 @@ const osm::hal::RobotModel& model() {
 }  // namespace
 
 extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size,
-                                                std::size_t max, unsigned int seed) {
+                                               std::size_t max, unsigned int seed) {
   if (seed % 3 == 0 || size == 0) return LLVMFuzzerMutate(data, size, max);
   std::string text(reinterpret_cast<const char*>(data), size);
   // The (seed / 3)-th value, counting round the file.
@@ -87,8 +105,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string file = "/nonexistent/fuzz.yaml";
   osm::sim::Scenario scenario;
   try {
-    scenario = osm::sim::parse_scenario(std::string(reinterpret_cast<const char*>(data), size),
-                                        file);
+    scenario =
+        osm::sim::parse_scenario(std::string(reinterpret_cast<const char*>(data), size), file);
   } catch (const osm::sim::ScenarioError& e) {
     if (std::string(e.what()).rfind(file, 0) != 0) __builtin_trap();
     return 0;

@@ -119,9 +119,9 @@ TEST(Audio, ASampleRateNoRecordingHasIsRefusedNamingIt) {
       read_wav(path);
       ADD_FAILURE() << "read a rate of " << rate;
     } catch (const SpeechError& e) {
-      EXPECT_EQ(std::string(e.what()),
-                path + ": a sample rate of " + std::to_string(static_cast<std::uint32_t>(rate)) +
-                    " a second; only 8000 to 96000 is read");
+      EXPECT_EQ(std::string(e.what()), path + ": a sample rate of " +
+                                           std::to_string(static_cast<std::uint32_t>(rate)) +
+                                           " a second; only 8000 to 96000 is read");
     }
   }
   write_wav(path, Audio{8000, std::vector<std::int16_t>(100, 7)});
@@ -138,12 +138,17 @@ std::string wav_file(const std::string& name, unsigned format, unsigned sub_form
   std::string fmt;
   // format, channels, rate, bytes a second, block, bits; extensible: extension size, valid bits,
   // channel mask, and the sub-format GUID (its first two bytes the sub-format's code).
-  for (auto [v, bytes] : {std::pair{format, 2}, {1u, 2}, {16000u, 4}, {16000u * bits / 8, 4},
-                          {bits / 8, 2}, {bits, 2}}) {
+  for (auto [v, bytes] : {std::pair{format, 2},
+                          {1u, 2},
+                          {16000u, 4},
+                          {16000u * bits / 8, 4},
+                          {bits / 8, 2},
+                          {bits, 2}}) {
     le(fmt, v, bytes);
   }
   if (format == 0xFFFE) {
-    for (auto [v, bytes] : {std::pair{22u, 2}, {bits, 2}, {4u, 4}, {sub_format, 2}}) le(fmt, v, bytes);
+    for (auto [v, bytes] : {std::pair{22u, 2}, {bits, 2}, {4u, 4}, {sub_format, 2}})
+      le(fmt, v, bytes);
     fmt += std::string("\x00\x00\x00\x00\x10\x00\x80\x00\x00\xAA\x00\x38\x9B\x71", 14);
   }
   std::string out = "RIFF";
@@ -201,9 +206,11 @@ TEST(Recognizer, AudioBelowTheModelsRateIsRefusedSayingTheRateItNeeds) {
     ears->decode_file(path);
     ADD_FAILURE() << "8 kHz audio was decoded";
   } catch (const SpeechError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path + ": a sample rate of 8000 a second is too low to "
-                                          "be heard well: the recognizer needs at least 16000", 0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind(path + ": a sample rate of 8000 a second is too low to "
+                                           "be heard well: the recognizer needs at least 16000",
+                                    0),
+        0u)
         << e.what();
   }
   write_wav(path, Audio{22050, std::vector<std::int16_t>(22050, 0)});

@@ -82,10 +82,11 @@ void expect_golden(const std::string& file, const TraceDigest& now) {
   text << in.rdbuf();
   const TraceDigest golden = parse_digest(text.str(), path);
   if (golden.platform != now.platform) {
-    std::printf("note: %s was made where floating point differs (platform %016llx, here %016llx)"
-                "; not compared\n",
-                path.c_str(), static_cast<unsigned long long>(golden.platform),
-                static_cast<unsigned long long>(now.platform));
+    std::printf(
+        "note: %s was made where floating point differs (platform %016llx, here %016llx)"
+        "; not compared\n",
+        path.c_str(), static_cast<unsigned long long>(golden.platform),
+        static_cast<unsigned long long>(now.platform));
     return;
   }
   std::string diff;
@@ -97,13 +98,13 @@ void expect_golden(const std::string& file, const TraceDigest& now) {
 void expect_met(const std::string& file) {
   RunOptions o = with_behaviors();
   if (!o.listen && speaks_audio(file)) return;  // a build without speech refuses it
-  const Scenario s = load_scenario(file);  // the report points into it
+  const Scenario s = load_scenario(file);       // the report points into it
   TraceDigester digester;
   o.record = [&](std::string_view r) { digester.add(r); };
   const RunReport r = run_scenario(s, model(), o);
   for (const auto& x : r.results) {
-    EXPECT_TRUE(x.met) << file << ":" << x.expectation->line << " " << x.expectation->text
-                       << " — " << x.observed;
+    EXPECT_TRUE(x.met) << file << ":" << x.expectation->line << " " << x.expectation->text << " — "
+                       << x.observed;
   }
   expect_golden(file, digester.finish());
 }
@@ -378,8 +379,8 @@ TEST(Scenarios, AFaultNamesItsJointAndTheJointMustBeTheRobots) {
   EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {noise_burst: 0}}\n"),
             "bad.yaml:3: field 'noise_burst': must be more than 0 and at most 1 s, not 0");
   EXPECT_EQ(error_of(head + "  - {at: 0.5, fault: {sparks: 1}}\n").rfind("bad.yaml:3: ", 0), 0u);
-  const Scenario ok = parse_scenario(head + "  - {at: 0.5, fault: {joint_frozen: 0.25, joint: elbow}}\n",
-                                     "ok.yaml");
+  const Scenario ok = parse_scenario(
+      head + "  - {at: 0.5, fault: {joint_frozen: 0.25, joint: elbow}}\n", "ok.yaml");
   ASSERT_EQ(ok.events.size(), 1u);
   EXPECT_EQ(ok.events[0].fault, FaultKind::JointFrozen);
   EXPECT_DOUBLE_EQ(ok.events[0].duration_s, 0.25);
@@ -444,7 +445,8 @@ TEST(Scenarios, ARunEndingMidMotionCancelsItsProcessesWithTheBodyStillThere) {
       "motivations: [collision, social]\n"
       "scene:\n"
       "  objects:\n"
-      "    - {id: red, shape: box, size: [0.05, 0.05, 0.05], color: red, mass: 0.08, at: [0.45, 0]}\n"
+      "    - {id: red, shape: box, size: [0.05, 0.05, 0.05], color: red, mass: 0.08, at: [0.45, "
+      "0]}\n"
       "events:\n"
       "  - {at: 1.0, say: \"Touch the red block.\"}\n",
       "inline.yaml");
@@ -471,25 +473,29 @@ TEST(Scenarios, LimitsRefuseTooBigAScenarioAndStopTooBigATrace) {
   small.max_events = 1;
   small.max_bytes = 400;
   const std::string three =
-      "duration: 1\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.02, at: [0.4, 0]}\n    - {id: b, shape: sphere, radius: 0.02, at: [0.4, "
+      "duration: 1\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.02, at: [0.4, 0]}\n "
+      "   - {id: b, shape: sphere, radius: 0.02, at: [0.4, "
       "0.1]}\n    - {id: c, shape: sphere, radius: 0.02, at: [0.4, -0.1]}\n";
   try {
     parse_scenario(three, "big.yaml", small);
     ADD_FAILURE() << "three objects accepted";
   } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()), "big.yaml:3: field 'objects': 3 objects in the scene and "
-                                     "added by events, more than the limit of 2");
+    EXPECT_EQ(std::string(e.what()),
+              "big.yaml:3: field 'objects': 3 objects in the scene and "
+              "added by events, more than the limit of 2");
   }
   EXPECT_NO_THROW(parse_scenario(three, "big.yaml"));  // the default limit is 100
   EXPECT_THROW(parse_scenario("duration: 1\nevents:\n  - {at: 0.1, say: hi}\n  - {at: 0.2, say: "
-                              "ho}\n", "big.yaml", small),
+                              "ho}\n",
+                              "big.yaml", small),
                ScenarioError);
   const std::string padded = "duration: 1\n#" + std::string(500, 'x') + "\n";
   try {
     parse_scenario(padded, "big.yaml", small);
     ADD_FAILURE() << "a 500-byte file accepted under a 400-byte limit";
   } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()), "big.yaml: 514 bytes, more than the limit of 400 for a scenario");
+    EXPECT_EQ(std::string(e.what()),
+              "big.yaml: 514 bytes, more than the limit of 400 for a scenario");
   }
   const Scenario s = load_scenario(kRoot + "/scenarios/checks/push-block.yaml");
   RunOptions o = with_behaviors();
@@ -537,7 +543,9 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
 // or rate), in the range the README's tables give, and events and expectations within the run.
 TEST(Scenarios, NumbersOutsideTheirRangeAreRefusedAtLoadNamingTheField) {
   const std::string head = "duration: 5\nscene:\n  objects:\n    - ";
-  const auto object = [&](const std::string& fields) { return error_of(head + "{id: a, " + fields + "}\n"); };
+  const auto object = [&](const std::string& fields) {
+    return error_of(head + "{id: a, " + fields + "}\n");
+  };
   EXPECT_EQ(object("shape: box, size: [0.05, 0, 0.05], at: [0.4, 0]"),
             "bad.yaml:4: field 'size': each must be from 0.001 to 0.5 m, not 0");
   EXPECT_EQ(object("shape: box, size: [0.05, .nan, 0.05], at: [0.4, 0]"),

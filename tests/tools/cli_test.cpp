@@ -20,8 +20,8 @@ TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub :
        {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
         "bench sim --help", "bench perception --help", "bench scenario --help",
-        "bench language --help", "run --help", "train --help", "replay --help",
-        "golden --help", "soak --help", "listen --help", "speak --help", "bench speech --help",
+        "bench language --help", "run --help", "train --help", "replay --help", "golden --help",
+        "soak --help", "listen --help", "speak --help", "bench speech --help",
         "bench tokens --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
@@ -86,9 +86,9 @@ TEST(Cli, ScenarioBenchmarkSplitsTheRunsTimeAndRunsTheScenario) {
 TEST(Cli, TokensBenchmarkReportsItsFigures) {
   Result r = osm("bench tokens --boards 1 --touches 1 --seed 5 --json");
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* key : {"color_accuracy", "shape_accuracy", "size_accuracy", "touch_success",
-                          "touched_other_rate", "location_error_p95_m", "sim_s_per_touch",
-                          "real_time_factor"}) {
+  for (const char* key :
+       {"color_accuracy", "shape_accuracy", "size_accuracy", "touch_success", "touched_other_rate",
+        "location_error_p95_m", "sim_s_per_touch", "real_time_factor"}) {
     const std::size_t at = r.out.find(std::string("\"") + key + "\": ");
     ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
     const double v = std::stod(r.out.substr(at + std::strlen(key) + 4));
@@ -179,12 +179,13 @@ TEST(Cli, RunRefusesATraceItCannotWriteAndNeverOverwritesTheScenario) {
   // A run stopped part way (here: its trace passed --max-trace-mb) leaves the file that was at
   // the trace's path as it was, and no part-written file beside it.
   const std::string kept = write_temp("osm_kept.trace", "an earlier trace\n");
-  const Result cut = osm(std::string("run --quiet ") + OSM_SOURCE_DIR +
-                         "/scenarios/thesis/interaction1_explore.yaml --trace " +
-                         kept + " --max-trace-mb 1");
+  const Result cut =
+      osm(std::string("run --quiet ") + OSM_SOURCE_DIR +
+          "/scenarios/thesis/interaction1_explore.yaml --trace " + kept + " --max-trace-mb 1");
   EXPECT_EQ(cut.status, 2) << cut.out;
   EXPECT_EQ(slurp(kept), "an earlier trace\n");
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(kept).parent_path())) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(kept).parent_path())) {
     EXPECT_EQ(e.path().filename().string().find("osm_kept.trace.partial"), std::string::npos)
         << e.path();
   }
@@ -275,9 +276,9 @@ TEST(Cli, ListenSpeakAndRunSpeakWorkWithAudioFiles) {
 
   const std::string dir = ::testing::TempDir() + "osm-said";
   std::filesystem::remove_all(dir);
-  const std::string scenario =
-      write_temp("osm_asks.yaml", "duration: 3\nmotivations: [social]\nevents:\n"
-                                  "  - {at: 0.5, say: \"What did you touch?\"}\n");
+  const std::string scenario = write_temp("osm_asks.yaml",
+                                          "duration: 3\nmotivations: [social]\nevents:\n"
+                                          "  - {at: 0.5, say: \"What did you touch?\"}\n");
   Result run = osm("run " + scenario + " --quiet --speak " + dir);
   ASSERT_EQ(run.status, 0) << run.out;
   std::size_t files = 0;

@@ -33,8 +33,8 @@ std::string fresh_dir(const std::string& name) {
 
 TEST(Replay, ATraceReplaysToTheSameRecords) {
   const std::string trace = ::testing::TempDir() + "osm_replay.trace";
-  ASSERT_EQ(osm("run --quiet --trace " + trace + " " + kScenarios + "/checks/push-block.yaml").status,
-            0);
+  ASSERT_EQ(
+      osm("run --quiet --trace " + trace + " " + kScenarios + "/checks/push-block.yaml").status, 0);
   const std::string text = slurp(trace);
   ASSERT_TRUE(text.starts_with("{\"trace\":\"osm\",\"scenario\":")) << text.substr(0, 200);
   Result r = osm("replay " + trace);
@@ -50,7 +50,8 @@ TEST(Replay, ATraceReplaysToTheSameRecords) {
 TEST(Replay, ATraceMovedWithItsScenarioFindsItBesideIt) {
   const std::string made = fresh_dir("osm_replay_made"), moved = fresh_dir("osm_replay_moved");
   std::filesystem::copy_file(kScenarios + "/checks/push-block.yaml", made + "/push-block.yaml");
-  ASSERT_EQ(osm("run --quiet --trace " + made + "/run.trace " + made + "/push-block.yaml").status, 0);
+  ASSERT_EQ(osm("run --quiet --trace " + made + "/run.trace " + made + "/push-block.yaml").status,
+            0);
   for (const char* f : {"/run.trace", "/push-block.yaml"}) {
     std::filesystem::rename(made + f, moved + f);
   }
@@ -61,8 +62,8 @@ TEST(Replay, ATraceMovedWithItsScenarioFindsItBesideIt) {
 
 TEST(Replay, AnAlteredTraceDivergesAtTheRecordThatWasChanged) {
   const std::string trace = ::testing::TempDir() + "osm_replay_altered.trace";
-  ASSERT_EQ(osm("run --quiet --trace " + trace + " " + kScenarios + "/checks/push-block.yaml").status,
-            0);
+  ASSERT_EQ(
+      osm("run --quiet --trace " + trace + " " + kScenarios + "/checks/push-block.yaml").status, 0);
   // Change record 400 (line 401, after the header): its tick stays, a value changes.
   std::string text = slurp(trace);
   std::size_t at = 0;

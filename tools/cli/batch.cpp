@@ -33,9 +33,9 @@ struct Job {
   std::string file;
   double duration_s = 0;  // of the run and the runs it comes after
   pid_t pid = -1;
-  int out = -1;           // the child's stdout
-  std::string pending;    // a partial line
-  double sim_s = 0;       // progress of the run now going
+  int out = -1;            // the child's stdout
+  std::string pending;     // a partial line
+  double sim_s = 0;        // progress of the run now going
   double done_runs_s = 0;  // earlier runs of an `after:` chain, finished
   Clock::time_point started;
   double wall_s = 0;
@@ -196,8 +196,10 @@ std::string iso_time(std::time_t t) {
 // std::runtime_error if it cannot be written whole.
 void write_junit(const std::string& path, const std::vector<Job>& jobs, const std::string& dir,
                  double wall_s, std::time_t began) {
-  const auto failures = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status == 1; });
-  const auto errors = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status > 1; });
+  const auto failures =
+      std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status == 1; });
+  const auto errors =
+      std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status > 1; });
   // A scenario directly in DIR is of the folder DIR names.
   std::filesystem::path folder = std::filesystem::absolute(dir).lexically_normal();
   if (folder.filename().empty()) folder = folder.parent_path();  // DIR/ names DIR
@@ -312,10 +314,11 @@ int run_batch(const std::string& dir, const BatchOptions& o) {
                 shown(j.file, dir).c_str(), result_of(j).c_str(), j.duration_s, j.wall_s,
                 j.wall_s > 0 ? j.duration_s / j.wall_s : 0.0);
   }
-  std::printf("%zu scenarios: %zu passed, %zu failed, %zu could not run; %.1f s simulated in "
-              "%.1f s (%.1f x real time, %d jobs)\n",
-              jobs.size(), passed, failed, errors, total_s, wall, wall > 0 ? total_s / wall : 0.0,
-              std::max(1, o.jobs));
+  std::printf(
+      "%zu scenarios: %zu passed, %zu failed, %zu could not run; %.1f s simulated in "
+      "%.1f s (%.1f x real time, %d jobs)\n",
+      jobs.size(), passed, failed, errors, total_s, wall, wall > 0 ? total_s / wall : 0.0,
+      std::max(1, o.jobs));
   for (const Job& j : jobs) {
     for (const std::string& f : j.failed) std::printf("%s\n", f.c_str());
     if (j.signal != 0) std::printf("%s: %s\n", j.file.c_str(), why_not(j).c_str());

@@ -148,9 +148,10 @@ int run(std::span<const std::string_view> args) {
   if (std::filesystem::is_directory(file)) {
     if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty() ||
         !speak_dir.empty() || ros.on) {
-      std::fputs("osm run: --trace, --frames, --report, --video, --speak and --hal ros are for "
-                 "one scenario, not a folder\n",
-                 stderr);
+      std::fputs(
+          "osm run: --trace, --frames, --report, --video, --speak and --hal ros are for "
+          "one scenario, not a folder\n",
+          stderr);
       return 2;
     }
     batch.seed = seed;
@@ -168,10 +169,10 @@ int run(std::span<const std::string_view> args) {
         return 2;
       }
       trace.emplace(trace_path);
-      std::fputs(header_line({file, hex64(scenario.source_hash), seed.value_or(scenario.seed),
-                              build_id()})
-                     .c_str(),
-                 trace->get());
+      std::fputs(
+          header_line({file, hex64(scenario.source_hash), seed.value_or(scenario.seed), build_id()})
+              .c_str(),
+          trace->get());
     }
     for (const std::string& dir : {frames, speak_dir}) {
       if (dir.empty()) continue;
@@ -198,7 +199,8 @@ int run(std::span<const std::string_view> args) {
     }
     options.trace = trace ? trace->get() : nullptr;
     std::optional<report::Report> report_out;
-    if (!report_dir.empty()) report_out.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
+    if (!report_dir.empty())
+      report_out.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
     std::optional<report::OverlayVideo> video;
     if (!video_path.empty()) video.emplace(video_path, scenario.camera_rate_hz);
     if (report_out) options.record = [&](std::string_view r) { report_out->record(r); };

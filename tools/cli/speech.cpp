@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
-#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/speech.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/recognizer.hpp"

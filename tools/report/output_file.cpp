@@ -20,7 +20,8 @@ std::runtime_error failure(const std::string& what, const std::string& path) {
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   const auto status = std::filesystem::status(path_, ec);
-  const bool in_place = std::filesystem::exists(status) && !std::filesystem::is_regular_file(status);
+  const bool in_place =
+      std::filesystem::exists(status) && !std::filesystem::is_regular_file(status);
   if (!in_place) temp_ = path_ + ".partial-" + std::to_string(::getpid());
   file_ = std::fopen(in_place ? path_.c_str() : temp_.c_str(), "w");
   if (file_ == nullptr) throw failure("write", path_);

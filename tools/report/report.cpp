@@ -14,13 +14,13 @@
 namespace osm::report {
 namespace {
 
-constexpr std::int64_t kFrameEvery = 100;  // ticks between report frames (a second)
+constexpr std::int64_t kFrameEvery = 100;   // ticks between report frames (a second)
 constexpr std::int64_t kSampleEvery = 100;  // ticks between kept values of a numeric field
 
 // Kinds of process drawn in the plan hierarchy below a motivation's root.
 bool in_plan(std::string_view kind) {
-  return kind == "plan_fragment" || kind == "condition" || kind == "action" ||
-         kind == "sensory" || kind == "reaction_control";
+  return kind == "plan_fragment" || kind == "condition" || kind == "action" || kind == "sensory" ||
+         kind == "reaction_control";
 }
 
 std::string json_text(std::string_view text) {
@@ -54,7 +54,8 @@ Report::Report(std::string dir, const sim::Scenario& scenario, std::uint32_t see
 }
 
 void Report::timeline(std::int64_t tick, const char* kind, std::string_view text) {
-  timeline_.push_back("[" + std::to_string(tick) + "," + json_text(kind) + "," + json_text(text) + "]");
+  timeline_.push_back("[" + std::to_string(tick) + "," + json_text(kind) + "," + json_text(text) +
+                      "]");
   last_event_ = tick;
 }
 
@@ -140,8 +141,8 @@ void Report::record(std::string_view line) {
   } else if (kind == "resource.lost" || kind == "resource.released") {
     const auto it = holding_.find(str("res"));
     if (it != holding_.end() && it->second.first == num("pid")) {
-      resources_.push_back("[" + json_text(it->first) + "," + std::to_string(it->second.first) + "," +
-                           std::to_string(it->second.second) + "," + std::to_string(t) + "]");
+      resources_.push_back("[" + json_text(it->first) + "," + std::to_string(it->second.first) +
+                           "," + std::to_string(it->second.second) + "," + std::to_string(t) + "]");
       holding_.erase(it);
     }
   } else if (kind == "schema.created") {
@@ -149,7 +150,8 @@ void Report::record(std::string_view line) {
     s.type = str("type");
     s.label = str("label");
     s.created = t;
-    if (s.type == "object") timeline(t, "schema", "object schema #" + std::to_string(num("schema")));
+    if (s.type == "object")
+      timeline(t, "schema", "object schema #" + std::to_string(num("schema")));
   } else if (kind == "schema.deleted") {
     const auto it = schemas_.find(num("schema"));
     if (it != schemas_.end()) {
@@ -165,8 +167,8 @@ void Report::record(std::string_view line) {
     const std::string field = str("field");
     const std::string value(r->raw("value").value_or("null"));
     std::vector<Entry>& kept = s.fields[field];
-    const bool numeric = !value.empty() && value.front() != '"' && value != "true" &&
-                         value != "false";
+    const bool numeric =
+        !value.empty() && value.front() != '"' && value != "true" && value != "false";
     const Entry e{t, value, num("src")};
     if (!numeric) {
       if (kept.empty() || kept.back().value != value) kept.push_back(e);
@@ -220,15 +222,16 @@ void Report::finish(const sim::RunReport& run) {
   std::string processes = "{";
   for (const auto& [pid, p] : processes_) {
     if (processes.size() > 1) processes += ",";
-    processes += "\"" + std::to_string(pid) + "\":[" + json_text(p.cls) + "," + json_text(p.kind) + "," +
-                 std::to_string(p.created) + "," + std::to_string(p.finished) + "," +
+    processes += "\"" + std::to_string(pid) + "\":[" + json_text(p.cls) + "," + json_text(p.kind) +
+                 "," + std::to_string(p.created) + "," + std::to_string(p.finished) + "," +
                  json_text(p.outcome) + "]";
   }
   processes += "}";
   std::vector<std::string> roots;
   for (const auto& [pid, root] : roots_) {
-    roots.push_back("[" + std::to_string(pid) + "," + json_text(root.motivation) + "," + root.score +
-                    "," + std::to_string(root.from) + "," + std::to_string(root.to) + "]");
+    roots.push_back("[" + std::to_string(pid) + "," + json_text(root.motivation) + "," +
+                    root.score + "," + std::to_string(root.from) + "," + std::to_string(root.to) +
+                    "]");
   }
   std::vector<std::string> schemas;
   for (auto& [id, s] : schemas_) {

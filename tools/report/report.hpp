@@ -57,7 +57,7 @@ class Report {
     std::int64_t created = 0, deleted = -1;
     std::map<std::string, std::vector<Entry>> fields;
     std::map<std::string, Entry> pending;  // a sampled field's newest value not yet kept
-    std::vector<std::string> outcomes;      // JSON arrays [tick, class, ok, reason]
+    std::vector<std::string> outcomes;     // JSON arrays [tick, class, ok, reason]
   };
 
   void timeline(std::int64_t tick, const char* kind, std::string_view text);

@@ -1,9 +1,10 @@
 // The report's page (report.hpp): one HTML file with its styles and script inline, so that it
 // opens from disk with no network. The script draws everything from the run's data object: a
 // time slider moves the frame, the plan tree and the marks on the timeline and the resource
-// chart together (index.html#t=TICK opens at that tick). When drawn, the body carries counts for tests (data-timeline, data-plan-nodes,
-// data-frames), the frame's width once its image has loaded (data-frame-width) and, once the
-// browser has decoded the run's video, its size and length (data-video: "640x480 40.0 s").
+// chart together (index.html#t=TICK opens at that tick). When drawn, the body carries counts for
+// tests (data-timeline, data-plan-nodes, data-frames), the frame's width once its image has loaded
+// (data-frame-width) and, once the browser has decoded the run's video, its size and length
+// (data-video: "640x480 40.0 s").
 #include "tools/report/report.hpp"
 
 namespace osm::report {
