@@ -1,16 +1,11 @@
 // This process in the ROS graph, and the text link — see bridge.hpp. Compiled as C++17.
 #include "hal/ros/wire.hpp"
 
-#include <std_msgs/String.h>
-
 #include <deque>
 
 namespace osm::hal::ros {
 
-using wire::kQueue;
-using wire::listen;
-using wire::spin_until;
-using wire::wait_for_listeners;
+using namespace wire;  // what both ends share (wire.hpp)
 
 // ——— Graph ———
 

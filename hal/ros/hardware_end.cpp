@@ -1,14 +1,6 @@
 // The robot's end of the HAL over ROS — see bridge.hpp. Compiled as C++17.
 #include "hal/ros/wire.hpp"
 
-#include <geometry_msgs/PointStamped.h>
-#include <geometry_msgs/WrenchStamped.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
-#include <sensor_msgs/JointState.h>
-#include <std_msgs/String.h>
-#include <trajectory_msgs/JointTrajectory.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,15 +9,7 @@
 
 namespace osm::hal::ros {
 
-using wire::count;
-using wire::decode;
-using wire::encode;
-using wire::End;
-using wire::JointOrder;
-using wire::kQueue;
-using wire::listen;
-using wire::Missing;
-using wire::wait_for_listeners;
+using namespace wire;  // what both ends share (wire.hpp)
 
 // ——— HardwareEnd ———
 

@@ -1,10 +1,17 @@
 // The wire between the HAL's two ROS ends (bridge.hpp; robot_end.cpp, hardware_end.cpp): the
 // tick clock of the stamps, joints matched by name, the lockstep marks, waiting on a callback
-// queue of one's own, and what both ends share. Private to hal/ros, compiled as C++17 (ROS's
-// generated headers need it).
+// queue of one's own, and what both ends share, with the message types they exchange. Private to
+// hal/ros, compiled as C++17 (ROS's generated headers need it).
 #pragma once
+#include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/String.h>
+#include <trajectory_msgs/JointTrajectory.h>
 
 #include <algorithm>
 #include <functional>
