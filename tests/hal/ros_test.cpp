@@ -144,6 +144,8 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   const auto echo = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /sim2/arm_joints");
   const auto info = osm_tools_test::shell("timeout 60 rosnode info /sim2");
   const auto hand = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /trisk/hand/joint_states");
+  const auto hz = osm_tools_test::shell(
+      "PYTHONUNBUFFERED=1 timeout -s INT 6 rostopic hz /trisk/neck/joint_states");
   ::kill(-node, SIGKILL);
   int raw = 0;
   ::waitpid(node, &raw, 0);
@@ -155,6 +157,7 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   EXPECT_NE(info.out.find("/sim2/arm_joints"), std::string::npos) << info.out;
   EXPECT_EQ(hand.status, 0) << hand.out;
   EXPECT_NE(hand.out.find("position: ["), std::string::npos) << hand.out;
+  EXPECT_NE(hz.out.find("average rate: "), std::string::npos) << hz.out;  // its own clock's
   // A remapping that is none is bad usage.
   const Outcome bad = osm({"sim-node", "--free-running", scenario, ":=x"}, "ros-bad-remap");
   EXPECT_EQ(bad.status, 2) << bad.out;
