@@ -17,6 +17,7 @@
 #include "tools/cli/speech.hpp"
 #include "tools/cli/trace_header.hpp"
 #include "tools/report/output_file.hpp"
+#include "tools/report/overlay.hpp"
 #include "tools/report/report.hpp"
 #include "tools/report/video.hpp"
 
@@ -206,8 +207,9 @@ int run(std::span<const std::string_view> args) {
     if (report_out) options.record = [&](std::string_view r) { report_out->record(r); };
     if (report_out || video) {
       options.frame = [&](const Engine& e, const hal::Frame& f, const hal::Intrinsics& k) {
-        if (report_out) report_out->frame(e, f, k);
-        if (video) video->frame(e, f, k);
+        const cv::Mat overlaid = report::belief_overlay(e, f, k);  // drawn once for both
+        if (report_out) report_out->frame(f.taken, overlaid);
+        if (video) video->write(overlaid);
       };
     }
     if (progress) {

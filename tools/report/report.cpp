@@ -9,7 +9,6 @@
 #include "engine/trace.hpp"
 #include "engine/trace_reader.hpp"
 #include "tools/report/output_file.hpp"
-#include "tools/report/overlay.hpp"
 
 namespace osm::report {
 namespace {
@@ -200,16 +199,16 @@ void Report::record(std::string_view line) {
   }
 }
 
-void Report::frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k) {
-  video_.frame(engine, f, k);
-  if (f.taken < last_frame_ + kFrameEvery && last_event_ <= last_frame_) return;
-  last_frame_ = f.taken;
+void Report::frame(Tick taken, const cv::Mat& overlaid) {
+  video_.write(overlaid);
+  if (taken < last_frame_ + kFrameEvery && last_event_ <= last_frame_) return;
+  last_frame_ = taken;
   char name[40];
-  std::snprintf(name, sizeof name, "frames/frame-%06lld.png", static_cast<long long>(f.taken));
-  if (!cv::imwrite(dir_ + "/" + name, belief_overlay(engine, f, k))) {
+  std::snprintf(name, sizeof name, "frames/frame-%06lld.png", static_cast<long long>(taken));
+  if (!cv::imwrite(dir_ + "/" + name, overlaid)) {
     throw std::runtime_error("cannot write " + dir_ + "/" + name);
   }
-  frames_.push_back("[" + std::to_string(f.taken) + "," + json_text(name) + "]");
+  frames_.push_back("[" + std::to_string(taken) + "," + json_text(name) + "]");
 }
 
 void Report::finish(const sim::RunReport& run) {

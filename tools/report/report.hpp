@@ -32,7 +32,8 @@ class Report {
   Report(std::string dir, const sim::Scenario& scenario, std::uint32_t seed);
 
   void record(std::string_view line);
-  void frame(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k);
+  // A camera frame taken at `taken`, with the belief overlay drawn (belief_overlay).
+  void frame(Tick taken, const cv::Mat& overlaid);
   // Writes DIR/index.html (std::runtime_error if it cannot).
   void finish(const sim::RunReport& run);
 

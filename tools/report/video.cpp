@@ -3,12 +3,9 @@
 
 #include <stdexcept>
 
-#include "tools/report/overlay.hpp"
-
 namespace osm::report {
 
-void OverlayVideo::frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k) {
-  const cv::Mat img = belief_overlay(engine, f, k);
+void OverlayVideo::write(const cv::Mat& img) {
   if (!writer_.isOpened() &&
       !writer_.open(path_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_,
                     img.size())) {

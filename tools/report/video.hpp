@@ -6,17 +6,14 @@
 #include <opencv2/videoio.hpp>
 #include <string>
 
-#include "engine/engine.hpp"
-#include "hal/camera_geometry.hpp"
-#include "hal/device_interfaces.hpp"
-
 namespace osm::report {
 
 class OverlayVideo {
  public:
   OverlayVideo(std::string path, double fps) : path_(std::move(path)), fps_(fps) {}
-  // Appends the frame (std::runtime_error if the file cannot be opened for writing).
-  void frame(const Engine& engine, const hal::Frame& f, const hal::Intrinsics& k);
+  // Appends a frame with its overlay (belief_overlay; std::runtime_error if the file cannot be
+  // opened for writing).
+  void write(const cv::Mat& overlaid);
   int frames() const { return frames_; }
   // Finishes the file (also done when it is destroyed).
   void close() { writer_.release(); }
