@@ -57,14 +57,17 @@ std::string describe(const Event& e) {
 }  // namespace
 
 std::optional<std::string> narrative(std::string_view record, SimTime tick) {
+  // The kinds told, as the trace writes them (a record is parsed only when it is one of these:
+  // the listener runs inside every tick).
   static constexpr std::string_view kShown[] = {
-      "plan.supported",  "plan.attached",  "plan.discarded", "plan.unplannable", "plan.root_ended",
-      "history.outcome", "schema.created", "schema.merged",  "schema.deleted",   "schema.resolved"};
+      "\"ev\":\"plan.supported\"",   "\"ev\":\"plan.attached\"",   "\"ev\":\"plan.discarded\"",
+      "\"ev\":\"plan.unplannable\"", "\"ev\":\"plan.root_ended\"", "\"ev\":\"history.outcome\"",
+      "\"ev\":\"schema.created\"",   "\"ev\":\"schema.merged\"",   "\"ev\":\"schema.deleted\"",
+      "\"ev\":\"schema.resolved\""};
+  const auto told = [&](std::string_view ev) { return record.find(ev) != std::string_view::npos; };
+  if (std::none_of(std::begin(kShown), std::end(kShown), told)) return std::nullopt;
   const std::optional<TraceRecord> r = TraceRecord::parse(record);
-  if (!r || r->tick() < 0 ||
-      std::find(std::begin(kShown), std::end(kShown), r->kind()) == std::end(kShown)) {
-    return std::nullopt;
-  }
+  if (!r || r->tick() < 0) return std::nullopt;
   std::string rest;  // the fields after the tick and the kind, as written
   for (const TraceRecord::Field& f : r->fields()) {
     if (f.key == "t" || f.key == "ev") continue;
