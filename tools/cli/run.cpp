@@ -34,7 +34,8 @@ constexpr const char* kUsage =
     "Runs a scenario (README.md \"Scenarios\") and checks its expectations against the\n"
     "simulated world and the robot's belief. Prints a narrative of what happens.\n"
     "  --trace FILE   write the JSON Lines trace to FILE (its first line a header naming the\n"
-    "                 scenario, seed and build, for osm replay)\n"
+    "                 scenario, seed and build, for osm replay); written beside FILE and\n"
+    "                 renamed over it once whole, so a failed run leaves FILE as it was\n"
     "  --seed N       override the scenario's seed\n"
     "  --frames DIR   write every camera frame to DIR as PNG (made if missing)\n"
     "  --quiet        print only the results\n"
@@ -42,8 +43,9 @@ constexpr const char* kUsage =
     "  --max-objects N, --max-scenario-kb N, --max-trace-mb N\n"
     "                 limits (default 100 objects, 1024 KB, 512 MB): a scenario past one is\n"
     "                 refused, a run whose trace passes it stops, each with exit status 2\n"
-    "  --report DIR   write an HTML report of the run to DIR/index.html (frames in DIR/frames)\n"
-    "  --video FILE   write the camera view with the belief overlay as an MPEG-4 video\n"
+    "  --report DIR   write an HTML report of the run to DIR/index.html (frames in DIR/frames,\n"
+    "                 the run's video in DIR/video.mp4)\n"
+    "  --video FILE   write the camera view with the belief overlay as an H.264 MP4 video\n"
     "  --speak DIR    speak each of the robot's utterances with espeak-ng into\n"
     "                 DIR/said-NNN-SECONDSs.wav (made if missing)\n"
     "  --hal ros      the engine here, the simulator in another process: the robot's readings\n"
@@ -53,10 +55,12 @@ constexpr const char* kUsage =
     "                 --sim-node external uses an osm sim-node already running (else one is\n"
     "                 started and stopped); --ros-wait-ms N bounds each tick's wait (10000)\n"
     "With a folder, runs every scenario below it, each in its own process, with a progress bar\n"
-    "and a summary table (pass/fail, sim seconds, wall seconds, real-time factor):\n"
+    "and a summary table (pass, FAIL, ERROR or the signal that ended a run; sim seconds, wall\n"
+    "seconds, real-time factor):\n"
     "  --jobs N       run N scenarios at once (default 1)\n"
     "  --junit FILE   also write the results as JUnit XML\n"
-    "Exit status: 0 every expectation met, 1 some failed, 2 a bad scenario or bad usage.\n";
+    "Exit status: 0 every expectation met, 1 some failed, 2 a bad scenario, a run the physics\n"
+    "or a limit stopped, an output that could not be written whole, or bad usage.\n";
 
 // A whole number option's value; nothing (and a message) if it is not one.
 template <typename T>
