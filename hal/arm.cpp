@@ -135,6 +135,9 @@ void Arm::actuate() {
     }
   }
   joints_.command(target_, effort_);
+  const bool moving = state_.running() && !from_.empty() && step_ < steps_;
+  joints_.heading(moving ? std::span<const double>(to_) : std::span<const double>(),
+                  moving ? (steps_ - step_) * config_.tick : 0);
 }
 
 }  // namespace osm::hal

@@ -22,6 +22,13 @@ class JointDevice {
   virtual void read(std::span<double> q, std::span<double> qd, std::span<double> tau) const = 0;
   // Targets (rad) and, per joint, the most torque it may use to reach them.
   virtual void command(std::span<const double> target, std::span<const double> max_effort) = 0;
+  // Where the running move ends (`goal`, rad) and in how long, after each command — for a
+  // device that passes the motion on to a controller of its own (a ROS joint trajectory); none
+  // running: `goal` empty. The targets above are all a device must follow.
+  virtual void heading(std::span<const double> goal, SimTime in) {
+    (void)goal;
+    (void)in;
+  }
 };
 
 class TouchDevice {

@@ -23,6 +23,9 @@ struct JointState {
 // Empty until the device's joints have all been read once (there is no position to hold before).
 struct JointCommand {
   std::vector<double> target, max_effort;  // rad, N·m
+  // Where the running move ends and in how long (JointDevice::heading); none: `goal` empty.
+  std::vector<double> goal;
+  SimTime goal_in = 0;
 };
 
 struct SensorSnapshot {

@@ -133,6 +133,11 @@ void SnapshotBody::Joints::command(std::span<const double> target,
   out_.max_effort.assign(max_effort.begin(), max_effort.end());
 }
 
+void SnapshotBody::Joints::heading(std::span<const double> goal, SimTime in) {
+  out_.goal.assign(goal.begin(), goal.end());
+  out_.goal_in = in;
+}
+
 FingertipReading SnapshotBody::Touch::fingertip(int finger) const {
   return in_.fingertips.at(static_cast<std::size_t>(finger));
 }

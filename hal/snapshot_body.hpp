@@ -55,6 +55,7 @@ class SnapshotBody : public Body {
     std::size_t size() const override { return in_.q.size(); }
     void read(std::span<double> q, std::span<double> qd, std::span<double> tau) const override;
     void command(std::span<const double> target, std::span<const double> max_effort) override;
+    void heading(std::span<const double> goal, SimTime in) override;
 
    private:
     const JointState& in_;

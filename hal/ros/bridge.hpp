@@ -4,13 +4,16 @@
 // (hal/snapshot.hpp) travel as sensor_msgs/JointState (arm, hand, neck), sensor_msgs/Image and
 // CameraInfo, geometry_msgs/WrenchStamped and PointStamped per fingertip (a contact is a
 // nonzero force; the torque is the contact point × the force), trajectory_msgs/JointTrajectory
-// (one point: the targets and the effort caps) and std_msgs/String (speech in and out).
+// (the tick's targets and effort caps one tick on, and where the running move ends when it
+// will; stamped zero, "now", when free-running), std_msgs/String (speech in and out), and
+// tf2_msgs/TFMessage on /tf and rosgraph_msgs/Clock on /clock from the robot's end.
 //
 // Two paces. Free-running (a real robot): each end takes the newest message on each topic.
 // Lockstep (reproducible runs): the robot's end marks which readings make up tick t
 // (lockstep.sensed), the engine's end waits for exactly those, ticks, and marks which commands
 // answer it (lockstep.commanded); the robot's end waits for them before it steps. Message
-// stamps carry the tick (t × the tick period). The wall clock bounds the waiting only — it
+// stamps carry the tick (t × the tick period, the simulated time /clock publishes, for nodes
+// with use_sim_time). The wall clock bounds the waiting only — it
 // decides whether a run fails (a RosError says what did not come), never what a tick computes.
 //
 // Compiled as C++17 (ROS's generated headers need it); this header is plain C++ for both sides.
@@ -22,12 +25,16 @@
 #include <vector>
 
 #include "engine/time.hpp"
+#include "hal/link_transform.hpp"
 #include "hal/ros/topics.hpp"
 #include "hal/snapshot.hpp"
 
 namespace osm::hal::ros {
 
 using Wait = std::chrono::milliseconds;
+
+// Free-running: the newest message of each topic; lockstep: exactly tick t's (above).
+enum class Pace { FreeRunning, Lockstep };
 
 // This process in the ROS graph, as `node` (the master from ROS_MASTER_URI, this host's address
 // from ROS_IP or ROS_HOSTNAME, as ROS has them). One a process; the ends below need it to live.
@@ -69,19 +76,26 @@ class RobotEnd {
   std::unique_ptr<Impl> impl_;
 };
 
-// The robot's end: publishes the readings, subscribes to the commands.
+// The robot's end: publishes the readings, subscribes to the commands. A driver's topics are
+// published whether or not anything listens, with /tf (every link, hal/link_tree.hpp) beside
+// them. Stamps: in lockstep, and free-running when the parameter /use_sim_time is true, the
+// simulated time (tick × the tick period), which /clock then carries each tick; else ROS time.
 class HardwareEnd {
  public:
-  HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick);
+  HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick, Pace pace);
   ~HardwareEnd();
   HardwareEnd(const HardwareEnd&) = delete;
   HardwareEnd& operator=(const HardwareEnd&) = delete;
 
   // A new run: the camera's intrinsics (latched, and again with every frame), nothing received.
   void restart(const Intrinsics& camera);
-  // Tick `now`'s readings, with the frame if it is newer than the last published; in lockstep,
-  // first waits until the engine's end listens, and then marks them complete.
-  void publish(Tick now, const SensorSnapshot& snapshot, bool lockstep, Wait wait);
+  // Tick `now`'s readings and the links' transforms, with the frame if it is newer than the
+  // last published; in lockstep, first waits until the engine's end listens, and then marks
+  // them complete.
+  void publish(Tick now, const SensorSnapshot& snapshot, const std::vector<LinkTransform>& links,
+               Wait wait);
+  // Whether stamps are the simulated time (and /clock is published).
+  bool sim_time() const;
   // Lockstep: the commands that answer tick `now` (a device not commanded: empty).
   void commanded(Tick now, Commands& into, Wait wait);
   // Free-running: the newest command of each device (none yet: empty), what was said since.

@@ -21,11 +21,15 @@ struct HardwareEnd::Impl : End {
     ::ros::Publisher pub;
   };
 
-  Impl(const RosTopics& t, const JointNames& j, SimTime tick)
+  Impl(const RosTopics& t, const JointNames& j, SimTime tick, Pace p)
       : End(t, tick),
+        pace(p),
         arm{JointOrder(j.arm), {}, -1, {}},
         hand{JointOrder(j.hand), {}, -1, {}},
         neck{JointOrder(j.neck), {}, -1, {}} {
+    bool use_sim_time = false;
+    ::ros::param::get("/use_sim_time", use_sim_time);
+    sim_time = pace == Pace::Lockstep || use_sim_time;
     for (auto [device, joints] : {std::pair{&t.arm, &arm}, {&t.hand, &hand}, {&t.neck, &neck}}) {
       joints->pub = nh.advertise<sensor_msgs::JointState>(device->state, kQueue);
       subs.push_back(listen<trajectory_msgs::JointTrajectory>(
@@ -46,6 +50,31 @@ struct HardwareEnd::Impl : End {
                                             [this](const auto& m) { said.push_back(m.data); }));
     subs.push_back(listen<std_msgs::String>(nh, t.commanded, kQueue,
                                             [this](const auto& m) { mark = decode(m.data); }));
+    tf_pub = nh.advertise<tf2_msgs::TFMessage>("/tf", kQueue);
+    if (sim_time) clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueue);
+  }
+
+  // Tick `t`'s stamp: the simulated time, or ROS's.
+  ::ros::Time stamp(Tick t) const { return sim_time ? clock.stamp(t) : ::ros::Time::now(); }
+  void publish_links(const ::ros::Time& stamp, const std::vector<LinkTransform>& links) {
+    tf2_msgs::TFMessage m;
+    m.transforms.resize(links.size());
+    for (std::size_t k = 0; k < links.size(); ++k) {
+      geometry_msgs::TransformStamped& t = m.transforms[k];
+      t.header.stamp = stamp;
+      t.header.frame_id = links[k].parent;
+      t.child_frame_id = links[k].child;
+      const Eigen::Vector3d p = links[k].pose.translation();
+      const Eigen::Quaterniond q(links[k].pose.linear());
+      t.transform.translation.x = p.x();
+      t.transform.translation.y = p.y();
+      t.transform.translation.z = p.z();
+      t.transform.rotation.x = q.x();
+      t.transform.rotation.y = q.y();
+      t.transform.rotation.z = q.z();
+      t.transform.rotation.w = q.w();
+    }
+    tf_pub.publish(m);
   }
 
   void on_command(const std::string& topic, const trajectory_msgs::JointTrajectory& m, Joints& j) {
@@ -59,7 +88,7 @@ struct HardwareEnd::Impl : End {
   void publish_camera(const ::ros::Time& stamp) {
     sensor_msgs::CameraInfo m;
     m.header.stamp = stamp;
-    m.header.frame_id = "camera";
+    m.header.frame_id = kCameraOpticalFrame;
     m.width = static_cast<std::uint32_t>(camera.width);
     m.height = static_cast<std::uint32_t>(camera.height);
     m.distortion_model = "plumb_bob";
@@ -90,16 +119,21 @@ struct HardwareEnd::Impl : End {
     return m;
   }
 
+  Pace pace;
+  bool sim_time = false;
   Joints arm, hand, neck;
   std::array<::ros::Publisher, 3> wrench_pubs, contact_pubs;
-  ::ros::Publisher image_pub, info_pub, heard_pub, sensed_pub;
+  ::ros::Publisher image_pub, info_pub, heard_pub, sensed_pub, tf_pub, clock_pub;
   Intrinsics camera;
   Tick last_frame = -1;
   std::deque<std::string> said;
 };
 
-HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick)
-    : impl_(std::make_unique<Impl>(topics, joints, tick)) {}
+HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick,
+                         Pace pace)
+    : impl_(std::make_unique<Impl>(topics, joints, tick, pace)) {}
+
+bool HardwareEnd::sim_time() const { return impl_->sim_time; }
 
 HardwareEnd::~HardwareEnd() = default;
 
@@ -113,13 +147,21 @@ void HardwareEnd::restart(const Intrinsics& camera) {
   i.last_frame = -1;
   i.said.clear();
   i.camera = camera;
-  i.publish_camera(i.clock.stamp(0));
+  i.publish_camera(i.stamp(0));
 }
 
-void HardwareEnd::publish(Tick now, const SensorSnapshot& s, bool lockstep, Wait wait) {
+void HardwareEnd::publish(Tick now, const SensorSnapshot& s,
+                          const std::vector<LinkTransform>& links, Wait wait) {
   Impl& i = *impl_;
+  const bool lockstep = i.pace == Pace::Lockstep;
   if (lockstep) wait_for_listeners(i.queue, i.publishers(), wait);
-  const ::ros::Time stamp = i.clock.stamp(now);
+  const ::ros::Time stamp = i.stamp(now);
+  if (i.sim_time) {
+    rosgraph_msgs::Clock c;
+    c.clock = stamp;
+    i.clock_pub.publish(c);
+  }
+  i.publish_links(stamp, links);
   for (auto [state, joints] : {std::pair{&s.arm, &i.arm}, {&s.hand, &i.hand}, {&s.neck, &i.neck}}) {
     sensor_msgs::JointState m;
     m.header.stamp = stamp;
@@ -153,8 +195,8 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s, bool lockstep, Wait
   const bool frame = s.frame.taken > i.last_frame;
   if (frame) {
     sensor_msgs::Image m;
-    m.header.stamp = i.clock.stamp(s.frame.taken);
-    m.header.frame_id = "camera";
+    m.header.stamp = i.sim_time ? i.clock.stamp(s.frame.taken) : stamp;
+    m.header.frame_id = kCameraOpticalFrame;
     m.width = static_cast<std::uint32_t>(s.frame.width);
     m.height = static_cast<std::uint32_t>(s.frame.height);
     m.encoding = "rgb8";

@@ -1,6 +1,7 @@
 # The HAL over ROS 1 (Debian's roscpp and message packages), a feature option
 # (-Dros=auto|enabled|disabled); tools/setup.sh installs them, so it is on by default.
-ros_names = ['roscpp', 'std_msgs', 'sensor_msgs', 'geometry_msgs', 'trajectory_msgs']
+ros_names = ['roscpp', 'std_msgs', 'sensor_msgs', 'geometry_msgs', 'trajectory_msgs',
+  'tf2_msgs', 'rosgraph_msgs']
 ros_deps = []
 foreach name : ros_names
   ros_deps += dependency(name, required : get_option('ros'), include_type : 'system')

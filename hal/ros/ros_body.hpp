@@ -18,8 +18,6 @@
 
 namespace osm::hal::ros {
 
-enum class Pace { FreeRunning, Lockstep };
-
 class RosBody : public Body {
  public:
   // `end` and `model` outlive the body; `wait` bounds each tick's waiting in lockstep.

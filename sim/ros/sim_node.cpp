@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "hal/link_tree.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/hardware.hpp"
 #include "sim/ros/protocol.hpp"
@@ -24,6 +25,7 @@ struct Run {
         model(model_of(scenario)),
         config(trisk_config(scenario, seed)),
         hardware(model, config),
+        links(model, hal::joint_names(model)),
         snapshot(hal::sized_snapshot(model)) {
     place_objects(scenario, seed, hardware.scene());
     observe(hardware, truth);
@@ -33,6 +35,7 @@ struct Run {
   const hal::RobotModel model;
   const TriskConfig config;
   TriskHardware hardware;
+  hal::LinkTree links;
   GroundTruth truth;
   std::size_t said = 0;  // of truth.spoken, sent
   hal::SensorSnapshot snapshot;
@@ -79,7 +82,7 @@ class Node {
     run_ = std::make_unique<Run>(c.file, c.seed, model_of_);
     if (!end_) {
       end_ = std::make_unique<hal::ros::HardwareEnd>(topics_, hal::joint_names(run_->model),
-                                                     run_->config.tick);
+                                                     run_->config.tick, hal::ros::Pace::Lockstep);
     }
     end_->restart(run_->hardware.camera().intrinsics());
     std::fprintf(log_, "osm sim-node: %s (seed %u)\n", run_->scenario.name.c_str(), c.seed);
@@ -99,7 +102,7 @@ class Node {
     }
     r.hardware.sense(c.tick);
     hal::read(r.hardware.devices(), r.snapshot.frame.taken, r.snapshot);
-    end_->publish(c.tick, r.snapshot, /*lockstep=*/true, wait_);
+    end_->publish(c.tick, r.snapshot, r.links.pose(r.snapshot), wait_);
     end_->commanded(c.tick, r.commands, wait_);
     hal::send(r.commands, r.hardware.devices());
     r.hardware.step();
@@ -128,9 +131,13 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
   const TriskConfig config = trisk_config(scenario, scenario.seed);
   TriskHardware hardware(model, config);
   place_objects(scenario, scenario.seed, hardware.scene());
-  hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick);
+  hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick,
+                            hal::ros::Pace::FreeRunning);
+  hal::LinkTree links(model, hal::joint_names(model));
   end.restart(hardware.camera().intrinsics());
-  std::fprintf(log, "osm sim-node: %s, free-running for %.1f s\n", scenario.name.c_str(), seconds);
+  std::fprintf(log, "osm sim-node: %s, free-running for %.1f s (stamps: %s)\n",
+               scenario.name.c_str(), seconds,
+               end.sim_time() ? "simulated time, on /clock" : "ROS time");
   std::fflush(log);
   hal::SensorSnapshot snapshot = hal::sized_snapshot(model);
   hal::Commands commands;
@@ -154,7 +161,7 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
     }
     hardware.sense(t);
     hal::read(hardware.devices(), snapshot.frame.taken, snapshot);
-    end.publish(t, snapshot, /*lockstep=*/false, wait);
+    end.publish(t, snapshot, links.pose(snapshot), wait);
     end.latest(commands);
     hal::send(commands, hardware.devices());
     hardware.step();

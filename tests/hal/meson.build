@@ -2,6 +2,7 @@ hal_tests = {
   'camera_geometry' : 'camera_geometry_test.cpp',
   'collision_volumes' : 'collision_volumes_test.cpp',
   'kinematics' : 'kinematics_test.cpp',
+  'link_tree' : 'link_tree_test.cpp',
   'no_alloc' : 'no_alloc_test.cpp',
   'readings' : 'readings_test.cpp',
 }

@@ -106,10 +106,24 @@ TEST_F(RosBridge, TheEnginesEndTakesWhatDriversPublishAndCommandsByName) {
   robot.command(8, c, /*lockstep=*/false, Wait(5000));
   ASSERT_TRUE(until([&] { return commanded.has_value(); }));
   EXPECT_EQ(commanded->joint_names, joints.arm);
-  ASSERT_EQ(commanded->points.size(), 1u);
+  ASSERT_EQ(commanded->points.size(), 1u);  // no move running: the target, one tick on
   EXPECT_EQ(commanded->points[0].positions, c.arm.target);
   EXPECT_EQ(commanded->points[0].effort, c.arm.max_effort);
-  EXPECT_EQ(commanded->header.stamp.toNSec(), 80'000'000u);  // tick 8 of 10 ms
+  EXPECT_EQ(commanded->points[0].time_from_start.toNSec(), 10'000'000u);
+  EXPECT_EQ(commanded->header.stamp.toNSec(), 0u);  // "now", as a trajectory controller takes it
+
+  // A move running: the tick's target one tick on, and where the move ends when it will.
+  commanded.reset();
+  c.arm.goal = {1.1, 1.2, 1.3};
+  c.arm.goal_in = osm::milliseconds(1250);
+  robot.command(9, c, /*lockstep=*/false, Wait(5000));
+  ASSERT_TRUE(until([&] { return commanded.has_value(); }));
+  ASSERT_EQ(commanded->points.size(), 2u);
+  EXPECT_EQ(commanded->points[0].positions, c.arm.target);
+  EXPECT_EQ(commanded->points[0].time_from_start.toNSec(), 10'000'000u);
+  EXPECT_EQ(commanded->points[1].positions, c.arm.goal);
+  EXPECT_EQ(commanded->points[1].effort, c.arm.max_effort);
+  EXPECT_EQ(commanded->points[1].time_from_start.toNSec(), 1'250'000'000u);
 
   state.name = {"a1", "a2"};  // a3 missing: named, where the engine takes its readings
   state.position = {1.0, 2.0};

@@ -25,6 +25,10 @@ using osm_tools_test::slurp;
 using osm_tools_test::write_temp;
 
 const std::string kRoot = OSM_SOURCE_DIR;
+// Sets a parameter on the master (ROS's XML-RPC API; rosparam is not needed).
+const char* const kSetParam =
+    "python3 -c \"import os, xmlrpc.client as x; "
+    "x.ServerProxy(os.environ['ROS_MASTER_URI']).setParam('/osm_test', ";
 
 // A name of this process's own for a file in the temporary folder (the debug and the ASan
 // builds' tests may run at once), and its path.
@@ -146,9 +150,25 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   const auto hand = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /trisk/hand/joint_states");
   const auto hz = osm_tools_test::shell(
       "PYTHONUNBUFFERED=1 timeout -s INT 6 rostopic hz /trisk/neck/joint_states");
+  const auto tf = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /tf");
+  const auto image = osm_tools_test::shell(
+      "timeout 60 rostopic echo -n 1 --noarr /trisk/camera/camera_info");
   ::kill(-node, SIGKILL);
   int raw = 0;
   ::waitpid(node, &raw, 0);
+  // /tf: every link, the camera's optical frame that its images name; stamps in ROS time.
+  EXPECT_EQ(tf.status, 0) << tf.out;
+  for (const char* link : {"shoulder", "forearm", "palm", "tool", "finger_2_link", "head",
+                           "camera", "camera_optical"}) {
+    EXPECT_NE(tf.out.find("child_frame_id: \"" + std::string(link) + "\""), std::string::npos)
+        << link << "\n" << tf.out;
+  }
+  EXPECT_NE(image.out.find("frame_id: \"camera_optical\""), std::string::npos) << image.out;
+  const auto secs = [](const std::string& out) {
+    const std::size_t at = out.find("secs: ");
+    return at == std::string::npos ? -1L : std::atol(out.c_str() + at + 6);
+  };
+  EXPECT_GT(secs(tf.out), 1'000'000'000L) << "ROS time, not the tick clock from 0\n" << tf.out;
   EXPECT_EQ(echo.status, 0) << echo.out << slurp(log);
   EXPECT_NE(echo.out.find("position: ["), std::string::npos) << echo.out;
   EXPECT_NE(echo.out.find("name: \n  - shoulder_yaw"), std::string::npos) << echo.out;
@@ -158,6 +178,21 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   EXPECT_EQ(hand.status, 0) << hand.out;
   EXPECT_NE(hand.out.find("position: ["), std::string::npos) << hand.out;
   EXPECT_NE(hz.out.find("average rate: "), std::string::npos) << hz.out;  // its own clock's
+  // With /use_sim_time, the simulated time: on /clock, and in the stamps.
+  ASSERT_EQ(osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', True)\"")
+                .status,
+            0);
+  const pid_t timed = ros_test::start({bin, "sim-node", "--free-running", scenario}, log);
+  const auto clock = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /clock");
+  const auto timed_tf = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /tf");
+  ::kill(-timed, SIGKILL);
+  ::waitpid(timed, &raw, 0);
+  osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', False)\"");
+  EXPECT_EQ(clock.status, 0) << clock.out << slurp(log);
+  EXPECT_GE(secs(clock.out), 0L) << clock.out;
+  EXPECT_LT(secs(clock.out), 60L) << clock.out;
+  EXPECT_LT(secs(timed_tf.out), 60L) << timed_tf.out;
+  EXPECT_NE(slurp(log).find("stamps: simulated time, on /clock"), std::string::npos) << slurp(log);
   // A remapping that is none is bad usage.
   const Outcome bad = osm({"sim-node", "--free-running", scenario, ":=x"}, "ros-bad-remap");
   EXPECT_EQ(bad.status, 2) << bad.out;
