@@ -51,7 +51,8 @@ import('pkgconfig').generate(
   libraries : ['-L${libdir}'] + (speech_enabled ? ['-losm_speech'] : []) +
     (ros_enabled ? ['-losm_sim_ros'] : []) + ['-losm_sim', '-losm_behaviors'] +
     (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal', '-losm_engine',
-    '-lfcl', '-lccd'],
+    '-lfcl', '-lccd'] + (ros_enabled ? ['-lrosbag_storage', '-lclass_loader',
+    '-lconsole_bridge', '-lboost_filesystem'] : []),
   requires : ['eigen3', 'opencv4', 'sqlite3', 'ode', 'yaml-cpp', 're2', 'urdfdom'] +
     (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []) +
     (ros_enabled ? ros_names : []),

@@ -47,6 +47,10 @@ class Hand {
   const HandConfig& config() const { return config_; }
 
   double finger(int i) const { return q_[static_cast<std::size_t>(i)]; }
+  // The three fingers and the spread, as read this tick.
+  const std::array<double, 4>& positions() const { return q_; }
+  const std::array<double, 4>& velocities() const { return qd_; }
+  const std::array<double, 4>& torques() const { return tau_; }
   double spread_angle() const { return q_[3]; }
   const FingertipReading& fingertip(int i) const { return tips_[static_cast<std::size_t>(i)]; }
   bool gripping() const { return mode_ == Mode::Grip; }

@@ -113,8 +113,11 @@ class ScratchStore {
 RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
                   const std::string& store_path) {
   const std::uint32_t seed = options.seed.value_or(scenario.seed);
-  auto narrate = [&](const std::string& line) {
-    if (options.narrate) options.narrate(line);
+  const auto tell = [&](auto call) {
+    for (RunObserver* o : options.observers) call(*o);
+  };
+  const auto narrate = [&](const std::string& line) {
+    tell([&](RunObserver& o) { o.narrate(line); });
   };
 
   const hal::JointNames joints = hal::joint_names(model);
@@ -142,11 +145,10 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   std::shared_ptr<void> behaviors;
   Engine engine;
   engine.trace().write_to(options.trace);
-  if (options.narrate || options.record) {
-    engine.trace().listen([&options, tick = engine.tick_period()](std::string_view record) {
-      if (options.record) options.record(record);
-      if (!options.narrate) return;
-      if (auto line = narrative(record, tick)) options.narrate(*line);
+  if (!options.observers.empty()) {
+    engine.trace().listen([&, tick = engine.tick_period()](std::string_view record) {
+      tell([&](RunObserver& o) { o.record(record); });
+      if (auto line = narrative(record, tick)) narrate(*line);
     });
   }
   engine.attach(&world->body());
@@ -204,11 +206,12 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
                           fixed(now_s, 2) + " s (osm run --max-trace-mb)");
     }
     judge.observe(after_s);
-    if (!options.frames.empty() || options.frame) {
-      const hal::CameraDevice& camera = world->robot().camera;
-      if (const hal::Frame* f = camera.frame(last_frame)) {
+    const hal::Robot robot = world->robot();
+    tell([&](RunObserver& o) { o.ticked(engine, robot); });
+    if (!options.frames.empty() || !options.observers.empty()) {
+      if (const hal::Frame* f = robot.camera.frame(last_frame)) {
         last_frame = f->taken;
-        if (options.frame) options.frame(engine, *f, camera.intrinsics());
+        tell([&](RunObserver& o) { o.frame(engine, *f, robot.camera.intrinsics()); });
         char name[32];
         std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f->taken));
         if (!options.frames.empty() && !write_png(*f, options.frames + name)) {
@@ -216,13 +219,14 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
         }
       }
     }
-    if (options.progress && (t + 1) % per_second == 0) {
-      options.progress(static_cast<double>(t + 1) / per_second, scenario.duration_s);
+    if ((t + 1) % per_second == 0) {
+      const double at_s = static_cast<double>(t + 1) / per_second;
+      tell([&](RunObserver& o) { o.progress(at_s, scenario.duration_s); });
     }
     const auto& spoken = world->truth().spoken;
     for (; said < spoken.size(); ++said) {
       engine.trace().event(engine.now(), "speech.out").str("text", spoken[said]);
-      if (options.speak) options.speak(spoken[said], now_s);
+      tell([&](RunObserver& o) { o.said(spoken[said], now_s); });
       narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
     }
     judge.check(after_s);
@@ -266,15 +270,21 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
     }
     return run_one(scenario, model, options, store);
   }
-  // The earlier runs with their own seeds, traced nowhere: what they write is the start.
+  // The earlier runs with their own seeds, traced nowhere, narrated only: what they write is the
+  // start.
   const ScratchStore scratch;
+  struct NarrateOnly : RunObserver {
+    const std::vector<RunObserver*>* to = nullptr;
+    void narrate(const std::string& line) override {
+      for (RunObserver* o : *to) o->narrate(line);
+    }
+  } narrate_only;
+  narrate_only.to = &options.observers;
   RunOptions quiet = options;
   quiet.seed.reset();
   quiet.trace = nullptr;
   quiet.frames.clear();
-  quiet.record = nullptr;
-  quiet.frame = nullptr;
-  quiet.progress = nullptr;
+  quiet.observers = {&narrate_only};
   std::vector<ExpectationResult> earlier;
   for (auto s = first.rbegin(); s != first.rend(); ++s) {
     RunReport r = run_one(**s, model, quiet, scratch.path());

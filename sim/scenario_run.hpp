@@ -15,6 +15,7 @@
 
 #include "engine/planning.hpp"
 #include "hal/kinematics.hpp"
+#include "sim/run_observer.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_world.hpp"
 
@@ -32,15 +33,11 @@ using InstallBehaviors =
     std::function<std::shared_ptr<void>(Engine&, Planning&, ScenarioWorld&, const Scenario&)>;
 
 struct RunOptions {
-  std::optional<std::uint32_t> seed;                // overrides the scenario's
-  std::FILE* trace = nullptr;                       // JSON Lines trace
-  std::function<void(const std::string&)> narrate;  // a readable line per happening
-  std::function<void(std::string_view)> record;     // every trace record, as written
-  // Every new camera frame, after the tick that took it, with the engine (its belief context)
-  // as it is then — reports and videos draw the robot's belief over it.
-  std::function<void(const Engine&, const hal::Frame&, const hal::Intrinsics&)> frame;
-  // Once per simulated second: how far the run is (sim seconds) of how long it is.
-  std::function<void(double now_s, double duration_s)> progress;
+  std::optional<std::uint32_t> seed;  // overrides the scenario's
+  std::FILE* trace = nullptr;         // JSON Lines trace
+  // Who watches the run (run_observer.hpp), called in this order. The earlier runs of an
+  // `after:` chain are narrated only.
+  std::vector<RunObserver*> observers;
   std::string frames;  // a folder: every camera frame is written there as PNG (frame-TICK.png)
   InstallBehaviors install;  // none: the body and the world alone
   // The world each run takes place in; none: the simulator in this process
@@ -50,8 +47,6 @@ struct RunOptions {
   // (hal/speech; tools/cli sets it when built with speech). Without it such a scenario is
   // refused before it runs.
   std::function<std::string(const std::string& wav)> listen;
-  // Each of the robot's utterances as it is said, with the simulated time (osm run --speak).
-  std::function<void(const std::string& text, double now_s)> speak;
   // A run whose trace grows past this ends with a RunLimitError (before it fills a disk).
   std::uint64_t max_trace_bytes = std::uint64_t{512} << 20;
 };

@@ -21,6 +21,8 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/run_observer.hpp"
+
 namespace osm::sim {
 
 struct TraceDigest {
@@ -31,11 +33,13 @@ struct TraceDigest {
   std::vector<std::uint64_t> seconds;  // running hash at the end of each simulated second
 };
 
-// Builds a digest from trace records as they are written (each a line with its newline).
-class TraceDigester {
+// Builds a digest from trace records as they are written (each a line with its newline); as
+// a run's observer, from the run's.
+class TraceDigester : public RunObserver {
  public:
   explicit TraceDigester(std::int64_t ticks_per_second = 100);
   void add(std::string_view record);
+  void record(std::string_view r) override { add(r); }
   TraceDigest finish();  // the digest of everything added
 
  private:

@@ -18,7 +18,9 @@ packages=(
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng-data
   # the HAL over ROS 1 (hal/ros, sim/ros): roscpp, the message packages, and rosmaster for its test
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev
-  libtf2-msgs-dev libros-rosgraph-msgs-dev python3-rosmaster
+  libtf2-msgs-dev libros-rosgraph-msgs-dev libvisualization-msgs-dev python3-rosmaster
+  # osm run --bag (Debian's rosbag library), and its Python reader for the bag's test
+  librosbag-dev python3-rosbag python3-visualization-msgs python3-tf2-msgs python3-rosgraph-msgs
   # the ROS command-line tools the ROS tests drive the simulator node with (rostopic, rosnode)
   python3-rostopic python3-rosnode python3-sensor-msgs
   # tests and benchmarks

@@ -56,27 +56,6 @@ struct HardwareEnd::Impl : End {
 
   // Tick `t`'s stamp: the simulated time, or ROS's.
   ::ros::Time stamp(Tick t) const { return sim_time ? clock.stamp(t) : ::ros::Time::now(); }
-  void publish_links(const ::ros::Time& stamp, const std::vector<LinkTransform>& links) {
-    tf2_msgs::TFMessage m;
-    m.transforms.resize(links.size());
-    for (std::size_t k = 0; k < links.size(); ++k) {
-      geometry_msgs::TransformStamped& t = m.transforms[k];
-      t.header.stamp = stamp;
-      t.header.frame_id = links[k].parent;
-      t.child_frame_id = links[k].child;
-      const Eigen::Vector3d p = links[k].pose.translation();
-      const Eigen::Quaterniond q(links[k].pose.linear());
-      t.transform.translation.x = p.x();
-      t.transform.translation.y = p.y();
-      t.transform.translation.z = p.z();
-      t.transform.rotation.x = q.x();
-      t.transform.rotation.y = q.y();
-      t.transform.rotation.z = q.z();
-      t.transform.rotation.w = q.w();
-    }
-    tf_pub.publish(m);
-  }
-
   void on_command(const std::string& topic, const trajectory_msgs::JointTrajectory& m, Joints& j) {
     std::string wrong = j.order.map(m.joint_names);
     if (wrong.empty() && m.points.empty()) wrong = "no trajectory point";
@@ -85,19 +64,7 @@ struct HardwareEnd::Impl : End {
     problems.note(topic, wrong);
     j.at = clock.tick(m.header.stamp);
   }
-  void publish_camera(const ::ros::Time& stamp) {
-    sensor_msgs::CameraInfo m;
-    m.header.stamp = stamp;
-    m.header.frame_id = kCameraOpticalFrame;
-    m.width = static_cast<std::uint32_t>(camera.width);
-    m.height = static_cast<std::uint32_t>(camera.height);
-    m.distortion_model = "plumb_bob";
-    m.D = {camera.k1, camera.k2, 0.0, 0.0, 0.0};
-    m.K = {camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0};
-    m.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
-    m.P = {camera.fx, 0.0, camera.cx, 0.0, 0.0, camera.fy, camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
-    info_pub.publish(m);
-  }
+  void publish_camera(const ::ros::Time& stamp) { info_pub.publish(camera_info(stamp, camera)); }
   std::vector<::ros::Publisher*> publishers() {
     std::vector<::ros::Publisher*> all = {&arm.pub,  &hand.pub,  &neck.pub,  &image_pub,
                                           &info_pub, &heard_pub, &sensed_pub};
@@ -161,60 +128,24 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s,
     c.clock = stamp;
     i.clock_pub.publish(c);
   }
-  i.publish_links(stamp, links);
+  i.tf_pub.publish(transforms(stamp, links));
   for (auto [state, joints] : {std::pair{&s.arm, &i.arm}, {&s.hand, &i.hand}, {&s.neck, &i.neck}}) {
-    sensor_msgs::JointState m;
-    m.header.stamp = stamp;
-    m.name = joints->order.ours();
-    m.position = state->q;
-    m.velocity = state->qd;
-    m.effort = state->tau;
-    joints->pub.publish(m);
+    joints->pub.publish(joint_state(stamp, joints->order.ours(), *state));
   }
   for (std::size_t f = 0; f < 3; ++f) {
-    const FingertipReading& r = s.fingertips[f];
-    const Eigen::Vector3d force = r.contact ? r.force : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d torque = r.point.cross(force);
-    geometry_msgs::WrenchStamped w;
-    w.header.stamp = stamp;
-    w.header.frame_id = i.topics.frame;
-    w.wrench.force.x = force.x();
-    w.wrench.force.y = force.y();
-    w.wrench.force.z = force.z();
-    w.wrench.torque.x = torque.x();
-    w.wrench.torque.y = torque.y();
-    w.wrench.torque.z = torque.z();
-    i.wrench_pubs[f].publish(w);
-    geometry_msgs::PointStamped p;
-    p.header = w.header;
-    p.point.x = r.point.x();
-    p.point.y = r.point.y();
-    p.point.z = r.point.z();
-    i.contact_pubs[f].publish(p);
+    i.wrench_pubs[f].publish(wrench(stamp, i.topics.frame, s.fingertips[f]));
+    i.contact_pubs[f].publish(contact(stamp, i.topics.frame, s.fingertips[f]));
   }
   const bool frame = s.frame.taken > i.last_frame;
   if (frame) {
-    sensor_msgs::Image m;
-    m.header.stamp = i.sim_time ? i.clock.stamp(s.frame.taken) : stamp;
-    m.header.frame_id = kCameraOpticalFrame;
-    m.width = static_cast<std::uint32_t>(s.frame.width);
-    m.height = static_cast<std::uint32_t>(s.frame.height);
-    m.encoding = "rgb8";
-    m.step = m.width * 3;
-    m.data = s.frame.rgb;
-    i.image_pub.publish(m);
-    i.publish_camera(m.header.stamp);
+    const ::ros::Time taken = i.sim_time ? i.clock.stamp(s.frame.taken) : stamp;
+    i.image_pub.publish(image(taken, s.frame));
+    i.publish_camera(taken);
     i.last_frame = s.frame.taken;
   }
-  for (const std::string& text : s.heard) {
-    std_msgs::String m;
-    m.data = text;
-    i.heard_pub.publish(m);
-  }
+  for (const std::string& words : s.heard) i.heard_pub.publish(text(words));
   if (lockstep) {
-    std_msgs::String m;
-    m.data = encode(now, {frame ? 1 : 0, static_cast<long long>(s.heard.size())});
-    i.sensed_pub.publish(m);
+    i.sensed_pub.publish(text(encode(now, {frame ? 1 : 0, static_cast<long long>(s.heard.size())})));
   }
 }
 

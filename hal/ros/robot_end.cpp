@@ -239,15 +239,10 @@ void RobotEnd::command(Tick now, const Commands& commands, bool lockstep, Wait w
     }
     ++n;
   }
-  for (const std::string& text : commands.said) {
-    std_msgs::String m;
-    m.data = text;
-    i.said_pub.publish(m);
-  }
+  for (const std::string& words : commands.said) i.said_pub.publish(text(words));
   if (lockstep) {
-    std_msgs::String m;
-    m.data = encode(now, {sent[0], sent[1], sent[2], static_cast<long long>(commands.said.size())});
-    i.commanded_pub.publish(m);
+    const auto said = static_cast<long long>(commands.said.size());
+    i.commanded_pub.publish(text(encode(now, {sent[0], sent[1], sent[2], said})));
   }
 }
 

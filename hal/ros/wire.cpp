@@ -5,6 +5,97 @@
 
 namespace osm::hal::ros::wire {
 
+sensor_msgs::JointState joint_state(const ::ros::Time& stamp, const std::vector<std::string>& names,
+                                    const JointState& state) {
+  sensor_msgs::JointState m;
+  m.header.stamp = stamp;
+  m.name = names;
+  m.position = state.q;
+  m.velocity = state.qd;
+  m.effort = state.tau;
+  return m;
+}
+
+geometry_msgs::WrenchStamped wrench(const ::ros::Time& stamp, const std::string& frame,
+                                    const FingertipReading& r) {
+  const Eigen::Vector3d force = r.contact ? r.force : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d torque = r.point.cross(force);
+  geometry_msgs::WrenchStamped w;
+  w.header.stamp = stamp;
+  w.header.frame_id = frame;
+  w.wrench.force.x = force.x();
+  w.wrench.force.y = force.y();
+  w.wrench.force.z = force.z();
+  w.wrench.torque.x = torque.x();
+  w.wrench.torque.y = torque.y();
+  w.wrench.torque.z = torque.z();
+  return w;
+}
+
+geometry_msgs::PointStamped contact(const ::ros::Time& stamp, const std::string& frame,
+                                    const FingertipReading& r) {
+  geometry_msgs::PointStamped p;
+  p.header.stamp = stamp;
+  p.header.frame_id = frame;
+  p.point.x = r.point.x();
+  p.point.y = r.point.y();
+  p.point.z = r.point.z();
+  return p;
+}
+
+sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame) {
+  sensor_msgs::Image m;
+  m.header.stamp = stamp;
+  m.header.frame_id = kCameraOpticalFrame;
+  m.width = static_cast<std::uint32_t>(frame.width);
+  m.height = static_cast<std::uint32_t>(frame.height);
+  m.encoding = "rgb8";
+  m.step = m.width * 3;
+  m.data = frame.rgb;
+  return m;
+}
+
+sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& camera) {
+  sensor_msgs::CameraInfo m;
+  m.header.stamp = stamp;
+  m.header.frame_id = kCameraOpticalFrame;
+  m.width = static_cast<std::uint32_t>(camera.width);
+  m.height = static_cast<std::uint32_t>(camera.height);
+  m.distortion_model = "plumb_bob";
+  m.D = {camera.k1, camera.k2, 0.0, 0.0, 0.0};
+  m.K = {camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0};
+  m.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  m.P = {camera.fx, 0.0, camera.cx, 0.0, 0.0, camera.fy, camera.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+  return m;
+}
+
+tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links) {
+  tf2_msgs::TFMessage m;
+  m.transforms.resize(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    geometry_msgs::TransformStamped& t = m.transforms[k];
+    t.header.stamp = stamp;
+    t.header.frame_id = links[k].parent;
+    t.child_frame_id = links[k].child;
+    const Eigen::Vector3d p = links[k].pose.translation();
+    const Eigen::Quaterniond q(links[k].pose.linear());
+    t.transform.translation.x = p.x();
+    t.transform.translation.y = p.y();
+    t.transform.translation.z = p.z();
+    t.transform.rotation.x = q.x();
+    t.transform.rotation.y = q.y();
+    t.transform.rotation.z = q.z();
+    t.transform.rotation.w = q.w();
+  }
+  return m;
+}
+
+std_msgs::String text(const std::string& s) {
+  std_msgs::String m;
+  m.data = s;
+  return m;
+}
+
 // Calls the queue's callbacks as they come until `done` or `wait` has passed.
 bool spin_until(::ros::CallbackQueue& queue, const std::function<bool()>& done, Wait wait) {
   const ::ros::WallTime deadline =

@@ -43,6 +43,19 @@ class Clock {
   std::uint64_t tick_ns_;
 };
 
+// The readings as messages, the same from a driver's end and in a bag (bag.hpp).
+sensor_msgs::JointState joint_state(const ::ros::Time& stamp, const std::vector<std::string>& names,
+                                    const JointState& state);
+// The force on a fingertip (zero out of contact) and its torque about the frame's origin.
+geometry_msgs::WrenchStamped wrench(const ::ros::Time& stamp, const std::string& frame,
+                                    const FingertipReading& r);
+geometry_msgs::PointStamped contact(const ::ros::Time& stamp, const std::string& frame,
+                                    const FingertipReading& r);
+sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame);  // rgb8
+sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& camera);
+tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links);
+std_msgs::String text(const std::string& s);
+
 // Calls the queue's callbacks as they come until `done` or `wait` has passed.
 bool spin_until(::ros::CallbackQueue& queue, const std::function<bool()>& done, Wait wait);
 

@@ -14,6 +14,7 @@
 #include "sim/scenario.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/scenario_world.hpp"
+#include "tests/run_observers.hpp"
 
 namespace osm::behaviors {
 namespace {
@@ -54,13 +55,14 @@ TEST(HistoryFields, EveryFieldTheBehaviorsWriteIsListedWithItsType) {
     return std::shared_ptr<void>(
         start_trisk(engine, world.robot(), kSource + "/behaviors", &planning, s.motivations));
   };
-  options.record = [&](std::string_view record) {
+  test::OnRecord types([&](std::string_view record) {
     if (record.find("\"ev\":\"history.attribute\"") == std::string_view::npos) return;
     const std::size_t f = record.find("\"field\":\"") + 9;
     const std::size_t end = record.find('"', f);
     const std::size_t v = record.find("\"value\":", end) + 8;
     seen[std::string(record.substr(f, end - f))].insert(type_of(std::string(record.substr(v))));
-  };
+  });
+  options.observers = {&types};
   for (const char* file :
        {"thesis/interaction2_group_slip.yaml", "thesis/interaction4_collision_claim.yaml",
         "token_test/board_pick_up_large_circle.yaml"}) {

@@ -18,6 +18,7 @@
 #include "sim/scenario_run.hpp"
 #include "sim/token_trial.hpp"
 #include "sim/trace_digest.hpp"
+#include "tests/run_observers.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/recognizer.hpp"
 #endif
@@ -26,6 +27,9 @@
 
 namespace osm::sim {
 namespace {
+
+using test::OnNarrate;
+using test::OnRecord;
 
 const std::string kRoot = OSM_SOURCE_DIR;
 
@@ -100,7 +104,7 @@ void expect_met(const std::string& file) {
   if (!o.listen && speaks_audio(file)) return;  // a build without speech refuses it
   const Scenario s = load_scenario(file);       // the report points into it
   TraceDigester digester;
-  o.record = [&](std::string_view r) { digester.add(r); };
+  o.observers = {&digester};
   const RunReport r = run_scenario(s, model(), o);
   for (const auto& x : r.results) {
     EXPECT_TRUE(x.met) << file << ":" << x.expectation->line << " " << x.expectation->text << " — "
@@ -177,7 +181,8 @@ TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
     for (std::uint32_t seed = 11; seed <= 15; ++seed) {
       RunOptions o = with_behaviors(seed);
       std::vector<std::string> narrative;
-      o.narrate = [&](const std::string& line) { narrative.push_back(line); };
+      OnNarrate tell([&](const std::string& line) { narrative.push_back(line); });
+      o.observers = {&tell};
       const RunReport r = run_scenario(s, model(), o);
       for (const auto& x : r.results) {
         EXPECT_TRUE(x.met) << name << " seed " << seed << ": " << x.expectation->text << " — "
@@ -247,7 +252,7 @@ TEST(Scenarios, TheGoldenDigestCatchesAChangedBehaviour) {
           engine, world.robot(), kRoot + "/behaviors", &planning, sc.motivations, config));
     };
     TraceDigester digester;
-    o.record = [&](std::string_view r) { digester.add(r); };
+    o.observers = {&digester};
     run_scenario(s, model(), o);
     return digester.finish();
   };
@@ -453,10 +458,11 @@ TEST(Scenarios, ARunEndingMidMotionCancelsItsProcessesWithTheBodyStillThere) {
   RunOptions o = with_behaviors();
   bool ended = false;
   std::vector<std::string> after_end;
-  o.record = [&](std::string_view r) {
+  OnRecord watch([&](std::string_view r) {
     if (ended) after_end.emplace_back(r);
     ended |= r.find("\"scenario.end\"") != std::string_view::npos;
-  };
+  });
+  o.observers = {&watch};
   run_scenario(s, model(), o);
   bool cancelled_action = false;
   for (const std::string& r : after_end) {

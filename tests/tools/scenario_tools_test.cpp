@@ -1,8 +1,8 @@
 // The tools for people who run scenarios — `osm replay` passes for its own trace and
 // finds the first divergence of an altered one; `osm golden` passes for the committed digests
 // and fails for a changed run; `osm run DIR` runs a folder in parallel with a summary table and
-// JUnit XML; `--video` writes an MPEG-4 file; and the HTML report, opened in headless Chromium,
-// shows a timeline, a plan tree and a frame with its overlay.
+// JUnit XML; `--video` writes an H.264 file; the HTML report, opened in headless Chromium,
+// shows a timeline, a plan tree and a frame with its overlay; and `--bag` writes a ROS bag.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -234,3 +234,71 @@ TEST(Report, HeadlessChromiumShowsTheTimelineAPlanTreeAndAnOverlaidFrame) {
 }
 
 }  // namespace
+
+// `osm run --bag`, read back with Debian's Python rosbag (what rqt_bag and `rosbag play` read):
+// the readings on the driver's topics a message a tick, the camera's frames with their
+// CameraInfo, /tf with every link, speech both ways, the planner's events on /rosout, and a
+// marker for each object schema — deleted when the schema is (the removed block's).
+TEST(Bag, ARunRecordedAsABagHoldsTheReadingsTheBeliefAndTheEvents) {
+  const std::string bag = ::testing::TempDir() + "osm_run.bag";
+  std::filesystem::remove(bag);
+  const Result run =
+      osm("run --quiet --bag " + bag + " " + kScenarios + "/faults/removed_while_reaching.yaml");
+  if (run.status == 2 && run.out.find("built without ROS") != std::string::npos) {
+    GTEST_SKIP() << "a build without ROS";
+  }
+  ASSERT_EQ(run.status, 0) << run.out;
+  const std::string script = write_temp("osm_read_bag.py", R"(
+import sys, rosbag
+bag = rosbag.Bag(sys.argv[1])
+for topic, info in sorted(bag.get_type_and_topic_info().topics.items()):
+    print('topic', topic, info.msg_type, info.message_count)
+links = set()
+for _, m, _ in bag.read_messages(topics=['/tf']):
+    links.update(t.child_frame_id for t in m.transforms)
+print('links', ' '.join(sorted(links)))
+shown, deleted = set(), set()
+for _, m, _ in bag.read_messages(topics=['/osm/belief']):
+    for k in m.markers:
+        if k.ns != 'object schemas': continue
+        (shown if k.action == 0 else deleted).add(k.id)
+print('shown', ' '.join(map(str, sorted(shown))))
+print('deleted', ' '.join(map(str, sorted(deleted))))
+for _, m, t in bag.read_messages(topics=['/rosout']):
+    if '"type":"object"' in m.msg: print('object', m.msg)
+for _, m, t in bag.read_messages(topics=['/trisk/speech/said']):
+    print('said', m.data)
+print('end', bag.get_end_time())
+)");
+  const Result read = osm_tools_test::shell("/usr/bin/python3 " + script + " " + bag);
+  ASSERT_EQ(read.status, 0) << read.out;
+  const std::string& o = read.out;
+  for (const char* line :
+       {"topic /trisk/arm/joint_states sensor_msgs/JointState 2400\n",
+        "topic /trisk/neck/joint_states sensor_msgs/JointState 2400\n",
+        "topic /trisk/hand/finger_1/wrench geometry_msgs/WrenchStamped 2400\n",
+        "topic /tf tf2_msgs/TFMessage 2400\n", "topic /trisk/speech/heard std_msgs/String 1\n",
+        "topic /trisk/camera/image_raw sensor_msgs/Image ",
+        "topic /trisk/camera/camera_info sensor_msgs/CameraInfo ",
+        "topic /osm/belief visualization_msgs/MarkerArray ", "topic /rosout rosgraph_msgs/Log ",
+        "said I can't find the red block\n", "shown 8 9\n", "end 24.0\n"}) {
+    EXPECT_NE(o.find(line), std::string::npos) << line << "\n" << o;
+  }
+  for (const char* link : {" tool", " camera_optical", " finger_3_link", " head"}) {
+    EXPECT_NE(o.substr(o.find("links")).find(link), std::string::npos) << link << "\n" << o;
+  }
+  // As many frames as CameraInfo messages, one each tenth of a second.
+  const auto count = [&](const std::string& topic) -> long {
+    const std::size_t at = o.find("topic " + topic + " ");
+    if (at == std::string::npos) return 0;
+    return std::atol(o.c_str() + o.rfind(' ', o.find('\n', at)) + 1);
+  };
+  EXPECT_EQ(count("/trisk/camera/image_raw"), count("/trisk/camera/camera_info"));
+  EXPECT_GE(count("/trisk/camera/image_raw"), 200L);
+  EXPECT_NE(o.find("object schema.created \"schema\":8,\"type\":\"object\""), std::string::npos)
+      << o;
+  // The removed block's schema, one of the two, is deleted; the other stays.
+  EXPECT_TRUE(o.find("deleted 8\n") != std::string::npos ||
+              o.find("deleted 9\n") != std::string::npos)
+      << o;
+}

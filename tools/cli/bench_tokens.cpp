@@ -135,12 +135,24 @@ void touch_trial(const Options& opt, const hal::RobotModel& model, const Lexicon
 
   sim::RunOptions run;
   run.install = trisk_behaviors();
-  bool scored = !score_looking;
-  run.frame = [&](const Engine& engine, const hal::Frame&, const hal::Intrinsics&) {
-    if (scored || static_cast<double>(engine.sim_time()) / 1e6 < opt.look_s) return;
-    scored = true;
-    score_belief(engine, lexicon, board, seed, tally);
-  };
+  // The belief scored once, at the first frame after the looking time.
+  struct Score : sim::RunObserver {
+    Score(double at_s, const Lexicon& l, const std::vector<sim::ObjectSpec>& b, std::uint32_t s,
+          Tally& t, bool skip)
+        : look_s(at_s), lexicon(l), board(b), seed(s), tally(t), scored(skip) {}
+    void frame(const Engine& engine, const hal::Frame&, const hal::Intrinsics&) override {
+      if (scored || static_cast<double>(engine.sim_time()) / 1e6 < look_s) return;
+      scored = true;
+      score_belief(engine, lexicon, board, seed, tally);
+    }
+    const double look_s;
+    const Lexicon& lexicon;
+    const std::vector<sim::ObjectSpec>& board;
+    const std::uint32_t seed;
+    Tally& tally;
+    bool scored;
+  } score(opt.look_s, lexicon, board, seed, tally, !score_looking);
+  run.observers = {&score};
   const Clock::time_point start = Clock::now();
   const sim::RunReport report = sim::run_scenario(s, model, run);
   tally.wall_s += elapsed_ns(start) / 1e9;

@@ -70,7 +70,7 @@ sim::TraceDigest digest_of_run(const std::string& file) {
   options.install = trisk_behaviors();
   options.listen = trisk_listener();
   sim::TraceDigester digester;
-  options.record = [&](std::string_view r) { digester.add(r); };
+  options.observers = {&digester};
   sim::run_scenario(scenario, scenario_model(scenario), options);
   return digester.finish();
 }

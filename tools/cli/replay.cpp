@@ -48,6 +48,28 @@ std::string tick_of(const std::string& record) {
   return buf;
 }
 
+// Each record of the new run against the recorded one, up to the first that differs.
+struct Comparison : sim::RunObserver {
+  Comparison(const std::vector<std::string>& r, std::size_t c) : recorded(r), context(c) {}
+  void record(std::string_view r) override {
+    if (diverged) return;
+    const std::string_view line = r.substr(0, r.size() - (r.ends_with('\n') ? 1 : 0));
+    if (same < recorded.size() && recorded[same] == line) {
+      window.emplace_back(line);
+      if (window.size() > context) window.pop_front();
+      ++same;
+      return;
+    }
+    diverged =
+        Divergence{same + 1, same < recorded.size() ? recorded[same] : "", std::string(line), window};
+  }
+  const std::vector<std::string>& recorded;
+  const std::size_t context;
+  std::size_t same = 0;              // records the same so far
+  std::deque<std::string> window;    // the last `context` of them
+  std::optional<Divergence> diverged;
+};
+
 // The scenario a trace's header names, as written when it resolves from here; otherwise
 // relative to the trace's folder, or beside the trace (a trace moved with its scenario, or
 // replayed from another folder than the run's).
@@ -124,28 +146,17 @@ int replay(std::span<const std::string_view> args) {
       std::fprintf(stderr, "osm replay: note: the trace was made by build '%s', this is '%s'\n",
                    header->build.c_str(), build_id().c_str());
     }
-    std::optional<Divergence> diverged;
-    std::deque<std::string> window;
-    std::size_t n = 0;
     sim::RunOptions options;
     options.seed = header->seed;
     options.install = trisk_behaviors();
     options.listen = trisk_listener();
-    options.record = [&](std::string_view r) {
-      if (diverged) return;
-      const std::string_view line = r.substr(0, r.size() - (r.ends_with('\n') ? 1 : 0));
-      if (n < recorded.size() && recorded[n] == line) {
-        window.emplace_back(line);
-        if (window.size() > context) window.pop_front();
-        ++n;
-        return;
-      }
-      diverged = Divergence{n + 1, n < recorded.size() ? recorded[n] : "", std::string(line),
-                            window};
-    };
+    Comparison compare(recorded, context);
+    options.observers = {&compare};
     sim::run_scenario(scenario, scenario_model(scenario), options);
+    const std::size_t n = compare.same;
+    std::optional<Divergence>& diverged = compare.diverged;
     if (!diverged && n < recorded.size()) {
-      diverged = Divergence{n + 1, recorded[n], "", window};
+      diverged = Divergence{n + 1, recorded[n], "", compare.window};
     }
     if (!diverged) {
       std::printf("osm replay: the same %zu records\n", n);

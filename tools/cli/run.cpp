@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/scenario_run.hpp"
+#include "tools/cli/bag.hpp"
 #include "tools/cli/batch.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/ros.hpp"
@@ -26,7 +27,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: osm run FILE.yaml [--trace FILE] [--seed N] [--frames DIR] [--report DIR]\n"
-    "                        [--video FILE.mp4] [--speak DIR] [--quiet] [--progress]\n"
+    "                        [--video FILE.mp4] [--speak DIR] [--bag FILE.bag] [--quiet]\n"
+    "                        [--progress]\n"
     "                        [--hal sim|ros [--topics FILE] [--sim-node child|external]\n"
     "                         [--ros-wait-ms N]]\n"
     "       osm run DIR [--jobs N] [--junit FILE] [--seed N]\n"
@@ -48,6 +50,10 @@ constexpr const char* kUsage =
     "  --video FILE   write the camera view with the belief overlay as an H.264 MP4 video\n"
     "  --speak DIR    speak each of the robot's utterances with espeak-ng into\n"
     "                 DIR/said-NNN-SECONDSs.wav (made if missing)\n"
+    "  --bag FILE     record the run as a ROS 1 bag on simulated time: the readings on the\n"
+    "                 driver's topics, /tf, the belief's object schemas as markers on\n"
+    "                 /osm/belief, speech, the planner's events on /rosout (docs/ros.md;\n"
+    "                 a build with ROS)\n"
     "  --hal ros      the engine here, the simulator in another process: the robot's readings\n"
     "                 and commands over ROS topics, in lockstep, the same trace as --hal sim\n"
     "                 (the default: both in this process). Needs a ROS master (ROS_MASTER_URI;\n"
@@ -76,6 +82,36 @@ std::optional<T> whole(std::string_view option, std::string_view v) {
   return n;
 }
 
+// The narrative (only the results when quiet) and the progress lines, on standard output.
+struct Terminal : sim::RunObserver {
+  Terminal(bool q, bool p) : quiet(q), progressing(p) {}
+  void narrate(const std::string& line) override {
+    const bool result = line.starts_with("met ") || line.starts_with("FAILED");
+    if (!quiet || result) std::printf("%s\n", line.c_str());
+  }
+  void progress(double now_s, double duration_s) override {
+    if (!progressing) return;
+    std::printf("@progress %.0f %.1f\n", now_s, duration_s);
+    std::fflush(stdout);
+  }
+  bool quiet, progressing;
+};
+
+// The report and the video, the belief overlay drawn once a frame for both.
+struct Pictures : sim::RunObserver {
+  void record(std::string_view r) override {
+    if (report) report->record(r);
+  }
+  void frame(const Engine& e, const hal::Frame& f, const hal::Intrinsics& k) override {
+    if (!report && !video) return;
+    const cv::Mat overlaid = report::belief_overlay(e, f, k);
+    if (report) report->frame(f.taken, overlaid);
+    if (video) video->write(overlaid);
+  }
+  std::optional<report::Report> report;
+  std::optional<report::OverlayVideo> video;
+};
+
 }  // namespace
 
 int run(std::span<const std::string_view> args) {
@@ -83,7 +119,7 @@ int run(std::span<const std::string_view> args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::string file, trace_path, frames, report_dir, video_path, speak_dir;
+  std::string file, trace_path, frames, report_dir, video_path, speak_dir, bag_path;
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
   BatchOptions batch;
@@ -105,6 +141,8 @@ int run(std::span<const std::string_view> args) {
       report_dir = args[++i];
     } else if (args[i] == "--video" && i + 1 < args.size()) {
       video_path = args[++i];
+    } else if (args[i] == "--bag" && i + 1 < args.size()) {
+      bag_path = args[++i];
     } else if (args[i] == "--hal" && i + 1 < args.size() &&
                (args[i + 1] == "sim" || args[i + 1] == "ros")) {
       ros.on = args[++i] == "ros";
@@ -152,9 +190,9 @@ int run(std::span<const std::string_view> args) {
   }
   if (std::filesystem::is_directory(file)) {
     if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty() ||
-        !speak_dir.empty() || ros.on) {
+        !speak_dir.empty() || !bag_path.empty() || ros.on) {
       std::fputs(
-          "osm run: --trace, --frames, --report, --video, --speak and --hal ros are for "
+          "osm run: --trace, --frames, --report, --video, --speak, --bag and --hal ros are for "
           "one scenario, not a folder\n",
           stderr);
       return 2;
@@ -194,45 +232,37 @@ int run(std::span<const std::string_view> args) {
     options.frames = frames;
     options.install = trisk_behaviors();
     options.listen = trisk_listener();
+    options.trace = trace ? trace->get() : nullptr;
+    Terminal terminal(quiet, progress);
+    Pictures pictures;
+    if (!report_dir.empty())
+      pictures.report.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
+    if (!video_path.empty()) pictures.video.emplace(video_path, scenario.camera_rate_hz);
+    options.observers = {&terminal, &pictures};
+    std::unique_ptr<sim::RunObserver> speaking;
     if (!speak_dir.empty()) {
-      options.speak = speaker(speak_dir);
-      if (!options.speak) {
+      speaking = speaker(speak_dir);
+      if (!speaking) {
         std::fputs("osm run: --speak: this osm was built without speech (meson option speech)\n",
                    stderr);
         return 2;
       }
+      options.observers.push_back(speaking.get());
     }
-    options.trace = trace ? trace->get() : nullptr;
-    std::optional<report::Report> report_out;
-    if (!report_dir.empty())
-      report_out.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
-    std::optional<report::OverlayVideo> video;
-    if (!video_path.empty()) video.emplace(video_path, scenario.camera_rate_hz);
-    if (report_out) options.record = [&](std::string_view r) { report_out->record(r); };
-    if (report_out || video) {
-      options.frame = [&](const Engine& e, const hal::Frame& f, const hal::Intrinsics& k) {
-        const cv::Mat overlaid = report::belief_overlay(e, f, k);  // drawn once for both
-        if (report_out) report_out->frame(f.taken, overlaid);
-        if (video) video->write(overlaid);
-      };
+    std::unique_ptr<RunBag> bag;
+    if (!bag_path.empty()) {
+      bag = record_bag(bag_path, model, ros.topics);
+      if (!bag) return 2;
+      options.observers.push_back(bag->observer());
     }
-    if (progress) {
-      options.progress = [](double now_s, double duration_s) {
-        std::printf("@progress %.0f %.1f\n", now_s, duration_s);
-        std::fflush(stdout);
-      };
-    }
-    options.narrate = [&](const std::string& line) {
-      const bool result = line.starts_with("met ") || line.starts_with("FAILED");
-      if (!quiet || result) std::printf("%s\n", line.c_str());
-    };
     std::optional<RosRun> over_ros;
     if (ros.on) {
       over_ros.emplace(ros);
       options.world = over_ros->worlds();
     }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
-    if (report_out) report_out->finish(report);
+    if (pictures.report) pictures.report->finish(report);
+    if (bag && !bag->finish()) return 2;
     // A trace that could not be written whole (a full disk, /dev/full) is an error, not a pass,
     // and leaves what was at its path before.
     if (trace) {

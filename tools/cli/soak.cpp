@@ -134,28 +134,34 @@ int soak(std::span<const std::string_view> args) {
   sim::RunOptions options;
   options.install = trisk_behaviors();
   options.max_trace_bytes = ~std::uint64_t{0};  // hashed only, never kept
-  const auto every = static_cast<Tick>(every_min * 60 * 100);
-  Tick next = 0;
-  if (json) std::printf("[\n");
-  options.frame = [&](const Engine& engine, const hal::Frame&, const hal::Intrinsics&) {
-    if (engine.now() < next) return;
-    next += every;
-    std::size_t objects = 0;
-    for (const auto& [id, s] : engine.belief().schemas()) objects += s.type == SchemaType::Object;
-    const double minutes = static_cast<double>(engine.now()) / 6000.0;
-    if (json) {
-      std::printf("%s{\"sim_min\": %.1f, \"rss_mb\": %.1f, \"processes\": %zu, \"schemas\": %zu, "
-                  "\"object_schemas\": %zu, \"history_entries\": %zu}\n",
-                  engine.now() == 0 ? " " : ",", minutes, rss_mb(), engine.live_processes(),
-                  engine.belief().schemas().size(), objects, history_entries(engine));
-    } else {
-      std::printf("%7.1f min  rss %7.1f MB  processes %5zu  schemas %4zu (objects %2zu)  "
-                  "history entries %9zu\n",
-                  minutes, rss_mb(), engine.live_processes(), engine.belief().schemas().size(),
-                  objects, history_entries(engine));
+  // Every `every` ticks: the engine's size.
+  struct Sample : sim::RunObserver {
+    Sample(Tick e, bool j) : every(e), json(j) {}
+    void ticked(const Engine& engine, const hal::Robot&) override {
+      if (engine.now() < next) return;
+      next += every;
+      std::size_t objects = 0;
+      for (const auto& [id, s] : engine.belief().schemas()) objects += s.type == SchemaType::Object;
+      const double minutes = static_cast<double>(engine.now()) / 6000.0;
+      if (json) {
+        std::printf("%s{\"sim_min\": %.1f, \"rss_mb\": %.1f, \"processes\": %zu, \"schemas\": "
+                    "%zu, \"object_schemas\": %zu, \"history_entries\": %zu}\n",
+                    engine.now() <= 1 ? " " : ",", minutes, rss_mb(), engine.live_processes(),
+                    engine.belief().schemas().size(), objects, history_entries(engine));
+      } else {
+        std::printf("%7.1f min  rss %7.1f MB  processes %5zu  schemas %4zu (objects %2zu)  "
+                    "history entries %9zu\n",
+                    minutes, rss_mb(), engine.live_processes(), engine.belief().schemas().size(),
+                    objects, history_entries(engine));
+      }
+      std::fflush(stdout);
     }
-    std::fflush(stdout);
-  };
+    const Tick every;
+    const bool json;
+    Tick next = 0;
+  } sample(static_cast<Tick>(every_min * 60 * 100), json);
+  options.observers = {&sample};
+  if (json) std::printf("[\n");
   const sim::RunReport report = sim::run_scenario(scenario, scenario_model(scenario), options);
   if (json) std::printf("]\n");
   std::fprintf(stderr, "osm soak: %.2f simulated hours, %llu trace records, robot said %zu things\n",

@@ -71,14 +71,19 @@ int speak(std::span<const std::string_view> args) {
   }
 }
 
-std::function<void(const std::string&, double)> speaker(const std::string& dir) {
-  auto voice = std::make_shared<hal::speech::Synthesizer>();
-  auto count = std::make_shared<int>(0);
-  return [voice, count, dir](const std::string& text, double now_s) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/said-%03d-%07.2fs.wav", ++*count, now_s);
-    hal::speech::write_wav(dir + name, voice->speak(text));
+std::unique_ptr<sim::RunObserver> speaker(const std::string& dir) {
+  struct Speaker : sim::RunObserver {
+    explicit Speaker(std::string d) : dir(std::move(d)) {}
+    void said(const std::string& text, double now_s) override {
+      char name[64];
+      std::snprintf(name, sizeof name, "/said-%03d-%07.2fs.wav", ++count, now_s);
+      hal::speech::write_wav(dir + name, voice.speak(text));
+    }
+    std::string dir;
+    hal::speech::Synthesizer voice;
+    int count = 0;
   };
+  return std::make_unique<Speaker>(dir);
 }
 
 #else
@@ -95,7 +100,7 @@ int speak(std::span<const std::string_view> args) {
   return 2;
 }
 
-std::function<void(const std::string&, double)> speaker(const std::string&) { return {}; }
+std::unique_ptr<sim::RunObserver> speaker(const std::string&) { return nullptr; }
 
 #endif
 

@@ -1,12 +1,14 @@
 // The speaker behind `osm run --speak DIR` (tools/cli/speech.cpp).
 #pragma once
-#include <functional>
+#include <memory>
 #include <string>
+
+#include "sim/run_observer.hpp"
 
 namespace osm::cli {
 
-// Writes each utterance it is given to DIR/said-NNN-TTTT.TTs.wav (espeak-ng, 16 kHz); nothing
+// Writes each utterance of the run to DIR/said-NNN-TTTT.TTs.wav (espeak-ng, 16 kHz); none
 // when this build has no speech.
-std::function<void(const std::string& text, double now_s)> speaker(const std::string& dir);
+std::unique_ptr<sim::RunObserver> speaker(const std::string& dir);
 
 }  // namespace osm::cli

@@ -1,5 +1,10 @@
-report_lib = static_library('osm_report', 'output_file.cpp', 'overlay.cpp', 'report.cpp',
-  'report_page.cpp', 'video.cpp',
-  include_directories : inc, dependencies : [sim_dep, behaviors_dep])
+report_sources = ['output_file.cpp', 'overlay.cpp', 'report.cpp', 'report_page.cpp', 'video.cpp']
+report_deps = [sim_dep, behaviors_dep]
+if ros_enabled
+  report_sources += 'bag.cpp'  # osm run --bag
+  report_deps += ros_dep
+endif
+report_lib = static_library('osm_report', report_sources,
+  include_directories : inc, dependencies : report_deps)
 report_dep = declare_dependency(link_with : report_lib, include_directories : inc,
-  dependencies : [sim_dep, behaviors_dep])
+  dependencies : report_deps)

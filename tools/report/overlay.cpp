@@ -49,8 +49,10 @@ void dashed_rectangle(cv::Mat& img, cv::Rect r, const cv::Scalar& color) {
   }
 }
 
+}  // namespace
+
 // The object schema's categories, as its label says them: "#9 red block large".
-std::string description(const Schema& s) {
+std::string schema_label(const Schema& s) {
   std::string out = "#" + std::to_string(s.id);
   for (const char* field : {"color", "shape", "size", "weight"}) {
     if (const std::string* v = text_of(s.history.latest(field))) out += " " + *v;
@@ -58,8 +60,6 @@ std::string description(const Schema& s) {
   if (behaviors::flag_of(s.history.latest("held")).value_or(false)) out += " (held)";
   return out;
 }
-
-}  // namespace
 
 cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k,
                        int scale) {
@@ -137,7 +137,7 @@ cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal:
     } else {
       dashed_rectangle(img, box, color);
     }
-    label(img, description(s), {box.x, box.y - 3}, color);
+    label(img, schema_label(s), {box.x, box.y - 3}, color);
   }
   // The hand's tool point and recent fingertip contacts, projected with the camera's pose as
   // the camera's body schema holds it.

@@ -13,6 +13,9 @@
 
 namespace osm::report {
 
+// An object schema's label, its id and categories: "#9 red block large" ("(held)" when held).
+std::string schema_label(const Schema& s);
+
 // The frame (RGB) with the overlay, as a BGR image `scale` times its size (by default as many
 // times as makes it at least 640 pixels wide: twice a 320 x 240 frame, a 640 x 480 one as it is).
 cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k,

@@ -1,0 +1,155 @@
+// A run recorded as a ROS 1 bag — see bag.hpp. Compiled as C++17.
+#include "hal/ros/bag.hpp"
+
+#include <rosbag/bag.h>
+#include <rosgraph_msgs/Log.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <set>
+
+#include "hal/ros/wire.hpp"
+
+namespace osm::hal::ros {
+
+struct BagWriter::Impl {
+  Impl(const RosTopics& t, const JointNames& j, SimTime tick) : topics(t), joints(j), clock(tick) {}
+
+  // A message at tick `t`'s time (the bag's earliest time is 1 ns, not 0).
+  template <class M>
+  void write(const std::string& topic, Tick t, const M& m) {
+    bag.write(topic, std::max(clock.stamp(t), ::ros::TIME_MIN), m);
+  }
+  void string(const std::string& topic, Tick t, const std::string& s) {
+    write(topic, t, wire::text(s));
+  }
+
+  RosTopics topics;
+  JointNames joints;
+  wire::Clock clock;
+  rosbag::Bag bag;
+  Tick last_frame = -1;
+  std::set<int> shown;  // the schemas with a marker
+  std::uint32_t logged = 0;
+};
+
+BagWriter::BagWriter(const std::string& path, const RosTopics& topics, const JointNames& joints,
+                     SimTime tick)
+    : impl_(std::make_unique<Impl>(topics, joints, tick)) {
+  try {
+    impl_->bag.open(path, rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    throw RosError("cannot write the bag " + path + ": " + e.what());
+  }
+}
+
+BagWriter::~BagWriter() = default;
+
+void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<LinkTransform>& links,
+                         const Intrinsics& camera) {
+  Impl& i = *impl_;
+  const ::ros::Time stamp = i.clock.stamp(now);
+  i.write("/tf", now, wire::transforms(stamp, links));
+  for (auto [topic, names, state] : {std::tuple{&i.topics.arm.state, &i.joints.arm, &s.arm},
+                                     {&i.topics.hand.state, &i.joints.hand, &s.hand},
+                                     {&i.topics.neck.state, &i.joints.neck, &s.neck}}) {
+    i.write(*topic, now, wire::joint_state(stamp, *names, *state));
+  }
+  for (std::size_t f = 0; f < 3; ++f) {
+    i.write(i.topics.fingertips[f].wrench, now, wire::wrench(stamp, i.topics.frame, s.fingertips[f]));
+    i.write(i.topics.fingertips[f].contact, now,
+            wire::contact(stamp, i.topics.frame, s.fingertips[f]));
+  }
+  if (s.frame.taken > i.last_frame && !s.frame.rgb.empty()) {
+    const ::ros::Time taken = i.clock.stamp(s.frame.taken);
+    i.write(i.topics.image, s.frame.taken, wire::image(taken, s.frame));
+    i.write(i.topics.camera_info, s.frame.taken, wire::camera_info(taken, camera));
+    i.last_frame = s.frame.taken;
+  }
+}
+
+void BagWriter::heard(Tick now, const std::string& text) {
+  impl_->string(impl_->topics.heard, now, text);
+}
+
+void BagWriter::said(Tick now, const std::string& text) {
+  impl_->string(impl_->topics.said, now, text);
+}
+
+void BagWriter::belief(Tick now, const std::vector<SchemaMarker>& schemas) {
+  Impl& i = *impl_;
+  visualization_msgs::MarkerArray out;
+  const ::ros::Time stamp = i.clock.stamp(now);
+  std::set<int> seen;
+  for (const SchemaMarker& s : schemas) {
+    seen.insert(s.id);
+    visualization_msgs::Marker box;
+    box.header.stamp = stamp;
+    box.header.frame_id = i.topics.frame;
+    box.ns = "object schemas";
+    box.id = s.id;
+    box.type = visualization_msgs::Marker::CUBE;
+    box.action = visualization_msgs::Marker::ADD;
+    box.pose.position.x = s.at.x();
+    box.pose.position.y = s.at.y();
+    box.pose.position.z = s.at.z();
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
+    box.pose.orientation.x = q.x();
+    box.pose.orientation.y = q.y();
+    box.pose.orientation.z = q.z();
+    box.pose.orientation.w = q.w();
+    box.scale.x = s.size.x();
+    box.scale.y = s.size.y();
+    box.scale.z = s.size.z();
+    box.color.r = s.rgb[0];
+    box.color.g = s.rgb[1];
+    box.color.b = s.rgb[2];
+    box.color.a = 0.8F;
+    visualization_msgs::Marker label = box;
+    label.ns = "object schema labels";
+    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    label.text = s.label;
+    label.pose.position.z += s.size.z() / 2 + 0.03;
+    label.pose.orientation = {};
+    label.pose.orientation.w = 1;
+    label.scale.x = label.scale.y = 0;
+    label.scale.z = 0.025;  // the text's height
+    label.color.r = label.color.g = label.color.b = label.color.a = 1.0F;
+    out.markers.push_back(box);
+    out.markers.push_back(label);
+  }
+  for (int gone : i.shown) {
+    if (seen.count(gone) > 0) continue;
+    for (const char* ns : {"object schemas", "object schema labels"}) {
+      visualization_msgs::Marker m;
+      m.header.stamp = stamp;
+      m.header.frame_id = i.topics.frame;
+      m.ns = ns;
+      m.id = gone;
+      m.action = visualization_msgs::Marker::DELETE;
+      out.markers.push_back(m);
+    }
+  }
+  i.shown = std::move(seen);
+  if (!out.markers.empty()) i.write(kBeliefTopic, now, out);
+}
+
+void BagWriter::log(Tick now, const std::string& name, const std::string& text, bool warn) {
+  Impl& i = *impl_;
+  rosgraph_msgs::Log m;
+  m.header.seq = ++i.logged;
+  m.header.stamp = i.clock.stamp(now);
+  m.level = warn ? rosgraph_msgs::Log::WARN : rosgraph_msgs::Log::INFO;
+  m.name = name;
+  m.msg = text;
+  i.write(kLogTopic, now, m);
+}
+
+void BagWriter::close() {
+  try {
+    impl_->bag.close();
+  } catch (const rosbag::BagException& e) {
+    throw RosError(std::string("writing the bag failed: ") + e.what());
+  }
+}
+
+}  // namespace osm::hal::ros

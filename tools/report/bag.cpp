@@ -1,0 +1,116 @@
+// The run recorded as a ROS bag — see bag.hpp.
+#include "tools/report/bag.hpp"
+
+#include "behaviors/belief_read.hpp"
+#include "behaviors/vision/color_model.hpp"
+#include "engine/trace_reader.hpp"
+#include "hal/snapshot_body.hpp"
+#include "sim/scenario_run.hpp"
+#include "tools/report/overlay.hpp"
+
+namespace osm::report {
+namespace {
+
+constexpr Tick kBeliefEvery = 10;  // ticks between belief records (10 Hz at 100 Hz ticks)
+
+// The narrative's kinds that tell of the belief's schemas coming and going.
+bool schema_change(std::string_view kind) {
+  return kind == "schema.created" || kind == "schema.merged" || kind == "schema.deleted";
+}
+
+template <std::size_t N>
+void copy(const std::array<double, N>& from, std::vector<double>& to) {
+  to.assign(from.begin(), from.end());
+}
+
+}  // namespace
+
+BagRecording::BagRecording(const std::string& path, const hal::RobotModel& model,
+                           const hal::ros::RosTopics& topics, SimTime tick,
+                           const std::string& colors)
+    : bag_(path, topics, hal::joint_names(model), tick),
+      links_(model, hal::joint_names(model)),
+      snapshot_(hal::sized_snapshot(model)),
+      tick_(tick) {
+  std::map<std::string, std::array<double, 4>> sums;  // r, g, b, n
+  for (const vision::ColorExample& e : vision::read_training(colors).examples) {
+    std::array<double, 4>& s = sums[e.label];
+    s[0] += e.r, s[1] += e.g, s[2] += e.b, s[3] += 1;
+  }
+  for (const auto& [name, s] : sums) {
+    colors_[name] = {static_cast<float>(s[0] / s[3] / 255), static_cast<float>(s[1] / s[3] / 255),
+                     static_cast<float>(s[2] / s[3] / 255)};
+  }
+}
+
+void BagRecording::record(std::string_view record) {
+  // Only what the bag tells: the robot's hearing and the narrative's events.
+  if (record.find("\"heard\"") == std::string_view::npos &&
+      !sim::narrative(record, tick_).has_value()) {
+    return;
+  }
+  const std::optional<TraceRecord> r = TraceRecord::parse(record);
+  if (!r) return;
+  if (r->kind() == "history.attribute" && r->text("field") == "heard") {
+    if (const std::optional<std::string> words = r->text("value")) bag_.heard(r->tick(), *words);
+    return;
+  }
+  if (const std::optional<std::string> line = sim::narrative(record, tick_)) {
+    const std::string text = line->substr(line->find("] ") + 2);  // without the time stamp
+    const bool warn = r->kind() == "plan.unplannable" ||
+                      (r->kind() == "history.outcome" && r->raw("ok") == "false");
+    bag_.log(r->tick(), r->kind().starts_with("plan.") ? "planner" : "behaviors", text, warn);
+    changed_ = changed_ || schema_change(r->kind());
+  }
+}
+
+void BagRecording::ticked(const Engine& engine, const hal::Robot& robot) {
+  now_ = engine.now();
+  for (auto [arm, into] : {std::pair{&robot.arm, &snapshot_.arm}, {&robot.neck, &snapshot_.neck}}) {
+    into->q = arm->positions();
+    into->qd = arm->velocities();
+    into->tau = arm->torques();
+  }
+  copy(robot.hand.positions(), snapshot_.hand.q);
+  copy(robot.hand.velocities(), snapshot_.hand.qd);
+  copy(robot.hand.torques(), snapshot_.hand.tau);
+  for (int f = 0; f < 3; ++f) {
+    snapshot_.fingertips[static_cast<std::size_t>(f)] = robot.touch.fingertip(f);
+  }
+  if (const hal::Frame* frame = robot.camera.frame(snapshot_.frame.taken)) snapshot_.frame = *frame;
+  bag_.readings(now_, snapshot_, links_.pose(snapshot_), robot.camera.intrinsics());
+  if (changed_ || now_ % kBeliefEvery == 0) belief(engine);
+}
+
+void BagRecording::belief(const Engine& engine) {
+  const BeliefContext& b = engine.belief();
+  std::vector<hal::ros::SchemaMarker> markers;
+  for (const auto& [id, s] : b.schemas()) {
+    if (s.type != SchemaType::Object) continue;
+    const std::optional<Eigen::Vector3d> at = behaviors::location_of(b, id);
+    if (!at) continue;
+    hal::ros::SchemaMarker m;
+    m.id = static_cast<int>(id);
+    m.at = *at;
+    const auto number = [&](const char* field, double otherwise) {
+      return behaviors::number_of(b, id, field).value_or(otherwise);
+    };
+    m.size = {number("visual_length", 0.05), number("visual_width", 0.05),
+              number("visual_height", 0.05)};
+    m.at.z() = std::max(m.at.z(), m.size.z() / 2);  // the marker's centre, not its base
+    m.yaw = number("visual_yaw", 0);
+    if (const std::string* c = behaviors::text_of(s.history.latest("color"))) {
+      if (const auto it = colors_.find(*c); it != colors_.end()) m.rgb = it->second;
+    }
+    m.label = schema_label(s);
+    markers.push_back(std::move(m));
+  }
+  bag_.belief(now_, markers);
+  changed_ = false;
+}
+
+void BagRecording::said(const std::string& text, double) { bag_.said(now_, text); }
+
+void BagRecording::finish() { bag_.close(); }
+
+}  // namespace osm::report
