@@ -506,7 +506,7 @@ Behavior Weigh(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_actions(Trisk& t) {
+void define_actions(Trisk& t, const TriskStart&) {
   using K = ProcessKind;
   const std::vector<BindingSlot> object = {{"obj", SchemaType::Object}};
   const auto arm = [&](const char* name, std::vector<BindingSlot> slots,

@@ -155,7 +155,7 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_body_schemas(Trisk& t) {
+void define_body_schemas(Trisk& t, const TriskStart&) {
   using K = ProcessKind;
   const auto coordination = [&](const char* name, Behavior (*fn)(ProcessRef, Trisk*)) {
     define(t, {.name = name, .kind = K::Coordination, .slots = {{"body", SchemaType::Body}}}, fn);

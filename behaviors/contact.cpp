@@ -145,7 +145,7 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_contact(Trisk& t) {
+void define_contact(Trisk& t, const TriskStart&) {
   for (auto [name, fn] :
        {std::pair<const char*, TriskBehavior>{"LocationCollision", LocationCollision},
         std::pair<const char*, TriskBehavior>{"TorqueCollision", TorqueCollision},

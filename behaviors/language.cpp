@@ -241,7 +241,9 @@ Behavior AwaitReferent(ProcessRef self) {
 
 }  // namespace
 
-void define_language(Trisk& trisk, Planning& planning) {
+void define_language(Trisk& trisk, const TriskStart& start) {
+  if (start.planning == nullptr) return;  // its requests are planned
+  Planning& planning = *start.planning;
   define(trisk, {.name = "Language", .kind = ProcessKind::Sensory}, Language);
   define(trisk,
          {.name = "Reference", .kind = ProcessKind::Coordination, .slots = {{"reference", {}}}},

@@ -86,7 +86,7 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_looking(Trisk& t) {
+void define_looking(Trisk& t, const TriskStart&) {
   using K = ProcessKind;
   define(t, {.name = "LookAtTable", .kind = K::Action, .resources = {"neck"}}, LookAtTable);
   define(t, {.name = "LookAtPerson", .kind = K::Action, .resources = {"neck"}}, LookAtPerson);

@@ -1,19 +1,36 @@
+# The parts of the Trisk instance, in the order they are defined (behaviors/README.md): NAME.cpp
+# defines `void define_NAME(Trisk&, const TriskStart&)`. A new part is its file and a line here.
+trisk_parts = [
+  'body_schemas',     # §4.7.1, §4.7.3 the body schemas and their coordination
+  'visual_tracking',  # §4.7.2 segmentation and the visual trackers
+  'object_schemas',   # §4.8 object schemas, their coordination and categories
+  'looking',          # §4.7.3 where the camera looks; hearing and speaking
+  'contact',          # §4.7.1 contact, collision and grasp detection
+  'touch_tracking',   # §4.7.1 touch trackers
+  'actions',          # §4.7.1 object-directed actions
+  'plans',            # §4.9 conditions, plan fragments, motivations (with a planner)
+  'language',         # §3.5 the parser, reference processes, verbs (with a planner)
+  'places',           # §4.9 the places the person names (with a planner)
+]
+trisk_parts_conf = configuration_data()
+trisk_parts_lines = []
+foreach part : trisk_parts
+  trisk_parts_lines += 'OSM_TRISK_PART(' + part + ')'
+endforeach
+trisk_parts_conf.set('PARTS', '\n'.join(trisk_parts_lines))
+trisk_parts_hpp = configure_file(input : 'trisk_parts.hpp.in', output : 'trisk_parts.hpp',
+  configuration : trisk_parts_conf)
+behaviors_sources = []
+foreach part : trisk_parts
+  behaviors_sources += part + '.cpp'
+endforeach
 behaviors_lib = static_library('osm_behaviors',
-  'actions.cpp',
-  'body_schemas.cpp',
-  'language.cpp',
-  'places.cpp',
-  'questions.cpp',
-  'contact.cpp',
+  behaviors_sources,
   'data_dir.cpp',
   'hand_clearance.cpp',
-  'looking.cpp',
-  'object_schemas.cpp',
-  'plans.cpp',
-  'touch_tracking.cpp',
+  'questions.cpp',
   'trisk.cpp',
   'understanding.cpp',
-  'visual_tracking.cpp',
   'vision/color_model.cpp',
   'vision/mean_shift.cpp',
   'vision/segmenter.cpp',

@@ -337,7 +337,7 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_object_schemas(Trisk& t) {
+void define_object_schemas(Trisk& t, const TriskStart&) {
   define(t,
          {.name = "ObjectCoordination",
           .kind = ProcessKind::Coordination,

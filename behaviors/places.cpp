@@ -64,7 +64,9 @@ Behavior Locate(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_places(Trisk& trisk, Planning& planning) {
+void define_places(Trisk& trisk, const TriskStart& start) {
+  if (start.planning == nullptr) return;  // places are planned to
+  Planning& planning = *start.planning;
   define(trisk,
          {.name = "PlaceCoordination",
           .kind = ProcessKind::Coordination,

@@ -81,7 +81,10 @@ bool looking_at_table(const Trisk& t, const BeliefContext& b) {
          std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
 }
 
-void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations) {
+void define_plans(Trisk& trisk, const TriskStart& start) {
+  if (start.planning == nullptr) return;
+  Planning& planning = *start.planning;
+  const std::vector<std::string>& motivations = start.motivations;
   Trisk* t = &trisk;
   const ActionConfig& a = trisk.actions;
   const BindingSlot obj{"obj", SchemaType::Object};

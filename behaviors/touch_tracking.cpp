@@ -65,7 +65,7 @@ Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_touch_tracking(Trisk& t) {
+void define_touch_tracking(Trisk& t, const TriskStart&) {
   define(t,
          {.name = "TouchTracker",
           .kind = ProcessKind::Sensory,

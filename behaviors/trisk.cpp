@@ -11,6 +11,11 @@
 
 namespace osm::behaviors {
 
+// Every part's definitions (behaviors/meson.build's `trisk_parts`).
+#define OSM_TRISK_PART(name) void define_##name(Trisk& trisk, const TriskStart& start);
+#include "behaviors/trisk_parts.hpp"
+#undef OSM_TRISK_PART
+
 Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s, Parser p,
              PerceptionConfig cfg, ActionConfig act)
     : engine(e),
@@ -89,18 +94,12 @@ void check_lexicon(const Engine& engine, const Lexicon& lexicon) {
 }  // namespace
 
 void Trisk::start(Planning* planning, const std::vector<std::string>& motivations) {
-  define_body_schemas(*this);
-  define_vision(*this);
-  define_object_schemas(*this);
-  define_looking(*this);
-  define_contact(*this);
-  define_touch_tracking(*this);
-  define_actions(*this);
   this->planning = planning;
+  const TriskStart start{planning, motivations};
+#define OSM_TRISK_PART(name) define_##name(*this, start);
+#include "behaviors/trisk_parts.hpp"
+#undef OSM_TRISK_PART
   if (planning) {
-    define_plans(*this, *planning, motivations);
-    define_language(*this, *planning);
-    define_places(*this, *planning);
     // The names every declaration gives, checked before anything runs.
     planning->check();
     check_lexicon(engine, parser.lexicon());

@@ -111,21 +111,19 @@ std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::
 using TriskBehavior = Behavior (*)(ProcessRef, Trisk*);
 void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function);
 
-// The behavior classes, by the part of chapter 4 they implement.
-void define_body_schemas(Trisk& trisk);    // §4.7.1, §4.7.3
-void define_vision(Trisk& trisk);          // §4.7.2
-void define_object_schemas(Trisk& trisk);  // §4.8
-void define_looking(Trisk& trisk);         // §4.7.3
-void define_contact(Trisk& trisk);         // §4.7.1 contact, collision, grasp detection
-void define_touch_tracking(Trisk& trisk);  // §4.7.1 touch trackers
-void define_actions(Trisk& trisk);         // §4.7.1 object-directed actions
-// §4.9 conditions and plan fragments, and the motivations that use them
-void define_plans(Trisk& trisk, Planning& planning, const std::vector<std::string>& motivations);
+// What a part of the instance is started with: the planner (none: the parts that plan define
+// nothing) and the primary motivations to run.
+struct TriskStart {
+  Planning* planning = nullptr;
+  const std::vector<std::string>& motivations;
+};
+// The parts — each file of behaviors/meson.build's `trisk_parts` list, NAME.cpp, defines
+// `void define_NAME(Trisk&, const TriskStart&)`, its behavior classes (and conditions, plan
+// fragments, motivations); Trisk::start calls them in the list's order (behaviors/README.md).
+
 // Whether the neck's body schema says the camera looks at the table (the LookingAtTable
 // condition).
 bool looking_at_table(const Trisk& t, const BeliefContext& b);
-void define_language(Trisk& trisk, Planning& planning);  // §3.5 parser, references, verbs
-void define_places(Trisk& trisk, Planning& planning);    // §4.9 places the person names
 // §3.5.2 speech output: an object's description from its categories ("the red block"), and
 // the answer to a question from the belief context.
 std::string describe(const Schema& object);

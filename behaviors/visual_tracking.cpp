@@ -100,7 +100,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_vision(Trisk& t) {
+void define_visual_tracking(Trisk& t, const TriskStart&) {
   define(t, {.name = "Segmentation", .kind = ProcessKind::Sensory}, Segmentation);
   define(t,
          {.name = "VisualTracker",
