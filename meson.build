@@ -53,7 +53,7 @@ import('pkgconfig').generate(
     (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal', '-losm_engine',
     '-lfcl', '-lccd'] + (ros_enabled ? ['-lrosbag_storage', '-lclass_loader',
     '-lconsole_bridge', '-lboost_filesystem'] : []),
-  requires : ['eigen3', 'opencv4', 'sqlite3', 'ode', 'yaml-cpp', 're2', 'urdfdom'] +
+  requires : ['eigen3', 'opencv4', 'sqlite3', 'simdjson', 'ode', 'yaml-cpp', 're2', 'urdfdom'] +
     (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []) +
     (ros_enabled ? ros_names : []),
   subdirs : 'osm',

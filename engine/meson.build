@@ -1,4 +1,5 @@
 sqlite = dependency('sqlite3', include_type : 'system')
+simdjson = dependency('simdjson', include_type : 'system')  # the trace reader
 
 engine_lib = static_library('osm_engine',
   'behavior_class.cpp',
@@ -22,11 +23,11 @@ engine_lib = static_library('osm_engine',
   'trace_reader.cpp',
   'utf8.cpp',
   include_directories : inc,
-  dependencies : sqlite,
+  dependencies : [sqlite, simdjson],
   install : true)
 
 engine_dep = declare_dependency(link_with : engine_lib, include_directories : inc,
-  dependencies : sqlite)
+  dependencies : [sqlite, simdjson])
 
 # The embedding API (docs/embedding.md): headers under include/osm/engine.
 install_headers(

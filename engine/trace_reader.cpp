@@ -1,131 +1,111 @@
-// Reading a trace record back — see trace_reader.hpp.
+// Reading a trace record back — see trace_reader.hpp. The JSON is read by simdjson's On-Demand
+// parser (Debian's libsimdjson), which gives each value's text as written.
 #include "engine/trace_reader.hpp"
 
-#include <cctype>
+#include <simdjson.h>
+
+#include <algorithm>
 #include <charconv>
 
 namespace osm {
 namespace {
 
-bool space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+namespace od = simdjson::ondemand;
 
-// The end of the string literal starting at `i` (its opening quote), past the closing quote.
-std::optional<std::size_t> string_end(std::string_view s, std::size_t i) {
-  for (++i; i < s.size(); ++i) {
-    if (s[i] == '\\') {
-      ++i;
-    } else if (s[i] == '"') {
-      return i + 1;
-    } else if (static_cast<unsigned char>(s[i]) < 0x20) {
-      return std::nullopt;
-    }
-  }
-  return std::nullopt;
+// One parser a thread for records, one for the arrays in them: each keeps its buffers.
+od::parser& parser(int which = 0) {
+  thread_local od::parser p[2];
+  return p[which];
 }
 
-// The end of the scalar (number, true, false, null) or string starting at `i`.
-std::optional<std::size_t> scalar_end(std::string_view s, std::size_t i) {
-  if (i >= s.size()) return std::nullopt;
-  if (s[i] == '"') return string_end(s, i);
-  const std::size_t from = i;
-  while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '-' ||
-                          s[i] == '+' || s[i] == '.')) {
-    ++i;
-  }
-  if (i == from) return std::nullopt;
-  return i;
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\n' || s.back() == '\r' || s.back() == '\t'))
+    s.remove_suffix(1);
+  return s;
 }
 
-std::optional<std::size_t> value_end(std::string_view s, std::size_t i) {
-  if (i >= s.size() || s[i] != '[') return scalar_end(s, i);
-  ++i;
-  for (;;) {
-    while (i < s.size() && space(s[i])) ++i;
-    if (i < s.size() && s[i] == ']') return i + 1;
-    const auto end = scalar_end(s, i);
-    if (!end) return std::nullopt;
-    i = *end;
-    while (i < s.size() && space(s[i])) ++i;
-    if (i < s.size() && s[i] == ',') {
-      ++i;
-    } else if (i >= s.size() || s[i] != ']') {
-      return std::nullopt;
-    }
+bool flat_value(od::value v, std::string_view& raw, bool in_array);
+
+// Whether the whole document has been read (nothing follows the value).
+bool at_end(od::document& doc) { return doc.current_location().error() == simdjson::OUT_OF_BOUNDS; }
+
+// A key as written, from its first character to its closing quote (not included).
+std::string_view key_text(const char* from, const char* end) {
+  const char* p = from;
+  while (p < end && *p != '"') p += *p == '\\' ? 2 : 1;
+  return {from, static_cast<std::size_t>(std::min(p, end) - from)};
+}
+
+// An array whose elements are all scalars, read from its own text.
+bool flat_array(std::string_view text) {
+  const simdjson::padded_string copy(text);
+  od::document doc;
+  od::array a;
+  if (parser(1).iterate(copy).get(doc) || doc.get_array().get(a)) return false;
+  for (auto element : a) {
+    od::value e;
+    std::string_view ignored;
+    if (element.get(e) || !flat_value(e, ignored, true)) return false;
+  }
+  return at_end(doc);
+}
+
+// Whether `v` is a scalar (or, outside an array, a flat array of scalars), its text as
+// written in `raw`.
+bool flat_value(od::value v, std::string_view& raw, bool in_array) {
+  od::json_type type;
+  if (v.type().get(type)) return false;
+  if (type == od::json_type::object) return false;
+  if (type == od::json_type::array) {
+    od::array a;
+    if (in_array || v.get_array().get(a) || a.raw_json().get(raw)) return false;
+    raw = trim(raw);
+    return flat_array(raw);
+  }
+  raw = trim(v.raw_json_token());
+  std::string_view text;
+  od::number number;
+  bool flag = false;
+  switch (type) {
+    case od::json_type::string: return !v.get_string().get(text);
+    case od::json_type::number: return !v.get_number().get(number);
+    case od::json_type::boolean: return !v.get_bool().get(flag);
+    case od::json_type::null: return !v.is_null().get(flag) && flag;
+    default: return false;
   }
 }
 
 }  // namespace
 
-std::optional<std::string> json_string(std::string_view s) {
-  if (s.size() < 2 || s.front() != '"' || string_end(s, 0) != s.size()) return std::nullopt;
-  std::string out;
-  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    if (s[i] != '\\') {
-      out += s[i];
-      continue;
-    }
-    switch (s[++i]) {
-      case 'n': out += '\n'; break;
-      case 't': out += '\t'; break;
-      case 'r': out += '\r'; break;
-      case 'b': out += '\b'; break;
-      case 'f': out += '\f'; break;
-      case '"': case '\\': case '/': out += s[i]; break;
-      case 'u': {
-        unsigned code = 0;
-        if (i + 4 >= s.size()) return std::nullopt;
-        const auto [p, ec] = std::from_chars(s.data() + i + 1, s.data() + i + 5, code, 16);
-        if (ec != std::errc() || p != s.data() + i + 5) return std::nullopt;
-        if (code < 0x80) {
-          out += static_cast<char>(code);
-        } else if (code < 0x800) {
-          out += static_cast<char>(0xc0 | (code >> 6));
-          out += static_cast<char>(0x80 | (code & 0x3f));
-        } else {
-          out += static_cast<char>(0xe0 | (code >> 12));
-          out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
-          out += static_cast<char>(0x80 | (code & 0x3f));
-        }
-        i += 4;
-        break;
-      }
-      default: return std::nullopt;
-    }
-  }
-  return out;
-}
-
-std::optional<TraceRecord> TraceRecord::parse(std::string_view s) {
-  TraceRecord r;
-  std::size_t i = 0;
-  while (i < s.size() && space(s[i])) ++i;
-  if (i >= s.size() || s[i++] != '{') return std::nullopt;
-  for (;;) {
-    while (i < s.size() && space(s[i])) ++i;
-    if (i < s.size() && s[i] == '}' && r.fields_.empty()) break;
-    if (i >= s.size() || s[i] != '"') return std::nullopt;
-    const auto key_end = string_end(s, i);
-    if (!key_end) return std::nullopt;
-    const std::string_view key = s.substr(i + 1, *key_end - i - 2);
-    i = *key_end;
-    while (i < s.size() && space(s[i])) ++i;
-    if (i >= s.size() || s[i++] != ':') return std::nullopt;
-    while (i < s.size() && space(s[i])) ++i;
-    const auto end = value_end(s, i);
-    if (!end) return std::nullopt;
-    r.fields_.push_back({key, s.substr(i, *end - i)});
-    i = *end;
-    while (i < s.size() && space(s[i])) ++i;
-    if (i < s.size() && s[i] == ',') {
-      ++i;
-      continue;
-    }
-    if (i < s.size() && s[i] == '}') break;
+std::optional<std::string> json_string(std::string_view literal) {
+  const simdjson::padded_string copy(literal);
+  od::document doc;
+  std::string_view decoded;
+  if (parser().iterate(copy).get(doc) || doc.get_string().get(decoded) || !at_end(doc)) {
     return std::nullopt;
   }
-  for (++i; i < s.size(); ++i) {
-    if (!space(s[i])) return std::nullopt;
+  return std::string(decoded);
+}
+
+std::optional<TraceRecord> TraceRecord::parse(std::string_view line) {
+  const simdjson::padded_string copy(line);
+  // The views point into `line`, at the same places as into the copy.
+  const auto in_line = [&](std::string_view v) {
+    return line.substr(static_cast<std::size_t>(v.data() - copy.data()), v.size());
+  };
+  TraceRecord r;
+  od::document doc;
+  od::object object;
+  if (parser().iterate(copy).get(doc) || doc.get_object().get(object)) return std::nullopt;
+  for (auto field : object) {
+    std::string_view raw;
+    od::value value;
+    if (field.error()) return std::nullopt;
+    const std::string_view key = key_text(field.key().raw(), copy.data() + copy.size());
+    if (field.value().get(value) || !flat_value(value, raw, false)) return std::nullopt;
+    r.fields_.push_back({in_line(key), in_line(raw)});
   }
+  if (!at_end(doc)) return std::nullopt;
   return r;
 }
 

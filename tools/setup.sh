@@ -8,8 +8,8 @@ set -euo pipefail
 packages=(
   # build
   meson ninja-build g++ pkg-config
-  # the persistent outcome store
-  libsqlite3-dev
+  # the persistent outcome store; reading traces back
+  libsqlite3-dev libsimdjson-dev
   # the body: robot model, kinematics, physics, collision volumes, scenarios, rendering
   liburdfdom-dev libeigen3-dev libode-dev libfcl-dev libccd-dev libyaml-cpp-dev libopencv-dev
   # the scenarios' `said:` patterns, matched in linear time (no backtracking)
@@ -23,6 +23,8 @@ packages=(
   librosbag-dev python3-rosbag python3-visualization-msgs python3-tf2-msgs python3-rosgraph-msgs
   # the ROS command-line tools the ROS tests drive the simulator node with (rostopic, rosnode)
   python3-rostopic python3-rosnode python3-sensor-msgs
+  # the command line's parser (tools/cli/args.hpp)
+  libcli11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the scenario report's browser test (osm run --report), headless

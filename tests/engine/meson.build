@@ -4,6 +4,7 @@ engine_tests = {
   'resources' : 'resources_test.cpp',
   'belief' : 'belief_test.cpp',
   'trace' : 'trace_test.cpp',
+  'trace_reader' : 'trace_reader_test.cpp',
   'no_alloc' : 'no_alloc_test.cpp',
   'prediction' : 'prediction_test.cpp',
   'planning' : 'planning_test.cpp',

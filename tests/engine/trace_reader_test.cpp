@@ -1,0 +1,72 @@
+// engine/trace_reader: a record written by engine/trace.hpp read back field by field, each
+// value as written, strings decoded; anything that is not one flat JSON object refused.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "engine/trace.hpp"
+#include "engine/trace_reader.hpp"
+
+namespace osm {
+namespace {
+
+TEST(TraceReader, ARecordAsWrittenReadsBackFieldByField) {
+  Trace t;
+  t.keep_text(true);
+  const std::vector<std::uint32_t> ids{3, 4};
+  t.event(7, "demo")
+      .num("n", -2)
+      .real("x", 0.1)
+      .str("s", "a\"b\n\xc3\xa9")
+      .value("v", Vector{1.5, 2})
+      .ids("ids", ids)
+      .flag("ok", true);
+  const std::optional<TraceRecord> r = TraceRecord::parse(t.text());
+  ASSERT_TRUE(r.has_value()) << t.text();
+  EXPECT_EQ(r->tick(), 7);
+  EXPECT_EQ(r->kind(), "demo");
+  EXPECT_EQ(r->integer("n"), -2);
+  EXPECT_EQ(r->raw("x"), "0.1");
+  EXPECT_EQ(r->text("s"), "a\"b\n\xc3\xa9");
+  EXPECT_EQ(r->raw("s"), "\"a\\\"b\\n\xc3\xa9\"");
+  EXPECT_EQ(r->raw("v"), "[1.5,2]");
+  EXPECT_EQ(r->raw("ids"), "[3,4]");
+  EXPECT_EQ(r->raw("ok"), "true");
+  EXPECT_FALSE(r->raw("missing").has_value());
+  EXPECT_FALSE(r->text("n").has_value()) << "a number is no string";
+  ASSERT_EQ(r->fields().size(), 8u);
+  EXPECT_EQ(r->fields()[2].key, "n");
+  // The views point into the line read.
+  const std::string line = t.text();
+  const auto again = TraceRecord::parse(line);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_GE(again->raw("v")->data(), line.data());
+  EXPECT_LT(again->raw("v")->data(), line.data() + line.size());
+}
+
+TEST(TraceReader, SpacesEscapesAndEmptyArraysAreRead) {
+  const auto r = TraceRecord::parse(
+      " { \"t\" : 3 , \"ev\" : \"x\" , \"u\" : \"\\u00e9\\u20ac\" , \"e\" : [ ] , \"z\" : null }\n");
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->tick(), 3);
+  EXPECT_EQ(r->text("u"), "\xc3\xa9\xe2\x82\xac");
+  EXPECT_EQ(r->raw("e"), "[ ]");
+  EXPECT_EQ(r->raw("z"), "null");
+  EXPECT_EQ(json_string("\"a\\tb\""), "a\tb");
+  EXPECT_FALSE(json_string("\"open").has_value());
+  EXPECT_FALSE(json_string("12").has_value());
+}
+
+TEST(TraceReader, WhatIsNotOneFlatJsonObjectIsRefused) {
+  for (const char* bad : {"", "{", "[1,2]", "{\"t\":1", "{\"t\":1}}", "{\"t\":1} x",
+                          "{\"t\":{\"nested\":1}}", "{\"t\":[[1]]}", "{\"t\":[{\"a\":1}]}",
+                          "{\"s\":\"unterminated}", "{\"t\":tru}", "{\"t\":1,}", "{t:1}",
+                          "{\"s\":\"\\q\"}"}) {
+    EXPECT_FALSE(TraceRecord::parse(bad).has_value()) << bad;
+  }
+  EXPECT_TRUE(TraceRecord::parse("{}").has_value());
+}
+
+}  // namespace
+}  // namespace osm
