@@ -101,7 +101,7 @@ TEST(Cli, TokensBenchmarkReportsItsFigures) {
   EXPECT_NE(r.out.find("\"touch_trials\": 1"), std::string::npos) << r.out;
   Result bad = osm("bench tokens --gap 0.5");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.out.find("cannot take '--gap 0.5'"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("--gap: must be from 0 to 0.1, not 0.5"), std::string::npos) << bad.out;
   EXPECT_EQ(osm("bench tokens --boards 0").status, 2);
 }
 
@@ -113,7 +113,18 @@ TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {
   EXPECT_NE(unknown.out.find("unknown subcommand 'fly'"), std::string::npos);
   Result ticks = osm("demo --ticks many");
   EXPECT_EQ(ticks.status, 2);
-  EXPECT_NE(ticks.out.find("--ticks takes a whole number, not 'many'"), std::string::npos);
+  EXPECT_NE(ticks.out.find("osm demo: --ticks: takes a whole number, not 'many'"),
+            std::string::npos)
+      << ticks.out;
+  Result extra = osm("replay a.jsonl b.jsonl");
+  EXPECT_EQ(extra.status, 2);
+  EXPECT_NE(extra.out.find("osm replay: The following argument was not expected: b.jsonl"),
+            std::string::npos)
+      << extra.out;
+  EXPECT_NE(extra.out.find("usage: osm replay TRACE"), std::string::npos) << extra.out;
+  Result choice = osm("run --hal ros2 x.yaml");
+  EXPECT_EQ(choice.status, 2);
+  EXPECT_NE(choice.out.find("--hal: ros2 not in {sim,ros}"), std::string::npos) << choice.out;
   EXPECT_EQ(osm("bench nothing").status, 2);
   EXPECT_EQ(osm("demo --trace /nonexistent-dir/t.jsonl").status, 2);
   const std::string garbage = ::testing::TempDir() + "osm_cli_garbage.osmdb";

@@ -1,6 +1,7 @@
 // `osm bench`: the engine's benchmarks, one subcommand each.
 #include <cstdio>
 
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace osm::cli {
@@ -31,19 +32,9 @@ constexpr const char* kUsage =
 
 int parse_bench_args(std::span<const std::string_view> args, const char* name, const char* usage,
                      bool& json) {
-  if (wants_help(args)) {
-    std::fputs(usage, stdout);
-    return 0;
-  }
-  for (std::string_view a : args) {
-    if (a != "--json") {
-      std::fprintf(stderr, "osm bench %s: unexpected argument '%.*s'\n\n%s", name,
-                   static_cast<int>(a.size()), a.data(), usage);
-      return 2;
-    }
-    json = true;
-  }
-  return -1;
+  Args command(std::string("bench ") + name, usage);
+  command.app().add_flag("--json", json);
+  return command.parse(args).value_or(-1);
 }
 
 int bench(std::span<const std::string_view> args) {

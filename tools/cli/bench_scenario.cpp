@@ -18,6 +18,7 @@
 
 #include "sim/scenario_run.hpp"
 #include "sim/trisk.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
 #include "tools/cli/timing.hpp"
@@ -81,27 +82,12 @@ class VisionTimer : public ResumeObserver {
 }  // namespace
 
 int bench_scenario(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   std::string file;
   bool json = false;
-  for (std::string_view a : args) {
-    if (a == "--json") {
-      json = true;
-    } else if (file.empty() && !a.starts_with("-")) {
-      file = a;
-    } else {
-      std::fprintf(stderr, "osm bench scenario: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(a.size()), a.data(), kUsage);
-      return 2;
-    }
-  }
-  if (file.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+  Args command("bench scenario", kUsage);
+  command.app().add_option("FILE", file)->required();
+  command.app().add_flag("--json", json);
+  if (const std::optional<int> done = command.parse(args)) return *done;
   try {
     const sim::Scenario scenario = sim::load_scenario(file);
     const hal::RobotModel model = scenario_model(scenario);

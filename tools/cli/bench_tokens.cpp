@@ -30,6 +30,7 @@
 #include "sim/board.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/token_trial.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/data.hpp"
 #include "tools/cli/scenario_setup.hpp"
@@ -181,62 +182,29 @@ void touch_trial(const Options& opt, const hal::RobotModel& model, const Lexicon
 }
 
 // The arguments into `o`; the first one that is not understood, or out of range, in `bad`.
-bool parse(std::span<const std::string_view> args, Options& o, std::string& bad) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    bad = std::string(a) + (i + 1 < args.size() ? " " + std::string(args[i + 1]) : "");
-    const bool has_value = i + 1 < args.size();
-    auto value = [&] { return std::string(args[++i]); };
-    try {
-      if (a == "--json") {
-        o.json = true;
-      } else if (a == "--verbose") {
-        o.verbose = true;
-      } else if (a == "--boards" && has_value) {
-        o.boards = std::stoi(value());
-        if (o.boards < 1) return false;
-      } else if (a == "--touches" && has_value) {
-        o.touches = std::stoi(value());
-        if (o.touches < 0 || o.touches > 20) return false;
-      } else if (a == "--seed" && has_value) {
-        o.seed = static_cast<std::uint32_t>(std::stoul(value()));
-      } else if (a == "--camera" && has_value) {
-        const std::string v = value();
-        if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2) return false;
-      } else if (a == "--look" && has_value) {
-        o.look_s = std::stod(value());
-        if (!(o.look_s >= 0.5 && o.look_s <= 60)) return false;
-      } else if (a == "--gap" && has_value) {
-        o.board.gap = std::stod(value());
-        if (!(o.board.gap >= 0 && o.board.gap <= 0.1)) return false;
-      } else if (a == "--tokens" && has_value) {
-        const std::string t = value();
-        if (t != "all" && t != "large") return false;
-        o.board.tokens = t == "all" ? sim::BoardSpec::Tokens::All : sim::BoardSpec::Tokens::Large;
-      } else {
-        return false;
-      }
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  return true;
-}
-
 double share(int n, int of) { return of > 0 ? static_cast<double>(n) / of : 0.0; }
 
 }  // namespace
 
 int bench_tokens(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   Options opt;
-  if (std::string bad; !parse(args, opt, bad)) {
-    std::fprintf(stderr, "osm bench tokens: cannot take '%s'\n\n%s", bad.c_str(), kUsage);
-    return 2;
+  std::string camera, tokens = "all";
+  Args command("bench tokens", kUsage);
+  CLI::App& app = command.app();
+  app.add_flag("--json", opt.json);
+  app.add_flag("--verbose", opt.verbose);
+  app.add_option("--boards", opt.boards)->check(at_least(1));
+  app.add_option("--touches", opt.touches)->check(CLI::Range(0, 20));
+  app.add_option("--seed", opt.seed)->check(at_least(0));
+  app.add_option("--camera", camera);
+  app.add_option("--look", opt.look_s)->check(within(0.5, 60));
+  app.add_option("--gap", opt.board.gap)->check(within(0, 0.1));
+  app.add_option("--tokens", tokens)->check(CLI::IsMember({"all", "large"}));
+  if (const std::optional<int> done = command.parse(args)) return *done;
+  if (!camera.empty() && std::sscanf(camera.c_str(), "%dx%d", &opt.width, &opt.height) != 2) {
+    return command.refuse("--camera takes WIDTHxHEIGHT, not '" + camera + "'");
   }
+  opt.board.tokens = tokens == "all" ? sim::BoardSpec::Tokens::All : sim::BoardSpec::Tokens::Large;
   const hal::RobotModel model = hal::RobotModel::load(model_path());
   const Lexicon lexicon = Lexicon::load(behaviors_dir() + "/language/lexicon.txt");
   const std::vector<sim::TokenKind> kinds = sim::board_tokens(opt.board.tokens);

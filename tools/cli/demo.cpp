@@ -4,7 +4,6 @@
 // makes the collision motivation's withdrawal preempt the arm (direct pathway); and a faulty
 // sensor whose exception fails only itself (thesis §3.2–3.4). Every trace event is narrated as
 // it happens.
-#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -15,6 +14,7 @@
 #include "engine/engine.hpp"
 #include "engine/outcome_store.hpp"
 #include "engine/planning.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace osm::cli {
@@ -156,34 +156,15 @@ std::string narrate(std::string_view line) {
 }  // namespace
 
 int demo(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   long ticks = 150;
   std::string trace_path, store_path;
   bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--quiet") {
-      quiet = true;
-    } else if (args[i] == "--ticks" && i + 1 < args.size()) {
-      const std::string_view v = args[++i];
-      auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), ticks);
-      if (ec != std::errc() || end != v.data() + v.size() || ticks < 0) {
-        std::fprintf(stderr, "osm demo: --ticks takes a whole number, not '%.*s'\n",
-                     static_cast<int>(v.size()), v.data());
-        return 2;
-      }
-    } else if (args[i] == "--trace" && i + 1 < args.size()) {
-      trace_path = args[++i];
-    } else if (args[i] == "--store" && i + 1 < args.size()) {
-      store_path = args[++i];
-    } else {
-      std::fprintf(stderr, "osm demo: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
-      return 2;
-    }
-  }
+  Args command("demo", kUsage);
+  command.app().add_flag("--quiet", quiet);
+  command.app().add_option("--ticks", ticks)->check(at_least(0));
+  command.app().add_option("--trace", trace_path);
+  command.app().add_option("--store", store_path);
+  if (const std::optional<int> done = command.parse(args)) return *done;
 
   // Declared before the engine, so closed after it: shutting down still traces.
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_file(nullptr, &std::fclose);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/trace_digest.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
 #include "tools/report/output_file.hpp"
@@ -78,28 +79,15 @@ sim::TraceDigest digest_of_run(const std::string& file) {
 }  // namespace
 
 int golden(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (args.empty() || (args[0] != "check" && args[0] != "update")) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
-  const bool update = args[0] == "update";
+  std::string action;
   std::string dir = std::string(OSM_SOURCE_DIR) + "/tests/golden";
   std::vector<std::string> named;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--dir" && i + 1 < args.size()) {
-      dir = args[++i];
-    } else if (args[i].starts_with("-")) {
-      std::fprintf(stderr, "osm golden: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
-      return 2;
-    } else {
-      named.emplace_back(args[i]);
-    }
-  }
+  Args command("golden", kUsage);
+  command.app().add_option("ACTION", action)->required()->check(CLI::IsMember({"check", "update"}));
+  command.app().add_option("FILES", named);
+  command.app().add_option("--dir", dir);
+  if (const std::optional<int> done = command.parse(args)) return *done;
+  const bool update = action == "update";
   const std::string scenarios = std::string(OSM_SOURCE_DIR) + "/scenarios";
   if (named.empty()) named.push_back(scenarios);
   int status = 0, changed = 0, files = 0;

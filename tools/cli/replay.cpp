@@ -1,7 +1,6 @@
 // `osm replay TRACE`: runs the scenario named in a trace's header (tools/cli/trace_header.hpp)
 // again with its seed and checks, record by record, that the new trace is the recorded one; on
 // divergence it prints the first record that differs, its tick, and the records before it.
-#include <charconv>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -12,6 +11,7 @@
 
 #include "engine/trace_reader.hpp"
 #include "sim/scenario_run.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
 #include "tools/cli/trace_header.hpp"
@@ -86,35 +86,13 @@ std::string recorded_scenario(const std::string& recorded, const std::string& tr
 }  // namespace
 
 int replay(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   std::string trace_path, scenario_path;
   std::size_t context = 5;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--scenario" && i + 1 < args.size()) {
-      scenario_path = args[++i];
-    } else if (args[i] == "--context" && i + 1 < args.size()) {
-      const std::string_view v = args[++i];
-      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), context);
-      if (ec != std::errc() || p != v.data() + v.size()) {
-        std::fprintf(stderr, "osm replay: --context takes a whole number, not '%.*s'\n",
-                     static_cast<int>(v.size()), v.data());
-        return 2;
-      }
-    } else if (trace_path.empty() && !args[i].starts_with("-")) {
-      trace_path = args[i];
-    } else {
-      std::fprintf(stderr, "osm replay: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
-      return 2;
-    }
-  }
-  if (trace_path.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+  Args command("replay", kUsage);
+  command.app().add_option("TRACE", trace_path)->required();
+  command.app().add_option("--scenario", scenario_path);
+  command.app().add_option("--context", context)->check(at_least(0));
+  if (const std::optional<int> done = command.parse(args)) return *done;
   std::ifstream in(trace_path);
   if (!in) {
     std::fprintf(stderr, "osm replay: cannot read %s\n", trace_path.c_str());

@@ -1,7 +1,6 @@
 // `osm sim-node`, and ROS for `osm run --hal ros` — see ros.hpp.
 #include "tools/cli/ros.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/data.hpp"
 #include "tools/cli/scenario_setup.hpp"
@@ -92,41 +92,20 @@ RosRun::~RosRun() = default;
 sim::MakeWorld RosRun::worlds() { return impl_->link->worlds(); }
 
 int sim_node(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   std::string topics = default_topics_file(), free_running;
   int wait_ms = RosOptions{}.wait_ms;
   double seconds = -1;
   std::vector<std::string> remappings;  // ROS's own: FROM:=TO, __name:=NAME
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i].find(":=") != std::string_view::npos) {
-      remappings.emplace_back(args[i]);
-    } else if (args[i] == "--free-running" && i + 1 < args.size()) {
-      free_running = args[++i];
-    } else if (args[i] == "--seconds" && i + 1 < args.size()) {
-      const std::string v(args[++i]);
-      char* end = nullptr;
-      seconds = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(seconds > 0)) {
-        std::fprintf(stderr, "osm sim-node: --seconds takes a number of seconds above 0\n");
-        return 2;
-      }
-    } else if (args[i] == "--topics" && i + 1 < args.size()) {
-      topics = args[++i];
-    } else if (args[i] == "--ros-wait-ms" && i + 1 < args.size()) {
-      const std::string_view v = args[++i];
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), wait_ms);
-      if (ec != std::errc() || end != v.data() + v.size() || wait_ms <= 0) {
-        std::fprintf(stderr, "osm sim-node: --ros-wait-ms takes a whole number of ms\n");
-        return 2;
-      }
-    } else {
-      std::fprintf(stderr, "osm sim-node: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
-      return 2;
-    }
+  Args command("sim-node", kUsage);
+  CLI::App& app = command.app();
+  app.add_option("REMAPPINGS", remappings);
+  app.add_option("--free-running", free_running);
+  app.add_option("--seconds", seconds)->check(positive());
+  app.add_option("--topics", topics);
+  app.add_option("--ros-wait-ms", wait_ms)->check(at_least(1));
+  if (const std::optional<int> done = command.parse(args)) return *done;
+  for (const std::string& r : remappings) {
+    if (r.find(":=") == std::string::npos) return command.refuse("unexpected argument '" + r + "'");
   }
   try {
     const hal::ros::RosTopics names = hal::ros::load_topics(topics);

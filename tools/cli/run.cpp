@@ -1,7 +1,6 @@
 // `osm run FILE.yaml`: run a scenario with the simulated Trisk and check its expectations (a
 // folder: tools/cli/batch.hpp).
 #include <cerrno>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "sim/scenario_run.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/bag.hpp"
 #include "tools/cli/batch.hpp"
 #include "tools/cli/commands.hpp"
@@ -68,20 +68,6 @@ constexpr const char* kUsage =
     "Exit status: 0 every expectation met, 1 some failed, 2 a bad scenario, a run the physics\n"
     "or a limit stopped, an output that could not be written whole, or bad usage.\n";
 
-// A whole number option's value; nothing (and a message) if it is not one.
-template <typename T>
-std::optional<T> whole(std::string_view option, std::string_view v) {
-  T n = 0;
-  auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-  if (ec != std::errc() || end != v.data() + v.size()) {
-    std::fprintf(stderr, "osm run: %.*s takes a whole number, not '%.*s'\n",
-                 static_cast<int>(option.size()), option.data(), static_cast<int>(v.size()),
-                 v.data());
-    return std::nullopt;
-  }
-  return n;
-}
-
 // The narrative (only the results when quiet) and the progress lines, on standard output.
 struct Terminal : sim::RunObserver {
   Terminal(bool q, bool p) : quiet(q), progressing(p) {}
@@ -115,87 +101,47 @@ struct Pictures : sim::RunObserver {
 }  // namespace
 
 int run(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   std::string file, trace_path, frames, report_dir, video_path, speak_dir, bag_path;
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
   BatchOptions batch;
   RosOptions ros;
   sim::ScenarioLimits limits;
-  std::uint64_t max_trace_bytes = sim::RunOptions{}.max_trace_bytes;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--quiet") {
-      quiet = true;
-    } else if (args[i] == "--progress") {
-      progress = true;
-    } else if (args[i] == "--trace" && i + 1 < args.size()) {
-      trace_path = args[++i];
-    } else if (args[i] == "--frames" && i + 1 < args.size()) {
-      frames = args[++i];
-    } else if (args[i] == "--speak" && i + 1 < args.size()) {
-      speak_dir = args[++i];
-    } else if (args[i] == "--report" && i + 1 < args.size()) {
-      report_dir = args[++i];
-    } else if (args[i] == "--video" && i + 1 < args.size()) {
-      video_path = args[++i];
-    } else if (args[i] == "--bag" && i + 1 < args.size()) {
-      bag_path = args[++i];
-    } else if (args[i] == "--hal" && i + 1 < args.size() &&
-               (args[i + 1] == "sim" || args[i + 1] == "ros")) {
-      ros.on = args[++i] == "ros";
-    } else if (args[i] == "--topics" && i + 1 < args.size()) {
-      ros.topics = args[++i];
-    } else if (args[i] == "--sim-node" && i + 1 < args.size() &&
-               (args[i + 1] == "child" || args[i + 1] == "external")) {
-      ros.external_sim = args[++i] == "external";
-    } else if (args[i] == "--ros-wait-ms" && i + 1 < args.size()) {
-      const auto n = whole<int>(args[i], args[i + 1]);
-      if (!n || *n < 1) return 2;
-      ros.wait_ms = *n;
-      ++i;
-    } else if (args[i] == "--junit" && i + 1 < args.size()) {
-      batch.junit = args[++i];
-    } else if (args[i] == "--seed" && i + 1 < args.size()) {
-      seed = whole<std::uint32_t>(args[i], args[i + 1]);
-      if (!seed) return 2;
-      ++i;
-    } else if ((args[i] == "--max-objects" || args[i] == "--max-scenario-kb" ||
-                args[i] == "--max-trace-mb") &&
-               i + 1 < args.size()) {
-      const auto n = whole<std::size_t>(args[i], args[i + 1]);
-      if (!n || *n == 0) return 2;
-      if (args[i] == "--max-objects") limits.max_objects = *n;
-      if (args[i] == "--max-scenario-kb") limits.max_bytes = *n << 10;
-      if (args[i] == "--max-trace-mb") max_trace_bytes = std::uint64_t{*n} << 20;
-      ++i;
-    } else if (args[i] == "--jobs" && i + 1 < args.size()) {
-      const auto n = whole<int>(args[i], args[i + 1]);
-      if (!n || *n < 1) return 2;
-      batch.jobs = *n;
-      ++i;
-    } else if (file.empty() && !args[i].starts_with("-")) {
-      file = args[i];
-    } else {
-      std::fprintf(stderr, "osm run: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
-      return 2;
-    }
-  }
-  if (file.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
+  std::size_t max_scenario_kb = limits.max_bytes >> 10;
+  std::uint64_t max_trace_mb = sim::RunOptions{}.max_trace_bytes >> 20;
+  std::string hal = "sim", sim_node = "child";
+  Args command("run", kUsage);
+  CLI::App& app = command.app();
+  app.add_option("FILE", file)->required();
+  app.add_flag("--quiet", quiet);
+  app.add_flag("--progress", progress);
+  app.add_option("--trace", trace_path);
+  app.add_option("--frames", frames);
+  app.add_option("--speak", speak_dir);
+  app.add_option("--report", report_dir);
+  app.add_option("--video", video_path);
+  app.add_option("--bag", bag_path);
+  app.add_option("--hal", hal)->check(CLI::IsMember({"sim", "ros"}));
+  app.add_option("--topics", ros.topics);
+  app.add_option("--sim-node", sim_node)->check(CLI::IsMember({"child", "external"}));
+  app.add_option("--ros-wait-ms", ros.wait_ms)->check(at_least(1));
+  app.add_option("--junit", batch.junit);
+  app.add_option("--seed", seed)->check(at_least(0));
+  app.add_option("--max-objects", limits.max_objects)->check(at_least(1));
+  app.add_option("--max-scenario-kb", max_scenario_kb)->check(at_least(1));
+  app.add_option("--max-trace-mb", max_trace_mb)->check(at_least(1));
+  app.add_option("--jobs", batch.jobs)->check(at_least(1));
+  if (const std::optional<int> done = command.parse(args)) return *done;
+  ros.on = hal == "ros";
+  ros.external_sim = sim_node == "external";
+  limits.max_bytes = max_scenario_kb << 10;
+  const std::uint64_t max_trace_bytes = max_trace_mb << 20;
   if (std::filesystem::is_directory(file)) {
     if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty() ||
         !speak_dir.empty() || !bag_path.empty() || ros.on) {
-      std::fputs(
-          "osm run: --trace, --frames, --report, --video, --speak, --bag and --hal ros are for "
-          "one scenario, not a folder\n",
-          stderr);
-      return 2;
+      return command.refuse(
+          "--trace, --frames, --report, --video, --speak, --bag and --hal ros are for one "
+          "scenario, not a folder");
     }
     batch.seed = seed;
     return run_batch(file, batch);

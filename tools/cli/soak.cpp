@@ -3,13 +3,13 @@
 // generated scenario on the scenario runner. Every --every simulated minutes it prints the
 // process's resident memory, the live processes and schemas, and the interaction histories'
 // entries (schemas', unbound processes' and plan-fragment classes'), so that growth shows.
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <random>
 #include <string>
 
 #include "sim/scenario_run.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/scenario_setup.hpp"
 
@@ -98,38 +98,15 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
 }  // namespace
 
 int soak(std::span<const std::string_view> args) {
-  if (wants_help(args)) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   double hours = 1, every_min = 10;
   std::uint32_t seed = 1;
   bool json = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const auto number = [&](auto& out) {
-      if (i + 1 >= args.size()) return false;
-      const std::string_view v = args[++i];
-      const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
-      return ec == std::errc() && p == v.data() + v.size() && out > 0;
-    };
-    bool ok = true;
-    if (args[i] == "--hours") {
-      ok = number(hours);
-    } else if (args[i] == "--every") {
-      ok = number(every_min);
-    } else if (args[i] == "--seed") {
-      ok = number(seed);
-    } else if (args[i] == "--json") {
-      json = true;
-    } else {
-      ok = false;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "osm soak: bad argument '%.*s'\n\n%s", static_cast<int>(args[i].size()),
-                   args[i].data(), kUsage);
-      return 2;
-    }
-  }
+  Args command("soak", kUsage);
+  command.app().add_option("--hours", hours)->check(positive());
+  command.app().add_option("--every", every_min)->check(positive());
+  command.app().add_option("--seed", seed)->check(at_least(1));
+  command.app().add_flag("--json", json);
+  if (const std::optional<int> done = command.parse(args)) return *done;
   const sim::Scenario scenario = soak_scenario(hours, seed);
   sim::RunOptions options;
   options.install = trisk_behaviors();

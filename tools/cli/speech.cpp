@@ -3,7 +3,9 @@
 // WAV file (for a scenario's say_audio event). And the speaker behind `osm run --speak DIR`.
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/data.hpp"
 #include "tools/cli/speech.hpp"
@@ -40,15 +42,13 @@ constexpr const char* kNoSpeech =
 #ifdef OSM_SPEECH
 
 int listen(std::span<const std::string_view> args) {
-  if (wants_help(args) || args.empty()) {
-    std::fputs(kListenUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
+  std::vector<std::string> files;
+  Args command("listen", kListenUsage);
+  command.app().add_option("FILES", files)->required();
+  if (const std::optional<int> done = command.parse(args)) return *done;
   try {
     auto ears = hal::speech::trisk_recognizer(behaviors_dir() + "/language");
-    for (std::string_view file : args) {
-      std::printf("%s\n", ears->decode_file(std::string(file)).c_str());
-    }
+    for (const std::string& file : files) std::printf("%s\n", ears->decode_file(file).c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "osm listen: %s\n", e.what());
@@ -57,13 +57,14 @@ int listen(std::span<const std::string_view> args) {
 }
 
 int speak(std::span<const std::string_view> args) {
-  if (wants_help(args) || args.size() != 2) {
-    std::fputs(kSpeakUsage, args.size() != 2 && !wants_help(args) ? stderr : stdout);
-    return wants_help(args) ? 0 : 2;
-  }
+  std::string text, out;
+  Args command("speak", kSpeakUsage);
+  command.app().add_option("TEXT", text)->required();
+  command.app().add_option("OUT", out)->required();
+  if (const std::optional<int> done = command.parse(args)) return *done;
   try {
     hal::speech::Synthesizer voice;
-    hal::speech::write_wav(std::string(args[1]), voice.speak(std::string(args[0])));
+    hal::speech::write_wav(out, voice.speak(text));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "osm speak: %s\n", e.what());

@@ -20,6 +20,7 @@
 #include "sim/renderer.hpp"
 #include "sim/trisk.hpp"
 #include "tools/cli/data.hpp"
+#include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace osm::cli {
@@ -207,58 +208,24 @@ std::vector<vision::ShapeExample> shape_examples(const std::vector<Labelled>& im
 }  // namespace
 
 int train(std::span<const std::string_view> args) {
-  if (wants_help(args) || args.empty()) {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
-  const bool shapes = args[0] == "shapes";
-  if (args[0] != "colors" && !shapes) {
-    std::fprintf(stderr, "osm train: unknown model '%.*s' (colors or shapes)\n\n%s",
-                 static_cast<int>(args[0].size()), args[0].data(), kUsage);
-    return 2;
-  }
-  std::string out;
+  std::string model, out;
   int scenes = 0;
   std::uint32_t seed = 1;
   std::size_t per_label = 300;
   std::vector<std::string> files;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    auto number = [&](const char* flag, long lo, long hi, long& value) {
-      if (i + 1 >= args.size()) return false;
-      const std::string text(args[++i]);
-      char* end = nullptr;
-      value = std::strtol(text.c_str(), &end, 10);
-      if (*end != '\0' || value < lo || value > hi) {
-        std::fprintf(stderr, "osm train: %s takes a whole number from %ld to %ld, not '%s'\n", flag,
-                     lo, hi, text.c_str());
-        return false;
-      }
-      return true;
-    };
-    long v = 0;
-    if (args[i] == "--out" && i + 1 < args.size()) {
-      out = args[++i];
-    } else if (args[i] == "--render") {
-      if (!number("--render", 1, 1000, v)) return 2;
-      scenes = static_cast<int>(v);
-    } else if (args[i] == "--seed") {
-      if (!number("--seed", 0, 1L << 31, v)) return 2;
-      seed = static_cast<std::uint32_t>(v);
-    } else if (args[i] == "--per-label") {
-      if (!number("--per-label", 10, 100000, v)) return 2;
-      per_label = static_cast<std::size_t>(v);
-    } else if (!args[i].starts_with("-")) {
-      files.emplace_back(args[i]);
-    } else {
-      std::fprintf(stderr, "osm train: unexpected argument '%.*s'\n\n%s",
-                   static_cast<int>(args[i].size()), args[i].data(), kUsage);
-      return 2;
-    }
-  }
-  if (out.empty() || (scenes == 0) == files.empty() || files.size() % 2 != 0 ||
-      (shapes && scenes == 0)) {
-    std::fputs(kUsage, stderr);
-    return 2;
+  Args command("train", kUsage);
+  CLI::App& app = command.app();
+  app.add_option("MODEL", model)->required()->check(CLI::IsMember({"colors", "shapes"}));
+  app.add_option("FILES", files);
+  app.add_option("--out", out)->required();
+  app.add_option("--render", scenes)->check(CLI::Range(1, 1000));
+  app.add_option("--seed", seed)->check(CLI::Range(0L, 1L << 31));
+  app.add_option("--per-label", per_label)->check(CLI::Range(10, 100000));
+  if (const std::optional<int> done = command.parse(args)) return *done;
+  const bool shapes = model == "shapes";
+  if ((scenes == 0) == files.empty() || files.size() % 2 != 0 || (shapes && scenes == 0)) {
+    return command.refuse(shapes ? "shapes come from --render N"
+                                 : "either --render N or IMAGE LABELS pairs, not both");
   }
   std::vector<Labelled> images;
   if (scenes > 0) {
