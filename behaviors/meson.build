@@ -51,6 +51,7 @@ install_headers(
   'belief_read.hpp',
   'category_vote.hpp',
   'data_dir.hpp',
+  'models.hpp',
   'perception_config.hpp',
   'pose_value.hpp',
   'trisk.hpp',

@@ -16,15 +16,15 @@ namespace osm::behaviors {
 #include "behaviors/trisk_parts.hpp"
 #undef OSM_TRISK_PART
 
-Trisk::Trisk(Engine& e, hal::Robot r, vision::ColorModel c, vision::ShapeModel s, Parser p,
-             PerceptionConfig cfg, ActionConfig act)
+Trisk::Trisk(Engine& e, hal::Robot r, std::shared_ptr<const TriskModels> m)
     : engine(e),
       robot(r),
-      config(cfg),
-      actions(act),
-      colors(std::move(c)),
-      shapes(std::move(s)),
-      parser(std::move(p)),
+      models(std::move(m)),
+      config(models->config),
+      actions(models->actions),
+      colors(models->colors),
+      shapes(models->shapes),
+      parser(models->parser),
       vision(r, colors, config),
       volumes(r.model),
       reach_volumes(r.model),
@@ -126,18 +126,30 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   grasp_detector = engine.instantiate("GraspDetection");
 }
 
-std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& data,
-                                   Planning* planning, const std::vector<std::string>& motivations,
-                                   PerceptionConfig config) {
-  auto t = std::make_shared<Trisk>(engine, robot,
-                                   vision::ColorModel::load(data + "/vision/colors.train"),
-                                   vision::ShapeModel::load(data + "/vision/shapes.train"),
-                                   Parser(Grammar::load(data + "/language/grammar.cfg"),
-                                          Lexicon::load(data + "/language/lexicon.txt")),
-                                   config);
+std::shared_ptr<const TriskModels> TriskModels::load(const std::string& data,
+                                                     PerceptionConfig config,
+                                                     ActionConfig actions) {
+  return std::make_shared<const TriskModels>(
+      TriskModels{vision::ColorModel::load(data + "/vision/colors.train"),
+                  vision::ShapeModel::load(data + "/vision/shapes.train"),
+                  Parser(Grammar::load(data + "/language/grammar.cfg"),
+                         Lexicon::load(data + "/language/lexicon.txt")),
+                  config, actions});
+}
+
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot,
+                                   std::shared_ptr<const TriskModels> models, Planning* planning,
+                                   const std::vector<std::string>& motivations) {
+  auto t = std::make_shared<Trisk>(engine, robot, std::move(models));
   t->start(planning, motivations);
   engine.keep(t);  // its processes use it to the end
   return t;
+}
+
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& data,
+                                   Planning* planning, const std::vector<std::string>& motivations,
+                                   PerceptionConfig config) {
+  return start_trisk(engine, robot, TriskModels::load(data, config), planning, motivations);
 }
 
 }  // namespace osm::behaviors

@@ -1,7 +1,8 @@
 // thesis chapter 4: the Trisk instance of the Object Schema Model — the behavior classes that
 // turn the robot's senses into schemas and its schemas into action, over the HAL only. One
-// Trisk object holds what those processes share (the robot, the colour model, the segmentation
-// module, the robot's collision volumes) and outlives the engine's processes.
+// Trisk object holds what those processes share — the robot, the segmentation module, the
+// collision volumes, the grasp, what is to be said — beside its read-only models (models.hpp,
+// shared between instances), and outlives the engine's processes.
 #pragma once
 #include <array>
 #include <deque>
@@ -9,15 +10,11 @@
 #include <string>
 #include <string_view>
 
-#include "behaviors/action_config.hpp"
-#include "behaviors/perception_config.hpp"
-#include "behaviors/vision/color_model.hpp"
+#include "behaviors/models.hpp"
 #include "behaviors/vision/mean_shift.hpp"
-#include "behaviors/vision/shape_context.hpp"
 #include "behaviors/vision/vision.hpp"
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
-#include "engine/parser.hpp"
 #include "engine/planning.hpp"
 #include "hal/collision_volumes.hpp"
 #include "hal/robot.hpp"
@@ -26,8 +23,7 @@ namespace osm::behaviors {
 
 class Trisk {
  public:
-  Trisk(Engine& engine, hal::Robot robot, vision::ColorModel colors, vision::ShapeModel shapes,
-        Parser parser, PerceptionConfig config = {}, ActionConfig actions = {});
+  Trisk(Engine& engine, hal::Robot robot, std::shared_ptr<const TriskModels> models);
 
   // Defines the behavior classes and starts the always-on processes: the body schemas,
   // segmentation, hearing and speaking, looking at the table, and the contact, collision and
@@ -50,11 +46,13 @@ class Trisk {
 
   Engine& engine;
   hal::Robot robot;
-  const PerceptionConfig config;
-  const ActionConfig actions;
-  const vision::ColorModel colors;
-  const vision::ShapeModel shapes;
-  const Parser parser;  // the language perspective's grammar and lexicon (§3.5)
+  // The models, read-only (models.hpp), and each by the name the processes use.
+  const std::shared_ptr<const TriskModels> models;
+  const PerceptionConfig& config;
+  const ActionConfig& actions;
+  const vision::ColorModel& colors;
+  const vision::ShapeModel& shapes;
+  const Parser& parser;  // the language perspective's grammar and lexicon (§3.5)
   vision::Vision vision;
   vision::MeanShiftTracker mean_shift;       // the one mean-shift module (§4.5.3)
   ProcessId mean_shift_holder = kNoProcess;  // whose template it holds
@@ -99,9 +97,13 @@ inline auto next_frame(const Trisk* t, Tick seen) {
   return until([t, seen] { return t->vision.frame_tick() > seen; });
 }
 
-// A started Trisk instance, its models read from the files below `data` (behaviors/ in the
-// source tree): vision/colors.train, vision/shapes.train, language/grammar.cfg and
-// language/lexicon.txt. The engine keeps it (Engine::keep) as long as its processes run.
+// A started Trisk instance with `models`. The engine keeps it (Engine::keep) as long as its
+// processes run.
+std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot,
+                                   std::shared_ptr<const TriskModels> models,
+                                   Planning* planning = nullptr,
+                                   const std::vector<std::string>& motivations = Trisk::kAll);
+// The same with its models read from the files below `data` (TriskModels::load).
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot, const std::string& data,
                                    Planning* planning = nullptr,
                                    const std::vector<std::string>& motivations = Trisk::kAll,

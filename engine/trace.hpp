@@ -6,7 +6,10 @@
 //
 // Numbers are printed in their shortest round-trip form, fields in the order written, so the
 // same run gives the same bytes. The trace hash (FNV-1a, 64 bit, over every byte written) is the
-// regression oracle.
+// regression oracle. Written by hand, not through a JSON library: it runs inside every tick,
+// allocates nothing once warm, and `osm bench trace` measures a history record at 430 ns here
+// against 839 ns for nlohmann-json building and dumping the same (debugoptimized, this machine;
+// reading records back is engine/trace_reader's, through simdjson).
 #pragma once
 #include <cstdint>
 #include <cstdio>

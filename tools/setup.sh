@@ -23,8 +23,9 @@ packages=(
   librosbag-dev python3-rosbag python3-visualization-msgs python3-tf2-msgs python3-rosgraph-msgs
   # the ROS command-line tools the ROS tests drive the simulator node with (rostopic, rosnode)
   python3-rostopic python3-rosnode python3-sensor-msgs
-  # the command line's parser (tools/cli/args.hpp)
-  libcli11-dev
+  # the command line's parser (tools/cli/args.hpp); the JSON library osm bench trace compares
+  # the trace writer with
+  libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the scenario report's browser test (osm run --report), headless

@@ -19,16 +19,11 @@ sensor_msgs::JointState joint_state(const ::ros::Time& stamp, const std::vector<
 geometry_msgs::WrenchStamped wrench(const ::ros::Time& stamp, const std::string& frame,
                                     const FingertipReading& r) {
   const Eigen::Vector3d force = r.contact ? r.force : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d torque = r.point.cross(force);
   geometry_msgs::WrenchStamped w;
   w.header.stamp = stamp;
   w.header.frame_id = frame;
-  w.wrench.force.x = force.x();
-  w.wrench.force.y = force.y();
-  w.wrench.force.z = force.z();
-  w.wrench.torque.x = torque.x();
-  w.wrench.torque.y = torque.y();
-  w.wrench.torque.z = torque.z();
+  put(w.wrench.force, force);
+  put(w.wrench.torque, r.point.cross(force));
   return w;
 }
 
@@ -37,18 +32,27 @@ geometry_msgs::PointStamped contact(const ::ros::Time& stamp, const std::string&
   geometry_msgs::PointStamped p;
   p.header.stamp = stamp;
   p.header.frame_id = frame;
-  p.point.x = r.point.x();
-  p.point.y = r.point.y();
-  p.point.z = r.point.z();
+  put(p.point, r.point);
   return p;
 }
 
-sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame) {
-  sensor_msgs::Image m;
+namespace {
+
+// A camera message's header, in the optical frame, and its size.
+template <class M>
+M camera_message(const ::ros::Time& stamp, int width, int height) {
+  M m;
   m.header.stamp = stamp;
   m.header.frame_id = kCameraOpticalFrame;
-  m.width = static_cast<std::uint32_t>(frame.width);
-  m.height = static_cast<std::uint32_t>(frame.height);
+  m.width = static_cast<std::uint32_t>(width);
+  m.height = static_cast<std::uint32_t>(height);
+  return m;
+}
+
+}  // namespace
+
+sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame) {
+  auto m = camera_message<sensor_msgs::Image>(stamp, frame.width, frame.height);
   m.encoding = "rgb8";
   m.step = m.width * 3;
   m.data = frame.rgb;
@@ -56,11 +60,7 @@ sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame) {
 }
 
 sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& camera) {
-  sensor_msgs::CameraInfo m;
-  m.header.stamp = stamp;
-  m.header.frame_id = kCameraOpticalFrame;
-  m.width = static_cast<std::uint32_t>(camera.width);
-  m.height = static_cast<std::uint32_t>(camera.height);
+  auto m = camera_message<sensor_msgs::CameraInfo>(stamp, camera.width, camera.height);
   m.distortion_model = "plumb_bob";
   m.D = {camera.k1, camera.k2, 0.0, 0.0, 0.0};
   m.K = {camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0};
@@ -77,11 +77,8 @@ tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkT
     t.header.stamp = stamp;
     t.header.frame_id = links[k].parent;
     t.child_frame_id = links[k].child;
-    const Eigen::Vector3d p = links[k].pose.translation();
+    put(t.transform.translation, links[k].pose.translation());
     const Eigen::Quaterniond q(links[k].pose.linear());
-    t.transform.translation.x = p.x();
-    t.transform.translation.y = p.y();
-    t.transform.translation.z = p.z();
     t.transform.rotation.x = q.x();
     t.transform.rotation.y = q.y();
     t.transform.rotation.z = q.z();

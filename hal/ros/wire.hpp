@@ -43,6 +43,14 @@ class Clock {
   std::uint64_t tick_ns_;
 };
 
+// A vector into a message's x, y and z (a geometry_msgs Point, Vector3, or a marker's scale).
+template <class V>
+void put(V& into, const Eigen::Vector3d& v) {
+  into.x = v.x();
+  into.y = v.y();
+  into.z = v.z();
+}
+
 // The readings as messages, the same from a driver's end and in a bag (bag.hpp).
 sensor_msgs::JointState joint_state(const ::ros::Time& stamp, const std::vector<std::string>& names,
                                     const JointState& state);

@@ -14,14 +14,14 @@ namespace {
 TEST(TraceReader, ARecordAsWrittenReadsBackFieldByField) {
   Trace t;
   t.keep_text(true);
-  const std::vector<std::uint32_t> ids{3, 4};
+  const std::vector<std::uint32_t> bound{9, 12};
   t.event(7, "demo")
-      .num("n", -2)
-      .real("x", 0.1)
+      .ids("bind", bound)
+      .flag("ok", true)
+      .value("value", Vector{1.5, 2})
       .str("s", "a\"b\n\xc3\xa9")
-      .value("v", Vector{1.5, 2})
-      .ids("ids", ids)
-      .flag("ok", true);
+      .real("x", 0.1)
+      .num("n", -2);
   const std::optional<TraceRecord> r = TraceRecord::parse(t.text());
   ASSERT_TRUE(r.has_value()) << t.text();
   EXPECT_EQ(r->tick(), 7);
@@ -30,19 +30,19 @@ TEST(TraceReader, ARecordAsWrittenReadsBackFieldByField) {
   EXPECT_EQ(r->raw("x"), "0.1");
   EXPECT_EQ(r->text("s"), "a\"b\n\xc3\xa9");
   EXPECT_EQ(r->raw("s"), "\"a\\\"b\\n\xc3\xa9\"");
-  EXPECT_EQ(r->raw("v"), "[1.5,2]");
-  EXPECT_EQ(r->raw("ids"), "[3,4]");
+  EXPECT_EQ(r->raw("value"), "[1.5,2]");
+  EXPECT_EQ(r->raw("bind"), "[9,12]");
   EXPECT_EQ(r->raw("ok"), "true");
   EXPECT_FALSE(r->raw("missing").has_value());
   EXPECT_FALSE(r->text("n").has_value()) << "a number is no string";
   ASSERT_EQ(r->fields().size(), 8u);
-  EXPECT_EQ(r->fields()[2].key, "n");
+  EXPECT_EQ(r->fields()[2].key, "bind");
   // The views point into the line read.
   const std::string line = t.text();
   const auto again = TraceRecord::parse(line);
   ASSERT_TRUE(again.has_value());
-  EXPECT_GE(again->raw("v")->data(), line.data());
-  EXPECT_LT(again->raw("v")->data(), line.data() + line.size());
+  EXPECT_GE(again->raw("value")->data(), line.data());
+  EXPECT_LT(again->raw("value")->data(), line.data() + line.size());
 }
 
 TEST(TraceReader, SpacesEscapesAndEmptyArraysAreRead) {

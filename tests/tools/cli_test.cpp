@@ -22,7 +22,7 @@ TEST(Cli, EverySubcommandHasHelp) {
         "bench sim --help", "bench perception --help", "bench scenario --help",
         "bench language --help", "run --help", "train --help", "replay --help", "golden --help",
         "soak --help", "listen --help", "speak --help", "bench speech --help",
-        "bench tokens --help"}) {
+        "bench tokens --help", "bench trace --help", "sim-node --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;
@@ -52,6 +52,17 @@ TEST(Cli, LanguageBenchmarkReportsItsFigures) {
     EXPECT_GT(std::stod(r.out.substr(at + std::strlen(key) + 3)), 0.0) << key;
   }
   EXPECT_EQ(osm("bench language --fast").status, 2);
+}
+
+TEST(Cli, TraceBenchmarkReportsItsFigures) {
+  Result r = osm("bench trace --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* key :
+       {"ns_per_record_written", "ns_per_record_nlohmann", "ns_per_record_read"}) {
+    const std::size_t at = r.out.find(std::string("\"") + key + "\":");
+    ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
+    EXPECT_GT(std::stod(r.out.substr(at + std::strlen(key) + 3)), 0.0) << key;
+  }
 }
 
 // The scenario benchmark: its keys, shares that add up to the whole run, and the scenario's

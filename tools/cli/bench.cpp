@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "              trials scored right only if the named token alone was touched\n"
     "  speech      the Token Test's utterances spoken by espeak-ng and decoded by pocketsphinx:\n"
     "              the share heard exactly, decoding time per second of audio\n"
+    "  trace       a trace record written by the engine and by a JSON library, and read back\n"
     "\n"
     "osm bench BENCHMARK --help tells what each figure means.\n";
 
@@ -51,6 +52,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "language") return bench_language(rest);
   if (args[0] == "tokens") return bench_tokens(rest);
   if (args[0] == "speech") return bench_speech(rest);
+  if (args[0] == "trace") return bench_trace(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",
                static_cast<int>(args[0].size()), args[0].data(), kUsage);
   return 2;

@@ -135,7 +135,8 @@ void touch_trial(const Options& opt, const hal::RobotModel& model, const Lexicon
   const std::vector<sim::ObjectSpec> board = sim::lay_out_board(opt.board, seed);
 
   sim::RunOptions run;
-  run.install = trisk_behaviors();
+  static const sim::InstallBehaviors install = trisk_behaviors();  // the models loaded once
+  run.install = install;
   // The belief scored once, at the first frame after the looking time.
   struct Score : sim::RunObserver {
     Score(double at_s, const Lexicon& l, const std::vector<sim::ObjectSpec>& b, std::uint32_t s,

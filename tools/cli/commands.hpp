@@ -23,6 +23,7 @@ int soak(std::span<const std::string_view> args);
 int listen(std::span<const std::string_view> args);
 int speak(std::span<const std::string_view> args);
 int bench_speech(std::span<const std::string_view> args);
+int bench_trace(std::span<const std::string_view> args);
 int sim_node(std::span<const std::string_view> args);
 
 // A benchmark's arguments: --help (prints `usage`, returns 0) or --json (sets `json`); anything

@@ -68,7 +68,8 @@ std::optional<sim::TraceDigest> read_digest(const std::string& path) {
 sim::TraceDigest digest_of_run(const std::string& file) {
   const sim::Scenario scenario = sim::load_scenario(file);
   sim::RunOptions options;
-  options.install = trisk_behaviors();
+  static const sim::InstallBehaviors install = trisk_behaviors();  // the models loaded once
+  options.install = install;
   options.listen = trisk_listener();
   sim::TraceDigester digester;
   options.observers = {&digester};

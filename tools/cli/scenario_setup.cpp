@@ -24,9 +24,13 @@ hal::RobotModel scenario_model(const sim::Scenario& scenario) {
 }
 
 sim::InstallBehaviors trisk_behaviors() {
-  return [](Engine& engine, Planning& planning, sim::ScenarioWorld& world, const sim::Scenario& s) {
+  // The models loaded once, at the first run, and shared by every run after it.
+  auto models = std::make_shared<std::shared_ptr<const behaviors::TriskModels>>();
+  return [models](Engine& engine, Planning& planning, sim::ScenarioWorld& world,
+                  const sim::Scenario& s) {
+    if (!*models) *models = behaviors::TriskModels::load(behaviors_dir());
     return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, world.robot(), behaviors_dir(), &planning, s.motivations));
+        behaviors::start_trisk(engine, world.robot(), *models, &planning, s.motivations));
   };
 }
 
