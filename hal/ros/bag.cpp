@@ -55,7 +55,8 @@ void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<Li
     i.write(*topic, now, wire::joint_state(stamp, *names, *state));
   }
   for (std::size_t f = 0; f < 3; ++f) {
-    i.write(i.topics.fingertips[f].wrench, now, wire::wrench(stamp, i.topics.frame, s.fingertips[f]));
+    i.write(i.topics.fingertips[f].wrench, now,
+            wire::wrench(stamp, i.topics.frame, s.fingertips[f]));
     i.write(i.topics.fingertips[f].contact, now,
             wire::contact(stamp, i.topics.frame, s.fingertips[f]));
   }

@@ -25,7 +25,7 @@ inline const char* const kLogTopic = "/rosout";
 
 // One object schema as the bag shows it.
 struct SchemaMarker {
-  int id = 0;                                  // the schema's
+  int id = 0;                                    // the schema's
   Eigen::Vector3d at = Eigen::Vector3d::Zero();  // its location, in the topics' frame (torso)
   Eigen::Vector3d size = Eigen::Vector3d::Constant(0.05);  // m
   double yaw = 0;                                          // about the vertical (rad)

@@ -96,8 +96,7 @@ struct HardwareEnd::Impl : End {
   std::deque<std::string> said;
 };
 
-HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick,
-                         Pace pace)
+HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick, Pace pace)
     : impl_(std::make_unique<Impl>(topics, joints, tick, pace)) {}
 
 bool HardwareEnd::sim_time() const { return impl_->sim_time; }
@@ -145,7 +144,8 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s,
   }
   for (const std::string& words : s.heard) i.heard_pub.publish(text(words));
   if (lockstep) {
-    i.sensed_pub.publish(text(encode(now, {frame ? 1 : 0, static_cast<long long>(s.heard.size())})));
+    i.sensed_pub.publish(
+        text(encode(now, {frame ? 1 : 0, static_cast<long long>(s.heard.size())})));
   }
 }
 

@@ -47,7 +47,8 @@ TEST(TraceReader, ARecordAsWrittenReadsBackFieldByField) {
 
 TEST(TraceReader, SpacesEscapesAndEmptyArraysAreRead) {
   const auto r = TraceRecord::parse(
-      " { \"t\" : 3 , \"ev\" : \"x\" , \"u\" : \"\\u00e9\\u20ac\" , \"e\" : [ ] , \"z\" : null }\n");
+      " { \"t\" : 3 , \"ev\" : \"x\" , \"u\" : \"\\u00e9\\u20ac\" , \"e\" : [ ] , \"z\" : null "
+      "}\n");
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->tick(), 3);
   EXPECT_EQ(r->text("u"), "\xc3\xa9\xe2\x82\xac");
@@ -59,10 +60,10 @@ TEST(TraceReader, SpacesEscapesAndEmptyArraysAreRead) {
 }
 
 TEST(TraceReader, WhatIsNotOneFlatJsonObjectIsRefused) {
-  for (const char* bad : {"", "{", "[1,2]", "{\"t\":1", "{\"t\":1}}", "{\"t\":1} x",
-                          "{\"t\":{\"nested\":1}}", "{\"t\":[[1]]}", "{\"t\":[{\"a\":1}]}",
-                          "{\"s\":\"unterminated}", "{\"t\":tru}", "{\"t\":1,}", "{t:1}",
-                          "{\"s\":\"\\q\"}"}) {
+  for (const char* bad :
+       {"", "{", "[1,2]", "{\"t\":1", "{\"t\":1}}", "{\"t\":1} x", "{\"t\":{\"nested\":1}}",
+        "{\"t\":[[1]]}", "{\"t\":[{\"a\":1}]}", "{\"s\":\"unterminated}", "{\"t\":tru}",
+        "{\"t\":1,}", "{t:1}", "{\"s\":\"\\q\"}"}) {
     EXPECT_FALSE(TraceRecord::parse(bad).has_value()) << bad;
   }
   EXPECT_TRUE(TraceRecord::parse("{}").has_value());

@@ -151,17 +151,18 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   const auto hz = osm_tools_test::shell(
       "PYTHONUNBUFFERED=1 timeout -s INT 6 rostopic hz /trisk/neck/joint_states");
   const auto tf = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /tf");
-  const auto image = osm_tools_test::shell(
-      "timeout 60 rostopic echo -n 1 --noarr /trisk/camera/camera_info");
+  const auto image =
+      osm_tools_test::shell("timeout 60 rostopic echo -n 1 --noarr /trisk/camera/camera_info");
   ::kill(-node, SIGKILL);
   int raw = 0;
   ::waitpid(node, &raw, 0);
   // /tf: every link, the camera's optical frame that its images name; stamps in ROS time.
   EXPECT_EQ(tf.status, 0) << tf.out;
-  for (const char* link : {"shoulder", "forearm", "palm", "tool", "finger_2_link", "head",
-                           "camera", "camera_optical"}) {
+  for (const char* link : {"shoulder", "forearm", "palm", "tool", "finger_2_link", "head", "camera",
+                           "camera_optical"}) {
     EXPECT_NE(tf.out.find("child_frame_id: \"" + std::string(link) + "\""), std::string::npos)
-        << link << "\n" << tf.out;
+        << link << "\n"
+        << tf.out;
   }
   EXPECT_NE(image.out.find("frame_id: \"camera_optical\""), std::string::npos) << image.out;
   const auto secs = [](const std::string& out) {
@@ -179,9 +180,7 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   EXPECT_NE(hand.out.find("position: ["), std::string::npos) << hand.out;
   EXPECT_NE(hz.out.find("average rate: "), std::string::npos) << hz.out;  // its own clock's
   // With /use_sim_time, the simulated time: on /clock, and in the stamps.
-  ASSERT_EQ(osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', True)\"")
-                .status,
-            0);
+  ASSERT_EQ(osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', True)\"").status, 0);
   const pid_t timed = ros_test::start({bin, "sim-node", "--free-running", scenario}, log);
   const auto clock = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /clock");
   const auto timed_tf = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /tf");

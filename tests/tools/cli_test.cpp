@@ -17,12 +17,26 @@ using osm_tools_test::slurp;
 using osm_tools_test::write_temp;
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub :
-       {"--help", "demo --help", "bench --help", "bench scheduler --help", "bench planner --help",
-        "bench sim --help", "bench perception --help", "bench scenario --help",
-        "bench language --help", "run --help", "train --help", "replay --help", "golden --help",
-        "soak --help", "listen --help", "speak --help", "bench speech --help",
-        "bench tokens --help", "bench trace --help", "sim-node --help"}) {
+  for (const char* sub : {"--help",
+                          "demo --help",
+                          "bench --help",
+                          "bench scheduler --help",
+                          "bench planner --help",
+                          "bench sim --help",
+                          "bench perception --help",
+                          "bench scenario --help",
+                          "bench language --help",
+                          "run --help",
+                          "train --help",
+                          "replay --help",
+                          "golden --help",
+                          "soak --help",
+                          "listen --help",
+                          "speak --help",
+                          "bench speech --help",
+                          "bench tokens --help",
+                          "bench trace --help",
+                          "sim-node --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("usage: osm"), std::string::npos) << sub << ": " << r.out;

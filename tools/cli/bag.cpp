@@ -53,8 +53,7 @@ std::unique_ptr<RunBag> record_bag(const std::string& path, const hal::RobotMode
 
 #else
 
-std::unique_ptr<RunBag> record_bag(const std::string&, const hal::RobotModel&,
-                                   const std::string&) {
+std::unique_ptr<RunBag> record_bag(const std::string&, const hal::RobotModel&, const std::string&) {
   std::fputs(
       "osm run: --bag: this osm was built without ROS (meson option ros; tools/setup.sh "
       "installs roscpp and rosbag)\n",

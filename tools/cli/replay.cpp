@@ -60,13 +60,13 @@ struct Comparison : sim::RunObserver {
       ++same;
       return;
     }
-    diverged =
-        Divergence{same + 1, same < recorded.size() ? recorded[same] : "", std::string(line), window};
+    diverged = Divergence{same + 1, same < recorded.size() ? recorded[same] : "", std::string(line),
+                          window};
   }
   const std::vector<std::string>& recorded;
   const std::size_t context;
-  std::size_t same = 0;              // records the same so far
-  std::deque<std::string> window;    // the last `context` of them
+  std::size_t same = 0;            // records the same so far
+  std::deque<std::string> window;  // the last `context` of them
   std::optional<Divergence> diverged;
 };
 

@@ -121,15 +121,17 @@ int soak(std::span<const std::string_view> args) {
       for (const auto& [id, s] : engine.belief().schemas()) objects += s.type == SchemaType::Object;
       const double minutes = static_cast<double>(engine.now()) / 6000.0;
       if (json) {
-        std::printf("%s{\"sim_min\": %.1f, \"rss_mb\": %.1f, \"processes\": %zu, \"schemas\": "
-                    "%zu, \"object_schemas\": %zu, \"history_entries\": %zu}\n",
-                    engine.now() <= 1 ? " " : ",", minutes, rss_mb(), engine.live_processes(),
-                    engine.belief().schemas().size(), objects, history_entries(engine));
+        std::printf(
+            "%s{\"sim_min\": %.1f, \"rss_mb\": %.1f, \"processes\": %zu, \"schemas\": "
+            "%zu, \"object_schemas\": %zu, \"history_entries\": %zu}\n",
+            engine.now() <= 1 ? " " : ",", minutes, rss_mb(), engine.live_processes(),
+            engine.belief().schemas().size(), objects, history_entries(engine));
       } else {
-        std::printf("%7.1f min  rss %7.1f MB  processes %5zu  schemas %4zu (objects %2zu)  "
-                    "history entries %9zu\n",
-                    minutes, rss_mb(), engine.live_processes(), engine.belief().schemas().size(),
-                    objects, history_entries(engine));
+        std::printf(
+            "%7.1f min  rss %7.1f MB  processes %5zu  schemas %4zu (objects %2zu)  "
+            "history entries %9zu\n",
+            minutes, rss_mb(), engine.live_processes(), engine.belief().schemas().size(), objects,
+            history_entries(engine));
       }
       std::fflush(stdout);
     }

@@ -19,9 +19,9 @@
 #include "hal/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/trisk.hpp"
-#include "tools/cli/data.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 
 namespace osm::cli {
 namespace {
