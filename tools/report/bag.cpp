@@ -44,24 +44,23 @@ BagRecording::BagRecording(const std::string& path, const hal::RobotModel& model
 }
 
 void BagRecording::record(std::string_view record) {
-  // Only what the bag tells: the robot's hearing and the narrative's events.
-  if (record.find("\"heard\"") == std::string_view::npos &&
-      !sim::narrative(record, tick_).has_value()) {
+  // Only what the bag tells: the robot's hearing and the narrative's events (each record is
+  // parsed once, and only when it is one of them).
+  if (record.find("\"field\":\"heard\"") != std::string_view::npos) {
+    const std::optional<TraceRecord> r = TraceRecord::parse(record);
+    const std::optional<std::string> words = r ? r->text("value") : std::nullopt;
+    if (words && r->kind() == "history.attribute") bag_.heard(r->tick(), *words);
     return;
   }
+  const std::optional<std::string> line = sim::narrative(record, tick_);
+  if (!line) return;
   const std::optional<TraceRecord> r = TraceRecord::parse(record);
   if (!r) return;
-  if (r->kind() == "history.attribute" && r->text("field") == "heard") {
-    if (const std::optional<std::string> words = r->text("value")) bag_.heard(r->tick(), *words);
-    return;
-  }
-  if (const std::optional<std::string> line = sim::narrative(record, tick_)) {
-    const std::string text = line->substr(line->find("] ") + 2);  // without the time stamp
-    const bool warn = r->kind() == "plan.unplannable" ||
-                      (r->kind() == "history.outcome" && r->raw("ok") == "false");
-    bag_.log(r->tick(), r->kind().starts_with("plan.") ? "planner" : "behaviors", text, warn);
-    changed_ = changed_ || schema_change(r->kind());
-  }
+  const std::string text = line->substr(line->find("] ") + 2);  // without the time stamp
+  const bool warn = r->kind() == "plan.unplannable" ||
+                    (r->kind() == "history.outcome" && r->raw("ok") == "false");
+  bag_.log(r->tick(), r->kind().starts_with("plan.") ? "planner" : "behaviors", text, warn);
+  changed_ = changed_ || schema_change(r->kind());
 }
 
 void BagRecording::ticked(const Engine& engine, const hal::Robot& robot) {
