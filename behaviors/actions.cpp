@@ -50,7 +50,7 @@ struct StopArmOnExit {
   }
 };
 
-bool holding(const Trisk& t, SchemaId obj) { return t.grasp.holding && t.grasp.target == obj; }
+bool holding(const Trisk& t, SchemaId obj) { return t.grasp().holding && t.grasp().target == obj; }
 
 // The vertical force on the fingertips: the weight of what hangs in the grip.
 double vertical_load(const Trisk& t) {
@@ -79,8 +79,8 @@ Behavior MoveArm(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration, 
   while (c.running()) {
     if (held != kNoSchema && !holding(*t, held)) {
       t->robot.arm.stop("slipped");
-      co_return Outcome::failure(t->grasp.holding ? "the hand holds something else"
-                                                  : "it slipped out of the hand");
+      co_return Outcome::failure(t->grasp().holding ? "the hand holds something else"
+                                                    : "it slipped out of the hand");
     }
     if (rests_below && vertical_load(*t) < *rests_below) {
       t->robot.arm.stop("resting");
@@ -289,7 +289,7 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
 // table again.
 Behavior PutDown(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
-  const Outcome put = co_await MoveHeldTo(self, t, t->grasp.tool_z + 0.005);
+  const Outcome put = co_await MoveHeldTo(self, t, t->grasp().tool_z + 0.005);
   if (put.ok() && support_of(self.belief(), obj) != 0.0) self.write(obj, "support", 0.0);
   co_return put;
 }
@@ -306,7 +306,7 @@ Behavior LowerToRest(ProcessRef self, Trisk* t) {
   const double carried = vertical_load(*t);
   const std::optional<double> rests_below =
       carried >= a.felt_load ? std::optional<double>(a.rest_load * carried) : std::nullopt;
-  const double above_bottom = t->grasp.tool_z - support_of(self.belief(), obj);
+  const double above_bottom = t->grasp().tool_z - support_of(self.belief(), obj);
   const hal::Pose now = t->robot.arm.tool_pose();
   const Vector3d at = now.translation();
   const hal::Pose down = moved_to(now, {at.x(), at.y(), above_bottom + 0.005});
@@ -422,10 +422,10 @@ Behavior AwaitHand(const hal::CommandState& c) {
 Behavior CloseHand(ProcessRef self, Trisk* t) {
   const hal::CommandState& c = t->robot.hand.close(t->actions.grip_force);
   const Tick settled = t->actions.grasp_settled / self.engine().tick_period();
-  while (c.running() && !(t->grasp.holding && self.now() - t->grasp.since >= settled)) {
+  while (c.running() && !(t->grasp().holding && self.now() - t->grasp().since >= settled)) {
     co_await next_tick();
   }
-  if (c.failed() && !t->grasp.holding) co_return Outcome::failure(c.reason);
+  if (c.failed() && !t->grasp().holding) co_return Outcome::failure(c.reason);
   co_return Outcome::success();
 }
 Behavior OpenHand(ProcessRef, Trisk* t) { co_return co_await AwaitHand(t->robot.hand.open()); }

@@ -10,9 +10,12 @@
 //    the hand holds nothing writes `collision`. A contact on the inside of a fingertip writes
 //    `inside_contact` too (a person handing the robot something).
 //  - GraspDetection: fingertips 1 or 2 and the opposing fingertip 3 in contact, pressing inwards,
-//    for three ticks is a grasp; it ends when that pattern has been gone for five. Its object is
-//    the one a running Grasp fragment is bound to; a grasp with no such target starts a provisional
-//    touch tracker (touch_tracking.cpp).
+//    for three ticks is a grasp; it ends when that pattern has been gone for five. It is the one
+//    writer of the grasp (Trisk::grasp). Its object is the one a running Grasp fragment is bound
+//    to; a grasp with no such target starts a provisional touch tracker (touch_tracking.cpp),
+//    whose object the grasp's becomes once it has bound itself to a new schema. When the
+//    object's coordination writes `not_in_hand` (vision sees it far from the hand, §4.8), the
+//    grasp is detached from it and a provisional tracker starts again.
 // Each writes only when something begins, so a history holds events, not samples.
 #include <cmath>
 
@@ -79,7 +82,7 @@ Behavior TouchContact(ProcessRef self, Trisk* t) {
       const hal::FingertipReading& r = t->robot.hand.fingertip(f);
       const double force = r.contact ? r.force.norm() : 0.0;
       const bool touch = force > t->actions.touch_contact;
-      const bool hit = force > collision && !t->grasp.holding;
+      const bool hit = force > collision && !t->grasp().holding;
       if (touch && !touching[i]) {
         self.write_own("contact", point_value(r.point));
         if (inside(*t, f)) self.write_own("inside_contact", point_value(r.point));
@@ -107,8 +110,18 @@ SchemaId grasp_target(const Engine& engine) {
   return kNoSchema;
 }
 
+// Whether the coordination of the grasp's object found since the grasp began that the hand holds
+// something else.
+bool not_in_hand(const BeliefContext& b, const Trisk::Grasp& g) {
+  const Schema* s = b.schema(g.target);
+  const HistoryEntry* e = s ? s->history.latest("not_in_hand") : nullptr;
+  return e && e->tick >= g.since;
+}
+
 Behavior GraspDetection(ProcessRef self, Trisk* t) {
   int pattern = 0, gone = 0;  // consecutive ticks with, and without, the grasp pattern
+  ProcessId provisional = kNoProcess;  // the provisional touch tracker of this grasp
+  Trisk::Grasp& g = t->grasp_to_write(self);
   for (;;) {
     const hal::Hand& hand = t->robot.hand;
     auto pressing = [&](int f) {
@@ -118,7 +131,6 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
     const bool now = pressing(2) && (pressing(0) || pressing(1));
     pattern = now ? pattern + 1 : 0;
     gone = now ? 0 : gone + 1;
-    Trisk::Grasp& g = t->grasp;
     if (pattern >= 3) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       int n = 0;
@@ -133,10 +145,19 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
         g.target = grasp_target(self.engine());
         self.write_own("grasping", true);
         self.write_own("grasp_point", point_value(g.point));
-        if (g.target == kNoSchema) self.engine().instantiate("ProvisionalTouchTracker");
+        if (g.target == kNoSchema)
+          provisional = self.engine().instantiate("ProvisionalTouchTracker", {kNoSchema});
+      } else if (g.target != kNoSchema && not_in_hand(self.belief(), g)) {
+        g.target = kNoSchema;
+        g.detached = true;
+        provisional = self.engine().instantiate("ProvisionalTouchTracker", {kNoSchema});
+      } else if (g.target == kNoSchema) {
+        const Process* p = self.engine().process(provisional);
+        if (p && !p->bindings.empty()) g.target = p->bindings.front();
       }
     } else if (gone >= 5 && g.holding) {
       g = {};
+      provisional = kNoProcess;
       self.write_own("grasping", false);
     }
     co_await next_tick();

@@ -21,7 +21,7 @@ struct HistoryField {
   std::string_view meaning;
 };
 
-inline constexpr std::array<HistoryField, 41> kHistoryFields = {{
+inline constexpr std::array<HistoryField, 43> kHistoryFields = {{
     // object schemas: what the camera sees (visual tracking, the top-face cues)
     {"visual_location", FieldType::Vector, "where on the table the camera sees it (m)"},
     {"visual_position", FieldType::Vector, "its region's centre in the image (pixels)"},
@@ -40,6 +40,7 @@ inline constexpr std::array<HistoryField, 41> kHistoryFields = {{
     {"touch_location", FieldType::Vector, "where the fingertips met it (m)"},
     {"touch_height", FieldType::Number, "how high above its support a tap met it (m)"},
     {"held", FieldType::Flag, "the hand holds it"},
+    {"not_in_hand", FieldType::Flag, "vision saw it far from the hand that was to hold it"},
     {"support", FieldType::Number, "the height it rests at when on another object (m)"},
     {"load", FieldType::Number, "the arm's extra torque while lifting it"},
     // object schemas: the reconciled location and the categories (the reference processes read
@@ -67,6 +68,7 @@ inline constexpr std::array<HistoryField, 41> kHistoryFields = {{
     {"regions", FieldType::Vector, "the segmented regions of the last frame"},
     // speech
     {"heard", FieldType::Text, "an utterance heard"},
+    {"say", FieldType::Text, "an utterance to speak (Speaking says each in order)"},
     {"said", FieldType::Text, "an utterance spoken"},
     {"understood", FieldType::Text, "the parse of an utterance acted on"},
     {"not_understood", FieldType::Text, "an utterance that could not be acted on"},

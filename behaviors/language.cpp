@@ -13,8 +13,8 @@
 //  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
 //    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
 //    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While
-//    the table has been in view for `resolve_for` without a unique match it gives up: the robot
-//    says "I can't find the …", and what was bound to it fails with that reason.
+//    the table has been in view for `resolve_for` without a unique match it gives up, and what
+//    was bound to it fails with its reason ("I can't find the …"), which Language says.
 //  - LookForReferent(ref): [LookingAtTable] [LookingAtTable, AwaitReferent(ref)] → Resolved(ref)
 //    — a fragment waiting on a reference plans to look at the table first (§3.5.1: the
 //    reference "competes to create a plan hierarchy to look at the table").
@@ -39,6 +39,9 @@ struct Conversation {
   std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
   std::size_t answered = 0;          // social results looked at
 };
+
+// Asks Speaking to say `text` to the person (the language perspective's speech output).
+void say(ProcessRef self, std::string text) { self.write_own("say", std::move(text)); }
 
 ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   std::vector<SchemaId> references;
@@ -93,7 +96,7 @@ std::string innermost(const std::string& reason) {
 }
 
 // Follows the ends of requests: the next of a sequence once one is achieved; "I can't do that"
-// with the reason once one fails (a reference that found nothing has said so already).
+// with the reason once one fails (a reference that found nothing: its own reason).
 void follow(ProcessRef self, Trisk* t, Conversation& c) {
   for (; t->social && c.answered < t->social->results().size(); ++c.answered) {
     const SocialMotivation::Result r = t->social->results()[c.answered];
@@ -111,8 +114,10 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
       seq->root = request(self, t, seq->current);
       continue;
     }
-    if (!r.achieved && !r.reason.starts_with("I ")) {
-      t->say("I can't do that: " + innermost(r.reason));
+    if (!r.achieved && r.reason.starts_with("I ")) {
+      say(self, r.reason);  // a reference found nothing: its reason is said as it is
+    } else if (!r.achieved) {
+      say(self, "I can't do that: " + innermost(r.reason));
       // Giving up, the hand goes home: out of the camera's view of the table, so what became
       // of the object is seen again.
       self.engine().instantiate("RetractHome", {}, t->actions.give_up_priority);
@@ -142,11 +147,11 @@ Behavior Language(ProcessRef self, Trisk* t) {
         if (r.ok()) {
           self.write_own("understood", r.tree->text);
           const ParseNode& top = r.tree->children.front();
-          t->say(top.category == "Question" ? answer(*t, self.belief(), top)
-                                            : act(self, t, conversation, understand(*r.tree)));
+          say(self, top.category == "Question" ? answer(*t, self.belief(), top)
+                                               : act(self, t, conversation, understand(*r.tree)));
         } else {
           self.write_own("not_understood", r.message);
-          t->say(r.message);
+          say(self, r.message);
         }
       }
     }
@@ -218,10 +223,9 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       co_return Outcome::success();
     }
     if (settle) {
-      const std::string reply = found.ambiguous
-                                    ? ambiguity(self.belief(), t->parser.lexicon(), np, phrase, found)
-                                                : "I can't find " + phrase;
-      t->say(reply);
+      const std::string reply =
+          found.ambiguous ? ambiguity(self.belief(), t->parser.lexicon(), np, phrase, found)
+                          : "I can't find " + phrase;
       self.engine().delete_schema(me, reply);
       co_return Outcome::failure(reply);
     }

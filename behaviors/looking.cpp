@@ -2,12 +2,15 @@
 // robot needs to see objects, and forward at the person when it is spoken to or speaking.
 // LookAtTable (always on, low priority) keeps the camera on the table whenever it holds the neck;
 // LookAtPerson (higher priority) takes the neck, and holds it `attend_person` after it faces the
-// person or after the last thing heard or said, whichever is later (`Trisk::attend_until`). Hearing
-// writes each utterance to its history and attends to the speaker; Speaking says what Trisk::say()
-// queued once the robot faces the person. While the camera is off the table nothing there is
+// person or after the last thing heard or said, whichever is later (Hearing's `heard` and
+// Speaking's `said` histories). Hearing writes each utterance to its history and attends to the
+// speaker; Speaking says, in order, what Language's history asks to `say`, once the robot faces
+// the person. While the camera is off the table nothing there is
 // in view, so no tracker takes its object for gone.
 #include <cmath>
+#include <deque>
 
+#include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
 
@@ -37,19 +40,28 @@ Behavior LookAtTable(ProcessRef self, Trisk* t) {
   }
 }
 
+// When the person was last attended to: the latest of `since`, the last thing heard and the
+// last thing said.
+Tick last_attended(const Trisk& t, const BeliefContext& b, Tick since) {
+  for (auto [process, field] : {std::pair{t.hearing, "heard"}, std::pair{t.speaking, "said"}}) {
+    const InteractionHistory* h = b.unbound_history(process);
+    const HistoryEntry* e = h ? h->latest(field) : nullptr;
+    if (e) since = std::max(since, e->tick);
+  }
+  return since;
+}
+
 Behavior LookAtPerson(ProcessRef self, Trisk* t) {
   const std::array<double, 2> person = hal::kLookAtPerson;
   const Outcome turned = co_await TurnNeck(self, t, person);
   if (!turned.ok()) co_return turned;
-  t->attend_until =
-      std::max(t->attend_until, self.now() + t->config.attend_person / self.engine().tick_period());
-  while (self.now() < t->attend_until) co_await next_tick();
+  const Tick faced = self.now();
+  const Tick attend = t->config.attend_person / self.engine().tick_period();
+  while (self.now() < last_attended(*t, self.belief(), faced) + attend) co_await next_tick();
   co_return Outcome::success();
 }
 
-void attend(ProcessRef self, Trisk* t) {
-  t->attend_until =
-      std::max(t->attend_until, self.now() + t->config.attend_person / self.engine().tick_period());
+void attend(ProcessRef self, const Trisk* t) {
   if (!self.engine().has_active("LookAtPerson")) {
     self.engine().instantiate("LookAtPerson", {}, t->config.look_at_person_priority);
   }
@@ -65,10 +77,17 @@ Behavior Hearing(ProcessRef self, Trisk* t) {
   }
 }
 
+// Says, in order, what Language's history asks to say.
 Behavior Speaking(ProcessRef self, Trisk* t) {
   const SimTime tick = self.engine().tick_period();
+  Tick read = -1;
+  std::deque<std::string> to_say;  // asked, not yet said
   for (;;) {
-    if (!t->to_say.empty()) {
+    if (const InteractionHistory* h = self.belief().unbound_history(t->language)) {
+      for (const HistoryEntry* e : h->since("say", read + 1)) to_say.push_back(*text_of(e));
+    }
+    read = self.now();
+    if (!to_say.empty()) {
       attend(self, t);
       const Tick asked = self.now();
       while (!facing(t->robot.neck, hal::kLookAtPerson) &&
@@ -76,9 +95,9 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
         co_await next_tick();
       }
       attend(self, t);  // keep facing the person while speaking
-      t->robot.speech.say(t->to_say.front());
-      self.write_own("said", t->to_say.front());
-      t->to_say.pop_front();
+      t->robot.speech.say(to_say.front());
+      self.write_own("said", std::move(to_say.front()));
+      to_say.pop_front();
     }
     co_await next_tick();
   }

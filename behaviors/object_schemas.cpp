@@ -45,17 +45,18 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     const Tick touched_at = touched ? touched->tick : 0;  // (entries move when one is written)
     // §4.8: one reconciled location — touch while the hand holds the object, else the newest of
     // vision and touch. Vision newer than the grasp and far from the hand while the hand is
-    // still at the table means the hand holds something else (Interaction 5): the grasp is no
-    // longer this object's, and a provisional touch tracker makes a schema for what it holds.
+    // still at the table means the hand holds something else (Interaction 5): it writes
+    // `not_in_hand`, the grasp detector takes the grasp from this object, and a provisional
+    // touch tracker makes a schema for what it holds.
     const HistoryEntry* use = nullptr;
+    bool tell_not_in_hand = false;  // (written last: a write moves the entries read above)
     if (holding && touched) {
       const auto hand = point_of(touched);
       const auto eye = point_of(seen);
       if (eye && seen->tick > held->tick && hand->z() < t->actions.approach_height / 2 &&
-          (*eye - *hand).head<2>().norm() > t->actions.disagree && t->grasp.target == me) {
-        t->grasp.target = kNoSchema;
-        t->grasp.detached = true;
-        self.engine().instantiate("ProvisionalTouchTracker");
+          (*eye - *hand).head<2>().norm() > t->actions.disagree && t->grasp().target == me) {
+        const HistoryEntry* told = s->history.latest("not_in_hand");
+        tell_not_in_hand = !told || told->tick < t->grasp().since;
         use = seen;
       } else {
         use = touched;
@@ -67,6 +68,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
       located = use->tick;
       self.write(me, "location", use->attribute()->value);
     }
+    if (tell_not_in_hand) self.write(me, "not_in_hand", true);
     // §4.8: the mean-shift processes compete with the priority of the actions on their object.
     double acting = 0;
     for (ProcessId pid : s->processes) {
@@ -182,16 +184,18 @@ Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
 Behavior MeanShift(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   bool following = false;
+  Tick template_at = -1;
   for (;;) {
     co_await next_frame(t, t->vision.frame_tick());
     const hal::Frame* frame = t->robot.camera.frame(t->vision.frame_tick() - 1);
     if (frame == nullptr) continue;
-    if (t->mean_shift_holder != self.id()) following = false;  // another object had the module
+    // Suspended since it set its template: the module was another object's meanwhile.
+    if (self.process().resumed_at > template_at) following = false;
     if (!following) {
       const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
       if (track && track->seen == t->vision.frame_tick() && !track->last.occluded) {
         t->mean_shift.set_template(*frame, track->last.region);
-        t->mean_shift_holder = self.id();
+        template_at = self.now();
         following = true;
       }
       continue;

@@ -6,10 +6,12 @@
 // that are nearer its object's location than any other object's (within `claim_contact`), and
 // above the table surface, as `touch_location` (the object's centre taken half way down from
 // the contact, as vision's location is the centre).
-// ProvisionalTouchTracker (unbound): started by a grasp of no known object (or one detached from
-// its object, §4.8); once the grasp has lasted `grasp_persist` (a detached grasp at once: it was
-// real), it requests a new object schema and makes the grasp that object's (whose own
-// touch tracker then follows the hand). A shorter grasp is noise: it ends with a failure.
+// ProvisionalTouchTracker: started unbound by the grasp detector for a grasp of no known object
+// (or one detached from its object, §4.8) — the thesis's provisional mode (§4.7.2); once the
+// grasp has lasted `grasp_persist` (a detached grasp at once: it was real), it requests a new
+// object schema and binds itself to it, and the grasp detector makes the grasp that object's
+// (whose own touch tracker then follows the hand); it ends with the grasp. A shorter grasp is
+// noise: it ends with a failure.
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
@@ -22,7 +24,7 @@ Behavior TouchTracker(ProcessRef self, Trisk* t) {
   bool held = false;
   for (;;) {
     const SchemaId me = self.binding(0);
-    const Trisk::Grasp& g = t->grasp;
+    const Trisk::Grasp& g = t->grasp();
     if (g.holding && g.target == me) {
       if (!held) self.write(me, "held", true);
       held = true;
@@ -53,14 +55,18 @@ Behavior TouchTracker(ProcessRef self, Trisk* t) {
 
 Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
   const SimTime tick = self.engine().tick_period();
-  while (t->grasp.holding && t->grasp.target == kNoSchema) {
-    if (t->grasp.detached || (self.now() - t->grasp.since) * tick >= t->actions.grasp_persist) {
-      t->grasp.target = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
-      co_return Outcome::success();
+  const Trisk::Grasp& g = t->grasp();
+  while (g.holding && g.target == kNoSchema && self.binding(0) == kNoSchema) {
+    if (g.detached || (self.now() - g.since) * tick >= t->actions.grasp_persist) {
+      const SchemaId made = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
+      self.engine().rebind(self.id(), 0, made);
     }
     co_await next_tick();
   }
-  co_return Outcome::failure("the grasp did not last");
+  if (self.binding(0) == kNoSchema) co_return Outcome::failure("the grasp did not last");
+  const SchemaId me = self.binding(0);
+  while (g.holding && (g.target == kNoSchema || g.target == me)) co_await next_tick();
+  co_return Outcome::success();
 }
 
 }  // namespace
@@ -71,7 +77,10 @@ void define_touch_tracking(Trisk& t, const TriskStart&) {
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          TouchTracker);
-  define(t, {.name = "ProvisionalTouchTracker", .kind = ProcessKind::Sensory},
+  define(t,
+         {.name = "ProvisionalTouchTracker",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"obj", SchemaType::Object}}},
          ProvisionalTouchTracker);
 }
 

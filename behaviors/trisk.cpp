@@ -117,13 +117,21 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
   engine.instantiate("Segmentation");
   engine.instantiate("LookAtTable", {}, config.look_at_table_priority);
   hearing = engine.instantiate("Hearing");
-  if (planning) engine.instantiate("Language");
-  engine.instantiate("Speaking");
+  if (planning) language = engine.instantiate("Language");
+  speaking = engine.instantiate("Speaking");
   // In this order: of simultaneous collisions the collision reaction takes the touch's point.
   for (const char* detector : {"TouchContact", "LocationCollision", "TorqueCollision"}) {
     contact_sources.push_back(engine.instantiate(detector));
   }
   grasp_detector = engine.instantiate("GraspDetection");
+}
+
+Trisk::Grasp& Trisk::grasp_to_write(ProcessRef writer) {
+  if (writer.id() != grasp_detector) {
+    throw PermissionError("only the grasp detector writes the grasp, not " +
+                          writer.process().cls->name);
+  }
+  return grasp_;
 }
 
 std::shared_ptr<const TriskModels> TriskModels::load(const std::string& data,

@@ -1,11 +1,14 @@
 // thesis chapter 4: the Trisk instance of the Object Schema Model — the behavior classes that
 // turn the robot's senses into schemas and its schemas into action, over the HAL only. One
-// Trisk object holds what those processes share — the robot, the segmentation module, the
-// collision volumes, the grasp, what is to be said — beside its read-only models (models.hpp,
-// shared between instances), and outlives the engine's processes.
+// Trisk object holds the robot's devices and modules the processes use — the segmentation and
+// mean-shift modules, the collision volumes — and the grasp (written by the grasp detector
+// only, read by the rest) beside its read-only models (models.hpp, shared between instances),
+// and outlives the engine's processes. What else the processes tell each other goes through the
+// interaction histories: what is heard (Hearing's "heard"), to be said (Language's "say") and
+// said (Speaking's "said"), a hand that holds something other than its object (the object's
+// "not_in_hand"); who holds the mean-shift module is the engine's resource arbitration.
 #pragma once
 #include <array>
-#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -34,7 +37,8 @@ class Trisk {
   static inline const std::vector<std::string> kAll = {"collision", "curiosity", "social"};
 
   // What the grasp-detection process sees (§4.7.1): whether the fingertips hold something, since
-  // when, where (the mean of the contact points) and which object schema it is, if known.
+  // when, where (the mean of the contact points) and which object schema it is, if known. The
+  // grasp detector (GraspDetection) is its one writer; the rest read it through grasp().
   struct Grasp {
     bool holding = false;
     Tick since = -1;
@@ -54,8 +58,9 @@ class Trisk {
   const vision::ShapeModel& shapes;
   const Parser& parser;  // the language perspective's grammar and lexicon (§3.5)
   vision::Vision vision;
-  vision::MeanShiftTracker mean_shift;       // the one mean-shift module (§4.5.3)
-  ProcessId mean_shift_holder = kNoProcess;  // whose template it holds
+  // The one mean-shift module (§4.5.3), used only by the MeanShift process holding the
+  // "meanshift" resource.
+  vision::MeanShiftTracker mean_shift;
   hal::CollisionVolumes volumes;
   // The arm's volumes where an action means to put it (posed only by the process holding the
   // arm), to ask how much room the hand has there.
@@ -66,15 +71,18 @@ class Trisk {
   std::array<SchemaId, 3> finger_schemas{};
   std::vector<ProcessId> contact_sources;  // the unbound contact and collision detectors
   ProcessId grasp_detector = kNoProcess;
-  Grasp grasp;
   Planning* planning = nullptr;
   SocialMotivation* social = nullptr;  // requests from the person (with planning)
-  ProcessId hearing = kNoProcess;
-  Tick attend_until = 0;           // the robot faces the person until then (§4.7.3)
-  std::deque<std::string> to_say;  // what Speaking will say, in order
+  // The unbound processes whose histories the others read: what is heard, to be said, said.
+  ProcessId hearing = kNoProcess, language = kNoProcess, speaking = kNoProcess;
 
-  // Says `text` to the person, facing them (the language perspective's speech output).
-  void say(std::string text) { to_say.push_back(std::move(text)); }
+  const Grasp& grasp() const { return grasp_; }
+  // The grasp to write, for its one writer: anyone but the grasp detector gets PermissionError
+  // (which fails that process).
+  Grasp& grasp_to_write(ProcessRef writer);
+
+ private:
+  Grasp grasp_;
 };
 
 // Why an action failed when its object was not where the robot believed it: the object's schema

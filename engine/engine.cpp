@@ -232,6 +232,7 @@ void Engine::activate(Process& p) {
   const bool first = p.run->state == ProcessState::Instantiated;
   p.run->state = ProcessState::Active;
   if (!first) {
+    p.resumed_at = now_;
     trace_.event(now_, "process.resumed").num("pid", p.id);
     return;
   }

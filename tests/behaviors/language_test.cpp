@@ -4,6 +4,7 @@
 // matches no object fails its request with the robot saying so, while one that matches is
 // resolved to its object.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -40,6 +41,28 @@ struct Language : TriskWorld {
     return n;
   }
 };
+
+// Speech output (Language's "say", Speaking's "said"): said once the robot faces the person,
+// who it keeps facing `attend_person` after the last thing said.
+TEST_F(Language, ItSaysThingsFacingThePerson) {
+  auto facing_person = [&] {
+    const std::vector<double>& q = body.neck().positions();
+    return std::abs(q[0] - hal::kLookAtPerson[0]) < 0.05 &&
+           std::abs(q[1] - hal::kLookAtPerson[1]) < 0.05;
+  };
+  ASSERT_FALSE(facing_person());
+  body.speech().hear("blorp");
+  run(0.5);
+  EXPECT_TRUE(body.speech().spoken().empty()) << "not before it faces the person";
+  run(1.7);
+  ASSERT_EQ(body.speech().spoken(), std::vector<std::string>{"I don't know the word \"blorp\""});
+  EXPECT_TRUE(facing_person());
+  const double attend = static_cast<double>(trisk->config.attend_person) * 1e-6;  // s
+  run(attend * 0.8);  // (the last thing said was just now)
+  EXPECT_TRUE(facing_person()) << "still attending";
+  run(attend * 0.2 + 4.0);
+  EXPECT_FALSE(facing_person()) << "back to the table";
+}
 
 TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
   EXPECT_EQ(reply("touch the purple ball"),

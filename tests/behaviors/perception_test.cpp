@@ -219,17 +219,6 @@ TEST_F(Perception, TurningAwayLeavesObjectsWhereTheyWere) {
   }
 }
 
-// Speech output: said once the robot faces the person.
-TEST_F(Perception, ItSaysThingsFacingThePerson) {
-  run(1.5);
-  trisk->say("okay");
-  run(0.5);
-  EXPECT_TRUE(body.speech().spoken().empty()) << "not before it faces the person";
-  run(1.7);
-  ASSERT_EQ(body.speech().spoken(), std::vector<std::string>{"okay"});
-  EXPECT_TRUE(facing(body.neck(), hal::kLookAtPerson));
-}
-
 // §5.2: Token Test tokens — large and small discs and cubes, at every yaw — across the nearer
 // part of the workspace get the size their width on the table says and their colour, and most
 // get a round or square shape.

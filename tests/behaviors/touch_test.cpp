@@ -24,6 +24,12 @@ struct Touch : TriskWorld {
     start();
   }
   const InteractionHistory& own(ProcessId p) const { return *engine.belief().unbound_history(p); }
+  std::size_t count_bound(SchemaId s, std::string_view cls) const {
+    std::size_t n = 0;
+    for (ProcessId pid : engine.belief().schema(s)->processes)
+      n += engine.process(pid)->cls->name == cls;
+    return n;
+  }
   // Down onto the block from above and close the hand on it.
   void grasp_block() {
     lower_open_hand(0.45, 0.0);
@@ -37,19 +43,20 @@ TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
   Tick grasped = -1;
   for (int i = 0; i < 300 && grasped < 0; ++i) {
     engine.tick();
-    if (trisk->grasp.holding) grasped = trisk->grasp.since;
+    if (trisk->grasp().holding) grasped = trisk->grasp().since;
   }
   ASSERT_GE(grasped, 0) << "the grasp detector saw the grasp";
-  EXPECT_EQ(trisk->grasp.target, kNoSchema) << "no Grasp fragment was running";
+  EXPECT_EQ(trisk->grasp().target, kNoSchema) << "no Grasp fragment was running";
   const auto contacts = own(trisk->contact_sources.front()).since("contact", 0);
   ASSERT_GE(contacts.size(), 2u) << "fingertip contacts were written";
   for (const HistoryEntry* e : contacts) EXPECT_GT(point_of(e)->z(), 0.0);
 
   run(0.3);
-  EXPECT_EQ(trisk->grasp.target, kNoSchema) << "not yet half a second";
+  EXPECT_EQ(trisk->grasp().target, kNoSchema) << "not yet half a second";
   run(0.5);
-  const SchemaId made = trisk->grasp.target;
+  const SchemaId made = trisk->grasp().target;
   ASSERT_NE(made, kNoSchema) << "the provisional touch tracker requested a schema";
+  EXPECT_EQ(count_bound(made, "ProvisionalTouchTracker"), 1u) << "and bound itself to it";
   const Schema& s = *engine.belief().schema(made);
   EXPECT_GE(s.created_at - grasped, 50);
   run(0.1);
@@ -61,9 +68,30 @@ TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
 
   until_done(body.robot().hand.open());
   run(0.2);
-  EXPECT_FALSE(trisk->grasp.holding);
+  EXPECT_FALSE(trisk->grasp().holding);
   EXPECT_FALSE(flag_of(own(trisk->grasp_detector).latest("grasping")).value_or(true));
   EXPECT_FALSE(flag_of(s.history.latest("held")).value_or(true));
+}
+
+// The grasp has one writer, the grasp detector: any other process that asks to write it fails,
+// with the reason, and the grasp is unchanged.
+Behavior Meddler(ProcessRef self, Trisk* t) {
+  t->grasp_to_write(self).holding = true;
+  co_return Outcome::success();
+}
+
+TEST_F(Touch, OnlyTheGraspDetectorWritesTheGrasp) {
+  define(*trisk, {.name = "Meddler", .kind = ProcessKind::Sensory}, Meddler);
+  engine.trace().keep_text(true);
+  const ProcessId meddler = engine.instantiate("Meddler");
+  run(0.1);
+  const std::string& trace = engine.trace().text();
+  const std::size_t at = trace.find(",\"pid\":" + std::to_string(meddler) + ",\"ok\":false");
+  ASSERT_NE(at, std::string::npos) << "the meddler failed";
+  const std::string record = trace.substr(at, trace.find('\n', at) - at);
+  EXPECT_NE(record.find("only the grasp detector writes the grasp, not Meddler"), std::string::npos)
+      << record;
+  EXPECT_FALSE(trisk->grasp().holding);
 }
 
 TEST_F(Touch, AHandClosingOnNothingIsNoGrasp) {
@@ -71,7 +99,7 @@ TEST_F(Touch, AHandClosingOnNothingIsNoGrasp) {
   until_done(body.robot().arm.move_to(hal::from_above({0.45, 0.25, 0.10}, 0.0), seconds(2)));
   body.robot().hand.close(4.0);
   run(2.0);
-  EXPECT_FALSE(trisk->grasp.holding);
+  EXPECT_FALSE(trisk->grasp().holding);
   const InteractionHistory* h = engine.belief().unbound_history(trisk->grasp_detector);
   EXPECT_TRUE(h == nullptr || h->latest("grasping") == nullptr);
 }
@@ -88,7 +116,7 @@ TEST_F(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
   lower_open_hand(0.45, 0.0);
   for (int i = 0; i < 50; ++i) engine.tick();
   EXPECT_TRUE(planning->roots().empty()) << "idle";
-  EXPECT_FALSE(trisk->grasp.holding);
+  EXPECT_FALSE(trisk->grasp().holding);
   body.scene().add_object({.id = "gift",
                            .shape = sim::Shape::Box,
                            .size = {0.05, 0.05, 0.05},
@@ -98,7 +126,7 @@ TEST_F(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
   SchemaId made = kNoSchema;
   for (int i = 0; i < 300 && made == kNoSchema; ++i) {
     engine.tick();
-    made = trisk->grasp.target;
+    made = trisk->grasp().target;
   }
   const InteractionHistory* touch = engine.belief().unbound_history(trisk->contact_sources.front());
   ASSERT_NE(touch, nullptr);

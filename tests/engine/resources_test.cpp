@@ -68,6 +68,7 @@ TEST_F(Arena, EqualPrioritiesDoNotDither) {
 TEST_F(Arena, SuspendedLoserResumesWhereItStopped) {
   ProcessId pa = e.instantiate("ArmA", {}, 0.5);
   run(e, 3);
+  EXPECT_EQ(e.process(pa)->resumed_at, -1) << "activated, never resumed";
   ProcessId pb = e.instantiate("ArmB", {}, 0.9);
   e.tick();
   EXPECT_EQ(e.process(pa)->state(), ProcessState::Suspended);
@@ -77,6 +78,9 @@ TEST_F(Arena, SuspendedLoserResumesWhereItStopped) {
   run(e, 2);
   EXPECT_EQ(e.process(pa)->state(), ProcessState::Active);
   EXPECT_EQ(a, 5) << "it went on counting from 3, not from a fresh start";
+  // It can tell it was suspended (a shared module may hold another's state since).
+  EXPECT_GT(e.process(pa)->resumed_at, e.process(pa)->activated_at);
+  EXPECT_LT(e.process(pa)->resumed_at, e.now());
 }
 
 TEST_F(Arena, LoserWithFailPolicyEndsWithAReason) {
