@@ -26,6 +26,8 @@
 //                     the object is lifted, categorised light or heavy (§4.7.2); an object that
 //                     slips out of the grip is heavy
 // A moving action that loses the arm fails (it cannot resume mid-motion) and stops the arm.
+// Every move takes its time times the `move_time_scale` parameter (1 unless a request asked for
+// a manner: "touch the squares slowly").
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -71,10 +73,17 @@ Behavior AwaitArmReadings(ProcessRef self, Trisk* t) {
   co_return Outcome::success();
 }
 
+// A move's time in the manner asked for ("slowly", "quickly"): scaled by the engine's
+// `kMoveTimeScale` parameter, which the language sets for the request it makes (traced).
+SimTime paced(ProcessRef self, SimTime duration) {
+  const double scale = self.engine().parameters().get(kMoveTimeScale, 1.0);
+  return static_cast<SimTime>(static_cast<double>(duration) * scale);
+}
+
 Behavior MoveArm(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration, SchemaId held,
                  std::optional<double> rests_below = std::nullopt) {
   co_await AwaitArmReadings(self, t);
-  const hal::CommandState& c = t->robot.arm.move_to(target, duration);
+  const hal::CommandState& c = t->robot.arm.move_to(target, paced(self, duration));
   const StopArmOnExit guard{t->robot.arm, c.id};
   while (c.running()) {
     if (held != kNoSchema && !holding(*t, held)) {
@@ -354,7 +363,7 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
     hal::Pose down = aim->tool;
     down.translation().z() -= std::min(a.tap_overshoot, top - support - 0.005);
     {
-      const hal::CommandState& c = t->robot.arm.move_to(down, a.move_time);
+      const hal::CommandState& c = t->robot.arm.move_to(down, paced(self, a.move_time));
       const StopArmOnExit guard{t->robot.arm, c.id};
       while (c.running() && !any_contact(*t)) co_await next_tick();
     }

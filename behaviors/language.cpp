@@ -6,7 +6,9 @@
 //    schema per noun phrase; a description — "the red apple is heavy" — requests the weight's
 //    SetX fragment the same way, at the description score (0.7). The robot says "okay"; an
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
-//    things gets a reply naming what was not understood, and nothing else changes. A request
+//    things gets a reply naming what was not understood, and nothing else changes. "Stop"
+//    withdraws every running request (the arm holds); "if there is a black circle, …" is done
+//    only if an object the robot has seen fits the phrase fully (else it says it sees none). A request
 //    whose object was not where it was believed (gone from view, or not found by the hand) is
 //    made once more, its noun phrases resolved anew; a request that fails gets "I can't do
 //    that: " and the innermost reason, and the hand goes home.
@@ -43,31 +45,118 @@ struct Conversation {
 // Asks Speaking to say `text` to the person (the language perspective's speech output).
 void say(ProcessRef self, std::string text) { self.write_own("say", std::move(text)); }
 
+// Every arm move from now on in `manner` ("slow", "quick"; "" for the usual pace).
+void pace(ProcessRef self, const Trisk* t, const std::string& manner) {
+  const std::optional<double> scale = manner == "slow"    ? t->actions.slow_moves
+                                      : manner == "quick" ? t->actions.quick_moves
+                                                          : std::optional<double>();
+  if (self.engine().parameters().find(kMoveTimeScale) != scale) {
+    self.engine().set_parameter(kMoveTimeScale, scale);
+  }
+}
+
 ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
+  pace(self, t, r.manner);  // the manner it is asked in, for every move it makes
   std::vector<SchemaId> references;
   for (const std::string& phrase : r.phrases) {
-    references.push_back(self.request_schema(SchemaType::Reference, phrase, "Reference"));
+    references.push_back(references.empty() && r.object != kNoSchema
+                             ? r.object
+                             : self.request_schema(SchemaType::Reference, phrase, "Reference"));
   }
-  if (!r.place.empty()) {  // Move(obj, place, landmark)
+  std::string fragment = r.fragment;
+  if (!r.place.empty()) {  // Move(obj, place, landmark), MoveBetween(obj, place, landmark, other)
     references.push_back(self.request_schema(SchemaType::Location, r.place, "PlaceCoordination"));
     references.push_back(r.landmark.empty()
                              ? references.front()
                              : self.request_schema(SchemaType::Reference, r.landmark, "Reference"));
+    if (!r.other.empty()) {
+      references.push_back(self.request_schema(SchemaType::Reference, r.other, "Reference"));
+      fragment = "MoveBetween";
+    }
   }
-  return t->social->request(*t->planning, r.fragment, std::move(references), r.description);
+  return t->social->request(*t->planning, fragment, std::move(references), r.description);
+}
+
+// "Stop": every running request withdrawn (its processes cancelled: the arm holds where it is)
+// and nothing done until the next.
+std::string stop(ProcessRef self, const Trisk* t, Conversation& c) {
+  if (c.running.empty()) return "I am not doing anything";
+  for (const Conversation::Running& r : c.running) {
+    c.withdrawn.push_back(r.root);
+    self.engine().cancel(r.root, "told to stop");
+  }
+  c.running.clear();
+  pace(self, t, "");
+  return "okay, I stopped";
+}
+
+// Whether an object the robot has seen fits `phrase` fully ("a black circle": confirmed black
+// and round).
+bool there_is(const BeliefContext& b, const Trisk& t, const std::string& phrase) {
+  const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kCategories);
+  return find_referent(b, np.tokens, false, false).referent != kNoSchema;
+}
+
+// The phrase without its determiner ("a black circle" → "black circle").
+std::string nominal(const std::string& phrase) {
+  const std::size_t space = phrase.find(' ');
+  return space == std::string::npos ? phrase : phrase.substr(space + 1);
+}
+
+// Each request whose phrase is plural made once for every object it fits but those its
+// exception fits, from the robot's left to its right, each bound to its object; what to say if
+// a plural fits nothing.
+std::string expand_plurals(const BeliefContext& b, const Trisk& t, std::vector<Request>& sequence) {
+  std::vector<Request> out;
+  for (const Request& r : sequence) {
+    if (!r.plural) {
+      out.push_back(r);
+      continue;
+    }
+    const Lexicon& lexicon = t.parser.lexicon();
+    std::vector<SchemaId> every =
+        find_every(b, read_noun_phrase(lexicon, r.phrases.front(), kCategories).tokens);
+    if (!r.except.empty()) {
+      const std::vector<SchemaId> excepted =
+          find_every(b, read_noun_phrase(lexicon, r.except, kCategories).tokens);
+      std::erase_if(every, [&](SchemaId id) {
+        return std::find(excepted.begin(), excepted.end(), id) != excepted.end();
+      });
+    }
+    if (every.empty()) return "I see no " + nominal(r.phrases.front());
+    auto leftward = [&](SchemaId id) { return location_of(b, id).value_or(Eigen::Vector3d::Zero()).y(); };
+    std::stable_sort(every.begin(), every.end(),
+                     [&](SchemaId x, SchemaId y) { return leftward(x) > leftward(y); });
+    for (SchemaId id : every) {
+      Request one = r;
+      one.plural = false;
+      one.object = id;
+      out.push_back(std::move(one));
+    }
+  }
+  sequence = std::move(out);
+  return {};
 }
 
 // Acts on an understood utterance; what to say back.
 std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (!u.reply.empty()) return u.reply;
+  if (u.stop) return stop(self, t, c);
   if (!t->social || !t->planning) return "I can't do that";
+  if (!u.condition.empty() && !there_is(self.belief(), *t, u.condition)) {
+    return "I see no " + nominal(u.condition) + ", so I won't do it";
+  }
+  if (std::string none = expand_plurals(self.belief(), *t, u.sequence); !none.empty()) return none;
   if (!u.correction.empty() || u.corrected_place) {
     if (c.running.empty()) return "I am not doing anything to correct";
     Conversation::Running& r = c.running.back();
     if (u.corrected_place && r.current.place.empty()) return "I am not putting anything anywhere";
     c.withdrawn.push_back(r.root);
     self.engine().cancel(r.root, "corrected");
-    if (!u.correction.empty()) r.current.phrases.back() = u.correction;
+    if (!u.correction.empty()) {
+      r.current.phrases.back() = u.correction;
+      r.current.object = kNoSchema;  // (a plural's object: the correction names another)
+    }
     if (u.corrected_place) read_place(*u.corrected_place, r.current);
     r.root = request(self, t, r.current);
     return "okay";
@@ -81,7 +170,7 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   r.rest.assign(u.sequence.begin() + 1, u.sequence.end());
   r.root = request(self, t, r.current);
   c.running.push_back(std::move(r));
-  return "okay";
+  return u.note.empty() ? "okay" : u.note;
 }
 
 // Why a request failed, for a person: the innermost reason of the failure chain
@@ -129,6 +218,7 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
       seq->root = request(self, t, seq->current);
     } else {
       c.running.erase(seq);
+      if (c.running.empty()) pace(self, t, "");
     }
   }
 }

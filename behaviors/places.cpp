@@ -4,16 +4,25 @@
 //  - A place is a location schema labelled with its relation (`left_of`, `right_of`, `behind`,
 //    `in_front_of`, `beside`, `on`) or direction (`left`, `right`, `forward`, `back`); its
 //    coordination process keeps it while something is bound to it.
-//  - Locate(place, landmark), a sensory process: once the landmark has a location, writes the
-//    place's `location` — `place_distance` (15 cm) from the landmark in the named direction, from
-//    the robot's point of view (x away from the robot, y to its left). For a bare direction the
-//    landmark is the object itself, at the moment it is located: "to the left" of where it was.
-//    `on` is the landmark's own location: LowerToRest then lowers the object until it rests on
-//    the landmark's top.
+//  - Locate(place, landmark, obj), a sensory process: once the landmark has a location, writes
+//    the place's `location` — `place_distance` (15 cm) from the landmark in the named direction,
+//    from the robot's point of view (x away from the robot, y to its left); `away_from` twice
+//    that on the landmark's far side from the object; `against` just beside the landmark on the
+//    object's side. Where another object is there (a Token Test board), the nearest free spot a
+//    little further out or to either side (place_spot). For a bare direction the landmark is
+//    the object itself, at the moment it is located: "to the left" of where it was. `on` is the
+//    landmark's own location: LowerToRest then lowers the object until it rests on the
+//    landmark's top.
 //  - PutAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
 //    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] [OpenHand]
 //    → AtLocation(obj, place)
-//  - Move(obj, place, landmark): [Locate(place, landmark)] [AtLocation(obj, place)] [RetractHome]
+//  - Move(obj, place, landmark): [Locate(place, landmark, obj)] [AtLocation(obj, place)]
+//    [RetractHome]
+//  - LocateBetween(place, landmark, other): half way between the two, once both are located;
+//    MoveBetween(obj, place, landmark, other): [LocateBetween(place, landmark, other)]
+//    [AtLocation(obj, place)] [RetractHome] — "put x between the y and the z".
+//  - TouchWith(obj, place, landmark): [Locate(place, landmark, obj)] [PutAt(obj, place)]
+//    [RetractHome] — "touch the landmark with obj", the place `against` it
 //    — the verb "move" / "put": what the person asks for.
 #include <map>
 
@@ -23,16 +32,58 @@
 namespace osm::behaviors {
 namespace {
 
-// The unit direction of a relation or direction word, in the table plane.
+// The unit direction of a relation or direction word, in the table plane ("away_from" and
+// "against" are along the line from the landmark to the object: place_spot).
 std::optional<Eigen::Vector2d> direction_of(const std::string& label) {
   static const std::map<std::string, Eigen::Vector2d> kDirections = {
       {"left_of", {0, 1}},      {"left", {0, 1}},     {"right_of", {0, -1}},
       {"right", {0, -1}},       {"behind", {1, 0}},   {"back", {1, 0}},
       {"in_front_of", {-1, 0}}, {"forward", {-1, 0}}, {"beside", {0, 1}},
-      {"on", {0, 0}}};
+      {"on", {0, 0}},           {"away_from", {0, 0}}, {"against", {0, 0}}};
   const auto it = kDirections.find(label);
   if (it == kDirections.end()) return std::nullopt;
   return it->second;
+}
+
+// Whether no object schema but `moved`'s (and, for "against", the landmark's) is within
+// `clearance` of `spot` on the table.
+bool free_spot(const BeliefContext& b, const Eigen::Vector2d& spot, SchemaId moved,
+               SchemaId allowed, double clearance) {
+  for (const auto& [id, s] : b.schemas()) {
+    if (s.type != SchemaType::Object || id == moved || id == allowed) continue;
+    const auto at = location_of(b, id);
+    if (at && (at->head<2>() - spot).norm() < clearance) return false;
+  }
+  return true;
+}
+
+// Where the place is, in the table plane: `place_distance` from the landmark in the relation's
+// direction; "away from" twice that, on the landmark's far side from the object; "against" the
+// landmark, just beside it on the object's side (the object put down touching it); "on" the
+// landmark itself. On a full board the spot so far from one token is often another's: the
+// nearest spot a little further out, then a little to either side, that no other object is
+// within `place_clearance` of (the spot itself if none is).
+Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::string& relation,
+                           Eigen::Vector2d dir, SchemaId landmark, SchemaId moved) {
+  const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
+  double d = t.actions.place_distance;
+  if (relation == "on") return from;
+  if (relation == "away_from" || relation == "against") {
+    const auto obj = location_of(b, moved);
+    const Eigen::Vector2d off = obj ? Eigen::Vector2d(obj->head<2>() - from) : Eigen::Vector2d::Zero();
+    dir = off.norm() > 1e-3 ? Eigen::Vector2d(off.normalized()) : Eigen::Vector2d(0, 1);
+    d = relation == "against" ? t.actions.against_distance : 2 * t.actions.place_distance;
+  }
+  const Eigen::Vector2d side(-dir.y(), dir.x());
+  const SchemaId allowed = relation == "against" ? landmark : kNoSchema;
+  for (double out : {0.0, 0.03, 0.06, 0.09}) {
+    for (double across : {0.0, 0.04, -0.04, 0.08, -0.08}) {
+      const double further = relation == "against" ? 0.0 : out;
+      const Eigen::Vector2d spot = from + (d + further) * dir + across * side;
+      if (free_spot(b, spot, moved, allowed, t.actions.place_clearance)) return spot;
+    }
+  }
+  return from + d * dir;
 }
 
 Behavior PlaceCoordination(ProcessRef self, Trisk*) {
@@ -47,15 +98,30 @@ Behavior PlaceCoordination(ProcessRef self, Trisk*) {
   }
 }
 
-Behavior Locate(ProcessRef self, Trisk* t) {
+// Half way between the landmark and the other object, once both have a location.
+Behavior LocateBetween(ProcessRef self, Trisk*) {
   const SchemaId place = self.binding(0);
-  const std::optional<Eigen::Vector2d> dir = direction_of(self.belief().schema(place)->label);
-  if (!dir) co_return Outcome::failure("no such place: " + self.belief().schema(place)->label);
   for (;;) {
-    if (const auto at = location_of(self.belief(), self.binding(1))) {
-      const double d = t->actions.place_distance;
-      self.write(place, "location",
-                 Vector{at->x() + d * dir->x(), at->y() + d * dir->y(), at->z()});
+    const auto a = location_of(self.belief(), self.binding(1));
+    const auto b = location_of(self.belief(), self.binding(2));
+    if (a && b) {
+      const Eigen::Vector3d mid = (*a + *b) / 2;
+      self.write(place, "location", Vector{mid.x(), mid.y(), mid.z()});
+      co_return Outcome::success();
+    }
+    co_await next_tick();
+  }
+}
+
+Behavior Locate(ProcessRef self, Trisk* t) {
+  const SchemaId place = self.binding(0), landmark = self.binding(1), moved = self.binding(2);
+  const std::string& relation = self.belief().schema(place)->label;
+  const std::optional<Eigen::Vector2d> dir = direction_of(relation);
+  if (!dir) co_return Outcome::failure("no such place: " + relation);
+  for (;;) {
+    if (const auto at = location_of(self.belief(), landmark)) {
+      const Eigen::Vector2d spot = place_spot(self.belief(), *t, relation, *dir, landmark, moved);
+      self.write(place, "location", Vector{spot.x(), spot.y(), at->z()});
       co_return Outcome::success();
     }
     co_await next_tick();
@@ -75,10 +141,19 @@ void define_places(Trisk& trisk, const TriskStart& start) {
   define(trisk,
          {.name = "Locate",
           .kind = ProcessKind::Sensory,
-          .slots = {{"place", SchemaType::Location}, {"landmark", SchemaType::Object}}},
+          .slots = {{"place", SchemaType::Location},
+                    {"landmark", SchemaType::Object},
+                    {"obj", SchemaType::Object}}},
          Locate);
+  define(trisk,
+         {.name = "LocateBetween",
+          .kind = ProcessKind::Sensory,
+          .slots = {{"place", SchemaType::Location},
+                    {"landmark", SchemaType::Object},
+                    {"other", SchemaType::Object}}},
+         LocateBetween);
   const BindingSlot obj{"obj", SchemaType::Object}, place{"place", SchemaType::Location},
-      landmark{"landmark", SchemaType::Object};
+      landmark{"landmark", SchemaType::Object}, other{"other", SchemaType::Object};
   const std::vector<std::string> o = {"obj"};
   planning.define(PlanFragmentClass{.name = "PutAt",
                                     .slots = {obj, place},
@@ -90,8 +165,20 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                     .effects = {{"AtLocation", {"obj", "place"}}}});
   planning.define(PlanFragmentClass{.name = "Move",
                                     .slots = {obj, place, landmark},
-                                    .steps = {{{"Locate", {"place", "landmark"}}},
+                                    .steps = {{{"Locate", {"place", "landmark", "obj"}}},
                                               {{"AtLocation", {"obj", "place"}}},
+                                              {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{.name = "MoveBetween",
+                                    .slots = {obj, place, landmark, other},
+                                    .steps = {{{"LocateBetween", {"place", "landmark", "other"}}},
+                                              {{"AtLocation", {"obj", "place"}}},
+                                              {{"RetractHome", {}}}}});
+  // "Touch the blue circle with the red square": the square is carried and put down against the
+  // circle even if it is near it already.
+  planning.define(PlanFragmentClass{.name = "TouchWith",
+                                    .slots = {obj, place, landmark},
+                                    .steps = {{{"Locate", {"place", "landmark", "obj"}}},
+                                              {{"PutAt", {"obj", "place"}}},
                                               {{"RetractHome", {}}}}});
 }
 

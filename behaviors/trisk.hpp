@@ -95,6 +95,10 @@ inline constexpr std::string_view kFoundNothing = "found nothing there";
 // GraspFromSide): while one runs, the grasp detector knows which object the hand holds.
 inline constexpr std::string_view kGraspsItsObject = "grasps its object";
 
+// The engine parameter (§3.4.7's table) that scales every arm move's time: set by the language
+// for a request said with a manner ("slowly", "quickly"), unset for one without.
+inline constexpr std::string_view kMoveTimeScale = "move_time_scale";
+
 // The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
 // the colour, size and shape categorisers and the weighing write.
 inline const std::array<std::string, 4> kCategories = {"color", "size", "shape", "weight"};

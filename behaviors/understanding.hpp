@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/ids.hpp"
 #include "engine/parser.hpp"
 
 namespace osm::behaviors {
@@ -18,6 +19,13 @@ struct Request {
   // A place ("to the left of the green block"): its relation or direction, and the landmark's
   // noun phrase (empty for a bare direction: the object itself is the landmark).
   std::string place{}, landmark{};
+  std::string other{};  // "between the x and the y": the y (x is the landmark)
+  // A plural noun phrase ("the circles"): the request is made once for every object it fits
+  // but those `except` fits ("the green one"), each bound to its object (language.cpp).
+  bool plural = false;
+  std::string except{};
+  SchemaId object = kNoSchema;  // the object the first phrase names, once known
+  std::string manner{};         // "slow" or "quick": how fast the arm moves for it
 };
 
 // What an understood utterance asks for: requests to make one after another (§5.2.1: "touch
@@ -28,6 +36,12 @@ struct Understood {
   const ParseNode* corrected_place = nullptr;  // "no, to the right": the place that replaces it
                                                // (a node of the parse tree it came from)
   std::string reply;                           // when nothing can be done
+  bool stop = false;  // "stop", "wait", "never mind": withdraw what is running, halt the arm
+  // "if there is a black circle, …": the noun phrase that must fit an object for the sequence to
+  // be done (else the robot says there is none, and does nothing).
+  std::string condition;
+  // What to say instead of "okay" ("pick up the blue circle or the red square": which one).
+  std::string note;
 };
 
 // Sets `r`'s place from a Place node ("to the left of the green block", "to the right").

@@ -70,4 +70,11 @@ ReferentSearch find_referent(const BeliefContext& belief, std::span<const Descri
   return out;
 }
 
+std::vector<SchemaId> find_every(const BeliefContext& belief,
+                                 std::span<const DescriptionToken> tokens) {
+  const ReferentSearch full = find_referent(belief, tokens, true, false);
+  if (full.referent != kNoSchema) return {full.referent};
+  return full.candidates;
+}
+
 }  // namespace osm

@@ -44,4 +44,8 @@ struct ReferentSearch {
 ReferentSearch find_referent(const BeliefContext& belief, std::span<const DescriptionToken> tokens,
                              bool definite, bool settle);
 
+// Every object schema that confirms all of `tokens` (a plural: "the circles"), in id order.
+std::vector<SchemaId> find_every(const BeliefContext& belief,
+                                 std::span<const DescriptionToken> tokens);
+
 }  // namespace osm

@@ -23,7 +23,7 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-// How long the robot has for an item: the look, then 20 s for each thing the rule names (a token
+// How long the robot has for an item: the look, then 40 s for each thing the rule names (a token
 // to touch, move or lift), at least two; and past any time the rule gives.
 double item_duration(const Scenario& scored, double look_s) {
   std::size_t things = 0;
@@ -32,7 +32,7 @@ double item_duration(const Scenario& scored, double look_s) {
     if (!e.never) things += e.kind == Expectation::Kind::Touched ? e.objects.size() : 1;
     until = std::max(until, e.within_s.value_or(0) + 1);
   }
-  return std::max(until, look_s + 20.0 * static_cast<double>(std::max<std::size_t>(things, 2)));
+  return std::max(until, look_s + 40.0 * static_cast<double>(std::max<std::size_t>(things, 2)));
 }
 
 // The item's utterances as events: said at `look_s`, and each after a " / " 3 s after the one

@@ -25,6 +25,9 @@ std::vector<std::string> requests(const std::string& utterance) {
   }
   if (!u.correction.empty()) out.push_back("correct to " + u.correction);
   if (!u.reply.empty()) out.push_back("reply: " + u.reply);
+  if (u.stop) out.push_back("stop");
+  if (!u.condition.empty()) out.push_back("if " + u.condition);
+  if (!u.note.empty()) out.push_back("say: " + u.note);
   return out;
 }
 
@@ -50,8 +53,37 @@ TEST(Understanding, EverySequencingFormGivesTheOrderMeant) {
   EXPECT_EQ(requests("first touch the red block and then touch the green block"), red_then_green);
   EXPECT_EQ(requests("before touching the green block, touch the red block"), red_then_green);
   EXPECT_EQ(requests("touch the green block after touching the red block"), red_then_green);
+  EXPECT_EQ(requests("after touching the red block, touch the green block"), red_then_green);
+  EXPECT_EQ(requests("touch the red block before touching the green block"), red_then_green);
+  EXPECT_EQ(requests("after picking up the red block, touch the green block"),
+            (V{"PickUp(the red block)", "Tap(the green block)"}));
   EXPECT_EQ(requests("pick up the red block and then touch the green block"),
             (V{"PickUp(the red block)", "Tap(the green block)"}));
+}
+
+// The Token Test's Part V forms (grammar.cfg): what each asks for, and what the robot says.
+TEST(Understanding, TheTokenTestsPartVForms) {
+  for (const char* halt : {"stop", "wait", "never mind", "stop please"}) {
+    EXPECT_EQ(requests(halt), V{"stop"}) << halt;
+  }
+  EXPECT_EQ(requests("if there is a black circle, pick up the red square"),
+            (V{"PickUp(the red square)", "if a black circle"}));
+  EXPECT_EQ(requests("pick up the blue circle or the red rectangle"),
+            (V{"PickUp(the blue circle)", "say: okay: the blue circle"}));
+  EXPECT_EQ(requests("group the blue circle or the red square"),
+            V{"reply: I can't group one thing or another"});
+  EXPECT_EQ(requests("instead of the white square, pick up the yellow circle"),
+            V{"PickUp(the yellow circle)"});
+  EXPECT_EQ(requests("pick up the yellow circle instead of the white square"),
+            V{"PickUp(the yellow circle)"});
+  EXPECT_EQ(requests("together with the yellow circle, pick up the blue circle"),
+            (V{"PickUp(the yellow circle)", "PickUp(the blue circle)",
+               "say: I have one hand: the yellow circle first, then the blue circle"}));
+  EXPECT_EQ(requests("touch the blue circle together with the red square"),
+            (V{"Tap(the blue circle)", "Tap(the red square)"}));
+  EXPECT_EQ(requests("touch the white circle without using your right hand"),
+            V{"reply: I have only one hand, my right one: I can't do that without it"});
+  EXPECT_EQ(requests("touch the red rectangle"), V{"Tap(the red rectangle)"});
 }
 
 TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
