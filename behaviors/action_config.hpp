@@ -10,6 +10,7 @@ namespace osm::behaviors {
 struct ActionConfig {
   // --- contact and collision (§4.7.1)
   double torque_collision = 35.0;  // N·m of residual at any arm joint (free motion: to ~27)
+  SimTime stop_settle = milliseconds(300);  // after a move stopped short: braking, not collision
   double touch_contact = 0.3;      // N on a fingertip: a touch contact
   double touch_collision = 6.0;    // N: a collision (parameter "touch_collision", §3.4.7)
   double volume_margin = 0.0;      // m: the location-based check's clearance
@@ -45,8 +46,8 @@ struct ActionConfig {
   double place_clearance = 0.075;  // m: a place this near another object's centre is taken
   double against_distance = 0.06;  // m: "touch x with y": y put down this far from x's centre
   SimTime move_time = milliseconds(1500);  // a reach
-  double slow_moves = 2.0;   // "slowly": every move takes this many times as long
-  double quick_moves = 0.6;  // "quickly"; the joints' velocity limits still hold
+  double slow_moves = 2.0;                 // "slowly": every move takes this many times as long
+  double quick_moves = 0.6;                // "quickly"; the joints' velocity limits still hold
   SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal
   SimTime reading_wait = seconds(2);       // a motion waits this long for a joint reading back
   double straight_step = 0.05;             // m: the steps of a straight lift or put-down

@@ -4,7 +4,9 @@
 //  - LocationCollision: the arm's and hand's collision volumes (FCL) against the table, the
 //    equipment and the robot itself; a new contact writes `collision` = the point between them.
 //  - TorqueCollision: a joint torque residual over `torque_collision` (N·m); the contact point is
-//    taken to be the wrist (most such collisions are the arm moving down onto something).
+//    taken to be the wrist (most such collisions are the arm moving down onto something). For
+//    `stop_settle` after a move is stopped short (cancelled, "stop") the residual is the arm's
+//    own braking and is not taken for a collision.
 //  - TouchContact: a fingertip force over `touch_contact` writes `contact` = the point; one over
 //    the `touch_collision` parameter (a reaction-control process may change it, §3.4.7) while
 //    the hand holds nothing writes `collision`. A contact on the inside of a fingertip writes
@@ -45,11 +47,20 @@ Behavior LocationCollision(ProcessRef self, Trisk* t) {
 }
 
 Behavior TorqueCollision(ProcessRef self, Trisk* t) {
+  const SimTime tick = self.engine().tick_period();
   bool over = false;
+  std::uint64_t was_running = 0;  // the command running at the last tick (0: none)
+  Tick stopped = -1;              // when a command was stopped mid-move
   for (;;) {
+    const hal::CommandState& c = t->robot.arm.command();
+    if (was_running != 0 && c.id == was_running && c.failed()) stopped = self.now();
+    was_running = c.running() ? c.id : 0;
     double worst = 0;
     for (double r : t->robot.arm.torque_residuals()) worst = std::max(worst, std::abs(r));
-    const bool now_over = worst > t->actions.torque_collision;
+    // A move stopped short brakes the arm harder than any trajectory: the torque that takes is
+    // the arm's own, not a collision's, for `stop_settle` after.
+    const bool settling = stopped >= 0 && (self.now() - stopped) * tick < t->actions.stop_settle;
+    const bool now_over = worst > t->actions.torque_collision && !settling;
     if (now_over && !over) {
       const hal::Pose tool = t->robot.arm.tool_pose();
       // The wrist: the tool frame is 0.15 m beyond it along the approach axis.

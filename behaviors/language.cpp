@@ -8,10 +8,10 @@
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
 //    things gets a reply naming what was not understood, and nothing else changes. "Stop"
 //    withdraws every running request (the arm holds); "if there is a black circle, …" is done
-//    only if an object the robot has seen fits the phrase fully (else it says it sees none). A request
-//    whose object was not where it was believed (gone from view, or not found by the hand) is
-//    made once more, its noun phrases resolved anew; a request that fails gets "I can't do
-//    that: " and the innermost reason, and the hand goes home.
+//    only if an object the robot has seen fits the phrase fully (else it says it sees none). A
+//    request whose object was not where it was believed (gone from view, or not found by the
+//    hand) is made once more, its noun phrases resolved anew; a request that fails gets "I
+//    can't do that: " and the innermost reason, and the hand goes home.
 //  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
 //    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
 //    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While
@@ -124,7 +124,9 @@ std::string expand_plurals(const BeliefContext& b, const Trisk& t, std::vector<R
       });
     }
     if (every.empty()) return "I see no " + nominal(r.phrases.front());
-    auto leftward = [&](SchemaId id) { return location_of(b, id).value_or(Eigen::Vector3d::Zero()).y(); };
+    auto leftward = [&](SchemaId id) {
+      return location_of(b, id).value_or(Eigen::Vector3d::Zero()).y();
+    };
     std::stable_sort(every.begin(), every.end(),
                      [&](SchemaId x, SchemaId y) { return leftward(x) > leftward(y); });
     for (SchemaId id : every) {

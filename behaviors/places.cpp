@@ -36,10 +36,9 @@ namespace {
 // "against" are along the line from the landmark to the object: place_spot).
 std::optional<Eigen::Vector2d> direction_of(const std::string& label) {
   static const std::map<std::string, Eigen::Vector2d> kDirections = {
-      {"left_of", {0, 1}},      {"left", {0, 1}},     {"right_of", {0, -1}},
-      {"right", {0, -1}},       {"behind", {1, 0}},   {"back", {1, 0}},
-      {"in_front_of", {-1, 0}}, {"forward", {-1, 0}}, {"beside", {0, 1}},
-      {"on", {0, 0}},           {"away_from", {0, 0}}, {"against", {0, 0}}};
+      {"left_of", {0, 1}}, {"left", {0, 1}}, {"right_of", {0, -1}},    {"right", {0, -1}},
+      {"behind", {1, 0}},  {"back", {1, 0}}, {"in_front_of", {-1, 0}}, {"forward", {-1, 0}},
+      {"beside", {0, 1}},  {"on", {0, 0}},   {"away_from", {0, 0}},    {"against", {0, 0}}};
   const auto it = kDirections.find(label);
   if (it == kDirections.end()) return std::nullopt;
   return it->second;
@@ -70,7 +69,8 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
   if (relation == "on") return from;
   if (relation == "away_from" || relation == "against") {
     const auto obj = location_of(b, moved);
-    const Eigen::Vector2d off = obj ? Eigen::Vector2d(obj->head<2>() - from) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d off =
+        obj ? Eigen::Vector2d(obj->head<2>() - from) : Eigen::Vector2d::Zero();
     dir = off.norm() > 1e-3 ? Eigen::Vector2d(off.normalized()) : Eigen::Vector2d(0, 1);
     d = relation == "against" ? t.actions.against_distance : 2 * t.actions.place_distance;
   }

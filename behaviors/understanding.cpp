@@ -23,7 +23,8 @@ std::string manner_of(const ParseNode& objects, const ParseNode* np) {
   for (std::size_t i = 0; i < objects.children.size(); ++i) {
     const ParseNode& c = objects.children[i];
     if (&c == np) {
-      const bool next = i + 1 < objects.children.size() && objects.children[i + 1].category == "Manner";
+      const bool next =
+          i + 1 < objects.children.size() && objects.children[i + 1].category == "Manner";
       return next ? objects.children[i + 1].entry->feature("manner") : "";
     }
     if (c.category != "NP") {
@@ -52,7 +53,8 @@ bool requests_of(const ParseNode& verb, const ParseNode& objects, std::vector<Re
     }
     return true;
   }
-  if (std::any_of(phrases.begin(), phrases.end(), [](const ParseNode* np) { return plural(*np); })) {
+  if (std::any_of(phrases.begin(), phrases.end(),
+                  [](const ParseNode* np) { return plural(*np); })) {
     reply = "I can " + verb.text + " only things I can tell apart, one by one";
     return false;
   }
@@ -143,7 +145,8 @@ Understood understand(const ParseNode& utterance) {
       return u;
     }
     for (Request& r : u.sequence) r.except = top->child("NP")->text;
-    if (std::none_of(u.sequence.begin(), u.sequence.end(), [](const Request& r) { return r.plural; })) {
+    if (std::none_of(u.sequence.begin(), u.sequence.end(),
+                     [](const Request& r) { return r.plural; })) {
       u.reply = "I can make an exception only among several things";
     }
     return u;

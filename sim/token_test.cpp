@@ -42,8 +42,8 @@ std::string said(const std::string& text, double look_s) {
   double at = look_s;
   for (std::size_t from = 0; from <= text.size(); at += 3) {
     const std::size_t to = std::min(text.find(" / ", from), text.size());
-    events += "  - {at: " + std::to_string(at) + ", say: " + quoted(text.substr(from, to - from)) +
-              "}\n";
+    events +=
+        "  - {at: " + std::to_string(at) + ", say: " + quoted(text.substr(from, to - from)) + "}\n";
     from = to + 3;
   }
   return events;
@@ -96,13 +96,13 @@ std::vector<TokenTestItem> load_token_test_items(const std::string& path) {
   return items;
 }
 
-Scenario token_test_scenario(const TokenTestItem& item, const std::string& file,
-                             std::uint32_t seed, double look_s) {
+Scenario token_test_scenario(const TokenTestItem& item, const std::string& file, std::uint32_t seed,
+                             double look_s) {
   const std::string name = file + ":" + std::to_string(item.line);
   // Read once for what the rule names, then with the time that gives.
   const Scenario scored = parse_scenario(scenario_text(item, seed, look_s, 1e4), name);
-  Scenario s = parse_scenario(
-      scenario_text(item, seed, look_s, item_duration(scored, look_s)), name);
+  Scenario s =
+      parse_scenario(scenario_text(item, seed, look_s, item_duration(scored, look_s)), name);
   s.file = name;
   return s;
 }

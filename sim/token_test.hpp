@@ -35,7 +35,7 @@ std::vector<TokenTestItem> load_token_test_items(const std::string& path);
 
 // The scenario an item is on `seed`: the part's board, the item said after `look_s`, the rule's
 // expectations, and time for the robot to do it.
-Scenario token_test_scenario(const TokenTestItem& item, const std::string& file,
-                             std::uint32_t seed, double look_s = 3);
+Scenario token_test_scenario(const TokenTestItem& item, const std::string& file, std::uint32_t seed,
+                             double look_s = 3);
 
 }  // namespace osm::sim

@@ -21,6 +21,7 @@ std::vector<std::string> requests(const std::string& utterance) {
     std::string s = q.fragment + "(";
     for (std::size_t i = 0; i < q.phrases.size(); ++i) s += (i ? ", " : "") + q.phrases[i];
     if (!q.place.empty()) s += ", " + q.place + (q.landmark.empty() ? "" : " " + q.landmark);
+    if (!q.other.empty()) s += " and " + q.other;
     out.push_back(s + ")");
   }
   if (!u.correction.empty()) out.push_back("correct to " + u.correction);
@@ -84,6 +85,39 @@ TEST(Understanding, TheTokenTestsPartVForms) {
   EXPECT_EQ(requests("touch the white circle without using your right hand"),
             V{"reply: I have only one hand, my right one: I can't do that without it"});
   EXPECT_EQ(requests("touch the red rectangle"), V{"Tap(the red rectangle)"});
+  EXPECT_EQ(requests("touch the blue circle with the red square"),
+            V{"TouchWith(the red square, against the blue circle)"});
+  EXPECT_EQ(requests("touch with the blue circle the red square"),
+            V{"TouchWith(the blue circle, against the red square)"});
+  EXPECT_EQ(requests("put the blue circle under the white square"),
+            V{"Move(the white square, on the blue circle)"});
+  EXPECT_EQ(requests("put the green square away from the yellow square"),
+            V{"Move(the green square, away_from the yellow square)"});
+  EXPECT_EQ(requests("put the red circle between the yellow square and the green square"),
+            V{"Move(the red circle, between the yellow square and the green square)"});
+}
+
+// Plurals, exceptions and manners: what is asked of every object a plural fits.
+TEST(Understanding, PluralsExceptionsAndManners) {
+  const ParseResult r = trisk().parse("pick up the squares, except the yellow one");
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Understood u = understand(*r.tree);
+  ASSERT_EQ(u.sequence.size(), 1u);
+  EXPECT_TRUE(u.sequence[0].plural);
+  EXPECT_EQ(u.sequence[0].except, "the yellow one");
+  EXPECT_EQ(requests("except for the green one, touch the circles"), V{"Tap(the circles)"});
+  EXPECT_EQ(requests("touch all the circles"), V{"Tap(all the circles)"});
+  EXPECT_EQ(requests("touch the red block except the green one"),
+            (V{"Tap(the red block)", "reply: I can make an exception only among several things"}));
+  EXPECT_EQ(requests("group the squares and the circles"),
+            V{"reply: I can group only things I can tell apart, one by one"});
+  const ParseResult m = trisk().parse("touch the squares slowly and the circles quickly");
+  ASSERT_TRUE(m.ok()) << m.message;
+  const Understood mu = understand(*m.tree);
+  ASSERT_EQ(mu.sequence.size(), 2u);
+  EXPECT_EQ(mu.sequence[0].manner, "slow");
+  EXPECT_EQ(mu.sequence[1].manner, "quick");
+  EXPECT_TRUE(mu.sequence[0].plural && mu.sequence[1].plural);
 }
 
 TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {

@@ -7,3 +7,9 @@ foreach half : ['0', '1']
   test('token_test_' + half, scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,
     args : ['--gtest_filter=*TokenTestHalf*/' + half])
 endforeach
+# The Token Test's Part V forms on random boards (a sample of what osm token-test gives).
+token_test_forms_test = executable('token_test_forms_test', 'token_test_forms_test.cpp',
+  dependencies : [sim_dep, behaviors_dep, gtest],
+  cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('token_test_forms', token_test_forms_test, suite : 'scenarios', protocol : 'gtest',
+  timeout : 1800, priority : 5)

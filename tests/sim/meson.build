@@ -4,6 +4,7 @@ sim_tests = {
   'body' : 'body_test.cpp',
   'camera' : 'camera_test.cpp',
   'faults' : 'faults_test.cpp',
+  'token_test_items' : 'token_test_items_test.cpp',
 }
 foreach name, src : sim_tests
   exe = executable('sim_' + name + '_test', src, dependencies : [sim_dep, gtest],

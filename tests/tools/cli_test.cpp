@@ -36,6 +36,7 @@ TEST(Cli, EverySubcommandHasHelp) {
                           "bench speech --help",
                           "bench tokens --help",
                           "bench trace --help",
+                          "token-test --help",
                           "sim-node --help"}) {
     Result r = osm(sub);
     EXPECT_EQ(r.status, 0) << sub;
@@ -128,6 +129,43 @@ TEST(Cli, TokensBenchmarkReportsItsFigures) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("--gap: must be from 0 to 0.1, not 0.5"), std::string::npos) << bad.out;
   EXPECT_EQ(osm("bench tokens --boards 0").status, 2);
+}
+
+// osm token-test scores each item by its rule and says what the robot did: of two items, the
+// one whose rule names the token said passes, the one whose rule names another fails (exit 1),
+// in the JSON the issue asks for; a bad items file is refused naming its line (exit 2).
+TEST(Cli, TokenTestScoresEachItemByItsRule) {
+  const std::string items =
+      write_temp("osm_token_test_items.txt",
+                 "# two items\n"
+                 "I | Touch the red circle. | [{touched: [large_red_circle], only: true}]\n"
+                 "I | Touch the red circle. | [{touched: [large_blue_circle]}]\n");
+  Result r = osm("token-test --items " + items + " --seed 3 --jobs 2 --json");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(
+      r.out.find("\"passed\":1,\"given\":2,\"parts\":[{\"part\":\"I\",\"passed\":1,\"given\":2}]"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find("{\"part\":\"I\",\"number\":1,\"text\":\"Touch the red circle.\",\"passed\":true"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find(
+          "\"passed\":false,\"did\":\"touched [large_red_circle], said \\\"okay\\\"; not met: "),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("[2/2]"), std::string::npos) << "progress on the terminal: " << r.out;
+  const std::string bad =
+      write_temp("osm_token_test_bad.txt",
+                 "I | Touch the red circle. | [{touched: [large_red_circle]}]\n"
+                 "VI | Touch the red circle. | [{touched: [large_red_circle]}]\n");
+  Result refused = osm("token-test --items " + bad);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.out.find(bad + ":2: part: 'VI' is none of I, II, III, IV, V"),
+            std::string::npos)
+      << refused.out;
+  EXPECT_EQ(osm("token-test --parts VI").status, 2);
 }
 
 TEST(Cli, BadUsageExitsWithTwoAndSaysWhy) {

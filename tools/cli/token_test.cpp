@@ -153,8 +153,8 @@ bool administer_all(const std::vector<const sim::TokenTestItem*>& items, const O
     if (poll(polled.data(), polled.size(), -1) < 0) return false;
     for (Worker& w : workers) {
       if (w.fd < 0) continue;
-      const auto p = std::find_if(polled.begin(), polled.end(),
-                                  [&](const pollfd& f) { return f.fd == w.fd; });
+      const auto p =
+          std::find_if(polled.begin(), polled.end(), [&](const pollfd& f) { return f.fd == w.fd; });
       if (p->revents == 0) continue;
       char buffer[4096];
       const ssize_t n = read(w.fd, buffer, sizeof buffer);
@@ -251,8 +251,9 @@ void write_index(const std::vector<const sim::TokenTestItem*>& items,
                  const std::vector<std::optional<Scored>>& scored, const Options& o) {
   std::FILE* f = std::fopen((o.report_dir + "/index.html").c_str(), "w");
   if (f == nullptr) throw std::runtime_error(o.report_dir + "/index.html: cannot write");
-  std::fprintf(f, "<!doctype html><meta charset=utf-8><title>Token Test, seed %u</title>\n"
-                  "<h1>Token Test, seed %u</h1><table><tr><th>item<th>said<th>passed<th>did\n",
+  std::fprintf(f,
+               "<!doctype html><meta charset=utf-8><title>Token Test, seed %u</title>\n"
+               "<h1>Token Test, seed %u</h1><table><tr><th>item<th>said<th>passed<th>did\n",
                o.seed, o.seed);
   auto escaped = [](const std::string& s) {
     std::string out;
@@ -316,9 +317,8 @@ int token_test(std::span<const std::string_view> args) {
   std::size_t finished = 0;
   const bool ran = administer_all(items, o, [&](std::size_t i, Scored s) {
     ++finished;
-    std::fprintf(stderr, "[%zu/%zu] %s %d %s  %s\n", finished, items.size(),
-                 items[i]->part.c_str(), items[i]->number, s.passed ? "passed" : "FAILED",
-                 items[i]->text.c_str());
+    std::fprintf(stderr, "[%zu/%zu] %s %d %s  %s\n", finished, items.size(), items[i]->part.c_str(),
+                 items[i]->number, s.passed ? "passed" : "FAILED", items[i]->text.c_str());
     scored[i] = std::move(s);
   });
   if (!ran) std::fprintf(stderr, "osm token-test: a worker ended before its items were done\n");

@@ -1,0 +1,190 @@
+// The Token Test's Part V forms (behaviors/language/grammar.cfg, understanding.cpp,
+// language.cpp) on random boards, dense and sparse, as `osm token-test` gives them
+// (sim/token_test.hpp): the conditional on an absent token does nothing but answer; "or"
+// touches exactly one; "except" touches all the others and never the excepted one; "stop"
+// mid-reach holds the arm within 0.3 s and nothing else happens until the next request; an
+// unknown word while a request runs gets its reply and changes nothing; "slowly" and "quickly"
+// differ in the arm's time.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "behaviors/trisk.hpp"
+#include "sim/scenario_run.hpp"
+#include "sim/token_test.hpp"
+#include "tests/run_observers.hpp"
+
+namespace osm::sim {
+namespace {
+
+const std::string kRoot = OSM_SOURCE_DIR;
+
+const hal::RobotModel& model() {
+  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
+  return m;
+}
+
+RunOptions with_behaviors() {
+  RunOptions o;
+  o.install = [](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& s) {
+    static const auto models = behaviors::TriskModels::load(kRoot + "/behaviors");
+    return std::shared_ptr<void>(
+        behaviors::start_trisk(engine, world.robot(), models, &planning, s.motivations));
+  };
+  return o;
+}
+
+// An item of Part V said on the board of `seed`, 2 cm between neighbours (dense) or 6 cm (sparse).
+Scenario item(const std::string& text, const std::string& rule, std::uint32_t seed, bool dense) {
+  Scenario s = token_test_scenario({"V", text, rule, 1, 1}, "(test item)", seed);
+  s.board->gap = dense ? 0.02 : 0.06;
+  return s;
+}
+
+std::vector<std::string> touched(const RunReport& r) {
+  std::vector<std::string> ids;
+  for (const RunReport::Touch& t : r.touched) ids.push_back(t.id);
+  return ids;
+}
+
+std::string said(const RunReport& r) {
+  std::string all;
+  for (const std::string& u : r.said) all += "\"" + u + "\" ";
+  return all;
+}
+
+void expect_met(const RunReport& r) {
+  for (const ExpectationResult& e : r.results) {
+    EXPECT_TRUE(e.met) << e.expectation->text << ": " << e.observed;
+  }
+}
+
+TEST(TokenTestForms, AConditionalOnAnAbsentTokenOnlyAnswers) {
+  for (const bool dense : {true, false}) {
+    const RunReport r = run_scenario(
+        item("If there is a black circle, touch the red square.",
+             "[{said: \"^I see no black circle, so I won't do it$\"}]", dense ? 11 : 12, dense),
+        model(), with_behaviors());
+    expect_met(r);
+    EXPECT_TRUE(r.touched.empty()) << (dense ? "dense: " : "sparse: ") << touched(r).front();
+    EXPECT_EQ(r.said.size(), 1u) << said(r);
+  }
+  // Present, it is done.
+  const RunReport present = run_scenario(
+      item("If there is a red circle, touch the red square.",
+           "[{touched: [large_red_square], only: true}, {said: \"^okay$\"}]", 13, true),
+      model(), with_behaviors());
+  expect_met(present);
+}
+
+TEST(TokenTestForms, OrTouchesExactlyOneAndSaysWhich) {
+  for (const bool dense : {true, false}) {
+    const RunReport r = run_scenario(item("Touch the blue circle or the red square.",
+                                          "[{said: \"^okay: the \"}]", dense ? 21 : 22, dense),
+                                     model(), with_behaviors());
+    expect_met(r);
+    ASSERT_EQ(r.touched.size(), 1u) << (dense ? "dense " : "sparse ") << said(r);
+    const std::string one = r.touched.front().id;
+    EXPECT_TRUE(one == "large_blue_circle" || one == "large_red_square") << one;
+    const std::string named = one == "large_blue_circle" ? "blue circle" : "red square";
+    EXPECT_NE(said(r).find(named), std::string::npos) << said(r);
+  }
+}
+
+TEST(TokenTestForms, ExceptTouchesAllTheOthersAndNeverTheExceptedOne) {
+  const RunReport r = run_scenario(item("Except for the green one, touch the circles.",
+                                        "[{never: {said: \"can't\"}}]", 31, true),
+                                   model(), with_behaviors());
+  expect_met(r);
+  const std::vector<std::string> ids = touched(r);
+  for (const char* circle :
+       {"large_blue_circle", "large_red_circle", "large_white_circle", "large_yellow_circle"}) {
+    EXPECT_NE(std::find(ids.begin(), ids.end(), circle), ids.end()) << circle << ": " << said(r);
+  }
+  EXPECT_EQ(std::find(ids.begin(), ids.end(), "large_green_circle"), ids.end());
+  // (A square brushed on the way is the hand among neighbours, bench tokens' touched_other.)
+}
+
+// "Stop" said while the hand reaches: the arm holds within 0.3 s of simulated time, the
+// request is withdrawn and said so, and nothing else moves or is planned until the next request.
+TEST(TokenTestForms, StopMidReachHoldsTheArmAndNothingElseHappens) {
+  Scenario s = item("Touch the yellow circle.", "[{said: \"^okay, I stopped$\"}]", 41, true);
+  Event stop = s.events.front();
+  stop.when.at_s = 6.5;
+  stop.text = "Stop.";
+  s.events.push_back(stop);
+  s.duration_s = 14;
+  struct Arm : RunObserver {
+    void ticked(const Engine& e, const hal::Robot& robot) override {
+      const std::vector<double>& q = robot.arm.positions();
+      double moved = 0;
+      for (std::size_t j = 0; j < q.size() && j < last.size(); ++j) {
+        moved = std::max(moved, std::abs(q[j] - last[j]));
+      }
+      last = q;
+      const double t = static_cast<double>(e.sim_time()) / 1e6;
+      speeds.push_back({t, moved});
+      if (held.empty() && t > 6.5 + 0.3) held = q;
+      if (!held.empty()) {
+        for (std::size_t j = 0; j < q.size(); ++j)
+          drift = std::max(drift, std::abs(q[j] - held[j]));
+      }
+    }
+    std::vector<double> last, held;                 // the joints each tick; 0.3 s after the stop
+    double drift = 0;                               // rad: the most any joint went from there since
+    std::vector<std::pair<double, double>> speeds;  // (s, largest joint change in the tick)
+  } arm;
+  int plans_after = 0;
+  test::OnRecord plans([&](std::string_view r) {
+    if (r.find("\"ev\":\"plan.supported\"") == std::string_view::npos) return;
+    const double t = std::stod(std::string(r.substr(r.find("\"t\":") + 4))) / 100.0;
+    plans_after += t > 6.5;
+  });
+  RunOptions o = with_behaviors();
+  o.observers = {&arm, &plans};
+  const RunReport r = run_scenario(s, model(), o);
+  expect_met(r);
+  double before = 0;
+  for (const auto& [t, moved] : arm.speeds) {
+    if (t > 6.0 && t <= 6.5) before = std::max(before, moved);
+  }
+  EXPECT_GT(before, 5e-3) << "rad a tick: the arm was moving when told to stop";
+  // From 0.3 s after on, it stays where it stopped (the readings jitter by a milliradian).
+  EXPECT_LT(arm.drift, 0.01) << "rad";
+  EXPECT_TRUE(r.touched.empty()) << touched(r).front();
+  EXPECT_EQ(plans_after, 0) << "nothing planned after the stop";
+}
+
+// An unknown word said while a request runs gets its reply; the running request goes on.
+TEST(TokenTestForms, AnUnknownWordMidRequestChangesNothing) {
+  Scenario s = item("Touch the red circle.",
+                    "[{touched: [large_red_circle], only: true}, "
+                    "{said: \"^I don't know the word \\\"purple\\\"$\"}]",
+                    51, true);
+  Event unknown = s.events.front();
+  unknown.when.at_s = 6.0;
+  unknown.text = "Touch the purple circle.";
+  s.events.push_back(unknown);
+  expect_met(run_scenario(s, model(), with_behaviors()));
+}
+
+// "Slowly" and "quickly": the same touch on the same board takes measurably longer.
+TEST(TokenTestForms, SlowlyAndQuicklyDifferInTheArmsTime) {
+  double took[2] = {0, 0};
+  for (int quick = 0; quick < 2; ++quick) {
+    const RunReport r = run_scenario(
+        item(quick ? "Touch the white square quickly." : "Touch the white square slowly.",
+             "[{touched: [large_white_square], only: true}]", 61, false),
+        model(), with_behaviors());
+    expect_met(r);
+    ASSERT_FALSE(r.touched.empty()) << said(r);
+    took[quick] = r.touched.front().at_s - 3.0;
+  }
+  EXPECT_GT(took[0], 1.4 * took[1]) << "slowly " << took[0] << " s, quickly " << took[1] << " s";
+}
+
+}  // namespace
+}  // namespace osm::sim
