@@ -41,9 +41,8 @@ namespace {
 
 // The features the grammar's readers take from a word (understanding, questions, reference);
 // every other feature of a word names the history field a description word matches.
-constexpr std::array<std::string_view, 10> kGrammarFeatures = {
-    "definite", "direction", "field",  "fragment", "manner",
-    "objects",  "place",     "plural", "relation", "set"};
+constexpr std::array<std::string_view, 9> kGrammarFeatures = {
+    "definite", "direction", "field", "fragment", "manner", "objects", "place", "relation", "set"};
 
 // A word's features are the grammar's or name a category a reference process matches (one of
 // the history fields, history_fields.hpp); a question's `field=` names a history field.

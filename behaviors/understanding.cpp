@@ -6,16 +6,9 @@
 namespace osm::behaviors {
 namespace {
 
-// Whether a noun phrase names every object it fits: "all", "both" or a plural noun.
-bool plural(const ParseNode& np) {
-  if (np.child("All")) return true;
-  for (const char* noun : {"Shape", "Thing"}) {
-    for (const ParseNode* w : np.all(noun)) {
-      if (w->entry->feature("plural") == "yes") return true;
-    }
-  }
-  return false;
-}
+// Whether a noun phrase names every object it fits: a plural noun ("the circles", "all the
+// squares", "both circles").
+bool plural(const ParseNode& np) { return np.child("Plural") != nullptr; }
 
 // The manner said right after the noun phrase `np` among `objects` ("the squares slowly and the
 // circles quickly"): "slow", "quick", or "".
