@@ -138,9 +138,10 @@ struct TriskStart {
 // Whether the neck's body schema says the camera looks at the table (the LookingAtTable
 // condition).
 bool looking_at_table(const Trisk& t, const BeliefContext& b);
-// §3.5.2 speech output: an object's description from its categories ("the red block"), and
-// the answer to a question from the belief context.
-std::string describe(const Schema& object);
+// §3.5.2 speech output: an object's description from its categories ("the red block"; with its
+// size where another object of its colour and shape is seen), and the answer to a question from
+// the belief context.
+std::string describe(const BeliefContext& belief, const Schema& object);
 std::string answer(const Trisk& t, const BeliefContext& belief, const ParseNode& question);
 
 }  // namespace osm::behaviors

@@ -47,10 +47,11 @@ void SimTouch::sample() {
   for (std::size_t i = 0; i < 3; ++i) {
     const FingerContact& c = scene_.finger_contact(static_cast<int>(i));
     force_[i] += a * ((c.touching ? c.force : Eigen::Vector3d::Zero()) - force_[i]);
+    const bool anew = !touched_last_step_[i];
+    touched_last_step_[i] = c.touching;
     if (!c.touching) continue;
     ++touching_[i];
-    point_[i] =
-        point_[i].isZero() ? c.point : Eigen::Vector3d(point_[i] + a * (c.point - point_[i]));
+    point_[i] = anew ? c.point : Eigen::Vector3d(point_[i] + a * (c.point - point_[i]));
   }
 }
 

@@ -40,8 +40,10 @@ class SimJoints : public hal::JointDevice {
 // Fingertip contact from the scene's contact feedback, in the robot's frame (the torso's frame
 // is the world's). Like a six-axis force-torque sensor it low-pass filters its signal: the force
 // and contact point are first-order filtered over the physics steps (time constant
-// `filter_s`), which also removes the contact solver's step-to-step jitter; the contact flag is
-// whether the finger touched in at least half the steps of the last tick.
+// `filter_s`), which also removes the contact solver's step-to-step jitter — a contact point from
+// where the finger touches: a new touch (after a step without one) starts the filter anew there,
+// not from where the last touch was; the contact flag is whether the finger touched in at least
+// half the steps of the last tick.
 // During a force-spike fault each fingertip, each tick, reads a spike of 5–30 N in a random
 // direction with probability 1/4 (seeded).
 class SimTouch : public hal::TouchDevice {
@@ -63,6 +65,7 @@ class SimTouch : public hal::TouchDevice {
   std::mt19937_64 rng_;
   std::array<Eigen::Vector3d, 3> force_{}, point_{}, spike_{};
   std::array<int, 3> touching_{};
+  std::array<bool, 3> touched_last_step_{};
   int samples_ = 0;
 };
 

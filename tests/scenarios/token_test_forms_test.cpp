@@ -4,15 +4,19 @@
 // touches exactly one; "except" touches all the others and never the excepted one; "stop"
 // mid-reach holds the arm within 0.3 s and nothing else happens until the next request; an
 // unknown word while a request runs gets its reply and changes nothing; "slowly" and "quickly"
-// differ in the arm's time.
+// differ in the arm's time; the test's questions ("which tokens are red", "how many circles are
+// there", "where is the green square") are answered as the board stands.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <regex>
 #include <string>
 #include <vector>
 
 #include "behaviors/trisk.hpp"
+#include "sim/board.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/token_test.hpp"
 #include "tests/run_observers.hpp"
@@ -184,6 +188,59 @@ TEST(TokenTestForms, SlowlyAndQuicklyDifferInTheArmsTime) {
     took[quick] = r.touched.front().at_s - 3.0;
   }
   EXPECT_GT(took[0], 1.4 * took[1]) << "slowly " << took[0] << " s, quickly " << took[1] << " s";
+}
+
+// The token a description names ("the small red block" → small_red_square; a circle is seen as a
+// cylinder or a ball); on the board of all 20 every description has its size.
+std::string token_named(const std::string& size, const std::string& color,
+                        const std::string& shape) {
+  return size + "_" + color + "_" + (shape == "block" ? "square" : "circle");
+}
+
+TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
+  for (const bool dense : {true, false}) {
+    Scenario s = token_test_scenario(
+        {"II", "Which tokens are red? / How many circles are there? / Where is the large green "
+               "square?", "[{said: \"^there are ten$\"}]", 1, 1},
+        "(test item)", dense ? 71 : 72);
+    s.board->gap = dense ? 0.02 : 0.06;
+    s.duration_s = 14;
+    const RunReport r = run_scenario(s, model(), with_behaviors());
+    expect_met(r);
+    ASSERT_EQ(r.said.size(), 3u) << said(r);
+    // Which: the four red tokens, each by size, colour and shape, and nothing else.
+    const std::regex description("the (large|small) (red|yellow|green|blue|white) (block|cylinder|ball)");
+    std::vector<std::string> named;
+    for (std::sregex_iterator m(r.said[0].begin(), r.said[0].end(), description), end; m != end;
+         ++m) {
+      named.push_back(token_named((*m)[1], (*m)[2], (*m)[3]));
+    }
+    std::sort(named.begin(), named.end());
+    EXPECT_EQ(named, (std::vector<std::string>{"large_red_circle", "large_red_square",
+                                               "small_red_circle", "small_red_square"}))
+        << r.said[0];
+    // Where: a neighbour at the least distance (within 1.5 cm of it: vision's error), and the
+    // relation its offset shows on the table.
+    std::smatch where;
+    const std::regex answer(
+        "the large green square is (to the left of|to the right of|behind|in front of) "
+        "the (large|small) (red|yellow|green|blue|white) (block|cylinder|ball)");
+    ASSERT_TRUE(std::regex_match(r.said[2], where, answer)) << r.said[2];
+    const std::string neighbour = token_named(where[2], where[3], where[4]);
+    std::map<std::string, Eigen::Vector2d> at;
+    for (const ObjectSpec& o : scene_objects(s, s.seed)) at[o.id] = o.at;
+    const Eigen::Vector2d green = at.at("large_green_square");
+    double nearest = 1e9;
+    for (const auto& [id, p] : at) {
+      if (id != "large_green_square") nearest = std::min(nearest, (p - green).norm());
+    }
+    const Eigen::Vector2d d = green - at.at(neighbour);
+    EXPECT_LT(d.norm(), nearest + 0.015) << neighbour << " is not a nearest neighbour";
+    const std::string relation = std::abs(d.y()) >= std::abs(d.x())
+                                     ? (d.y() > 0 ? "to the left of" : "to the right of")
+                                     : (d.x() > 0 ? "behind" : "in front of");
+    EXPECT_EQ(where[1], relation) << r.said[2] << "; offset " << d.transpose();
+  }
 }
 
 }  // namespace

@@ -150,11 +150,10 @@ TEST(Cli, TokenTestScoresEachItemByItsRule) {
       r.out.find("{\"part\":\"I\",\"number\":1,\"text\":\"Touch the red circle.\",\"passed\":true"),
       std::string::npos)
       << r.out;
-  EXPECT_NE(
-      r.out.find(
-          "\"passed\":false,\"did\":\"touched [large_red_circle], said \\\"okay\\\"; not met: "),
-      std::string::npos)
+  EXPECT_NE(r.out.find("\"passed\":false,\"did\":\"touched [large_red_circle at "),
+            std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find(" s], said \\\"okay\\\"; not met: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[2/2]"), std::string::npos) << "progress on the terminal: " << r.out;
   const std::string bad =
       write_temp("osm_token_test_bad.txt",

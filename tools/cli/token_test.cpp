@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/trace.hpp"
+#include "sim/judge.hpp"
 #include "sim/token_test.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
@@ -94,7 +95,9 @@ Scored administer(const sim::TokenTestItem& item, const Options& o) {
   if (pictures) pictures->report.finish(r);
   Scored out{r.all_met(), {}, s.duration_s};
   std::string touched;
-  for (const auto& t : r.touched) touched += (touched.empty() ? "" : ", ") + t.id;
+  for (const auto& t : r.touched) {
+    touched += (touched.empty() ? "" : ", ") + t.id + " at " + sim::fixed(t.at_s, 1) + " s";
+  }
   out.did = "touched [" + touched + "]";
   std::string said;
   for (const std::string& u : r.said) said += (said.empty() ? "\"" : " / \"") + u + "\"";

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   }
   std::printf("%d ticks at 100 Hz, %d late; objects:", ticks, late);
   for (const auto& [id, s] : engine.belief().schemas())
-    if (s.type == SchemaType::Object) std::printf(" %s;", behaviors::describe(s).c_str());
+    if (s.type == SchemaType::Object)
+      std::printf(" %s;", behaviors::describe(engine.belief(), s).c_str());
   std::printf("\n");
 }
