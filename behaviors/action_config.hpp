@@ -37,6 +37,7 @@ struct ActionConfig {
                             // that less 2 cm under the top of a lower one, down to
   double at_grasp_low = 0.01;  // m: this (a flat token, 2.5 cm high, is held near the table)
   double at_location = 0.05;     // m: AtLocation's tolerance
+  double resting_above = 0.06;   // m: an object's centre over its support, at most, at rest
   double tap_clearance = 0.005;  // m: the pointing hand's room from the neighbours at the touch
   double tap_overshoot = 0.015;  // m: the fingertip this far below the top and nothing: not there
   int tap_attempts = 3;          // times a tap looks again and comes down before it gives up

@@ -9,7 +9,7 @@
 //  MoveAbove(obj)     the hand `approach_height` over the object
 //  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
 //  CarryTo(obj, tgt)  the held object over a place `beside` the target object, or over the
-//                     target place itself                                (fails if it slips)
+//                     target place itself, in a straight line, level     (fails if it slips)
 //  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
 //  LowerToRest(obj)   the held object straight down until it rests on the table or on another
 //                     object, felt at the fingertips; writes its `support`  (fails if it slips)
@@ -291,7 +291,7 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   side = side.norm() > 1e-3 ? side.normalized() : Eigen::Vector2d(-1, 0);
   const Vector3d place(target->x() + offset * side.x(), target->y() + offset * side.y(), from.z());
   const hal::Pose over = hal::from_above(place, yaw_of(t->robot.arm.tool_pose()));
-  co_return co_await MoveArm(self, t, over, t->actions.move_time, obj);
+  co_return co_await MoveStraight(self, t, over, t->actions.move_time, obj);
 }
 
 // Down to the height it was grasped from, onto the table (Explore, MoveObjectTo); it stands on the

@@ -5,8 +5,9 @@
 //
 // Conditions: AtObject(obj) — the open hand at the object's grasp point; IsGrasping(obj) — the
 // hand holds it; HandEmpty — the hand open and holding nothing; PickUp(obj) — held at least
-// `lift_height` above the table; AtLocation(obj, place) — the object, let go, within
-// `at_location` of the place's location on the table; Grouped(x, y) — within `beside` + 4 cm of
+// `lift_height` above the table; AtLocation(obj, place) — the object, let go and resting (its
+// centre less than `resting_above` over its support), within `at_location` of the place's
+// location on the table; Grouped(x, y) — within `beside` + 4 cm of
 // each other on the table; HandClear — the hand at the approach height or higher;
 // LookingAtTable — the neck turned to the table.
 //
@@ -120,7 +121,10 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
                      .slots = {obj, {"place", std::nullopt}},
                      .holds = [t](const BeliefContext& b, Slots s) {
                        const auto at = location_of(b, s[0]), place = location_of(b, s[1]);
+                       // Resting there: an object that slipped out of the hand over the
+                       // place is last believed in the air, not at it.
                        return at && place && !held(b, s[0]) &&
+                              at->z() - support_of(b, s[0]) < t->actions.resting_above &&
                               (*at - *place).head<2>().norm() < t->actions.at_location;
                      }});
   planning.define(ConditionClass{
