@@ -45,7 +45,6 @@ struct ActionConfig {
   double grasp_clearance = 0.005;  // m: ... and, opened wider, this far from the neighbours
   double place_distance = 0.15;  // m: a named place ("left of the block") from its landmark
   double place_clearance = 0.075;  // m: a place this near another object's centre is taken
-  double against_distance = 0.06;  // m: "touch x with y": y put down this far from x's centre
   SimTime move_time = milliseconds(1500);  // a reach
   double slow_moves = 2.0;                 // "slowly": every move takes this many times as long
   double quick_moves = 0.6;                // "quickly"; the joints' velocity limits still hold

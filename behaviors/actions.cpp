@@ -10,6 +10,7 @@
 //  LiftUp(obj)        the held object straight up to `lift_height`  (fails if it slips out)
 //  CarryTo(obj, tgt)  the held object over a place `beside` the target object, or over the
 //                     target place itself, in a straight line, level     (fails if it slips)
+//  CarryBack(obj)     the held object back over where it was grasped, level    (fails if it slips)
 //  PutDown(obj)       the held object straight down to where it was grasped  (fails if it slips)
 //  LowerToRest(obj)   the held object straight down until it rests on the table or on another
 //                     object, felt at the fingertips; writes its `support`  (fails if it slips)
@@ -294,11 +295,20 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   co_return co_await MoveStraight(self, t, over, t->actions.move_time, obj);
 }
 
+Behavior CarryBack(ProcessRef self, Trisk* t) {
+  const SchemaId obj = self.binding(0);
+  if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
+  const Vector3d from = t->robot.arm.tool_pose().translation();
+  const Vector3d back(t->grasp().tool_at.x(), t->grasp().tool_at.y(), from.z());
+  const hal::Pose over = hal::from_above(back, yaw_of(t->robot.arm.tool_pose()));
+  co_return co_await MoveStraight(self, t, over, t->actions.move_time, obj);
+}
+
 // Down to the height it was grasped from, onto the table (Explore, MoveObjectTo); it stands on the
 // table again.
 Behavior PutDown(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
-  const Outcome put = co_await MoveHeldTo(self, t, t->grasp().tool_z + 0.005);
+  const Outcome put = co_await MoveHeldTo(self, t, t->grasp().tool_at.z() + 0.005);
   if (put.ok() && support_of(self.belief(), obj) != 0.0) self.write(obj, "support", 0.0);
   co_return put;
 }
@@ -315,7 +325,7 @@ Behavior LowerToRest(ProcessRef self, Trisk* t) {
   const double carried = vertical_load(*t);
   const std::optional<double> rests_below =
       carried >= a.felt_load ? std::optional<double>(a.rest_load * carried) : std::nullopt;
-  const double above_bottom = t->grasp().tool_z - support_of(self.belief(), obj);
+  const double above_bottom = t->grasp().tool_at.z() - support_of(self.belief(), obj);
   const hal::Pose now = t->robot.arm.tool_pose();
   const Vector3d at = now.translation();
   const hal::Pose down = moved_to(now, {at.x(), at.y(), above_bottom + 0.005});
@@ -533,6 +543,7 @@ void define_actions(Trisk& t, const TriskStart&) {
   arm("MoveAbove", object, MoveAbove);
   arm("LiftUp", object, LiftUp);
   arm("CarryTo", {{"obj", SchemaType::Object}, {"target", std::nullopt}}, CarryTo);
+  arm("CarryBack", object, CarryBack);
   arm("PutDown", object, PutDown);
   arm("LowerToRest", object, LowerToRest);
   arm("TapDown", object, TapDown);

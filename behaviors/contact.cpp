@@ -152,7 +152,7 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
       if (!g.holding) {
         g.holding = true;
         g.since = self.now();
-        g.tool_z = t->robot.arm.tool_pose().translation().z();
+        g.tool_at = t->robot.arm.tool_pose().translation();
         g.target = grasp_target(self.engine());
         self.write_own("grasping", true);
         self.write_own("grasp_point", point_value(g.point));

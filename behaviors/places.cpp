@@ -7,22 +7,26 @@
 //  - Locate(place, landmark, obj), a sensory process: once the landmark has a location, writes
 //    the place's `location` — `place_distance` (15 cm) from the landmark in the named direction,
 //    from the robot's point of view (x away from the robot, y to its left); `away_from` twice
-//    that on the landmark's far side from the object; `against` just beside the landmark on the
-//    object's side. Where another object is there (a Token Test board), the nearest free spot a
-//    little further out or to either side (place_spot). For a bare direction the landmark is
+//    that on the landmark's far side from the object. Where another object is there (a Token
+//    Test board), the nearest free spot a little further out or to either side (place_spot). For a bare direction the landmark is
 //    the object itself, at the moment it is located: "to the left" of where it was. `on` is the
 //    landmark's own location: LowerToRest then lowers the object until it rests on the
 //    landmark's top.
-//  - PutAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
-//    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] [OpenHand]
-//    → AtLocation(obj, place)
+//  - LowerAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
+//    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] → HeldAt(obj, place)
+//  - PutAt(obj, place): [HeldAt(obj, place)] [OpenHand] → AtLocation(obj, place)
 //  - Move(obj, place, landmark): [Locate(place, landmark, obj)] [AtLocation(obj, place)]
 //    [RetractHome]
 //  - LocateBetween(place, landmark, other): half way between the two, once both are located;
 //    MoveBetween(obj, place, landmark, other): [LocateBetween(place, landmark, other)]
 //    [AtLocation(obj, place)] [RetractHome] — "put x between the y and the z".
-//  - TouchWith(obj, place, landmark): [Locate(place, landmark, obj)] [PutAt(obj, place)]
-//    [RetractHome] — "touch the landmark with obj", the place `against` it
+//  - TouchWith(obj, place, landmark): [Locate(place, landmark, obj)] [HeldAt(obj, place)]
+//    [IsGrasping(obj), LiftUp(obj)] [IsGrasping(obj), CarryBack(obj)] [PutDown(obj)]
+//    [OpenHand] [RetractHome] — "touch the landmark with obj", the place `on` it: obj is picked
+//    up, lowered until it rests on the landmark's top (felt at the fingertips: the touch),
+//    lifted again and put back where it was grasped (a token that slipped and was grasped
+//    again: where it was grasped again). On a full board there is no room to put obj down
+//    against the landmark.
 //    — the verb "move" / "put": what the person asks for.
 #include <map>
 
@@ -32,24 +36,23 @@
 namespace osm::behaviors {
 namespace {
 
-// The unit direction of a relation or direction word, in the table plane ("away_from" and
-// "against" are along the line from the landmark to the object: place_spot).
+// The unit direction of a relation or direction word, in the table plane ("away_from" is along
+// the line from the landmark to the object: place_spot).
 std::optional<Eigen::Vector2d> direction_of(const std::string& label) {
   static const std::map<std::string, Eigen::Vector2d> kDirections = {
       {"left_of", {0, 1}}, {"left", {0, 1}}, {"right_of", {0, -1}},    {"right", {0, -1}},
       {"behind", {1, 0}},  {"back", {1, 0}}, {"in_front_of", {-1, 0}}, {"forward", {-1, 0}},
-      {"beside", {0, 1}},  {"on", {0, 0}},   {"away_from", {0, 0}},    {"against", {0, 0}}};
+      {"beside", {0, 1}},  {"on", {0, 0}},   {"away_from", {0, 0}}};
   const auto it = kDirections.find(label);
   if (it == kDirections.end()) return std::nullopt;
   return it->second;
 }
 
-// Whether no object schema but `moved`'s (and, for "against", the landmark's) is within
-// `clearance` of `spot` on the table.
+// Whether no object schema but `moved`'s is within `clearance` of `spot` on the table.
 bool free_spot(const BeliefContext& b, const Eigen::Vector2d& spot, SchemaId moved,
-               SchemaId allowed, double clearance) {
+               double clearance) {
   for (const auto& [id, s] : b.schemas()) {
-    if (s.type != SchemaType::Object || id == moved || id == allowed) continue;
+    if (s.type != SchemaType::Object || id == moved) continue;
     const auto at = location_of(b, id);
     if (at && (at->head<2>() - spot).norm() < clearance) return false;
   }
@@ -57,8 +60,7 @@ bool free_spot(const BeliefContext& b, const Eigen::Vector2d& spot, SchemaId mov
 }
 
 // Where the place is, in the table plane: `place_distance` from the landmark in the relation's
-// direction; "away from" twice that, on the landmark's far side from the object; "against" the
-// landmark, just beside it on the object's side (the object put down touching it); "on" the
+// direction; "away from" twice that, on the landmark's far side from the object; "on" the
 // landmark itself. On a full board the spot so far from one token is often another's: the
 // nearest spot a little further out, then a little to either side, that no other object is
 // within `place_clearance` of (the spot itself if none is).
@@ -67,20 +69,18 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
   const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
   double d = t.actions.place_distance;
   if (relation == "on") return from;
-  if (relation == "away_from" || relation == "against") {
+  if (relation == "away_from") {
     const auto obj = location_of(b, moved);
     const Eigen::Vector2d off =
         obj ? Eigen::Vector2d(obj->head<2>() - from) : Eigen::Vector2d::Zero();
     dir = off.norm() > 1e-3 ? Eigen::Vector2d(off.normalized()) : Eigen::Vector2d(0, 1);
-    d = relation == "against" ? t.actions.against_distance : 2 * t.actions.place_distance;
+    d = 2 * t.actions.place_distance;
   }
   const Eigen::Vector2d side(-dir.y(), dir.x());
-  const SchemaId allowed = relation == "against" ? landmark : kNoSchema;
   for (double out : {0.0, 0.03, 0.06, 0.09}) {
     for (double across : {0.0, 0.04, -0.04, 0.08, -0.08}) {
-      const double further = relation == "against" ? 0.0 : out;
-      const Eigen::Vector2d spot = from + (d + further) * dir + across * side;
-      if (free_spot(b, spot, moved, allowed, t.actions.place_clearance)) return spot;
+      const Eigen::Vector2d spot = from + (d + out) * dir + across * side;
+      if (free_spot(b, spot, moved, t.actions.place_clearance)) return spot;
     }
   }
   return from + d * dir;
@@ -155,14 +155,18 @@ void define_places(Trisk& trisk, const TriskStart& start) {
   const BindingSlot obj{"obj", SchemaType::Object}, place{"place", SchemaType::Location},
       landmark{"landmark", SchemaType::Object}, other{"other", SchemaType::Object};
   const std::vector<std::string> o = {"obj"};
-  planning.define(PlanFragmentClass{.name = "PutAt",
+  const std::vector<std::string> at_place = {"obj", "place"};
+  planning.define(PlanFragmentClass{.name = "LowerAt",
                                     .slots = {obj, place},
                                     .steps = {{{"IsGrasping", o}},
                                               {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}},
-                                              {{"IsGrasping", o}, {"CarryTo", {"obj", "place"}}},
-                                              {{"LowerToRest", o}},
-                                              {{"OpenHand", {}}}},
-                                    .effects = {{"AtLocation", {"obj", "place"}}}});
+                                              {{"IsGrasping", o}, {"CarryTo", at_place}},
+                                              {{"LowerToRest", o}}},
+                                    .effects = {{"HeldAt", at_place}}});
+  planning.define(PlanFragmentClass{.name = "PutAt",
+                                    .slots = {obj, place},
+                                    .steps = {{{"HeldAt", at_place}}, {{"OpenHand", {}}}},
+                                    .effects = {{"AtLocation", at_place}}});
   planning.define(PlanFragmentClass{.name = "Move",
                                     .slots = {obj, place, landmark},
                                     .steps = {{{"Locate", {"place", "landmark", "obj"}}},
@@ -173,12 +177,16 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                     .steps = {{{"LocateBetween", {"place", "landmark", "other"}}},
                                               {{"AtLocation", {"obj", "place"}}},
                                               {{"RetractHome", {}}}}});
-  // "Touch the blue circle with the red square": the square is carried and put down against the
-  // circle even if it is near it already.
+  // "Touch the blue circle with the red square": the square lowered onto the circle until it
+  // rests there, lifted again and put back where it was.
   planning.define(PlanFragmentClass{.name = "TouchWith",
                                     .slots = {obj, place, landmark},
                                     .steps = {{{"Locate", {"place", "landmark", "obj"}}},
-                                              {{"PutAt", {"obj", "place"}}},
+                                              {{"HeldAt", at_place}},
+                                              {{"IsGrasping", o}, {"LiftUp", o}},
+                                              {{"IsGrasping", o}, {"CarryBack", o}},
+                                              {{"PutDown", o}},
+                                              {{"OpenHand", {}}},
                                               {{"RetractHome", {}}}}});
 }
 

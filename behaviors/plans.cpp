@@ -7,7 +7,7 @@
 // hand holds it; HandEmpty — the hand open and holding nothing; PickUp(obj) — held at least
 // `lift_height` above the table; AtLocation(obj, place) — the object, let go and resting (its
 // centre less than `resting_above` over its support), within `at_location` of the place's
-// location on the table; Grouped(x, y) — within `beside` + 4 cm of
+// location on the table; HeldAt(obj, place) — the same, still in the hand; Grouped(x, y) — within `beside` + 4 cm of
 // each other on the table; HandClear — the hand at the approach height or higher;
 // LookingAtTable — the neck turned to the table.
 //
@@ -69,6 +69,15 @@ bool held(const BeliefContext& b, SchemaId obj) {
   return s && flag_of(s->history.latest("held")).value_or(false);
 }
 
+// Whether the object rests (its centre less than `resting_above` over its support) within
+// `at_location` of the place on the table: an object that slipped out of the hand over the place
+// is last believed in the air, not at it.
+bool resting_at(const Trisk& t, const BeliefContext& b, SchemaId obj, SchemaId place) {
+  const auto at = location_of(b, obj), there = location_of(b, place);
+  return at && there && at->z() - support_of(b, obj) < t.actions.resting_above &&
+         (*at - *there).head<2>().norm() < t.actions.at_location;
+}
+
 Behavior DescribeWeight(ProcessRef self, std::string weight) {
   self.write(self.binding(0), "weight", weight);
   co_return Outcome::success();
@@ -116,17 +125,16 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
         const auto at = location_of(b, s[0]);
         return at && held(b, s[0]) && at->z() >= t->actions.lift_height - 0.01;
       }});
-  planning.define(
-      ConditionClass{.name = "AtLocation",
-                     .slots = {obj, {"place", std::nullopt}},
-                     .holds = [t](const BeliefContext& b, Slots s) {
-                       const auto at = location_of(b, s[0]), place = location_of(b, s[1]);
-                       // Resting there: an object that slipped out of the hand over the
-                       // place is last believed in the air, not at it.
-                       return at && place && !held(b, s[0]) &&
-                              at->z() - support_of(b, s[0]) < t->actions.resting_above &&
-                              (*at - *place).head<2>().norm() < t->actions.at_location;
-                     }});
+  planning.define(ConditionClass{.name = "AtLocation",
+                                 .slots = {obj, {"place", std::nullopt}},
+                                 .holds = [t](const BeliefContext& b, Slots s) {
+                                   return !held(b, s[0]) && resting_at(*t, b, s[0], s[1]);
+                                 }});
+  planning.define(ConditionClass{.name = "HeldAt",
+                                 .slots = {obj, {"place", std::nullopt}},
+                                 .holds = [t](const BeliefContext& b, Slots s) {
+                                   return held(b, s[0]) && resting_at(*t, b, s[0], s[1]);
+                                 }});
   planning.define(ConditionClass{
       .name = "Grouped", .slots = {x, y}, .holds = [t](const BeliefContext& b, Slots s) {
         const auto p = location_of(b, s[0]), q = location_of(b, s[1]);

@@ -68,9 +68,9 @@ std::string join(const std::vector<std::string>& parts) {
 
 std::string number_word(std::size_t n) {
   static const std::array<const char*, 21> kWords = {
-      "no",      "one",     "two",       "three",    "four",     "five",    "six",
-      "seven",   "eight",   "nine",      "ten",      "eleven",   "twelve",  "thirteen",
-      "fourteen", "fifteen", "sixteen",  "seventeen", "eighteen", "nineteen", "twenty"};
+      "no",       "one",     "two",     "three",     "four",     "five",     "six",
+      "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
+      "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
   return n < kWords.size() ? kWords[n] : std::to_string(n);
 }
 
@@ -154,8 +154,8 @@ std::string where(const BeliefContext& b, const Schema& s, const std::string& ph
   const Schema* nearest = nullptr;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();
   for (const auto& [id, o] : b.schemas()) {
-    const auto there = o.type == SchemaType::Object && id != s.id ? location_of(b, id)
-                                                                   : std::nullopt;
+    const auto there =
+        o.type == SchemaType::Object && id != s.id ? location_of(b, id) : std::nullopt;
     if (!there) continue;
     const Eigen::Vector2d d = at->head<2>() - there->head<2>();
     if (nearest == nullptr || d.norm() < offset.norm()) {

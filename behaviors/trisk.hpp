@@ -43,7 +43,8 @@ class Trisk {
     bool holding = false;
     Tick since = -1;
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
-    double tool_z = 0;      // the tool's height when the grasp began (PutDown returns to it)
+    // Where the tool was when the grasp began (PutDown returns to its height; CarryBack over it).
+    Eigen::Vector3d tool_at = Eigen::Vector3d::Zero();
     bool detached = false;  // taken from its object by the coordination (§4.8): known real
     SchemaId target = kNoSchema;
   };

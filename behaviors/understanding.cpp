@@ -143,7 +143,7 @@ Understood understand(const ParseNode& utterance) {
       u.reply = "I can make an exception only among several things";
     }
     return u;
-  } else if (top->category == "Instrument") {  // touch x with y: y put down against x
+  } else if (top->category == "Instrument") {  // touch x with y: y lowered onto x, put back
     const std::vector<const ParseNode*> nps = top->all("NP");
     const bool with_first = top->children[1].category == "With";
     if (top->child("Verb")->entry->feature("fragment") != "Tap") {
@@ -151,7 +151,7 @@ Understood understand(const ParseNode& utterance) {
       return u;
     }
     Request r{"TouchWith", {nps[with_first ? 0 : 1]->text}};
-    r.place = "against";
+    r.place = "on";
     r.landmark = nps[with_first ? 1 : 0]->text;
     u.sequence.push_back(std::move(r));
     return u;

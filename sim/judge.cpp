@@ -103,7 +103,8 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       if (x.relation == "behind") return d.x() > 0.03 && std::abs(d.x()) > std::abs(d.y());
       if (x.relation == "in_front_of") return d.x() < -0.03 && std::abs(d.x()) > std::abs(d.y());
       if (x.relation == "beside") return d.head<2>().norm() < 0.2 && std::abs(d.z()) < 0.03;
-      return d.z() > 0.02 && d.head<2>().norm() < 0.05;  // on
+      // on: resting on its top (a token carried over another is not on it)
+      return d.z() > 0.02 && d.z() < 0.07 && d.head<2>().norm() < 0.05;
     }
     case K::Moved: {
       const auto a = w.where(x.objects[0]);

@@ -86,9 +86,9 @@ TEST(Understanding, TheTokenTestsPartVForms) {
             V{"reply: I have only one hand, my right one: I can't do that without it"});
   EXPECT_EQ(requests("touch the red rectangle"), V{"Tap(the red rectangle)"});
   EXPECT_EQ(requests("touch the blue circle with the red square"),
-            V{"TouchWith(the red square, against the blue circle)"});
+            V{"TouchWith(the red square, on the blue circle)"});
   EXPECT_EQ(requests("touch with the blue circle the red square"),
-            V{"TouchWith(the blue circle, against the red square)"});
+            V{"TouchWith(the blue circle, on the red square)"});
   EXPECT_EQ(requests("put the blue circle under the white square"),
             V{"Move(the white square, on the blue circle)"});
   EXPECT_EQ(requests("put the green square away from the yellow square"),

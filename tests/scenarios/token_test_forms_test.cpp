@@ -4,8 +4,9 @@
 // touches exactly one; "except" touches all the others and never the excepted one; "stop"
 // mid-reach holds the arm within 0.3 s and nothing else happens until the next request; an
 // unknown word while a request runs gets its reply and changes nothing; "slowly" and "quickly"
-// differ in the arm's time; the test's questions ("which tokens are red", "how many circles are
-// there", "where is the green square") are answered as the board stands.
+// differ in the arm's time; "with" touches the one token with the other and puts it back; the
+// test's questions ("which tokens are red", "how many circles are there", "where is the green
+// square") are answered as the board stands.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -190,6 +191,21 @@ TEST(TokenTestForms, SlowlyAndQuicklyDifferInTheArmsTime) {
   EXPECT_GT(took[0], 1.4 * took[1]) << "slowly " << took[0] << " s, quickly " << took[1] << " s";
 }
 
+// "Touch the blue circle with the red square": the square rests on the circle at some moment,
+// and ends where it was; the circle is not pushed away.
+TEST(TokenTestForms, WithTouchesTheOneWithTheOtherAndPutsItBack) {
+  for (const bool dense : {true, false}) {
+    const RunReport r = run_scenario(
+        item("Touch the blue circle with the red square.",
+             "[{within: 60, relation: [large_red_square, on, large_blue_circle]}, {moved: "
+             "large_red_square, max: 0.03}, {moved: large_blue_circle, max: 0.03}, {never: {said: "
+             "\"can't|don't\"}}]",
+             dense ? 81 : 82, dense),
+        model(), with_behaviors());
+    expect_met(r);
+  }
+}
+
 // The token a description names ("the small red block" → small_red_square; a circle is seen as a
 // cylinder or a ball); on the board of all 20 every description has its size.
 std::string token_named(const std::string& size, const std::string& color,
@@ -200,8 +216,10 @@ std::string token_named(const std::string& size, const std::string& color,
 TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
   for (const bool dense : {true, false}) {
     Scenario s = token_test_scenario(
-        {"II", "Which tokens are red? / How many circles are there? / Where is the large green "
-               "square?", "[{said: \"^there are ten$\"}]", 1, 1},
+        {"II",
+         "Which tokens are red? / How many circles are there? / Where is the large green "
+         "square?",
+         "[{said: \"^there are ten$\"}]", 1, 1},
         "(test item)", dense ? 71 : 72);
     s.board->gap = dense ? 0.02 : 0.06;
     s.duration_s = 14;
@@ -209,7 +227,8 @@ TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
     expect_met(r);
     ASSERT_EQ(r.said.size(), 3u) << said(r);
     // Which: the four red tokens, each by size, colour and shape, and nothing else.
-    const std::regex description("the (large|small) (red|yellow|green|blue|white) (block|cylinder|ball)");
+    const std::regex description(
+        "the (large|small) (red|yellow|green|blue|white) (block|cylinder|ball)");
     std::vector<std::string> named;
     for (std::sregex_iterator m(r.said[0].begin(), r.said[0].end(), description), end; m != end;
          ++m) {
