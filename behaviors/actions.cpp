@@ -21,6 +21,8 @@
 //  RetractHome        the arm back to its rest pose, out of the camera's view
 //  CloseHand, OpenHand, SpreadForGrasp, PointFinger — the hand's commands
 //  ShapeForGrasp(obj) the spread for a grasp, the fingers opened just wide enough for the object
+//  LetGo(obj)         the fingers opened just past the object's width: it is let go of, and the
+//                     neighbours it was put down among are not touched
 //  AvoidCollision     the hand `withdraw` away from the newest collision point (the collision
 //                     motivation's response, §4.7.1)
 //  Weigh(obj)         a sensory process of the lifting steps: the load on the fingertips while
@@ -456,16 +458,20 @@ Behavior PointFinger(ProcessRef, Trisk* t) { co_return co_await AwaitHand(t->rob
 // `grasp_margin` beyond the object's longer side (a block's top) or its width: wide open for an
 // object on its own, which forgives an error in where it is believed to be; just wide enough on
 // a Token Test board.
+// The object's width as vision saw it (its length for a block: the longer side).
+double seen_width(const BeliefContext& b, SchemaId obj) {
+  return number_of(b, obj, "visual_length")
+      .value_or(number_of(b, obj, "visual_width").value_or(0.08));
+}
+
 Behavior ShapeForGrasp(ProcessRef self, Trisk* t) {
   const Outcome spread = co_await AwaitHand(t->robot.hand.spread_for_grasp());
   if (!spread.ok()) co_return spread;
   const SchemaId obj = self.binding(0);
   const BeliefContext& b = self.belief();
   const auto at = object_at(self, 0);
-  const double width =
-      number_of(b, obj, "visual_length").value_or(number_of(b, obj, "visual_width").value_or(0.08));
   const hal::HandConfig& hand = t->robot.hand.config();
-  double opening = opening_for(*t, width, t->actions.grasp_margin);
+  double opening = opening_for(*t, seen_width(b, obj), t->actions.grasp_margin);
   if (at) {
     const std::vector<hal::Obstacle> around = neighbours(b, obj, *at);
     const std::vector<hal::Pose> turns = grasp_turns(b, obj, *at, t->actions.grasp_height);
@@ -478,6 +484,14 @@ Behavior ShapeForGrasp(ProcessRef self, Trisk* t) {
     }
   }
   co_return co_await AwaitHand(t->robot.hand.open_to(opening));
+}
+
+// Lets go of the object put down: the fingers opened just `grasp_margin` past its width, no
+// wider, for the neighbours it stands among (OpenHand opens them all the way).
+Behavior LetGo(ProcessRef self, Trisk* t) {
+  const double width = seen_width(self.belief(), self.binding(0));
+  co_return co_await AwaitHand(
+      t->robot.hand.open_to(opening_for(*t, width, t->actions.grasp_margin)));
 }
 
 Behavior AvoidCollision(ProcessRef self, Trisk* t) {
@@ -566,13 +580,16 @@ void define_actions(Trisk& t, const TriskStart&) {
             .on_resource_loss = OnResourceLoss::Fail},
            fn);
   }
-  define(t,
-         {.name = "ShapeForGrasp",
-          .kind = K::Action,
-          .slots = object,
-          .resources = {"hand"},
-          .on_resource_loss = OnResourceLoss::Fail},
-         ShapeForGrasp);
+  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"ShapeForGrasp", ShapeForGrasp},
+                          std::pair<const char*, TriskBehavior>{"LetGo", LetGo}}) {
+    define(t,
+           {.name = name,
+            .kind = K::Action,
+            .slots = object,
+            .resources = {"hand"},
+            .on_resource_loss = OnResourceLoss::Fail},
+           fn);
+  }
   define(t, {.name = "Weigh", .kind = K::Sensory, .slots = object}, Weigh);
 }
 

@@ -8,7 +8,9 @@
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
 //    things gets a reply naming what was not understood, and nothing else changes. "Stop"
 //    withdraws every running request (the arm holds); "if there is a black circle, …" is done
-//    only if an object the robot has seen fits the phrase fully (else it says it sees none). A
+//    only if an object the robot has seen fits the phrase fully (else it says it sees none). In
+//    a sequence, a pick-up another request follows puts what it lifted back where it was (one
+//    hand: free for the next); the last holds it. A
 //    request whose object was not where it was believed (gone from view, or not found by the
 //    hand) is made once more, its noun phrases resolved anew; a request that fails gets "I
 //    can't do that: " and the innermost reason, and the hand goes home.
@@ -140,6 +142,15 @@ std::string expand_plurals(const BeliefContext& b, const Trisk& t, std::vector<R
   return {};
 }
 
+// One hand: a pick-up another request follows is a lift and a put-down where it was (the Explore
+// fragment, §4.9), so that the hand is free for the next and nothing is dropped from the lift
+// height; the last pick-up of a sequence holds what it lifted.
+void put_back_before_the_next(std::vector<Request>& sequence) {
+  for (std::size_t i = 0; i + 1 < sequence.size(); ++i) {
+    if (sequence[i].fragment == "PickUp") sequence[i].fragment = "Explore";
+  }
+}
+
 // Acts on an understood utterance; what to say back.
 std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (!u.reply.empty()) return u.reply;
@@ -149,6 +160,7 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
     return "I see no " + nominal(u.condition) + ", so I won't do it";
   }
   if (std::string none = expand_plurals(self.belief(), *t, u.sequence); !none.empty()) return none;
+  put_back_before_the_next(u.sequence);
   if (!u.correction.empty() || u.corrected_place) {
     if (c.running.empty()) return "I am not doing anything to correct";
     Conversation::Running& r = c.running.back();

@@ -8,13 +8,13 @@
 //    the place's `location` — `place_distance` (15 cm) from the landmark in the named direction,
 //    from the robot's point of view (x away from the robot, y to its left); `away_from` twice
 //    that on the landmark's far side from the object. Where another object is there (a Token
-//    Test board), the nearest free spot a little further out or to either side (place_spot). For a bare direction the landmark is
-//    the object itself, at the moment it is located: "to the left" of where it was. `on` is the
-//    landmark's own location: LowerToRest then lowers the object until it rests on the
-//    landmark's top.
+//    Test board), the nearest free spot a little further out or to either side (place_spot). For a
+//    bare direction the landmark is the object itself, at the moment it is located: "to the left"
+//    of where it was. `on` is the landmark's own location: LowerToRest then lowers the object until
+//    it rests on the landmark's top.
 //  - LowerAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
 //    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] → HeldAt(obj, place)
-//  - PutAt(obj, place): [HeldAt(obj, place)] [OpenHand] → AtLocation(obj, place)
+//  - PutAt(obj, place): [HeldAt(obj, place)] [LetGo(obj)] → AtLocation(obj, place)
 //  - Move(obj, place, landmark): [Locate(place, landmark, obj)] [AtLocation(obj, place)]
 //    [RetractHome]
 //  - LocateBetween(place, landmark, other): half way between the two, once both are located;
@@ -22,7 +22,7 @@
 //    [AtLocation(obj, place)] [RetractHome] — "put x between the y and the z".
 //  - TouchWith(obj, place, landmark): [Locate(place, landmark, obj)] [HeldAt(obj, place)]
 //    [IsGrasping(obj), LiftUp(obj)] [IsGrasping(obj), CarryBack(obj)] [PutDown(obj)]
-//    [OpenHand] [RetractHome] — "touch the landmark with obj", the place `on` it: obj is picked
+//    [LetGo(obj)] [RetractHome] — "touch the landmark with obj", the place `on` it: obj is picked
 //    up, lowered until it rests on the landmark's top (felt at the fingertips: the touch),
 //    lifted again and put back where it was grasped (a token that slipped and was grasped
 //    again: where it was grasped again). On a full board there is no room to put obj down
@@ -165,7 +165,7 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                     .effects = {{"HeldAt", at_place}}});
   planning.define(PlanFragmentClass{.name = "PutAt",
                                     .slots = {obj, place},
-                                    .steps = {{{"HeldAt", at_place}}, {{"OpenHand", {}}}},
+                                    .steps = {{{"HeldAt", at_place}}, {{"LetGo", o}}},
                                     .effects = {{"AtLocation", at_place}}});
   planning.define(PlanFragmentClass{.name = "Move",
                                     .slots = {obj, place, landmark},
@@ -186,7 +186,7 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                               {{"IsGrasping", o}, {"LiftUp", o}},
                                               {{"IsGrasping", o}, {"CarryBack", o}},
                                               {{"PutDown", o}},
-                                              {{"OpenHand", {}}},
+                                              {{"LetGo", o}},
                                               {{"RetractHome", {}}}}});
 }
 

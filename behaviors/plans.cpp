@@ -7,9 +7,9 @@
 // hand holds it; HandEmpty — the hand open and holding nothing; PickUp(obj) — held at least
 // `lift_height` above the table; AtLocation(obj, place) — the object, let go and resting (its
 // centre less than `resting_above` over its support), within `at_location` of the place's
-// location on the table; HeldAt(obj, place) — the same, still in the hand; Grouped(x, y) — within `beside` + 4 cm of
-// each other on the table; HandClear — the hand at the approach height or higher;
-// LookingAtTable — the neck turned to the table.
+// location on the table; HeldAt(obj, place) — the same, still in the hand; Grouped(x, y) — within
+// `beside` + 4 cm of each other on the table; HandClear — the hand at the approach height or
+// higher; LookingAtTable — the neck turned to the table.
 //
 // Fragments (steps in brackets; a condition repeated in the next step is sustained):
 //   Release           [OpenHand]                                   → HandEmpty
@@ -19,9 +19,9 @@
 //                     [CloseHand, AllowFingerContact]                            → IsGrasping(o)
 //   Lift(o)           [IsGrasping(o)] [IsGrasping(o), LiftUp(o), Weigh(o)]         → PickUp(o)
 //   MoveObjectTo(o,t) [IsGrasping(o)] [IsGrasping(o), LiftUp(o), Weigh(o)]
-//                     [IsGrasping(o), CarryTo(o, t)] [PutDown(o)] [OpenHand]
+//                     [IsGrasping(o), CarryTo(o, t)] [PutDown(o)] [LetGo(o)]
 //                                                          → Grouped(t, o), Grouped(o, t)
-//   Explore(o)        [PickUp(o)] [PutDown(o)] [OpenHand] [RetractHome]   (curiosity, §4.9)
+//   Explore(o)        [PickUp(o)] [PutDown(o)] [LetGo(o)] [RetractHome]   (curiosity, §4.9)
 //   HandMe(o)         [PickUp(o)] [MoveToPerson] [OpenHand] [RetractHome]
 //   Tap(o)            [HandEmpty] [PointFinger] [TapDown(o), WithdrawOnContact] [RetractHome]
 //   Group(x, y)       [Grouped(x, y)] [RetractHome]
@@ -195,12 +195,12 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
                 lift,
                 {{"IsGrasping", o}, {"CarryTo", {"obj", "target"}}},
                 {{"PutDown", o}},
-                {{"OpenHand", {}}}},
+                {{"LetGo", o}}},
       .effects = {{"Grouped", {"target", "obj"}}, {"Grouped", {"obj", "target"}}}});
   planning.define(PlanFragmentClass{
       .name = "Explore",
       .slots = {obj},
-      .steps = {{{"PickUp", o}}, {{"PutDown", o}}, {{"OpenHand", {}}}, {{"RetractHome", {}}}}});
+      .steps = {{{"PickUp", o}}, {{"PutDown", o}}, {{"LetGo", o}}, {{"RetractHome", {}}}}});
   planning.define(PlanFragmentClass{
       .name = "HandMe",
       .slots = {obj},
