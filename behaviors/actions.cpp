@@ -297,6 +297,7 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   co_return co_await MoveStraight(self, t, over, t->actions.move_time, obj);
 }
 
+// Back over where the grasp began, level (TouchWith puts the object back where it was).
 Behavior CarryBack(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
@@ -437,6 +438,12 @@ Behavior AwaitHand(const hal::CommandState& c) {
   co_return Outcome::success();
 }
 
+// The object's width as vision saw it (its length for a block: the longer side).
+double seen_width(const BeliefContext& b, SchemaId obj) {
+  return number_of(b, obj, "visual_length")
+      .value_or(number_of(b, obj, "visual_width").value_or(0.08));
+}
+
 // Closes until the fingertips feel the object: done when the grip settles, or when the grasp
 // detector has held a grasp for `grasp_settled` (an object gripped off-centre never settles
 // evenly, yet is held).
@@ -458,12 +465,6 @@ Behavior PointFinger(ProcessRef, Trisk* t) { co_return co_await AwaitHand(t->rob
 // `grasp_margin` beyond the object's longer side (a block's top) or its width: wide open for an
 // object on its own, which forgives an error in where it is believed to be; just wide enough on
 // a Token Test board.
-// The object's width as vision saw it (its length for a block: the longer side).
-double seen_width(const BeliefContext& b, SchemaId obj) {
-  return number_of(b, obj, "visual_length")
-      .value_or(number_of(b, obj, "visual_width").value_or(0.08));
-}
-
 Behavior ShapeForGrasp(ProcessRef self, Trisk* t) {
   const Outcome spread = co_await AwaitHand(t->robot.hand.spread_for_grasp());
   if (!spread.ok()) co_return spread;

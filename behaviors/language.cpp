@@ -10,10 +10,10 @@
 //    withdraws every running request (the arm holds); "if there is a black circle, …" is done
 //    only if an object the robot has seen fits the phrase fully (else it says it sees none). In
 //    a sequence, a pick-up another request follows puts what it lifted back where it was (one
-//    hand: free for the next); the last holds it. A
-//    request whose object was not where it was believed (gone from view, or not found by the
-//    hand) is made once more, its noun phrases resolved anew; a request that fails gets "I
-//    can't do that: " and the innermost reason, and the hand goes home.
+//    hand: free for the next); the last holds it. A request whose object was not where it was
+//    believed (gone from view, or not found by the hand) is made once more, its noun phrases
+//    resolved anew; a request that fails gets "I can't do that: " and the innermost reason, and
+//    the hand goes home.
 //  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
 //    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
 //    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While

@@ -4,7 +4,8 @@
 // touches exactly one; "except" touches all the others and never the excepted one; "stop"
 // mid-reach holds the arm within 0.3 s and nothing else happens until the next request; an
 // unknown word while a request runs gets its reply and changes nothing; "slowly" and "quickly"
-// differ in the arm's time; "with" touches the one token with the other and puts it back; the
+// differ in the arm's time; "with" touches the one token with the other and puts it back, and a
+// pick-up before a touch puts the token back; the
 // test's questions ("which tokens are red", "how many circles are there", "where is the green
 // square") are answered as the board stands.
 #include <gtest/gtest.h>
@@ -204,6 +205,30 @@ TEST(TokenTestForms, WithTouchesTheOneWithTheOtherAndPutsItBack) {
         model(), with_behaviors());
     expect_met(r);
   }
+}
+
+// One hand: a pick-up another request follows is requested as a lift and a put-down where it was
+// (Explore), not a hold that the next request's empty hand would drop from the lift height; the
+// token ends where it was and the fingers letting go touch no neighbour.
+TEST(TokenTestForms, APickUpBeforeATouchPutsTheTokenBack) {
+  int explores = 0, pick_ups = 0;  // the fragments made for it
+  test::OnRecord plans([&](std::string_view r) {
+    if (r.find("\"ev\":\"process.created\"") == std::string_view::npos) return;
+    explores += r.find("\"class\":\"Explore\"") != std::string_view::npos;
+    pick_ups += r.find("\"class\":\"Lift\"") != std::string_view::npos;
+  });
+  RunOptions o = with_behaviors();
+  o.observers = {&plans};
+  const RunReport r = run_scenario(
+      item("Before touching the yellow circle, pick up the red square.",
+           "[{lifted: large_red_square}, {touched: [large_red_square, large_yellow_circle], only: "
+           "true, in_order: true}, {moved: large_red_square, max: 0.03}, {never: {said: "
+           "\"can't|don't\"}}]",
+           91, true),
+      model(), o);
+  expect_met(r);
+  EXPECT_EQ(explores, 1) << "the pick-up is a lift and a put-down";
+  EXPECT_EQ(pick_ups, 1) << "(Explore's lift)";
 }
 
 // The token a description names ("the small red block" → small_red_square; a circle is seen as a
