@@ -8,7 +8,8 @@
 //    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
 //    things gets a reply naming what was not understood, and nothing else changes. "Stop"
 //    withdraws every running request (the arm holds); "if there is a black circle, …" is done
-//    only if an object the robot has seen fits the phrase fully (else it says it sees none). In
+//    only if an object the robot has seen fits the phrase fully (else it says it sees none);
+//    "pick up the blue circle or the red square" picks the one nearer the robot and says which. In
 //    a sequence, a pick-up another request follows puts what it lifted back where it was (one
 //    hand: free for the next); the last holds it. A request whose object was not where it was
 //    believed (gone from view, or not found by the hand) is made once more, its noun phrases
@@ -27,6 +28,8 @@
 #include "behaviors/trisk.hpp"
 #include "behaviors/understanding.hpp"
 #include "engine/reference.hpp"
+
+#include <limits>
 
 namespace osm::behaviors {
 namespace {
@@ -99,6 +102,26 @@ bool there_is(const BeliefContext& b, const Trisk& t, const std::string& phrase)
   return find_referent(b, np.tokens, false, false).referent != kNoSchema;
 }
 
+// "The blue circle or the red square": of the phrases that fit an object the robot has seen
+// fully, the one whose object is nearest the robot (the shortest reach), bound to it; if none
+// does yet, the first, left to its reference process to find. What to say: which one.
+std::string choose(const BeliefContext& b, const Trisk& t, const std::vector<std::string>& choices,
+                   Request& r) {
+  double nearest = std::numeric_limits<double>::infinity();
+  r.phrases.front() = choices.front();
+  for (const std::string& phrase : choices) {
+    const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kCategories);
+    const SchemaId id = find_referent(b, np.tokens, np.definite, false).referent;
+    const std::optional<Eigen::Vector3d> at = location_of(b, id);
+    if (at && at->head<2>().norm() < nearest) {
+      nearest = at->head<2>().norm();
+      r.phrases.front() = phrase;
+      r.object = id;
+    }
+  }
+  return "okay: " + r.phrases.front();
+}
+
 // The phrase without its determiner ("a black circle" → "black circle").
 std::string nominal(const std::string& phrase) {
   const std::size_t space = phrase.find(' ');
@@ -160,6 +183,7 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
     return "I see no " + nominal(u.condition) + ", so I won't do it";
   }
   if (std::string none = expand_plurals(self.belief(), *t, u.sequence); !none.empty()) return none;
+  if (!u.choices.empty()) u.note = choose(self.belief(), *t, u.choices, u.sequence.front());
   put_back_before_the_next(u.sequence);
   if (!u.correction.empty() || u.corrected_place) {
     if (c.running.empty()) return "I am not doing anything to correct";

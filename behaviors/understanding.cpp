@@ -100,15 +100,14 @@ Understood understand(const ParseNode& utterance) {
     u.reply = "I have only one hand, my right one: I can't do that without it";
     return u;
   }
-  if (top->category == "Choice") {  // "pick up the blue circle or the red square": the first
+  if (top->category == "Choice") {  // "pick up the blue circle or the red square": one of them
     const ParseNode& verb = *top->child("Verb");
     if (verb.entry->feature("place") == "yes" || verb.entry->feature("objects") != "1") {
       u.reply = "I can't " + verb.text + " one thing or another";
       return u;
     }
-    const std::string& first = top->child("NP")->text;
-    u.sequence.push_back({verb.entry->feature("fragment"), {first}});
-    u.note = "okay: " + first;
+    for (const ParseNode* np : top->all("NP")) u.choices.push_back(np->text);
+    u.sequence.push_back({verb.entry->feature("fragment"), {u.choices.front()}});
     return u;
   }
   // Directives in the order they are to be done: "before touching x, touch y" does y first.

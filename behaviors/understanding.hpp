@@ -40,7 +40,10 @@ struct Understood {
   // "if there is a black circle, …": the noun phrase that must fit an object for the sequence to
   // be done (else the robot says there is none, and does nothing).
   std::string condition;
-  // What to say instead of "okay" ("pick up the blue circle or the red square": which one).
+  // "pick up the blue circle or the red square": the noun phrases of which the request's is to
+  // be one (the Language process chooses, and says which).
+  std::vector<std::string> choices;
+  // What to say instead of "okay" ("together with …": which one first).
   std::string note;
 };
 

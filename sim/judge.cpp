@@ -73,9 +73,18 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       return !x.in_order || firsts == x.objects;
     }
     case K::Lifted: {
-      const auto it = w.highest.find(x.objects[0]);
-      observed = "highest " + fixed(it == w.highest.end() ? 0 : it->second) + " m above rest";
-      return w.lifted(x.objects[0]);
+      if (x.objects.size() == 1) {
+        const auto it = w.highest.find(x.objects[0]);
+        observed = "highest " + fixed(it == w.highest.end() ? 0 : it->second) + " m above rest";
+        return w.lifted(x.objects[0]);
+      }
+      std::size_t n = 0;
+      observed = "lifted [";
+      for (const std::string& id : x.objects) {
+        if (w.lifted(id)) observed += (n++ ? ", " : "") + id;
+      }
+      observed += "]";
+      return n == x.exactly.value_or(x.objects.size());
     }
     case K::Held: {
       const auto at = w.where(x.objects[0]);

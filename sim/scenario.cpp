@@ -353,7 +353,7 @@ Event read_event(const Reader& r, const YAML::Node& e, double duration) {
 Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated, double duration) {
   r.only(x, "expectation",
          {"touched", "in_order", "only", "lifted", "held", "never", "distance", "relation", "moved",
-          "said", "belief", "field", "value", "schemas", "max", "min", "within"});
+          "said", "belief", "field", "value", "schemas", "max", "min", "within", "exactly"});
   r.at_most_one(x, "an expectation checks one thing",
                 {"touched", "lifted", "held", "never", "distance", "relation", "moved", "said",
                  "belief", "schemas"});
@@ -362,6 +362,9 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
   YAML::Emitter out;
   out << YAML::Flow << x;
   e.text = out.c_str();
+  if (x["exactly"] && !(x["lifted"] && x["lifted"].IsSequence())) {
+    r.fail(x["exactly"], "exactly", "only a list of lifted ids takes it");
+  }
   if (x["within"]) e.within_s = r.number(x, "within", Range{0, duration, "s (the run's duration)"});
   if (x["max"]) e.max = r.number(x, "max", Range{0, 1e6, ""});
   if (x["min"]) e.min = r.number(x, "min", Range{0, 1e6, ""});
@@ -383,8 +386,14 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
     e.objects = r.names(x, "touched");
     e.in_order = x["in_order"] && x["in_order"].as<bool>();
     e.only = x["only"] && x["only"].as<bool>();
-  } else if (x["lifted"]) {
-    one("lifted", Expectation::Kind::Lifted);
+  } else if (x["lifted"]) {  // an id, or a list of them: all lifted, or `exactly` N of them
+    e.kind = Expectation::Kind::Lifted;
+    e.objects = x["lifted"].IsSequence() ? r.names(x, "lifted") : std::vector{r.text(x, "lifted")};
+    if (x["exactly"]) {
+      const double n = r.number(x, "exactly", Range{1, double(e.objects.size()), ""});
+      if (n != std::floor(n)) r.fail(x["exactly"], "exactly", "expected a whole number");
+      e.exactly = static_cast<std::size_t>(n);
+    }
   } else if (x["held"]) {
     one("held", Expectation::Kind::Held);
   } else if (x["distance"]) {

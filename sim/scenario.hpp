@@ -73,6 +73,7 @@ struct Expectation {
   std::optional<double> within_s;    // must hold at some time up to this
   std::vector<std::string> objects;  // touched: list; others: one or two
   bool in_order = false, only = false;
+  std::optional<std::size_t> exactly;  // lifted: how many of the list (none: all of it)
   std::optional<double> max, min;
   std::string relation;      // left_of, right_of, behind, in_front_of, beside, on
   std::string pattern;       // said: a regular expression (RE2 syntax)

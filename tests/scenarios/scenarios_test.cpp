@@ -371,6 +371,25 @@ TEST(Scenarios, AKeyThatIsAListIsRefusedWithItsLine) {
   EXPECT_EQ(error_of("duration: 5\n[a]: 1\n").rfind("bad.yaml:2: ", 0), 0u);
 }
 
+// "Lifted" takes a list of ids: all of them lifted, or `exactly` N of them ("pick up the blue
+// circle or the red square": one).
+TEST(Scenarios, ALiftedListTakesHowManyOfItExactly) {
+  const std::string head =
+      "duration: 1\nscene:\n  objects:\n"
+      "    - {id: a, shape: box, size: [0.05, 0.05, 0.05], at: [0.45, 0]}\n"
+      "    - {id: b, shape: box, size: [0.05, 0.05, 0.05], at: [0.45, 0.1]}\nexpect:\n";
+  const Scenario ok = parse_scenario(head + "  - {lifted: [a, b], exactly: 1}\n", "ok.yaml");
+  ASSERT_EQ(ok.expectations.size(), 1u);
+  EXPECT_EQ(ok.expectations[0].objects, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(ok.expectations[0].exactly, 1u);
+  EXPECT_EQ(error_of(head + "  - {lifted: [a, b], exactly: 3}\n"),
+            "bad.yaml:7: field 'exactly': must be from 1 to 2, not 3");
+  EXPECT_EQ(error_of(head + "  - {lifted: [a, b], exactly: 1.5}\n"),
+            "bad.yaml:7: field 'exactly': expected a whole number");
+  EXPECT_EQ(error_of(head + "  - {lifted: a, exactly: 1}\n"),
+            "bad.yaml:7: field 'exactly': only a list of lifted ids takes it");
+}
+
 // Faults are read with their durations and joints; a joint fault must name a joint the
 // robot senses, which is checked before the run starts.
 TEST(Scenarios, AFaultNamesItsJointAndTheJointMustBeTheRobots) {

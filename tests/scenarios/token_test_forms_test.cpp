@@ -98,6 +98,14 @@ TEST(TokenTestForms, OrTouchesExactlyOneAndSaysWhich) {
     const std::string named = one == "large_blue_circle" ? "blue circle" : "red square";
     EXPECT_NE(said(r).find(named), std::string::npos) << said(r);
   }
+  // One of them not on the board: the other, whichever comes first.
+  const RunReport r = run_scenario(
+      item("Pick up the black circle or the red square.",
+           "[{said: \"^okay: the red square$\"}, {lifted: large_red_square}, {never: {said: "
+           "\"can't|don't\"}}]",
+           23, true),
+      model(), with_behaviors());
+  expect_met(r);
 }
 
 TEST(TokenTestForms, ExceptTouchesAllTheOthersAndNeverTheExceptedOne) {
