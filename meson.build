@@ -26,6 +26,10 @@ if get_option('fuzz')
   add_project_arguments('-fsanitize=fuzzer-no-link', language : 'cpp')
 endif
 # Never -ffast-math: traces must be bit-reproducible.
+# The sanitizer build runs the unit suites whole and a sample of the long closed-loop and
+# scenario tests (they find memory errors in the same code the sample runs; their full sweeps
+# run in the plain build): tests/*/meson.build choose the sample with `sanitized`.
+sanitized = get_option('b_sanitize') != 'none'
 
 inc = include_directories('.')
 

@@ -69,14 +69,23 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
                              : self.request_schema(SchemaType::Reference, phrase, "Reference"));
   }
   std::string fragment = r.fragment;
+  auto place = [&](const std::string& label) {
+    references.push_back(self.request_schema(SchemaType::Location, label, "PlaceCoordination"));
+  };
   if (!r.place.empty()) {  // Move(obj, place, landmark), MoveBetween(obj, place, landmark, other)
-    references.push_back(self.request_schema(SchemaType::Location, r.place, "PlaceCoordination"));
+    const bool under = r.place == "under";  // MoveUnder(obj, place, landmark, aside, top)
+    place(under ? "on" : r.place);
     references.push_back(r.landmark.empty()
                              ? references.front()
                              : self.request_schema(SchemaType::Reference, r.landmark, "Reference"));
     if (!r.other.empty()) {
       references.push_back(self.request_schema(SchemaType::Reference, r.other, "Reference"));
       fragment = "MoveBetween";
+    }
+    if (under) {
+      place("beside");
+      place("on");
+      fragment = "MoveUnder";
     }
   }
   return t->social->request(*t->planning, fragment, std::move(references), r.description);

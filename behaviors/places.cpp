@@ -27,6 +27,12 @@
 //    lifted again and put back where it was grasped (a token that slipped and was grasped
 //    again: where it was grasped again). On a full board there is no room to put obj down
 //    against the landmark.
+//  - MoveUnder(obj, place, landmark, aside, top): [Locate(place, landmark, obj), Locate(aside,
+//    landmark, landmark)] [AtLocation(landmark, aside)] [AtLocation(obj, place)] [Locate(top,
+//    obj, landmark)] [AtLocation(landmark, top)] [RetractHome] — "put obj under the landmark":
+//    the landmark comes off (put down beside where it was), obj goes where it was (the place
+//    `on` it, located before it moves), and the landmark onto obj (the place `on` obj, located
+//    once obj is there).
 //    — the verb "move" / "put": what the person asks for.
 #include <map>
 
@@ -177,6 +183,19 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                     .steps = {{{"LocateBetween", {"place", "landmark", "other"}}},
                                               {{"AtLocation", {"obj", "place"}}},
                                               {{"RetractHome", {}}}}});
+  // "Put the blue circle under the white square": the square off, the circle where it was, the
+  // square onto the circle.
+  planning.define(
+      PlanFragmentClass{.name = "MoveUnder",
+                        .slots = {obj, place, landmark, {"aside", SchemaType::Location},
+                                  {"top", SchemaType::Location}},
+                        .steps = {{{"Locate", {"place", "landmark", "obj"}},
+                                   {"Locate", {"aside", "landmark", "landmark"}}},
+                                  {{"AtLocation", {"landmark", "aside"}}},
+                                  {{"AtLocation", {"obj", "place"}}},
+                                  {{"Locate", {"top", "obj", "landmark"}}},
+                                  {{"AtLocation", {"landmark", "top"}}},
+                                  {{"RetractHome", {}}}}});
   // "Touch the blue circle with the red square": the square lowered onto the circle until it
   // rests there, lifted again and put back where it was.
   planning.define(PlanFragmentClass{.name = "TouchWith",

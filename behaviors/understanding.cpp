@@ -169,13 +169,9 @@ Understood understand(const ParseNode& utterance) {
       }
       Request r{verb->entry->feature("fragment"), {d->child("NP")->text}};
       read_place(*place, r);
-      if (r.place == "under") {  // x under y: y on x
-        if (r.landmark.empty()) {
-          u.reply = "under what?";
-          return u;
-        }
-        std::swap(r.phrases.front(), r.landmark);
-        r.place = "on";
+      if (r.place == "under" && r.landmark.empty()) {
+        u.reply = "under what?";
+        return u;
       }
       u.sequence.push_back(std::move(r));
     } else if (!requests_of(*verb, *d->child("Objects"), u.sequence, u.reply)) {

@@ -29,6 +29,7 @@ std::vector<std::string> requests(const std::string& utterance) {
   if (u.stop) out.push_back("stop");
   if (!u.condition.empty()) out.push_back("if " + u.condition);
   if (!u.note.empty()) out.push_back("say: " + u.note);
+  for (const std::string& c : u.choices) out.push_back("or " + c);
   return out;
 }
 
@@ -70,7 +71,7 @@ TEST(Understanding, TheTokenTestsPartVForms) {
   EXPECT_EQ(requests("if there is a black circle, pick up the red square"),
             (V{"PickUp(the red square)", "if a black circle"}));
   EXPECT_EQ(requests("pick up the blue circle or the red rectangle"),
-            (V{"PickUp(the blue circle)", "say: okay: the blue circle"}));
+            (V{"PickUp(the blue circle)", "or the blue circle", "or the red rectangle"}));
   EXPECT_EQ(requests("group the blue circle or the red square"),
             V{"reply: I can't group one thing or another"});
   EXPECT_EQ(requests("instead of the white square, pick up the yellow circle"),
@@ -90,7 +91,7 @@ TEST(Understanding, TheTokenTestsPartVForms) {
   EXPECT_EQ(requests("touch with the blue circle the red square"),
             V{"TouchWith(the blue circle, on the red square)"});
   EXPECT_EQ(requests("put the blue circle under the white square"),
-            V{"Move(the white square, on the blue circle)"});
+            V{"Move(the blue circle, under the white square)"});
   EXPECT_EQ(requests("put the green square away from the yellow square"),
             V{"Move(the green square, away_from the yellow square)"});
   EXPECT_EQ(requests("put the red circle between the yellow square and the green square"),

@@ -273,8 +273,17 @@ TEST(SpeechClosedLoop, AtLeast95PercentOfTheTokenTestIsHeardWordForWord) {
   std::printf("%zu of %zu utterances heard exactly (%.1f %%)\n", loop.exact(), texts.size(),
               100 * share);
   EXPECT_GE(share, 0.95);
-  // What the recognizer hears is always a sentence of the grammar, and the same every time.
-  EXPECT_EQ(ears->decode(voice.speak(texts.front())), loop.trials.front().heard);
+}
+
+// One request, synthesized and decoded: heard word for word, and the same every time (the
+// sanitizer build's sample of the closed loop above).
+TEST(Recognizer, ASpokenRequestIsHeardWordForWordTheSameEveryTime) {
+  Synthesizer voice;
+  auto ears = trisk_recognizer(kLanguage);
+  const Audio said = voice.speak("touch the small yellow circle and the large white square");
+  const std::string heard = ears->decode(said);
+  EXPECT_EQ(heard, "touch the small yellow circle and the large white square");
+  EXPECT_EQ(ears->decode(said), heard);
 }
 
 }  // namespace

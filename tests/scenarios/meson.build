@@ -3,7 +3,7 @@ scenarios_test = executable('scenarios_test', 'scenarios_test.cpp', dependencies
 # Three tests of one suite, so that the Token Test halves run beside the rest.
 test('scenarios', scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,
   args : ['--gtest_filter=-*TokenTestHalf*'], priority : 10)
-foreach half : ['0', '1']
+foreach half : sanitized ? ['0'] : ['0', '1']
   test('token_test_' + half, scenarios_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,
     args : ['--gtest_filter=*TokenTestHalf*/' + half])
 endforeach
@@ -11,5 +11,7 @@ endforeach
 token_test_forms_test = executable('token_test_forms_test', 'token_test_forms_test.cpp',
   dependencies : [sim_dep, behaviors_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+# (Sanitized: the forms the issue names — the conditional, "or", "except", "stop" — and bad input.)
 test('token_test_forms', token_test_forms_test, suite : 'scenarios', protocol : 'gtest',
-  timeout : 1800, priority : 5)
+  timeout : 1800, priority : 5,
+  args : sanitized ? ['--gtest_filter=*Conditional*:*Or*:*Except*:*Stop*:*UnknownWord*'] : [])

@@ -5,7 +5,8 @@
 // mid-reach holds the arm within 0.3 s and nothing else happens until the next request; an
 // unknown word while a request runs gets its reply and changes nothing; "slowly" and "quickly"
 // differ in the arm's time; "with" touches the one token with the other and puts it back, and a
-// pick-up before a touch puts the token back; the
+// pick-up before a touch puts the token back; "under" puts the other on it where the other was;
+// the
 // test's questions ("which tokens are red", "how many circles are there", "where is the green
 // square") are answered as the board stands.
 #include <gtest/gtest.h>
@@ -213,6 +214,18 @@ TEST(TokenTestForms, WithTouchesTheOneWithTheOtherAndPutsItBack) {
         model(), with_behaviors());
     expect_met(r);
   }
+}
+
+// "X under Y": Y comes off, X goes where Y was, Y onto X — so Y ends on X, near where it was,
+// and X has moved.
+TEST(TokenTestForms, UnderPutsTheOtherOnItWhereTheOtherWas) {
+  const RunReport r = run_scenario(
+      item("Put the blue circle under the white square.",
+           "[{relation: [large_white_square, on, large_blue_circle]}, {moved: large_white_square, "
+           "max: 0.04}, {moved: large_blue_circle, min: 0.05}, {never: {said: \"can't|don't\"}}]",
+           71, true),
+      model(), with_behaviors());
+  expect_met(r);
 }
 
 // One hand: a pick-up another request follows is requested as a lift and a put-down where it was
