@@ -6,9 +6,9 @@
 // unknown word while a request runs gets its reply and changes nothing; "slowly" and "quickly"
 // differ in the arm's time; "with" touches the one token with the other and puts it back, and a
 // pick-up before a touch puts the token back; "under" puts the other on it where the other was;
-// the
-// test's questions ("which tokens are red", "how many circles are there", "where is the green
-// square") are answered as the board stands.
+// the test's questions ("which tokens are red", "how many circles are there", "where is the
+// green square") are answered as the board stands. (The sanitizer build runs a sample of them:
+// tests/scenarios/meson.build.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
