@@ -23,6 +23,9 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
   runs_.clear();
   row_.resize(static_cast<std::size_t>(width_));
   row_start_.assign(static_cast<std::size_t>(height_) + 1, 0);
+  width_of_row_.resize(static_cast<std::size_t>(height_));
+  widest_above_.resize(static_cast<std::size_t>(height_));
+  lit_above_.resize(static_cast<std::size_t>(height_));
   // Classify and run-length encode, joining each run to the runs above it that it touches.
   for (int y = 0; y < height_; ++y) {
     row_start_[static_cast<std::size_t>(y)] = static_cast<int>(runs_.size());
@@ -64,21 +67,31 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
   }
   row_start_[static_cast<std::size_t>(height_)] = static_cast<int>(runs_.size());
 
-  // Gather each root's statistics; roots in run order are regions in raster order.
-  all_.clear();
+  // Each run's region: its root's, then split where two objects' tops meet at a waist.
   region_of_.assign(runs_.size(), -1);
   run_region_.assign(runs_.size(), -1);
+  int regions = 0;
   for (std::size_t i = 0; i < runs_.size(); ++i) {
-    const int root = find(static_cast<int>(i));
-    int& slot = region_of_[static_cast<std::size_t>(root)];
-    const Run& run = runs_[i];
-    if (slot < 0) {
-      slot = static_cast<int>(all_.size());
-      all_.push_back({static_cast<std::uint8_t>(run.color & ~ColorModel::kShaded), 0, 0, 0,
-                      run.x0, run.y, run.x1, run.y, 0, 0, 0, slot});
-    }
+    int& slot = region_of_[static_cast<std::size_t>(find(static_cast<int>(i)))];
+    if (slot < 0) slot = regions++;
     run_region_[i] = slot;
+  }
+  const int joined = regions;
+  for (int slot = 0; slot < joined; ++slot) regions += split_at_waist(slot, regions);
+
+  // Gather each region's statistics; runs are in raster order, so the first run of a region is
+  // its first pixel.
+  all_.assign(static_cast<std::size_t>(regions), Region{});
+  first_run_.assign(static_cast<std::size_t>(regions), -1);
+  for (std::size_t i = 0; i < runs_.size(); ++i) {
+    const int slot = run_region_[i];
+    const Run& run = runs_[i];
     Region& reg = all_[static_cast<std::size_t>(slot)];
+    if (first_run_[static_cast<std::size_t>(slot)] < 0) {
+      first_run_[static_cast<std::size_t>(slot)] = static_cast<int>(i);
+      reg = {static_cast<std::uint8_t>(run.color & ~ColorModel::kShaded), 0, 0, 0, run.x0, run.y,
+             run.x1, run.y, 0, 0, 0, slot};
+    }
     const int n = run.x1 - run.x0 + 1;
     reg.area += n;
     reg.cx += (run.x0 + run.x1) * 0.5 * n;
@@ -109,7 +122,56 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     }
     if (reg.area >= min_area_) regions_.push_back(reg);
   }
+  std::sort(regions_.begin(), regions_.end(), [&](const Region& a, const Region& b) {
+    return first_run_[static_cast<std::size_t>(a.label)] <
+           first_run_[static_cast<std::size_t>(b.label)];
+  });
   return regions_;
+}
+
+int Segmenter::split_at_waist(int slot, int next) {
+  // The region's lit width in each row, and its rows.
+  int y0 = height_, y1 = -1;
+  for (int y = 0; y < height_; ++y) {
+    int w = 0;
+    for (int i = row_start_[static_cast<std::size_t>(y)];
+         i < row_start_[static_cast<std::size_t>(y) + 1]; ++i) {
+      const Run& run = runs_[static_cast<std::size_t>(i)];
+      if (run_region_[static_cast<std::size_t>(i)] != slot) continue;
+      y0 = std::min(y0, y);
+      y1 = y;
+      if (!(run.color & ColorModel::kShaded)) w += run.x1 - run.x0 + 1;
+    }
+    width_of_row_[static_cast<std::size_t>(y)] = w;
+  }
+  if (y1 - y0 < 4) return 0;
+  // The widest row above each row and below it, and the lit area above it.
+  for (int y = y0; y <= y1; ++y) {
+    const int w = width_of_row_[static_cast<std::size_t>(y)];
+    widest_above_[static_cast<std::size_t>(y)] =
+        y == y0 ? w : std::max(w, widest_above_[static_cast<std::size_t>(y - 1)]);
+    lit_above_[static_cast<std::size_t>(y)] =
+        w + (y == y0 ? 0 : lit_above_[static_cast<std::size_t>(y - 1)]);
+  }
+  int waist = -1, widest_below = 0;
+  double narrowest = kWaist;
+  for (int y = y1 - 1; y > y0; --y) {
+    widest_below = std::max(widest_below, width_of_row_[static_cast<std::size_t>(y + 1)]);
+    const int sides = std::min(widest_below, widest_above_[static_cast<std::size_t>(y - 1)]);
+    const int above = lit_above_[static_cast<std::size_t>(y)];
+    const int below = lit_above_[static_cast<std::size_t>(y1)] - above;
+    const double ratio = width_of_row_[static_cast<std::size_t>(y)] / double(std::max(sides, 1));
+    if (sides >= kWaistSides && above >= min_area_ && below >= min_area_ && ratio <= narrowest) {
+      narrowest = ratio;
+      waist = y;
+    }
+  }
+  if (waist < 0) return 0;
+  for (int i = row_start_[static_cast<std::size_t>(waist) + 1];
+       i < row_start_[static_cast<std::size_t>(y1) + 1]; ++i) {
+    if (run_region_[static_cast<std::size_t>(i)] == slot) run_region_[static_cast<std::size_t>(i)] = next;
+  }
+  return 1;
 }
 
 int Segmenter::run_at(int x, int y) const {

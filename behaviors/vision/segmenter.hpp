@@ -7,6 +7,10 @@
 // lit run is not joined to a shaded run above it: from above, an object's sides hang below its
 // top, so a top under a shaded side is a nearer object's, hiding the foot of a farther one of the
 // same colour — the two stay two regions. Each region reports its lit part, the top face.
+// Where a nearer object's top meets a farther one's in the image (a cube's top corner reaching
+// into the top of the disc behind it, both white), the lit part of the joined region narrows to
+// a waist between two wide parts — one object's top seen from above has no waist — and the region
+// is split there: the rows below the waist are the nearer object's.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -54,6 +58,12 @@ class Segmenter {
     double r, g, b;  // colour sums
   };
   int find(int i);
+  // Splits region `slot` at its lit waist, the rows below it becoming region `next`; 1 if it did.
+  int split_at_waist(int slot, int next);
+  // A waist: a row whose lit width is at most kWaist of the widest rows above and below it,
+  // both at least kWaistSides pixels wide, with min_area lit pixels on either side.
+  static constexpr double kWaist = 0.5;
+  static constexpr int kWaistSides = 12;
   // The run covering pixel (x, y), or -1.
   int run_at(int x, int y) const;
   template <typename Inside>
@@ -67,6 +77,8 @@ class Segmenter {
   std::vector<int> row_start_;   // first run of each row; row_start_[height] = runs_.size()
   std::vector<int> region_of_;   // per root run: index into regions_, or -1
   std::vector<int> run_region_;  // per run: its region, or -1
+  std::vector<int> first_run_;    // per region: its first run (raster order)
+  std::vector<int> width_of_row_, widest_above_, lit_above_;  // split_at_waist's, per row
   std::vector<Region> all_, regions_;
 };
 

@@ -146,6 +146,46 @@ TEST(Segmenter, RegionPixelsAndBoundary) {
   EXPECT_EQ(s.boundary(r).size(), 2u * 10 + 2u * 4);
 }
 
+// A frame of table with the pixels `inside` picks painted `color`.
+template <typename Inside>
+hal::Frame painted(int w, int h, const char* color, Inside inside) {
+  hal::Frame f{w, h, {}, 0};
+  const Eigen::Vector3d c = sim::color_rgb(color);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (inside(x, y)) {
+        f.rgb.insert(f.rgb.end(), {static_cast<std::uint8_t>(c.x()), static_cast<std::uint8_t>(c.y()),
+                                   static_cast<std::uint8_t>(c.z())});
+      } else {
+        f.rgb.insert(f.rgb.end(), {150, 115, 80});
+      }
+    }
+  }
+  return f;
+}
+
+// Two white tops that meet in the image — a near cube's top corner reaching into the far disc's
+// top — are two regions, split at the waist between them; one top alone, wide in the middle and
+// narrow at its ends, stays one.
+TEST(Segmenter, TwoTopsOfOneColourMeetingAtAWaistAreTwoRegions) {
+  auto disc = [](int x, int y) { return std::pow((x - 30) / 14.0, 2) + std::pow((y - 12) / 8.0, 2) <= 1; };
+  auto diamond = [](int x, int y) { return std::abs(x - 32) / 16.0 + std::abs(y - 30) / 11.0 <= 1; };
+  Segmenter s(colors(), 20);
+  const auto& two = s.segment(painted(64, 48, "white", [&](int x, int y) {
+    return disc(x, y) || diamond(x, y);
+  }));
+  ASSERT_EQ(two.size(), 2u) << "joined at the waist";
+  EXPECT_NEAR(two[0].cy, 12, 1.5);  // the far disc first (raster order), then the cube's top
+  EXPECT_NEAR(two[1].cy, 30, 1.5);
+  int both = 0;  // every painted pixel is in one of them
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) both += disc(x, y) || diamond(x, y);
+  }
+  EXPECT_EQ(two[0].area + two[1].area, both);
+  EXPECT_EQ(s.segment(painted(64, 48, "white", disc)).size(), 1u);
+  EXPECT_EQ(s.segment(painted(64, 48, "white", diamond)).size(), 1u);
+}
+
 // The occlusion zone covers a point inside one of its polygons or within the margin of one,
 // and — given a region's half extent as reach — a region the zone overlaps only in part.
 TEST(OcclusionZone, CoversPointsInsideNearAndRegionsItOverlaps) {
