@@ -46,7 +46,9 @@ Audio Synthesizer::speak(const std::string& text) {
   const espeak_ERROR e = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
                                       espeakCHARS_UTF8, nullptr, &out);
   if (e != EE_OK) throw SpeechError("espeak-ng could not speak \"" + text + "\"");
-  espeak_Synchronize();
+  // (Synchronous output: espeak_Synth has returned every sample. No espeak_Synchronize after
+  // it — that polls espeak-ng's command queue, and now and then never saw it idle: the closed
+  // loop hung in it, its queue thread waiting on a condition nobody signalled.)
   return resample(out, 16000);
 }
 
