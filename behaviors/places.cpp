@@ -185,17 +185,17 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                               {{"RetractHome", {}}}}});
   // "Put the blue circle under the white square": the square off, the circle where it was, the
   // square onto the circle.
-  planning.define(
-      PlanFragmentClass{.name = "MoveUnder",
-                        .slots = {obj, place, landmark, {"aside", SchemaType::Location},
-                                  {"top", SchemaType::Location}},
-                        .steps = {{{"Locate", {"place", "landmark", "obj"}},
-                                   {"Locate", {"aside", "landmark", "landmark"}}},
-                                  {{"AtLocation", {"landmark", "aside"}}},
-                                  {{"AtLocation", {"obj", "place"}}},
-                                  {{"Locate", {"top", "obj", "landmark"}}},
-                                  {{"AtLocation", {"landmark", "top"}}},
-                                  {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{
+      .name = "MoveUnder",
+      .slots =
+          {obj, place, landmark, {"aside", SchemaType::Location}, {"top", SchemaType::Location}},
+      .steps = {
+          {{"Locate", {"place", "landmark", "obj"}}, {"Locate", {"aside", "landmark", "landmark"}}},
+          {{"AtLocation", {"landmark", "aside"}}},
+          {{"AtLocation", {"obj", "place"}}},
+          {{"Locate", {"top", "obj", "landmark"}}},
+          {{"AtLocation", {"landmark", "top"}}},
+          {{"RetractHome", {}}}}});
   // "Touch the blue circle with the red square": the square lowered onto the circle until it
   // rests there, lifted again and put back where it was.
   planning.define(PlanFragmentClass{.name = "TouchWith",

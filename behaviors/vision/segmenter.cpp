@@ -89,8 +89,11 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     Region& reg = all_[static_cast<std::size_t>(slot)];
     if (first_run_[static_cast<std::size_t>(slot)] < 0) {
       first_run_[static_cast<std::size_t>(slot)] = static_cast<int>(i);
-      reg = {static_cast<std::uint8_t>(run.color & ~ColorModel::kShaded), 0, 0, 0, run.x0, run.y,
-             run.x1, run.y, 0, 0, 0, slot};
+      reg.color = static_cast<std::uint8_t>(run.color & ~ColorModel::kShaded);
+      reg.x0 = run.x0;
+      reg.y0 = run.y;
+      reg.x1 = run.x1;
+      reg.label = slot;
     }
     const int n = run.x1 - run.x0 + 1;
     reg.area += n;
@@ -169,7 +172,8 @@ int Segmenter::split_at_waist(int slot, int next) {
   if (waist < 0) return 0;
   for (int i = row_start_[static_cast<std::size_t>(waist) + 1];
        i < row_start_[static_cast<std::size_t>(y1) + 1]; ++i) {
-    if (run_region_[static_cast<std::size_t>(i)] == slot) run_region_[static_cast<std::size_t>(i)] = next;
+    if (run_region_[static_cast<std::size_t>(i)] == slot)
+      run_region_[static_cast<std::size_t>(i)] = next;
   }
   return 1;
 }

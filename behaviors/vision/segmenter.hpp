@@ -77,7 +77,7 @@ class Segmenter {
   std::vector<int> row_start_;   // first run of each row; row_start_[height] = runs_.size()
   std::vector<int> region_of_;   // per root run: index into regions_, or -1
   std::vector<int> run_region_;  // per run: its region, or -1
-  std::vector<int> first_run_;    // per region: its first run (raster order)
+  std::vector<int> first_run_;   // per region: its first run (raster order)
   std::vector<int> width_of_row_, widest_above_, lit_above_;  // split_at_waist's, per row
   std::vector<Region> all_, regions_;
 };

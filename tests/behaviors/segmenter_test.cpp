@@ -154,8 +154,9 @@ hal::Frame painted(int w, int h, const char* color, Inside inside) {
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       if (inside(x, y)) {
-        f.rgb.insert(f.rgb.end(), {static_cast<std::uint8_t>(c.x()), static_cast<std::uint8_t>(c.y()),
-                                   static_cast<std::uint8_t>(c.z())});
+        f.rgb.insert(f.rgb.end(),
+                     {static_cast<std::uint8_t>(c.x()), static_cast<std::uint8_t>(c.y()),
+                      static_cast<std::uint8_t>(c.z())});
       } else {
         f.rgb.insert(f.rgb.end(), {150, 115, 80});
       }
@@ -168,12 +169,15 @@ hal::Frame painted(int w, int h, const char* color, Inside inside) {
 // top — are two regions, split at the waist between them; one top alone, wide in the middle and
 // narrow at its ends, stays one.
 TEST(Segmenter, TwoTopsOfOneColourMeetingAtAWaistAreTwoRegions) {
-  auto disc = [](int x, int y) { return std::pow((x - 30) / 14.0, 2) + std::pow((y - 12) / 8.0, 2) <= 1; };
-  auto diamond = [](int x, int y) { return std::abs(x - 32) / 16.0 + std::abs(y - 30) / 11.0 <= 1; };
+  auto disc = [](int x, int y) {
+    return std::pow((x - 30) / 14.0, 2) + std::pow((y - 12) / 8.0, 2) <= 1;
+  };
+  auto diamond = [](int x, int y) {
+    return std::abs(x - 32) / 16.0 + std::abs(y - 30) / 11.0 <= 1;
+  };
   Segmenter s(colors(), 20);
-  const auto& two = s.segment(painted(64, 48, "white", [&](int x, int y) {
-    return disc(x, y) || diamond(x, y);
-  }));
+  const auto& two = s.segment(
+      painted(64, 48, "white", [&](int x, int y) { return disc(x, y) || diamond(x, y); }));
   ASSERT_EQ(two.size(), 2u) << "joined at the waist";
   EXPECT_NEAR(two[0].cy, 12, 1.5);  // the far disc first (raster order), then the cube's top
   EXPECT_NEAR(two[1].cy, 30, 1.5);

@@ -22,7 +22,7 @@ if speech_enabled
     dependencies : [speech_dep, sim_dep, gtest],
     cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
   # (Sanitized: the recognizer on one utterance, not the closed loop over the whole test.)
-  test('speech', speech_test, suite : 'hal', protocol : 'gtest', timeout : 1800,
+  test('speech', speech_test, suite : 'hal', protocol : 'gtest', timeout : 900,
     args : sanitized ? ['--gtest_filter=-SpeechClosedLoop.*'] : [])
 endif
 # The HAL over ROS, when built with it: a private rosmaster, osm run --hal ros and osm sim-node.
