@@ -69,6 +69,11 @@ void expect_met(const RunReport& r) {
   }
 }
 
+// An item run with the Trisk behaviors, every expectation of its rule met.
+void expect_item_met(const std::string& text, const std::string& rule, std::uint32_t seed) {
+  expect_met(run_scenario(item(text, rule, seed, true), model(), with_behaviors()));
+}
+
 TEST(TokenTestForms, AConditionalOnAnAbsentTokenOnlyAnswers) {
   for (const bool dense : {true, false}) {
     const RunReport r = run_scenario(
@@ -100,13 +105,10 @@ TEST(TokenTestForms, OrTouchesExactlyOneAndSaysWhich) {
     EXPECT_NE(said(r).find(named), std::string::npos) << said(r);
   }
   // One of them not on the board: the other, whichever comes first.
-  const RunReport r = run_scenario(
-      item("Pick up the black circle or the red square.",
-           "[{said: \"^okay: the red square$\"}, {lifted: large_red_square}, {never: {said: "
-           "\"can't|don't\"}}]",
-           23, true),
-      model(), with_behaviors());
-  expect_met(r);
+  expect_item_met("Pick up the black circle or the red square.",
+                  "[{said: \"^okay: the red square$\"}, {lifted: large_red_square}, {never: "
+                  "{said: \"can't|don't\"}}]",
+                  23);
 }
 
 TEST(TokenTestForms, ExceptTouchesAllTheOthersAndNeverTheExceptedOne) {
@@ -219,13 +221,11 @@ TEST(TokenTestForms, WithTouchesTheOneWithTheOtherAndPutsItBack) {
 // "X under Y": Y comes off, X goes where Y was, Y onto X — so Y ends on X, near where it was,
 // and X has moved.
 TEST(TokenTestForms, UnderPutsTheOtherOnItWhereTheOtherWas) {
-  const RunReport r = run_scenario(
-      item("Put the blue circle under the white square.",
-           "[{relation: [large_white_square, on, large_blue_circle]}, {moved: large_white_square, "
-           "max: 0.04}, {moved: large_blue_circle, min: 0.05}, {never: {said: \"can't|don't\"}}]",
-           71, true),
-      model(), with_behaviors());
-  expect_met(r);
+  expect_item_met("Put the blue circle under the white square.",
+                  "[{relation: [large_white_square, on, large_blue_circle]}, {moved: "
+                  "large_white_square, max: 0.04}, {moved: large_blue_circle, min: 0.05}, {never: "
+                  "{said: \"can't|don't\"}}]",
+                  71);
 }
 
 // One hand: a pick-up another request follows is requested as a lift and a put-down where it was
