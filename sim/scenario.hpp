@@ -71,7 +71,7 @@ struct Expectation {
   Kind kind = Kind::Touched;
   bool never = false;                // negated over the whole run
   std::optional<double> within_s;    // must hold at some time up to this
-  std::vector<std::string> objects;  // touched: list; others: one or two
+  std::vector<std::string> objects;  // touched, lifted: a list; others: one or two
   bool in_order = false, only = false;
   std::optional<std::size_t> exactly;  // lifted: how many of the list (none: all of it)
   std::optional<double> max, min;
