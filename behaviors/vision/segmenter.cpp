@@ -71,10 +71,15 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
   region_of_.assign(runs_.size(), -1);
   run_region_.assign(runs_.size(), -1);
   int regions = 0;
+  rows_.clear();  // each region's first and last row
   for (std::size_t i = 0; i < runs_.size(); ++i) {
     int& slot = region_of_[static_cast<std::size_t>(find(static_cast<int>(i)))];
-    if (slot < 0) slot = regions++;
+    if (slot < 0) {
+      slot = regions++;
+      rows_.emplace_back(runs_[i].y, runs_[i].y);
+    }
     run_region_[i] = slot;
+    rows_[static_cast<std::size_t>(slot)].second = runs_[i].y;
   }
   const int joined = regions;
   for (int slot = 0; slot < joined; ++slot) regions += split_at_waist(slot, regions);
@@ -133,24 +138,18 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
 }
 
 int Segmenter::split_at_waist(int slot, int next) {
-  // The region's lit width in each row, and its rows.
-  int y0 = height_, y1 = -1;
-  for (int y = 0; y < height_; ++y) {
+  const auto [y0, y1] = rows_[static_cast<std::size_t>(slot)];
+  if (y1 - y0 < 4) return 0;
+  // The region's lit width in each row, the widest row above each row, and the lit area above it.
+  for (int y = y0; y <= y1; ++y) {
     int w = 0;
     for (int i = row_start_[static_cast<std::size_t>(y)];
          i < row_start_[static_cast<std::size_t>(y) + 1]; ++i) {
       const Run& run = runs_[static_cast<std::size_t>(i)];
-      if (run_region_[static_cast<std::size_t>(i)] != slot) continue;
-      y0 = std::min(y0, y);
-      y1 = y;
-      if (!(run.color & ColorModel::kShaded)) w += run.x1 - run.x0 + 1;
+      if (run_region_[static_cast<std::size_t>(i)] == slot && !(run.color & ColorModel::kShaded))
+        w += run.x1 - run.x0 + 1;
     }
     width_of_row_[static_cast<std::size_t>(y)] = w;
-  }
-  if (y1 - y0 < 4) return 0;
-  // The widest row above each row and below it, and the lit area above it.
-  for (int y = y0; y <= y1; ++y) {
-    const int w = width_of_row_[static_cast<std::size_t>(y)];
     widest_above_[static_cast<std::size_t>(y)] =
         y == y0 ? w : std::max(w, widest_above_[static_cast<std::size_t>(y - 1)]);
     lit_above_[static_cast<std::size_t>(y)] =

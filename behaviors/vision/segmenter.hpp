@@ -13,6 +13,7 @@
 // is split there: the rows below the waist are the nearer object's.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "behaviors/vision/color_model.hpp"
@@ -78,6 +79,7 @@ class Segmenter {
   std::vector<int> region_of_;   // per root run: index into regions_, or -1
   std::vector<int> run_region_;  // per run: its region, or -1
   std::vector<int> first_run_;   // per region: its first run (raster order)
+  std::vector<std::pair<int, int>> rows_;  // per region before splitting: first and last row
   std::vector<int> width_of_row_, widest_above_, lit_above_;  // split_at_waist's, per row
   std::vector<Region> all_, regions_;
 };

@@ -9,7 +9,15 @@ namespace osm::hal::speech {
 namespace {
 
 std::atomic<bool> g_alive{false};
-int g_rate = 0;
+int g_rate = 0;  // espeak-ng's sample rate, once it started; 0 before
+
+// espeak-ng started once for the process and never terminated: started again after
+// espeak_Terminate, a second Synthesizer's first utterance (or the process's exit) now and then
+// never returned — its queue thread waiting on a condition nobody signalled.
+int start_espeak() {
+  static const int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, 0);
+  return rate;
+}
 
 int collect(short* samples, int count, espeak_EVENT* events) {
   auto* out = static_cast<Audio*>(events->user_data);
@@ -22,33 +30,27 @@ int collect(short* samples, int count, espeak_EVENT* events) {
 
 Synthesizer::Synthesizer(const Voice& voice) {
   if (g_alive.exchange(true)) throw SpeechError("espeak-ng: one synthesizer at a time");
-  g_rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, 0);
+  g_rate = start_espeak();
   if (g_rate <= 0) {
     g_alive = false;
     throw SpeechError("espeak-ng could not start (its data: Debian's espeak-ng-data)");
   }
   espeak_SetSynthCallback(collect);
   if (espeak_SetVoiceByName(voice.name.c_str()) != EE_OK) {
-    espeak_Terminate();
     g_alive = false;
     throw SpeechError("espeak-ng has no voice '" + voice.name + "'");
   }
   espeak_SetParameter(espeakRATE, voice.words_per_minute, 0);
 }
 
-Synthesizer::~Synthesizer() {
-  espeak_Terminate();
-  g_alive = false;
-}
+Synthesizer::~Synthesizer() { g_alive = false; }
 
 Audio Synthesizer::speak(const std::string& text) {
   Audio out{g_rate, {}};
   const espeak_ERROR e = espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0,
                                       espeakCHARS_UTF8, nullptr, &out);
   if (e != EE_OK) throw SpeechError("espeak-ng could not speak \"" + text + "\"");
-  // (Synchronous output: espeak_Synth has returned every sample. No espeak_Synchronize after
-  // it — that polls espeak-ng's command queue, and now and then never saw it idle: the closed
-  // loop hung in it, its queue thread waiting on a condition nobody signalled.)
+  // (Synchronous output: espeak_Synth has returned every sample; nothing to wait for.)
   return resample(out, 16000);
 }
 

@@ -1,6 +1,7 @@
 // thesis §4.5.5: speech out — espeak-ng speaking the robot's utterances as audio (Trisk used a
 // commercial synthesizer). espeak-ng keeps one global state per process, so only one
-// Synthesizer lives at a time.
+// Synthesizer lives at a time; it starts espeak-ng once for the process (restarted, it hung) and
+// its state carries over from one Synthesizer to the next.
 #pragma once
 #include <string>
 

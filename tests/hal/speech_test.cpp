@@ -278,7 +278,8 @@ TEST(SpeechClosedLoop, AtLeast95PercentOfTheTokenTestIsHeardWordForWord) {
 // One request, synthesized and decoded: heard word for word, and the same every time (the
 // sanitizer build's sample of the closed loop above). Its own suite, so that it runs after the
 // closed loop: espeak-ng keeps state between utterances, even across a new Synthesizer, and an
-// utterance spoken first made the loop's audio differ (71 of 76 heard exactly, not 73).
+// utterance spoken first made the loop's audio differ (71 of 76 heard exactly, not 73). It is
+// the process's second Synthesizer: when each started espeak-ng anew, the second hung.
 TEST(SpeechOneRequest, IsHeardWordForWordTheSameEveryTime) {
   Synthesizer voice;
   auto ears = trisk_recognizer(kLanguage);
