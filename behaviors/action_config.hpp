@@ -36,6 +36,7 @@ struct ActionConfig {
                             // height for an object 5 cm high (the fingertips near its top);
                             // that less 2 cm under the top of a lower one, down to
   double at_grasp_low = 0.01;  // m: this (a flat token, 2.5 cm high, is held near the table)
+  double on_top = 0.01;        // m: a fingertip touching this near the object's top is on a top
   double at_location = 0.05;     // m: AtLocation's tolerance
   double resting_above = 0.06;   // m: an object's centre over its support, at most, at rest
   double tap_clearance = 0.005;  // m: the pointing hand's room from the neighbours at the touch

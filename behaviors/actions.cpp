@@ -23,8 +23,8 @@
 //  ShapeForGrasp(obj) the spread for a grasp, the fingers opened just wide enough for the object
 //  LetGo(obj)         the fingers opened just past the object's width: it is let go of, and the
 //                     neighbours it was put down among are not touched
-//  AvoidCollision     the hand `withdraw` away from the newest collision point (the collision
-//                     motivation's response, §4.7.1)
+//  AvoidCollision     the hand `withdraw` away from the newest collision point, at least as
+//                     much up as across (the collision motivation's response, §4.7.1)
 //  Weigh(obj)         a sensory process of the lifting steps: the load on the fingertips while
 //                     the object is lifted, categorised light or heavy (§4.7.2); an object that
 //                     slips out of the grip is heavy
@@ -504,10 +504,14 @@ Behavior AvoidCollision(ProcessRef self, Trisk* t) {
   }
   const hal::Pose now = t->robot.arm.tool_pose();
   const auto contact = point_of(newest);
-  // Away from the contact; straight up when the contact is above the hand (a torque-based
-  // collision, placed at the wrist: the arm was coming down onto something).
+  // Away from the contact and at least as much up as across (a fingertip that met a top from
+  // above lifts off it rather than dragging it along); straight up when the contact is above
+  // the hand (a torque-based collision, placed at the wrist: the arm was coming down onto
+  // something).
   Vector3d away = contact ? Vector3d(now.translation() - *contact) : Vector3d::UnitZ();
-  away = away.z() >= 0 && away.norm() > 1e-3 ? away.normalized() : Vector3d::UnitZ();
+  if (away.z() < 0 || away.norm() < 1e-3) away = Vector3d::UnitZ();
+  away.z() = std::max(away.z(), away.head<2>().norm());
+  away.normalize();
   hal::Pose clear = moved_to(now, now.translation() + t->actions.withdraw * away);
   if (!t->robot.arm.chain().inverse(clear, t->robot.arm.positions()).converged) {
     clear = moved_to(now, now.translation() + t->actions.withdraw * Vector3d::UnitZ());

@@ -3,7 +3,8 @@
 // the hand's body schema (`tool`, `joints`), the grasp detector's history, the objects'
 // locations and `held` flags — never the robot directly.
 //
-// Conditions: AtObject(obj) — the open hand at the object's grasp point; IsGrasping(obj) — the
+// Conditions: AtObject(obj) — the open hand at the object's grasp point, no fingertip pressing
+// on a top as high as the object's; IsGrasping(obj) — the
 // hand holds it; HandEmpty — the hand open and holding nothing; PickUp(obj) — held at least
 // `lift_height` above the table; AtLocation(obj, place) — the object, let go and resting (its
 // centre less than `resting_above` over its support), within `at_location` of the place's
@@ -78,6 +79,19 @@ bool resting_at(const Trisk& t, const BeliefContext& b, SchemaId obj, SchemaId p
          (*at - *there).head<2>().norm() < t.actions.at_location;
 }
 
+// Whether a fingertip presses on something as high as `top` (within `on_top`): the hand came
+// down onto a top (the object was pushed under it, Interaction 4), not around the object.
+bool fingertip_on_top(const Trisk& t, const BeliefContext& b, double top) {
+  for (SchemaId finger : t.finger_schemas) {
+    const Vector* touch = latest_vector(b, finger, "touch");
+    if (touch && touch->size() == 4 && (*touch)[0] > t.actions.touch_contact &&
+        (*touch)[3] > top - t.actions.on_top) {
+      return true;
+    }
+  }
+  return false;
+}
+
 Behavior DescribeWeight(ProcessRef self, std::string weight) {
   self.write(self.binding(0), "weight", weight);
   co_return Outcome::success();
@@ -111,7 +125,8 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
         const double top = 2 * (at->z() - support_of(b, s[0]));
         const double within = std::clamp(top - 0.02, a.at_grasp_low, a.at_object);
         return (*tool - *at).head<2>().norm() < a.at_object &&
-               std::abs(tool->z() - a.grasp_height) < within;
+               std::abs(tool->z() - a.grasp_height) < within &&
+               !fingertip_on_top(*t, b, support_of(b, s[0]) + top);
       }});
   planning.define(ConditionClass{
       .name = "IsGrasping", .slots = {obj}, .holds = [](const BeliefContext& b, Slots s) {

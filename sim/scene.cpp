@@ -23,6 +23,14 @@ constexpr double kAppleRollingDamping = 0.05;  // of the angular velocity, each 
 // and a block pushed at 10 m/s into a fixture was seen to rebound at 20): an object this fast is
 // the physics diverging. Falling is not counted: nothing is below the table.
 constexpr double kMaxObjectSpeed = 100;  // m/s, across or upwards
+// The fingertips' pads give: with the contact ERP of 0.2 at a 2 ms step, a pad springs back at
+// ERP / (step · CFM) ≈ 3300 N/m — a grip's 4 N sinks it about 1.2 mm. A pad that gives holds a
+// disc by a strip of its rim, not by a point of its top edge: with stiff pads (CFM 1e-3,
+// 100 000 N/m) the fingers met a large Token Test disc at single points, at different heights,
+// and the disc turned in the grip and fell while carried (in 7 of 32 carries of four Part V
+// items on seeds 1-8; none with these pads). Everything else's contacts are hard.
+constexpr double kFingerPadCfm = 3e-2;
+constexpr double kHardCfm = 1e-5;
 
 // ODE reports a bad argument or an inconsistency of its own through these handlers and then
 // exits or aborts; ours throw, so the run fails with ODE's words and the engine's context.
@@ -151,11 +159,11 @@ struct Scene::Impl {
     for (int i = 0; i < n; ++i) {
       c[i].surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
       c[i].surface.mu = std::min(friction(ta), friction(tb));
-      // Fingertips are padded (soft, for a stable grip); everything else is hard.
+      // Fingertips are padded (kFingerPadCfm); everything else is hard.
       const bool finger =
           (ta.kind == Tag::Robot && links[static_cast<std::size_t>(ta.index)].finger >= 0) ||
           (tb.kind == Tag::Robot && links[static_cast<std::size_t>(tb.index)].finger >= 0);
-      c[i].surface.soft_cfm = finger ? 1e-3 : 1e-5;
+      c[i].surface.soft_cfm = finger ? kFingerPadCfm : kHardCfm;
       c[i].surface.soft_erp = 0.2;
       dJointID j = dJointCreateContact(world, contact_group, &c[i]);
       dJointAttach(j, ba, bb);

@@ -88,17 +88,21 @@ TEST(Scene, LightBlockIsLiftedAndStaysHeldForTenSeconds) {
   EXPECT_GT(p.z_at_end, 0.15) << "still up in the hand";
 }
 
+// The thesis Interaction 2's battery (scenarios/thesis/interaction2_group_slip.yaml), gripped
+// where the behaviors grip a 5 cm block: the fingertips, 7 cm from the knuckles, press with
+// 0.3 / 0.07 ≈ 4.3 N (finger 3 twice that), so friction bears at most 0.8 × 17 N ≈ 14 N of its
+// 24.5 N weight.
 TEST(Scene, HeavyBatterySlipsWithinTwoSecondsOfTransport) {
   Scripted s;
   s.scene.add_object({.id = "battery",
                       .shape = sim::Shape::Box,
-                      .size = {0.067, 0.067, 0.11},
+                      .size = {0.05, 0.05, 0.05},
                       .color = "gray",
-                      .mass = 1.5,
+                      .mass = 2.5,
                       .friction = 0.8,
                       .at = {0.45, 0.0}});
   s.run(0.5);
-  const Pick p = pick_and_carry(s, "battery", 0.07, kGrip);
+  const Pick p = pick_and_carry(s, "battery", 0.03, kGrip);
   ASSERT_TRUE(p.reached);
   EXPECT_GE(p.slip_time, 0) << "it never slipped";
   EXPECT_LT(p.slip_time, 2.0);
