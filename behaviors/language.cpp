@@ -176,10 +176,13 @@ std::string expand_plurals(const BeliefContext& b, const Trisk& t, std::vector<R
 
 // One hand: a pick-up another request follows is a lift and a put-down where it was (the Explore
 // fragment, §4.9), so that the hand is free for the next and nothing is dropped from the lift
-// height; the last pick-up of a sequence holds what it lifted.
-void put_back_before_the_next(std::vector<Request>& sequence) {
-  for (std::size_t i = 0; i + 1 < sequence.size(); ++i) {
-    if (sequence[i].fragment == "PickUp") sequence[i].fragment = "Explore";
+// height; the last pick-up of a sequence holds what it lifted — unless the engine parameter
+// kPickUpShows is set (the Token Test's "pick up": lift, show, put back), when it is one too.
+void put_back_before_the_next(std::vector<Request>& sequence, bool last_too) {
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
+    if (sequence[i].fragment == "PickUp" && (i + 1 < sequence.size() || last_too)) {
+      sequence[i].fragment = "Explore";
+    }
   }
 }
 
@@ -193,7 +196,7 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   }
   if (std::string none = expand_plurals(self.belief(), *t, u.sequence); !none.empty()) return none;
   if (!u.choices.empty()) u.note = choose(self.belief(), *t, u.choices, u.sequence.front());
-  put_back_before_the_next(u.sequence);
+  put_back_before_the_next(u.sequence, self.engine().parameters().get(kPickUpShows, 0.0) != 0.0);
   if (!u.correction.empty() || u.corrected_place) {
     if (c.running.empty()) return "I am not doing anything to correct";
     Conversation::Running& r = c.running.back();

@@ -99,6 +99,10 @@ inline constexpr std::string_view kGraspsItsObject = "grasps its object";
 // The engine parameter (§3.4.7's table) that scales every arm move's time: set by the language
 // for a request said with a manner ("slowly", "quickly"), unset for one without.
 inline constexpr std::string_view kMoveTimeScale = "move_time_scale";
+// The engine parameter that makes the last "pick up" of a request a lift and a put-down where it
+// was (the Token Test's "pick up": lift it, show it, put it back) rather than a hold; a
+// scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name).
+inline constexpr std::string_view kPickUpShows = "pick_up_shows";
 
 // The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
 // the colour, size and shape categorisers and the weighing write.

@@ -565,8 +565,8 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
                         ": not valid YAML: " + e.msg);
   }
   r.only(root, "scenario",
-         {"name", "seed", "duration", "history", "after", "robot", "motivations", "scene", "events",
-          "expect"});
+         {"name", "seed", "duration", "history", "after", "robot", "motivations", "pick_up",
+          "scene", "events", "expect"});
   Scenario s;
   s.file = file;
   s.source_hash = fnv1a64(text);
@@ -589,6 +589,13 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
       }
       s.motivations.push_back(m);
     }
+  }
+  if (root["pick_up"]) {
+    const std::string meaning = r.text(root, "pick_up");
+    if (meaning != "hold" && meaning != "show") {
+      r.fail(root["pick_up"], "pick_up", "expected hold or show, not '" + meaning + "'");
+    }
+    s.pick_up_shows = meaning == "show";
   }
   if (const YAML::Node robot = root["robot"]) read_robot(r, robot, s);
   if (root["after"]) read_after(r, root, s, before, limits);

@@ -4,12 +4,13 @@
 // the format. A malformed file is refused with a ScenarioError naming the file, the line and the
 // field.
 #pragma once
-#include <cstddef>
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -94,6 +95,10 @@ struct Scenario {
   std::shared_ptr<const Scenario> after;
   // The primary motivations the robot runs with (thesis §3.4.1).
   std::vector<std::string> motivations = {"collision", "curiosity", "social"};
+  // What a "pick up" that no other request follows asks for (`pick_up:`): to hold the object up
+  // (the thesis's PickUp), or, `show`, to lift it and put it down where it was (the Token Test's
+  // "pick up"). The run sets the engine parameter kPickUpShows for `show`.
+  bool pick_up_shows = false;
   // The robot: its model's name (a URDF in the models folder) and its camera.
   std::string robot = "trisk";
   int robot_line = 0;
@@ -115,6 +120,10 @@ struct ScenarioLimits {
   std::size_t max_events = 10000;
   std::size_t max_expectations = 1000;
 };
+
+// The engine parameter a scenario's `pick_up: show` sets (behaviors/trisk.hpp reads it by this
+// name).
+inline constexpr std::string_view kPickUpShows = "pick_up_shows";
 
 // What is on the table at the start of a run with `seed`: the objects, then the board's tokens.
 std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t seed);

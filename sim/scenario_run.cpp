@@ -163,6 +163,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     if (scenario.after) start.str("after", hex64(scenario.after->source_hash));
     start.num("outcomes", store ? store->outcomes() : 0);  // what the robot remembers
   }
+  if (scenario.pick_up_shows) engine.set_parameter(kPickUpShows, 1.0);
   if (options.install) {
     behaviors = options.install(engine, planning, *world, scenario);
     check_triggers(scenario, engine.classes());

@@ -54,7 +54,7 @@ std::string scenario_text(const TokenTestItem& item, std::uint32_t seed, double 
   const bool large = item.part == "I" || item.part == "III" || item.part == "V";
   return "name: token-test-" + item.part + "-" + std::to_string(item.number) +
          "\nseed: " + std::to_string(seed) + "\nduration: " + std::to_string(duration_s) +
-         "\nmotivations: [collision, social]\nscene:\n  board: {tokens: " +
+         "\nmotivations: [collision, social]\npick_up: show\nscene:\n  board: {tokens: " +
          (large ? "large" : "all") + ", gap: 0.02}\nevents:\n" + said(item.text, look_s) +
          "expect: " + item.rule + "\n";
 }

@@ -557,6 +557,8 @@ TEST(Scenarios, MalformedScenarioNamesFileLineAndField) {
             "bad.yaml:3: field 'rate': must be from 0.1 to 100 frames a second, not 500");
   EXPECT_EQ(error_of("duration: 5\nrobot: {model: trisk, arms: 2}\n"),
             "bad.yaml:2: field 'arms': unknown field in robot");
+  EXPECT_EQ(error_of("duration: 5\npick_up: carry\n"),
+            "bad.yaml:2: field 'pick_up': expected hold or show, not 'carry'");
   EXPECT_EQ(error_of("duration: 5\nevents:\n  - {at: 1, say_audio: nowhere.wav}\n")
                 .rfind("bad.yaml:3: field 'say_audio': no file ", 0),
             0u);

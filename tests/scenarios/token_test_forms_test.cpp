@@ -252,6 +252,29 @@ TEST(TokenTestForms, APickUpBeforeATouchPutsTheTokenBack) {
   EXPECT_EQ(pick_ups, 1) << "(Explore's lift)";
 }
 
+// The Token Test's "pick up" (its scenarios say `pick_up: show`): the token lifted, shown and put
+// down where it was; the thesis's "pick up" (`pick_up: hold`, the default elsewhere) keeps it
+// up in the hand — judged at 12 s, 5 s after it was lifted (a disc held on creeps down out of
+// the fingers in about 10 s more: docs/architecture.md, "The body: HAL and simulator").
+TEST(TokenTestForms, ALonePickUpInTheTokenTestLiftsTheTokenAndPutsItBack) {
+  const std::string rule =
+      "[{lifted: large_red_circle}, {moved: large_red_circle, max: 0.03}, {held: "
+      "large_red_circle}]";
+  Scenario s = item("Pick up the red circle.", rule, 93, true);
+  ASSERT_TRUE(s.pick_up_shows);
+  const RunReport shown = run_scenario(s, model(), with_behaviors());
+  ASSERT_EQ(shown.results.size(), 3u);
+  EXPECT_TRUE(shown.results[0].met) << shown.results[0].observed;
+  EXPECT_TRUE(shown.results[1].met) << "put down where it was: " << shown.results[1].observed;
+  EXPECT_FALSE(shown.results[2].met) << "let go of: " << shown.results[2].observed;
+  s.pick_up_shows = false;
+  s.duration_s = 12;
+  const RunReport held = run_scenario(s, model(), with_behaviors());
+  ASSERT_EQ(held.results.size(), 3u);
+  EXPECT_TRUE(held.results[0].met) << held.results[0].observed;
+  EXPECT_TRUE(held.results[2].met) << "still in the hand: " << held.results[2].observed;
+}
+
 // The token a description names ("the small red block" → small_red_square; a circle is seen as a
 // cylinder or a ball); on the board of all 20 every description has its size.
 std::string token_named(const std::string& size, const std::string& color,

@@ -36,6 +36,8 @@ constexpr const char* kUsage =
     "of its part's tokens (Parts I, III, V: the 10 large ones; II, IV: all 20), laid out at\n"
     "random from the seed (default 1) and the item, and scored by the item's rule (the scenario\n"
     "format's expectations: what was touched, lifted, where it was put, what was said).\n"
+    "As the test's instructions mean it, \"pick up\" is a lift and a put-down where the token\n"
+    "was (every item runs with the scenario field pick_up: show).\n"
     "Prints the items passed of those given for each part and each failed item with what the\n"
     "robot did instead.\n"
     "  --parts P   only these parts (I, II, III, IV, V; comma-separated)\n"
