@@ -28,11 +28,12 @@
 //    again: where it was grasped again). On a full board there is no room to put obj down
 //    against the landmark.
 //  - MoveUnder(obj, place, landmark, aside, top): [Locate(place, landmark, obj), Locate(aside,
-//    landmark, landmark)] [AtLocation(landmark, aside)] [AtLocation(obj, place)] [Locate(top,
-//    obj, landmark)] [AtLocation(landmark, top)] [RetractHome] — "put obj under the landmark":
-//    the landmark comes off (put down beside where it was), obj goes where it was (the place
-//    `on` it, located before it moves), and the landmark onto obj (the place `on` obj, located
-//    once obj is there).
+//    landmark, landmark)] [AtLocation(landmark, aside)] [AtLocation(obj, place)] [RetractHome]
+//    [Locate(top, obj, landmark)] [AtLocation(landmark, top)] [RetractHome] — "put obj under the
+//    landmark": the landmark comes off (put down beside where it was), obj goes where it was (the
+//    place `on` it, located before it moves), and the landmark onto obj (the place `on` obj,
+//    located once obj is there and the hand is out of the camera's way: located at once, it was
+//    where obj was seen coming out of the hand, 2 cm off, and the landmark went down beside it).
 //    — the verb "move" / "put": what the person asks for.
 #include <map>
 
@@ -184,7 +185,7 @@ void define_places(Trisk& trisk, const TriskStart& start) {
                                               {{"AtLocation", {"obj", "place"}}},
                                               {{"RetractHome", {}}}}});
   // "Put the blue circle under the white square": the square off, the circle where it was, the
-  // square onto the circle.
+  // hand out of the way while the circle is seen where it came to rest, the square onto it.
   planning.define(PlanFragmentClass{
       .name = "MoveUnder",
       .slots =
@@ -193,6 +194,7 @@ void define_places(Trisk& trisk, const TriskStart& start) {
           {{"Locate", {"place", "landmark", "obj"}}, {"Locate", {"aside", "landmark", "landmark"}}},
           {{"AtLocation", {"landmark", "aside"}}},
           {{"AtLocation", {"obj", "place"}}},
+          {{"RetractHome", {}}},
           {{"Locate", {"top", "obj", "landmark"}}},
           {{"AtLocation", {"landmark", "top"}}},
           {{"RetractHome", {}}}}});
