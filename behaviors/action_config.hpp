@@ -57,6 +57,7 @@ struct ActionConfig {
   double min_support = 0.02;  // m: an object resting lower than this stands on the table
   // --- requests (§3.5.1)
   SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
+  SimTime rank_after = seconds(1);   // "the leftmost …", "… behind …": judged after this look
   double give_up_priority = 0.2;      // the arm goes home after a request failed, at this priority
 };
 

@@ -1,85 +1,131 @@
 // thesis §3.5, §4.9, §4.10: the language perspective of the Trisk instance.
 //
 //  - Language (unbound, always on): parses each utterance Hearing writes (engine/parser.hpp over
-//    behaviors/language/grammar.cfg and lexicon.txt). A directive — a verb and its noun phrases —
-//    requests the verb's plan fragment from the social motivation (0.6), bound to one reference
-//    schema per noun phrase; a description — "the red apple is heavy" — requests the weight's
-//    SetX fragment the same way, at the description score (0.7). The robot says "okay"; an
-//    unknown word, an ungrammatical or overlong utterance, or a verb given the wrong number of
-//    things gets a reply naming what was not understood, and nothing else changes. "Stop"
-//    withdraws every running request (the arm holds); "if there is a black circle, …" is done
-//    only if an object the robot has seen fits the phrase fully (else it says it sees none);
-//    "pick up the blue circle or the red square" picks the one nearer the robot and says which. In
-//    a sequence, a pick-up another request follows puts what it lifted back where it was (one
-//    hand: free for the next); the last holds it. A request whose object was not where it was
-//    believed (gone from view, or not found by the hand) is made once more, its noun phrases
-//    resolved anew; a request that fails gets "I can't do that: " and the innermost reason, and
-//    the hand goes home.
-//  - Reference (the coordination process of a reference schema, §3.5.1): matches its noun
-//    phrase's description tokens against the object schemas (engine/reference.hpp) and, on a
-//    match, resolves — every process bound to it is rebound to the referent (Figure 3-7). While
-//    the table has been in view for `resolve_for` without a unique match it gives up, and what
-//    was bound to it fails with its reason ("I can't find the …"), which Language says.
+//    behaviors/language/grammar.cfg and lexicon.txt) and acts on what it means
+//    (understanding.hpp). A directive requests its verb's plan fragment from the social motivation
+//    (0.6), bound to one reference schema per noun phrase — or, for a phrase that points back
+//    ("it", "them", "the other one", "another one"), to the object it stands for in the discourse
+//    (discourse.hpp: the objects the last utterance referred to, which Language writes to its
+//    history as `referents`; what is held); when "it" could be two things it asks which
+//    ("the red circle or the blue square?") and waits for the answer. A description — "the red
+//    apple is heavy" — requests the weight's SetX fragment at the description score (0.7). The
+//    robot says "okay"; an unknown word (named, with what was understood), an ungrammatical or
+//    overlong utterance, or a verb given the wrong number of things gets a reply, and nothing else
+//    changes. "Stop" withdraws every running request (the arm holds); "don't touch the red circle"
+//    does nothing of it (and withdraws a running request that does it); "again" makes the last
+//    request once more, "now the blue one" with another object; "if there is a black circle, …"
+//    is done only if an object the robot has seen fits the phrase fully; "pick up the blue circle
+//    or the red square" picks the one nearer the robot and says which; "stack the squares" puts
+//    them on one pile, the largest at the bottom; "unstack them" puts what rests on another down
+//    beside it. In a sequence, a pick-up another request follows on another object puts what it
+//    lifted back where it was (one hand: free for the next); the last holds it. A request whose
+//    object was not where it was believed (gone from view, or not found by the hand) is made once
+//    more, its noun phrases resolved anew; a request that fails gets "I can't do that: " and the
+//    innermost reason, and the hand goes home. Questions are answered (questions.hpp).
+//  - Reference (the coordination process of a reference schema, §3.5.1): reads its noun phrase
+//    from its label (meaning.hpp), finds its referent among the object schemas (referents.hpp)
+//    and, on a match, resolves — every process bound to it is rebound to the referent (Figure
+//    3-7). While the table has been in view for `resolve_for` without a unique match it gives up,
+//    and what was bound to it fails with its reason ("I can't find the …"), which Language says.
 //  - LookForReferent(ref): [LookingAtTable] [LookingAtTable, AwaitReferent(ref)] → Resolved(ref)
 //    — a fragment waiting on a reference plans to look at the table first (§3.5.1: the
 //    reference "competes to create a plan hierarchy to look at the table").
 
+#include <cmath>
+#include <limits>
+#include <map>
+
 #include "behaviors/belief_read.hpp"
+#include "behaviors/questions.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/understanding.hpp"
-#include "engine/reference.hpp"
-
-#include <limits>
 
 namespace osm::behaviors {
 namespace {
 
-// The interpreter's state: the sequences being carried out, one request at a time.
+// The interpreter's state: the sequences being carried out, one request at a time, and what it
+// keeps of the conversation to read what comes next.
 struct Conversation {
   struct Running {
     std::vector<Request> rest;  // still to do, in order
     Request current;
     ProcessId root = kNoProcess;
     bool retried = false;  // made again once because its object was not where it was believed
+    std::map<int, std::vector<SchemaId>> resolved;  // by clause: the objects it was bound to
   };
   std::vector<Running> running;
   std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
   std::size_t answered = 0;          // social results looked at
+  std::optional<Request> last;       // the last request made, its objects bound
+  std::vector<Phrase> said;          // the last utterance's noun phrases, for "the blue one"
+  // What the robot asked back ("the red circle or the blue square?"): the meaning the answer
+  // completes, the phrase it is for, and the objects it could be.
+  struct Asked {
+    Understood meaning;
+    std::size_t request = 0, object = 0;
+    std::vector<SchemaId> candidates;
+  };
+  std::optional<Asked> asked;
+  std::vector<SchemaId> referents;  // as last written
 };
 
 // Asks Speaking to say `text` to the person (the language perspective's speech output).
 void say(ProcessRef self, std::string text) { self.write_own("say", std::move(text)); }
 
+// The discourse's referents (discourse.hpp), written when they change.
+void remember(ProcessRef self, Conversation& c, const std::vector<SchemaId>& ids) {
+  if (ids.empty() || ids == c.referents) return;
+  c.referents = ids;
+  Vector v;
+  for (SchemaId id : ids) v.push_back(static_cast<double>(id));
+  self.write_own("referents", std::move(v));
+}
+
+// An engine parameter set for the request being made, or back to its default.
+void set(ProcessRef self, std::string_view name, std::optional<double> value) {
+  if (self.engine().parameters().find(name) != value) self.engine().set_parameter(name, value);
+}
+
 // Every arm move from now on in `manner` ("slow", "quick"; "" for the usual pace).
 void pace(ProcessRef self, const Trisk* t, const std::string& manner) {
-  const std::optional<double> scale = manner == "slow"    ? t->actions.slow_moves
-                                      : manner == "quick" ? t->actions.quick_moves
-                                                          : std::optional<double>();
-  if (self.engine().parameters().find(kMoveTimeScale) != scale) {
-    self.engine().set_parameter(kMoveTimeScale, scale);
-  }
+  set(self, kMoveTimeScale,
+      manner == "slow"    ? t->actions.slow_moves
+      : manner == "quick" ? t->actions.quick_moves
+                          : std::optional<double>());
+}
+
+// The schema a phrase of the request is bound to: its object when known, else a new reference.
+SchemaId referent_of(ProcessRef self, const Phrase& p, SchemaId bound) {
+  if (bound != kNoSchema) return bound;
+  return self.request_schema(SchemaType::Reference, p.text, "Reference");
+}
+
+SchemaId referent_of(ProcessRef self, const std::optional<Phrase>& p, SchemaId bound,
+                     SchemaId fallback) {
+  if (bound != kNoSchema) return bound;
+  return p ? self.request_schema(SchemaType::Reference, p->text, "Reference") : fallback;
 }
 
 ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   pace(self, t, r.manner);  // the manner it is asked in, for every move it makes
-  std::vector<SchemaId> references;
-  for (const std::string& phrase : r.phrases) {
-    references.push_back(references.empty() && r.object != kNoSchema
-                             ? r.object
-                             : self.request_schema(SchemaType::Reference, phrase, "Reference"));
+  set(self, kPushDistance, r.distance > 0 ? std::optional<double>(r.distance) : std::nullopt);
+  set(self, kTurnAngle, r.angle != 0 ? std::optional<double>(r.angle * M_PI / 180) : std::nullopt);
+  std::vector<SchemaId> bindings;
+  for (std::size_t i = 0; i < r.objects.size(); ++i) {
+    bindings.push_back(referent_of(self, r.objects[i], i < r.bound.size() ? r.bound[i] : kNoSchema));
   }
   std::string fragment = r.fragment;
   auto place = [&](const std::string& label) {
-    references.push_back(self.request_schema(SchemaType::Location, label, "PlaceCoordination"));
+    bindings.push_back(self.request_schema(SchemaType::Location, label, "PlaceCoordination"));
   };
-  if (!r.place.empty()) {  // Move(obj, place, landmark), MoveBetween(obj, place, landmark, other)
+  if (fragment == "Push") {
+    place(r.place);
+  } else if (!r.place.empty()) {  // Move(obj, place, landmark), MoveBetween(…, other)
     const bool under = r.place == "under";  // MoveUnder(obj, place, landmark, aside, top)
     place(under ? "on" : r.place);
-    references.push_back(r.landmark.empty()
-                             ? references.front()
-                             : self.request_schema(SchemaType::Reference, r.landmark, "Reference"));
-    if (!r.other.empty()) {
-      references.push_back(self.request_schema(SchemaType::Reference, r.other, "Reference"));
+    bindings.push_back(referent_of(self, r.landmark, r.landmark_bound, bindings.front()));
+    if (r.other) {
+      bindings.push_back(referent_of(self, r.other, kNoSchema, kNoSchema));
       fragment = "MoveBetween";
     }
     if (under) {
@@ -88,7 +134,7 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
       fragment = "MoveUnder";
     }
   }
-  return t->social->request(*t->planning, fragment, std::move(references), r.description);
+  return t->social->request(*t->planning, fragment, std::move(bindings), r.description);
 }
 
 // "Stop": every running request withdrawn (its processes cancelled: the arm holds where it is)
@@ -104,31 +150,12 @@ std::string stop(ProcessRef self, const Trisk* t, Conversation& c) {
   return "okay, I stopped";
 }
 
-// Whether an object the robot has seen fits `phrase` fully ("a black circle": confirmed black
-// and round).
-bool there_is(const BeliefContext& b, const Trisk& t, const std::string& phrase) {
-  const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kCategories);
-  return find_referent(b, np.tokens, false, false).referent != kNoSchema;
+Vocabulary words_of(ProcessRef self, const Trisk* t) {
+  return vocabulary(self.belief(), t->hearing, t->parser.lexicon());
 }
 
-// "The blue circle or the red square": of the phrases that fit an object the robot has seen
-// fully, the one whose object is nearest the robot (the shortest reach), bound to it; if none
-// does yet, the first, left to its reference process to find. What to say: which one.
-std::string choose(const BeliefContext& b, const Trisk& t, const std::vector<std::string>& choices,
-                   Request& r) {
-  double nearest = std::numeric_limits<double>::infinity();
-  r.phrases.front() = choices.front();
-  for (const std::string& phrase : choices) {
-    const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kCategories);
-    const SchemaId id = find_referent(b, np.tokens, np.definite, false).referent;
-    const std::optional<Eigen::Vector3d> at = location_of(b, id);
-    if (at && at->head<2>().norm() < nearest) {
-      nearest = at->head<2>().norm();
-      r.phrases.front() = phrase;
-      r.object = id;
-    }
-  }
-  return "okay: " + r.phrases.front();
+std::string described(ProcessRef self, const Trisk* t, SchemaId id) {
+  return describe(self.belief(), *self.belief().schema(id), words_of(self, t));
 }
 
 // The phrase without its determiner ("a black circle" → "black circle").
@@ -137,36 +164,157 @@ std::string nominal(const std::string& phrase) {
   return space == std::string::npos ? phrase : phrase.substr(space + 1);
 }
 
-// Each request whose phrase is plural made once for every object it fits but those its
+// The object the phrase refers to now, if one is (what a reference would resolve to at once).
+SchemaId now(ProcessRef self, const Phrase& p) {
+  return resolve(self.belief(), p, true).referent;
+}
+
+// What an anaphor stands for.
+enum class Found { Objects, Later, Asked, Reply };
+
+// The objects `p` (an anaphor of request `ri`'s object `oi`) stands for in the discourse: "it"
+// the one just said (asking which, if two were), or the one held, or the one last touched;
+// "them" the ones just said; "the other one" the one like it that was not; "another one" any
+// like it but it. Within an utterance ("… and put it on the blue square") it is left to when
+// the request is made, once the clause before is done (Later).
+Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std::size_t ri,
+                 std::size_t oi, std::vector<SchemaId>& out, std::string& reply) {
+  const BeliefContext& b = self.belief();
+  Request& r = u.sequence[ri];
+  const Phrase& p = r.objects[oi];
+  if (r.antecedent[oi] >= 0) return Found::Later;
+  std::vector<SchemaId> before = last_referents(b, t->language);
+  if (p.anaphor == Anaphor::It || p.anaphor == Anaphor::Them) {
+    const std::vector<SchemaId> like = find_every(b, p.tokens);  // "that circle": a circle
+    std::erase_if(before, [&](SchemaId id) {
+      return std::find(like.begin(), like.end(), id) == like.end();
+    });
+    if (before.empty() && held_object(b) != kNoSchema) before = {held_object(b)};
+    if (const BehaviorClass* tap = t->engine.classes().find("Tap"); before.empty() && tap) {
+      const std::vector<SchemaId> touched = acted_on(b, tap->id);
+      if (!touched.empty()) before = {touched.back()};
+    }
+    if (before.empty()) {
+      reply = "I don't know what you mean by " + p.text;
+      return Found::Reply;
+    }
+    if (p.anaphor == Anaphor::Them || before.size() == 1) {
+      out = before;
+      return Found::Objects;
+    }
+    const SchemaId held = held_object(b);
+    if (std::find(before.begin(), before.end(), held) != before.end()) {
+      out = {held};
+      return Found::Objects;
+    }
+    std::vector<std::string> each;
+    for (SchemaId id : before) each.push_back(described(self, t, id));
+    reply = "which one do you mean: " + join(each, " or ") + "?";
+    c.asked = Conversation::Asked{u, ri, oi, before};
+    return Found::Asked;
+  }
+  // the other one, another one: like what was said before, but not it
+  Phrase like = p;
+  if (p.one && !c.said.empty()) like = inherit(p, c.said.back());
+  like.anaphor = Anaphor::None;
+  like.definite = p.anaphor == Anaphor::Other;
+  // The most like it first: all its categories, then without its size, then its shape alone.
+  std::vector<Phrase> levels = {like};
+  for (const char* less : {"size", "color"}) {
+    Phrase fewer = levels.back();
+    std::erase_if(fewer.tokens, [&](const DescriptionToken& d) {
+      return d.field == less && std::none_of(p.tokens.begin(), p.tokens.end(),
+                                             [&](const DescriptionToken& own) { return own.field == less; });
+    });
+    levels.push_back(fewer);
+  }
+  Referents last;
+  for (const Phrase& level : levels) {
+    last = resolve(b, level, true, before);
+    if (last.referent != kNoSchema) {
+      out = {last.referent};
+      return Found::Objects;
+    }
+    if (last.ambiguous) break;
+  }
+  reply = last.ambiguous ? which_one(b, like, last.fit) : "I see no other " + nominal(like.text);
+  return Found::Reply;
+}
+
+// Binds the anaphors of every request (a "them" becomes one request per object); false with
+// what to say when it cannot, or when it asked which one was meant.
+bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std::string& reply) {
+  for (std::size_t ri = 0; ri < u.sequence.size(); ++ri) {
+    for (std::size_t oi = 0; oi < u.sequence[ri].objects.size(); ++oi) {
+      if (u.sequence[ri].objects[oi].anaphor == Anaphor::None) continue;
+      if (u.sequence[ri].bound[oi] != kNoSchema) continue;
+      std::vector<SchemaId> found;
+      const Found f = refer_back(self, t, c, u, ri, oi, found, reply);
+      if (f == Found::Asked || f == Found::Reply) return false;
+      if (f == Found::Later) continue;
+      Request& r = u.sequence[ri];
+      r.bound[oi] = found.front();
+      for (std::size_t k = 1; k < found.size(); ++k) {  // "them": each of them in turn
+        Request each = r;
+        each.bound[oi] = found[k];
+        u.sequence.insert(u.sequence.begin() + static_cast<std::ptrdiff_t>(ri + k), each);
+      }
+    }
+  }
+  return true;
+}
+
+// Whether an object the robot has seen fits `phrase` fully ("a black circle": confirmed black
+// and round).
+bool there_is(const BeliefContext& b, const Phrase& phrase) {
+  Phrase every = phrase;
+  every.plural = true;
+  return !resolve(b, every, false).fit.empty();
+}
+
+// "The blue circle or the red square": of the phrases that fit an object the robot has seen
+// fully, the one whose object is nearest the robot (the shortest reach), bound to it; if none
+// does yet, the first, left to its reference process to find. What to say: which one.
+std::string choose(const BeliefContext& b, const std::vector<Phrase>& choices, Request& r) {
+  double nearest = std::numeric_limits<double>::infinity();
+  r.objects.front() = choices.front();
+  for (const Phrase& phrase : choices) {
+    const SchemaId id = resolve(b, phrase, false).referent;
+    const std::optional<Eigen::Vector3d> at = location_of(b, id);
+    if (at && at->head<2>().norm() < nearest) {
+      nearest = at->head<2>().norm();
+      r.objects.front() = phrase;
+      r.bound.front() = id;
+    }
+  }
+  return "okay: " + r.objects.front().text;
+}
+
+// Each request whose first phrase is plural made once for every object it fits but those its
 // exception fits, from the robot's left to its right, each bound to its object; what to say if
 // a plural fits nothing.
-std::string expand_plurals(const BeliefContext& b, const Trisk& t, std::vector<Request>& sequence) {
+std::string expand_plurals(const BeliefContext& b, std::vector<Request>& sequence) {
   std::vector<Request> out;
   for (const Request& r : sequence) {
-    if (!r.plural) {
+    if (r.objects.empty() || !r.objects.front().plural || r.bound.front() != kNoSchema ||
+        r.fragment == "Stack" || r.fragment == "Unstack") {
       out.push_back(r);
       continue;
     }
-    const Lexicon& lexicon = t.parser.lexicon();
-    std::vector<SchemaId> every =
-        find_every(b, read_noun_phrase(lexicon, r.phrases.front(), kCategories).tokens);
-    if (!r.except.empty()) {
-      const std::vector<SchemaId> excepted =
-          find_every(b, read_noun_phrase(lexicon, r.except, kCategories).tokens);
+    std::vector<SchemaId> every = resolve(b, r.objects.front(), false).fit;
+    if (r.except) {
+      Phrase except = *r.except;
+      except.plural = true;
+      const std::vector<SchemaId> excepted = resolve(b, except, false).fit;
       std::erase_if(every, [&](SchemaId id) {
         return std::find(excepted.begin(), excepted.end(), id) != excepted.end();
       });
     }
-    if (every.empty()) return "I see no " + nominal(r.phrases.front());
-    auto leftward = [&](SchemaId id) {
-      return location_of(b, id).value_or(Eigen::Vector3d::Zero()).y();
-    };
-    std::stable_sort(every.begin(), every.end(),
-                     [&](SchemaId x, SchemaId y) { return leftward(x) > leftward(y); });
+    if (every.empty()) return "I see no " + nominal(r.objects.front().text);
     for (SchemaId id : every) {
       Request one = r;
-      one.plural = false;
-      one.object = id;
+      one.objects.front().plural = false;
+      one.bound.front() = id;
       out.push_back(std::move(one));
     }
   }
@@ -174,53 +322,269 @@ std::string expand_plurals(const BeliefContext& b, const Trisk& t, std::vector<R
   return {};
 }
 
+// The objects a stack or an unstack names, each resolved now; what to say if one is not seen.
+std::string objects_now(ProcessRef self, const Request& r, std::vector<SchemaId>& out) {
+  const BeliefContext& b = self.belief();
+  for (std::size_t i = 0; i < r.objects.size(); ++i) {
+    if (r.bound[i] != kNoSchema) {
+      out.push_back(r.bound[i]);
+      continue;
+    }
+    const Referents found = resolve(b, r.objects[i], true);
+    if (r.objects[i].plural) {
+      out.insert(out.end(), found.fit.begin(), found.fit.end());
+    } else if (found.referent != kNoSchema) {
+      out.push_back(found.referent);
+    } else {
+      return found.ambiguous ? which_one(b, r.objects[i], found.fit)
+                             : "I can't find " + r.objects[i].text;
+    }
+  }
+  return {};
+}
+
+Request bound_request(std::string fragment, std::vector<SchemaId> objects, const Request& like) {
+  Request r;
+  r.fragment = std::move(fragment);
+  r.verb = like.verb;
+  r.clause = like.clause;
+  r.manner = like.manner;
+  for (SchemaId id : objects) {
+    r.objects.push_back(Phrase{});
+    r.bound.push_back(id);
+    r.antecedent.push_back(-1);
+  }
+  return r;
+}
+
+// "Stack the squares": one pile, the largest at the bottom (of equal ones the first named), at
+// most `kHighest` high — the requests that build it, each the next one put on the one before.
+constexpr std::size_t kHighest = 3;
+std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) {
+  std::vector<SchemaId> pile;
+  if (std::string why = objects_now(self, r, pile); !why.empty()) return why;
+  if (pile.size() < 2) return "I need two things or more to make a pile";
+  if (pile.size() > kHighest) return "I can stack at most three things: that is too high for me";
+  const BeliefContext& b = self.belief();
+  auto width = [&](SchemaId id) {
+    return std::max(number_of(b, id, "visual_length").value_or(0.0),
+                    number_of(b, id, "visual_width").value_or(0.0));
+  };
+  std::stable_sort(pile.begin(), pile.end(),
+                   [&](SchemaId x, SchemaId y) { return width(x) > width(y) + 0.006; });
+  for (std::size_t k = 1; k < pile.size(); ++k) {
+    Request on = bound_request("Move", {pile[k]}, r);
+    on.place = "on";
+    on.landmark_bound = pile[k - 1];
+    out.push_back(std::move(on));
+  }
+  return {};
+}
+
+// "Unstack them", "take the red square off": each object named (or, none named, each resting on
+// another), the highest first, put down on the table beside where it was (held: put down).
+std::string unstack(ProcessRef self, const Trisk* t, const Request& r, std::vector<Request>& out) {
+  const BeliefContext& b = self.belief();
+  std::vector<SchemaId> tops;
+  if (std::string why = objects_now(self, r, tops); !why.empty()) return why;
+  const bool named = !tops.empty();
+  if (!named) {
+    for (const auto& [id, s] : b.schemas()) {
+      if (s.type == SchemaType::Object && support_of(b, id) > t->actions.min_support) {
+        tops.push_back(id);
+      }
+    }
+  }
+  std::stable_sort(tops.begin(), tops.end(), [&](SchemaId x, SchemaId y) {
+    return location_of(b, x).value_or(Eigen::Vector3d::Zero()).z() >
+           location_of(b, y).value_or(Eigen::Vector3d::Zero()).z();
+  });
+  for (SchemaId id : tops) {
+    if (held_object(b) == id) {
+      out.push_back(bound_request("SetDown", {id}, r));
+    } else if (support_of(b, id) > t->actions.min_support) {
+      Request down = bound_request("Move", {id}, r);
+      down.place = "beside";
+      out.push_back(std::move(down));
+    } else if (named && r.objects.size() == 1) {
+      return described(self, t, id) + " is on the table already";
+    }
+  }
+  return out.empty() ? "nothing is stacked" : std::string();
+}
+
+// The language's acts made plan fragments: a stack into the moves that build the pile, an
+// unstack into those that take it apart, a put-down of what is not held refused, a turn of a
+// round object refused. What to say when one cannot be done.
+std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& sequence) {
+  std::vector<Request> out;
+  const BeliefContext& b = self.belief();
+  for (Request& r : sequence) {
+    std::string why;
+    if (r.fragment == "Stack") {
+      why = stack(self, r, out);
+    } else if (r.fragment == "Unstack") {
+      why = unstack(self, t, r, out);
+    } else {
+      const SchemaId id = r.bound.empty() ? kNoSchema
+                          : r.bound.front() != kNoSchema ? r.bound.front()
+                                                         : now(self, r.objects.front());
+      const Schema* s = b.schema(id);
+      const std::string* shape = s ? text_of(s->history.latest("shape")) : nullptr;
+      const bool held = id != kNoSchema && held_object(b) == id;
+      if (r.fragment == "Move" && r.place == "back" && held) r.fragment = "SetDown";
+      if (r.fragment == "SetDown" && !held) {
+        why = "I am not holding " + (s ? described(self, t, id) : r.objects.front().text);
+      } else if (r.fragment == "Turn" && shape && (*shape == "cylinder" || *shape == "ball")) {
+        why = "I can't turn " + described(self, t, id) +
+              " so that it looks different: it is round";
+      }
+      out.push_back(r);
+    }
+    if (!why.empty()) return why;
+  }
+  sequence = std::move(out);
+  return {};
+}
+
 // One hand: a pick-up another request follows is a lift and a put-down where it was (the Explore
 // fragment, §4.9), so that the hand is free for the next and nothing is dropped from the lift
-// height; the last pick-up of a sequence holds what it lifted — unless the engine parameter
-// kPickUpShows is set (the Token Test's "pick up": lift, show, put back), when it is one too.
+// height — unless the next acts on what it lifted ("pick up the green circle and put it on the
+// blue square"); the last pick-up of a sequence holds what it lifted — unless the engine
+// parameter kPickUpShows is set (the Token Test's "pick up": lift, show, put back).
 void put_back_before_the_next(std::vector<Request>& sequence, bool last_too) {
   for (std::size_t i = 0; i < sequence.size(); ++i) {
-    if (sequence[i].fragment == "PickUp" && (i + 1 < sequence.size() || last_too)) {
-      sequence[i].fragment = "Explore";
-    }
+    if (sequence[i].fragment != "PickUp") continue;
+    const bool next = i + 1 < sequence.size();
+    const bool same = next && !sequence[i + 1].antecedent.empty() &&
+                      sequence[i + 1].antecedent.front() == sequence[i].clause;
+    if ((next && !same) || (!next && last_too)) sequence[i].fragment = "Explore";
   }
 }
 
-// Acts on an understood utterance; what to say back.
-std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
-  if (!u.reply.empty()) return u.reply;
-  if (u.stop) return stop(self, t, c);
-  if (!t->social || !t->planning) return "I can't do that";
-  if (!u.condition.empty() && !there_is(self.belief(), *t, u.condition)) {
-    return "I see no " + nominal(u.condition) + ", so I won't do it";
-  }
-  if (std::string none = expand_plurals(self.belief(), *t, u.sequence); !none.empty()) return none;
-  if (!u.choices.empty()) u.note = choose(self.belief(), *t, u.choices, u.sequence.front());
-  put_back_before_the_next(u.sequence, self.engine().parameters().get(kPickUpShows, 0.0) != 0.0);
-  if (!u.correction.empty() || u.corrected_place) {
-    if (c.running.empty()) return "I am not doing anything to correct";
-    Conversation::Running& r = c.running.back();
-    if (u.corrected_place && r.current.place.empty()) return "I am not putting anything anywhere";
-    c.withdrawn.push_back(r.root);
-    self.engine().cancel(r.root, "corrected");
-    if (!u.correction.empty()) {
-      r.current.phrases.back() = u.correction;
-      r.current.object = kNoSchema;  // (a plural's object: the correction names another)
-    }
-    if (u.corrected_place) read_place(*u.corrected_place, r.current);
-    r.root = request(self, t, r.current);
-    return "okay";
-  }
-  if (u.sequence.front().description) {
-    request(self, t, u.sequence.front());
-    return "okay";
-  }
+// Starts the first request of a sequence and keeps the rest for after it.
+std::string start(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
   Conversation::Running r;
   r.current = u.sequence.front();
   r.rest.assign(u.sequence.begin() + 1, u.sequence.end());
   r.root = request(self, t, r.current);
+  c.last = r.current;
   c.running.push_back(std::move(r));
   return u.note.empty() ? "okay" : u.note;
+}
+
+// "No, the red square": the running request withdrawn and made again with the new phrase.
+std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
+  if (c.running.empty()) return "I am not doing anything to correct";
+  Conversation::Running& r = c.running.back();
+  if (u.corrected_place && r.current.place.empty()) return "I am not putting anything anywhere";
+  c.withdrawn.push_back(r.root);
+  self.engine().cancel(r.root, "corrected");
+  if (u.correction && !r.current.objects.empty()) {
+    Phrase& replaced = r.current.objects.back();
+    replaced = u.correction->one ? inherit(*u.correction, replaced) : *u.correction;
+    r.current.bound.back() = kNoSchema;  // (a plural's object: the correction names another)
+  }
+  if (u.corrected_place) read_place(*u.corrected_place, r.current);
+  r.root = request(self, t, r.current);
+  return "okay";
+}
+
+// "Don't touch the red circle": nothing of it is done, and a running request that does it to
+// the same object is withdrawn.
+std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
+  const Request& r = u.sequence.front();
+  std::vector<SchemaId> named;
+  for (const Phrase& p : r.objects) {
+    if (const SchemaId id = now(self, p); id != kNoSchema) named.push_back(id);
+  }
+  for (std::size_t i = c.running.size(); i-- > 0;) {
+    const Conversation::Running& run = c.running[i];
+    const bool same_act = run.current.fragment == r.fragment ||
+                          (r.fragment == "PickUp" && run.current.fragment == "Explore");
+    const auto bound = run.resolved.find(run.current.clause);
+    const bool same_object =
+        named.empty() || (bound != run.resolved.end() &&
+                          std::find_first_of(bound->second.begin(), bound->second.end(),
+                                             named.begin(), named.end()) != bound->second.end());
+    if (same_act && same_object) {
+      c.withdrawn.push_back(run.root);
+      self.engine().cancel(run.root, "told not to");
+      c.running.erase(c.running.begin() + static_cast<std::ptrdiff_t>(i));
+      pace(self, t, "");
+    }
+  }
+  const std::string what = r.objects.empty() ? "anything" : r.objects.front().text;
+  return "okay, I won't " + (r.verb.empty() ? std::string("do that to") : r.verb) + " " + what;
+}
+
+// Acts on an understood utterance; what to say back.
+std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u);
+
+// "Again", "now the blue one", "do the same with the blue square", or the answer to what the
+// robot asked: the meaning it completes.
+std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u) {
+  if (c.asked && !u.objects_alone.empty() && !u.repeat) {  // "the red circle" — which one it was
+    Conversation::Asked asked = std::move(*c.asked);
+    c.asked.reset();
+    Phrase answer = u.objects_alone.front();
+    answer.plural = false;
+    const std::vector<SchemaId> fit = find_every(self.belief(), answer.tokens);
+    std::vector<SchemaId> meant;
+    for (SchemaId id : asked.candidates) {
+      if (std::find(fit.begin(), fit.end(), id) != fit.end()) meant.push_back(id);
+    }
+    if (meant.size() != 1) return "I still don't know which one you mean";
+    asked.meaning.sequence[asked.request].bound[asked.object] = meant.front();
+    return act(self, t, c, std::move(asked.meaning));
+  }
+  c.asked.reset();
+  if (!c.last) return u.repeat ? "I haven't done anything yet" : "what should I do with it?";
+  Request again = *c.last;
+  again.clause = 0;
+  if (!u.objects_alone.empty()) {  // with these objects instead
+    Phrase p = u.objects_alone.front();
+    if (p.one && !again.objects.empty() && !again.objects.front().text.empty()) {
+      p = inherit(p, again.objects.front());
+    }
+    again.objects = {p};
+    again.bound = {kNoSchema};
+    again.antecedent = {-1};
+  }
+  Understood once;
+  once.sequence = {again};
+  return act(self, t, c, std::move(once));
+}
+
+std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
+  if (!u.reply.empty()) return u.reply;
+  if (u.stop) return stop(self, t, c);
+  if (!t->social || !t->planning) return "I can't do that";
+  if (u.repeat || !u.objects_alone.empty()) return follow_up(self, t, c, u);
+  c.asked.reset();
+  if (u.correction || u.corrected_place) return correct(self, t, c, u);
+  if (u.negated) return refuse(self, t, c, u);
+  std::string reply;
+  if (!bind_anaphors(self, t, c, u, reply)) return reply;
+  if (u.ability) {  // "can you lift the white square?"
+    const Request& r = u.sequence.front();
+    const SchemaId id = r.bound.front() != kNoSchema ? r.bound.front() : now(self, r.objects.front());
+    if (id == kNoSchema) return "I don't see " + r.objects.front().text;
+    remember(self, c, {id});
+    return can_do(*t, r.fragment, id);
+  }
+  if (u.condition && !there_is(self.belief(), *u.condition)) {
+    return "I see no " + nominal(u.condition->text) + ", so I won't do it";
+  }
+  if (std::string none = expand_plurals(self.belief(), u.sequence); !none.empty()) return none;
+  if (std::string why = expand_acts(self, t, u.sequence); !why.empty()) return why;
+  if (!u.choices.empty()) u.note = choose(self.belief(), u.choices, u.sequence.front());
+  put_back_before_the_next(u.sequence, self.engine().parameters().get(kPickUpShows, 0.0) != 0.0);
+  if (u.sequence.front().description) {
+    request(self, t, u.sequence.front());
+    return "okay";
+  }
+  return start(self, t, c, u);
 }
 
 // Why a request failed, for a person: the innermost reason of the failure chain
@@ -234,9 +598,45 @@ std::string innermost(const std::string& reason) {
   return inner;
 }
 
+// The objects each running request's phrases came to refer to (its root's bindings once its
+// references resolved), kept by clause and written as the discourse's referents.
+void watch_referents(ProcessRef self, Conversation& c) {
+  for (Conversation::Running& run : c.running) {
+    const Process* root = self.engine().process(run.root);
+    if (root == nullptr) continue;
+    std::vector<SchemaId> objects;
+    for (std::size_t i = 0; i < run.current.objects.size() && i < root->bindings.size(); ++i) {
+      const Schema* s = self.belief().schema(root->bindings[i]);
+      if (s && s->type == SchemaType::Object) objects.push_back(s->id);
+    }
+    if (objects.size() != run.current.objects.size()) continue;
+    run.resolved[run.current.clause] = objects;
+    std::vector<SchemaId> all;
+    for (const auto& [clause, ids] : run.resolved) all.insert(all.end(), ids.begin(), ids.end());
+    remember(self, c, all);
+  }
+}
+
+// The next request of a sequence, its phrases that point back bound to what the clause before
+// came to mean.
+void next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Running& seq) {
+  seq.current = seq.rest.front();
+  seq.rest.erase(seq.rest.begin());
+  Request& r = seq.current;
+  for (std::size_t i = 0; i < r.objects.size(); ++i) {
+    const auto meant = seq.resolved.find(r.antecedent[i]);
+    if (r.antecedent[i] >= 0 && meant != seq.resolved.end() && !meant->second.empty()) {
+      r.bound[i] = meant->second.front();
+    }
+  }
+  seq.root = request(self, t, r);
+  c.last = r;
+}
+
 // Follows the ends of requests: the next of a sequence once one is achieved; "I can't do that"
 // with the reason once one fails (a reference that found nothing: its own reason).
 void follow(ProcessRef self, Trisk* t, Conversation& c) {
+  watch_referents(self, c);
   for (; t->social && c.answered < t->social->results().size(); ++c.answered) {
     const SocialMotivation::Result r = t->social->results()[c.answered];
     const auto withdrawn = std::find(c.withdrawn.begin(), c.withdrawn.end(), r.root);
@@ -263,14 +663,81 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
     }
     if (seq == c.running.end()) continue;
     if (r.achieved && !seq->rest.empty()) {
-      seq->current = seq->rest.front();
-      seq->rest.erase(seq->rest.begin());
-      seq->root = request(self, t, seq->current);
+      next_request(self, t, c, *seq);
     } else {
       c.running.erase(seq);
       if (c.running.empty()) pace(self, t, "");
     }
   }
+}
+
+// The phrases of the request an utterance makes, for the next to point back to ("the blue
+// one").
+std::vector<Phrase> phrases_said(const Understood& u) {
+  std::vector<Phrase> out;
+  for (const Request& r : u.sequence) {
+    for (const Phrase& p : r.objects) {
+      if (!p.anaphoric() && !p.text.empty()) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+// A question's answer; its noun phrases that point back resolved from the discourse.
+std::string ask(ProcessRef self, Trisk* t, Conversation& c, const ParseNode& question) {
+  const BeliefContext& b = self.belief();
+  const Refer refer = [&](const Phrase& p) {
+    if (p.anaphor != Anaphor::It && p.anaphor != Anaphor::Them) return resolve(b, p, true);
+    Referents r;
+    r.fit = last_referents(b, t->language);
+    if (r.fit.empty() && held_object(b) != kNoSchema) r.fit = {held_object(b)};
+    if (r.fit.size() == 1) r.referent = r.fit.front();
+    r.ambiguous = r.fit.size() > 1;
+    return r;
+  };
+  const Answer a = answer(*t, b, question, refer, words_of(self, t));
+  remember(self, c, a.about);
+  return a.text;
+}
+
+// The utterance with a word the lexicon lacks replaced by one it relates it to (a lexical
+// database, related_words.hpp), and what it took the word to mean; none if there is no such.
+std::optional<std::pair<std::string, std::string>> related(const Trisk* t,
+                                                            const std::string& utterance,
+                                                            const ParseResult& r) {
+  if (!t->models->related || r.unknown.size() != 1) return std::nullopt;
+  for (const std::string& known : t->models->related->known_words_for(r.unknown.front())) {
+    std::string rewritten;
+    for (const std::string& w : Lexicon::words(utterance)) {
+      rewritten += (rewritten.empty() ? "" : " ") + (w == r.unknown.front() ? known : w);
+    }
+    if (t->parser.parse(rewritten).ok()) {
+      return std::pair{rewritten, "I take \"" + r.unknown.front() + "\" to mean \"" + known + "\""};
+    }
+  }
+  return std::nullopt;
+}
+
+// What to say to one utterance, after acting on it.
+std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& utterance) {
+  ParseResult r = t->parser.parse(utterance);
+  std::string meant;  // what a word it did not know was taken to mean
+  if (r.status == ParseResult::Status::UnknownWord) {
+    if (const auto guess = related(t, utterance, r)) {
+      meant = guess->second + ": ";
+      r = t->parser.parse(guess->first);
+    }
+  }
+  if (!r.ok()) {
+    self.write_own("not_understood", r.message);
+    return r.message;
+  }
+  self.write_own("understood", r.tree->text);
+  Understood u = understand(*r.tree);
+  const std::vector<Phrase> said = phrases_said(u);
+  const std::string reply = u.question ? ask(self, t, c, *u.question) : act(self, t, c, std::move(u));
+  if (!said.empty()) c.said = said;
+  return meant + reply;
 }
 
 Behavior Language(ProcessRef self, Trisk* t) {
@@ -282,72 +749,22 @@ Behavior Language(ProcessRef self, Trisk* t) {
       for (const HistoryEntry* e : heard->since("heard", read + 1))
         utterances.push_back(*text_of(e));
       read = self.now();
-      for (const std::string& u : utterances) {
-        const ParseResult r = t->parser.parse(u);
-        if (r.ok()) {
-          self.write_own("understood", r.tree->text);
-          const ParseNode& top = r.tree->children.front();
-          say(self, top.category == "Question" ? answer(*t, self.belief(), top)
-                                               : act(self, t, conversation, understand(*r.tree)));
-        } else {
-          self.write_own("not_understood", r.message);
-          say(self, r.message);
-        }
-      }
+      for (const std::string& u : utterances) say(self, hear(self, t, conversation, u));
     }
     follow(self, t, conversation);
     co_await next_tick();
   }
 }
 
-// What to say when a definite noun phrase fits several objects equally: which attribute tells
-// them apart ("there is a large one and a small one"), or which of the phrase's words the robot
-// cannot tell of them ("I can't tell which one is small"), rather than picking one.
-std::string ambiguity(const BeliefContext& b, const Lexicon& lexicon, const NounPhrase& np,
-                      const std::string& phrase, const ReferentSearch& found) {
-  const std::string start = "I don't know which one you mean by " + phrase;
-  auto value = [&](SchemaId id, const std::string& field) -> std::string {
-    const Schema* s = b.schema(id);
-    const std::string* v = s ? text_of(s->history.latest(field)) : nullptr;
-    return v ? *v : std::string();
-  };
-  for (const std::string& field : kCategories) {
-    const bool named = std::any_of(np.tokens.begin(), np.tokens.end(),
-                                   [&](const DescriptionToken& d) { return d.field == field; });
-    if (named) continue;
-    std::vector<std::string> seen;
-    for (SchemaId id : found.candidates) {
-      const std::string v = value(id, field);
-      if (!v.empty() && std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
-    }
-    if (seen.size() < 2) continue;
-    std::string which;
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      which += std::string(i == 0 ? "" : i + 1 == seen.size() ? " and " : ", ") + "a " + seen[i] +
-               (field == "shape" ? "" : " one");
-    }
-    return start + ": there is " + which;
-  }
-  for (const DescriptionToken& d : np.tokens) {
-    const bool unsure = std::any_of(found.candidates.begin(), found.candidates.end(),
-                                    [&](SchemaId id) { return !d.admits(value(id, d.field)); });
-    if (!unsure) continue;
-    for (const Token& word : lexicon.tokenize(phrase).tokens) {  // the phrase's own word for it
-      for (const LexicalEntry* e : word.entries) {
-        if (e->feature(d.field) == d.value) {
-          return start + ": I can't tell which one is " + (d.field == "shape" ? "a " : "") +
-                 word.text;
-        }
-      }
-    }
-  }
-  return start;
-}
-
 Behavior Reference(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
-  const std::string phrase = self.belief().schema(me)->label;
-  const NounPhrase np = read_noun_phrase(t->parser.lexicon(), phrase, kCategories);
+  const std::string label = self.belief().schema(me)->label;
+  const std::optional<Phrase> phrase = read_phrase(t->parser, label);
+  if (!phrase) {
+    const std::string reply = "I don't understand " + label;
+    self.engine().delete_schema(me, reply);
+    co_return Outcome::failure(reply);
+  }
   const SimTime tick = self.engine().tick_period();
   Tick looked = 0;  // ticks with the table in view
   for (;;) {
@@ -357,15 +774,17 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       co_return Outcome::success();
     }
     const bool settle = looked * tick >= t->actions.resolve_for;
-    const ReferentSearch found = find_referent(self.belief(), np.tokens, np.definite, settle);
+    // An order or a place is judged among what is seen: after a first look at the table.
+    const bool ready = !phrase->ranked() || looked * tick >= t->actions.rank_after || settle;
+    const Referents found = ready ? resolve(self.belief(), *phrase, settle) : Referents{};
     if (found.referent != kNoSchema) {
       self.engine().resolve_reference(me, found.referent);
       co_return Outcome::success();
     }
     if (settle) {
-      const std::string reply =
-          found.ambiguous ? ambiguity(self.belief(), t->parser.lexicon(), np, phrase, found)
-                          : "I can't find " + phrase;
+      const std::string reply = found.ambiguous  ? which_one(self.belief(), *phrase, found.fit)
+                                : found.no_landmark ? "I can't find " + phrase->landmark->text
+                                                    : "I can't find " + phrase->text;
       self.engine().delete_schema(me, reply);
       co_return Outcome::failure(reply);
     }

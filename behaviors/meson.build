@@ -24,11 +24,20 @@ behaviors_sources = []
 foreach part : trisk_parts
   behaviors_sources += part + '.cpp'
 endforeach
+# WordNet (Debian's wordnet-dev and wordnet-base) relates a word the lexicon lacks to words it
+# has; without it an unknown word is only named (related_words.hpp).
+wordnet = cxx.find_library('wordnet', required : get_option('wordnet'),
+  has_headers : ['wn.h'])
+wordnet_enabled = wordnet.found()
 behaviors_lib = static_library('osm_behaviors',
   behaviors_sources,
   'data_dir.cpp',
+  'discourse.cpp',
   'hand_clearance.cpp',
+  'meaning.cpp',
   'questions.cpp',
+  'referents.cpp',
+  'related_words.cpp',
   'trisk.cpp',
   'understanding.cpp',
   'vision/color_model.cpp',
@@ -38,12 +47,13 @@ behaviors_lib = static_library('osm_behaviors',
   'vision/top_face.cpp',
   'vision/vision.cpp',
   include_directories : inc,
-  dependencies : [hal_dep, opencv],
-  cpp_args : ['-DOSM_INSTALLED_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'osm') + '"'],
+  dependencies : [hal_dep, opencv, wordnet],
+  cpp_args : ['-DOSM_INSTALLED_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'osm') + '"'] +
+    (wordnet_enabled ? ['-DOSM_WORDNET'] : []),
   install : true)
 
 behaviors_dep = declare_dependency(link_with : behaviors_lib, include_directories : inc,
-  dependencies : [hal_dep, opencv])
+  dependencies : [hal_dep, opencv, wordnet])
 
 # The embedding API (docs/embedding.md): headers under include/osm/behaviors.
 install_headers(
@@ -51,9 +61,14 @@ install_headers(
   'belief_read.hpp',
   'category_vote.hpp',
   'data_dir.hpp',
+  'discourse.hpp',
+  'meaning.hpp',
   'models.hpp',
   'perception_config.hpp',
   'pose_value.hpp',
+  'questions.hpp',
+  'referents.hpp',
+  'related_words.hpp',
   'trisk.hpp',
   'understanding.hpp',
   subdir : 'osm/behaviors')

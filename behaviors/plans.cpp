@@ -23,6 +23,7 @@
 //                     [IsGrasping(o), CarryTo(o, t)] [PutDown(o)] [LetGo(o)]
 //                                                          → Grouped(t, o), Grouped(o, t)
 //   Explore(o)        [PickUp(o)] [PutDown(o)] [LetGo(o)] [RetractHome]   (curiosity, §4.9)
+//   SetDown(o)        [IsGrasping(o)] [PutDown(o)] [LetGo(o)] [RetractHome]   ("put it down")
 //   HandMe(o)         [PickUp(o)] [MoveToPerson] [OpenHand] [RetractHome]
 //   Tap(o)            [HandEmpty] [PointFinger] [TapDown(o), WithdrawOnContact] [RetractHome]
 //   Group(x, y)       [Grouped(x, y)] [RetractHome]
@@ -216,6 +217,10 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
       .name = "Explore",
       .slots = {obj},
       .steps = {{{"PickUp", o}}, {{"PutDown", o}}, {{"LetGo", o}}, {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{
+      .name = "SetDown",
+      .slots = {obj},
+      .steps = {{{"IsGrasping", o}}, {{"PutDown", o}}, {{"LetGo", o}}, {{"RetractHome", {}}}}});
   planning.define(PlanFragmentClass{
       .name = "HandMe",
       .slots = {obj},

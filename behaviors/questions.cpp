@@ -1,69 +1,19 @@
-// thesis §3.5.2 (speech output: "object descriptions ... from the category labels within the
-// interaction history"), §1.1.4 and §3.4.4 (affordances as predicted outcomes): answering
-// questions from the belief context as it stands.
-//
-//   what color is the ball        the referent's latest `color` ("the ball is red")
-//   is the green block heavy      its `weight` against the asked one ("yes" / "no, it is light" /
-//                                 "I don't know")
-//   what is heavy                 every object schema with that weight, described
-//   what did you touch            every object the verb's fragment (Tap) succeeded on, oldest
-//                                 first
-//   is the battery liftable       the predicted success of the affordance's fragment (Lift):
-//                                 above one half "yes", below "probably not", the prior (no
-//                                 experience at all) "I don't know yet"
-//   which tokens are red          every object the plural and the description fit fully, from
-//                                 the robot's left to its right, described
-//   how many circles are there    how many objects the plural fits fully ("there are five")
-//   where is the green square     the referent's place by its nearest neighbour ("the green
-//                                 square is to the left of the red cylinder")
-//
-// The Token Test's questions (thesis §5.2) are the last three. An object is described by its
-// colour and shape, and by its size too where another object of that colour and shape is seen
-// ("the small red cylinder"). The noun phrase is matched now (a unique best match,
-// engine/reference.hpp); a question about something not in view is answered "I don't see …".
+// Answering questions from the belief context — see questions.hpp.
+#include "behaviors/questions.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/reference.hpp"
 
 namespace osm::behaviors {
 namespace {
 
 const std::string* category(const Schema& s, const std::string& field) {
   return text_of(s.history.latest(field));
-}
-
-bool same(const std::string* a, const std::string* b) { return a && b && *a == *b; }
-
-// The referent of a noun phrase now, or null.
-const Schema* referent(const Trisk& t, const BeliefContext& b, const std::string& phrase) {
-  const NounPhrase np = read_noun_phrase(t.parser.lexicon(), phrase, kCategories);
-  const ReferentSearch found = find_referent(b, np.tokens, np.definite, true);
-  return b.schema(found.referent);
-}
-
-// The object schemas a plural phrase fits fully, from the robot's left to its right.
-std::vector<const Schema*> every(const Trisk& t, const BeliefContext& b, const std::string& words) {
-  const NounPhrase np = read_noun_phrase(t.parser.lexicon(), "the " + words, kCategories);
-  std::vector<const Schema*> out;
-  for (SchemaId id : find_every(b, np.tokens)) out.push_back(b.schema(id));
-  auto leftward = [&](const Schema* s) {
-    return location_of(b, s->id).value_or(Eigen::Vector3d::Zero()).y();
-  };
-  std::stable_sort(out.begin(), out.end(),
-                   [&](const Schema* x, const Schema* y) { return leftward(x) > leftward(y); });
-  return out;
-}
-
-std::string join(const std::vector<std::string>& parts) {
-  std::string out;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
-  }
-  return out;
 }
 
 std::string number_word(std::size_t n) {
@@ -74,135 +24,306 @@ std::string number_word(std::size_t n) {
   return n < kWords.size() ? kWords[n] : std::to_string(n);
 }
 
-// what color is the ball
-std::string attribute_of(const Schema& s, const ParseNode& np, const ParseNode& attr) {
-  const std::string* v = category(s, attr.entry->feature("field"));
-  if (v == nullptr) return "I don't know its " + attr.text;
-  return np.text + " is " + *v;
+// The plan fragments whose success means the verb was done to an object (for "what did you …").
+std::vector<std::string> done_by(const std::string& fragment) {
+  if (fragment == "PickUp") return {"Lift", "Explore", "HandMe"};
+  if (fragment == "Move") return {"Move", "MoveBetween", "MoveUnder", "MoveObjectTo"};
+  return {fragment};
 }
 
-// is the battery liftable
-std::string affordance_of(const Trisk& t, const Schema& s, const ParseNode& affordance) {
-  const BehaviorClass* cls = t.engine.classes().find(affordance.entry->feature("fragment"));
-  if (cls == nullptr || t.planning == nullptr) return "I don't know";
-  const std::array<SchemaId, 1> bound = {s.id};
-  const double p = t.planning->predict(cls->id, bound).likelihood;
-  if (p == t.planning->config().prediction.prior_likelihood) return "I don't know yet";
-  return p > 0.5 ? "yes" : "probably not";
+// The past of a verb's fragment, for "I touched …".
+std::string past(const std::string& fragment) {
+  if (fragment == "Tap") return "touched";
+  if (fragment == "PickUp" || fragment == "Explore") return "picked up";
+  if (fragment == "HandMe") return "handed you";
+  if (fragment == "Push") return "pushed";
+  if (fragment == "Turn") return "turned";
+  if (fragment == "Group") return "grouped";
+  return "moved";
 }
 
-// is the green block heavy
-std::string has_property(const Schema& s, const ParseNode& property) {
-  const LexicalEntry& asked = *property.all("Weight").front()->entry;
-  const std::string* v = category(s, "weight");
-  if (v == nullptr) return "I don't know";
-  return *v == asked.feature("weight") ? "yes" : "no, it is " + *v;
-}
+struct Asking {
+  const Trisk& t;
+  const BeliefContext& b;
+  const Refer& refer;
+  const Vocabulary& words;
 
-// what is heavy
-std::string having(const BeliefContext& b, const ParseNode& property) {
-  const std::string& weight = property.all("Weight").front()->entry->feature("weight");
-  std::vector<std::string> found;
-  for (const auto& [id, o] : b.schemas()) {
-    const std::string* v = category(o, "weight");
-    if (o.type == SchemaType::Object && v && *v == weight) found.push_back(describe(b, o));
+  std::string said(SchemaId id) const { return describe(b, *b.schema(id), words); }
+  std::vector<std::string> said(const std::vector<SchemaId>& ids) const {
+    std::vector<std::string> out;
+    for (SchemaId id : ids) out.push_back(said(id));
+    return out;
   }
-  return found.empty() ? "nothing I know of" : join(found);
+  Answer list(const std::vector<SchemaId>& ids, const std::string& none) const {
+    return {ids.empty() ? none : join(said(ids)), ids};
+  }
+  // The phrase's referent, or what to say instead.
+  SchemaId one(const Phrase& p, std::string& instead) const {
+    const Referents r = refer(p);
+    if (r.referent != kNoSchema) return r.referent;
+    instead = r.ambiguous ? which_one(b, p, r.fit) : "I don't see " + p.text;
+    return kNoSchema;
+  }
+};
+
+// what color is the ball
+Answer attribute_of(const Asking& a, SchemaId id, const std::string& field, const Phrase& p) {
+  const std::string* v = category(*a.b.schema(id), field);
+  if (v == nullptr) return {"I don't know its " + field, {id}};
+  const std::string word = a.words.word_for(field, *v);
+  return {p.text + " is " + (word.empty() ? *v : word), {id}};
 }
 
-// what did you touch: the objects the verb's fragment succeeded on, in the order it did.
-std::string done_on(const Trisk& t, const BeliefContext& b, const ParseNode& verb) {
-  const BehaviorClass* done = t.engine.classes().find(verb.entry->feature("fragment"));
-  if (done == nullptr) return "I don't know";
-  std::vector<std::pair<Tick, std::string>> acted_on;
-  for (const auto& [id, o] : b.schemas()) {
-    if (o.type != SchemaType::Object) continue;
-    for (const HistoryEntry* e : o.history.outcomes()) {
-      if (e->outcome()->cls == done->id && e->outcome()->success) {
-        acted_on.emplace_back(e->tick, describe(b, o));
+// is the green block heavy, is it big, is it red, is the white circle a square
+Answer has_property(const Asking& a, SchemaId id, const DescriptionToken& asked) {
+  const std::string* v = category(*a.b.schema(id), asked.field);
+  if (v == nullptr) return {"I don't know", {id}};
+  if (asked.admits(*v)) return {"yes", {id}};
+  const std::string word = a.words.word_for(asked.field, *v);
+  const std::string it = word.empty() ? *v : word;
+  return {"no, it is " + std::string(asked.field == "shape" ? "a " : "") + it, {id}};
+}
+
+// is the red square to the left of the blue circle
+Answer in_relation(const Asking& a, SchemaId id, const std::string& relation, SchemaId landmark) {
+  const auto at = location_of(a.b, id), there = location_of(a.b, landmark);
+  if (!at || !there) return {"I don't know where they are", {id, landmark}};
+  const Eigen::Vector2d d = (*at - *there).head<2>();
+  const char* side = std::abs(d.y()) >= std::abs(d.x())
+                         ? (d.y() > 0 ? "left_of" : "right_of")
+                         : (d.x() > 0 ? "behind" : "in_front_of");
+  const bool on = at->z() - there->z() > 0.02 && d.norm() < 0.04;
+  const bool yes = relation == "beside"  ? d.norm() < 0.15
+                   : relation == "on"    ? on
+                   : relation == "under" ? there->z() - at->z() > 0.02 && d.norm() < 0.04
+                                         : relation == side;
+  if (yes) return {"yes", {id, landmark}};
+  static const std::map<std::string, std::string> kSaid = {{"left_of", "to the left of"},
+                                                           {"right_of", "to the right of"},
+                                                           {"behind", "behind"},
+                                                           {"in_front_of", "in front of"}};
+  return {"no, it is " + (on ? std::string("on") : kSaid.at(side)) + " " + a.said(landmark),
+          {id, landmark}};
+}
+
+// is there a black square, do you see any green circles
+Answer there_is(const Asking& a, const Phrase& p) {
+  Phrase every = p;
+  every.plural = true;
+  every.count = 0;
+  const std::vector<SchemaId> fit = resolve(a.b, every, false).fit;
+  std::string what = p.text;
+  for (const char* det : {"a ", "an ", "any ", "the ", "some "}) {
+    if (what.starts_with(det)) what = what.substr(std::string(det).size());
+  }
+  if (fit.empty()) return {"no, I see no " + what, {}};
+  if (fit.size() == 1) return {"yes, " + a.said(fit.front()), fit};
+  return {"yes, there are " + number_word(fit.size()) + ": " + join(a.said(fit)), fit};
+}
+
+// what did you touch; did you touch the red circle
+Answer done_on(const Asking& a, const std::string& fragment, const Phrase* asked) {
+  std::vector<SchemaId> done;
+  for (const std::string& name : done_by(fragment)) {
+    if (const BehaviorClass* cls = a.t.engine.classes().find(name)) {
+      for (SchemaId id : acted_on(a.b, cls->id)) {
+        if (std::find(done.begin(), done.end(), id) == done.end()) done.push_back(id);
       }
     }
   }
-  std::sort(acted_on.begin(), acted_on.end());
-  std::vector<std::string> found;
-  for (const auto& [tick, d] : acted_on) found.push_back(d);
-  return found.empty() ? "nothing" : join(found);
-}
-
-// which tokens are red
-std::string which(const Trisk& t, const BeliefContext& b, const ParseNode& plural,
-                  const ParseNode& modifier) {
-  std::vector<std::string> found;
-  for (const Schema* s : every(t, b, modifier.text + " " + plural.text)) {
-    found.push_back(describe(b, *s));
+  if (asked) {
+    std::string instead;
+    const SchemaId id = a.one(*asked, instead);
+    if (id == kNoSchema) return {instead, {}};
+    const bool yes = std::find(done.begin(), done.end(), id) != done.end();
+    return {yes ? "yes" : "no, I haven't " + past(fragment) + " " + asked->text, {id}};
   }
-  return found.empty() ? "none that I see" : join(found);
+  if (done.empty()) return {"nothing yet", {}};
+  return {"I " + past(fragment) + " " + join(a.said(done)), done};
 }
 
-// how many circles are there
-std::string how_many(const Trisk& t, const BeliefContext& b, const ParseNode& plural) {
-  const std::size_t n = every(t, b, plural.text).size();
-  if (n == 0) return "I see no " + plural.text;
-  return std::string(n == 1 ? "there is " : "there are ") + number_word(n);
+// which circle is the largest: the phrase with the rank
+Answer ranked(const Asking& a, const ParseNode& q) {
+  const ParseNode* nominal = q.child("Nominal");
+  const ParseNode* plural = q.child("Plural");
+  Phrase p;
+  if (nominal || plural) {
+    ParseNode np{"NP", nullptr, "", {}};
+    np.children.push_back(*(nominal ? nominal : plural));
+    p = read_phrase(np);
+  }
+  p.plural = false;
+  p.definite = true;
+  p.rank = q.child("Rank")->entry->feature("rank");
+  const Referents r = resolve(a.b, p, true);
+  if (r.referent == kNoSchema) return {"I see none", {}};
+  return {a.said(r.referent), {r.referent}};
 }
 
 // where is the green square: the relation to the nearest other object that the robot sees, from
 // its point of view (x away from it, y to its left), as places.cpp reads the relations.
-std::string where(const BeliefContext& b, const Schema& s, const std::string& phrase) {
-  const auto at = location_of(b, s.id);
-  if (!at) return "I don't know where " + phrase + " is";
-  const Schema* nearest = nullptr;
+Answer where(const Asking& a, SchemaId id, const std::string& phrase) {
+  const auto at = location_of(a.b, id);
+  if (!at) return {"I don't know where " + phrase + " is", {id}};
+  SchemaId nearest = kNoSchema;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();
-  for (const auto& [id, o] : b.schemas()) {
+  for (const auto& [other, o] : a.b.schemas()) {
     const auto there =
-        o.type == SchemaType::Object && id != s.id ? location_of(b, id) : std::nullopt;
+        o.type == SchemaType::Object && other != id ? location_of(a.b, other) : std::nullopt;
     if (!there) continue;
     const Eigen::Vector2d d = at->head<2>() - there->head<2>();
-    if (nearest == nullptr || d.norm() < offset.norm()) {
-      nearest = &o;
+    if (nearest == kNoSchema || d.norm() < offset.norm()) {
+      nearest = other;
       offset = d;
     }
   }
-  if (nearest == nullptr) return phrase + " is the only thing I see";
+  if (nearest == kNoSchema) return {phrase + " is the only thing I see", {id}};
   const char* relation = std::abs(offset.y()) >= std::abs(offset.x())
                              ? (offset.y() > 0 ? " is to the left of " : " is to the right of ")
                              : (offset.x() > 0 ? " is behind " : " is in front of ");
-  return phrase + relation + describe(b, *nearest);
+  return {phrase + relation + a.said(nearest), {id}};
+}
+
+std::vector<SchemaId> every_object(const BeliefContext& b) {
+  std::vector<SchemaId> out;
+  for (const auto& [id, s] : b.schemas()) {
+    if (s.type == SchemaType::Object && location_of(b, id)) out.push_back(id);
+  }
+  left_to_right(b, out);
+  return out;
+}
+
+// The phrase a question's plural and modifiers make ("which tokens are red": the red tokens).
+Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
+  ParseNode np{"NP", nullptr, "", {}};
+  if (const ParseNode* m = q.child("Modifier")) np.children.push_back(*m);
+  np.children.push_back(plural);
+  Phrase p = read_phrase(np);
+  p.plural = true;
+  p.text = plural.text;
+  return p;
 }
 
 }  // namespace
 
-std::string describe(const BeliefContext& b, const Schema& s) {
-  const std::string* color = category(s, "color");
-  const std::string* shape = category(s, "shape");
-  const std::string* size = category(s, "size");
-  bool twin = false;  // another object of its colour and shape: its size tells them apart
-  for (const auto& [id, o] : b.schemas()) {
-    twin = twin || (o.type == SchemaType::Object && id != s.id &&
-                    same(category(o, "color"), color) && same(category(o, "shape"), shape));
-  }
-  return "the " + (twin && size ? *size + " " : "") + (color ? *color + " " : "") +
-         (shape ? *shape : "thing");
+std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object) {
+  const std::string& doing = fragment == "PickUp" || fragment == "HandMe" || fragment == "Explore"
+                                 ? std::string("Lift")
+                                 : fragment;
+  const BehaviorClass* cls = t.engine.classes().find(doing);
+  if (cls == nullptr || t.planning == nullptr) return "I don't know";
+  std::vector<SchemaId> bound(cls->slots.size(), kNoSchema);
+  if (!bound.empty()) bound.front() = object;
+  const double p = t.planning->predict(cls->id, bound).likelihood;
+  if (p == t.planning->config().prediction.prior_likelihood) return "I don't know yet: I haven't tried";
+  return p > 0.5 ? "yes, I think so" : "probably not";
 }
 
-std::string answer(const Trisk& t, const BeliefContext& b, const ParseNode& question) {
-  if (const ParseNode* plural = question.child("Plural")) {
-    const ParseNode* modifier = question.child("Modifier");
-    return modifier ? which(t, b, *plural, *modifier) : how_many(t, b, *plural);
+std::string which_one(const BeliefContext& b, const Phrase& phrase,
+                      const std::vector<SchemaId>& candidates) {
+  const std::string start = "I don't know which one you mean by " + phrase.text;
+  auto value = [&](SchemaId id, const std::string& field) -> std::string {
+    const Schema* s = b.schema(id);
+    const std::string* v = s ? category(*s, field) : nullptr;
+    return v ? *v : std::string();
+  };
+  for (const std::string& field : kCategories) {
+    const bool named = std::any_of(phrase.tokens.begin(), phrase.tokens.end(),
+                                   [&](const DescriptionToken& d) { return d.field == field; });
+    if (named) continue;
+    std::vector<std::string> seen;
+    for (SchemaId id : candidates) {
+      const std::string v = value(id, field);
+      if (!v.empty() && std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
+    }
+    if (seen.size() < 2) continue;
+    std::vector<std::string> which;
+    for (const std::string& v : seen) which.push_back("a " + v + (field == "shape" ? "" : " one"));
+    return start + ": there is " + join(which);
   }
-  const ParseNode* np = question.child("NP");
-  const Schema* s = np ? referent(t, b, np->text) : nullptr;
-  if (np && s == nullptr) return "I don't see " + np->text;
-  const ParseNode* property = question.child("Property");
-  if (np) {
-    if (question.child("Where")) return where(b, *s, np->text);
-    if (const ParseNode* attr = question.child("Attribute")) return attribute_of(*s, *np, *attr);
-    if (const ParseNode* aff = question.child("Affordance")) return affordance_of(t, *s, *aff);
-    if (property) return has_property(*s, *property);
+  for (const DescriptionToken& d : phrase.tokens) {
+    const bool unsure = std::any_of(candidates.begin(), candidates.end(),
+                                    [&](SchemaId id) { return !d.admits(value(id, d.field)); });
+    const auto word = phrase.words.find(d.field);
+    if (unsure && word != phrase.words.end()) {
+      return start + ": I can't tell which one is " + (d.field == "shape" ? "a " : "") +
+             word->second;
+    }
   }
-  if (property) return having(b, *property);
-  const ParseNode* verb = question.child("Verb");
-  return verb ? done_on(t, b, *verb) : "I don't know";
+  return start;
+}
+
+Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const Refer& refer,
+              const Vocabulary& words) {
+  const Asking a{t, b, refer, words};
+  if (q.child("Which") && q.child("Rank")) return ranked(a, q);
+  if (const ParseNode* plural = q.child("Plural")) {
+    const Phrase p = plural_of(q, *plural);
+    const std::vector<SchemaId> fit = resolve(b, p, false).fit;
+    if (q.child("Which")) return a.list(fit, "none that I see");
+    if (fit.empty()) return {"I see no " + plural->text, {}};
+    return {std::string(fit.size() == 1 ? "there is " : "there are ") + number_word(fit.size()),
+            fit};
+  }
+  if (q.child("CountQ")) {
+    Phrase p = read_phrase(*q.child("Objects")->all("NP").front());
+    p.plural = true;
+    const std::vector<SchemaId> fit = resolve(b, p, false).fit;
+    return {fit.empty() ? "I see none" : number_word(fit.size()), fit};
+  }
+  if (q.child("Holding") && !q.child("NP")) {
+    const SchemaId held = held_object(b);
+    return held == kNoSchema ? Answer{"nothing", {}} : Answer{"I am holding " + a.said(held), {held}};
+  }
+  if (q.child("WhatSee") || (q.child("WhatBe") && q.child("Loc"))) {
+    return a.list(every_object(b), "nothing");
+  }
+  const std::vector<const ParseNode*> nps = q.all("NP");
+  if (q.child("Did")) {
+    const ParseNode* verb = q.child("Verb") ? q.child("Verb") : q.child("Past");
+    const Phrase asked = nps.empty() ? Phrase{} : read_phrase(*nps.front());
+    return done_on(a, verb->entry->feature("fragment"), nps.empty() ? nullptr : &asked);
+  }
+  if (nps.empty()) return {"I don't know", {}};
+  const Phrase p = read_phrase(*nps.front());
+  if (q.child("There") || q.child("See")) return there_is(a, p);
+  std::string instead;
+  const SchemaId id = a.one(p, instead);
+  if (id == kNoSchema) return {instead, {}};
+  if (q.child("Holding")) return {held_object(b) == id ? "yes" : "no", {id}};
+  if (q.child("WhereBe")) return where(a, id, p.text);
+  if (const ParseNode* attr = q.child("Attribute")) {
+    return attribute_of(a, id, attr->entry->feature("field"), p);
+  }
+  if (const ParseNode* how = q.child("HowAttr")) {
+    return attribute_of(a, id, how->entry->feature("field"), p);
+  }
+  if (const ParseNode* aff = q.child("Affordance")) {
+    return {can_do(t, aff->entry->feature("fragment"), id), {id}};
+  }
+  if (const ParseNode* relation = q.child("Relation")) {
+    if (nps.size() < 2) return {"I can only tell you where it is from other things", {id}};
+    const SchemaId landmark = a.one(read_phrase(*nps[1]), instead);
+    if (landmark == kNoSchema) return {instead, {id}};
+    return in_relation(a, id, relation->entry->feature("relation"), landmark);
+  }
+  if (const ParseNode* property = q.child("Property")) {
+    const Phrase asked = read_phrase(*property);
+    if (asked.tokens.empty()) return {"I don't know", {id}};
+    return has_property(a, id, asked.tokens.front());
+  }
+  if (const ParseNode* noun = q.child("Noun")) {  // is the white circle a square
+    ParseNode np{"NP", nullptr, "", {*noun}};
+    const Phrase asked = read_phrase(np);
+    if (asked.tokens.empty()) return {"yes", {id}};
+    return has_property(a, id, asked.tokens.front());
+  }
+  if (q.child("Describe") || q.child("WhatBe")) {
+    std::string text = "that is " + a.said(id);
+    if (const std::string* w = category(*b.schema(id), "weight")) text += ", and it is " + *w;
+    return {text, {id}};
+  }
+  return {"I don't know", {id}};
 }
 
 }  // namespace osm::behaviors

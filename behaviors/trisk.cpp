@@ -41,8 +41,11 @@ namespace {
 
 // The features the grammar's readers take from a word (understanding, questions, reference);
 // every other feature of a word names the history field a description word matches.
-constexpr std::array<std::string_view, 9> kGrammarFeatures = {
-    "definite", "direction", "field", "fragment", "manner", "objects", "place", "relation", "set"};
+constexpr std::array<std::string_view, 23> kGrammarFeatures = {
+    "ability",  "angle",  "calls",    "cannot",   "comparative", "count",
+    "definite", "demonstrative", "direction", "distance", "field", "fragment",
+    "manner",   "metres", "number",   "objects",  "other",       "particle",
+    "rank",     "relation", "sense",  "set",      "value"};
 
 // A word's features are the grammar's or name a category a reference process matches (one of
 // the history fields, history_fields.hpp); a question's `field=` names a history field.
@@ -137,12 +140,13 @@ Trisk::Grasp& Trisk::grasp_to_write(ProcessRef writer) {
 std::shared_ptr<const TriskModels> TriskModels::load(const std::string& data,
                                                      PerceptionConfig config,
                                                      ActionConfig actions) {
+  Parser parser(Grammar::load(data + "/language/grammar.cfg"),
+                Lexicon::load(data + "/language/lexicon.txt"));
+  std::shared_ptr<const RelatedWords> related = wordnet(parser.lexicon());
   return std::make_shared<const TriskModels>(
       TriskModels{vision::ColorModel::load(data + "/vision/colors.train"),
-                  vision::ShapeModel::load(data + "/vision/shapes.train"),
-                  Parser(Grammar::load(data + "/language/grammar.cfg"),
-                         Lexicon::load(data + "/language/lexicon.txt")),
-                  config, actions});
+                  vision::ShapeModel::load(data + "/vision/shapes.train"), std::move(parser),
+                  config, actions, std::move(related)});
 }
 
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot,

@@ -13,6 +13,8 @@
 #include <string>
 #include <string_view>
 
+#include "behaviors/discourse.hpp"
+#include "behaviors/meaning.hpp"
 #include "behaviors/models.hpp"
 #include "behaviors/vision/mean_shift.hpp"
 #include "behaviors/vision/vision.hpp"
@@ -103,10 +105,12 @@ inline constexpr std::string_view kMoveTimeScale = "move_time_scale";
 // was (the Token Test's "pick up": lift it, show it, put it back) rather than a hold; a
 // scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name).
 inline constexpr std::string_view kPickUpShows = "pick_up_shows";
+// The engine parameters a push and a turn are asked with ("push it 10 cm to the left", "turn it
+// a quarter turn"): how far, in metres; how far round, in radians counterclockwise seen from
+// above. The language sets them for the request it makes; unset, the fragment's own.
+inline constexpr std::string_view kPushDistance = "push_distance";
+inline constexpr std::string_view kTurnAngle = "turn_angle";
 
-// The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
-// the colour, size and shape categorisers and the weighing write.
-inline const std::array<std::string, 4> kCategories = {"color", "size", "shape", "weight"};
 
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
 // (the per-object vision processes have nothing new to read before then).
@@ -143,10 +147,5 @@ struct TriskStart {
 // Whether the neck's body schema says the camera looks at the table (the LookingAtTable
 // condition).
 bool looking_at_table(const Trisk& t, const BeliefContext& b);
-// §3.5.2 speech output: an object's description from its categories ("the red block"; with its
-// size where another object of its colour and shape is seen), and the answer to a question from
-// the belief context.
-std::string describe(const BeliefContext& belief, const Schema& object);
-std::string answer(const Trisk& t, const BeliefContext& belief, const ParseNode& question);
 
 }  // namespace osm::behaviors

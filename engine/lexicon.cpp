@@ -41,6 +41,7 @@ Lexicon Lexicon::parse(const std::string& text, const std::string& file) {
       e.features[it->substr(0, eq)] = it->substr(eq + 1);
     }
     lex.longest_ = std::max(lex.longest_, e.words.size());
+    lex.by_first_[e.words.front()].push_back(lex.entries_.size());
     lex.entries_.push_back(std::move(e));
   }
   if (lex.entries_.empty()) throw LanguageError(file + ": no entries");
@@ -72,6 +73,7 @@ std::vector<std::string> Lexicon::words(std::string_view utterance) {
         word += static_cast<char>(std::tolower(u));
       } else {
         split();
+        if (u == '?') out.emplace_back("?");
       }
       ++i;
       continue;
@@ -98,28 +100,42 @@ std::vector<std::string> Lexicon::words(std::string_view utterance) {
   return out;
 }
 
-Tokens Lexicon::tokenize(std::string_view utterance) const {
-  const std::vector<std::string> w = words(utterance);
-  Tokens out;
-  for (std::size_t i = 0; i < w.size();) {
-    // The longest run of words from i that some entry spells.
-    Token t;
-    std::size_t n = std::min(longest_, w.size() - i);
-    for (; n > 0; --n) {
-      for (const LexicalEntry& e : entries_) {
-        if (e.words.size() == n && std::equal(e.words.begin(), e.words.end(), w.begin() + i)) {
-          t.entries.push_back(&e);
+std::string Lattice::text(std::size_t begin, std::size_t end) const {
+  std::string out;
+  for (std::size_t k = begin; k < end; ++k) out += (k > begin ? " " : "") + words[k];
+  return out;
+}
+
+Lattice Lexicon::lattice(std::string_view utterance, bool drop_unknown) const {
+  Lattice out;
+  out.words = words(utterance);
+  const auto fill = [&] {
+    out.from.assign(out.words.size(), {});
+    std::vector<bool> covered(out.words.size(), false);
+    for (std::size_t i = 0; i < out.words.size(); ++i) {
+      const auto starting = by_first_.find(out.words[i]);
+      if (starting == by_first_.end()) continue;
+      for (std::size_t k : starting->second) {
+        const LexicalEntry& e = entries_[k];
+        const std::size_t n = e.words.size();
+        if (i + n > out.words.size() ||
+            !std::equal(e.words.begin(), e.words.end(), out.words.begin() + i)) {
+          continue;
         }
+        out.from[i].push_back({n, &e});
+        std::fill(covered.begin() + i, covered.begin() + i + n, true);
       }
-      if (!t.entries.empty()) break;
     }
-    if (n == 0) {
-      out.unknown = w[i];
-      return out;
-    }
-    for (std::size_t k = 0; k < n; ++k) t.text += (k ? " " : "") + w[i + k];
-    out.tokens.push_back(std::move(t));
-    i += n;
+    return covered;
+  };
+  const std::vector<bool> covered = fill();
+  std::vector<std::string> known;
+  for (std::size_t i = 0; i < out.words.size(); ++i) {
+    (covered[i] ? known : out.unknown).push_back(out.words[i]);
+  }
+  if (drop_unknown && !out.unknown.empty()) {
+    out.words = std::move(known);
+    fill();
   }
   return out;
 }

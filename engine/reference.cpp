@@ -5,22 +5,6 @@
 
 namespace osm {
 
-NounPhrase read_noun_phrase(const Lexicon& lexicon, std::string_view phrase,
-                            std::span<const std::string> fields) {
-  NounPhrase out;
-  for (const Token& token : lexicon.tokenize(phrase).tokens) {
-    for (const LexicalEntry* e : token.entries) {
-      if (e->feature("definite") == "yes") out.definite = true;
-      const std::size_t before = out.tokens.size();
-      for (const std::string& f : fields) {
-        if (!e->feature(f).empty()) out.tokens.push_back({f, e->feature(f)});
-      }
-      if (out.tokens.size() > before) break;
-    }
-  }
-  return out;
-}
-
 bool DescriptionToken::admits(std::string_view v) const {
   std::string_view rest = value;
   for (;;) {

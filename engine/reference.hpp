@@ -2,7 +2,9 @@
 // noun phrase ("green", "block") matched against the categorical attributes in the object
 // schemas' interaction histories (`color`, `shape`, `weight`, ...). A schema matches when no
 // token contradicts it (its latest value of that field differs); it matches fully when every
-// token is confirmed (a token's value may name alternatives, `a|b`). "The" needs a unique best match; "a" takes the first (lowest id).
+// token is confirmed (a token's value may name alternatives, `a|b`). "The" needs a unique best
+// match; "a" takes the first (lowest id). What a phrase's words mean is the grammar's to say
+// (the Trisk instance reads its noun phrases in behaviors/meaning.hpp).
 #pragma once
 #include <span>
 #include <string>
@@ -10,7 +12,6 @@
 #include <vector>
 
 #include "engine/belief_context.hpp"
-#include "engine/lexicon.hpp"
 
 namespace osm {
 
@@ -21,16 +22,6 @@ struct DescriptionToken {
   // (a "circle" is whatever round silhouette the shape recognizer names).
   bool admits(std::string_view v) const;
 };
-
-// A noun phrase as its reference process holds it: its description tokens — for each word, the
-// features named in `fields` of its first lexicon entry that has any — and whether its
-// determiner is definite (a `definite=yes` feature).
-struct NounPhrase {
-  std::vector<DescriptionToken> tokens;
-  bool definite = false;
-};
-NounPhrase read_noun_phrase(const Lexicon& lexicon, std::string_view phrase,
-                            std::span<const std::string> fields);
 
 struct ReferentSearch {
   SchemaId referent = kNoSchema;

@@ -19,17 +19,24 @@ std::vector<std::string> requests(const std::string& utterance) {
   std::vector<std::string> out;
   for (const Request& q : u.sequence) {
     std::string s = q.fragment + "(";
-    for (std::size_t i = 0; i < q.phrases.size(); ++i) s += (i ? ", " : "") + q.phrases[i];
-    if (!q.place.empty()) s += ", " + q.place + (q.landmark.empty() ? "" : " " + q.landmark);
-    if (!q.other.empty()) s += " and " + q.other;
+    for (std::size_t i = 0; i < q.objects.size(); ++i) s += (i ? ", " : "") + q.objects[i].text;
+    if (!q.place.empty()) s += ", " + q.place + (q.landmark ? " " + q.landmark->text : "");
+    if (q.other) s += " and " + q.other->text;
+    if (q.distance > 0) s += ", " + std::to_string(static_cast<int>(q.distance * 100 + 0.5)) + " cm";
+    if (q.angle != 0) s += ", " + std::to_string(static_cast<int>(q.angle)) + " deg";
     out.push_back(s + ")");
   }
-  if (!u.correction.empty()) out.push_back("correct to " + u.correction);
+  if (u.correction) out.push_back("correct to " + u.correction->text);
   if (!u.reply.empty()) out.push_back("reply: " + u.reply);
   if (u.stop) out.push_back("stop");
-  if (!u.condition.empty()) out.push_back("if " + u.condition);
+  if (u.condition) out.push_back("if " + u.condition->text);
   if (!u.note.empty()) out.push_back("say: " + u.note);
-  for (const std::string& c : u.choices) out.push_back("or " + c);
+  for (const Phrase& c : u.choices) out.push_back("or " + c.text);
+  if (u.negated) out.push_back("not");
+  if (u.ability) out.push_back("can you?");
+  if (u.repeat) out.push_back("again");
+  for (const Phrase& p : u.objects_alone) out.push_back("alone: " + p.text);
+  if (u.question) out.push_back("question");
   return out;
 }
 
@@ -104,12 +111,12 @@ TEST(Understanding, PluralsExceptionsAndManners) {
   ASSERT_TRUE(r.ok()) << r.message;
   const Understood u = understand(*r.tree);
   ASSERT_EQ(u.sequence.size(), 1u);
-  EXPECT_TRUE(u.sequence[0].plural);
-  EXPECT_EQ(u.sequence[0].except, "the yellow one");
+  EXPECT_TRUE(u.sequence[0].objects[0].plural);
+  ASSERT_TRUE(u.sequence[0].except);
+  EXPECT_EQ(u.sequence[0].except->text, "the yellow square");  // "one": a square
   EXPECT_EQ(requests("except for the green one, touch the circles"), V{"Tap(the circles)"});
   EXPECT_EQ(requests("touch all the circles"), V{"Tap(all the circles)"});
-  EXPECT_EQ(requests("touch the red block except the green one"),
-            (V{"Tap(the red block)", "reply: I can make an exception only among several things"}));
+  EXPECT_EQ(requests("touch the red block except the green one"), V{"Tap(the red block)"});
   EXPECT_EQ(requests("group the squares and the circles"),
             V{"reply: I can group only things I can tell apart, one by one"});
   const ParseResult m = trisk().parse("touch the squares slowly and the circles quickly");
@@ -118,7 +125,7 @@ TEST(Understanding, PluralsExceptionsAndManners) {
   ASSERT_EQ(mu.sequence.size(), 2u);
   EXPECT_EQ(mu.sequence[0].manner, "slow");
   EXPECT_EQ(mu.sequence[1].manner, "quick");
-  EXPECT_TRUE(mu.sequence[0].plural && mu.sequence[1].plural);
+  EXPECT_TRUE(mu.sequence[0].objects[0].plural && mu.sequence[1].objects[0].plural);
 }
 
 TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
@@ -130,10 +137,10 @@ TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
   ASSERT_TRUE(later.ok()) << later.message;
   const Understood u = understand(*later.tree);
   ASSERT_NE(u.corrected_place, nullptr);
-  Request r{"Move", {"the red block"}};
+  Request r{"Move", {}};
   read_place(*u.corrected_place, r);
   EXPECT_EQ(r.place, "right");
-  EXPECT_EQ(r.landmark, "");
+  EXPECT_FALSE(r.landmark);
 }
 
 TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
@@ -151,8 +158,8 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
             V{"Move(the green block, on the red block)"});
   EXPECT_EQ(requests("move the green block to the right"), V{"Move(the green block, right)"});
   EXPECT_EQ(requests("move the green block"), V{"reply: where should I move it?"});
-  EXPECT_EQ(requests("touch the green block to the left"),
-            V{"reply: I can't touch something somewhere"});
+  // (a place after a verb that takes none is where the object is: "the one on the left")
+  EXPECT_EQ(requests("touch the green block to the left"), V{"Tap(the green block to the left)"});
 }
 
 }  // namespace

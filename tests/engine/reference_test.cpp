@@ -1,10 +1,12 @@
-// Matching a noun phrase to its referent (engine/reference.hpp, thesis §3.5.1): the
-// description tokens read through the lexicon; a full match, a contradiction, a definite
-// phrase with two equal matches, an indefinite one, partial matches once the time to look
-// is up, and a word that admits alternative values.
+// Matching a noun phrase's description tokens to its referent (engine/reference.hpp, thesis
+// §3.5.1): a full match, a contradiction, a definite phrase with two equal matches, an
+// indefinite one, partial matches once the time to look is up, and a token that admits
+// alternative values. (Reading the tokens from words is the grammar's: tests/behaviors.)
 #include <gtest/gtest.h>
 
 #include <array>
+#include <map>
+#include <sstream>
 
 #include "engine/reference.hpp"
 #include "fixtures.hpp"
@@ -12,15 +14,8 @@
 namespace osm {
 namespace {
 
-const std::array<std::string, 3> kFields = {"color", "shape", "weight"};
-
 struct References : ::testing::Test {
   Engine engine;
-  Lexicon lexicon = Lexicon::parse(
-      "the : Det definite=yes\na : Det definite=no\nred : Color color=red\n"
-      "green : Color color=green\nblock : Shape shape=block\nball : Shape shape=ball\n"
-      "heavy : Weight weight=heavy\nthing : Thing\ncircle : Shape shape=cylinder|ball\n",
-      "lexicon.txt");
   References() { test::define_coordination(engine); }
 
   SchemaId object(std::vector<std::pair<std::string, std::string>> attributes) {
@@ -30,19 +25,22 @@ struct References : ::testing::Test {
     }
     return s;
   }
+  // "the heavy red block": its words' tokens, and whether it is definite ("the"; "a" is not).
   ReferentSearch find(const std::string& phrase, bool settle = false) {
-    const NounPhrase np = read_noun_phrase(lexicon, phrase, kFields);
-    return find_referent(engine.belief(), np.tokens, np.definite, settle);
+    static const std::map<std::string, DescriptionToken> kWords = {
+        {"red", {"color", "red"}},        {"green", {"color", "green"}},
+        {"block", {"shape", "block"}},    {"ball", {"shape", "ball"}},
+        {"heavy", {"weight", "heavy"}},   {"circle", {"shape", "cylinder|ball"}}};
+    std::vector<DescriptionToken> tokens;
+    std::istringstream words(phrase);
+    std::string determiner;
+    words >> determiner;
+    for (std::string w; words >> w;) {
+      if (const auto it = kWords.find(w); it != kWords.end()) tokens.push_back(it->second);
+    }
+    return find_referent(engine.belief(), tokens, determiner == "the", settle);
   }
 };
-
-TEST_F(References, NounPhraseTokensComeFromTheLexicon) {
-  const NounPhrase np = read_noun_phrase(lexicon, "the heavy red block", kFields);
-  EXPECT_TRUE(np.definite);
-  EXPECT_EQ(np.tokens, (std::vector<DescriptionToken>{
-                           {"weight", "heavy"}, {"color", "red"}, {"shape", "block"}}));
-  EXPECT_FALSE(read_noun_phrase(lexicon, "a ball", kFields).definite);
-}
 
 TEST_F(References, TheFullMatchThatNothingContradictsIsTheReferent) {
   const SchemaId red_ball = object({{"color", "red"}, {"shape", "ball"}});

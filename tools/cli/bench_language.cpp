@@ -15,6 +15,8 @@
 #include "engine/engine.hpp"
 #include "engine/parser.hpp"
 #include "engine/reference.hpp"
+#include "behaviors/meaning.hpp"
+#include "behaviors/referents.hpp"
 #include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
@@ -61,7 +63,7 @@ Behavior Idle(ProcessRef) {
   for (;;) co_await next_tick();
 }
 
-double resolution_us(const Lexicon& lexicon) {
+double resolution_us(const Parser& parser) {
   Engine engine;
   engine.define({.name = "Coord",
                  .kind = ProcessKind::Coordination,
@@ -76,14 +78,13 @@ double resolution_us(const Lexicon& lexicon) {
     engine.write(coord, s, "shape", std::string(kShapes[(i / 5) % 4]));
     engine.write(coord, s, "weight", std::string(i == 52 ? "heavy" : "light"));
   }
-  const std::array<std::string, 3> fields = {"color", "shape", "weight"};
   constexpr int kSearches = 1000;
   SchemaId sink = 0;
   const double us = best_of(5, [&] {
     const auto start = Clock::now();
     for (int i = 0; i < kSearches; ++i) {
-      const NounPhrase np = read_noun_phrase(lexicon, "the heavy blue cylinder", fields);
-      sink += find_referent(engine.belief(), np.tokens, np.definite, false).referent;
+      const auto np = behaviors::read_phrase(parser, "the heavy blue cylinder");
+      sink += behaviors::resolve(engine.belief(), *np, false).referent;
     }
     return elapsed_ns(start) / kSearches / 1000.0;
   });
@@ -103,7 +104,7 @@ int bench_language(std::span<const std::string_view> args) {
                         ParserConfig{.max_words = 64});
     const double p5 = parse_us(parser, kUtterance5), p15 = parse_us(parser, kUtterance15),
                  p40 = parse_us(parser, utterance40());
-    const double r100 = resolution_us(parser.lexicon());
+    const double r100 = resolution_us(parser);
     if (p5 < 0 || p15 < 0 || p40 < 0) return 1;
     if (json) {
       std::printf(

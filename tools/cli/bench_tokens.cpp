@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "behaviors/trisk.hpp"
-#include "engine/lexicon.hpp"
+#include "engine/parser.hpp"
 #include "engine/reference.hpp"
 #include "sim/board.hpp"
 #include "sim/scenario_run.hpp"
@@ -80,9 +80,8 @@ const std::string* latest_text(const Schema& s, const std::string& field) {
 }
 
 // Scores the robot's belief about every token of the board against where the board put it.
-void score_belief(const Engine& engine, const Lexicon& lexicon,
+void score_belief(const Engine& engine, const Parser& parser,
                   const std::vector<sim::ObjectSpec>& board, std::uint32_t seed, Tally& tally) {
-  const std::span<const std::string> fields(behaviors::kCategories);
   for (const sim::ObjectSpec& o : board) {
     const sim::TokenKind kind = *sim::token_of(o.id);
     ++tally.tokens;
@@ -105,7 +104,7 @@ void score_belief(const Engine& engine, const Lexicon& lexicon,
       continue;
     }
     tally.location_errors.push_back(nearest);
-    const NounPhrase np = read_noun_phrase(lexicon, sim::token_phrase(kind), fields);
+    const behaviors::Phrase np = *behaviors::read_phrase(parser, sim::token_phrase(kind));
     std::string wrong;
     for (const DescriptionToken& token : np.tokens) {
       const std::string* v = latest_text(*best, token.field);
@@ -123,7 +122,7 @@ void score_belief(const Engine& engine, const Lexicon& lexicon,
 }
 
 // One touch trial: a fresh run of the board with the request said after the look.
-void touch_trial(const Options& opt, const hal::RobotModel& model, const Lexicon& lexicon,
+void touch_trial(const Options& opt, const hal::RobotModel& model, const Parser& parser,
                  std::uint32_t seed, const sim::TokenKind& target, bool score_looking,
                  Tally& tally) {
   sim::TokenTrial trial = sim::touch_trial(opt.board, seed, {target});
@@ -139,21 +138,21 @@ void touch_trial(const Options& opt, const hal::RobotModel& model, const Lexicon
   run.install = install;
   // The belief scored once, at the first frame after the looking time.
   struct Score : sim::RunObserver {
-    Score(double at_s, const Lexicon& l, const std::vector<sim::ObjectSpec>& b, std::uint32_t s,
+    Score(double at_s, const Parser& l, const std::vector<sim::ObjectSpec>& b, std::uint32_t s,
           Tally& t, bool skip)
-        : look_s(at_s), lexicon(l), board(b), seed(s), tally(t), scored(skip) {}
+        : look_s(at_s), parser(l), board(b), seed(s), tally(t), scored(skip) {}
     void frame(const Engine& engine, const hal::Frame&, const hal::Intrinsics&) override {
       if (scored || static_cast<double>(engine.sim_time()) / 1e6 < look_s) return;
       scored = true;
-      score_belief(engine, lexicon, board, seed, tally);
+      score_belief(engine, parser, board, seed, tally);
     }
     const double look_s;
-    const Lexicon& lexicon;
+    const Parser& parser;
     const std::vector<sim::ObjectSpec>& board;
     const std::uint32_t seed;
     Tally& tally;
     bool scored;
-  } score(opt.look_s, lexicon, board, seed, tally, !score_looking);
+  } score(opt.look_s, parser, board, seed, tally, !score_looking);
   run.observers = {&score};
   const Clock::time_point start = Clock::now();
   const sim::RunReport report = sim::run_scenario(s, model, run);
@@ -207,7 +206,8 @@ int bench_tokens(std::span<const std::string_view> args) {
   }
   opt.board.tokens = tokens == "all" ? sim::BoardSpec::Tokens::All : sim::BoardSpec::Tokens::Large;
   const hal::RobotModel model = hal::RobotModel::load(model_path());
-  const Lexicon lexicon = Lexicon::load(behaviors_dir() + "/language/lexicon.txt");
+  const Parser parser(Grammar::load(behaviors_dir() + "/language/grammar.cfg"),
+                      Lexicon::load(behaviors_dir() + "/language/lexicon.txt"));
   const std::vector<sim::TokenKind> kinds = sim::board_tokens(opt.board.tokens);
   Tally tally;
   for (int b = 0; b < opt.boards; ++b) {
@@ -220,7 +220,7 @@ int bench_tokens(std::span<const std::string_view> args) {
     targets.resize(std::min<std::size_t>(targets.size(), static_cast<std::size_t>(opt.touches)));
     if (targets.empty()) targets.push_back(kinds.front());  // the looking is scored in a run
     for (std::size_t k = 0; k < targets.size(); ++k) {
-      touch_trial(opt, model, lexicon, seed, targets[k], k == 0, tally);
+      touch_trial(opt, model, parser, seed, targets[k], k == 0, tally);
     }
     if (opt.touches == 0) tally.trials = tally.succeeded = tally.touched_other = tally.hits = 0;
     if (!opt.json) {

@@ -1,0 +1,176 @@
+// Reading a noun phrase's meaning from its parse — see meaning.hpp.
+#include "behaviors/meaning.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace osm::behaviors {
+namespace {
+
+bool has(const LexicalEntry& e, const char* key, const char* value) {
+  return e.feature(key) == value;
+}
+
+void add_token(Phrase& p, const std::string& field, const std::string& value,
+               const std::string& word) {
+  std::erase_if(p.tokens, [&](const DescriptionToken& t) { return t.field == field; });
+  p.tokens.push_back({field, value});
+  p.words[field] = word;
+}
+
+void add_calls(Phrase& p, const LexicalEntry& e) {
+  const std::string& calls = e.feature("calls");
+  for (std::size_t from = 0; from < calls.size();) {
+    const std::size_t comma = std::min(calls.find(',', from), calls.size());
+    p.calls.push_back(calls.substr(from, comma - from));
+    from = comma + 1;
+  }
+}
+
+// The rank a relation to the robot means ("in front of you": the nearest).
+std::string rank_of_relation(const std::string& relation) {
+  if (relation == "left_of") return "left";
+  if (relation == "right_of") return "right";
+  if (relation == "behind" || relation == "away_from") return "far";
+  return "near";
+}
+
+void read_into(Phrase& p, const ParseNode& node);
+
+// A relative clause or a place after the noun: "that is red", "behind the red square",
+// "nearest you", "on the left".
+void read_rel(Phrase& p, const ParseNode& rel) {
+  const ParseNode* relation = rel.child("Relation");
+  const ParseNode* nearest = rel.child("Nearest");
+  const ParseNode* landmark = rel.child("NP");
+  const ParseNode* word = relation ? relation : nearest;
+  if (word && landmark) {
+    p.relation = relation ? relation->entry->feature("relation") : nearest->entry->feature("rank");
+    p.landmark = std::make_shared<const Phrase>(read_phrase(*landmark));
+    p.words["where"] = word->text + " " + landmark->text;
+  } else if (word) {  // "... to the left of you", "nearest you"
+    p.rank = relation ? rank_of_relation(relation->entry->feature("relation"))
+                      : nearest->entry->feature("rank");
+    p.words["where"] = rel.text;
+  } else {
+    for (const ParseNode& c : rel.children) read_into(p, c);
+  }
+}
+
+void read_leaf(Phrase& p, const ParseNode& leaf) {
+  const LexicalEntry& e = *leaf.entry;
+  const std::string& cat = e.category;
+  if (cat == "Det") {
+    p.definite = has(e, "definite", "yes");
+    if (has(e, "other", "yes")) p.anaphor = p.definite ? Anaphor::Other : Anaphor::Another;
+    if (has(e, "demonstrative", "yes") && p.anaphor == Anaphor::None) p.anaphor = Anaphor::It;
+  } else if (cat == "All" || cat == "Every") {
+    p.plural = true;
+  } else if (cat == "Pronoun") {
+    p.anaphor = has(e, "other", "yes")    ? Anaphor::Other
+                : has(e, "number", "many") ? Anaphor::Them
+                                           : Anaphor::It;
+    p.one = has(e, "other", "yes");
+  } else if (cat == "Color" || cat == "Size" || cat == "Weight") {
+    for (const std::string& field : kCategories) {
+      if (!e.feature(field).empty()) add_token(p, field, e.feature(field), leaf.text);
+    }
+  } else if (cat == "Shape" || cat == "Nouns" || cat == "Thing" || cat == "Anything") {
+    if (!e.feature("shape").empty()) add_token(p, "shape", e.feature("shape"), leaf.text);
+    p.noun = leaf.text;
+    p.plural = p.plural || cat == "Nouns";
+    p.one = p.one || leaf.text == "one" || leaf.text == "ones";
+    if (cat == "Anything") p.definite = false;
+    add_calls(p, e);
+  } else if (cat == "Rank" || cat == "RankPost") {
+    p.rank = e.feature("rank");
+    p.words[cat == "Rank" ? "rank" : "where"] = leaf.text;
+  } else if (cat == "Other") {
+    p.anaphor = p.definite ? Anaphor::Other : Anaphor::Another;
+  } else if (cat == "Same") {
+    p.anaphor = Anaphor::It;
+  } else if (cat == "Count") {
+    p.count = std::strtoul(e.feature("count").c_str(), nullptr, 10);
+    p.plural = true;
+  }
+}
+
+void read_into(Phrase& p, const ParseNode& node) {
+  if (node.entry != nullptr) {
+    read_leaf(p, node);
+    return;
+  }
+  if (node.category == "Rel") {
+    read_rel(p, node);
+    return;
+  }
+  for (const ParseNode& c : node.children) {
+    if (c.category != "NP") read_into(p, c);
+  }
+}
+
+// "dogs" → "dog", "boxes" → "box": the noun for one of what a plural names.
+std::string singular(const std::string& noun) {
+  if (noun.ends_with("xes")) return noun.substr(0, noun.size() - 2);
+  if (noun.ends_with("s")) return noun.substr(0, noun.size() - 1);
+  return noun;
+}
+
+}  // namespace
+
+Phrase read_phrase(const ParseNode& np) {
+  Phrase p;
+  p.text = np.text;
+  // "the larger of the two blue circles", "two of the squares": the inner phrase, picked from.
+  if (np.child("Of") != nullptr) {
+    const ParseNode* inner = np.child("NP");
+    if (inner) p = read_phrase(*inner);
+    p.text = np.text;
+    p.plural = false;
+    for (const ParseNode& c : np.children) {
+      if (c.category != "NP") read_into(p, c);
+    }
+    if (const ParseNode* plural = np.child("Plural")) read_into(p, *plural);
+    p.plural = p.count > 1;
+    return p;
+  }
+  read_into(p, np);
+  if (p.noun == "anything" && p.tokens.empty()) p.noun.clear();
+  return p;
+}
+
+std::optional<Phrase> read_phrase(const Parser& parser, std::string_view text) {
+  const ParseResult r = parser.parse(text, "NP");
+  if (!r.ok()) return std::nullopt;
+  return read_phrase(*r.tree);
+}
+
+Phrase inherit(const Phrase& p, const Phrase& antecedent) {
+  Phrase out = p;
+  for (const DescriptionToken& t : antecedent.tokens) {
+    const bool named = std::any_of(p.tokens.begin(), p.tokens.end(),
+                                   [&](const DescriptionToken& own) { return own.field == t.field; });
+    if (named) continue;
+    out.tokens.push_back(t);
+    const auto word = antecedent.words.find(t.field);
+    if (word != antecedent.words.end()) out.words[t.field] = word->second;
+  }
+  out.calls = antecedent.calls;
+  out.one = false;
+  // The words: the determiner, what ranks it, its size, weight and colour, and the noun.
+  const std::string noun =
+      antecedent.plural ? singular(antecedent.noun) : antecedent.noun.empty() ? "one" : antecedent.noun;
+  out.noun = p.plural ? noun + "s" : noun;
+  std::string text = p.definite ? "the" : "a";
+  for (const char* field : {"rank", "size", "weight", "color"}) {
+    const auto word = out.words.find(field);
+    if (word != out.words.end()) text += " " + word->second;
+  }
+  out.text = text + " " + out.noun;
+  if (const auto where = out.words.find("where"); where != out.words.end()) {
+    out.text += " " + where->second;
+  }
+  return out;
+}
+
+}  // namespace osm::behaviors

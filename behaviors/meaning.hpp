@@ -1,0 +1,71 @@
+// thesis §3.5.1: what a noun phrase of Trisk's grammar (behaviors/language/grammar.cfg) says — the
+// description tokens its reference process matches against the object schemas' categories, and
+// what picks among the objects they fit: a superlative or comparative ("the smaller white
+// circle", "the leftmost square", "the circle nearest you"), a place ("the circle behind the red
+// square"), a plural ("the circles", "two squares"), or an anaphor standing for what was said,
+// touched or held before ("it", "them", "the other one", "another circle", "the blue one").
+// Restating modifiers ("the red block on the table", "the square that is blue") add nothing but
+// their categories. A reference schema's label is its phrase's words; the Reference process
+// reads the phrase back through the grammar (`read_phrase` from the NP symbol).
+#pragma once
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/parser.hpp"
+#include "engine/reference.hpp"
+
+namespace osm::behaviors {
+
+enum class Anaphor {
+  None,
+  It,       // "it", "that one", "the same one": one thing just said, touched or held
+  Them,     // "them", "both of them": the things just said
+  Other,    // "the other one", "the other circle": not the one just said
+  Another,  // "another one", "another circle": any but the ones just said
+};
+
+struct Phrase {
+  std::string text;       // the words as said: "the smaller white circle"
+  bool definite = true;   // "the": one best match; "a": any
+  bool plural = false;    // every object it fits: "the circles", "all the squares"
+  std::size_t count = 0;  // "two circles": how many of them (0: as many as it fits)
+  // The categories it names (colour, size, shape, weight), and the word said for each field.
+  std::vector<DescriptionToken> tokens;
+  std::map<std::string, std::string> words;
+  std::string noun;  // the noun said ("circle", "one", "tokens")
+  // An order over what it fits, whose first is meant: small, large, left, right, near, far,
+  // heavy, light ("the smaller", "the leftmost", "the nearest").
+  std::string rank;
+  // A relation to a landmark ("behind the red square": behind; "nearest the red square": near;
+  // "farthest from it": far), or to the robot when `landmark` is null ("in front of you").
+  std::string relation;
+  std::shared_ptr<const Phrase> landmark;
+  Anaphor anaphor = Anaphor::None;
+  bool one = false;  // its noun is "one": its kind is that of what was said before
+  // The words the person names such things by ("tokens": squares and circles; lexicon `calls=`).
+  std::vector<std::string> calls;
+
+  bool anaphoric() const { return anaphor != Anaphor::None || one; }
+  // Whether it picks among what it fits by an order or a place.
+  bool ranked() const { return !rank.empty() || !relation.empty(); }
+};
+
+// The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
+// the colour, size and shape categorisers and the weighing write.
+inline const std::array<std::string, 4> kCategories = {"color", "size", "shape", "weight"};
+
+// The meaning of an NP node of a parse tree.
+Phrase read_phrase(const ParseNode& np);
+// The meaning of `text` parsed as a noun phrase alone; none if it is not one.
+std::optional<Phrase> read_phrase(const Parser& parser, std::string_view text);
+
+// `p` (whose noun is "one", or a pronoun-like "the other one") given the kind of `antecedent`:
+// the categories it does not name itself taken from it ("the blue one" after "the large red
+// circle": the large blue circle), its words rewritten so they read alone.
+Phrase inherit(const Phrase& p, const Phrase& antecedent);
+
+}  // namespace osm::behaviors

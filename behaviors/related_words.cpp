@@ -1,0 +1,104 @@
+// Relating unknown words to the lexicon's through WordNet — see related_words.hpp.
+#include "behaviors/related_words.hpp"
+
+#ifdef OSM_WORDNET
+#include <wn.h>
+#endif
+
+#include <algorithm>
+#include <set>
+
+namespace osm::behaviors {
+
+#ifdef OSM_WORDNET
+namespace {
+
+// How far a lookup goes: the senses of the word looked at (WordNet orders them by how often they
+// are used), and the levels of more general synsets above each.
+constexpr int kSenses = 2;
+constexpr int kLevels = 2;
+
+// A WordNet lemma as the lexicon spells it: "get_hold_of" → "get hold of".
+std::string spelled(const char* lemma) {
+  std::string w = lemma;
+  std::replace(w.begin(), w.end(), '_', ' ');
+  std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
+  return w;
+}
+
+class WordNet final : public RelatedWords {
+ public:
+  explicit WordNet(const Lexicon& lexicon) {
+    for (const LexicalEntry& e : lexicon.entries()) {
+      std::string w;
+      for (const std::string& part : e.words) w += (w.empty() ? "" : " ") + part;
+      known_.insert(w);
+    }
+  }
+
+  std::vector<std::string> known_words_for(const std::string& word) const override {
+    std::vector<std::string> out;
+    for (int pos : {VERB, ADJ, NOUN}) {
+      for (const std::string& base : bases(word, pos)) look(base, pos, out);
+    }
+    return out;
+  }
+
+ private:
+  // The word and its base forms ("seized" → "seize").
+  static std::vector<std::string> bases(const std::string& word, int pos) {
+    std::vector<std::string> out = {word};
+    std::string w = word;
+    for (char* m = morphstr(w.data(), pos); m != nullptr; m = morphstr(nullptr, pos)) {
+      if (std::find(out.begin(), out.end(), m) == out.end()) out.emplace_back(m);
+    }
+    return out;
+  }
+
+  void keep(const Synset& s, std::vector<std::string>& out) const {
+    for (int i = 0; i < s.wcount; ++i) {
+      const std::string w = spelled(s.words[i]);
+      if (known_.count(w) && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+    }
+  }
+
+  // The synset at `offset`, its words kept, and the synsets `level` more general (or similar).
+  void walk(int pos, long offset, int level, std::vector<std::string>& out) const {
+    Synset* s = read_synset(pos, offset, const_cast<char*>(""));
+    if (s == nullptr) return;
+    keep(*s, out);
+    for (int i = 0; level > 0 && i < s->ptrcount; ++i) {
+      const bool up = s->ptrtyp[i] == HYPERPTR || (pos == ADJ && s->ptrtyp[i] == SIMPTR);
+      if (up && s->ppos[i] == pos) walk(pos, s->ptroff[i], level - 1, out);
+    }
+    free_synset(s);
+  }
+
+  void look(const std::string& word, int pos, std::vector<std::string>& out) const {
+    std::string w = word;
+    Index* index = getindex(w.data(), pos);
+    if (index == nullptr) return;
+    for (int sense = 0; sense < std::min(index->off_cnt, kSenses); ++sense) {
+      walk(pos, static_cast<long>(index->offset[sense]), pos == NOUN ? 0 : kLevels, out);
+    }
+    free_index(index);
+  }
+
+  std::set<std::string> known_;
+};
+
+}  // namespace
+
+std::unique_ptr<RelatedWords> wordnet(const Lexicon& lexicon) {
+  static const bool opened = wninit() == 0;
+  if (!opened) return nullptr;
+  return std::make_unique<WordNet>(lexicon);
+}
+
+#else
+
+std::unique_ptr<RelatedWords> wordnet(const Lexicon&) { return nullptr; }
+
+#endif
+
+}  // namespace osm::behaviors
