@@ -81,8 +81,8 @@ std::string Vocabulary::word_for(const std::string& field, const std::string& va
 Vocabulary vocabulary(const BeliefContext& b, ProcessId hearing, const Lexicon& lexicon) {
   Vocabulary v;
   const InteractionHistory* h = b.unbound_history(hearing);
-  if (h == nullptr) return v;
-  const std::vector<const HistoryEntry*> heard = h->since("heard", 0);
+  const std::vector<const HistoryEntry*> heard =
+      h ? h->since("heard", 0) : std::vector<const HistoryEntry*>{};
   for (auto it = heard.rbegin(); it != heard.rend(); ++it) {
     const std::string* text = text_of(*it);
     if (text == nullptr) continue;
@@ -94,7 +94,7 @@ Vocabulary vocabulary(const BeliefContext& b, ProcessId hearing, const Lexicon& 
         if (e.category == "Nouns") {
           if (const LexicalEntry* one = singular_of(lexicon, e)) add(v, *one);
         }
-        // "tokens": the words the test names them by
+        // "tokens", "circle": the words the test names them by
         const std::string& calls = e.feature("calls");
         for (std::size_t from = 0; from < calls.size();) {
           const std::size_t comma = std::min(calls.find(',', from), calls.size());
@@ -108,6 +108,9 @@ Vocabulary vocabulary(const BeliefContext& b, ProcessId hearing, const Lexicon& 
         }
       }
     }
+  }
+  for (const LexicalEntry& e : lexicon.entries()) {  // the robot's own words, after the person's
+    if (e.category == "Shape" && e.feature("default") == "yes") add(v, e);
   }
   return v;
 }

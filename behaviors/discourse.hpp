@@ -9,7 +9,8 @@
 //  - the touched ones: the objects a Tap succeeded on (their outcome histories);
 //  - the person's words: from Hearing's `heard`, newest first, the words they said for each
 //    shape and size ("circle" for what the shape recognizer calls a cylinder; "tokens" names
-//    squares and circles), so that the robot describes things as the person does.
+//    squares and circles), so that the robot describes things as the person does; after them
+//    the robot's own (the lexicon's `default=yes` words: the Token Test's squares and circles).
 #pragma once
 #include <string>
 #include <utility>

@@ -21,7 +21,7 @@ struct HistoryField {
   std::string_view meaning;
 };
 
-inline constexpr std::array<HistoryField, 43> kHistoryFields = {{
+inline constexpr std::array<HistoryField, 45> kHistoryFields = {{
     // object schemas: what the camera sees (visual tracking, the top-face cues)
     {"visual_location", FieldType::Vector, "where on the table the camera sees it (m)"},
     {"visual_position", FieldType::Vector, "its region's centre in the image (pixels)"},
@@ -71,6 +71,8 @@ inline constexpr std::array<HistoryField, 43> kHistoryFields = {{
     {"say", FieldType::Text, "an utterance to speak (Speaking says each in order)"},
     {"said", FieldType::Text, "an utterance spoken"},
     {"understood", FieldType::Text, "the parse of an utterance acted on"},
+    {"referents", FieldType::Vector, "the object schemas the last utterance referred to (ids)"},
+    {"fault", FieldType::Text, "a fault in reading an utterance (the robot goes on hearing)"},
     {"not_understood", FieldType::Text, "an utterance that could not be acted on"},
 }};
 

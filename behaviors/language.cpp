@@ -52,6 +52,7 @@ struct Conversation {
     ProcessId root = kNoProcess;
     bool retried = false;  // made again once because its object was not where it was believed
     std::map<int, std::vector<SchemaId>> resolved;  // by clause: the objects it was bound to
+    std::map<int, Phrase> said;                      // by clause: its first phrase
   };
   std::vector<Running> running;
   std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
@@ -172,6 +173,54 @@ SchemaId now(ProcessRef self, const Phrase& p) {
 // What an anaphor stands for.
 enum class Found { Objects, Later, Asked, Reply };
 
+// "the circle you just touched": of the objects the robot did that to and the phrase fits, the
+// newest (none if there is none).
+std::vector<SchemaId> done_like(ProcessRef self, const Trisk* t, const Phrase& p) {
+  std::vector<SchemaId> done = done_to(*t, self.belief(), p.done);
+  const std::vector<SchemaId> like = find_every(self.belief(), p.tokens);
+  std::erase_if(done, [&](SchemaId id) { return std::find(like.begin(), like.end(), id) == like.end(); });
+  if (done.empty()) return {};
+  return {done.back()};
+}
+
+// "The other one", "another circle": of the objects like `said` (the phrase before, when `p`'s noun
+// is "one") — all its categories, then without its size, then without its colour, then only those
+// `p` names itself — those not `before`; the definite "other" needs one, "another" takes the
+// first. Found::Objects with it, or Found::Reply with what to say.
+Found other_than(ProcessRef self, const Phrase& p, const Phrase* said,
+                 const std::vector<SchemaId>& before, std::vector<SchemaId>& out, std::string& reply) {
+  const BeliefContext& b = self.belief();
+  Phrase like = p.one && said ? inherit(p, *said) : p;
+  like.anaphor = Anaphor::None;
+  like.definite = p.anaphor == Anaphor::Other;
+  const auto own = [&](const char* field) {
+    return std::any_of(p.tokens.begin(), p.tokens.end(),
+                       [&](const DescriptionToken& d) { return d.field == field; });
+  };
+  std::vector<Phrase> levels = {like};
+  for (const char* less : {"size", "color"}) {
+    Phrase fewer = levels.back();
+    if (!own(less)) {
+      std::erase_if(fewer.tokens, [&](const DescriptionToken& d) { return d.field == less; });
+    }
+    levels.push_back(fewer);
+  }
+  Phrase only_own = like;
+  only_own.tokens = p.tokens;
+  if (!p.tokens.empty()) levels.push_back(only_own);
+  Referents last;
+  for (const Phrase& level : levels) {
+    last = resolve(b, level, true, before);
+    if (last.referent != kNoSchema) {
+      out = {last.referent};
+      return Found::Objects;
+    }
+    if (last.ambiguous) break;
+  }
+  reply = last.ambiguous ? which_one(b, like, last.fit) : "I see no other " + nominal(like.text);
+  return Found::Reply;
+}
+
 // The objects `p` (an anaphor of request `ri`'s object `oi`) stands for in the discourse: "it"
 // the one just said (asking which, if two were), or the one held, or the one last touched;
 // "them" the ones just said; "the other one" the one like it that was not; "another one" any
@@ -182,6 +231,12 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
   const BeliefContext& b = self.belief();
   Request& r = u.sequence[ri];
   const Phrase& p = r.objects[oi];
+  if (!p.done.empty()) {  // "the circle you just touched": the newest such that fits
+    out = done_like(self, t, p);
+    if (!out.empty()) return Found::Objects;
+    reply = "I haven't done that to anything yet";
+    return Found::Reply;
+  }
   if (r.antecedent[oi] >= 0) return Found::Later;
   std::vector<SchemaId> before = last_referents(b, t->language);
   if (p.anaphor == Anaphor::It || p.anaphor == Anaphor::Them) {
@@ -214,31 +269,7 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
     return Found::Asked;
   }
   // the other one, another one: like what was said before, but not it
-  Phrase like = p;
-  if (p.one && !c.said.empty()) like = inherit(p, c.said.back());
-  like.anaphor = Anaphor::None;
-  like.definite = p.anaphor == Anaphor::Other;
-  // The most like it first: all its categories, then without its size, then its shape alone.
-  std::vector<Phrase> levels = {like};
-  for (const char* less : {"size", "color"}) {
-    Phrase fewer = levels.back();
-    std::erase_if(fewer.tokens, [&](const DescriptionToken& d) {
-      return d.field == less && std::none_of(p.tokens.begin(), p.tokens.end(),
-                                             [&](const DescriptionToken& own) { return own.field == less; });
-    });
-    levels.push_back(fewer);
-  }
-  Referents last;
-  for (const Phrase& level : levels) {
-    last = resolve(b, level, true, before);
-    if (last.referent != kNoSchema) {
-      out = {last.referent};
-      return Found::Objects;
-    }
-    if (last.ambiguous) break;
-  }
-  reply = last.ambiguous ? which_one(b, like, last.fit) : "I see no other " + nominal(like.text);
-  return Found::Reply;
+  return other_than(self, p, c.said.empty() ? nullptr : &c.said.back(), before, out, reply);
 }
 
 // Binds the anaphors of every request (a "them" becomes one request per object); false with
@@ -302,8 +333,7 @@ std::string expand_plurals(const BeliefContext& b, std::vector<Request>& sequenc
       continue;
     }
     std::vector<SchemaId> every = resolve(b, r.objects.front(), false).fit;
-    if (r.except) {
-      Phrase except = *r.except;
+    for (Phrase except : r.except) {
       except.plural = true;
       const std::vector<SchemaId> excepted = resolve(b, except, false).fit;
       std::erase_if(every, [&](SchemaId id) {
@@ -370,8 +400,16 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
     return std::max(number_of(b, id, "visual_length").value_or(0.0),
                     number_of(b, id, "visual_width").value_or(0.0));
   };
-  std::stable_sort(pile.begin(), pile.end(),
-                   [&](SchemaId x, SchemaId y) { return width(x) > width(y) + 0.006; });
+  if (r.landmark) {  // "with the red one on top", "… at the bottom": as the person says
+    const SchemaId end = now(self, *r.landmark);
+    const auto it = std::find(pile.begin(), pile.end(), end);
+    if (it == pile.end()) return "I don't know which of them you mean by " + r.landmark->text;
+    pile.erase(it);
+    pile.insert(r.place == "top" ? pile.end() : pile.begin(), end);
+  } else {
+    std::stable_sort(pile.begin(), pile.end(),
+                     [&](SchemaId x, SchemaId y) { return width(x) > width(y) + 0.006; });
+  }
   for (std::size_t k = 1; k < pile.size(); ++k) {
     Request on = bound_request("Move", {pile[k]}, r);
     on.place = "on";
@@ -383,11 +421,15 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
 
 // "Unstack them", "take the red square off": each object named (or, none named, each resting on
 // another), the highest first, put down on the table beside where it was (held: put down).
-std::string unstack(ProcessRef self, const Trisk* t, const Request& r, std::vector<Request>& out) {
+std::string unstack(ProcessRef self, const Trisk* t, Request r, std::vector<Request>& out) {
   const BeliefContext& b = self.belief();
+  // "the pile", "both stacks": not an object but what rests on one
+  std::erase_if(r.objects, [](const Phrase& p) { return p.pile; });
+  r.bound.resize(r.objects.size());
   std::vector<SchemaId> tops;
   if (std::string why = objects_now(self, r, tops); !why.empty()) return why;
   const bool named = !tops.empty();
+  const std::size_t before = out.size();
   if (!named) {
     for (const auto& [id, s] : b.schemas()) {
       if (s.type == SchemaType::Object && support_of(b, id) > t->actions.min_support) {
@@ -406,11 +448,11 @@ std::string unstack(ProcessRef self, const Trisk* t, const Request& r, std::vect
       Request down = bound_request("Move", {id}, r);
       down.place = "beside";
       out.push_back(std::move(down));
-    } else if (named && r.objects.size() == 1) {
+    } else if (named && tops.size() == 1) {
       return described(self, t, id) + " is on the table already";
     }
   }
-  return out.empty() ? "nothing is stacked" : std::string();
+  return out.size() == before ? "nothing is stacked" : std::string();
 }
 
 // The language's acts made plan fragments: a stack into the moves that build the pile, an
@@ -421,7 +463,11 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
   const BeliefContext& b = self.belief();
   for (Request& r : sequence) {
     std::string why;
-    if (r.fragment == "Stack") {
+    const bool later = !r.antecedent.empty() && r.antecedent.front() >= 0;
+    if (later) {  // its object is known once the clause before is done: "… and put it down"
+      if (r.fragment == "Unstack") r.fragment = "SetDown";
+      out.push_back(r);
+    } else if (r.fragment == "Stack") {
       why = stack(self, r, out);
     } else if (r.fragment == "Unstack") {
       why = unstack(self, t, r, out);
@@ -432,7 +478,10 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
       const Schema* s = b.schema(id);
       const std::string* shape = s ? text_of(s->history.latest("shape")) : nullptr;
       const bool held = id != kNoSchema && held_object(b) == id;
-      if (r.fragment == "Move" && r.place == "back" && held) r.fragment = "SetDown";
+      if (r.fragment == "Move" && r.place == "back" && held) {  // "put it back"
+        r.fragment = "SetDown";
+        r.place.clear();
+      }
       if (r.fragment == "SetDown" && !held) {
         why = "I am not holding " + (s ? described(self, t, id) : r.objects.front().text);
       } else if (r.fragment == "Turn" && shape && (*shape == "cylinder" || *shape == "ball")) {
@@ -467,6 +516,7 @@ std::string start(ProcessRef self, Trisk* t, Conversation& c, const Understood& 
   Conversation::Running r;
   r.current = u.sequence.front();
   r.rest.assign(u.sequence.begin() + 1, u.sequence.end());
+  if (!r.current.objects.empty()) r.said[r.current.clause] = r.current.objects.front();
   r.root = request(self, t, r.current);
   c.last = r.current;
   c.running.push_back(std::move(r));
@@ -490,17 +540,31 @@ std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood
   return "okay";
 }
 
+// How a relation is said ("left_of": "to the left of").
+std::string relation_words(const std::string& relation) {
+  static const std::map<std::string, std::string> kSaid = {
+      {"left_of", "to the left of"}, {"right_of", "to the right of"}, {"in_front_of", "in front of"},
+      {"away_from", "away from"},    {"beside", "next to"}};
+  const auto it = kSaid.find(relation);
+  return it == kSaid.end() ? relation : it->second;
+}
+
 // "Don't touch the red circle": nothing of it is done, and a running request that does it to
 // the same object is withdrawn.
 std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
-  const Request& r = u.sequence.front();
   std::vector<SchemaId> named;
-  for (const Phrase& p : r.objects) {
-    if (const SchemaId id = now(self, p); id != kNoSchema) named.push_back(id);
+  std::vector<std::string> said;
+  for (const Request& r : u.sequence) {
+    for (const Phrase& p : r.objects) {
+      said.push_back(p.text.empty() ? "anything" : p.text);
+      if (p.text.empty()) continue;
+      if (const SchemaId id = now(self, p); id != kNoSchema) named.push_back(id);
+    }
   }
+  const Request& r = u.sequence.front();
   for (std::size_t i = c.running.size(); i-- > 0;) {
     const Conversation::Running& run = c.running[i];
-    const bool same_act = run.current.fragment == r.fragment ||
+    const bool same_act = r.fragment.empty() || run.current.fragment == r.fragment ||
                           (r.fragment == "PickUp" && run.current.fragment == "Explore");
     const auto bound = run.resolved.find(run.current.clause);
     const bool same_object =
@@ -514,8 +578,12 @@ std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood&
       pace(self, t, "");
     }
   }
-  const std::string what = r.objects.empty() ? "anything" : r.objects.front().text;
-  return "okay, I won't " + (r.verb.empty() ? std::string("do that to") : r.verb) + " " + what;
+  std::string verb = r.verb.empty() ? std::string("do that to") : r.verb;
+  if (verb.ends_with(" me")) verb.replace(verb.size() - 2, 2, "you");  // "give me" → "give you"
+  std::string where;
+  if (r.landmark) where = " " + relation_words(r.place) + " " + r.landmark->text;
+  return "okay, I won't " + verb + " " + join(said, u.sequence.size() > 1 ? " or " : " and ") +
+         where;
 }
 
 // Acts on an understood utterance; what to say back.
@@ -618,19 +686,39 @@ void watch_referents(ProcessRef self, Conversation& c) {
 }
 
 // The next request of a sequence, its phrases that point back bound to what the clause before
-// came to mean.
-void next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Running& seq) {
-  seq.current = seq.rest.front();
-  seq.rest.erase(seq.rest.begin());
-  Request& r = seq.current;
-  for (std::size_t i = 0; i < r.objects.size(); ++i) {
-    const auto meant = seq.resolved.find(r.antecedent[i]);
-    if (r.antecedent[i] >= 0 && meant != seq.resolved.end() && !meant->second.empty()) {
-      r.bound[i] = meant->second.front();
+// came to mean ("… and put it on the blue square": what was picked up; "… then the other red
+// circle": the red circle it was not). A put-down of what is no longer held is done already
+// ("take it off and put it down"). False when nothing is left to do.
+bool next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Running& seq) {
+  while (!seq.rest.empty()) {
+    seq.current = seq.rest.front();
+    seq.rest.erase(seq.rest.begin());
+    Request& r = seq.current;
+    for (std::size_t i = 0; i < r.objects.size(); ++i) {
+      const auto meant = seq.resolved.find(r.antecedent[i]);
+      if (r.antecedent[i] < 0 || meant == seq.resolved.end() || meant->second.empty()) continue;
+      const Phrase& p = r.objects[i];
+      if (p.anaphor == Anaphor::Other || p.anaphor == Anaphor::Another) {
+        const auto said = seq.said.find(r.antecedent[i]);
+        std::vector<SchemaId> found;
+        std::string reply;
+        if (other_than(self, p, said == seq.said.end() ? nullptr : &said->second, meant->second,
+                       found, reply) == Found::Reply) {
+          say(self, reply);
+          return false;
+        }
+        r.bound[i] = found.front();
+      } else {
+        r.bound[i] = meant->second.front();
+      }
     }
+    if (r.fragment == "SetDown" && held_object(self.belief()) != r.bound.front()) continue;
+    seq.said[r.clause] = r.objects.front();
+    seq.root = request(self, t, r);
+    c.last = r;
+    return true;
   }
-  seq.root = request(self, t, r);
-  c.last = r;
+  return false;
 }
 
 // Follows the ends of requests: the next of a sequence once one is achieved; "I can't do that"
@@ -662,9 +750,7 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
       self.engine().instantiate("RetractHome", {}, t->actions.give_up_priority);
     }
     if (seq == c.running.end()) continue;
-    if (r.achieved && !seq->rest.empty()) {
-      next_request(self, t, c, *seq);
-    } else {
+    if (!(r.achieved && next_request(self, t, c, *seq))) {
       c.running.erase(seq);
       if (c.running.empty()) pace(self, t, "");
     }
@@ -687,8 +773,13 @@ std::vector<Phrase> phrases_said(const Understood& u) {
 std::string ask(ProcessRef self, Trisk* t, Conversation& c, const ParseNode& question) {
   const BeliefContext& b = self.belief();
   const Refer refer = [&](const Phrase& p) {
-    if (p.anaphor != Anaphor::It && p.anaphor != Anaphor::Them) return resolve(b, p, true);
     Referents r;
+    if (!p.done.empty()) {
+      r.fit = done_like(self, t, p);
+      if (!r.fit.empty()) r.referent = r.fit.front();
+      return r;
+    }
+    if (p.anaphor != Anaphor::It && p.anaphor != Anaphor::Them) return resolve(b, p, true);
     r.fit = last_referents(b, t->language);
     if (r.fit.empty() && held_object(b) != kNoSchema) r.fit = {held_object(b)};
     if (r.fit.size() == 1) r.referent = r.fit.front();
@@ -749,7 +840,15 @@ Behavior Language(ProcessRef self, Trisk* t) {
       for (const HistoryEntry* e : heard->since("heard", read + 1))
         utterances.push_back(*text_of(e));
       read = self.now();
-      for (const std::string& u : utterances) say(self, hear(self, t, conversation, u));
+      for (const std::string& u : utterances) {
+        // A fault in reading one utterance (a bug) is traced and answered; the robot still hears.
+        try {
+          say(self, hear(self, t, conversation, u));
+        } catch (const std::exception& e) {
+          self.write_own("fault", std::string(e.what()));
+          say(self, "something went wrong as I thought about that: " + std::string(e.what()));
+        }
+      }
     }
     follow(self, t, conversation);
     co_await next_tick();
@@ -782,7 +881,8 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       co_return Outcome::success();
     }
     if (settle) {
-      const std::string reply = found.ambiguous  ? which_one(self.belief(), *phrase, found.fit)
+      const std::string reply = found.ambiguous  ? which_one(self.belief(), *phrase, found.fit,
+                                                             words_of(self, t))
                                 : found.no_landmark ? "I can't find " + phrase->landmark->text
                                                     : "I can't find " + phrase->text;
       self.engine().delete_schema(me, reply);

@@ -38,8 +38,18 @@ std::string rank_of_relation(const std::string& relation) {
 void read_into(Phrase& p, const ParseNode& node);
 
 // A relative clause or a place after the noun: "that is red", "behind the red square",
-// "nearest you", "on the left".
+// "nearest you", "on the left", "that isn't yellow", "you just touched".
 void read_rel(Phrase& p, const ParseNode& rel) {
+  if (rel.child("IsNot")) {  // what it must not be
+    Phrase not_this;
+    for (const ParseNode& c : rel.children) read_into(not_this, c);
+    p.unless.insert(p.unless.end(), not_this.tokens.begin(), not_this.tokens.end());
+    return;
+  }
+  if (const ParseNode* past = rel.child("Past")) {
+    p.done = past->entry->feature("fragment");
+    return;
+  }
   const ParseNode* relation = rel.child("Relation");
   const ParseNode* nearest = rel.child("Nearest");
   const ParseNode* landmark = rel.child("NP");
@@ -92,7 +102,11 @@ void read_leaf(Phrase& p, const ParseNode& leaf) {
   } else if (cat == "Count") {
     p.count = std::strtoul(e.feature("count").c_str(), nullptr, 10);
     p.plural = true;
+  } else if (cat == "Ordinal") {
+    p.ordinal = std::strtoul(e.feature("ordinal").c_str(), nullptr, 10);
+    p.words["ordinal"] = leaf.text;
   }
+  if (has(e, "pile", "yes")) p.pile = true;
 }
 
 void read_into(Phrase& p, const ParseNode& node) {
@@ -132,10 +146,12 @@ Phrase read_phrase(const ParseNode& np) {
     }
     if (const ParseNode* plural = np.child("Plural")) read_into(p, *plural);
     p.plural = p.count > 1;
+    if (np.child("Count") != nullptr) p.definite = false;  // "one of the red tokens": any
     return p;
   }
   read_into(p, np);
   if (p.noun == "anything" && p.tokens.empty()) p.noun.clear();
+  if (np.child("All") != nullptr) p.count = 0;  // "all three squares": every one of them
   return p;
 }
 
@@ -147,10 +163,12 @@ std::optional<Phrase> read_phrase(const Parser& parser, std::string_view text) {
 
 Phrase inherit(const Phrase& p, const Phrase& antecedent) {
   Phrase out = p;
+  // "the little green circle and then the bigger one": its order says its size
+  const bool sized = p.rank == "large" || p.rank == "small";
   for (const DescriptionToken& t : antecedent.tokens) {
     const bool named = std::any_of(p.tokens.begin(), p.tokens.end(),
                                    [&](const DescriptionToken& own) { return own.field == t.field; });
-    if (named) continue;
+    if (named || (sized && t.field == "size")) continue;
     out.tokens.push_back(t);
     const auto word = antecedent.words.find(t.field);
     if (word != antecedent.words.end()) out.words[t.field] = word->second;
@@ -162,13 +180,53 @@ Phrase inherit(const Phrase& p, const Phrase& antecedent) {
       antecedent.plural ? singular(antecedent.noun) : antecedent.noun.empty() ? "one" : antecedent.noun;
   out.noun = p.plural ? noun + "s" : noun;
   std::string text = p.definite ? "the" : "a";
-  for (const char* field : {"rank", "size", "weight", "color"}) {
+  for (const char* field : {"ordinal", "rank", "size", "weight", "color"}) {
     const auto word = out.words.find(field);
     if (word != out.words.end()) text += " " + word->second;
   }
   out.text = text + " " + out.noun;
   if (const auto where = out.words.find("where"); where != out.words.end()) {
     out.text += " " + where->second;
+  }
+  return out;
+}
+
+bool restates(const Phrase& p, const Phrase& after) {
+  if (!after.one || after.anaphor != Anaphor::None || p.plural || after.plural) return false;
+  if (!p.rank.empty() && !after.rank.empty() && p.rank != after.rank) return false;
+  for (const DescriptionToken& t : after.tokens) {
+    for (const DescriptionToken& own : p.tokens) {
+      if (own.field == t.field && own.value != t.value) return false;
+    }
+  }
+  return true;
+}
+
+Phrase merged(const Phrase& p, const Phrase& after) {
+  Phrase out = inherit(after, p);
+  out.definite = p.definite;
+  return out;
+}
+
+std::vector<Phrase> each_of(const ParseNode& np) {
+  const ParseNode* several = np.child("Several");
+  if (several == nullptr) return {read_phrase(np)};
+  const Phrase base = read_phrase(np);
+  std::vector<Phrase> out;
+  for (const ParseNode* m : several->all("Modifier")) {
+    ParseNode one{"NP", nullptr, "", {}};
+    for (const ParseNode& c : np.children) {
+      if (c.category == "Several") {
+        one.children.push_back(*m);
+      } else {
+        one.children.push_back(c);
+      }
+    }
+    Phrase p = read_phrase(one);
+    p.plural = false;
+    p.noun = base.noun.ends_with("s") ? base.noun.substr(0, base.noun.size() - 1) : base.noun;
+    p.text = (p.definite ? "the " : "a ") + m->text + " " + p.noun;
+    out.push_back(std::move(p));
   }
   return out;
 }

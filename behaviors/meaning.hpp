@@ -46,12 +46,19 @@ struct Phrase {
   std::shared_ptr<const Phrase> landmark;
   Anaphor anaphor = Anaphor::None;
   bool one = false;  // its noun is "one": its kind is that of what was said before
+  // "the second circle from the left": which of its order (1: the first; 0: not said).
+  std::size_t ordinal = 0;
+  // "a circle that is not blue", "every square that isn't yellow": what it must not be.
+  std::vector<DescriptionToken> unless;
+  // "the circle you just touched": the plan fragment the robot did to it (the newest such).
+  std::string done;
+  bool pile = false;  // "the pile", "the stacks": what rests on something and what it rests on
   // The words the person names such things by ("tokens": squares and circles; lexicon `calls=`).
   std::vector<std::string> calls;
 
-  bool anaphoric() const { return anaphor != Anaphor::None || one; }
+  bool anaphoric() const { return anaphor != Anaphor::None || one || !done.empty(); }
   // Whether it picks among what it fits by an order or a place.
-  bool ranked() const { return !rank.empty() || !relation.empty(); }
+  bool ranked() const { return !rank.empty() || !relation.empty() || ordinal > 0; }
 };
 
 // The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
@@ -67,5 +74,14 @@ std::optional<Phrase> read_phrase(const Parser& parser, std::string_view text);
 // the categories it does not name itself taken from it ("the blue one" after "the large red
 // circle": the large blue circle), its words rewritten so they read alone.
 Phrase inherit(const Phrase& p, const Phrase& antecedent);
+
+// "the green piece, the square one": whether `after` restates `p` (its noun is "one" and no
+// category it names differs from one `p` names), and `p` with what it adds.
+bool restates(const Phrase& p, const Phrase& after);
+Phrase merged(const Phrase& p, const Phrase& after);
+
+// "the yellow, white and green squares": a phrase for each of its modifiers (just itself when
+// it has no such list).
+std::vector<Phrase> each_of(const ParseNode& np);
 
 }  // namespace osm::behaviors

@@ -61,7 +61,7 @@ struct Asking {
   SchemaId one(const Phrase& p, std::string& instead) const {
     const Referents r = refer(p);
     if (r.referent != kNoSchema) return r.referent;
-    instead = r.ambiguous ? which_one(b, p, r.fit) : "I don't see " + p.text;
+    instead = r.ambiguous ? which_one(b, p, r.fit, words) : "I don't see " + p.text;
     return kNoSchema;
   }
 };
@@ -71,7 +71,7 @@ Answer attribute_of(const Asking& a, SchemaId id, const std::string& field, cons
   const std::string* v = category(*a.b.schema(id), field);
   if (v == nullptr) return {"I don't know its " + field, {id}};
   const std::string word = a.words.word_for(field, *v);
-  return {p.text + " is " + (word.empty() ? *v : word), {id}};
+  return {p.text + " is " + (field == "shape" ? "a " : "") + (word.empty() ? *v : word), {id}};
 }
 
 // is the green block heavy, is it big, is it red, is the white circle a square
@@ -123,14 +123,7 @@ Answer there_is(const Asking& a, const Phrase& p) {
 
 // what did you touch; did you touch the red circle
 Answer done_on(const Asking& a, const std::string& fragment, const Phrase* asked) {
-  std::vector<SchemaId> done;
-  for (const std::string& name : done_by(fragment)) {
-    if (const BehaviorClass* cls = a.t.engine.classes().find(name)) {
-      for (SchemaId id : acted_on(a.b, cls->id)) {
-        if (std::find(done.begin(), done.end(), id) == done.end()) done.push_back(id);
-      }
-    }
-  }
+  const std::vector<SchemaId> done = done_to(a.t, a.b, fragment);
   if (asked) {
     std::string instead;
     const SchemaId id = a.one(*asked, instead);
@@ -193,6 +186,11 @@ std::vector<SchemaId> every_object(const BeliefContext& b) {
   return out;
 }
 
+// "circles" for "the circles".
+std::string nominal_of(const Phrase& p) {
+  return p.text.starts_with("the ") ? p.text.substr(4) : p.text;
+}
+
 // The phrase a question's plural and modifiers make ("which tokens are red": the red tokens).
 Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
   ParseNode np{"NP", nullptr, "", {}};
@@ -205,6 +203,18 @@ Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
 }
 
 }  // namespace
+
+std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& b, const std::string& fragment) {
+  std::vector<SchemaId> done;
+  for (const std::string& name : done_by(fragment)) {
+    if (const BehaviorClass* cls = t.engine.classes().find(name)) {
+      for (SchemaId id : acted_on(b, cls->id)) {
+        if (std::find(done.begin(), done.end(), id) == done.end()) done.push_back(id);
+      }
+    }
+  }
+  return done;
+}
 
 std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object) {
   const std::string& doing = fragment == "PickUp" || fragment == "HandMe" || fragment == "Explore"
@@ -220,7 +230,7 @@ std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object)
 }
 
 std::string which_one(const BeliefContext& b, const Phrase& phrase,
-                      const std::vector<SchemaId>& candidates) {
+                      const std::vector<SchemaId>& candidates, const Vocabulary& words) {
   const std::string start = "I don't know which one you mean by " + phrase.text;
   auto value = [&](SchemaId id, const std::string& field) -> std::string {
     const Schema* s = b.schema(id);
@@ -238,7 +248,10 @@ std::string which_one(const BeliefContext& b, const Phrase& phrase,
     }
     if (seen.size() < 2) continue;
     std::vector<std::string> which;
-    for (const std::string& v : seen) which.push_back("a " + v + (field == "shape" ? "" : " one"));
+    for (const std::string& v : seen) {
+      const std::string word = words.word_for(field, v);
+      which.push_back("a " + (word.empty() ? v : word) + (field == "shape" ? "" : " one"));
+    }
     return start + ": there is " + join(which);
   }
   for (const DescriptionToken& d : phrase.tokens) {
@@ -286,11 +299,41 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
   }
   if (nps.empty()) return {"I don't know", {}};
   const Phrase p = read_phrase(*nps.front());
+  if ((q.child("There") || q.child("See")) && nps.size() == 2) {  // "is there a x and a y?"
+    const Answer first = there_is(a, p), second = there_is(a, read_phrase(*nps[1]));
+    const bool x = first.text.starts_with("yes"), y = second.text.starts_with("yes");
+    if (x && y) return {"yes, both", first.about};
+    return {"no: " + (x ? second.text.substr(4) : first.text.substr(4)), first.about};
+  }
   if (q.child("There") || q.child("See")) return there_is(a, p);
+  if (p.plural && q.child("Property")) {  // "are all the squares large?"
+    const Phrase asked = read_phrase(*q.child("Property"));
+    const std::vector<SchemaId> fit = resolve(b, p, false).fit;
+    if (fit.empty() || asked.tokens.empty()) return {"I see no " + nominal_of(p), {}};
+    for (SchemaId id : fit) {
+      const Answer one = has_property(a, id, asked.tokens.front());
+      if (one.text != "yes") return {"no: " + a.said(id) + " is not", fit};
+    }
+    return {"yes", fit};
+  }
   std::string instead;
   const SchemaId id = a.one(p, instead);
   if (id == kNoSchema) return {instead, {}};
   if (q.child("Holding")) return {held_object(b) == id ? "yes" : "no", {id}};
+  if (q.child("Loc") && q.child("Be")) {  // "is the green square on the table?"
+    const bool on_table = number_of(b, id, "support").value_or(0.0) < 0.02;
+    return {on_table ? "yes" : "no, it is on top of something", {id}};
+  }
+  if (q.child("Than") && nps.size() == 2) {  // "is the big green circle bigger than the small one?"
+    const SchemaId other = a.one(read_phrase(*nps[1]), instead);
+    if (other == kNoSchema) return {instead, {id}};
+    Phrase both;
+    both.rank = q.child("Rank")->entry->feature("rank");
+    both.definite = true;
+    std::vector<SchemaId> pair = {id, other};
+    const Referents r = resolve_among(b, both, pair);
+    return {r.referent == id ? "yes" : r.referent == kNoSchema ? "they are alike" : "no", {id, other}};
+  }
   if (q.child("WhereBe")) return where(a, id, p.text);
   if (const ParseNode* attr = q.child("Attribute")) {
     return attribute_of(a, id, attr->entry->feature("field"), p);

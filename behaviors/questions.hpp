@@ -49,6 +49,11 @@ using Refer = std::function<Referents(const Phrase&)>;
 Answer answer(const Trisk& t, const BeliefContext& belief, const ParseNode& question,
               const Refer& refer, const Vocabulary& words);
 
+// The objects the robot did the verb's `fragment` to ("touch": every Tap that succeeded; "pick
+// up": every Lift, Explore or HandMe), in the order done.
+std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& belief,
+                              const std::string& fragment);
+
 // Whether the robot can do `fragment` to `object` ("can you lift it?"), from the predicted
 // success of the plan fragment that does it.
 std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object);
@@ -57,6 +62,6 @@ std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object)
 // them apart ("there is a large one and a small one"), or which of the phrase's words the robot
 // cannot tell of them ("I can't tell which one is small"), rather than picking one.
 std::string which_one(const BeliefContext& belief, const Phrase& phrase,
-                      const std::vector<SchemaId>& candidates);
+                      const std::vector<SchemaId>& candidates, const Vocabulary& words = {});
 
 }  // namespace osm::behaviors

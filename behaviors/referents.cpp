@@ -64,6 +64,10 @@ std::optional<double> measure(const BeliefContext& b, SchemaId id, const std::st
     const auto w = width_of(b, id);
     return w ? std::optional<double>(rank == "large" ? *w : -*w) : std::nullopt;
   }
+  if (rank == "high" || rank == "low") {  // "the top square": the highest
+    const auto p = location_of(b, id);
+    return p ? std::optional<double>(rank == "high" ? p->z() : -p->z()) : std::nullopt;
+  }
   if (rank == "heavy" || rank == "light") {
     const auto l = load_of(b, id);
     return l ? std::optional<double>(rank == "heavy" ? *l : -*l) : std::nullopt;
@@ -122,6 +126,14 @@ bool order(const BeliefContext& b, std::vector<SchemaId>& objects, const std::st
 
 }  // namespace
 
+Referents resolve_among(const BeliefContext& b, const Phrase& phrase, std::vector<SchemaId> objects) {
+  Referents out;
+  out.tied = order(b, objects, phrase.rank, std::nullopt);
+  out.fit = objects;
+  if (!out.tied && !objects.empty()) out.referent = objects.front();
+  return out;
+}
+
 void left_to_right(const BeliefContext& b, std::vector<SchemaId>& objects) {
   std::stable_sort(objects.begin(), objects.end(), [&](SchemaId x, SchemaId y) {
     return at(b, x).value_or(Vector2d::Zero()).y() > at(b, y).value_or(Vector2d::Zero()).y();
@@ -132,38 +144,67 @@ Referents resolve(const BeliefContext& b, const Phrase& phrase, bool settle,
                   std::span<const SchemaId> excluded) {
   Referents out;
   out.fit = fitting(b, phrase.tokens, settle);
+  // "that is not blue": none confirmed so
+  std::vector<SchemaId> unwanted(excluded.begin(), excluded.end());
+  for (const DescriptionToken& t : phrase.unless) {
+    const std::vector<SchemaId> is = find_every(b, std::vector<DescriptionToken>{t});
+    unwanted.insert(unwanted.end(), is.begin(), is.end());
+  }
   std::erase_if(out.fit, [&](SchemaId id) {
-    return std::find(excluded.begin(), excluded.end(), id) != excluded.end();
+    return std::find(unwanted.begin(), unwanted.end(), id) != unwanted.end();
   });
   std::optional<Vector2d> from;  // what a "nearest"/"farthest" order is measured from
   if (phrase.landmark) {
+    // The landmark; if it could be several ("the circle on the green one"), the one of them
+    // that something the phrase fits stands so to.
     const Referents l = resolve(b, *phrase.landmark, settle);
-    const auto where = location_of(b, l.referent);
-    if (!where) {
-      out.no_landmark = true;
-      out.fit.clear();
+    std::vector<SchemaId> landmarks = l.referent != kNoSchema ? std::vector<SchemaId>{l.referent}
+                                      : l.ambiguous           ? l.fit
+                                                              : std::vector<SchemaId>{};
+    std::vector<std::pair<SchemaId, std::vector<SchemaId>>> placed;
+    for (SchemaId landmark : landmarks) {
+      const auto where = location_of(b, landmark);
+      if (!where) continue;
+      std::vector<SchemaId> strict, loose;
+      for (SchemaId id : out.fit) {
+        if (id == landmark) continue;
+        if (related(b, id, phrase.relation, *where, false)) strict.push_back(id);
+        if (related(b, id, phrase.relation, *where, true)) loose.push_back(id);
+      }
+      if (!strict.empty() || !loose.empty()) placed.emplace_back(landmark, strict.empty() ? loose : strict);
+    }
+    if (placed.size() != 1) {
+      out.no_landmark = placed.empty();
+      out.ambiguous = placed.size() > 1;
+      if (placed.empty()) out.fit.clear();
       return out;
     }
-    std::erase(out.fit, l.referent);
-    std::vector<SchemaId> strict, loose;
-    for (SchemaId id : out.fit) {
-      if (related(b, id, phrase.relation, *where, false)) strict.push_back(id);
-      if (related(b, id, phrase.relation, *where, true)) loose.push_back(id);
-    }
-    out.fit = strict.empty() ? loose : strict;
-    from = where->head<2>();
+    out.fit = placed.front().second;
+    from = location_of(b, placed.front().first)->head<2>();
   }
   const std::string rank = !phrase.rank.empty() ? phrase.rank
                            : phrase.relation == "far" || phrase.relation == "away_from" ? "far"
-                           : phrase.landmark ? "near" : "";
+                           : phrase.landmark ? "near"
+                           : phrase.ordinal > 0 ? "left" : "";  // "the second circle": from the left
   if (!rank.empty()) {
     out.tied = order(b, out.fit, rank, from);
+    // Equal in size ("the bigger circle" among five large ones): it cannot tell which is meant.
+    const bool by_size = rank == "large" || rank == "small" || rank == "heavy" || rank == "light";
+    if (out.tied && by_size && phrase.definite && !phrase.plural && phrase.ordinal == 0) {
+      out.ambiguous = true;
+      return out;
+    }
   } else if (phrase.plural || !phrase.definite) {
     left_to_right(b, out.fit);
   }
   if (phrase.plural) {
     if (phrase.count > 0 && out.fit.size() > phrase.count) out.fit.resize(phrase.count);
     return out;
+  }
+  if (phrase.ordinal > 0) {  // "the second circle from the left": the second of that order
+    if (out.fit.size() < phrase.ordinal) return {{}, kNoSchema, false, false, false};
+    out.fit.erase(out.fit.begin(), out.fit.begin() + static_cast<std::ptrdiff_t>(phrase.ordinal - 1));
+    out.tied = false;
   }
   if (out.fit.empty()) return out;
   if (phrase.definite && rank.empty() && out.fit.size() > 1) {

@@ -30,6 +30,10 @@ struct Referents {
 Referents resolve(const BeliefContext& belief, const Phrase& phrase, bool settle,
                   std::span<const SchemaId> excluded = {});
 
+// The first of `objects` in `phrase`'s order (its rank: "bigger"); none when they tie.
+Referents resolve_among(const BeliefContext& belief, const Phrase& phrase,
+                        std::vector<SchemaId> objects);
+
 // Every object schema, from the robot's left to its right.
 void left_to_right(const BeliefContext& belief, std::vector<SchemaId>& objects);
 

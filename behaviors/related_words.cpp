@@ -6,6 +6,7 @@
 #endif
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace osm::behaviors {
@@ -14,9 +15,21 @@ namespace osm::behaviors {
 namespace {
 
 // How far a lookup goes: the senses of the word looked at (WordNet orders them by how often they
-// are used), and the levels of more general synsets above each.
+// are used), and the levels of more general synsets above each: two for a verb ("snatch" →
+// "seize" → "take"), one for an adjective (a satellite to its head: "tiny" → "small"; further up,
+// every colour is "chromatic"), none for a noun.
 constexpr int kSenses = 2;
-constexpr int kLevels = 2;
+int levels(int pos) { return pos == VERB ? 2 : pos == ADJ ? 1 : 0; }
+
+// The lexicon's categories a word of each part of speech may stand for.
+bool fits(const LexicalEntry& e, int pos) {
+  static const std::set<std::string> kVerbs = {"Verb", "PutVerb", "PushVerb", "TurnVerb",
+                                                "StackVerb", "TakeVerb", "Give"};
+  static const std::set<std::string> kAdjectives = {"Color", "Size", "Weight", "Rank"};
+  static const std::set<std::string> kNouns = {"Shape", "Nouns", "Thing"};
+  const std::set<std::string>& of = pos == VERB ? kVerbs : pos == ADJ ? kAdjectives : kNouns;
+  return of.count(e.category) > 0;
+}
 
 // A WordNet lemma as the lexicon spells it: "get_hold_of" → "get hold of".
 std::string spelled(const char* lemma) {
@@ -32,7 +45,9 @@ class WordNet final : public RelatedWords {
     for (const LexicalEntry& e : lexicon.entries()) {
       std::string w;
       for (const std::string& part : e.words) w += (w.empty() ? "" : " ") + part;
-      known_.insert(w);
+      for (int pos : {VERB, ADJ, NOUN}) {
+        if (fits(e, pos)) known_[pos].insert(w);
+      }
     }
   }
 
@@ -55,10 +70,13 @@ class WordNet final : public RelatedWords {
     return out;
   }
 
-  void keep(const Synset& s, std::vector<std::string>& out) const {
-    for (int i = 0; i < s.wcount; ++i) {
+  void keep(const Synset& s, int pos, std::vector<std::string>& out) const {
+    const auto known = known_.find(pos);
+    for (int i = 0; known != known_.end() && i < s.wcount; ++i) {
       const std::string w = spelled(s.words[i]);
-      if (known_.count(w) && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+      if (known->second.count(w) && std::find(out.begin(), out.end(), w) == out.end()) {
+        out.push_back(w);
+      }
     }
   }
 
@@ -66,7 +84,7 @@ class WordNet final : public RelatedWords {
   void walk(int pos, long offset, int level, std::vector<std::string>& out) const {
     Synset* s = read_synset(pos, offset, const_cast<char*>(""));
     if (s == nullptr) return;
-    keep(*s, out);
+    keep(*s, pos, out);
     for (int i = 0; level > 0 && i < s->ptrcount; ++i) {
       const bool up = s->ptrtyp[i] == HYPERPTR || (pos == ADJ && s->ptrtyp[i] == SIMPTR);
       if (up && s->ppos[i] == pos) walk(pos, s->ptroff[i], level - 1, out);
@@ -79,12 +97,12 @@ class WordNet final : public RelatedWords {
     Index* index = getindex(w.data(), pos);
     if (index == nullptr) return;
     for (int sense = 0; sense < std::min(index->off_cnt, kSenses); ++sense) {
-      walk(pos, static_cast<long>(index->offset[sense]), pos == NOUN ? 0 : kLevels, out);
+      walk(pos, static_cast<long>(index->offset[sense]), levels(pos), out);
     }
     free_index(index);
   }
 
-  std::set<std::string> known_;
+  std::map<int, std::set<std::string>> known_;  // by part of speech
 };
 
 }  // namespace

@@ -42,10 +42,54 @@ std::string manner_of(const ParseNode& objects, const ParseNode* np) {
   return {};
 }
 
-// The noun phrases of `node` (not those inside another noun phrase), as said.
+// `node`'s noun phrases (not those inside one) and the words between them, in order.
+void units(const ParseNode& node, std::vector<const ParseNode*>& out) {
+  for (const ParseNode& c : node.children) {
+    if (c.category == "NP" || c.entry != nullptr) {
+      out.push_back(&c);
+    } else {
+      units(c, out);
+    }
+  }
+}
+
+// The noun phrases of `node` (not those inside another noun phrase), as said — "the yellow and
+// the white squares" one for each; "the green piece, the square one" (nothing between them) one;
+// "the squares: the yellow one and the red one" the two it lists — each with the manner said
+// after it.
+std::vector<std::pair<Phrase, std::string>> phrases_with_manners(const ParseNode& node) {
+  std::vector<const ParseNode*> in_order;
+  units(node, in_order);
+  std::vector<std::pair<Phrase, std::string>> out;
+  bool next_to = false;  // the last unit was a noun phrase
+  std::optional<Phrase> listed;  // a plural its "ones" go on to list
+  for (const ParseNode* u : in_order) {
+    if (u->category != "NP") {
+      next_to = false;
+      continue;
+    }
+    for (Phrase& p : each_of(*u)) {
+      if (listed && p.one && p.anaphor == Anaphor::None) {
+        if (!out.empty() && out.back().first.plural) out.pop_back();
+        p = inherit(p, *listed);
+      } else if (next_to && !out.empty() && restates(out.back().first, p)) {
+        out.back().first = merged(out.back().first, p);
+        continue;
+      } else if (next_to && !out.empty() && restates(p, out.back().first)) {
+        out.back().first = merged(p, out.back().first);
+        continue;
+      }
+      if (p.plural) listed = p;
+      out.emplace_back(std::move(p), manner_of(node, u));
+    }
+    next_to = true;
+  }
+  return out;
+}
+
 std::vector<Phrase> phrases_of(const ParseNode& node) {
   std::vector<Phrase> out;
-  for (const ParseNode* np : node.all("NP")) out.push_back(read_phrase(*np));
+  for (auto& [p, manner] : phrases_with_manners(node)) out.push_back(std::move(p));
   return out;
 }
 
@@ -57,19 +101,17 @@ bool requests_of(const ParseNode& verb, const ParseNode& objects, std::vector<Re
     reply = cannot(what, verb.text);
     return false;
   }
-  const std::vector<const ParseNode*> nps = objects.all("NP");
   const std::string& fragment = verb.entry->feature("fragment");
   const std::size_t wanted = std::strtoul(verb.entry->feature("objects").c_str(), nullptr, 10);
   if (wanted <= 1) {
-    for (const ParseNode* np : nps) {
-      Request& r = out.emplace_back(Request{fragment, {read_phrase(*np)}});
-      r.manner = manner_of(objects, np);
+    for (auto& [phrase, manner] : phrases_with_manners(objects)) {
+      Request& r = out.emplace_back(Request{fragment, {std::move(phrase)}});
+      r.manner = manner;
       r.verb = verb.text;
     }
     return true;
   }
-  std::vector<Phrase> phrases;
-  for (const ParseNode* np : nps) phrases.push_back(read_phrase(*np));
+  std::vector<Phrase> phrases = phrases_of(objects);
   if (std::any_of(phrases.begin(), phrases.end(), [](const Phrase& p) { return p.plural; })) {
     reply = "I can " + verb.text + " only things I can tell apart, one by one";
     return false;
@@ -87,6 +129,9 @@ bool requests_of(const ParseNode& verb, const ParseNode& objects, std::vector<Re
 // "a quarter turn clockwise"); false with a reply when it cannot be done.
 bool read_ways(const ParseNode* ways, Request& r, std::string& reply) {
   double sense = 0, angle = 0;
+  if (const ParseNode* shove = ways ? ways->child("Shove") : nullptr) {  // "give it a push"
+    r.distance = number(*shove->entry, "distance");
+  }
   for (const ParseNode* w : ways ? ways->all("Way") : std::vector<const ParseNode*>{}) {
     if (const ParseNode* d = w->child("Direction")) {
       r.place = d->entry->feature("direction");
@@ -141,7 +186,11 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
   const ParseNode& head = d.children.front();
   const std::string& cat = head.category;
   const std::vector<Phrase> nps = phrases_of(d);
-  const std::string& fragment = head.entry->feature("fragment");
+  const std::string& fragment = head.entry ? head.entry->feature("fragment") : "";
+  if (head.entry == nullptr) {  // AnyVerb: the verb below
+    reply = "I can't do that";
+    return false;
+  }
   if (const std::string& what = head.entry->feature("cannot"); !what.empty()) {
     reply = cannot(what, head.text);
     return false;
@@ -149,31 +198,52 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
   const ParseNode* place = d.child("Place");
   const ParseNode* particle = d.child("Particle");
   if (cat == "PutVerb" && place) {  // "put the red block on the blue one", "... to the left"
-    Request r{fragment, {nps.front()}};
-    read_place(*place, r);
-    if (r.place == "under" && !r.landmark) {
-      reply = "under what?";
-      return false;
+    const ParseNode* objects = d.child("Objects");
+    for (Phrase& p : objects ? phrases_of(*objects) : std::vector<Phrase>{nps.front()}) {
+      Request r{fragment, {std::move(p)}};
+      read_place(*place, r);
+      if (r.place == "under" && !r.landmark) {
+        reply = "under what?";
+        return false;
+      }
+      out.push_back(std::move(r));
     }
-    out.push_back(std::move(r));
   } else if (cat == "PutVerb" && d.child("Ways")) {  // "move it a little to the left": a push
     Request r{"Push", {nps.front()}};
     if (!read_ways(d.child("Ways"), r, reply)) return false;
     out.push_back(std::move(r));
-  } else if (cat == "PushVerb" || cat == "TurnVerb") {
-    Request r{fragment, {nps.front()}};
-    if (!read_ways(d.child("Ways"), r, reply)) return false;
+  } else if (cat == "PushVerb" || cat == "TurnVerb" || (cat == "Give" && d.child("Ways"))) {
+    // "give it a quarter turn": a turn; "give it a push to the left": a push
+    const ParseNode* ways = d.child("Ways");
+    const bool turn = cat == "TurnVerb" ||
+                      (cat == "Give" && (!ways->all("Angle").empty() || !ways->all("Sense").empty()));
+    Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {nps.front()}};
+    if (!read_ways(ways, r, reply)) return false;
     if (particle && particle->entry->feature("particle") == "around") r.angle = 180;
+    out.push_back(std::move(r));
+  } else if (cat == "Give" && d.child("Shove")) {
+    Request r{"Push", {nps.front()}};
+    if (!read_ways(&d, r, reply)) return false;
     out.push_back(std::move(r));
   } else if (cat == "StackVerb" && place) {  // "stack the red square on the blue one"
     Request r{"Move", {nps.front()}};
     read_place(*place, r);
     out.push_back(std::move(r));
   } else if (cat == "StackVerb" || d.child("OnEachOther")) {
-    out.push_back(Request{"Stack", nps});
+    Request r{"Stack", phrases_of(*d.child("Objects"))};
+    if (const ParseNode* end = d.child("OnTop")) {  // "with the red one on top"
+      r.place = end->entry->feature("end");
+      r.landmark = nps.back();
+      if (r.landmark->one && !r.objects.empty()) r.landmark = inherit(*r.landmark, r.objects.front());
+    }
+    out.push_back(std::move(r));
   } else if (cat == "TakeVerb" || cat == "Unstack") {  // "take the red square off (the blue)"
     Request r{"Unstack", nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps.front()}};
-    if (nps.size() > 1) r.landmark = nps.back();
+    if (nps.size() > 1 && !nps.back().pile) {  // the one on the other: "the blue one off the yellow one"
+      r.landmark = nps.back();
+      r.objects.front().relation = "on";
+      r.objects.front().landmark = std::make_shared<const Phrase>(nps.back());
+    }
     if (cat == "Unstack") r.objects = nps;
     out.push_back(std::move(r));
   } else if (cat == "Give") {  // "give the red circle to me", "hand it over"
@@ -188,6 +258,9 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     out.push_back(Request{"SetDown", {nps.front()}});
   } else if (cat == "PutVerb") {
     reply = "where should I " + head.text + " it?";
+    return false;
+  } else if (place) {  // "touch the red ball to the left"
+    reply = "I can't " + head.text + " something somewhere";
     return false;
   } else {  // Verb Objects, Verb Objects Particle, Stem Objects Particle
     return requests_of(head, *d.child("Objects"), out, reply);
@@ -205,7 +278,9 @@ bool act(const ParseNode& a, Understood& u) {
     for (const ParseNode* s = &top; s;) {
       const ParseNode* nested = nullptr;
       for (const ParseNode& c : s->children) {
-        if (c.category == "Directive" || c.category == "Done") directives.push_back(&c);
+        if (c.category == "Directive" || c.category == "Done" || c.category == "Elliptic") {
+          directives.push_back(&c);
+        }
         if (c.category == "Sequence") nested = &c;
       }
       s = nested;
@@ -228,17 +303,28 @@ bool act(const ParseNode& a, Understood& u) {
     }
   } else if (form == "Replacement") {  // instead of x, do it to y: y only
     directives.push_back(top.child("Directive"));
-  } else if (form == "Exclusion") {  // every one the plural fits but the exception
-    if (!directive(*top.child("Directive"), u.sequence, u.reply)) return false;
+  } else if (form == "Exclusion") {  // every one the plural fits but the exceptions
+    const ParseNode* d = top.child("Directive");
+    if (!directive(*d, u.sequence, u.reply)) return false;
+    std::vector<Phrase> except;
+    for (const ParseNode& c : top.children) {
+      if (&c == d) continue;
+      for (const Phrase& p : c.category == "NP" ? std::vector<Phrase>{read_phrase(c)}
+                                                : phrases_of(c)) {
+        except.push_back(p);
+      }
+    }
     for (Request& r : u.sequence) {
-      r.except = read_phrase(*top.child("NP"));
-      if (r.except->one && !r.objects.empty()) r.except = inherit(*r.except, r.objects.front());
+      for (Phrase p : except) {
+        if (p.one && !r.objects.empty()) p = inherit(p, r.objects.front());
+        r.except.push_back(p);
+      }
     }
     const auto plural = [](const Request& r) {
       return !r.objects.empty() && r.objects.front().plural;
     };
     if (std::none_of(u.sequence.begin(), u.sequence.end(), plural)) {
-      for (Request& r : u.sequence) r.except.reset();  // "touch x, not y": just x
+      for (Request& r : u.sequence) r.except.clear();  // "touch x, not y": just x
     }
     return true;
   } else if (form == "Instrument") {  // touch x with y: y lowered onto x, put back
@@ -268,11 +354,20 @@ bool act(const ParseNode& a, Understood& u) {
     return true;
   } else if (form == "Mind") {  // "would you mind touching the red circle"
     directives.push_back(a.child("Done"));
+  } else if (form == "Of") {  // "of the circles, touch the red one": the one a circle
+    directives.push_back(a.child("Directive"));
+    u.context = read_phrase(*a.child("NP"));
   } else {
     directives.push_back(&top);
   }
   for (const ParseNode* d : directives) {
-    if (d->category == "Done") {
+    if (d->category == "Elliptic") {  // "… and the yellow one on the red one": the verb before
+      if (u.sequence.empty()) return false;
+      Request r = u.sequence.back();
+      r.objects = {read_phrase(*d->child("NP"))};
+      read_place(*d->child("Place"), r);
+      u.sequence.push_back(std::move(r));
+    } else if (d->category == "Done") {
       const ParseNode& verb = d->children.front();
       if (verb.category == "PutGerund") {
         Request r{verb.entry->feature("fragment"), {read_phrase(*d->child("NP"))}};
@@ -290,8 +385,7 @@ bool act(const ParseNode& a, Understood& u) {
 
 // Numbers each request by its clause, and gives each "one" the kind of the phrase before it
 // ("touch the red circle and then the blue one": the blue circle).
-void link(std::vector<Request>& sequence) {
-  std::optional<Phrase> before;
+void link(std::vector<Request>& sequence, std::optional<Phrase> before = std::nullopt) {
   const auto kind = [&](Phrase& p) {
     if (p.one && p.anaphor == Anaphor::None && before) p = inherit(p, *before);
     if (!p.anaphoric()) before = p;
@@ -313,27 +407,60 @@ void link(std::vector<Request>& sequence) {
   }
 }
 
-// Whether the utterance asks if the robot can do something ("can you lift the white square?",
-// with no "please"), rather than asking it to.
-bool asks_ability(const ParseNode& utterance) {
-  bool can = false, asked = false, please = false;
-  for (const ParseNode& c : utterance.children) {
-    if (c.category == "Core") continue;
-    for (const ParseNode* p : c.all("Polite")) {
-      can = can || p->entry->feature("ability") == "yes";
-      please = please || p->text == "please";
+// What "don't …" asks not to do: "don't touch the red circle", "don't move anything", "don't
+// touch the red circle or the red square", "touch neither … nor …", "leave the green circle alone".
+Understood not_to_do(const ParseNode& negation) {
+  Understood u;
+  const ParseNode* verb = negation.child("AnyVerb");
+  if (const ParseNode* d = negation.child("Directive")) {
+    if (!directive(*d, u.sequence, u.reply)) return u;
+  } else if (const ParseNode* choice = negation.child("Choice")) {
+    for (const Phrase& p : phrases_of(*choice)) {
+      Request& r = u.sequence.emplace_back(Request{choice->child("Verb")->entry->feature("fragment"), {p}});
+      r.verb = choice->child("Verb")->text;
     }
-    for (const ParseNode* t : c.all("Tail")) please = please || t->text == "please";
-    asked = asked || !c.all("QMark").empty();
+  } else if (verb) {  // "don't move anything", "touch neither x nor y"
+    const ParseNode& v = verb->children.front();
+    std::vector<Phrase> objects = phrases_of(negation);
+    if (objects.empty()) objects.push_back(Phrase{});
+    for (const Phrase& p : objects) {
+      Request& r = u.sequence.emplace_back(Request{v.entry->feature("fragment"), {p}});
+      r.verb = v.text;
+    }
+  } else {  // "leave the green circle alone"
+    for (const Phrase& p : phrases_of(negation)) {
+      Request& r = u.sequence.emplace_back(Request{"", {p}});
+      r.verb = "touch";
+    }
   }
-  return can && asked && !please;
+  link(u.sequence);
+  u.negated = true;
+  return u;
 }
 
-// The manner said at the end ("… slowly"), if any.
+// Whether the utterance asks if the robot can do something ("can you lift the white square?",
+// with no "please"), rather than asking it to.
+bool asks_ability(const ParseNode& utterance, const std::vector<Request>& sequence) {
+  bool can = false, other = false;
+  for (const ParseNode* p : utterance.all("Polite")) {
+    (p->entry->feature("ability") == "yes" ? can : other) = true;
+  }
+  for (const ParseNode* t : utterance.all("Tail")) other = other || t->text == "please";
+  const bool asked = !utterance.all("QMark").empty();
+  // "can you push it to the left?", "hey, can you …?", "can you … please?": a request
+  const bool bare = sequence.size() == 1 && sequence.front().place.empty() &&
+                    sequence.front().distance == 0 && sequence.front().angle == 0;
+  return can && asked && !other && bare;
+}
+
+// The manner said before or after the request ("gently push …", "… slowly"), if any.
 std::string closing_manner(const ParseNode& utterance) {
-  const ParseNode* end = utterance.child("End");
-  const std::vector<const ParseNode*> m = end ? end->all("Manner") : std::vector<const ParseNode*>{};
-  return m.empty() ? "" : m.front()->entry->feature("manner");
+  for (const char* part : {"Lead", "End"}) {
+    const ParseNode* p = utterance.child(part);
+    const std::vector<const ParseNode*> m = p ? p->all("Manner") : std::vector<const ParseNode*>{};
+    if (!m.empty()) return m.front()->entry->feature("manner");
+  }
+  return {};
 }
 
 }  // namespace
@@ -395,35 +522,38 @@ Understood understand(const ParseNode& utterance) {
     if (const ParseNode* a = core.child("Act"); a && !act(*a, instead)) {
       return instead;
     }
-    Understood not_done;
-    const ParseNode* d = top.child("Directive");
-    if (d && !directive(*d, not_done.sequence, not_done.reply)) return not_done;
-    if (!d) not_done.sequence.push_back({top.child("Verb")->entry->feature("fragment"), {}});
-    if (!instead.sequence.empty()) {
-      link(instead.sequence);
-      return instead;
+    const Understood not_done = not_to_do(top);
+    if (instead.sequence.empty()) return not_done;
+    // "don't touch the big blue circle, touch the little one"; "don't pick it up, touch it"
+    const std::vector<Phrase> named = phrases_of(top);
+    const std::optional<Phrase> context =
+        named.empty() ? std::nullopt : std::optional<Phrase>(named.front());
+    for (Request& r : instead.sequence) {
+      for (Phrase& p : r.objects) {
+        if (context && p.anaphor == Anaphor::It && p.tokens.empty()) p = *context;
+      }
     }
-    link(not_done.sequence);
-    not_done.negated = true;
-    return not_done;
+    link(instead.sequence, context);
+    return instead;
   }
   // An act: a directive, a sequence of them, or one of the Token Test's Part V forms.
   if (top.child("Without")) {  // "touch the white circle without using your right hand"
     u.reply = "I have only one hand, my right one: I can't do that without it";
     return u;
   }
+  // ("touch the green square, but don't pick it up": the act; what follows it is not done.)
   if (!act(top, u)) return u;
   if (const ParseNode* c = core.child("Correction")) {  // "touch the blue … no, the red"
     if (const ParseNode* np = c->child("NP")) u.sequence.back().objects.back() = read_phrase(*np);
     if (const ParseNode* place = c->child("Place")) read_place(*place, u.sequence.back());
   }
-  link(u.sequence);
+  link(u.sequence, u.context);
   if (const std::string m = closing_manner(utterance); !m.empty()) {
     for (Request& r : u.sequence) {
       if (r.manner.empty()) r.manner = m;
     }
   }
-  u.ability = asks_ability(utterance);
+  u.ability = asks_ability(utterance, u.sequence);
   return u;
 }
 

@@ -20,12 +20,13 @@ struct Request {
   std::vector<Phrase> objects;  // what it acts on
   bool description = false;     // a SetX: requested at once, never queued
   // A place ("to the left of the green block"): its relation or direction, and the landmark's
-  // noun phrase (none for a bare direction: the object itself is the landmark).
+  // noun phrase (none for a bare direction: the object itself is the landmark). A stack's
+  // "with the red one on top": `top` (or `bottom`), and the landmark is that one.
   std::string place{};
   std::optional<Phrase> landmark{};
   SchemaId landmark_bound = kNoSchema;  // the landmark, when it is known ("stack": the one below)
   std::optional<Phrase> other{};   // "between the x and the y": the y (x is the landmark)
-  std::optional<Phrase> except{};  // "… except the yellow one": never these
+  std::vector<Phrase> except{};    // "… except the yellow one": never these
   std::string manner{};            // "slow" or "quick": how fast the arm moves for it
   double distance = 0;             // a push's, in metres (0: the usual)
   double angle = 0;                // a turn's, in degrees counterclockwise seen from above
@@ -62,6 +63,8 @@ struct Understood {
   bool repeat = false;
   std::vector<Phrase> objects_alone;
   const ParseNode* question = nullptr;  // a question: answered (questions.cpp), nothing done
+  // "of the circles, touch the red one": what "one" is a kind of.
+  std::optional<Phrase> context;
   // "can you lift the white square?" (no "please"): asked whether it can, not to do it.
   bool ability = false;
 };

@@ -112,8 +112,8 @@ TEST(Understanding, PluralsExceptionsAndManners) {
   const Understood u = understand(*r.tree);
   ASSERT_EQ(u.sequence.size(), 1u);
   EXPECT_TRUE(u.sequence[0].objects[0].plural);
-  ASSERT_TRUE(u.sequence[0].except);
-  EXPECT_EQ(u.sequence[0].except->text, "the yellow square");  // "one": a square
+  ASSERT_EQ(u.sequence[0].except.size(), 1u);
+  EXPECT_EQ(u.sequence[0].except[0].text, "the yellow square");  // "one": a square
   EXPECT_EQ(requests("except for the green one, touch the circles"), V{"Tap(the circles)"});
   EXPECT_EQ(requests("touch all the circles"), V{"Tap(all the circles)"});
   EXPECT_EQ(requests("touch the red block except the green one"), V{"Tap(the red block)"});
@@ -158,8 +158,11 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
             V{"Move(the green block, on the red block)"});
   EXPECT_EQ(requests("move the green block to the right"), V{"Move(the green block, right)"});
   EXPECT_EQ(requests("move the green block"), V{"reply: where should I move it?"});
-  // (a place after a verb that takes none is where the object is: "the one on the left")
-  EXPECT_EQ(requests("touch the green block to the left"), V{"Tap(the green block to the left)"});
+  EXPECT_EQ(requests("touch the green block to the left"),
+            V{"reply: I can't touch something somewhere"});
+  // (but a place in the noun phrase says which one: "the circle behind the red square")
+  EXPECT_EQ(requests("touch the circle behind the red square"),
+            V{"Tap(the circle behind the red square)"});
 }
 
 }  // namespace

@@ -13,6 +13,12 @@ namespace {
 
 const Parser& trisk() { return test::trisk_parser(); }
 
+// The first node of `category` in the tree (below the utterance's politeness and core).
+const ParseNode* first(const ParseNode& tree, std::string_view category) {
+  const std::vector<const ParseNode*> found = tree.all(category);
+  return found.empty() ? nullptr : found.front();
+}
+
 std::vector<std::string> texts(const std::vector<const ParseNode*>& nodes) {
   std::vector<std::string> out;
   for (const ParseNode* n : nodes) out.push_back(n->text);
@@ -22,7 +28,7 @@ std::vector<std::string> texts(const std::vector<const ParseNode*>& nodes) {
 TEST(Parser, DirectiveHasAVerbTokenAndItsNounPhrases) {
   const ParseResult r = trisk().parse("Group the green block and the gray block.");
   ASSERT_TRUE(r.ok()) << r.message;
-  const ParseNode* d = r.tree->child("Directive");
+  const ParseNode* d = first(*r.tree, "Directive");
   ASSERT_NE(d, nullptr);
   const ParseNode* verb = d->child("Verb");
   ASSERT_NE(verb, nullptr);
@@ -39,10 +45,10 @@ TEST(Parser, DirectiveHasAVerbTokenAndItsNounPhrases) {
 TEST(Parser, MultiWordVerbsAndSynonymsAreOneToken) {
   const ParseResult r = trisk().parse("please pick up the grey cube");
   ASSERT_TRUE(r.ok()) << r.message;
-  const ParseNode* verb = r.tree->child("Directive")->child("Verb");
+  const ParseNode* verb = first(*r.tree, "Directive")->child("Verb");
   EXPECT_EQ(verb->text, "pick up");
   EXPECT_EQ(verb->entry->feature("fragment"), "PickUp");
-  const ParseNode* np = r.tree->child("Directive")->all("NP").front();
+  const ParseNode* np = first(*r.tree, "Directive")->all("NP").front();
   EXPECT_EQ(np->all("Color").front()->entry->feature("color"), "gray");
   EXPECT_EQ(np->all("Shape").front()->entry->feature("shape"), "block");
 }
@@ -50,19 +56,24 @@ TEST(Parser, MultiWordVerbsAndSynonymsAreOneToken) {
 TEST(Parser, DescriptionLinksANounPhraseToAProperty) {
   const ParseResult r = trisk().parse("The red apple is heavy.");
   ASSERT_TRUE(r.ok()) << r.message;
-  const ParseNode* d = r.tree->child("Description");
+  const ParseNode* d = first(*r.tree, "Description");
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->child("NP")->text, "the red apple");
-  const ParseNode* weight = d->child("Property")->child("Weight");
+  const ParseNode* weight = d->child("Weight");
   ASSERT_NE(weight, nullptr);
   EXPECT_EQ(weight->entry->feature("set"), "SetHeavy");
 }
 
 TEST(Parser, BadUtterancesSayWhatWentWrong) {
-  const ParseResult unknown = trisk().parse("touch the purple block");
+  const ParseResult unknown = trisk().parse("touch the blorple block");
   EXPECT_EQ(unknown.status, ParseResult::Status::UnknownWord);
-  EXPECT_EQ(unknown.word, "purple");
-  EXPECT_EQ(unknown.message, "I don't know the word \"purple\"");
+  EXPECT_EQ(unknown.word, "blorple");
+  EXPECT_EQ(unknown.understood, "touch the block");
+  EXPECT_EQ(unknown.message, "I know \"touch the block\" but not the word \"blorple\"");
+  // Several unknown words, and nothing understood without them: each named.
+  const ParseResult two = trisk().parse("glorp the blorple");
+  EXPECT_EQ(two.unknown, (std::vector<std::string>{"glorp", "blorple"}));
+  EXPECT_EQ(two.message, "I don't know the words \"glorp\" and \"blorple\"");
 
   const ParseResult odd = trisk().parse("the block touch the ball");
   EXPECT_EQ(odd.status, ParseResult::Status::Ungrammatical);
@@ -76,11 +87,11 @@ TEST(Parser, BadUtterancesSayWhatWentWrong) {
   EXPECT_EQ(trisk().parse(" ... ").status, ParseResult::Status::Empty);
 
   std::string many = "touch the red ball";
-  for (int i = 0; i < 10; ++i) many += " and the red ball";
+  for (int i = 0; i < 15; ++i) many += " and the red ball";
   const ParseResult long_ = trisk().parse(many);
   EXPECT_EQ(long_.status, ParseResult::Status::TooLong);
-  EXPECT_EQ(long_.message, "that is too long for me: 44 words, and I take at most 30");
-  const Parser roomy(trisk().grammar(), trisk().lexicon(), ParserConfig{.max_words = 50});
+  EXPECT_EQ(long_.message, "that is too long for me: 64 words, and I take at most 60");
+  const Parser roomy(trisk().grammar(), trisk().lexicon(), ParserConfig{.max_words = 70});
   EXPECT_TRUE(roomy.parse(many).ok());
 }
 
@@ -92,7 +103,7 @@ TEST(Parser, AWordOutsideAsciiIsNamedNotDropped) {
   const ParseResult cyrillic = trisk().parse("Touch the синий square.");
   EXPECT_EQ(cyrillic.status, ParseResult::Status::UnknownWord);
   EXPECT_EQ(cyrillic.word, "синий");
-  EXPECT_EQ(cyrillic.message, "I don't know the word \"синий\"");
+  EXPECT_EQ(cyrillic.message, "I know \"touch the square\" but not the word \"синий\"");
   EXPECT_EQ(Lexicon::words("the red circle\u2019s \u2014 “ok”\u00a0now"),
             (std::vector<std::string>{"the", "red", "circle's", "ok", "now"}));
   EXPECT_EQ(Lexicon::words("touch the r\xff" "ed block"),
@@ -106,7 +117,7 @@ TEST(Parser, FiveHundredWordsAreRefusedCleanly) {
   const ParseResult r = trisk().parse(many);
   EXPECT_EQ(r.status, ParseResult::Status::TooLong);
   EXPECT_FALSE(r.tree);
-  EXPECT_EQ(r.message, "that is too long for me: 500 words, and I take at most 30");
+  EXPECT_EQ(r.message, "that is too long for me: 500 words, and I take at most 60");
 }
 
 // An ambiguous grammar: "x y z" is both (x y) z and x (y z); the earlier top rule wins.
