@@ -1,6 +1,7 @@
 // The Token Test's board — see board.hpp.
 #include "sim/board.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <utility>
@@ -69,9 +70,21 @@ std::vector<ObjectSpec> lay_out_board(const BoardSpec& board, std::uint32_t seed
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     ObjectSpec o = token_object(tokens[i]);
     const int row = static_cast<int>(i) / kColumns, column = static_cast<int>(i) % kColumns;
-    o.at = board.at + pitch * Eigen::Vector2d((row - (rows - 1) / 2.0), column - (kColumns - 1) / 2.0);
+    o.at =
+        board.at + pitch * Eigen::Vector2d((row - (rows - 1) / 2.0), column - (kColumns - 1) / 2.0);
     if (tokens[i].square) o.yaw = (unit(rng) - 0.5) * M_PI / 2;
     out.push_back(std::move(o));
+  }
+  // The piles, bottom up, in their bottom tokens' cells.
+  const auto token = [&](const std::string& id) -> ObjectSpec& {
+    return *std::find_if(out.begin(), out.end(), [&](const ObjectSpec& o) { return o.id == id; });
+  };
+  for (const std::vector<std::string>& stack : board.stacks) {
+    for (std::size_t i = 1; i < stack.size(); ++i) {
+      const ObjectSpec& below = token(stack[i - 1]);
+      ObjectSpec& above = token(stack[i]);
+      above = resting_on(above, below, below.at, below.bottom);
+    }
   }
   return out;
 }

@@ -11,8 +11,11 @@
 namespace osm::sim {
 namespace {
 
-constexpr double kLiftedAbove = 0.03;   // m above where it came to rest
-constexpr double kTracksWithin = 0.05;  // m: a schema tracks the object nearest it within this
+constexpr double kLiftedAbove = 0.03;    // m above where it came to rest
+constexpr double kTracksWithin = 0.05;   // m: a schema tracks the object nearest it within this
+constexpr double kOnTableWithin = 0.01;  // m: a bottom this near the table top's height is on it
+constexpr double kStillWithin = 0.01;    // m: an object this near where it started is still
+constexpr double kAcrossAllowed = 0.02;  // m: a displacement may stray this far across, at least
 
 }  // namespace
 
@@ -27,9 +30,12 @@ struct Judge::Watch {
   const GroundTruth& truth;
   const Engine& engine;
   std::map<std::string, Eigen::Vector3d> start;  // where each object first came to rest
+  std::map<std::string, double> start_yaw;       // ... and how it was turned
   std::map<std::string, double> highest;         // highest z above its rest
+  std::map<std::string, double> farthest;        // farthest from where it started
   std::vector<std::string> touched;              // first touches, in order
   std::vector<double> touched_at;                // ... and when (simulated seconds)
+  double acted_s = 0;                            // when an action last held the arm or the hand
 
   std::optional<Eigen::Vector3d> where(const std::string& id) const {
     const GroundTruth::Object* o = truth.object(id);
@@ -42,8 +48,13 @@ struct Judge::Watch {
   }
   void observe(double now_s) {
     for (const GroundTruth::Object& o : truth.objects) {
-      if (!start.contains(o.id)) start[o.id] = o.at;
+      if (!start.contains(o.id)) start[o.id] = o.at, start_yaw[o.id] = o.yaw;
       highest[o.id] = std::max(highest[o.id], o.at.z() - start[o.id].z());
+      farthest[o.id] = std::max(farthest[o.id], (o.at - start[o.id]).norm());
+    }
+    // (The neck's looking is an action too, and always on: only the arm's and the hand's count.)
+    if (engine.holder("arm") != kNoProcess || engine.holder("hand") != kNoProcess) {
+      acted_s = now_s;
     }
     for (const std::string& id : truth.hand_contacts) {
       if (std::find(touched.begin(), touched.end(), id) == touched.end()) {
@@ -151,6 +162,45 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
                  (value ? *value : std::string("nothing"));
       return value && *value == x.value;
     }
+    case K::Displaced: {
+      const auto a = w.where(x.objects[0]);
+      if (!a) return observed = "the object is gone", false;
+      const Eigen::Vector2d d = (*a - w.start.at(x.objects[0])).head<2>();
+      const Eigen::Vector2d dir = *direction_vector(x.direction);
+      const double along = d.dot(dir), across = std::abs(d.x() * dir.y() - d.y() * dir.x());
+      observed =
+          "displaced " + fixed(along) + " m " + x.direction + ", " + fixed(across) + " m across";
+      return in_range(along) && across < std::max(along / 2, kAcrossAllowed);
+    }
+    case K::Turned: {
+      const GroundTruth::Object* o = w.truth.object(x.objects[0]);
+      if (o == nullptr) return observed = "the object is gone", false;
+      // Signed, counterclockwise seen from above, in (-180, 180].
+      double turn = std::remainder(o->yaw - w.start_yaw.at(x.objects[0]), 2 * M_PI) * 180 / M_PI;
+      if (turn <= -180) turn += 360;
+      observed = "turned " + fixed(turn, 1) + " degrees";
+      return in_range(turn);
+    }
+    case K::OnTable: {
+      const GroundTruth::Object* o = w.truth.object(x.objects[0]);
+      if (o == nullptr) return observed = "the object is gone", false;
+      const bool over = over_table_top(o->at.head<2>());
+      observed = "its bottom " + fixed(o->bottom) + " m above the table top" +
+                 (over ? "" : ", not over the table");
+      return over && std::abs(o->bottom) <= kOnTableWithin;
+    }
+    case K::Still: {
+      double most = 0;
+      std::string which;
+      for (const auto& [id, d] : w.farthest) {
+        if (d > most) most = d, which = id;
+      }
+      observed = "touched [";
+      for (std::size_t i = 0; i < w.touched.size(); ++i) observed += (i ? ", " : "") + w.touched[i];
+      observed +=
+          "], " + (which.empty() ? "nothing moved" : which + " moved " + fixed(most) + " m");
+      return w.touched.empty() && most <= kStillWithin;
+    }
     case K::Schemas: {
       const auto n =
           std::count_if(w.engine.belief().schemas().begin(), w.engine.belief().schemas().end(),
@@ -164,7 +214,7 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
 
 Judge::Judge(const Scenario& scenario, const GroundTruth& truth, const Engine& engine)
     : scenario_(scenario),
-      watch_(std::make_unique<Watch>(Watch{truth, engine, {}, {}, {}, {}})),
+      watch_(std::make_unique<Watch>(Watch{truth, engine, {}, {}, {}, {}, {}, {}, 0})),
       seen_(scenario.expectations.size(), false),
       observed_(scenario.expectations.size()) {}
 
@@ -172,10 +222,13 @@ Judge::~Judge() = default;
 
 void Judge::observe(double now_s) { watch_->observe(now_s); }
 
-bool Judge::triggered(const Trigger& t, double now_s) const {
+bool Judge::triggered(const Trigger& t, double now_s,
+                      std::optional<double> previous_fired_s) const {
   const Watch& w = *watch_;
   switch (t.kind) {
     case Trigger::Kind::At: return now_s >= t.at_s;
+    case Trigger::Kind::Idle:
+      return previous_fired_s && now_s - *previous_fired_s >= t.at_s && now_s - w.acted_s >= t.at_s;
     case Trigger::Kind::HandNear: {
       const auto at = w.where(t.object);
       return at && (w.truth.tool - *at).norm() <= t.within_m;

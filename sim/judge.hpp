@@ -3,6 +3,7 @@
 // Only the runner reads the ground truth; no behavior, planner or parser does.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,9 @@ class Judge {
   // What the world did up to `now_s`: where each object came to rest, how high it rose, what
   // the hand touched first. Before the first tick and after each.
   void observe(double now_s);
-  // Whether an event's trigger holds now.
-  bool triggered(const Trigger& t, double now_s) const;
+  // Whether an event's trigger holds now; `previous_fired_s`: when the event before it in the
+  // file fired (the start for the first; none while it has not).
+  bool triggered(const Trigger& t, double now_s, std::optional<double> previous_fired_s) const;
   // After a tick: each expectation whose window is open and that holds now is met, and what met
   // it is kept.
   void check(double now_s);

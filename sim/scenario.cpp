@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -223,8 +225,9 @@ Eigen::Vector2d table_point(const Reader& r, const YAML::Node& map, const std::s
 }
 
 ObjectSpec read_object(const Reader& r, const YAML::Node& n) {
-  r.only(n, "object",
-         {"id", "shape", "size", "radius", "length", "color", "mass", "friction", "at", "yaw"});
+  r.only(
+      n, "object",
+      {"id", "shape", "size", "radius", "length", "color", "mass", "friction", "at", "on", "yaw"});
   ObjectSpec o;
   o.id = r.text(n, "id");
   const std::string shape = r.text(n, "shape");
@@ -244,7 +247,13 @@ ObjectSpec read_object(const Reader& r, const YAML::Node& n) {
   if (n["color"]) o.color = r.text(n, "color");
   if (n["mass"]) o.mass = r.number(n, "mass", kMass);
   if (n["friction"]) o.friction = r.number(n, "friction", kFriction);
-  o.at = table_point(r, n, "at");
+  if (n["on"]) {  // resting on another object's top, at its x, y (scene_objects places it)
+    if (n["at"]) r.fail(n["at"], "at", "not with 'on': it stands where what it is on stands");
+    o.on = r.text(n, "on");
+    if (o.on == o.id) r.fail(n["on"], "on", "an object cannot rest on itself");
+  } else {
+    o.at = table_point(r, n, "at");
+  }
   if (n["yaw"]) o.yaw = r.number(n, "yaw", kYaw);
   return o;
 }
@@ -259,8 +268,8 @@ Trigger read_trigger(const Reader& r, const YAML::Node& e, double duration) {
   }
   const YAML::Node w = e["when"];
   if (!w) r.fail(e, "at", "an event needs `at` (seconds) or `when` (a condition)");
-  r.only(w, "when", {"hand_near", "within", "lifted", "active"});
-  r.at_most_one(w, "a trigger waits for one thing", {"hand_near", "lifted", "active"});
+  r.only(w, "when", {"hand_near", "within", "lifted", "active", "idle"});
+  r.at_most_one(w, "a trigger waits for one thing", {"hand_near", "lifted", "active", "idle"});
   if (w["hand_near"]) {
     t.kind = Trigger::Kind::HandNear;
     t.object = r.text(w, "hand_near");
@@ -271,8 +280,14 @@ Trigger read_trigger(const Reader& r, const YAML::Node& e, double duration) {
   } else if (w["active"]) {
     t.kind = Trigger::Kind::Active;
     t.cls = r.text(w, "active");
+  } else if (w["idle"]) {  // the robot done: no action for S seconds since the event before
+    t.kind = Trigger::Kind::Idle;
+    t.at_s = r.number(w, "idle", Range{0, duration, "s (the run's duration)", true});
   } else {
-    r.fail(w, "when", "expected hand_near, lifted or active");
+    r.fail(w, "when", "expected hand_near, lifted, active or idle");
+  }
+  if (w["within"] && t.kind != Trigger::Kind::HandNear) {
+    r.fail(w["within"], "within", "only hand_near takes it");
   }
   return t;
 }
@@ -350,13 +365,21 @@ Event read_event(const Reader& r, const YAML::Node& e, double duration) {
   return ev;
 }
 
+// `displaced`'s default bounds (m).
+constexpr double kDisplacedMin = 0.02, kDisplacedMax = 0.15;
+// Why `still` takes neither never nor within.
+constexpr const char* kStillWhole =
+    "still is judged over the whole run: it takes no never or within (moved, touched or "
+    "displaced say that something moved)";
+
 Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated, double duration) {
   r.only(x, "expectation",
-         {"touched", "in_order", "only", "lifted", "held", "never", "distance", "relation", "moved",
-          "said", "belief", "field", "value", "schemas", "max", "min", "within", "exactly"});
+         {"touched", "in_order", "only",   "lifted", "held",  "never",   "distance",  "relation",
+          "moved",   "said",     "belief", "field",  "value", "schemas", "displaced", "direction",
+          "turned",  "on_table", "still",  "max",    "min",   "within",  "exactly"});
   r.at_most_one(x, "an expectation checks one thing",
                 {"touched", "lifted", "held", "never", "distance", "relation", "moved", "said",
-                 "belief", "schemas"});
+                 "belief", "schemas", "displaced", "turned", "on_table", "still"});
   Expectation e;
   e.line = x.Mark().line + 1;
   YAML::Emitter out;
@@ -365,13 +388,24 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
   if (x["exactly"] && !(x["lifted"] && x["lifted"].IsSequence())) {
     r.fail(x["exactly"], "exactly", "only a list of lifted ids takes it");
   }
+  if (x["direction"] && !x["displaced"]) {
+    r.fail(x["direction"], "direction", "only displaced takes it");
+  }
+  for (const char* kind : {"on_table", "still"}) {
+    for (const char* bound : {"min", "max"}) {
+      if (x[kind] && x[bound]) r.fail(x[bound], bound, std::string(kind) + " takes no " + bound);
+    }
+  }
   if (x["within"]) e.within_s = r.number(x, "within", Range{0, duration, "s (the run's duration)"});
-  if (x["max"]) e.max = r.number(x, "max", Range{0, 1e6, ""});
-  if (x["min"]) e.min = r.number(x, "min", Range{0, 1e6, ""});
+  // A turn is signed, in degrees; every other bound is a distance or a count.
+  const Range bounds = x["turned"] ? Range{-180, 180, "degrees"} : Range{0, 1e6, ""};
+  if (x["max"]) e.max = r.number(x, "max", bounds);
+  if (x["min"]) e.min = r.number(x, "min", bounds);
   if (e.min && e.max && *e.min > *e.max) r.fail(x["min"], "min", "is more than max: never met");
   if (x["never"]) {
     if (negated) r.fail(x["never"], "never", "cannot be nested");
     Expectation inner = read_expectation(r, x["never"], true, duration);
+    if (inner.kind == Expectation::Kind::Still) r.fail(x["never"], "still", kStillWhole);
     inner.never = true;
     inner.line = e.line;
     inner.text = e.text;
@@ -434,17 +468,39 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
     }
     e.min = range[0];
     e.max = range[1];
+  } else if (x["displaced"]) {  // along a direction from where it started, at the end
+    one("displaced", Expectation::Kind::Displaced);
+    e.direction = r.text(x, "direction");
+    if (!direction_vector(e.direction)) {
+      r.fail(x["direction"], "direction",
+             "expected left, right, back (away from the robot) or forward (toward it), not '" +
+                 e.direction + "'");
+    }
+    e.min = e.min.value_or(kDisplacedMin);
+    e.max = e.max.value_or(kDisplacedMax);
+    if (*e.min > *e.max) r.fail(x, "displaced", "its min is more than its max: never met");
+  } else if (x["turned"]) {
+    one("turned", Expectation::Kind::Turned);
+    if (!e.max && !e.min) r.fail(x, "turned", "needs max or min (degrees)");
+  } else if (x["on_table"]) {
+    one("on_table", Expectation::Kind::OnTable);
+  } else if (x["still"]) {
+    e.kind = Expectation::Kind::Still;
+    if (!x["still"].IsScalar() || x["still"].Scalar() != "true") {
+      r.fail(x["still"], "still", "expected true (nothing touched, nothing moved)");
+    }
+    if (x["within"]) r.fail(x["within"], "within", kStillWhole);
   } else {
     r.fail(x, "expectation",
            "expected one of touched, lifted, held, never, distance, relation, moved, said, belief, "
-           "schemas");
+           "schemas, displaced, turned, on_table, still");
   }
   return e;
 }
 
-// board: {tokens: all|large, gap: M, at: [x, y]}
+// board: {tokens: all|large, gap: M, at: [x, y], stacks: [[BOTTOM, …, TOP], …]}
 BoardSpec read_board(const Reader& r, const YAML::Node& n) {
-  r.only(n, "board", {"tokens", "gap", "at"});
+  r.only(n, "board", {"tokens", "gap", "at", "stacks"});
   BoardSpec b;
   if (n["tokens"]) {
     const std::string which = r.text(n, "tokens");
@@ -463,7 +519,56 @@ BoardSpec read_board(const Reader& r, const YAML::Node& n) {
     }
     b.at = {at[0], at[1]};
   }
+  // Piles of the board's own tokens, each bottom first, each token in at most one of them once.
+  std::set<std::string> tokens, piled;
+  for (const TokenKind& k : board_tokens(b.tokens)) tokens.insert(k.id());
+  for (const YAML::Node& stack : r.list(n, "stacks")) {
+    if (!stack.IsSequence() || stack.size() < 2) {
+      r.fail(stack, "stacks", "each stack is a list of at least two token ids, bottom first");
+    }
+    b.stacks.push_back({});
+    for (const YAML::Node& id : stack) {
+      const std::string token = id.IsScalar() ? id.Scalar() : "";
+      if (!tokens.contains(token)) {
+        r.fail(id, "stacks",
+               "'" + Reader::scalar(id) + "' is not a token of this board (" +
+                   (b.tokens == BoardSpec::Tokens::All ? "all 20" : "the 10 large ones") + ")");
+      }
+      if (!piled.insert(token).second) r.fail(id, "stacks", "'" + token + "' is piled twice");
+      b.stacks.back().push_back(token);
+    }
+  }
   return b;
+}
+
+// Every `on` names an object of the scene with a flat top, and no object rests, through others,
+// on itself.
+void check_resting(const Reader& r, const YAML::Node& objects, const Scenario& s) {
+  std::map<std::string, const ObjectSpec*> by_id;
+  std::vector<ObjectSpec> tokens;
+  if (s.board) {
+    for (const TokenKind& k : board_tokens(s.board->tokens)) tokens.push_back(token_object(k));
+  }
+  for (const ObjectSpec& o : tokens) by_id[o.id] = &o;
+  for (const ObjectSpec& o : s.objects) by_id[o.id] = &o;
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const ObjectSpec& o = s.objects[i];
+    if (o.on.empty()) continue;
+    const YAML::Node on = objects[i]["on"];
+    const auto base = by_id.find(o.on);
+    if (base == by_id.end()) r.fail(on, "on", "no object '" + o.on + "' in the scene");
+    if (base->second->shape == Shape::Sphere || base->second->shape == Shape::Apple) {
+      r.fail(on, "on", "'" + o.on + "' is round: nothing rests on it");
+    }
+    std::set<std::string> below = {o.id};
+    for (const ObjectSpec* b = base->second; b != nullptr;
+         b = b->on.empty() ? nullptr : by_id.at(b->on)) {
+      if (!below.insert(b->id).second) {
+        r.fail(on, "on", "'" + o.id + "' would rest on itself (through '" + o.on + "')");
+      }
+      if (!b->on.empty() && !by_id.contains(b->on)) break;  // (its own line says so)
+    }
+  }
 }
 
 // robot: NAME, or {model: NAME, camera: {width, height, rate, noise}}
@@ -616,6 +721,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
         }
       }
     }
+    check_resting(r, root["scene"]["objects"], s);
   }
   for (const auto& e : r.list(root, "events")) {
     s.events.push_back(read_event(r, e, s.duration_s));
@@ -647,6 +753,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
     for (const std::string* id : {&e.id, &e.other, &e.when.object}) {
       if (!id->empty()) known(*id, node, "id");
     }
+    if (!e.object.on.empty()) known(e.object.on, node["add_object"]["on"], "on");
   }
   for (std::size_t i = 0; i < s.expectations.size(); ++i) {
     for (const std::string& id : s.expectations[i].objects) known(id, root["expect"][i], "object");
@@ -672,7 +779,33 @@ std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t se
   if (scenario.board) {
     for (ObjectSpec& o : lay_out_board(*scenario.board, seed)) out.push_back(std::move(o));
   }
+  // What rests on another stands on its top, what is under it placed first (the loader refused
+  // unknown ids and cycles).
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < out.size(); ++i) index[out[i].id] = i;
+  std::vector<bool> placed(out.size(), false);
+  const std::function<void(std::size_t)> place = [&](std::size_t i) {
+    if (placed[i]) return;
+    placed[i] = true;
+    if (out[i].on.empty()) return;
+    const std::size_t base = index.at(out[i].on);
+    place(base);
+    out[i] = resting_on(out[i], out[base], out[base].at, out[base].bottom);
+  };
+  for (std::size_t i = 0; i < out.size(); ++i) place(i);
   return out;
+}
+
+bool over_table_top(const Eigen::Vector2d& p) {
+  return table_top().x.holds(p.x()) && table_top().y.holds(p.y());
+}
+
+std::optional<Eigen::Vector2d> direction_vector(const std::string& name) {
+  if (name == "left") return Eigen::Vector2d(0, 1);
+  if (name == "right") return Eigen::Vector2d(0, -1);
+  if (name == "back") return Eigen::Vector2d(1, 0);
+  if (name == "forward") return Eigen::Vector2d(-1, 0);
+  return std::nullopt;
 }
 
 Scenario load_scenario(const std::string& path, const ScenarioLimits& limits) {

@@ -32,8 +32,8 @@ class ScenarioError : public std::runtime_error {
 
 // When an event fires: at a sim time, or the first tick a world condition holds.
 struct Trigger {
-  enum class Kind { At, HandNear, Lifted, Active } kind = Kind::At;
-  double at_s = 0;
+  enum class Kind { At, HandNear, Lifted, Active, Idle } kind = Kind::At;
+  double at_s = 0;      // at; idle: how long the robot has done nothing (s)
   std::string object;   // hand_near, lifted
   double within_m = 0;  // hand_near
   std::string cls;      // active: a behavior class with a running process
@@ -41,16 +41,7 @@ struct Trigger {
 
 struct Event {
   Trigger when;
-  enum class Kind {
-    Say,
-    SayAudio,
-    AddObject,
-    RemoveObject,
-    MoveObject,
-    Swap,
-    Push,
-    Fault
-  };
+  enum class Kind { Say, SayAudio, AddObject, RemoveObject, MoveObject, Swap, Push, Fault };
   Kind kind = Kind::Say;
   std::string text;                   // say; say_audio: the WAV file as written
   std::string audio;                  // say_audio: that file, found beside the scenario
@@ -68,18 +59,33 @@ struct Event {
 const char* fault_name(FaultKind kind);
 
 struct Expectation {
-  enum class Kind { Touched, Lifted, Held, Distance, Relation, Moved, Said, Belief, Schemas };
+  enum class Kind {
+    Touched,
+    Lifted,
+    Held,
+    Distance,
+    Relation,
+    Moved,
+    Said,
+    Belief,
+    Schemas,
+    Displaced,
+    Turned,
+    OnTable,
+    Still
+  };
   Kind kind = Kind::Touched;
   bool never = false;                // negated over the whole run
   std::optional<double> within_s;    // must hold at some time up to this
   std::vector<std::string> objects;  // touched, lifted: a list; others: one or two
   bool in_order = false, only = false;
-  std::optional<std::size_t> exactly;  // lifted: how many of the list (none: all of it)
-  std::optional<double> max, min;
-  std::string relation;      // left_of, right_of, behind, in_front_of, beside, on
-  std::string pattern;       // said: a regular expression (RE2 syntax)
+  std::optional<std::size_t> exactly;    // lifted: how many of the list (none: all of it)
+  std::optional<double> max, min;        // turned: degrees; the rest: metres or counts
+  std::string relation;                  // left_of, right_of, behind, in_front_of, beside, on
+  std::string direction;                 // displaced: left, right, back, forward
+  std::string pattern;                   // said: a regular expression (RE2 syntax)
   std::shared_ptr<const re2::RE2> said;  // the pattern, compiled when the file loads
-  std::string field, value;  // belief
+  std::string field, value;              // belief
   int line = 0;
   std::string text;  // the expectation as written, for the report
 };
@@ -115,17 +121,24 @@ struct Scenario {
 // How big a scenario may be. Past a limit the scenario is refused (a ScenarioError
 // naming the file, the line and the limit), before anything runs; `osm run --max-objects` etc.
 struct ScenarioLimits {
-  std::size_t max_bytes = 1 << 20;     // the file (and each file it comes `after:`)
-  std::size_t max_objects = 100;       // in the scene and added by events
+  std::size_t max_bytes = 1 << 20;  // the file (and each file it comes `after:`)
+  std::size_t max_objects = 100;    // in the scene and added by events
   std::size_t max_events = 10000;
   std::size_t max_expectations = 1000;
 };
+
+// Whether a point is over the table top (the workcell's table, hal/workcell.hpp).
+bool over_table_top(const Eigen::Vector2d& p);
+// A `displaced` expectation's direction on the table, from the robot's point of view: left +y,
+// right −y, back +x (away from the robot), forward −x (toward it).
+std::optional<Eigen::Vector2d> direction_vector(const std::string& name);
 
 // The engine parameter a scenario's `pick_up: show` sets (behaviors/trisk.hpp reads it by this
 // name).
 inline constexpr std::string_view kPickUpShows = "pick_up_shows";
 
-// What is on the table at the start of a run with `seed`: the objects, then the board's tokens.
+// What is on the table at the start of a run with `seed`: the objects, then the board's tokens;
+// an object `on` another placed on its top.
 std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t seed);
 
 Scenario load_scenario(const std::string& path, const ScenarioLimits& limits = {});

@@ -172,7 +172,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
           fixed(scenario.duration_s, 1) + " s)");
 
   Judge judge(scenario, world->truth(), engine);
-  std::vector<bool> fired(scenario.events.size(), false);
+  std::vector<std::optional<double>> fired(scenario.events.size());  // when each fired
   std::size_t said = 0;
   Tick last_frame = -1;
   const auto ticks = static_cast<Tick>(
@@ -183,8 +183,9 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     judge.observe(now_s);
     for (std::size_t i = 0; i < scenario.events.size(); ++i) {
       const Event& e = scenario.events[i];
-      if (fired[i] || !judge.triggered(e.when, now_s)) continue;
-      fired[i] = true;
+      const std::optional<double> previous = i == 0 ? std::optional<double>(0.0) : fired[i - 1];
+      if (fired[i] || !judge.triggered(e.when, now_s, previous)) continue;
+      fired[i] = now_s;
       engine.trace()
           .event(engine.now(), "scenario.event")
           .num("line", e.line)

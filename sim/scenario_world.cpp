@@ -40,7 +40,17 @@ void apply(const Event& e, const std::string& heard, TriskHardware& hardware, do
   switch (e.kind) {
     case Event::Kind::Say: hardware.speech().hear(e.text); break;
     case Event::Kind::SayAudio: hardware.speech().hear(heard); break;
-    case Event::Kind::AddObject: scene.add_object(e.object); break;
+    case Event::Kind::AddObject: {
+      if (e.object.on.empty()) {
+        scene.add_object(e.object);
+        break;
+      }
+      // On what it rests on, where that stands now.
+      const Scene::ObjectState base = *scene.object(e.object.on);
+      scene.add_object(resting_on(e.object, base.spec, base.pose.translation().head<2>(),
+                                  lowest_point(base.spec, base.pose)));
+      break;
+    }
     case Event::Kind::RemoveObject: scene.remove_object(e.id); break;
     case Event::Kind::MoveObject: {
       const auto o = scene.object(e.id);
@@ -68,6 +78,9 @@ void observe(const TriskHardware& hardware, GroundTruth& truth) {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     truth.objects[i].id = objects[i].spec.id;
     truth.objects[i].at = objects[i].pose.translation();
+    const Eigen::Matrix3d& r = objects[i].pose.linear();
+    truth.objects[i].yaw = std::atan2(r(1, 0), r(0, 0));
+    truth.objects[i].bottom = lowest_point(objects[i].spec, objects[i].pose);
   }
   truth.hand_contacts = scene.hand_contacts();
   truth.tool = scene.link_pose("tool").translation();

@@ -26,6 +26,8 @@ struct GroundTruth {
   struct Object {
     std::string id;
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    double yaw = 0;     // its turn about the vertical (rad, counterclockwise seen from above)
+    double bottom = 0;  // its lowest point above the table top (m)
   };
   std::vector<Object> objects;
   std::vector<std::string> hand_contacts;          // the objects the hand touches

@@ -31,6 +31,8 @@ constexpr double kMaxObjectSpeed = 100;  // m/s, across or upwards
 // items on seeds 1-8; none with these pads). Everything else's contacts are hard.
 constexpr double kFingerPadCfm = 3e-2;
 constexpr double kHardCfm = 1e-5;
+// An object is placed this far above what it rests on, so that it starts touching nothing.
+constexpr double kRestGap = 1e-4;
 
 // ODE reports a bad argument or an inconsistency of its own through these handlers and then
 // exits or aborts; ours throw, so the run fails with ODE's words and the engine's context.
@@ -83,6 +85,42 @@ int finger_of(const std::string& link) {
 }
 
 }  // namespace
+
+double height_of(const ObjectSpec& spec) {
+  switch (spec.shape) {
+    case Shape::Box:
+    case Shape::Cylinder: return spec.size.z();
+    case Shape::Sphere:
+    case Shape::Apple: return 2 * spec.size.x();
+  }
+  return 0;
+}
+
+double lowest_point(const ObjectSpec& spec, const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d& r = pose.linear();
+  const double z = pose.translation().z();
+  switch (spec.shape) {
+    case Shape::Box: {
+      double reach = 0;  // how far the corners reach below the centre
+      for (int i = 0; i < 3; ++i) reach += std::abs(r(2, i)) * spec.size[i] / 2;
+      return z - reach;
+    }
+    case Shape::Cylinder: {  // ODE's cylinder stands along its own z
+      const double up = std::abs(r(2, 2));
+      return z - up * spec.size.z() / 2 - spec.size.x() * std::sqrt(std::max(0.0, 1 - up * up));
+    }
+    case Shape::Sphere:
+    case Shape::Apple: return z - spec.size.x();
+  }
+  return z;
+}
+
+ObjectSpec resting_on(ObjectSpec top, const ObjectSpec& base, const Eigen::Vector2d& base_at,
+                      double base_bottom) {
+  top.at = base_at;
+  top.bottom = base_bottom + kRestGap + height_of(base);
+  return top;
+}
 
 struct Scene::Impl {
   struct Tag {
@@ -364,7 +402,9 @@ void Scene::add_object(const ObjectSpec& spec) {
   o.tag = static_cast<int>(s.tags.size()) - 1;
   dGeomSetData(o.geom, &s.tags.back());
   s.objects.push_back(o);
-  set_object_pose(spec.id, Eigen::Vector3d(spec.at.x(), spec.at.y(), half_height + 1e-4), spec.yaw);
+  set_object_pose(spec.id,
+                  Eigen::Vector3d(spec.at.x(), spec.at.y(), spec.bottom + half_height + kRestGap),
+                  spec.yaw);
 }
 
 std::optional<Scene::Overlap> Scene::overlap(double depth) const {

@@ -39,7 +39,17 @@ struct ObjectSpec {
   double friction = 0.8;          // Coulomb coefficient
   Eigen::Vector2d at{0.45, 0.0};  // on the table top
   double yaw = 0;
+  double bottom = 0;  // m: its bottom's height above the table top (resting on another object)
+  std::string on{};   // the object it rests on (a scenario's `on:`): at its x, y, on its top
 };
+
+// How high an object stands: a box's height, a cylinder's length, a ball's diameter.
+double height_of(const ObjectSpec& spec);
+// Where the lowest point of an object posed so is (m above the table top).
+double lowest_point(const ObjectSpec& spec, const Eigen::Isometry3d& pose);
+// `top` placed resting on `base`, which stands at `base_at` with its bottom at `base_bottom`.
+ObjectSpec resting_on(ObjectSpec top, const ObjectSpec& base, const Eigen::Vector2d& base_at,
+                      double base_bottom);
 
 struct SceneConfig {
   double step_s = 0.002;  // physics step

@@ -104,7 +104,7 @@ std::string world_message(Tick tick, const GroundTruth& truth, std::size_t said_
   std::string m =
       "world " + std::to_string(tick) + "\nphysics " + hash + "\ntool " + point(truth.tool) + "\n";
   for (const GroundTruth::Object& o : truth.objects)
-    m += "object " + point(o.at) + " " + o.id + "\n";
+    m += "object " + point(o.at) + " " + number(o.yaw) + " " + number(o.bottom) + " " + o.id + "\n";
   for (const std::string& id : truth.hand_contacts) m += "contact " + id + "\n";
   for (std::size_t i = said_before; i < truth.spoken.size(); ++i) {
     m += "said " + one_line(truth.spoken[i]) + "\n";
@@ -134,7 +134,14 @@ void read_world(const std::string& text, Tick tick, GroundTruth& truth) {
       truth.tool = read_point(what);
     } else if (kind == "object") {
       GroundTruth::Object o;
-      o.at = read_point(what, &o.id);
+      std::string rest;
+      o.at = read_point(what, &rest);
+      std::istringstream more(rest);
+      std::string yaw, bottom;
+      if (!(more >> yaw >> bottom)) throw RosError("scenario world: not an object: '" + line + "'");
+      o.yaw = std::strtod(yaw.c_str(), nullptr);
+      o.bottom = std::strtod(bottom.c_str(), nullptr);
+      std::getline(more >> std::ws, o.id);
       truth.objects.push_back(std::move(o));
     } else if (kind == "contact") {
       truth.hand_contacts.push_back(what);

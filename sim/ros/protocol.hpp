@@ -5,7 +5,8 @@
 //
 //   control (runner → node): "begin SEED FILE" | "tick T" + a line "event I" or "hear I WORDS"
 //                            per event fired before tick T | "end"
-//   world (node → runner):   "world T" + "physics HASH", "tool X Y Z", "object X Y Z ID",
+//   world (node → runner):   "world T" + "physics HASH", "tool X Y Z", "object X Y Z YAW
+//                            BOTTOM ID",
 //                            "contact ID", "said TEXT" (new since the last) lines | "error WHAT"
 // Numbers are written with 17 digits, so the ground truth arrives to the last bit.
 #pragma once

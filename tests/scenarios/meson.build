@@ -15,3 +15,9 @@ token_test_forms_test = executable('token_test_forms_test', 'token_test_forms_te
 test('token_test_forms', token_test_forms_test, suite : 'scenarios', protocol : 'gtest',
   timeout : 1800, priority : 5,
   args : sanitized ? ['--gtest_filter=*Conditional*:*Or*:*Except*:*Stop*:*UnknownWord*'] : [])
+# The scenario format's fields for acts on objects: on, displaced, turned, on_table, still, idle.
+scenario_fields_test = executable('scenario_fields_test', 'scenario_fields_test.cpp',
+  dependencies : [sim_dep, behaviors_dep, gtest],
+  cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('scenario_fields', scenario_fields_test, suite : 'scenarios', protocol : 'gtest',
+  timeout : 600)

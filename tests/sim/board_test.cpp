@@ -97,6 +97,37 @@ TEST(Board, AScenarioAsksForABoardAndItsTokensAreKnownByName) {
   EXPECT_NE(order9, order10) << "laid out from the run's seed";
 }
 
+// A stack stands in its bottom token's cell, each token on the one below it; the cells of the
+// others are left empty, and the rest of the board is as the seed lays it out without stacks.
+TEST(Board, AStackStandsInItsBottomTokensCell) {
+  const Scenario s = parse_scenario(
+      "duration: 5\nscene:\n  board: {tokens: large, stacks: [[large_blue_square, "
+      "large_red_square, large_white_circle]]}\n",
+      "stacks.yaml");
+  ASSERT_TRUE(s.board);
+  ASSERT_EQ(s.board->stacks.size(), 1u);
+  const std::vector<ObjectSpec> flat = lay_out_board({.tokens = BoardSpec::Tokens::Large}, 5);
+  const std::vector<ObjectSpec> piled = scene_objects(s, 5);
+  ASSERT_EQ(piled.size(), flat.size());
+  const auto find = [](const std::vector<ObjectSpec>& in, const std::string& id) {
+    return *std::find_if(in.begin(), in.end(), [&](const ObjectSpec& o) { return o.id == id; });
+  };
+  const ObjectSpec blue = find(piled, "large_blue_square"), red = find(piled, "large_red_square"),
+                   white = find(piled, "large_white_circle");
+  EXPECT_EQ(blue.at, find(flat, "large_blue_square").at);
+  EXPECT_EQ(blue.bottom, 0.0);
+  EXPECT_EQ(red.at, blue.at);
+  EXPECT_NEAR(red.bottom, 0.05, 0.001);
+  EXPECT_EQ(white.at, blue.at);
+  EXPECT_NEAR(white.bottom, 0.10, 0.001);
+  EXPECT_EQ(red.yaw, find(flat, "large_red_square").yaw) << "each keeps its own turn";
+  for (const ObjectSpec& o : piled) {
+    if (o.id != "large_red_square" && o.id != "large_white_circle") {
+      EXPECT_EQ(o.at, find(flat, o.id).at) << o.id;
+    }
+  }
+}
+
 TEST(Board, ABadBoardIsRefusedWithItsLineAndField) {
   const auto error = [](const std::string& board) {
     try {
@@ -114,6 +145,16 @@ TEST(Board, ABadBoardIsRefusedWithItsLineAndField) {
             std::string::npos);
   EXPECT_NE(error("{colour: red}").find("field 'colour': unknown field in board"),
             std::string::npos);
+  EXPECT_EQ(error("{tokens: large, stacks: [[large_red_square, small_red_square]]}"),
+            "bad.yaml:3: field 'stacks': 'small_red_square' is not a token of this board (the 10 "
+            "large ones)");
+  EXPECT_EQ(error("{stacks: [[large_red_square, large_blue_square], [large_red_square, "
+                  "small_red_square]]}"),
+            "bad.yaml:3: field 'stacks': 'large_red_square' is piled twice");
+  EXPECT_EQ(error("{stacks: [[large_red_square]]}"),
+            "bad.yaml:3: field 'stacks': each stack is a list of at least two token ids, bottom "
+            "first");
+  EXPECT_EQ(error("{stacks: large_red_square}"), "bad.yaml:3: field 'stacks': expected a list");
   const std::string clash = [] {
     try {
       parse_scenario(

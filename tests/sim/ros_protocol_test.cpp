@@ -14,7 +14,8 @@ using namespace osm::sim::ros;
 
 TEST(RosProtocol, TheWorldArrivesToTheLastBitWithOnlyWhatWasNewlySaid) {
   GroundTruth sent;
-  sent.objects = {{"red block", {0.1 + 0.2, -1.0 / 3.0, 5e-300}}, {"b", {1e10, M_PI, -0.0}}};
+  sent.objects = {{"red block", {0.1 + 0.2, -1.0 / 3.0, 5e-300}, -M_PI / 3, 1e-4},
+                  {"b", {1e10, M_PI, -0.0}, 0.0, -0.0}};
   sent.hand_contacts = {"b"};
   sent.tool = {std::nextafter(0.5, 1.0), 2.0 / 7.0, -3.25};
   sent.spoken = {"okay", "the red block\nis light"};
@@ -26,6 +27,8 @@ TEST(RosProtocol, TheWorldArrivesToTheLastBitWithOnlyWhatWasNewlySaid) {
   EXPECT_EQ(got.objects[0].id, "red block");
   EXPECT_EQ(got.objects[0].at, sent.objects[0].at);
   EXPECT_EQ(got.objects[1].at, sent.objects[1].at);
+  EXPECT_EQ(got.objects[0].yaw, sent.objects[0].yaw);
+  EXPECT_EQ(got.objects[0].bottom, sent.objects[0].bottom);
   EXPECT_EQ(got.tool, sent.tool);
   EXPECT_EQ(got.hand_contacts, sent.hand_contacts);
   EXPECT_EQ(got.physics, sent.physics);
