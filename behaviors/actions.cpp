@@ -37,6 +37,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/hand_clearance.hpp"
+#include "behaviors/motion.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/awaitables.hpp"
 
@@ -44,93 +45,6 @@ namespace osm::behaviors {
 namespace {
 
 using Eigen::Vector3d;
-
-// Stops the arm's command if it is still the one issued when the action's frame is destroyed
-// (the action was cancelled or lost the arm).
-struct StopArmOnExit {
-  hal::Arm& arm;
-  std::uint64_t command;
-  ~StopArmOnExit() {
-    if (arm.command().id == command && arm.command().running()) arm.stop("interrupted");
-  }
-};
-
-bool holding(const Trisk& t, SchemaId obj) { return t.grasp().holding && t.grasp().target == obj; }
-
-// The vertical force on the fingertips: the weight of what hangs in the grip.
-double vertical_load(const Trisk& t) {
-  double up = 0;
-  for (int f = 0; f < 3; ++f) up += t.robot.hand.fingertip(f).force.z();
-  return std::abs(up);
-}
-
-// One arm motion to `target`; with `held` set it fails as soon as that object leaves the grasp.
-// With `rests_below` set, it ends early, done, once the vertical load falls under it (what the
-// hand carries has come to rest on something).
-// A joint that reads nothing (a fault) may come back: a motion waits for it up to `reading_wait`.
-Behavior AwaitArmReadings(ProcessRef self, Trisk* t) {
-  for (SimTime waited = 0; !t->robot.arm.sensing() && waited < t->actions.reading_wait;
-       waited += self.engine().tick_period()) {
-    co_await next_tick();
-  }
-  co_return Outcome::success();
-}
-
-// A move's time in the manner asked for ("slowly", "quickly"): scaled by the engine's
-// `kMoveTimeScale` parameter, which the language sets for the request it makes (traced).
-SimTime paced(ProcessRef self, SimTime duration) {
-  const double scale = self.engine().parameters().get(kMoveTimeScale, 1.0);
-  return static_cast<SimTime>(static_cast<double>(duration) * scale);
-}
-
-Behavior MoveArm(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration, SchemaId held,
-                 std::optional<double> rests_below = std::nullopt) {
-  co_await AwaitArmReadings(self, t);
-  const hal::CommandState& c = t->robot.arm.move_to(target, paced(self, duration));
-  const StopArmOnExit guard{t->robot.arm, c.id};
-  while (c.running()) {
-    if (held != kNoSchema && !holding(*t, held)) {
-      t->robot.arm.stop("slipped");
-      co_return Outcome::failure(t->grasp().holding ? "the hand holds something else"
-                                                    : "it slipped out of the hand");
-    }
-    if (rests_below && vertical_load(*t) < *rests_below) {
-      t->robot.arm.stop("resting");
-      co_return Outcome::success();
-    }
-    co_await next_tick();
-  }
-  if (!c.done()) co_return Outcome::failure("the arm did not get there: " + c.reason);
-  co_return Outcome::success();
-}
-
-// A straight move of the tool to `target`, in steps of at most `straight_step` (each a short
-// joint-space move from where the arm is, so that the wrist cannot swing over to another
-// solution on the way and tip what the hand holds).
-Behavior MoveStraight(ProcessRef self, Trisk* t, hal::Pose target, SimTime duration,
-                      SchemaId held, std::optional<double> rests_below = std::nullopt) {
-  const hal::Pose from = t->robot.arm.tool_pose();
-  const Vector3d delta = target.translation() - from.translation();
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil(delta.norm() / t->actions.straight_step)));
-  for (int i = 1; i <= steps; ++i) {
-    hal::Pose via = target;
-    via.translation() = from.translation() + delta * (static_cast<double>(i) / steps);
-    const Outcome moved = co_await MoveArm(self, t, via, duration / steps, held, rests_below);
-    if (!moved.ok()) co_return moved;
-    if (rests_below && vertical_load(*t) < *rests_below) break;
-  }
-  co_return Outcome::success();
-}
-
-// The tool kept as it is, moved to `to`.
-hal::Pose moved_to(const hal::Pose& from, const Vector3d& to) {
-  hal::Pose p = from;
-  p.translation() = to;
-  return p;
-}
-
-double yaw_of(const hal::Pose& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); }
 
 // The fingers' closing direction for a grasp of `obj` at `at`: square to the faces vision saw
 // (`visual_yaw`), of the four such the one nearest pointing away from the robot; pointing away
@@ -142,27 +56,6 @@ double grasp_yaw(const BeliefContext& b, SchemaId obj, const Vector3d& at) {
   const double* faces = e ? std::get_if<double>(&e->attribute()->value) : nullptr;
   if (faces == nullptr) return radial;
   return radial + std::remainder(*faces - radial, M_PI / 2);
-}
-
-// To a pose at `to` from above: up first when the hand is low and far from it (so it does not
-// sweep the table), across at the approach height, then down.
-Behavior Reach(ProcessRef self, Trisk* t, Vector3d to, double yaw, SchemaId held) {
-  const ActionConfig& a = t->actions;
-  const Vector3d at = t->robot.arm.tool_pose().translation();
-  const bool near = (at - to).head<2>().norm() < a.at_object;
-  if (!near) {
-    if (at.z() < a.approach_height - 0.03) {
-      const hal::Pose up = moved_to(t->robot.arm.tool_pose(), {at.x(), at.y(), a.approach_height});
-      const Outcome rose = co_await MoveArm(self, t, up, a.short_move, held);
-      if (!rose.ok()) co_return rose;
-    }
-    const hal::Pose over =
-        hal::from_above({to.x(), to.y(), std::max(to.z(), a.approach_height)}, yaw);
-    const Outcome across = co_await MoveArm(self, t, over, a.move_time, held);
-    if (!across.ok()) co_return across;
-  }
-  const hal::Pose there = hal::from_above(to, yaw);
-  co_return co_await MoveArm(self, t, there, a.short_move, held);
 }
 
 std::optional<Vector3d> object_at(ProcessRef self, std::size_t slot) {
@@ -183,18 +76,6 @@ std::optional<Aim> aim_tap(Trisk& t, const BeliefContext& b, SchemaId obj, const
   const hal::HandConfig& hand = t.robot.hand.config();
   return roomiest(t, neighbours(b, obj, at), turns,
                   {hand.closed_angle, hand.closed_angle, hand.point_angle, 0.0});
-}
-
-// Waits up to `look_again` for vision to locate the object anew (after `since`).
-Behavior LookAgain(ProcessRef self, Trisk* t, Tick since) {
-  const SchemaId obj = self.binding(0);
-  for (SimTime waited = 0; waited < t->actions.look_again; waited += self.engine().tick_period()) {
-    const Schema* s = self.belief().schema(obj);
-    const HistoryEntry* seen = s ? s->history.latest("visual_location") : nullptr;
-    if (seen && seen->tick > since) break;
-    co_await next_tick();
-  }
-  co_return Outcome::success();
 }
 
 // The tool poses of a grasp from above: the fingers closing square to the faces vision saw (a
@@ -326,27 +207,19 @@ Behavior LowerToRest(ProcessRef self, Trisk* t) {
   if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
   const ActionConfig& a = t->actions;
   const double carried = vertical_load(*t);
-  const std::optional<double> rests_below =
-      carried >= a.felt_load ? std::optional<double>(a.rest_load * carried) : std::nullopt;
+  const double rests_below = a.rest_load * carried;
+  const StopWhen rests = [t, rests_below] { return vertical_load(*t) < rests_below; };
   const double above_bottom = t->grasp().tool_at.z() - support_of(self.belief(), obj);
   const hal::Pose now = t->robot.arm.tool_pose();
   const Vector3d at = now.translation();
   const hal::Pose down = moved_to(now, {at.x(), at.y(), above_bottom + 0.005});
-  const Outcome put = co_await MoveStraight(self, t, down, a.move_time, obj, rests_below);
+  const Outcome put = co_await MoveStraight(self, t, down, a.move_time, obj,
+                                            carried >= a.felt_load ? &rests : nullptr);
   if (!put.ok()) co_return put;
   const double rests_at = t->robot.arm.tool_pose().translation().z() - above_bottom;
   self.write(obj, "support", rests_at >= a.min_support ? rests_at : 0.0);
   co_return Outcome::success();
 }
-
-bool any_contact(const Trisk& t) {
-  for (int f = 0; f < 3; ++f) {
-    if (t.robot.hand.fingertip(f).force.norm() > t.actions.touch_contact) return true;
-  }
-  return false;
-}
-
-Behavior RetractHome(ProcessRef self, Trisk* t);
 
 // Down onto the object's top until the pointing fingertip touches it (the Tap fragment's reaction
 // control makes that touch a collision, and the collision reaction withdraws the hand). The hand
@@ -354,7 +227,8 @@ Behavior RetractHome(ProcessRef self, Trisk* t);
 // pointing finger felt it near the object's top. A fingertip that goes `tap_overshoot` below
 // where the top should be and feels nothing has found nothing there: the hand stops (before it
 // meets the table), goes out of the camera's way, looks again and comes down where the object is
-// seen now, up to `tap_attempts` times. Where the fingertip stopped is written as the object's `touch_height`.
+// seen now, up to `tap_attempts` times. Where the fingertip stopped is written as the object's
+// `touch_height`.
 Behavior TapDown(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   const ActionConfig& a = t->actions;
@@ -407,41 +281,6 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
 Behavior MoveToPerson(ProcessRef self, Trisk* t) {
   hal::Pose out = hal::from_above({0.45, -0.35, 0.35});
   co_return co_await MoveArm(self, t, out, t->actions.move_time, kNoSchema);
-}
-
-// Home, out of the camera's view of the table. A retraction that loses the arm (the collision
-// reaction takes it) is suspended, not failed: when it has the arm again it goes on home.
-Behavior RetractHome(ProcessRef self, Trisk* t) {
-  for (;;) {
-    const hal::Pose now = t->robot.arm.tool_pose();
-    const Vector3d at = now.translation();
-    if (at.z() < t->actions.approach_height - 0.03 && at.x() > 0.2) {
-      const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.approach_height});
-      const Outcome rose = co_await MoveArm(self, t, up, t->actions.short_move, kNoSchema);
-      if (!rose.ok()) co_return rose;
-    }
-    co_await AwaitArmReadings(self, t);
-    const hal::CommandState& c = t->robot.arm.move_joints(
-        std::vector<double>(hal::kArmHome.begin(), hal::kArmHome.end()), seconds(2));
-    const std::uint64_t mine = c.id;
-    const StopArmOnExit guard{t->robot.arm, mine};
-    while (c.id == mine && c.running()) co_await next_tick();
-    if (c.id != mine) continue;  // another process moved the arm meanwhile: from where it is now
-    if (!c.done()) co_return Outcome::failure("the arm did not get home: " + c.reason);
-    co_return Outcome::success();
-  }
-}
-
-Behavior AwaitHand(const hal::CommandState& c) {
-  while (c.running()) co_await next_tick();
-  if (!c.done()) co_return Outcome::failure(c.reason);
-  co_return Outcome::success();
-}
-
-// The object's width as vision saw it (its length for a block: the longer side).
-double seen_width(const BeliefContext& b, SchemaId obj) {
-  return number_of(b, obj, "visual_length")
-      .value_or(number_of(b, obj, "visual_width").value_or(0.08));
 }
 
 // Closes until the fingertips feel the object: done when the grip settles, or when the grasp

@@ -25,7 +25,8 @@ std::array<Vector3d, 8> finger_corners(const Trisk& t, double angle) {
   const hal::Pose offset = t.volumes.link_pose("finger_3_link").inverse() * box->pose;
   std::array<Vector3d, 8> out;
   for (int c = 0; c < 8; ++c) {
-    const Vector3d corner((c & 1 ? 0.5 : -0.5) * box->size.x(), (c & 2 ? 0.5 : -0.5) * box->size.y(),
+    const Vector3d corner((c & 1 ? 0.5 : -0.5) * box->size.x(),
+                          (c & 2 ? 0.5 : -0.5) * box->size.y(),
                           (c & 4 ? 0.5 : -0.5) * box->size.z());
     out[static_cast<std::size_t>(c)] = finger * offset * corner;
   }
@@ -35,13 +36,22 @@ std::array<Vector3d, 8> finger_corners(const Trisk& t, double angle) {
 }  // namespace
 
 Fingertip pointing_fingertip(const Trisk& t) {
+  return fingertip_at(t, t.robot.hand.config().point_angle);
+}
+
+Fingertip fingertip_at(const Trisk& t, double angle) {
   Fingertip tip;
   tip.beyond = -1e9;
-  const auto corners = finger_corners(t, t.robot.hand.config().point_angle);
+  const auto corners = finger_corners(t, angle);
   for (int c = 0; c < 8; ++c) {
     const Vector3d& p = corners[static_cast<std::size_t>(c)];
     tip.beyond = std::max(tip.beyond, p.z());
     if (c & 1) tip.across += p.head<2>() / 4;  // the end away from the knuckle
+  }
+  for (int c = 1; c < 8; c += 2) {
+    const Vector3d& p = corners[static_cast<std::size_t>(c)];
+    tip.ahead = std::max(tip.ahead, p.x() - tip.across.x());
+    tip.wide = std::max(tip.wide, 2 * std::abs(p.y() - tip.across.y()));
   }
   return tip;
 }

@@ -23,8 +23,12 @@ inline constexpr int kPointingFinger = 2;
 struct Fingertip {
   Eigen::Vector2d across = Eigen::Vector2d::Zero();
   double beyond = 0;
+  double ahead = 0;  // how far its end reaches along the tool's x axis past `across`
+  double wide = 0;   // how wide its end is along the tool's y axis
 };
 Fingertip pointing_fingertip(const Trisk& t);
+// The same with finger 3 at `angle` (hal::Hand::point(angle)).
+Fingertip fingertip_at(const Trisk& t, double angle);
 
 // The finger angle at which the fingertips' inner corners stand `margin` beyond half of `width`
 // from the approach axis (within the hand's open and closed angles).

@@ -21,7 +21,7 @@ struct HistoryField {
   std::string_view meaning;
 };
 
-inline constexpr std::array<HistoryField, 43> kHistoryFields = {{
+inline constexpr std::array<HistoryField, 44> kHistoryFields = {{
     // object schemas: what the camera sees (visual tracking, the top-face cues)
     {"visual_location", FieldType::Vector, "where on the table the camera sees it (m)"},
     {"visual_position", FieldType::Vector, "its region's centre in the image (pixels)"},
@@ -42,6 +42,7 @@ inline constexpr std::array<HistoryField, 43> kHistoryFields = {{
     {"held", FieldType::Flag, "the hand holds it"},
     {"not_in_hand", FieldType::Flag, "vision saw it far from the hand that was to hold it"},
     {"support", FieldType::Number, "the height it rests at when on another object (m)"},
+    {"turn_goal", FieldType::Number, "the visual_yaw a turn is to leave it at (rad, modulo 90°)"},
     {"load", FieldType::Number, "the arm's extra torque while lifting it"},
     // object schemas: the reconciled location and the categories (the reference processes read
     // these)

@@ -11,6 +11,7 @@ trisk_parts = [
   'plans',            # §4.9 conditions, plan fragments, motivations (with a planner)
   'language',         # §3.5 the parser, reference processes, verbs (with a planner)
   'places',           # §4.9 the places the person names (with a planner)
+  'manipulation',     # §4.7.1, §4.9 pushing and turning an object (with a planner)
 ]
 trisk_parts_conf = configuration_data()
 trisk_parts_lines = []
@@ -28,6 +29,7 @@ behaviors_lib = static_library('osm_behaviors',
   behaviors_sources,
   'data_dir.cpp',
   'hand_clearance.cpp',
+  'motion.cpp',
   'questions.cpp',
   'trisk.cpp',
   'understanding.cpp',
@@ -52,6 +54,7 @@ install_headers(
   'category_vote.hpp',
   'data_dir.hpp',
   'models.hpp',
+  'motion.hpp',
   'perception_config.hpp',
   'pose_value.hpp',
   'trisk.hpp',

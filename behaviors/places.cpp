@@ -41,11 +41,8 @@
 #include "behaviors/trisk.hpp"
 
 namespace osm::behaviors {
-namespace {
 
-// The unit direction of a relation or direction word, in the table plane ("away_from" is along
-// the line from the landmark to the object: place_spot).
-std::optional<Eigen::Vector2d> direction_of(const std::string& label) {
+std::optional<Eigen::Vector2d> place_direction(const std::string& label) {
   static const std::map<std::string, Eigen::Vector2d> kDirections = {
       {"left_of", {0, 1}}, {"left", {0, 1}}, {"right_of", {0, -1}},    {"right", {0, -1}},
       {"behind", {1, 0}},  {"back", {1, 0}}, {"in_front_of", {-1, 0}}, {"forward", {-1, 0}},
@@ -54,6 +51,8 @@ std::optional<Eigen::Vector2d> direction_of(const std::string& label) {
   if (it == kDirections.end()) return std::nullopt;
   return it->second;
 }
+
+namespace {
 
 // Whether no object schema but `moved`'s is within `clearance` of `spot` on the table.
 bool free_spot(const BeliefContext& b, const Eigen::Vector2d& spot, SchemaId moved,
@@ -123,7 +122,7 @@ Behavior LocateBetween(ProcessRef self, Trisk*) {
 Behavior Locate(ProcessRef self, Trisk* t) {
   const SchemaId place = self.binding(0), landmark = self.binding(1), moved = self.binding(2);
   const std::string& relation = self.belief().schema(place)->label;
-  const std::optional<Eigen::Vector2d> dir = direction_of(relation);
+  const std::optional<Eigen::Vector2d> dir = place_direction(relation);
   if (!dir) co_return Outcome::failure("no such place: " + relation);
   for (;;) {
     if (const auto at = location_of(self.belief(), landmark)) {

@@ -99,6 +99,12 @@ inline constexpr std::string_view kGraspsItsObject = "grasps its object";
 // The engine parameter (§3.4.7's table) that scales every arm move's time: set by the language
 // for a request said with a manner ("slowly", "quickly"), unset for one without.
 inline constexpr std::string_view kMoveTimeScale = "move_time_scale";
+// The engine parameters of a push and a turn (manipulation.cpp), set by the language for the
+// request it makes, read when the push's place is located and when the turn is aimed and made:
+// how far to push (m; unset: ActionConfig::push_distance, 5 cm) and by how much to turn (rad,
+// counterclockwise seen from above; unset: ActionConfig::turn_angle, π/4).
+inline constexpr std::string_view kPushDistance = "push_distance";
+inline constexpr std::string_view kTurnAngle = "turn_angle";
 // The engine parameter that makes the last "pick up" of a request a lift and a put-down where it
 // was (the Token Test's "pick up": lift it, show it, put it back) rather than a hold; a
 // scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name).
@@ -139,6 +145,12 @@ struct TriskStart {
 // The parts — each file of behaviors/meson.build's `trisk_parts` list, NAME.cpp, defines
 // `void define_NAME(Trisk&, const TriskStart&)`, its behavior classes (and conditions, plan
 // fragments, motivations); Trisk::start calls them in the list's order (behaviors/README.md).
+
+// The unit direction in the table plane of a place's label (places.cpp), from the robot's point
+// of view: `left`/`left_of` +y, `right`/`right_of` −y, `back`/`behind` +x (away from the robot),
+// `forward`/`in_front_of` −x; `beside` +y; zero for `on` and `away_from` (the place is found
+// otherwise); none for another word.
+std::optional<Eigen::Vector2d> place_direction(const std::string& label);
 
 // Whether the neck's body schema says the camera looks at the table (the LookingAtTable
 // condition).

@@ -39,7 +39,8 @@ const CommandState& Hand::open() { return open_to(config_.open_angle); }
 
 const CommandState& Hand::open_to(double angle) {
   for (int i = 0; i < 3; ++i) {
-    target_[static_cast<std::size_t>(i)] = std::clamp(angle, config_.open_angle, config_.closed_angle);
+    target_[static_cast<std::size_t>(i)] =
+        std::clamp(angle, config_.open_angle, config_.closed_angle);
     effort_[static_cast<std::size_t>(i)] = config_.free_effort;
   }
   return start(Mode::Open);
@@ -61,8 +62,11 @@ const CommandState& Hand::spread_for_grasp() {
   return start(Mode::Spread);
 }
 
-const CommandState& Hand::point() {
-  target_ = {config_.closed_angle, config_.closed_angle, config_.point_angle, 0.0};
+const CommandState& Hand::point() { return point(config_.point_angle); }
+
+const CommandState& Hand::point(double angle) {
+  target_ = {config_.closed_angle, config_.closed_angle,
+             std::clamp(angle, config_.open_angle, config_.closed_angle), 0.0};
   effort_ = {config_.free_effort, config_.free_effort, config_.free_effort, 2.0};
   return start(Mode::Point);
 }

@@ -4,7 +4,8 @@
 // that a spike in the reading cannot throw the grip away), set the spread for a grasp (fingers 1
 // and 2 opposing finger 3), and point: fingers 1 and 2 curled in, finger 3 bent until its tip
 // lies on the approach axis, so that one fingertip, well below the rest of the hand, touches what
-// the hand comes down on (a token among others 2 cm away). Joint order on the device: finger 1,
+// the hand comes down on (a token among others 2 cm away), or finger 3 at another angle (held
+// straight, it pushes). Joint order on the device: finger 1,
 // finger 2, finger 3, spread. A finger joint reading NaN keeps its last good
 // value (joint_reading.hpp).
 #pragma once
@@ -17,21 +18,20 @@
 namespace osm::hal {
 
 struct HandConfig {
-  double open_angle = -0.3;    // rad
-  double closed_angle = 1.6;   // as far as a finger goes
-  double point_angle = 0.524;  // finger 3 pointing: its tip on the approach axis (asin(3.5/7))
-  double free_effort = 0.5;    // N·m while moving freely
-  double contact_force = 0.3;  // N: a fingertip reading above this is contact
-  double lever = 0.05;         // m: hinge to contact, for the first effort guess
-  double gain = 0.005;         // N·m per N per tick: the grip loop
-  int settle_ticks = 30;       // a grip holds this long within 5 % before it is done
-  int timeout_ticks = 500;     // a close that finds nothing fails
+  double open_angle = -0.3;        // rad
+  double closed_angle = 1.6;       // as far as a finger goes
+  double point_angle = 0.524;      // finger 3 pointing: its tip on the approach axis (asin(3.5/7))
+  double free_effort = 0.5;        // N·m while moving freely
+  double contact_force = 0.3;      // N: a fingertip reading above this is contact
+  double lever = 0.05;             // m: hinge to contact, for the first effort guess
+  double gain = 0.005;             // N·m per N per tick: the grip loop
+  int settle_ticks = 30;           // a grip holds this long within 5 % before it is done
+  int timeout_ticks = 500;         // a close that finds nothing fails
   int reading_timeout_ticks = 10;  // a finger reading NaN this long fails the command
 };
 
 class Hand {
  public:
-
   Hand(JointDevice& joints, TouchDevice& touch, HandConfig config = {});
   void sense();
   void actuate();
@@ -43,6 +43,9 @@ class Hand {
   const CommandState& close(double grip_force);  // N per fingertip
   const CommandState& spread_for_grasp();
   const CommandState& point();
+  // Fingers 1 and 2 curled in, finger 3 at `angle` (point() bends it to `point_angle`; 0 holds it
+  // straight, beside the approach axis: a paddle to push with).
+  const CommandState& point(double angle);
   const CommandState& command() const { return state_; }
   const HandConfig& config() const { return config_; }
 

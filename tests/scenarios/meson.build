@@ -21,3 +21,8 @@ scenario_fields_test = executable('scenario_fields_test', 'scenario_fields_test.
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('scenario_fields', scenario_fields_test, suite : 'scenarios', protocol : 'gtest',
   timeout : 600)
+# Pushing, turning, piling and unpiling tokens on Token Test boards (the acts' fragments).
+acts_test = executable('acts_test', 'acts_test.cpp',
+  dependencies : [sim_dep, behaviors_dep, gtest],
+  cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('acts', acts_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800)

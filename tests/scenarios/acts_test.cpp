@@ -1,0 +1,141 @@
+// The acts on objects that leave them on the table (behaviors/manipulation.cpp: Push, Turn) and
+// the piles (behaviors/places.cpp: Move onto a pile, off a pile), on Token Test boards laid out
+// from seeds, requested as the Language process requests them (behaviors/language.cpp
+// `request`): a Reference schema per noun phrase, a Location schema per place made with
+// PlaceCoordination, the fragment from the social motivation — and judged by the scenario's
+// expectations (sim/judge.hpp, the ground truth): a push moves the token 2–10 cm the way asked and
+// never lifts it; a turn by 45° or 90° turns a square within 15° and leaves it within 3 cm; a
+// circle is not turned, and the robot says why; three squares stand in a pile; the top of a
+// board's stack is put down on the table, the one under it left where it was.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "behaviors/trisk.hpp"
+#include "engine/awaitables.hpp"
+#include "sim/board.hpp"
+#include "sim/judge.hpp"
+#include "sim/scenario_run.hpp"
+
+namespace osm::sim {
+namespace {
+
+const std::string kRoot = OSM_SOURCE_DIR;
+
+const hal::RobotModel& model() {
+  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
+  return m;
+}
+
+// What a person asks for, as the Language process would make it: at `at_s`, the engine
+// parameters set, then one schema per slot — a Reference for a noun phrase, a Location for a
+// place — and the fragment requested from the social motivation.
+struct Slot {
+  SchemaType type;
+  std::string text;  // the noun phrase, or the place's label
+};
+struct Ask {
+  double at_s = 3;
+  std::string fragment{};
+  std::vector<Slot> slots{};
+  std::map<std::string, double> parameters{};
+};
+
+Slot phrase(std::string words) { return {SchemaType::Reference, std::move(words)}; }
+Slot place(std::string label) { return {SchemaType::Location, std::move(label)}; }
+
+Behavior Asking(ProcessRef self, behaviors::Trisk* t, std::vector<Ask> asks) {
+  for (const Ask& ask : asks) {
+    while (static_cast<double>(self.engine().sim_time()) < ask.at_s * 1e6) co_await next_tick();
+    for (const auto& [name, value] : ask.parameters) self.engine().set_parameter(name, value);
+    std::vector<SchemaId> bindings;
+    for (const Slot& s : ask.slots) {
+      bindings.push_back(self.request_schema(
+          s.type, s.text, s.type == SchemaType::Reference ? "Reference" : "PlaceCoordination"));
+    }
+    t->social->request(*t->planning, ask.fragment, std::move(bindings));
+  }
+  co_return Outcome::success();
+}
+
+// The run of a scenario on a Token Test board with the Trisk behaviors, the asks made in order.
+RunReport run_asking(const Scenario& s, std::vector<Ask> asks) {
+  RunOptions o;
+  o.install = [asks](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& sc) {
+    static const auto models = behaviors::TriskModels::load(kRoot + "/behaviors");
+    auto trisk = behaviors::start_trisk(engine, world.robot(), models, &planning, sc.motivations);
+    behaviors::Trisk* t = trisk.get();
+    engine.define({.name = "Asking",
+                   .kind = ProcessKind::Sensory,
+                   .function = [t, asks](ProcessRef self) { return Asking(self, t, asks); }});
+    engine.instantiate("Asking");
+    return std::shared_ptr<void>(trisk);
+  };
+  return run_scenario(s, model(), o);
+}
+
+// A board of `tokens` (large or all) from `seed`, with `stacks` (YAML), for `duration` seconds,
+// judged by `expect` (a YAML flow list).
+Scenario board(const std::string& tokens, std::uint32_t seed, double duration,
+               const std::string& expect, const std::string& stacks = "") {
+  return parse_scenario(
+      "seed: " + std::to_string(seed) + "\nduration: " + std::to_string(duration) +
+          "\nmotivations: [collision, social]\nscene:\n  board: {tokens: " + tokens +
+          ", gap: 0.02" + (stacks.empty() ? "" : ", stacks: " + stacks) + "}\nexpect: " + expect +
+          "\n",
+      "(acts test)");
+}
+
+// What the robot said, and what the hand touched when.
+std::string said(const RunReport& r) {
+  std::string all;
+  for (const std::string& u : r.said) all += "\"" + u + "\" ";
+  all += "— touched";
+  for (const RunReport::Touch& t : r.touched) all += " " + t.id + " at " + fixed(t.at_s, 2) + " s";
+  return all;
+}
+
+void expect_met(const RunReport& r, const std::string& what) {
+  for (const ExpectationResult& e : r.results) {
+    EXPECT_TRUE(e.met) << what << ": " << e.expectation->text << " — " << e.observed << " — said "
+                       << said(r);
+  }
+}
+
+// The token of the large board (from `seed`) furthest in `direction`: nothing stands beyond it
+// for it to be pushed into. "the red square" names it.
+std::pair<std::string, std::string> furthest(std::uint32_t seed, const Eigen::Vector2d& dir) {
+  const std::vector<ObjectSpec> tokens = lay_out_board({.tokens = BoardSpec::Tokens::Large}, seed);
+  const ObjectSpec& far = *std::max_element(
+      tokens.begin(), tokens.end(),
+      [&](const ObjectSpec& a, const ObjectSpec& b) { return a.at.dot(dir) < b.at.dot(dir); });
+  const TokenKind k = *token_of(far.id);
+  return {far.id, "the " + k.color + (k.square ? " square" : " circle")};
+}
+
+TEST(Acts, APushInEachDirectionSlidesTheTokenThatWayWithoutLiftingIt) {
+  const std::vector<std::pair<std::string, Eigen::Vector2d>> directions = {
+      {"left", {0, 1}}, {"right", {0, -1}}, {"back", {1, 0}}, {"forward", {-1, 0}}};
+  std::uint32_t seed = 0;
+  for (std::uint32_t round = 0; round < 4; ++round) {
+    for (const auto& [direction, dir] : directions) {
+      ++seed;
+      const auto [id, words] = furthest(seed, dir);
+      const Scenario s =
+          board("large", seed, 40,
+                "[{displaced: " + id + ", direction: " + direction +
+                    ", min: 0.02, max: 0.10}, {never: {lifted: " + id + "}}, {touched: [" + id +
+                    "], only: true}, {never: {said: \"can't\"}}]");
+      const RunReport r =
+          run_asking(s, {{.fragment = "Push", .slots = {phrase(words), place(direction)}}});
+      expect_met(r, "push " + words + " " + direction + " (seed " + std::to_string(seed) + ")");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace osm::sim
