@@ -137,5 +137,44 @@ TEST(Acts, APushInEachDirectionSlidesTheTokenThatWayWithoutLiftingIt) {
   }
 }
 
+// The token of the large board (from `seed`) that `pick` chooses among the squares or circles.
+std::pair<std::string, std::string> token(std::uint32_t seed, bool square, std::size_t pick) {
+  std::vector<TokenKind> kinds;
+  for (const TokenKind& k : board_tokens(BoardSpec::Tokens::Large)) {
+    if (k.square == square) kinds.push_back(k);
+  }
+  const TokenKind k = kinds[(seed + pick) % kinds.size()];
+  return {k.id(), "the " + k.color + (square ? " square" : " circle")};
+}
+
+TEST(Acts, ATurnBy45Or90DegreesTurnsASquareThatMuchWhereItWas) {
+  std::uint32_t seed = 100;
+  for (const double degrees : {45.0, 90.0, -45.0}) {
+    for (std::size_t pick = 0; pick < 2; ++pick) {
+      ++seed;
+      const auto [id, words] = token(seed, true, pick);
+      const std::string lo = fixed(degrees - 15, 0), hi = fixed(degrees + 15, 0);
+      const Scenario s =
+          board("large", seed, 45,
+                "[{turned: " + id + ", min: " + lo + ", max: " + hi + "}, {moved: " + id +
+                    ", max: 0.03}, {never: {said: \"can't\"}}]");
+      const RunReport r = run_asking(s, {{.fragment = "Turn",
+                                          .slots = {phrase(words)},
+                                          .parameters = {{"turn_angle", degrees * M_PI / 180}}}});
+      expect_met(
+          r, "turn " + words + " by " + fixed(degrees, 0) + " (seed " + std::to_string(seed) + ")");
+    }
+  }
+}
+
+TEST(Acts, ACircleIsNotTurnedAndTheRobotSaysWhy) {
+  const auto [id, words] = token(7, false, 0);
+  const Scenario s = board("large", 7, 20,
+                           "[{still: true}, {said: \"^I can't do that: a circle looks the same "
+                           "however it is turned$\"}]");
+  const RunReport r = run_asking(s, {{.fragment = "Turn", .slots = {phrase(words)}}});
+  expect_met(r, "turn " + words);
+}
+
 }  // namespace
 }  // namespace osm::sim
