@@ -31,6 +31,7 @@ struct ActionConfig {
   SimTime look_again = milliseconds(1500);    // a grasp of what was only felt waits to see it
   double approach_height = 0.16;              // m: the tool above the table before descending
   double lift_height = 0.15;                  // m: PickUp holds the object at least this high
+  double person_at[2] = {0.45, -0.35};        // m: where on the table the person is handed things
   double side_height = 0.05;     // m: the tool above the table for a grasp from the side
   double side_standoff = 0.12;   // m: where a side approach starts, short of the object
   double beside = 0.08;          // m: MoveObjectTo puts the object this far from the target

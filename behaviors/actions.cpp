@@ -17,7 +17,7 @@
 //  TapDown(obj)       the pointing hand down onto the object's top until the pointing fingertip
 //                     touches it, turned to leave the most room from the neighbours (fails if
 //                     another finger felt something, or the fingertip found the table)
-//  MoveToPerson       the hand held out to the person (HandMe)
+//  MoveToPerson       what the hand holds carried out to the person, level (HandMe)
 //  RetractHome        the arm back to its rest pose, out of the camera's view
 //  CloseHand, OpenHand, SpreadForGrasp, PointFinger — the hand's commands
 //  ShapeForGrasp(obj) the spread for a grasp, the fingers opened just wide enough for the object
@@ -278,9 +278,15 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
   co_return Outcome::success();
 }
 
+// Held out to the person: carried level in a straight line, at the height it was lifted to, to
+// the side of the table where the person is (a swing of the arm there shook a disc out of the
+// fingers).
 Behavior MoveToPerson(ProcessRef self, Trisk* t) {
-  hal::Pose out = hal::from_above({0.45, -0.35, 0.35});
-  co_return co_await MoveArm(self, t, out, t->actions.move_time, kNoSchema);
+  const hal::Pose now = t->robot.arm.tool_pose();
+  const Vector3d to(t->actions.person_at[0], t->actions.person_at[1],
+                    std::max(now.translation().z(), t->actions.lift_height));
+  const SchemaId held = t->grasp().holding ? t->grasp().target : kNoSchema;
+  co_return co_await MoveStraight(self, t, moved_to(now, to), t->actions.move_time, held);
 }
 
 // Closes until the fingertips feel the object: done when the grip settles, or when the grasp
@@ -362,7 +368,9 @@ Behavior Weigh(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   const double start_z = t->robot.arm.tool_pose().translation().z();
   auto slipped = [&] { return !holding(*t, obj); };
-  while (!slipped() && t->robot.arm.tool_pose().translation().z() < start_z + 0.05) {
+  // (Held up already — picked up before a "put it …" — it rises no more: it is weighed as it is.)
+  const double risen = std::min(start_z + 0.05, t->actions.lift_height);
+  while (!slipped() && t->robot.arm.tool_pose().translation().z() < risen) {
     co_await next_tick();
   }
   // The median load over 30 ticks: a fingertip reading's spike (a sensor fault) moves it little.

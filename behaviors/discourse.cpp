@@ -57,6 +57,23 @@ SchemaId held_object(const BeliefContext& b) {
   return kNoSchema;
 }
 
+std::vector<SchemaId> ever_held(const BeliefContext& b) {
+  std::vector<std::pair<Tick, SchemaId>> held;
+  for (const auto& [id, o] : b.schemas()) {
+    if (o.type != SchemaType::Object) continue;
+    for (const HistoryEntry* e : o.history.since("held", 0)) {
+      if (flag_of(e).value_or(false)) {
+        held.emplace_back(e->tick, id);
+        break;
+      }
+    }
+  }
+  std::sort(held.begin(), held.end());
+  std::vector<SchemaId> out;
+  for (const auto& [tick, id] : held) out.push_back(id);
+  return out;
+}
+
 std::vector<SchemaId> acted_on(const BeliefContext& b, ClassId fragment) {
   std::vector<std::pair<Tick, SchemaId>> done;
   for (const auto& [id, o] : b.schemas()) {

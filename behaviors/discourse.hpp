@@ -25,6 +25,8 @@ namespace osm::behaviors {
 std::vector<SchemaId> last_referents(const BeliefContext& belief, ProcessId language);
 // The object in the hand, if one is.
 SchemaId held_object(const BeliefContext& belief);
+// Every object the hand has held (its `held` set at some time), in the order first held.
+std::vector<SchemaId> ever_held(const BeliefContext& belief);
 // Every object a Tap succeeded on, in the order touched (`fragment`: the Tap class's id).
 std::vector<SchemaId> acted_on(const BeliefContext& belief, ClassId fragment);
 

@@ -183,6 +183,20 @@ std::vector<SchemaId> done_like(ProcessRef self, const Trisk* t, const Phrase& p
   return {done.back()};
 }
 
+// `p` with its landmark that points back ("the square nearest to it") said as what it points to,
+// so that its reference reads it alone: "the square nearest to the blue square".
+void ground(ProcessRef self, const Trisk* t, Phrase& p, SchemaId landmark) {
+  const std::string it = " " + p.landmark->text;
+  const std::size_t at = p.text.rfind(it);
+  if (at == std::string::npos || self.belief().schema(landmark) == nullptr) return;
+  const std::string said = describe(self.belief(), *self.belief().schema(landmark),
+                                    vocabulary(self.belief(), t->hearing, t->parser.lexicon()));
+  p.text.replace(at, it.size(), " " + said);
+  Phrase l;
+  l.text = said;
+  p.landmark = std::make_shared<const Phrase>(l);
+}
+
 // "The other one", "another circle": of the objects like `said` (the phrase before, when `p`'s noun
 // is "one") — all its categories, then without its size, then without its colour, then only those
 // `p` names itself — those not `before`; the definite "other" needs one, "another" takes the
@@ -277,6 +291,15 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
 bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std::string& reply) {
   for (std::size_t ri = 0; ri < u.sequence.size(); ++ri) {
     for (std::size_t oi = 0; oi < u.sequence[ri].objects.size(); ++oi) {
+      Phrase& p = u.sequence[ri].objects[oi];
+      if (p.landmark && p.landmark->anaphor == Anaphor::It && u.sequence[ri].grounds[oi] < 0) {
+        const std::vector<SchemaId> before = last_referents(self.belief(), t->language);
+        if (before.size() != 1) {
+          reply = "I don't know what you mean by " + p.landmark->text;
+          return false;
+        }
+        ground(self, t, p, before.front());
+      }
       if (u.sequence[ri].objects[oi].anaphor == Anaphor::None) continue;
       if (u.sequence[ri].bound[oi] != kNoSchema) continue;
       std::vector<SchemaId> found;
@@ -383,6 +406,7 @@ Request bound_request(std::string fragment, std::vector<SchemaId> objects, const
     r.objects.push_back(Phrase{});
     r.bound.push_back(id);
     r.antecedent.push_back(-1);
+    r.grounds.push_back(-1);
   }
   return r;
 }
@@ -612,12 +636,14 @@ std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u)
   again.clause = 0;
   if (!u.objects_alone.empty()) {  // with these objects instead
     Phrase p = u.objects_alone.front();
-    if (p.one && !again.objects.empty() && !again.objects.front().text.empty()) {
+    if (p.one && p.anaphor == Anaphor::None && !again.objects.empty() &&
+        !again.objects.front().text.empty()) {
       p = inherit(p, again.objects.front());
     }
     again.objects = {p};
     again.bound = {kNoSchema};
     again.antecedent = {-1};
+    again.grounds = {-1};
   }
   Understood once;
   once.sequence = {again};
@@ -695,6 +721,10 @@ bool next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Runn
     seq.rest.erase(seq.rest.begin());
     Request& r = seq.current;
     for (std::size_t i = 0; i < r.objects.size(); ++i) {
+      const auto grounding = seq.resolved.find(r.grounds[i]);
+      if (r.grounds[i] >= 0 && grounding != seq.resolved.end() && !grounding->second.empty()) {
+        ground(self, t, r.objects[i], grounding->second.front());
+      }
       const auto meant = seq.resolved.find(r.antecedent[i]);
       if (r.antecedent[i] < 0 || meant == seq.resolved.end() || meant->second.empty()) continue;
       const Phrase& p = r.objects[i];

@@ -145,8 +145,13 @@ Phrase read_phrase(const ParseNode& np) {
       if (c.category != "NP") read_into(p, c);
     }
     if (const ParseNode* plural = np.child("Plural")) read_into(p, *plural);
-    p.plural = p.count > 1;
-    if (np.child("Count") != nullptr) p.definite = false;  // "one of the red tokens": any
+    if (np.child("Count") != nullptr) {  // "two of the squares"; "one of the red tokens": any
+      p.plural = p.count > 1;
+      p.definite = false;
+    } else {  // "the larger of the two blue circles": one of them
+      p.plural = false;
+      p.count = 0;
+    }
     return p;
   }
   read_into(p, np);
@@ -176,8 +181,12 @@ Phrase inherit(const Phrase& p, const Phrase& antecedent) {
   out.calls = antecedent.calls;
   out.one = false;
   // The words: the determiner, what ranks it, its size, weight and colour, and the noun.
-  const std::string noun =
-      antecedent.plural ? singular(antecedent.noun) : antecedent.noun.empty() ? "one" : antecedent.noun;
+  // ("the yellow thing, the square one": its own shape word is the noun)
+  const auto own_shape = p.words.find("shape");
+  const std::string noun = own_shape != p.words.end() ? own_shape->second
+                           : antecedent.plural        ? singular(antecedent.noun)
+                           : antecedent.noun.empty()  ? "one"
+                                                      : antecedent.noun;
   out.noun = p.plural ? noun + "s" : noun;
   std::string text = p.definite ? "the" : "a";
   for (const char* field : {"ordinal", "rank", "size", "weight", "color"}) {

@@ -24,7 +24,8 @@
 //                                                          → Grouped(t, o), Grouped(o, t)
 //   Explore(o)        [PickUp(o)] [PutDown(o)] [LetGo(o)] [RetractHome]   (curiosity, §4.9)
 //   SetDown(o)        [IsGrasping(o)] [PutDown(o)] [LetGo(o)] [RetractHome]   ("put it down")
-//   HandMe(o)         [PickUp(o)] [MoveToPerson] [OpenHand] [RetractHome]
+//   HandMe(o)         [PickUp(o)] [PickUp(o), MoveToPerson] [PutDown(o)] [LetGo(o)] [RetractHome]
+//                     (held out to the person, then put down in front of them)
 //   Tap(o)            [HandEmpty] [PointFinger] [TapDown(o), WithdrawOnContact] [RetractHome]
 //   Group(x, y)       [Grouped(x, y)] [RetractHome]
 //   Look              [LookAtTable]                                       → LookingAtTable
@@ -224,8 +225,11 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
   planning.define(PlanFragmentClass{
       .name = "HandMe",
       .slots = {obj},
-      .steps = {
-          {{"PickUp", o}}, {{"MoveToPerson", {}}}, {{"OpenHand", {}}}, {{"RetractHome", {}}}}});
+      .steps = {{{"PickUp", o}},
+                {{"PickUp", o}, {"MoveToPerson", {}}},
+                {{"PutDown", o}},
+                {{"LetGo", o}},
+                {{"RetractHome", {}}}}});
   planning.define(PlanFragmentClass{.name = "Tap",
                                     .slots = {obj},
                                     .steps = {{{"HandEmpty", {}}},

@@ -26,7 +26,7 @@ std::string number_word(std::size_t n) {
 
 // The plan fragments whose success means the verb was done to an object (for "what did you …").
 std::vector<std::string> done_by(const std::string& fragment) {
-  if (fragment == "PickUp") return {"Lift", "Explore", "HandMe"};
+  if (fragment == "PickUp") return {"PickUp", "Lift", "Explore", "HandMe"};
   if (fragment == "Move") return {"Move", "MoveBetween", "MoveUnder", "MoveObjectTo"};
   return {fragment};
 }
@@ -205,7 +205,9 @@ Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
 }  // namespace
 
 std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& b, const std::string& fragment) {
-  std::vector<SchemaId> done;
+  // A pick-up that holds is a condition achieved: no fragment's outcome says so, the hand's
+  // grasp does (the object's `held`).
+  std::vector<SchemaId> done = fragment == "PickUp" ? ever_held(b) : std::vector<SchemaId>{};
   for (const std::string& name : done_by(fragment)) {
     if (const BehaviorClass* cls = t.engine.classes().find(name)) {
       for (SchemaId id : acted_on(b, cls->id)) {

@@ -198,8 +198,12 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
   const ParseNode* place = d.child("Place");
   const ParseNode* particle = d.child("Particle");
   if (cat == "PutVerb" && place) {  // "put the red block on the blue one", "... to the left"
-    const ParseNode* objects = d.child("Objects");
-    for (Phrase& p : objects ? phrases_of(*objects) : std::vector<Phrase>{nps.front()}) {
+    // ("put the red circle, the one on the table, on the blue square": one phrase)
+    ParseNode said{"Objects", nullptr, "", {}};
+    for (const ParseNode& c : d.children) {
+      if (c.category == "NP") said.children.push_back(c);
+    }
+    for (Phrase& p : phrases_of(said)) {
       Request r{fragment, {std::move(p)}};
       read_place(*place, r);
       if (r.place == "under" && !r.landmark) {
@@ -236,6 +240,9 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
       r.landmark = nps.back();
       if (r.landmark->one && !r.objects.empty()) r.landmark = inherit(*r.landmark, r.objects.front());
     }
+    out.push_back(std::move(r));
+  } else if (cat == "TakeVerb" && particle && particle->entry->feature("particle") != "down") {
+    Request r{"PickUp", {nps.front()}};  // "pick it up", "lift it up": not off something
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" || cat == "Unstack") {  // "take the red square off (the blue)"
     Request r{"Unstack", nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps.front()}};
@@ -395,11 +402,16 @@ void link(std::vector<Request>& sequence, std::optional<Phrase> before = std::nu
     r.clause = static_cast<int>(i);
     r.bound.assign(r.objects.size(), kNoSchema);
     r.antecedent.assign(r.objects.size(), -1);
+    r.grounds.assign(r.objects.size(), -1);
     for (std::size_t k = 0; k < r.objects.size(); ++k) {
       Phrase& p = r.objects[k];
       kind(p);
       // "pick up the green circle and put it on the blue square": what the clause before meant
       if (i > 0 && p.anaphor != Anaphor::None) r.antecedent[k] = static_cast<int>(i) - 1;
+      // "pick up the blue square and then the square nearest to it"
+      if (i > 0 && p.landmark && p.landmark->anaphor == Anaphor::It) {
+        r.grounds[k] = static_cast<int>(i) - 1;
+      }
     }
     for (std::optional<Phrase>* p : {&r.landmark, &r.other}) {
       if (*p) kind(**p);
@@ -515,6 +527,17 @@ Understood understand(const ParseNode& utterance) {
   if (form == "Same" || form == "Objects") {  // "do the same with x", "the red one", "now x"
     u.repeat = form == "Same";
     u.objects_alone = phrases_of(core);
+    return u;
+  }
+  if (form == "Remark") {  // "the red circle shouldn't be there, put it on the table"
+    if (!act(*core.child("Act"), u)) return u;
+    const Phrase said = read_phrase(*top.child("NP"));
+    for (Request& r : u.sequence) {
+      for (Phrase& p : r.objects) {
+        if (p.anaphor == Anaphor::It && p.tokens.empty()) p = said;
+      }
+    }
+    link(u.sequence, said);
     return u;
   }
   if (form == "Negation") {  // "don't touch x": what not to do; "…, touch y": that instead

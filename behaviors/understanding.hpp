@@ -37,6 +37,9 @@ struct Request {
   // clause whose objects it means (-1: none).
   std::vector<SchemaId> bound{};
   std::vector<int> antecedent{};
+  // For each phrase whose landmark points back ("the square nearest to it"), the clause whose
+  // object that is (-1: none, or the discourse's).
+  std::vector<int> grounds{};
 };
 
 // What an understood utterance asks for.

@@ -16,6 +16,7 @@ constexpr double kTracksWithin = 0.05;   // m: a schema tracks the object neares
 constexpr double kOnTableWithin = 0.01;  // m: a bottom this near the table top's height is on it
 constexpr double kStillWithin = 0.01;    // m: an object this near where it started is still
 constexpr double kAcrossAllowed = 0.02;  // m: a displacement may stray this far across, at least
+constexpr double kTouchGap = 1.5;        // s without contact before a touch of it is a new one
 
 }  // namespace
 
@@ -36,6 +37,10 @@ struct Judge::Watch {
   std::vector<std::string> touched;              // first touches, in order
   std::vector<double> touched_at;                // ... and when (simulated seconds)
   double acted_s = 0;                            // when an action last held the arm or the hand
+  // Every touch, a new one when the hand comes back to an object after `kTouchGap` without
+  // touching it ("touch it again": two), in order; and when each object was last in contact.
+  std::vector<std::string> touches{};
+  std::map<std::string, double> last_contact{};
 
   std::optional<Eigen::Vector3d> where(const std::string& id) const {
     const GroundTruth::Object* o = truth.object(id);
@@ -61,6 +66,9 @@ struct Judge::Watch {
         touched.push_back(id);
         touched_at.push_back(now_s);
       }
+      const auto last = last_contact.find(id);
+      if (last == last_contact.end() || now_s - last->second > kTouchGap) touches.push_back(id);
+      last_contact[id] = now_s;
     }
   }
 };
@@ -70,11 +78,17 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
   auto in_range = [&](double v) { return (!x.max || v <= *x.max) && (!x.min || v >= *x.min); };
   switch (x.kind) {
     case K::Touched: {
+      // An object named twice ("touch it again": [A, A]) is to be touched twice: every touch
+      // counts; otherwise the first touch of each.
+      std::vector<std::string> named = x.objects;
+      std::sort(named.begin(), named.end());
+      const bool again = std::adjacent_find(named.begin(), named.end()) != named.end();
+      const std::vector<std::string>& seen = again ? w.touches : w.touched;
       observed = "touched [";
-      for (std::size_t i = 0; i < w.touched.size(); ++i) observed += (i ? ", " : "") + w.touched[i];
+      for (std::size_t i = 0; i < seen.size(); ++i) observed += (i ? ", " : "") + seen[i];
       observed += "]";
       std::vector<std::string> firsts;
-      for (const std::string& id : w.touched) {
+      for (const std::string& id : seen) {
         if (std::find(x.objects.begin(), x.objects.end(), id) != x.objects.end())
           firsts.push_back(id);
         else if (x.only)

@@ -8,6 +8,7 @@ behaviors_tests = {
   'hand' : 'hand_test.cpp',
   'history_fields' : 'history_fields_test.cpp',
   'understanding' : 'understanding_test.cpp',
+  'referents' : 'referents_test.cpp',
 }
 foreach name, src : behaviors_tests
   exe = executable('behaviors_' + name + '_test', src,

@@ -1,6 +1,9 @@
 // Understanding Trisk's utterances (behaviors/understanding.hpp, thesis §3.5.2, §5.2.1–5.2.2):
 // every sequencing form gives its requests in the order meant, every correction form what it
-// replaces, places their relation and landmark, and what cannot be done a reply.
+// replaces, places their relation and landmark, and what cannot be done a reply; and the ways
+// people word requests — politeness, other verbs, restatements, orders and places in the noun
+// phrase, lists, pointing back, negation, questions, pushes, turns and piles — each the request
+// meant.
 #include <gtest/gtest.h>
 
 #include "behaviors/understanding.hpp"
@@ -163,6 +166,171 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
   // (but a place in the noun phrase says which one: "the circle behind the red square")
   EXPECT_EQ(requests("touch the circle behind the red square"),
             V{"Tap(the circle behind the red square)"});
+}
+
+// Politeness and fillers never change what is asked.
+TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
+  for (const char* said :
+       {"could you touch the red circle?", "can you touch the red circle please",
+        "would you touch the red circle", "I want you to touch the red circle",
+        "I'd like you to touch the red circle.", "go ahead and touch the red circle",
+        "now touch the red circle", "okay, touch the red circle", "go touch the red circle",
+        "hey robot, please touch the red circle, thanks", "would you mind touching the red circle?",
+        "if you don't mind, touch the red circle for me", "just touch the red circle now"}) {
+    EXPECT_EQ(requests(said), V{"Tap(the red circle)"}) << said;
+  }
+  // "can you …?" alone asks whether it can, "can you … please?" asks it to
+  EXPECT_EQ(requests("can you lift the white square?"), (V{"PickUp(the white square)", "can you?"}));
+  EXPECT_EQ(requests("can you lift the white square please?"), V{"PickUp(the white square)"});
+}
+
+// Other verbs for the same act, and a particle after the object.
+TEST(Understanding, OtherVerbsForTheSameAct) {
+  for (const char* said : {"grab the red square", "take the red square", "grasp the red square",
+                           "get the red square", "raise the red square", "pick the red square up",
+                           "lift the red square up", "seize the red square"}) {
+    EXPECT_EQ(requests(said), V{"PickUp(the red square)"}) << said;
+  }
+  for (const char* said : {"place the red square on the blue circle", "set the red square on the "
+                           "blue circle", "move the red square onto the blue circle"}) {
+    EXPECT_EQ(requests(said), V{"Move(the red square, on the blue circle)"}) << said;
+  }
+  EXPECT_EQ(requests("give the red square to me"), V{"HandMe(the red square)"});
+  EXPECT_EQ(requests("poke the red square"), V{"Tap(the red square)"});
+  EXPECT_EQ(requests("throw the red square"),
+            V{"reply: I can't throw things: I can only put them down where you say"});
+}
+
+TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
+  EXPECT_EQ(requests("push the red square to the left"), V{"Push(the red square, left)"});
+  EXPECT_EQ(requests("slide the red square 10 cm to the right"),
+            V{"Push(the red square, right, 10 cm)"});
+  EXPECT_EQ(requests("nudge the red square forward a little"),
+            V{"Push(the red square, forward, 3 cm)"});
+  EXPECT_EQ(requests("shove the red square away from you"), V{"Push(the red square, back)"});
+  EXPECT_EQ(requests("move the red square a bit to the left"), V{"Push(the red square, left, 3 cm)"});
+  EXPECT_EQ(requests("rotate the red square"), V{"Turn(the red square, 45 deg)"});
+  EXPECT_EQ(requests("turn the red square a quarter turn clockwise"),
+            V{"Turn(the red square, -90 deg)"});
+  EXPECT_EQ(requests("spin the red square 30 degrees to the left"), V{"Turn(the red square, 30 deg)"});
+  EXPECT_EQ(requests("give the red square a quarter turn"), V{"Turn(the red square, 90 deg)"});
+  EXPECT_EQ(requests("turn the red square upside down"),
+            V{"reply: I can't turn a token upside down: I can only turn it about the vertical"});
+}
+
+TEST(Understanding, PilesAreBuiltAndTakenApart) {
+  EXPECT_EQ(requests("stack the red square and the blue square"),
+            V{"Stack(the red square, the blue square)"});
+  EXPECT_EQ(requests("stack the yellow, white and green squares"),
+            V{"Stack(the yellow square, the white square, the green square)"});
+  EXPECT_EQ(requests("put the green square and the red square on top of each other"),
+            V{"Stack(the green square, the red square)"});
+  EXPECT_EQ(requests("stack the red square on the blue square"),
+            V{"Move(the red square, on the blue square)"});
+  const ParseResult off = trisk().parse("take the red square off the blue square");
+  ASSERT_TRUE(off.ok()) << off.message;
+  const Understood u = understand(*off.tree);
+  ASSERT_EQ(u.sequence.size(), 1u);
+  EXPECT_EQ(u.sequence[0].fragment, "Unstack");
+  EXPECT_EQ(u.sequence[0].objects[0].relation, "on");  // the red square that is on the blue one
+  ASSERT_TRUE(u.sequence[0].landmark);
+  EXPECT_EQ(u.sequence[0].landmark->text, "the blue square");
+  EXPECT_EQ(requests("unstack the squares"), V{"Unstack(the squares)"});
+  EXPECT_EQ(requests("put the red square on the table"), V{"Unstack(the red square)"});
+}
+
+// The noun phrase's own meaning (behaviors/meaning.hpp): restatements add nothing, orders and
+// places pick among what it fits, "one" takes the kind of what was said before it.
+TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
+  const auto phrase = [](const std::string& text) {
+    const std::optional<Phrase> p = read_phrase(trisk(), text);
+    EXPECT_TRUE(p) << text;
+    return p.value_or(Phrase{});
+  };
+  const std::vector<DescriptionToken> red_circle = {{"color", "red"}, {"shape", "cylinder|ball"}};
+  for (const char* same : {"the red circle on the table", "the red circle lying on the table",
+                           "the circle that is red", "the circle which is red", "the red circle token"}) {
+    EXPECT_EQ(phrase(same).tokens.size(), 2u) << same;
+    EXPECT_TRUE(phrase(same).rank.empty() && phrase(same).relation.empty()) << same;
+  }
+  EXPECT_EQ(phrase("the smaller white circle").rank, "small");
+  EXPECT_EQ(phrase("the leftmost circle").rank, "left");
+  EXPECT_EQ(phrase("the square nearest you").rank, "near");
+  EXPECT_EQ(phrase("the second circle from the left").ordinal, 2u);
+  const Phrase behind = phrase("the circle behind the red square");
+  EXPECT_EQ(behind.relation, "behind");
+  ASSERT_TRUE(behind.landmark);
+  EXPECT_EQ(behind.landmark->text, "the red square");
+  EXPECT_EQ(phrase("a circle that is not blue").unless,
+            (std::vector<DescriptionToken>{{"color", "blue"}}));
+  EXPECT_EQ(phrase("the other circle").anaphor, Anaphor::Other);
+  EXPECT_EQ(phrase("another one").anaphor, Anaphor::Another);
+  EXPECT_EQ(phrase("it").anaphor, Anaphor::It);
+  EXPECT_EQ(phrase("them").anaphor, Anaphor::Them);
+  EXPECT_EQ(phrase("that one").anaphor, Anaphor::It);
+  EXPECT_EQ(phrase("the circle you just touched").done, "Tap");
+  EXPECT_TRUE(phrase("the red one").one);
+  EXPECT_EQ(inherit(phrase("the blue one"), phrase("the large red circle")).text,
+            "the large blue circle");
+  EXPECT_EQ(inherit(phrase("the bigger one"), phrase("the little green circle")).text,
+            "the bigger green circle");
+}
+
+// Lists, sequence words and "one" between them.
+TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
+  const V three = {"Tap(the red circle)", "Tap(the blue square)", "Tap(the green circle)"};
+  for (const char* said : {"touch the red circle, the blue square and the green circle",
+                           "touch the red circle then the blue square and finally the green circle",
+                           "first touch the red circle, second touch the blue square, third touch "
+                           "the green circle",
+                           "touch the red circle and after that the blue square and then the "
+                           "green circle"}) {
+    EXPECT_EQ(requests(said), three) << said;
+  }
+  EXPECT_EQ(requests("touch both the red circle and the blue square"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
+  EXPECT_EQ(requests("touch the red circle first, then the blue square"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
+  EXPECT_EQ(requests("touch the red circle and then the blue one"),
+            (V{"Tap(the red circle)", "Tap(the blue circle)"}));
+  EXPECT_EQ(requests("touch the green piece, the square one"), V{"Tap(the green square)"});
+  EXPECT_EQ(requests("put the red square on the green one and the blue square on the red one"),
+            (V{"Move(the red square, on the green square)", "Move(the blue square, on the red square)"}));
+}
+
+// What points back within an utterance is the clause before's object; a pronoun alone, a phrase
+// alone and "again" are the Language process's to read from the discourse.
+TEST(Understanding, PointingBack) {
+  const ParseResult r = trisk().parse("pick up the green circle and put it on the blue square");
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Understood u = understand(*r.tree);
+  ASSERT_EQ(u.sequence.size(), 2u);
+  EXPECT_EQ(u.sequence[1].antecedent, (std::vector<int>{0}));
+  EXPECT_EQ(requests("touch it again"), V{"Tap(it)"});
+  EXPECT_EQ(requests("now the blue one"), V{"alone: the blue one"});
+  EXPECT_EQ(requests("do that again"), V{"again"});
+  EXPECT_EQ(requests("do the same with the blue circle"), (V{"again", "alone: the blue circle"}));
+}
+
+TEST(Understanding, NegationsSayWhatNotToDo) {
+  EXPECT_EQ(requests("don't touch the red circle"), (V{"Tap(the red circle)", "not"}));
+  EXPECT_EQ(requests("do not move anything"), (V{"Move()", "not"}));
+  EXPECT_EQ(requests("touch neither the red square nor the green circle"),
+            (V{"Tap(the red square)", "Tap(the green circle)", "not"}));
+  EXPECT_EQ(requests("don't touch the red circle, touch the blue one"), V{"Tap(the blue circle)"});
+  EXPECT_EQ(requests("leave the green circle alone and touch the yellow square"),
+            V{"Tap(the yellow square)"});
+  EXPECT_EQ(requests("touch the green square, but don't pick it up"), V{"Tap(the green square)"});
+}
+
+TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
+  for (const char* said : {"is there a black square?", "are there any green circles?",
+                           "is the red circle big?", "do you see a triangle?",
+                           "what did you touch?", "which tokens are red?", "how many circles are there?",
+                           "where is the green square?", "is the big green circle bigger than the "
+                           "small green circle?", "are all the squares large?"}) {
+    EXPECT_EQ(requests(said), V{"question"}) << said;
+  }
 }
 
 }  // namespace

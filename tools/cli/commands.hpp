@@ -17,6 +17,7 @@ int bench_scenario(std::span<const std::string_view> args);
 int bench_language(std::span<const std::string_view> args);
 int bench_tokens(std::span<const std::string_view> args);
 int token_test(std::span<const std::string_view> args);
+int corpus(std::span<const std::string_view> args);
 int understand(std::span<const std::string_view> args);
 int train(std::span<const std::string_view> args);
 int golden(std::span<const std::string_view> args);

@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "  golden   check or update the golden trace digests of the scenarios\n"
     "  token-test  give the simulated robot the Token Test and score it\n"
     "  understand  what the robot makes of utterances, without running the body\n"
+    "  corpus      give the simulated robot a corpus of what people say and score it\n"
     "  soak     run for hours with objects coming and going, printing memory and counts\n"
     "  demo     run the engine demo and narrate what every behavior process does\n"
     "  bench    measure the engine (osm bench scheduler --json)\n"
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   if (command == "golden") return osm::cli::golden(rest);
   if (command == "token-test") return osm::cli::token_test(rest);
   if (command == "understand") return osm::cli::understand(rest);
+  if (command == "corpus") return osm::cli::corpus(rest);
   if (command == "replay") return osm::cli::replay(rest);
   if (command == "soak") return osm::cli::soak(rest);
   if (command == "listen") return osm::cli::listen(rest);

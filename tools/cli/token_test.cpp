@@ -3,6 +3,8 @@
 // tokens, laid out from the seed and the item, and scored by its rule — and prints a table per
 // part, each failed item with what the robot did instead (or --json). Items run in --jobs
 // worker processes, each reporting a line per item to this one, which shows the progress.
+// `osm corpus` gives a corpus of what people say (scenarios/language/) the same way, each item
+// on its own board, counted by kind.
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,6 +49,22 @@ constexpr const char* kUsage =
     "              items [{part, number, text, passed, did}]\n"
     "Exit status: 0 every item passed, 1 an item failed, 2 bad usage or a bad items file.\n";
 
+constexpr const char* kCorpusUsage =
+    "usage: osm corpus [FILE] [--seed S] [--kinds K,...] [--jobs N] [--report DIR] [--json]\n"
+    "\n"
+    "Gives the simulated robot a corpus of what people say (default\n"
+    "scenarios/language/corpus.txt; a line is KIND | BOARD | what is said | rule, see\n"
+    "scenarios/language/README.md): each item said on a fresh Token Test board of its own, laid\n"
+    "out from the seed (default 1) and the item, and scored by its rule. A pick-up holds.\n"
+    "Prints the items passed of those given for each kind and each failed item with what the\n"
+    "robot did instead.\n"
+    "  --kinds K   only these kinds (comma-separated)\n"
+    "  --jobs N    run N items at once, in worker processes (default 1)\n"
+    "  --report DIR  an HTML report of every item (DIR/KIND-N/index.html), and DIR/index.html\n"
+    "  --json      print one JSON object: passed, given, kinds [{kind, passed, given}],\n"
+    "              items [{kind, number, line, text, passed, did}]\n"
+    "Exit status: 0 every item passed, 1 an item failed, 2 bad usage or a bad corpus file.\n";
+
 struct Options {
   std::uint32_t seed = 1;
   std::string items = std::string(OSM_SOURCE_DIR) + "/scenarios/token_test/items.txt";
@@ -54,6 +72,9 @@ struct Options {
   int jobs = 1;
   std::string report_dir;
   bool json = false;
+  // What is given: the Token Test (its parts) or a corpus (its kinds).
+  const char* title = "Token Test";
+  const char* group = "part";
 };
 
 struct Scored {
@@ -220,35 +241,37 @@ void print_json(const std::vector<const sim::TokenTestItem*>& items,
   for (const std::string& part : o.parts) {
     const Tally t = tally(items, scored, part);
     if (t.given == 0) continue;
-    parts += std::string(parts.empty() ? "" : ",") + "{\"part\":" + json_text(part) +
+    parts += std::string(parts.empty() ? "" : ",") + "{\"" + o.group + "\":" + json_text(part) +
              ",\"passed\":" + std::to_string(t.passed) + ",\"given\":" + std::to_string(t.given) +
              "}";
   }
   for (std::size_t i = 0; i < items.size(); ++i) {
     const bool ok = scored[i] && scored[i]->passed;
-    listed += std::string(listed.empty() ? "" : ",") + "{\"part\":" + json_text(items[i]->part) +
-              ",\"number\":" + std::to_string(items[i]->number) +
+    listed += std::string(listed.empty() ? "" : ",") + "{\"" + o.group +
+              "\":" + json_text(items[i]->part) + ",\"number\":" + std::to_string(items[i]->number) +
+              ",\"line\":" + std::to_string(items[i]->line) +
               ",\"text\":" + json_text(items[i]->text) + ",\"passed\":" + (ok ? "true" : "false") +
               ",\"did\":" + json_text(scored[i] ? scored[i]->did : "(not run)") + "}";
   }
   const Tally all = tally(items, scored, "");
-  std::printf("{\"seed\":%u,\"passed\":%d,\"given\":%d,\"parts\":[%s],\"items\":[%s]}\n", o.seed,
-              all.passed, all.given, parts.c_str(), listed.c_str());
+  std::printf("{\"seed\":%u,\"passed\":%d,\"given\":%d,\"%ss\":[%s],\"items\":[%s]}\n", o.seed,
+              all.passed, all.given, o.group, parts.c_str(), listed.c_str());
 }
 
 void print_table(const std::vector<const sim::TokenTestItem*>& items,
                  const std::vector<std::optional<Scored>>& scored, const Options& o) {
-  std::printf("Token Test, seed %u\n%-6s %s\n", o.seed, "part", "passed / given");
+  std::printf("%s, seed %u\n%-10s %s\n", o.title, o.seed, o.group, "passed / given");
   for (const std::string& part : o.parts) {
     const Tally t = tally(items, scored, part);
-    if (t.given > 0) std::printf("%-6s %d / %d\n", part.c_str(), t.passed, t.given);
+    if (t.given > 0) std::printf("%-10s %d / %d\n", part.c_str(), t.passed, t.given);
   }
   const Tally all = tally(items, scored, "");
-  std::printf("%-6s %d / %d\n", "all", all.passed, all.given);
+  std::printf("%-10s %d / %d\n", "all", all.passed, all.given);
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (scored[i] && scored[i]->passed) continue;
-    std::printf("\nfailed %s %d: \"%s\"\n  did: %s\n", items[i]->part.c_str(), items[i]->number,
-                items[i]->text.c_str(), scored[i] ? scored[i]->did.c_str() : "(not run)");
+    std::printf("\nfailed %s %d (line %d): \"%s\"\n  did: %s\n", items[i]->part.c_str(),
+                items[i]->number, items[i]->line, items[i]->text.c_str(),
+                scored[i] ? scored[i]->did.c_str() : "(not run)");
   }
 }
 
@@ -257,9 +280,9 @@ void write_index(const std::vector<const sim::TokenTestItem*>& items,
   std::FILE* f = std::fopen((o.report_dir + "/index.html").c_str(), "w");
   if (f == nullptr) throw std::runtime_error(o.report_dir + "/index.html: cannot write");
   std::fprintf(f,
-               "<!doctype html><meta charset=utf-8><title>Token Test, seed %u</title>\n"
-               "<h1>Token Test, seed %u</h1><table><tr><th>item<th>said<th>passed<th>did\n",
-               o.seed, o.seed);
+               "<!doctype html><meta charset=utf-8><title>%s, seed %u</title>\n"
+               "<h1>%s, seed %u</h1><table><tr><th>item<th>said<th>passed<th>did\n",
+               o.title, o.seed, o.title, o.seed);
   auto escaped = [](const std::string& s) {
     std::string out;
     for (char c : s) out += c == '<' ? "&lt;" : c == '&' ? "&amp;" : std::string(1, c);
@@ -276,47 +299,15 @@ void write_index(const std::vector<const sim::TokenTestItem*>& items,
   std::fclose(f);
 }
 
-}  // namespace
-
-int token_test(std::span<const std::string_view> args) {
-  Options o;
-  std::string parts;
-  Args command("token-test", kUsage);
-  CLI::App& app = command.app();
-  app.add_option("--seed", o.seed)->check(at_least(0));
-  app.add_option("--parts", parts);
-  app.add_option("--items", o.items);
-  app.add_option("--jobs", o.jobs)->check(at_least(1));
-  app.add_option("--report", o.report_dir);
-  app.add_flag("--json", o.json);
-  if (const std::optional<int> status = command.parse(args)) return *status;
-  if (!parts.empty()) {
-    o.parts.clear();
-    for (std::size_t from = 0; from <= parts.size();) {
-      const std::size_t to = std::min(parts.find(',', from), parts.size());
-      const std::string part = parts.substr(from, to - from);
-      if (std::find(sim::kTokenTestParts.begin(), sim::kTokenTestParts.end(), part) ==
-          sim::kTokenTestParts.end()) {
-        return command.refuse("--parts: '" + part + "' is none of I, II, III, IV, V");
-      }
-      o.parts.push_back(part);
-      from = to + 1;
-    }
-  }
-  std::vector<sim::TokenTestItem> all;
-  try {
-    all = sim::load_token_test_items(o.items);
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "osm token-test: %s\n", e.what());
-    return 2;
-  }
+// Gives the items of the chosen parts (kinds), in their order; the exit status.
+int give(const std::vector<sim::TokenTestItem>& all, Options& o, const Args& command) {
   std::vector<const sim::TokenTestItem*> items;
   for (const std::string& part : o.parts) {  // in the test's order
     for (const sim::TokenTestItem& item : all) {
       if (item.part == part) items.push_back(&item);
     }
   }
-  if (items.empty()) return command.refuse("the items file has no item of those parts");
+  if (items.empty()) return command.refuse(std::string("the items file has no item of those ") + o.group + "s");
 
   std::vector<std::optional<Scored>> scored(items.size());
   std::size_t finished = 0;
@@ -326,7 +317,7 @@ int token_test(std::span<const std::string_view> args) {
                  items[i]->number, s.passed ? "passed" : "FAILED", items[i]->text.c_str());
     scored[i] = std::move(s);
   });
-  if (!ran) std::fprintf(stderr, "osm token-test: a worker ended before its items were done\n");
+  if (!ran) std::fprintf(stderr, "osm %s: a worker ended before its items were done\n", o.group);
   if (!o.report_dir.empty()) {
     std::filesystem::create_directories(o.report_dir);
     write_index(items, scored, o);
@@ -339,6 +330,86 @@ int token_test(std::span<const std::string_view> args) {
   const bool every = std::all_of(scored.begin(), scored.end(),
                                  [](const std::optional<Scored>& s) { return s && s->passed; });
   return every ? 0 : 1;
+}
+
+// The groups named in `list` (comma-separated), each one of `known`; false when one is not.
+bool chosen(const std::string& list, const std::vector<std::string>& known,
+            std::vector<std::string>& out, std::string& wrong) {
+  out.clear();
+  for (std::size_t from = 0; from <= list.size();) {
+    const std::size_t to = std::min(list.find(',', from), list.size());
+    const std::string part = list.substr(from, to - from);
+    if (std::find(known.begin(), known.end(), part) == known.end()) {
+      wrong = part;
+      return false;
+    }
+    out.push_back(part);
+    from = to + 1;
+  }
+  return true;
+}
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--seed", o.seed)->check(at_least(0));
+  app.add_option("--jobs", o.jobs)->check(at_least(1));
+  app.add_option("--report", o.report_dir);
+  app.add_flag("--json", o.json);
+}
+
+}  // namespace
+
+int token_test(std::span<const std::string_view> args) {
+  Options o;
+  std::string parts;
+  Args command("token-test", kUsage);
+  CLI::App& app = command.app();
+  add_options(app, o);
+  app.add_option("--parts", parts);
+  app.add_option("--items", o.items);
+  if (const std::optional<int> status = command.parse(args)) return *status;
+  std::string wrong;
+  if (!parts.empty() && !chosen(parts, sim::kTokenTestParts, o.parts, wrong)) {
+    return command.refuse("--parts: '" + wrong + "' is none of I, II, III, IV, V");
+  }
+  std::vector<sim::TokenTestItem> all;
+  try {
+    all = sim::load_token_test_items(o.items);
+  } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "osm token-test: %s\n", e.what());
+    return 2;
+  }
+  return give(all, o, command);
+}
+
+int corpus(std::span<const std::string_view> args) {
+  Options o;
+  o.items = std::string(OSM_SOURCE_DIR) + "/scenarios/language/corpus.txt";
+  o.title = "Corpus";
+  o.group = "kind";
+  std::string kinds;
+  Args command("corpus", kCorpusUsage);
+  CLI::App& app = command.app();
+  add_options(app, o);
+  app.add_option("file", o.items);
+  app.add_option("--kinds", kinds);
+  if (const std::optional<int> status = command.parse(args)) return *status;
+  std::vector<sim::TokenTestItem> all;
+  try {
+    all = sim::load_corpus_items(o.items);
+  } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "osm corpus: %s\n", e.what());
+    return 2;
+  }
+  std::vector<std::string> every;  // the kinds, in the file's order
+  for (const sim::TokenTestItem& item : all) {
+    if (std::find(every.begin(), every.end(), item.part) == every.end()) every.push_back(item.part);
+  }
+  o.parts = every;
+  std::string wrong;
+  if (!kinds.empty() && !chosen(kinds, every, o.parts, wrong)) {
+    return command.refuse("--kinds: the corpus has no kind '" + wrong + "'");
+  }
+  return give(all, o, command);
 }
 
 }  // namespace osm::cli
