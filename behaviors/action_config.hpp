@@ -54,9 +54,11 @@ struct ActionConfig {
   SimTime short_move = milliseconds(700);  // a descent, a lift, a withdrawal
   SimTime reading_wait = seconds(2);       // a motion waits this long for a joint reading back
   double straight_step = 0.05;             // m: the steps of a straight lift or put-down
-  double felt_load = 0.3;     // N: PutDown feels an object come to rest when it carries this much
-  double rest_load = 0.4;     // ... and the load falls under this share of what it carried
-  double min_support = 0.02;  // m: an object resting lower than this stands on the table
+  double clear_margin = 0.03;  // m: the hand (and what it carries) this far over what is under it
+  double clear_reach = 0.06;   // m: an object whose side is this near the hand's way is under it
+  double felt_load = 0.3;      // N: PutDown feels an object come to rest when it carries this much
+  double rest_load = 0.4;      // ... and the load falls under this share of what it carried
+  double min_support = 0.02;   // m: an object resting lower than this stands on the table
   // --- pushing an object along the table (manipulation.cpp)
   double push_distance = 0.05;    // m: how far, when the engine parameter push_distance is unset
   double push_finger = 0.0;       // rad: finger 3 held straight beside the axis, a 1.2 cm paddle

@@ -78,12 +78,12 @@ std::optional<Aim> aim_tap(Trisk& t, const BeliefContext& b, SchemaId obj, const
                   {hand.closed_angle, hand.closed_angle, hand.point_angle, 0.0});
 }
 
-// The tool poses of a grasp from above: the fingers closing square to the faces vision saw (a
-// block: its four faces' directions, the nearest pointing away from the robot first) or at any
-// turn (every 15°).
+// The tool poses of a grasp from above, `grasp_height` over what the object stands on: the
+// fingers closing square to the faces vision saw (a block: its four faces' directions, the
+// nearest pointing away from the robot first) or at any turn (every 15°).
 std::vector<hal::Pose> grasp_turns(const BeliefContext& b, SchemaId obj, const Vector3d& at,
                                    double grasp_height) {
-  const Vector3d grasp(at.x(), at.y(), grasp_height);
+  const Vector3d grasp(at.x(), at.y(), support_of(b, obj) + grasp_height);
   const Schema* s = b.schema(obj);
   const std::string* shape = text_of(s->history.latest("shape"));
   const bool faces = shape && *shape == "block" && s->history.latest("visual_yaw");
@@ -96,8 +96,8 @@ std::vector<hal::Pose> grasp_turns(const BeliefContext& b, SchemaId obj, const V
 }
 
 // The open hand to a grasp from above, turned to leave the hand, opened as it is, the most room
-// from the neighbours, down to `grasp_height`. An object last placed by touch (a fingertip that
-// met its edge) is looked at again first.
+// from the neighbours, down to `grasp_height` over what the object stands on. An object last placed
+// by touch (a fingertip that met its edge) is looked at again first.
 Behavior MoveTo(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   const Schema* s = self.belief().schema(obj);
@@ -158,8 +158,12 @@ Behavior MoveHeldTo(ProcessRef self, Trisk* t, double z) {
   co_return co_await MoveStraight(self, t, there, t->actions.move_time, obj);
 }
 
+// Up to the lift height, or over what is under the hand (the object taken off a pile).
 Behavior LiftUp(ProcessRef self, Trisk* t) {
-  co_return co_await MoveHeldTo(self, t, t->actions.lift_height + 0.03);
+  const Vector3d at = t->robot.arm.tool_pose().translation();
+  co_return co_await MoveHeldTo(
+      self, t,
+      clear_height(*t, self.belief(), at, at, self.binding(0), t->actions.lift_height + 0.03));
 }
 
 Behavior CarryTo(ProcessRef self, Trisk* t) {
@@ -173,7 +177,13 @@ Behavior CarryTo(ProcessRef self, Trisk* t) {
   const double offset = to && to->type == SchemaType::Location ? 0.0 : t->actions.beside;
   Eigen::Vector2d side = (from - *target).head<2>();
   side = side.norm() > 1e-3 ? side.normalized() : Eigen::Vector2d(-1, 0);
-  const Vector3d place(target->x() + offset * side.x(), target->y() + offset * side.y(), from.z());
+  Vector3d place(target->x() + offset * side.x(), target->y() + offset * side.y(), from.z());
+  // Level, over whatever is under the way (a pile to put it on): up first if need be.
+  place.z() = clear_height(*t, self.belief(), from, place, obj, from.z());
+  if (place.z() > from.z()) {
+    const Outcome rose = co_await MoveHeldTo(self, t, place.z());
+    if (!rose.ok()) co_return rose;
+  }
   const hal::Pose over = hal::from_above(place, yaw_of(t->robot.arm.tool_pose()));
   co_return co_await MoveStraight(self, t, over, t->actions.move_time, obj);
 }
@@ -206,9 +216,11 @@ Behavior LowerToRest(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   if (!holding(*t, obj)) co_return Outcome::failure("the hand does not hold it");
   const ActionConfig& a = t->actions;
-  const double carried = vertical_load(*t);
+  // (Signed: once the object is pressed onto what it rests on the fingertips are pushed up; the
+  // moment the weight they carry passes through zero lasts less than a tick.)
+  const double carried = hanging_load(*t);
   const double rests_below = a.rest_load * carried;
-  const StopWhen rests = [t, rests_below] { return vertical_load(*t) < rests_below; };
+  const StopWhen rests = [t, rests_below] { return hanging_load(*t) < rests_below; };
   const double above_bottom = t->grasp().tool_at.z() - support_of(self.belief(), obj);
   const hal::Pose now = t->robot.arm.tool_pose();
   const Vector3d at = now.translation();

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/hand_clearance.hpp"
 #include "engine/awaitables.hpp"
 
 namespace osm::behaviors {
@@ -78,18 +79,54 @@ hal::Pose moved_to(const hal::Pose& from, const Vector3d& to) {
 
 double yaw_of(const hal::Pose& p) { return std::atan2(p.linear()(1, 0), p.linear()(0, 0)); }
 
+double hanging_load(const Trisk& t) {
+  double down = 0;
+  for (int f = 0; f < 3; ++f) down -= t.robot.hand.fingertip(f).force.z();
+  return down;
+}
+
+double clear_height(const Trisk& t, const BeliefContext& b, const Vector3d& from,
+                    const Vector3d& to, SchemaId carried, double floor) {
+  const ActionConfig& a = t.actions;
+  // How far below the tool the hand reaches: what it carries, or its lowest fingertip.
+  double hang = 0;
+  if (carried != kNoSchema) {
+    hang = t.grasp().tool_at.z() - support_of(b, carried);
+  } else {
+    for (int f = 0; f < 3; ++f)
+      hang = std::max(hang, fingertip_at(t, t.robot.hand.finger(f)).beyond);
+  }
+  const Eigen::Vector2d p = from.head<2>(), way = to.head<2>() - p;
+  double height = floor;
+  for (const auto& [id, s] : b.schemas()) {
+    if (s.type != SchemaType::Object || id == carried) continue;
+    const auto at = point_of(s.history.latest("location"));
+    if (!at) continue;
+    const double along =
+        way.squaredNorm() > 1e-12
+            ? std::clamp((at->head<2>() - p).dot(way) / way.squaredNorm(), 0.0, 1.0)
+            : 0.0;
+    const double off = (at->head<2>() - (p + along * way)).norm();
+    const double width = number_of(b, id, "visual_width").value_or(0.05);
+    if (off > width / 2 + a.clear_reach) continue;
+    const double top = 2 * at->z() - support_of(b, id);
+    height = std::max(height, top + hang + a.clear_margin);
+  }
+  return height;
+}
+
 Behavior Reach(ProcessRef self, Trisk* t, Vector3d to, double yaw, SchemaId held) {
   const ActionConfig& a = t->actions;
   const Vector3d at = t->robot.arm.tool_pose().translation();
   const bool near = (at - to).head<2>().norm() < a.at_object;
   if (!near) {
-    if (at.z() < a.approach_height - 0.03) {
-      const hal::Pose up = moved_to(t->robot.arm.tool_pose(), {at.x(), at.y(), a.approach_height});
+    const double high = clear_height(*t, self.belief(), at, to, held, a.approach_height);
+    if (at.z() < high - 0.03) {
+      const hal::Pose up = moved_to(t->robot.arm.tool_pose(), {at.x(), at.y(), high});
       const Outcome rose = co_await MoveArm(self, t, up, a.short_move, held);
       if (!rose.ok()) co_return rose;
     }
-    const hal::Pose over =
-        hal::from_above({to.x(), to.y(), std::max(to.z(), a.approach_height)}, yaw);
+    const hal::Pose over = hal::from_above({to.x(), to.y(), std::max(to.z(), high)}, yaw);
     const Outcome across = co_await MoveArm(self, t, over, a.move_time, held);
     if (!across.ok()) co_return across;
   }
@@ -119,8 +156,11 @@ Behavior RetractHome(ProcessRef self, Trisk* t) {
   for (;;) {
     const hal::Pose now = t->robot.arm.tool_pose();
     const Vector3d at = now.translation();
-    if (at.z() < t->actions.approach_height - 0.03 && at.x() > 0.2) {
-      const hal::Pose up = moved_to(now, {at.x(), at.y(), t->actions.approach_height});
+    // Up first, over what is under the hand (a pile it has just put something on).
+    const double high =
+        clear_height(*t, self.belief(), at, at, kNoSchema, t->actions.approach_height);
+    if (at.z() < high - 0.03 && at.x() > 0.2) {
+      const hal::Pose up = moved_to(now, {at.x(), at.y(), high});
       const Outcome rose = co_await MoveArm(self, t, up, t->actions.short_move, kNoSchema);
       if (!rose.ok()) co_return rose;
     }

@@ -25,6 +25,15 @@ struct StopArmOnExit {
 bool holding(const Trisk& t, SchemaId obj);
 // The vertical force on the fingertips: the weight of what hangs in the grip.
 double vertical_load(const Trisk& t);
+// The weight hanging in the grip (N): what the fingertips are pulled down by, negative once what
+// they hold is pressed onto something.
+double hanging_load(const Trisk& t);
+// The tool's height at which the hand — and `carried`, if it holds that — passes `clear_margin`
+// over every object the robot believes stands within `clear_reach` of the straight way from
+// `from` to `to` (its top: its support and twice its centre's height over it), and at least
+// `floor`.
+double clear_height(const Trisk& t, const BeliefContext& b, const Eigen::Vector3d& from,
+                    const Eigen::Vector3d& to, SchemaId carried, double floor);
 // Whether a fingertip feels more than `touch_contact`.
 bool any_contact(const Trisk& t);
 // The object's width as vision saw it (its length for a block: the longer side).
@@ -54,13 +63,15 @@ hal::Pose moved_to(const hal::Pose& from, const Eigen::Vector3d& to);
 // The tool's turn about the vertical.
 double yaw_of(const hal::Pose& p);
 // To a pose at `to` from above: up first when the hand is low and far from it (so it does not
-// sweep the table), across at the approach height, then down.
+// sweep the table), across at the approach height or over what is under the way (clear_height),
+// then down.
 Behavior Reach(ProcessRef self, Trisk* t, Eigen::Vector3d to, double yaw, SchemaId held);
 // Waits up to `look_again` for vision to locate the process's first bound object anew (after
 // `since`).
 Behavior LookAgain(ProcessRef self, Trisk* t, Tick since);
-// Home, out of the camera's view of the table. A retraction that loses the arm (the collision
-// reaction takes it) is suspended, not failed: when it has the arm again it goes on home.
+// Home, out of the camera's view of the table: up first, to the approach height or over what is
+// under the hand. A retraction that loses the arm (the collision reaction takes it) is
+// suspended, not failed: when it has the arm again it goes on home.
 Behavior RetractHome(ProcessRef self, Trisk* t);
 // Waits for a hand command to end.
 Behavior AwaitHand(const hal::CommandState& c);

@@ -125,7 +125,7 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
         const double top = 2 * (at->z() - support_of(b, s[0]));
         const double within = std::clamp(top - 0.02, a.at_grasp_low, a.at_object);
         return (*tool - *at).head<2>().norm() < a.at_object &&
-               std::abs(tool->z() - a.grasp_height) < within &&
+               std::abs(tool->z() - support_of(b, s[0]) - a.grasp_height) < within &&
                !fingertip_on_top(*t, b, support_of(b, s[0]) + top);
       }});
   planning.define(ConditionClass{

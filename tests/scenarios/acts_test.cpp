@@ -20,6 +20,7 @@
 #include "sim/board.hpp"
 #include "sim/judge.hpp"
 #include "sim/scenario_run.hpp"
+#include "tests/run_observers.hpp"
 
 namespace osm::sim {
 namespace {
@@ -48,16 +49,26 @@ struct Ask {
 Slot phrase(std::string words) { return {SchemaType::Reference, std::move(words)}; }
 Slot place(std::string label) { return {SchemaType::Location, std::move(label)}; }
 
+// Each ask waits for its time and for the one before it to have ended.
 Behavior Asking(ProcessRef self, behaviors::Trisk* t, std::vector<Ask> asks) {
+  ProcessId previous = kNoProcess;
+  const auto ended = [&] {
+    const auto& results = t->social->results();
+    return previous == kNoProcess ||
+           std::any_of(results.begin(), results.end(),
+                       [&](const SocialMotivation::Result& r) { return r.root == previous; });
+  };
   for (const Ask& ask : asks) {
-    while (static_cast<double>(self.engine().sim_time()) < ask.at_s * 1e6) co_await next_tick();
+    while (static_cast<double>(self.engine().sim_time()) < ask.at_s * 1e6 || !ended()) {
+      co_await next_tick();
+    }
     for (const auto& [name, value] : ask.parameters) self.engine().set_parameter(name, value);
     std::vector<SchemaId> bindings;
     for (const Slot& s : ask.slots) {
       bindings.push_back(self.request_schema(
           s.type, s.text, s.type == SchemaType::Reference ? "Reference" : "PlaceCoordination"));
     }
-    t->social->request(*t->planning, ask.fragment, std::move(bindings));
+    previous = t->social->request(*t->planning, ask.fragment, std::move(bindings));
   }
   co_return Outcome::success();
 }
@@ -75,18 +86,26 @@ RunReport run_asking(const Scenario& s, std::vector<Ask> asks) {
     engine.instantiate("Asking");
     return std::shared_ptr<void>(trisk);
   };
+  test::OnNarrate print([](const std::string& line) { std::printf("%s\n", line.c_str()); });
+  test::OnRecord records([](std::string_view r) {
+    if (const char* what = std::getenv("ACTS_RECORDS"); what && r.find(what) != r.npos) {
+      std::printf("%.*s\n", static_cast<int>(r.size()), r.data());
+    }
+  });
+  if (std::getenv("ACTS_NARRATE")) o.observers = {&print, &records};
   return run_scenario(s, model(), o);
 }
 
 // A board of `tokens` (large or all) from `seed`, with `stacks` (YAML), for `duration` seconds,
 // judged by `expect` (a YAML flow list).
 Scenario board(const std::string& tokens, std::uint32_t seed, double duration,
-               const std::string& expect, const std::string& stacks = "") {
+               const std::string& expect, const std::string& stacks = "",
+               const std::string& objects = "") {
   return parse_scenario(
       "seed: " + std::to_string(seed) + "\nduration: " + std::to_string(duration) +
           "\nmotivations: [collision, social]\nscene:\n  board: {tokens: " + tokens +
-          ", gap: 0.02" + (stacks.empty() ? "" : ", stacks: " + stacks) + "}\nexpect: " + expect +
-          "\n",
+          ", gap: 0.02" + (stacks.empty() ? "" : ", stacks: " + stacks) + "}\n" + objects +
+          "expect: " + expect + "\n",
       "(acts test)");
 }
 
@@ -174,6 +193,30 @@ TEST(Acts, ACircleIsNotTurnedAndTheRobotSaysWhy) {
                            "however it is turned$\"}]");
   const RunReport r = run_asking(s, {{.fragment = "Turn", .slots = {phrase(words)}}});
   expect_met(r, "turn " + words);
+}
+
+// Three large squares piled up, each put on the one before ("put the red square on the blue
+// square", then "put the white square on the red square"), on the bottom one's cell.
+TEST(Acts, ThreeSquaresArePiledUpOneOnAnother) {
+  const char* colors[] = {"red", "yellow", "green", "blue", "white"};
+  for (std::uint32_t seed = 202; seed <= 205; ++seed) {
+    std::vector<std::pair<std::string, std::string>> pile;  // id, words
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string color = colors[(seed + 2 * i) % 5];
+      pile.push_back({"large_" + color + "_square", "the " + color + " square"});
+    }
+    std::string expect = "[{moved: " + pile[0].first + ", max: 0.02}, {never: {said: \"can't\"}}";
+    std::string what = pile[0].second;
+    std::vector<Ask> asks;
+    for (std::size_t i = 1; i < pile.size(); ++i) {
+      expect += ", {relation: [" + pile[i].first + ", on, " + pile[i - 1].first + "]}";
+      what = pile[i].second + " on " + what;
+      asks.push_back({.fragment = "Move",
+                      .slots = {phrase(pile[i].second), place("on"), phrase(pile[i - 1].second)}});
+    }
+    const Scenario s = board("large", seed, 90, expect + "]");
+    expect_met(run_asking(s, asks), what + " (seed " + std::to_string(seed) + ")");
+  }
 }
 
 }  // namespace
