@@ -482,7 +482,10 @@ std::string unstack(ProcessRef self, const Trisk* t, Request r, std::vector<Requ
 // The language's acts made plan fragments: a stack into the moves that build the pile, an
 // unstack into those that take it apart, a put-down of what is not held refused, a turn of a
 // round object refused. What to say when one cannot be done.
-std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& sequence) {
+std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& sequence,
+                        const std::optional<Request>& last) {
+  const std::optional<Request> last_turn =
+      last && last->fragment == "Turn" ? last : std::optional<Request>();
   std::vector<Request> out;
   const BeliefContext& b = self.belief();
   for (Request& r : sequence) {
@@ -505,6 +508,11 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
       if (r.fragment == "Move" && r.place == "back" && held) {  // "put it back"
         r.fragment = "SetDown";
         r.place.clear();
+      }
+      if (r.fragment == "Turn" && r.place == "back") {  // "now turn it back"
+        r.place.clear();
+        r.angle = last_turn ? -last_turn->angle : 0;
+        if (!last_turn) why = "I haven't turned it";
       }
       if (r.fragment == "SetDown" && !held) {
         why = "I am not holding " + (s ? described(self, t, id) : r.objects.front().text);
@@ -671,7 +679,7 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
     return "I see no " + nominal(u.condition->text) + ", so I won't do it";
   }
   if (std::string none = expand_plurals(self.belief(), u.sequence); !none.empty()) return none;
-  if (std::string why = expand_acts(self, t, u.sequence); !why.empty()) return why;
+  if (std::string why = expand_acts(self, t, u.sequence, c.last); !why.empty()) return why;
   if (!u.choices.empty()) u.note = choose(self.belief(), u.choices, u.sequence.front());
   put_back_before_the_next(u.sequence, self.engine().parameters().get(kPickUpShows, 0.0) != 0.0);
   if (u.sequence.front().description) {
@@ -742,6 +750,10 @@ bool next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Runn
         r.bound[i] = meant->second.front();
       }
     }
+    const auto landmark = seq.resolved.find(r.landmark_from);
+    if (r.landmark_from >= 0 && landmark != seq.resolved.end() && !landmark->second.empty()) {
+      r.landmark_bound = landmark->second.front();
+    }
     if (r.fragment == "SetDown" && held_object(self.belief()) != r.bound.front()) continue;
     seq.said[r.clause] = r.objects.front();
     seq.root = request(self, t, r);
@@ -792,8 +804,8 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
 std::vector<Phrase> phrases_said(const Understood& u) {
   std::vector<Phrase> out;
   for (const Request& r : u.sequence) {
-    for (const Phrase& p : r.objects) {
-      if (!p.anaphoric() && !p.text.empty()) out.push_back(p);
+    for (const Phrase& p : r.objects) {  // ("one of the red ones" says what kind)
+      if ((!p.anaphoric() || !p.tokens.empty()) && !p.text.empty()) out.push_back(p);
     }
   }
   return out;

@@ -74,6 +74,10 @@ void read_leaf(Phrase& p, const ParseNode& leaf) {
     p.definite = has(e, "definite", "yes");
     if (has(e, "other", "yes")) p.anaphor = p.definite ? Anaphor::Other : Anaphor::Another;
     if (has(e, "demonstrative", "yes") && p.anaphor == Anaphor::None) p.anaphor = Anaphor::It;
+  } else if (cat == "Whichever") {  // "whichever is more to the left": one of what was said
+    p.definite = true;
+    p.one = true;
+    p.noun = "one";
   } else if (cat == "All" || cat == "Every") {
     p.plural = true;
   } else if (cat == "Pronoun") {

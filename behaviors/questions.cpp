@@ -116,6 +116,10 @@ Answer there_is(const Asking& a, const Phrase& p) {
   for (const char* det : {"a ", "an ", "any ", "the ", "some "}) {
     if (what.starts_with(det)) what = what.substr(std::string(det).size());
   }
+  if (what.starts_with("anything")) return {fit.empty() ? "no, nothing" + what.substr(8) : "yes: " + join(a.said(fit)), fit};
+  if (p.count > 0 && fit.size() != p.count) {  // "are there three white circles?"
+    return {"no, there " + std::string(fit.size() == 1 ? "is " : "are ") + number_word(fit.size()), fit};
+  }
   if (fit.empty()) return {"no, I see no " + what, {}};
   if (fit.size() == 1) return {"yes, " + a.said(fit.front()), fit};
   return {"yes, there are " + number_word(fit.size()) + ": " + join(a.said(fit)), fit};
@@ -301,6 +305,25 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
   }
   if (nps.empty()) return {"I don't know", {}};
   const Phrase p = read_phrase(*nps.front());
+  if (q.child("WhatBe") && q.child("Relation") && q.children.size() == 3) {  // "what's on X?"
+    Phrase any;
+    any.definite = false;
+    any.plural = true;
+    any.relation = q.child("Relation")->entry->feature("relation");
+    any.landmark = std::make_shared<const Phrase>(p);
+    return a.list(resolve(b, any, true).fit, "nothing");
+  }
+  if (p.plural && q.child("Attribute")) {  // "what colours are the squares?"
+    const std::string& field = q.child("Attribute")->entry->feature("field");
+    std::vector<std::string> each;
+    const std::vector<SchemaId> fit = resolve(b, p, false).fit;
+    for (SchemaId id : fit) {
+      Phrase named;
+      named.text = a.said(id);
+      each.push_back(attribute_of(a, id, field, named).text);
+    }
+    return {each.empty() ? "I see no " + nominal_of(p) : join(each), fit};
+  }
   if ((q.child("There") || q.child("See")) && nps.size() == 2) {  // "is there a x and a y?"
     const Answer first = there_is(a, p), second = there_is(a, read_phrase(*nps[1]));
     const bool x = first.text.starts_with("yes"), y = second.text.starts_with("yes");
@@ -346,8 +369,17 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
   if (const ParseNode* aff = q.child("Affordance")) {
     return {can_do(t, aff->entry->feature("fragment"), id), {id}};
   }
+  if (const ParseNode* relation = q.child("Relation"); relation && nps.size() < 2) {
+    // "what is the white circle sitting on?": what it rests on
+    Phrase under;
+    under.definite = true;
+    under.relation = relation->entry->feature("relation") == "on" ? "under" : "on";
+    under.landmark = std::make_shared<const Phrase>(p);
+    const Referents r = resolve(b, under, true);
+    if (r.referent == kNoSchema) return {"it is on the table", {id}};
+    return {"it is on " + a.said(r.referent), {id, r.referent}};
+  }
   if (const ParseNode* relation = q.child("Relation")) {
-    if (nps.size() < 2) return {"I can only tell you where it is from other things", {id}};
     const SchemaId landmark = a.one(read_phrase(*nps[1]), instead);
     if (landmark == kNoSchema) return {instead, {id}};
     return in_relation(a, id, relation->entry->feature("relation"), landmark);

@@ -197,7 +197,11 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
   }
   const ParseNode* place = d.child("Place");
   const ParseNode* particle = d.child("Particle");
-  if (cat == "PutVerb" && place) {  // "put the red block on the blue one", "... to the left"
+  if (cat == "PutVerb" && place && d.child("Slide") && place->child("Direction")) {
+    Request r{"Push", {nps.front()}};  // "move it to the right by sliding it": a push
+    r.place = place->child("Direction")->entry->feature("direction");
+    out.push_back(std::move(r));
+  } else if (cat == "PutVerb" && place) {  // "put the red block on the blue one", "... to the left"
     // ("put the red circle, the one on the table, on the blue square": one phrase)
     ParseNode said{"Objects", nullptr, "", {}};
     for (const ParseNode& c : d.children) {
@@ -224,6 +228,8 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {nps.front()}};
     if (!read_ways(ways, r, reply)) return false;
     if (particle && particle->entry->feature("particle") == "around") r.angle = 180;
+    // "turn it back": the other way round from the turn before (language.cpp)
+    if (particle && particle->entry->feature("particle") == "back") r.place = "back";
     out.push_back(std::move(r));
   } else if (cat == "Give" && d.child("Shove")) {
     Request r{"Push", {nps.front()}};
@@ -413,6 +419,10 @@ void link(std::vector<Request>& sequence, std::optional<Phrase> before = std::nu
         r.grounds[k] = static_cast<int>(i) - 1;
       }
     }
+    // "put the white square on the red square and the green one on top of that"
+    if (i > 0 && r.landmark && r.landmark->anaphor == Anaphor::It) {
+      r.landmark_from = static_cast<int>(i) - 1;
+    }
     for (std::optional<Phrase>* p : {&r.landmark, &r.other}) {
       if (*p) kind(**p);
     }
@@ -425,7 +435,15 @@ Understood not_to_do(const ParseNode& negation) {
   Understood u;
   const ParseNode* verb = negation.child("AnyVerb");
   if (const ParseNode* d = negation.child("Directive")) {
-    if (!directive(*d, u.sequence, u.reply)) return u;
+    if (!directive(*d, u.sequence, u.reply)) {  // "don't move the yellow circle": no place needed
+      u.reply.clear();
+      const ParseNode& v = d->children.front().category == "Polite" ? d->children.back().children.front()
+                                                                   : d->children.front();
+      for (const Phrase& p : phrases_of(*d)) {
+        Request& r = u.sequence.emplace_back(Request{v.entry ? v.entry->feature("fragment") : "", {p}});
+        r.verb = v.text;
+      }
+    }
   } else if (const ParseNode* choice = negation.child("Choice")) {
     for (const Phrase& p : phrases_of(*choice)) {
       Request& r = u.sequence.emplace_back(Request{choice->child("Verb")->entry->feature("fragment"), {p}});
@@ -564,8 +582,21 @@ Understood understand(const ParseNode& utterance) {
     u.reply = "I have only one hand, my right one: I can't do that without it";
     return u;
   }
-  // ("touch the green square, but don't pick it up": the act; what follows it is not done.)
+  // ("touch the green square, but don't pick it up": the act; what follows it is not done —
+  // "touch the squares, but don't touch the blue one": the same act's objects are exceptions.)
   if (!act(top, u)) return u;
+  if (const ParseNode* n = core.child("Negation")) {
+    const Understood not_done = not_to_do(*n);
+    for (Request& r : u.sequence) {
+      for (const Request& no : not_done.sequence) {
+        if (no.fragment != r.fragment) continue;
+        for (Phrase p : no.objects) {
+          if (p.one && !r.objects.empty()) p = inherit(p, r.objects.front());
+          if (!p.text.empty()) r.except.push_back(p);
+        }
+      }
+    }
+  }
   if (const ParseNode* c = core.child("Correction")) {  // "touch the blue … no, the red"
     if (const ParseNode* np = c->child("NP")) u.sequence.back().objects.back() = read_phrase(*np);
     if (const ParseNode* place = c->child("Place")) read_place(*place, u.sequence.back());

@@ -25,6 +25,7 @@ struct Request {
   std::string place{};
   std::optional<Phrase> landmark{};
   SchemaId landmark_bound = kNoSchema;  // the landmark, when it is known ("stack": the one below)
+  int landmark_from = -1;  // a landmark that points back: the clause whose object it is
   std::optional<Phrase> other{};   // "between the x and the y": the y (x is the landmark)
   std::vector<Phrase> except{};    // "… except the yellow one": never these
   std::string manner{};            // "slow" or "quick": how fast the arm moves for it

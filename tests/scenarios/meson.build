@@ -26,3 +26,10 @@ acts_test = executable('acts_test', 'acts_test.cpp',
   dependencies : [sim_dep, behaviors_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('acts', acts_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800)
+# What people say (scenarios/language/corpus.txt): every kind on random boards, and the
+# behaviours any wording must keep. (Sanitized: the named behaviours, not the sample of kinds.)
+language_corpus_test = executable('language_corpus_test', 'language_corpus_test.cpp',
+  dependencies : [sim_dep, behaviors_dep, gtest],
+  cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('language_corpus', language_corpus_test, suite : 'scenarios', protocol : 'gtest',
+  timeout : 1800, priority : 5, args : sanitized ? ['--gtest_filter=Language.*'] : [])

@@ -1,0 +1,121 @@
+// What people say to the robot (scenarios/language/corpus.txt, behaviors/language.cpp), scored by
+// what it does on random Token Test boards as `osm corpus` gives them (sim/token_test.hpp): a
+// sample of the corpus, every kind, each item on boards of seeds of its own; and the behaviours
+// that must hold whatever the wording — a pronoun that could be two things asks and does nothing
+// until answered, "don't touch X" touches nothing, a yes/no question moves nothing, an unknown
+// word is named and leaves a running request running. (The sanitizer build runs a smaller
+// sample: tests/scenarios/meson.build.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "behaviors/trisk.hpp"
+#include "sim/scenario_run.hpp"
+#include "sim/token_test.hpp"
+
+namespace osm::sim {
+namespace {
+
+const std::string kRoot = OSM_SOURCE_DIR;
+const std::string kCorpus = kRoot + "/scenarios/language/corpus.txt";
+
+const hal::RobotModel& model() {
+  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
+  return m;
+}
+
+RunOptions with_behaviors() {
+  RunOptions o;
+  o.install = [](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& s) {
+    static const auto models = behaviors::TriskModels::load(kRoot + "/behaviors");
+    return std::shared_ptr<void>(
+        behaviors::start_trisk(engine, world.robot(), models, &planning, s.motivations));
+  };
+  return o;
+}
+
+std::string told(const RunReport& r) {
+  std::string all;
+  for (const ExpectationResult& e : r.results) {
+    if (!e.met) all += "\n  not met: " + e.expectation->text + " (" + e.observed + ")";
+  }
+  for (const std::string& u : r.said) all += "\n  said \"" + u + "\"";
+  return all;
+}
+
+// A corpus item said on the board of `seed`; its rule met.
+void expect_passes(const TokenTestItem& item, std::uint32_t seed) {
+  const RunReport r = run_scenario(token_test_scenario(item, kCorpus, seed), model(), with_behaviors());
+  EXPECT_TRUE(r.all_met()) << item.part << " (line " << item.line << ") \"" << item.text
+                           << "\" on board " << seed << told(r);
+}
+
+// One item of every kind of the corpus (the `n`th of its kind, wrapping), each on a board of its
+// own.
+std::vector<TokenTestItem> one_of_each_kind(std::size_t n) {
+  std::map<std::string, std::vector<TokenTestItem>> kinds;
+  for (const TokenTestItem& item : load_corpus_items(kCorpus)) kinds[item.part].push_back(item);
+  std::vector<TokenTestItem> out;
+  for (const auto& [kind, items] : kinds) out.push_back(items[n % items.size()]);
+  return out;
+}
+
+class EveryKind : public ::testing::TestWithParam<int> {};
+
+TEST_P(EveryKind, IsDoneOnARandomBoard) {
+  const auto n = static_cast<std::size_t>(GetParam());
+  for (const TokenTestItem& item : one_of_each_kind(3 * n + 1)) {
+    expect_passes(item, 7000 + static_cast<std::uint32_t>(100 * n + item.line));
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Sample, EveryKind, ::testing::Values(0, 1));
+
+TokenTestItem said(const std::string& text, const std::string& rule,
+                   const std::string& board = "tokens: large") {
+  TokenTestItem item{"test", text, rule, 1, 1};
+  item.board = board;
+  item.hold = true;
+  return item;
+}
+
+// "It" after two things were named is either: the robot asks which, and does nothing till told.
+TEST(Language, APronounWithTwoCandidatesAsksAndWaitsForTheAnswer) {
+  expect_passes(said("touch the green square and the white circle // pick it up",
+                     "[{said: \"^which one do you mean: the green square or the white circle\\\\?$\"}, "
+                     "{never: {lifted: large_green_square}}, {never: {lifted: large_white_circle}}]"),
+                81);
+  expect_passes(said("touch the green square and the white circle // pick it up // the white one",
+                     "[{lifted: large_white_circle}, {never: {lifted: large_green_square}}]"),
+                82);
+}
+
+TEST(Language, DontTouchTouchesNothing) {
+  for (const char* text : {"Don't touch the red circle.", "please do not touch the blue square",
+                           "never touch the yellow circle"}) {
+    expect_passes(said(text, "[{still: true}, {said: \"^okay, I won't touch the \"}]"), 83);
+  }
+}
+
+TEST(Language, AYesNoQuestionMovesNothing) {
+  expect_passes(said("Is there a black square?", "[{still: true}, {said: \"^no, I see no black square$\"}]"),
+                84);
+  expect_passes(said("are there any green circles?", "[{still: true}, {said: \"^yes\"}]"), 85);
+  expect_passes(said("can you lift the white square?",
+                     "[{still: true}, {said: \"^I don't know yet: I haven't tried$\"}]"),
+                86);
+}
+
+// An unknown word said while the hand reaches is named; the touch goes on to the end.
+TEST(Language, AnUnknownWordLeavesARunningRequestRunning) {
+  expect_passes(said("Touch the blue square. / Frobnicate the red circle.",
+                     "[{touched: [large_blue_square], only: true}, "
+                     "{said: \"^I know \\\"the red circle\\\" but not the word \\\"frobnicate\\\"$\"}, "
+                     "{never: {said: \"can't\"}}]"),
+                87);
+}
+
+}  // namespace
+}  // namespace osm::sim
