@@ -45,10 +45,11 @@ TEST(Parser, DirectiveHasAVerbTokenAndItsNounPhrases) {
 TEST(Parser, MultiWordVerbsAndSynonymsAreOneToken) {
   const ParseResult r = trisk().parse("please pick up the grey cube");
   ASSERT_TRUE(r.ok()) << r.message;
-  const ParseNode* verb = first(*r.tree, "Directive")->child("Verb");
+  const ParseNode* verb = first(*r.tree, "Verb");  // ("please" a politeness before it)
+  ASSERT_NE(verb, nullptr);
   EXPECT_EQ(verb->text, "pick up");
   EXPECT_EQ(verb->entry->feature("fragment"), "PickUp");
-  const ParseNode* np = first(*r.tree, "Directive")->all("NP").front();
+  const ParseNode* np = first(*r.tree, "NP");
   EXPECT_EQ(np->all("Color").front()->entry->feature("color"), "gray");
   EXPECT_EQ(np->all("Shape").front()->entry->feature("shape"), "block");
 }
