@@ -39,9 +39,11 @@ std::vector<std::pair<std::string, bool>> utterances(const std::string& text) {
 }
 
 // How long the robot has for an item: the look, then 40 s for each thing the rule names (a token
-// to touch, move or lift), at least two — or, for a rule of what is said alone, 12 s; 40 s more
-// for each utterance that waits for the robot to finish; and past any time the rule gives.
-double item_duration(const Scenario& scored, const std::string& text, double look_s) {
+// to touch, move or lift), at least two — or, for a corpus item whose rule is of what is said
+// and that nothing moves, 30 s (time enough for a wrong answer to be an act); 40 s more for each
+// utterance that waits for the robot to finish; and past any time the rule gives.
+double item_duration(const Scenario& scored, const std::string& text, double look_s,
+                     bool corpus) {
   std::size_t things = 0, spoken = 0;
   double until = 0;
   for (const Expectation& e : scored.expectations) {
@@ -52,9 +54,9 @@ double item_duration(const Scenario& scored, const std::string& text, double loo
   }
   double waits = 0;
   for (const auto& [said, waiting] : utterances(text)) waits += waiting ? 40 : 3;
-  const double acting = things > 0 || spoken == 0
+  const double acting = things > 0 || spoken == 0 || !corpus
                             ? 40.0 * static_cast<double>(std::max<std::size_t>(things, 2))
-                            : 12.0;
+                            : 30.0;
   return std::max(until, look_s + acting + waits);
 }
 
@@ -176,7 +178,9 @@ Scenario token_test_scenario(const TokenTestItem& item, const std::string& file,
   // Read once for what the rule names, then with the time that gives.
   const Scenario scored = parse_scenario(scenario_text(item, seed, look_s, 1e4), name);
   Scenario s = parse_scenario(
-      scenario_text(item, seed, look_s, item_duration(scored, item.text, look_s)), name);
+      scenario_text(item, seed, look_s,
+                    item_duration(scored, item.text, look_s, !item.board.empty())),
+      name);
   s.file = name;
   return s;
 }

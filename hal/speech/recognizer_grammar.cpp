@@ -2,6 +2,7 @@
 #include "hal/speech/recognizer_grammar.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <set>
@@ -35,6 +36,11 @@ Pronunciations pronounce(const std::set<std::string>& words,
   return found;
 }
 
+// A written sign with no sound: "?" (the parser's question mark) is never heard.
+bool silent(const std::string& word) {
+  return std::none_of(word.begin(), word.end(), [](unsigned char c) { return std::isalnum(c); });
+}
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -49,6 +55,7 @@ RecognizerGrammar recognizer_grammar(const Grammar& grammar, const Lexicon& lexi
   std::map<std::string, int> first_line;
   for (const LexicalEntry& e : lexicon.entries()) {
     for (const std::string& w : e.words) {
+      if (silent(w)) continue;
       words.insert(w);
       first_line.emplace(w, e.line);
     }
@@ -79,6 +86,7 @@ RecognizerGrammar recognizer_grammar(const Grammar& grammar, const Lexicon& lexi
   auto alike = [&](const LexicalEntry& a, const LexicalEntry& b) {
     if (a.category != b.category || a.features != b.features || a.words.size() != b.words.size())
       return false;
+    if (std::any_of(a.words.begin(), a.words.end(), silent)) return false;
     for (std::size_t i = 0; i < a.words.size(); ++i) {
       const auto& pa = said.at(a.words[i]);
       const auto& pb = said.at(b.words[i]);
@@ -101,6 +109,10 @@ RecognizerGrammar recognizer_grammar(const Grammar& grammar, const Lexicon& lexi
       return k->category == e->category && k->features == e->features;
     });
     std::string alt = "/" + std::to_string(1.0 / static_cast<double>(synonyms)).substr(0, 6) + "/";
+    if (std::all_of(e->words.begin(), e->words.end(), silent)) {
+      add(e->category, alt + " <NULL>");  // heard as nothing: "?" after a question
+      continue;
+    }
     for (const std::string& w : e->words) alt += " " + w;
     used.insert(e->words.begin(), e->words.end());
     add(e->category, alt);

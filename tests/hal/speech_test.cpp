@@ -51,14 +51,18 @@ std::set<std::string> jsgf_words(const std::string& jsgf) {
 
 TEST(RecognizerGrammar, TheRecognizerKnowsExactlyTheParsersWordsLessSpellingVariants) {
   const RecognizerGrammar g = trisk_grammar();
-  EXPECT_NE(g.jsgf.find("public <Utterance> = <Directive> | <Sequence>"), std::string::npos)
-      << g.jsgf;
-  // Each meaning equally likely: "the" weighs as much as "a" and "an" together.
-  EXPECT_NE(g.jsgf.find("<Det> = /1.0000/ the | /0.5000/ a | /0.5000/ an;"), std::string::npos)
-      << g.jsgf;
-  EXPECT_NE(g.jsgf.find("<Verb> = /0.5000/ touch | /0.5000/ tap | /0.5000/ pick up"),
+  EXPECT_NE(g.jsgf.find("public <Utterance> = <Core> | <Core> <End> | <Lead> <Core>"),
             std::string::npos)
       << g.jsgf;
+  // Each meaning equally likely: "the" weighs as much as "a" and "an" (and "any", "some") together.
+  EXPECT_NE(g.jsgf.find("<Det> = /0.3333/ the | /0.2500/ a | /0.2500/ an | /0.2500/ any"),
+            std::string::npos)
+      << g.jsgf;
+  EXPECT_NE(g.jsgf.find("<Verb> = /0.1000/ touch | /0.1000/ tap | /0.1000/ poke"),
+            std::string::npos)
+      << g.jsgf;
+  // A question mark is written, never heard.
+  EXPECT_NE(g.jsgf.find("<QMark> = /1.0000/ <NULL>;"), std::string::npos) << g.jsgf;
   const Lexicon lexicon = Lexicon::load(kLanguage + "/lexicon.txt");
   std::set<std::string> lexicon_words;
   for (const LexicalEntry& e : lexicon.entries())
