@@ -10,8 +10,8 @@
 // the object's region to the shape recognizer (§4.5.4). The coordinate transform turns the
 // tracker's (or a confident mean-shift) pixel position into a place on the table, from the
 // camera's pose in its body schema (on the plane of the object's `support`: the table, or the top
-// of the object it was put on), and takes no position from a region cut by the image's edge once
-// the object has been located whole.
+// of the object it was put on or is seen standing on), and takes no position from a region cut by
+// the image's edge once the object has been located whole.
 #include <algorithm>
 #include <cmath>
 
@@ -165,10 +165,12 @@ Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
   for (;;) {
     const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
     const bool fresh = track && track->seen == t->vision.frame_tick() && !track->last.occluded;
-    if (fresh && (vote.current().empty() || changed(track->last.region))) {
+    // (Its top hidden by what stands on it, what shows tells nothing of its shape.)
+    const bool covered = fresh && vision::top_covered(t->vision.segmenter(), track->last.region,
+                                                      t->config.top_hidden);
+    if (fresh && !covered && (vote.current().empty() || changed(track->last.region))) {
       recognised = track->last.region;
-      const vision::TopShape top =
-          top_shape(*self.belief().schema(me), t->config, previous_frame);
+      const vision::TopShape top = top_shape(*self.belief().schema(me), t->config, previous_frame);
       const vision::ShapeGuess guess =
           t->shapes.recognize(t->vision.segmenter().boundary(track->last.region), top);
       if (const auto settled = vote.observe(guess.label)) self.write(me, "shape", *settled);
@@ -268,10 +270,10 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     // move it (one that only ever shows cut at the edge is located as it shows).
     const hal::Intrinsics intr = t->robot.camera.intrinsics();
     const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
-    const bool cut = e == visual && track &&
-                     (track->last.region.x0 <= 0 || track->last.region.y0 <= 0 ||
-                      track->last.region.x1 >= intr.width - 1 ||
-                      track->last.region.y1 >= intr.height - 1);
+    const bool cut =
+        e == visual && track &&
+        (track->last.region.x0 <= 0 || track->last.region.y0 <= 0 ||
+         track->last.region.x1 >= intr.width - 1 || track->last.region.y1 >= intr.height - 1);
     if (px && pose && extent && e->tick > read && !(cut && seen_whole)) {
       seen_whole = seen_whole || (e == visual && !cut);
       read = e->tick;
@@ -280,7 +282,7 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
       const double extent_x = (*extent)[0];
       const bool from_tracker = e == visual;
       const hal::Pose cam = pose_of(*pose);
-      const double support = support_of(self.belief(), me);
+      double support = support_of(self.belief(), me);
       // The region of this frame, unoccluded: its top, where the colour shows it.
       const vision::Region* region =
           from_tracker && track && track->seen == t->vision.frame_tick() && !track->last.occluded
@@ -289,13 +291,22 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
       const vision::Segmenter& segmenter = t->vision.segmenter();
       const std::optional<vision::TopFace> top =
           region ? vision::top_face(segmenter, *region) : std::nullopt;
-      if (top) self.write(me, "visual_sides", top->side_share);
+      // A top hidden by an object standing on it shows a few corners at most: located by them,
+      // but its outline is not its top's.
+      const bool covered = region && vision::top_covered(segmenter, *region, t->config.top_hidden);
+      if (top && !covered) self.write(me, "visual_sides", top->side_share);
       // A flat top above shaded sides (a ball, lit all over, has none): the object is located,
       // measured and turned by it.
       const bool flat = top && top->side_share >= t->config.sides_seen;
       if (flat) {
         if (const auto h = vision::top_height(segmenter, *region, intr, cam, support)) {
-          self.write(me, "visual_height", *h);
+          self.write(me, "visual_height", h->height);
+          // Seen standing on a pile (a person's, or one the robot did not make): what it stands
+          // on, from the pixels — the plane it is located on from now on.
+          if (std::abs(h->support - support) > t->config.pile_seen) {
+            support = h->support;
+            self.write(me, "support", support);
+          }
         }
       }
       // The top's height: measured by eye or felt by a tap; never measured (its foot always
@@ -321,15 +332,16 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
         p = vision::table_point(intr, cam, position.x(), position.y(), extent_x, support);
       }
       if (p) self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
-      if (flat) {
+      if (flat && !covered) {
         if (const auto o = vision::top_outline(segmenter, *region, intr, cam, support + h)) {
           self.write(me, "visual_yaw", o->yaw);
           self.write(me, "visual_width", o->width);
           self.write(me, "visual_length", o->length);
           self.write(me, "visual_squareness", o->squareness);
         }
-      } else if (region && p) {
-        if (const auto f = vision::table_footprint(intr, cam, segmenter.boundary(*region), p->z())) {
+      } else if (region && p && !covered) {
+        if (const auto f =
+                vision::table_footprint(intr, cam, segmenter.boundary(*region), p->z())) {
           self.write(me, "visual_yaw", f->yaw);
           self.write(me, "visual_width", f->width);
         }

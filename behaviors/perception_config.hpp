@@ -23,10 +23,15 @@ struct PerceptionConfig {
                                // (a square fills 1, a disc π/4)
   double sides_seen = 0.05;    // the share of a region in shade from which it has sides below a
                                // flat top (a ball, lit all over, has none)
-  SimTime attend_person = seconds(2);   // facing the person after hearing or saying something
+  double top_hidden = 0.8;     // ... and from which, another object's foot on its upper edge,
+                               // its top is hidden by that one standing on it (a block's region
+                               // is about half in shade, a disc's a third)
+  SimTime attend_person = seconds(2);  // facing the person after hearing or saying something
   double look_at_table_priority = 0.2;
   double look_at_person_priority = 0.5;
   double meanshift_trusted = 0.5;  // mean-shift confidence preferred over the segmenter's
+  double pile_seen = 0.01;         // m: a support seen (on a pile) this far from the one believed
+                                   // replaces it
 };
 
 // How many of the camera's pixels make one of the settings' pixels across.

@@ -203,6 +203,12 @@ std::uint8_t Segmenter::surface_at(int x, int y) const {
   return i < 0 ? ColorModel::kNone : runs_[static_cast<std::size_t>(i)].color;
 }
 
+const Region* Segmenter::region_at(int x, int y) const {
+  const int i = run_at(x, y);
+  return i < 0 ? nullptr
+               : &all_[static_cast<std::size_t>(run_region_[static_cast<std::size_t>(i)])];
+}
+
 template <typename Inside>
 std::vector<std::pair<int, int>> Segmenter::edge_of(const Region& region, Inside inside) const {
   std::vector<std::pair<int, int>> out;

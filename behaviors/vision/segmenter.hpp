@@ -45,6 +45,9 @@ class Segmenter {
   // The category of pixel (x, y) with its surface bit (ColorModel::surface), kNone for the
   // background and outside the frame.
   std::uint8_t surface_at(int x, int y) const;
+  // The region pixel (x, y) belongs to (of any size), or nullptr for the background and outside
+  // the frame.
+  const Region* region_at(int x, int y) const;
   // The boundary pixels of `region` (pixels of it with a 4-neighbour outside it), in raster
   // order — the edge points for shape recognition.
   std::vector<std::pair<int, int>> boundary(const Region& region) const;
@@ -53,7 +56,7 @@ class Segmenter {
 
  private:
   struct Run {
-    int y, x0, x1;  // inclusive
+    int y, x0, x1;       // inclusive
     std::uint8_t color;  // the category with its surface bit
     int parent;
     double r, g, b;  // colour sums

@@ -14,9 +14,23 @@ std::optional<TopFace> top_face(const Segmenter& segmenter, const Region& region
                  1.0 - static_cast<double>(region.top_area) / region.area};
 }
 
-std::optional<double> top_height(const Segmenter& segmenter, const Region& region,
-                                 const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
-                                 double support) {
+bool top_covered(const Segmenter& segmenter, const Region& region, double hidden_share) {
+  if (!segmenter.colors().shows_shading(region.color)) return false;
+  if (region.top_area > (1.0 - hidden_share) * region.area) return false;
+  const int w = region.x1 - region.x0 + 1;
+  int columns = 0, met = 0;
+  for (int x = region.x0 + w / 4; x <= region.x1 - w / 4; ++x, ++columns) {
+    int y = region.y0;
+    while (y <= region.y1 && !segmenter.contains(region, x, y)) ++y;
+    const Region* above = y <= region.y1 ? segmenter.region_at(x, y - 1) : nullptr;
+    met += above != nullptr && above->label != region.label;
+  }
+  return columns > 0 && 2 * met > columns;
+}
+
+std::optional<TopHeight> top_height(const Segmenter& segmenter, const Region& region,
+                                    const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
+                                    double support) {
   if (region.top_area == 0) return std::nullopt;
   // Which way is down in the image at the top: world verticals converge on the point below the
   // camera, so off the image's centre they lean.
@@ -29,8 +43,11 @@ std::optional<double> top_height(const Segmenter& segmenter, const Region& regio
   const Eigen::Vector2d down = (*here - *above).normalized();
   const Eigen::Vector2d across(-down.y(), down.x());
   const int reach = std::max(1, (region.x1 - region.x0) / 6);
+  const double longest = 4 * (region.y1 - region.y0 + 1);  // pixels to march, at most
+  constexpr std::size_t kPile = 3;                         // regions below it, at most
   const Eigen::Vector3d o = camera.translation();
-  std::vector<double> heights;
+  std::vector<double> tops;             // where the foot meets the background: the top's height
+  std::vector<double> piled, piled_on;  // where it stands on a pile: the top's height, the pile's
   for (int s = -reach; s <= reach; ++s) {
     // March down from the top's centre line: the last lit point is the top's near edge, the
     // last point of the region the side's foot.
@@ -40,7 +57,7 @@ std::optional<double> top_height(const Segmenter& segmenter, const Region& regio
       return std::pair{static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))};
     };
     double top = -1, foot = -1;
-    for (double t = 0; t < 4 * (region.y1 - region.y0 + 1); t += 0.5) {
+    for (double t = 0; t < longest; t += 0.5) {
       const auto [x, y] = pixel(t);
       if (!segmenter.contains(region, x, y)) {
         if (t > 0) break;
@@ -49,23 +66,61 @@ std::optional<double> top_height(const Segmenter& segmenter, const Region& regio
       foot = t;
       if (segmenter.lit(region, x, y)) top = t;
     }
-    // The side must show below the top, and end against the background: a nearer object
-    // there would be hiding its foot.
-    if (top < 0 || foot <= top) continue;
-    const auto [bx, by] = pixel(foot + 1.0);
-    if (segmenter.surface_at(bx, by) != ColorModel::kNone) continue;
-    const auto base = hal::on_plane(k, camera, from + foot * down, support);
-    if (!base) continue;
-    const Eigen::Vector3d d = hal::ray_of(k, camera, from + top * down);
-    const double along = d.head<2>().squaredNorm();
-    if (along < 1e-9) continue;
-    const double t = (base->head<2>() - o.head<2>()).dot(d.head<2>()) / along;
-    heights.push_back(o.z() + t * d.z() - support);
+    if (top < 0 || foot <= top) continue;  // the side must show below the top
+    // Below the foot: the background, or the side of a region whose top this one hides —
+    // it stands on it: that one's first and last points along the march, and so on down.
+    std::vector<std::pair<double, double>> below;
+    bool seen = true;
+    for (double end = foot; seen;) {
+      const auto [bx, by] = pixel(end + 1.0);
+      const Region* next = segmenter.region_at(bx, by);
+      if (next == nullptr) break;
+      // Its top in view (a nearer object hiding the foot, or a larger one it stands on), or
+      // too high a pile: not measured here.
+      seen = below.size() < kPile;
+      double last = end + 1.0;
+      for (double t = last; seen && t < end + 1.0 + longest; t += 0.5) {
+        const auto [x, y] = pixel(t);
+        if (!segmenter.contains(*next, x, y)) break;
+        seen = !segmenter.lit(*next, x, y);
+        last = t;
+      }
+      below.emplace_back(end + 1.0, last);
+      end = last;
+    }
+    if (!seen) continue;
+    // From the bottom up (a pile stands on the table): each top where the ray through its near
+    // edge passes above its foot.
+    const auto top_over = [&](double edge, double base, double plane) -> std::optional<double> {
+      const auto foot_at = hal::on_plane(k, camera, from + base * down, plane);
+      const Eigen::Vector3d d = hal::ray_of(k, camera, from + edge * down);
+      const double along = d.head<2>().squaredNorm();
+      if (!foot_at || along < 1e-9) return std::nullopt;
+      return o.z() + (foot_at->head<2>() - o.head<2>()).dot(d.head<2>()) / along * d.z();
+    };
+    double plane = below.empty() ? support : 0.0;
+    for (auto it = below.rbegin(); it != below.rend() && seen; ++it) {
+      const auto z = top_over(it->first, it->second, plane);
+      seen = z && *z > plane;
+      if (seen) plane = *z;
+    }
+    const auto z = seen ? top_over(top, foot, plane) : std::nullopt;
+    if (!z) continue;
+    if (below.empty()) {
+      tops.push_back(*z - plane);
+    } else {
+      piled.push_back(*z - plane);
+      piled_on.push_back(plane);
+    }
   }
-  if (heights.empty()) return std::nullopt;
-  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-  const double h = heights[heights.size() / 2];
-  if (!(h > 0.005 && h < 0.5)) return std::nullopt;
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const bool on_pile = piled.size() > tops.size();
+  if ((on_pile ? piled : tops).empty()) return std::nullopt;
+  const TopHeight h{median(on_pile ? piled : tops), on_pile ? median(piled_on) : support};
+  if (!(h.height > 0.005 && h.height < 0.5)) return std::nullopt;
   return h;
 }
 

@@ -6,7 +6,8 @@
 // rectangle the outline fills tells a square top (1) from a round one (π/4) — a cue that holds
 // at a dozen pixels, where silhouettes alone do not. The top's height is measured where the
 // side below it reaches the table in plain view: the ray through the top's near edge passes
-// above the side's foot at that height.
+// above the side's foot at that height — or, for an object on another whose top it hides, where
+// the side of the one below reaches the table.
 #pragma once
 #include <Eigen/Geometry>
 #include <optional>
@@ -25,12 +26,27 @@ struct TopFace {
 // The region's top, if its colour shows shading and it has a lit part apart from a shaded one.
 std::optional<TopFace> top_face(const Segmenter& segmenter, const Region& region);
 
-// The height of the top above `support` (the plane the object stands on), measured in the
-// columns around the top's centroid where the side's foot is seen against the background (not
-// against a nearer object hiding it): the median of those columns' measurements.
-std::optional<double> top_height(const Segmenter& segmenter, const Region& region,
-                                 const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
-                                 double support);
+// Whether the region's top is hidden by an object standing on it: its colour shows shading, at
+// least `hidden_share` of it is in shade, and another region meets its upper edge in most of its
+// middle columns (the foot of the one on it). Its few lit pixels are corners of its top left
+// uncovered: they tell neither its shape nor its width.
+bool top_covered(const Segmenter& segmenter, const Region& region, double hidden_share);
+
+// How high the top is above what the object stands on, and how high that is.
+struct TopHeight {
+  double height = 0;   // the top above the support (m)
+  double support = 0;  // the support above the table (m)
+};
+// The top's height, measured in the columns around the top's centroid: where the side's foot is
+// seen against the background, above `support` (the plane the object stands on); where it meets
+// at once the side of another region — no top of that one between them: this object hides it,
+// standing on it — that one is measured the same way down to its own foot (and so on down a
+// pile), and the object stands on its top. A foot against another's lit top is hidden by a
+// nearer object, or stands on a larger one: not measured. The median of the columns' tops and of
+// their supports; the support only where most of the columns stand on a pile.
+std::optional<TopHeight> top_height(const Segmenter& segmenter, const Region& region,
+                                    const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
+                                    double support);
 
 // The top's outline on the plane `height` above the table: the smallest rectangle around it.
 struct TopOutline {

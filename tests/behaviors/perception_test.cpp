@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "behaviors/belief_read.hpp"
 #include "engine/awaitables.hpp"
 #include "sim/board.hpp"
 #include "trisk_world.hpp"
@@ -252,29 +253,27 @@ INSTANTIATE_TEST_SUITE_P(Boards, TokenBoard,
                          ::testing::Values(std::pair{2024u, 0.02}, std::pair{2025u, 0.02},
                                            std::pair{2026u, 0.04}));
 
-// §4.9 "put X on Y": an object standing on another is seen further off on the table plane; once
-// its history says what it stands on (PutDown writes `support`), the same schema is located on
-// that one's top, and its tracker keeps claiming it.
-TEST_F(Perception, AnObjectOnAnotherIsLocatedOnItsSupport) {
-  body.scene().add_object({.id = "under", .color = "blue", .at = {0.45, 0.0}});
-  body.scene().add_object({.id = "top", .color = "red", .at = {0.45, 0.2}});
-  body.scene().set_object_pose("top", {0.45, 0.0, 0.075}, 0.0);
-  run(2.0);
-  const Eigen::Vector3d truth = body.scene().object("top")->pose.translation();
-  ASSERT_GT(truth.z(), 0.07) << "it stands on the other block";
-  const Schema* top = nullptr;
-  for (const Schema* s : objects()) {
-    if (text(*s, "color") == "red") top = s;
+// §4.7.2, §4.9: an object standing on another whose top it hides shows its side's foot against
+// that one's side, not the table: vision measures the lower one down to its own foot and writes
+// that the upper one stands on its top (`support`), where the upper one is located from then on
+// — lined up with the lower one or turned on it. Without it the upper one's top was taken to be
+// at the table's plane plus its height and it was located 4 cm further off.
+TEST_F(Perception, AnObjectOnAnotherIsSeenStandingOnItsTop) {
+  body.scene().add_object({.id = "under", .color = "blue", .at = {0.45, -0.1}});
+  body.scene().add_object({.id = "top", .color = "red", .at = {0.45, -0.1}, .bottom = 0.0501});
+  body.scene().add_object({.id = "under2", .color = "green", .at = {0.5, 0.12}, .yaw = 0.3});
+  body.scene().add_object(
+      {.id = "top2", .color = "yellow", .at = {0.5, 0.12}, .yaw = -0.2, .bottom = 0.0501});
+  run(3.0);
+  EXPECT_EQ(objects().size(), 4u);
+  for (const char* id : {"top", "top2"}) {
+    const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
+    ASSERT_GT(truth.z(), 0.07) << id << " stands on the other block";
+    const Schema* s = tracking(id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_NEAR(support_of(engine.belief(), s->id), 0.05, 0.01) << id;
+    EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01) << id;
   }
-  ASSERT_NE(top, nullptr);
-  const SchemaId id = top->id;
-  EXPECT_GT((location(*top)->head<2>() - truth.head<2>()).norm(), 0.02) << "on the table plane";
-  engine.write(*top->processes.begin(), id, "support", 0.05);
-  run(1.0);
-  const Schema* s = engine.belief().schema(id);
-  ASSERT_NE(s, nullptr);
-  EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01);
-  EXPECT_EQ(objects().size(), 2u) << "no second schema for the same block";
 }
 
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {

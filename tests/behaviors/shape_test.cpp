@@ -107,8 +107,8 @@ TEST(ShapeModel, RecognisesBlockBallCylinderAndAppleOverVariedPoses) {
         TopShape top = TopShape::Unknown;
         if (const auto face = top_face(segmenter, r)) {
           const Eigen::Isometry3d camera = scene.link_pose("camera");
-          const double height =
-              top_height(segmenter, r, renderer.intrinsics(), camera, 0.0).value_or(0.0);
+          const auto measured = top_height(segmenter, r, renderer.intrinsics(), camera, 0.0);
+          const double height = measured ? measured->height : 0.0;
           const auto outline = top_outline(segmenter, r, renderer.intrinsics(), camera, height);
           top = top_shape(face->side_share, outline ? outline->squareness : 0.0, 0.05, 0.87);
         }

@@ -219,5 +219,26 @@ TEST(Acts, ThreeSquaresArePiledUpOneOnAnother) {
   }
 }
 
+// A board laid out with one square on another (`stacks:`): the robot sees the top one standing on
+// the lower one, grasps it there and puts it down on the table beside the pile ("take the red
+// square off the blue square": Move to a place `beside` the lower one), which stays where it was.
+TEST(Acts, TheTopOfAStackIsPutOnTheTableAndTheOneUnderItStays) {
+  const char* colors[] = {"red", "yellow", "green", "blue", "white"};
+  for (std::uint32_t seed = 301; seed <= 304; ++seed) {
+    const std::string top = colors[seed % 5], bottom = colors[(seed + 2) % 5];
+    const std::string top_id = "large_" + top + "_square",
+                      bottom_id = "large_" + bottom + "_square";
+    const Scenario s = board("large", seed, 60,
+                             "[{on_table: " + top_id + "}, {moved: " + bottom_id +
+                                 ", max: 0.02}, {never: {said: \"can't\"}}]",
+                             "[[" + bottom_id + ", " + top_id + "]]");
+    const RunReport r = run_asking(s, {{.fragment = "Move",
+                                        .slots = {phrase("the " + top + " square"), place("beside"),
+                                                  phrase("the " + bottom + " square")}}});
+    expect_met(r, "the " + top + " square off the " + bottom + " square (seed " +
+                      std::to_string(seed) + ")");
+  }
+}
+
 }  // namespace
 }  // namespace osm::sim
