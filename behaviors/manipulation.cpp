@@ -7,10 +7,16 @@
 //                       parameter; unset, ActionConfig's) from where the object is seen now
 //  PushFinger           the hand shaped to push: fingers 1 and 2 curled in, finger 3 straight,
 //                       a paddle beside the approach axis
-//  PushTo(obj, place)   the paddle down behind the object on the side away from the place, along
-//                       the table towards the place, back off and up; home, look: done within
-//                       `push_tolerance` of the place, else pushed again from where it is seen
-//                       (`push_attempts` in all); never lifted
+//  PushTo(obj, place)   the paddle down behind the object on the side away from the place —
+//                       `push_standoff` behind its middle, in the middle of the gap to a
+//                       neighbour behind it that is nearer, or up to `push_aside` to one side
+//                       where a neighbour leaves no room (the hand's volumes against the
+//                       neighbours believed, FCL) — stopping if it meets anything on the way
+//                       down; along the table towards the place (stopping above `push_force`),
+//                       back off and up; home, look: done within `push_tolerance` of the place,
+//                       else pushed again from where it is seen (`push_attempts` in all). Never
+//                       lifted. Fails "it is out of my reach", "there is no room for my finger
+//                       behind it", "I can't push it that far"
 //  AimTurn(obj)         a sensory process: refuses a round object ("a circle looks the same
 //                       however it is turned"); writes the visual_yaw a turn by the engine
 //                       parameter `turn_angle` is to leave it at as its `turn_goal`

@@ -37,6 +37,8 @@ class Segmenter {
   explicit Segmenter(const ColorModel& colors, int min_area = 40);
 
   const ColorModel& colors() const { return colors_; }
+  // Regions smaller than this (pixels) are not reported.
+  int min_area() const { return min_area_; }
   // The regions of at least min_area pixels, in raster order of their first pixel.
   const std::vector<Region>& segment(const hal::Frame& frame);
   // Whether pixel (x, y) of the last frame belongs to `region`; with `lit`, to its top face.

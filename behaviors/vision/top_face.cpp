@@ -75,9 +75,12 @@ std::optional<TopHeight> top_height(const Segmenter& segmenter, const Region& re
       const auto [bx, by] = pixel(end + 1.0);
       const Region* next = segmenter.region_at(bx, by);
       if (next == nullptr) break;
-      // Its top in view (a nearer object hiding the foot, or a larger one it stands on), or
-      // too high a pile: not measured here.
-      seen = below.size() < kPile;
+      // Its top in view (a nearer object hiding the foot, or a larger one it stands on), too
+      // high a pile, a fleck, or the colour of the one above (a block on a block of its colour
+      // is one region with it: this is a nearer one of that colour, hiding the foot): not
+      // measured here.
+      seen = below.size() < kPile && next->area >= segmenter.min_area() &&
+             next->color != region.color && segmenter.colors().shows_shading(next->color);
       double last = end + 1.0;
       for (double t = last; seen && t < end + 1.0 + longest; t += 0.5) {
         const auto [x, y] = pixel(t);

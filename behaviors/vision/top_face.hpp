@@ -40,8 +40,9 @@ struct TopHeight {
 // The top's height, measured in the columns around the top's centroid: where the side's foot is
 // seen against the background, above `support` (the plane the object stands on); where it meets
 // at once the side of another region — no top of that one between them: this object hides it,
-// standing on it — that one is measured the same way down to its own foot (and so on down a
-// pile), and the object stands on its top. A foot against another's lit top is hidden by a
+// standing on it; a reported region, of another colour that shows shading — that one is
+// measured the same way down to its own foot (and so on down a pile), and the object stands on
+// its top. A foot against another's lit top is hidden by a
 // nearer object, or stands on a larger one: not measured. The median of the columns' tops and of
 // their supports; the support only where most of the columns stand on a pile.
 std::optional<TopHeight> top_height(const Segmenter& segmenter, const Region& region,

@@ -21,16 +21,14 @@
 #include "sim/judge.hpp"
 #include "sim/scenario_run.hpp"
 #include "tests/run_observers.hpp"
+#include "tests/trisk_model.hpp"
 
 namespace osm::sim {
 namespace {
 
 const std::string kRoot = OSM_SOURCE_DIR;
 
-const hal::RobotModel& model() {
-  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
-  return m;
-}
+const hal::RobotModel& model() { return test::trisk_model(); }
 
 // What a person asks for, as the Language process would make it: at `at_s`, the engine
 // parameters set, then one schema per slot — a Reference for a noun phrase, a Location for a

@@ -13,16 +13,14 @@
 #include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 #include "tests/run_observers.hpp"
+#include "tests/trisk_model.hpp"
 
 namespace osm::sim {
 namespace {
 
 const std::string kRoot = OSM_SOURCE_DIR;
 
-const hal::RobotModel& model() {
-  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
-  return m;
-}
+const hal::RobotModel& model() { return test::trisk_model(); }
 
 std::string error_of(const std::string& yaml) {
   try {

@@ -19,6 +19,7 @@
 #include "sim/token_trial.hpp"
 #include "sim/trace_digest.hpp"
 #include "tests/run_observers.hpp"
+#include "tests/trisk_model.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/recognizer.hpp"
 #endif
@@ -33,10 +34,7 @@ using test::OnRecord;
 
 const std::string kRoot = OSM_SOURCE_DIR;
 
-const hal::RobotModel& model() {
-  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
-  return m;
-}
+const hal::RobotModel& model() { return test::trisk_model(); }
 
 // The runner with the Trisk behaviors, as `osm run` uses it.
 RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
