@@ -5,12 +5,15 @@
 // PlaceCoordination, the fragment from the social motivation — and judged by the scenario's
 // expectations (sim/judge.hpp, the ground truth): a push moves the token 2–10 cm the way asked and
 // never lifts it; a turn by 45° or 90° turns a square within 15° and leaves it within 3 cm; a
-// circle is not turned, and the robot says why; three squares stand in a pile; the top of a
-// board's stack is put down on the table, the one under it left where it was.
+// circle is not turned, and the robot says why; a push the arm cannot finish is refused before the
+// hand moves; three squares stand in a pile; the top of a board's stack is put down on the table,
+// the one under it left where it was. ACTS_NARRATE=1 prints each run's narrative.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -85,12 +88,7 @@ RunReport run_asking(const Scenario& s, std::vector<Ask> asks) {
     return std::shared_ptr<void>(trisk);
   };
   test::OnNarrate print([](const std::string& line) { std::printf("%s\n", line.c_str()); });
-  test::OnRecord records([](std::string_view r) {
-    if (const char* what = std::getenv("ACTS_RECORDS"); what && r.find(what) != r.npos) {
-      std::printf("%.*s\n", static_cast<int>(r.size()), r.data());
-    }
-  });
-  if (std::getenv("ACTS_NARRATE")) o.observers = {&print, &records};
+  if (std::getenv("ACTS_NARRATE")) o.observers = {&print};
   return run_scenario(s, model(), o);
 }
 
@@ -152,6 +150,18 @@ TEST(Acts, APushInEachDirectionSlidesTheTokenThatWayWithoutLiftingIt) {
       expect_met(r, "push " + words + " " + direction + " (seed " + std::to_string(seed) + ")");
     }
   }
+}
+
+// A push the arm cannot finish (the place 60 cm on, off the table's far edge) is refused before
+// the hand moves, and the robot says why.
+TEST(Acts, APushOutOfReachIsRefusedBeforeTheHandMoves) {
+  const auto [id, words] = furthest(3, {1, 0});
+  const Scenario s = board("large", 3, 20,
+                           "[{still: true}, {said: \"^I can't do that: it is out of my reach$\"}]");
+  const RunReport r = run_asking(s, {{.fragment = "Push",
+                                      .slots = {phrase(words), place("back")},
+                                      .parameters = {{"push_distance", 0.6}}}});
+  expect_met(r, "push " + words + " back by 60 cm");
 }
 
 // The token of the large board (from `seed`) that `pick` chooses among the squares or circles.
