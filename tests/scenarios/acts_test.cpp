@@ -5,12 +5,15 @@
 // PlaceCoordination, the fragment from the social motivation — and judged by the scenario's
 // expectations (sim/judge.hpp, the ground truth): a push moves the token 2–10 cm the way asked and
 // never lifts it; a turn by 45° or 90° turns a square within 15° and leaves it within 3 cm; a
-// circle is not turned, and the robot says why; three squares stand in a pile; the top of a
-// board's stack is put down on the table, the one under it left where it was.
+// circle is not turned, and the robot says why; a push the arm cannot finish is refused before the
+// hand moves; three squares stand in a pile; the top of a board's stack is put down on the table,
+// the one under it left where it was. ACTS_NARRATE=1 prints each run's narrative.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,16 +24,14 @@
 #include "sim/judge.hpp"
 #include "sim/scenario_run.hpp"
 #include "tests/run_observers.hpp"
+#include "tests/trisk_model.hpp"
 
 namespace osm::sim {
 namespace {
 
 const std::string kRoot = OSM_SOURCE_DIR;
 
-const hal::RobotModel& model() {
-  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
-  return m;
-}
+const hal::RobotModel& model() { return test::trisk_model(); }
 
 // What a person asks for, as the Language process would make it: at `at_s`, the engine
 // parameters set, then one schema per slot — a Reference for a noun phrase, a Location for a
@@ -87,12 +88,7 @@ RunReport run_asking(const Scenario& s, std::vector<Ask> asks) {
     return std::shared_ptr<void>(trisk);
   };
   test::OnNarrate print([](const std::string& line) { std::printf("%s\n", line.c_str()); });
-  test::OnRecord records([](std::string_view r) {
-    if (const char* what = std::getenv("ACTS_RECORDS"); what && r.find(what) != r.npos) {
-      std::printf("%.*s\n", static_cast<int>(r.size()), r.data());
-    }
-  });
-  if (std::getenv("ACTS_NARRATE")) o.observers = {&print, &records};
+  if (std::getenv("ACTS_NARRATE")) o.observers = {&print};
   return run_scenario(s, model(), o);
 }
 
@@ -156,6 +152,18 @@ TEST(Acts, APushInEachDirectionSlidesTheTokenThatWayWithoutLiftingIt) {
   }
 }
 
+// A push the arm cannot finish (the place 60 cm on, off the table's far edge) is refused before
+// the hand moves, and the robot says why.
+TEST(Acts, APushOutOfReachIsRefusedBeforeTheHandMoves) {
+  const auto [id, words] = furthest(3, {1, 0});
+  const Scenario s = board("large", 3, 20,
+                           "[{still: true}, {said: \"^I can't do that: it is out of my reach$\"}]");
+  const RunReport r = run_asking(s, {{.fragment = "Push",
+                                      .slots = {phrase(words), place("back")},
+                                      .parameters = {{"push_distance", 0.6}}}});
+  expect_met(r, "push " + words + " back by 60 cm");
+}
+
 // The token of the large board (from `seed`) that `pick` chooses among the squares or circles.
 std::pair<std::string, std::string> token(std::uint32_t seed, bool square, std::size_t pick) {
   std::vector<TokenKind> kinds;
@@ -216,6 +224,27 @@ TEST(Acts, ThreeSquaresArePiledUpOneOnAnother) {
     }
     const Scenario s = board("large", seed, 90, expect + "]");
     expect_met(run_asking(s, asks), what + " (seed " + std::to_string(seed) + ")");
+  }
+}
+
+// A board laid out with one square on another (`stacks:`): the robot sees the top one standing on
+// the lower one, grasps it there and puts it down on the table beside the pile ("take the red
+// square off the blue square": Move to a place `beside` the lower one), which stays where it was.
+TEST(Acts, TheTopOfAStackIsPutOnTheTableAndTheOneUnderItStays) {
+  const char* colors[] = {"red", "yellow", "green", "blue", "white"};
+  for (std::uint32_t seed = 301; seed <= 304; ++seed) {
+    const std::string top = colors[seed % 5], bottom = colors[(seed + 2) % 5];
+    const std::string top_id = "large_" + top + "_square",
+                      bottom_id = "large_" + bottom + "_square";
+    const Scenario s = board("large", seed, 60,
+                             "[{on_table: " + top_id + "}, {moved: " + bottom_id +
+                                 ", max: 0.02}, {never: {said: \"can't\"}}]",
+                             "[[" + bottom_id + ", " + top_id + "]]");
+    const RunReport r = run_asking(s, {{.fragment = "Move",
+                                        .slots = {phrase("the " + top + " square"), place("beside"),
+                                                  phrase("the " + bottom + " square")}}});
+    expect_met(r, "the " + top + " square off the " + bottom + " square (seed " +
+                      std::to_string(seed) + ")");
   }
 }
 
