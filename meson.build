@@ -46,16 +46,16 @@ subdir('sim')
 # (include/osm), the behaviors' models and the robot's URDF (share/osm) and osm.pc in place.
 # The libraries are static, so their dependencies are public. The flags are spelled out: given
 # the library objects, Meson would add FCL's CMake link paths and -isystem/usr/include; and
-# FCL's own pkg-config file would force -std=c++11 on its users (DESIGN.md).
-# With speech, libosm_speech (hal/speech) and its two libraries come too; with ROS, hal/ros's
-# and sim/ros's libraries and roscpp with the message packages.
+# FCL's own pkg-config file would force -std=c++11 on its users.
+# With speech, libosm_speech (hal/speech) and its two libraries come too; with WordNet, its
+# library; with ROS, hal/ros's and sim/ros's libraries and roscpp with the message packages.
 import('pkgconfig').generate(
   name : 'osm',
   description : 'The Object Schema Model engine, the Trisk behaviors, the HAL and the simulator',
   libraries : ['-L${libdir}'] + (speech_enabled ? ['-losm_speech'] : []) +
     (ros_enabled ? ['-losm_sim_ros'] : []) + ['-losm_sim', '-losm_behaviors'] +
     (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal', '-losm_engine',
-    '-lfcl', '-lccd'] + (ros_enabled ? ['-lrosbag_storage', '-lclass_loader',
+    '-lfcl', '-lccd'] + (wordnet_enabled ? ['-lwordnet'] : []) + (ros_enabled ? ['-lrosbag_storage', '-lclass_loader',
     '-lconsole_bridge', '-lboost_filesystem'] : []),
   requires : ['eigen3', 'opencv4', 'sqlite3', 'simdjson', 'ode', 'yaml-cpp', 're2', 'urdfdom'] +
     (speech_enabled ? ['pocketsphinx', 'sphinxbase', 'espeak-ng'] : []) +

@@ -297,6 +297,14 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
   if (q.child("WhatSee") || (q.child("WhatBe") && q.child("Loc"))) {
     return a.list(every_object(b), "nothing");
   }
+  if (const ParseNode* weight = q.child("Weight"); weight && q.child("WhatBe")) {  // what is heavy
+    std::vector<SchemaId> found;
+    for (SchemaId id : every_object(b)) {
+      const std::string* v = category(*b.schema(id), "weight");
+      if (v && *v == weight->entry->feature("weight")) found.push_back(id);
+    }
+    return a.list(found, "nothing I know of");
+  }
   const std::vector<const ParseNode*> nps = q.all("NP");
   if (q.child("Did")) {
     const ParseNode* verb = q.child("Verb") ? q.child("Verb") : q.child("Past");

@@ -23,6 +23,8 @@ packages=(
   librosbag-dev python3-rosbag python3-visualization-msgs python3-tf2-msgs python3-rosgraph-msgs
   # the ROS command-line tools the ROS tests drive the simulator node with (rostopic, rosnode)
   python3-rostopic python3-rosnode python3-sensor-msgs
+  # words the lexicon lacks, related to words it has (behaviors/related_words.hpp)
+  wordnet-dev wordnet-base
   # the command line's parser (tools/cli/args.hpp); the JSON library osm bench trace compares
   # the trace writer with
   libcli11-dev nlohmann-json3-dev

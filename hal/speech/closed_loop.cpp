@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "engine/lexicon.hpp"
+#include "hal/speech/recognizer_grammar.hpp"
 
 namespace osm::hal::speech {
 namespace {
@@ -33,7 +34,7 @@ ClosedLoop closed_loop(Synthesizer& voice, Recognizer& ears,
   for (const std::string& text : texts) {
     Trial trial;
     for (const std::string& w : Lexicon::words(text))
-      trial.said += (trial.said.empty() ? "" : " ") + w;
+      if (!silent(w)) trial.said += (trial.said.empty() ? "" : " ") + w;
     auto start = Clock::now();
     const Audio audio = voice.speak(text);
     out.synthesis_s += since(start);

@@ -1,7 +1,7 @@
 // Thesis §4.5.5: speech out into speech in — each utterance spoken by the synthesizer,
 // heard by the recognizer, and compared with the words said (Lexicon::words: lower case, no
-// punctuation). The speech suite's test and `osm bench speech` run it over the Token Test's
-// utterances.
+// punctuation; a question mark is not heard). The speech suite's test and `osm bench speech`
+// run it over the Token Test's utterances.
 #pragma once
 #include <string>
 #include <vector>

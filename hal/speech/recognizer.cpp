@@ -97,7 +97,7 @@ std::string Recognizer::decode_file(const std::string& wav) {
 
 std::unique_ptr<Recognizer> trisk_recognizer(const std::string& language,
                                              const RecognizerModel& model) {
-  const Grammar grammar = Grammar::load(language + "/grammar.cfg");
+  const Grammar grammar = Grammar::load(language + "/spoken.cfg");
   const Lexicon lexicon = Lexicon::load(language + "/lexicon.txt");
   return std::make_unique<Recognizer>(
       recognizer_grammar(grammar, lexicon, {language + "/pronunciations.dict", model.cmudict}),

@@ -36,10 +36,9 @@ Pronunciations pronounce(const std::set<std::string>& words,
   return found;
 }
 
-// A written sign with no sound: "?" (the parser's question mark) is never heard.
-bool silent(const std::string& word) {
-  return std::none_of(word.begin(), word.end(), [](unsigned char c) { return std::isalnum(c); });
-}
+// The recognizer listens for the entries marked `heard=yes` only (lexicon.txt).
+bool heard(const LexicalEntry& e) { return e.feature("heard") == "yes"; }
+
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -49,11 +48,16 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
+bool silent(const std::string& word) {
+  return std::none_of(word.begin(), word.end(), [](unsigned char c) { return std::isalnum(c); });
+}
+
 RecognizerGrammar recognizer_grammar(const Grammar& grammar, const Lexicon& lexicon,
                                      const std::vector<std::string>& pronunciations) {
   std::set<std::string> words;
   std::map<std::string, int> first_line;
   for (const LexicalEntry& e : lexicon.entries()) {
+    if (!heard(e)) continue;
     for (const std::string& w : e.words) {
       if (silent(w)) continue;
       words.insert(w);
@@ -98,6 +102,7 @@ RecognizerGrammar recognizer_grammar(const Grammar& grammar, const Lexicon& lexi
   };
   std::vector<const LexicalEntry*> kept;
   for (const LexicalEntry& e : lexicon.entries()) {
+    if (!heard(e)) continue;
     if (std::none_of(kept.begin(), kept.end(), [&](const LexicalEntry* k) { return alike(*k, e); }))
       kept.push_back(&e);
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/grammar.hpp"
+#include "engine/parser.hpp"
 #include "engine/lexicon.hpp"
 #include "hal/speech/closed_loop.hpp"
 #include "hal/speech/recognizer.hpp"
@@ -28,8 +29,10 @@ const std::string kLanguage = std::string(OSM_SOURCE_DIR) + "/behaviors/language
 const std::vector<std::string> kDictionaries = {kLanguage + "/pronunciations.dict",
                                                 RecognizerModel{}.cmudict};
 
+std::vector<std::string> token_test_utterances();
+
 RecognizerGrammar trisk_grammar() {
-  return recognizer_grammar(Grammar::load(kLanguage + "/grammar.cfg"),
+  return recognizer_grammar(Grammar::load(kLanguage + "/spoken.cfg"),
                             Lexicon::load(kLanguage + "/lexicon.txt"), kDictionaries);
 }
 
@@ -51,18 +54,26 @@ std::set<std::string> jsgf_words(const std::string& jsgf) {
 
 TEST(RecognizerGrammar, TheRecognizerKnowsExactlyTheParsersWordsLessSpellingVariants) {
   const RecognizerGrammar g = trisk_grammar();
-  EXPECT_NE(g.jsgf.find("public <Utterance> = <Core> | <Core> <End> | <Lead> <Core>"),
+  EXPECT_NE(g.jsgf.find("public <Utterance> = <Said> | <Said> <QMark>;"),
             std::string::npos)
       << g.jsgf;
-  // Each meaning equally likely: "the" weighs as much as "a" and "an" (and "any", "some") together.
-  EXPECT_NE(g.jsgf.find("<Det> = /0.3333/ the | /0.2500/ a | /0.2500/ an | /0.2500/ any"),
+  // Each meaning equally likely: "the" weighs as much as "a" and "an" together.
+  EXPECT_NE(g.jsgf.find("<Det> = /1.0000/ the | /0.5000/ a | /0.5000/ an;"),
             std::string::npos)
       << g.jsgf;
-  EXPECT_NE(g.jsgf.find("<Verb> = /0.1000/ touch | /0.1000/ tap | /0.1000/ poke"),
+  EXPECT_NE(g.jsgf.find("<Verb> = /0.5000/ touch | /0.5000/ tap | /0.5000/ pick up"),
             std::string::npos)
       << g.jsgf;
   // A question mark is written, never heard.
   EXPECT_NE(g.jsgf.find("<QMark> = /1.0000/ <NULL>;"), std::string::npos) << g.jsgf;
+  // What it hears the parser reads: the Token Test's sentences, by both grammars.
+  const Lexicon words = Lexicon::load(kLanguage + "/lexicon.txt");
+  const Parser spoken(Grammar::load(kLanguage + "/spoken.cfg"), words);
+  const Parser parser(Grammar::load(kLanguage + "/grammar.cfg"), words);
+  for (const std::string& u : token_test_utterances()) {
+    EXPECT_TRUE(spoken.parse(u).ok()) << u << ": " << spoken.parse(u).message;
+    EXPECT_TRUE(parser.parse(u).ok()) << u;
+  }
   const Lexicon lexicon = Lexicon::load(kLanguage + "/lexicon.txt");
   std::set<std::string> lexicon_words;
   for (const LexicalEntry& e : lexicon.entries())
@@ -76,11 +87,14 @@ TEST(RecognizerGrammar, TheRecognizerKnowsExactlyTheParsersWordsLessSpellingVari
   // and the dictionary has a pronunciation for every word heard, the project's own too
   for (const std::string& w : heard) EXPECT_NE(g.dictionary.find(w + " "), std::string::npos) << w;
   EXPECT_NE(g.dictionary.find("liftable L IH F T AH B AH L\n"), std::string::npos);
+  // Only the words marked heard=yes: the rewordings people use are read, not listened for.
+  for (const char* reworded : {"grab", "leftmost", "could"}) EXPECT_FALSE(heard.count(reworded));
 }
 
 TEST(RecognizerGrammar, AWordWithNoPronunciationIsNamedWithItsLexiconLine) {
   const Lexicon lexicon = Lexicon::parse(
-      "the : Det definite=yes\nblock : Shape shape=block\nzorbly : Color color=zorbly\n", "x.txt");
+      "the : Det definite=yes heard=yes\nblock : Shape shape=block heard=yes\n"
+      "zorbly : Color color=zorbly heard=yes\nglorp : Color color=glorp\n", "x.txt");
   const Grammar grammar = Grammar::parse("Utterance -> Det Color Shape\n", "g.cfg");
   try {
     recognizer_grammar(grammar, lexicon, kDictionaries);

@@ -177,11 +177,11 @@ TEST(TokenTestForms, StopMidReachHoldsTheArmAndNothingElseHappens) {
 TEST(TokenTestForms, AnUnknownWordMidRequestChangesNothing) {
   Scenario s = item("Touch the red circle.",
                     "[{touched: [large_red_circle], only: true}, "
-                    "{said: \"^I don't know the word \\\"purple\\\"$\"}]",
+                    "{said: \"^I don't know the word \\\"zorbly\\\"$\"}]",
                     51, true);
   Event unknown = s.events.front();
   unknown.when.at_s = 6.0;
-  unknown.text = "Touch the purple circle.";
+  unknown.text = "Touch the zorbly circle.";
   s.events.push_back(unknown);
   expect_met(run_scenario(s, model(), with_behaviors()));
 }
@@ -273,11 +273,11 @@ TEST(TokenTestForms, ALonePickUpInTheTokenTestLiftsTheTokenAndPutsItBack) {
   EXPECT_TRUE(held.results[2].met) << "still in the hand: " << held.results[2].observed;
 }
 
-// The token a description names ("the small red block" → small_red_square; a circle is seen as a
-// cylinder or a ball); on the board of all 20 every description has its size.
+// The token a description names ("the small red square" → small_red_square: the answer uses the
+// Token Test's words for the shapes); on the board of all 20 every description has its size.
 std::string token_named(const std::string& size, const std::string& color,
                         const std::string& shape) {
-  return size + "_" + color + "_" + (shape == "block" ? "square" : "circle");
+  return size + "_" + color + "_" + shape;
 }
 
 TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
@@ -295,7 +295,7 @@ TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
     ASSERT_EQ(r.said.size(), 3u) << said(r);
     // Which: the four red tokens, each by size, colour and shape, and nothing else.
     const std::regex description(
-        "the (large|small) (red|yellow|green|blue|white) (block|cylinder|ball)");
+        "the (large|small) (red|yellow|green|blue|white) (square|circle)");
     std::vector<std::string> named;
     for (std::sregex_iterator m(r.said[0].begin(), r.said[0].end(), description), end; m != end;
          ++m) {
@@ -310,7 +310,7 @@ TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
     std::smatch where;
     const std::regex answer(
         "the large green square is (to the left of|to the right of|behind|in front of) "
-        "the (large|small) (red|yellow|green|blue|white) (block|cylinder|ball)");
+        "the (large|small) (red|yellow|green|blue|white) (square|circle)");
     ASSERT_TRUE(std::regex_match(r.said[2], where, answer)) << r.said[2];
     const std::string neighbour = token_named(where[2], where[3], where[4]);
     std::map<std::string, Eigen::Vector2d> at;
