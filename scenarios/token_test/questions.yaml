@@ -28,6 +28,6 @@ expect:
   - {within: 10, said: "^I don't know$"}
   - {within: 12, said: "^the yellow ball$"}
   - {within: 14, said: "^probably not$"}
-  - {said: "^the red block$"}
+  - {said: "^I touched the red block$"}
   - {said: "^I don't see the blue block$"}
   - {never: {said: "can't"}}
