@@ -163,21 +163,23 @@ struct LexiconCheck : TriskWorld {
 };
 
 TEST_F(LexiconCheck, AVerbNamingAnUnknownFragmentFailsAtStartNamingTheLine) {
-  EXPECT_EQ(refusal("touch : Verb fragment=Tap objects=1", "touch : Verb fragment=Tapp objects=1"),
+  EXPECT_EQ(refusal("touch : Verb fragment=Tap objects=1 heard=yes",
+                    "touch : Verb fragment=Tapp objects=1 heard=yes"),
             "fragment=Tapp is neither a plan fragment nor a condition");
 }
 
 // A description word's feature names the history field it matches (history_fields.hpp): a
 // misspelt one, which would match nothing, fails at start.
 TEST_F(LexiconCheck, AMisspeltHistoryFieldFailsAtStartNamingTheLine) {
-  EXPECT_EQ(refusal("red : Color color=red", "red : Color colr=red"),
+  EXPECT_EQ(refusal("red : Color color=red heard=yes", "red : Color colr=red heard=yes"),
             "colr=red: no history field 'colr' a description matches "
             "(behaviors/history_fields.hpp), and no feature the grammar reads");
 }
 
 // A question's `field=` ("what colour is it") names the history field it reads.
 TEST_F(LexiconCheck, AQuestionAskingAfterNoHistoryFieldFailsAtStartNamingTheLine) {
-  EXPECT_EQ(refusal("color : Attribute field=color", "color : Attribute field=colour"),
+  EXPECT_EQ(refusal("color : Attribute field=color heard=yes",
+                    "color : Attribute field=colour heard=yes"),
             "field=colour: no history field 'colour' (behaviors/history_fields.hpp)");
 }
 

@@ -48,7 +48,8 @@ std::string told(const RunReport& r) {
 
 // A corpus item said on the board of `seed`; its rule met.
 void expect_passes(const TokenTestItem& item, std::uint32_t seed) {
-  const RunReport r = run_scenario(token_test_scenario(item, kCorpus, seed), model(), with_behaviors());
+  const Scenario s = token_test_scenario(item, kCorpus, seed);  // the report points into it
+  const RunReport r = run_scenario(s, model(), with_behaviors());
   EXPECT_TRUE(r.all_met()) << item.part << " (line " << item.line << ") \"" << item.text
                            << "\" on board " << seed << told(r);
 }
@@ -71,7 +72,8 @@ TEST_P(EveryKind, IsDoneOnARandomBoard) {
     expect_passes(item, 7000 + static_cast<std::uint32_t>(100 * n + item.line));
   }
 }
-INSTANTIATE_TEST_SUITE_P(Sample, EveryKind, ::testing::Values(0, 1));
+// A sample (the sweep over every item and seeds is `osm corpus`, a benchmark command, not a test).
+INSTANTIATE_TEST_SUITE_P(Sample, EveryKind, ::testing::Values(0));
 
 TokenTestItem said(const std::string& text, const std::string& rule,
                    const std::string& board = "tokens: large") {

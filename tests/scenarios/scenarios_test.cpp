@@ -113,22 +113,27 @@ void expect_met(const std::string& file) {
 
 bool in_token_test(const std::string& file) { return file.find("/token_test/") != file.npos; }
 
-TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
-  const auto files = scenario_files();
-  ASSERT_FALSE(files.empty());
-  for (const std::string& f : files) {
-    if (!in_token_test(f)) expect_met(f);
-  }
-}
-
-// The Token Test scenarios, in two halves (alternate files) that meson runs side by side. The
-// sanitizer build, which finds memory and undefined-behaviour faults rather than behaviour ones,
-// runs a sample: every other file of each half (the debug build runs them all).
+// The sanitizer build, which finds memory and undefined-behaviour faults rather than behaviour
+// ones, runs a sample of the scenarios: every third of the others and every other file of each
+// Token Test half (the debug build runs them all).
 #if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kScenarioStride = 3;
 constexpr std::size_t kTokenStride = 4;
 #else
+constexpr std::size_t kScenarioStride = 1;
 constexpr std::size_t kTokenStride = 2;
 #endif
+
+TEST(Scenarios, EveryScenarioMeetsItsExpectations) {
+  std::vector<std::string> files;
+  for (const std::string& f : scenario_files()) {
+    if (!in_token_test(f)) files.push_back(f);
+  }
+  ASSERT_FALSE(files.empty());
+  for (std::size_t i = 0; i < files.size(); i += kScenarioStride) expect_met(files[i]);
+}
+
+// The Token Test scenarios, in two halves (alternate files) that meson runs side by side.
 struct TokenTestHalf : ::testing::TestWithParam<int> {};
 TEST_P(TokenTestHalf, EveryScenarioMeetsItsExpectations) {
   std::vector<std::string> files;
@@ -157,9 +162,8 @@ TEST(Scenarios, TenObjectsPassesForFiveSeeds) {
 // not tuned to one, and each goes the way the thesis tells it: the battery's slip fails the
 // MoveObjectTo (Interaction 2), the told weight switches the running plan (3, starting from what
 // Interaction 2 learned), a collision is answered by the collision reaction (4), the
-// touch tracker claims the contact (4), and the disagreement makes a schema (5). (In the
-// sanitizer build, where every run is several times slower, the one run of
-// EveryScenarioMeetsItsExpectations checks them.)
+// touch tracker claims the contact (4), and the disagreement makes a schema (5). (The
+// sanitizer build, where every run is several times slower, leaves the sweep to the debug one.)
 TEST(Scenarios, ThesisInteractionsPassForFiveSeedsTheWayTheThesisTellsThem) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "seed sweep: debug build only";

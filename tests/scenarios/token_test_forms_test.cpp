@@ -177,7 +177,7 @@ TEST(TokenTestForms, StopMidReachHoldsTheArmAndNothingElseHappens) {
 TEST(TokenTestForms, AnUnknownWordMidRequestChangesNothing) {
   Scenario s = item("Touch the red circle.",
                     "[{touched: [large_red_circle], only: true}, "
-                    "{said: \"^I don't know the word \\\"zorbly\\\"$\"}]",
+                    "{said: \"^I know \\\"touch the circle\\\" but not the word \\\"zorbly\\\"$\"}]",
                     51, true);
   Event unknown = s.events.front();
   unknown.when.at_s = 6.0;

@@ -147,7 +147,8 @@ TEST(Cli, TokenTestScoresEachItemByItsRule) {
       std::string::npos)
       << r.out;
   EXPECT_NE(
-      r.out.find("{\"part\":\"I\",\"number\":1,\"text\":\"Touch the red circle.\",\"passed\":true"),
+      r.out.find("{\"part\":\"I\",\"number\":1,\"line\":2,\"text\":\"Touch the red circle.\","
+                 "\"passed\":true"),
       std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\"passed\":false,\"did\":\"touched [large_red_circle at "),
