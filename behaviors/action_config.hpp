@@ -82,7 +82,7 @@ struct ActionConfig {
   // --- requests (§3.5.1)
   SimTime resolve_for = seconds(5);  // a noun phrase that matches nothing this long fails
   SimTime rank_after = seconds(1);   // "the leftmost …", "… behind …": judged after this look
-  double give_up_priority = 0.2;      // the arm goes home after a request failed, at this priority
+  double give_up_priority = 0.2;     // the arm goes home after a request failed, at this priority
 };
 
 }  // namespace osm::behaviors

@@ -52,7 +52,7 @@ struct Conversation {
     ProcessId root = kNoProcess;
     bool retried = false;  // made again once because its object was not where it was believed
     std::map<int, std::vector<SchemaId>> resolved;  // by clause: the objects it was bound to
-    std::map<int, Phrase> said;                      // by clause: its first phrase
+    std::map<int, Phrase> said;                     // by clause: its first phrase
   };
   std::vector<Running> running;
   std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
@@ -113,7 +113,8 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   set(self, kTurnAngle, r.angle != 0 ? std::optional<double>(r.angle * M_PI / 180) : std::nullopt);
   std::vector<SchemaId> bindings;
   for (std::size_t i = 0; i < r.objects.size(); ++i) {
-    bindings.push_back(referent_of(self, r.objects[i], i < r.bound.size() ? r.bound[i] : kNoSchema));
+    bindings.push_back(
+        referent_of(self, r.objects[i], i < r.bound.size() ? r.bound[i] : kNoSchema));
   }
   std::string fragment = r.fragment;
   auto place = [&](const std::string& label) {
@@ -121,7 +122,7 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   };
   if (fragment == "Push") {
     place(r.place);
-  } else if (!r.place.empty()) {  // Move(obj, place, landmark), MoveBetween(…, other)
+  } else if (!r.place.empty()) {            // Move(obj, place, landmark), MoveBetween(…, other)
     const bool under = r.place == "under";  // MoveUnder(obj, place, landmark, aside, top)
     place(under ? "on" : r.place);
     bindings.push_back(referent_of(self, r.landmark, r.landmark_bound, bindings.front()));
@@ -166,9 +167,7 @@ std::string nominal(const std::string& phrase) {
 }
 
 // The object the phrase refers to now, if one is (what a reference would resolve to at once).
-SchemaId now(ProcessRef self, const Phrase& p) {
-  return resolve(self.belief(), p, true).referent;
-}
+SchemaId now(ProcessRef self, const Phrase& p) { return resolve(self.belief(), p, true).referent; }
 
 // What an anaphor stands for.
 enum class Found { Objects, Later, Asked, Reply };
@@ -178,7 +177,8 @@ enum class Found { Objects, Later, Asked, Reply };
 std::vector<SchemaId> done_like(ProcessRef self, const Trisk* t, const Phrase& p) {
   std::vector<SchemaId> done = done_to(*t, self.belief(), p.done);
   const std::vector<SchemaId> like = find_every(self.belief(), p.tokens);
-  std::erase_if(done, [&](SchemaId id) { return std::find(like.begin(), like.end(), id) == like.end(); });
+  std::erase_if(done,
+                [&](SchemaId id) { return std::find(like.begin(), like.end(), id) == like.end(); });
   if (done.empty()) return {};
   return {done.back()};
 }
@@ -202,7 +202,8 @@ void ground(ProcessRef self, const Trisk* t, Phrase& p, SchemaId landmark) {
 // `p` names itself — those not `before`; the definite "other" needs one, "another" takes the
 // first. Found::Objects with it, or Found::Reply with what to say.
 Found other_than(ProcessRef self, const Phrase& p, const Phrase* said,
-                 const std::vector<SchemaId>& before, std::vector<SchemaId>& out, std::string& reply) {
+                 const std::vector<SchemaId>& before, std::vector<SchemaId>& out,
+                 std::string& reply) {
   const BeliefContext& b = self.belief();
   Phrase like = p.one && said ? inherit(p, *said) : p;
   like.anaphor = Anaphor::None;
@@ -255,9 +256,8 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
   std::vector<SchemaId> before = last_referents(b, t->language);
   if (p.anaphor == Anaphor::It || p.anaphor == Anaphor::Them) {
     const std::vector<SchemaId> like = find_every(b, p.tokens);  // "that circle": a circle
-    std::erase_if(before, [&](SchemaId id) {
-      return std::find(like.begin(), like.end(), id) == like.end();
-    });
+    std::erase_if(
+        before, [&](SchemaId id) { return std::find(like.begin(), like.end(), id) == like.end(); });
     if (before.empty() && held_object(b) != kNoSchema) before = {held_object(b)};
     if (const BehaviorClass* tap = t->engine.classes().find("Tap"); before.empty() && tap) {
       const std::vector<SchemaId> touched = acted_on(b, tap->id);
@@ -499,7 +499,7 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
     } else if (r.fragment == "Unstack") {
       why = unstack(self, t, r, out);
     } else {
-      const SchemaId id = r.bound.empty() ? kNoSchema
+      const SchemaId id = r.bound.empty()                ? kNoSchema
                           : r.bound.front() != kNoSchema ? r.bound.front()
                                                          : now(self, r.objects.front());
       const Schema* s = b.schema(id);
@@ -517,8 +517,7 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
       if (r.fragment == "SetDown" && !held) {
         why = "I am not holding " + (s ? described(self, t, id) : r.objects.front().text);
       } else if (r.fragment == "Turn" && shape && (*shape == "cylinder" || *shape == "ball")) {
-        why = "I can't turn " + described(self, t, id) +
-              " so that it looks different: it is round";
+        why = "I can't turn " + described(self, t, id) + " so that it looks different: it is round";
       }
       out.push_back(r);
     }
@@ -574,9 +573,11 @@ std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood
 
 // How a relation is said ("left_of": "to the left of").
 std::string relation_words(const std::string& relation) {
-  static const std::map<std::string, std::string> kSaid = {
-      {"left_of", "to the left of"}, {"right_of", "to the right of"}, {"in_front_of", "in front of"},
-      {"away_from", "away from"},    {"beside", "next to"}};
+  static const std::map<std::string, std::string> kSaid = {{"left_of", "to the left of"},
+                                                           {"right_of", "to the right of"},
+                                                           {"in_front_of", "in front of"},
+                                                           {"away_from", "away from"},
+                                                           {"beside", "next to"}};
   const auto it = kSaid.find(relation);
   return it == kSaid.end() ? relation : it->second;
 }
@@ -670,7 +671,8 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (!bind_anaphors(self, t, c, u, reply)) return reply;
   if (u.ability) {  // "can you lift the white square?"
     const Request& r = u.sequence.front();
-    const SchemaId id = r.bound.front() != kNoSchema ? r.bound.front() : now(self, r.objects.front());
+    const SchemaId id =
+        r.bound.front() != kNoSchema ? r.bound.front() : now(self, r.objects.front());
     if (id == kNoSchema) return "I don't see " + r.objects.front().text;
     remember(self, c, {id});
     return can_do(*t, r.fragment, id);
@@ -836,8 +838,8 @@ std::string ask(ProcessRef self, Trisk* t, Conversation& c, const ParseNode& que
 // The utterance with a word the lexicon lacks replaced by one it relates it to (a lexical
 // database, related_words.hpp), and what it took the word to mean; none if there is no such.
 std::optional<std::pair<std::string, std::string>> related(const Trisk* t,
-                                                            const std::string& utterance,
-                                                            const ParseResult& r) {
+                                                           const std::string& utterance,
+                                                           const ParseResult& r) {
   if (!t->models->related || r.unknown.size() != 1) return std::nullopt;
   for (const std::string& known : t->models->related->known_words_for(r.unknown.front())) {
     std::string rewritten;
@@ -868,7 +870,8 @@ std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& 
   self.write_own("understood", r.tree->text);
   Understood u = understand(*r.tree);
   const std::vector<Phrase> said = phrases_said(u);
-  const std::string reply = u.question ? ask(self, t, c, *u.question) : act(self, t, c, std::move(u));
+  const std::string reply =
+      u.question ? ask(self, t, c, *u.question) : act(self, t, c, std::move(u));
   if (!said.empty()) c.said = said;
   return meant + reply;
 }
@@ -923,10 +926,10 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       co_return Outcome::success();
     }
     if (settle) {
-      const std::string reply = found.ambiguous  ? which_one(self.belief(), *phrase, found.fit,
-                                                             words_of(self, t))
-                                : found.no_landmark ? "I can't find " + phrase->landmark->text
-                                                    : "I can't find " + phrase->text;
+      const std::string reply =
+          found.ambiguous     ? which_one(self.belief(), *phrase, found.fit, words_of(self, t))
+          : found.no_landmark ? "I can't find " + phrase->landmark->text
+                              : "I can't find " + phrase->text;
       self.engine().delete_schema(me, reply);
       co_return Outcome::failure(reply);
     }

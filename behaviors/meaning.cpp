@@ -81,7 +81,7 @@ void read_leaf(Phrase& p, const ParseNode& leaf) {
   } else if (cat == "All" || cat == "Every") {
     p.plural = true;
   } else if (cat == "Pronoun") {
-    p.anaphor = has(e, "other", "yes")    ? Anaphor::Other
+    p.anaphor = has(e, "other", "yes")     ? Anaphor::Other
                 : has(e, "number", "many") ? Anaphor::Them
                                            : Anaphor::It;
     p.one = has(e, "other", "yes");
@@ -175,8 +175,9 @@ Phrase inherit(const Phrase& p, const Phrase& antecedent) {
   // "the little green circle and then the bigger one": its order says its size
   const bool sized = p.rank == "large" || p.rank == "small";
   for (const DescriptionToken& t : antecedent.tokens) {
-    const bool named = std::any_of(p.tokens.begin(), p.tokens.end(),
-                                   [&](const DescriptionToken& own) { return own.field == t.field; });
+    const bool named =
+        std::any_of(p.tokens.begin(), p.tokens.end(),
+                    [&](const DescriptionToken& own) { return own.field == t.field; });
     if (named || (sized && t.field == "size")) continue;
     out.tokens.push_back(t);
     const auto word = antecedent.words.find(t.field);

@@ -222,14 +222,13 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
       .name = "SetDown",
       .slots = {obj},
       .steps = {{{"IsGrasping", o}}, {{"PutDown", o}}, {{"LetGo", o}}, {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{
-      .name = "HandMe",
-      .slots = {obj},
-      .steps = {{{"PickUp", o}},
-                {{"PickUp", o}, {"MoveToPerson", {}}},
-                {{"PutDown", o}},
-                {{"LetGo", o}},
-                {{"RetractHome", {}}}}});
+  planning.define(PlanFragmentClass{.name = "HandMe",
+                                    .slots = {obj},
+                                    .steps = {{{"PickUp", o}},
+                                              {{"PickUp", o}, {"MoveToPerson", {}}},
+                                              {{"PutDown", o}},
+                                              {{"LetGo", o}},
+                                              {{"RetractHome", {}}}}});
   planning.define(PlanFragmentClass{.name = "Tap",
                                     .slots = {obj},
                                     .steps = {{{"HandEmpty", {}}},

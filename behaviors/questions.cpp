@@ -89,9 +89,8 @@ Answer in_relation(const Asking& a, SchemaId id, const std::string& relation, Sc
   const auto at = location_of(a.b, id), there = location_of(a.b, landmark);
   if (!at || !there) return {"I don't know where they are", {id, landmark}};
   const Eigen::Vector2d d = (*at - *there).head<2>();
-  const char* side = std::abs(d.y()) >= std::abs(d.x())
-                         ? (d.y() > 0 ? "left_of" : "right_of")
-                         : (d.x() > 0 ? "behind" : "in_front_of");
+  const char* side = std::abs(d.y()) >= std::abs(d.x()) ? (d.y() > 0 ? "left_of" : "right_of")
+                                                        : (d.x() > 0 ? "behind" : "in_front_of");
   const bool on = at->z() - there->z() > 0.02 && d.norm() < 0.04;
   const bool yes = relation == "beside"  ? d.norm() < 0.15
                    : relation == "on"    ? on
@@ -116,9 +115,11 @@ Answer there_is(const Asking& a, const Phrase& p) {
   for (const char* det : {"a ", "an ", "any ", "the ", "some "}) {
     if (what.starts_with(det)) what = what.substr(std::string(det).size());
   }
-  if (what.starts_with("anything")) return {fit.empty() ? "no, nothing" + what.substr(8) : "yes: " + join(a.said(fit)), fit};
+  if (what.starts_with("anything"))
+    return {fit.empty() ? "no, nothing" + what.substr(8) : "yes: " + join(a.said(fit)), fit};
   if (p.count > 0 && fit.size() != p.count) {  // "are there three white circles?"
-    return {"no, there " + std::string(fit.size() == 1 ? "is " : "are ") + number_word(fit.size()), fit};
+    return {"no, there " + std::string(fit.size() == 1 ? "is " : "are ") + number_word(fit.size()),
+            fit};
   }
   if (fit.empty()) return {"no, I see no " + what, {}};
   if (fit.size() == 1) return {"yes, " + a.said(fit.front()), fit};
@@ -231,7 +232,8 @@ std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object)
   std::vector<SchemaId> bound(cls->slots.size(), kNoSchema);
   if (!bound.empty()) bound.front() = object;
   const double p = t.planning->predict(cls->id, bound).likelihood;
-  if (p == t.planning->config().prediction.prior_likelihood) return "I don't know yet: I haven't tried";
+  if (p == t.planning->config().prediction.prior_likelihood)
+    return "I don't know yet: I haven't tried";
   return p > 0.5 ? "yes, I think so" : "probably not";
 }
 
@@ -292,7 +294,8 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
   }
   if (q.child("Holding") && !q.child("NP")) {
     const SchemaId held = held_object(b);
-    return held == kNoSchema ? Answer{"nothing", {}} : Answer{"I am holding " + a.said(held), {held}};
+    return held == kNoSchema ? Answer{"nothing", {}}
+                             : Answer{"I am holding " + a.said(held), {held}};
   }
   if (q.child("WhatSee") || (q.child("WhatBe") && q.child("Loc"))) {
     return a.list(every_object(b), "nothing");
@@ -365,7 +368,10 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
     both.definite = true;
     std::vector<SchemaId> pair = {id, other};
     const Referents r = resolve_among(b, both, pair);
-    return {r.referent == id ? "yes" : r.referent == kNoSchema ? "they are alike" : "no", {id, other}};
+    return {r.referent == id          ? "yes"
+            : r.referent == kNoSchema ? "they are alike"
+                                      : "no",
+            {id, other}};
   }
   if (q.child("WhereBe")) return where(a, id, p.text);
   if (const ParseNode* attr = q.child("Attribute")) {

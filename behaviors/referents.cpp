@@ -126,7 +126,8 @@ bool order(const BeliefContext& b, std::vector<SchemaId>& objects, const std::st
 
 }  // namespace
 
-Referents resolve_among(const BeliefContext& b, const Phrase& phrase, std::vector<SchemaId> objects) {
+Referents resolve_among(const BeliefContext& b, const Phrase& phrase,
+                        std::vector<SchemaId> objects) {
   Referents out;
   out.tied = order(b, objects, phrase.rank, std::nullopt);
   out.fit = objects;
@@ -171,7 +172,8 @@ Referents resolve(const BeliefContext& b, const Phrase& phrase, bool settle,
         if (related(b, id, phrase.relation, *where, false)) strict.push_back(id);
         if (related(b, id, phrase.relation, *where, true)) loose.push_back(id);
       }
-      if (!strict.empty() || !loose.empty()) placed.emplace_back(landmark, strict.empty() ? loose : strict);
+      if (!strict.empty() || !loose.empty())
+        placed.emplace_back(landmark, strict.empty() ? loose : strict);
     }
     if (placed.size() != 1) {
       out.no_landmark = placed.empty();
@@ -184,8 +186,9 @@ Referents resolve(const BeliefContext& b, const Phrase& phrase, bool settle,
   }
   const std::string rank = !phrase.rank.empty() ? phrase.rank
                            : phrase.relation == "far" || phrase.relation == "away_from" ? "far"
-                           : phrase.landmark ? "near"
-                           : phrase.ordinal > 0 ? "left" : "";  // "the second circle": from the left
+                           : phrase.landmark                                            ? "near"
+                           : phrase.ordinal > 0                                         ? "left"
+                                                : "";  // "the second circle": from the left
   if (!rank.empty()) {
     out.tied = order(b, out.fit, rank, from);
     // Equal in size ("the bigger circle" among five large ones): it cannot tell which is meant.
@@ -203,7 +206,8 @@ Referents resolve(const BeliefContext& b, const Phrase& phrase, bool settle,
   }
   if (phrase.ordinal > 0) {  // "the second circle from the left": the second of that order
     if (out.fit.size() < phrase.ordinal) return {{}, kNoSchema, false, false, false};
-    out.fit.erase(out.fit.begin(), out.fit.begin() + static_cast<std::ptrdiff_t>(phrase.ordinal - 1));
+    out.fit.erase(out.fit.begin(),
+                  out.fit.begin() + static_cast<std::ptrdiff_t>(phrase.ordinal - 1));
     out.tied = false;
   }
   if (out.fit.empty()) return out;

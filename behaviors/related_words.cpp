@@ -23,8 +23,8 @@ int levels(int pos) { return pos == VERB ? 2 : pos == ADJ ? 1 : 0; }
 
 // The lexicon's categories a word of each part of speech may stand for.
 bool fits(const LexicalEntry& e, int pos) {
-  static const std::set<std::string> kVerbs = {"Verb", "PutVerb", "PushVerb", "TurnVerb",
-                                                "StackVerb", "TakeVerb", "Give"};
+  static const std::set<std::string> kVerbs = {"Verb",      "PutVerb",  "PushVerb", "TurnVerb",
+                                               "StackVerb", "TakeVerb", "Give"};
   static const std::set<std::string> kAdjectives = {"Color", "Size", "Weight", "Rank"};
   static const std::set<std::string> kNouns = {"Shape", "Nouns", "Thing"};
   const std::set<std::string>& of = pos == VERB ? kVerbs : pos == ADJ ? kAdjectives : kNouns;

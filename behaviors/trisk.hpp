@@ -112,7 +112,6 @@ inline constexpr std::string_view kTurnAngle = "turn_angle";
 // scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name).
 inline constexpr std::string_view kPickUpShows = "pick_up_shows";
 
-
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
 // (the per-object vision processes have nothing new to read before then).
 inline auto next_frame(const Trisk* t, Tick seen) {

@@ -61,7 +61,7 @@ std::vector<std::pair<Phrase, std::string>> phrases_with_manners(const ParseNode
   std::vector<const ParseNode*> in_order;
   units(node, in_order);
   std::vector<std::pair<Phrase, std::string>> out;
-  bool next_to = false;  // the last unit was a noun phrase
+  bool next_to = false;          // the last unit was a noun phrase
   std::optional<Phrase> listed;  // a plural its "ones" go on to list
   for (const ParseNode* u : in_order) {
     if (u->category != "NP") {
@@ -223,8 +223,9 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
   } else if (cat == "PushVerb" || cat == "TurnVerb" || (cat == "Give" && d.child("Ways"))) {
     // "give it a quarter turn": a turn; "give it a push to the left": a push
     const ParseNode* ways = d.child("Ways");
-    const bool turn = cat == "TurnVerb" ||
-                      (cat == "Give" && (!ways->all("Angle").empty() || !ways->all("Sense").empty()));
+    const bool turn =
+        cat == "TurnVerb" ||
+        (cat == "Give" && (!ways->all("Angle").empty() || !ways->all("Sense").empty()));
     Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {nps.front()}};
     if (!read_ways(ways, r, reply)) return false;
     if (particle && particle->entry->feature("particle") == "around") r.angle = 180;
@@ -244,7 +245,8 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     if (const ParseNode* end = d.child("OnTop")) {  // "with the red one on top"
       r.place = end->entry->feature("end");
       r.landmark = nps.back();
-      if (r.landmark->one && !r.objects.empty()) r.landmark = inherit(*r.landmark, r.objects.front());
+      if (r.landmark->one && !r.objects.empty())
+        r.landmark = inherit(*r.landmark, r.objects.front());
     }
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" && particle && particle->entry->feature("particle") != "down") {
@@ -252,7 +254,8 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" || cat == "Unstack") {  // "take the red square off (the blue)"
     Request r{"Unstack", nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps.front()}};
-    if (nps.size() > 1 && !nps.back().pile) {  // the one on the other: "the blue one off the yellow one"
+    if (nps.size() > 1 &&
+        !nps.back().pile) {  // the one on the other: "the blue one off the yellow one"
       r.landmark = nps.back();
       r.objects.front().relation = "on";
       r.objects.front().landmark = std::make_shared<const Phrase>(nps.back());
@@ -322,8 +325,8 @@ bool act(const ParseNode& a, Understood& u) {
     std::vector<Phrase> except;
     for (const ParseNode& c : top.children) {
       if (&c == d) continue;
-      for (const Phrase& p : c.category == "NP" ? std::vector<Phrase>{read_phrase(c)}
-                                                : phrases_of(c)) {
+      for (const Phrase& p :
+           c.category == "NP" ? std::vector<Phrase>{read_phrase(c)} : phrases_of(c)) {
         except.push_back(p);
       }
     }
@@ -437,16 +440,19 @@ Understood not_to_do(const ParseNode& negation) {
   if (const ParseNode* d = negation.child("Directive")) {
     if (!directive(*d, u.sequence, u.reply)) {  // "don't move the yellow circle": no place needed
       u.reply.clear();
-      const ParseNode& v = d->children.front().category == "Polite" ? d->children.back().children.front()
-                                                                   : d->children.front();
+      const ParseNode& v = d->children.front().category == "Polite"
+                               ? d->children.back().children.front()
+                               : d->children.front();
       for (const Phrase& p : phrases_of(*d)) {
-        Request& r = u.sequence.emplace_back(Request{v.entry ? v.entry->feature("fragment") : "", {p}});
+        Request& r =
+            u.sequence.emplace_back(Request{v.entry ? v.entry->feature("fragment") : "", {p}});
         r.verb = v.text;
       }
     }
   } else if (const ParseNode* choice = negation.child("Choice")) {
     for (const Phrase& p : phrases_of(*choice)) {
-      Request& r = u.sequence.emplace_back(Request{choice->child("Verb")->entry->feature("fragment"), {p}});
+      Request& r =
+          u.sequence.emplace_back(Request{choice->child("Verb")->entry->feature("fragment"), {p}});
       r.verb = choice->child("Verb")->text;
     }
   } else if (verb) {  // "don't move anything", "touch neither x nor y"

@@ -25,14 +25,14 @@ struct Request {
   std::string place{};
   std::optional<Phrase> landmark{};
   SchemaId landmark_bound = kNoSchema;  // the landmark, when it is known ("stack": the one below)
-  int landmark_from = -1;  // a landmark that points back: the clause whose object it is
-  std::optional<Phrase> other{};   // "between the x and the y": the y (x is the landmark)
-  std::vector<Phrase> except{};    // "… except the yellow one": never these
-  std::string manner{};            // "slow" or "quick": how fast the arm moves for it
-  double distance = 0;             // a push's, in metres (0: the usual)
-  double angle = 0;                // a turn's, in degrees counterclockwise seen from above
-  std::string verb{};               // as said: "touch", "pick up"
-  int clause = 0;                  // which of the utterance's requests it came from
+  int landmark_from = -1;         // a landmark that points back: the clause whose object it is
+  std::optional<Phrase> other{};  // "between the x and the y": the y (x is the landmark)
+  std::vector<Phrase> except{};   // "… except the yellow one": never these
+  std::string manner{};           // "slow" or "quick": how fast the arm moves for it
+  double distance = 0;            // a push's, in metres (0: the usual)
+  double angle = 0;               // a turn's, in degrees counterclockwise seen from above
+  std::string verb{};             // as said: "touch", "pick up"
+  int clause = 0;                 // which of the utterance's requests it came from
   // The objects its phrases refer to, once known (kNoSchema: to be found by a reference), and for
   // each phrase that points back within the utterance ("… and put it on the blue square") the
   // clause whose objects it means (-1: none).
@@ -59,7 +59,7 @@ struct Understood {
   // "pick up the blue circle or the red square": the phrases of which the request's is to be
   // one (the Language process chooses, and says which).
   std::vector<Phrase> choices;
-  std::string note;  // what to say instead of "okay" ("together with …": which one first)
+  std::string note;      // what to say instead of "okay" ("together with …": which one first)
   bool negated = false;  // "don't touch the red circle": the sequence is what not to do
   // "again", "do that again": the last request once more; "do the same with the blue square",
   // "now the blue one", a phrase alone: the last request's verb with these objects (or, after

@@ -6,8 +6,8 @@
 #include "engine/parser.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <cstdint>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -271,7 +271,8 @@ ParseResult Parser::parse_from(std::string_view utterance, int start) const {
     if (tree) {
       out.understood = tree->text;
       if (out.understood.ends_with(" ?")) out.understood.resize(out.understood.size() - 2);
-      out.message = "I know " + quoted(out.understood) + " but not " + the_words + listed(words.unknown);
+      out.message =
+          "I know " + quoted(out.understood) + " but not " + the_words + listed(words.unknown);
     } else {
       out.message = "I don't know " + the_words + listed(words.unknown);
     }

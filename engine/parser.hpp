@@ -37,10 +37,11 @@ struct ParseResult {
   enum class Status { Parsed, Empty, TooLong, UnknownWord, Ungrammatical };
   Status status = Status::Empty;
   std::optional<ParseNode> tree;
-  std::string word;  // UnknownWord: the first word; Ungrammatical: the token where it stopped fitting
+  std::string
+      word;  // UnknownWord: the first word; Ungrammatical: the token where it stopped fitting
   std::vector<std::string> unknown;  // UnknownWord: every word the lexicon lacks, in order
-  std::string understood;  // UnknownWord: the utterance without them, when that parses
-  std::string message;     // what went wrong, said to a person
+  std::string understood;            // UnknownWord: the utterance without them, when that parses
+  std::string message;               // what went wrong, said to a person
   bool ok() const { return status == Status::Parsed; }
 };
 
@@ -63,12 +64,12 @@ class Parser {
 
   // The grammar with its symbols numbered, for the chart (parser.cpp).
   struct Compiled {
-    std::vector<std::string> names;   // symbol -> its name
-    std::vector<bool> heads;          // symbol -> heads a rule
-    std::vector<int> lhs;             // rule -> its left-hand side
-    std::vector<std::vector<int>> rhs;  // rule -> its symbols
+    std::vector<std::string> names;                  // symbol -> its name
+    std::vector<bool> heads;                         // symbol -> heads a rule
+    std::vector<int> lhs;                            // rule -> its left-hand side
+    std::vector<std::vector<int>> rhs;               // rule -> its symbols
     std::vector<std::vector<std::size_t>> rules_of;  // symbol -> the rules it heads, file order
-    int symbol(std::string_view name) const;  // -1 if the grammar has no such symbol
+    int symbol(std::string_view name) const;         // -1 if the grammar has no such symbol
   };
 
  private:

@@ -25,8 +25,8 @@ struct DescriptionToken {
 
 struct ReferentSearch {
   SchemaId referent = kNoSchema;
-  bool ambiguous = false;             // more than one best match for a definite phrase
-  std::vector<SchemaId> candidates;   // ... those best matches, in id order
+  bool ambiguous = false;            // more than one best match for a definite phrase
+  std::vector<SchemaId> candidates;  // ... those best matches, in id order
 };
 
 // The referent among the object schemas. With `settle` false only full matches count (the

@@ -42,8 +42,7 @@ std::vector<std::pair<std::string, bool>> utterances(const std::string& text) {
 // to touch, move or lift), at least two — or, for a corpus item whose rule is of what is said
 // and that nothing moves, 30 s (time enough for a wrong answer to be an act); 40 s more for each
 // utterance that waits for the robot to finish; and past any time the rule gives.
-double item_duration(const Scenario& scored, const std::string& text, double look_s,
-                     bool corpus) {
+double item_duration(const Scenario& scored, const std::string& text, double look_s, bool corpus) {
   std::size_t things = 0, spoken = 0;
   double until = 0;
   for (const Expectation& e : scored.expectations) {
@@ -155,21 +154,20 @@ std::vector<TokenTestItem> load_token_test_items(const std::string& path) {
 }
 
 std::vector<TokenTestItem> load_corpus_items(const std::string& path) {
-  return load_items(path, 4, "KIND | BOARD | what is said | rule",
-                    [](const auto& f, TokenTestItem& item) {
-                      item.part = f[0];
-                      item.text = f[2];
-                      item.rule = f[3];
-                      item.hold = true;
-                      const std::size_t comma = f[1].find(',');
-                      const std::string tokens = trimmed(f[1].substr(0, comma));
-                      if (tokens != "large" && tokens != "all") {
-                        throw ScenarioError("board: '" + tokens + "' is neither large nor all");
-                      }
-                      item.board = "tokens: " + tokens +
-                                   (comma == std::string::npos ? "" : f[1].substr(comma));
-                      if (item.part.empty()) throw ScenarioError("kind: empty");
-                    });
+  return load_items(
+      path, 4, "KIND | BOARD | what is said | rule", [](const auto& f, TokenTestItem& item) {
+        item.part = f[0];
+        item.text = f[2];
+        item.rule = f[3];
+        item.hold = true;
+        const std::size_t comma = f[1].find(',');
+        const std::string tokens = trimmed(f[1].substr(0, comma));
+        if (tokens != "large" && tokens != "all") {
+          throw ScenarioError("board: '" + tokens + "' is neither large nor all");
+        }
+        item.board = "tokens: " + tokens + (comma == std::string::npos ? "" : f[1].substr(comma));
+        if (item.part.empty()) throw ScenarioError("kind: empty");
+      });
 }
 
 Scenario token_test_scenario(const TokenTestItem& item, const std::string& file, std::uint32_t seed,
@@ -177,10 +175,10 @@ Scenario token_test_scenario(const TokenTestItem& item, const std::string& file,
   const std::string name = file + ":" + std::to_string(item.line);
   // Read once for what the rule names, then with the time that gives.
   const Scenario scored = parse_scenario(scenario_text(item, seed, look_s, 1e4), name);
-  Scenario s = parse_scenario(
-      scenario_text(item, seed, look_s,
-                    item_duration(scored, item.text, look_s, !item.board.empty())),
-      name);
+  Scenario s =
+      parse_scenario(scenario_text(item, seed, look_s,
+                                   item_duration(scored, item.text, look_s, !item.board.empty())),
+                     name);
   s.file = name;
   return s;
 }

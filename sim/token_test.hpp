@@ -27,13 +27,13 @@
 namespace osm::sim {
 
 struct TokenTestItem {
-  std::string part;   // "I" … "V"; a corpus item's kind
-  std::string text;   // "Touch the red circle."
-  std::string rule;   // the expectations, as written
-  int line = 0;       // in the items file
-  int number = 0;     // within its part, from 1
+  std::string part;     // "I" … "V"; a corpus item's kind
+  std::string text;     // "Touch the red circle."
+  std::string rule;     // the expectations, as written
+  int line = 0;         // in the items file
+  int number = 0;       // within its part, from 1
   std::string board{};  // the board's fields, as a YAML flow map's inside ("tokens: large, …")
-  bool hold{false};    // a "pick up" holds (the thesis's PickUp), rather than shows and puts back
+  bool hold{false};     // a "pick up" holds (the thesis's PickUp), rather than shows and puts back
 };
 
 // The parts in the test's order.

@@ -39,7 +39,6 @@ Pronunciations pronounce(const std::set<std::string>& words,
 // The recognizer listens for the entries marked `heard=yes` only (lexicon.txt).
 bool heard(const LexicalEntry& e) { return e.feature("heard") == "yes"; }
 
-
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;

@@ -67,7 +67,8 @@ TEST_F(Language, ItSaysThingsFacingThePerson) {
 TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
   EXPECT_EQ(reply("touch the blorple ball"),
             (std::vector<std::string>{"I know \"touch the ball\" but not the word \"blorple\""}));
-  EXPECT_EQ(reply("frobnicate"), (std::vector<std::string>{"I don't know the word \"frobnicate\""}));
+  EXPECT_EQ(reply("frobnicate"),
+            (std::vector<std::string>{"I don't know the word \"frobnicate\""}));
   EXPECT_EQ(reply("the ball touch"),
             (std::vector<std::string>{"I didn't understand \"the ball touch\" from \"touch\" on"}));
   EXPECT_EQ(reply("group the red ball"),

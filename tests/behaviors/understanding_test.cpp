@@ -25,7 +25,8 @@ std::vector<std::string> requests(const std::string& utterance) {
     for (std::size_t i = 0; i < q.objects.size(); ++i) s += (i ? ", " : "") + q.objects[i].text;
     if (!q.place.empty()) s += ", " + q.place + (q.landmark ? " " + q.landmark->text : "");
     if (q.other) s += " and " + q.other->text;
-    if (q.distance > 0) s += ", " + std::to_string(static_cast<int>(q.distance * 100 + 0.5)) + " cm";
+    if (q.distance > 0)
+      s += ", " + std::to_string(static_cast<int>(q.distance * 100 + 0.5)) + " cm";
     if (q.angle != 0) s += ", " + std::to_string(static_cast<int>(q.angle)) + " deg";
     out.push_back(s + ")");
   }
@@ -180,7 +181,8 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
     EXPECT_EQ(requests(said), V{"Tap(the red circle)"}) << said;
   }
   // "can you …?" alone asks whether it can, "can you … please?" asks it to
-  EXPECT_EQ(requests("can you lift the white square?"), (V{"PickUp(the white square)", "can you?"}));
+  EXPECT_EQ(requests("can you lift the white square?"),
+            (V{"PickUp(the white square)", "can you?"}));
   EXPECT_EQ(requests("can you lift the white square please?"), V{"PickUp(the white square)"});
 }
 
@@ -191,8 +193,10 @@ TEST(Understanding, OtherVerbsForTheSameAct) {
                            "lift the red square up", "seize the red square"}) {
     EXPECT_EQ(requests(said), V{"PickUp(the red square)"}) << said;
   }
-  for (const char* said : {"place the red square on the blue circle", "set the red square on the "
-                           "blue circle", "move the red square onto the blue circle"}) {
+  for (const char* said : {"place the red square on the blue circle",
+                           "set the red square on the "
+                           "blue circle",
+                           "move the red square onto the blue circle"}) {
     EXPECT_EQ(requests(said), V{"Move(the red square, on the blue circle)"}) << said;
   }
   EXPECT_EQ(requests("give the red square to me"), V{"HandMe(the red square)"});
@@ -208,11 +212,13 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("nudge the red square forward a little"),
             V{"Push(the red square, forward, 3 cm)"});
   EXPECT_EQ(requests("shove the red square away from you"), V{"Push(the red square, back)"});
-  EXPECT_EQ(requests("move the red square a bit to the left"), V{"Push(the red square, left, 3 cm)"});
+  EXPECT_EQ(requests("move the red square a bit to the left"),
+            V{"Push(the red square, left, 3 cm)"});
   EXPECT_EQ(requests("rotate the red square"), V{"Turn(the red square, 45 deg)"});
   EXPECT_EQ(requests("turn the red square a quarter turn clockwise"),
             V{"Turn(the red square, -90 deg)"});
-  EXPECT_EQ(requests("spin the red square 30 degrees to the left"), V{"Turn(the red square, 30 deg)"});
+  EXPECT_EQ(requests("spin the red square 30 degrees to the left"),
+            V{"Turn(the red square, 30 deg)"});
   EXPECT_EQ(requests("give the red square a quarter turn"), V{"Turn(the red square, 90 deg)"});
   EXPECT_EQ(requests("turn the red square upside down"),
             V{"reply: I can't turn a token upside down: I can only turn it about the vertical"});
@@ -248,8 +254,9 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
     return p.value_or(Phrase{});
   };
   const std::vector<DescriptionToken> red_circle = {{"color", "red"}, {"shape", "cylinder|ball"}};
-  for (const char* same : {"the red circle on the table", "the red circle lying on the table",
-                           "the circle that is red", "the circle which is red", "the red circle token"}) {
+  for (const char* same :
+       {"the red circle on the table", "the red circle lying on the table",
+        "the circle that is red", "the circle which is red", "the red circle token"}) {
     EXPECT_EQ(phrase(same).tokens.size(), 2u) << same;
     EXPECT_TRUE(phrase(same).rank.empty() && phrase(same).relation.empty()) << same;
   }
@@ -294,8 +301,9 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
   EXPECT_EQ(requests("touch the red circle and then the blue one"),
             (V{"Tap(the red circle)", "Tap(the blue circle)"}));
   EXPECT_EQ(requests("touch the green piece, the square one"), V{"Tap(the green square)"});
-  EXPECT_EQ(requests("put the red square on the green one and the blue square on the red one"),
-            (V{"Move(the red square, on the green square)", "Move(the blue square, on the red square)"}));
+  EXPECT_EQ(
+      requests("put the red square on the green one and the blue square on the red one"),
+      (V{"Move(the red square, on the green square)", "Move(the blue square, on the red square)"}));
 }
 
 // What points back within an utterance is the clause before's object; a pronoun alone, a phrase
@@ -324,11 +332,13 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
 }
 
 TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
-  for (const char* said : {"is there a black square?", "are there any green circles?",
-                           "is the red circle big?", "do you see a triangle?",
-                           "what did you touch?", "which tokens are red?", "how many circles are there?",
-                           "where is the green square?", "is the big green circle bigger than the "
-                           "small green circle?", "are all the squares large?"}) {
+  for (const char* said :
+       {"is there a black square?", "are there any green circles?", "is the red circle big?",
+        "do you see a triangle?", "what did you touch?", "which tokens are red?",
+        "how many circles are there?", "where is the green square?",
+        "is the big green circle bigger than the "
+        "small green circle?",
+        "are all the squares large?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }

@@ -107,9 +107,17 @@ TEST(Parser, AWordOutsideAsciiIsNamedNotDropped) {
   EXPECT_EQ(cyrillic.message, "I know \"touch the square\" but not the word \"синий\"");
   EXPECT_EQ(Lexicon::words("the red circle\u2019s \u2014 “ok”\u00a0now"),
             (std::vector<std::string>{"the", "red", "circle's", "ok", "now"}));
-  EXPECT_EQ(Lexicon::words("touch the r\xff" "ed block"),
-            (std::vector<std::string>{"touch", "the", "r\xff" "ed", "block"}));
-  EXPECT_EQ(trisk().parse("touch the r\xff" "ed block").status, ParseResult::Status::UnknownWord);
+  EXPECT_EQ(Lexicon::words("touch the r\xff"
+                           "ed block"),
+            (std::vector<std::string>{"touch", "the",
+                                      "r\xff"
+                                      "ed",
+                                      "block"}));
+  EXPECT_EQ(trisk()
+                .parse("touch the r\xff"
+                       "ed block")
+                .status,
+            ParseResult::Status::UnknownWord);
 }
 
 TEST(Parser, FiveHundredWordsAreRefusedCleanly) {

@@ -28,9 +28,9 @@ struct References : ::testing::Test {
   // "the heavy red block": its words' tokens, and whether it is definite ("the"; "a" is not).
   ReferentSearch find(const std::string& phrase, bool settle = false) {
     static const std::map<std::string, DescriptionToken> kWords = {
-        {"red", {"color", "red"}},        {"green", {"color", "green"}},
-        {"block", {"shape", "block"}},    {"ball", {"shape", "ball"}},
-        {"heavy", {"weight", "heavy"}},   {"circle", {"shape", "cylinder|ball"}}};
+        {"red", {"color", "red"}},      {"green", {"color", "green"}},
+        {"block", {"shape", "block"}},  {"ball", {"shape", "ball"}},
+        {"heavy", {"weight", "heavy"}}, {"circle", {"shape", "cylinder|ball"}}};
     std::vector<DescriptionToken> tokens;
     std::istringstream words(phrase);
     std::string determiner;

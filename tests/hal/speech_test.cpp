@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "engine/grammar.hpp"
-#include "engine/parser.hpp"
 #include "engine/lexicon.hpp"
+#include "engine/parser.hpp"
 #include "hal/speech/closed_loop.hpp"
 #include "hal/speech/recognizer.hpp"
 #include "hal/speech/recognizer_grammar.hpp"
@@ -54,12 +54,10 @@ std::set<std::string> jsgf_words(const std::string& jsgf) {
 
 TEST(RecognizerGrammar, TheRecognizerKnowsExactlyTheParsersWordsLessSpellingVariants) {
   const RecognizerGrammar g = trisk_grammar();
-  EXPECT_NE(g.jsgf.find("public <Utterance> = <Said> | <Said> <QMark>;"),
-            std::string::npos)
+  EXPECT_NE(g.jsgf.find("public <Utterance> = <Said> | <Said> <QMark>;"), std::string::npos)
       << g.jsgf;
   // Each meaning equally likely: "the" weighs as much as "a" and "an" together.
-  EXPECT_NE(g.jsgf.find("<Det> = /1.0000/ the | /0.5000/ a | /0.5000/ an;"),
-            std::string::npos)
+  EXPECT_NE(g.jsgf.find("<Det> = /1.0000/ the | /0.5000/ a | /0.5000/ an;"), std::string::npos)
       << g.jsgf;
   EXPECT_NE(g.jsgf.find("<Verb> = /0.5000/ touch | /0.5000/ tap | /0.5000/ pick up"),
             std::string::npos)
@@ -94,7 +92,8 @@ TEST(RecognizerGrammar, TheRecognizerKnowsExactlyTheParsersWordsLessSpellingVari
 TEST(RecognizerGrammar, AWordWithNoPronunciationIsNamedWithItsLexiconLine) {
   const Lexicon lexicon = Lexicon::parse(
       "the : Det definite=yes heard=yes\nblock : Shape shape=block heard=yes\n"
-      "zorbly : Color color=zorbly heard=yes\nglorp : Color color=glorp\n", "x.txt");
+      "zorbly : Color color=zorbly heard=yes\nglorp : Color color=glorp\n",
+      "x.txt");
   const Grammar grammar = Grammar::parse("Utterance -> Det Color Shape\n", "g.cfg");
   try {
     recognizer_grammar(grammar, lexicon, kDictionaries);

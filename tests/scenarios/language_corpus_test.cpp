@@ -85,10 +85,11 @@ TokenTestItem said(const std::string& text, const std::string& rule,
 
 // "It" after two things were named is either: the robot asks which, and does nothing till told.
 TEST(Language, APronounWithTwoCandidatesAsksAndWaitsForTheAnswer) {
-  expect_passes(said("touch the green square and the white circle // pick it up",
-                     "[{said: \"^which one do you mean: the green square or the white circle\\\\?$\"}, "
-                     "{never: {lifted: large_green_square}}, {never: {lifted: large_white_circle}}]"),
-                81);
+  expect_passes(
+      said("touch the green square and the white circle // pick it up",
+           "[{said: \"^which one do you mean: the green square or the white circle\\\\?$\"}, "
+           "{never: {lifted: large_green_square}}, {never: {lifted: large_white_circle}}]"),
+      81);
   expect_passes(said("touch the green square and the white circle // pick it up // the white one",
                      "[{lifted: large_white_circle}, {never: {lifted: large_green_square}}]"),
                 82);
@@ -102,8 +103,9 @@ TEST(Language, DontTouchTouchesNothing) {
 }
 
 TEST(Language, AYesNoQuestionMovesNothing) {
-  expect_passes(said("Is there a black square?", "[{still: true}, {said: \"^no, I see no black square$\"}]"),
-                84);
+  expect_passes(
+      said("Is there a black square?", "[{still: true}, {said: \"^no, I see no black square$\"}]"),
+      84);
   expect_passes(said("are there any green circles?", "[{still: true}, {said: \"^yes\"}]"), 85);
   expect_passes(said("can you lift the white square?",
                      "[{still: true}, {said: \"^I don't know yet: I haven't tried$\"}]"),
@@ -112,11 +114,12 @@ TEST(Language, AYesNoQuestionMovesNothing) {
 
 // An unknown word said while the hand reaches is named; the touch goes on to the end.
 TEST(Language, AnUnknownWordLeavesARunningRequestRunning) {
-  expect_passes(said("Touch the blue square. / Frobnicate the red circle.",
-                     "[{touched: [large_blue_square], only: true}, "
-                     "{said: \"^I know \\\"the red circle\\\" but not the word \\\"frobnicate\\\"$\"}, "
-                     "{never: {said: \"can't\"}}]"),
-                87);
+  expect_passes(
+      said("Touch the blue square. / Frobnicate the red circle.",
+           "[{touched: [large_blue_square], only: true}, "
+           "{said: \"^I know \\\"the red circle\\\" but not the word \\\"frobnicate\\\"$\"}, "
+           "{never: {said: \"can't\"}}]"),
+      87);
 }
 
 }  // namespace

@@ -175,10 +175,11 @@ TEST(TokenTestForms, StopMidReachHoldsTheArmAndNothingElseHappens) {
 
 // An unknown word said while a request runs gets its reply; the running request goes on.
 TEST(TokenTestForms, AnUnknownWordMidRequestChangesNothing) {
-  Scenario s = item("Touch the red circle.",
-                    "[{touched: [large_red_circle], only: true}, "
-                    "{said: \"^I know \\\"touch the circle\\\" but not the word \\\"zorbly\\\"$\"}]",
-                    51, true);
+  Scenario s =
+      item("Touch the red circle.",
+           "[{touched: [large_red_circle], only: true}, "
+           "{said: \"^I know \\\"touch the circle\\\" but not the word \\\"zorbly\\\"$\"}]",
+           51, true);
   Event unknown = s.events.front();
   unknown.when.at_s = 6.0;
   unknown.text = "Touch the zorbly circle.";
@@ -294,8 +295,7 @@ TEST(TokenTestForms, QuestionsAreAnsweredAsTheBoardStands) {
     expect_met(r);
     ASSERT_EQ(r.said.size(), 3u) << said(r);
     // Which: the four red tokens, each by size, colour and shape, and nothing else.
-    const std::regex description(
-        "the (large|small) (red|yellow|green|blue|white) (square|circle)");
+    const std::regex description("the (large|small) (red|yellow|green|blue|white) (square|circle)");
     std::vector<std::string> named;
     for (std::sregex_iterator m(r.said[0].begin(), r.said[0].end(), description), end; m != end;
          ++m) {

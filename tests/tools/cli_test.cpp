@@ -146,10 +146,9 @@ TEST(Cli, TokenTestScoresEachItemByItsRule) {
       r.out.find("\"passed\":1,\"given\":2,\"parts\":[{\"part\":\"I\",\"passed\":1,\"given\":2}]"),
       std::string::npos)
       << r.out;
-  EXPECT_NE(
-      r.out.find("{\"part\":\"I\",\"number\":1,\"line\":2,\"text\":\"Touch the red circle.\","
-                 "\"passed\":true"),
-      std::string::npos)
+  EXPECT_NE(r.out.find("{\"part\":\"I\",\"number\":1,\"line\":2,\"text\":\"Touch the red circle.\","
+                       "\"passed\":true"),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\"passed\":false,\"did\":\"touched [large_red_circle at "),
             std::string::npos)

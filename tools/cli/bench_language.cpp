@@ -11,14 +11,14 @@
 #include <cstdio>
 #include <string>
 
+#include "behaviors/meaning.hpp"
+#include "behaviors/referents.hpp"
 #include "engine/awaitables.hpp"
 #include "engine/engine.hpp"
 #include "engine/parser.hpp"
 #include "engine/reference.hpp"
-#include "behaviors/meaning.hpp"
-#include "behaviors/referents.hpp"
-#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/timing.hpp"
 
 namespace osm::cli {

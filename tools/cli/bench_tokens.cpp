@@ -5,7 +5,8 @@
 //                        of all the boards' tokens, the share whose object schema's colour, shape
 //                        and size categories the words for the token admit ("large", "red",
 //                        "circle"), read at the moment the request is said (after --look
-//                        seconds); a token no schema tracks (within 5 cm) counts wrong for all three
+//                        seconds); a token no schema tracks (within 5 cm) counts wrong for all
+//                        three
 //  reference_accuracy    the share of tokens that the request's noun phrase ("the large red
 //                        circle") resolves to at that moment (a full match, unique)
 //  location_error_p95_m  95th percentile of the distance from a tracked token to its schema's
@@ -96,8 +97,8 @@ void score_belief(const Engine& engine, const Parser& parser,
       if (d <= nearest) nearest = d, best = &s;
     }
     char where[96];
-    std::snprintf(where, sizeof where, "board %u: %s at (%.2f, %.2f)", seed, o.id.c_str(),
-                  o.at.x(), o.at.y());
+    std::snprintf(where, sizeof where, "board %u: %s at (%.2f, %.2f)", seed, o.id.c_str(), o.at.x(),
+                  o.at.y());
     if (best == nullptr) {
       ++tally.missing;
       tally.notes.push_back(std::string(where) + ": no schema tracks it");
@@ -109,7 +110,7 @@ void score_belief(const Engine& engine, const Parser& parser,
     for (const DescriptionToken& token : np.tokens) {
       const std::string* v = latest_text(*best, token.field);
       const bool right = v != nullptr && token.admits(*v);
-      int& count = token.field == "color" ? tally.color
+      int& count = token.field == "color"   ? tally.color
                    : token.field == "shape" ? tally.shape
                                             : tally.size;
       count += right;
@@ -252,8 +253,7 @@ int bench_tokens(std::span<const std::string_view> args) {
         rtf, tally.wall_s);
   } else {
     std::printf("boards            %d (seeds %u-%u), gap %.3f m, %d tokens\n", opt.boards, opt.seed,
-                opt.seed + static_cast<std::uint32_t>(opt.boards) - 1, opt.board.gap,
-                tally.tokens);
+                opt.seed + static_cast<std::uint32_t>(opt.boards) - 1, opt.board.gap, tally.tokens);
     std::printf("colour right      %6.1f %%\n", 100 * share(tally.color, tally.tokens));
     std::printf("shape right       %6.1f %%\n", 100 * share(tally.shape, tally.tokens));
     std::printf("size right        %6.1f %%\n", 100 * share(tally.size, tally.tokens));

@@ -248,7 +248,8 @@ void print_json(const std::vector<const sim::TokenTestItem*>& items,
   for (std::size_t i = 0; i < items.size(); ++i) {
     const bool ok = scored[i] && scored[i]->passed;
     listed += std::string(listed.empty() ? "" : ",") + "{\"" + o.group +
-              "\":" + json_text(items[i]->part) + ",\"number\":" + std::to_string(items[i]->number) +
+              "\":" + json_text(items[i]->part) +
+              ",\"number\":" + std::to_string(items[i]->number) +
               ",\"line\":" + std::to_string(items[i]->line) +
               ",\"text\":" + json_text(items[i]->text) + ",\"passed\":" + (ok ? "true" : "false") +
               ",\"did\":" + json_text(scored[i] ? scored[i]->did : "(not run)") + "}";
@@ -307,7 +308,8 @@ int give(const std::vector<sim::TokenTestItem>& all, Options& o, const Args& com
       if (item.part == part) items.push_back(&item);
     }
   }
-  if (items.empty()) return command.refuse(std::string("the items file has no item of those ") + o.group + "s");
+  if (items.empty())
+    return command.refuse(std::string("the items file has no item of those ") + o.group + "s");
 
   std::vector<std::optional<Scored>> scored(items.size());
   std::size_t finished = 0;

@@ -79,8 +79,8 @@ struct Listener {
       : body(model, hal::Intrinsics{}), snapshot(hal::sized_snapshot(model)) {
     engine.attach(&body);
     planning = std::make_unique<Planning>(engine);
-    trisk = behaviors::start_trisk(engine, body.robot(), std::move(models), planning.get(),
-                                   {"social"});
+    trisk =
+        behaviors::start_trisk(engine, body.robot(), std::move(models), planning.get(), {"social"});
     engine.define({.name = "GivenObject",
                    .kind = ProcessKind::Coordination,
                    .slots = {{"obj", SchemaType::Object}},
@@ -197,7 +197,8 @@ Heard hear(Listener& l, const std::string& utterance) {
   const ParseResult r = l.trisk->parser.parse(utterance);
   h.parsed = r.ok();
   if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->language);
-  for (const HistoryEntry* e : said ? said->since("say", before) : std::vector<const HistoryEntry*>{}) {
+  for (const HistoryEntry* e :
+       said ? said->since("say", before) : std::vector<const HistoryEntry*>{}) {
     h.said.push_back(*behaviors::text_of(e));
   }
   if (!r.ok()) return h;
@@ -246,16 +247,17 @@ void print(const Heard& h, bool json) {
         phrases += std::string(phrases.empty() ? "" : ",") + "{\"text\":" + json_text(p.text) +
                    ",\"refers_to\":[" + to + "]}";
       }
-      requests += std::string(requests.empty() ? "" : ",") + "{\"fragment\":" +
-                  json_text(a.fragment) + ",\"phrases\":[" + phrases + "],\"place\":" +
-                  json_text(a.place) + "}";
+      requests += std::string(requests.empty() ? "" : ",") +
+                  "{\"fragment\":" + json_text(a.fragment) + ",\"phrases\":[" + phrases +
+                  "],\"place\":" + json_text(a.place) + "}";
     }
     for (const std::string& s : h.said) said += (said.empty() ? "" : ",") + json_text(s);
-    std::printf("{\"utterance\":%s,\"parsed\":%s,\"understood\":%s,\"tree\":%s,\"requests\":[%s],"
-                "\"said\":[%s]}\n",
-                json_text(h.utterance).c_str(), h.parsed ? "true" : "false",
-                h.understood() ? "true" : "false", json_text(h.tree).c_str(), requests.c_str(),
-                said.c_str());
+    std::printf(
+        "{\"utterance\":%s,\"parsed\":%s,\"understood\":%s,\"tree\":%s,\"requests\":[%s],"
+        "\"said\":[%s]}\n",
+        json_text(h.utterance).c_str(), h.parsed ? "true" : "false",
+        h.understood() ? "true" : "false", json_text(h.tree).c_str(), requests.c_str(),
+        said.c_str());
     return;
   }
   std::printf("\"%s\"\n", h.utterance.c_str());
