@@ -12,9 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/token_test.hpp"
+#include "tests/trisk_model.hpp"
+#include "tests/trisk_run.hpp"
 
 namespace osm::sim {
 namespace {
@@ -22,20 +23,9 @@ namespace {
 const std::string kRoot = OSM_SOURCE_DIR;
 const std::string kCorpus = kRoot + "/scenarios/language/corpus.txt";
 
-const hal::RobotModel& model() {
-  static const hal::RobotModel m = hal::RobotModel::load(kRoot + "/sim/models/trisk.urdf");
-  return m;
-}
+const hal::RobotModel& model() { return test::trisk_model(); }
 
-RunOptions with_behaviors() {
-  RunOptions o;
-  o.install = [](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& s) {
-    static const auto models = behaviors::TriskModels::load(kRoot + "/behaviors");
-    return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, world.robot(), models, &planning, s.motivations));
-  };
-  return o;
-}
+RunOptions with_behaviors() { return test::trisk_run_options(); }
 
 std::string told(const RunReport& r) {
   std::string all;

@@ -18,29 +18,19 @@
 #include <string>
 #include <vector>
 
-#include "behaviors/trisk.hpp"
 #include "sim/board.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/token_test.hpp"
 #include "tests/run_observers.hpp"
 #include "tests/trisk_model.hpp"
+#include "tests/trisk_run.hpp"
 
 namespace osm::sim {
 namespace {
 
-const std::string kRoot = OSM_SOURCE_DIR;
-
 const hal::RobotModel& model() { return test::trisk_model(); }
 
-RunOptions with_behaviors() {
-  RunOptions o;
-  o.install = [](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& s) {
-    static const auto models = behaviors::TriskModels::load(kRoot + "/behaviors");
-    return std::shared_ptr<void>(
-        behaviors::start_trisk(engine, world.robot(), models, &planning, s.motivations));
-  };
-  return o;
-}
+RunOptions with_behaviors() { return test::trisk_run_options(); }
 
 // An item of Part V said on the board of `seed`, 2 cm between neighbours (dense) or 6 cm (sparse).
 Scenario item(const std::string& text, const std::string& rule, std::uint32_t seed, bool dense) {
