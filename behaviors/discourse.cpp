@@ -105,9 +105,11 @@ Vocabulary vocabulary(const BeliefContext& b, ProcessId hearing, const Lexicon& 
     if (text == nullptr) continue;
     const Lattice lattice = lexicon.lattice(*text);
     for (const std::vector<Lattice::Edge>& at : lattice.from) {
+      std::size_t longest = 0;  // a word inside a longer entry is that entry's ("can you see")
+      for (const Lattice::Edge& edge : at) longest = std::max(longest, edge.words);
       for (const Lattice::Edge& edge : at) {
         const LexicalEntry& e = *edge.entry;
-        if (e.category == "Shape" || e.category == "Size") add(v, e);
+        if ((e.category == "Shape" || e.category == "Size") && edge.words == longest) add(v, e);
         if (e.category == "Nouns") {
           if (const LexicalEntry* one = singular_of(lexicon, e)) add(v, *one);
         }

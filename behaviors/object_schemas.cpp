@@ -243,10 +243,11 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   Tick read = -1;
   bool seen_whole = false;  // located from a region the image's edge did not cut
-  // The last view of a flat top: its region's box centre (a mean-shift position is a box's
-  // centre) and where it located the object.
+  // The last view of a flat top: where it located the object, and where its region's box centre
+  // (a mean-shift position is a box's centre) fell on the plane of that height, seen from where
+  // the camera was then (the neck may have turned since).
   struct TopView {
-    Eigen::Vector2d box;
+    Eigen::Vector3d box;
     Eigen::Vector3d at;
   };
   std::optional<TopView> last_top;
@@ -270,10 +271,16 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     // move it (one that only ever shows cut at the edge is located as it shows).
     const hal::Intrinsics intr = t->robot.camera.intrinsics();
     const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
-    const bool cut =
-        e == visual && track &&
-        (track->last.region.x0 <= 0 || track->last.region.y0 <= 0 ||
-         track->last.region.x1 >= intr.width - 1 || track->last.region.y1 >= intr.height - 1);
+    // (Mean shift's window, of the region's extent about its position, is cut the same way.)
+    const auto at_edge = [&](double x0, double y0, double x1, double y1) {
+      return x0 <= 0 || y0 <= 0 || x1 >= intr.width - 1 || y1 >= intr.height - 1;
+    };
+    const bool cut = (e == visual && track &&
+                      at_edge(track->last.region.x0, track->last.region.y0, track->last.region.x1,
+                              track->last.region.y1)) ||
+                     (e == ms && px && extent && extent->size() >= 2 &&
+                      at_edge((*px)[0] - (*extent)[0] / 2, (*px)[1] - (*extent)[1] / 2,
+                              (*px)[0] + (*extent)[0] / 2, (*px)[1] + (*extent)[1] / 2));
     if (px && pose && extent && e->tick > read && !(cut && seen_whole)) {
       seen_whole = seen_whole || (e == visual && !cut);
       read = e->tick;
@@ -320,14 +327,15 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
         if (const auto on_top = hal::on_plane(intr, cam, top->pixel, support + h)) {
           p = Eigen::Vector3d(on_top->x(), on_top->y(), support + h / 2);
           const Eigen::Vector2d box(region->x0 + region->x1, region->y0 + region->y1);
-          last_top = TopView{box / 2, *p};
+          if (const auto box_at = hal::on_plane(intr, cam, box / 2, p->z())) {
+            last_top = TopView{*box_at, *p};
+          }
         }
       } else if (last_top) {
         // Followed by mean shift (or seen without its top): moved as far as its box's centre
         // moved, at its middle height.
-        const auto was = hal::on_plane(intr, cam, last_top->box, last_top->at.z());
         const auto now = hal::on_plane(intr, cam, position, last_top->at.z());
-        if (was && now) p = last_top->at + (*now - *was);
+        if (now) p = last_top->at + (*now - last_top->box);
       } else {
         p = vision::table_point(intr, cam, position.x(), position.y(), extent_x, support);
       }

@@ -102,6 +102,19 @@ TEST(Language, AYesNoQuestionMovesNothing) {
                 86);
 }
 
+// A placement is not done before the hand has moved the object: on this corpus item's board
+// (`osm corpus --seed 1`) the square to be put on the other, followed by mean shift while the neck
+// turned to answer, was once believed 8 cm nearer — on the place it was to go — and the request
+// ended "done" with nothing touched (the box's motion in the image was the camera's).
+TEST(Language, APlacementIsDoneByTheHandNotByTheNeckTurning) {
+  for (const TokenTestItem& item : load_corpus_items(kCorpus)) {
+    if (item.text != "stack the squares: the yellow one and the red one") continue;
+    expect_passes(item, 1000 + static_cast<std::uint32_t>(item.line));  // osm corpus --seed 1
+    return;
+  }
+  FAIL() << "the corpus item is gone";
+}
+
 // An unknown word said while the hand reaches is named; the touch goes on to the end.
 TEST(Language, AnUnknownWordLeavesARunningRequestRunning) {
   expect_passes(

@@ -69,6 +69,28 @@ TEST(Cli, LanguageBenchmarkReportsItsFigures) {
   EXPECT_EQ(osm("bench language --fast").status, 2);
 }
 
+// What the robot makes of utterances, without the body: the objects a phrase refers to on the
+// board, answers in the words of the board ("can" in "what can you see" is no shape word), an
+// unknown word named, exit 1 when one utterance was not understood.
+TEST(Cli, UnderstandSaysWhatEachUtteranceRefersToAndWhatTheRobotSays) {
+  Result r =
+      osm("understand \"touch the blue square\" \"what can you see on the table?\" "
+          "\"frobnicate the red circle\" --board large --json");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("{\"text\":\"the blue square\",\"refers_to\":[\"large_blue_square\"]}"),
+            std::string::npos)
+      << r.out;
+  const std::size_t seen = r.out.find("what can you see on the table?");
+  ASSERT_NE(seen, std::string::npos) << r.out;
+  const std::size_t said = r.out.find("\"said\":", seen);
+  const std::string answer = r.out.substr(said, r.out.find('\n', said) - said);
+  EXPECT_NE(answer.find("the red circle"), std::string::npos) << answer;
+  EXPECT_EQ(answer.find(" can"), std::string::npos) << answer;
+  EXPECT_NE(r.out.find("but not the word \\\"frobnicate\\\""), std::string::npos) << r.out;
+  EXPECT_EQ(osm("understand").status, 2);
+  EXPECT_EQ(osm("understand \"touch it\" --board huge").status, 2);
+}
+
 TEST(Cli, TraceBenchmarkReportsItsFigures) {
   Result r = osm("bench trace --json");
   ASSERT_EQ(r.status, 0) << r.out;
