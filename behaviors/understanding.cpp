@@ -370,6 +370,8 @@ bool act(const ParseNode& a, Understood& u) {
     return true;
   } else if (form == "Mind") {  // "would you mind touching the red circle"
     directives.push_back(a.child("Done"));
+  } else if (form == "First") {  // "first, touch the white circle": a first with no second
+    directives.push_back(a.child("Directive"));
   } else if (form == "Of") {  // "of the circles, touch the red one": the one a circle
     directives.push_back(a.child("Directive"));
     u.context = read_phrase(*a.child("NP"));

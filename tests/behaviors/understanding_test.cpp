@@ -291,9 +291,12 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
                            "first touch the red circle, second touch the blue square, third touch "
                            "the green circle",
                            "touch the red circle and after that the blue square and then the "
-                           "green circle"}) {
+                           "green circle",
+                           "first touch the red circle, second the blue square, third the green "
+                           "circle"}) {
     EXPECT_EQ(requests(said), three) << said;
   }
+  EXPECT_EQ(requests("first, touch the red circle"), V{"Tap(the red circle)"});
   EXPECT_EQ(requests("touch both the red circle and the blue square"),
             (V{"Tap(the red circle)", "Tap(the blue square)"}));
   EXPECT_EQ(requests("touch the red circle first, then the blue square"),
