@@ -87,5 +87,6 @@ install_headers(
 # The behaviors' models, read by start_trisk from share/osm/behaviors.
 install_data('vision/colors.train', 'vision/shapes.train',
   install_dir : get_option('datadir') / 'osm/behaviors/vision')
-install_data('language/grammar.cfg', 'language/lexicon.txt', 'language/pronunciations.dict',
+install_data('language/grammar.cfg', 'language/lexicon.txt', 'language/spoken.cfg',
+  'language/pronunciations.dict',
   install_dir : get_option('datadir') / 'osm/behaviors/language')
