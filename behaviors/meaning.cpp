@@ -139,14 +139,20 @@ std::string singular(const std::string& noun) {
 Phrase read_phrase(const ParseNode& np) {
   Phrase p;
   p.text = np.text;
-  // "the larger of the two blue circles", "two of the squares": the inner phrase, picked from.
+  // "the larger of the two blue circles", "two of the squares", "the bigger one of the white
+  // squares", "any of the small tokens": the inner phrase, picked from.
   if (np.child("Of") != nullptr) {
     const ParseNode* inner = np.child("NP");
     if (inner) p = read_phrase(*inner);
     p.text = np.text;
     p.plural = false;
+    const std::string noun = p.noun;
     for (const ParseNode& c : np.children) {
       if (c.category != "NP") read_into(p, c);
+    }
+    if (p.one) {  // "one of the white squares" is a square
+      p.noun = noun;
+      p.one = false;
     }
     if (const ParseNode* plural = np.child("Plural")) read_into(p, *plural);
     if (np.child("Count") != nullptr) {  // "two of the squares"; "one of the red tokens": any

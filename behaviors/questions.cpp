@@ -277,6 +277,12 @@ std::string which_one(const BeliefContext& b, const Phrase& phrase,
 Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const Refer& refer,
               const Vocabulary& words) {
   const Asking a{t, b, refer, words};
+  const std::vector<const ParseNode*> nps = q.all("NP");
+  if (q.child("Did")) {  // "what did you touch?", "which one did you just tap?"
+    const ParseNode* verb = q.child("Verb") ? q.child("Verb") : q.child("Past");
+    const Phrase asked = nps.empty() ? Phrase{} : read_phrase(*nps.front());
+    return done_on(a, verb->entry->feature("fragment"), nps.empty() ? nullptr : &asked);
+  }
   if (q.child("Which") && q.child("Rank")) return ranked(a, q);
   if (const ParseNode* plural = q.child("Plural")) {
     const Phrase p = plural_of(q, *plural);
@@ -308,11 +314,14 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
     }
     return a.list(found, "nothing I know of");
   }
-  const std::vector<const ParseNode*> nps = q.all("NP");
-  if (q.child("Did")) {
-    const ParseNode* verb = q.child("Verb") ? q.child("Verb") : q.child("Past");
-    const Phrase asked = nps.empty() ? Phrase{} : read_phrase(*nps.front());
-    return done_on(a, verb->entry->feature("fragment"), nps.empty() ? nullptr : &asked);
+  if (q.child("Anything")) {  // "is anything on the green square?": is there
+    ParseNode np{"NP", nullptr, "", {}};
+    for (const ParseNode& c : q.children) {
+      if (c.category != "Anything" && c.category != "Post") continue;
+      np.text += (np.text.empty() ? "" : " ") + c.text;
+      np.children.push_back(c);
+    }
+    return there_is(a, read_phrase(np));
   }
   if (nps.empty()) return {"I don't know", {}};
   const Phrase p = read_phrase(*nps.front());
@@ -403,11 +412,13 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
     if (asked.tokens.empty()) return {"I don't know", {id}};
     return has_property(a, id, asked.tokens.front());
   }
-  if (const ParseNode* noun = q.child("Noun")) {  // is the white circle a square
-    ParseNode np{"NP", nullptr, "", {*noun}};
-    const Phrase asked = read_phrase(np);
-    if (asked.tokens.empty()) return {"yes", {id}};
-    return has_property(a, id, asked.tokens.front());
+  if (const ParseNode* nominal = q.child("Nominal")) {  // is the white circle a (big) square
+    ParseNode np{"NP", nullptr, "", {*nominal}};
+    for (const DescriptionToken& asked : read_phrase(np).tokens) {
+      const Answer one = has_property(a, id, asked);
+      if (one.text != "yes") return one;
+    }
+    return {"yes", {id}};
   }
   if (q.child("Describe") || q.child("WhatBe")) {
     std::string text = "that is " + a.said(id);

@@ -222,16 +222,19 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     out.push_back(std::move(r));
   } else if (cat == "PushVerb" || cat == "TurnVerb" || (cat == "Give" && d.child("Ways"))) {
     // "give it a quarter turn": a turn; "give it a push to the left": a push
+    // ("turn the white square and then the red one": each, the same way)
     const ParseNode* ways = d.child("Ways");
     const bool turn =
         cat == "TurnVerb" ||
         (cat == "Give" && (!ways->all("Angle").empty() || !ways->all("Sense").empty()));
-    Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {nps.front()}};
-    if (!read_ways(ways, r, reply)) return false;
-    if (particle && particle->entry->feature("particle") == "around") r.angle = 180;
-    // "turn it back": the other way round from the turn before (language.cpp)
-    if (particle && particle->entry->feature("particle") == "back") r.place = "back";
-    out.push_back(std::move(r));
+    for (const Phrase& p : nps) {
+      Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {p}};
+      if (!read_ways(&d, r, reply)) return false;
+      if (particle && particle->entry->feature("particle") == "around") r.angle = 180;
+      // "turn it back": the other way round from the turn before (language.cpp)
+      if (particle && particle->entry->feature("particle") == "back") r.place = "back";
+      out.push_back(std::move(r));
+    }
   } else if (cat == "Give" && d.child("Shove")) {
     Request r{"Push", {nps.front()}};
     if (!read_ways(&d, r, reply)) return false;
@@ -282,6 +285,16 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     return requests_of(head, *d.child("Objects"), out, reply);
   }
   return true;
+}
+
+// A gerund's phrase as the directive it names: "pushing the red circle to the left" as "push
+// the red circle to the left".
+ParseNode as_directive(const ParseNode& done) {
+  ParseNode d = done;
+  d.category = "Directive";
+  std::string& verb = d.children.front().category;
+  verb = verb == "Gerund" ? "Verb" : verb.substr(0, verb.size() - 6) + "Verb";
+  return d;
 }
 
 // The requests of the directives of an act, in the order they are to be done: "before touching
@@ -381,19 +394,16 @@ bool act(const ParseNode& a, Understood& u) {
   for (const ParseNode* d : directives) {
     if (d->category == "Elliptic") {  // "… and the yellow one on the red one": the verb before
       if (u.sequence.empty()) return false;
+      // ("… and then the red one": the same place or way; "… and the blue one right": its own)
       Request r = u.sequence.back();
       r.objects = {read_phrase(*d->child("NP"))};
-      read_place(*d->child("Place"), r);
-      u.sequence.push_back(std::move(r));
-    } else if (d->category == "Done") {
-      const ParseNode& verb = d->children.front();
-      if (verb.category == "PutGerund") {
-        Request r{verb.entry->feature("fragment"), {read_phrase(*d->child("NP"))}};
-        read_place(*d->child("Place"), r);
-        u.sequence.push_back(std::move(r));
-      } else if (!requests_of(verb, *d->child("Objects"), u.sequence, u.reply)) {
+      if (const ParseNode* place = d->child("Place")) read_place(*place, r);
+      if (const ParseNode* ways = d->child("Ways"); ways && !read_ways(ways, r, u.reply)) {
         return false;
       }
+      u.sequence.push_back(std::move(r));
+    } else if (d->category == "Done") {  // "touching x", "sliding x to the left": as "touch x"
+      if (!directive(as_directive(*d), u.sequence, u.reply)) return false;
     } else if (!directive(*d, u.sequence, u.reply)) {
       return false;
     }

@@ -177,7 +177,12 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
         "I'd like you to touch the red circle.", "go ahead and touch the red circle",
         "now touch the red circle", "okay, touch the red circle", "go touch the red circle",
         "hey robot, please touch the red circle, thanks", "would you mind touching the red circle?",
-        "if you don't mind, touch the red circle for me", "just touch the red circle now"}) {
+        "if you don't mind, touch the red circle for me", "just touch the red circle now",
+        "do me a favour and touch the red circle",
+        "if it's not too much trouble, touch the red "
+        "circle",
+        "um, would you touch the red circle? thanks", "go on then, touch the red circle",
+        "mind touching the red circle?"}) {
     EXPECT_EQ(requests(said), V{"Tap(the red circle)"}) << said;
   }
   // "can you …?" alone asks whether it can, "can you … please?" asks it to
@@ -193,10 +198,11 @@ TEST(Understanding, OtherVerbsForTheSameAct) {
                            "lift the red square up", "seize the red square"}) {
     EXPECT_EQ(requests(said), V{"PickUp(the red square)"}) << said;
   }
-  for (const char* said : {"place the red square on the blue circle",
-                           "set the red square on the "
-                           "blue circle",
-                           "move the red square onto the blue circle"}) {
+  for (const char* said :
+       {"place the red square on the blue circle",
+        "set the red square on the "
+        "blue circle",
+        "move the red square onto the blue circle", "deposit the red square on the blue circle"}) {
     EXPECT_EQ(requests(said), V{"Move(the red square, on the blue circle)"}) << said;
   }
   EXPECT_EQ(requests("give the red square to me"), V{"HandMe(the red square)"});
@@ -220,6 +226,14 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("spin the red square 30 degrees to the left"),
             V{"Turn(the red square, 30 deg)"});
   EXPECT_EQ(requests("give the red square a quarter turn"), V{"Turn(the red square, 90 deg)"});
+  EXPECT_EQ(requests("give the red square a little push to the right"),
+            V{"Push(the red square, right, 3 cm)"});
+  EXPECT_EQ(requests("would you mind sliding the red square to the left?"),
+            V{"Push(the red square, left)"});
+  EXPECT_EQ(requests("before turning the red square, push the blue circle forward"),
+            (V{"Push(the blue circle, forward)", "Turn(the red square, 45 deg)"}));
+  EXPECT_EQ(requests("rotate the red square and then the blue one"),
+            (V{"Turn(the red square, 45 deg)", "Turn(the blue square, 45 deg)"}));
   EXPECT_EQ(requests("turn the red square upside down"),
             V{"reply: I can't turn a token upside down: I can only turn it about the vertical"});
 }
@@ -242,6 +256,8 @@ TEST(Understanding, PilesAreBuiltAndTakenApart) {
   ASSERT_TRUE(u.sequence[0].landmark);
   EXPECT_EQ(u.sequence[0].landmark->text, "the blue square");
   EXPECT_EQ(requests("unstack the squares"), V{"Unstack(the squares)"});
+  EXPECT_EQ(requests("unstack them all"), V{"Unstack(them all)"});
+  EXPECT_EQ(requests("stack red square and blue square"), V{"Stack(red square, blue square)"});
   EXPECT_EQ(requests("put the red square on the table"), V{"Unstack(the red square)"});
 }
 
@@ -264,6 +280,16 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
   EXPECT_EQ(phrase("the leftmost circle").rank, "left");
   EXPECT_EQ(phrase("the square nearest you").rank, "near");
   EXPECT_EQ(phrase("the second circle from the left").ordinal, 2u);
+  EXPECT_EQ(phrase("the circle on the far left").rank, "left");
+  EXPECT_EQ(phrase("the far right square").rank, "right");
+  EXPECT_EQ(phrase("the square on top").rank, "high");
+  EXPECT_EQ(phrase("the yellow token which is square").tokens.size(), 2u);
+  const Phrase of_the = phrase("the bigger one of the white squares");  // a white square
+  EXPECT_EQ(of_the.rank, "large");
+  EXPECT_EQ(of_the.tokens.size(), 2u);
+  EXPECT_FALSE(of_the.one || of_the.plural);
+  EXPECT_FALSE(phrase("any of the small tokens").definite);
+  EXPECT_TRUE(phrase("red square").definite);  // said in haste: the one that fits
   const Phrase behind = phrase("the circle behind the red square");
   EXPECT_EQ(behind.relation, "behind");
   ASSERT_TRUE(behind.landmark);
@@ -320,6 +346,8 @@ TEST(Understanding, PointingBack) {
   EXPECT_EQ(requests("touch it again"), V{"Tap(it)"});
   EXPECT_EQ(requests("now the blue one"), V{"alone: the blue one"});
   EXPECT_EQ(requests("do that again"), V{"again"});
+  EXPECT_EQ(requests("do it one more time"), V{"again"});
+  EXPECT_EQ(requests("tap it once more"), V{"Tap(it)"});
   EXPECT_EQ(requests("do the same with the blue circle"), (V{"again", "alone: the blue circle"}));
 }
 
@@ -332,6 +360,16 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   EXPECT_EQ(requests("leave the green circle alone and touch the yellow square"),
             V{"Tap(the yellow square)"});
   EXPECT_EQ(requests("touch the green square, but don't pick it up"), V{"Tap(the green square)"});
+  EXPECT_EQ(requests("do not pick anything up"), (V{"PickUp()", "not"}));
+  EXPECT_EQ(requests("don't touch any of the small tokens"),
+            (V{"Tap(any of the small tokens)", "not"}));
+  EXPECT_EQ(requests("wait, don't touch it!"), V{"stop"});
+  const ParseResult r = trisk().parse("touch the squares, but not the yellow one or the white one");
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Understood u = understand(*r.tree);
+  ASSERT_EQ(u.sequence.size(), 1u);
+  ASSERT_EQ(u.sequence[0].except.size(), 2u);
+  EXPECT_EQ(u.sequence[0].except[1].text, "the white square");
 }
 
 TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
@@ -341,7 +379,9 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
         "how many circles are there?", "where is the green square?",
         "is the big green circle bigger than the "
         "small green circle?",
-        "are all the squares large?"}) {
+        "are all the squares large?", "is the blue circle a big one?",
+        "is anything on top of the green square?", "which one did you just tap?",
+        "what have you touched so far?", "how many circles can you count?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }
