@@ -10,7 +10,7 @@ project('osm', 'cpp',
 cxx = meson.get_compiler('cpp')
 
 # Symmetric transfer between coroutines only runs in constant stack space when sibling calls
-# are optimized, which Meson's default -O0 does not do (DESIGN.md, "g++ 12 traps").
+# are optimized, which Meson's default -O0 does not do (docs/architecture.md "Design rules").
 add_project_arguments('-foptimize-sibling-calls', language : 'cpp')
 if get_option('b_sanitize').contains('address') and cxx.get_id() == 'gcc'
   add_project_arguments('--param=asan-stack=0', language : 'cpp')

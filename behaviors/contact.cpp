@@ -130,7 +130,7 @@ bool not_in_hand(const BeliefContext& b, const Trisk::Grasp& g) {
 }
 
 Behavior GraspDetection(ProcessRef self, Trisk* t) {
-  int pattern = 0, gone = 0;  // consecutive ticks with, and without, the grasp pattern
+  int pattern = 0, gone = 0;           // consecutive ticks with, and without, the grasp pattern
   ProcessId provisional = kNoProcess;  // the provisional touch tracker of this grasp
   Trisk::Grasp& g = t->grasp_to_write(self);
   for (;;) {

@@ -85,7 +85,7 @@ void read_leaf(Phrase& p, const ParseNode& leaf) {
                 : has(e, "number", "many") ? Anaphor::Them
                                            : Anaphor::It;
     p.one = has(e, "other", "yes");
-  } else if (cat == "Color" || cat == "Size" || cat == "Weight") {
+  } else if (cat == "Color" || cat == "Size" || cat == "Weight" || cat == "Form") {
     for (const std::string& field : kCategories) {
       if (!e.feature(field).empty()) add_token(p, field, e.feature(field), leaf.text);
     }

@@ -382,7 +382,7 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
                                       : "no",
             {id, other}};
   }
-  if (q.child("WhereBe")) return where(a, id, p.text);
+  if (q.child("WhereBe") || q.child("Where")) return where(a, id, p.text);  // "… where X is"
   if (const ParseNode* attr = q.child("Attribute")) {
     return attribute_of(a, id, attr->entry->feature("field"), p);
   }

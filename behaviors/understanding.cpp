@@ -133,6 +133,7 @@ bool read_ways(const ParseNode* ways, Request& r, std::string& reply) {
     r.distance = number(*shove->entry, "distance");
   }
   for (const ParseNode* w : ways ? ways->all("Way") : std::vector<const ParseNode*>{}) {
+    while (const ParseNode* inner = w->child("Way")) w = inner;  // "just a little"
     if (const ParseNode* d = w->child("Direction")) {
       r.place = d->entry->feature("direction");
       sense = r.place == "left" ? 1 : r.place == "right" ? -1 : sense;
@@ -230,7 +231,7 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     for (const Phrase& p : nps) {
       Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {p}};
       if (!read_ways(&d, r, reply)) return false;
-      if (particle && particle->entry->feature("particle") == "around") r.angle = 180;
+      if (particle && particle->entry->feature("particle") == "around" && !ways) r.angle = 180;
       // "turn it back": the other way round from the turn before (language.cpp)
       if (particle && particle->entry->feature("particle") == "back") r.place = "back";
       out.push_back(std::move(r));
@@ -244,7 +245,8 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     read_place(*place, r);
     out.push_back(std::move(r));
   } else if (cat == "StackVerb" || d.child("OnEachOther")) {
-    Request r{"Stack", phrases_of(*d.child("Objects"))};
+    // ("stack the green square with the white square": both)
+    Request r{"Stack", d.child("Objects") ? phrases_of(*d.child("Objects")) : nps};
     if (const ParseNode* end = d.child("OnTop")) {  // "with the red one on top"
       r.place = end->entry->feature("end");
       r.landmark = nps.back();
@@ -256,15 +258,20 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     Request r{"PickUp", {nps.front()}};  // "pick it up", "lift it up": not off something
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" || cat == "Unstack") {  // "take the red square off (the blue)"
-    Request r{"Unstack", nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps.front()}};
-    if (nps.size() > 1 &&
-        !nps.back().pile) {  // the one on the other: "the blue one off the yellow one"
-      r.landmark = nps.back();
-      r.objects.front().relation = "on";
-      r.objects.front().landmark = std::make_shared<const Phrase>(nps.back());
+    // the one on the other: "the blue one off the yellow one"; "the blue square and the red
+    // square off the green one": each of them
+    const bool off = nps.size() > 1 && !nps.back().pile;
+    const std::size_t each = cat == "TakeVerb" && off ? nps.size() - 1 : 1;
+    for (std::size_t i = 0; i < each; ++i) {
+      Request r{"Unstack", nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps[i]}};
+      if (off) {
+        r.landmark = nps.back();
+        r.objects.front().relation = "on";
+        r.objects.front().landmark = std::make_shared<const Phrase>(nps.back());
+      }
+      if (cat == "Unstack") r.objects = nps;
+      out.push_back(std::move(r));
     }
-    if (cat == "Unstack") r.objects = nps;
-    out.push_back(std::move(r));
   } else if (cat == "Give") {  // "give the red circle to me", "hand it over"
     out.push_back(Request{fragment, {nps.front()}});
   } else if (d.child("Together")) {  // "put the red square and the blue circle together"

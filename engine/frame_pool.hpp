@@ -1,6 +1,6 @@
-// Pooled allocator for coroutine frames (DESIGN.md "Coroutines": g++ never elides a child
-// behavior's frame, so every call allocates; a size-class free list makes that ~9 ns instead of
-// ~15 ns with plain new, and keeps frames of one size close together in memory).
+// Pooled allocator for coroutine frames (docs/architecture.md "Design rules": g++ never elides a
+// child behavior's frame, so every call allocates; a size-class free list makes that ~9 ns instead
+// of ~15 ns with plain new, and keeps frames of one size close together in memory).
 //
 // Frames are grouped in 16-byte size classes up to kMaxPooled bytes; larger frames go to
 // operator new. Freed blocks return to their class's free list and are reused; chunks are kept

@@ -1,6 +1,6 @@
 // thesis §3.3.1, §3.4.3: the result of a behavior — success (optionally with a value) or failure
 // with a reason. Failure is a value, not an exception: returning it costs nanoseconds
-// (DESIGN.md "Coroutines").
+// (docs/architecture.md "Design rules", coroutines).
 #pragma once
 #include <exception>
 #include <string>

@@ -1,4 +1,4 @@
-// Integer time for the deterministic tick loop (DESIGN.md "Time and determinism").
+// Integer time for the deterministic tick loop (docs/architecture.md "Design rules").
 // Ticks count scheduler cycles; SimTime counts simulated microseconds. Neither is ever a float.
 #pragma once
 #include <cstdint>

@@ -1,6 +1,6 @@
-// DESIGN.md "Time and determinism": every externally visible event (process lifecycle, resource
-// grants, history writes, schema changes; later HAL commands and speech) is one JSON Lines
-// record with its tick:
+// docs/architecture.md "Design rules", determinism: every externally visible event (process
+// lifecycle, resource grants, history writes, schema changes; later HAL commands and speech) is one
+// JSON Lines record with its tick:
 //
 //   {"t":12,"ev":"process.finished","pid":7,"ok":false,"reason":"lost resource arm"}
 //

@@ -1,7 +1,7 @@
-// DESIGN.md "Time and determinism": reading back what engine/trace.hpp writes — one record, a
-// flat JSON object whose values are numbers, strings, true/false/null or arrays of those — for
-// replay, golden digests and reports. Values are kept as the JSON text written (a report embeds
-// them as they are); `text` and `integer` decode the two kinds tools look into.
+// docs/architecture.md "Design rules", determinism: reading back what engine/trace.hpp writes — one
+// record, a flat JSON object whose values are numbers, strings, true/false/null or arrays of those
+// — for replay, golden digests and reports. Values are kept as the JSON text written (a report
+// embeds them as they are); `text` and `integer` decode the two kinds tools look into.
 #pragma once
 #include <cstdint>
 #include <optional>

@@ -1,6 +1,6 @@
 eigen = dependency('eigen3', include_type : 'system')
 urdfdom = dependency('urdfdom', include_type : 'system')
-# FCL's pkg-config file forces -std=c++11 after ours (DESIGN.md): take it through CMake.
+# FCL's pkg-config file forces -std=c++11 after ours (docs/architecture.md "Design rules"): take it through CMake.
 fcl = dependency('fcl', method : 'cmake', include_type : 'system')
 
 hal_lib = static_library('osm_hal',

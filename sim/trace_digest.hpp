@@ -1,7 +1,7 @@
-// DESIGN.md "Time and determinism": the trace hash is the regression oracle. A golden digest
-// keeps, for one scenario, what is needed to say that its trace changed and roughly how without
-// keeping the trace (megabytes): the hash, the number of records of each kind, and the running
-// hash at the end of every simulated second (so the first second that differs is known).
+// docs/architecture.md "Design rules", determinism: the trace hash is the regression oracle. A
+// golden digest keeps, for one scenario, what is needed to say that its trace changed and roughly
+// how without keeping the trace (megabytes): the hash, the number of records of each kind, and the
+// running hash at the end of every simulated second (so the first second that differs is known).
 //
 // A digest is text, one fact per line:
 //   hash 1b1e45f40c78541a

@@ -1,4 +1,4 @@
-# Issue 10, a fault: the camera gives no frames for 1 s just as the hand closes on the block it
+# A fault: the camera gives no frames for 1 s just as the hand closes on the block it
 # was told to pick up. The grasp goes on by touch; once frames come back the beliefs recover —
 # the same two object schemas, no new ones for the same blocks — and the block is lifted.
 name: fault-camera-dropout-1s

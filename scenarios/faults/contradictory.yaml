@@ -1,4 +1,4 @@
-# Issue 10, a fault of the speaker: "the red apple is heavy", then "the red apple is light". The
+# A fault of the speaker: "the red apple is heavy", then "the red apple is light". The
 # newer statement wins (each is a SetX fragment writing the weight); the apple is then picked up.
 name: fault-contradictory
 seed: 307

@@ -1,4 +1,4 @@
-# Issue 10, a fault: two seconds of fingertip force spikes (5–30 N, on a quarter of the readings)
+# A fault: two seconds of fingertip force spikes (5–30 N, on a quarter of the readings)
 # from the moment the hand closes on the green block. The grip loop bounds each tick's error by
 # the force it wants (hal/hand.cpp), so a spike cannot drop the grip; the weight is the median
 # load over the lift, so spikes do not make the block heavy; the block is lifted.

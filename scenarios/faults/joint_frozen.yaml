@@ -1,4 +1,4 @@
-# Issue 10, a fault: the shoulder's reading stays frozen for a second while the arm reaches (the
+# A fault: the shoulder's reading stays frozen for a second while the arm reaches (the
 # joint moves, its encoder does not say so). The block is still lifted and nothing else moves.
 name: fault-joint-frozen
 seed: 310

@@ -1,4 +1,4 @@
-# Issue 10, a fault: the elbow's reading is NaN for half a second while the arm reaches. The arm
+# A fault: the elbow's reading is NaN for half a second while the arm reaches. The arm
 # keeps the last good reading and fails its motion with the reason; the next motion waits for the
 # reading to come back, and the block is lifted.
 name: fault-joint-nan

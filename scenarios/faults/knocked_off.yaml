@@ -1,4 +1,4 @@
-# Issue 10, a fault: the green block the robot was told to pick up is knocked off the table as the
+# A fault: the green block the robot was told to pick up is knocked off the table as the
 # hand comes near. The grasps close on nothing, the request ends with a spoken reason rather than
 # trying for ever, the hand goes home, and the robot forgets the block: one schema, the red block's.
 name: fault-knocked-off

@@ -1,4 +1,4 @@
-# Issue 10, a fault: two seconds of heavy pixel noise (spurious blobs) while the robot reaches to
+# A fault: two seconds of heavy pixel noise (spurious blobs) while the robot reaches to
 # touch the red block. Regions born of the noise last too short to become schemas; the touch
 # lands on the red block only, and afterwards the robot believes in the two blocks it had.
 name: fault-noise-burst

@@ -1,4 +1,4 @@
-# Issue 10, a fault: a 2.5 kg battery the hand cannot lift, asked for three times. The first time
+# A fault: a 2.5 kg battery the hand cannot lift, asked for three times. The first time
 # it slips out of the grip and is believed heavy; the second and third time the outcome statistics
 # make lifting it not worth trying: three spoken refusals, no fourth, and it is never lifted.
 name: fault-too-heavy-three-times

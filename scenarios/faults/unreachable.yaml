@@ -1,4 +1,4 @@
-# Issue 10, a fault: the red block is asked for where the arm cannot reach it (the table's far
+# A fault: the red block is asked for where the arm cannot reach it (the table's far
 # corner). The plan fails and the robot says so rather than trying for ever; nothing else moves.
 name: fault-unreachable
 seed: 305

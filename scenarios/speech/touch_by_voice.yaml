@@ -1,4 +1,4 @@
-# Speech from audio (issue 9; thesis §4.5.5): the person's request is a recording
+# Speech from audio (thesis §4.5.5): the person's request is a recording
 # (touch_green_and_red.wav, made with `osm speak`), which the speech recognizer decodes over
 # Trisk's own grammar and lexicon before the parser reads it — as Trisk heard its person through
 # a headset microphone and Sphinx. Needs a build with speech.

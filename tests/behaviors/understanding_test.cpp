@@ -171,18 +171,33 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
 
 // Politeness and fillers never change what is asked.
 TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
-  for (const char* said :
-       {"could you touch the red circle?", "can you touch the red circle please",
-        "would you touch the red circle", "I want you to touch the red circle",
-        "I'd like you to touch the red circle.", "go ahead and touch the red circle",
-        "now touch the red circle", "okay, touch the red circle", "go touch the red circle",
-        "hey robot, please touch the red circle, thanks", "would you mind touching the red circle?",
-        "if you don't mind, touch the red circle for me", "just touch the red circle now",
-        "do me a favour and touch the red circle",
-        "if it's not too much trouble, touch the red "
-        "circle",
-        "um, would you touch the red circle? thanks", "go on then, touch the red circle",
-        "mind touching the red circle?"}) {
+  for (const char* said : {"could you touch the red circle?",
+                           "can you touch the red circle please",
+                           "would you touch the red circle",
+                           "I want you to touch the red circle",
+                           "I'd like you to touch the red circle.",
+                           "go ahead and touch the red circle",
+                           "now touch the red circle",
+                           "okay, touch the red circle",
+                           "go touch the red circle",
+                           "hey robot, please touch the red circle, thanks",
+                           "would you mind touching the red circle?",
+                           "if you don't mind, touch the red circle for me",
+                           "just touch the red circle now",
+                           "do me a favour and touch the red circle",
+                           "if it's not too much trouble, touch the red "
+                           "circle",
+                           "um, would you touch the red circle? thanks",
+                           "go on then, touch the red circle",
+                           "mind touching the red circle?",
+                           "hi there, touch the red circle",
+                           "sorry to bother you, but could you touch the red circle?",
+                           "could I ask you to touch the red circle",
+                           "cheers, touch the red circle",
+                           "when you're ready, touch the red circle",
+                           "tap on the red circle",
+                           "knock on the red circle",
+                           "touch the red circle with your finger"}) {
     EXPECT_EQ(requests(said), V{"Tap(the red circle)"}) << said;
   }
   // "can you …?" alone asks whether it can, "can you … please?" asks it to
@@ -193,9 +208,10 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
 
 // Other verbs for the same act, and a particle after the object.
 TEST(Understanding, OtherVerbsForTheSameAct) {
-  for (const char* said : {"grab the red square", "take the red square", "grasp the red square",
-                           "get the red square", "raise the red square", "pick the red square up",
-                           "lift the red square up", "seize the red square"}) {
+  for (const char* said :
+       {"grab the red square", "take the red square", "grasp the red square", "get the red square",
+        "raise the red square", "pick the red square up", "lift the red square up",
+        "seize the red square", "pluck the red square", "scoop up the red square"}) {
     EXPECT_EQ(requests(said), V{"PickUp(the red square)"}) << said;
   }
   for (const char* said :
@@ -232,6 +248,18 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
             V{"Push(the red square, left)"});
   EXPECT_EQ(requests("before turning the red square, push the blue circle forward"),
             (V{"Push(the blue circle, forward)", "Turn(the red square, 45 deg)"}));
+  EXPECT_EQ(requests("slide the red square over to the right"), V{"Push(the red square, right)"});
+  EXPECT_EQ(requests("slide the red square along to the left"), V{"Push(the red square, left)"});
+  EXPECT_EQ(requests("nudge the red square just slightly to the right"),
+            V{"Push(the red square, right, 3 cm)"});
+  EXPECT_EQ(requests("push the red square further away from you"), V{"Push(the red square, back)"});
+  EXPECT_EQ(requests("turn the red square anticlockwise through a right angle"),
+            V{"Turn(the red square, 90 deg)"});
+  EXPECT_EQ(requests("spin the red square round forty five degrees"),
+            V{"Turn(the red square, 45 deg)"});
+  EXPECT_EQ(requests("spin the red square around"), V{"Turn(the red square, 180 deg)"});
+  EXPECT_EQ(requests("turn the red square to the right, just thirty degrees"),
+            V{"Turn(the red square, -30 deg)"});
   EXPECT_EQ(requests("rotate the red square and then the blue one"),
             (V{"Turn(the red square, 45 deg)", "Turn(the blue square, 45 deg)"}));
   EXPECT_EQ(requests("turn the red square upside down"),
@@ -257,6 +285,17 @@ TEST(Understanding, PilesAreBuiltAndTakenApart) {
   EXPECT_EQ(u.sequence[0].landmark->text, "the blue square");
   EXPECT_EQ(requests("unstack the squares"), V{"Unstack(the squares)"});
   EXPECT_EQ(requests("unstack them all"), V{"Unstack(them all)"});
+  EXPECT_EQ(requests("unstack everything"), V{"Unstack(everything)"});
+  EXPECT_EQ(requests("stack the green square with the white square"),
+            V{"Stack(the green square, the white square)"});
+  EXPECT_EQ(requests("put the small blue square and the big red square into one stack"),
+            V{"Stack(the small blue square, the big red square)"});
+  EXPECT_EQ(requests("build a pile from the white, yellow and blue squares"),
+            V{"Stack(the white square, the yellow square, the blue square)"});
+  EXPECT_EQ(requests("take the blue square and the red square off the green square"),
+            (V{"Unstack(the blue square)", "Unstack(the red square)"}));
+  EXPECT_EQ(requests("get the green square down from the white square"),
+            V{"Unstack(the green square)"});
   EXPECT_EQ(requests("stack red square and blue square"), V{"Stack(red square, blue square)"});
   EXPECT_EQ(requests("put the red square on the table"), V{"Unstack(the red square)"});
 }
@@ -290,6 +329,10 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
   EXPECT_FALSE(of_the.one || of_the.plural);
   EXPECT_FALSE(phrase("any of the small tokens").definite);
   EXPECT_TRUE(phrase("red square").definite);  // said in haste: the one that fits
+  EXPECT_EQ(phrase("the round white one").tokens.size(), 2u);
+  EXPECT_EQ(phrase("the green coloured circle").tokens.size(), 2u);
+  EXPECT_EQ(phrase("the token that's the furthest away from you").rank, "far");
+  EXPECT_EQ(phrase("the yellow token that is further from you").rank, "far");
   const Phrase behind = phrase("the circle behind the red square");
   EXPECT_EQ(behind.relation, "behind");
   ASSERT_TRUE(behind.landmark);
@@ -373,15 +416,27 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
 }
 
 TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
-  for (const char* said :
-       {"is there a black square?", "are there any green circles?", "is the red circle big?",
-        "do you see a triangle?", "what did you touch?", "which tokens are red?",
-        "how many circles are there?", "where is the green square?",
-        "is the big green circle bigger than the "
-        "small green circle?",
-        "are all the squares large?", "is the blue circle a big one?",
-        "is anything on top of the green square?", "which one did you just tap?",
-        "what have you touched so far?", "how many circles can you count?"}) {
+  for (const char* said : {"is there a black square?",
+                           "are there any green circles?",
+                           "is the red circle big?",
+                           "do you see a triangle?",
+                           "what did you touch?",
+                           "which tokens are red?",
+                           "how many circles are there?",
+                           "where is the green square?",
+                           "is the big green circle bigger than the "
+                           "small green circle?",
+                           "are all the squares large?",
+                           "is the blue circle a big one?",
+                           "is anything on top of the green square?",
+                           "which one did you just tap?",
+                           "what have you touched so far?",
+                           "how many circles can you count?",
+                           "is the green circle round?",
+                           "do you see both a red circle and a white square?",
+                           "tell me which circles are yellow",
+                           "can you tell me where the yellow square is?",
+                           "is there a blue circle somewhere?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }

@@ -1,5 +1,6 @@
 // `osm bench scheduler`: what the engine's hot paths cost, beside the floor they compare to
-// (DESIGN.md's table). Wall-clock timing lives here, never inside the tick or in a test.
+// (docs/architecture.md "Design rules", the floors). Wall-clock timing lives here, never inside the
+// tick or in a test.
 //
 //  ns_per_process_tick_{1k,100k}  N processes each awaiting the next tick in a loop, per process
 //  ns_per_virtual_call{_1k,}      the floor: one virtual call per object per tick over N objects
