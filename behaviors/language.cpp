@@ -861,6 +861,10 @@ std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& 
     if (const auto guess = related(t, utterance, r)) {
       meant = guess->second + ": ";
       r = t->parser.parse(guess->first);
+    } else if (unknown_only_around(utterance, r)) {  // done, saying what it was taken to be
+      meant = "I take it you mean \"" + r.tree->child("Core")->text + "\" (I don't know " +
+              r.unknown_named + "): ";
+      r.status = ParseResult::Status::Parsed;
     }
   }
   if (!r.ok()) {

@@ -636,4 +636,15 @@ Understood understand(const ParseNode& utterance) {
   return u;
 }
 
+bool unknown_only_around(std::string_view utterance, const ParseResult& r) {
+  if (r.status != ParseResult::Status::UnknownWord || !r.tree) return false;
+  if (!r.tree->child("Lead") && !r.tree->child("End")) return false;
+  const ParseNode& core = *r.tree->child("Core");
+  const std::string& form = core.children.front().category;
+  if (form != "Act" && form != "Question" && form != "Negation") return false;
+  std::string said = " ";
+  for (const std::string& w : Lexicon::words(utterance)) said += w + " ";
+  return said.find(" " + core.text + " ") != std::string::npos;
+}
+
 }  // namespace osm::behaviors

@@ -6,6 +6,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "behaviors/meaning.hpp"
@@ -78,5 +79,12 @@ void read_place(const ParseNode& place, Request& r);
 
 // What `utterance` (a parse tree's root, an Utterance) asks for.
 Understood understand(const ParseNode& utterance);
+
+// Whether the words the lexicon lacks all lie in the politeness around a request ("excuse me,
+// could you touch the green square?", "thanks in advance, lift the red square please"), so that
+// the request may be made, said back as it was taken: the words it knows parse (r.tree) with a
+// lead or an end, their request is an act, a question or a negation (a verb of its own, not a
+// phrase alone), and its words run unbroken in what was said.
+bool unknown_only_around(std::string_view utterance, const ParseResult& r);
 
 }  // namespace osm::behaviors

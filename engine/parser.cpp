@@ -267,14 +267,15 @@ ParseResult Parser::parse_from(std::string_view utterance, int start) const {
     out.status = ParseResult::Status::UnknownWord;
     out.word = words.unknown.front();
     out.unknown = words.unknown;
-    const std::string the_words = words.unknown.size() == 1 ? "the word " : "the words ";
+    out.unknown_named =
+        (words.unknown.size() == 1 ? "the word " : "the words ") + listed(words.unknown);
     if (tree) {
       out.understood = tree->text;
       if (out.understood.ends_with(" ?")) out.understood.resize(out.understood.size() - 2);
-      out.message =
-          "I know " + quoted(out.understood) + " but not " + the_words + listed(words.unknown);
+      out.message = "I know " + quoted(out.understood) + " but not " + out.unknown_named;
+      out.tree = std::move(tree);  // the parse without them (the status says it is not the whole)
     } else {
-      out.message = "I don't know " + the_words + listed(words.unknown);
+      out.message = "I don't know " + out.unknown_named;
     }
     return out;
   }

@@ -41,6 +41,7 @@ struct ParseResult {
       word;  // UnknownWord: the first word; Ungrammatical: the token where it stopped fitting
   std::vector<std::string> unknown;  // UnknownWord: every word the lexicon lacks, in order
   std::string understood;            // UnknownWord: the utterance without them, when that parses
+  std::string unknown_named;         // UnknownWord: `the word "x"`, `the words "x" and "y"`
   std::string message;               // what went wrong, said to a person
   bool ok() const { return status == Status::Parsed; }
 };

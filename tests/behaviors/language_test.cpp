@@ -73,8 +73,24 @@ TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
             (std::vector<std::string>{"I didn't understand \"the ball touch\" from \"touch\" on"}));
   EXPECT_EQ(reply("group the red ball"),
             (std::vector<std::string>{"I can group 2 things at a time"}));
+  // an unknown word outside the request, with no politeness around it, or a verb unknown
+  EXPECT_EQ(reply("pls touch the red ball"),
+            (std::vector<std::string>{"I know \"touch the red ball\" but not the word \"pls\""}));
+  EXPECT_EQ(
+      reply("could you wuzzle the red ball?"),
+      (std::vector<std::string>{"I know \"could you the red ball\" but not the word \"wuzzle\""}));
   EXPECT_EQ(count("\"ev\":\"plan.supported\""), 0u);
   EXPECT_EQ(count("\"type\":\"reference\""), 0u);
+}
+
+// Words it does not know only in the politeness around a request: the request is made, and the
+// robot says what it took it to be.
+TEST_F(Language, UnknownWordsAroundARequestAreSaidAndTheRequestIsMade) {
+  EXPECT_EQ(reply("excuse me, could you touch the red ball?"),
+            (std::vector<std::string>{
+                "I take it you mean \"could you touch the red ball\" (I don't know the words "
+                "\"excuse\" and \"me\"): okay"}));
+  EXPECT_GT(count("\"type\":\"reference\""), 0u) << "the red ball's reference schema";
 }
 
 TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannotFindIt) {

@@ -194,7 +194,8 @@ Heard hear(Listener& l, const std::string& utterance) {
   const Tick before = l.engine.now();
   const std::vector<ProcessId> roots = social_roots(l);
   l.tick(kSettle, utterance);
-  const ParseResult r = l.trisk->parser.parse(utterance);
+  ParseResult r = l.trisk->parser.parse(utterance);
+  if (behaviors::unknown_only_around(utterance, r)) r.status = ParseResult::Status::Parsed;
   h.parsed = r.ok();
   if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->language);
   for (const HistoryEntry* e :
