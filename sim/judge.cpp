@@ -289,8 +289,8 @@ std::vector<ExpectationResult> Judge::results() const {
   return out;
 }
 
-std::vector<RunReport::Touch> Judge::touches() const {
-  std::vector<RunReport::Touch> out;
+std::vector<Touch> Judge::touches() const {
+  std::vector<Touch> out;
   for (std::size_t i = 0; i < watch_->touched.size(); ++i) {
     out.push_back({watch_->touched[i], watch_->touched_at[i]});
   }

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "engine/engine.hpp"
+#include "sim/judgement.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_run.hpp"
 #include "sim/scenario_world.hpp"
 
 namespace osm::sim {
@@ -37,7 +37,7 @@ class Judge {
   // At the end: every expectation's result, with what was observed.
   std::vector<ExpectationResult> results() const;
   // What the hand touched first, in order, and when.
-  std::vector<RunReport::Touch> touches() const;
+  std::vector<Touch> touches() const;
 
  private:
   struct Watch;

@@ -25,15 +25,6 @@ struct RenderConfig {
   double k1 = -0.06, k2 = 0.0;  // radial lens distortion (barrel)
 };
 
-// What each pixel shows, for labelled training images: "none" (a spurious blob), "floor",
-// "table" (shadows included), "robot" (its links and the equipment), or an object's colour.
-const std::vector<std::string>& pixel_labels();
-// The index of `name` in pixel_labels() (its size if there is none so named).
-std::uint8_t pixel_label(const std::string& name);
-
-// The RGB value of a colour name (the scenario's and the segmenter's vocabulary).
-Eigen::Vector3d color_rgb(const std::string& name);
-
 class Renderer {
  public:
   explicit Renderer(RenderConfig config = {});

@@ -15,17 +15,12 @@
 
 #include "engine/planning.hpp"
 #include "hal/kinematics.hpp"
+#include "sim/judgement.hpp"
 #include "sim/run_observer.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_world.hpp"
 
 namespace osm::sim {
-
-struct ExpectationResult {
-  const Expectation* expectation = nullptr;
-  bool met = false;
-  std::string observed;  // what was seen instead, or what met it
-};
 
 // Puts the robot's behaviors on the engine (the runner knows none itself); what it returns is
 // kept alive until the engine and its processes are gone.
@@ -62,10 +57,7 @@ struct RunReport {
   std::uint64_t trace_hash = 0;
   std::uint64_t trace_events = 0;
   std::vector<std::string> said;  // the robot's speech output
-  struct Touch {
-    std::string id;
-    double at_s = 0;
-  };
+  using Touch = sim::Touch;
   std::vector<Touch> touched;  // what the hand touched first, in order, and when
   bool all_met() const;
 };

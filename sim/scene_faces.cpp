@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "sim/renderer.hpp"
+#include "sim/palette.hpp"
 
 namespace osm::sim {
 namespace {

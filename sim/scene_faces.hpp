@@ -23,7 +23,7 @@ struct Face {
   double depth = 0;       // mean distance along the optical axis
   Eigen::Vector3d color;  // shaded, 0..255
   Layer layer = kThingLayer;
-  std::uint8_t label = 0;  // index into pixel_labels()
+  std::uint8_t label = 0;  // index into pixel_labels() (palette.hpp)
 };
 
 inline const Eigen::Vector3d kFloorColor(70, 70, 75);  // also what is seen where nothing is

@@ -8,6 +8,7 @@
 #include "behaviors/vision/segmenter.hpp"
 #include "behaviors/vision/vision.hpp"
 #include "hal/camera_geometry.hpp"
+#include "sim/palette.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 
@@ -195,8 +196,8 @@ TEST(Segmenter, TwoTopsOfOneColourMeetingAtAWaistAreTwoRegions) {
 TEST(OcclusionZone, CoversPointsInsideNearAndRegionsItOverlaps) {
   const OcclusionZone zone{{{{100, 100}, {140, 100}, {140, 200}, {100, 200}}}, 8};
   EXPECT_TRUE(zone.contains({120, 150}));
-  EXPECT_TRUE(zone.contains({146, 150}));    // within the margin
-  EXPECT_FALSE(zone.contains({155, 150}));   // beyond it
+  EXPECT_TRUE(zone.contains({146, 150}));     // within the margin
+  EXPECT_FALSE(zone.contains({155, 150}));    // beyond it
   EXPECT_TRUE(zone.contains({155, 150}, 8));  // a region 16 px wide reaches under the zone
   EXPECT_FALSE(zone.contains({175, 150}, 8));
 }

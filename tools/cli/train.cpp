@@ -17,6 +17,7 @@
 #include "behaviors/vision/shape_context.hpp"
 #include "hal/arm.hpp"
 #include "hal/camera_geometry.hpp"
+#include "sim/palette.hpp"
 #include "sim/renderer.hpp"
 #include "sim/trisk.hpp"
 #include "tools/cli/args.hpp"
@@ -174,8 +175,8 @@ vision::ColorTraining sample(const std::vector<Labelled>& images, std::size_t pe
 // have none apart from their sides.
 std::map<std::string, vision::TopShape> shape_tops() {
   std::map<std::string, vision::TopShape> tops;
-  for (const sim::Shape s : {sim::Shape::Box, sim::Shape::Sphere, sim::Shape::Cylinder,
-                             sim::Shape::Apple}) {
+  for (const sim::Shape s :
+       {sim::Shape::Box, sim::Shape::Sphere, sim::Shape::Cylinder, sim::Shape::Apple}) {
     tops[shape_label(s)] = s == sim::Shape::Box        ? vision::TopShape::Square
                            : s == sim::Shape::Cylinder ? vision::TopShape::Round
                                                        : vision::TopShape::None;
