@@ -136,10 +136,17 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
   for (;;) {
     const hal::Hand& hand = t->robot.hand;
     auto pressing = [&](int f) {
-      return hand.fingertip(f).contact &&
-             hand.fingertip(f).force.norm() > t->actions.touch_contact && inside(*t, f);
+      return hand.fingertip(f).contact && hand.fingertip(f).force.norm() > t->actions.touch_contact;
     };
-    const bool now = pressing(2) && (pressing(0) || pressing(1));
+    // Finger 3 and finger `f` squeeze something between them: each is pushed back away from the
+    // other (not outwards from the hand's axis: an object gripped off-centre puts one contact
+    // on the far side of it).
+    auto opposed = [&](int f) {
+      if (!pressing(2) || !pressing(f)) return false;
+      const Eigen::Vector3d apart = hand.fingertip(2).point - hand.fingertip(f).point;
+      return hand.fingertip(2).force.dot(apart) > 0 && hand.fingertip(f).force.dot(apart) < 0;
+    };
+    const bool now = opposed(0) || opposed(1);
     pattern = now ? pattern + 1 : 0;
     gone = now ? 0 : gone + 1;
     if (pattern >= 3) {

@@ -10,6 +10,8 @@ namespace osm::behaviors {
 // (`pixel_scale`): an object covers four times the pixels at 640.
 struct PerceptionConfig {
   int min_region_area = 40;             // pixels: smaller regions are not reported
+  double table_margin = 0.03;           // m: a region located further beyond the table's edge
+                                        // is not on it (fallen to the floor): not located
   SimTime persist = milliseconds(600);  // a provisional tracker's region must last this long
   SimTime lost_after = seconds(3);      // unseen (in view, not occluded): position unknown
   SimTime forget_after = seconds(2);    // unknown this much longer: the object has left

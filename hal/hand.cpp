@@ -29,6 +29,7 @@ void Hand::sense() {
 const CommandState& Hand::start(Mode m) {
   if (state_.running()) state_.status = CommandStatus::Failed, state_.reason = "superseded";
   mode_ = m;
+  clamped_ = false;
   ticks_ = 0;
   settled_ = 0;
   state_ = {state_.id + 1, CommandStatus::Running, {}};
@@ -89,7 +90,8 @@ void Hand::actuate() {
       break;
     }
     case Mode::Grip: {
-      bool all_touch = true, all_within = true;
+      if (clamped_) break;
+      bool all_touch = true, all_reached = true;
       for (std::size_t i = 0; i < 3; ++i) {
         const FingertipReading& t = tips_[i];
         const double want = (i == 2 ? 2 : 1) * grip_;
@@ -102,15 +104,27 @@ void Hand::actuate() {
         // sensor fault) cannot throw the effort away in one tick.
         const double error = std::clamp(want - felt, -want, want);
         effort_[i] = std::clamp(effort_[i] + config_.gain * error, 0.01, 5.0);
-        all_within &= std::abs(felt - want) <= 0.05 * want;
+        all_reached &= felt >= (1 - config_.settle_share) * want;
       }
-      settled_ = all_touch && all_within ? settled_ + 1 : 0;
-      if (state_.running() && settled_ >= config_.settle_ticks) {
-        state_.status = CommandStatus::Succeeded;
-      }
+      settled_ = all_touch && all_reached ? settled_ + 1 : 0;
       if (state_.running() && ticks_ > config_.timeout_ticks) {
         state_.status = CommandStatus::Failed;
         state_.reason = all_touch ? "the grip force did not settle" : "closed on nothing";
+      }
+      // A grip whose forces have built up (or that touches and will not) is done and clamped:
+      // the fingers hold still where they are, as a non-backdrivable hand's do, bearing up to
+      // `clamp_effort` times the effort that made the grip before they give. A grip left on
+      // force control has no position of its own: whatever way the object is pushed, the fingers
+      // follow it with the same forces, and it walks out of the hand as the arm moves.
+      if (settled_ >= config_.settle_ticks || (all_touch && ticks_ > config_.timeout_ticks)) {
+        if (state_.running() && settled_ >= config_.settle_ticks) {
+          state_.status = CommandStatus::Succeeded;
+        }
+        clamped_ = true;
+        for (std::size_t i = 0; i < 3; ++i) {
+          target_[i] = q_[i];
+          effort_[i] *= config_.clamp_effort;
+        }
       }
       break;
     }

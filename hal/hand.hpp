@@ -1,13 +1,13 @@
 // thesis §4.4.2: the hand's host process — open the fingers, close them until the fingertips
 // feel the object and then hold a commanded grip force (an integral loop on each finger's effort
 // cap, driven by the fingertip force reading, its error per tick bounded by the force wanted so
-// that a spike in the reading cannot throw the grip away), set the spread for a grasp (fingers 1
-// and 2 opposing finger 3), and point: fingers 1 and 2 curled in, finger 3 bent until its tip
-// lies on the approach axis, so that one fingertip, well below the rest of the hand, touches what
-// the hand comes down on (a token among others 2 cm away), or finger 3 at another angle (held
-// straight, it pushes). Joint order on the device: finger 1,
-// finger 2, finger 3, spread. A finger joint reading NaN keeps its last good
-// value (joint_reading.hpp).
+// that a spike in the reading cannot throw the grip away) until every finger feels it, and then
+// clamp (the fingers held still where they are, as a non-backdrivable hand's are); set the spread
+// for a grasp (fingers 1 and 2 opposing finger 3), and point: fingers 1 and 2 curled in, finger 3
+// bent until its tip lies on the approach axis, so that one fingertip, well below the rest of the
+// hand, touches what the hand comes down on (a token among others 2 cm away), or finger 3 at
+// another angle (held straight, it pushes). Joint order on the device: finger 1, finger 2, finger
+// 3, spread. A finger joint reading NaN keeps its last good value (joint_reading.hpp).
 #pragma once
 #include <array>
 
@@ -25,7 +25,9 @@ struct HandConfig {
   double contact_force = 0.3;      // N: a fingertip reading above this is contact
   double lever = 0.05;             // m: hinge to contact, for the first effort guess
   double gain = 0.005;             // N·m per N per tick: the grip loop
-  int settle_ticks = 30;           // a grip holds this long within 5 % before it is done
+  double settle_share = 0.05;      // a grip whose fingers all feel at least the force less this
+  int settle_ticks = 3;            // share this long has settled: done, and clamped
+  double clamp_effort = 2.0;       // a clamped grip's fingers bear this times its effort
   int timeout_ticks = 500;         // a close that finds nothing fails
   int reading_timeout_ticks = 10;  // a finger reading NaN this long fails the command
 };
@@ -70,6 +72,7 @@ class Hand {
   std::array<FingertipReading, 3> tips_{};
   JointReading reading_;
   bool holding_ = false;  // commanding, from the first full reading on
+  bool clamped_ = false;  // a grip's fingers held where it settled
   Mode mode_ = Mode::Hold;
   double grip_ = 0;
   int ticks_ = 0, settled_ = 0;

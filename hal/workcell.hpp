@@ -27,4 +27,15 @@ inline std::vector<Fixture> trisk_workcell() {
   };
 }
 
+// Whether (x, y) lies over the table's top, at most `margin` beyond its edge: what the camera
+// sees beyond it is not on the table (on the floor, or further off).
+inline bool over_table(const Eigen::Vector2d& at, double margin = 0.0) {
+  for (const Fixture& f : trisk_workcell()) {
+    if (f.name != "table") continue;
+    const Eigen::Vector2d d = (at - f.pose.translation().head<2>()).cwiseAbs();
+    return d.x() <= f.size.x() / 2 + margin && d.y() <= f.size.y() / 2 + margin;
+  }
+  return false;
+}
+
 }  // namespace osm::hal

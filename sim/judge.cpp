@@ -16,6 +16,7 @@ constexpr double kTracksWithin = 0.05;   // m: a schema tracks the object neares
 constexpr double kOnTableWithin = 0.01;  // m: a bottom this near the table top's height is on it
 constexpr double kStillWithin = 0.01;    // m: an object this near where it started is still
 constexpr double kAcrossAllowed = 0.02;  // m: a displacement may stray this far across, at least
+constexpr double kOffTable = -0.05;      // m: below the table top's underside: off the table
 constexpr double kTouchGap = 1.5;        // s without contact before a touch of it is a new one
 
 }  // namespace
@@ -41,6 +42,7 @@ struct Judge::Watch {
   // touching it ("touch it again": two), in order; and when each object was last in contact.
   std::vector<std::string> touches{};
   std::map<std::string, double> last_contact{};
+  std::vector<Fall> fell{};  // what fell off the table, in order
 
   std::optional<Eigen::Vector3d> where(const std::string& id) const {
     const GroundTruth::Object* o = truth.object(id);
@@ -56,6 +58,10 @@ struct Judge::Watch {
       if (!start.contains(o.id)) start[o.id] = o.at, start_yaw[o.id] = o.yaw;
       highest[o.id] = std::max(highest[o.id], o.at.z() - start[o.id].z());
       farthest[o.id] = std::max(farthest[o.id], (o.at - start[o.id]).norm());
+      if (o.bottom < kOffTable &&
+          std::none_of(fell.begin(), fell.end(), [&](const Fall& f) { return f.id == o.id; })) {
+        fell.push_back({o.id, now_s});
+      }
     }
     // (The neck's looking is an action too, and always on: only the arm's and the hand's count.)
     if (engine.holder("arm") != kNoProcess || engine.holder("hand") != kNoProcess) {
@@ -296,5 +302,7 @@ std::vector<Touch> Judge::touches() const {
   }
   return out;
 }
+
+std::vector<Fall> Judge::falls() const { return watch_->fell; }
 
 }  // namespace osm::sim

@@ -38,6 +38,8 @@ class Judge {
   std::vector<ExpectationResult> results() const;
   // What the hand touched first, in order, and when.
   std::vector<Touch> touches() const;
+  // What fell off the table, in order, and when.
+  std::vector<Fall> falls() const;
 
  private:
   struct Watch;

@@ -235,6 +235,8 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   }
 
   RunReport report;
+  report.fell = judge.falls();
+  for (const Fall& f : report.fell) narrate(stamp(f.at_s) + f.id + " fell off the table");
   report.results = judge.results();
   for (const ExpectationResult& r : report.results) {
     narrate(std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +

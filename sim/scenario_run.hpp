@@ -59,6 +59,7 @@ struct RunReport {
   std::vector<std::string> said;  // the robot's speech output
   using Touch = sim::Touch;
   std::vector<Touch> touched;  // what the hand touched first, in order, and when
+  std::vector<Fall> fell;      // what fell off the table, in order, and when
   bool all_met() const;
 };
 

@@ -21,7 +21,7 @@ namespace {
 constexpr double kAppleRollingDamping = 0.05;  // of the angular velocity, each ODE step
 // Far faster than anything on Trisk's table moves (a scenario's push is at most 10 m/s a component,
 // and a block pushed at 10 m/s into a fixture was seen to rebound at 20): an object this fast is
-// the physics diverging. Falling is not counted: nothing is below the table.
+// the physics diverging. Falling is not counted: gravity's doing, and the floor stops it.
 constexpr double kMaxObjectSpeed = 100;  // m/s, across or upwards
 // The fingertips' pads give: with the contact ERP of 0.2 at a 2 ms step, a pad springs back at
 // ERP / (step · CFM) ≈ 3300 N/m — a grip's 4 N sinks it about 1.2 mm. A pad that gives holds a
@@ -31,6 +31,16 @@ constexpr double kMaxObjectSpeed = 100;  // m/s, across or upwards
 // items on seeds 1-8; none with these pads). Everything else's contacts are hard.
 constexpr double kFingerPadCfm = 3e-2;
 constexpr double kHardCfm = 1e-5;
+// Static friction in a grasp. ODE's friction is a velocity constraint solved anew each step by an
+// iterative solver, with no memory of where a contact was: a gripped token, held far inside its
+// friction cone (gripped with 16 N, μ 0.8, for its 0.8 N of weight), crept down out of the
+// fingers at 0.3-0.6 mm/s and was gone within a minute. So a grasp keeps an anchor — the object's
+// pose in the palm's frame when two fingers came to grip it — and each finger contact's friction
+// is asked to take back, at this share a step, how far the object has drifted from it along the
+// contact's surface. The friction force stays bounded by μ times the normal force, so what is too
+// heavy still slips: the anchor then follows it once it has slid `kAnchorSlip`.
+constexpr double kAnchorErp = 0.2;
+constexpr double kAnchorSlip = 0.002;  // m
 // An object is placed this far above what it rests on, so that it starts touching nothing.
 constexpr double kRestGap = 1e-4;
 
@@ -175,6 +185,59 @@ struct Scene::Impl {
   std::vector<int> hand_touched;                   // object slots touched by the hand this step
   std::vector<std::pair<int, int>> robot_touched;  // (link, object slot) this step
   SceneConfig config;
+  int palm = -1;  // the palm's link
+  struct Anchor {
+    int object = -1;  // the object slot gripped, or -1
+    Eigen::Isometry3d in_palm = Eigen::Isometry3d::Identity();
+  } anchor;
+
+  Eigen::Isometry3d palm_pose() const {
+    return body_pose(links[static_cast<std::size_t>(palm)].body);
+  }
+  // How far the point `p` of the anchored object is from where the grasp's anchor holds it.
+  Eigen::Vector3d drift(const Eigen::Vector3d& p) const {
+    const Eigen::Isometry3d now = body_pose(objects[static_cast<std::size_t>(anchor.object)].body);
+    return p - palm_pose() * anchor.in_palm * now.inverse() * p;
+  }
+  // A finger's contact `c` with the anchored object asks its friction to take the drift back
+  // (`object_first`: the object is the contact's first body).
+  void pull_to_anchor(dContact& c, bool object_first) const {
+    const Eigen::Vector3d n(c.geom.normal[0], c.geom.normal[1], c.geom.normal[2]);
+    Eigen::Vector3d d = drift({c.geom.pos[0], c.geom.pos[1], c.geom.pos[2]});
+    d -= d.dot(n) * n;
+    if (d.norm() < 1e-9) return;
+    const Eigen::Vector3d along = d.normalized();
+    c.surface.mode |= dContactFDir1 | dContactMotion1;
+    for (int k = 0; k < 3; ++k) c.fdir1[k] = along[k];
+    // The contact's first body moving against the second along `along` at this speed.
+    c.surface.motion1 = (object_first ? -1 : 1) * kAnchorErp * d.norm() / config.step_s;
+  }
+  // After a step: the object two or more fingers grip is anchored where it is now, and stays so
+  // until it has slid `kAnchorSlip` from there or is let go.
+  void update_anchor() {
+    std::map<int, unsigned> fingers_on;  // object slot -> the fingers touching it
+    for (const Touch& t : touches) {
+      if (t.object >= 0) fingers_on[t.object] |= 1u << t.finger;
+    }
+    int gripped = -1;
+    for (const auto& [slot, mask] : fingers_on) {
+      if (mask != 1u && mask != 2u && mask != 4u) gripped = slot;
+    }
+    if (gripped < 0) {
+      anchor.object = -1;
+      return;
+    }
+    const Eigen::Isometry3d now = body_pose(objects[static_cast<std::size_t>(gripped)].body);
+    const Eigen::Isometry3d in_palm = palm_pose().inverse() * now;
+    if (anchor.object == gripped) {
+      const Eigen::Isometry3d moved = anchor.in_palm.inverse() * in_palm;
+      const double reach = objects[static_cast<std::size_t>(gripped)].spec.size.maxCoeff();
+      const double slid =
+          moved.translation().norm() + Eigen::AngleAxisd(moved.linear()).angle() * reach;
+      if (slid < kAnchorSlip) return;
+    }
+    anchor = {gripped, in_palm};
+  }
 
   double friction(const Tag& t) const {
     switch (t.kind) {
@@ -203,6 +266,8 @@ struct Scene::Impl {
           (tb.kind == Tag::Robot && links[static_cast<std::size_t>(tb.index)].finger >= 0);
       c[i].surface.soft_cfm = finger ? kFingerPadCfm : kHardCfm;
       c[i].surface.soft_erp = 0.2;
+      const Tag* held = ta.kind == Tag::Object ? &ta : (tb.kind == Tag::Object ? &tb : nullptr);
+      if (finger && held && held->index == anchor.object) pull_to_anchor(c[i], held == &ta);
       dJointID j = dJointCreateContact(world, contact_group, &c[i]);
       dJointAttach(j, ba, bb);
       const Tag* robot = ta.kind == Tag::Robot ? &ta : (tb.kind == Tag::Robot ? &tb : nullptr);
@@ -255,7 +320,9 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
   s.contact_group = dJointGroupCreate(0);
   s.contact_feedback.reserve(256);
 
-  // The fixtures (the table's top is z = 0), static.
+  // The floor, and the fixtures on it (the table's top is z = 0), static.
+  s.tags.push_back({Impl::Tag::Fixture, 0});
+  dGeomSetData(dCreatePlane(s.space, 0, 0, 1, kFloorHeight), &s.tags.back());
   for (const hal::Fixture& f : config.fixtures) {
     s.tags.push_back({Impl::Tag::Fixture, 0});
     dGeomID g = dCreateBox(s.space, f.size.x(), f.size.y(), f.size.z());
@@ -353,6 +420,7 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
         }
       };
   build(m.getRoot(), Eigen::Isometry3d::Identity(), -1);
+  s.palm = s.link_index.at("palm");
   for (Impl::Hinge& h : s.hinges) dJointSetFeedback(h.joint, &h.feedback);
 }
 
@@ -430,6 +498,8 @@ std::optional<Scene::Overlap> Scene::overlap(double depth) const {
 void Scene::remove_object(const std::string& id) {
   for (Impl::Object& o : impl_->objects) {
     if (o.body && o.spec.id == id) {
+      if (impl_->anchor.object == static_cast<int>(&o - impl_->objects.data()))
+        impl_->anchor.object = -1;
       dGeomDestroy(o.geom);
       dBodyDestroy(o.body);
       o.body = nullptr;
@@ -563,6 +633,7 @@ void Scene::step() {
   for (std::size_t i = 0; i < 3; ++i) {
     if (weight[i] > 0) fingers_[i].point /= weight[i];
   }
+  s.update_anchor();
   hand_contacts_.clear();
   for (int slot : s.hand_touched) {
     const std::string& id = s.objects[static_cast<std::size_t>(slot)].spec.id;

@@ -43,6 +43,10 @@ struct ObjectSpec {
   std::string on{};   // the object it rests on (a scenario's `on:`): at its x, y, on its top
 };
 
+// The room's floor, this far below the table top (m): what falls off the table comes to rest
+// there.
+inline constexpr double kFloorHeight = -0.75;
+
 // How high an object stands: a box's height, a cylinder's length, a ball's diameter.
 double height_of(const ObjectSpec& spec);
 // Where the lowest point of an object posed so is (m above the table top).

@@ -71,8 +71,9 @@ std::vector<Face> scene_faces(const Scene& scene, const Eigen::Isometry3d& camer
   };
 
   // The floor far below, then the table top and the equipment.
-  add_polygon({{-2, -3, -0.75}, {4, -3, -0.75}, {4, 3, -0.75}, {-2, 3, -0.75}},
-              Eigen::Vector3d::UnitZ(), kFloor, pixel_label("floor"), kFloorLayer);
+  add_polygon(
+      {{-2, -3, kFloorHeight}, {4, -3, kFloorHeight}, {4, 3, kFloorHeight}, {-2, 3, kFloorHeight}},
+      Eigen::Vector3d::UnitZ(), kFloor, pixel_label("floor"), kFloorLayer);
   for (const hal::Fixture& f : scene.config().fixtures) {
     if (f.name == "table") {
       add_box(f.pose, f.size, kTable, pixel_label("table"), kTableLayer);

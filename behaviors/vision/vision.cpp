@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "behaviors/vision/table_point.hpp"
+#include "hal/workcell.hpp"
 
 namespace osm::vision {
 
@@ -73,9 +74,10 @@ Vision::Vision(hal::Robot robot, const ColorModel& colors,
                const behaviors::PerceptionConfig& config)
     : robot_(robot),
       config_(config),
-      segmenter_(colors, static_cast<int>(std::lround(
-                             config.min_region_area *
-                             std::pow(behaviors::pixel_scale(robot.camera.intrinsics().width), 2)))) {}
+      segmenter_(colors,
+                 static_cast<int>(std::lround(
+                     config.min_region_area *
+                     std::pow(behaviors::pixel_scale(robot.camera.intrinsics().width), 2)))) {}
 
 bool Vision::update(const OcclusionZone& zone) {
   const hal::Frame* frame = robot_.camera.frame(frame_tick_);
@@ -87,7 +89,8 @@ bool Vision::update(const OcclusionZone& zone) {
   sightings_.clear();
   for (const Region& r : segmenter_.segment(*frame)) {
     Sighting s{r};
-    if (const auto p = table_point(k, camera_, r.cx, r.cy, r.x1 - r.x0 + 1)) {
+    const auto p = table_point(k, camera_, r.cx, r.cy, r.x1 - r.x0 + 1);
+    if (p && hal::over_table(p->head<2>(), config_.table_margin)) {
       s.table = *p;
       s.located = true;
     }

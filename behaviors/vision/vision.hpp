@@ -1,11 +1,12 @@
 // thesis §4.5.2, §4.7.2: the segmentation module as the behavior processes share it. Each new
 // frame is segmented; every region gets its table location (from the camera's pose at the frame)
-// and whether it lies in the occlusion zone; then the tracks — what each visual tracker follows
-// — claim regions by a distance over colour, size and position, closest pairs first (a track
-// whose object stands on another locates sightings on that one's top). A region the image's edge
-// cuts (the camera turning, an object at the edge of the view) is not the whole silhouette: a
-// track that has seen its object whole does not take it, and it starts no tracker. Regions left
-// unclaimed outside the occlusion zone and the edge are offered for new trackers.
+// (none when it falls beyond the table top: fallen off) and whether it lies in the occlusion zone;
+// then the tracks — what each visual tracker follows — claim regions by a distance over colour,
+// size and position, closest pairs first (a track whose object stands on another locates sightings
+// on that one's top). A region the image's edge cuts (the camera turning, an object at the edge of
+// the view) is not the whole silhouette: a track that has seen its object whole does not take it,
+// and it starts no tracker. Regions left unclaimed outside the occlusion zone and the edge are
+// offered for new trackers.
 #pragma once
 #include <Eigen/Geometry>
 #include <map>
@@ -22,7 +23,7 @@ namespace osm::vision {
 struct Sighting {
   Region region;
   Eigen::Vector3d table = Eigen::Vector3d::Zero();  // where it is on the table
-  bool located = false;                             // the ray met the table
+  bool located = false;                             // the ray met the table's top
   bool occluded = false;                            // in the occlusion zone
   bool cut = false;                                 // cut by the image's edge
 };

@@ -1,6 +1,6 @@
 // The host processes' guard against faulty readings — a joint reading NaN keeps its
 // last good value and, kept up, fails the arm's motion naming the joint; a fingertip force spike
-// moves the hand's grip effort by no more than the force wanted.
+// moves the hand's grip effort by no more than the force wanted; a grip that has built up clamps.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -77,22 +77,50 @@ struct ScriptedTouch : TouchDevice {
 };
 
 // The grip loop's error per tick is bounded by the force wanted: a 30 N spike on a finger that
-// should feel 4 N lowers its effort by gain × 4, not gain × 26.
+// should feel 4 N (and feels 3 N: the grip is still building up) lowers its effort by gain × 4,
+// not gain × 26.
 TEST(HandGrip, ASpikeInAFingertipReadingMovesTheEffortNoMoreThanTheForceWanted) {
   ScriptedJoints fingers(4);
   ScriptedTouch touch;
   const HandConfig config;
   Hand hand(fingers, touch, config);
   hand.close(4.0);
-  touch.newtons = {4.0, 4.0, 8.0};  // what each finger wants: the grip settles where it is
+  touch.newtons = {3.0, 4.0, 8.0};
   for (int i = 0; i < 5; ++i) hand.sense(), hand.actuate();
   const double before = fingers.effort[0];
   touch.newtons[0] = 30.0;
   hand.sense(), hand.actuate();
   EXPECT_NEAR(before - fingers.effort[0], config.gain * 4.0, 1e-12);
-  touch.newtons[0] = 4.0;
+  touch.newtons[0] = 3.0;
   hand.sense(), hand.actuate();
-  EXPECT_NEAR(before - fingers.effort[0], config.gain * 4.0, 1e-12) << "and holds after it";
+  EXPECT_NEAR(before - fingers.effort[0], config.gain * 3.0, 1e-12) << "and goes on from there";
+  EXPECT_TRUE(hand.command().running());
+}
+
+// Once every finger feels its force, the grip is done and clamped: the fingers held at the angles
+// read, able to bear twice the effort that made the grip, and a reading no longer moves them.
+TEST(HandGrip, AGripThatHasBuiltUpIsDoneAndClampedWhereTheFingersAre) {
+  ScriptedJoints fingers(4);
+  ScriptedTouch touch;
+  const HandConfig config;
+  Hand hand(fingers, touch, config);
+  hand.close(4.0);
+  fingers.q = {0.2, 0.25, 0.3, 0.0};
+  touch.newtons = {4.0, 4.0, 8.0};
+  for (int i = 0; i < config.settle_ticks; ++i) {
+    EXPECT_TRUE(hand.command().running());
+    hand.sense(), hand.actuate();
+  }
+  ASSERT_TRUE(hand.command().done());
+  const std::vector<double> effort = fingers.effort;
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(fingers.target[i], fingers.q[i]);
+  EXPECT_DOUBLE_EQ(effort[2], 2 * effort[0]) << "finger 3 opposes both others";
+  EXPECT_NEAR(effort[0], config.clamp_effort * 4.0 * config.lever, 0.05);
+  touch.newtons = {1.0, 9.0, 2.0};
+  fingers.q = {0.1, 0.1, 0.1, 0.0};
+  for (int i = 0; i < 10; ++i) hand.sense(), hand.actuate();
+  EXPECT_EQ(fingers.effort, effort);
+  EXPECT_DOUBLE_EQ(fingers.target[0], 0.2) << "held where it was clamped";
 }
 
 }  // namespace

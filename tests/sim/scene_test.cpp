@@ -1,5 +1,6 @@
 // The simulated body (sim/scene): joints reach IK targets, a light block lifted by friction stays
-// held, a heavy battery slips during transport by physics alone, and the scene is deterministic
+// held, a heavy battery slips during transport by physics alone, what falls off the table rests on
+// the floor, and the scene is deterministic
 // within and across processes.
 #include <gtest/gtest.h>
 
@@ -179,6 +180,18 @@ TEST(Scene, AnObjectFasterThanAnythingOnTheTableStopsTheRun) {
               std::string::npos)
         << e.what();
   }
+}
+
+// What is pushed off the table falls to the floor and comes to rest there, not for ever.
+TEST(Scene, AnObjectOffTheTableComesToRestOnTheFloor) {
+  Scripted s;
+  s.scene.add_object(block("a", 0.80, 0.0));  // 5 cm from the table's far edge
+  s.scene.set_object_velocity("a", {1.0, 0, 0});
+  s.run(3.0);
+  const auto a = s.scene.object("a");
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->pose.translation().z(), sim::kFloorHeight + 0.025, 0.003);
+  EXPECT_LT(a->velocity.norm(), 0.01);
 }
 
 TEST(Scene, StateHashIsIdenticalAcrossRunsAndProcesses) {

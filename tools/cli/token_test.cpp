@@ -125,6 +125,9 @@ Scored administer(const sim::TokenTestItem& item, const Options& o) {
   std::string said;
   for (const std::string& u : r.said) said += (said.empty() ? "\"" : " / \"") + u + "\"";
   out.did += ", said " + (said.empty() ? std::string("nothing") : said);
+  for (const sim::Fall& f : r.fell) {
+    out.did += ", " + f.id + " fell off the table at " + sim::fixed(f.at_s, 1) + " s";
+  }
   for (const sim::ExpectationResult& e : r.results) {
     if (!e.met) out.did += "; not met: " + e.expectation->text + " (" + e.observed + ")";
   }
