@@ -76,15 +76,19 @@ struct ScriptedTouch : TouchDevice {
   }
 };
 
+// A hand over scripted fingers and fingertips, closing with 4 N per fingertip.
+struct HandGrip : ::testing::Test {
+  ScriptedJoints fingers{4};
+  ScriptedTouch touch;
+  const HandConfig config;
+  Hand hand{fingers, touch, config};
+  void SetUp() override { hand.close(4.0); }
+};
+
 // The grip loop's error per tick is bounded by the force wanted: a 30 N spike on a finger that
 // should feel 4 N (and feels 3 N: the grip is still building up) lowers its effort by gain × 4,
 // not gain × 26.
-TEST(HandGrip, ASpikeInAFingertipReadingMovesTheEffortNoMoreThanTheForceWanted) {
-  ScriptedJoints fingers(4);
-  ScriptedTouch touch;
-  const HandConfig config;
-  Hand hand(fingers, touch, config);
-  hand.close(4.0);
+TEST_F(HandGrip, ASpikeInAFingertipReadingMovesTheEffortNoMoreThanTheForceWanted) {
   touch.newtons = {3.0, 4.0, 8.0};
   for (int i = 0; i < 5; ++i) hand.sense(), hand.actuate();
   const double before = fingers.effort[0];
@@ -99,12 +103,7 @@ TEST(HandGrip, ASpikeInAFingertipReadingMovesTheEffortNoMoreThanTheForceWanted) 
 
 // Once every finger feels its force, the grip is done and clamped: the fingers held at the angles
 // read, able to bear twice the effort that made the grip, and a reading no longer moves them.
-TEST(HandGrip, AGripThatHasBuiltUpIsDoneAndClampedWhereTheFingersAre) {
-  ScriptedJoints fingers(4);
-  ScriptedTouch touch;
-  const HandConfig config;
-  Hand hand(fingers, touch, config);
-  hand.close(4.0);
+TEST_F(HandGrip, AGripThatHasBuiltUpIsDoneAndClampedWhereTheFingersAre) {
   fingers.q = {0.2, 0.25, 0.3, 0.0};
   touch.newtons = {4.0, 4.0, 8.0};
   for (int i = 0; i < config.settle_ticks; ++i) {
