@@ -215,13 +215,12 @@ struct Scene::Impl {
   // After a step: the object two or more fingers grip is anchored where it is now, and stays so
   // until it has slid `kAnchorSlip` from there or is let go.
   void update_anchor() {
-    std::map<int, unsigned> fingers_on;  // object slot -> the fingers touching it
+    int gripped = -1;  // an object two fingers touch (no allocation: a step's touches are few)
     for (const Touch& t : touches) {
-      if (t.object >= 0) fingers_on[t.object] |= 1u << t.finger;
-    }
-    int gripped = -1;
-    for (const auto& [slot, mask] : fingers_on) {
-      if (mask != 1u && mask != 2u && mask != 4u) gripped = slot;
+      if (t.object < 0) continue;
+      for (const Touch& u : touches) {
+        if (u.object == t.object && u.finger != t.finger) gripped = t.object;
+      }
     }
     if (gripped < 0) {
       anchor.object = -1;
