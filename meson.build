@@ -54,7 +54,9 @@ import('pkgconfig').generate(
   description : 'The Object Schema Model engine, the Trisk behaviors, the HAL and the simulator',
   libraries : ['-L${libdir}'] + (speech_enabled ? ['-losm_speech'] : []) +
     (ros_enabled ? ['-losm_sim_ros'] : []) + ['-losm_sim', '-losm_behaviors'] +
-    (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal', '-losm_engine',
+    (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal',
+    '-losm_engine_planning', '-losm_engine_core', '-losm_engine_belief', '-losm_engine_trace',
+    '-losm_engine_language', '-losm_engine_base',
     '-lfcl', '-lccd'] + (wordnet_enabled ? ['-lwordnet'] : []) + (ros_enabled ? ['-lrosbag_storage', '-lclass_loader',
     '-lconsole_bridge', '-lboost_filesystem'] : []),
   requires : ['eigen3', 'opencv4', 'sqlite3', 'simdjson', 'ode', 'yaml-cpp', 're2', 'urdfdom'] +

@@ -5,7 +5,7 @@
 #pragma once
 #include <cmath>
 
-#include "engine/time.hpp"
+#include "engine/base/time.hpp"
 
 namespace osm::behaviors {
 

@@ -39,7 +39,7 @@
 #include "behaviors/hand_clearance.hpp"
 #include "behaviors/motion.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 
 namespace osm::behaviors {
 namespace {

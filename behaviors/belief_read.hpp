@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/belief_context.hpp"
+#include "engine/belief/belief_context.hpp"
 
 namespace osm::behaviors {
 

@@ -8,7 +8,7 @@
 
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 #include "hal/camera_geometry.hpp"
 
 namespace osm::behaviors {

@@ -23,7 +23,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 
 namespace osm::behaviors {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "behaviors/belief_read.hpp"
-#include "engine/reference.hpp"
+#include "engine/belief/reference.hpp"
 
 namespace osm::behaviors {
 namespace {

@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/belief_context.hpp"
-#include "engine/lexicon.hpp"
+#include "engine/belief/belief_context.hpp"
+#include "engine/language/lexicon.hpp"
 
 namespace osm::behaviors {
 

@@ -6,7 +6,7 @@
 // scenarios and checks every field written is here, with its type. A vector field may also hold
 // the text "unknown": a tracker that lost its object says so (thesis §4.6). Beside these, the
 // planner records whether each condition held as `condition.NAME` (kConditionField,
-// engine/plan_fragment.hpp).
+// engine/planning/plan_fragment.hpp).
 #pragma once
 #include <array>
 #include <string_view>

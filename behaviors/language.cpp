@@ -1,7 +1,7 @@
 // thesis §3.5, §4.9, §4.10: the language perspective of the Trisk instance.
 //
-//  - Language (unbound, always on): parses each utterance Hearing writes (engine/parser.hpp over
-//    behaviors/language/grammar.cfg and lexicon.txt) and acts on what it means
+//  - Language (unbound, always on): parses each utterance Hearing writes (the parser of
+//    engine/language over behaviors/language/grammar.cfg and lexicon.txt) and acts on what it means
 //    (understanding.hpp). A directive requests its verb's plan fragment from the social motivation
 //    (0.6), bound to one reference schema per noun phrase — or, for a phrase that points back
 //    ("it", "them", "the other one", "another one"), to the object it stands for in the discourse

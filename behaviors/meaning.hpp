@@ -15,8 +15,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/parser.hpp"
-#include "engine/reference.hpp"
+#include "engine/belief/reference.hpp"
+#include "engine/language/parser.hpp"
 
 namespace osm::behaviors {
 

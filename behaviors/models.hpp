@@ -15,7 +15,7 @@
 #include "behaviors/related_words.hpp"
 #include "behaviors/vision/color_model.hpp"
 #include "behaviors/vision/shape_context.hpp"
-#include "engine/parser.hpp"
+#include "engine/language/parser.hpp"
 
 namespace osm::behaviors {
 

@@ -7,7 +7,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/hand_clearance.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 
 namespace osm::behaviors {
 

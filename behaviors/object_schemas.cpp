@@ -21,7 +21,7 @@
 #include "behaviors/trisk.hpp"
 #include "behaviors/vision/table_point.hpp"
 #include "behaviors/vision/top_face.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 
 namespace osm::behaviors {
 namespace {

@@ -2,7 +2,7 @@
 // persistence period of provisional trackers, "several seconds" before a position is unknown,
 // the occlusion zone's margin, the categorisers' hysteresis).
 #pragma once
-#include "engine/time.hpp"
+#include "engine/base/time.hpp"
 
 namespace osm::behaviors {
 

@@ -1,6 +1,6 @@
 // A pose as an interaction-history value: the translation, then the rotation row by row.
 #pragma once
-#include "engine/value.hpp"
+#include "engine/base/value.hpp"
 #include "hal/kinematics.hpp"
 
 namespace osm::behaviors {

@@ -33,7 +33,7 @@
 
 #include "behaviors/discourse.hpp"
 #include "behaviors/referents.hpp"
-#include "engine/parser.hpp"
+#include "engine/language/parser.hpp"
 
 namespace osm::behaviors {
 

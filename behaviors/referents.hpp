@@ -1,18 +1,18 @@
 // thesis §3.5.1: what a noun phrase (behaviors/meaning.hpp) refers to among the object schemas
-// as the belief context stands — the objects its description tokens fit (engine/reference.hpp),
-// those in its place ("behind the red square": on that side of the landmark, the nearest such
-// first), put in its order ("the leftmost": by where they are seen; "the smaller": by the widths
-// vision measured), the first meant. A definite phrase needs one; two equally good ones make it
-// ambiguous, unless it ranks them (two circles as far left as each other: the nearer the robot is
-// taken, and `tied` says so, for the robot to say which it took). A plural is every one it fits,
-// from the robot's left to its right ("two squares": the first two).
+// as the belief context stands — the objects its description tokens fit
+// (engine/belief/reference.hpp), those in its place ("behind the red square": on that side of the
+// landmark, the nearest such first), put in its order ("the leftmost": by where they are seen; "the
+// smaller": by the widths vision measured), the first meant. A definite phrase needs one; two
+// equally good ones make it ambiguous, unless it ranks them (two circles as far left as each other:
+// the nearer the robot is taken, and `tied` says so, for the robot to say which it took). A plural
+// is every one it fits, from the robot's left to its right ("two squares": the first two).
 #pragma once
 #include <span>
 #include <string>
 #include <vector>
 
 #include "behaviors/meaning.hpp"
-#include "engine/belief_context.hpp"
+#include "engine/belief/belief_context.hpp"
 
 namespace osm::behaviors {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/lexicon.hpp"
+#include "engine/language/lexicon.hpp"
 
 namespace osm::behaviors {
 

@@ -14,7 +14,7 @@
 // noise: it ends with a failure.
 #include "behaviors/belief_read.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 
 namespace osm::behaviors {
 namespace {

@@ -18,9 +18,9 @@
 #include "behaviors/models.hpp"
 #include "behaviors/vision/mean_shift.hpp"
 #include "behaviors/vision/vision.hpp"
-#include "engine/awaitables.hpp"
-#include "engine/engine.hpp"
-#include "engine/planning.hpp"
+#include "engine/core/awaitables.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/planning/planning.hpp"
 #include "hal/collision_volumes.hpp"
 #include "hal/robot.hpp"
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "behaviors/meaning.hpp"
-#include "engine/ids.hpp"
-#include "engine/parser.hpp"
+#include "engine/base/ids.hpp"
+#include "engine/language/parser.hpp"
 
 namespace osm::behaviors {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/time.hpp"
+#include "engine/base/time.hpp"
 
 namespace osm::hal {
 

@@ -1,16 +1,16 @@
-// thesis §4.4: the Trisk body over any devices — the hardware interface modules (device_interfaces.hpp),
-// given by whoever drives the robot, and the host processes the behaviors use over them: the
-// arm's and the neck's trajectories and kinematics (arm.hpp) and the hand's grip control
-// (hand.hpp). The simulator builds one over its simulated devices (sim/trisk.hpp); a robot
+// thesis §4.4: the Trisk body over any devices — the hardware interface modules
+// (device_interfaces.hpp), given by whoever drives the robot, and the host processes the behaviors
+// use over them: the arm's and the neck's trajectories and kinematics (arm.hpp) and the hand's grip
+// control (hand.hpp). The simulator builds one over its simulated devices (sim/trisk.hpp); a robot
 // controller builds one over its own drivers, or over buffers it fills each tick
 // (snapshot_body.hpp).
 #pragma once
 #include <string>
 #include <vector>
 
-#include "engine/time.hpp"
+#include "engine/base/time.hpp"
+#include "engine/core/body.hpp"
 #include "hal/arm.hpp"
-#include "engine/body.hpp"
 #include "hal/device_interfaces.hpp"
 #include "hal/hand.hpp"
 #include "hal/kinematics.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "sim/judgement.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_world.hpp"

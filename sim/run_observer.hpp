@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "hal/robot.hpp"
 
 namespace osm::sim {

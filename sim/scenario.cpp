@@ -17,7 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/trace.hpp"
+#include "engine/trace/trace.hpp"
 #include "hal/workcell.hpp"
 
 namespace osm::sim {

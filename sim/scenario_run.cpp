@@ -12,10 +12,10 @@
 
 #include <unistd.h>
 
-#include "engine/engine.hpp"
-#include "engine/outcome_store.hpp"
-#include "engine/planning.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/planning/outcome_store.hpp"
+#include "engine/planning/planning.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "sim/judge.hpp"
 #include "sim/scenario_world.hpp"
 

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/planning.hpp"
+#include "engine/planning/planning.hpp"
 #include "hal/kinematics.hpp"
 #include "sim/judgement.hpp"
 #include "sim/run_observer.hpp"

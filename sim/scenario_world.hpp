@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/body.hpp"
+#include "engine/core/body.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"
 #include "sim/hardware.hpp"

@@ -13,7 +13,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "engine/trace.hpp"
+#include "engine/trace/trace.hpp"
 
 namespace osm::sim {
 namespace {

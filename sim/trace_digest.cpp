@@ -8,14 +8,11 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "engine/trace.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace.hpp"
+#include "engine/trace/trace_reader.hpp"
 
 namespace osm::sim {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 TraceDigester::TraceDigester(std::int64_t ticks_per_second)
     : per_second_(ticks_per_second), running_(fnv1a64({})) {}
@@ -140,11 +137,12 @@ std::vector<std::string> golden_differences(const TraceDigest& golden, const Tra
   out.push_back("trace hash " + hex64(golden.hash) + " -> " + hex64(now.hash) + ", " +
                 std::to_string(golden.events) + " -> " + std::to_string(now.events) + " records");
   std::size_t s = 0;
-  while (s < golden.seconds.size() && s < now.seconds.size() && golden.seconds[s] == now.seconds[s]) {
+  while (s < golden.seconds.size() && s < now.seconds.size() &&
+         golden.seconds[s] == now.seconds[s]) {
     ++s;
   }
-  out.push_back("first differs between " + std::to_string(s) + " s and " +
-                std::to_string(s + 1) + " s of simulated time");
+  out.push_back("first differs between " + std::to_string(s) + " s and " + std::to_string(s + 1) +
+                " s of simulated time");
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>, std::less<>> counts;
   for (const auto& [k, n] : golden.kinds) counts[k].first = n;
   for (const auto& [k, n] : now.kinds) counts[k].second = n;

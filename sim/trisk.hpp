@@ -5,7 +5,7 @@
 #pragma once
 #include <string>
 
-#include "engine/body.hpp"
+#include "engine/core/body.hpp"
 #include "hal/robot.hpp"
 #include "hal/trisk_body.hpp"
 #include "sim/hardware.hpp"

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "engine/parser.hpp"
+#include "engine/language/parser.hpp"
 
 namespace osm::test {
 

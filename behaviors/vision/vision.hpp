@@ -15,7 +15,7 @@
 
 #include "behaviors/perception_config.hpp"
 #include "behaviors/vision/segmenter.hpp"
-#include "engine/ids.hpp"
+#include "engine/base/ids.hpp"
 #include "hal/robot.hpp"
 
 namespace osm::vision {

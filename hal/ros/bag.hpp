@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/time.hpp"
+#include "engine/base/time.hpp"
 #include "hal/link_transform.hpp"
 #include "hal/ros/topics.hpp"
 #include "hal/snapshot.hpp"

@@ -10,7 +10,7 @@
 // Free-running (a real robot) takes the newest reading of each topic; lockstep (a simulator
 // node, sim/ros) waits for the readings of exactly this tick, so a run is reproducible.
 #pragma once
-#include "engine/body.hpp"
+#include "engine/core/body.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/robot.hpp"
 #include "hal/ros/bridge.hpp"

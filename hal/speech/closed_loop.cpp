@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-#include "engine/lexicon.hpp"
+#include "engine/language/lexicon.hpp"
 #include "hal/speech/recognizer_grammar.hpp"
 
 namespace osm::hal::speech {

@@ -12,10 +12,10 @@ if speech_enabled
     'recognizer_grammar.cpp',
     'synthesizer.cpp',
     include_directories : inc,
-    dependencies : [engine_dep, pocketsphinx, sphinxbase, espeak],
+    dependencies : [engine_language_dep, pocketsphinx, sphinxbase, espeak],
     install : true)
   speech_dep = declare_dependency(link_with : speech_lib, include_directories : inc,
-    dependencies : [engine_dep, pocketsphinx, sphinxbase, espeak],
+    dependencies : [engine_language_dep, pocketsphinx, sphinxbase, espeak],
     compile_args : '-DOSM_SPEECH=1')
   install_headers('audio.hpp', 'closed_loop.hpp', 'recognizer.hpp', 'recognizer_grammar.hpp', 'synthesizer.hpp',
     subdir : 'osm/hal/speech')

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/grammar.hpp"
-#include "engine/lexicon.hpp"
+#include "engine/language/grammar.hpp"
+#include "engine/language/lexicon.hpp"
 
 namespace osm::hal::speech {
 namespace {

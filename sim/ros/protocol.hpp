@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/time.hpp"
+#include "engine/base/time.hpp"
 #include "sim/scenario_world.hpp"
 
 namespace osm::sim::ros {

@@ -9,7 +9,7 @@
 
 #include "behaviors/history_fields.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/planning.hpp"
+#include "engine/planning/planning.hpp"
 #include "hal/kinematics.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_run.hpp"

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 #include "sim/board.hpp"
 #include "trisk_world.hpp"
 

@@ -1,5 +1,6 @@
-// Coroutine contract of engine/behavior.hpp: child outcomes and values, exceptions, cancellation
-// with RAII order, deferred self-cancellation, constant stack for synchronous child calls.
+// Coroutine contract of engine/core/behavior.hpp: child outcomes and values, exceptions,
+// cancellation with RAII order, deferred self-cancellation, constant stack for synchronous child
+// calls.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/awaitables.hpp"
-#include "engine/engine.hpp"
+#include "engine/core/awaitables.hpp"
+#include "engine/core/engine.hpp"
 
 namespace osm::test {
 

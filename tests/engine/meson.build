@@ -11,6 +11,7 @@ engine_tests = {
   'outcome_store' : 'outcome_store_test.cpp',
   'parser' : 'parser_test.cpp',
   'reference' : 'reference_test.cpp',
+  'subsystems' : 'subsystems_test.cpp',
 }
 foreach name, src : engine_tests
   exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest],

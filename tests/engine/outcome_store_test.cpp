@@ -1,4 +1,4 @@
-// The persistent outcome store (engine/outcome_store.hpp): round trip, crash safety under
+// The persistent outcome store (engine/planning/outcome_store.hpp): round trip, crash safety under
 // SIGKILL mid-write at 20 points of a long run, and refusal of files that are not outcome stores.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 
 #include <sqlite3.h>
 
-#include "engine/outcome_store.hpp"
+#include "engine/planning/outcome_store.hpp"
 
 namespace osm {
 namespace {
@@ -107,7 +107,8 @@ TEST(OutcomeStore, TwentySigkillsMidWriteLoseNoCommittedOutcome) {
     ASSERT_GE(committed, after) << "kill " << kill_no;
     EXPECT_EQ(integrity(path), "ok") << "kill " << kill_no;
     OutcomeStore again(path);
-    EXPECT_GE(again.outcomes(), held + committed) << "kill " << kill_no << ": a reported outcome lost";
+    EXPECT_GE(again.outcomes(), held + committed)
+        << "kill " << kill_no << ": a reported outcome lost";
     EXPECT_LE(again.outcomes(), held + committed + 1) << "kill " << kill_no;
     OutcomeStatistics stats;
     again.load(stats);

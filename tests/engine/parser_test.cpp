@@ -1,11 +1,11 @@
-// The language perspective's parser (engine/grammar, lexicon, parser): Trisk's grammar and
-// lexicon parse the thesis's utterances into verb, noun-phrase and description tokens; the
+// The language perspective's parser (engine/language: grammar, lexicon, parser): Trisk's grammar
+// and lexicon parse the thesis's utterances into verb, noun-phrase and description tokens; the
 // choice among parses is deterministic; unknown words, ungrammatical and overlong utterances
 // get a result that says what went wrong; bad grammar and lexicon files are refused naming the
 // file and the line.
 #include <gtest/gtest.h>
 
-#include "engine/parser.hpp"
+#include "engine/language/parser.hpp"
 #include "tests/trisk_language.hpp"
 
 namespace osm {

@@ -1,12 +1,12 @@
-// The planning perspective (engine/planning.hpp) in a scripted world: Interactions 2 and 3,
-// priority flow, every revision case, fragments' steps, the motivations.
+// The planning perspective (engine/planning/planning.hpp) in a scripted world: Interactions 2 and
+// 3, priority flow, every revision case, fragments' steps, the motivations.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "engine/outcome_store.hpp"
+#include "engine/planning/outcome_store.hpp"
 #include "planning_world.hpp"
 
 namespace osm {

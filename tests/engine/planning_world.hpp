@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/awaitables.hpp"
-#include "engine/planning.hpp"
+#include "engine/core/awaitables.hpp"
+#include "engine/planning/planning.hpp"
 #include "fixtures.hpp"
 
 namespace osm::test {

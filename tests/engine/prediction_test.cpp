@@ -1,9 +1,9 @@
-// thesis §3.4.4 prediction (engine/prediction.hpp), including the thesis's worked example.
+// thesis §3.4.4 prediction (engine/planning/prediction.hpp), including the thesis's worked example.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "engine/prediction.hpp"
+#include "engine/planning/prediction.hpp"
 
 namespace osm {
 namespace {

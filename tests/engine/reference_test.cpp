@@ -1,4 +1,4 @@
-// Matching a noun phrase's description tokens to its referent (engine/reference.hpp, thesis
+// Matching a noun phrase's description tokens to its referent (engine/belief/reference.hpp, thesis
 // §3.5.1): a full match, a contradiction, a definite phrase with two equal matches, an
 // indefinite one, partial matches once the time to look is up, and a token that admits
 // alternative values. (Reading the tokens from words is the grammar's: tests/behaviors.)
@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "engine/reference.hpp"
+#include "engine/belief/reference.hpp"
 #include "fixtures.hpp"
 
 namespace osm {

@@ -1,4 +1,4 @@
-// Resource arbitration (engine/resources.hpp, thesis §3.2.3, §3.4.2): highest priority wins,
+// Resource arbitration (engine/core/resources.hpp, thesis §3.2.3, §3.4.2): highest priority wins,
 // the holder's bonus stops dithering, all-or-nothing for several resources, loss policies.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The tick of engine/engine.hpp: resume order, admission at the next tick, the delay and until
+// The tick of engine/core/engine.hpp: resume order, admission at the next tick, the delay and until
 // awaitables, fault isolation, ownership, and the body's place in the tick.
 #include <gtest/gtest.h>
 

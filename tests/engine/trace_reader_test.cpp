@@ -1,12 +1,12 @@
-// engine/trace_reader: a record written by engine/trace.hpp read back field by field, each
-// value as written, strings decoded; anything that is not one flat JSON object refused.
+// engine/trace/trace_reader: a record written by engine/trace/trace.hpp read back field by field,
+// each value as written, strings decoded; anything that is not one flat JSON object refused.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "engine/trace.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace.hpp"
+#include "engine/trace/trace_reader.hpp"
 
 namespace osm {
 namespace {

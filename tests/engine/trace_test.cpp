@@ -1,4 +1,4 @@
-// The trace (engine/trace.hpp): JSON Lines with stable formatting, a stable FNV-1a hash, and
+// The trace (engine/trace/trace.hpp): JSON Lines with stable formatting, a stable FNV-1a hash, and
 // the determinism guarantee — the same run twice gives the same bytes.
 #include <gtest/gtest.h>
 

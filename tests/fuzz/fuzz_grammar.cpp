@@ -1,10 +1,10 @@
-// libFuzzer target: any bytes as a grammar file (engine/grammar.hpp): the rules, or a
+// libFuzzer target: any bytes as a grammar file (engine/language/grammar.hpp): the rules, or a
 // LanguageError naming the file and line, never a crash.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "engine/grammar.hpp"
+#include "engine/language/grammar.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

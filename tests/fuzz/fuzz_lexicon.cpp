@@ -1,10 +1,10 @@
-// libFuzzer target: any bytes as a lexicon file (engine/lexicon.hpp), and a parser
+// libFuzzer target: any bytes as a lexicon file (engine/language/lexicon.hpp), and a parser
 // built from it with Trisk's grammar: entries, or a LanguageError naming the file, never a crash.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "engine/parser.hpp"
+#include "engine/language/parser.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const osm::Grammar grammar =

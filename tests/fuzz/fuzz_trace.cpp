@@ -1,4 +1,4 @@
-// libFuzzer target: any bytes as a trace line (engine/trace_reader.hpp), a trace header
+// libFuzzer target: any bytes as a trace line (engine/trace/trace_reader.hpp), a trace header
 // (tools/cli/trace_header.hpp) and a golden digest (sim/trace_digest.hpp): read or refused, never
 // a crash; a record read back gives the same values when read again.
 #include <cstddef>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "sim/trace_digest.hpp"
 #include "tools/cli/trace_header.hpp"
 

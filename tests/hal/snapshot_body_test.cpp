@@ -8,7 +8,7 @@
 #include <string>
 
 #include "behaviors/trisk.hpp"
-#include "engine/planning.hpp"
+#include "engine/planning/planning.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/hardware.hpp"
 #include "sim/trisk.hpp"

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/grammar.hpp"
-#include "engine/lexicon.hpp"
-#include "engine/parser.hpp"
+#include "engine/language/grammar.hpp"
+#include "engine/language/lexicon.hpp"
+#include "engine/language/parser.hpp"
 #include "hal/speech/closed_loop.hpp"
 #include "hal/speech/recognizer.hpp"
 #include "hal/speech/recognizer_grammar.hpp"

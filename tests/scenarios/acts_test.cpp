@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "behaviors/trisk.hpp"
-#include "engine/awaitables.hpp"
+#include "engine/core/awaitables.hpp"
 #include "sim/board.hpp"
 #include "sim/judge.hpp"
 #include "sim/scenario_run.hpp"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "scripted.hpp"
 #include "sim/trisk.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "hal/camera_geometry.hpp"
 #include "scripted.hpp"
 #include "sim/trisk.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "behaviors/action_config.hpp"
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "scripted.hpp"
 #include "sim/board.hpp"
 #include "sim/trisk.hpp"

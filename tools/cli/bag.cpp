@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 
 #include "tools/cli/data.hpp"
 #include "tools/cli/ros.hpp"

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/awaitables.hpp"
-#include "engine/planning.hpp"
+#include "engine/core/awaitables.hpp"
+#include "engine/planning/planning.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/awaitables.hpp"
-#include "engine/engine.hpp"
+#include "engine/core/awaitables.hpp"
+#include "engine/core/engine.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
 

@@ -14,10 +14,10 @@
 #include <string>
 #include <utility>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "sim/trisk.hpp"
-#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/timing.hpp"
 
 namespace osm::cli {

@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "behaviors/trisk.hpp"
-#include "engine/parser.hpp"
-#include "engine/reference.hpp"
+#include "engine/belief/reference.hpp"
+#include "engine/language/parser.hpp"
 #include "sim/board.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/token_trial.hpp"

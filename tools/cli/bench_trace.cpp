@@ -1,8 +1,8 @@
 // `osm bench trace`: what a trace record costs to write and to read back, beside a JSON
-// library writing the same record — the figure that keeps the writer (engine/trace.cpp,
-// inside every tick) hand-written while the reader (engine/trace_reader.cpp) uses simdjson.
+// library writing the same record — the figure that keeps the writer (engine/trace/trace.cpp,
+// inside every tick) hand-written while the reader (engine/trace/trace_reader.cpp) uses simdjson.
 //
-//  ns_per_record_written        engine/trace.hpp's Record: a history.attribute record with a
+//  ns_per_record_written        engine/trace/trace.hpp's Record: a history.attribute record with a
 //                               three-number vector, hashed and appended to a string
 //  ns_per_record_nlohmann       the same record built as an nlohmann::json object and dumped
 //  ns_per_record_read           TraceRecord::parse of that line, and its tick, kind and value
@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/trace.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/timing.hpp"
 

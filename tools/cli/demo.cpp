@@ -10,10 +10,10 @@
 #include <string>
 #include <string_view>
 
-#include "engine/awaitables.hpp"
-#include "engine/engine.hpp"
-#include "engine/outcome_store.hpp"
-#include "engine/planning.hpp"
+#include "engine/core/awaitables.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/planning/outcome_store.hpp"
+#include "engine/planning/planning.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
@@ -34,7 +34,7 @@ constexpr double kTicksPerSecond = 100;
 
 // The first difference between the recorded trace and the new one.
 struct Divergence {
-  std::size_t index = 0;  // the record's position, from 1
+  std::size_t index = 0;           // the record's position, from 1
   std::string recorded, replayed;  // either empty where that trace had ended
   std::deque<std::string> before;  // the records before it, the same in both
 };

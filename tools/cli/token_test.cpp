@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/trace.hpp"
+#include "engine/trace/trace.hpp"
 #include "sim/judge.hpp"
 #include "sim/token_test.hpp"
 #include "tools/cli/args.hpp"

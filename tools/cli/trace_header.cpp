@@ -1,8 +1,8 @@
 // A trace file's header line — see trace_header.hpp.
 #include "tools/cli/trace_header.hpp"
 
-#include "engine/trace.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "tools/cli/build_id.hpp"
 
 namespace osm::cli {

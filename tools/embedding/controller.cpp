@@ -7,7 +7,7 @@
 
 #include "behaviors/data_dir.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/planning.hpp"
+#include "engine/planning/planning.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/hardware.hpp"
 

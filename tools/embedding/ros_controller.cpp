@@ -7,7 +7,7 @@
 
 #include "behaviors/data_dir.hpp"
 #include "behaviors/trisk.hpp"
-#include "engine/planning.hpp"
+#include "engine/planning/planning.hpp"
 #include "hal/ros/ros_body.hpp"
 
 int main(int argc, char** argv) {

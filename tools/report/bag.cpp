@@ -3,7 +3,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/vision/color_model.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/report/overlay.hpp"

@@ -7,7 +7,7 @@
 #pragma once
 #include <opencv2/core.hpp>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "hal/camera_geometry.hpp"
 #include "hal/device_interfaces.hpp"
 

@@ -6,8 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
-#include "engine/trace.hpp"
-#include "engine/trace_reader.hpp"
+#include "engine/trace/trace.hpp"
+#include "engine/trace/trace_reader.hpp"
 #include "tools/report/output_file.hpp"
 
 namespace osm::report {

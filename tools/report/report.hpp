@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "hal/camera_geometry.hpp"
 #include "hal/device_interfaces.hpp"
 #include "sim/scenario.hpp"
