@@ -13,7 +13,7 @@ simdjson = dependency('simdjson', include_type : 'system')  # the trace reader
 subsystems = [
   # name, sources, headers, the subsystems and libraries it depends on
   ['base', ['utf8.cpp'], ['ids.hpp', 'time.hpp', 'utf8.hpp', 'value.hpp'], [], []],
-  ['trace', ['trace.cpp', 'trace_reader.cpp'], ['trace.hpp', 'trace_reader.hpp'], ['base'],
+  ['trace', ['trace.cpp', 'trace_reader.cpp'], ['events.hpp', 'trace.hpp', 'trace_reader.hpp'], ['base'],
     [simdjson]],
   ['belief', ['belief_context.cpp', 'history.cpp', 'reference.cpp'],
     ['belief_context.hpp', 'history.hpp', 'reference.hpp', 'schema.hpp'], ['base'], []],

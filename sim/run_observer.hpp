@@ -7,17 +7,21 @@
 #include <string_view>
 
 #include "engine/core/engine.hpp"
+#include "engine/trace/events.hpp"
 #include "hal/robot.hpp"
+#include "sim/judgement.hpp"
 
 namespace osm::sim {
 
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  // Every trace record, as written.
-  virtual void record(std::string_view /*record*/) {}
+  // Every event of the run as it happens (engine/trace/events.hpp), with its trace record.
+  virtual void record(const Traced& /*event*/) {}
   // A readable line per happening (sim/scenario_run.hpp's narrative()), the results last.
   virtual void narrate(const std::string& /*line*/) {}
+  // Each expectation's result when the run ends, with the line narrate() was given for it.
+  virtual void expectation(const ExpectationResult& /*result*/, const std::string& /*line*/) {}
   // After every tick: the engine (its belief context) and the robot as the behaviors reach it.
   virtual void ticked(const Engine& /*engine*/, const hal::Robot& /*robot*/) {}
   // Every new camera frame, after the tick that took it.

@@ -15,7 +15,6 @@
 #include "engine/core/engine.hpp"
 #include "engine/planning/outcome_store.hpp"
 #include "engine/planning/planning.hpp"
-#include "engine/trace/trace_reader.hpp"
 #include "sim/judge.hpp"
 #include "sim/scenario_world.hpp"
 
@@ -56,25 +55,23 @@ std::string describe(const Event& e) {
 
 }  // namespace
 
-std::optional<std::string> narrative(std::string_view record, SimTime tick) {
-  // The kinds told, as the trace writes them (a record is parsed only when it is one of these:
-  // the listener runs inside every tick).
-  static constexpr std::string_view kShown[] = {
-      "\"ev\":\"plan.supported\"",   "\"ev\":\"plan.attached\"",   "\"ev\":\"plan.discarded\"",
-      "\"ev\":\"plan.unplannable\"", "\"ev\":\"plan.root_ended\"", "\"ev\":\"history.outcome\"",
-      "\"ev\":\"schema.created\"",   "\"ev\":\"schema.merged\"",   "\"ev\":\"schema.deleted\"",
-      "\"ev\":\"schema.resolved\""};
-  const auto told = [&](std::string_view ev) { return record.find(ev) != std::string_view::npos; };
-  if (std::none_of(std::begin(kShown), std::end(kShown), told)) return std::nullopt;
-  const std::optional<TraceRecord> r = TraceRecord::parse(record);
-  if (!r || r->tick() < 0) return std::nullopt;
-  std::string rest;  // the fields after the tick and the kind, as written
-  for (const TraceRecord::Field& f : r->fields()) {
-    if (f.key == "t" || f.key == "ev") continue;
-    rest += (rest.empty() ? "\"" : ",\"") + std::string(f.key) + "\":" + std::string(f.value);
+std::optional<std::string> narrative(Tick at, const TraceEvent& event, SimTime tick) {
+  switch (kind_of(event)) {
+    case EventKind::PlanSupported:
+    case EventKind::PlanAttached:
+    case EventKind::PlanDiscarded:
+    case EventKind::PlanUnplannable:
+    case EventKind::PlanRootEnded:
+    case EventKind::HistoryOutcome:
+    case EventKind::SchemaCreated:
+    case EventKind::SchemaMerged:
+    case EventKind::SchemaDeleted:
+    case EventKind::SchemaResolved: break;
+    default: return std::nullopt;
   }
-  const double t = static_cast<double>(r->tick()) * static_cast<double>(tick) / 1e6;
-  return stamp(t) + std::string(r->kind()) + (rest.empty() ? "" : " " + rest);
+  const std::string fields = fields_text(event);
+  const double t = static_cast<double>(at) * static_cast<double>(tick) / 1e6;
+  return stamp(t) + std::string(name(kind_of(event))) + (fields.empty() ? "" : " " + fields);
 }
 
 bool RunReport::all_met() const {
@@ -146,9 +143,9 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   Engine engine;
   engine.trace().write_to(options.trace);
   if (!options.observers.empty()) {
-    engine.trace().listen([&, tick = engine.tick_period()](std::string_view record) {
-      tell([&](RunObserver& o) { o.record(record); });
-      if (auto line = narrative(record, tick)) narrate(*line);
+    engine.trace().listen([&, tick = engine.tick_period()](const Traced& e) {
+      tell([&](RunObserver& o) { o.record(e); });
+      if (auto line = narrative(e.tick, e.event, tick)) narrate(*line);
     });
   }
   engine.attach(&world->body());
@@ -157,12 +154,13 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   Planning planning(engine);
   planning.attach(store.get());
 
-  {
-    Trace::Record start = engine.trace().event(0, "scenario.start");
-    start.str("name", scenario.name).str("source", hex64(scenario.source_hash)).num("seed", seed);
-    if (scenario.after) start.str("after", hex64(scenario.after->source_hash));
-    start.num("outcomes", store ? store->outcomes() : 0);  // what the robot remembers
-  }
+  engine.trace().emit(
+      0, events::ScenarioStart{
+             .name = scenario.name,
+             .source = scenario.source_hash,
+             .seed = seed,
+             .after = scenario.after ? std::optional(scenario.after->source_hash) : std::nullopt,
+             .outcomes = store ? store->outcomes() : 0});
   if (scenario.pick_up_shows) engine.set_parameter(kPickUpShows, 1.0);
   if (options.install) {
     behaviors = options.install(engine, planning, *world, scenario);
@@ -186,16 +184,13 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
       const std::optional<double> previous = i == 0 ? std::optional<double>(0.0) : fired[i - 1];
       if (fired[i] || !judge.triggered(e.when, now_s, previous)) continue;
       fired[i] = now_s;
-      engine.trace()
-          .event(engine.now(), "scenario.event")
-          .num("line", e.line)
-          .str("what", describe(e));
+      engine.trace().emit(engine.now(), events::ScenarioEvent{.line = e.line, .what = describe(e)});
       narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
                                                          : "event: " + describe(e)));
       std::string heard;
       if (e.kind == Event::Kind::SayAudio) {
         heard = options.listen(e.audio);
-        engine.trace().event(engine.now(), "speech.recognized").str("words", heard);
+        engine.trace().emit(engine.now(), events::SpeechRecognized{.words = heard});
         narrate(stamp(now_s) + "person says (heard from audio) \"" + heard + "\"");
       }
       world->fire(i, heard, now_s);
@@ -227,7 +222,7 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
     }
     const auto& spoken = world->truth().spoken;
     for (; said < spoken.size(); ++said) {
-      engine.trace().event(engine.now(), "speech.out").str("text", spoken[said]);
+      engine.trace().emit(engine.now(), events::SpeechOut{.text = spoken[said]});
       tell([&](RunObserver& o) { o.said(spoken[said], now_s); });
       narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
     }
@@ -239,18 +234,20 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
   for (const Fall& f : report.fell) narrate(stamp(f.at_s) + f.id + " fell off the table");
   report.results = judge.results();
   for (const ExpectationResult& r : report.results) {
-    narrate(std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +
-            std::to_string(r.expectation->line) + " " + r.expectation->text + " — " + r.observed);
+    const std::string line = std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +
+                             std::to_string(r.expectation->line) + " " + r.expectation->text +
+                             " — " + r.observed;
+    narrate(line);
+    tell([&](RunObserver& o) { o.expectation(r, line); });
   }
   {
-    const std::string state = hex64(world->truth().physics);
     std::int64_t met = 0;
     for (const auto& r : report.results) met += r.met;
-    engine.trace()
-        .event(engine.now(), "scenario.end")
-        .str("physics", state)
-        .num("met", met)
-        .num("expectations", static_cast<std::int64_t>(report.results.size()));
+    engine.trace().emit(
+        engine.now(),
+        events::ScenarioEnd{.physics = world->truth().physics,
+                            .met = met,
+                            .expectations = static_cast<std::int64_t>(report.results.size())});
   }
   report.trace_hash = engine.trace().hash();
   report.trace_events = engine.trace().events();

@@ -63,9 +63,9 @@ struct RunReport {
   bool all_met() const;
 };
 
-// The narrative line for a trace record a reader should see — plan changes, outcomes, new,
-// merged and deleted schemas — stamped with its sim time; nothing for the rest.
-std::optional<std::string> narrative(std::string_view record, SimTime tick);
+// The narrative line for an event a reader should see — plan changes, outcomes, new, merged,
+// deleted and resolved schemas — stamped with its sim time (`tick` µs a tick); nothing for the rest.
+std::optional<std::string> narrative(Tick at, const TraceEvent& event, SimTime tick);
 
 RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
                        const RunOptions& options = {});

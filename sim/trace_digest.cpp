@@ -9,23 +9,21 @@
 #include <stdexcept>
 
 #include "engine/trace/trace.hpp"
-#include "engine/trace/trace_reader.hpp"
 
 namespace osm::sim {
-namespace {}  // namespace
-
 TraceDigester::TraceDigester(std::int64_t ticks_per_second)
     : per_second_(ticks_per_second), running_(fnv1a64({})) {}
 
-void TraceDigester::add(std::string_view record) {
-  if (const auto r = TraceRecord::parse(record); r && r->tick() >= 0) {
-    const auto second = static_cast<std::size_t>(r->tick() / per_second_);
+void TraceDigester::record(const Traced& e) {
+  if (e.tick >= 0) {
+    const auto second = static_cast<std::size_t>(e.tick / per_second_);
     while (d_.seconds.size() < second) d_.seconds.push_back(running_);
-    auto it = d_.kinds.find(r->kind());
-    if (it == d_.kinds.end()) it = d_.kinds.emplace(std::string(r->kind()), 0).first;
+    const std::string_view kind = name(kind_of(e.event));
+    auto it = d_.kinds.find(kind);
+    if (it == d_.kinds.end()) it = d_.kinds.emplace(std::string(kind), 0).first;
     ++it->second;
   }
-  running_ = fnv1a64(record, running_);
+  running_ = fnv1a64(e.record, running_);
   ++d_.events;
 }
 

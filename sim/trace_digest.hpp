@@ -33,13 +33,11 @@ struct TraceDigest {
   std::vector<std::uint64_t> seconds;  // running hash at the end of each simulated second
 };
 
-// Builds a digest from trace records as they are written (each a line with its newline); as
-// a run's observer, from the run's.
+// Builds a digest of a run as its observer, from each event's tick, kind and trace record.
 class TraceDigester : public RunObserver {
  public:
   explicit TraceDigester(std::int64_t ticks_per_second = 100);
-  void add(std::string_view record);
-  void record(std::string_view r) override { add(r); }
+  void record(const Traced& e) override;
   TraceDigest finish();  // the digest of everything added
 
  private:

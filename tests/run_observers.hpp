@@ -9,11 +9,11 @@
 
 namespace osm::test {
 
-// Every trace record of the run, to `f`.
+// Every event of the run, to `f`.
 struct OnRecord : sim::RunObserver {
-  explicit OnRecord(std::function<void(std::string_view)> f) : to(std::move(f)) {}
-  void record(std::string_view r) override { to(r); }
-  std::function<void(std::string_view)> to;
+  explicit OnRecord(std::function<void(const Traced&)> f) : to(std::move(f)) {}
+  void record(const Traced& e) override { to(e); }
+  std::function<void(const Traced&)> to;
 };
 
 // Every narrative line of the run, to `f`.

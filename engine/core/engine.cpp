@@ -130,13 +130,12 @@ ProcessId Engine::instantiate(std::string_view class_name, std::vector<SchemaId>
     if (s != kNoSchema) belief_.schema(s)->processes.insert(p.id);
   }
 
-  trace_.event(now_, "process.created")
-      .num("pid", p.id)
-      .str("class", cls->name)
-      .str("kind", to_string(cls->kind))
-      .ids("bind", p.bindings)
-      .num("owner", owner)
-      .real("priority", p.priority);
+  trace_.emit(now_, events::ProcessCreated{.pid = p.id,
+                                           .cls = cls->name,
+                                           .process_kind = to_string(cls->kind),
+                                           .bind = p.bindings,
+                                           .owner = owner,
+                                           .priority = p.priority});
   return p.id;
 }
 
@@ -162,11 +161,8 @@ void Engine::rebind(ProcessId id, std::size_t slot, SchemaId schema) {
   p.bindings[slot] = schema;
   if (Schema* s = belief_.schema(old); s && !p.is_bound_to(old)) s->processes.erase(id);
   if (Schema* s = belief_.schema(schema)) s->processes.insert(id);
-  trace_.event(now_, "process.rebound")
-      .num("pid", id)
-      .str("slot", p.cls->slots[slot].name)
-      .num("from", old)
-      .num("to", schema);
+  trace_.emit(now_, events::ProcessRebound{
+                        .pid = id, .slot = p.cls->slots[slot].name, .from = old, .to = schema});
 }
 
 void Engine::release(ProcessId id) {
@@ -233,11 +229,11 @@ void Engine::activate(Process& p) {
   p.run->state = ProcessState::Active;
   if (!first) {
     p.resumed_at = now_;
-    trace_.event(now_, "process.resumed").num("pid", p.id);
+    trace_.emit(now_, events::ProcessResumed{.pid = p.id});
     return;
   }
   p.activated_at = now_;
-  trace_.event(now_, "process.activated").num("pid", p.id);
+  trace_.emit(now_, events::ProcessActivated{.pid = p.id});
   try {
     Behavior::Handle root = p.cls->function(ProcessRef(*this, p.id)).release(p, p.returned);
     p.root = root;
@@ -250,9 +246,12 @@ void Engine::activate(Process& p) {
 void Engine::arbitrate() {
   for (const Arbiter::Change& change : arbiter_.arbitrate(contenders_, resources_.size())) {
     Process& p = *change.process;
-    const char* kind = change.gained ? "resource.granted" : "resource.lost";
     for (ResourceId r : p.cls->needs) {
-      trace_.event(now_, kind).str("res", resources_.name(r)).num("pid", p.id);
+      if (change.gained) {
+        trace_.emit(now_, events::ResourceGranted{.res = resources_.name(r), .pid = p.id});
+      } else {
+        trace_.emit(now_, events::ResourceLost{.res = resources_.name(r), .pid = p.id});
+      }
     }
     if (change.gained) {
       activate(p);
@@ -262,7 +261,7 @@ void Engine::arbitrate() {
              Ending::Failed);
     } else if (p.run->state == ProcessState::Active) {
       p.run->state = ProcessState::Suspended;
-      trace_.event(now_, "process.suspended").num("pid", p.id);
+      trace_.emit(now_, events::ProcessSuspended{.pid = p.id});
     }
   }
 }
@@ -339,19 +338,17 @@ void Engine::finish(Process& p, Outcome outcome, Ending ending) {
     arbiter_.release(p);
     p.run->holds_resources = false;
     for (ResourceId r : p.cls->needs) {
-      trace_.event(now_, "resource.released").str("res", resources_.name(r)).num("pid", p.id);
+      trace_.emit(now_, events::ResourceReleased{.res = resources_.name(r), .pid = p.id});
     }
   }
   if (p.root) std::exchange(p.root, {}).destroy();  // RAII cleanup, innermost frame first
   p.run->resume_at = {};
   p.run->wait = {};
 
-  {
-    auto rec = trace_.event(now_, "process.finished");
-    rec.num("pid", p.id).flag("ok", p.outcome.ok());
-    if (!p.outcome.ok()) rec.str("reason", p.outcome.reason());
-    if (has_value(p.outcome.value())) rec.value("value", p.outcome.value());
-  }
+  trace_.emit(now_, events::ProcessFinished{.pid = p.id,
+                                            .ok = p.outcome.ok(),
+                                            .reason = p.outcome.reason(),
+                                            .value = &p.outcome.value()});
   if (ending == Ending::Returned && was_active) record_outcome(p);
 
   for (SchemaId s : p.bindings) {
@@ -383,10 +380,12 @@ void Engine::record_outcome(const Process& p) {
     if (Schema* schema = belief_.schema(s)) schema->history.append(entry);
   }
   belief_.class_history(p.class_id).append(entry);
-  auto rec = trace_.event(now_, "history.outcome");
-  rec.str("class", p.cls->name).num("pid", p.id).ids("bind", p.bindings).flag("ok", p.outcome.ok());
-  if (!p.outcome.ok()) rec.str("reason", p.outcome.reason());
-  rec.num("elapsed", now_ - p.activated_at);
+  trace_.emit(now_, events::HistoryOutcome{.cls = p.cls->name,
+                                           .pid = p.id,
+                                           .bind = p.bindings,
+                                           .ok = p.outcome.ok(),
+                                           .reason = p.outcome.reason(),
+                                           .elapsed = now_ - p.activated_at});
 }
 
 void Engine::reclaim() {
@@ -422,11 +421,8 @@ SchemaId Engine::create_schema(SchemaType type, std::string label,
   }
   Schema& s = belief_.add_schema(type, std::move(label), now_);
   const SchemaId id = s.id;
-  trace_.event(now_, "schema.created")
-      .num("schema", id)
-      .str("type", to_string(type))
-      .str("label", s.label)
-      .num("by", requester);
+  trace_.emit(now_, events::SchemaCreated{
+                        .schema = id, .type = to_string(type), .label = s.label, .by = requester});
   const ProcessId coordinator = instantiate(coordination_class, {id});
   belief_.schema(id)->coordinator = coordinator;
   return id;
@@ -445,7 +441,7 @@ void Engine::delete_schema(SchemaId id, std::string reason) {
     }
   }
   belief_.remove_schema(id);
-  trace_.event(now_, "schema.deleted").num("schema", id);
+  trace_.emit(now_, events::SchemaDeleted{.schema = id});
 }
 
 void Engine::merge_schemas(SchemaId kept, SchemaId absorbed) {
@@ -457,7 +453,7 @@ void Engine::merge_schemas(SchemaId kept, SchemaId absorbed) {
   move_bindings(*gone, *keep, "schema " + std::to_string(absorbed) + " merged");
   keep->history.absorb(gone->history);
   belief_.remove_schema(absorbed);
-  trace_.event(now_, "schema.merged").num("kept", kept).num("absorbed", absorbed);
+  trace_.emit(now_, events::SchemaMerged{.kept = kept, .absorbed = absorbed});
 }
 
 void Engine::resolve_reference(SchemaId reference, SchemaId referent) {
@@ -469,7 +465,7 @@ void Engine::resolve_reference(SchemaId reference, SchemaId referent) {
   }
   move_bindings(*ref, *obj, {});
   belief_.remove_schema(reference);
-  trace_.event(now_, "schema.resolved").num("reference", reference).num("referent", referent);
+  trace_.emit(now_, events::SchemaResolved{.reference = reference, .referent = referent});
 }
 
 void Engine::move_bindings(Schema& from, Schema& to, const std::string& coordinator_reason) {
@@ -489,25 +485,25 @@ void Engine::move_bindings(Schema& from, Schema& to, const std::string& coordina
 }
 
 void Engine::set_parameter(std::string_view name, std::optional<double> value) {
-  auto rec = trace_.event(now_, "parameter.set");
-  rec.str("name", name);
+  trace_.emit(now_, events::ParameterSet{.name = name, .value = value});
   if (value) {
-    rec.real("value", *value);
     parameters_.set(name, *value);
   } else {
-    rec.str("value", "default");
     parameters_.erase(name);
   }
 }
 
 // ---------------------------------------------------------------- history writes
 
-void Engine::append_attribute(InteractionHistory& h, Trace::Record& rec, ProcessId writer,
+void Engine::append_attribute(InteractionHistory& h, SchemaId schema, ProcessId writer,
                               std::string_view field, Value value,
                               std::optional<double> confidence) {
-  rec.str("field", field).value("value", value).num("src", writer);
-  if (confidence) rec.real("conf", *confidence);
   h.append({now_, writer, Attribute{std::string(field), std::move(value), confidence}});
+  trace_.emit(now_, events::HistoryAttribute{.schema = schema,
+                                             .field = field,
+                                             .value = &h.entries().back().attribute()->value,
+                                             .src = writer,
+                                             .conf = confidence});
 }
 
 void Engine::write(ProcessId writer, SchemaId schema, std::string_view field, Value value,
@@ -519,8 +515,7 @@ void Engine::write(ProcessId writer, SchemaId schema, std::string_view field, Va
                           ") is not bound to schema " + std::to_string(schema) +
                           " and may not write '" + std::string(field) + "' to its history");
   }
-  append_attribute(s->history, trace_.event(now_, "history.attribute").num("schema", schema),
-                   writer, field, std::move(value), confidence);
+  append_attribute(s->history, schema, writer, field, std::move(value), confidence);
 }
 
 void Engine::write_own(ProcessId writer, std::string_view field, Value value,
@@ -530,9 +525,8 @@ void Engine::write_own(ProcessId writer, std::string_view field, Value value,
     throw PermissionError("process " + std::to_string(writer) + " (" + p.cls->name +
                           ") has binding slots: it writes to its schemas' histories, not its own");
   }
-  append_attribute(belief_.unbound_history(writer),
-                   trace_.event(now_, "history.attribute").num("process", writer), writer, field,
-                   std::move(value), confidence);
+  append_attribute(belief_.unbound_history(writer), kNoSchema, writer, field, std::move(value),
+                   confidence);
 }
 
 }  // namespace osm

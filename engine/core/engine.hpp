@@ -169,7 +169,7 @@ class Engine {
   // is left bound to nothing, and cancelled with `coordinator_reason` unless that is empty.
   void move_bindings(Schema& from, Schema& to, const std::string& coordinator_reason);
   void record_outcome(const Process& p);
-  void append_attribute(InteractionHistory& h, Trace::Record& rec, ProcessId writer,
+  void append_attribute(InteractionHistory& h, SchemaId schema, ProcessId writer,
                         std::string_view field, Value value, std::optional<double> confidence);
 
   EngineConfig config_;

@@ -76,16 +76,14 @@ void Planning::attach_child(ProcessId condition, const Suggestion& s, const char
   const ProcessId child = spawn_child(condition, engine_.classes().at(s.cls).name, s.bindings);
   nodes_.at(child).predicted = s.prediction;
   nodes_.at(condition).children = {child};
-  engine_.trace()
-      .event(engine_.now(), "plan.attached")
-      .num("condition", condition)
-      .num("pid", child)
-      .str("class", engine_.classes().at(s.cls).name)
-      .ids("bind", s.bindings)
-      .real("p", s.prediction.likelihood)
-      .real("t_r", s.prediction.success_rate_s)
-      .real("k", s.prediction.k)
-      .str("why", why);
+  engine_.trace().emit(engine_.now(), events::PlanAttached{.condition = condition,
+                                                           .pid = child,
+                                                           .cls = engine_.classes().at(s.cls).name,
+                                                           .bind = s.bindings,
+                                                           .p = s.prediction.likelihood,
+                                                           .t_r = s.prediction.success_rate_s,
+                                                           .k = s.prediction.k,
+                                                           .why = why});
 }
 
 void Planning::plan_cycle() {
@@ -133,10 +131,9 @@ void Planning::plan_cycle() {
       return;
     }
     nodes_.at(target).unplannable = true;
-    engine_.trace()
-        .event(engine_.now(), "plan.unplannable")
-        .num("condition", target)
-        .num("suggestions", static_cast<std::int64_t>(s.size()));
+    engine_.trace().emit(
+        engine_.now(), events::PlanUnplannable{.condition = target,
+                                               .suggestions = static_cast<std::int64_t>(s.size())});
     return;
   }
   attach_child(target, s.front(), "planned");

@@ -43,11 +43,9 @@ ProcessId Planning::support(Motivation& motivation, std::string_view cls,
   PlanNode& n = nodes_[id];
   n.motivation = &motivation;
   n.support = score;
-  engine_.trace()
-      .event(engine_.now(), "plan.supported")
-      .num("pid", id)
-      .str("motivation", motivation.name())
-      .real("score", score);
+  engine_.trace().emit(
+      engine_.now(),
+      events::PlanSupported{.pid = id, .motivation = motivation.name(), .score = score});
   return id;
 }
 
@@ -193,11 +191,9 @@ void Planning::revise() {
         drop(child, "condition became true");
         n.children.clear();
       } else if (c == nullptr || c->finished()) {  // failed (or done yet not true): re-plan
-        engine_.trace()
-            .event(engine_.now(), "plan.discarded")
-            .num("condition", id)
-            .num("pid", child)
-            .flag("ok", c && c->outcome.ok());
+        engine_.trace().emit(
+            engine_.now(),
+            events::PlanDiscarded{.condition = id, .pid = child, .ok = c && c->outcome.ok()});
         if (c && !c->outcome.ok()) {
           n.failed_cls = c->class_id;
           n.failed_bindings = c->bindings;
@@ -208,12 +204,11 @@ void Planning::revise() {
       } else if (const PlanNode* cn = node(child);
                  cn && cn->predicted.outcome_time_s > 0 &&
                  elapsed_s(*c) > config_.overtime_factor * cn->predicted.outcome_time_s) {
-        engine_.trace()
-            .event(engine_.now(), "plan.overtime")
-            .num("condition", id)
-            .num("pid", child)
-            .real("elapsed_s", elapsed_s(*c))
-            .real("predicted_s", cn->predicted.outcome_time_s);
+        engine_.trace().emit(engine_.now(),
+                             events::PlanOvertime{.condition = id,
+                                                  .pid = child,
+                                                  .elapsed_s = elapsed_s(*c),
+                                                  .predicted_s = cn->predicted.outcome_time_s});
         record_outcome(c->class_id, c->bindings, false, elapsed_s(*c));
         drop(child, "overtime");
         n.children.clear();
@@ -243,9 +238,10 @@ void Planning::end_root(ProcessId root, bool achieved, const std::string& reason
     engine_.release(root);
   }
   forget(root);
-  auto rec = engine_.trace().event(engine_.now(), "plan.root_ended");
-  rec.num("pid", root).str("motivation", m->name()).flag("achieved", achieved);
-  if (!reason.empty()) rec.str("reason", reason);
+  engine_.trace().emit(
+      engine_.now(),
+      events::PlanRootEnded{
+          .pid = root, .motivation = m->name(), .achieved = achieved, .reason = reason});
   m->root_ended(*this, root, achieved, reason);
 }
 

@@ -1,9 +1,10 @@
-// The event trace — see trace.hpp.
+// The event trace and the events' fields — see trace.hpp and events.hpp.
 #include "engine/trace/trace.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "engine/base/utf8.hpp"
 
@@ -97,72 +98,91 @@ void append_json_value(std::string& out, const Value& value) {
   std::visit(Visitor{out}, value);
 }
 
-Trace::Record Trace::event(Tick tick, std::string_view kind) {
+void FieldWriter::key(std::string_view k) {
+  out_.push_back(',');
+  append_json_string(out_, k);
+  out_.push_back(':');
+}
+
+FieldWriter& FieldWriter::num(std::string_view k, std::int64_t v) {
+  key(k);
+  append_integer(out_, v);
+  return *this;
+}
+
+FieldWriter& FieldWriter::real(std::string_view k, double v) {
+  key(k);
+  append_number(out_, v);
+  return *this;
+}
+
+FieldWriter& FieldWriter::flag(std::string_view k, bool v) {
+  key(k);
+  out_ += v ? "true" : "false";
+  return *this;
+}
+
+FieldWriter& FieldWriter::str(std::string_view k, std::string_view v) {
+  key(k);
+  append_json_string(out_, v);
+  return *this;
+}
+
+FieldWriter& FieldWriter::value(std::string_view k, const Value& v) {
+  key(k);
+  append_json_value(out_, v);
+  return *this;
+}
+
+FieldWriter& FieldWriter::ids(std::string_view k, std::span<const std::uint32_t> v) {
+  key(k);
+  out_.push_back('[');
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out_.push_back(',');
+    append_integer(out_, v[i]);
+  }
+  out_.push_back(']');
+  return *this;
+}
+
+FieldWriter& FieldWriter::hash(std::string_view k, std::uint64_t v) { return str(k, hex64(v)); }
+
+std::string_view name(EventKind kind) {
+  static constexpr std::string_view kNames[] = {
+      "process.created",   "process.rebound",   "process.activated", "process.resumed",
+      "process.suspended", "process.finished",  "resource.granted",  "resource.lost",
+      "resource.released", "history.attribute", "history.outcome",   "schema.created",
+      "schema.deleted",    "schema.merged",     "schema.resolved",   "parameter.set",
+      "plan.supported",    "plan.attached",     "plan.discarded",    "plan.overtime",
+      "plan.unplannable",  "plan.root_ended",   "scenario.start",    "scenario.event",
+      "scenario.end",      "speech.recognized", "speech.out"};
+  static_assert(std::size(kNames) == std::variant_size_v<TraceEvent>);
+  return kNames[static_cast<std::size_t>(kind)];
+}
+
+std::string fields_text(const TraceEvent& e) {
+  std::string out;
+  FieldWriter w(out);
+  std::visit([&](const auto& ev) { ev.fields(w); }, e);
+  if (!out.empty()) out.erase(0, 1);  // the first field's comma
+  return out;
+}
+
+void Trace::emit(Tick tick, const TraceEvent& event) {
   line_.clear();
   line_ += "{\"t\":";
   append_integer(line_, tick);
   line_ += ",\"ev\":";
-  append_json_string(line_, kind);
-  return Record(*this);
-}
-
-Trace::Record::~Record() { trace_.commit(); }
-
-void Trace::Record::key(std::string_view k) {
-  trace_.line_.push_back(',');
-  append_json_string(trace_.line_, k);
-  trace_.line_.push_back(':');
-}
-
-Trace::Record& Trace::Record::num(std::string_view k, std::int64_t v) {
-  key(k);
-  append_integer(trace_.line_, v);
-  return *this;
-}
-
-Trace::Record& Trace::Record::real(std::string_view k, double v) {
-  key(k);
-  append_number(trace_.line_, v);
-  return *this;
-}
-
-Trace::Record& Trace::Record::flag(std::string_view k, bool v) {
-  key(k);
-  trace_.line_ += v ? "true" : "false";
-  return *this;
-}
-
-Trace::Record& Trace::Record::str(std::string_view k, std::string_view v) {
-  key(k);
-  append_json_string(trace_.line_, v);
-  return *this;
-}
-
-Trace::Record& Trace::Record::value(std::string_view k, const Value& v) {
-  key(k);
-  append_json_value(trace_.line_, v);
-  return *this;
-}
-
-Trace::Record& Trace::Record::ids(std::string_view k, std::span<const std::uint32_t> v) {
-  key(k);
-  trace_.line_.push_back('[');
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) trace_.line_.push_back(',');
-    append_integer(trace_.line_, v[i]);
-  }
-  trace_.line_.push_back(']');
-  return *this;
-}
-
-void Trace::commit() {
+  append_json_string(line_, name(kind_of(event)));
+  FieldWriter w(line_);
+  std::visit([&](const auto& ev) { ev.fields(w); }, event);
   line_ += "}\n";
   hash_ = fnv1a64(line_, hash_);
   ++events_;
   bytes_ += line_.size();
   if (keep_text_) text_ += line_;
   if (file_ != nullptr) std::fwrite(line_.data(), 1, line_.size(), file_);
-  if (listener_) listener_(line_);
+  if (listener_) listener_(Traced{tick, event, line_});
 }
 
 }  // namespace osm

@@ -1,6 +1,6 @@
-// docs/architecture.md "Design rules", determinism: every externally visible event (process
-// lifecycle, resource grants, history writes, schema changes; later HAL commands and speech) is one
-// JSON Lines record with its tick:
+// docs/architecture.md "Design rules", determinism: every event of the stream (engine/trace/
+// events.hpp: process lifecycle, resource grants, history writes, schema and plan changes, speech)
+// is one JSON Lines record with its tick:
 //
 //   {"t":12,"ev":"process.finished","pid":7,"ok":false,"reason":"lost resource arm"}
 //
@@ -14,12 +14,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <span>
 #include <string>
 #include <string_view>
 
 #include "engine/base/time.hpp"
 #include "engine/base/value.hpp"
+#include "engine/trace/events.hpp"
 
 namespace osm {
 
@@ -34,36 +34,16 @@ void append_json_value(std::string& out, const Value& value);
 
 class Trace {
  public:
-  // One record under construction; it is written when the builder goes out of scope:
-  //   trace.event(now, "schema.created").num("schema", id).str("type", "object");
-  class Record {
-   public:
-    Record(const Record&) = delete;
-    Record& operator=(const Record&) = delete;
-    ~Record();
-
-    Record& num(std::string_view key, std::int64_t v);
-    Record& real(std::string_view key, double v);
-    Record& flag(std::string_view key, bool v);
-    Record& str(std::string_view key, std::string_view v);
-    Record& value(std::string_view key, const Value& v);
-    Record& ids(std::string_view key, std::span<const std::uint32_t> v);
-
-   private:
-    friend class Trace;
-    explicit Record(Trace& trace) : trace_(trace) {}
-    void key(std::string_view k);
-    Trace& trace_;
-  };
-
-  Record event(Tick tick, std::string_view kind);
+  // Writes `event` as one record and hands it, with the record, to the listener:
+  //   trace.emit(now, events::SchemaCreated{.schema = id, .type = "object", .by = pid});
+  void emit(Tick tick, const TraceEvent& event);
 
   // Where records go besides the hash: kept in memory (for tests, replay and reports) and/or
   // written to a file the caller owns.
   void keep_text(bool keep) { keep_text_ = keep; }
   void write_to(std::FILE* file) { file_ = file; }
-  // Sees every record as written (the line, with its newline) — the scenario runner's narrative.
-  void listen(std::function<void(std::string_view)> listener) { listener_ = std::move(listener); }
+  // Sees every event as it is written — the scenario runner's observers.
+  void listen(std::function<void(const Traced&)> listener) { listener_ = std::move(listener); }
 
   std::uint64_t hash() const { return hash_; }
   std::uint64_t events() const { return events_; }
@@ -71,12 +51,10 @@ class Trace {
   const std::string& text() const { return text_; }
 
  private:
-  void commit();
-
-  std::string line_;  // reused: building a record allocates nothing once warmed up
+  std::string line_;  // reused: writing a record allocates nothing once warmed up
   std::string text_;
   std::FILE* file_ = nullptr;
-  std::function<void(std::string_view)> listener_;
+  std::function<void(const Traced&)> listener_;
   bool keep_text_ = false;
   std::uint64_t hash_ = fnv1a64({});
   std::uint64_t events_ = 0;

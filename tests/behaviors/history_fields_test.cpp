@@ -21,16 +21,14 @@ namespace {
 
 const std::string kSource = OSM_SOURCE_DIR;
 
-// The type a traced value is of, from its first character (JSON as the trace writes it).
-std::string type_of(const std::string& value) {
-  if (value.starts_with("\"unknown\"")) return "unknown";
-  switch (value.front()) {
-    case '"': return "text";
-    case '[': return "vector";
-    case 't':
-    case 'f': return "flag";
-    default: return "number";
-  }
+// The type a written value is of ("unknown" is what a vector field holds when it is not known).
+std::string type_of(const Value& value) {
+  if (const auto* text = std::get_if<std::string>(&value))
+    return *text == "unknown" ? "unknown" : "text";
+  if (std::holds_alternative<Vector>(value)) return "vector";
+  if (std::holds_alternative<bool>(value)) return "flag";
+  if (std::holds_alternative<double>(value)) return "number";
+  return "none";
 }
 
 std::string type_name(FieldType t) {
@@ -55,12 +53,10 @@ TEST(HistoryFields, EveryFieldTheBehaviorsWriteIsListedWithItsType) {
     return std::shared_ptr<void>(
         start_trisk(engine, world.robot(), kSource + "/behaviors", &planning, s.motivations));
   };
-  test::OnRecord types([&](std::string_view record) {
-    if (record.find("\"ev\":\"history.attribute\"") == std::string_view::npos) return;
-    const std::size_t f = record.find("\"field\":\"") + 9;
-    const std::size_t end = record.find('"', f);
-    const std::size_t v = record.find("\"value\":", end) + 8;
-    seen[std::string(record.substr(f, end - f))].insert(type_of(std::string(record.substr(v))));
+  test::OnRecord types([&](const Traced& e) {
+    if (const auto* a = std::get_if<events::HistoryAttribute>(&e.event)) {
+      seen[std::string(a->field)].insert(type_of(*a->value));
+    }
   });
   options.observers = {&types};
   for (const char* file :

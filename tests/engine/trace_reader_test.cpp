@@ -12,18 +12,18 @@ namespace osm {
 namespace {
 
 TEST(TraceReader, ARecordAsWrittenReadsBackFieldByField) {
-  Trace t;
-  t.keep_text(true);
+  std::string line = "{\"t\":7,\"ev\":\"demo\"";  // as engine/trace/trace.cpp begins a record
   const std::vector<std::uint32_t> bound{9, 12};
-  t.event(7, "demo")
+  FieldWriter(line)
       .ids("bind", bound)
       .flag("ok", true)
       .value("value", Vector{1.5, 2})
       .str("s", "a\"b\n\xc3\xa9")
       .real("x", 0.1)
       .num("n", -2);
-  const std::optional<TraceRecord> r = TraceRecord::parse(t.text());
-  ASSERT_TRUE(r.has_value()) << t.text();
+  line += "}\n";
+  const std::optional<TraceRecord> r = TraceRecord::parse(line);
+  ASSERT_TRUE(r.has_value()) << line;
   EXPECT_EQ(r->tick(), 7);
   EXPECT_EQ(r->kind(), "demo");
   EXPECT_EQ(r->integer("n"), -2);
@@ -38,11 +38,8 @@ TEST(TraceReader, ARecordAsWrittenReadsBackFieldByField) {
   ASSERT_EQ(r->fields().size(), 8u);
   EXPECT_EQ(r->fields()[2].key, "bind");
   // The views point into the line read.
-  const std::string line = t.text();
-  const auto again = TraceRecord::parse(line);
-  ASSERT_TRUE(again.has_value());
-  EXPECT_GE(again->raw("value")->data(), line.data());
-  EXPECT_LT(again->raw("value")->data(), line.data() + line.size());
+  EXPECT_GE(r->raw("value")->data(), line.data());
+  EXPECT_LT(r->raw("value")->data(), line.data() + line.size());
 }
 
 TEST(TraceReader, SpacesEscapesAndEmptyArraysAreRead) {

@@ -21,23 +21,52 @@ TEST(Trace, HashIsStandardFnv1a64) {
   EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
 }
 
-TEST(Trace, RecordsAreOneJsonObjectPerLine) {
-  Trace t;
-  t.keep_text(true);
+TEST(Trace, FieldsAreWrittenAsJson) {
+  std::string out;
   const std::vector<std::uint32_t> ids{3, 4};
-  t.event(7, "demo")
+  FieldWriter(out)
       .num("n", -2)
       .real("x", 0.1)
       .str("s", "a\"b\n")
       .value("v", Vector{1.5, 2})
       .ids("ids", ids)
       .flag("ok", true)
-      .real("bad", std::nan(""));
+      .real("bad", std::nan(""))
+      .hash("h", 0xab);
+  EXPECT_EQ(out,
+            ",\"n\":-2,\"x\":0.1,\"s\":\"a\\\"b\\n\",\"v\":[1.5,2],\"ids\":[3,4],\"ok\":true,"
+            "\"bad\":\"nan\",\"h\":\"00000000000000ab\"");
+}
+
+TEST(Trace, EventsAreOneJsonObjectPerLineAndReachTheListenerTyped) {
+  Trace t;
+  t.keep_text(true);
+  std::vector<std::string> seen;
+  t.listen([&](const Traced& e) {
+    const auto* f = std::get_if<events::ProcessFinished>(&e.event);
+    seen.push_back(std::to_string(e.tick) + (f ? " finished " + std::string(f->reason) : " other"));
+    EXPECT_EQ(e.record, t.text().substr(t.text().size() - e.record.size()));
+  });
+  const Value result = 2.5;
+  t.emit(7, events::ProcessFinished{.pid = 4, .ok = false, .reason = "lost resource arm"});
+  t.emit(8, events::ProcessFinished{.pid = 5, .ok = true, .reason = "unused", .value = &result});
+  t.emit(9, events::SchemaMerged{.kept = 2, .absorbed = 3});
   EXPECT_EQ(t.text(),
-            "{\"t\":7,\"ev\":\"demo\",\"n\":-2,\"x\":0.1,\"s\":\"a\\\"b\\n\",\"v\":[1.5,2],"
-            "\"ids\":[3,4],\"ok\":true,\"bad\":\"nan\"}\n");
+            "{\"t\":7,\"ev\":\"process.finished\",\"pid\":4,\"ok\":false,"
+            "\"reason\":\"lost resource arm\"}\n"
+            "{\"t\":8,\"ev\":\"process.finished\",\"pid\":5,\"ok\":true,\"value\":2.5}\n"
+            "{\"t\":9,\"ev\":\"schema.merged\",\"kept\":2,\"absorbed\":3}\n");
+  EXPECT_EQ(seen, (std::vector<std::string>{"7 finished lost resource arm", "8 finished unused",
+                                            "9 other"}));
   EXPECT_EQ(t.hash(), fnv1a64(t.text()));
-  EXPECT_EQ(t.events(), 1u);
+  EXPECT_EQ(t.events(), 3u);
+}
+
+TEST(Trace, EveryKindHasItsName) {
+  EXPECT_EQ(name(EventKind::ProcessCreated), "process.created");
+  EXPECT_EQ(name(EventKind::SpeechOut), "speech.out");
+  EXPECT_EQ(name(kind_of(events::PlanRootEnded{})), "plan.root_ended");
+  EXPECT_EQ(fields_text(events::SchemaDeleted{.schema = 4}), "\"schema\":4");
 }
 
 Behavior Busy(ProcessRef self, int seed) {

@@ -25,8 +25,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     osm::sim::parse_digest(text, "fuzz.golden");
   } catch (const std::runtime_error&) {
   }
-  osm::sim::TraceDigester digester;
-  digester.add(text);
-  digester.finish();
   return 0;
 }

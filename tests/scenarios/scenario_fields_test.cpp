@@ -224,12 +224,13 @@ TEST(ScenarioFields, AnIdleEventWaitsUntilTheRobotHasFinished) {
                                                         &planning, sc.motivations));
   };
   double moved_s = -1, last_action_s = -1;
-  test::OnRecord watch([&](std::string_view rec) {
-    const auto has = [&](const char* what) { return rec.find(what) != std::string_view::npos; };
-    const double t = std::stod(std::string(rec.substr(5, rec.find(',') - 5))) / 100;
-    if (has("\"what\":\"move_object red\"")) moved_s = t;
-    if (has("\"resource.released\"") && (has("\"res\":\"arm\"") || has("\"res\":\"hand\""))) {
-      last_action_s = t;
+  test::OnRecord watch([&](const Traced& e) {
+    const double t = static_cast<double>(e.tick) / 100;
+    if (const auto* fired = std::get_if<events::ScenarioEvent>(&e.event)) {
+      if (fired->what == "move_object red") moved_s = t;
+    }
+    if (const auto* released = std::get_if<events::ResourceReleased>(&e.event)) {
+      if (released->res == "arm" || released->res == "hand") last_action_s = t;
     }
   });
   o.observers = {&watch};

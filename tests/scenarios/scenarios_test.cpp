@@ -478,18 +478,19 @@ TEST(Scenarios, ARunEndingMidMotionCancelsItsProcessesWithTheBodyStillThere) {
       "inline.yaml");
   RunOptions o = with_behaviors();
   bool ended = false;
-  std::vector<std::string> after_end;
-  OnRecord watch([&](std::string_view r) {
-    if (ended) after_end.emplace_back(r);
-    ended |= r.find("\"scenario.end\"") != std::string_view::npos;
+  std::size_t after_end = 0;
+  bool cancelled_action = false;
+  OnRecord watch([&](const Traced& e) {
+    if (ended) {
+      ++after_end;
+      const auto* f = std::get_if<events::ProcessFinished>(&e.event);
+      cancelled_action |= f != nullptr && f->reason == "cancelled";
+    }
+    ended |= std::holds_alternative<events::ScenarioEnd>(e.event);
   });
   o.observers = {&watch};
   run_scenario(s, model(), o);
-  bool cancelled_action = false;
-  for (const std::string& r : after_end) {
-    cancelled_action |= r.find("\"cancelled\"") != std::string::npos;
-  }
-  EXPECT_TRUE(cancelled_action) << after_end.size() << " records after the end";
+  EXPECT_TRUE(cancelled_action) << after_end << " records after the end";
 }
 
 // A scenario past a limit is refused before it runs, naming the file, line and limit;
@@ -662,17 +663,18 @@ TEST(Scenarios, RobotBlockSetsTheModelAndTheCamera) {
 }
 
 TEST(Scenarios, NarrativeShowsPlanChangesAndOutcomesOnly) {
-  EXPECT_EQ(narrative(R"({"t":250,"ev":"plan.attached","parent":4,"pid":9,"class":"Lift"})"
-                      "\n",
+  const std::vector<SchemaId> bind = {3};
+  EXPECT_EQ(narrative(250,
+                      events::PlanAttached{
+                          .condition = 4, .pid = 9, .cls = "Lift", .bind = bind, .why = "planned"},
                       milliseconds(10)),
-            R"([    2.50 s] plan.attached "parent":4,"pid":9,"class":"Lift")");
-  EXPECT_EQ(
-      narrative(R"({"t":3,"ev":"schema.created","schema":2,"type":"object"})", milliseconds(10))
-          .value_or(""),
-      R"([    0.03 s] schema.created "schema":2,"type":"object")");
-  EXPECT_FALSE(
-      narrative(R"({"t":3,"ev":"resource.granted","res":"arm","pid":6})", milliseconds(10)));
-  EXPECT_FALSE(narrative("not a record", milliseconds(10)));
+            R"([    2.50 s] plan.attached "condition":4,"pid":9,"class":"Lift","bind":[3],)"
+            R"("p":0,"t_r":0,"k":0,"why":"planned")");
+  EXPECT_EQ(narrative(3, events::SchemaCreated{.schema = 2, .type = "object", .label = "", .by = 1},
+                      milliseconds(10))
+                .value_or(""),
+            R"([    0.03 s] schema.created "schema":2,"type":"object","label":"","by":1)");
+  EXPECT_FALSE(narrative(3, events::ResourceGranted{.res = "arm", .pid = 6}, milliseconds(10)));
 }
 
 TEST(Scenarios, FailedExpectationReportsWhatWasSeenInstead) {

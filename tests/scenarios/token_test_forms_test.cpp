@@ -143,10 +143,8 @@ TEST(TokenTestForms, StopMidReachHoldsTheArmAndNothingElseHappens) {
     std::vector<std::pair<double, double>> speeds;  // (s, largest joint change in the tick)
   } arm;
   int plans_after = 0;
-  test::OnRecord plans([&](std::string_view r) {
-    if (r.find("\"ev\":\"plan.supported\"") == std::string_view::npos) return;
-    const double t = std::stod(std::string(r.substr(r.find("\"t\":") + 4))) / 100.0;
-    plans_after += t > 6.5;
+  test::OnRecord plans([&](const Traced& e) {
+    if (std::holds_alternative<events::PlanSupported>(e.event)) plans_after += e.tick > 650;
   });
   RunOptions o = with_behaviors();
   o.observers = {&arm, &plans};
@@ -222,10 +220,11 @@ TEST(TokenTestForms, UnderPutsTheOtherOnItWhereTheOtherWas) {
 // token ends where it was and the fingers letting go touch no neighbour.
 TEST(TokenTestForms, APickUpBeforeATouchPutsTheTokenBack) {
   int explores = 0, pick_ups = 0;  // the fragments made for it
-  test::OnRecord plans([&](std::string_view r) {
-    if (r.find("\"ev\":\"process.created\"") == std::string_view::npos) return;
-    explores += r.find("\"class\":\"Explore\"") != std::string_view::npos;
-    pick_ups += r.find("\"class\":\"Lift\"") != std::string_view::npos;
+  test::OnRecord plans([&](const Traced& e) {
+    const auto* created = std::get_if<events::ProcessCreated>(&e.event);
+    if (created == nullptr) return;
+    explores += created->cls == "Explore";
+    pick_ups += created->cls == "Lift";
   });
   RunOptions o = with_behaviors();
   o.observers = {&plans};

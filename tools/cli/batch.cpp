@@ -83,9 +83,15 @@ void take(Job& j, const std::string& line) {
     j.sim_s = now;
     return;
   }
-  if (line.starts_with("FAILED")) j.failed.push_back(line);
-  if (line.find(" expectations met;") != std::string::npos) j.summary = line;
-  j.output += line + "\n";
+  // What the child tells the batch (tools/cli/run.cpp with --progress): `@failed LINE` for each
+  // unmet expectation (narrated in its output already), `@summary LINE` at the end.
+  if (line.starts_with("@failed ")) {
+    j.failed.push_back(line.substr(8));
+    return;
+  }
+  const std::string said = line.starts_with("@summary ") ? line.substr(9) : line;
+  if (said.size() != line.size()) j.summary = said;
+  j.output += said + "\n";
 }
 
 bool read_from(Job& j) {

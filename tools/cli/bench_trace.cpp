@@ -2,8 +2,8 @@
 // library writing the same record — the figure that keeps the writer (engine/trace/trace.cpp,
 // inside every tick) hand-written while the reader (engine/trace/trace_reader.cpp) uses simdjson.
 //
-//  ns_per_record_written        engine/trace/trace.hpp's Record: a history.attribute record with a
-//                               three-number vector, hashed and appended to a string
+//  ns_per_record_written        engine/trace/trace.hpp's emit: a history.attribute event with a
+//                               three-number vector, written, hashed and appended to a string
 //  ns_per_record_nlohmann       the same record built as an nlohmann::json object and dumped
 //  ns_per_record_read           TraceRecord::parse of that line, and its tick, kind and value
 #include <cstdio>
@@ -30,17 +30,14 @@ constexpr int kRecords = 200'000;
 double written() {
   Trace t;
   std::string out;  // as the nlohmann figure, each line appended to a string
-  t.listen([&out](std::string_view line) { out.append(line); });
-  const Vector location{0.4512, -0.1034, 0.0251};
+  t.listen([&out](const Traced& e) { out.append(e.record); });
+  const Value location = Vector{0.4512, -0.1034, 0.0251};
   return best_of(3, [&] {
     out.clear();
     const auto start = Clock::now();
     for (int i = 0; i < kRecords; ++i) {
-      t.event(i, "history.attribute")
-          .num("schema", 9)
-          .str("field", "location")
-          .value("value", location)
-          .num("src", 31);
+      t.emit(i, events::HistoryAttribute{
+                    .schema = 9, .field = "location", .value = &location, .src = 31});
     }
     return elapsed_ns(start) / kRecords;
   });

@@ -111,46 +111,13 @@ void define_demo_classes(Engine& e) {
   e.define({.name = "BrokenSensor", .kind = K::Sensory, .function = BrokenSensor});
 }
 
-// One trace record as a line for people: `t=0040  resource.granted  res=arm pid=6`.
-std::string narrate(std::string_view line) {
-  std::string out;
-  std::string_view tick, kind;
-  std::string fields;
-  std::size_t i = 1;  // past '{'
-  while (i < line.size() && line[i] == '"') {
-    const std::size_t key_end = line.find('"', i + 1);
-    const std::string_view key = line.substr(i + 1, key_end - i - 1);
-    std::size_t v = key_end + 2;  // past '":'
-    std::size_t end = v;
-    bool in_string = false;
-    for (; end < line.size(); ++end) {
-      const char c = line[end];
-      if (in_string) {
-        if (c == '\\')
-          ++end;
-        else if (c == '"')
-          in_string = false;
-      } else if (c == '"') {
-        in_string = true;
-      } else if (c == ',' || c == '}') {
-        if (line[v] != '[' || line[end - 1] == ']') break;
-      }
-    }
-    std::string_view value = line.substr(v, end - v);
-    if (key == "t")
-      tick = value;
-    else if (key == "ev")
-      kind = value.substr(1, value.size() - 2);
-    else
-      fields += " " + std::string(key) + "=" + std::string(value);
-    i = end + 1;
-  }
+// One event as a line for people: `t=0040  resource.granted      "res":"arm","pid":6`.
+std::string narrate(Tick t, const TraceEvent& e) {
+  const std::string_view kind = name(kind_of(e));
   char head[64];
-  std::snprintf(head, sizeof head, "t=%04d  %-20.*s", std::stoi(std::string(tick)),
+  std::snprintf(head, sizeof head, "t=%04lld  %-20.*s ", static_cast<long long>(t),
                 static_cast<int>(kind.size()), kind.data());
-  out = head;
-  out += fields;
-  return out;
+  return head + fields_text(e);
 }
 
 }  // namespace
@@ -177,8 +144,11 @@ int demo(std::span<const std::string_view> args) {
   }
 
   Engine engine;
-  engine.trace().keep_text(true);
   engine.trace().write_to(trace_file.get());
+  if (!quiet) {
+    engine.trace().listen(
+        [](const Traced& e) { std::printf("%s\n", narrate(e.tick, e.event).c_str()); });
+  }
   define_demo_classes(engine);
   std::unique_ptr<OutcomeStore> store;
   try {
@@ -198,15 +168,7 @@ int demo(std::span<const std::string_view> args) {
   engine.instantiate("CollisionDetector");
   engine.instantiate("BrokenSensor");
 
-  std::size_t printed = 0;
-  for (long t = 0; t < ticks; ++t) {
-    engine.tick();
-    const std::string& text = engine.trace().text();
-    for (std::size_t nl; (nl = text.find('\n', printed)) != std::string::npos; printed = nl + 1) {
-      if (!quiet)
-        std::printf("%s\n", narrate(std::string_view(text).substr(printed, nl - printed)).c_str());
-    }
-  }
+  for (long t = 0; t < ticks; ++t) engine.tick();
 
   const Schema& s = *engine.belief().schema(obj);
   std::printf("\n%ld ticks (%.2f s of sim time), %llu trace events, trace hash %016llx\n", ticks,

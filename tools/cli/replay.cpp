@@ -51,8 +51,9 @@ std::string tick_of(const std::string& record) {
 // Each record of the new run against the recorded one, up to the first that differs.
 struct Comparison : sim::RunObserver {
   Comparison(const std::vector<std::string>& r, std::size_t c) : recorded(r), context(c) {}
-  void record(std::string_view r) override {
+  void record(const Traced& e) override {
     if (diverged) return;
+    const std::string_view r = e.record;
     const std::string_view line = r.substr(0, r.size() - (r.ends_with('\n') ? 1 : 0));
     if (same < recorded.size() && recorded[same] == line) {
       window.emplace_back(line);

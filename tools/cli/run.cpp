@@ -41,7 +41,9 @@ constexpr const char* kUsage =
     "  --seed N       override the scenario's seed\n"
     "  --frames DIR   write every camera frame to DIR as PNG (made if missing)\n"
     "  --quiet        print only the results\n"
-    "  --progress     print '@progress SIM_S DURATION_S' once per simulated second\n"
+    "  --progress     print '@progress SIM_S DURATION_S' once per simulated second, each\n"
+    "                 unmet expectation again as '@failed LINE' and the last line as\n"
+    "                 '@summary LINE' (what osm run DIR reads of each run)\n"
     "  --max-objects N, --max-scenario-kb N, --max-trace-mb N\n"
     "                 limits (default 100 objects, 1024 KB, 512 MB): a scenario past one is\n"
     "                 refused, a run whose trace passes it stops, each with exit status 2\n"
@@ -72,8 +74,12 @@ constexpr const char* kUsage =
 struct Terminal : sim::RunObserver {
   Terminal(bool q, bool p) : quiet(q), progressing(p) {}
   void narrate(const std::string& line) override {
-    const bool result = line.starts_with("met ") || line.starts_with("FAILED");
-    if (!quiet || result) std::printf("%s\n", line.c_str());
+    if (!quiet) std::printf("%s\n", line.c_str());
+  }
+  // With --progress (a batch run's child), an unmet one is also told as `@failed LINE`.
+  void expectation(const sim::ExpectationResult& result, const std::string& line) override {
+    if (quiet) std::printf("%s\n", line.c_str());  // else narrated
+    if (progressing && !result.met) std::printf("@failed %s\n", line.c_str());
   }
   void progress(double now_s, double duration_s) override {
     if (!progressing) return;
@@ -85,8 +91,8 @@ struct Terminal : sim::RunObserver {
 
 // The report and the video, the belief overlay drawn once a frame for both.
 struct Pictures : sim::RunObserver {
-  void record(std::string_view r) override {
-    if (report) report->record(r);
+  void record(const Traced& e) override {
+    if (report) report->record(e);
   }
   void frame(const Engine& e, const hal::Frame& f, const hal::Intrinsics& k) override {
     if (!report && !video) return;
@@ -221,8 +227,9 @@ int run(std::span<const std::string_view> args) {
     }
     std::size_t met = 0;
     for (const auto& r : report.results) met += r.met;
-    std::printf("%zu of %zu expectations met; %llu trace events, trace hash %016llx\n", met,
-                report.results.size(), static_cast<unsigned long long>(report.trace_events),
+    std::printf("%s%zu of %zu expectations met; %llu trace events, trace hash %016llx\n",
+                progress ? "@summary " : "", met, report.results.size(),
+                static_cast<unsigned long long>(report.trace_events),
                 static_cast<unsigned long long>(report.trace_hash));
     return report.all_met() ? 0 : 1;
   } catch (const sim::ScenarioError& e) {

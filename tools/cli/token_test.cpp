@@ -86,7 +86,7 @@ struct Scored {
 // The report of an item's run, the belief overlay drawn on each frame.
 struct ItemReport : sim::RunObserver {
   ItemReport(const std::string& dir, const sim::Scenario& s) : report(dir, s, s.seed) {}
-  void record(std::string_view r) override { report.record(r); }
+  void record(const Traced& e) override { report.record(e); }
   void frame(const Engine& e, const hal::Frame& f, const hal::Intrinsics& k) override {
     report.frame(f.taken, report::belief_overlay(e, f, k));
   }

@@ -3,7 +3,6 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/vision/color_model.hpp"
-#include "engine/trace/trace_reader.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/report/overlay.hpp"
@@ -12,11 +11,6 @@ namespace osm::report {
 namespace {
 
 constexpr Tick kBeliefEvery = 10;  // ticks between belief records (10 Hz at 100 Hz ticks)
-
-// The narrative's kinds that tell of the belief's schemas coming and going.
-bool schema_change(std::string_view kind) {
-  return kind == "schema.created" || kind == "schema.merged" || kind == "schema.deleted";
-}
 
 template <std::size_t N>
 void copy(const std::array<double, N>& from, std::vector<double>& to) {
@@ -43,24 +37,22 @@ BagRecording::BagRecording(const std::string& path, const hal::RobotModel& model
   }
 }
 
-void BagRecording::record(std::string_view record) {
-  // Only what the bag tells: the robot's hearing and the narrative's events (each record is
-  // parsed once, and only when it is one of them).
-  if (record.find("\"field\":\"heard\"") != std::string_view::npos) {
-    const std::optional<TraceRecord> r = TraceRecord::parse(record);
-    const std::optional<std::string> words = r ? r->text("value") : std::nullopt;
-    if (words && r->kind() == "history.attribute") bag_.heard(r->tick(), *words);
+void BagRecording::record(const Traced& e) {
+  // Only what the bag tells: the robot's hearing and the narrative's events.
+  if (const auto* a = std::get_if<events::HistoryAttribute>(&e.event)) {
+    const auto* words = std::get_if<std::string>(a->value);
+    if (a->field == "heard" && words != nullptr) bag_.heard(e.tick, *words);
     return;
   }
-  const std::optional<std::string> line = sim::narrative(record, tick_);
+  const std::optional<std::string> line = sim::narrative(e.tick, e.event, tick_);
   if (!line) return;
-  const std::optional<TraceRecord> r = TraceRecord::parse(record);
-  if (!r) return;
   const std::string text = line->substr(line->find("] ") + 2);  // without the time stamp
-  const bool warn = r->kind() == "plan.unplannable" ||
-                    (r->kind() == "history.outcome" && r->raw("ok") == "false");
-  bag_.log(r->tick(), r->kind().starts_with("plan.") ? "planner" : "behaviors", text, warn);
-  changed_ = changed_ || schema_change(r->kind());
+  const EventKind kind = kind_of(e.event);
+  const auto* outcome = std::get_if<events::HistoryOutcome>(&e.event);
+  const bool warn = kind == EventKind::PlanUnplannable || (outcome != nullptr && !outcome->ok);
+  bag_.log(e.tick, name(kind).starts_with("plan.") ? "planner" : "behaviors", text, warn);
+  changed_ = changed_ || kind == EventKind::SchemaCreated || kind == EventKind::SchemaMerged ||
+             kind == EventKind::SchemaDeleted;
 }
 
 void BagRecording::ticked(const Engine& engine, const hal::Robot& robot) {

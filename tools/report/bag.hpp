@@ -21,7 +21,7 @@ class BagRecording : public sim::RunObserver {
   BagRecording(const std::string& path, const hal::RobotModel& model,
                const hal::ros::RosTopics& topics, SimTime tick, const std::string& colors);
 
-  void record(std::string_view record) override;
+  void record(const Traced& event) override;
   void ticked(const Engine& engine, const hal::Robot& robot) override;
   void said(const std::string& text, double now_s) override;
   // Closes the bag; RosError if it could not be written whole.

@@ -4,10 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <span>
 #include <stdexcept>
+#include <variant>
 
 #include "engine/trace/trace.hpp"
-#include "engine/trace/trace_reader.hpp"
 #include "tools/report/output_file.hpp"
 
 namespace osm::report {
@@ -26,6 +27,13 @@ std::string json_text(std::string_view text) {
   std::string out;
   append_json_string(out, text);
   return out;
+}
+
+// Ids as a JSON array.
+std::string json_ids(std::span<const SchemaId> ids) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < ids.size(); ++i) out += (i ? "," : "") + std::to_string(ids[i]);
+  return out + "]";
 }
 
 std::string joined(const std::vector<std::string>& items) {
@@ -84,118 +92,129 @@ void Report::snapshot(std::int64_t tick) {
   snapshots_.push_back("[" + std::to_string(tick) + ",[" + nodes + "]]");
 }
 
-void Report::record(std::string_view line) {
-  const auto r = TraceRecord::parse(line);
-  if (!r || r->tick() < 0) return;
-  const std::int64_t t = r->tick();
+void Report::record(const Traced& e) {
+  const std::int64_t t = e.tick;
   if (tree_changed_ >= 0 && t > tree_changed_) {
     snapshot(tree_changed_);
     tree_changed_ = -1;
   }
   last_tick_ = t;
-  const std::string_view kind = r->kind();
-  const auto num = [&](std::string_view key) { return r->integer(key).value_or(0); };
-  const auto str = [&](std::string_view key) { return r->text(key).value_or(""); };
-  if (kind == "process.created") {
-    ProcessInfo& p = processes_[num("pid")];
-    p.cls = str("class");
-    p.kind = str("kind");
-    p.bind = std::string(r->raw("bind").value_or("[]"));
-    p.owner = num("owner");
-    p.created = t;
-    owned_[p.owner].push_back(num("pid"));
-    if (in_plan(p.kind) && processes_.contains(p.owner)) tree_changed_ = t;
-  } else if (kind == "process.finished") {
-    const auto it = processes_.find(num("pid"));
-    if (it != processes_.end()) {
-      it->second.finished = t;
-      it->second.outcome = r->raw("ok") == "true" ? "ok" : str("reason");
-      if (in_plan(it->second.kind) || roots_.contains(it->first)) tree_changed_ = t;
-    }
-  } else if (kind == "plan.supported") {
-    Root& root = roots_[num("pid")];
-    root.motivation = str("motivation");
-    root.score = std::string(r->raw("score").value_or("0"));
-    root.from = t;
-    const auto it = processes_.find(num("pid"));
-    timeline(t, "plan",
-             root.motivation + " supports " + (it != processes_.end() ? it->second.cls : "?") +
-                 " (" + root.score + ")");
-    tree_changed_ = t;
-  } else if (kind == "plan.root_ended") {
-    Root& root = roots_[num("pid")];
-    root.to = t;
-    timeline(t, "plan",
-             root.motivation + "'s plan ended: " +
-                 (r->raw("achieved") == "true" ? "achieved" : "not achieved, " + str("reason")));
-    tree_changed_ = t;
-  } else if (kind == "plan.attached") {
-    tree_changed_ = t;
-  } else if (kind == "scenario.event") {
-    timeline(t, "event", str("what"));
-  } else if (kind == "speech.out") {
-    timeline(t, "said", str("text"));
-  } else if (kind == "resource.granted") {
-    holding_[str("res")] = {num("pid"), t};
-  } else if (kind == "resource.lost" || kind == "resource.released") {
-    const auto it = holding_.find(str("res"));
-    if (it != holding_.end() && it->second.first == num("pid")) {
-      resources_.push_back("[" + json_text(it->first) + "," + std::to_string(it->second.first) +
-                           "," + std::to_string(it->second.second) + "," + std::to_string(t) + "]");
-      holding_.erase(it);
-    }
-  } else if (kind == "schema.created") {
-    SchemaInfo& s = schemas_[num("schema")];
-    s.type = str("type");
-    s.label = str("label");
-    s.created = t;
-    if (s.type == "object")
-      timeline(t, "schema", "object schema #" + std::to_string(num("schema")));
-  } else if (kind == "schema.deleted") {
-    const auto it = schemas_.find(num("schema"));
-    if (it != schemas_.end()) {
-      it->second.deleted = t;
-      if (it->second.type == "object") {
-        timeline(t, "schema", "object schema #" + std::to_string(it->first) + " deleted");
-      }
-    }
-  } else if (kind == "history.attribute" && r->raw("schema")) {
-    const auto it = schemas_.find(num("schema"));
-    if (it == schemas_.end() || it->second.type != "object") return;
-    SchemaInfo& s = it->second;
-    const std::string field = str("field");
-    const std::string value(r->raw("value").value_or("null"));
-    std::vector<Entry>& kept = s.fields[field];
-    const bool numeric =
-        !value.empty() && value.front() != '"' && value != "true" && value != "false";
-    const Entry e{t, value, num("src")};
-    if (!numeric) {
-      if (kept.empty() || kept.back().value != value) kept.push_back(e);
-    } else if (kept.empty() || t >= kept.back().tick + kSampleEvery) {
-      kept.push_back(e);
-      s.pending.erase(field);
-    } else {
-      s.pending.insert_or_assign(field, e);
-    }
-  } else if (kind == "history.outcome") {
-    const std::string cls = str("class");
-    const bool ok = r->raw("ok") == "true";
-    const std::string text = "[" + std::to_string(t) + "," + json_text(cls) + "," +
-                             (ok ? "true" : "false") + "," + json_text(str("reason")) + "]";
-    for (std::string_view b = r->raw("bind").value_or("[]"); !b.empty();) {
-      const std::size_t start = b.find_first_of("0123456789");
-      if (start == std::string_view::npos) break;
-      std::size_t end = start;
-      while (end < b.size() && b[end] >= '0' && b[end] <= '9') ++end;
-      const auto it = schemas_.find(std::stoll(std::string(b.substr(start, end - start))));
-      if (it != schemas_.end() && it->second.type == "object") it->second.outcomes.push_back(text);
-      b.remove_prefix(end);
-    }
-    const auto p = processes_.find(num("pid"));
-    if (p != processes_.end() && p->second.kind == "plan_fragment") {
-      timeline(t, ok ? "outcome" : "failure",
-               cls + (ok ? " succeeded" : " failed: " + str("reason")));
-    }
+  std::visit([&](const auto& ev) { on(t, ev); }, e.event);
+}
+
+void Report::on(Tick t, const events::ProcessCreated& e) {
+  ProcessInfo& p = processes_[e.pid];
+  p.cls = e.cls;
+  p.kind = e.process_kind;
+  p.bind = json_ids(e.bind);
+  p.owner = e.owner;
+  p.created = t;
+  owned_[p.owner].push_back(e.pid);
+  if (in_plan(p.kind) && processes_.contains(p.owner)) tree_changed_ = t;
+}
+
+void Report::on(Tick t, const events::ProcessFinished& e) {
+  const auto it = processes_.find(e.pid);
+  if (it == processes_.end()) return;
+  it->second.finished = t;
+  it->second.outcome = e.ok ? "ok" : std::string(e.reason);
+  if (in_plan(it->second.kind) || roots_.contains(it->first)) tree_changed_ = t;
+}
+
+void Report::on(Tick t, const events::PlanSupported& e) {
+  Root& root = roots_[e.pid];
+  root.motivation = e.motivation;
+  root.score.clear();
+  append_json_value(root.score, e.score);
+  root.from = t;
+  const auto it = processes_.find(e.pid);
+  timeline(t, "plan",
+           root.motivation + " supports " + (it != processes_.end() ? it->second.cls : "?") + " (" +
+               root.score + ")");
+  tree_changed_ = t;
+}
+
+void Report::on(Tick t, const events::PlanRootEnded& e) {
+  Root& root = roots_[e.pid];
+  root.to = t;
+  timeline(t, "plan",
+           root.motivation + "'s plan ended: " +
+               (e.achieved ? "achieved" : "not achieved, " + std::string(e.reason)));
+  tree_changed_ = t;
+}
+
+void Report::on(Tick t, const events::PlanAttached& /*e*/) { tree_changed_ = t; }
+
+void Report::on(Tick t, const events::ScenarioEvent& e) { timeline(t, "event", e.what); }
+
+void Report::on(Tick t, const events::SpeechOut& e) { timeline(t, "said", e.text); }
+
+void Report::on(Tick t, const events::ResourceGranted& e) {
+  holding_[std::string(e.res)] = {e.pid, t};
+}
+
+void Report::on(Tick t, const events::ResourceLost& e) { released(t, e.res, e.pid); }
+
+void Report::on(Tick t, const events::ResourceReleased& e) { released(t, e.res, e.pid); }
+
+void Report::released(Tick t, std::string_view res, ProcessId pid) {
+  const auto it = holding_.find(res);
+  if (it == holding_.end() || it->second.first != pid) return;
+  resources_.push_back("[" + json_text(it->first) + "," + std::to_string(it->second.first) + "," +
+                       std::to_string(it->second.second) + "," + std::to_string(t) + "]");
+  holding_.erase(it);
+}
+
+void Report::on(Tick t, const events::SchemaCreated& e) {
+  SchemaInfo& s = schemas_[e.schema];
+  s.type = e.type;
+  s.label = e.label;
+  s.created = t;
+  if (s.type == "object") timeline(t, "schema", "object schema #" + std::to_string(e.schema));
+}
+
+void Report::on(Tick t, const events::SchemaDeleted& e) {
+  const auto it = schemas_.find(e.schema);
+  if (it == schemas_.end()) return;
+  it->second.deleted = t;
+  if (it->second.type == "object") {
+    timeline(t, "schema", "object schema #" + std::to_string(it->first) + " deleted");
+  }
+}
+
+void Report::on(Tick t, const events::HistoryAttribute& e) {
+  const auto it = schemas_.find(e.schema);
+  if (e.schema == kNoSchema || it == schemas_.end() || it->second.type != "object") return;
+  SchemaInfo& s = it->second;
+  const std::string field(e.field);
+  std::string value;
+  append_json_value(value, *e.value);
+  std::vector<Entry>& kept = s.fields[field];
+  const bool numeric =
+      !std::holds_alternative<std::string>(*e.value) && !std::holds_alternative<bool>(*e.value);
+  const Entry entry{t, value, e.src};
+  if (!numeric) {
+    if (kept.empty() || kept.back().value != value) kept.push_back(entry);
+  } else if (kept.empty() || t >= kept.back().tick + kSampleEvery) {
+    kept.push_back(entry);
+    s.pending.erase(field);
+  } else {
+    s.pending.insert_or_assign(field, entry);
+  }
+}
+
+void Report::on(Tick t, const events::HistoryOutcome& e) {
+  const std::string cls(e.cls);
+  const std::string reason = e.ok ? "" : std::string(e.reason);
+  const std::string text = "[" + std::to_string(t) + "," + json_text(cls) + "," +
+                           (e.ok ? "true" : "false") + "," + json_text(reason) + "]";
+  for (SchemaId b : e.bind) {
+    const auto it = schemas_.find(b);
+    if (it != schemas_.end() && it->second.type == "object") it->second.outcomes.push_back(text);
+  }
+  const auto p = processes_.find(e.pid);
+  if (p != processes_.end() && p->second.kind == "plan_fragment") {
+    timeline(t, e.ok ? "outcome" : "failure", cls + (e.ok ? " succeeded" : " failed: " + reason));
   }
 }
 

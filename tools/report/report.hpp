@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine/core/engine.hpp"
+#include "engine/trace/events.hpp"
 #include "hal/camera_geometry.hpp"
 #include "hal/device_interfaces.hpp"
 #include "sim/scenario.hpp"
@@ -31,7 +32,7 @@ class Report {
   // Makes DIR and DIR/frames (std::runtime_error if it cannot).
   Report(std::string dir, const sim::Scenario& scenario, std::uint32_t seed);
 
-  void record(std::string_view line);
+  void record(const Traced& event);
   // A camera frame taken at `taken`, with the belief overlay drawn (belief_overlay).
   void frame(Tick taken, const cv::Mat& overlaid);
   // Writes DIR/index.html (std::runtime_error if it cannot).
@@ -61,6 +62,24 @@ class Report {
     std::vector<std::string> outcomes;     // JSON arrays [tick, class, ok, reason]
   };
 
+  // What each kind of event adds to the report; the rest add nothing.
+  void on(Tick t, const events::ProcessCreated& e);
+  void on(Tick t, const events::ProcessFinished& e);
+  void on(Tick t, const events::PlanSupported& e);
+  void on(Tick t, const events::PlanRootEnded& e);
+  void on(Tick t, const events::PlanAttached& e);
+  void on(Tick t, const events::ScenarioEvent& e);
+  void on(Tick t, const events::SpeechOut& e);
+  void on(Tick t, const events::ResourceGranted& e);
+  void on(Tick t, const events::ResourceLost& e);
+  void on(Tick t, const events::ResourceReleased& e);
+  void on(Tick t, const events::SchemaCreated& e);
+  void on(Tick t, const events::SchemaDeleted& e);
+  void on(Tick t, const events::HistoryAttribute& e);
+  void on(Tick t, const events::HistoryOutcome& e);
+  template <class Other>
+  void on(Tick /*t*/, const Other& /*e*/) {}
+  void released(Tick t, std::string_view res, ProcessId pid);
   void timeline(std::int64_t tick, const char* kind, std::string_view text);
   void snapshot(std::int64_t tick);
   void tree(std::int64_t pid, int depth, std::string& out, int& nodes) const;
