@@ -268,8 +268,10 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
     }
     if (any_contact(*t)) break;
     if (attempt == a.tap_attempts) {
-      co_return Outcome::failure("I reached for it " + std::to_string(attempt) +
-                                 " times where I saw it and " + std::string(kFoundNothing));
+      co_return Outcome::failure(Failure::said("I reached for it " + std::to_string(attempt) +
+                                                   " times where I saw it and " +
+                                                   std::string(kFoundNothing),
+                                               kNotWhereSeen));
     }
     // Out of the camera's way, to see where it is now.
     const Tick missed = self.now();

@@ -691,15 +691,13 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   return start(self, t, c, u);
 }
 
-// Why a request failed, for a person: the innermost reason of the failure chain
-// ("step 2: LiftUp failed: it slipped out of the hand" → "it slipped out of the hand").
-std::string innermost(const std::string& reason) {
-  static const std::string kFailed = "failed: ";
-  const std::size_t at = reason.rfind(kFailed);
-  const std::string inner = at == std::string::npos ? reason : reason.substr(at + kFailed.size());
-  // The engine's words for a preempted action, in a person's.
-  if (inner.starts_with("lost resource ")) return "something else needed my " + inner.substr(14);
-  return inner;
+// Why a request failed, for a person: the innermost failure of the chain ("step 2: LiftUp
+// failed: it slipped out of the hand" → "it slipped out of the hand"); a preempted action in a
+// person's words.
+std::string why_for_a_person(const Failure& why) {
+  const Failure& inner = innermost(why);
+  if (inner.kind == Failure::Kind::LostResource) return "something else needed my " + inner.text;
+  return words(inner);
 }
 
 // The objects each running request's phrases came to refer to (its root's bindings once its
@@ -779,16 +777,16 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
     const auto seq = std::find_if(c.running.begin(), c.running.end(),
                                   [&](const Conversation::Running& s) { return s.root == r.root; });
     // Its object was not where it was believed: look for it again, once.
-    const bool lost = r.reason.ends_with(kObjectGone) || r.reason.ends_with(kFoundNothing);
+    const bool lost = innermost(r.why).code == kNotWhereSeen;
     if (!r.achieved && lost && seq != c.running.end() && !seq->retried) {
       seq->retried = true;
       seq->root = request(self, t, seq->current);
       continue;
     }
-    if (!r.achieved && r.reason.starts_with("I ")) {
-      say(self, r.reason);  // a reference found nothing: its reason is said as it is
+    if (!r.achieved && r.why.kind == Failure::Kind::Reply) {
+      say(self, words(r.why));  // a reference found nothing: its reply is said as it is
     } else if (!r.achieved) {
-      say(self, "I can't do that: " + innermost(r.reason));
+      say(self, "I can't do that: " + why_for_a_person(r.why));
       // Giving up, the hand goes home: out of the camera's view of the table, so what became
       // of the object is seen again.
       self.engine().instantiate("RetractHome", {}, t->actions.give_up_priority);
@@ -909,7 +907,7 @@ Behavior Reference(ProcessRef self, Trisk* t) {
   const std::string label = self.belief().schema(me)->label;
   const std::optional<Phrase> phrase = read_phrase(t->parser, label);
   if (!phrase) {
-    const std::string reply = "I don't understand " + label;
+    const Failure reply = Failure::reply("I don't understand " + label);
     self.engine().delete_schema(me, reply);
     co_return Outcome::failure(reply);
   }
@@ -930,10 +928,10 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       co_return Outcome::success();
     }
     if (settle) {
-      const std::string reply =
+      const Failure reply = Failure::reply(
           found.ambiguous     ? which_one(self.belief(), *phrase, found.fit, words_of(self, t))
           : found.no_landmark ? "I can't find " + phrase->landmark->text
-                              : "I can't find " + phrase->text;
+                              : "I can't find " + phrase->text);
       self.engine().delete_schema(me, reply);
       co_return Outcome::failure(reply);
     }

@@ -83,7 +83,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     const Tick evidence = std::max(position ? position->tick : 0, touched_at);
     if (unknown && !holding && (self.now() - evidence) * tick >= t->config.forget_after) {
       // The object has left; this process ends with it.
-      self.engine().delete_schema(me, std::string(kObjectGone));
+      self.engine().delete_schema(me, Failure::cancelled(std::string(kObjectGone), kNotWhereSeen));
     }
     co_await next_frame(t, t->vision.frame_tick());
   }
@@ -239,17 +239,102 @@ std::optional<double> measured_height(const BeliefContext& b, SchemaId me) {
   return kind[kind.size() / 2];
 }
 
+// The last view of a flat top: where it located the object, and where its region's box centre
+// (a mean-shift position is a box's centre) fell on the plane of that height, seen from where the
+// camera was then (the neck may have turned since).
+struct TopView {
+  Eigen::Vector3d box;
+  Eigen::Vector3d at;
+};
+
+// What CoordinateTransform reads for a new position of the object in the image.
+struct Sighting {
+  Eigen::Vector2d position;  // the region's (tracker) or the window's (mean shift) centre
+  double extent_x;           // its width in the image (pixels)
+  bool from_tracker;         // the tracker's region of this frame, not mean shift's window
+  hal::Pose cam;             // the camera's pose when it was seen
+  double support;            // the height it rests at
+};
+
+// The object located, measured and turned from a sighting: by its flat top when one shows, else
+// moved as far as its box moved since the last top, else from its silhouette (table_point.hpp).
+void locate(ProcessRef self, Trisk* t, SchemaId me, Sighting seen, const vision::Track* track,
+            std::optional<TopView>& last_top) {
+  const hal::Intrinsics intr = t->robot.camera.intrinsics();
+  const hal::Pose& cam = seen.cam;
+  const Eigen::Vector2d& position = seen.position;
+  const double extent_x = seen.extent_x;
+  const bool from_tracker = seen.from_tracker;
+  double support = seen.support;
+  // The region of this frame, unoccluded: its top, where the colour shows it.
+  const vision::Region* region =
+      from_tracker && track && track->seen == t->vision.frame_tick() && !track->last.occluded
+          ? &track->last.region
+          : nullptr;
+  const vision::Segmenter& segmenter = t->vision.segmenter();
+  const std::optional<vision::TopFace> top =
+      region ? vision::top_face(segmenter, *region) : std::nullopt;
+  // A top hidden by an object standing on it shows a few corners at most: located by them,
+  // but its outline is not its top's.
+  const bool covered = region && vision::top_covered(segmenter, *region, t->config.top_hidden);
+  if (top && !covered) self.write(me, "visual_sides", top->side_share);
+  // A flat top above shaded sides (a ball, lit all over, has none): the object is located,
+  // measured and turned by it.
+  const bool flat = top && top->side_share >= t->config.sides_seen;
+  if (flat) {
+    if (const auto h = vision::top_height(segmenter, *region, intr, cam, support)) {
+      self.write(me, "visual_height", h->height);
+      // Seen standing on a pile (a person's, or one the robot did not make): what it stands
+      // on, from the pixels — the plane it is located on from now on.
+      if (std::abs(h->support - support) > t->config.pile_seen) {
+        support = h->support;
+        self.write(me, "support", support);
+      }
+    }
+  }
+  // The top's height: measured by eye or felt by a tap; never measured (its foot always
+  // hidden), that of the objects of its kind that were, else its width; without a flat top,
+  // the centre from the silhouette's width (table_point.hpp).
+  const std::optional<double> height = measured_height(self.belief(), me);
+  const std::optional<double> width = number_of(self.belief(), me, "visual_width");
+  const double h = height ? *height : width.value_or(0.0);
+  std::optional<Eigen::Vector3d> p;
+  if (flat && (height || width)) {
+    if (const auto on_top = hal::on_plane(intr, cam, top->pixel, support + h)) {
+      p = Eigen::Vector3d(on_top->x(), on_top->y(), support + h / 2);
+      const Eigen::Vector2d box(region->x0 + region->x1, region->y0 + region->y1);
+      if (const auto box_at = hal::on_plane(intr, cam, box / 2, p->z())) {
+        last_top = TopView{*box_at, *p};
+      }
+    }
+  } else if (last_top) {
+    // Followed by mean shift (or seen without its top): moved as far as its box's centre
+    // moved, at its middle height.
+    const auto now = hal::on_plane(intr, cam, position, last_top->at.z());
+    if (now) p = last_top->at + (*now - last_top->box);
+  } else {
+    p = vision::table_point(intr, cam, position.x(), position.y(), extent_x, support);
+  }
+  if (p) self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
+  if (flat && !covered) {
+    if (const auto o = vision::top_outline(segmenter, *region, intr, cam, support + h)) {
+      self.write(me, "visual_yaw", o->yaw);
+      self.write(me, "visual_width", o->width);
+      self.write(me, "visual_length", o->length);
+      self.write(me, "visual_squareness", o->squareness);
+    }
+  } else if (region && p && !covered) {
+    if (const auto f = vision::table_footprint(intr, cam, segmenter.boundary(*region), p->z())) {
+      self.write(me, "visual_yaw", f->yaw);
+      self.write(me, "visual_width", f->width);
+    }
+  }
+}
+
 Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
   Tick read = -1;
   bool seen_whole = false;  // located from a region the image's edge did not cut
-  // The last view of a flat top: where it located the object, and where its region's box centre
-  // (a mean-shift position is a box's centre) fell on the plane of that height, seen from where
-  // the camera was then (the neck may have turned since).
-  struct TopView {
-    Eigen::Vector3d box;
-    Eigen::Vector3d at;
-  };
   std::optional<TopView> last_top;
   for (;;) {
     const Schema* s = self.belief().schema(me);
@@ -289,71 +374,8 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
       const double extent_x = (*extent)[0];
       const bool from_tracker = e == visual;
       const hal::Pose cam = pose_of(*pose);
-      double support = support_of(self.belief(), me);
-      // The region of this frame, unoccluded: its top, where the colour shows it.
-      const vision::Region* region =
-          from_tracker && track && track->seen == t->vision.frame_tick() && !track->last.occluded
-              ? &track->last.region
-              : nullptr;
-      const vision::Segmenter& segmenter = t->vision.segmenter();
-      const std::optional<vision::TopFace> top =
-          region ? vision::top_face(segmenter, *region) : std::nullopt;
-      // A top hidden by an object standing on it shows a few corners at most: located by them,
-      // but its outline is not its top's.
-      const bool covered = region && vision::top_covered(segmenter, *region, t->config.top_hidden);
-      if (top && !covered) self.write(me, "visual_sides", top->side_share);
-      // A flat top above shaded sides (a ball, lit all over, has none): the object is located,
-      // measured and turned by it.
-      const bool flat = top && top->side_share >= t->config.sides_seen;
-      if (flat) {
-        if (const auto h = vision::top_height(segmenter, *region, intr, cam, support)) {
-          self.write(me, "visual_height", h->height);
-          // Seen standing on a pile (a person's, or one the robot did not make): what it stands
-          // on, from the pixels — the plane it is located on from now on.
-          if (std::abs(h->support - support) > t->config.pile_seen) {
-            support = h->support;
-            self.write(me, "support", support);
-          }
-        }
-      }
-      // The top's height: measured by eye or felt by a tap; never measured (its foot always
-      // hidden), that of the objects of its kind that were, else its width; without a flat top,
-      // the centre from the silhouette's width (table_point.hpp).
-      const std::optional<double> height = measured_height(self.belief(), me);
-      const std::optional<double> width = number_of(self.belief(), me, "visual_width");
-      const double h = height ? *height : width.value_or(0.0);
-      std::optional<Eigen::Vector3d> p;
-      if (flat && (height || width)) {
-        if (const auto on_top = hal::on_plane(intr, cam, top->pixel, support + h)) {
-          p = Eigen::Vector3d(on_top->x(), on_top->y(), support + h / 2);
-          const Eigen::Vector2d box(region->x0 + region->x1, region->y0 + region->y1);
-          if (const auto box_at = hal::on_plane(intr, cam, box / 2, p->z())) {
-            last_top = TopView{*box_at, *p};
-          }
-        }
-      } else if (last_top) {
-        // Followed by mean shift (or seen without its top): moved as far as its box's centre
-        // moved, at its middle height.
-        const auto now = hal::on_plane(intr, cam, position, last_top->at.z());
-        if (now) p = last_top->at + (*now - last_top->box);
-      } else {
-        p = vision::table_point(intr, cam, position.x(), position.y(), extent_x, support);
-      }
-      if (p) self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
-      if (flat && !covered) {
-        if (const auto o = vision::top_outline(segmenter, *region, intr, cam, support + h)) {
-          self.write(me, "visual_yaw", o->yaw);
-          self.write(me, "visual_width", o->width);
-          self.write(me, "visual_length", o->length);
-          self.write(me, "visual_squareness", o->squareness);
-        }
-      } else if (region && p && !covered) {
-        if (const auto f =
-                vision::table_footprint(intr, cam, segmenter.boundary(*region), p->z())) {
-          self.write(me, "visual_yaw", f->yaw);
-          self.write(me, "visual_width", f->width);
-        }
-      }
+      const double support = support_of(self.belief(), me);
+      locate(self, t, me, {position, extent_x, from_tracker, cam, support}, track, last_top);
     }
     co_await next_frame(t, t->vision.frame_tick());
   }

@@ -107,17 +107,16 @@ bool looking_at_table(const Trisk& t, const BeliefContext& b) {
          std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
 }
 
-void define_plans(Trisk& trisk, const TriskStart& start) {
-  if (start.planning == nullptr) return;
-  Planning& planning = *start.planning;
-  const std::vector<std::string>& motivations = start.motivations;
-  Trisk* t = &trisk;
-  const ActionConfig& a = trisk.actions;
-  const BindingSlot obj{"obj", SchemaType::Object};
-  const BindingSlot target{"target", SchemaType::Object};
-  const BindingSlot x{"x", SchemaType::Object}, y{"y", SchemaType::Object};
+namespace {
 
-  // --- conditions
+const BindingSlot kObj{"obj", SchemaType::Object};
+const BindingSlot kTarget{"target", SchemaType::Object};
+const BindingSlot kX{"x", SchemaType::Object}, kY{"y", SchemaType::Object};
+
+// The conditions (§3.4.3): predicates over the belief context.
+void define_conditions(Planning& planning, Trisk* t) {
+  const BindingSlot& obj = kObj;
+  const BindingSlot &x = kX, &y = kY;
   planning.define(ConditionClass{
       .name = "AtObject", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
         const ActionConfig& a = t->actions;
@@ -165,8 +164,12 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
   planning.define(ConditionClass{
       .name = "LookingAtTable",
       .holds = [t](const BeliefContext& b, Slots) { return looking_at_table(*t, b); }});
+}
 
-  // --- reaction control (§3.4.7) and the told weights (SetX)
+// The reaction controls (§3.4.7) and the told weights (SetX's children).
+void define_reaction_controls(Trisk& trisk, Planning& planning) {
+  const ActionConfig& a = trisk.actions;
+  const BindingSlot& obj = kObj;
   planning.define_reaction_control("AllowFingerContact", "touch_collision", 1e9);
   planning.define_reaction_control("WithdrawOnContact", "touch_collision", a.touch_contact);
   for (const char* weight : {"heavy", "light"}) {
@@ -176,8 +179,11 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
                          .slots = {obj},
                          .function = [w](ProcessRef self) { return DescribeWeight(self, w); }});
   }
+}
 
-  // --- plan fragments
+// The plan fragments (§3.4.3): steps of conditions and actions, and their effects.
+void define_fragments(Planning& planning) {
+  const BindingSlot &obj = kObj, &target = kTarget, &x = kX, &y = kY;
   const std::vector<std::string> o = {"obj"};
   planning.define(PlanFragmentClass{
       .name = "Release", .steps = {{{"OpenHand", {}}}}, .effects = {{"HandEmpty", {}}}});
@@ -245,8 +251,11 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
       PlanFragmentClass{.name = "SetHeavy", .slots = {obj}, .steps = {{{"DescribeHeavy", o}}}});
   planning.define(
       PlanFragmentClass{.name = "SetLight", .slots = {obj}, .steps = {{{"DescribeLight", o}}}});
+}
 
-  // --- the primary motivations (§3.4.1)
+// The primary motivations (§3.4.1) the instance is started with.
+void define_motivations(Trisk& trisk, Planning& planning,
+                        const std::vector<std::string>& motivations) {
   const auto wanted = [&](const char* m) {
     return std::find(motivations.begin(), motivations.end(), m) != motivations.end();
   };
@@ -260,6 +269,16 @@ void define_plans(Trisk& trisk, const TriskStart& start) {
     trisk.social =
         static_cast<SocialMotivation*>(&planning.add(std::make_unique<SocialMotivation>()));
   }
+}
+
+}  // namespace
+
+void define_plans(Trisk& trisk, const TriskStart& start) {
+  if (start.planning == nullptr) return;
+  define_conditions(*start.planning, &trisk);
+  define_reaction_controls(trisk, *start.planning);
+  define_fragments(*start.planning);
+  define_motivations(trisk, *start.planning, start.motivations);
 }
 
 }  // namespace osm::behaviors

@@ -274,10 +274,11 @@ std::string which_one(const BeliefContext& b, const Phrase& phrase,
   return start;
 }
 
-Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const Refer& refer,
-              const Vocabulary& words) {
-  const Asking a{t, b, refer, words};
-  const std::vector<const ParseNode*> nps = q.all("NP");
+// A question about what is on the table as a whole, or about what the robot did or holds
+// ("what did you touch?", "how many squares are there?", "what do you see?"); none for another.
+std::optional<Answer> about_the_table(const Asking& a, const ParseNode& q,
+                                      const std::vector<const ParseNode*>& nps) {
+  const BeliefContext& b = a.b;
   if (q.child("Did")) {  // "what did you touch?", "which one did you just tap?"
     const ParseNode* verb = q.child("Verb") ? q.child("Verb") : q.child("Past");
     const Phrase asked = nps.empty() ? Phrase{} : read_phrase(*nps.front());
@@ -288,15 +289,15 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
     const Phrase p = plural_of(q, *plural);
     const std::vector<SchemaId> fit = resolve(b, p, false).fit;
     if (q.child("Which")) return a.list(fit, "none that I see");
-    if (fit.empty()) return {"I see no " + plural->text, {}};
-    return {std::string(fit.size() == 1 ? "there is " : "there are ") + number_word(fit.size()),
-            fit};
+    if (fit.empty()) return Answer{"I see no " + plural->text, {}};
+    return Answer{
+        std::string(fit.size() == 1 ? "there is " : "there are ") + number_word(fit.size()), fit};
   }
   if (q.child("CountQ")) {
     Phrase p = read_phrase(*q.child("Objects")->all("NP").front());
     p.plural = true;
     const std::vector<SchemaId> fit = resolve(b, p, false).fit;
-    return {fit.empty() ? "I see none" : number_word(fit.size()), fit};
+    return Answer{fit.empty() ? "I see none" : number_word(fit.size()), fit};
   }
   if (q.child("Holding") && !q.child("NP")) {
     const SchemaId held = held_object(b);
@@ -323,8 +324,14 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
     }
     return there_is(a, read_phrase(np));
   }
-  if (nps.empty()) return {"I don't know", {}};
-  const Phrase p = read_phrase(*nps.front());
+  return std::nullopt;
+}
+
+// A question about what a phrase describes, as a whole ("what's on X?", "what colours are the
+// squares?", "is there a X?"); none for another.
+std::optional<Answer> about_a_phrase(const Asking& a, const ParseNode& q,
+                                     const std::vector<const ParseNode*>& nps, const Phrase& p) {
+  const BeliefContext& b = a.b;
   if (q.child("WhatBe") && q.child("Relation") && q.children.size() == 3) {  // "what's on X?"
     Phrase any;
     any.definite = false;
@@ -342,28 +349,35 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
       named.text = a.said(id);
       each.push_back(attribute_of(a, id, field, named).text);
     }
-    return {each.empty() ? "I see no " + nominal_of(p) : join(each), fit};
+    return Answer{each.empty() ? "I see no " + nominal_of(p) : join(each), fit};
   }
   if ((q.child("There") || q.child("See")) && nps.size() == 2) {  // "is there a x and a y?"
     const Answer first = there_is(a, p), second = there_is(a, read_phrase(*nps[1]));
     const bool x = first.text.starts_with("yes"), y = second.text.starts_with("yes");
-    if (x && y) return {"yes, both", first.about};
-    return {"no: " + (x ? second.text.substr(4) : first.text.substr(4)), first.about};
+    if (x && y) return Answer{"yes, both", first.about};
+    return Answer{"no: " + (x ? second.text.substr(4) : first.text.substr(4)), first.about};
   }
   if (q.child("There") || q.child("See")) return there_is(a, p);
   if (p.plural && q.child("Property")) {  // "are all the squares large?"
     const Phrase asked = read_phrase(*q.child("Property"));
     const std::vector<SchemaId> fit = resolve(b, p, false).fit;
-    if (fit.empty() || asked.tokens.empty()) return {"I see no " + nominal_of(p), {}};
+    if (fit.empty() || asked.tokens.empty()) return Answer{"I see no " + nominal_of(p), {}};
     for (SchemaId id : fit) {
       const Answer one = has_property(a, id, asked.tokens.front());
-      if (one.text != "yes") return {"no: " + a.said(id) + " is not", fit};
+      if (one.text != "yes") return Answer{"no: " + a.said(id) + " is not", fit};
     }
-    return {"yes", fit};
+    return Answer{"yes", fit};
   }
+  return std::nullopt;
+}
+
+// A question about the one object `id` the phrase `p` refers to ("is it on the table?", "what
+// colour is it?", "is it a square?").
+Answer about_one(const Asking& a, const ParseNode& q, const std::vector<const ParseNode*>& nps,
+                 const Phrase& p, SchemaId id) {
+  const Trisk& t = a.t;
+  const BeliefContext& b = a.b;
   std::string instead;
-  const SchemaId id = a.one(p, instead);
-  if (id == kNoSchema) return {instead, {}};
   if (q.child("Holding")) return {held_object(b) == id ? "yes" : "no", {id}};
   if (q.child("Loc") && q.child("Be")) {  // "is the green square on the table?"
     const bool on_table = number_of(b, id, "support").value_or(0.0) < 0.02;
@@ -426,6 +440,20 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
     return {text, {id}};
   }
   return {"I don't know", {id}};
+}
+
+Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const Refer& refer,
+              const Vocabulary& words) {
+  const Asking a{t, b, refer, words};
+  const std::vector<const ParseNode*> nps = q.all("NP");
+  if (std::optional<Answer> on_the_table = about_the_table(a, q, nps)) return *on_the_table;
+  if (nps.empty()) return {"I don't know", {}};
+  const Phrase p = read_phrase(*nps.front());
+  if (std::optional<Answer> of_the_phrase = about_a_phrase(a, q, nps, p)) return *of_the_phrase;
+  std::string instead;
+  const SchemaId id = a.one(p, instead);
+  if (id == kNoSchema) return {instead, {}};
+  return about_one(a, q, nps, p, id);
 }
 
 }  // namespace osm::behaviors

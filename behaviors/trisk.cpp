@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "behaviors/history_fields.hpp"
+#include "engine/language/grammar.hpp"
 
 namespace osm::behaviors {
 
@@ -58,13 +59,13 @@ void check_features(const Lexicon& lexicon, const LexicalEntry& e) {
     const bool category =
         std::find(kCategories.begin(), kCategories.end(), key) != kCategories.end();
     if (!grammar && !category) {
-      throw std::invalid_argument(where + ": no history field '" + key +
-                                  "' a description matches (behaviors/history_fields.hpp), and " +
-                                  "no feature the grammar reads");
+      throw LanguageError(where + ": no history field '" + key +
+                          "' a description matches (behaviors/history_fields.hpp), and " +
+                          "no feature the grammar reads");
     }
     if (key == "field" && history_field(value) == nullptr) {
-      throw std::invalid_argument(where + ": no history field '" + value +
-                                  "' (behaviors/history_fields.hpp)");
+      throw LanguageError(where + ": no history field '" + value +
+                          "' (behaviors/history_fields.hpp)");
     }
   }
 }
@@ -83,12 +84,12 @@ void check_lexicon(const Engine& engine, const Lexicon& lexicon) {
           lexicon.file() + ":" + std::to_string(e.line) + ": " + key + "=" + name;
       if (cls == nullptr ||
           (cls->kind != ProcessKind::PlanFragment && cls->kind != ProcessKind::Condition)) {
-        throw std::invalid_argument(where + " is neither a plan fragment nor a condition");
+        throw LanguageError(where + " is neither a plan fragment nor a condition");
       }
       const std::string& objects = e.feature("objects");
       if (!objects.empty() && std::strtoul(objects.c_str(), nullptr, 10) > cls->slots.size()) {
-        throw std::invalid_argument(where + " takes " + objects + " objects; the fragment has " +
-                                    std::to_string(cls->slots.size()) + " slots");
+        throw LanguageError(where + " takes " + objects + " objects; the fragment has " +
+                            std::to_string(cls->slots.size()) + " slots");
       }
     }
   }

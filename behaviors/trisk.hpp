@@ -90,7 +90,9 @@ class Trisk {
 
 // Why an action failed when its object was not where the robot believed it: the object's schema
 // was deleted (it left the camera's view of the table), or a tap found nothing where it was
-// seen. A request that fails so is made once more, its noun phrases resolved anew (language.cpp).
+// seen — the failure's code (engine/core/failure.hpp), and its words. A request that fails so is
+// made once more, its noun phrases resolved anew (language.cpp).
+inline constexpr std::uint16_t kNotWhereSeen = 1;
 inline constexpr std::string_view kObjectGone = "it is gone";
 inline constexpr std::string_view kFoundNothing = "found nothing there";
 

@@ -183,21 +183,26 @@ bool directive(const ParseNode& d, std::vector<Request>& out, std::string& reply
   return true;
 }
 
-bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::string& reply) {
-  const ParseNode& head = d.children.front();
-  const std::string& cat = head.category;
-  const std::vector<Phrase> nps = phrases_of(d);
-  const std::string& fragment = head.entry ? head.entry->feature("fragment") : "";
-  if (head.entry == nullptr) {  // AnyVerb: the verb below
-    reply = "I can't do that";
-    return false;
-  }
-  if (const std::string& what = head.entry->feature("cannot"); !what.empty()) {
-    reply = cannot(what, head.text);
-    return false;
-  }
-  const ParseNode* place = d.child("Place");
-  const ParseNode* particle = d.child("Particle");
+// What a directive says, read once for the readers of its kinds below.
+struct Directive {
+  const ParseNode& d;
+  const std::string& cat;  // its verb's category
+  const std::vector<Phrase>& nps;
+  const std::string& fragment;  // its verb's
+  const ParseNode* place;
+  const ParseNode* particle;
+};
+
+// The requests of a directive that moves an object to a place or by a way (put, slide, push,
+// turn, give it a push): true once read, false when refused (with `reply`), none for another.
+std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& out,
+                                    std::string& reply) {
+  const ParseNode& d = v.d;
+  const std::string& cat = v.cat;
+  const std::vector<Phrase>& nps = v.nps;
+  const ParseNode* place = v.place;
+  const ParseNode* particle = v.particle;
+  const std::string& fragment = v.fragment;
   if (cat == "PutVerb" && place && d.child("Slide") && place->child("Direction")) {
     Request r{"Push", {nps.front()}};  // "move it to the right by sliding it": a push
     r.place = place->child("Direction")->entry->feature("direction");
@@ -240,7 +245,21 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
     Request r{"Push", {nps.front()}};
     if (!read_ways(&d, r, reply)) return false;
     out.push_back(std::move(r));
-  } else if (cat == "StackVerb" && place) {  // "stack the red square on the blue one"
+  } else {
+    return std::nullopt;
+  }
+  return true;
+}
+
+// The requests of a directive about piles (stack, take off, unstack, pick up): true once read,
+// none for another.
+std::optional<bool> pile_requests(const Directive& v, std::vector<Request>& out) {
+  const ParseNode& d = v.d;
+  const std::string& cat = v.cat;
+  const std::vector<Phrase>& nps = v.nps;
+  const ParseNode* place = v.place;
+  const ParseNode* particle = v.particle;
+  if (cat == "StackVerb" && place) {  // "stack the red square on the blue one"
     Request r{"Move", {nps.front()}};
     read_place(*place, r);
     out.push_back(std::move(r));
@@ -272,7 +291,31 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
       if (cat == "Unstack") r.objects = nps;
       out.push_back(std::move(r));
     }
-  } else if (cat == "Give") {  // "give the red circle to me", "hand it over"
+  } else {
+    return std::nullopt;
+  }
+  return true;
+}
+
+bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::string& reply) {
+  const ParseNode& head = d.children.front();
+  const std::string& cat = head.category;
+  const std::vector<Phrase> nps = phrases_of(d);
+  const std::string& fragment = head.entry ? head.entry->feature("fragment") : "";
+  if (head.entry == nullptr) {  // AnyVerb: the verb below
+    reply = "I can't do that";
+    return false;
+  }
+  if (const std::string& what = head.entry->feature("cannot"); !what.empty()) {
+    reply = cannot(what, head.text);
+    return false;
+  }
+  const ParseNode* place = d.child("Place");
+  const ParseNode* particle = d.child("Particle");
+  const Directive v{d, cat, nps, fragment, place, particle};
+  if (const std::optional<bool> read = moving_requests(v, out, reply)) return *read;
+  if (const std::optional<bool> read = pile_requests(v, out)) return *read;
+  if (cat == "Give") {  // "give the red circle to me", "hand it over"
     out.push_back(Request{fragment, {nps.front()}});
   } else if (d.child("Together")) {  // "put the red square and the blue circle together"
     if (nps.size() != 2 || nps.front().plural) {
@@ -302,6 +345,72 @@ ParseNode as_directive(const ParseNode& done) {
   std::string& verb = d.children.front().category;
   verb = verb == "Gerund" ? "Verb" : verb.substr(0, verb.size() - 6) + "Verb";
   return d;
+}
+
+// "touch every circle but the red one": every one the plural fits but the exceptions ("touch x,
+// not y": just x).
+bool exclusion(const ParseNode& top, Understood& u) {
+  const ParseNode* d = top.child("Directive");
+  if (!directive(*d, u.sequence, u.reply)) return false;
+  std::vector<Phrase> except;
+  for (const ParseNode& c : top.children) {
+    if (&c == d) continue;
+    for (const Phrase& p :
+         c.category == "NP" ? std::vector<Phrase>{read_phrase(c)} : phrases_of(c)) {
+      except.push_back(p);
+    }
+  }
+  for (Request& r : u.sequence) {
+    for (Phrase p : except) {
+      if (p.one && !r.objects.empty()) p = inherit(p, r.objects.front());
+      r.except.push_back(p);
+    }
+  }
+  const auto plural = [](const Request& r) {
+    return !r.objects.empty() && r.objects.front().plural;
+  };
+  if (std::none_of(u.sequence.begin(), u.sequence.end(), plural)) {
+    for (Request& r : u.sequence) r.except.clear();  // "touch x, not y": just x
+  }
+  return true;
+}
+
+// "touch x with y": y lowered onto x and put back.
+bool instrument(const ParseNode& top, Understood& u) {
+  const std::vector<Phrase> nps = phrases_of(top);
+  const bool with_first = top.children[1].category == "With";
+  if (top.child("Verb")->entry->feature("fragment") != "Tap") {
+    u.reply = "I can only touch something with something";
+    return false;
+  }
+  Request r{"TouchWith", {nps[with_first ? 0 : 1]}};
+  r.place = "on";
+  r.landmark = nps[with_first ? 1 : 0];
+  u.sequence.push_back(std::move(r));
+  return true;
+}
+
+// The requests of an act's directives, taken in `directives`' order; an elliptic one ("… and the
+// yellow one on the red one") repeats the request before it for its own object.
+bool requests_in_order(const std::vector<const ParseNode*>& directives, Understood& u) {
+  for (const ParseNode* d : directives) {
+    if (d->category == "Elliptic") {  // "… and the yellow one on the red one": the verb before
+      if (u.sequence.empty()) return false;
+      // ("… and then the red one": the same place or way; "… and the blue one right": its own)
+      Request r = u.sequence.back();
+      r.objects = {read_phrase(*d->child("NP"))};
+      if (const ParseNode* place = d->child("Place")) read_place(*place, r);
+      if (const ParseNode* ways = d->child("Ways"); ways && !read_ways(ways, r, u.reply)) {
+        return false;
+      }
+      u.sequence.push_back(std::move(r));
+    } else if (d->category == "Done") {  // "touching x", "sliding x to the left": as "touch x"
+      if (!directive(as_directive(*d), u.sequence, u.reply)) return false;
+    } else if (!directive(*d, u.sequence, u.reply)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // The requests of the directives of an act, in the order they are to be done: "before touching
@@ -340,41 +449,9 @@ bool act(const ParseNode& a, Understood& u) {
   } else if (form == "Replacement") {  // instead of x, do it to y: y only
     directives.push_back(top.child("Directive"));
   } else if (form == "Exclusion") {  // every one the plural fits but the exceptions
-    const ParseNode* d = top.child("Directive");
-    if (!directive(*d, u.sequence, u.reply)) return false;
-    std::vector<Phrase> except;
-    for (const ParseNode& c : top.children) {
-      if (&c == d) continue;
-      for (const Phrase& p :
-           c.category == "NP" ? std::vector<Phrase>{read_phrase(c)} : phrases_of(c)) {
-        except.push_back(p);
-      }
-    }
-    for (Request& r : u.sequence) {
-      for (Phrase p : except) {
-        if (p.one && !r.objects.empty()) p = inherit(p, r.objects.front());
-        r.except.push_back(p);
-      }
-    }
-    const auto plural = [](const Request& r) {
-      return !r.objects.empty() && r.objects.front().plural;
-    };
-    if (std::none_of(u.sequence.begin(), u.sequence.end(), plural)) {
-      for (Request& r : u.sequence) r.except.clear();  // "touch x, not y": just x
-    }
-    return true;
+    return exclusion(top, u);
   } else if (form == "Instrument") {  // touch x with y: y lowered onto x, put back
-    const std::vector<Phrase> nps = phrases_of(top);
-    const bool with_first = top.children[1].category == "With";
-    if (top.child("Verb")->entry->feature("fragment") != "Tap") {
-      u.reply = "I can only touch something with something";
-      return false;
-    }
-    Request r{"TouchWith", {nps[with_first ? 0 : 1]}};
-    r.place = "on";
-    r.landmark = nps[with_first ? 1 : 0];
-    u.sequence.push_back(std::move(r));
-    return true;
+    return instrument(top, u);
   } else if (form == "Conditional") {
     u.condition = read_phrase(*top.child("NP"));
     directives.push_back(top.child("Directive"));
@@ -398,24 +475,7 @@ bool act(const ParseNode& a, Understood& u) {
   } else {
     directives.push_back(&top);
   }
-  for (const ParseNode* d : directives) {
-    if (d->category == "Elliptic") {  // "… and the yellow one on the red one": the verb before
-      if (u.sequence.empty()) return false;
-      // ("… and then the red one": the same place or way; "… and the blue one right": its own)
-      Request r = u.sequence.back();
-      r.objects = {read_phrase(*d->child("NP"))};
-      if (const ParseNode* place = d->child("Place")) read_place(*place, r);
-      if (const ParseNode* ways = d->child("Ways"); ways && !read_ways(ways, r, u.reply)) {
-        return false;
-      }
-      u.sequence.push_back(std::move(r));
-    } else if (d->category == "Done") {  // "touching x", "sliding x to the left": as "touch x"
-      if (!directive(as_directive(*d), u.sequence, u.reply)) return false;
-    } else if (!directive(*d, u.sequence, u.reply)) {
-      return false;
-    }
-  }
-  return true;
+  return requests_in_order(directives, u);
 }
 
 // Numbers each request by its clause, and gives each "one" the kind of the phrase before it

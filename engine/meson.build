@@ -12,14 +12,14 @@ simdjson = dependency('simdjson', include_type : 'system')  # the trace reader
 
 subsystems = [
   # name, sources, headers, the subsystems and libraries it depends on
-  ['base', ['utf8.cpp'], ['ids.hpp', 'time.hpp', 'utf8.hpp', 'value.hpp'], [], []],
+  ['base', ['utf8.cpp'], ['errors.hpp', 'ids.hpp', 'time.hpp', 'utf8.hpp', 'value.hpp'], [], []],
   ['trace', ['trace.cpp', 'trace_reader.cpp'], ['events.hpp', 'trace.hpp', 'trace_reader.hpp'], ['base'],
     [simdjson]],
   ['belief', ['belief_context.cpp', 'history.cpp', 'reference.cpp'],
     ['belief_context.hpp', 'history.hpp', 'reference.hpp', 'schema.hpp'], ['base'], []],
-  ['core', ['behavior_class.cpp', 'engine.cpp', 'frame_pool.cpp', 'process_ref.cpp',
+  ['core', ['behavior_class.cpp', 'engine.cpp', 'failure.cpp', 'frame_pool.cpp', 'process_ref.cpp',
     'resources.cpp'],
-    ['awaitables.hpp', 'behavior.hpp', 'behavior_class.hpp', 'body.hpp', 'engine.hpp',
+    ['awaitables.hpp', 'behavior.hpp', 'behavior_class.hpp', 'body.hpp', 'engine.hpp', 'failure.hpp',
     'frame_pool.hpp', 'outcome.hpp', 'parameters.hpp', 'process.hpp', 'process_ref.hpp',
     'resources.hpp'], ['belief', 'trace'], []],
   ['planning', ['motivation.cpp', 'outcome_store.cpp', 'plan_execution.cpp', 'planner.cpp',

@@ -211,7 +211,7 @@ std::vector<int> CollisionVolumes::joint_indices(std::span<const std::string> na
   for (const std::string& n : names) {
     const auto it = impl_->joint_index.find(n);
     if (it == impl_->joint_index.end()) {
-      throw std::invalid_argument("collision volumes: no joint '" + n + "'");
+      throw ModelError("collision volumes: no joint '" + n + "'");
     }
     out.push_back(it->second);
   }
@@ -265,7 +265,7 @@ std::span<const PosedBox> CollisionVolumes::boxes() const { return impl_->boxes;
 Pose CollisionVolumes::link_pose(const std::string& link) const {
   const auto it = impl_->link_index.find(link);
   if (it == impl_->link_index.end()) {
-    throw std::invalid_argument("collision volumes: no link '" + link + "'");
+    throw ModelError("collision volumes: no link '" + link + "'");
   }
   return impl_->poses[static_cast<std::size_t>(it->second)];
 }

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/errors.hpp"
+
 namespace urdf {
 class ModelInterface;
 class Pose;
@@ -23,9 +25,9 @@ namespace osm::hal {
 using Pose = Eigen::Isometry3d;
 
 // A robot model that could not be read: the message names the file (and the link or joint).
-class ModelError : public std::runtime_error {
+class ModelError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 struct ChainJoint {

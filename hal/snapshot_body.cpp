@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/base/errors.hpp"
+
 namespace osm::hal {
 namespace {
 
@@ -20,11 +22,10 @@ void copy(const std::vector<double>& from, std::vector<double>& to) {
 void copy_state(const char* device, const JointState& from, JointState& to) {
   const std::size_t n = to.q.size();
   if (from.q.size() != n || from.qd.size() != n || from.tau.size() != n) {
-    throw std::invalid_argument(std::string("sensor snapshot: the ") + device + " has " +
-                                std::to_string(n) + " joints; its state has " +
-                                std::to_string(from.q.size()) + " positions, " +
-                                std::to_string(from.qd.size()) + " velocities and " +
-                                std::to_string(from.tau.size()) + " torques");
+    throw LogicError(std::string("sensor snapshot: the ") + device + " has " + std::to_string(n) +
+                     " joints; its state has " + std::to_string(from.q.size()) + " positions, " +
+                     std::to_string(from.qd.size()) + " velocities and " +
+                     std::to_string(from.tau.size()) + " torques");
   }
   copy(from.q, to.q);
   copy(from.qd, to.qd);
@@ -100,10 +101,10 @@ void SnapshotBody::feed(const SensorSnapshot& s) {
   snapshot_.fingertips = s.fingertips;
   if (s.frame.taken > snapshot_.frame.taken) {
     if (s.frame.rgb.size() != static_cast<std::size_t>(s.frame.width) * s.frame.height * 3) {
-      throw std::invalid_argument("sensor snapshot: a " + std::to_string(s.frame.width) + "×" +
-                                  std::to_string(s.frame.height) + " frame needs " +
-                                  std::to_string(s.frame.width * s.frame.height * 3) +
-                                  " bytes of RGB, not " + std::to_string(s.frame.rgb.size()));
+      throw LogicError("sensor snapshot: a " + std::to_string(s.frame.width) + "×" +
+                       std::to_string(s.frame.height) + " frame needs " +
+                       std::to_string(s.frame.width * s.frame.height * 3) + " bytes of RGB, not " +
+                       std::to_string(s.frame.rgb.size()));
     }
     snapshot_.frame.width = s.frame.width;
     snapshot_.frame.height = s.frame.height;

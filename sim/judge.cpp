@@ -19,6 +19,83 @@ constexpr double kAcrossAllowed = 0.02;  // m: a displacement may stray this far
 constexpr double kOffTable = -0.05;      // m: below the table top's underside: off the table
 constexpr double kTouchGap = 1.5;        // s without contact before a touch of it is a new one
 
+// Whether `v` is within the expectation's min..max (either may be absent).
+bool in_range(const Expectation& x, double v) {
+  return (!x.max || v <= *x.max) && (!x.min || v >= *x.min);
+}
+
+// "touched [a, b]".
+std::string touched_list(const std::vector<std::string>& touched) {
+  std::string out = "touched [";
+  for (std::size_t i = 0; i < touched.size(); ++i) out += (i ? ", " : "") + touched[i];
+  return out + "]";
+}
+
+// A `touched` expectation against the first touches of each object (`firsts`) or, for an
+// object named twice ("touch it again": [A, A]), every touch (`every`).
+bool touched_as_expected(const Expectation& x, const std::vector<std::string>& firsts,
+                         const std::vector<std::string>& every, std::string& observed) {
+  std::vector<std::string> named = x.objects;
+  std::sort(named.begin(), named.end());
+  const bool again = std::adjacent_find(named.begin(), named.end()) != named.end();
+  const std::vector<std::string>& seen = again ? every : firsts;
+  observed = touched_list(seen);
+  std::vector<std::string> of_these;
+  for (const std::string& id : seen) {
+    if (std::find(x.objects.begin(), x.objects.end(), id) != x.objects.end())
+      of_these.push_back(id);
+    else if (x.only)
+      return false;
+  }
+  if (of_these.size() != x.objects.size()) return false;
+  return !x.in_order || of_these == x.objects;
+}
+
+// Whether an object offset by `d` from another (x away from the robot, y to its left) is in
+// `relation` to it; `on`: resting on its top (a token carried over another is not on it).
+bool in_relation(const std::string& relation, const Eigen::Vector3d& d) {
+  if (relation == "left_of") return d.y() > 0.03 && std::abs(d.y()) > std::abs(d.x());
+  if (relation == "right_of") return d.y() < -0.03 && std::abs(d.y()) > std::abs(d.x());
+  if (relation == "behind") return d.x() > 0.03 && std::abs(d.x()) > std::abs(d.y());
+  if (relation == "in_front_of") return d.x() < -0.03 && std::abs(d.x()) > std::abs(d.y());
+  if (relation == "beside") return d.head<2>().norm() < 0.2 && std::abs(d.z()) < 0.03;
+  return d.z() > 0.02 && d.z() < 0.07 && d.head<2>().norm() < 0.05;
+}
+
+// A `said` expectation: the robot said something matching its pattern (within min..max times).
+bool said_as_expected(const Expectation& x, const std::vector<std::string>& said,
+                      std::string& observed) {
+  observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
+  const auto times = std::count_if(said.begin(), said.end(), [&](const std::string& s) {
+    return RE2::PartialMatch(s, *x.said);
+  });
+  if (!x.min && !x.max) return times > 0;
+  observed += ", " + std::to_string(times) + " times in all";
+  return in_range(x, static_cast<double>(times));
+}
+
+// A `belief` expectation: the object schema nearest the object at `at` (within the expectation's
+// max) has the categorical value asked.
+bool believed(const Expectation& x, const Engine& engine, const std::optional<Eigen::Vector3d>& at,
+              std::string& observed) {
+  const Schema* best = nullptr;
+  double nearest = x.max.value_or(kTracksWithin);
+  for (const auto& [id, s] : engine.belief().schemas()) {
+    if (s.type != SchemaType::Object) continue;
+    const HistoryEntry* loc = s.history.latest("location");
+    const Vector* v = loc ? std::get_if<Vector>(&loc->attribute()->value) : nullptr;
+    if (!at || !v || v->size() < 2) continue;
+    const double d = std::hypot((*v)[0] - at->x(), (*v)[1] - at->y());
+    if (d <= nearest) nearest = d, best = &s;
+  }
+  if (best == nullptr) return observed = "no object schema tracks it", false;
+  const HistoryEntry* e = best->history.latest(x.field);
+  const std::string* value = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
+  observed = "schema " + std::to_string(best->id) + " has " + x.field + " = " +
+             (value ? *value : std::string("nothing"));
+  return value && *value == x.value;
+}
+
 }  // namespace
 
 std::string fixed(double v, int digits) {
@@ -81,28 +158,8 @@ struct Judge::Watch {
 
 bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
   using K = Expectation::Kind;
-  auto in_range = [&](double v) { return (!x.max || v <= *x.max) && (!x.min || v >= *x.min); };
   switch (x.kind) {
-    case K::Touched: {
-      // An object named twice ("touch it again": [A, A]) is to be touched twice: every touch
-      // counts; otherwise the first touch of each.
-      std::vector<std::string> named = x.objects;
-      std::sort(named.begin(), named.end());
-      const bool again = std::adjacent_find(named.begin(), named.end()) != named.end();
-      const std::vector<std::string>& seen = again ? w.touches : w.touched;
-      observed = "touched [";
-      for (std::size_t i = 0; i < seen.size(); ++i) observed += (i ? ", " : "") + seen[i];
-      observed += "]";
-      std::vector<std::string> firsts;
-      for (const std::string& id : seen) {
-        if (std::find(x.objects.begin(), x.objects.end(), id) != x.objects.end())
-          firsts.push_back(id);
-        else if (x.only)
-          return false;
-      }
-      if (firsts.size() != x.objects.size()) return false;
-      return !x.in_order || firsts == x.objects;
-    }
+    case K::Touched: return touched_as_expected(x, w.touched, w.touches, observed);
     case K::Lifted: {
       if (x.objects.size() == 1) {
         const auto it = w.highest.find(x.objects[0]);
@@ -131,57 +188,24 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       if (!a || !b) return observed = "an object is gone", false;
       const double d = (*a - *b).head<2>().norm();
       observed = "distance " + fixed(d) + " m";
-      return in_range(d);
+      return in_range(x, d);
     }
     case K::Relation: {
       const auto a = w.where(x.objects[0]), b = w.where(x.objects[1]);
       if (!a || !b) return observed = "an object is gone", false;
-      const Eigen::Vector3d d = *a - *b;  // x away from the robot, y to its left
+      const Eigen::Vector3d d = *a - *b;
       observed = "offset (" + fixed(d.x()) + ", " + fixed(d.y()) + ", " + fixed(d.z()) + ") m";
-      if (x.relation == "left_of") return d.y() > 0.03 && std::abs(d.y()) > std::abs(d.x());
-      if (x.relation == "right_of") return d.y() < -0.03 && std::abs(d.y()) > std::abs(d.x());
-      if (x.relation == "behind") return d.x() > 0.03 && std::abs(d.x()) > std::abs(d.y());
-      if (x.relation == "in_front_of") return d.x() < -0.03 && std::abs(d.x()) > std::abs(d.y());
-      if (x.relation == "beside") return d.head<2>().norm() < 0.2 && std::abs(d.z()) < 0.03;
-      // on: resting on its top (a token carried over another is not on it)
-      return d.z() > 0.02 && d.z() < 0.07 && d.head<2>().norm() < 0.05;
+      return in_relation(x.relation, d);
     }
     case K::Moved: {
       const auto a = w.where(x.objects[0]);
       if (!a) return observed = "the object is gone", false;
       const double d = (*a - w.start.at(x.objects[0])).head<2>().norm();
       observed = "moved " + fixed(d) + " m";
-      return in_range(d);
+      return in_range(x, d);
     }
-    case K::Said: {
-      const auto& said = w.truth.spoken;
-      observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
-      const auto times = std::count_if(said.begin(), said.end(), [&](const std::string& s) {
-        return RE2::PartialMatch(s, *x.said);
-      });
-      if (!x.min && !x.max) return times > 0;
-      observed += ", " + std::to_string(times) + " times in all";
-      return in_range(static_cast<double>(times));
-    }
-    case K::Belief: {
-      const auto at = w.where(x.objects[0]);
-      const Schema* best = nullptr;
-      double nearest = x.max.value_or(kTracksWithin);
-      for (const auto& [id, s] : w.engine.belief().schemas()) {
-        if (s.type != SchemaType::Object) continue;
-        const HistoryEntry* loc = s.history.latest("location");
-        const Vector* v = loc ? std::get_if<Vector>(&loc->attribute()->value) : nullptr;
-        if (!at || !v || v->size() < 2) continue;
-        const double d = std::hypot((*v)[0] - at->x(), (*v)[1] - at->y());
-        if (d <= nearest) nearest = d, best = &s;
-      }
-      if (best == nullptr) return observed = "no object schema tracks it", false;
-      const HistoryEntry* e = best->history.latest(x.field);
-      const std::string* value = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
-      observed = "schema " + std::to_string(best->id) + " has " + x.field + " = " +
-                 (value ? *value : std::string("nothing"));
-      return value && *value == x.value;
-    }
+    case K::Said: return said_as_expected(x, w.truth.spoken, observed);
+    case K::Belief: return believed(x, w.engine, w.where(x.objects[0]), observed);
     case K::Displaced: {
       const auto a = w.where(x.objects[0]);
       if (!a) return observed = "the object is gone", false;
@@ -190,7 +214,7 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       const double along = d.dot(dir), across = std::abs(d.x() * dir.y() - d.y() * dir.x());
       observed =
           "displaced " + fixed(along) + " m " + x.direction + ", " + fixed(across) + " m across";
-      return in_range(along) && across < std::max(along / 2, kAcrossAllowed);
+      return in_range(x, along) && across < std::max(along / 2, kAcrossAllowed);
     }
     case K::Turned: {
       const GroundTruth::Object* o = w.truth.object(x.objects[0]);
@@ -199,7 +223,7 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       double turn = std::remainder(o->yaw - w.start_yaw.at(x.objects[0]), 2 * M_PI) * 180 / M_PI;
       if (turn <= -180) turn += 360;
       observed = "turned " + fixed(turn, 1) + " degrees";
-      return in_range(turn);
+      return in_range(x, turn);
     }
     case K::OnTable: {
       const GroundTruth::Object* o = w.truth.object(x.objects[0]);
@@ -215,10 +239,8 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       for (const auto& [id, d] : w.farthest) {
         if (d > most) most = d, which = id;
       }
-      observed = "touched [";
-      for (std::size_t i = 0; i < w.touched.size(); ++i) observed += (i ? ", " : "") + w.touched[i];
-      observed +=
-          "], " + (which.empty() ? "nothing moved" : which + " moved " + fixed(most) + " m");
+      observed = touched_list(w.touched) + ", " +
+                 (which.empty() ? "nothing moved" : which + " moved " + fixed(most) + " m");
       return w.touched.empty() && most <= kStillWithin;
     }
     case K::Schemas: {
@@ -226,7 +248,7 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
           std::count_if(w.engine.belief().schemas().begin(), w.engine.belief().schemas().end(),
                         [](const auto& kv) { return kv.second.type == SchemaType::Object; });
       observed = std::to_string(n) + " object schemas";
-      return in_range(static_cast<double>(n));
+      return in_range(x, static_cast<double>(n));
     }
   }
   return false;

@@ -209,7 +209,7 @@ const TableTop& table_top() {
       return TableTop{{c.x() - f.size.x() / 2, c.x() + f.size.x() / 2, "m"},
                       {c.y() - f.size.y() / 2, c.y() + f.size.y() / 2, "m"}};
     }
-    throw std::logic_error("the workcell has no table");
+    throw LogicError("the workcell has no table");
   }();
   return top;
 }
@@ -372,7 +372,9 @@ constexpr const char* kStillWhole =
     "still is judged over the whole run: it takes no never or within (moved, touched or "
     "displaced say that something moved)";
 
-Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated, double duration) {
+// An expectation's keys: the ones it may have, one thing checked, and each modifier with what
+// it modifies.
+void check_expectation_keys(const Reader& r, const YAML::Node& x) {
   r.only(x, "expectation",
          {"touched", "in_order", "only",   "lifted", "held",  "never",   "distance",  "relation",
           "moved",   "said",     "belief", "field",  "value", "schemas", "displaced", "direction",
@@ -380,11 +382,6 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
   r.at_most_one(x, "an expectation checks one thing",
                 {"touched", "lifted", "held", "never", "distance", "relation", "moved", "said",
                  "belief", "schemas", "displaced", "turned", "on_table", "still"});
-  Expectation e;
-  e.line = x.Mark().line + 1;
-  YAML::Emitter out;
-  out << YAML::Flow << x;
-  e.text = out.c_str();
   if (x["exactly"] && !(x["lifted"] && x["lifted"].IsSequence())) {
     r.fail(x["exactly"], "exactly", "only a list of lifted ids takes it");
   }
@@ -396,21 +393,11 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
       if (x[kind] && x[bound]) r.fail(x[bound], bound, std::string(kind) + " takes no " + bound);
     }
   }
-  if (x["within"]) e.within_s = r.number(x, "within", Range{0, duration, "s (the run's duration)"});
-  // A turn is signed, in degrees; every other bound is a distance or a count.
-  const Range bounds = x["turned"] ? Range{-180, 180, "degrees"} : Range{0, 1e6, ""};
-  if (x["max"]) e.max = r.number(x, "max", bounds);
-  if (x["min"]) e.min = r.number(x, "min", bounds);
-  if (e.min && e.max && *e.min > *e.max) r.fail(x["min"], "min", "is more than max: never met");
-  if (x["never"]) {
-    if (negated) r.fail(x["never"], "never", "cannot be nested");
-    Expectation inner = read_expectation(r, x["never"], true, duration);
-    if (inner.kind == Expectation::Kind::Still) r.fail(x["never"], "still", kStillWhole);
-    inner.never = true;
-    inner.line = e.line;
-    inner.text = e.text;
-    return inner;
-  }
+}
+
+// Reads what an expectation about where objects are and what the hand did checks (touched,
+// lifted, held, distance, relation); false for another kind.
+bool read_hand_and_place(const Reader& r, const YAML::Node& x, Expectation& e) {
   auto one = [&](const char* key, Expectation::Kind k) {
     e.kind = k;
     e.objects = {r.text(x, key)};
@@ -448,7 +435,20 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
     e.kind = Expectation::Kind::Relation;
     e.objects = {parts[0], parts[2]};
     e.relation = parts[1];
-  } else if (x["moved"]) {
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Reads what an expectation about how objects moved, what was said and believed checks (moved,
+// said, belief, schemas, displaced, turned, on_table, still); false for another kind.
+bool read_motion_and_belief(const Reader& r, const YAML::Node& x, Expectation& e) {
+  auto one = [&](const char* key, Expectation::Kind k) {
+    e.kind = k;
+    e.objects = {r.text(x, key)};
+  };
+  if (x["moved"]) {
     one("moved", Expectation::Kind::Moved);
     if (!e.max && !e.min) r.fail(x, "moved", "needs max or min");
   } else if (x["said"]) {
@@ -491,6 +491,34 @@ Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated,
     }
     if (x["within"]) r.fail(x["within"], "within", kStillWhole);
   } else {
+    return false;
+  }
+  return true;
+}
+
+Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated, double duration) {
+  check_expectation_keys(r, x);
+  Expectation e;
+  e.line = x.Mark().line + 1;
+  YAML::Emitter out;
+  out << YAML::Flow << x;
+  e.text = out.c_str();
+  if (x["within"]) e.within_s = r.number(x, "within", Range{0, duration, "s (the run's duration)"});
+  // A turn is signed, in degrees; every other bound is a distance or a count.
+  const Range bounds = x["turned"] ? Range{-180, 180, "degrees"} : Range{0, 1e6, ""};
+  if (x["max"]) e.max = r.number(x, "max", bounds);
+  if (x["min"]) e.min = r.number(x, "min", bounds);
+  if (e.min && e.max && *e.min > *e.max) r.fail(x["min"], "min", "is more than max: never met");
+  if (x["never"]) {
+    if (negated) r.fail(x["never"], "never", "cannot be nested");
+    Expectation inner = read_expectation(r, x["never"], true, duration);
+    if (inner.kind == Expectation::Kind::Still) r.fail(x["never"], "still", kStillWhole);
+    inner.never = true;
+    inner.line = e.line;
+    inner.text = e.text;
+    return inner;
+  }
+  if (!read_hand_and_place(r, x, e) && !read_motion_and_belief(r, x, e)) {
     r.fail(x, "expectation",
            "expected one of touched, lifted, held, never, distance, relation, moved, said, belief, "
            "schemas, displaced, turned, on_table, still");
@@ -616,6 +644,70 @@ std::string read_file(const std::string& path) {
 }
 
 // `before`: the files whose `after:` led here (a cycle or too long a chain is refused).
+// The run's settings: name, seed, duration, outcome store, motivations, what "pick up" means.
+void read_settings(const Reader& r, const YAML::Node& root, Scenario& s) {
+  s.name = root["name"] ? r.text(root, "name") : s.file;
+  if (root["seed"]) {
+    const double seed = r.number(root, "seed");
+    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint32_t>(seed))) {
+      r.fail(root["seed"], "seed", "expected a whole number");
+    }
+    s.seed = static_cast<std::uint32_t>(seed);
+  }
+  s.duration_s = r.number(root, "duration", kDuration);
+  if (root["history"]) s.history = r.text(root, "history");
+  if (root["motivations"]) {
+    s.motivations.clear();
+    for (const std::string& m : r.names(root, "motivations")) {
+      if (m != "collision" && m != "curiosity" && m != "social") {
+        r.fail(root["motivations"], "motivations",
+               "'" + m + "' is not a motivation (collision, curiosity, social)");
+      }
+      s.motivations.push_back(m);
+    }
+  }
+  if (root["pick_up"]) {
+    const std::string meaning = r.text(root, "pick_up");
+    if (meaning != "hold" && meaning != "show") {
+      r.fail(root["pick_up"], "pick_up", "expected hold or show, not '" + meaning + "'");
+    }
+    s.pick_up_shows = meaning == "show";
+  }
+}
+
+// The limits, each named with where it was passed; and every object an event or expectation
+// names exists at some point (`ids`: the scene's and those events add).
+void check_limits_and_names(const Reader& r, const YAML::Node& root, const Scenario& s,
+                            const std::set<std::string>& ids, const ScenarioLimits& limits) {
+  const auto at_most = [&](std::size_t n, std::size_t limit, const YAML::Node& where,
+                           const char* field, const char* what) {
+    if (n > limit) {
+      r.fail(where, field,
+             std::to_string(n) + " " + what + ", more than the limit of " + std::to_string(limit));
+    }
+  };
+  at_most(ids.size(), limits.max_objects, root["scene"] ? root["scene"] : root["events"], "objects",
+          "objects in the scene and added by events");
+  at_most(s.events.size(), limits.max_events, root["events"], "events", "events");
+  at_most(s.expectations.size(), limits.max_expectations, root["expect"], "expect", "expectations");
+  // Every object an event or expectation names must exist at some point.
+  auto known = [&](const std::string& id, const YAML::Node& where, const char* field) {
+    if (!ids.contains(id))
+      r.fail(where, field, "no object '" + id + "' in the scene or added by an event");
+  };
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const Event& e = s.events[i];
+    const YAML::Node node = root["events"][i];
+    for (const std::string* id : {&e.id, &e.other, &e.when.object}) {
+      if (!id->empty()) known(*id, node, "id");
+    }
+    if (!e.object.on.empty()) known(e.object.on, node["add_object"]["on"], "on");
+  }
+  for (std::size_t i = 0; i < s.expectations.size(); ++i) {
+    for (const std::string& id : s.expectations[i].objects) known(id, root["expect"][i], "object");
+  }
+}
+
 Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before,
                const ScenarioLimits& limits);
 
@@ -675,33 +767,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
   Scenario s;
   s.file = file;
   s.source_hash = fnv1a64(text);
-  s.name = root["name"] ? r.text(root, "name") : file;
-  if (root["seed"]) {
-    const double seed = r.number(root, "seed");
-    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint32_t>(seed))) {
-      r.fail(root["seed"], "seed", "expected a whole number");
-    }
-    s.seed = static_cast<std::uint32_t>(seed);
-  }
-  s.duration_s = r.number(root, "duration", kDuration);
-  if (root["history"]) s.history = r.text(root, "history");
-  if (root["motivations"]) {
-    s.motivations.clear();
-    for (const std::string& m : r.names(root, "motivations")) {
-      if (m != "collision" && m != "curiosity" && m != "social") {
-        r.fail(root["motivations"], "motivations",
-               "'" + m + "' is not a motivation (collision, curiosity, social)");
-      }
-      s.motivations.push_back(m);
-    }
-  }
-  if (root["pick_up"]) {
-    const std::string meaning = r.text(root, "pick_up");
-    if (meaning != "hold" && meaning != "show") {
-      r.fail(root["pick_up"], "pick_up", "expected hold or show, not '" + meaning + "'");
-    }
-    s.pick_up_shows = meaning == "show";
-  }
+  read_settings(r, root, s);
   if (const YAML::Node robot = root["robot"]) read_robot(r, robot, s);
   if (root["after"]) read_after(r, root, s, before, limits);
   std::set<std::string> ids;
@@ -730,34 +796,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
   for (const auto& x : r.list(root, "expect")) {
     s.expectations.push_back(read_expectation(r, x, false, s.duration_s));
   }
-  // The limits, each named with where it was passed.
-  const auto at_most = [&](std::size_t n, std::size_t limit, const YAML::Node& where,
-                           const char* field, const char* what) {
-    if (n > limit) {
-      r.fail(where, field,
-             std::to_string(n) + " " + what + ", more than the limit of " + std::to_string(limit));
-    }
-  };
-  at_most(ids.size(), limits.max_objects, root["scene"] ? root["scene"] : root["events"], "objects",
-          "objects in the scene and added by events");
-  at_most(s.events.size(), limits.max_events, root["events"], "events", "events");
-  at_most(s.expectations.size(), limits.max_expectations, root["expect"], "expect", "expectations");
-  // Every object an event or expectation names must exist at some point.
-  auto known = [&](const std::string& id, const YAML::Node& where, const char* field) {
-    if (!ids.contains(id))
-      r.fail(where, field, "no object '" + id + "' in the scene or added by an event");
-  };
-  for (std::size_t i = 0; i < s.events.size(); ++i) {
-    const Event& e = s.events[i];
-    const YAML::Node node = root["events"][i];
-    for (const std::string* id : {&e.id, &e.other, &e.when.object}) {
-      if (!id->empty()) known(*id, node, "id");
-    }
-    if (!e.object.on.empty()) known(e.object.on, node["add_object"]["on"], "on");
-  }
-  for (std::size_t i = 0; i < s.expectations.size(); ++i) {
-    for (const std::string& id : s.expectations[i].objects) known(id, root["expect"][i], "object");
-  }
+  check_limits_and_names(r, root, s, ids, limits);
   return s;
 }
 

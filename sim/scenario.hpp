@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "engine/base/errors.hpp"
 #include "sim/board.hpp"
 #include "sim/fault.hpp"
 #include "sim/renderer.hpp"
@@ -25,9 +26,9 @@ class RE2;
 
 namespace osm::sim {
 
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 // When an event fires: at a sim time, or the first tick a world condition holds.

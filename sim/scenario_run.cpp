@@ -106,20 +106,15 @@ class ScratchStore {
   std::string path_;
 };
 
-// One run, its outcomes going to the store at `store` (none if empty).
-RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
-                  const std::string& store_path) {
-  const std::uint32_t seed = options.seed.value_or(scenario.seed);
-  const auto tell = [&](auto call) {
-    for (RunObserver* o : options.observers) call(*o);
-  };
-  const auto narrate = [&](const std::string& line) {
-    tell([&](RunObserver& o) { o.narrate(line); });
-  };
-
+// The world of a run (the simulator in this process unless the options make another), once the
+// scenario is known to be one it can run: no audio without a recognizer, no fault on a joint the
+// robot lacks.
+std::unique_ptr<ScenarioWorld> make_world(const Scenario& scenario, const hal::RobotModel& model,
+                                          const RunOptions& options, std::uint32_t seed) {
+  const bool listens = static_cast<bool>(options.listen);
   const hal::JointNames joints = hal::joint_names(model);
   for (const Event& e : scenario.events) {
-    if (e.kind == Event::Kind::SayAudio && !options.listen) {
+    if (e.kind == Event::Kind::SayAudio && !listens) {
       throw ScenarioError(scenario.file + ":" + std::to_string(e.line) +
                           ": field 'say_audio': this build has no speech recognizer (meson "
                           "option speech; tools/setup.sh installs pocketsphinx)");
@@ -134,126 +129,194 @@ RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const 
                           "' in the arm, the hand or the neck of " + scenario.robot);
     }
   }
+  return options.world ? options.world(scenario, model, seed)
+                       : std::make_unique<SimulatedWorld>(scenario, model, seed);
+}
+
+// Every camera frame written to a folder as PNG (RunOptions::frames).
+class FrameWriter : public RunObserver {
+ public:
+  explicit FrameWriter(std::string dir) : dir_(std::move(dir)) {}
+  void frame(const Engine&, const hal::Frame& f, const hal::Intrinsics&) override {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f.taken));
+    if (!write_png(f, dir_ + name)) throw RuntimeError("cannot write " + dir_ + name);
+  }
+
+ private:
+  std::string dir_;
+};
+
+// One run in its stages: prepared (the scenario checked, the world, the engine, the behaviors,
+// the judge), stepped a tick at a time (events fired, the engine ticked, the observers told,
+// the expectations checked), finished (the results). Its outcomes go to the store at
+// `store_path` (none if empty).
+class ScenarioRun {
+ public:
+  ScenarioRun(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
+              const std::string& store_path);
+  Tick ticks() const { return ticks_; }
+  void step(Tick t);
+  RunReport finish();
+
+ private:
+  template <class Call>
+  void tell(Call call) {
+    for (RunObserver* o : observers_) call(*o);
+  }
+  void narrate(const std::string& line) {
+    tell([&](RunObserver& o) { o.narrate(line); });
+  }
+  void fire_events(double now_s);
+  void tell_tick(Tick t, double now_s);
+
+  const Scenario& scenario_;
+  const RunOptions& options_;
+  const std::uint32_t seed_;
+  std::optional<FrameWriter> frames_;
+  std::vector<RunObserver*> observers_;  // the options' and the frame writer
   // The world outlives the engine (Engine::attach), and the behaviors do: its processes use
   // them to the end.
-  const std::unique_ptr<ScenarioWorld> world =
-      options.world ? options.world(scenario, model, seed)
-                    : std::make_unique<SimulatedWorld>(scenario, model, seed);
-  std::shared_ptr<void> behaviors;
-  Engine engine;
-  engine.trace().write_to(options.trace);
-  if (!options.observers.empty()) {
-    engine.trace().listen([&, tick = engine.tick_period()](const Traced& e) {
+  std::unique_ptr<ScenarioWorld> world_;
+  std::shared_ptr<void> behaviors_;
+  Engine engine_;
+  std::unique_ptr<OutcomeStore> store_;
+  std::optional<Planning> planning_;
+  std::optional<Judge> judge_;
+  std::vector<std::optional<double>> fired_;  // when each event fired
+  std::size_t said_ = 0;
+  Tick last_frame_ = -1;
+  Tick ticks_ = 0;
+};
+
+ScenarioRun::ScenarioRun(const Scenario& scenario, const hal::RobotModel& model,
+                         const RunOptions& options, const std::string& store_path)
+    : scenario_(scenario),
+      options_(options),
+      seed_(options.seed.value_or(scenario.seed)),
+      observers_(options.observers),
+      world_(make_world(scenario, model, options, seed_)),
+      fired_(scenario.events.size()) {
+  if (!options.frames.empty()) observers_.push_back(&frames_.emplace(options.frames));
+  engine_.trace().write_to(options.trace);
+  if (!observers_.empty()) {
+    engine_.trace().listen([this, tick = engine_.tick_period()](const Traced& e) {
       tell([&](RunObserver& o) { o.record(e); });
       if (auto line = narrative(e.tick, e.event, tick)) narrate(*line);
     });
   }
-  engine.attach(&world->body());
-  std::unique_ptr<OutcomeStore> store;
-  if (!store_path.empty()) store = std::make_unique<OutcomeStore>(store_path);
-  Planning planning(engine);
-  planning.attach(store.get());
-
-  engine.trace().emit(
+  engine_.attach(&world_->body());
+  if (!store_path.empty()) store_ = std::make_unique<OutcomeStore>(store_path);
+  planning_.emplace(engine_);  // once the trace is watched: it defines the planner's classes
+  planning_->attach(store_.get());
+  engine_.trace().emit(
       0, events::ScenarioStart{
              .name = scenario.name,
              .source = scenario.source_hash,
-             .seed = seed,
+             .seed = seed_,
              .after = scenario.after ? std::optional(scenario.after->source_hash) : std::nullopt,
-             .outcomes = store ? store->outcomes() : 0});
-  if (scenario.pick_up_shows) engine.set_parameter(kPickUpShows, 1.0);
+             .outcomes = store_ ? store_->outcomes() : 0});
+  if (scenario.pick_up_shows) engine_.set_parameter(kPickUpShows, 1.0);
   if (options.install) {
-    behaviors = options.install(engine, planning, *world, scenario);
-    check_triggers(scenario, engine.classes());
+    behaviors_ = options.install(engine_, *planning_, *world_, scenario);
+    check_triggers(scenario, engine_.classes());
   }
-  narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed) + ", " +
+  narrate(stamp(0) + "scenario " + scenario.name + " (seed " + std::to_string(seed_) + ", " +
           fixed(scenario.duration_s, 1) + " s)");
+  judge_.emplace(scenario, world_->truth(), engine_);
+  ticks_ = static_cast<Tick>(
+      std::llround(scenario.duration_s * 1e6 / static_cast<double>(engine_.tick_period())));
+}
 
-  Judge judge(scenario, world->truth(), engine);
-  std::vector<std::optional<double>> fired(scenario.events.size());  // when each fired
-  std::size_t said = 0;
-  Tick last_frame = -1;
-  const auto ticks = static_cast<Tick>(
-      std::llround(scenario.duration_s * 1e6 / static_cast<double>(engine.tick_period())));
-  const Tick per_second = std::max<Tick>(1, 1'000'000 / engine.tick_period());
-  for (Tick t = 0; t < ticks; ++t) {
-    const double now_s = static_cast<double>(engine.sim_time()) / 1e6;
-    judge.observe(now_s);
-    for (std::size_t i = 0; i < scenario.events.size(); ++i) {
-      const Event& e = scenario.events[i];
-      const std::optional<double> previous = i == 0 ? std::optional<double>(0.0) : fired[i - 1];
-      if (fired[i] || !judge.triggered(e.when, now_s, previous)) continue;
-      fired[i] = now_s;
-      engine.trace().emit(engine.now(), events::ScenarioEvent{.line = e.line, .what = describe(e)});
-      narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
-                                                         : "event: " + describe(e)));
-      std::string heard;
-      if (e.kind == Event::Kind::SayAudio) {
-        heard = options.listen(e.audio);
-        engine.trace().emit(engine.now(), events::SpeechRecognized{.words = heard});
-        narrate(stamp(now_s) + "person says (heard from audio) \"" + heard + "\"");
-      }
-      world->fire(i, heard, now_s);
+void ScenarioRun::fire_events(double now_s) {
+  for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
+    const Event& e = scenario_.events[i];
+    const std::optional<double> previous = i == 0 ? std::optional<double>(0.0) : fired_[i - 1];
+    if (fired_[i] || !judge_->triggered(e.when, now_s, previous)) continue;
+    fired_[i] = now_s;
+    engine_.trace().emit(engine_.now(), events::ScenarioEvent{.line = e.line, .what = describe(e)});
+    narrate(stamp(now_s) + (e.kind == Event::Kind::Say ? "person says \"" + e.text + "\""
+                                                       : "event: " + describe(e)));
+    std::string heard;
+    if (e.kind == Event::Kind::SayAudio) {
+      heard = options_.listen(e.audio);
+      engine_.trace().emit(engine_.now(), events::SpeechRecognized{.words = heard});
+      narrate(stamp(now_s) + "person says (heard from audio) \"" + heard + "\"");
     }
-    engine.tick();
-    const double after_s = static_cast<double>(engine.sim_time()) / 1e6;
-    if (engine.trace().bytes() > options.max_trace_bytes) {
-      throw RunLimitError(scenario.file + ": the trace passed the limit of " +
-                          std::to_string(options.max_trace_bytes >> 20) + " MB at " +
-                          fixed(now_s, 2) + " s (osm run --max-trace-mb)");
-    }
-    judge.observe(after_s);
-    const hal::Robot robot = world->robot();
-    tell([&](RunObserver& o) { o.ticked(engine, robot); });
-    if (!options.frames.empty() || !options.observers.empty()) {
-      if (const hal::Frame* f = robot.camera.frame(last_frame)) {
-        last_frame = f->taken;
-        tell([&](RunObserver& o) { o.frame(engine, *f, robot.camera.intrinsics()); });
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame-%06lld.png", static_cast<long long>(f->taken));
-        if (!options.frames.empty() && !write_png(*f, options.frames + name)) {
-          throw std::runtime_error("cannot write " + options.frames + name);
-        }
-      }
-    }
-    if ((t + 1) % per_second == 0) {
-      const double at_s = static_cast<double>(t + 1) / per_second;
-      tell([&](RunObserver& o) { o.progress(at_s, scenario.duration_s); });
-    }
-    const auto& spoken = world->truth().spoken;
-    for (; said < spoken.size(); ++said) {
-      engine.trace().emit(engine.now(), events::SpeechOut{.text = spoken[said]});
-      tell([&](RunObserver& o) { o.said(spoken[said], now_s); });
-      narrate(stamp(now_s) + "robot says \"" + spoken[said] + "\"");
-    }
-    judge.check(after_s);
+    world_->fire(i, heard, now_s);
   }
+}
 
+// What the observers see after a tick: the robot, a new camera frame, the progress, the speech.
+void ScenarioRun::tell_tick(Tick t, double now_s) {
+  const hal::Robot robot = world_->robot();
+  tell([&](RunObserver& o) { o.ticked(engine_, robot); });
+  if (!observers_.empty()) {
+    if (const hal::Frame* f = robot.camera.frame(last_frame_)) {
+      last_frame_ = f->taken;
+      tell([&](RunObserver& o) { o.frame(engine_, *f, robot.camera.intrinsics()); });
+    }
+  }
+  const Tick per_second = std::max<Tick>(1, 1'000'000 / engine_.tick_period());
+  if ((t + 1) % per_second == 0) {
+    const double at_s = static_cast<double>(t + 1) / static_cast<double>(per_second);
+    tell([&](RunObserver& o) { o.progress(at_s, scenario_.duration_s); });
+  }
+  const auto& spoken = world_->truth().spoken;
+  for (; said_ < spoken.size(); ++said_) {
+    engine_.trace().emit(engine_.now(), events::SpeechOut{.text = spoken[said_]});
+    tell([&](RunObserver& o) { o.said(spoken[said_], now_s); });
+    narrate(stamp(now_s) + "robot says \"" + spoken[said_] + "\"");
+  }
+}
+
+void ScenarioRun::step(Tick t) {
+  const double now_s = static_cast<double>(engine_.sim_time()) / 1e6;
+  judge_->observe(now_s);
+  fire_events(now_s);
+  engine_.tick();
+  const double after_s = static_cast<double>(engine_.sim_time()) / 1e6;
+  if (engine_.trace().bytes() > options_.max_trace_bytes) {
+    throw RunLimitError(scenario_.file + ": the trace passed the limit of " +
+                        std::to_string(options_.max_trace_bytes >> 20) + " MB at " +
+                        fixed(now_s, 2) + " s (osm run --max-trace-mb)");
+  }
+  judge_->observe(after_s);
+  tell_tick(t, now_s);
+  judge_->check(after_s);
+}
+
+RunReport ScenarioRun::finish() {
   RunReport report;
-  report.fell = judge.falls();
+  report.fell = judge_->falls();
   for (const Fall& f : report.fell) narrate(stamp(f.at_s) + f.id + " fell off the table");
-  report.results = judge.results();
+  report.results = judge_->results();
   for (const ExpectationResult& r : report.results) {
-    const std::string line = std::string(r.met ? "met     " : "FAILED  ") + scenario.file + ":" +
+    const std::string line = std::string(r.met ? "met     " : "FAILED  ") + scenario_.file + ":" +
                              std::to_string(r.expectation->line) + " " + r.expectation->text +
                              " — " + r.observed;
     narrate(line);
     tell([&](RunObserver& o) { o.expectation(r, line); });
   }
-  {
-    std::int64_t met = 0;
-    for (const auto& r : report.results) met += r.met;
-    engine.trace().emit(
-        engine.now(),
-        events::ScenarioEnd{.physics = world->truth().physics,
-                            .met = met,
-                            .expectations = static_cast<std::int64_t>(report.results.size())});
-  }
-  report.trace_hash = engine.trace().hash();
-  report.trace_events = engine.trace().events();
-  report.said = world->truth().spoken;
-  report.touched = judge.touches();
+  std::int64_t met = 0;
+  for (const auto& r : report.results) met += r.met;
+  engine_.trace().emit(
+      engine_.now(),
+      events::ScenarioEnd{.physics = world_->truth().physics,
+                          .met = met,
+                          .expectations = static_cast<std::int64_t>(report.results.size())});
+  report.trace_hash = engine_.trace().hash();
+  report.trace_events = engine_.trace().events();
+  report.said = world_->truth().spoken;
+  report.touched = judge_->touches();
   return report;
+}
+
+RunReport run_one(const Scenario& scenario, const hal::RobotModel& model, const RunOptions& options,
+                  const std::string& store_path) {
+  ScenarioRun run(scenario, model, options, store_path);
+  for (Tick t = 0; t < run.ticks(); ++t) run.step(t);
+  return run.finish();
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/base/errors.hpp"
 #include "engine/planning/planning.hpp"
 #include "hal/kinematics.hpp"
 #include "sim/judgement.hpp"
@@ -47,9 +48,9 @@ struct RunOptions {
 };
 
 // A run stopped at a limit of RunOptions; says which, at what simulated time.
-class RunLimitError : public std::runtime_error {
+class RunLimitError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 struct RunReport {
@@ -64,7 +65,8 @@ struct RunReport {
 };
 
 // The narrative line for an event a reader should see — plan changes, outcomes, new, merged,
-// deleted and resolved schemas — stamped with its sim time (`tick` µs a tick); nothing for the rest.
+// deleted and resolved schemas — stamped with its sim time (`tick` µs a tick); nothing for the
+// rest.
 std::optional<std::string> narrative(Tick at, const TraceEvent& event, SimTime tick);
 
 RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,

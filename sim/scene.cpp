@@ -293,7 +293,158 @@ struct Scene::Impl {
     if (l.parent >= 0) return link_pose(l.parent) * l.fixed;
     return l.fixed;  // the torso: fixed in the world
   }
+
+  // Building the scene: the world and its space, the floor and the fixtures, the robot link by
+  // link from `link` (its frame `frame`, its parent link `parent`, -1 for the root) with its
+  // collision boxes and the hinges to its children.
+  void create_world(const SceneConfig& c);
+  void add_fixtures(const SceneConfig& c);
+  void add_link(const urdf::ModelInterface& m, const urdf::LinkConstSharedPtr& link,
+                const Eigen::Isometry3d& frame, int parent, std::vector<LinkBox>& boxes,
+                std::vector<std::string>& joints);
+  Link make_link(const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& frame, int parent);
+  void add_collision_boxes(const urdf::LinkConstSharedPtr& link, int index,
+                           const Eigen::Isometry3d& frame, std::vector<LinkBox>& boxes);
+  void add_hinge(const urdf::Joint& j, int child, int parent, const Eigen::Isometry3d& child_frame,
+                 std::vector<std::string>& joints);
 };
+
+void Scene::Impl::create_world(const SceneConfig& c) {
+  world = dWorldCreate();
+  dWorldSetGravity(world, 0, 0, -9.81);
+  dWorldSetQuickStepNumIterations(world, c.solver_iterations);
+  dWorldSetERP(world, 0.2);
+  dWorldSetCFM(world, 1e-6);
+  // A hash space: near pairs from a grid of cells rather than every pair of geoms (the cost of a
+  // step grew with every object on the table); like the simple space, it reports pairs in a
+  // fixed order.
+  space = dHashSpaceCreate(nullptr);
+  // Resting objects sleep (auto-disable): they leave the solver until something touches them.
+  // The robot's links never do: their motors must act at once.
+  dWorldSetAutoDisableFlag(world, 1);
+  dWorldSetAutoDisableLinearThreshold(world, 0.005);
+  dWorldSetAutoDisableAngularThreshold(world, 0.02);
+  dWorldSetAutoDisableSteps(world, 25);
+  contact_group = dJointGroupCreate(0);
+  contact_feedback.reserve(256);
+}
+
+// The floor, and the fixtures on it (the table's top is z = 0), static.
+void Scene::Impl::add_fixtures(const SceneConfig& c) {
+  tags.push_back({Tag::Fixture, 0});
+  dGeomSetData(dCreatePlane(space, 0, 0, 1, kFloorHeight), &tags.back());
+  for (const hal::Fixture& f : c.fixtures) {
+    tags.push_back({Tag::Fixture, 0});
+    dGeomID g = dCreateBox(space, f.size.x(), f.size.y(), f.size.z());
+    dGeomSetPosition(g, f.pose.translation().x(), f.pose.translation().y(),
+                     f.pose.translation().z());
+    dMatrix3 r;
+    to_ode(f.pose.linear(), r);
+    dGeomSetRotation(g, r);
+    dGeomSetData(g, &tags.back());
+  }
+}
+
+// A link: a body with its mass at its centre of mass, or (massless) a frame fixed to its parent.
+Scene::Impl::Link Scene::Impl::make_link(const urdf::LinkConstSharedPtr& link,
+                                         const Eigen::Isometry3d& frame, int parent) {
+  Link l;
+  l.name = link->name;
+  l.parent = parent;
+  l.finger = finger_of(link->name);
+  l.hand = l.finger >= 0 || link->name == "palm";
+  const bool root = parent < 0;
+  if (!root && link->inertial && link->inertial->mass > 0) {
+    const urdf::Inertial& in = *link->inertial;
+    l.com_from_link = hal::from_urdf(in.origin);
+    const Eigen::Isometry3d com = frame * l.com_from_link;
+    l.body = dBodyCreate(world);
+    dBodySetPosition(l.body, com.translation().x(), com.translation().y(), com.translation().z());
+    set_rotation(l.body, com.linear());
+    dMass mass;
+    dMassSetParameters(&mass, in.mass, 0, 0, 0, in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz);
+    dBodySetMass(l.body, &mass);
+    dBodySetAutoDisableFlag(l.body, 0);
+  } else if (root) {
+    l.fixed = frame;
+  } else {  // a massless frame: fixed to its parent link
+    l.fixed = link->parent_joint
+                  ? hal::from_urdf(link->parent_joint->parent_to_joint_origin_transform)
+                  : Eigen::Isometry3d::Identity();
+  }
+  return l;
+}
+
+void Scene::Impl::add_collision_boxes(const urdf::LinkConstSharedPtr& link, int index,
+                                      const Eigen::Isometry3d& frame, std::vector<LinkBox>& boxes) {
+  const Link& l = links[static_cast<std::size_t>(index)];
+  for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+    if (!c || !c->geometry || c->geometry->type != urdf::Geometry::BOX) continue;
+    const auto& box = static_cast<const urdf::Box&>(*c->geometry);
+    dGeomID g = dCreateBox(space, box.dim.x, box.dim.y, box.dim.z);
+    boxes.push_back(
+        {link->name, Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z), hal::from_urdf(c->origin)});
+    tags.push_back({Tag::Robot, index});
+    dGeomSetData(g, &tags.back());
+    const Eigen::Isometry3d offset = l.com_from_link.inverse() * hal::from_urdf(c->origin);
+    if (l.body) {
+      dGeomSetBody(g, l.body);
+      dGeomSetOffsetPosition(g, offset.translation().x(), offset.translation().y(),
+                             offset.translation().z());
+    } else {
+      const Eigen::Isometry3d world_pose = frame * hal::from_urdf(c->origin);
+      dGeomSetPosition(g, world_pose.translation().x(), world_pose.translation().y(),
+                       world_pose.translation().z());
+    }
+    robot_geoms.push_back(g);
+  }
+}
+
+void Scene::Impl::add_hinge(const urdf::Joint& j, int child, int parent,
+                            const Eigen::Isometry3d& child_frame,
+                            std::vector<std::string>& joints) {
+  Link& cl = links[static_cast<std::size_t>(child)];
+  Hinge h;
+  h.child = child;
+  h.act.name = j.name;
+  h.act.max_velocity = j.limits ? j.limits->velocity : 1.0;
+  h.act.max_effort = j.limits ? j.limits->effort : 1.0;
+  h.axis_in_child = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+  if (j.mimic) h.mimic = j.mimic->joint_name;
+  h.continuous = j.type == urdf::Joint::CONTINUOUS;
+  h.joint = dJointCreateHinge(world, nullptr);
+  dJointAttach(h.joint, cl.body, links[static_cast<std::size_t>(parent)].body);
+  const Eigen::Vector3d at = child_frame.translation();
+  const Eigen::Vector3d axis = child_frame.linear() * h.axis_in_child;
+  dJointSetHingeAnchor(h.joint, at.x(), at.y(), at.z());
+  dJointSetHingeAxis(h.joint, axis.x(), axis.y(), axis.z());
+  if (j.type == urdf::Joint::REVOLUTE && j.limits) {
+    dJointSetHingeParam(h.joint, dParamLoStop, j.limits->lower);
+    dJointSetHingeParam(h.joint, dParamHiStop, j.limits->upper);
+  }
+  const int hi = static_cast<int>(hinges.size());
+  hinges.push_back(h);
+  hinge_index[j.name] = hi;
+  joints.push_back(j.name);
+}
+
+void Scene::Impl::add_link(const urdf::ModelInterface& m, const urdf::LinkConstSharedPtr& link,
+                           const Eigen::Isometry3d& frame, int parent, std::vector<LinkBox>& boxes,
+                           std::vector<std::string>& joints) {
+  const int index = static_cast<int>(links.size());
+  links.push_back(make_link(link, frame, parent));
+  link_index[link->name] = index;
+  add_collision_boxes(link, index, frame, boxes);
+  for (const urdf::JointSharedPtr& j : link->child_joints) {
+    const urdf::LinkConstSharedPtr child = m.getLink(j->child_link_name);
+    const Eigen::Isometry3d child_frame =
+        frame * hal::from_urdf(j->parent_to_joint_origin_transform);
+    add_link(m, child, child_frame, index, boxes, joints);
+    const int ci = link_index[child->name];
+    if (j->type == urdf::Joint::FIXED || !links[static_cast<std::size_t>(ci)].body) continue;
+    add_hinge(*j, ci, index, child_frame, joints);
+  }
+}
 
 Scene::Scene(const hal::RobotModel& model, SceneConfig config)
     : impl_(std::make_unique<Impl>()), config_(config) {
@@ -301,124 +452,11 @@ Scene::Scene(const hal::RobotModel& model, SceneConfig config)
   dRandSetSeed(config.seed);
   Impl& s = *impl_;
   s.config = config;
-  s.world = dWorldCreate();
-  dWorldSetGravity(s.world, 0, 0, -9.81);
-  dWorldSetQuickStepNumIterations(s.world, config.solver_iterations);
-  dWorldSetERP(s.world, 0.2);
-  dWorldSetCFM(s.world, 1e-6);
-  // A hash space: near pairs from a grid of cells rather than every pair of geoms (the cost of a
-  // step grew with every object on the table); like the simple space, it reports pairs in a
-  // fixed order.
-  s.space = dHashSpaceCreate(nullptr);
-  // Resting objects sleep (auto-disable): they leave the solver until something touches them.
-  // The robot's links never do: their motors must act at once.
-  dWorldSetAutoDisableFlag(s.world, 1);
-  dWorldSetAutoDisableLinearThreshold(s.world, 0.005);
-  dWorldSetAutoDisableAngularThreshold(s.world, 0.02);
-  dWorldSetAutoDisableSteps(s.world, 25);
-  s.contact_group = dJointGroupCreate(0);
-  s.contact_feedback.reserve(256);
-
-  // The floor, and the fixtures on it (the table's top is z = 0), static.
-  s.tags.push_back({Impl::Tag::Fixture, 0});
-  dGeomSetData(dCreatePlane(s.space, 0, 0, 1, kFloorHeight), &s.tags.back());
-  for (const hal::Fixture& f : config.fixtures) {
-    s.tags.push_back({Impl::Tag::Fixture, 0});
-    dGeomID g = dCreateBox(s.space, f.size.x(), f.size.y(), f.size.z());
-    dGeomSetPosition(g, f.pose.translation().x(), f.pose.translation().y(),
-                     f.pose.translation().z());
-    dMatrix3 r;
-    to_ode(f.pose.linear(), r);
-    dGeomSetRotation(g, r);
-    dGeomSetData(g, &s.tags.back());
-  }
-
+  s.create_world(config);
+  s.add_fixtures(config);
   // The robot, link by link from the root, at zero joint angles.
-  const urdf::ModelInterface& m = model.urdf();
-  std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&, int)> build =
-      [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& frame, int parent) {
-        Impl::Link l;
-        l.name = link->name;
-        l.parent = parent;
-        l.finger = finger_of(link->name);
-        l.hand = l.finger >= 0 || link->name == "palm";
-        const bool root = parent < 0;
-        if (!root && link->inertial && link->inertial->mass > 0) {
-          const urdf::Inertial& in = *link->inertial;
-          l.com_from_link = hal::from_urdf(in.origin);
-          const Eigen::Isometry3d com = frame * l.com_from_link;
-          l.body = dBodyCreate(s.world);
-          dBodySetPosition(l.body, com.translation().x(), com.translation().y(),
-                           com.translation().z());
-          set_rotation(l.body, com.linear());
-          dMass mass;
-          dMassSetParameters(&mass, in.mass, 0, 0, 0, in.ixx, in.iyy, in.izz, in.ixy, in.ixz,
-                             in.iyz);
-          dBodySetMass(l.body, &mass);
-          dBodySetAutoDisableFlag(l.body, 0);
-        } else if (root) {
-          l.fixed = frame;
-        } else {  // a massless frame: fixed to its parent link
-          l.fixed = link->parent_joint
-                        ? hal::from_urdf(link->parent_joint->parent_to_joint_origin_transform)
-                        : Eigen::Isometry3d::Identity();
-        }
-        const int index = static_cast<int>(s.links.size());
-        s.links.push_back(l);
-        s.link_index[l.name] = index;
-        for (const urdf::CollisionSharedPtr& c : link->collision_array) {
-          if (!c || !c->geometry || c->geometry->type != urdf::Geometry::BOX) continue;
-          const auto& box = static_cast<const urdf::Box&>(*c->geometry);
-          dGeomID g = dCreateBox(s.space, box.dim.x, box.dim.y, box.dim.z);
-          link_boxes_.push_back({link->name, Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z),
-                                 hal::from_urdf(c->origin)});
-          s.tags.push_back({Impl::Tag::Robot, index});
-          dGeomSetData(g, &s.tags.back());
-          const Eigen::Isometry3d offset = l.com_from_link.inverse() * hal::from_urdf(c->origin);
-          if (l.body) {
-            dGeomSetBody(g, l.body);
-            dGeomSetOffsetPosition(g, offset.translation().x(), offset.translation().y(),
-                                   offset.translation().z());
-          } else {
-            const Eigen::Isometry3d world = frame * hal::from_urdf(c->origin);
-            dGeomSetPosition(g, world.translation().x(), world.translation().y(),
-                             world.translation().z());
-          }
-          s.robot_geoms.push_back(g);
-        }
-        for (const urdf::JointSharedPtr& j : link->child_joints) {
-          const urdf::LinkConstSharedPtr child = m.getLink(j->child_link_name);
-          const Eigen::Isometry3d child_frame =
-              frame * hal::from_urdf(j->parent_to_joint_origin_transform);
-          build(child, child_frame, index);
-          const int ci = s.link_index[child->name];
-          Impl::Link& cl = s.links[static_cast<std::size_t>(ci)];
-          if (j->type == urdf::Joint::FIXED || !cl.body) continue;
-          Impl::Hinge h;
-          h.child = ci;
-          h.act.name = j->name;
-          h.act.max_velocity = j->limits ? j->limits->velocity : 1.0;
-          h.act.max_effort = j->limits ? j->limits->effort : 1.0;
-          h.axis_in_child = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).normalized();
-          if (j->mimic) h.mimic = j->mimic->joint_name;
-          h.continuous = j->type == urdf::Joint::CONTINUOUS;
-          h.joint = dJointCreateHinge(s.world, nullptr);
-          dJointAttach(h.joint, cl.body, s.links[static_cast<std::size_t>(index)].body);
-          const Eigen::Vector3d at = child_frame.translation();
-          const Eigen::Vector3d axis = child_frame.linear() * h.axis_in_child;
-          dJointSetHingeAnchor(h.joint, at.x(), at.y(), at.z());
-          dJointSetHingeAxis(h.joint, axis.x(), axis.y(), axis.z());
-          if (j->type == urdf::Joint::REVOLUTE && j->limits) {
-            dJointSetHingeParam(h.joint, dParamLoStop, j->limits->lower);
-            dJointSetHingeParam(h.joint, dParamHiStop, j->limits->upper);
-          }
-          const int hi = static_cast<int>(s.hinges.size());
-          s.hinges.push_back(h);
-          s.hinge_index[j->name] = hi;
-          joint_names_.push_back(j->name);
-        }
-      };
-  build(m.getRoot(), Eigen::Isometry3d::Identity(), -1);
+  s.add_link(model.urdf(), model.urdf().getRoot(), Eigen::Isometry3d::Identity(), -1, link_boxes_,
+             joint_names_);
   s.palm = s.link_index.at("palm");
   for (Impl::Hinge& h : s.hinges) dJointSetFeedback(h.joint, &h.feedback);
 }
@@ -433,7 +471,7 @@ void Scene::add_object(const ObjectSpec& spec) {
   Impl& s = *impl_;
   for (const Impl::Object& o : s.objects) {
     if (o.body && o.spec.id == spec.id) {
-      throw std::invalid_argument("scene: object '" + spec.id + "' already exists");
+      throw LogicError("scene: object '" + spec.id + "' already exists");
     }
   }
   Impl::Object o;
@@ -510,7 +548,7 @@ void Scene::remove_object(const std::string& id) {
       return;
     }
   }
-  throw std::invalid_argument("scene: no object '" + id + "'");
+  throw LogicError("scene: no object '" + id + "'");
 }
 
 void Scene::set_object_pose(const std::string& id, const Eigen::Vector3d& at, double yaw) {
@@ -524,7 +562,7 @@ void Scene::set_object_pose(const std::string& id, const Eigen::Vector3d& at, do
       return;
     }
   }
-  throw std::invalid_argument("scene: no object '" + id + "'");
+  throw LogicError("scene: no object '" + id + "'");
 }
 
 void Scene::set_object_velocity(const std::string& id, const Eigen::Vector3d& v) {
@@ -535,13 +573,12 @@ void Scene::set_object_velocity(const std::string& id, const Eigen::Vector3d& v)
       return;
     }
   }
-  throw std::invalid_argument("scene: no object '" + id + "'");
+  throw LogicError("scene: no object '" + id + "'");
 }
 
 Actuator& Scene::actuator(const std::string& joint) {
   auto it = impl_->hinge_index.find(joint);
-  if (it == impl_->hinge_index.end())
-    throw std::invalid_argument("scene: no joint '" + joint + "'");
+  if (it == impl_->hinge_index.end()) throw LogicError("scene: no joint '" + joint + "'");
   return impl_->hinges[static_cast<std::size_t>(it->second)].act;
 }
 
@@ -572,7 +609,7 @@ double Scene::torque(const std::string& joint) const {
 
 Eigen::Isometry3d Scene::link_pose(const std::string& link) const {
   auto it = impl_->link_index.find(link);
-  if (it == impl_->link_index.end()) throw std::invalid_argument("scene: no link '" + link + "'");
+  if (it == impl_->link_index.end()) throw LogicError("scene: no link '" + link + "'");
   return impl_->link_pose(it->second);
 }
 

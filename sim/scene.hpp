@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/errors.hpp"
 #include "hal/kinematics.hpp"
 #include "hal/workcell.hpp"
 
@@ -85,9 +86,9 @@ struct FingerContact {
 
 // ODE's own errors (a bad argument, an internal inconsistency), and a physics that diverged (an
 // object faster than anything on the table moves): the run stops with what happened.
-class PhysicsError : public std::runtime_error {
+class PhysicsError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 class Scene {

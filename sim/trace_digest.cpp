@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "engine/base/errors.hpp"
 #include "engine/trace/trace.hpp"
 
 namespace osm::sim {
@@ -80,7 +81,7 @@ TraceDigest parse_digest(std::string_view text, const std::string& where) {
     text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
     if (l.empty() || l.front() == '#') continue;
     const auto fail = [&](const char* what) {
-      throw std::runtime_error(where + ":" + std::to_string(line) + ": " + what);
+      throw RuntimeError(where + ":" + std::to_string(line) + ": " + what);
     };
     const std::size_t sp = l.find(' ');
     if (sp == std::string_view::npos) fail("expected 'FIELD VALUE'");
@@ -114,7 +115,7 @@ TraceDigest parse_digest(std::string_view text, const std::string& where) {
       fail("unknown field");
     }
   }
-  if (!has_hash) throw std::runtime_error(where + ": no 'hash' line");
+  if (!has_hash) throw RuntimeError(where + ": no 'hash' line");
   return d;
 }
 

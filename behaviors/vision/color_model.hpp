@@ -19,12 +19,14 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/errors.hpp"
+
 namespace osm::vision {
 
 // A training file that could not be read: the message names the file and line.
-class ColorModelError : public std::runtime_error {
+class ColorModelError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 struct ColorExample {
@@ -52,7 +54,7 @@ inline void to_yuv(int r, int g, int b, int& y, int& u, int& v) {
 
 class ColorModel {
  public:
-  static constexpr std::uint8_t kNone = 0;  // no category fits
+  static constexpr std::uint8_t kNone = 0;       // no category fits
   static constexpr std::uint8_t kShaded = 0x80;  // the surface bit: a colour's shaded side
   static constexpr int kMinShading = 15;         // Y units between the lit and shaded modes
 

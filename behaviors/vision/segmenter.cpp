@@ -26,7 +26,13 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
   width_of_row_.resize(static_cast<std::size_t>(height_));
   widest_above_.resize(static_cast<std::size_t>(height_));
   lit_above_.resize(static_cast<std::size_t>(height_));
-  // Classify and run-length encode, joining each run to the runs above it that it touches.
+  encode_runs(frame);
+  gather(label_regions());
+  return regions_;
+}
+
+// Classify and run-length encode, joining each run to the runs above it that it touches.
+void Segmenter::encode_runs(const hal::Frame& frame) {
   for (int y = 0; y < height_; ++y) {
     row_start_[static_cast<std::size_t>(y)] = static_cast<int>(runs_.size());
     const std::uint8_t* px = frame.rgb.data() + static_cast<std::size_t>(y) * width_ * 3;
@@ -66,8 +72,11 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     }
   }
   row_start_[static_cast<std::size_t>(height_)] = static_cast<int>(runs_.size());
+}
 
-  // Each run's region: its root's, then split where two objects' tops meet at a waist.
+// Each run's region: its root's, then split where two objects' tops meet at a waist. The number
+// of regions.
+int Segmenter::label_regions() {
   region_of_.assign(runs_.size(), -1);
   run_region_.assign(runs_.size(), -1);
   int regions = 0;
@@ -83,9 +92,12 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
   }
   const int joined = regions;
   for (int slot = 0; slot < joined; ++slot) regions += split_at_waist(slot, regions);
+  return regions;
+}
 
-  // Gather each region's statistics; runs are in raster order, so the first run of a region is
-  // its first pixel.
+// Gather each region's statistics; runs are in raster order, so the first run of a region is its
+// first pixel. The regions large enough, in the order of their first pixels.
+void Segmenter::gather(int regions) {
   all_.assign(static_cast<std::size_t>(regions), Region{});
   first_run_.assign(static_cast<std::size_t>(regions), -1);
   for (std::size_t i = 0; i < runs_.size(); ++i) {
@@ -134,7 +146,6 @@ const std::vector<Region>& Segmenter::segment(const hal::Frame& frame) {
     return first_run_[static_cast<std::size_t>(a.label)] <
            first_run_[static_cast<std::size_t>(b.label)];
   });
-  return regions_;
 }
 
 int Segmenter::split_at_waist(int slot, int next) {

@@ -64,6 +64,10 @@ class Segmenter {
     double r, g, b;  // colour sums
   };
   int find(int i);
+  // segment()'s stages: the runs of each row, the regions they form, each region's statistics.
+  void encode_runs(const hal::Frame& frame);
+  int label_regions();
+  void gather(int regions);
   // Splits region `slot` at its lit waist, the rows below it becoming region `next`; 1 if it did.
   int split_at_waist(int slot, int next);
   // A waist: a row whose lit width is at most kWaist of the widest rows above and below it,

@@ -20,11 +20,13 @@
 #include <utility>
 #include <vector>
 
+#include "engine/base/errors.hpp"
+
 namespace osm::vision {
 
-class ShapeModelError : public std::runtime_error {
+class ShapeModelError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 inline constexpr int kShapePoints = 32;

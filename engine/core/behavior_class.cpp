@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/base/errors.hpp"
 #include "engine/core/resources.hpp"
 
 namespace osm {
@@ -35,12 +36,12 @@ bool BehaviorClass::has_trait(std::string_view trait) const {
 }
 
 const BehaviorClass& BehaviorRegistry::add(BehaviorClass cls, ResourceTable& resources) {
-  if (cls.name.empty()) throw std::invalid_argument("behavior class needs a name");
+  if (cls.name.empty()) throw LogicError("behavior class needs a name");
   if (by_name_.contains(cls.name)) {
-    throw std::invalid_argument("behavior class '" + cls.name + "' is already defined");
+    throw LogicError("behavior class '" + cls.name + "' is already defined");
   }
   if (!cls.function) {
-    throw std::invalid_argument("behavior class '" + cls.name + "' has no behavior function");
+    throw LogicError("behavior class '" + cls.name + "' has no behavior function");
   }
   cls.id = static_cast<ClassId>(classes_.size() + 1);
   cls.needs.clear();

@@ -62,7 +62,7 @@ const Process* Engine::process(ProcessId id) const {
 Process& Engine::checked(ProcessId id, const char* what) {
   Process* p = find(id);
   if (p == nullptr) {
-    throw std::invalid_argument(std::string(what) + ": no process " + std::to_string(id));
+    throw LogicError(std::string(what) + ": no process " + std::to_string(id));
   }
   return *p;
 }
@@ -89,26 +89,26 @@ ProcessId Engine::instantiate(std::string_view class_name, std::vector<SchemaId>
                               double priority, ProcessId owner) {
   const BehaviorClass* cls = classes_.find(class_name);
   if (cls == nullptr) {
-    throw std::invalid_argument("unknown behavior class '" + std::string(class_name) + "'");
+    throw LogicError("unknown behavior class '" + std::string(class_name) + "'");
   }
   if (bindings.size() != cls->slots.size()) {
-    throw std::invalid_argument("behavior class '" + cls->name + "' has " +
-                                std::to_string(cls->slots.size()) + " binding slots, given " +
-                                std::to_string(bindings.size()));
+    throw LogicError("behavior class '" + cls->name + "' has " + std::to_string(cls->slots.size()) +
+                     " binding slots, given " + std::to_string(bindings.size()));
   }
   for (std::size_t i = 0; i < bindings.size(); ++i) {
     if (bindings[i] == kNoSchema) continue;
     const Schema* s = belief_.schema(bindings[i]);
     if (s == nullptr) {
-      throw std::invalid_argument("binding slot '" + cls->slots[i].name + "' of '" + cls->name +
-                                  "': no schema " + std::to_string(bindings[i]));
+      throw LogicError("binding slot '" + cls->slots[i].name + "' of '" + cls->name +
+                       "': no schema " + std::to_string(bindings[i]));
     }
     // A reference stands in for an object (thesis §3.5.1).
     const bool stands_in =
         s->type == SchemaType::Reference && cls->slots[i].type == SchemaType::Object;
     if (cls->slots[i].type && *cls->slots[i].type != s->type && !stands_in) {
-      throw std::invalid_argument("binding slot '" + cls->slots[i].name + "' of '" + cls->name +
-                                  "' takes a " + to_string(*cls->slots[i].type) + " schema");
+      throw LogicError("binding slot '" + cls->slots[i].name + "' of '" + cls->name + "' takes " +
+                       (*cls->slots[i].type == SchemaType::Object ? "an " : "a ") +
+                       to_string(*cls->slots[i].type) + " schema");
     }
   }
   Process* owner_process = owner == kNoProcess ? nullptr : &checked(owner, "owner");
@@ -143,19 +143,23 @@ void Engine::set_priority(ProcessId id, double priority) {
   checked(id, "set_priority").priority = std::clamp(priority, 0.0, 1.0);
 }
 
-void Engine::cancel(ProcessId id, std::string reason) {
+void Engine::cancel(ProcessId id, Failure why) {
   Process& p = checked(id, "cancel");
-  finish(p, Outcome::failure(std::move(reason)), Ending::Cancelled);
+  finish(p, Outcome::failure(std::move(why)), Ending::Cancelled);
+}
+
+void Engine::cancel(ProcessId id, std::string words) {
+  cancel(id, Failure::cancelled(std::move(words)));
 }
 
 void Engine::rebind(ProcessId id, std::size_t slot, SchemaId schema) {
   Process& p = checked(id, "rebind");
-  if (slot >= p.bindings.size()) throw std::invalid_argument("rebind: no such binding slot");
+  if (slot >= p.bindings.size()) throw LogicError("rebind: no such binding slot");
   if (p.cls->kind == ProcessKind::Coordination) {
-    throw std::invalid_argument("rebind: a coordination process is bound to its schema for life");
+    throw LogicError("rebind: a coordination process is bound to its schema for life");
   }
   if (schema != kNoSchema && belief_.schema(schema) == nullptr) {
-    throw std::invalid_argument("rebind: no schema " + std::to_string(schema));
+    throw LogicError("rebind: no schema " + std::to_string(schema));
   }
   const SchemaId old = p.bindings[slot];
   p.bindings[slot] = schema;
@@ -167,7 +171,7 @@ void Engine::rebind(ProcessId id, std::size_t slot, SchemaId schema) {
 
 void Engine::release(ProcessId id) {
   Process& p = checked(id, "release");
-  if (!p.finished()) throw std::invalid_argument("release: process is still running");
+  if (!p.finished()) throw LogicError("release: process is still running");
   if (std::find(finished_.begin(), finished_.end(), &p) == finished_.end()) {
     finished_.push_back(&p);
   }
@@ -239,7 +243,7 @@ void Engine::activate(Process& p) {
     p.root = root;
     p.run->resume_at = root;
   } catch (const std::exception& e) {
-    finish(p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
+    finish(p, Outcome::failure(Failure::exception(e.what())), Ending::Failed);
   }
 }
 
@@ -257,7 +261,7 @@ void Engine::arbitrate() {
       activate(p);
     } else if (p.cls->on_resource_loss == OnResourceLoss::Fail &&
                p.run->state == ProcessState::Active) {
-      finish(p, Outcome::failure("lost resource " + resources_.name(p.cls->needs.front())),
+      finish(p, Outcome::failure(Failure::lost_resource(resources_.name(p.cls->needs.front()))),
              Ending::Failed);
     } else if (p.run->state == ProcessState::Active) {
       p.run->state = ProcessState::Suspended;
@@ -286,7 +290,7 @@ void Engine::resume(RunState& r) {
       ready = r.wait();
     } catch (const std::exception& e) {
       current_ = nullptr;
-      finish(p, Outcome::failure(std::string("exception: ") + e.what()), Ending::Failed);
+      finish(p, Outcome::failure(Failure::exception(e.what())), Ending::Failed);
       return;
     }
     if (!ready) {
@@ -298,7 +302,7 @@ void Engine::resume(RunState& r) {
   r.resume_at.resume();
   current_ = nullptr;
   if (r.cancel_requested) {
-    finish(p, Outcome::failure(p.cancel_reason), Ending::Cancelled);
+    finish(p, std::move(p.cancelled_with), Ending::Cancelled);
   } else if (r.root_done) {
     complete(p);
   }
@@ -310,16 +314,14 @@ void Engine::complete(Process& p) {
     finish(p, std::move(returned), Ending::Returned);
     return;
   }
-  std::string reason = "exception";
+  std::string what = "unknown";
   try {
     std::rethrow_exception(std::exchange(p.returned.error, {}));
   } catch (const std::exception& e) {
-    reason += ": ";
-    reason += e.what();
+    what = e.what();
   } catch (...) {
-    reason += ": unknown";
   }
-  finish(p, Outcome::failure(std::move(reason)), Ending::Failed);
+  finish(p, Outcome::failure(Failure::exception(std::move(what))), Ending::Failed);
 }
 
 void Engine::finish(Process& p, Outcome outcome, Ending ending) {
@@ -327,7 +329,7 @@ void Engine::finish(Process& p, Outcome outcome, Ending ending) {
   if (&p == current_) {  // cannot destroy a running frame: defer to its next suspension
     if (!p.run->cancel_requested) {
       p.run->cancel_requested = true;
-      p.cancel_reason = outcome.reason();
+      p.cancelled_with = std::move(outcome);
     }
     return;
   }
@@ -363,7 +365,7 @@ void Engine::finish(Process& p, Outcome outcome, Ending ending) {
           finished_.push_back(c);
         }
       } else {
-        finish(*c, Outcome::failure("owner finished"), Ending::Cancelled);
+        finish(*c, Outcome::failure(Failure::cancelled("owner finished")), Ending::Cancelled);
       }
     }
   }
@@ -416,8 +418,8 @@ SchemaId Engine::create_schema(SchemaType type, std::string label,
                                std::string_view coordination_class, ProcessId requester) {
   const BehaviorClass* cls = classes_.find(coordination_class);
   if (cls == nullptr || cls->kind != ProcessKind::Coordination || cls->slots.size() != 1) {
-    throw std::invalid_argument("'" + std::string(coordination_class) +
-                                "' is not a coordination class with one binding slot");
+    throw LogicError("'" + std::string(coordination_class) +
+                     "' is not a coordination class with one binding slot");
   }
   Schema& s = belief_.add_schema(type, std::move(label), now_);
   const SchemaId id = s.id;
@@ -428,14 +430,18 @@ SchemaId Engine::create_schema(SchemaType type, std::string label,
   return id;
 }
 
-void Engine::delete_schema(SchemaId id, std::string reason) {
+void Engine::delete_schema(SchemaId id, std::string words) {
+  if (words.empty()) words = "schema " + std::to_string(id) + " deleted";
+  delete_schema(id, Failure::cancelled(std::move(words)));
+}
+
+void Engine::delete_schema(SchemaId id, const Failure& why) {
   Schema* s = belief_.schema(id);
-  if (s == nullptr) throw std::invalid_argument("delete_schema: no schema " + std::to_string(id));
-  if (reason.empty()) reason = "schema " + std::to_string(id) + " deleted";
+  if (s == nullptr) throw LogicError("delete_schema: no schema " + std::to_string(id));
   const std::vector<ProcessId> bound(s->processes.begin(), s->processes.end());
   for (ProcessId pid : bound) {
     if (Process* p = find(pid)) {
-      finish(*p, Outcome::failure(reason), Ending::Cancelled);
+      finish(*p, Outcome::failure(why), Ending::Cancelled);
       // A process still running finishes when it next suspends; until then it sees no schema.
       std::replace(p->bindings.begin(), p->bindings.end(), id, kNoSchema);
     }
@@ -448,7 +454,7 @@ void Engine::merge_schemas(SchemaId kept, SchemaId absorbed) {
   Schema* keep = belief_.schema(kept);
   Schema* gone = belief_.schema(absorbed);
   if (keep == nullptr || gone == nullptr || kept == absorbed) {
-    throw std::invalid_argument("merge_schemas: needs two different existing schemas");
+    throw LogicError("merge_schemas: needs two different existing schemas");
   }
   move_bindings(*gone, *keep, "schema " + std::to_string(absorbed) + " merged");
   keep->history.absorb(gone->history);
@@ -461,7 +467,7 @@ void Engine::resolve_reference(SchemaId reference, SchemaId referent) {
   Schema* obj = belief_.schema(referent);
   if (ref == nullptr || ref->type != SchemaType::Reference || obj == nullptr ||
       obj->type != SchemaType::Object) {
-    throw std::invalid_argument("resolve_reference: needs a reference schema and an object schema");
+    throw LogicError("resolve_reference: needs a reference schema and an object schema");
   }
   move_bindings(*ref, *obj, {});
   belief_.remove_schema(reference);
@@ -475,7 +481,7 @@ void Engine::move_bindings(Schema& from, Schema& to, const std::string& coordina
     if (p == nullptr) continue;
     if (pid == from.coordinator) {
       if (!coordinator_reason.empty())
-        finish(*p, Outcome::failure(coordinator_reason), Ending::Cancelled);
+        finish(*p, Outcome::failure(Failure::cancelled(coordinator_reason)), Ending::Cancelled);
       std::replace(p->bindings.begin(), p->bindings.end(), from.id, kNoSchema);
       continue;
     }

@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/base/errors.hpp"
 #include "engine/base/ids.hpp"
 #include "engine/base/time.hpp"
 #include "engine/belief/belief_context.hpp"
@@ -39,9 +40,9 @@
 namespace osm {
 
 // Thrown when a process writes to a history it may not write to (thesis §3.3.1).
-class PermissionError : public std::logic_error {
+class PermissionError : public LogicError {
  public:
-  using std::logic_error::logic_error;
+  using LogicError::LogicError;
 };
 
 // The tick's priority stage (thesis §3.4.2–3.4.3): one object recomputes the priority of every
@@ -95,8 +96,9 @@ class Engine {
   void set_priority(ProcessId id, double priority);
   // Ends a process with a failure outcome: at once if it is suspended, when it next suspends if
   // it is the one running. Its frame is destroyed (RAII cleanup innermost first) and the
-  // processes it owns are cancelled too.
-  void cancel(ProcessId id, std::string reason = "cancelled");
+  // processes it owns are cancelled too. `why` is its failure; words are a Cancelled one.
+  void cancel(ProcessId id, Failure why);
+  void cancel(ProcessId id, std::string words = "cancelled");
   void rebind(ProcessId id, std::size_t slot, SchemaId schema);
   // Reclaims a finished process that an owner kept to read its outcome.
   void release(ProcessId id);
@@ -112,9 +114,10 @@ class Engine {
   // permanently bound to the new schema). `requester` is traced.
   SchemaId create_schema(SchemaType type, std::string label, std::string_view coordination_class,
                          ProcessId requester = kNoProcess);
-  // Its coordination process and every process bound to it are cancelled, failing with
-  // `reason` (default "schema N deleted").
-  void delete_schema(SchemaId id, std::string reason = {});
+  // Its coordination process and every process bound to it are cancelled, failing with `why`
+  // (words: a Cancelled failure; default "schema N deleted").
+  void delete_schema(SchemaId id, const Failure& why);
+  void delete_schema(SchemaId id, std::string words = {});
   // `absorbed` disappears into `kept`: its processes are rebound to `kept`, its history merged,
   // its coordination process cancelled.
   void merge_schemas(SchemaId kept, SchemaId absorbed);

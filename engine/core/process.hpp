@@ -66,10 +66,10 @@ struct Process {
   std::coroutine_handle<> root;  // the behavior function's frame, once active
   Tick created_at = 0;
   Tick activated_at = -1;
-  Tick resumed_at = -1;  // when it last won its resources back after a suspension
-  Completion returned;   // what the behavior function returned or threw
-  Outcome outcome;       // valid once finished
-  std::string cancel_reason;
+  Tick resumed_at = -1;    // when it last won its resources back after a suspension
+  Completion returned;     // what the behavior function returned or threw
+  Outcome outcome;         // valid once finished
+  Outcome cancelled_with;  // why it was cancelled while it ran, until it next suspends
   std::vector<ProcessId> owned;
 
   ProcessState state() const { return run->state; }

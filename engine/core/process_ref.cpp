@@ -3,13 +3,14 @@
 
 #include <stdexcept>
 
+#include "engine/base/errors.hpp"
 #include "engine/core/engine.hpp"
 
 namespace osm {
 
 const Process& ProcessRef::process() const {
   const Process* p = engine_->process(id_);
-  if (p == nullptr) throw std::logic_error("process " + std::to_string(id_) + " is gone");
+  if (p == nullptr) throw LogicError("process " + std::to_string(id_) + " is gone");
   return *p;
 }
 
@@ -24,7 +25,7 @@ SchemaId ProcessRef::binding(std::size_t slot) const {
 SchemaId ProcessRef::binding(std::string_view slot) const {
   const Process& p = process();
   auto index = p.cls->slot_index(slot);
-  if (!index) throw std::invalid_argument("no binding slot '" + std::string(slot) + "'");
+  if (!index) throw LogicError("no binding slot '" + std::string(slot) + "'");
   return p.bindings[*index];
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/base/errors.hpp"
 #include "engine/core/behavior_class.hpp"
 #include "engine/core/process.hpp"
 
@@ -12,7 +13,7 @@ namespace osm {
 ResourceId ResourceTable::intern(std::string_view name) {
   auto it = ids_.find(name);
   if (it != ids_.end()) return it->second;
-  if (names_.size() >= 0xffff) throw std::length_error("too many resources");
+  if (names_.size() >= 0xffff) throw LogicError("too many resources");
   const auto id = static_cast<ResourceId>(names_.size());
   names_.emplace_back(name);
   ids_.emplace(std::string(name), id);

@@ -11,11 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/errors.hpp"
+
 namespace osm {
 
-class LanguageError : public std::runtime_error {
+class LanguageError : public RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using RuntimeError::RuntimeError;
 };
 
 struct GrammarRule {

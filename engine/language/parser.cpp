@@ -4,6 +4,7 @@
 // once, when the parser is made; a column indexes its items by the symbol after their dot, so
 // that completing a constituent visits only the items waiting for it.
 #include "engine/language/parser.hpp"
+#include "engine/base/errors.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -239,8 +240,7 @@ ParseResult Parser::parse(std::string_view utterance) const {
 ParseResult Parser::parse(std::string_view utterance, std::string_view start) const {
   const int s = compiled_.symbol(start);
   if (s < 0 || !compiled_.heads[static_cast<std::size_t>(s)]) {
-    throw std::invalid_argument("parse: '" + std::string(start) + "' heads no rule of " +
-                                grammar_.file());
+    throw LogicError("parse: '" + std::string(start) + "' heads no rule of " + grammar_.file());
   }
   return parse_from(utterance, s);
 }

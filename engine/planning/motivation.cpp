@@ -26,7 +26,7 @@ void CollisionMotivation::examine(Planning& planning) {
   active_ = planning.support(*this, response_, {}, planning.config().scores.collision);
 }
 
-void CollisionMotivation::root_ended(Planning& planning, ProcessId root, bool, const std::string&) {
+void CollisionMotivation::root_ended(Planning& planning, ProcessId root, bool, const Failure&) {
   if (root != active_) return;
   active_ = kNoProcess;
   // What the withdrawal itself bumped into on its way out is answered by it.
@@ -55,7 +55,7 @@ void CuriosityMotivation::examine(Planning& planning) {
   }
 }
 
-void CuriosityMotivation::root_ended(Planning&, ProcessId root, bool, const std::string&) {
+void CuriosityMotivation::root_ended(Planning&, ProcessId root, bool, const Failure&) {
   if (root == taking_) taking_ = kNoProcess;
   if (root != active_) return;
   explored_.insert(target_);  // explored, whatever the outcome: the history holds what happened
@@ -69,9 +69,8 @@ ProcessId SocialMotivation::request(Planning& planning, std::string_view cls,
                           description ? s.social_description : s.social);
 }
 
-void SocialMotivation::root_ended(Planning&, ProcessId root, bool achieved,
-                                  const std::string& reason) {
-  results_.push_back({root, achieved, reason});
+void SocialMotivation::root_ended(Planning&, ProcessId root, bool achieved, const Failure& why) {
+  results_.push_back({root, achieved, why});
 }
 
 }  // namespace osm

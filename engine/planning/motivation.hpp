@@ -10,6 +10,7 @@
 
 #include "engine/base/ids.hpp"
 #include "engine/base/time.hpp"
+#include "engine/core/failure.hpp"
 
 namespace osm {
 
@@ -31,7 +32,7 @@ class Motivation {
   // A root this motivation supported has ended: its condition became true (achieved), or its
   // process finished (achieved = its outcome), or it could not be planned.
   virtual void root_ended(Planning& planning, ProcessId root, bool achieved,
-                          const std::string& reason) = 0;
+                          const Failure& why) = 0;
 };
 
 // Reads the `field` entries of every unbound process's history; each new one gets a
@@ -43,7 +44,7 @@ class CollisionMotivation : public Motivation {
       : field_(std::move(field)), response_(std::move(response)) {}
   std::string_view name() const override { return "collision"; }
   void examine(Planning& planning) override;
-  void root_ended(Planning&, ProcessId root, bool, const std::string&) override;
+  void root_ended(Planning&, ProcessId root, bool, const Failure&) override;
 
  private:
   std::string field_, response_;
@@ -62,7 +63,7 @@ class CuriosityMotivation : public Motivation {
       : explore_(std::move(explore)), take_(std::move(take)), offered_(std::move(offered)) {}
   std::string_view name() const override { return "curiosity"; }
   void examine(Planning& planning) override;
-  void root_ended(Planning&, ProcessId root, bool, const std::string&) override;
+  void root_ended(Planning&, ProcessId root, bool, const Failure&) override;
   bool explored(SchemaId s) const { return explored_.contains(s); }
 
  private:
@@ -80,11 +81,11 @@ class SocialMotivation : public Motivation {
   struct Result {
     ProcessId root;
     bool achieved;
-    std::string reason;
+    Failure why;  // when not achieved
   };
   std::string_view name() const override { return "social"; }
   void examine(Planning&) override {}
-  void root_ended(Planning&, ProcessId root, bool achieved, const std::string& reason) override;
+  void root_ended(Planning&, ProcessId root, bool achieved, const Failure& why) override;
 
   ProcessId request(Planning& planning, std::string_view cls, std::vector<SchemaId> bindings,
                     bool description = false);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/base/errors.hpp"
 #include "engine/planning/prediction.hpp"
 
 struct sqlite3;
@@ -19,9 +20,9 @@ struct sqlite3_stmt;
 
 namespace osm {
 
-class StoreError : public std::runtime_error {
+class StoreError : public RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using RuntimeError::RuntimeError;
 };
 
 class OutcomeStore {

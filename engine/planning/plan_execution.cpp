@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "engine/base/errors.hpp"
 #include "engine/core/awaitables.hpp"
 #include "engine/planning/planning.hpp"
 
@@ -82,13 +83,13 @@ Behavior RunFragment(ProcessRef self, Planning* planning, const PlanFragmentClas
     }
     current = next;
     planning->set_step(self.id(), current);
-    for (std::string reason;;) {
+    for (Failure why;;) {
       ProcessId failed = kNoProcess;
-      const Planning::StepState state = planning->step_state(self.id(), &reason, &failed);
+      const Planning::StepState state = planning->step_state(self.id(), &why, &failed);
       if (state == Planning::StepState::Failed) {
         finish(false, step > 0, failed);
-        co_return Outcome::failure(step == 0 ? reason
-                                             : "step " + std::to_string(step) + ": " + reason);
+        co_return Outcome::failure(step == 0 ? std::move(why)
+                                             : Failure::step(step, std::move(why)));
       }
       if (state == Planning::StepState::Done) break;
       co_await next_tick();
@@ -134,8 +135,8 @@ void check_mapping(const std::string& owner, const SlotMapping& m,
     const bool known = std::any_of(slots.begin(), slots.end(),
                                    [&](const BindingSlot& s) { return s.name == name; });
     if (!known) {
-      throw std::invalid_argument("plan fragment '" + owner + "': " + m.cls + " is bound to '" +
-                                  name + "', which is not one of its slots");
+      throw LogicError("plan fragment '" + owner + "': " + m.cls + " is bound to '" + name +
+                       "', which is not one of its slots");
     }
   }
 }
@@ -160,7 +161,7 @@ Planning::Planning(Engine& engine, PlanningConfig config)
 }
 
 const BehaviorClass& Planning::define(ConditionClass cls) {
-  if (!cls.holds) throw std::invalid_argument("condition '" + cls.name + "' has no predicate");
+  if (!cls.holds) throw LogicError("condition '" + cls.name + "' has no predicate");
   conditions_.push_back(std::make_unique<ConditionClass>(std::move(cls)));
   const ConditionClass* decl = conditions_.back().get();
   return engine_.define(
@@ -195,16 +196,15 @@ void check_child(const BehaviorRegistry& classes, const std::string& where, cons
                  bool effect) {
   const BehaviorClass* cls = classes.find(m.cls);
   if (cls == nullptr) {
-    throw std::invalid_argument(where + " names '" + m.cls + "', which is not a defined class");
+    throw LogicError(where + " names '" + m.cls + "', which is not a defined class");
   }
   if (effect && cls->kind != ProcessKind::Condition) {
-    throw std::invalid_argument(where + " names '" + m.cls + "' (kind " + to_string(cls->kind) +
-                                "), which is not a condition");
+    throw LogicError(where + " names '" + m.cls + "' (kind " + to_string(cls->kind) +
+                     "), which is not a condition");
   }
   if (m.bind.size() != cls->slots.size()) {
-    throw std::invalid_argument(where + " binds " + std::to_string(m.bind.size()) +
-                                " schemas to '" + m.cls + "', which has " +
-                                std::to_string(cls->slots.size()) + " slots");
+    throw LogicError(where + " binds " + std::to_string(m.bind.size()) + " schemas to '" + m.cls +
+                     "', which has " + std::to_string(cls->slots.size()) + " slots");
   }
 }
 

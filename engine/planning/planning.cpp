@@ -197,7 +197,8 @@ void Planning::revise() {
         if (c && !c->outcome.ok()) {
           n.failed_cls = c->class_id;
           n.failed_bindings = c->bindings;
-          n.failed_reason = c->cls->name + " failed: " + c->outcome.reason();
+          n.failed = std::make_shared<const Failure>(
+              Failure::child_failed(c->cls->name, c->outcome.why()));
         }
         drop(child, "discarded");
         n.children.clear();
@@ -216,33 +217,31 @@ void Planning::revise() {
     }
     if (n.motivation == nullptr) continue;
     if (condition && n.satisfied) {
-      end_root(id, true, "");
+      end_root(id, true, Failure{});
     } else if (p->finished()) {
-      end_root(id, p->outcome.ok(), p->outcome.reason());
+      end_root(id, p->outcome.ok(), p->outcome.why());
     } else if (condition && n.unplannable) {
-      end_root(id, false, unplannable_reason(*p, n));
+      end_root(id, false, unplannable(*p, n));
     }
   }
 }
 
-std::string unplannable_reason(const Process& condition, const PlanNode& n) {
-  std::string reason = "no plan for " + condition.cls->name;
-  if (!n.failed_reason.empty()) reason += "; the last try: " + n.failed_reason;
-  return reason;
+Failure unplannable(const Process& condition, const PlanNode& n) {
+  return Failure::no_plan(condition.cls->name, n.failed);
 }
 
-void Planning::end_root(ProcessId root, bool achieved, const std::string& reason) {
+void Planning::end_root(ProcessId root, bool achieved, const Failure& why) {
   Motivation* m = nodes_.at(root).motivation;
   if (const Process* p = engine_.process(root)) {
-    if (!p->finished()) engine_.cancel(root, achieved ? "achieved" : reason);
+    if (!p->finished()) engine_.cancel(root, achieved ? Failure::cancelled("achieved") : why);
     engine_.release(root);
   }
   forget(root);
   engine_.trace().emit(
       engine_.now(),
       events::PlanRootEnded{
-          .pid = root, .motivation = m->name(), .achieved = achieved, .reason = reason});
-  m->root_ended(*this, root, achieved, reason);
+          .pid = root, .motivation = m->name(), .achieved = achieved, .reason = words(why)});
+  m->root_ended(*this, root, achieved, why);
 }
 
 void Planning::forget(ProcessId id) {
@@ -279,7 +278,7 @@ void Planning::drop(ProcessId id, const std::string& reason) {
   forget(id);
 }
 
-Planning::StepState Planning::step_state(ProcessId fragment, std::string* reason,
+Planning::StepState Planning::step_state(ProcessId fragment, Failure* why,
                                          ProcessId* failed) const {
   const PlanNode* n = node(fragment);
   if (n == nullptr) return StepState::Waiting;
@@ -289,17 +288,17 @@ Planning::StepState Planning::step_state(ProcessId fragment, std::string* reason
     const PlanNode* cn = node(c);
     if (failed) *failed = c;
     if (p == nullptr || cn == nullptr) {
-      *reason = "child " + std::to_string(c) + " vanished";
+      *why = Failure::child_vanished(c);
       return StepState::Failed;
     }
     if (p->finished() && !p->outcome.ok()) {
-      *reason = p->cls->name + " failed: " + p->outcome.reason();
+      *why = Failure::child_failed(p->cls->name, p->outcome.why());
       return StepState::Failed;
     }
     switch (p->cls->kind) {
       case ProcessKind::Condition:
         if (cn->unplannable) {
-          *reason = unplannable_reason(*p, *cn);
+          *why = unplannable(*p, *cn);
           return StepState::Failed;
         }
         if (!cn->satisfied) state = StepState::Waiting;

@@ -55,12 +55,12 @@ struct PlanNode {
   Prediction predicted;                   // fragments attached by the planner: the prediction then
   ClassId failed_cls = 0;                 // conditions: the child that last failed here, which goes
   std::vector<SchemaId> failed_bindings;  // after suggestions predicted as well as it,
-  std::string failed_reason;              // and why (an unplannable condition reports it)
+  std::shared_ptr<const Failure> failed;  // and why (an unplannable condition reports it)
 };
 
 // Why a condition cannot be planned: "no plan for NAME", and the failure of the child that last
 // tried, if one did ("no plan for PickUp; the last try: Lift failed: step 2: ...").
-std::string unplannable_reason(const Process& condition, const PlanNode& n);
+Failure unplannable(const Process& condition, const PlanNode& n);
 
 struct Suggestion {
   ClassId cls = 0;
@@ -130,7 +130,7 @@ class Planning : public PriorityFlow {
   void drop(ProcessId id, const std::string& reason);
   enum class StepState { Waiting, Done, Failed };
   // On Failed, `reason` says why and `failed` (if given) is the child that failed.
-  StepState step_state(ProcessId fragment, std::string* reason, ProcessId* failed = nullptr) const;
+  StepState step_state(ProcessId fragment, Failure* why, ProcessId* failed = nullptr) const;
   void plan_cycle();
 
  private:
@@ -139,7 +139,7 @@ class Planning : public PriorityFlow {
     ClassId id;
   };
   void revise();
-  void end_root(ProcessId root, bool achieved, const std::string& reason);
+  void end_root(ProcessId root, bool achieved, const Failure& why);
   void flow(ProcessId id, double score);
   void attach_child(ProcessId condition, const Suggestion& s, const char* why);
   void forget(ProcessId id);

@@ -5,13 +5,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/base/errors.hpp"
+
 namespace osm::hal::ros {
 
 // What is wrong with the ROS graph or its configuration: no master, a missing or malformed
 // topics file (named with its line and field), the other end not answering in time.
-class RosError : public std::runtime_error {
+class RosError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 struct JointTopics {

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/errors.hpp"
+
 namespace osm::hal::speech {
 
-class SpeechError : public std::runtime_error {
+class SpeechError : public osm::RuntimeError {
  public:
-  using std::runtime_error::runtime_error;
+  using osm::RuntimeError::RuntimeError;
 };
 
 struct Audio {

@@ -111,7 +111,8 @@ TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannot
   ASSERT_FALSE(trisk->social->results().empty());
   const auto& last = trisk->social->results().back();
   EXPECT_FALSE(last.achieved);
-  EXPECT_NE(last.reason.find("I can't find the blue ball"), std::string::npos) << last.reason;
+  EXPECT_EQ(last.why.kind, Failure::Kind::Reply) << words(last.why);
+  EXPECT_EQ(words(last.why), "I can't find the blue ball");
   EXPECT_EQ(std::count_if(said.begin(), said.end(),
                           [](const std::string& s) { return s.starts_with("I can't do that"); }),
             0)
@@ -170,7 +171,7 @@ struct LexiconCheck : TriskWorld {
     try {
       trisk = start_trisk(engine, body.robot(), data.string(), planning.get(), {"social"});
       return "accepted";
-    } catch (const std::invalid_argument& e) {
+    } catch (const LanguageError& e) {
       const std::string where =
           (data / "language/lexicon.txt").string() + ":" + std::to_string(line) + ": ";
       const std::string what = e.what();

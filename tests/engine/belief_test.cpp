@@ -85,7 +85,8 @@ TEST(History, KeepsEveryOutcomeAndEachFieldsNewestValues) {
   EXPECT_EQ(h.latest("location")->tick, 5000);
   const auto recent = h.since("location", 0);
   ASSERT_GE(recent.size(), keep);
-  for (std::size_t i = 1; i < recent.size(); ++i) EXPECT_EQ(recent[i]->tick, recent[i - 1]->tick + 1);
+  for (std::size_t i = 1; i < recent.size(); ++i)
+    EXPECT_EQ(recent[i]->tick, recent[i - 1]->tick + 1);
   for (std::size_t i = 1; i < h.entries().size(); ++i) {
     EXPECT_LE(h.entries()[i - 1].tick, h.entries()[i].tick) << "in order";
   }
@@ -129,8 +130,8 @@ TEST_F(Belief, SchemaComesWithItsCoordinationProcess) {
   ASSERT_NE(s->coordinator, kNoProcess);
   EXPECT_EQ(e.process(s->coordinator)->bindings, (std::vector<SchemaId>{obj}));
   EXPECT_TRUE(s->processes.contains(s->coordinator));
-  EXPECT_THROW(e.rebind(s->coordinator, 0, kNoSchema), std::invalid_argument);
-  EXPECT_THROW(e.create_schema(SchemaType::Object, "obj", "Tracker"), std::invalid_argument);
+  EXPECT_THROW(e.rebind(s->coordinator, 0, kNoSchema), LogicError);
+  EXPECT_THROW(e.create_schema(SchemaType::Object, "obj", "Tracker"), LogicError);
 }
 
 TEST_F(Belief, DeletingASchemaEndsItsProcessesSafely) {

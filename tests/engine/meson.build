@@ -12,6 +12,8 @@ engine_tests = {
   'parser' : 'parser_test.cpp',
   'reference' : 'reference_test.cpp',
   'subsystems' : 'subsystems_test.cpp',
+  'failure' : 'failure_test.cpp',
+  'refusals' : 'refusals_test.cpp',
 }
 foreach name, src : engine_tests
   exe = executable('engine_' + name + '_test', src, dependencies : [engine_dep, gtest],

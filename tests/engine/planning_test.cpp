@@ -47,7 +47,7 @@ TEST(Planning, Interaction2FailedFragmentMakesTheOtherObjectsFragmentNext) {
   SchemaId gray = 0, green = 0;
   interaction_2(w, &gray, &green);
   ASSERT_EQ(w.social->results().size(), 1u);
-  EXPECT_TRUE(w.social->results()[0].achieved) << w.social->results()[0].reason;
+  EXPECT_TRUE(w.social->results()[0].achieved) << words(w.social->results()[0].why);
   const auto attached = w.events("plan.attached");
   ASSERT_EQ(attached.size(), 2u) << w.engine.trace().text();
   const std::string first_bind =
@@ -74,7 +74,7 @@ TEST(Planning, ChildThatJustFailedGoesAfterAnEquallyPredictedOne) {
   w.social->request(*w.planning, "Group", {a, b});
   w.run_until_answered(400);
   ASSERT_EQ(w.social->results().size(), 1u);
-  EXPECT_TRUE(w.social->results()[0].achieved) << w.social->results()[0].reason;
+  EXPECT_TRUE(w.social->results()[0].achieved) << words(w.social->results()[0].why);
   const auto attached = w.events("plan.attached");
   ASSERT_EQ(attached.size(), 2u) << w.engine.trace().text();
   const auto bind = [](SchemaId x, SchemaId y) {
@@ -95,7 +95,7 @@ TEST(Planning, Interaction3AttributeSwitchesThePlanWithinOnePlannerCycle) {
     OutcomeStore store(db);
     TableWorld w({}, &store);
     interaction_2(w);
-    ASSERT_TRUE(w.social->results().at(0).achieved) << w.social->results().at(0).reason;
+    ASSERT_TRUE(w.social->results().at(0).achieved) << words(w.social->results().at(0).why);
   }
   OutcomeStore store(db);
   TableWorld w({}, &store);
@@ -160,7 +160,7 @@ TEST(Planning, ReferenceStandsInForItsReferentUntilItResolves) {
   ASSERT_EQ(w.events("schema.resolved").size(), 2u);
   w.run_until_answered(2000);
   ASSERT_EQ(w.social->results().size(), 1u);
-  EXPECT_TRUE(w.social->results()[0].achieved) << w.social->results()[0].reason;
+  EXPECT_TRUE(w.social->results()[0].achieved) << words(w.social->results()[0].why);
   EXPECT_TRUE(w.grouped(gray, green));
   const auto attached = w.events("plan.attached");
   ASSERT_FALSE(attached.empty());
@@ -177,8 +177,9 @@ TEST(Planning, ReferenceStandsInForItsReferentUntilItResolves) {
   w.run_until_answered(50);
   ASSERT_EQ(w.social->results().size(), 2u);
   EXPECT_FALSE(w.social->results()[1].achieved);
-  EXPECT_TRUE(has(w.social->results()[1].reason, "I can't find the blue block"))
-      << w.social->results()[1].reason;
+  const Failure& why = w.social->results()[1].why;
+  EXPECT_EQ(innermost(why).kind, Failure::Kind::Cancelled) << words(why);
+  EXPECT_EQ(innermost(why).text, "I can't find the blue block") << words(why);
   EXPECT_EQ(w.planning->predict(group_class(w), pair).likelihood, before);
 }
 
@@ -253,7 +254,11 @@ TEST(Planning, UnplannableRootConditionTellsItsMotivation) {
   w.run_until_answered(20);
   ASSERT_EQ(w.social->results().size(), 1u);
   EXPECT_FALSE(w.social->results()[0].achieved);
-  EXPECT_EQ(w.social->results()[0].reason, "no plan for Levitating");
+  const Failure& why = w.social->results()[0].why;
+  EXPECT_EQ(why.kind, Failure::Kind::NoPlan);
+  EXPECT_EQ(why.text, "Levitating");
+  EXPECT_EQ(why.cause, nullptr) << "nothing was tried";
+  EXPECT_EQ(words(why), "no plan for Levitating");
 }
 
 TEST(Planning, BackchainingPermutesFreeSlotsAndBreaksTiesDeterministically) {
@@ -360,7 +365,7 @@ TEST(Planning, PreconditionsSustainedConditionsReactionControlAndSensorySteps) {
   EXPECT_EQ(w.engine.parameters().get("touch.collision_force", 2.0), 9.0);
   w.run_until_answered(50);
   ASSERT_EQ(w.social->results().size(), 1u);
-  EXPECT_TRUE(w.social->results()[0].achieved) << w.social->results()[0].reason;
+  EXPECT_TRUE(w.social->results()[0].achieved) << words(w.social->results()[0].why);
   EXPECT_EQ(force_during_squeeze, 9.0);
   EXPECT_FALSE(w.engine.parameters().find("touch.collision_force")) << "restored after its step";
   EXPECT_EQ(std::get<std::string>(
@@ -388,8 +393,11 @@ TEST(Planning, SustainedConditionThatBreaksMakesTheStepWaitAndPlan) {
   w.run_until_answered(300);
   ASSERT_EQ(w.social->results().size(), 1u);
   EXPECT_FALSE(w.social->results()[0].achieved);
-  EXPECT_NE(w.social->results()[0].reason.find("no plan for Ready"), std::string::npos)
-      << w.social->results()[0].reason;
+  const Failure& why = w.social->results()[0].why;
+  ASSERT_EQ(why.kind, Failure::Kind::Step) << words(why);
+  ASSERT_NE(why.cause, nullptr);
+  EXPECT_EQ(why.cause->kind, Failure::Kind::NoPlan) << words(why);
+  EXPECT_EQ(why.cause->text, "Ready");
 }
 
 TEST(Planning, WrappedActionIsAOneActionFragmentWithPreconditionsAndEffects) {
@@ -419,7 +427,7 @@ TEST(Planning, BadFragmentDeclarationIsRefusedNamingTheSlot) {
     w.planning->define(PlanFragmentClass{
         .name = "Broken", .slots = {{"x", SchemaType::Object}}, .steps = {{{"Lift", {"y"}}}}});
     FAIL() << "expected an error";
-  } catch (const std::invalid_argument& e) {
+  } catch (const LogicError& e) {
     EXPECT_STREQ(e.what(),
                  "plan fragment 'Broken': Lift is bound to 'y', which is not one of its slots");
   }
@@ -434,7 +442,7 @@ std::string check_error(const PlanFragmentClass& fragment) {
   w.planning->define(fragment);
   try {
     w.planning->check();
-  } catch (const std::invalid_argument& e) {
+  } catch (const LogicError& e) {
     return e.what();
   }
   return "no error";

@@ -187,10 +187,10 @@ TEST(Scheduler, UnknownClassOrWrongBindingsIsRejectedClearly) {
   try {
     e.instantiate("Foreve");
     FAIL() << "expected an error";
-  } catch (const std::invalid_argument& err) {
+  } catch (const LogicError& err) {
     EXPECT_STREQ(err.what(), "unknown behavior class 'Foreve'");
   }
-  EXPECT_THROW(e.instantiate("Forever", {1}), std::invalid_argument);
+  EXPECT_THROW(e.instantiate("Forever", {1}), LogicError);
 }
 
 class RecordingBody : public Body {

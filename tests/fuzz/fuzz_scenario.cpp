@@ -124,7 +124,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // ODE refused what the loader took; a diverging physics from an edge value is not sought.
     if (std::string(e.what()).find("the physics (ODE) failed") != std::string::npos)
       __builtin_trap();
-  } catch (const std::invalid_argument&) {
+  } catch (const osm::LogicError&) {
     // An added object with the id of one already there: the runner refuses it when it fires.
   }
   return 0;

@@ -152,8 +152,7 @@ TEST_F(CollisionVolumesTest, MimicJointsFollowTheirLeader) {
       palm.linear().transpose() * volumes_.link_pose("finger_2_base").linear();
   EXPECT_NEAR(Eigen::AngleAxisd(f1).angle(), 0.7, 1e-9);
   EXPECT_NEAR(Eigen::AngleAxisd(f2).angle(), 0.7, 1e-9);
-  EXPECT_THROW(volumes_.joint_indices(std::vector<std::string>{"no_such_joint"}),
-               std::invalid_argument);
+  EXPECT_THROW(volumes_.joint_indices(std::vector<std::string>{"no_such_joint"}), ModelError);
 }
 
 TEST_F(CollisionVolumesTest, NoCollisionAnywhereOverTheTableWithTheHandAbove) {

@@ -97,7 +97,7 @@ TEST(SnapshotBody, ASnapshotOfTheWrongSizeIsRefusedNamingTheDevice) {
   try {
     body.feed(s);
     FAIL() << "fed a five-joint arm state";
-  } catch (const std::invalid_argument& e) {
+  } catch (const LogicError& e) {
     EXPECT_NE(std::string(e.what()).find("the arm has 6 joints"), std::string::npos) << e.what();
   }
   s = sized_snapshot(model());
@@ -105,7 +105,7 @@ TEST(SnapshotBody, ASnapshotOfTheWrongSizeIsRefusedNamingTheDevice) {
   s.frame.height = 2;
   s.frame.taken = 0;
   s.frame.rgb.resize(10);
-  EXPECT_THROW(body.feed(s), std::invalid_argument);
+  EXPECT_THROW(body.feed(s), LogicError);
 }
 
 TEST(SnapshotBody, WhatTheRobotSaysIsInTheCommandsOfTheTickItWasSaidOnly) {

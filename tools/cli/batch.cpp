@@ -5,6 +5,7 @@
 // for CI systems (each run's narrative in its <system-out>). Wall time is read here, outside every
 // engine: each scenario's run stays deterministic.
 #include "tools/cli/batch.hpp"
+#include "engine/base/errors.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -54,10 +55,10 @@ double chain_duration(const sim::Scenario& s) {
 
 void start(Job& j, const BatchOptions& o) {
   int fds[2];
-  if (pipe(fds) != 0) throw std::runtime_error("cannot make a pipe");
+  if (pipe(fds) != 0) throw RuntimeError("cannot make a pipe");
   j.started = Clock::now();
   j.pid = fork();
-  if (j.pid < 0) throw std::runtime_error("cannot start a process");
+  if (j.pid < 0) throw RuntimeError("cannot start a process");
   if (j.pid == 0) {
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);

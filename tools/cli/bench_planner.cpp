@@ -39,7 +39,7 @@ class Requests : public Motivation {
  public:
   std::string_view name() const override { return "bench"; }
   void examine(Planning&) override {}
-  void root_ended(Planning&, ProcessId, bool, const std::string&) override {}
+  void root_ended(Planning&, ProcessId, bool, const Failure&) override {}
 };
 
 struct World {

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "engine/base/errors.hpp"
 #include "engine/core/awaitables.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/planning/outcome_store.hpp"
@@ -84,7 +85,7 @@ Behavior Withdraw(ProcessRef) {
 
 Behavior BrokenSensor(ProcessRef) {
   co_await delay(milliseconds(200));
-  throw std::runtime_error("encoder read out of range");
+  throw RuntimeError("encoder read out of range");
 }
 
 void define_demo_classes(Engine& e) {

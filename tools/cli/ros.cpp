@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "engine/base/errors.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/data.hpp"
@@ -83,7 +84,7 @@ RosRun::RosRun(const RosOptions& o) : impl_(std::make_unique<Impl>()) {
       std::perror("osm run: cannot start osm sim-node");
       ::_exit(127);
     }
-    if (impl_->node < 0) throw std::runtime_error("cannot start osm sim-node (fork)");
+    if (impl_->node < 0) throw RuntimeError("cannot start osm sim-node (fork)");
   }
   impl_->graph = std::make_unique<hal::ros::Graph>("osm_run", hal::ros::Wait(o.wait_ms));
   impl_->link = std::make_unique<sim::ros::SimulatorLink>(names, hal::ros::Wait(o.wait_ms));
@@ -133,7 +134,7 @@ int sim_node(std::span<const std::string_view> args) {
 struct RosRun::Impl {};
 
 RosRun::RosRun(const RosOptions&) {
-  throw std::runtime_error(
+  throw RuntimeError(
       "--hal ros: this osm was built without ROS (meson option ros; "
       "tools/setup.sh installs roscpp)");
 }

@@ -104,96 +104,68 @@ struct Pictures : sim::RunObserver {
   std::optional<report::OverlayVideo> video;
 };
 
-}  // namespace
-
-int run(std::span<const std::string_view> args) {
+// What `osm run FILE` was asked.
+struct RunRequest {
   std::string file, trace_path, frames, report_dir, video_path, speak_dir, bag_path;
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
-  BatchOptions batch;
   RosOptions ros;
   sim::ScenarioLimits limits;
-  std::size_t max_scenario_kb = limits.max_bytes >> 10;
-  std::uint64_t max_trace_mb = sim::RunOptions{}.max_trace_bytes >> 20;
-  std::string hal = "sim", sim_node = "child";
-  Args command("run", kUsage);
-  CLI::App& app = command.app();
-  app.add_option("FILE", file)->required();
-  app.add_flag("--quiet", quiet);
-  app.add_flag("--progress", progress);
-  app.add_option("--trace", trace_path);
-  app.add_option("--frames", frames);
-  app.add_option("--speak", speak_dir);
-  app.add_option("--report", report_dir);
-  app.add_option("--video", video_path);
-  app.add_option("--bag", bag_path);
-  app.add_option("--hal", hal)->check(CLI::IsMember({"sim", "ros"}));
-  app.add_option("--topics", ros.topics);
-  app.add_option("--sim-node", sim_node)->check(CLI::IsMember({"child", "external"}));
-  app.add_option("--ros-wait-ms", ros.wait_ms)->check(at_least(1));
-  app.add_option("--junit", batch.junit);
-  app.add_option("--seed", seed)->check(at_least(0));
-  app.add_option("--max-objects", limits.max_objects)->check(at_least(1));
-  app.add_option("--max-scenario-kb", max_scenario_kb)->check(at_least(1));
-  app.add_option("--max-trace-mb", max_trace_mb)->check(at_least(1));
-  app.add_option("--jobs", batch.jobs)->check(at_least(1));
-  if (const std::optional<int> done = command.parse(args)) return *done;
-  ros.on = hal == "ros";
-  ros.external_sim = sim_node == "external";
-  limits.max_bytes = max_scenario_kb << 10;
-  const std::uint64_t max_trace_bytes = max_trace_mb << 20;
-  if (std::filesystem::is_directory(file)) {
-    if (!trace_path.empty() || !frames.empty() || !report_dir.empty() || !video_path.empty() ||
-        !speak_dir.empty() || !bag_path.empty() || ros.on) {
-      return command.refuse(
-          "--trace, --frames, --report, --video, --speak, --bag and --hal ros are for one "
-          "scenario, not a folder");
+  std::uint64_t max_trace_bytes = 0;
+};
+
+// The trace file (its header written; renamed over --trace FILE once written whole) and the
+// folders asked for; an exit status if one cannot be made.
+std::optional<int> open_outputs(const RunRequest& r, const sim::Scenario& scenario,
+                                std::optional<report::OutputFile>& trace) {
+  if (!r.trace_path.empty()) {
+    std::error_code same_ec;
+    if (std::filesystem::equivalent(r.trace_path, r.file, same_ec)) {
+      std::fprintf(stderr, "osm run: --trace %s is the scenario file; it would be overwritten\n",
+                   r.trace_path.c_str());
+      return 2;
     }
-    batch.seed = seed;
-    return run_batch(file, batch);
+    trace.emplace(r.trace_path);
+    std::fputs(header_line({r.file, hex64(scenario.source_hash), r.seed.value_or(scenario.seed),
+                            build_id()})
+                   .c_str(),
+               trace->get());
   }
+  for (const std::string& dir : {r.frames, r.speak_dir}) {
+    if (dir.empty()) continue;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir)) {
+      std::fprintf(stderr, "osm run: cannot make the folder %s\n", dir.c_str());
+      return 2;
+    }
+  }
+  return std::nullopt;
+}
+
+// One scenario, run as asked; the exit status.
+int run_file(const RunRequest& r) {
   try {
-    const sim::Scenario scenario = sim::load_scenario(file, limits);
+    const sim::Scenario scenario = sim::load_scenario(r.file, r.limits);
     const hal::RobotModel model = scenario_model(scenario);
-    std::optional<report::OutputFile> trace;  // renamed over --trace FILE once written whole
-    if (!trace_path.empty()) {
-      std::error_code same_ec;
-      if (std::filesystem::equivalent(trace_path, file, same_ec)) {
-        std::fprintf(stderr, "osm run: --trace %s is the scenario file; it would be overwritten\n",
-                     trace_path.c_str());
-        return 2;
-      }
-      trace.emplace(trace_path);
-      std::fputs(
-          header_line({file, hex64(scenario.source_hash), seed.value_or(scenario.seed), build_id()})
-              .c_str(),
-          trace->get());
-    }
-    for (const std::string& dir : {frames, speak_dir}) {
-      if (dir.empty()) continue;
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (ec || !std::filesystem::is_directory(dir)) {
-        std::fprintf(stderr, "osm run: cannot make the folder %s\n", dir.c_str());
-        return 2;
-      }
-    }
+    std::optional<report::OutputFile> trace;
+    if (const std::optional<int> refused = open_outputs(r, scenario, trace)) return *refused;
     sim::RunOptions options;
-    options.seed = seed;
-    options.max_trace_bytes = max_trace_bytes;
-    options.frames = frames;
+    options.seed = r.seed;
+    options.max_trace_bytes = r.max_trace_bytes;
+    options.frames = r.frames;
     options.install = trisk_behaviors();
     options.listen = trisk_listener();
     options.trace = trace ? trace->get() : nullptr;
-    Terminal terminal(quiet, progress);
+    Terminal terminal(r.quiet, r.progress);
     Pictures pictures;
-    if (!report_dir.empty())
-      pictures.report.emplace(report_dir, scenario, options.seed.value_or(scenario.seed));
-    if (!video_path.empty()) pictures.video.emplace(video_path, scenario.camera_rate_hz);
+    if (!r.report_dir.empty())
+      pictures.report.emplace(r.report_dir, scenario, options.seed.value_or(scenario.seed));
+    if (!r.video_path.empty()) pictures.video.emplace(r.video_path, scenario.camera_rate_hz);
     options.observers = {&terminal, &pictures};
     std::unique_ptr<sim::RunObserver> speaking;
-    if (!speak_dir.empty()) {
-      speaking = speaker(speak_dir);
+    if (!r.speak_dir.empty()) {
+      speaking = speaker(r.speak_dir);
       if (!speaking) {
         std::fputs("osm run: --speak: this osm was built without speech (meson option speech)\n",
                    stderr);
@@ -202,14 +174,14 @@ int run(std::span<const std::string_view> args) {
       options.observers.push_back(speaking.get());
     }
     std::unique_ptr<RunBag> bag;
-    if (!bag_path.empty()) {
-      bag = record_bag(bag_path, model, ros.topics);
+    if (!r.bag_path.empty()) {
+      bag = record_bag(r.bag_path, model, r.ros.topics);
       if (!bag) return 2;
       options.observers.push_back(bag->observer());
     }
     std::optional<RosRun> over_ros;
-    if (ros.on) {
-      over_ros.emplace(ros);
+    if (r.ros.on) {
+      over_ros.emplace(r.ros);
       options.world = over_ros->worlds();
     }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
@@ -226,9 +198,9 @@ int run(std::span<const std::string_view> args) {
       }
     }
     std::size_t met = 0;
-    for (const auto& r : report.results) met += r.met;
+    for (const auto& x : report.results) met += x.met;
     std::printf("%s%zu of %zu expectations met; %llu trace events, trace hash %016llx\n",
-                progress ? "@summary " : "", met, report.results.size(),
+                r.progress ? "@summary " : "", met, report.results.size(),
                 static_cast<unsigned long long>(report.trace_events),
                 static_cast<unsigned long long>(report.trace_hash));
     return report.all_met() ? 0 : 1;
@@ -239,9 +211,54 @@ int run(std::span<const std::string_view> args) {
     std::fprintf(stderr, "osm run: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "osm run: %s: %s\n", file.c_str(), e.what());
+    std::fprintf(stderr, "osm run: %s: %s\n", r.file.c_str(), e.what());
     return 2;
   }
+}
+
+}  // namespace
+
+int run(std::span<const std::string_view> args) {
+  RunRequest r;
+  BatchOptions batch;
+  std::size_t max_scenario_kb = r.limits.max_bytes >> 10;
+  std::uint64_t max_trace_mb = sim::RunOptions{}.max_trace_bytes >> 20;
+  std::string hal = "sim", sim_node = "child";
+  Args command("run", kUsage);
+  CLI::App& app = command.app();
+  app.add_option("FILE", r.file)->required();
+  app.add_flag("--quiet", r.quiet);
+  app.add_flag("--progress", r.progress);
+  app.add_option("--trace", r.trace_path);
+  app.add_option("--frames", r.frames);
+  app.add_option("--speak", r.speak_dir);
+  app.add_option("--report", r.report_dir);
+  app.add_option("--video", r.video_path);
+  app.add_option("--bag", r.bag_path);
+  app.add_option("--hal", hal)->check(CLI::IsMember({"sim", "ros"}));
+  app.add_option("--topics", r.ros.topics);
+  app.add_option("--sim-node", sim_node)->check(CLI::IsMember({"child", "external"}));
+  app.add_option("--ros-wait-ms", r.ros.wait_ms)->check(at_least(1));
+  app.add_option("--junit", batch.junit);
+  app.add_option("--seed", r.seed)->check(at_least(0));
+  app.add_option("--max-objects", r.limits.max_objects)->check(at_least(1));
+  app.add_option("--max-scenario-kb", max_scenario_kb)->check(at_least(1));
+  app.add_option("--max-trace-mb", max_trace_mb)->check(at_least(1));
+  app.add_option("--jobs", batch.jobs)->check(at_least(1));
+  if (const std::optional<int> done = command.parse(args)) return *done;
+  r.ros.on = hal == "ros";
+  r.ros.external_sim = sim_node == "external";
+  r.limits.max_bytes = max_scenario_kb << 10;
+  r.max_trace_bytes = max_trace_mb << 20;
+  if (!std::filesystem::is_directory(r.file)) return run_file(r);
+  if (!r.trace_path.empty() || !r.frames.empty() || !r.report_dir.empty() ||
+      !r.video_path.empty() || !r.speak_dir.empty() || !r.bag_path.empty() || r.ros.on) {
+    return command.refuse(
+        "--trace, --frames, --report, --video, --speak, --bag and --hal ros are for one "
+        "scenario, not a folder");
+  }
+  batch.seed = r.seed;
+  return run_batch(r.file, batch);
 }
 
 }  // namespace osm::cli

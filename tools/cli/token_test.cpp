@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/errors.hpp"
 #include "engine/trace/trace.hpp"
 #include "sim/judge.hpp"
 #include "sim/token_test.hpp"
@@ -282,7 +283,7 @@ void print_table(const std::vector<const sim::TokenTestItem*>& items,
 void write_index(const std::vector<const sim::TokenTestItem*>& items,
                  const std::vector<std::optional<Scored>>& scored, const Options& o) {
   std::FILE* f = std::fopen((o.report_dir + "/index.html").c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(o.report_dir + "/index.html: cannot write");
+  if (f == nullptr) throw RuntimeError(o.report_dir + "/index.html: cannot write");
   std::fprintf(f,
                "<!doctype html><meta charset=utf-8><title>%s, seed %u</title>\n"
                "<h1>%s, seed %u</h1><table><tr><th>item<th>said<th>passed<th>did\n",

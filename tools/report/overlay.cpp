@@ -61,21 +61,19 @@ std::string schema_label(const Schema& s) {
   return out;
 }
 
-cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k,
-                       int scale) {
-  const cv::Mat rgb(frame.height, frame.width, CV_8UC3,
-                    const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::Mat img;
-  cv::cvtColor(rgb, img, cv::COLOR_RGB2BGR);
-  if (scale <= 0) scale = std::max(1, (640 + frame.width - 1) / frame.width);
-  cv::resize(img, img, {}, scale, scale, cv::INTER_NEAREST);
-  const BeliefContext& b = engine.belief();
-  const Tick now = engine.now();
-  const auto px = [scale](double u, double v) {
-    return cv::Point(static_cast<int>(std::lround(u * scale)), static_cast<int>(std::lround(v * scale)));
-  };
+namespace {
 
-  // The occlusion zone (the arm's and hand's projection, §4.7.2).
+// Image coordinates at the overlay's scale.
+struct Scaled {
+  int scale;
+  cv::Point operator()(double u, double v) const {
+    return cv::Point(static_cast<int>(std::lround(u * scale)),
+                     static_cast<int>(std::lround(v * scale)));
+  }
+};
+
+// The occlusion zone (the arm's and hand's projection, §4.7.2).
+void draw_occlusion_zone(cv::Mat& img, const BeliefContext& b, const Scaled& px) {
   if (const Schema* arm = body_schema(b, "arm")) {
     if (const Vector* z = vector_of(arm->history.latest("image_zone")); z && !z->empty()) {
       cv::Mat shade = img.clone();
@@ -94,7 +92,11 @@ cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal:
       cv::addWeighted(shade, 0.35, img, 0.65, 0, img);
     }
   }
-  // The segmentation's regions: centroid and a circle of the region's area.
+}
+
+// The segmentation's regions: centroid and a circle of the region's area.
+void draw_regions(cv::Mat& img, const BeliefContext& b, Tick now, const Scaled& px) {
+  const int scale = px.scale;
   for (const auto& [pid, h] : b.unbound_histories()) {
     const HistoryEntry* e = h.latest("regions");
     const Vector* r = vector_of(e);
@@ -106,12 +108,13 @@ cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal:
       cv::drawMarker(img, c, cv::Scalar(200, 200, 200), cv::MARKER_CROSS, 6, 1);
     }
   }
-  const Schema* camera = body_schema(b, "camera");
-  const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
-  const std::optional<hal::Pose> cam =
-      pose && pose->size() >= 12 ? std::optional<hal::Pose>(behaviors::pose_of(*pose)) : std::nullopt;
-  // Each object schema where its tracker sees it, labelled with its categories; one not seen
-  // in this frame (under the arm, or out of view) dashed where its believed location projects.
+}
+
+// Each object schema where its tracker sees it, labelled with its categories; one not seen
+// in this frame (under the arm, or out of view) dashed where its believed location projects.
+void draw_objects(cv::Mat& img, const BeliefContext& b, Tick now, const hal::Frame& frame,
+                  const hal::Intrinsics& k, const std::optional<hal::Pose>& cam, const Scaled& px) {
+  const int scale = px.scale;
   for (const auto& [id, s] : b.schemas()) {
     if (s.type != SchemaType::Object) continue;
     const HistoryEntry* pos = s.history.latest("visual_position");
@@ -139,26 +142,52 @@ cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal:
     }
     label(img, schema_label(s), {box.x, box.y - 3}, color);
   }
-  // The hand's tool point and recent fingertip contacts, projected with the camera's pose as
-  // the camera's body schema holds it.
-  if (cam) {
-    if (const Schema* hand = body_schema(b, "hand")) {
-      if (const auto tool = point_of(hand->history.latest("tool"))) {
-        if (const auto q = hal::project(k, *cam, *tool)) {
-          const cv::Point c = px(q->x(), q->y());
-          cv::circle(img, c, 6, cv::Scalar(230, 80, 230), 2, cv::LINE_AA);
-          label(img, "hand", c + cv::Point(8, -6), cv::Scalar(230, 80, 230));
-        }
-      }
-    }
-    for (const auto& [pid, h] : b.unbound_histories()) {
-      for (const HistoryEntry* e : h.since("contact", now - kFresh)) {
-        const auto at = point_of(e);
-        const auto q = at ? hal::project(k, *cam, *at) : std::nullopt;
-        if (q) cv::circle(img, px(q->x(), q->y()), 4, cv::Scalar(40, 40, 255), cv::FILLED);
+}
+
+// The hand's tool point and recent fingertip contacts, projected with the camera's pose as
+// the camera's body schema holds it.
+void draw_hand(cv::Mat& img, const BeliefContext& b, Tick now, const hal::Intrinsics& k,
+               const hal::Pose& cam, const Scaled& px) {
+  if (const Schema* hand = body_schema(b, "hand")) {
+    if (const auto tool = point_of(hand->history.latest("tool"))) {
+      if (const auto q = hal::project(k, cam, *tool)) {
+        const cv::Point c = px(q->x(), q->y());
+        cv::circle(img, c, 6, cv::Scalar(230, 80, 230), 2, cv::LINE_AA);
+        label(img, "hand", c + cv::Point(8, -6), cv::Scalar(230, 80, 230));
       }
     }
   }
+  for (const auto& [pid, h] : b.unbound_histories()) {
+    for (const HistoryEntry* e : h.since("contact", now - kFresh)) {
+      const auto at = point_of(e);
+      const auto q = at ? hal::project(k, cam, *at) : std::nullopt;
+      if (q) cv::circle(img, px(q->x(), q->y()), 4, cv::Scalar(40, 40, 255), cv::FILLED);
+    }
+  }
+}
+
+}  // namespace
+
+cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal::Intrinsics& k,
+                       int scale) {
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat img;
+  cv::cvtColor(rgb, img, cv::COLOR_RGB2BGR);
+  if (scale <= 0) scale = std::max(1, (640 + frame.width - 1) / frame.width);
+  cv::resize(img, img, {}, scale, scale, cv::INTER_NEAREST);
+  const BeliefContext& b = engine.belief();
+  const Tick now = engine.now();
+  const Scaled px{scale};
+  draw_occlusion_zone(img, b, px);
+  draw_regions(img, b, now, px);
+  const Schema* camera = body_schema(b, "camera");
+  const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
+  const std::optional<hal::Pose> cam = pose && pose->size() >= 12
+                                           ? std::optional<hal::Pose>(behaviors::pose_of(*pose))
+                                           : std::nullopt;
+  draw_objects(img, b, now, frame, k, cam, px);
+  if (cam) draw_hand(img, b, now, k, *cam, px);
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "%.2f s", static_cast<double>(engine.sim_time()) / 1e6);
   label(img, stamp, {4, img.rows - 4}, cv::Scalar(255, 255, 255));

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "engine/base/errors.hpp"
 #include "engine/trace/trace.hpp"
 #include "tools/report/output_file.hpp"
 
@@ -56,7 +57,7 @@ Report::Report(std::string dir, const sim::Scenario& scenario, std::uint32_t see
   std::error_code ec;
   std::filesystem::create_directories(dir_ + "/frames", ec);
   if (ec || !std::filesystem::is_directory(dir_ + "/frames")) {
-    throw std::runtime_error("cannot make the folder " + dir_ + "/frames");
+    throw RuntimeError("cannot make the folder " + dir_ + "/frames");
   }
 }
 
@@ -225,7 +226,7 @@ void Report::frame(Tick taken, const cv::Mat& overlaid) {
   char name[40];
   std::snprintf(name, sizeof name, "frames/frame-%06lld.png", static_cast<long long>(taken));
   if (!cv::imwrite(dir_ + "/" + name, overlaid)) {
-    throw std::runtime_error("cannot write " + dir_ + "/" + name);
+    throw RuntimeError("cannot write " + dir_ + "/" + name);
   }
   frames_.push_back("[" + std::to_string(taken) + "," + json_text(name) + "]");
 }
