@@ -53,7 +53,7 @@ class CollisionVolumes {
   CollisionVolumes(CollisionVolumes&&) noexcept;
   CollisionVolumes& operator=(CollisionVolumes&&) noexcept;
 
-  // The indices of named joints, for set_angles (std::invalid_argument for an unknown name).
+  // The indices of named joints, for set_angles (a ModelError for an unknown name).
   std::vector<int> joint_indices(std::span<const std::string> names) const;
   // Sets joint angles and poses the volumes; mimic joints follow their leader.
   void set_angles(std::span<const int> joints, std::span<const double> q);

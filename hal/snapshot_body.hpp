@@ -36,7 +36,7 @@ class SnapshotBody : public Body {
   SnapshotBody(const SnapshotBody&) = delete;
   SnapshotBody& operator=(const SnapshotBody&) = delete;
 
-  // This cycle's readings, before Engine::tick; std::invalid_argument names a joint state of
+  // This cycle's readings, before Engine::tick; a LogicError names a joint state of
   // the wrong size.
   void feed(const SensorSnapshot& snapshot);
   // What the last tick commanded, after Engine::tick; nothing before a snapshot is fed.

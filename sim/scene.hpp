@@ -98,7 +98,7 @@ class Scene {
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
 
-  void add_object(const ObjectSpec& spec);  // std::invalid_argument for a duplicate id
+  void add_object(const ObjectSpec& spec);  // a LogicError for a duplicate id
   void remove_object(const std::string& id);
   void set_object_pose(const std::string& id, const Eigen::Vector3d& at, double yaw);
   void set_object_velocity(const std::string& id, const Eigen::Vector3d& v);

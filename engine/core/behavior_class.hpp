@@ -73,7 +73,7 @@ class ResourceTable;
 class BehaviorRegistry {
  public:
   // Registers a class; its resource names are interned in `resources`. Throws
-  // std::invalid_argument for an empty or duplicate name or a missing behavior function.
+  // A LogicError for an empty or duplicate name or a missing behavior function.
   const BehaviorClass& add(BehaviorClass cls, ResourceTable& resources);
 
   const BehaviorClass* find(std::string_view name) const;

@@ -89,7 +89,7 @@ class Engine {
   ProcessId holder(std::string_view resource) const;
 
   // --- processes
-  // Instantiates a process of a registered class (std::invalid_argument for an unknown class or
+  // Instantiates a process of a registered class (a LogicError for an unknown class or
   // a wrong number of bindings). It joins the scheduler at the next tick.
   ProcessId instantiate(std::string_view class_name, std::vector<SchemaId> bindings = {},
                         double priority = 0.0, ProcessId owner = kNoProcess);

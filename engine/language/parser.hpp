@@ -57,7 +57,7 @@ class Parser {
   Parser(Grammar grammar, Lexicon lexicon, ParserConfig config = {});
 
   // The parse of `utterance` as the grammar's start symbol, or as `start` (a symbol that heads a
-  // rule; anything else is a std::invalid_argument).
+  // rule; anything else is a LogicError).
   ParseResult parse(std::string_view utterance) const;
   ParseResult parse(std::string_view utterance, std::string_view start) const;
   const Grammar& grammar() const { return grammar_; }

@@ -93,7 +93,7 @@ class Planning : public PriorityFlow {
   // restores the default when it loses priority or ends (thesis §3.4.7).
   const BehaviorClass& define_reaction_control(std::string name, std::string parameter,
                                                double value);
-  // The check pass, once every class is defined: throws std::invalid_argument naming the
+  // The check pass, once every class is defined: throws a LogicError naming the
   // fragment, the step and the name when a fragment's child or effect is not a defined class,
   // an effect is not a condition, or a mapping binds a different number of schemas than the
   // class has slots. (A fragment's slot names are checked when it is defined.)
