@@ -87,7 +87,7 @@ Behavior TouchContact(ProcessRef self, Trisk* t) {
   std::array<bool, 3> touching{}, colliding{};
   for (;;) {
     const double collision =
-        self.engine().parameters().get("touch_collision", t->actions.touch_collision);
+        self.engine().parameters().get(kTouchCollision, t->actions.touch_collision);
     for (int f = 0; f < 3; ++f) {
       const std::size_t i = static_cast<std::size_t>(f);
       const hal::FingertipReading& r = t->robot.hand.fingertip(f);

@@ -83,8 +83,8 @@ void remember(ProcessRef self, Conversation& c, const std::vector<SchemaId>& ids
 }
 
 // An engine parameter set for the request being made, or back to its default.
-void set(ProcessRef self, std::string_view name, std::optional<double> value) {
-  if (self.engine().parameters().find(name) != value) self.engine().set_parameter(name, value);
+void set(ProcessRef self, Parameter<double> p, std::optional<double> value) {
+  if (self.engine().parameters().find(p) != value) self.engine().set_parameter(p, value);
 }
 
 // Every arm move from now on in `manner` ("slow", "quick"; "" for the usual pace).
@@ -683,7 +683,7 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (std::string none = expand_plurals(self.belief(), u.sequence); !none.empty()) return none;
   if (std::string why = expand_acts(self, t, u.sequence, c.last); !why.empty()) return why;
   if (!u.choices.empty()) u.note = choose(self.belief(), u.choices, u.sequence.front());
-  put_back_before_the_next(u.sequence, self.engine().parameters().get(kPickUpShows, 0.0) != 0.0);
+  put_back_before_the_next(u.sequence, self.engine().parameters().get(kPickUpShows, false));
   if (u.sequence.front().description) {
     request(self, t, u.sequence.front());
     return "okay";

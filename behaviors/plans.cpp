@@ -170,8 +170,9 @@ void define_conditions(Planning& planning, Trisk* t) {
 void define_reaction_controls(Trisk& trisk, Planning& planning) {
   const ActionConfig& a = trisk.actions;
   const BindingSlot& obj = kObj;
-  planning.define_reaction_control("AllowFingerContact", "touch_collision", 1e9);
-  planning.define_reaction_control("WithdrawOnContact", "touch_collision", a.touch_contact);
+  planning.define_reaction_control("AllowFingerContact", std::string(kTouchCollision.name), 1e9);
+  planning.define_reaction_control("WithdrawOnContact", std::string(kTouchCollision.name),
+                                   a.touch_contact);
   for (const char* weight : {"heavy", "light"}) {
     const std::string w = weight;
     trisk.engine.define({.name = w == "heavy" ? "DescribeHeavy" : "DescribeLight",

@@ -102,17 +102,21 @@ inline constexpr std::string_view kGraspsItsObject = "grasps its object";
 
 // The engine parameter (§3.4.7's table) that scales every arm move's time: set by the language
 // for a request said with a manner ("slowly", "quickly"), unset for one without.
-inline constexpr std::string_view kMoveTimeScale = "move_time_scale";
+inline constexpr Parameter<double> kMoveTimeScale{"move_time_scale"};
 // The engine parameters of a push and a turn (manipulation.cpp), set by the language for the
 // request it makes, read when the push's place is located and when the turn is aimed and made:
 // how far to push (m; unset: ActionConfig::push_distance, 5 cm) and by how much to turn (rad,
 // counterclockwise seen from above; unset: ActionConfig::turn_angle, π/4).
-inline constexpr std::string_view kPushDistance = "push_distance";
-inline constexpr std::string_view kTurnAngle = "turn_angle";
+inline constexpr Parameter<double> kPushDistance{"push_distance"};
+inline constexpr Parameter<double> kTurnAngle{"turn_angle"};
+// The contact force (N) past which a touch is a collision (contact.cpp), which the reaction
+// controls AllowFingerContact and WithdrawOnContact change while the fingers are to touch.
+inline constexpr Parameter<double> kTouchCollision{"touch_collision"};
 // The engine parameter that makes the last "pick up" of a request a lift and a put-down where it
 // was (the Token Test's "pick up": lift it, show it, put it back) rather than a hold; a
-// scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name).
-inline constexpr std::string_view kPickUpShows = "pick_up_shows";
+// scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name: the
+// simulator does not know the behaviors).
+inline constexpr Parameter<bool> kPickUpShows{"pick_up_shows"};
 
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
 // (the per-object vision processes have nothing new to read before then).

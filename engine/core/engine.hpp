@@ -153,6 +153,12 @@ class Engine {
   // and a nullopt value restores the default (erases it).
   const ParameterTable& parameters() const { return parameters_; }
   void set_parameter(std::string_view name, std::optional<double> value);
+  // The same through its handle (parameters.hpp); a flag is set as 1 or 0.
+  template <class T>
+  void set_parameter(Parameter<T> p, std::optional<std::type_identity_t<T>> value) {
+    set_parameter(p.name,
+                  value ? std::optional<double>(static_cast<double>(*value)) : std::nullopt);
+  }
   Trace& trace() { return trace_; }
   const Trace& trace() const { return trace_; }
 

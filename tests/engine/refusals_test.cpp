@@ -1,6 +1,7 @@
 // The engine's refusals (engine/base/errors.hpp): each misuse of its interface is a LogicError
 // whose message names what was wrong, word for word as the embedding program's author reads it;
-// a write to a history the process may not write is a PermissionError, also a LogicError.
+// a write to a history the process may not write is a PermissionError, also a LogicError. A
+// parameter read as the wrong type is refused when it compiles (engine/core/parameters.hpp).
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -80,6 +81,32 @@ TEST(Refusals, APermissionErrorIsALogicErrorAndARuntimeErrorIsNot) {
   EXPECT_TRUE((std::is_base_of_v<std::runtime_error, RuntimeError>));
   EXPECT_FALSE((std::is_base_of_v<LogicError, RuntimeError>));
   EXPECT_EQ(refusal([] { throw RuntimeError("a file"); }), "not a LogicError: a file");
+}
+
+// A parameter's handle carries its type: a flag read as a number (or a number as a flag) does not
+// compile; a flag is set and traced as 1 or 0, and read back as a flag.
+constexpr Parameter<bool> kShows{"shows"};
+constexpr Parameter<double> kScale{"scale"};
+template <class P, class V>
+constexpr bool readable_as = requires(const ParameterTable& t, P p, V v) {
+  t.get(p, v);
+};
+static_assert(readable_as<Parameter<bool>, bool> && readable_as<Parameter<double>, double>);
+static_assert(!readable_as<Parameter<bool>, double> && !readable_as<Parameter<double>, bool>);
+
+TEST(Parameters, AFlagIsSetAsANumberAndReadBackAsAFlag) {
+  Engine e;
+  e.trace().keep_text(true);
+  EXPECT_FALSE(e.parameters().get(kShows, false));
+  e.set_parameter(kShows, true);
+  e.set_parameter(kScale, 2.5);
+  EXPECT_TRUE(e.parameters().get(kShows, false));
+  EXPECT_EQ(e.parameters().get(kScale, 1.0), 2.5);
+  EXPECT_EQ(e.parameters().find("shows"), 1.0) << "the same table, by name";
+  e.set_parameter(kShows, std::nullopt);
+  EXPECT_FALSE(e.parameters().find(kShows).has_value());
+  EXPECT_NE(e.trace().text().find(R"("name":"shows","value":1})"), std::string::npos)
+      << e.trace().text();
 }
 
 }  // namespace
