@@ -692,11 +692,12 @@ std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
 }
 
 // Why a request failed, for a person: the innermost failure of the chain ("step 2: LiftUp
-// failed: it slipped out of the hand" → "it slipped out of the hand"); a preempted action in a
-// person's words.
+// failed: it slipped out of the hand" → "it slipped out of the hand"); a preempted action, and a
+// condition no plan was left to try for (a class name is no word of theirs), in a person's words.
 std::string why_for_a_person(const Failure& why) {
   const Failure& inner = innermost(why);
   if (inner.kind == Failure::Kind::LostResource) return "something else needed my " + inner.text;
+  if (inner.kind == Failure::Kind::NoPlan) return "I found no way left to try";
   return words(inner);
 }
 
