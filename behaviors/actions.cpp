@@ -36,6 +36,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/hand_clearance.hpp"
 #include "behaviors/motion.hpp"
 #include "behaviors/trisk.hpp"
@@ -52,8 +53,7 @@ using Eigen::Vector3d;
 double grasp_yaw(const BeliefContext& b, SchemaId obj, const Vector3d& at) {
   const double radial = std::atan2(at.y(), at.x());
   const Schema* s = b.schema(obj);
-  const HistoryEntry* e = s ? s->history.latest("visual_yaw") : nullptr;
-  const double* faces = e ? std::get_if<double>(&e->attribute()->value) : nullptr;
+  const double* faces = s ? s->history.value(kVisualYaw) : nullptr;
   if (faces == nullptr) return radial;
   return radial + std::remainder(*faces - radial, M_PI / 2);
 }
@@ -85,8 +85,8 @@ std::vector<hal::Pose> grasp_turns(const BeliefContext& b, SchemaId obj, const V
                                    double grasp_height) {
   const Vector3d grasp(at.x(), at.y(), support_of(b, obj) + grasp_height);
   const Schema* s = b.schema(obj);
-  const std::string* shape = text_of(s->history.latest("shape"));
-  const bool faces = shape && *shape == "block" && s->history.latest("visual_yaw");
+  const std::string* shape = s->history.value(kShape);
+  const bool faces = shape && *shape == "block" && s->history.latest(kVisualYaw);
   const double first = grasp_yaw(b, obj, at);
   std::vector<hal::Pose> turns;
   for (int k = 0; k < (faces ? 4 : 24); ++k) {
@@ -101,8 +101,8 @@ std::vector<hal::Pose> grasp_turns(const BeliefContext& b, SchemaId obj, const V
 Behavior MoveTo(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   const Schema* s = self.belief().schema(obj);
-  const HistoryEntry* felt = s ? s->history.latest("touch_location") : nullptr;
-  const HistoryEntry* seen = s ? s->history.latest("visual_location") : nullptr;
+  const HistoryEntry* felt = s ? s->history.latest(kTouchLocation) : nullptr;
+  const HistoryEntry* seen = s ? s->history.latest(kVisualLocation) : nullptr;
   if (felt && (!seen || felt->tick > seen->tick)) co_await LookAgain(self, t, felt->tick);
   const auto at = object_at(self, 0);
   if (!at) co_return Outcome::failure("the object has no location");
@@ -203,7 +203,7 @@ Behavior CarryBack(ProcessRef self, Trisk* t) {
 Behavior PutDown(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   const Outcome put = co_await MoveHeldTo(self, t, t->grasp().tool_at.z() + 0.005);
-  if (put.ok() && support_of(self.belief(), obj) != 0.0) self.write(obj, "support", 0.0);
+  if (put.ok() && support_of(self.belief(), obj) != 0.0) self.write(obj, kSupport, 0.0);
   co_return put;
 }
 
@@ -229,7 +229,7 @@ Behavior LowerToRest(ProcessRef self, Trisk* t) {
                                             carried >= a.felt_load ? &rests : nullptr);
   if (!put.ok()) co_return put;
   const double rests_at = t->robot.arm.tool_pose().translation().z() - above_bottom;
-  self.write(obj, "support", rests_at >= a.min_support ? rests_at : 0.0);
+  self.write(obj, kSupport, rests_at >= a.min_support ? rests_at : 0.0);
   co_return Outcome::success();
 }
 
@@ -288,7 +288,7 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
   // (The fingertips' reported contact point lags a new contact; the tool's height does not.)
   const double support = support_of(self.belief(), obj);
   const double felt_at = t->robot.arm.tool_pose().translation().z() - tip.beyond;
-  self.write(obj, "touch_height", felt_at - support);
+  self.write(obj, kTouchHeight, felt_at - support);
   co_return Outcome::success();
 }
 
@@ -358,11 +358,11 @@ Behavior AvoidCollision(ProcessRef self, Trisk* t) {
   const HistoryEntry* newest = nullptr;
   for (ProcessId source : t->contact_sources) {
     const InteractionHistory* h = self.belief().unbound_history(source);
-    const HistoryEntry* e = h ? h->latest("collision") : nullptr;
+    const HistoryEntry* e = h ? h->latest(kCollision) : nullptr;
     if (e && (!newest || e->tick > newest->tick)) newest = e;
   }
   const hal::Pose now = t->robot.arm.tool_pose();
-  const auto contact = point_of(newest);
+  const auto contact = point_of(value_in(newest, kCollision));
   // Away from the contact and at least as much up as across (a fingertip that met a top from
   // above lifts off it rather than dragging it along); straight up when the contact is above
   // the hand (a torque-based collision, placed at the wrist: the arm was coming down onto
@@ -398,8 +398,8 @@ Behavior Weigh(ProcessRef self, Trisk* t) {
   std::nth_element(loads.begin(), middle, loads.begin() + static_cast<std::ptrdiff_t>(samples));
   const double load = samples > 0 ? *middle : 0.0;
   const bool heavy = slipped() || load > t->actions.heavy_newtons;
-  if (samples > 0) self.write(obj, "load", load);
-  self.write(obj, "weight", std::string(heavy ? "heavy" : "light"));
+  if (samples > 0) self.write(obj, kLoad, load);
+  self.write(obj, kWeight, std::string(heavy ? "heavy" : "light"));
   co_return Outcome::success();
 }
 
@@ -418,27 +418,27 @@ void define_actions(Trisk& t, const TriskStart&) {
             .on_resource_loss = OnResourceLoss::Fail},
            fn);
   };
-  arm("MoveTo", object, MoveTo);
-  arm("MoveToSide", object, MoveToSide);
-  arm("MoveAbove", object, MoveAbove);
-  arm("LiftUp", object, LiftUp);
-  arm("CarryTo", {{"obj", SchemaType::Object}, {"target", std::nullopt}}, CarryTo);
-  arm("CarryBack", object, CarryBack);
-  arm("PutDown", object, PutDown);
-  arm("LowerToRest", object, LowerToRest);
-  arm("TapDown", object, TapDown);
-  arm("MoveToPerson", {}, MoveToPerson);
+  arm(kMoveTo, object, MoveTo);
+  arm(kMoveToSide, object, MoveToSide);
+  arm(kMoveAbove, object, MoveAbove);
+  arm(kLiftUp, object, LiftUp);
+  arm(kCarryTo, {{"obj", SchemaType::Object}, {"target", std::nullopt}}, CarryTo);
+  arm(kCarryBack, object, CarryBack);
+  arm(kPutDown, object, PutDown);
+  arm(kLowerToRest, object, LowerToRest);
+  arm(kTapDown, object, TapDown);
+  arm(kMoveToPerson, {}, MoveToPerson);
   define(t,
-         {.name = "RetractHome",
+         {.name = kRetractHome,
           .kind = K::Action,
           .resources = {"arm"},
           .on_resource_loss = OnResourceLoss::Suspend},
          RetractHome);
-  arm("AvoidCollision", {}, AvoidCollision);
-  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"CloseHand", CloseHand},
-                          std::pair<const char*, TriskBehavior>{"OpenHand", OpenHand},
-                          std::pair<const char*, TriskBehavior>{"SpreadForGrasp", SpreadForGrasp},
-                          std::pair<const char*, TriskBehavior>{"PointFinger", PointFinger}}) {
+  arm(kAvoidCollision, {}, AvoidCollision);
+  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{kCloseHand, CloseHand},
+                          std::pair<const char*, TriskBehavior>{kOpenHand, OpenHand},
+                          std::pair<const char*, TriskBehavior>{kSpreadForGrasp, SpreadForGrasp},
+                          std::pair<const char*, TriskBehavior>{kPointFinger, PointFinger}}) {
     define(t,
            {.name = name,
             .kind = K::Action,
@@ -446,8 +446,8 @@ void define_actions(Trisk& t, const TriskStart&) {
             .on_resource_loss = OnResourceLoss::Fail},
            fn);
   }
-  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{"ShapeForGrasp", ShapeForGrasp},
-                          std::pair<const char*, TriskBehavior>{"LetGo", LetGo}}) {
+  for (auto [name, fn] : {std::pair<const char*, TriskBehavior>{kShapeForGrasp, ShapeForGrasp},
+                          std::pair<const char*, TriskBehavior>{kLetGo, LetGo}}) {
     define(t,
            {.name = name,
             .kind = K::Action,
@@ -456,7 +456,7 @@ void define_actions(Trisk& t, const TriskStart&) {
             .on_resource_loss = OnResourceLoss::Fail},
            fn);
   }
-  define(t, {.name = "Weigh", .kind = K::Sensory, .slots = object}, Weigh);
+  define(t, {.name = kWeigh, .kind = K::Sensory, .slots = object}, Weigh);
 }
 
 }  // namespace osm::behaviors

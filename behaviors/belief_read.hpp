@@ -1,27 +1,17 @@
-// Reading the belief context (thesis §3.3.1): the typed value of a history entry, and the
-// attributes the Trisk processes look up most — an object's location and support, the hand's
-// tool point.
+// Reading the belief context (thesis §3.3.1): the attributes the Trisk processes look up most — an
+// object's location and support, the hand's tool point.
 #pragma once
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 
+#include "behaviors/history_fields.hpp"
 #include "engine/belief/belief_context.hpp"
 
 namespace osm::behaviors {
 
-inline const Vector* vector_of(const HistoryEntry* e) {
-  return e && e->attribute() ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
-}
-inline const std::string* text_of(const HistoryEntry* e) {
-  return e && e->attribute() ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
-}
-inline std::optional<bool> flag_of(const HistoryEntry* e) {
-  const bool* b = e && e->attribute() ? std::get_if<bool>(&e->attribute()->value) : nullptr;
-  return b ? std::optional<bool>(*b) : std::nullopt;
-}
-inline std::optional<Eigen::Vector3d> point_of(const HistoryEntry* e) {
-  const Vector* v = vector_of(e);
+// A vector value as a point, if it has three coordinates.
+inline std::optional<Eigen::Vector3d> point_of(const Vector* v) {
   if (!v || v->size() < 3) return std::nullopt;
   return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
 }
@@ -31,27 +21,26 @@ inline Vector point_value(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z(
 
 // The schema's latest value of `field` as a point, if it has one.
 inline std::optional<Eigen::Vector3d> point_of(const BeliefContext& b, SchemaId s,
-                                               std::string_view field) {
+                                               Field<Vector> field) {
   const Schema* schema = b.schema(s);
-  return schema ? point_of(schema->history.latest(field)) : std::nullopt;
+  return schema ? point_of(schema->history.value(field)) : std::nullopt;
 }
 
 // The reconciled location of an object schema (its coordination process writes it, §4.8).
 inline std::optional<Eigen::Vector3d> location_of(const BeliefContext& b, SchemaId s) {
-  return point_of(b, s, "location");
+  return point_of(b, s, kLocation);
 }
 
 // The newest number in a schema's field, if any.
-inline std::optional<double> number_of(const BeliefContext& b, SchemaId s, const char* field) {
+inline std::optional<double> number_of(const BeliefContext& b, SchemaId s, Field<double> field) {
   const Schema* schema = b.schema(s);
-  const HistoryEntry* e = schema ? schema->history.latest(field) : nullptr;
-  const double* v = e && e->attribute() ? std::get_if<double>(&e->attribute()->value) : nullptr;
+  const double* v = schema ? schema->history.value(field) : nullptr;
   return v ? std::optional<double>(*v) : std::nullopt;
 }
 
 // The height of what an object stands on (PutDown writes it; the table, 0, until then).
 inline double support_of(const BeliefContext& b, SchemaId s) {
-  return number_of(b, s, "support").value_or(0.0);
+  return number_of(b, s, kSupport).value_or(0.0);
 }
 
 // The object schema whose location is nearest `p` and within `within` metres.
@@ -60,7 +49,7 @@ inline SchemaId nearest_object(const BeliefContext& b, const Eigen::Vector3d& p,
   double nearest = within;
   for (const auto& [id, schema] : b.schemas()) {
     if (schema.type != SchemaType::Object) continue;
-    const auto at = point_of(schema.history.latest("location"));
+    const auto at = point_of(schema.history.value(kLocation));
     if (!at) continue;
     const double d = (*at - p).norm();
     if (d <= nearest) nearest = d, best = id;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "behaviors/class_names.hpp"
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
@@ -24,7 +25,7 @@ bool moved(const Vector& a, std::span<const double> b, double tolerance) {
 
 // Writes `now` to the part's `field` when it differs from what was last written by more than
 // `tolerance`. The buffers are reused: a still part costs no allocation.
-void write_if_moved(ProcessRef self, const char* field, Vector& last, const Vector& now,
+void write_if_moved(ProcessRef self, Field<Vector> field, Vector& last, const Vector& now,
                     double tolerance) {
   if (!moved(last, now, tolerance)) return;
   self.write(self.binding(0), field, now);
@@ -37,7 +38,7 @@ Behavior ArmCoordination(ProcessRef self, Trisk* t) {
   for (;;) {
     const std::vector<double>& q = t->robot.arm.positions();
     now.assign(q.begin(), q.end());
-    write_if_moved(self, "joints", last, now, 5e-3);
+    write_if_moved(self, kJoints, last, now, 5e-3);
     co_await next_tick();
   }
 }
@@ -50,9 +51,9 @@ Behavior HandCoordination(ProcessRef self, Trisk* t) {
     joints.clear();
     for (int f = 0; f < 3; ++f) joints.push_back(t->robot.hand.finger(f));
     joints.push_back(t->robot.hand.spread_angle());
-    write_if_moved(self, "joints", last_joints, joints, 5e-3);
+    write_if_moved(self, kJoints, last_joints, joints, 5e-3);
     to_value(t->robot.arm.tool_pose(), tool);
-    write_if_moved(self, "tool", last_tool, tool, 1e-3);
+    write_if_moved(self, kTool, last_tool, tool, 1e-3);
     co_await next_tick();
   }
 }
@@ -68,7 +69,7 @@ Behavior FingerCoordination(ProcessRef self, Trisk* t) {
     now.assign({r.force.norm(), r.point.x(), r.point.y(), r.point.z()});
     if (!r.contact) now.resize(1);
     if (moved(last, now, last.size() == now.size() && now.size() > 1 ? 2e-3 : 0.1)) {
-      self.write(self.binding(0), "touch", now);
+      self.write(self.binding(0), kTouch, now);
       last = now;
     }
     co_await next_tick();
@@ -81,7 +82,7 @@ Behavior NeckCoordination(ProcessRef self, Trisk* t) {
   for (;;) {
     const std::vector<double>& q = t->robot.neck.positions();
     now.assign(q.begin(), q.end());
-    write_if_moved(self, "angles", last, now, 5e-3);
+    write_if_moved(self, kAngles, last, now, 5e-3);
     co_await next_tick();
   }
 }
@@ -91,7 +92,7 @@ Behavior CameraCoordination(ProcessRef self, Trisk* t) {
   Vector last, now;
   for (;;) {
     to_value(t->robot.neck.tool_pose(), now);
-    write_if_moved(self, "pose", last, now, 1e-4);
+    write_if_moved(self, kPose, last, now, 1e-4);
     co_await next_tick();
   }
 }
@@ -105,17 +106,17 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
     const Schema* arm = self.belief().schema(t->arm_schema);
     const Schema* hand = self.belief().schema(t->hand_schema);
     const Schema* camera = self.belief().schema(t->camera_schema);
-    const HistoryEntry* joints = arm ? arm->history.latest("joints") : nullptr;
-    const HistoryEntry* fingers = hand ? hand->history.latest("joints") : nullptr;
-    const HistoryEntry* pose = camera ? camera->history.latest("pose") : nullptr;
+    const HistoryEntry* joints = arm ? arm->history.latest(kJoints) : nullptr;
+    const HistoryEntry* fingers = hand ? hand->history.latest(kJoints) : nullptr;
+    const HistoryEntry* pose = camera ? camera->history.latest(kPose) : nullptr;
     if (joints && fingers && pose &&
         (joints->tick != arm_seen || fingers->tick != hand_seen || pose->tick != camera_seen)) {
       arm_seen = joints->tick;
       hand_seen = fingers->tick;
       camera_seen = pose->tick;
-      t->volumes.set_angles(t->arm_joints, std::get<Vector>(joints->attribute()->value));
-      t->volumes.set_angles(t->hand_joints, std::get<Vector>(fingers->attribute()->value));
-      const hal::Pose cam = pose_of(std::get<Vector>(pose->attribute()->value));
+      t->volumes.set_angles(t->arm_joints, *value_in(joints, kJoints));
+      t->volumes.set_angles(t->hand_joints, *value_in(fingers, kJoints));
+      const hal::Pose cam = pose_of(*value_in(pose, kPose));
       const hal::Intrinsics intr = t->robot.camera.intrinsics();
       Vector zone = {0};
       const Eigen::Isometry3d to_optical = hal::optical_from_link() * cam.inverse();
@@ -147,7 +148,7 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
         zone.push_back(static_cast<double>(hull.size()));
         for (const Eigen::Vector2d& p : hull) zone.insert(zone.end(), {p.x(), p.y()});
       }
-      self.write(self.binding(0), "image_zone", std::move(zone));
+      self.write(self.binding(0), kImageZone, std::move(zone));
     }
     co_await next_tick();
   }
@@ -160,13 +161,12 @@ void define_body_schemas(Trisk& t, const TriskStart&) {
   const auto coordination = [&](const char* name, Behavior (*fn)(ProcessRef, Trisk*)) {
     define(t, {.name = name, .kind = K::Coordination, .slots = {{"body", SchemaType::Body}}}, fn);
   };
-  coordination("ArmCoordination", ArmCoordination);
-  coordination("HandCoordination", HandCoordination);
-  coordination("FingerCoordination", FingerCoordination);
-  coordination("NeckCoordination", NeckCoordination);
-  coordination("CameraCoordination", CameraCoordination);
-  define(t,
-         {.name = "ArmProjection", .kind = K::Translation, .slots = {{"body", SchemaType::Body}}},
+  coordination(kArmCoordination, ArmCoordination);
+  coordination(kHandCoordination, HandCoordination);
+  coordination(kFingerCoordination, FingerCoordination);
+  coordination(kNeckCoordination, NeckCoordination);
+  coordination(kCameraCoordination, CameraCoordination);
+  define(t, {.name = kArmProjection, .kind = K::Translation, .slots = {{"body", SchemaType::Body}}},
          ArmProjection);
 }
 

@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
 
@@ -38,8 +39,8 @@ Behavior LocationCollision(ProcessRef self, Trisk* t) {
     t->volumes.set_angles(t->hand_joints, fingers);
     const std::span<const hal::VolumeContact> contacts = t->volumes.check(t->actions.volume_margin);
     if (!contacts.empty() && !touching) {
-      self.write_own("collision", point_value(contacts.front().point));
-      self.write_own("collision_with", *contacts.front().other);
+      self.write_own(kCollision, point_value(contacts.front().point));
+      self.write_own(kCollisionWith, *contacts.front().other);
     }
     touching = !contacts.empty();
     co_await next_tick();
@@ -64,8 +65,8 @@ Behavior TorqueCollision(ProcessRef self, Trisk* t) {
     if (now_over && !over) {
       const hal::Pose tool = t->robot.arm.tool_pose();
       // The wrist: the tool frame is 0.15 m beyond it along the approach axis.
-      self.write_own("collision", point_value(tool * Eigen::Vector3d(0, 0, -0.15)));
-      self.write_own("residual", worst);
+      self.write_own(kCollision, point_value(tool * Eigen::Vector3d(0, 0, -0.15)));
+      self.write_own(kResidual, worst);
     }
     over = now_over;
     co_await next_tick();
@@ -95,10 +96,10 @@ Behavior TouchContact(ProcessRef self, Trisk* t) {
       const bool touch = force > t->actions.touch_contact;
       const bool hit = force > collision && !t->grasp().holding;
       if (touch && !touching[i]) {
-        self.write_own("contact", point_value(r.point));
-        if (inside(*t, f)) self.write_own("inside_contact", point_value(r.point));
+        self.write_own(kContact, point_value(r.point));
+        if (inside(*t, f)) self.write_own(kInsideContact, point_value(r.point));
       }
-      if (hit && !colliding[i]) self.write_own("collision", point_value(r.point));
+      if (hit && !colliding[i]) self.write_own(kCollision, point_value(r.point));
       touching[i] = touch;
       colliding[i] = hit;
     }
@@ -125,7 +126,7 @@ SchemaId grasp_target(const Engine& engine) {
 // something else.
 bool not_in_hand(const BeliefContext& b, const Trisk::Grasp& g) {
   const Schema* s = b.schema(g.target);
-  const HistoryEntry* e = s ? s->history.latest("not_in_hand") : nullptr;
+  const HistoryEntry* e = s ? s->history.latest(kNotInHand) : nullptr;
   return e && e->tick >= g.since;
 }
 
@@ -161,14 +162,14 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
         g.since = self.now();
         g.tool_at = t->robot.arm.tool_pose().translation();
         g.target = grasp_target(self.engine());
-        self.write_own("grasping", true);
-        self.write_own("grasp_point", point_value(g.point));
+        self.write_own(kGrasping, true);
+        self.write_own(kGraspPoint, point_value(g.point));
         if (g.target == kNoSchema)
-          provisional = self.engine().instantiate("ProvisionalTouchTracker", {kNoSchema});
+          provisional = self.engine().instantiate(kProvisionalTouchTracker, {kNoSchema});
       } else if (g.target != kNoSchema && not_in_hand(self.belief(), g)) {
         g.target = kNoSchema;
         g.detached = true;
-        provisional = self.engine().instantiate("ProvisionalTouchTracker", {kNoSchema});
+        provisional = self.engine().instantiate(kProvisionalTouchTracker, {kNoSchema});
       } else if (g.target == kNoSchema) {
         const Process* p = self.engine().process(provisional);
         if (p && !p->bindings.empty()) g.target = p->bindings.front();
@@ -176,7 +177,7 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
     } else if (gone >= 5 && g.holding) {
       g = {};
       provisional = kNoProcess;
-      self.write_own("grasping", false);
+      self.write_own(kGrasping, false);
     }
     co_await next_tick();
   }
@@ -186,10 +187,10 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
 
 void define_contact(Trisk& t, const TriskStart&) {
   for (auto [name, fn] :
-       {std::pair<const char*, TriskBehavior>{"LocationCollision", LocationCollision},
-        std::pair<const char*, TriskBehavior>{"TorqueCollision", TorqueCollision},
-        std::pair<const char*, TriskBehavior>{"TouchContact", TouchContact},
-        std::pair<const char*, TriskBehavior>{"GraspDetection", GraspDetection}}) {
+       {std::pair<const char*, TriskBehavior>{kLocationCollision, LocationCollision},
+        std::pair<const char*, TriskBehavior>{kTorqueCollision, TorqueCollision},
+        std::pair<const char*, TriskBehavior>{kTouchContact, TouchContact},
+        std::pair<const char*, TriskBehavior>{kGraspDetection, GraspDetection}}) {
     define(t, {.name = name, .kind = ProcessKind::Sensory}, fn);
   }
 }

@@ -9,10 +9,6 @@
 namespace osm::behaviors {
 namespace {
 
-const std::string* category(const Schema& s, const std::string& field) {
-  return text_of(s.history.latest(field));
-}
-
 bool same(const std::string* a, const std::string* b) { return a && b && *a == *b; }
 
 // The singular Shape entry of a plural noun ("circles" → the entry of "circle").
@@ -38,7 +34,7 @@ void add(Vocabulary& v, const LexicalEntry& e) {
 
 std::vector<SchemaId> last_referents(const BeliefContext& b, ProcessId language) {
   const InteractionHistory* h = b.unbound_history(language);
-  const Vector* ids = h ? vector_of(h->latest("referents")) : nullptr;
+  const Vector* ids = h ? h->value(kReferents) : nullptr;
   std::vector<SchemaId> out;
   for (double id : ids ? *ids : Vector{}) {
     const auto s = static_cast<SchemaId>(id);
@@ -50,7 +46,7 @@ std::vector<SchemaId> last_referents(const BeliefContext& b, ProcessId language)
 
 SchemaId held_object(const BeliefContext& b) {
   for (const auto& [id, s] : b.schemas()) {
-    if (s.type == SchemaType::Object && flag_of(s.history.latest("held")).value_or(false)) {
+    if (s.type == SchemaType::Object && s.history.is_true(kHeld)) {
       return id;
     }
   }
@@ -61,8 +57,8 @@ std::vector<SchemaId> ever_held(const BeliefContext& b) {
   std::vector<std::pair<Tick, SchemaId>> held;
   for (const auto& [id, o] : b.schemas()) {
     if (o.type != SchemaType::Object) continue;
-    for (const HistoryEntry* e : o.history.since("held", 0)) {
-      if (flag_of(e).value_or(false)) {
+    for (const HistoryEntry* e : o.history.since(kHeld, 0)) {
+      if (const bool* h = value_in(e, kHeld); h && *h) {
         held.emplace_back(e->tick, id);
         break;
       }
@@ -99,9 +95,9 @@ Vocabulary vocabulary(const BeliefContext& b, ProcessId hearing, const Lexicon& 
   Vocabulary v;
   const InteractionHistory* h = b.unbound_history(hearing);
   const std::vector<const HistoryEntry*> heard =
-      h ? h->since("heard", 0) : std::vector<const HistoryEntry*>{};
+      h ? h->since(kHeard, 0) : std::vector<const HistoryEntry*>{};
   for (auto it = heard.rbegin(); it != heard.rend(); ++it) {
-    const std::string* text = text_of(*it);
+    const std::string* text = value_in(*it, kHeard);
     if (text == nullptr) continue;
     const Lattice lattice = lexicon.lattice(*text);
     for (const std::vector<Lattice::Edge>& at : lattice.from) {
@@ -135,13 +131,13 @@ Vocabulary vocabulary(const BeliefContext& b, ProcessId hearing, const Lexicon& 
 }
 
 std::string describe(const BeliefContext& b, const Schema& s, const Vocabulary& words) {
-  const std::string* color = category(s, "color");
-  const std::string* shape = category(s, "shape");
-  const std::string* size = category(s, "size");
+  const std::string* color = s.history.value(kColor);
+  const std::string* shape = s.history.value(kShape);
+  const std::string* size = s.history.value(kSize);
   bool twin = false;  // another object of its colour and shape: its size tells them apart
   for (const auto& [id, o] : b.schemas()) {
     twin = twin || (o.type == SchemaType::Object && id != s.id &&
-                    same(category(o, "color"), color) && same(category(o, "shape"), shape));
+                    same(o.history.value(kColor), color) && same(o.history.value(kShape), shape));
   }
   std::string noun = shape ? words.word_for("shape", *shape) : "";
   if (noun.empty()) noun = shape ? *shape : "thing";

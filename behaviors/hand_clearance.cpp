@@ -75,17 +75,17 @@ std::vector<hal::Obstacle> neighbours(const BeliefContext& b, SchemaId obj, cons
   std::vector<hal::Obstacle> out;
   for (const auto& [id, s] : b.schemas()) {
     if (id == obj || s.type != SchemaType::Object) continue;
-    const auto p = point_of(s.history.latest("location"));
+    const auto p = point_of(s.history.value(kLocation));
     if (!p || (*p - at).head<2>().norm() > 0.2) continue;
-    const double width = number_of(b, id, "visual_width").value_or(0.05);
+    const double width = number_of(b, id, kVisualWidth).value_or(0.05);
     const double support = support_of(b, id);
     const double height = std::max(0.01, 2 * (p->z() - support));
-    const std::string* shape = text_of(s.history.latest("shape"));
+    const std::string* shape = s.history.value(kShape);
     hal::Obstacle o;
     o.round = !shape || *shape != "block";
     o.size = {width, width, height};
-    o.pose = hal::Pose(
-        Eigen::AngleAxisd(number_of(b, id, "visual_yaw").value_or(0.0), Vector3d::UnitZ()));
+    o.pose =
+        hal::Pose(Eigen::AngleAxisd(number_of(b, id, kVisualYaw).value_or(0.0), Vector3d::UnitZ()));
     o.pose.translation() = Vector3d(p->x(), p->y(), support + height / 2);
     out.push_back(o);
   }

@@ -1,19 +1,23 @@
 // thesis §3.2.3, §4.4–4.7: the fields of the interaction histories the Trisk behaviors share —
-// every one a behavior process writes, the kind of value it holds and what it means. Processes
-// talk through these (the belief context), never past it; the lexicon's description words and
-// questions name fields by these names, and Trisk::start refuses a name not here (a misspelt
-// field in the language data fails at start, naming its line). The `history_fields` test runs
-// scenarios and checks every field written is here, with its type. A vector field may also hold
-// the text "unknown": a tracker that lost its object says so (thesis §4.6). Beside these, the
-// planner records whether each condition held as `condition.NAME` (kConditionField,
+// every one a behavior process writes, the kind of value it holds and what it means, declared
+// here once. Processes talk through these (the belief context), never past it, and name them by
+// the typed handles below (`kHeld` is a Field<bool>): a handle whose name or type is not in the
+// table does not compile, and writing or reading a value of another type does not compile. The
+// lexicon's description words and questions name fields by these names, and Trisk::start
+// refuses a name not here or of a type the language cannot read (a misspelt field in the
+// language data fails at start, naming its line). The `history_fields` test runs scenarios and
+// checks every field written is here, with its type. A vector field may also hold the text
+// "unknown": a tracker that lost its object says so (thesis §4.6). Beside these, the planner
+// records whether each condition held as `condition.NAME` (kConditionField,
 // engine/planning/plan_fragment.hpp).
 #pragma once
 #include <array>
+#include <string>
 #include <string_view>
 
-namespace osm::behaviors {
+#include "engine/belief/field.hpp"
 
-enum class FieldType { Flag, Number, Vector, Text };
+namespace osm::behaviors {
 
 struct HistoryField {
   std::string_view name;
@@ -84,5 +88,61 @@ constexpr const HistoryField* history_field(std::string_view name) {
   }
   return nullptr;
 }
+
+// The handle of a field in the table, of the type the table gives it; any other name or type
+// is not a constant expression, so a handle that disagrees with the table does not compile.
+template <FieldValue T>
+consteval Field<T> declared(std::string_view name) {
+  const HistoryField* f = history_field(name);
+  if (f == nullptr || f->type != Field<T>::type) throw "not a history field of this type";
+  return Field<T>{name};
+}
+
+inline constexpr Field<Vector> kVisualLocation = declared<Vector>("visual_location");
+inline constexpr Field<Vector> kVisualPosition = declared<Vector>("visual_position");
+inline constexpr Field<Vector> kVisualExtent = declared<Vector>("visual_extent");
+inline constexpr Field<double> kVisualSize = declared<double>("visual_size");
+inline constexpr Field<std::string> kVisualColor = declared<std::string>("visual_color");
+inline constexpr Field<double> kVisualWidth = declared<double>("visual_width");
+inline constexpr Field<double> kVisualLength = declared<double>("visual_length");
+inline constexpr Field<double> kVisualHeight = declared<double>("visual_height");
+inline constexpr Field<double> kVisualYaw = declared<double>("visual_yaw");
+inline constexpr Field<double> kVisualSides = declared<double>("visual_sides");
+inline constexpr Field<double> kVisualSquareness = declared<double>("visual_squareness");
+inline constexpr Field<Vector> kMeanshiftPosition = declared<Vector>("meanshift_position");
+inline constexpr Field<double> kMeanshiftConfidence = declared<double>("meanshift_confidence");
+inline constexpr Field<Vector> kTouchLocation = declared<Vector>("touch_location");
+inline constexpr Field<double> kTouchHeight = declared<double>("touch_height");
+inline constexpr Field<bool> kHeld = declared<bool>("held");
+inline constexpr Field<bool> kNotInHand = declared<bool>("not_in_hand");
+inline constexpr Field<double> kSupport = declared<double>("support");
+inline constexpr Field<double> kTurnGoal = declared<double>("turn_goal");
+inline constexpr Field<double> kLoad = declared<double>("load");
+inline constexpr Field<Vector> kLocation = declared<Vector>("location");
+inline constexpr Field<std::string> kColor = declared<std::string>("color");
+inline constexpr Field<std::string> kSize = declared<std::string>("size");
+inline constexpr Field<std::string> kShape = declared<std::string>("shape");
+inline constexpr Field<std::string> kWeight = declared<std::string>("weight");
+inline constexpr Field<Vector> kJoints = declared<Vector>("joints");
+inline constexpr Field<Vector> kTool = declared<Vector>("tool");
+inline constexpr Field<Vector> kTouch = declared<Vector>("touch");
+inline constexpr Field<Vector> kAngles = declared<Vector>("angles");
+inline constexpr Field<Vector> kPose = declared<Vector>("pose");
+inline constexpr Field<Vector> kImageZone = declared<Vector>("image_zone");
+inline constexpr Field<bool> kGrasping = declared<bool>("grasping");
+inline constexpr Field<Vector> kGraspPoint = declared<Vector>("grasp_point");
+inline constexpr Field<Vector> kContact = declared<Vector>("contact");
+inline constexpr Field<Vector> kInsideContact = declared<Vector>("inside_contact");
+inline constexpr Field<Vector> kCollision = declared<Vector>("collision");
+inline constexpr Field<std::string> kCollisionWith = declared<std::string>("collision_with");
+inline constexpr Field<double> kResidual = declared<double>("residual");
+inline constexpr Field<Vector> kRegions = declared<Vector>("regions");
+inline constexpr Field<std::string> kHeard = declared<std::string>("heard");
+inline constexpr Field<std::string> kSay = declared<std::string>("say");
+inline constexpr Field<std::string> kSaid = declared<std::string>("said");
+inline constexpr Field<std::string> kUnderstood = declared<std::string>("understood");
+inline constexpr Field<Vector> kReferents = declared<Vector>("referents");
+inline constexpr Field<std::string> kFault = declared<std::string>("fault");
+inline constexpr Field<std::string> kNotUnderstood = declared<std::string>("not_understood");
 
 }  // namespace osm::behaviors

@@ -36,6 +36,7 @@
 #include <map>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/questions.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/understanding.hpp"
@@ -71,7 +72,7 @@ struct Conversation {
 };
 
 // Asks Speaking to say `text` to the person (the language perspective's speech output).
-void say(ProcessRef self, std::string text) { self.write_own("say", std::move(text)); }
+void say(ProcessRef self, std::string text) { self.write_own(kSay, std::move(text)); }
 
 // The discourse's referents (discourse.hpp), written when they change.
 void remember(ProcessRef self, Conversation& c, const std::vector<SchemaId>& ids) {
@@ -79,7 +80,7 @@ void remember(ProcessRef self, Conversation& c, const std::vector<SchemaId>& ids
   c.referents = ids;
   Vector v;
   for (SchemaId id : ids) v.push_back(static_cast<double>(id));
-  self.write_own("referents", std::move(v));
+  self.write_own(kReferents, std::move(v));
 }
 
 // An engine parameter set for the request being made, or back to its default.
@@ -98,13 +99,13 @@ void pace(ProcessRef self, const Trisk* t, const std::string& manner) {
 // The schema a phrase of the request is bound to: its object when known, else a new reference.
 SchemaId referent_of(ProcessRef self, const Phrase& p, SchemaId bound) {
   if (bound != kNoSchema) return bound;
-  return self.request_schema(SchemaType::Reference, p.text, "Reference");
+  return self.request_schema(SchemaType::Reference, p.text, kReference);
 }
 
 SchemaId referent_of(ProcessRef self, const std::optional<Phrase>& p, SchemaId bound,
                      SchemaId fallback) {
   if (bound != kNoSchema) return bound;
-  return p ? self.request_schema(SchemaType::Reference, p->text, "Reference") : fallback;
+  return p ? self.request_schema(SchemaType::Reference, p->text, kReference) : fallback;
 }
 
 ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
@@ -118,9 +119,9 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
   }
   std::string fragment = r.fragment;
   auto place = [&](const std::string& label) {
-    bindings.push_back(self.request_schema(SchemaType::Location, label, "PlaceCoordination"));
+    bindings.push_back(self.request_schema(SchemaType::Location, label, kPlaceCoordination));
   };
-  if (fragment == "Push") {
+  if (fragment == kPush) {
     place(r.place);
   } else if (!r.place.empty()) {            // Move(obj, place, landmark), MoveBetween(…, other)
     const bool under = r.place == "under";  // MoveUnder(obj, place, landmark, aside, top)
@@ -128,12 +129,12 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
     bindings.push_back(referent_of(self, r.landmark, r.landmark_bound, bindings.front()));
     if (r.other) {
       bindings.push_back(referent_of(self, r.other, kNoSchema, kNoSchema));
-      fragment = "MoveBetween";
+      fragment = kMoveBetween;
     }
     if (under) {
       place("beside");
       place("on");
-      fragment = "MoveUnder";
+      fragment = kMoveUnder;
     }
   }
   return t->social->request(*t->planning, fragment, std::move(bindings), r.description);
@@ -259,7 +260,7 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
     std::erase_if(
         before, [&](SchemaId id) { return std::find(like.begin(), like.end(), id) == like.end(); });
     if (before.empty() && held_object(b) != kNoSchema) before = {held_object(b)};
-    if (const BehaviorClass* tap = t->engine.classes().find("Tap"); before.empty() && tap) {
+    if (const BehaviorClass* tap = t->engine.classes().find(kTap); before.empty() && tap) {
       const std::vector<SchemaId> touched = acted_on(b, tap->id);
       if (!touched.empty()) before = {touched.back()};
     }
@@ -351,7 +352,7 @@ std::string expand_plurals(const BeliefContext& b, std::vector<Request>& sequenc
   std::vector<Request> out;
   for (const Request& r : sequence) {
     if (r.objects.empty() || !r.objects.front().plural || r.bound.front() != kNoSchema ||
-        r.fragment == "Stack" || r.fragment == "Unstack") {
+        r.fragment == kStackAct || r.fragment == kUnstackAct) {
       out.push_back(r);
       continue;
     }
@@ -421,8 +422,8 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
   if (pile.size() > kHighest) return "I can stack at most three things: that is too high for me";
   const BeliefContext& b = self.belief();
   auto width = [&](SchemaId id) {
-    return std::max(number_of(b, id, "visual_length").value_or(0.0),
-                    number_of(b, id, "visual_width").value_or(0.0));
+    return std::max(number_of(b, id, kVisualLength).value_or(0.0),
+                    number_of(b, id, kVisualWidth).value_or(0.0));
   };
   if (r.landmark) {  // "with the red one on top", "… at the bottom": as the person says
     const SchemaId end = now(self, *r.landmark);
@@ -435,7 +436,7 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
                      [&](SchemaId x, SchemaId y) { return width(x) > width(y) + 0.006; });
   }
   for (std::size_t k = 1; k < pile.size(); ++k) {
-    Request on = bound_request("Move", {pile[k]}, r);
+    Request on = bound_request(kMove, {pile[k]}, r);
     on.place = "on";
     on.landmark_bound = pile[k - 1];
     out.push_back(std::move(on));
@@ -467,9 +468,9 @@ std::string unstack(ProcessRef self, const Trisk* t, Request r, std::vector<Requ
   });
   for (SchemaId id : tops) {
     if (held_object(b) == id) {
-      out.push_back(bound_request("SetDown", {id}, r));
+      out.push_back(bound_request(kSetDown, {id}, r));
     } else if (support_of(b, id) > t->actions.min_support) {
-      Request down = bound_request("Move", {id}, r);
+      Request down = bound_request(kMove, {id}, r);
       down.place = "beside";
       out.push_back(std::move(down));
     } else if (named && tops.size() == 1) {
@@ -485,38 +486,38 @@ std::string unstack(ProcessRef self, const Trisk* t, Request r, std::vector<Requ
 std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& sequence,
                         const std::optional<Request>& last) {
   const std::optional<Request> last_turn =
-      last && last->fragment == "Turn" ? last : std::optional<Request>();
+      last && last->fragment == kTurn ? last : std::optional<Request>();
   std::vector<Request> out;
   const BeliefContext& b = self.belief();
   for (Request& r : sequence) {
     std::string why;
     const bool later = !r.antecedent.empty() && r.antecedent.front() >= 0;
     if (later) {  // its object is known once the clause before is done: "… and put it down"
-      if (r.fragment == "Unstack") r.fragment = "SetDown";
+      if (r.fragment == kUnstackAct) r.fragment = kSetDown;
       out.push_back(r);
-    } else if (r.fragment == "Stack") {
+    } else if (r.fragment == kStackAct) {
       why = stack(self, r, out);
-    } else if (r.fragment == "Unstack") {
+    } else if (r.fragment == kUnstackAct) {
       why = unstack(self, t, r, out);
     } else {
       const SchemaId id = r.bound.empty()                ? kNoSchema
                           : r.bound.front() != kNoSchema ? r.bound.front()
                                                          : now(self, r.objects.front());
       const Schema* s = b.schema(id);
-      const std::string* shape = s ? text_of(s->history.latest("shape")) : nullptr;
+      const std::string* shape = s ? s->history.value(kShape) : nullptr;
       const bool held = id != kNoSchema && held_object(b) == id;
-      if (r.fragment == "Move" && r.place == "back" && held) {  // "put it back"
-        r.fragment = "SetDown";
+      if (r.fragment == kMove && r.place == "back" && held) {  // "put it back"
+        r.fragment = kSetDown;
         r.place.clear();
       }
-      if (r.fragment == "Turn" && r.place == "back") {  // "now turn it back"
+      if (r.fragment == kTurn && r.place == "back") {  // "now turn it back"
         r.place.clear();
         r.angle = last_turn ? -last_turn->angle : 0;
         if (!last_turn) why = "I haven't turned it";
       }
-      if (r.fragment == "SetDown" && !held) {
+      if (r.fragment == kSetDown && !held) {
         why = "I am not holding " + (s ? described(self, t, id) : r.objects.front().text);
-      } else if (r.fragment == "Turn" && shape && (*shape == "cylinder" || *shape == "ball")) {
+      } else if (r.fragment == kTurn && shape && (*shape == "cylinder" || *shape == "ball")) {
         why = "I can't turn " + described(self, t, id) + " so that it looks different: it is round";
       }
       out.push_back(r);
@@ -534,11 +535,11 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
 // parameter kPickUpShows is set (the Token Test's "pick up": lift, show, put back).
 void put_back_before_the_next(std::vector<Request>& sequence, bool last_too) {
   for (std::size_t i = 0; i < sequence.size(); ++i) {
-    if (sequence[i].fragment != "PickUp") continue;
+    if (sequence[i].fragment != kPickUp) continue;
     const bool next = i + 1 < sequence.size();
     const bool same = next && !sequence[i + 1].antecedent.empty() &&
                       sequence[i + 1].antecedent.front() == sequence[i].clause;
-    if ((next && !same) || (!next && last_too)) sequence[i].fragment = "Explore";
+    if ((next && !same) || (!next && last_too)) sequence[i].fragment = kExplore;
   }
 }
 
@@ -571,17 +572,6 @@ std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood
   return "okay";
 }
 
-// How a relation is said ("left_of": "to the left of").
-std::string relation_words(const std::string& relation) {
-  static const std::map<std::string, std::string> kSaid = {{"left_of", "to the left of"},
-                                                           {"right_of", "to the right of"},
-                                                           {"in_front_of", "in front of"},
-                                                           {"away_from", "away from"},
-                                                           {"beside", "next to"}};
-  const auto it = kSaid.find(relation);
-  return it == kSaid.end() ? relation : it->second;
-}
-
 // "Don't touch the red circle": nothing of it is done, and a running request that does it to
 // the same object is withdrawn.
 std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
@@ -598,7 +588,7 @@ std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood&
   for (std::size_t i = c.running.size(); i-- > 0;) {
     const Conversation::Running& run = c.running[i];
     const bool same_act = r.fragment.empty() || run.current.fragment == r.fragment ||
-                          (r.fragment == "PickUp" && run.current.fragment == "Explore");
+                          (r.fragment == kPickUp && run.current.fragment == kExplore);
     const auto bound = run.resolved.find(run.current.clause);
     const bool same_object =
         named.empty() || (bound != run.resolved.end() &&
@@ -755,7 +745,7 @@ bool next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Runn
     if (r.landmark_from >= 0 && landmark != seq.resolved.end() && !landmark->second.empty()) {
       r.landmark_bound = landmark->second.front();
     }
-    if (r.fragment == "SetDown" && held_object(self.belief()) != r.bound.front()) continue;
+    if (r.fragment == kSetDown && held_object(self.belief()) != r.bound.front()) continue;
     seq.said[r.clause] = r.objects.front();
     seq.root = request(self, t, r);
     c.last = r;
@@ -790,7 +780,7 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
       say(self, "I can't do that: " + why_for_a_person(r.why));
       // Giving up, the hand goes home: out of the camera's view of the table, so what became
       // of the object is seen again.
-      self.engine().instantiate("RetractHome", {}, t->actions.give_up_priority);
+      self.engine().instantiate(kRetractHome, {}, t->actions.give_up_priority);
     }
     if (seq == c.running.end()) continue;
     if (!(r.achieved && next_request(self, t, c, *seq))) {
@@ -867,10 +857,10 @@ std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& 
     }
   }
   if (!r.ok()) {
-    self.write_own("not_understood", r.message);
+    self.write_own(kNotUnderstood, r.message);
     return r.message;
   }
-  self.write_own("understood", r.tree->text);
+  self.write_own(kUnderstood, r.tree->text);
   Understood u = understand(*r.tree);
   const std::vector<Phrase> said = phrases_said(u);
   const std::string reply =
@@ -885,15 +875,15 @@ Behavior Language(ProcessRef self, Trisk* t) {
   for (;;) {
     if (const InteractionHistory* heard = self.belief().unbound_history(t->hearing)) {
       std::vector<std::string> utterances;  // read before anything writes to a history
-      for (const HistoryEntry* e : heard->since("heard", read + 1))
-        utterances.push_back(*text_of(e));
+      for (const HistoryEntry* e : heard->since(kHeard, read + 1))
+        utterances.push_back(*value_in(e, kHeard));
       read = self.now();
       for (const std::string& u : utterances) {
         // A fault in reading one utterance (a bug) is traced and answered; the robot still hears.
         try {
           say(self, hear(self, t, conversation, u));
         } catch (const std::exception& e) {
-          self.write_own("fault", std::string(e.what()));
+          self.write_own(kFault, std::string(e.what()));
           say(self, "something went wrong as I thought about that: " + std::string(e.what()));
         }
       }
@@ -955,19 +945,19 @@ Behavior AwaitReferent(ProcessRef self) {
 void define_language(Trisk& trisk, const TriskStart& start) {
   if (start.planning == nullptr) return;  // its requests are planned
   Planning& planning = *start.planning;
-  define(trisk, {.name = "Language", .kind = ProcessKind::Sensory}, Language);
+  define(trisk, {.name = kLanguage, .kind = ProcessKind::Sensory}, Language);
   define(trisk,
-         {.name = "Reference", .kind = ProcessKind::Coordination, .slots = {{"reference", {}}}},
+         {.name = kReference, .kind = ProcessKind::Coordination, .slots = {{"reference", {}}}},
          Reference);
   const BindingSlot ref{"ref", SchemaType::Reference};
-  trisk.engine.define({.name = "AwaitReferent",
+  trisk.engine.define({.name = kAwaitReferent,
                        .kind = ProcessKind::Sensory,
                        .slots = {{"ref", std::nullopt}},
                        .function = AwaitReferent});
   planning.define(PlanFragmentClass{
-      .name = "LookForReferent",
+      .name = kLookForReferent,
       .slots = {ref},
-      .steps = {{{"LookingAtTable", {}}}, {{"LookingAtTable", {}}, {"AwaitReferent", {"ref"}}}},
+      .steps = {{{kLookingAtTable, {}}}, {{kLookingAtTable, {}}, {kAwaitReferent, {"ref"}}}},
       .effects = {{std::string(Planning::kResolved), {"ref"}}}});
 }
 

@@ -11,6 +11,7 @@
 #include <deque>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
 
@@ -43,7 +44,7 @@ Behavior LookAtTable(ProcessRef self, Trisk* t) {
 // When the person was last attended to: the latest of `since`, the last thing heard and the
 // last thing said.
 Tick last_attended(const Trisk& t, const BeliefContext& b, Tick since) {
-  for (auto [process, field] : {std::pair{t.hearing, "heard"}, std::pair{t.speaking, "said"}}) {
+  for (auto [process, field] : {std::pair{t.hearing, kHeard}, std::pair{t.speaking, kSaid}}) {
     const InteractionHistory* h = b.unbound_history(process);
     const HistoryEntry* e = h ? h->latest(field) : nullptr;
     if (e) since = std::max(since, e->tick);
@@ -62,15 +63,15 @@ Behavior LookAtPerson(ProcessRef self, Trisk* t) {
 }
 
 void attend(ProcessRef self, const Trisk* t) {
-  if (!self.engine().has_active("LookAtPerson")) {
-    self.engine().instantiate("LookAtPerson", {}, t->config.look_at_person_priority);
+  if (!self.engine().has_active(kLookAtPerson)) {
+    self.engine().instantiate(kLookAtPerson, {}, t->config.look_at_person_priority);
   }
 }
 
 Behavior Hearing(ProcessRef self, Trisk* t) {
   for (;;) {
     for (std::string& utterance : t->robot.speech.heard()) {
-      self.write_own("heard", std::move(utterance));
+      self.write_own(kHeard, std::move(utterance));
       attend(self, t);
     }
     co_await next_tick();
@@ -84,7 +85,7 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
   std::deque<std::string> to_say;  // asked, not yet said
   for (;;) {
     if (const InteractionHistory* h = self.belief().unbound_history(t->language)) {
-      for (const HistoryEntry* e : h->since("say", read + 1)) to_say.push_back(*text_of(e));
+      for (const HistoryEntry* e : h->since(kSay, read + 1)) to_say.push_back(*value_in(e, kSay));
     }
     read = self.now();
     if (!to_say.empty()) {
@@ -96,7 +97,7 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
       }
       attend(self, t);  // keep facing the person while speaking
       t->robot.speech.say(to_say.front());
-      self.write_own("said", std::move(to_say.front()));
+      self.write_own(kSaid, std::move(to_say.front()));
       to_say.pop_front();
     }
     co_await next_tick();
@@ -107,10 +108,10 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
 
 void define_looking(Trisk& t, const TriskStart&) {
   using K = ProcessKind;
-  define(t, {.name = "LookAtTable", .kind = K::Action, .resources = {"neck"}}, LookAtTable);
-  define(t, {.name = "LookAtPerson", .kind = K::Action, .resources = {"neck"}}, LookAtPerson);
-  define(t, {.name = "Hearing", .kind = K::Sensory}, Hearing);
-  define(t, {.name = "Speaking", .kind = K::Sensory}, Speaking);
+  define(t, {.name = kLookAtTable, .kind = K::Action, .resources = {"neck"}}, LookAtTable);
+  define(t, {.name = kLookAtPerson, .kind = K::Action, .resources = {"neck"}}, LookAtPerson);
+  define(t, {.name = kHearing, .kind = K::Sensory}, Hearing);
+  define(t, {.name = kSpeaking, .kind = K::Sensory}, Speaking);
 }
 
 }  // namespace osm::behaviors

@@ -35,6 +35,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/hand_clearance.hpp"
 #include "behaviors/motion.hpp"
 #include "behaviors/trisk.hpp"
@@ -56,7 +57,7 @@ Behavior LocateAlong(ProcessRef self, Trisk* t) {
   for (;;) {
     if (const auto at = location_of(self.belief(), obj)) {
       const Vector2d spot = at->head<2>() + d * *dir;
-      self.write(place, "location", Vector{spot.x(), spot.y(), at->z()});
+      self.write(place, kLocation, Vector{spot.x(), spot.y(), at->z()});
       co_return Outcome::success();
     }
     co_await next_tick();
@@ -74,17 +75,17 @@ Behavior PushFinger(ProcessRef, Trisk* t) {
 double reach_back(const BeliefContext& b, SchemaId obj, const Vector2d& dir, double aside,
                   double half) {
   const Vector2d across(-dir.y(), dir.x());
-  const double width = number_of(b, obj, "visual_width").value_or(0.05);
+  const double width = number_of(b, obj, kVisualWidth).value_or(0.05);
   const Schema* s = b.schema(obj);
-  const std::string* shape = s ? text_of(s->history.latest("shape")) : nullptr;
-  const auto yaw = number_of(b, obj, "visual_yaw");
+  const std::string* shape = s ? s->history.value(kShape) : nullptr;
+  const auto yaw = number_of(b, obj, kVisualYaw);
   if (!shape || *shape != "block" || !yaw) {
     const double r = width / 2, nearest = std::max(0.0, std::abs(aside) - half);
     return nearest >= r ? 0.0 : std::sqrt(r * r - nearest * nearest);
   }
   // The top's outline (a square of its longer side), in (back, across) coordinates, clipped to
   // the strip; the furthest back of what is left.
-  const double h = number_of(b, obj, "visual_length").value_or(width) / 2;
+  const double h = number_of(b, obj, kVisualLength).value_or(width) / 2;
   const Vector2d e1(std::cos(*yaw), std::sin(*yaw)), e2(-e1.y(), e1.x());
   std::vector<Vector2d> outline;
   for (const auto& [i, j] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
@@ -217,7 +218,7 @@ Behavior PushTo(ProcessRef self, Trisk* t) {
 
 bool round_shape(const BeliefContext& b, SchemaId obj) {
   const Schema* s = b.schema(obj);
-  const std::string* shape = s ? text_of(s->history.latest("shape")) : nullptr;
+  const std::string* shape = s ? s->history.value(kShape) : nullptr;
   return shape && (*shape == "cylinder" || *shape == "ball");
 }
 
@@ -229,8 +230,8 @@ Behavior AimTurn(ProcessRef self, Trisk* t) {
   const double angle = self.engine().parameters().get(kTurnAngle, t->actions.turn_angle);
   if (!std::isfinite(angle)) co_return Outcome::failure("no angle to turn it by");
   for (;;) {
-    if (const auto yaw = number_of(self.belief(), obj, "visual_yaw")) {
-      self.write(obj, "turn_goal", std::remainder(*yaw + angle, M_PI / 2));
+    if (const auto yaw = number_of(self.belief(), obj, kVisualYaw)) {
+      self.write(obj, kTurnGoal, std::remainder(*yaw + angle, M_PI / 2));
       co_return Outcome::success();
     }
     co_await next_tick();
@@ -285,12 +286,12 @@ Behavior SeeTurned(ProcessRef self, Trisk* t) {
   const Tick since = self.now();
   co_await LookAgain(self, t, since);
   const Schema* s = self.belief().schema(obj);
-  const HistoryEntry* seen = s ? s->history.latest("visual_yaw") : nullptr;
-  const auto goal = number_of(self.belief(), obj, "turn_goal");
+  const HistoryEntry* seen = s ? s->history.latest(kVisualYaw) : nullptr;
+  const auto goal = number_of(self.belief(), obj, kTurnGoal);
   if (seen == nullptr || seen->tick <= since || !goal) {
     co_return Outcome::failure("I can't see how it is turned");
   }
-  const double off = std::remainder(std::get<double>(seen->attribute()->value) - *goal, M_PI / 2);
+  const double off = std::remainder(*value_in(seen, kVisualYaw) - *goal, M_PI / 2);
   if (std::abs(off) > t->actions.turn_tolerance) {
     co_return Outcome::failure("it did not turn as far as my hand");
   }
@@ -304,17 +305,17 @@ void define_manipulation(Trisk& t, const TriskStart& start) {
   Planning& planning = *start.planning;
   using K = ProcessKind;
   const BindingSlot obj{"obj", SchemaType::Object}, place{"place", SchemaType::Location};
-  define(t, {.name = "LocateAlong", .kind = K::Sensory, .slots = {place, obj}}, LocateAlong);
+  define(t, {.name = kLocateAlong, .kind = K::Sensory, .slots = {place, obj}}, LocateAlong);
   define(t,
-         {.name = "PushFinger",
+         {.name = kPushFinger,
           .kind = K::Action,
           .resources = {"hand"},
           .on_resource_loss = OnResourceLoss::Fail},
          PushFinger);
   for (auto [name, fn, slots] : {std::tuple<const char*, TriskBehavior, std::vector<BindingSlot>>{
-                                     "PushTo", PushTo, {obj, place}},
+                                     kPushTo, PushTo, {obj, place}},
                                  std::tuple<const char*, TriskBehavior, std::vector<BindingSlot>>{
-                                     "TurnHeld", TurnHeld, {obj}}}) {
+                                     kTurnHeld, TurnHeld, {obj}}}) {
     define(t,
            {.name = name,
             .kind = K::Action,
@@ -323,23 +324,23 @@ void define_manipulation(Trisk& t, const TriskStart& start) {
             .on_resource_loss = OnResourceLoss::Fail},
            fn);
   }
-  define(t, {.name = "AimTurn", .kind = K::Sensory, .slots = {obj}}, AimTurn);
-  define(t, {.name = "SeeTurned", .kind = K::Sensory, .slots = {obj}}, SeeTurned);
+  define(t, {.name = kAimTurn, .kind = K::Sensory, .slots = {obj}}, AimTurn);
+  define(t, {.name = kSeeTurned, .kind = K::Sensory, .slots = {obj}}, SeeTurned);
   const std::vector<std::string> o = {"obj"};
-  planning.define(PlanFragmentClass{.name = "Push",
+  planning.define(PlanFragmentClass{.name = kPush,
                                     .slots = {obj, place},
-                                    .steps = {{{"LocateAlong", {"place", "obj"}}},
-                                              {{"HandEmpty", {}}},
-                                              {{"PushFinger", {}}},
-                                              {{"PushTo", {"obj", "place"}}}}});
-  planning.define(PlanFragmentClass{.name = "Turn",
+                                    .steps = {{{kLocateAlong, {"place", "obj"}}},
+                                              {{kHandEmpty, {}}},
+                                              {{kPushFinger, {}}},
+                                              {{kPushTo, {"obj", "place"}}}}});
+  planning.define(PlanFragmentClass{.name = kTurn,
                                     .slots = {obj},
-                                    .steps = {{{"AimTurn", o}},
-                                              {{"IsGrasping", o}},
-                                              {{"IsGrasping", o}, {"TurnHeld", o}},
-                                              {{"LetGo", o}},
-                                              {{"RetractHome", {}}},
-                                              {{"SeeTurned", o}}}});
+                                    .steps = {{{kAimTurn, o}},
+                                              {{kIsGrasping, o}},
+                                              {{kIsGrasping, o}, {kTurnHeld, o}},
+                                              {{kLetGo, o}},
+                                              {{kRetractHome, {}}},
+                                              {{kSeeTurned, o}}}});
 }
 
 }  // namespace osm::behaviors

@@ -251,4 +251,15 @@ std::vector<Phrase> each_of(const ParseNode& np) {
   return out;
 }
 
+// How a relation is said ("left_of": "to the left of").
+std::string relation_words(const std::string& relation) {
+  static const std::map<std::string, std::string> kWords = {{"left_of", "to the left of"},
+                                                            {"right_of", "to the right of"},
+                                                            {"in_front_of", "in front of"},
+                                                            {"away_from", "away from"},
+                                                            {"beside", "next to"}};
+  const auto it = kWords.find(relation);
+  return it == kWords.end() ? relation : it->second;
+}
+
 }  // namespace osm::behaviors

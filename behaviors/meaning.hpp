@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "behaviors/history_fields.hpp"
 #include "engine/belief/reference.hpp"
 #include "engine/language/parser.hpp"
 
@@ -63,7 +64,12 @@ struct Phrase {
 
 // The categorical attributes a noun phrase's description tokens may name (thesis §3.5.1): what
 // the colour, size and shape categorisers and the weighing write.
-inline const std::array<std::string, 4> kCategories = {"color", "size", "shape", "weight"};
+inline const std::array<std::string, 4> kCategories = {
+    std::string(kColor.name), std::string(kSize.name), std::string(kShape.name),
+    std::string(kWeight.name)};
+
+// How a relation is said ("left_of": "to the left of").
+std::string relation_words(const std::string& relation);
 
 // The meaning of an NP node of a parse tree.
 Phrase read_phrase(const ParseNode& np);

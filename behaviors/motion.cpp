@@ -100,14 +100,14 @@ double clear_height(const Trisk& t, const BeliefContext& b, const Vector3d& from
   double height = floor;
   for (const auto& [id, s] : b.schemas()) {
     if (s.type != SchemaType::Object || id == carried) continue;
-    const auto at = point_of(s.history.latest("location"));
+    const auto at = point_of(s.history.value(kLocation));
     if (!at) continue;
     const double along =
         way.squaredNorm() > 1e-12
             ? std::clamp((at->head<2>() - p).dot(way) / way.squaredNorm(), 0.0, 1.0)
             : 0.0;
     const double off = (at->head<2>() - (p + along * way)).norm();
-    const double width = number_of(b, id, "visual_width").value_or(0.05);
+    const double width = number_of(b, id, kVisualWidth).value_or(0.05);
     if (off > width / 2 + a.clear_reach) continue;
     const double top = 2 * at->z() - support_of(b, id);
     height = std::max(height, top + hang + a.clear_margin);
@@ -138,7 +138,7 @@ Behavior LookAgain(ProcessRef self, Trisk* t, Tick since) {
   const SchemaId obj = self.binding(0);
   for (SimTime waited = 0; waited < t->actions.look_again; waited += self.engine().tick_period()) {
     const Schema* s = self.belief().schema(obj);
-    const HistoryEntry* seen = s ? s->history.latest("visual_location") : nullptr;
+    const HistoryEntry* seen = s ? s->history.latest(kVisualLocation) : nullptr;
     if (seen && seen->tick > since) break;
     co_await next_tick();
   }
@@ -183,7 +183,6 @@ Behavior AwaitHand(const hal::CommandState& c) {
 }
 
 double seen_width(const BeliefContext& b, SchemaId obj) {
-  return number_of(b, obj, "visual_length")
-      .value_or(number_of(b, obj, "visual_width").value_or(0.08));
+  return number_of(b, obj, kVisualLength).value_or(number_of(b, obj, kVisualWidth).value_or(0.08));
 }
 }  // namespace osm::behaviors

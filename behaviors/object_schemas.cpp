@@ -17,6 +17,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/category_vote.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/pose_value.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/vision/table_point.hpp"
@@ -28,20 +29,20 @@ namespace {
 
 Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
   const SchemaId me = self.binding(0);
-  const ProcessId mean_shift = self.spawn("MeanShift", {me});
-  self.spawn("ColorCategorizer", {me});
-  self.spawn("ShapeCategorizer", {me});
-  self.spawn("SizeCategorizer", {me});
-  self.spawn("CoordinateTransform", {me});
-  self.spawn("TouchTracker", {me});
+  const ProcessId mean_shift = self.spawn(kMeanShift, {me});
+  self.spawn(kColorCategorizer, {me});
+  self.spawn(kShapeCategorizer, {me});
+  self.spawn(kSizeCategorizer, {me});
+  self.spawn(kCoordinateTransform, {me});
+  self.spawn(kTouchTracker, {me});
   const SimTime tick = self.engine().tick_period();
   Tick located = -1;
   for (;;) {
     const Schema* s = self.belief().schema(me);
-    const HistoryEntry* seen = s->history.latest("visual_location");
-    const HistoryEntry* touched = s->history.latest("touch_location");
-    const HistoryEntry* held = s->history.latest("held");
-    const bool holding = flag_of(held).value_or(false);
+    const HistoryEntry* seen = s->history.latest(kVisualLocation);
+    const HistoryEntry* touched = s->history.latest(kTouchLocation);
+    const HistoryEntry* held = s->history.latest(kHeld);
+    const bool holding = s->history.is_true(kHeld);
     const Tick touched_at = touched ? touched->tick : 0;  // (entries move when one is written)
     // §4.8: one reconciled location — touch while the hand holds the object, else the newest of
     // vision and touch. Vision newer than the grasp and far from the hand while the hand is
@@ -51,11 +52,11 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     const HistoryEntry* use = nullptr;
     bool tell_not_in_hand = false;  // (written last: a write moves the entries read above)
     if (holding && touched) {
-      const auto hand = point_of(touched);
-      const auto eye = point_of(seen);
+      const auto hand = point_of(value_in(touched, kTouchLocation));
+      const auto eye = point_of(value_in(seen, kVisualLocation));
       if (eye && seen->tick > held->tick && hand->z() < t->actions.approach_height / 2 &&
           (*eye - *hand).head<2>().norm() > t->actions.disagree && t->grasp().target == me) {
-        const HistoryEntry* told = s->history.latest("not_in_hand");
+        const HistoryEntry* told = s->history.latest(kNotInHand);
         tell_not_in_hand = !told || told->tick < t->grasp().since;
         use = seen;
       } else {
@@ -64,11 +65,13 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     } else if (seen || touched) {
       use = !touched || (seen && seen->tick >= touched->tick) ? seen : touched;
     }
-    if (use && use->tick > located) {
+    const Vector* at =
+        use ? value_in(use, use == seen ? kVisualLocation : kTouchLocation) : nullptr;
+    if (at && use->tick > located) {
       located = use->tick;
-      self.write(me, "location", use->attribute()->value);
+      self.write(me, kLocation, *at);
     }
-    if (tell_not_in_hand) self.write(me, "not_in_hand", true);
+    if (tell_not_in_hand) self.write(me, kNotInHand, true);
     // §4.8: the mean-shift processes compete with the priority of the actions on their object.
     double acting = 0;
     for (ProcessId pid : s->processes) {
@@ -78,8 +81,8 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
     if (const Process* m = self.engine().process(mean_shift); m && m->priority != acting) {
       self.engine().set_priority(mean_shift, acting);
     }
-    const HistoryEntry* position = s->history.latest("visual_position");
-    const std::string* unknown = text_of(position);
+    const HistoryEntry* position = s->history.latest(kVisualPosition);
+    const bool unknown = position && !value_in(position, kVisualPosition);
     const Tick evidence = std::max(position ? position->tick : 0, touched_at);
     if (unknown && !holding && (self.now() - evidence) * tick >= t->config.forget_after) {
       // The object has left; this process ends with it.
@@ -91,17 +94,18 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
 
 // A categoriser (§4.7.2): each new entry of the object's `observed` field, named by `name_of`,
 // is a vote; the settled category is written as `category`.
-template <typename NameOf>
-Behavior Categorize(ProcessRef self, Trisk* t, const char* observed, const char* category,
+template <FieldValue T, typename NameOf>
+Behavior Categorize(ProcessRef self, Trisk* t, Field<T> observed, Field<std::string> category,
                     NameOf name_of) {
   const SchemaId me = self.binding(0);
   CategoryVote vote(static_cast<std::size_t>(t->config.category_window), t->config.category_switch);
   Tick read = -1;
   for (;;) {
     const HistoryEntry* e = self.belief().schema(me)->history.latest(observed);
-    if (e && e->tick > read) {
+    const T* value = value_in(e, observed);
+    if (value && e->tick > read) {
       read = e->tick;
-      if (const auto settled = vote.observe(name_of(e->attribute()->value))) {
+      if (const auto settled = vote.observe(name_of(*value))) {
         self.write(me, category, *settled);
       }
     }
@@ -110,15 +114,14 @@ Behavior Categorize(ProcessRef self, Trisk* t, const char* observed, const char*
 }
 
 Behavior ColorCategorizer(ProcessRef self, Trisk* t) {
-  return Categorize(self, t, "visual_color", "color",
-                    [](const Value& v) { return std::get<std::string>(v); });
+  return Categorize(self, t, kVisualColor, kColor, [](const std::string& v) { return v; });
 }
 
 // §5.2: the size category from the width the coordinate transform measured — "large" from
 // `large_width` up, else "small".
 Behavior SizeCategorizer(ProcessRef self, Trisk* t) {
-  return Categorize(self, t, "visual_width", "size", [t](const Value& v) {
-    return std::string(std::get<double>(v) >= t->config.large_width ? "large" : "small");
+  return Categorize(self, t, kVisualWidth, kSize, [t](double width) {
+    return std::string(width >= t->config.large_width ? "large" : "small");
   });
 }
 
@@ -128,7 +131,7 @@ ProcessId tracker_of(const Engine& engine, SchemaId schema) {
   if (s == nullptr) return kNoProcess;
   for (ProcessId pid : s->processes) {
     const Process* p = engine.process(pid);
-    if (p && p->cls->name == "VisualTracker") return pid;
+    if (p && p->cls->name == kVisualTracker) return pid;
   }
   return kNoProcess;
 }
@@ -137,14 +140,14 @@ ProcessId tracker_of(const Engine& engine, SchemaId schema) {
 // `visual_sides` and `visual_squareness` from the lit top, top_face.hpp): Unknown unless both
 // are of the frame before `frame` or later.
 vision::TopShape top_shape(const Schema& s, const PerceptionConfig& config, Tick since) {
-  const HistoryEntry* sides = s.history.latest("visual_sides");
+  const HistoryEntry* sides = s.history.latest(kVisualSides);
   if (sides == nullptr || sides->tick < since) return vision::TopShape::Unknown;
-  const double side_share = std::get<double>(sides->attribute()->value);
+  const double side_share = *value_in(sides, kVisualSides);
   if (side_share < config.sides_seen) return vision::TopShape::None;
-  const HistoryEntry* square = s.history.latest("visual_squareness");
+  const HistoryEntry* square = s.history.latest(kVisualSquareness);
   if (square == nullptr || square->tick < since) return vision::TopShape::Unknown;
-  return vision::top_shape(side_share, std::get<double>(square->attribute()->value),
-                           config.sides_seen, config.square_top);
+  return vision::top_shape(side_share, *value_in(square, kVisualSquareness), config.sides_seen,
+                           config.square_top);
 }
 
 // Passes the object's region to the shape recognizer, with what its top shows, when its tracker
@@ -173,7 +176,7 @@ Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
       const vision::TopShape top = top_shape(*self.belief().schema(me), t->config, previous_frame);
       const vision::ShapeGuess guess =
           t->shapes.recognize(t->vision.segmenter().boundary(track->last.region), top);
-      if (const auto settled = vote.observe(guess.label)) self.write(me, "shape", *settled);
+      if (const auto settled = vote.observe(guess.label)) self.write(me, kShape, *settled);
     }
     previous_frame = t->vision.frame_tick();
     co_await next_frame(t, t->vision.frame_tick());
@@ -203,12 +206,12 @@ Behavior MeanShift(ProcessRef self, Trisk* t) {
       continue;
     }
     const vision::MeanShiftResult r = t->mean_shift.track(*frame);
-    self.write(me, "meanshift_confidence", r.confidence);
+    self.write(me, kMeanshiftConfidence, r.confidence);
     if (!r.ok) {
       following = false;
       continue;
     }
-    self.write(me, "meanshift_position", Vector{r.x, r.y});
+    self.write(me, kMeanshiftPosition, Vector{r.x, r.y});
   }
 }
 
@@ -217,19 +220,19 @@ Behavior MeanShift(ProcessRef self, Trisk* t) {
 // categories are its own (the other large circles on the board).
 std::optional<double> measured_height(const BeliefContext& b, SchemaId me) {
   auto own = [&](SchemaId s) {
-    const auto seen = number_of(b, s, "visual_height");
-    return seen ? seen : number_of(b, s, "touch_height");
+    const auto seen = number_of(b, s, kVisualHeight);
+    return seen ? seen : number_of(b, s, kTouchHeight);
   };
   if (const auto h = own(me)) return h;
   const Schema* s = b.schema(me);
-  const std::string* shape = text_of(s->history.latest("shape"));
-  const std::string* size = text_of(s->history.latest("size"));
+  const std::string* shape = s->history.value(kShape);
+  const std::string* size = s->history.value(kSize);
   if (!shape || !size) return std::nullopt;
   std::vector<double> kind;
   for (const auto& [id, other] : b.schemas()) {
     if (id == me || other.type != SchemaType::Object) continue;
-    const std::string* o_shape = text_of(other.history.latest("shape"));
-    const std::string* o_size = text_of(other.history.latest("size"));
+    const std::string* o_shape = other.history.value(kShape);
+    const std::string* o_size = other.history.value(kSize);
     if (!o_shape || !o_size || *o_shape != *shape || *o_size != *size) continue;
     if (const auto h = own(id)) kind.push_back(*h);
   }
@@ -277,18 +280,18 @@ void locate(ProcessRef self, Trisk* t, SchemaId me, Sighting seen, const vision:
   // A top hidden by an object standing on it shows a few corners at most: located by them,
   // but its outline is not its top's.
   const bool covered = region && vision::top_covered(segmenter, *region, t->config.top_hidden);
-  if (top && !covered) self.write(me, "visual_sides", top->side_share);
+  if (top && !covered) self.write(me, kVisualSides, top->side_share);
   // A flat top above shaded sides (a ball, lit all over, has none): the object is located,
   // measured and turned by it.
   const bool flat = top && top->side_share >= t->config.sides_seen;
   if (flat) {
     if (const auto h = vision::top_height(segmenter, *region, intr, cam, support)) {
-      self.write(me, "visual_height", h->height);
+      self.write(me, kVisualHeight, h->height);
       // Seen standing on a pile (a person's, or one the robot did not make): what it stands
       // on, from the pixels — the plane it is located on from now on.
       if (std::abs(h->support - support) > t->config.pile_seen) {
         support = h->support;
-        self.write(me, "support", support);
+        self.write(me, kSupport, support);
       }
     }
   }
@@ -296,7 +299,7 @@ void locate(ProcessRef self, Trisk* t, SchemaId me, Sighting seen, const vision:
   // hidden), that of the objects of its kind that were, else its width; without a flat top,
   // the centre from the silhouette's width (table_point.hpp).
   const std::optional<double> height = measured_height(self.belief(), me);
-  const std::optional<double> width = number_of(self.belief(), me, "visual_width");
+  const std::optional<double> width = number_of(self.belief(), me, kVisualWidth);
   const double h = height ? *height : width.value_or(0.0);
   std::optional<Eigen::Vector3d> p;
   if (flat && (height || width)) {
@@ -315,18 +318,18 @@ void locate(ProcessRef self, Trisk* t, SchemaId me, Sighting seen, const vision:
   } else {
     p = vision::table_point(intr, cam, position.x(), position.y(), extent_x, support);
   }
-  if (p) self.write(me, "visual_location", Vector{p->x(), p->y(), p->z()});
+  if (p) self.write(me, kVisualLocation, Vector{p->x(), p->y(), p->z()});
   if (flat && !covered) {
     if (const auto o = vision::top_outline(segmenter, *region, intr, cam, support + h)) {
-      self.write(me, "visual_yaw", o->yaw);
-      self.write(me, "visual_width", o->width);
-      self.write(me, "visual_length", o->length);
-      self.write(me, "visual_squareness", o->squareness);
+      self.write(me, kVisualYaw, o->yaw);
+      self.write(me, kVisualWidth, o->width);
+      self.write(me, kVisualLength, o->length);
+      self.write(me, kVisualSquareness, o->squareness);
     }
   } else if (region && p && !covered) {
     if (const auto f = vision::table_footprint(intr, cam, segmenter.boundary(*region), p->z())) {
-      self.write(me, "visual_yaw", f->yaw);
-      self.write(me, "visual_width", f->width);
+      self.write(me, kVisualYaw, f->yaw);
+      self.write(me, kVisualWidth, f->width);
     }
   }
 }
@@ -340,17 +343,17 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     const Schema* s = self.belief().schema(me);
     const Schema* camera = self.belief().schema(t->camera_schema);
     // The mean-shift position, when it is of this frame and confident, else the tracker's.
-    const HistoryEntry* visual = s->history.latest("visual_position");
+    const HistoryEntry* visual = s->history.latest(kVisualPosition);
     const HistoryEntry* e = visual;
-    const HistoryEntry* ms = s->history.latest("meanshift_position");
-    const HistoryEntry* conf = s->history.latest("meanshift_confidence");
+    const HistoryEntry* ms = s->history.latest(kMeanshiftPosition);
+    const HistoryEntry* conf = s->history.latest(kMeanshiftConfidence);
     if (ms && conf && ms->tick == self.now() && conf->tick == ms->tick &&
-        std::get<double>(conf->attribute()->value) >= t->config.meanshift_trusted) {
+        *value_in(conf, kMeanshiftConfidence) >= t->config.meanshift_trusted) {
       e = ms;
     }
-    const Vector* px = vector_of(e);
-    const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
-    const Vector* extent = vector_of(s->history.latest("visual_extent"));
+    const Vector* px = value_in(e, kVisualPosition);
+    const Vector* pose = camera ? camera->history.value(kPose) : nullptr;
+    const Vector* extent = s->history.value(kVisualExtent);
     // A region cut by the image's edge (the neck turning away, the object leaving the view) has
     // its centroid pulled inside: once the object has been located whole, such a region does not
     // move it (one that only ever shows cut at the edge is located as it shows).
@@ -385,33 +388,33 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
 
 void define_object_schemas(Trisk& t, const TriskStart&) {
   define(t,
-         {.name = "ObjectCoordination",
+         {.name = kObjectCoordination,
           .kind = ProcessKind::Coordination,
           .slots = {{"obj", SchemaType::Object}}},
          ObjectCoordination);
   define(t,
-         {.name = "ColorCategorizer",
+         {.name = kColorCategorizer,
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          ColorCategorizer);
   define(t,
-         {.name = "ShapeCategorizer",
+         {.name = kShapeCategorizer,
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          ShapeCategorizer);
   define(t,
-         {.name = "SizeCategorizer",
+         {.name = kSizeCategorizer,
           .kind = ProcessKind::Translation,
           .slots = {{"obj", SchemaType::Object}}},
          SizeCategorizer);
   define(t,
-         {.name = "MeanShift",
+         {.name = kMeanShift,
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}},
           .resources = {"meanshift"}},
          MeanShift);
   define(t,
-         {.name = "CoordinateTransform",
+         {.name = kCoordinateTransform,
           .kind = ProcessKind::Translation,
           .slots = {{"obj", SchemaType::Object}}},
          CoordinateTransform);

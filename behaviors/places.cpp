@@ -38,6 +38,7 @@
 #include <map>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 
 namespace osm::behaviors {
@@ -112,7 +113,7 @@ Behavior LocateBetween(ProcessRef self, Trisk*) {
     const auto b = location_of(self.belief(), self.binding(2));
     if (a && b) {
       const Eigen::Vector3d mid = (*a + *b) / 2;
-      self.write(place, "location", Vector{mid.x(), mid.y(), mid.z()});
+      self.write(place, kLocation, Vector{mid.x(), mid.y(), mid.z()});
       co_return Outcome::success();
     }
     co_await next_tick();
@@ -127,7 +128,7 @@ Behavior Locate(ProcessRef self, Trisk* t) {
   for (;;) {
     if (const auto at = location_of(self.belief(), landmark)) {
       const Eigen::Vector2d spot = place_spot(self.belief(), *t, relation, *dir, landmark, moved);
-      self.write(place, "location", Vector{spot.x(), spot.y(), at->z()});
+      self.write(place, kLocation, Vector{spot.x(), spot.y(), at->z()});
       co_return Outcome::success();
     }
     co_await next_tick();
@@ -140,19 +141,19 @@ void define_places(Trisk& trisk, const TriskStart& start) {
   if (start.planning == nullptr) return;  // places are planned to
   Planning& planning = *start.planning;
   define(trisk,
-         {.name = "PlaceCoordination",
+         {.name = kPlaceCoordination,
           .kind = ProcessKind::Coordination,
           .slots = {{"place", SchemaType::Location}}},
          PlaceCoordination);
   define(trisk,
-         {.name = "Locate",
+         {.name = kLocate,
           .kind = ProcessKind::Sensory,
           .slots = {{"place", SchemaType::Location},
                     {"landmark", SchemaType::Object},
                     {"obj", SchemaType::Object}}},
          Locate);
   define(trisk,
-         {.name = "LocateBetween",
+         {.name = kLocateBetween,
           .kind = ProcessKind::Sensory,
           .slots = {{"place", SchemaType::Location},
                     {"landmark", SchemaType::Object},
@@ -162,52 +163,52 @@ void define_places(Trisk& trisk, const TriskStart& start) {
       landmark{"landmark", SchemaType::Object}, other{"other", SchemaType::Object};
   const std::vector<std::string> o = {"obj"};
   const std::vector<std::string> at_place = {"obj", "place"};
-  planning.define(PlanFragmentClass{.name = "LowerAt",
+  planning.define(PlanFragmentClass{.name = kLowerAt,
                                     .slots = {obj, place},
-                                    .steps = {{{"IsGrasping", o}},
-                                              {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}},
-                                              {{"IsGrasping", o}, {"CarryTo", at_place}},
-                                              {{"LowerToRest", o}}},
-                                    .effects = {{"HeldAt", at_place}}});
-  planning.define(PlanFragmentClass{.name = "PutAt",
+                                    .steps = {{{kIsGrasping, o}},
+                                              {{kIsGrasping, o}, {kLiftUp, o}, {kWeigh, o}},
+                                              {{kIsGrasping, o}, {kCarryTo, at_place}},
+                                              {{kLowerToRest, o}}},
+                                    .effects = {{kHeldAt, at_place}}});
+  planning.define(PlanFragmentClass{.name = kPutAt,
                                     .slots = {obj, place},
-                                    .steps = {{{"HeldAt", at_place}}, {{"LetGo", o}}},
-                                    .effects = {{"AtLocation", at_place}}});
-  planning.define(PlanFragmentClass{.name = "Move",
+                                    .steps = {{{kHeldAt, at_place}}, {{kLetGo, o}}},
+                                    .effects = {{kAtLocation, at_place}}});
+  planning.define(PlanFragmentClass{.name = kMove,
                                     .slots = {obj, place, landmark},
-                                    .steps = {{{"Locate", {"place", "landmark", "obj"}}},
-                                              {{"AtLocation", {"obj", "place"}}},
-                                              {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{.name = "MoveBetween",
+                                    .steps = {{{kLocate, {"place", "landmark", "obj"}}},
+                                              {{kAtLocation, {"obj", "place"}}},
+                                              {{kRetractHome, {}}}}});
+  planning.define(PlanFragmentClass{.name = kMoveBetween,
                                     .slots = {obj, place, landmark, other},
-                                    .steps = {{{"LocateBetween", {"place", "landmark", "other"}}},
-                                              {{"AtLocation", {"obj", "place"}}},
-                                              {{"RetractHome", {}}}}});
+                                    .steps = {{{kLocateBetween, {"place", "landmark", "other"}}},
+                                              {{kAtLocation, {"obj", "place"}}},
+                                              {{kRetractHome, {}}}}});
   // "Put the blue circle under the white square": the square off, the circle where it was, the
   // hand out of the way while the circle is seen where it came to rest, the square onto it.
   planning.define(PlanFragmentClass{
-      .name = "MoveUnder",
+      .name = kMoveUnder,
       .slots =
           {obj, place, landmark, {"aside", SchemaType::Location}, {"top", SchemaType::Location}},
       .steps = {
-          {{"Locate", {"place", "landmark", "obj"}}, {"Locate", {"aside", "landmark", "landmark"}}},
-          {{"AtLocation", {"landmark", "aside"}}},
-          {{"AtLocation", {"obj", "place"}}},
-          {{"RetractHome", {}}},
-          {{"Locate", {"top", "obj", "landmark"}}},
-          {{"AtLocation", {"landmark", "top"}}},
-          {{"RetractHome", {}}}}});
+          {{kLocate, {"place", "landmark", "obj"}}, {kLocate, {"aside", "landmark", "landmark"}}},
+          {{kAtLocation, {"landmark", "aside"}}},
+          {{kAtLocation, {"obj", "place"}}},
+          {{kRetractHome, {}}},
+          {{kLocate, {"top", "obj", "landmark"}}},
+          {{kAtLocation, {"landmark", "top"}}},
+          {{kRetractHome, {}}}}});
   // "Touch the blue circle with the red square": the square lowered onto the circle until it
   // rests there, lifted again and put back where it was.
-  planning.define(PlanFragmentClass{.name = "TouchWith",
+  planning.define(PlanFragmentClass{.name = kTouchWith,
                                     .slots = {obj, place, landmark},
-                                    .steps = {{{"Locate", {"place", "landmark", "obj"}}},
-                                              {{"HeldAt", at_place}},
-                                              {{"IsGrasping", o}, {"LiftUp", o}},
-                                              {{"IsGrasping", o}, {"CarryBack", o}},
-                                              {{"PutDown", o}},
-                                              {{"LetGo", o}},
-                                              {{"RetractHome", {}}}}});
+                                    .steps = {{{kLocate, {"place", "landmark", "obj"}}},
+                                              {{kHeldAt, at_place}},
+                                              {{kIsGrasping, o}, {kLiftUp, o}},
+                                              {{kIsGrasping, o}, {kCarryBack, o}},
+                                              {{kPutDown, o}},
+                                              {{kLetGo, o}},
+                                              {{kRetractHome, {}}}}});
 }
 
 }  // namespace osm::behaviors

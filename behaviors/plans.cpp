@@ -39,6 +39,7 @@
 #include <memory>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 
 namespace osm::behaviors {
@@ -47,13 +48,13 @@ namespace {
 using Eigen::Vector3d;
 using Slots = std::span<const SchemaId>;
 
-const Vector* latest_vector(const BeliefContext& b, SchemaId s, std::string_view field) {
+const Vector* latest_vector(const BeliefContext& b, SchemaId s, Field<Vector> field) {
   const Schema* schema = b.schema(s);
-  return schema ? vector_of(schema->history.latest(field)) : nullptr;
+  return schema ? schema->history.value(field) : nullptr;
 }
 
 bool hand_open(const Trisk& t, const BeliefContext& b) {
-  const Vector* q = latest_vector(b, t.hand_schema, "joints");
+  const Vector* q = latest_vector(b, t.hand_schema, kJoints);
   if (q == nullptr || q->size() < 3) return false;
   for (int f = 0; f < 3; ++f) {
     // Open is -0.3 rad; opened for a grasp among neighbours, up to a little past straight.
@@ -64,12 +65,12 @@ bool hand_open(const Trisk& t, const BeliefContext& b) {
 
 bool grasping(const Trisk& t, const BeliefContext& b) {
   const InteractionHistory* h = b.unbound_history(t.grasp_detector);
-  return h && flag_of(h->latest("grasping")).value_or(false);
+  return h && h->is_true(kGrasping);
 }
 
 bool held(const BeliefContext& b, SchemaId obj) {
   const Schema* s = b.schema(obj);
-  return s && flag_of(s->history.latest("held")).value_or(false);
+  return s && s->history.is_true(kHeld);
 }
 
 // Whether the object rests (its centre less than `resting_above` over its support) within
@@ -85,7 +86,7 @@ bool resting_at(const Trisk& t, const BeliefContext& b, SchemaId obj, SchemaId p
 // down onto a top (the object was pushed under it, Interaction 4), not around the object.
 bool fingertip_on_top(const Trisk& t, const BeliefContext& b, double top) {
   for (SchemaId finger : t.finger_schemas) {
-    const Vector* touch = latest_vector(b, finger, "touch");
+    const Vector* touch = latest_vector(b, finger, kTouch);
     if (touch && touch->size() == 4 && (*touch)[0] > t.actions.touch_contact &&
         (*touch)[3] > top - t.actions.on_top) {
       return true;
@@ -95,14 +96,14 @@ bool fingertip_on_top(const Trisk& t, const BeliefContext& b, double top) {
 }
 
 Behavior DescribeWeight(ProcessRef self, std::string weight) {
-  self.write(self.binding(0), "weight", weight);
+  self.write(self.binding(0), kWeight, weight);
   co_return Outcome::success();
 }
 
 }  // namespace
 
 bool looking_at_table(const Trisk& t, const BeliefContext& b) {
-  const Vector* q = latest_vector(b, t.neck_schema, "angles");
+  const Vector* q = latest_vector(b, t.neck_schema, kAngles);
   return q && q->size() == 2 && std::abs((*q)[0] - hal::kLookAtTable[0]) < 0.05 &&
          std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
 }
@@ -118,9 +119,9 @@ void define_conditions(Planning& planning, Trisk* t) {
   const BindingSlot& obj = kObj;
   const BindingSlot &x = kX, &y = kY;
   planning.define(ConditionClass{
-      .name = "AtObject", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
+      .name = kAtObject, .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
         const ActionConfig& a = t->actions;
-        const auto tool = point_of(b, t->hand_schema, "tool");
+        const auto tool = point_of(b, t->hand_schema, kTool);
         const auto at = location_of(b, s[0]);
         if (!tool || !at || !hand_open(*t, b)) return false;
         const double top = 2 * (at->z() - support_of(b, s[0]));
@@ -130,39 +131,39 @@ void define_conditions(Planning& planning, Trisk* t) {
                !fingertip_on_top(*t, b, support_of(b, s[0]) + top);
       }});
   planning.define(ConditionClass{
-      .name = "IsGrasping", .slots = {obj}, .holds = [](const BeliefContext& b, Slots s) {
+      .name = kIsGrasping, .slots = {obj}, .holds = [](const BeliefContext& b, Slots s) {
         return held(b, s[0]);
       }});
-  planning.define(ConditionClass{.name = "HandEmpty", .holds = [t](const BeliefContext& b, Slots) {
+  planning.define(ConditionClass{.name = kHandEmpty, .holds = [t](const BeliefContext& b, Slots) {
                                    return hand_open(*t, b) && !grasping(*t, b);
                                  }});
   planning.define(ConditionClass{
-      .name = "PickUp", .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
+      .name = kPickUp, .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
         const auto at = location_of(b, s[0]);
         return at && held(b, s[0]) && at->z() >= t->actions.lift_height - 0.01;
       }});
-  planning.define(ConditionClass{.name = "AtLocation",
+  planning.define(ConditionClass{.name = kAtLocation,
                                  .slots = {obj, {"place", std::nullopt}},
                                  .holds = [t](const BeliefContext& b, Slots s) {
                                    return !held(b, s[0]) && resting_at(*t, b, s[0], s[1]);
                                  }});
-  planning.define(ConditionClass{.name = "HeldAt",
+  planning.define(ConditionClass{.name = kHeldAt,
                                  .slots = {obj, {"place", std::nullopt}},
                                  .holds = [t](const BeliefContext& b, Slots s) {
                                    return held(b, s[0]) && resting_at(*t, b, s[0], s[1]);
                                  }});
   planning.define(ConditionClass{
-      .name = "Grouped", .slots = {x, y}, .holds = [t](const BeliefContext& b, Slots s) {
+      .name = kGrouped, .slots = {x, y}, .holds = [t](const BeliefContext& b, Slots s) {
         const auto p = location_of(b, s[0]), q = location_of(b, s[1]);
         return p && q && !held(b, s[0]) && !held(b, s[1]) &&
                (*p - *q).head<2>().norm() < t->actions.beside + 0.04;
       }});
-  planning.define(ConditionClass{.name = "HandClear", .holds = [t](const BeliefContext& b, Slots) {
-                                   const auto tool = point_of(b, t->hand_schema, "tool");
+  planning.define(ConditionClass{.name = kHandClear, .holds = [t](const BeliefContext& b, Slots) {
+                                   const auto tool = point_of(b, t->hand_schema, kTool);
                                    return tool && tool->z() >= t->actions.approach_height - 0.02;
                                  }});
   planning.define(ConditionClass{
-      .name = "LookingAtTable",
+      .name = kLookingAtTable,
       .holds = [t](const BeliefContext& b, Slots) { return looking_at_table(*t, b); }});
 }
 
@@ -170,12 +171,12 @@ void define_conditions(Planning& planning, Trisk* t) {
 void define_reaction_controls(Trisk& trisk, Planning& planning) {
   const ActionConfig& a = trisk.actions;
   const BindingSlot& obj = kObj;
-  planning.define_reaction_control("AllowFingerContact", std::string(kTouchCollision.name), 1e9);
-  planning.define_reaction_control("WithdrawOnContact", std::string(kTouchCollision.name),
+  planning.define_reaction_control(kAllowFingerContact, std::string(kTouchCollision.name), 1e9);
+  planning.define_reaction_control(kWithdrawOnContact, std::string(kTouchCollision.name),
                                    a.touch_contact);
   for (const char* weight : {"heavy", "light"}) {
     const std::string w = weight;
-    trisk.engine.define({.name = w == "heavy" ? "DescribeHeavy" : "DescribeLight",
+    trisk.engine.define({.name = w == "heavy" ? kDescribeHeavy : kDescribeLight,
                          .kind = ProcessKind::Sensory,
                          .slots = {obj},
                          .function = [w](ProcessRef self) { return DescribeWeight(self, w); }});
@@ -187,71 +188,70 @@ void define_fragments(Planning& planning) {
   const BindingSlot &obj = kObj, &target = kTarget, &x = kX, &y = kY;
   const std::vector<std::string> o = {"obj"};
   planning.define(PlanFragmentClass{
-      .name = "Release", .steps = {{{"OpenHand", {}}}}, .effects = {{"HandEmpty", {}}}});
+      .name = kRelease, .steps = {{{kOpenHand, {}}}}, .effects = {{kHandEmpty, {}}}});
   planning.define(PlanFragmentClass{
-      .name = "MoveToObject",
+      .name = kMoveToObject,
       .slots = {obj},
-      .steps = {{{"HandEmpty", {}}}, {{"HandEmpty", {}}, {"ShapeForGrasp", o}}, {{"MoveTo", o}}},
-      .effects = {{"AtObject", o}}});
-  const Step close = {{"CloseHand", {}}, {"AllowFingerContact", {}}};
-  planning.define(PlanFragmentClass{.name = "Grasp",
+      .steps = {{{kHandEmpty, {}}}, {{kHandEmpty, {}}, {kShapeForGrasp, o}}, {{kMoveTo, o}}},
+      .effects = {{kAtObject, o}}});
+  const Step close = {{kCloseHand, {}}, {kAllowFingerContact, {}}};
+  planning.define(PlanFragmentClass{.name = kGrasp,
                                     .slots = {obj},
-                                    .steps = {{{"AtObject", o}}, close},
-                                    .effects = {{"IsGrasping", o}},
+                                    .steps = {{{kAtObject, o}}, close},
+                                    .effects = {{kIsGrasping, o}},
                                     .traits = {std::string(kGraspsItsObject)}});
-  planning.define(PlanFragmentClass{.name = "GraspFromSide",
+  planning.define(PlanFragmentClass{.name = kGraspFromSide,
                                     .slots = {obj},
-                                    .steps = {{{"HandEmpty", {}}},
-                                              {{"HandEmpty", {}}, {"SpreadForGrasp", {}}},
-                                              {{"MoveToSide", o}},
+                                    .steps = {{{kHandEmpty, {}}},
+                                              {{kHandEmpty, {}}, {kSpreadForGrasp, {}}},
+                                              {{kMoveToSide, o}},
                                               close},
-                                    .effects = {{"IsGrasping", o}},
+                                    .effects = {{kIsGrasping, o}},
                                     .traits = {std::string(kGraspsItsObject)}});
-  const Step lift = {{"IsGrasping", o}, {"LiftUp", o}, {"Weigh", o}};
-  planning.define(PlanFragmentClass{.name = "Lift",
+  const Step lift = {{kIsGrasping, o}, {kLiftUp, o}, {kWeigh, o}};
+  planning.define(PlanFragmentClass{.name = kLift,
                                     .slots = {obj},
-                                    .steps = {{{"IsGrasping", o}}, lift},
-                                    .effects = {{"PickUp", o}}});
-  planning.define(PlanFragmentClass{
-      .name = "MoveObjectTo",
-      .slots = {obj, target},
-      .steps = {{{"IsGrasping", o}},
-                lift,
-                {{"IsGrasping", o}, {"CarryTo", {"obj", "target"}}},
-                {{"PutDown", o}},
-                {{"LetGo", o}}},
-      .effects = {{"Grouped", {"target", "obj"}}, {"Grouped", {"obj", "target"}}}});
-  planning.define(PlanFragmentClass{
-      .name = "Explore",
-      .slots = {obj},
-      .steps = {{{"PickUp", o}}, {{"PutDown", o}}, {{"LetGo", o}}, {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{
-      .name = "SetDown",
-      .slots = {obj},
-      .steps = {{{"IsGrasping", o}}, {{"PutDown", o}}, {{"LetGo", o}}, {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{.name = "HandMe",
-                                    .slots = {obj},
-                                    .steps = {{{"PickUp", o}},
-                                              {{"PickUp", o}, {"MoveToPerson", {}}},
-                                              {{"PutDown", o}},
-                                              {{"LetGo", o}},
-                                              {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{.name = "Tap",
-                                    .slots = {obj},
-                                    .steps = {{{"HandEmpty", {}}},
-                                              {{"PointFinger", {}}},
-                                              {{"TapDown", o}, {"WithdrawOnContact", {}}},
-                                              {{"RetractHome", {}}}}});
-  planning.define(PlanFragmentClass{.name = "TakeOffered", .steps = {close}});
-  planning.define(PlanFragmentClass{
-      .name = "Look", .steps = {{{"LookAtTable", {}}}}, .effects = {{"LookingAtTable", {}}}});
-  planning.define(PlanFragmentClass{.name = "Group",
-                                    .slots = {x, y},
-                                    .steps = {{{"Grouped", {"x", "y"}}}, {{"RetractHome", {}}}}});
+                                    .steps = {{{kIsGrasping, o}}, lift},
+                                    .effects = {{kPickUp, o}}});
   planning.define(
-      PlanFragmentClass{.name = "SetHeavy", .slots = {obj}, .steps = {{{"DescribeHeavy", o}}}});
+      PlanFragmentClass{.name = kMoveObjectTo,
+                        .slots = {obj, target},
+                        .steps = {{{kIsGrasping, o}},
+                                  lift,
+                                  {{kIsGrasping, o}, {kCarryTo, {"obj", "target"}}},
+                                  {{kPutDown, o}},
+                                  {{kLetGo, o}}},
+                        .effects = {{kGrouped, {"target", "obj"}}, {kGrouped, {"obj", "target"}}}});
+  planning.define(PlanFragmentClass{
+      .name = kExplore,
+      .slots = {obj},
+      .steps = {{{kPickUp, o}}, {{kPutDown, o}}, {{kLetGo, o}}, {{kRetractHome, {}}}}});
+  planning.define(PlanFragmentClass{
+      .name = kSetDown,
+      .slots = {obj},
+      .steps = {{{kIsGrasping, o}}, {{kPutDown, o}}, {{kLetGo, o}}, {{kRetractHome, {}}}}});
+  planning.define(PlanFragmentClass{.name = kHandMe,
+                                    .slots = {obj},
+                                    .steps = {{{kPickUp, o}},
+                                              {{kPickUp, o}, {kMoveToPerson, {}}},
+                                              {{kPutDown, o}},
+                                              {{kLetGo, o}},
+                                              {{kRetractHome, {}}}}});
+  planning.define(PlanFragmentClass{.name = kTap,
+                                    .slots = {obj},
+                                    .steps = {{{kHandEmpty, {}}},
+                                              {{kPointFinger, {}}},
+                                              {{kTapDown, o}, {kWithdrawOnContact, {}}},
+                                              {{kRetractHome, {}}}}});
+  planning.define(PlanFragmentClass{.name = kTakeOffered, .steps = {close}});
+  planning.define(PlanFragmentClass{
+      .name = kLook, .steps = {{{kLookAtTable, {}}}}, .effects = {{kLookingAtTable, {}}}});
+  planning.define(PlanFragmentClass{
+      .name = kGroup, .slots = {x, y}, .steps = {{{kGrouped, {"x", "y"}}}, {{kRetractHome, {}}}}});
   planning.define(
-      PlanFragmentClass{.name = "SetLight", .slots = {obj}, .steps = {{{"DescribeLight", o}}}});
+      PlanFragmentClass{.name = kSetHeavy, .slots = {obj}, .steps = {{{kDescribeHeavy, o}}}});
+  planning.define(
+      PlanFragmentClass{.name = kSetLight, .slots = {obj}, .steps = {{{kDescribeLight, o}}}});
 }
 
 // The primary motivations (§3.4.1) the instance is started with.
@@ -261,10 +261,12 @@ void define_motivations(Trisk& trisk, Planning& planning,
     return std::find(motivations.begin(), motivations.end(), m) != motivations.end();
   };
   if (wanted("collision")) {
-    planning.add(std::make_unique<CollisionMotivation>("collision", "AvoidCollision"));
+    planning.add(
+        std::make_unique<CollisionMotivation>(std::string(kCollision.name), kAvoidCollision));
   }
   if (wanted("curiosity")) {
-    planning.add(std::make_unique<CuriosityMotivation>("Explore", "TakeOffered", "inside_contact"));
+    planning.add(std::make_unique<CuriosityMotivation>(kExplore, kTakeOffered,
+                                                       std::string(kInsideContact.name)));
   }
   if (wanted("social")) {
     trisk.social =

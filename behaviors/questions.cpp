@@ -7,13 +7,15 @@
 #include <map>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 
 namespace osm::behaviors {
 namespace {
 
-const std::string* category(const Schema& s, const std::string& field) {
-  return text_of(s.history.latest(field));
+// A category the language data names (Trisk::start checks each is a text field).
+const std::string* category(const Schema& s, std::string_view field) {
+  return s.history.value(Field<std::string>{field});
 }
 
 std::string number_word(std::size_t n) {
@@ -26,19 +28,19 @@ std::string number_word(std::size_t n) {
 
 // The plan fragments whose success means the verb was done to an object (for "what did you …").
 std::vector<std::string> done_by(const std::string& fragment) {
-  if (fragment == "PickUp") return {"PickUp", "Lift", "Explore", "HandMe"};
-  if (fragment == "Move") return {"Move", "MoveBetween", "MoveUnder", "MoveObjectTo"};
+  if (fragment == kPickUp) return {kPickUp, kLift, kExplore, kHandMe};
+  if (fragment == kMove) return {kMove, kMoveBetween, kMoveUnder, kMoveObjectTo};
   return {fragment};
 }
 
 // The past of a verb's fragment, for "I touched …".
 std::string past(const std::string& fragment) {
-  if (fragment == "Tap") return "touched";
-  if (fragment == "PickUp" || fragment == "Explore") return "picked up";
-  if (fragment == "HandMe") return "handed you";
-  if (fragment == "Push") return "pushed";
-  if (fragment == "Turn") return "turned";
-  if (fragment == "Group") return "grouped";
+  if (fragment == kTap) return "touched";
+  if (fragment == kPickUp || fragment == kExplore) return "picked up";
+  if (fragment == kHandMe) return "handed you";
+  if (fragment == kPush) return "pushed";
+  if (fragment == kTurn) return "turned";
+  if (fragment == kGroup) return "grouped";
   return "moved";
 }
 
@@ -97,11 +99,7 @@ Answer in_relation(const Asking& a, SchemaId id, const std::string& relation, Sc
                    : relation == "under" ? there->z() - at->z() > 0.02 && d.norm() < 0.04
                                          : relation == side;
   if (yes) return {"yes", {id, landmark}};
-  static const std::map<std::string, std::string> kSaid = {{"left_of", "to the left of"},
-                                                           {"right_of", "to the right of"},
-                                                           {"behind", "behind"},
-                                                           {"in_front_of", "in front of"}};
-  return {"no, it is " + (on ? std::string("on") : kSaid.at(side)) + " " + a.said(landmark),
+  return {"no, it is " + (on ? std::string("on") : relation_words(side)) + " " + a.said(landmark),
           {id, landmark}};
 }
 
@@ -212,7 +210,7 @@ Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
 std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& b, const std::string& fragment) {
   // A pick-up that holds is a condition achieved: no fragment's outcome says so, the hand's
   // grasp does (the object's `held`).
-  std::vector<SchemaId> done = fragment == "PickUp" ? ever_held(b) : std::vector<SchemaId>{};
+  std::vector<SchemaId> done = fragment == kPickUp ? ever_held(b) : std::vector<SchemaId>{};
   for (const std::string& name : done_by(fragment)) {
     if (const BehaviorClass* cls = t.engine.classes().find(name)) {
       for (SchemaId id : acted_on(b, cls->id)) {
@@ -224,8 +222,8 @@ std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& b, const std:
 }
 
 std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object) {
-  const std::string& doing = fragment == "PickUp" || fragment == "HandMe" || fragment == "Explore"
-                                 ? std::string("Lift")
+  const std::string& doing = fragment == kPickUp || fragment == kHandMe || fragment == kExplore
+                                 ? std::string(kLift)
                                  : fragment;
   const BehaviorClass* cls = t.engine.classes().find(doing);
   if (cls == nullptr || t.planning == nullptr) return "I don't know";
@@ -310,7 +308,7 @@ std::optional<Answer> about_the_table(const Asking& a, const ParseNode& q,
   if (const ParseNode* weight = q.child("Weight"); weight && q.child("WhatBe")) {  // what is heavy
     std::vector<SchemaId> found;
     for (SchemaId id : every_object(b)) {
-      const std::string* v = category(*b.schema(id), "weight");
+      const std::string* v = b.schema(id)->history.value(kWeight);
       if (v && *v == weight->entry->feature("weight")) found.push_back(id);
     }
     return a.list(found, "nothing I know of");
@@ -380,7 +378,7 @@ Answer about_one(const Asking& a, const ParseNode& q, const std::vector<const Pa
   std::string instead;
   if (q.child("Holding")) return {held_object(b) == id ? "yes" : "no", {id}};
   if (q.child("Loc") && q.child("Be")) {  // "is the green square on the table?"
-    const bool on_table = number_of(b, id, "support").value_or(0.0) < 0.02;
+    const bool on_table = number_of(b, id, kSupport).value_or(0.0) < 0.02;
     return {on_table ? "yes" : "no, it is on top of something", {id}};
   }
   if (q.child("Than") && nps.size() == 2) {  // "is the big green circle bigger than the small one?"
@@ -436,7 +434,7 @@ Answer about_one(const Asking& a, const ParseNode& q, const std::vector<const Pa
   }
   if (q.child("Describe") || q.child("WhatBe")) {
     std::string text = "that is " + a.said(id);
-    if (const std::string* w = category(*b.schema(id), "weight")) text += ", and it is " + *w;
+    if (const std::string* w = b.schema(id)->history.value(kWeight)) text += ", and it is " + *w;
     return {text, {id}};
   }
   return {"I don't know", {id}};

@@ -40,19 +40,19 @@ std::vector<SchemaId> fitting(const BeliefContext& b, const std::vector<Descript
 
 // The width vision measured (its longer side), or a size category's order.
 std::optional<double> width_of(const BeliefContext& b, SchemaId id) {
-  const auto length = number_of(b, id, "visual_length");
-  const auto width = number_of(b, id, "visual_width");
+  const auto length = number_of(b, id, kVisualLength);
+  const auto width = number_of(b, id, kVisualWidth);
   if (length || width) return std::max(length.value_or(0.0), width.value_or(0.0));
   const Schema* s = b.schema(id);
-  const std::string* size = s ? text_of(s->history.latest("size")) : nullptr;
+  const std::string* size = s ? s->history.value(kSize) : nullptr;
   if (size) return *size == "large" ? 1.0 : 0.0;
   return std::nullopt;
 }
 
 std::optional<double> load_of(const BeliefContext& b, SchemaId id) {
-  if (const auto load = number_of(b, id, "load")) return load;
+  if (const auto load = number_of(b, id, kLoad)) return load;
   const Schema* s = b.schema(id);
-  const std::string* weight = s ? text_of(s->history.latest("weight")) : nullptr;
+  const std::string* weight = s ? s->history.value(kWeight) : nullptr;
   if (weight) return *weight == "heavy" ? 1e3 : 0.0;
   return std::nullopt;
 }

@@ -13,6 +13,7 @@
 // (whose own touch tracker then follows the hand); it ends with the grasp. A shorter grasp is
 // noise: it ends with a failure.
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
 
@@ -26,23 +27,23 @@ Behavior TouchTracker(ProcessRef self, Trisk* t) {
     const SchemaId me = self.binding(0);
     const Trisk::Grasp& g = t->grasp();
     if (g.holding && g.target == me) {
-      if (!held) self.write(me, "held", true);
+      if (!held) self.write(me, kHeld, true);
       held = true;
-      self.write(me, "touch_location", point_value(g.point));
+      self.write(me, kTouchLocation, point_value(g.point));
     } else {
-      if (held) self.write(me, "held", false);
+      if (held) self.write(me, kHeld, false);
       held = false;
       for (ProcessId source : t->contact_sources) {
         const InteractionHistory* h = self.belief().unbound_history(source);
         if (h == nullptr) continue;
-        for (const char* field : {"contact", "collision"}) {
+        for (const Field<Vector> field : {kContact, kCollision}) {
           for (const HistoryEntry* e : h->since(field, read + 1)) {
-            const auto p = point_of(e);
+            const auto p = point_of(value_in(e, field));
             if (!p || p->z() <= t->actions.table_surface) continue;  // the table's
             if (nearest_object(self.belief(), *p, t->actions.claim_contact) == me) {
               const double support = support_of(self.belief(), me);
               const Eigen::Vector3d centre(p->x(), p->y(), support + (p->z() - support) / 2);
-              self.write(me, "touch_location", point_value(centre));
+              self.write(me, kTouchLocation, point_value(centre));
             }
           }
         }
@@ -58,7 +59,7 @@ Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
   const Trisk::Grasp& g = t->grasp();
   while (g.holding && g.target == kNoSchema && self.binding(0) == kNoSchema) {
     if (g.detached || (self.now() - g.since) * tick >= t->actions.grasp_persist) {
-      const SchemaId made = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
+      const SchemaId made = self.request_schema(SchemaType::Object, "obj", kObjectCoordination);
       self.engine().rebind(self.id(), 0, made);
     }
     co_await next_tick();
@@ -72,13 +73,12 @@ Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
 }  // namespace
 
 void define_touch_tracking(Trisk& t, const TriskStart&) {
+  define(
+      t,
+      {.name = kTouchTracker, .kind = ProcessKind::Sensory, .slots = {{"obj", SchemaType::Object}}},
+      TouchTracker);
   define(t,
-         {.name = "TouchTracker",
-          .kind = ProcessKind::Sensory,
-          .slots = {{"obj", SchemaType::Object}}},
-         TouchTracker);
-  define(t,
-         {.name = "ProvisionalTouchTracker",
+         {.name = kProvisionalTouchTracker,
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          ProvisionalTouchTracker);

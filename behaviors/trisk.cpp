@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "behaviors/class_names.hpp"
 #include "behaviors/history_fields.hpp"
 #include "engine/language/grammar.hpp"
 
@@ -63,9 +64,16 @@ void check_features(const Lexicon& lexicon, const LexicalEntry& e) {
                           "' a description matches (behaviors/history_fields.hpp), and " +
                           "no feature the grammar reads");
     }
-    if (key == "field" && history_field(value) == nullptr) {
+    if (key != "field") continue;
+    const HistoryField* field = history_field(value);
+    if (field == nullptr) {
       throw LanguageError(where + ": no history field '" + value +
                           "' (behaviors/history_fields.hpp)");
+    }
+    if (field->type != FieldType::Text) {
+      throw LanguageError(where + ": the history field '" + value + "' holds a " +
+                          std::string(to_string(field->type)) +
+                          "; what a question asks for is a category, a text");
     }
   }
 }
@@ -97,37 +105,57 @@ void check_lexicon(const Engine& engine, const Lexicon& lexicon) {
 
 }  // namespace
 
+void check_declared_classes(const BehaviorRegistry& registry, std::size_t first,
+                            std::span<const std::string_view> declared, bool all_parts) {
+  const std::deque<BehaviorClass>& defined = registry.all();
+  for (std::size_t i = first; i < defined.size(); ++i) {
+    if (std::find(declared.begin(), declared.end(), defined[i].name) == declared.end()) {
+      throw LogicError("a part defines the behavior class '" + defined[i].name +
+                       "', which behaviors/class_names.hpp does not declare");
+    }
+  }
+  if (!all_parts) return;
+  for (std::string_view name : declared) {
+    if (registry.find(name) == nullptr) {
+      throw LogicError("behaviors/class_names.hpp declares the behavior class '" +
+                       std::string(name) + "', which no part defines");
+    }
+  }
+}
+
 void Trisk::start(Planning* planning, const std::vector<std::string>& motivations) {
   this->planning = planning;
   const TriskStart start{planning, motivations};
+  const std::size_t first = engine.classes().size();
 #define OSM_TRISK_PART(name) define_##name(*this, start);
 #include "behaviors/trisk_parts.hpp"
 #undef OSM_TRISK_PART
+  check_declared_classes(engine.classes(), first, kTriskClasses, planning != nullptr);
   if (planning) {
     // The names every declaration gives, checked before anything runs.
     planning->check();
     check_lexicon(engine, parser.lexicon());
   }
   // §3.3.3: a body schema per part, each kept by its coordination process.
-  arm_schema = engine.create_schema(SchemaType::Body, "arm", "ArmCoordination");
-  engine.instantiate("ArmProjection", {arm_schema});
-  hand_schema = engine.create_schema(SchemaType::Body, "hand", "HandCoordination");
+  arm_schema = engine.create_schema(SchemaType::Body, "arm", kArmCoordination);
+  engine.instantiate(kArmProjection, {arm_schema});
+  hand_schema = engine.create_schema(SchemaType::Body, "hand", kHandCoordination);
   for (std::size_t f = 0; f < finger_schemas.size(); ++f) {
     finger_schemas[f] = engine.create_schema(SchemaType::Body, "finger_" + std::to_string(f + 1),
-                                             "FingerCoordination");
+                                             kFingerCoordination);
   }
-  neck_schema = engine.create_schema(SchemaType::Body, "neck", "NeckCoordination");
-  camera_schema = engine.create_schema(SchemaType::Body, "camera", "CameraCoordination");
-  engine.instantiate("Segmentation");
-  engine.instantiate("LookAtTable", {}, config.look_at_table_priority);
-  hearing = engine.instantiate("Hearing");
-  if (planning) language = engine.instantiate("Language");
-  speaking = engine.instantiate("Speaking");
+  neck_schema = engine.create_schema(SchemaType::Body, "neck", kNeckCoordination);
+  camera_schema = engine.create_schema(SchemaType::Body, "camera", kCameraCoordination);
+  engine.instantiate(kSegmentation);
+  engine.instantiate(kLookAtTable, {}, config.look_at_table_priority);
+  hearing = engine.instantiate(kHearing);
+  if (planning) language = engine.instantiate(kLanguage);
+  speaking = engine.instantiate(kSpeaking);
   // In this order: of simultaneous collisions the collision reaction takes the touch's point.
-  for (const char* detector : {"TouchContact", "LocationCollision", "TorqueCollision"}) {
+  for (const char* detector : {kTouchContact, kLocationCollision, kTorqueCollision}) {
     contact_sources.push_back(engine.instantiate(detector));
   }
-  grasp_detector = engine.instantiate("GraspDetection");
+  grasp_detector = engine.instantiate(kGraspDetection);
 }
 
 Trisk::Grasp& Trisk::grasp_to_write(ProcessRef writer) {

@@ -113,9 +113,8 @@ inline constexpr Parameter<double> kTurnAngle{"turn_angle"};
 // controls AllowFingerContact and WithdrawOnContact change while the fingers are to touch.
 inline constexpr Parameter<double> kTouchCollision{"touch_collision"};
 // The engine parameter that makes the last "pick up" of a request a lift and a put-down where it
-// was (the Token Test's "pick up": lift it, show it, put it back) rather than a hold; a
-// scenario's `pick_up: show` sets it (sim/scenario.hpp's kPickUpShows, the same name: the
-// simulator does not know the behaviors).
+// was (the Token Test's "pick up": lift it, show it, put it back) rather than a hold; the hook
+// that installs Trisk in a scenario run sets it from the scenario's `pick_up: show`.
 inline constexpr Parameter<bool> kPickUpShows{"pick_up_shows"};
 
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "behaviors/class_names.hpp"
+
 namespace osm::behaviors {
 namespace {
 
@@ -159,7 +161,7 @@ bool read_ways(const ParseNode* ways, Request& r, std::string& reply) {
       if (const ParseNode* n = a->child("Number")) angle = number(*n->entry, "value");
     }
   }
-  if (r.fragment == "Turn") {
+  if (r.fragment == kTurn) {
     r.angle = (angle > 0 ? angle : 45.0) * (sense < 0 ? -1 : 1);
     r.place.clear();
   } else if (r.place.empty()) {
@@ -204,7 +206,7 @@ std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& ou
   const ParseNode* particle = v.particle;
   const std::string& fragment = v.fragment;
   if (cat == "PutVerb" && place && d.child("Slide") && place->child("Direction")) {
-    Request r{"Push", {nps.front()}};  // "move it to the right by sliding it": a push
+    Request r{kPush, {nps.front()}};  // "move it to the right by sliding it": a push
     r.place = place->child("Direction")->entry->feature("direction");
     out.push_back(std::move(r));
   } else if (cat == "PutVerb" && place) {  // "put the red block on the blue one", "... to the left"
@@ -223,7 +225,7 @@ std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& ou
       out.push_back(std::move(r));
     }
   } else if (cat == "PutVerb" && d.child("Ways")) {  // "move it a little to the left": a push
-    Request r{"Push", {nps.front()}};
+    Request r{kPush, {nps.front()}};
     if (!read_ways(d.child("Ways"), r, reply)) return false;
     out.push_back(std::move(r));
   } else if (cat == "PushVerb" || cat == "TurnVerb" || (cat == "Give" && d.child("Ways"))) {
@@ -234,7 +236,7 @@ std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& ou
         cat == "TurnVerb" ||
         (cat == "Give" && (!ways->all("Angle").empty() || !ways->all("Sense").empty()));
     for (const Phrase& p : nps) {
-      Request r{cat == "Give" ? (turn ? "Turn" : "Push") : fragment, {p}};
+      Request r{cat == "Give" ? (turn ? kTurn : kPush) : fragment, {p}};
       if (!read_ways(&d, r, reply)) return false;
       if (particle && particle->entry->feature("particle") == "around" && !ways) r.angle = 180;
       // "turn it back": the other way round from the turn before (language.cpp)
@@ -242,7 +244,7 @@ std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& ou
       out.push_back(std::move(r));
     }
   } else if (cat == "Give" && d.child("Shove")) {
-    Request r{"Push", {nps.front()}};
+    Request r{kPush, {nps.front()}};
     if (!read_ways(&d, r, reply)) return false;
     out.push_back(std::move(r));
   } else {
@@ -260,12 +262,12 @@ std::optional<bool> pile_requests(const Directive& v, std::vector<Request>& out)
   const ParseNode* place = v.place;
   const ParseNode* particle = v.particle;
   if (cat == "StackVerb" && place) {  // "stack the red square on the blue one"
-    Request r{"Move", {nps.front()}};
+    Request r{kMove, {nps.front()}};
     read_place(*place, r);
     out.push_back(std::move(r));
   } else if (cat == "StackVerb" || d.child("OnEachOther")) {
     // ("stack the green square with the white square": both)
-    Request r{"Stack", d.child("Objects") ? phrases_of(*d.child("Objects")) : nps};
+    Request r{kStackAct, d.child("Objects") ? phrases_of(*d.child("Objects")) : nps};
     if (const ParseNode* end = d.child("OnTop")) {  // "with the red one on top"
       r.place = end->entry->feature("end");
       r.landmark = nps.back();
@@ -274,7 +276,7 @@ std::optional<bool> pile_requests(const Directive& v, std::vector<Request>& out)
     }
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" && particle && particle->entry->feature("particle") != "down") {
-    Request r{"PickUp", {nps.front()}};  // "pick it up", "lift it up": not off something
+    Request r{kPickUp, {nps.front()}};  // "pick it up", "lift it up": not off something
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" || cat == "Unstack") {  // "take the red square off (the blue)"
     // the one on the other: "the blue one off the yellow one"; "the blue square and the red
@@ -282,7 +284,7 @@ std::optional<bool> pile_requests(const Directive& v, std::vector<Request>& out)
     const bool off = nps.size() > 1 && !nps.back().pile;
     const std::size_t each = cat == "TakeVerb" && off ? nps.size() - 1 : 1;
     for (std::size_t i = 0; i < each; ++i) {
-      Request r{"Unstack", nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps[i]}};
+      Request r{kUnstackAct, nps.empty() ? std::vector<Phrase>{} : std::vector<Phrase>{nps[i]}};
       if (off) {
         r.landmark = nps.back();
         r.objects.front().relation = "on";
@@ -322,9 +324,9 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
       reply = "I can put 2 things together at a time";
       return false;
     }
-    out.push_back(Request{"Group", nps});
+    out.push_back(Request{kGroup, nps});
   } else if (cat == "PutVerb" && particle) {  // "put it down", "put it back"
-    out.push_back(Request{"SetDown", {nps.front()}});
+    out.push_back(Request{kSetDown, {nps.front()}});
   } else if (cat == "PutVerb") {
     reply = "where should I " + head.text + " it?";
     return false;
@@ -379,11 +381,11 @@ bool exclusion(const ParseNode& top, Understood& u) {
 bool instrument(const ParseNode& top, Understood& u) {
   const std::vector<Phrase> nps = phrases_of(top);
   const bool with_first = top.children[1].category == "With";
-  if (top.child("Verb")->entry->feature("fragment") != "Tap") {
+  if (top.child("Verb")->entry->feature("fragment") != kTap) {
     u.reply = "I can only touch something with something";
     return false;
   }
-  Request r{"TouchWith", {nps[with_first ? 0 : 1]}};
+  Request r{kTouchWith, {nps[with_first ? 0 : 1]}};
   r.place = "on";
   r.landmark = nps[with_first ? 1 : 0];
   u.sequence.push_back(std::move(r));
@@ -442,7 +444,7 @@ bool act(const ParseNode& a, Understood& u) {
       if (u.reply.empty()) u.reply = "I can only do one thing at a time";
       return false;
     }
-    if (const std::string& f = verb.entry->feature("fragment"); f == "PickUp" || f == "HandMe") {
+    if (const std::string& f = verb.entry->feature("fragment"); f == kPickUp || f == kHandMe) {
       u.note = "I have one hand: " + u.sequence.front().objects.front().text + " first, then " +
                u.sequence.back().objects.front().text;
     }
@@ -592,7 +594,7 @@ void read_place(const ParseNode& place, Request& r) {
     r.place = rel->entry->feature("relation");
     r.landmark = read_phrase(*place.child("NP"));
   } else if (place.child("OnTable")) {
-    r.fragment = "Unstack";  // down on the table
+    r.fragment = kUnstackAct;  // down on the table
     r.place.clear();
   } else {
     r.place = place.child("Direction")->entry->feature("direction");

@@ -15,9 +15,15 @@
 
 namespace osm::behaviors {
 
+// The two language acts a request may name instead of a plan fragment: the language turns them
+// into fragments itself (a stack into a Move onto the one below for each object, an unstacking
+// into a SetDown or a Move of each object off the pile).
+inline constexpr char kStackAct[] = "Stack";
+inline constexpr char kUnstackAct[] = "Unstack";
+
 // One request to the social motivation: a fragment and the noun phrases it is bound to.
 struct Request {
-  std::string fragment;         // a plan fragment, or a language act: "Stack", "Unstack"
+  std::string fragment;         // a plan fragment, or a language act (kStackAct, kUnstackAct)
   std::vector<Phrase> objects;  // what it acts on
   bool description = false;     // a SetX: requested at once, never queued
   // A place ("to the left of the green block"): its relation or direction, and the landmark's

@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
 
@@ -16,8 +17,7 @@ namespace {
 
 vision::OcclusionZone current_zone(const Trisk& t) {
   const Schema* arm = t.engine.belief().schema(t.arm_schema);
-  const HistoryEntry* e = arm ? arm->history.latest("image_zone") : nullptr;
-  const Vector* v = e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
+  const Vector* v = arm ? arm->history.value(kImageZone) : nullptr;
   const double margin =
       t.config.occlusion_margin_px * pixel_scale(t.robot.camera.intrinsics().width);
   return v ? vision::zone_from(*v, margin) : vision::OcclusionZone{};
@@ -31,10 +31,10 @@ Behavior Segmentation(ProcessRef self, Trisk* t) {
         regions.insert(regions.end(),
                        {s.region.cx, s.region.cy, double(s.region.area), double(s.region.color)});
       }
-      self.write_own("regions", std::move(regions));
+      self.write_own(kRegions, std::move(regions));
       const std::vector<int> fresh = t->vision.unclaimed();
       for (int i : fresh) {
-        t->vision.add_track(self.engine().instantiate("VisualTracker", {kNoSchema}), i);
+        t->vision.add_track(self.engine().instantiate(kVisualTracker, {kNoSchema}), i);
       }
     }
     co_await next_tick();
@@ -62,7 +62,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
     }
     if ((track->seen - track->born) * tick >= cfg.persist) break;
   }
-  const SchemaId obj = self.request_schema(SchemaType::Object, "obj", "ObjectCoordination");
+  const SchemaId obj = self.request_schema(SchemaType::Object, "obj", kObjectCoordination);
   self.engine().rebind(self.id(), 0, obj);
   Tick written = -1;
   bool unknown = false;
@@ -71,9 +71,9 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
     const vision::Region& r = track->last.region;
     // §4.7.2: in the hand, the object is where the hand is; look for it there once it is let go.
     const Schema* schema = self.belief().schema(obj);
-    const bool held = schema && flag_of(schema->history.latest("held")).value_or(false);
+    const bool held = schema && schema->history.is_true(kHeld);
     if (held) {
-      if (const auto at = point_of(schema->history.latest("location"))) {
+      if (const auto at = point_of(schema->history.value(kLocation))) {
         t->vision.expect_at(self.id(), {at->x(), at->y(), track->last.table.z()});
       }
     }
@@ -81,17 +81,17 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
     if (track->seen > written) {
       written = track->seen;
       unknown = false;
-      self.write(obj, "visual_position", Vector{r.cx, r.cy});
-      self.write(obj, "visual_size", double(r.area));
-      self.write(obj, "visual_extent", Vector{double(r.x1 - r.x0 + 1), double(r.y1 - r.y0 + 1)});
-      self.write(obj, "visual_color", t->colors.name(r.color));
+      self.write(obj, kVisualPosition, Vector{r.cx, r.cy});
+      self.write(obj, kVisualSize, double(r.area));
+      self.write(obj, kVisualExtent, Vector{double(r.x1 - r.x0 + 1), double(r.y1 - r.y0 + 1)});
+      self.write(obj, kVisualColor, t->colors.name(r.color));
     } else if (!unknown && !held && (self.now() - track->seen) * tick >= cfg.lost_after) {
       // Unseen where the camera now looks, and not behind the arm: the zone is tested at where
       // the object's place is in this frame (the camera may have turned since it was seen).
       const auto px = t->vision.image_point(track->last.table);
       if (px && !t->vision.zone().contains(*px, 0.5 * std::max(r.x1 - r.x0, r.y1 - r.y0))) {
         unknown = true;
-        self.write(obj, "visual_position", std::string("unknown"));
+        self.write_unknown(obj, kVisualPosition);
       }
     }
     co_await next_frame(t, t->vision.frame_tick());
@@ -101,9 +101,9 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
 }  // namespace
 
 void define_visual_tracking(Trisk& t, const TriskStart&) {
-  define(t, {.name = "Segmentation", .kind = ProcessKind::Sensory}, Segmentation);
+  define(t, {.name = kSegmentation, .kind = ProcessKind::Sensory}, Segmentation);
   define(t,
-         {.name = "VisualTracker",
+         {.name = kVisualTracker,
           .kind = ProcessKind::Sensory,
           .slots = {{"obj", SchemaType::Object}}},
          VisualTracker);

@@ -16,7 +16,7 @@ subsystems = [
   ['trace', ['trace.cpp', 'trace_reader.cpp'], ['events.hpp', 'trace.hpp', 'trace_reader.hpp'], ['base'],
     [simdjson]],
   ['belief', ['belief_context.cpp', 'history.cpp', 'reference.cpp'],
-    ['belief_context.hpp', 'history.hpp', 'reference.hpp', 'schema.hpp'], ['base'], []],
+    ['belief_context.hpp', 'field.hpp', 'history.hpp', 'reference.hpp', 'schema.hpp'], ['base'], []],
   ['core', ['behavior_class.cpp', 'engine.cpp', 'failure.cpp', 'frame_pool.cpp', 'process_ref.cpp',
     'resources.cpp'],
     ['awaitables.hpp', 'behavior.hpp', 'behavior_class.hpp', 'body.hpp', 'engine.hpp', 'failure.hpp',

@@ -104,7 +104,7 @@ struct Scenario {
   std::vector<std::string> motivations = {"collision", "curiosity", "social"};
   // What a "pick up" that no other request follows asks for (`pick_up:`): to hold the object up
   // (the thesis's PickUp), or, `show`, to lift it and put it down where it was (the Token Test's
-  // "pick up"). The run sets the engine parameter kPickUpShows for `show`.
+  // "pick up"). The robot is told so when it is installed (Trisk's parameter kPickUpShows).
   bool pick_up_shows = false;
   // The robot: its model's name (a URDF in the models folder) and its camera.
   std::string robot = "trisk";
@@ -133,10 +133,6 @@ bool over_table_top(const Eigen::Vector2d& p);
 // A `displaced` expectation's direction on the table, from the robot's point of view: left +y,
 // right −y, back +x (away from the robot), forward −x (toward it).
 std::optional<Eigen::Vector2d> direction_vector(const std::string& name);
-
-// The engine parameter a scenario's `pick_up: show` sets (behaviors/trisk.hpp reads it by this
-// name).
-inline constexpr std::string_view kPickUpShows = "pick_up_shows";
 
 // What is on the table at the start of a run with `seed`: the objects, then the board's tokens;
 // an object `on` another placed on its top.

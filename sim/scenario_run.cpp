@@ -216,7 +216,6 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const hal::RobotModel& model,
              .seed = seed_,
              .after = scenario.after ? std::optional(scenario.after->source_hash) : std::nullopt,
              .outcomes = store_ ? store_->outcomes() : 0});
-  if (scenario.pick_up_shows) engine_.set_parameter(kPickUpShows, 1.0);
   if (options.install) {
     behaviors_ = options.install(engine_, *planning_, *world_, scenario);
     check_triggers(scenario, engine_.classes());

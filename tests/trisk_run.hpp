@@ -1,5 +1,6 @@
 // The run options that start the Trisk behaviors (behaviors/trisk.hpp, thesis §4.1) in a scenario
-// run, with the behaviors' models loaded once, for the tests that run scenarios with the robot.
+// run, with the behaviors' models loaded once, for the tests that run scenarios with the robot —
+// told what a lone "pick up" asks for as the scenario says (`pick_up:`), as `osm run` tells it.
 #pragma once
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@ inline sim::RunOptions trisk_run_options() {
                  const sim::Scenario& s) {
     static const auto models =
         behaviors::TriskModels::load(std::string(OSM_SOURCE_DIR) + "/behaviors");
+    if (s.pick_up_shows) engine.set_parameter(behaviors::kPickUpShows, true);
     return std::shared_ptr<void>(
         behaviors::start_trisk(engine, world.robot(), models, &planning, s.motivations));
   };

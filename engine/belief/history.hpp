@@ -18,6 +18,7 @@
 #include "engine/base/ids.hpp"
 #include "engine/base/time.hpp"
 #include "engine/base/value.hpp"
+#include "engine/belief/field.hpp"
 
 namespace osm {
 
@@ -59,8 +60,24 @@ class InteractionHistory {
 
   // The most recent value written to `field` (the entry carries its tick and source).
   const HistoryEntry* latest(std::string_view field) const;
+  template <FieldValue T>
+  const HistoryEntry* latest(Field<T> field) const {
+    return latest(field.name);
+  }
+  // The most recent value of `field` if it is of the field's type, else nullptr.
+  template <FieldValue T>
+  const T* value(Field<T> field) const;
+  // Whether a flag's most recent value is true (false when it has none).
+  bool is_true(Field<bool> field) const {
+    const bool* b = value(field);
+    return b && *b;
+  }
   // Every value of `field` written at or after `tick` and still kept, oldest first.
   std::vector<const HistoryEntry*> since(std::string_view field, Tick tick) const;
+  template <FieldValue T>
+  std::vector<const HistoryEntry*> since(Field<T> field, Tick tick) const {
+    return since(field.name, tick);
+  }
   // Every entry written by `source`, oldest first.
   std::vector<const HistoryEntry*> by_source(ProcessId source) const;
   // Every outcome, oldest first.
@@ -79,5 +96,19 @@ class InteractionHistory {
   std::vector<bool> keep_;  // compact()'s marks, kept for its capacity
   std::map<std::string, std::vector<std::size_t>, std::less<>> by_field_;
 };
+
+// The value entry `e` holds as `field`'s type, or nullptr: no entry, an outcome, or a value of
+// another type (a vector field that holds the text "unknown" — a tracker that lost its object —
+// reads as no value).
+template <FieldValue T>
+const T* value_in(const HistoryEntry* e, Field<T> /*field*/) {
+  const Attribute* a = e ? e->attribute() : nullptr;
+  return a ? std::get_if<T>(&a->value) : nullptr;
+}
+
+template <FieldValue T>
+const T* InteractionHistory::value(Field<T> field) const {
+  return value_in(latest(field.name), field);
+}
 
 }  // namespace osm

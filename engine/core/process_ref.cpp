@@ -29,13 +29,13 @@ SchemaId ProcessRef::binding(std::string_view slot) const {
   return p.bindings[*index];
 }
 
-void ProcessRef::write(SchemaId schema, std::string_view field, Value value,
-                       std::optional<double> confidence) const {
+void ProcessRef::write_value(SchemaId schema, std::string_view field, Value value,
+                             std::optional<double> confidence) const {
   engine_->write(id_, schema, field, std::move(value), confidence);
 }
 
-void ProcessRef::write_own(std::string_view field, Value value,
-                           std::optional<double> confidence) const {
+void ProcessRef::write_own_value(std::string_view field, Value value,
+                                 std::optional<double> confidence) const {
   engine_->write_own(id_, field, std::move(value), confidence);
 }
 

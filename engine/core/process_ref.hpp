@@ -6,11 +6,13 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "engine/base/ids.hpp"
 #include "engine/base/time.hpp"
 #include "engine/base/value.hpp"
+#include "engine/belief/field.hpp"
 #include "engine/belief/schema.hpp"
 
 namespace osm {
@@ -36,10 +38,21 @@ class ProcessRef {
   // thesis §3.3.1: a bound process writes only to the histories of the schemas it is bound to;
   // an unbound process (a class with no slots) writes to its own. Anything else throws
   // PermissionError, which fails the process.
-  void write(SchemaId schema, std::string_view field, Value value,
-             std::optional<double> confidence = std::nullopt) const;
-  void write_own(std::string_view field, Value value,
-                 std::optional<double> confidence = std::nullopt) const;
+  // The value is of the field's type (engine/belief/field.hpp).
+  template <FieldValue T>
+  void write(SchemaId schema, Field<T> field, std::type_identity_t<T> value,
+             std::optional<double> confidence = std::nullopt) const {
+    write_value(schema, field.name, Value(std::move(value)), confidence);
+  }
+  template <FieldValue T>
+  void write_own(Field<T> field, std::type_identity_t<T> value,
+                 std::optional<double> confidence = std::nullopt) const {
+    write_own_value(field.name, Value(std::move(value)), confidence);
+  }
+  // thesis §4.6: a tracker that lost its object says so — the vector field holds "unknown".
+  void write_unknown(SchemaId schema, Field<Vector> field) const {
+    write_value(schema, field.name, Value(std::string("unknown")), std::nullopt);
+  }
 
   // A process owned by this one: it is cancelled when this one finishes.
   ProcessId spawn(std::string_view class_name, std::vector<SchemaId> bindings = {},
@@ -52,6 +65,10 @@ class ProcessRef {
   void cancel(std::string reason = "cancelled") const;
 
  private:
+  void write_value(SchemaId schema, std::string_view field, Value value,
+                   std::optional<double> confidence) const;
+  void write_own_value(std::string_view field, Value value, std::optional<double> confidence) const;
+
   Engine* engine_;
   ProcessId id_;
 };

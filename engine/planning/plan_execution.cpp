@@ -24,7 +24,7 @@ Behavior RunCondition(ProcessRef self, Planning* planning, const ConditionClass*
     if (written != holds) {
       auto first =
           std::find_if(bindings.begin(), bindings.end(), [](SchemaId s) { return s != kNoSchema; });
-      if (first != bindings.end()) self.write(*first, field, holds);
+      if (first != bindings.end()) self.write(*first, Field<bool>{field}, holds);
       written = holds;
     }
     co_await next_tick();

@@ -101,7 +101,7 @@ TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannot
       std::find_if(engine.belief().schemas().begin(), engine.belief().schemas().end(),
                    [](const auto& kv) { return kv.second.type == SchemaType::Object; });
   ASSERT_NE(ball, engine.belief().schemas().end());
-  const HistoryEntry* weight = ball->second.history.latest("weight");
+  const HistoryEntry* weight = ball->second.history.latest(behaviors::kWeight);
   ASSERT_NE(weight, nullptr);
   EXPECT_EQ(std::get<std::string>(weight->attribute()->value), "heavy");
   // Nothing on the table is blue: after looking for 5 s the robot says so and the request fails.
@@ -199,6 +199,14 @@ TEST_F(LexiconCheck, AQuestionAskingAfterNoHistoryFieldFailsAtStartNamingTheLine
   EXPECT_EQ(refusal("color : Attribute field=color heard=yes",
                     "color : Attribute field=colour heard=yes"),
             "field=colour: no history field 'colour' (behaviors/history_fields.hpp)");
+}
+
+// ... and one whose values are not a category: what the robot would answer with is not words.
+TEST_F(LexiconCheck, AQuestionAskingAfterAFieldOfAnotherTypeFailsAtStartNamingTheField) {
+  EXPECT_EQ(refusal("color : Attribute field=color heard=yes",
+                    "color : Attribute field=visual_location heard=yes"),
+            "field=visual_location: the history field 'visual_location' holds a vector; what a "
+            "question asks for is a category, a text");
 }
 
 }  // namespace

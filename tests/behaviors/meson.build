@@ -6,7 +6,7 @@ behaviors_tests = {
   'language' : 'language_test.cpp',
   'touch' : 'touch_test.cpp',
   'hand' : 'hand_test.cpp',
-  'history_fields' : 'history_fields_test.cpp',
+  'declarations' : 'declarations_test.cpp',
   'understanding' : 'understanding_test.cpp',
   'referents' : 'referents_test.cpp',
 }

@@ -26,7 +26,7 @@ struct Perception : TriskWorld {
     return out;
   }
   static std::optional<Eigen::Vector3d> location(const Schema& s) {
-    const HistoryEntry* e = s.history.latest("location");
+    const HistoryEntry* e = s.history.latest(behaviors::kLocation);
     const Vector* v = e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
     if (!v) return std::nullopt;
     return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
@@ -85,7 +85,7 @@ TEST_F(Perception, ARegionThatLastsOneFrameGetsNoSchema) {
   // The segmentation process did see it.
   bool seen = false;
   for (const auto& [pid, h] : engine.belief().unbound_histories()) {
-    for (const HistoryEntry* e : h.since("regions", 0)) {
+    for (const HistoryEntry* e : h.since(behaviors::kRegions, 0)) {
       seen = seen || !std::get<Vector>(e->attribute()->value).empty();
     }
   }
@@ -108,13 +108,14 @@ TEST_F(Perception, TheArmOverAnObjectKeepsItsSchemaAndItsOldData) {
   const Schema* still = engine.belief().schema(id);
   ASSERT_NE(still, nullptr) << "the schema survives the occlusion";
   EXPECT_NE(text(*still, "visual_position"), "unknown");
-  EXPECT_LT(still->history.latest("visual_position")->tick, arrived)
+  EXPECT_LT(still->history.latest(behaviors::kVisualPosition)->tick, arrived)
       << "no new data was taken in the occlusion zone";
   EXPECT_EQ(objects().size(), 1u) << "no tracker for the arm's own regions";
   body.arm().move_joints({hal::kArmHome.begin(), hal::kArmHome.end()}, milliseconds(1500));
   run(3.0);
   ASSERT_NE(engine.belief().schema(id), nullptr);
-  EXPECT_GT(engine.belief().schema(id)->history.latest("visual_position")->tick, arrived + 600)
+  EXPECT_GT(engine.belief().schema(id)->history.latest(behaviors::kVisualPosition)->tick,
+            arrived + 600)
       << "tracking resumes when the arm has gone";
   EXPECT_EQ(objects().size(), 1u);
 }
@@ -156,13 +157,13 @@ TEST_F(Perception, MeanShiftFollowsTheObjectAnActionTargets) {
     body.scene().set_object_pose("cup", {at.x(), at.y() + 0.01, at.z()}, 0);
     run(0.1);
   }
-  const HistoryEntry* confidence = cup->history.latest("meanshift_confidence");
+  const HistoryEntry* confidence = cup->history.latest(behaviors::kMeanshiftConfidence);
   ASSERT_NE(confidence, nullptr);
   EXPECT_GE(std::get<double>(confidence->attribute()->value), 0.5);
-  EXPECT_GE(cup->history.latest("meanshift_position")->tick, engine.now() - 10);
+  EXPECT_GE(cup->history.latest(behaviors::kMeanshiftPosition)->tick, engine.now() - 10);
   const Eigen::Vector3d truth = body.scene().object("cup")->pose.translation();
   EXPECT_LT((location(*cup)->head<2>() - truth.head<2>()).norm(), 0.015);
-  EXPECT_EQ(ball->history.latest("meanshift_position"), nullptr);
+  EXPECT_EQ(ball->history.latest(behaviors::kMeanshiftPosition), nullptr);
 }
 
 bool facing(const hal::Arm& neck, const std::array<double, 2>& pose) {
@@ -182,7 +183,7 @@ TEST_F(Perception, SpokenToItLooksAtThePersonAndBack) {
   EXPECT_TRUE(facing(body.neck(), hal::kLookAtPerson));
   bool heard = false;
   for (const auto& [pid, h] : engine.belief().unbound_histories()) {
-    const HistoryEntry* e = h.latest("heard");
+    const HistoryEntry* e = h.latest(behaviors::kHeard);
     heard = heard || (e && std::get<std::string>(e->attribute()->value) == "hello robot");
   }
   EXPECT_TRUE(heard);
@@ -193,7 +194,7 @@ TEST_F(Perception, SpokenToItLooksAtThePersonAndBack) {
   run(3.5);
   EXPECT_TRUE(facing(body.neck(), hal::kLookAtTable));
   run(1.0);
-  EXPECT_GT(engine.belief().schema(block)->history.latest("visual_position")->tick,
+  EXPECT_GT(engine.belief().schema(block)->history.latest(behaviors::kVisualPosition)->tick,
             engine.now() - 20)
       << "seen again";
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "behaviors/belief_read.hpp"
+#include "behaviors/class_names.hpp"
 #include "trisk_world.hpp"
 
 namespace osm::behaviors {
@@ -47,20 +48,21 @@ TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
   }
   ASSERT_GE(grasped, 0) << "the grasp detector saw the grasp";
   EXPECT_EQ(trisk->grasp().target, kNoSchema) << "no Grasp fragment was running";
-  const auto contacts = own(trisk->contact_sources.front()).since("contact", 0);
+  const auto contacts = own(trisk->contact_sources.front()).since(behaviors::kContact, 0);
   ASSERT_GE(contacts.size(), 2u) << "fingertip contacts were written";
-  for (const HistoryEntry* e : contacts) EXPECT_GT(point_of(e)->z(), 0.0);
+  for (const HistoryEntry* e : contacts)
+    EXPECT_GT(point_of(value_in(e, behaviors::kContact))->z(), 0.0);
 
   run(0.3);
   EXPECT_EQ(trisk->grasp().target, kNoSchema) << "not yet half a second";
   run(0.5);
   const SchemaId made = trisk->grasp().target;
   ASSERT_NE(made, kNoSchema) << "the provisional touch tracker requested a schema";
-  EXPECT_EQ(count_bound(made, "ProvisionalTouchTracker"), 1u) << "and bound itself to it";
+  EXPECT_EQ(count_bound(made, behaviors::kProvisionalTouchTracker), 1u) << "and bound itself to it";
   const Schema& s = *engine.belief().schema(made);
   EXPECT_GE(s.created_at - grasped, 50);
   run(0.1);
-  EXPECT_TRUE(flag_of(s.history.latest("held")).value_or(false));
+  EXPECT_TRUE(s.history.is_true(behaviors::kHeld));
   const auto at = location_of(engine.belief(), made);
   ASSERT_TRUE(at.has_value());
   const Eigen::Vector3d block = body.scene().object("block")->pose.translation();
@@ -69,8 +71,11 @@ TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
   until_done(body.robot().hand.open());
   run(0.2);
   EXPECT_FALSE(trisk->grasp().holding);
-  EXPECT_FALSE(flag_of(own(trisk->grasp_detector).latest("grasping")).value_or(true));
-  EXPECT_FALSE(flag_of(s.history.latest("held")).value_or(true));
+  const bool* grasping = own(trisk->grasp_detector).value(behaviors::kGrasping);
+  const bool* held = s.history.value(behaviors::kHeld);
+  ASSERT_TRUE(grasping && held) << "the hand and the block say so";
+  EXPECT_FALSE(*grasping);
+  EXPECT_FALSE(*held);
 }
 
 // The grasp has one writer, the grasp detector: any other process that asks to write it fails,
@@ -134,7 +139,7 @@ TEST_F(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
   ASSERT_NE(made, kNoSchema) << "the hand closed on it and the grasp became a schema";
   EXPECT_TRUE(body.robot().hand.gripping());
   for (int i = 0; i < 10; ++i) engine.tick();
-  EXPECT_TRUE(flag_of(engine.belief().schema(made)->history.latest("held")).value_or(false));
+  EXPECT_TRUE(engine.belief().schema(made)->history.is_true(behaviors::kHeld));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // meant.
 #include <gtest/gtest.h>
 
+#include "behaviors/class_names.hpp"
 #include "behaviors/understanding.hpp"
 #include "tests/trisk_language.hpp"
 
@@ -141,7 +142,7 @@ TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
   ASSERT_TRUE(later.ok()) << later.message;
   const Understood u = understand(*later.tree);
   ASSERT_NE(u.corrected_place, nullptr);
-  Request r{"Move", {}};
+  Request r{behaviors::kMove, {}};
   read_place(*u.corrected_place, r);
   EXPECT_EQ(r.place, "right");
   EXPECT_FALSE(r.landmark);
@@ -344,7 +345,7 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
   EXPECT_EQ(phrase("it").anaphor, Anaphor::It);
   EXPECT_EQ(phrase("them").anaphor, Anaphor::Them);
   EXPECT_EQ(phrase("that one").anaphor, Anaphor::It);
-  EXPECT_EQ(phrase("the circle you just touched").done, "Tap");
+  EXPECT_EQ(phrase("the circle you just touched").done, behaviors::kTap);
   EXPECT_TRUE(phrase("the red one").one);
   EXPECT_EQ(inherit(phrase("the blue one"), phrase("the large red circle")).text,
             "the large blue circle");

@@ -14,24 +14,27 @@ using test::define;
 using test::define_coordination;
 using test::run;
 
+constexpr Field<std::string> kColor{"color"};
+constexpr Field<Vector> kContact{"contact"};
+
 Behavior ColourTracker(ProcessRef self, std::vector<std::string> colours) {
   for (const std::string& c : colours) {
     // Read the binding each time: it follows the process through rebinding and merging.
-    self.write(self.binding("obj"), "color", c, 0.8);
+    self.write(self.binding("obj"), kColor, c, 0.8);
     co_await next_tick();
   }
   for (;;) co_await next_tick();
 }
 
 Behavior Trespasser(ProcessRef self, SchemaId other) {
-  self.write(other, "color", std::string("blue"));
+  self.write(other, kColor, "blue");
   co_return Outcome::success();
 }
 
 Behavior Collisions(ProcessRef self) {
-  self.write_own("contact", Vector{0.1, 0.2, 0.0});
+  self.write_own(kContact, Vector{0.1, 0.2, 0.0});
   co_await next_tick();
-  self.write_own("contact", Vector{0.3, 0.2, 0.0});
+  self.write_own(kContact, Vector{0.3, 0.2, 0.0});
   for (;;) co_await next_tick();
 }
 

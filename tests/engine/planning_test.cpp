@@ -339,7 +339,7 @@ TEST(Planning, PreconditionsSustainedConditionsReactionControlAndSensorySteps) {
                    .slots = {{"x", SchemaType::Object}},
                    .function = [](ProcessRef self) -> Behavior {
                      return [](ProcessRef s) -> Behavior {
-                       s.write(s.binding(0), "weight", std::string("light"));
+                       s.write(s.binding(0), test::kWeight, "light");
                        co_return Outcome::success();
                      }(self);
                    }});
@@ -465,7 +465,7 @@ TEST(Planning, TheCheckPassNamesAnUnknownChildAWrongEffectAndASlotMismatch) {
 
 Behavior Detector(ProcessRef self) {
   co_await delay(milliseconds(200));
-  self.write_own("collision", Vector{0.3, 0.0, 0.1});
+  self.write_own(test::kCollision, Vector{0.3, 0.0, 0.1});
   for (;;) co_await next_tick();
 }
 

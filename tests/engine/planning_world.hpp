@@ -16,10 +16,14 @@
 
 namespace osm::test {
 
+// The world's history fields.
+inline constexpr Field<std::string> kWeight{"weight"};
+inline constexpr Field<Vector> kLocation{"location"};
+inline constexpr Field<Vector> kCollision{"collision"};
+
 inline const Vector* location(const BeliefContext& b, SchemaId s) {
   const Schema* schema = b.schema(s);
-  const HistoryEntry* e = schema ? schema->history.latest("location") : nullptr;
-  return e ? std::get_if<Vector>(&e->attribute()->value) : nullptr;
+  return schema ? schema->history.value(kLocation) : nullptr;
 }
 
 struct TableWorld {
@@ -69,7 +73,7 @@ struct TableWorld {
     co_await delay(lift_time);
     const SchemaId obj = self.binding("object");
     const bool too_heavy = heavy.contains(obj);
-    self.write(obj, "weight", std::string(too_heavy ? "heavy" : "light"));
+    self.write(obj, kWeight, too_heavy ? "heavy" : "light");
     if (too_heavy) co_return Outcome::failure("slipped out of the hand");
     co_return Outcome::success();
   }
@@ -78,7 +82,7 @@ struct TableWorld {
     co_await delay(milliseconds(300));
     const Vector* there = location(self.belief(), self.binding("target"));
     if (there == nullptr) co_return Outcome::failure("no target location");
-    self.write(self.binding("object"), "location", Vector{(*there)[0] + 0.05, (*there)[1]});
+    self.write(self.binding("object"), kLocation, Vector{(*there)[0] + 0.05, (*there)[1]});
     co_return Outcome::success();
   }
 

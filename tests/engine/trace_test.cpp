@@ -15,6 +15,8 @@ using test::define;
 using test::define_coordination;
 using test::run;
 
+constexpr Field<double> kSize{"size"};
+
 TEST(Trace, HashIsStandardFnv1a64) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
   EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
@@ -72,7 +74,7 @@ TEST(Trace, EveryKindHasItsName) {
 Behavior Busy(ProcessRef self, int seed) {
   const SchemaId obj = self.binding(0);
   for (int i = 0;; ++i) {
-    self.write(obj, "size", static_cast<double>((seed * 31 + i * 17) % 97) / 7.0);
+    self.write(obj, kSize, static_cast<double>((seed * 31 + i * 17) % 97) / 7.0);
     if (i % 3 == 0) self.spawn("Blip", {obj});
     co_await delay(milliseconds(10 + 10 * (seed % 3)));
   }

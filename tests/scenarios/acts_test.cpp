@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
 #include "sim/board.hpp"
@@ -67,7 +68,8 @@ Behavior Asking(ProcessRef self, behaviors::Trisk* t, std::vector<Ask> asks) {
     std::vector<SchemaId> bindings;
     for (const Slot& s : ask.slots) {
       bindings.push_back(self.request_schema(
-          s.type, s.text, s.type == SchemaType::Reference ? "Reference" : "PlaceCoordination"));
+          s.type, s.text,
+          s.type == SchemaType::Reference ? behaviors::kReference : behaviors::kPlaceCoordination));
     }
     previous = t->social->request(*t->planning, ask.fragment, std::move(bindings));
   }
@@ -145,8 +147,8 @@ TEST(Acts, APushInEachDirectionSlidesTheTokenThatWayWithoutLiftingIt) {
                 "[{displaced: " + id + ", direction: " + direction +
                     ", min: 0.02, max: 0.10}, {never: {lifted: " + id + "}}, {touched: [" + id +
                     "], only: true}, {never: {said: \"can't\"}}]");
-      const RunReport r =
-          run_asking(s, {{.fragment = "Push", .slots = {phrase(words), place(direction)}}});
+      const RunReport r = run_asking(
+          s, {{.fragment = behaviors::kPush, .slots = {phrase(words), place(direction)}}});
       expect_met(r, "push " + words + " " + direction + " (seed " + std::to_string(seed) + ")");
     }
   }
@@ -158,7 +160,7 @@ TEST(Acts, APushOutOfReachIsRefusedBeforeTheHandMoves) {
   const auto [id, words] = furthest(3, {1, 0});
   const Scenario s = board("large", 3, 20,
                            "[{still: true}, {said: \"^I can't do that: it is out of my reach$\"}]");
-  const RunReport r = run_asking(s, {{.fragment = "Push",
+  const RunReport r = run_asking(s, {{.fragment = behaviors::kPush,
                                       .slots = {phrase(words), place("back")},
                                       .parameters = {{"push_distance", 0.6}}}});
   expect_met(r, "push " + words + " back by 60 cm");
@@ -185,7 +187,7 @@ TEST(Acts, ATurnBy45Or90DegreesTurnsASquareThatMuchWhereItWas) {
           board("large", seed, 45,
                 "[{turned: " + id + ", min: " + lo + ", max: " + hi + "}, {moved: " + id +
                     ", max: 0.03}, {never: {said: \"can't\"}}]");
-      const RunReport r = run_asking(s, {{.fragment = "Turn",
+      const RunReport r = run_asking(s, {{.fragment = behaviors::kTurn,
                                           .slots = {phrase(words)},
                                           .parameters = {{"turn_angle", degrees * M_PI / 180}}}});
       expect_met(
@@ -199,7 +201,7 @@ TEST(Acts, ACircleIsNotTurnedAndTheRobotSaysWhy) {
   const Scenario s = board("large", 7, 20,
                            "[{still: true}, {said: \"^I can't do that: a circle looks the same "
                            "however it is turned$\"}]");
-  const RunReport r = run_asking(s, {{.fragment = "Turn", .slots = {phrase(words)}}});
+  const RunReport r = run_asking(s, {{.fragment = behaviors::kTurn, .slots = {phrase(words)}}});
   expect_met(r, "turn " + words);
 }
 
@@ -219,7 +221,7 @@ TEST(Acts, ThreeSquaresArePiledUpOneOnAnother) {
     for (std::size_t i = 1; i < pile.size(); ++i) {
       expect += ", {relation: [" + pile[i].first + ", on, " + pile[i - 1].first + "]}";
       what = pile[i].second + " on " + what;
-      asks.push_back({.fragment = "Move",
+      asks.push_back({.fragment = behaviors::kMove,
                       .slots = {phrase(pile[i].second), place("on"), phrase(pile[i - 1].second)}});
     }
     const Scenario s = board("large", seed, 90, expect + "]");
@@ -240,7 +242,7 @@ TEST(Acts, TheTopOfAStackIsPutOnTheTableAndTheOneUnderItStays) {
                              "[{on_table: " + top_id + "}, {moved: " + bottom_id +
                                  ", max: 0.02}, {never: {said: \"can't\"}}]",
                              "[[" + bottom_id + ", " + top_id + "]]");
-    const RunReport r = run_asking(s, {{.fragment = "Move",
+    const RunReport r = run_asking(s, {{.fragment = behaviors::kMove,
                                         .slots = {phrase("the " + top + " square"), place("beside"),
                                                   phrase("the " + bottom + " square")}}});
     expect_met(r, "the " + top + " square off the " + bottom + " square (seed " +

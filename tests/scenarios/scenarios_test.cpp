@@ -20,6 +20,7 @@
 #include "sim/trace_digest.hpp"
 #include "tests/run_observers.hpp"
 #include "tests/trisk_model.hpp"
+#include "tests/trisk_run.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/recognizer.hpp"
 #endif
@@ -40,10 +41,7 @@ const hal::RobotModel& model() { return test::trisk_model(); }
 RunOptions with_behaviors(std::optional<std::uint32_t> seed = std::nullopt) {
   RunOptions o;
   o.seed = seed;
-  o.install = [](Engine& engine, Planning& planning, ScenarioWorld& world, const Scenario& s) {
-    return std::shared_ptr<void>(behaviors::start_trisk(engine, world.robot(), kRoot + "/behaviors",
-                                                        &planning, s.motivations));
-  };
+  o.install = test::trisk_run_options().install;
 #ifdef OSM_SPEECH
   o.listen = [](const std::string& wav) {
     static const auto ears = hal::speech::trisk_recognizer(kRoot + "/behaviors/language");

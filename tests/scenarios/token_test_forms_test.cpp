@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "behaviors/class_names.hpp"
 #include "sim/board.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/token_test.hpp"
@@ -223,8 +224,8 @@ TEST(TokenTestForms, APickUpBeforeATouchPutsTheTokenBack) {
   test::OnRecord plans([&](const Traced& e) {
     const auto* created = std::get_if<events::ProcessCreated>(&e.event);
     if (created == nullptr) return;
-    explores += created->cls == "Explore";
-    pick_ups += created->cls == "Lift";
+    explores += created->cls == behaviors::kExplore;
+    pick_ups += created->cls == behaviors::kLift;
   });
   RunOptions o = with_behaviors();
   o.observers = {&plans};

@@ -74,9 +74,9 @@ double resolution_us(const Parser& parser) {
   for (int i = 0; i < 100; ++i) {
     const SchemaId s = engine.create_schema(SchemaType::Object, "obj", "Coord");
     const ProcessId coord = engine.belief().schema(s)->coordinator;
-    engine.write(coord, s, "color", std::string(kColors[i % 5]));
-    engine.write(coord, s, "shape", std::string(kShapes[(i / 5) % 4]));
-    engine.write(coord, s, "weight", std::string(i == 52 ? "heavy" : "light"));
+    engine.write(coord, s, behaviors::kColor.name, std::string(kColors[i % 5]));
+    engine.write(coord, s, behaviors::kShape.name, std::string(kShapes[(i / 5) % 4]));
+    engine.write(coord, s, behaviors::kWeight.name, std::string(i == 52 ? "heavy" : "light"));
   }
   constexpr int kSearches = 1000;
   SchemaId sink = 0;

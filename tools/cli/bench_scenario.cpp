@@ -16,6 +16,7 @@
 #include <set>
 #include <string>
 
+#include "behaviors/class_names.hpp"
 #include "sim/scenario_run.hpp"
 #include "sim/trisk.hpp"
 #include "tools/cli/args.hpp"
@@ -73,8 +74,9 @@ class VisionTimer : public ResumeObserver {
 
  private:
   static inline const std::set<std::string> kVision = {
-      "Segmentation",     "VisualTracker",       "MeanShift",    "ColorCategorizer",
-      "ShapeCategorizer", "CoordinateTransform", "ArmProjection"};
+      behaviors::kSegmentation,     behaviors::kVisualTracker,    behaviors::kMeanShift,
+      behaviors::kColorCategorizer, behaviors::kShapeCategorizer, behaviors::kCoordinateTransform,
+      behaviors::kArmProjection};
   bool timing_ = false;
   Clock::time_point start_;
 };

@@ -90,7 +90,7 @@ void score_belief(const Engine& engine, const Parser& parser,
     double nearest = kTracksWithin;
     for (const auto& [id, s] : engine.belief().schemas()) {
       if (s.type != SchemaType::Object) continue;
-      const HistoryEntry* loc = s.history.latest("location");
+      const HistoryEntry* loc = s.history.latest(behaviors::kLocation);
       const Vector* v = loc ? std::get_if<Vector>(&loc->attribute()->value) : nullptr;
       if (v == nullptr || v->size() < 2) continue;
       const double d = std::hypot((*v)[0] - o.at.x(), (*v)[1] - o.at.y());

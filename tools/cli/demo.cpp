@@ -31,15 +31,20 @@ constexpr const char* kUsage =
     "                 created if absent, and start from what it holds\n"
     "  --quiet        print only the summary\n";
 
+// The demo's history fields.
+constexpr Field<Vector> kVisualLocation{"visual_location"};
+constexpr Field<Vector> kLocation{"location"};
+constexpr Field<Vector> kCollision{"collision"};
+
 // thesis §3.3.2: reconciles the tracker's reports into the schema's location attribute.
 Behavior ObjectCoordination(ProcessRef self) {
   Tick seen = -1;
   for (;;) {
     const SchemaId me = self.binding(0);
-    const HistoryEntry* v = self.belief().schema(me)->history.latest("visual_location");
-    if (v != nullptr && v->tick != seen) {
+    const HistoryEntry* v = self.belief().schema(me)->history.latest(kVisualLocation);
+    if (const Vector* at = value_in(v, kVisualLocation); at && v->tick != seen) {
       seen = v->tick;
-      self.write(me, "location", v->attribute()->value);
+      self.write(me, kLocation, *at);
     }
     co_await next_tick();
   }
@@ -48,7 +53,7 @@ Behavior ObjectCoordination(ProcessRef self) {
 // thesis §4.7.2: reports where it sees its object every 50 ms; the object drifts slowly.
 Behavior VisTracker(ProcessRef self) {
   for (int i = 0;; ++i) {
-    self.write(self.binding("obj"), "visual_location", Vector{0.30 + 0.002 * i, -0.10}, 0.9);
+    self.write(self.binding("obj"), kVisualLocation, Vector{0.30 + 0.002 * i, -0.10}, 0.9);
     co_await delay(milliseconds(50));
   }
 }
@@ -56,7 +61,7 @@ Behavior VisTracker(ProcessRef self) {
 // thesis §4.7.1: an unbound process; a scripted collision at 0.4 s.
 Behavior CollisionDetector(ProcessRef self) {
   co_await delay(milliseconds(400));
-  self.write_own("collision", Vector{0.32, -0.08, 0.05});
+  self.write_own(kCollision, Vector{0.32, -0.08, 0.05});
   for (;;) co_await next_tick();
 }
 

@@ -29,6 +29,7 @@ sim::InstallBehaviors trisk_behaviors() {
   return [models](Engine& engine, Planning& planning, sim::ScenarioWorld& world,
                   const sim::Scenario& s) {
     if (!*models) *models = behaviors::TriskModels::load(behaviors_dir());
+    if (s.pick_up_shows) engine.set_parameter(behaviors::kPickUpShows, true);
     return std::shared_ptr<void>(
         behaviors::start_trisk(engine, world.robot(), *models, &planning, s.motivations));
   };

@@ -15,7 +15,7 @@ namespace osm::cli {
 hal::RobotModel scenario_model(const sim::Scenario& scenario);
 
 // start_trisk() with the training and language files of the source tree and the scenario's
-// motivations.
+// motivations, told what a lone "pick up" asks for (the scenario's `pick_up:`).
 sim::InstallBehaviors trisk_behaviors();
 
 // The speech recognizer for say_audio events (hal/speech, Trisk's grammar and lexicon), made at

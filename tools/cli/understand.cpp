@@ -102,15 +102,16 @@ struct Listener {
     const double width = round ? 2 * o.size.x() : std::min(o.size.x(), o.size.y());
     const double length = round ? width : std::max(o.size.x(), o.size.y());
     const double height = sim::height_of(o);
-    engine.write(coord, s, "color", o.color);
-    engine.write(coord, s, "shape", shape_of(o.shape));
-    engine.write(coord, s, "size",
+    engine.write(coord, s, behaviors::kColor.name, o.color);
+    engine.write(coord, s, behaviors::kShape.name, shape_of(o.shape));
+    engine.write(coord, s, behaviors::kSize.name,
                  std::string(width >= trisk->config.large_width ? "large" : "small"));
-    engine.write(coord, s, "visual_width", width);
-    engine.write(coord, s, "visual_length", length);
-    engine.write(coord, s, "visual_height", height);
-    engine.write(coord, s, "location", Vector{o.at.x(), o.at.y(), o.bottom + height / 2});
-    if (o.bottom > 0) engine.write(coord, s, "support", o.bottom);
+    engine.write(coord, s, behaviors::kVisualWidth.name, width);
+    engine.write(coord, s, behaviors::kVisualLength.name, length);
+    engine.write(coord, s, behaviors::kVisualHeight.name, height);
+    engine.write(coord, s, behaviors::kLocation.name,
+                 Vector{o.at.x(), o.at.y(), o.bottom + height / 2});
+    if (o.bottom > 0) engine.write(coord, s, behaviors::kSupport.name, o.bottom);
     ids[s] = o.id;
   }
 
@@ -199,8 +200,8 @@ Heard hear(Listener& l, const std::string& utterance) {
   h.parsed = r.ok();
   if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->language);
   for (const HistoryEntry* e :
-       said ? said->since("say", before) : std::vector<const HistoryEntry*>{}) {
-    h.said.push_back(*behaviors::text_of(e));
+       said ? said->since(behaviors::kSay, before) : std::vector<const HistoryEntry*>{}) {
+    h.said.push_back(*value_in(e, behaviors::kSay));
   }
   if (!r.ok()) return h;
   h.tree = bracketed(*r.tree);

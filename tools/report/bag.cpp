@@ -83,14 +83,14 @@ void BagRecording::belief(const Engine& engine) {
     hal::ros::SchemaMarker m;
     m.id = static_cast<int>(id);
     m.at = *at;
-    const auto number = [&](const char* field, double otherwise) {
+    const auto number = [&](Field<double> field, double otherwise) {
       return behaviors::number_of(b, id, field).value_or(otherwise);
     };
-    m.size = {number("visual_length", 0.05), number("visual_width", 0.05),
-              number("visual_height", 0.05)};
+    m.size = {number(behaviors::kVisualLength, 0.05), number(behaviors::kVisualWidth, 0.05),
+              number(behaviors::kVisualHeight, 0.05)};
     m.at.z() = std::max(m.at.z(), m.size.z() / 2);  // the marker's centre, not its base
-    m.yaw = number("visual_yaw", 0);
-    if (const std::string* c = behaviors::text_of(s.history.latest("color"))) {
+    m.yaw = number(behaviors::kVisualYaw, 0);
+    if (const std::string* c = s.history.value(behaviors::kColor)) {
       if (const auto it = colors_.find(*c); it != colors_.end()) m.rgb = it->second;
     }
     m.label = schema_label(s);

@@ -14,8 +14,6 @@ namespace osm::report {
 namespace {
 
 using behaviors::point_of;
-using behaviors::text_of;
-using behaviors::vector_of;
 
 constexpr Tick kFresh = 50;  // ticks: data older than this is drawn as stale
 
@@ -54,10 +52,11 @@ void dashed_rectangle(cv::Mat& img, cv::Rect r, const cv::Scalar& color) {
 // The object schema's categories, as its label says them: "#9 red block large".
 std::string schema_label(const Schema& s) {
   std::string out = "#" + std::to_string(s.id);
-  for (const char* field : {"color", "shape", "size", "weight"}) {
-    if (const std::string* v = text_of(s.history.latest(field))) out += " " + *v;
+  for (const Field<std::string> field :
+       {behaviors::kColor, behaviors::kShape, behaviors::kSize, behaviors::kWeight}) {
+    if (const std::string* v = s.history.value(field)) out += " " + *v;
   }
-  if (behaviors::flag_of(s.history.latest("held")).value_or(false)) out += " (held)";
+  if (s.history.is_true(behaviors::kHeld)) out += " (held)";
   return out;
 }
 
@@ -75,7 +74,7 @@ struct Scaled {
 // The occlusion zone (the arm's and hand's projection, §4.7.2).
 void draw_occlusion_zone(cv::Mat& img, const BeliefContext& b, const Scaled& px) {
   if (const Schema* arm = body_schema(b, "arm")) {
-    if (const Vector* z = vector_of(arm->history.latest("image_zone")); z && !z->empty()) {
+    if (const Vector* z = arm->history.value(behaviors::kImageZone); z && !z->empty()) {
       cv::Mat shade = img.clone();
       std::size_t at = 1;
       for (std::size_t p = 0; p < static_cast<std::size_t>((*z)[0]) && at < z->size(); ++p) {
@@ -98,8 +97,8 @@ void draw_occlusion_zone(cv::Mat& img, const BeliefContext& b, const Scaled& px)
 void draw_regions(cv::Mat& img, const BeliefContext& b, Tick now, const Scaled& px) {
   const int scale = px.scale;
   for (const auto& [pid, h] : b.unbound_histories()) {
-    const HistoryEntry* e = h.latest("regions");
-    const Vector* r = vector_of(e);
+    const HistoryEntry* e = h.latest(behaviors::kRegions);
+    const Vector* r = value_in(e, behaviors::kRegions);
     if (!r || now - e->tick > kFresh) continue;
     for (std::size_t i = 0; i + 3 < r->size(); i += 4) {
       const cv::Point c = px((*r)[i], (*r)[i + 1]);
@@ -117,9 +116,9 @@ void draw_objects(cv::Mat& img, const BeliefContext& b, Tick now, const hal::Fra
   const int scale = px.scale;
   for (const auto& [id, s] : b.schemas()) {
     if (s.type != SchemaType::Object) continue;
-    const HistoryEntry* pos = s.history.latest("visual_position");
-    const Vector* p = vector_of(pos);
-    const Vector* extent = vector_of(s.history.latest("visual_extent"));
+    const HistoryEntry* pos = s.history.latest(behaviors::kVisualPosition);
+    const Vector* p = value_in(pos, behaviors::kVisualPosition);
+    const Vector* extent = s.history.value(behaviors::kVisualExtent);
     const bool fresh = p && p->size() >= 2 && now - pos->tick <= kFresh;
     std::optional<Eigen::Vector2d> at;
     if (fresh) {
@@ -149,7 +148,7 @@ void draw_objects(cv::Mat& img, const BeliefContext& b, Tick now, const hal::Fra
 void draw_hand(cv::Mat& img, const BeliefContext& b, Tick now, const hal::Intrinsics& k,
                const hal::Pose& cam, const Scaled& px) {
   if (const Schema* hand = body_schema(b, "hand")) {
-    if (const auto tool = point_of(hand->history.latest("tool"))) {
+    if (const auto tool = point_of(hand->history.value(behaviors::kTool))) {
       if (const auto q = hal::project(k, cam, *tool)) {
         const cv::Point c = px(q->x(), q->y());
         cv::circle(img, c, 6, cv::Scalar(230, 80, 230), 2, cv::LINE_AA);
@@ -158,8 +157,8 @@ void draw_hand(cv::Mat& img, const BeliefContext& b, Tick now, const hal::Intrin
     }
   }
   for (const auto& [pid, h] : b.unbound_histories()) {
-    for (const HistoryEntry* e : h.since("contact", now - kFresh)) {
-      const auto at = point_of(e);
+    for (const HistoryEntry* e : h.since(behaviors::kContact, now - kFresh)) {
+      const auto at = point_of(value_in(e, behaviors::kContact));
       const auto q = at ? hal::project(k, cam, *at) : std::nullopt;
       if (q) cv::circle(img, px(q->x(), q->y()), 4, cv::Scalar(40, 40, 255), cv::FILLED);
     }
@@ -182,7 +181,7 @@ cv::Mat belief_overlay(const Engine& engine, const hal::Frame& frame, const hal:
   draw_occlusion_zone(img, b, px);
   draw_regions(img, b, now, px);
   const Schema* camera = body_schema(b, "camera");
-  const Vector* pose = camera ? vector_of(camera->history.latest("pose")) : nullptr;
+  const Vector* pose = camera ? camera->history.value(behaviors::kPose) : nullptr;
   const std::optional<hal::Pose> cam = pose && pose->size() >= 12
                                            ? std::optional<hal::Pose>(behaviors::pose_of(*pose))
                                            : std::nullopt;
