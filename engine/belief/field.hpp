@@ -6,6 +6,7 @@
 #pragma once
 #include <concepts>
 #include <string_view>
+#include <type_traits>
 
 #include "engine/base/value.hpp"
 
@@ -17,6 +18,18 @@ enum class FieldType { Flag, Number, Vector, Text };
 template <class T>
 concept FieldValue = std::same_as<T, bool> || std::same_as<T, double> || std::same_as<T, Vector> ||
     std::same_as<T, std::string>;
+
+// What may be written to a field of type T: a flag takes only a bool, a number any arithmetic
+// value but a bool, a vector or text what converts to it.
+template <class T, class U>
+constexpr bool writable_as() {
+  using V = std::remove_cvref_t<U>;
+  if constexpr (std::same_as<T, bool>) return std::same_as<V, bool>;
+  if constexpr (std::same_as<T, double>) return std::is_arithmetic_v<V> && !std::same_as<V, bool>;
+  return std::convertible_to<U, T>;
+}
+template <class T, class U>
+concept WritableAs = writable_as<T, U>();
 
 template <FieldValue T>
 constexpr FieldType field_type() {

@@ -38,16 +38,17 @@ class ProcessRef {
   // thesis §3.3.1: a bound process writes only to the histories of the schemas it is bound to;
   // an unbound process (a class with no slots) writes to its own. Anything else throws
   // PermissionError, which fails the process.
-  // The value is of the field's type (engine/belief/field.hpp).
-  template <FieldValue T>
-  void write(SchemaId schema, Field<T> field, std::type_identity_t<T> value,
+  // The value is of the field's type (engine/belief/field.hpp's WritableAs).
+  template <FieldValue T, class U>
+  requires WritableAs<T, U>
+  void write(SchemaId schema, Field<T> field, U&& value,
              std::optional<double> confidence = std::nullopt) const {
-    write_value(schema, field.name, Value(std::move(value)), confidence);
+    write_value(schema, field.name, Value(T(std::forward<U>(value))), confidence);
   }
-  template <FieldValue T>
-  void write_own(Field<T> field, std::type_identity_t<T> value,
-                 std::optional<double> confidence = std::nullopt) const {
-    write_own_value(field.name, Value(std::move(value)), confidence);
+  template <FieldValue T, class U>
+  requires WritableAs<T, U>
+  void write_own(Field<T> field, U&& value, std::optional<double> confidence = std::nullopt) const {
+    write_own_value(field.name, Value(T(std::forward<U>(value))), confidence);
   }
   // thesis §4.6: a tracker that lost its object says so — the vector field holds "unknown".
   void write_unknown(SchemaId schema, Field<Vector> field) const {

@@ -126,6 +126,33 @@ TEST_F(Belief, UnboundProcessWritesToItsOwnHistory) {
   EXPECT_THROW(e.write(c, obj, "contact", 1.0), PermissionError);
 }
 
+// A field's handle carries its type: a value of another type is not written (it does not
+// compile — a number to a flag, a flag to a number, text to a vector), and a read answers with
+// the field's type, or nothing when the value is of another (a lost tracker's "unknown").
+template <class F, class V>
+constexpr bool writable = requires(ProcessRef r, F f, V v) {
+  r.write(SchemaId{}, f, v);
+};
+static_assert(writable<Field<bool>, bool> && writable<Field<double>, int> &&
+              writable<Field<Vector>, Vector> && writable<Field<std::string>, const char*>);
+static_assert(!writable<Field<bool>, double> && !writable<Field<double>, bool> &&
+              !writable<Field<Vector>, std::string> && !writable<Field<std::string>, double>);
+
+TEST(History, AFieldIsReadAsItsTypeAndAnotherTypeReadsAsNothing) {
+  constexpr Field<Vector> kWhere{"where"};
+  constexpr Field<bool> kHeld{"held"};
+  InteractionHistory h;
+  h.append({.tick = 1, .data = Attribute{"held", true, std::nullopt}});
+  h.append({.tick = 2, .data = Attribute{"where", Vector{0.1, 0.2}, std::nullopt}});
+  ASSERT_NE(h.value(kWhere), nullptr);
+  EXPECT_EQ(*h.value(kWhere), (Vector{0.1, 0.2}));
+  EXPECT_TRUE(h.is_true(kHeld));
+  h.append({.tick = 3, .data = Attribute{"where", std::string("unknown"), std::nullopt}});
+  EXPECT_EQ(h.value(kWhere), nullptr) << "lost: no location";
+  EXPECT_EQ(h.latest(kWhere)->tick, 3) << "though the entry says when it was lost";
+  EXPECT_FALSE(h.is_true(Field<bool>{"never_written"}));
+}
+
 TEST_F(Belief, SchemaComesWithItsCoordinationProcess) {
   SchemaId obj = e.create_schema(SchemaType::Object, "obj", "Coord");
   const Schema* s = e.belief().schema(obj);
