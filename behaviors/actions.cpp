@@ -64,8 +64,8 @@ std::optional<Vector3d> object_at(ProcessRef self, std::size_t slot) {
 
 // The fingertip onto the object's top, the hand turned every 30° from square to the reach, for
 // the most room from the neighbours (hand_clearance.hpp).
-std::optional<Aim> aim_tap(Trisk& t, const BeliefContext& b, SchemaId obj, const Vector3d& at,
-                           double top, const Fingertip& tip) {
+std::optional<Aim> aim_tap(const Trisk& t, hal::CollisionVolumes& volumes, const BeliefContext& b,
+                           SchemaId obj, const Vector3d& at, double top, const Fingertip& tip) {
   std::vector<hal::Pose> turns;
   for (int k = 0; k < 12; ++k) {
     hal::Pose touch = hal::from_above(Vector3d::Zero(), std::atan2(at.y(), at.x()) + k * M_PI / 6);
@@ -74,7 +74,7 @@ std::optional<Aim> aim_tap(Trisk& t, const BeliefContext& b, SchemaId obj, const
     turns.push_back(touch);
   }
   const hal::HandConfig& hand = t.robot.hand.config();
-  return roomiest(t, neighbours(b, obj, at), turns,
+  return roomiest(t, volumes, neighbours(b, obj, at), turns,
                   {hand.closed_angle, hand.closed_angle, hand.point_angle, 0.0});
 }
 
@@ -107,7 +107,8 @@ Behavior MoveTo(ProcessRef self, Trisk* t) {
   const auto at = object_at(self, 0);
   if (!at) co_return Outcome::failure("the object has no location");
   const hal::Hand& hand = t->robot.hand;
-  const auto aim = roomiest(*t, neighbours(self.belief(), obj, *at),
+  hal::CollisionVolumes volumes(t->robot.model);
+  const auto aim = roomiest(*t, volumes, neighbours(self.belief(), obj, *at),
                             grasp_turns(self.belief(), obj, *at, t->actions.grasp_height),
                             {hand.finger(0), hand.finger(1), hand.finger(2), hand.spread_angle()});
   if (!aim) co_return Outcome::failure("I cannot reach it");
@@ -245,12 +246,13 @@ Behavior TapDown(ProcessRef self, Trisk* t) {
   const SchemaId obj = self.binding(0);
   const ActionConfig& a = t->actions;
   const Fingertip tip = pointing_fingertip(*t);
+  hal::CollisionVolumes volumes(t->robot.model);
   for (int attempt = 1;; ++attempt) {
     const auto at = object_at(self, 0);
     if (!at) co_return Outcome::failure("the object has no location");
     const double support = support_of(self.belief(), obj);
     const double top = support + 2 * (at->z() - support);
-    const auto aim = aim_tap(*t, self.belief(), obj, *at, top, tip);
+    const auto aim = aim_tap(*t, volumes, self.belief(), obj, *at, top, tip);
     if (!aim) co_return Outcome::failure("I cannot reach it");
     if (aim->clearance < a.tap_clearance) {
       co_return Outcome::failure("there is no room for my finger beside it");
@@ -335,8 +337,9 @@ Behavior ShapeForGrasp(ProcessRef self, Trisk* t) {
   if (at) {
     const std::vector<hal::Obstacle> around = neighbours(b, obj, *at);
     const std::vector<hal::Pose> turns = grasp_turns(b, obj, *at, t->actions.grasp_height);
+    hal::CollisionVolumes volumes(t->robot.model);
     for (double q = hand.open_angle; q < opening; q += 0.05) {
-      const auto aim = roomiest(*t, around, turns, {q, q, q, 0.0});
+      const auto aim = roomiest(*t, volumes, around, turns, {q, q, q, 0.0});
       if (aim && aim->clearance >= t->actions.grasp_clearance) {
         opening = q;
         break;
@@ -356,7 +359,7 @@ Behavior LetGo(ProcessRef self, Trisk* t) {
 
 Behavior AvoidCollision(ProcessRef self, Trisk* t) {
   const HistoryEntry* newest = nullptr;
-  for (ProcessId source : t->contact_sources) {
+  for (ProcessId source : t->ids().contact_sources) {
     const InteractionHistory* h = self.belief().unbound_history(source);
     const HistoryEntry* e = h ? h->latest(kCollision) : nullptr;
     if (e && (!newest || e->tick > newest->tick)) newest = e;
@@ -405,7 +408,7 @@ Behavior Weigh(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_actions(Trisk& t, const TriskStart&) {
+void define_actions(Trisk& t, TriskStart&) {
   using K = ProcessKind;
   const std::vector<BindingSlot> object = {{"obj", SchemaType::Object}};
   const auto arm = [&](const char* name, std::vector<BindingSlot> slots,

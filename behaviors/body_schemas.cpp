@@ -11,6 +11,7 @@
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
 #include "hal/camera_geometry.hpp"
+#include "hal/collision_volumes.hpp"
 
 namespace osm::behaviors {
 namespace {
@@ -100,12 +101,13 @@ Behavior CameraCoordination(ProcessRef self, Trisk* t) {
 // The arm's and hand's boxes projected into the image: per box the convex hull of its corners,
 // written as [boxes, n1, u, v, …, n2, …] whenever the arm or the camera moves.
 Behavior ArmProjection(ProcessRef self, Trisk* t) {
+  hal::CollisionVolumes volumes(t->robot.model);  // posed by this process only
   Tick arm_seen = -1, hand_seen = -1, camera_seen = -1;
   std::vector<Eigen::Vector2d> corners;
   for (;;) {
-    const Schema* arm = self.belief().schema(t->arm_schema);
-    const Schema* hand = self.belief().schema(t->hand_schema);
-    const Schema* camera = self.belief().schema(t->camera_schema);
+    const Schema* arm = self.belief().schema(t->ids().arm_schema);
+    const Schema* hand = self.belief().schema(t->ids().hand_schema);
+    const Schema* camera = self.belief().schema(t->ids().camera_schema);
     const HistoryEntry* joints = arm ? arm->history.latest(kJoints) : nullptr;
     const HistoryEntry* fingers = hand ? hand->history.latest(kJoints) : nullptr;
     const HistoryEntry* pose = camera ? camera->history.latest(kPose) : nullptr;
@@ -114,13 +116,13 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
       arm_seen = joints->tick;
       hand_seen = fingers->tick;
       camera_seen = pose->tick;
-      t->volumes.set_angles(t->arm_joints, *value_in(joints, kJoints));
-      t->volumes.set_angles(t->hand_joints, *value_in(fingers, kJoints));
+      volumes.set_angles(t->arm_joints, *value_in(joints, kJoints));
+      volumes.set_angles(t->hand_joints, *value_in(fingers, kJoints));
       const hal::Pose cam = pose_of(*value_in(pose, kPose));
       const hal::Intrinsics intr = t->robot.camera.intrinsics();
       Vector zone = {0};
       const Eigen::Isometry3d to_optical = hal::optical_from_link() * cam.inverse();
-      for (const hal::PosedBox& box : t->volumes.boxes()) {
+      for (const hal::PosedBox& box : volumes.boxes()) {
         if (*box.link == "torso") continue;  // below the camera, never over the table
         // The box's corners in the optical frame, clipped to the part in front of the camera
         // (the upper arm passes beside the camera and can be half behind it): the corners in
@@ -156,7 +158,7 @@ Behavior ArmProjection(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_body_schemas(Trisk& t, const TriskStart&) {
+void define_body_schemas(Trisk& t, TriskStart&) {
   using K = ProcessKind;
   const auto coordination = [&](const char* name, Behavior (*fn)(ProcessRef, Trisk*)) {
     define(t, {.name = name, .kind = K::Coordination, .slots = {{"body", SchemaType::Body}}}, fn);

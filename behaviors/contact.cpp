@@ -25,19 +25,21 @@
 #include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
 #include "engine/core/awaitables.hpp"
+#include "hal/collision_volumes.hpp"
 
 namespace osm::behaviors {
 namespace {
 
 Behavior LocationCollision(ProcessRef self, Trisk* t) {
+  hal::CollisionVolumes volumes(t->robot.model);  // posed by this process only
   std::array<double, 4> fingers{};
   bool touching = false;
   for (;;) {
-    t->volumes.set_angles(t->arm_joints, t->robot.arm.positions());
+    volumes.set_angles(t->arm_joints, t->robot.arm.positions());
     for (int f = 0; f < 3; ++f) fingers[static_cast<std::size_t>(f)] = t->robot.hand.finger(f);
     fingers[3] = t->robot.hand.spread_angle();
-    t->volumes.set_angles(t->hand_joints, fingers);
-    const std::span<const hal::VolumeContact> contacts = t->volumes.check(t->actions.volume_margin);
+    volumes.set_angles(t->hand_joints, fingers);
+    const std::span<const hal::VolumeContact> contacts = volumes.check(t->actions.volume_margin);
     if (!contacts.empty() && !touching) {
       self.write_own(kCollision, point_value(contacts.front().point));
       self.write_own(kCollisionWith, *contacts.front().other);
@@ -185,7 +187,7 @@ Behavior GraspDetection(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_contact(Trisk& t, const TriskStart&) {
+void define_contact(Trisk& t, TriskStart&) {
   for (auto [name, fn] :
        {std::pair<const char*, TriskBehavior>{kLocationCollision, LocationCollision},
         std::pair<const char*, TriskBehavior>{kTorqueCollision, TorqueCollision},

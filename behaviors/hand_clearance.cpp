@@ -1,6 +1,7 @@
 // thesis §4.7.1 — the hand among the neighbours; see hand_clearance.hpp.
 #include "behaviors/hand_clearance.hpp"
 
+#include <urdf_model/model.h>
 #include <algorithm>
 #include <cmath>
 
@@ -11,24 +12,33 @@ namespace {
 
 using Eigen::Vector3d;
 
+// Finger 3's collision box in its link's frame: the model's, as the collision volumes pose it.
+struct LinkBox {
+  hal::Pose offset = hal::Pose::Identity();
+  Vector3d size = Vector3d::Zero();
+};
+LinkBox finger_box(const hal::RobotModel& model) {
+  LinkBox out;
+  for (const urdf::CollisionSharedPtr& c : model.urdf().getLink("finger_3_link")->collision_array) {
+    if (!c || !c->geometry || c->geometry->type != urdf::Geometry::BOX) continue;
+    const auto& box = static_cast<const urdf::Box&>(*c->geometry);
+    out = {hal::from_urdf(c->origin), Vector3d(box.dim.x, box.dim.y, box.dim.z)};
+  }
+  return out;
+}
+
 // The corners of finger 3's box in the tool frame with the finger at `angle`.
 std::array<Vector3d, 8> finger_corners(const Trisk& t, double angle) {
   const hal::RobotModel& model = t.robot.model;
   const hal::Pose tool = model.chain("palm", "tool").forward({});
   const std::array<double, 1> q = {angle};
   const hal::Pose finger = tool.inverse() * model.chain("palm", "finger_3_link").forward(q);
-  const hal::PosedBox* box = nullptr;
-  for (const hal::PosedBox& b : t.volumes.boxes()) {
-    if (*b.link == "finger_3_link") box = &b;
-  }
-  // The box in its link's frame: the offset the volumes pose it with.
-  const hal::Pose offset = t.volumes.link_pose("finger_3_link").inverse() * box->pose;
+  const LinkBox box = finger_box(model);
   std::array<Vector3d, 8> out;
   for (int c = 0; c < 8; ++c) {
-    const Vector3d corner((c & 1 ? 0.5 : -0.5) * box->size.x(),
-                          (c & 2 ? 0.5 : -0.5) * box->size.y(),
-                          (c & 4 ? 0.5 : -0.5) * box->size.z());
-    out[static_cast<std::size_t>(c)] = finger * offset * corner;
+    const Vector3d corner((c & 1 ? 0.5 : -0.5) * box.size.x(), (c & 2 ? 0.5 : -0.5) * box.size.y(),
+                          (c & 4 ? 0.5 : -0.5) * box.size.z());
+    out[static_cast<std::size_t>(c)] = finger * box.offset * corner;
   }
   return out;
 }
@@ -92,16 +102,17 @@ std::vector<hal::Obstacle> neighbours(const BeliefContext& b, SchemaId obj, cons
   return out;
 }
 
-std::optional<Aim> roomiest(Trisk& t, std::span<const hal::Obstacle> obstacles,
+std::optional<Aim> roomiest(const Trisk& t, hal::CollisionVolumes& volumes,
+                            std::span<const hal::Obstacle> obstacles,
                             std::span<const hal::Pose> candidates,
                             const std::array<double, 4>& hand) {
-  t.reach_volumes.set_angles(t.hand_joints, hand);
+  volumes.set_angles(t.hand_joints, hand);
   std::optional<Aim> best;
   for (const hal::Pose& tool : candidates) {
     const hal::IkResult ik = t.robot.arm.chain().inverse(tool, t.robot.arm.positions());
     if (!ik.converged) continue;
-    t.reach_volumes.set_angles(t.arm_joints, ik.q);
-    const double room = t.reach_volumes.hand_clearance(obstacles);
+    volumes.set_angles(t.arm_joints, ik.q);
+    const double room = volumes.hand_clearance(obstacles);
     if (!best || room > best->clearance) best = Aim{tool, room};
   }
   return best;

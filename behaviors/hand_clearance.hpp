@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "behaviors/trisk.hpp"
+#include "hal/collision_volumes.hpp"
 
 namespace osm::behaviors {
 
@@ -41,12 +42,14 @@ std::vector<hal::Obstacle> neighbours(const BeliefContext& b, SchemaId obj,
 
 // Of the tool poses, the one whose hand (the arm at the inverse kinematics' solution, the hand's
 // joints at `hand`: fingers 1-3 and the spread) has the most room from the obstacles; ties keep
-// the earlier pose. Nothing if the arm reaches none of them.
+// the earlier pose. Nothing if the arm reaches none of them. `volumes` are the calling process's
+// own (hal::CollisionVolumes(robot.model)), posed here.
 struct Aim {
   hal::Pose tool;
   double clearance = 0;  // m; negative: the hand would overlap an obstacle
 };
-std::optional<Aim> roomiest(Trisk& t, std::span<const hal::Obstacle> obstacles,
+std::optional<Aim> roomiest(const Trisk& t, hal::CollisionVolumes& volumes,
+                            std::span<const hal::Obstacle> obstacles,
                             std::span<const hal::Pose> candidates,
                             const std::array<double, 4>& hand);
 

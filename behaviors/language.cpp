@@ -137,7 +137,7 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
       fragment = kMoveUnder;
     }
   }
-  return t->social->request(*t->planning, fragment, std::move(bindings), r.description);
+  return t->ids().social->request(*t->ids().planning, fragment, std::move(bindings), r.description);
 }
 
 // "Stop": every running request withdrawn (its processes cancelled: the arm holds where it is)
@@ -154,7 +154,7 @@ std::string stop(ProcessRef self, const Trisk* t, Conversation& c) {
 }
 
 Vocabulary words_of(ProcessRef self, const Trisk* t) {
-  return vocabulary(self.belief(), t->hearing, t->parser.lexicon());
+  return vocabulary(self.belief(), t->ids().hearing, t->parser.lexicon());
 }
 
 std::string described(ProcessRef self, const Trisk* t, SchemaId id) {
@@ -190,8 +190,9 @@ void ground(ProcessRef self, const Trisk* t, Phrase& p, SchemaId landmark) {
   const std::string it = " " + p.landmark->text;
   const std::size_t at = p.text.rfind(it);
   if (at == std::string::npos || self.belief().schema(landmark) == nullptr) return;
-  const std::string said = describe(self.belief(), *self.belief().schema(landmark),
-                                    vocabulary(self.belief(), t->hearing, t->parser.lexicon()));
+  const std::string said =
+      describe(self.belief(), *self.belief().schema(landmark),
+               vocabulary(self.belief(), t->ids().hearing, t->parser.lexicon()));
   p.text.replace(at, it.size(), " " + said);
   Phrase l;
   l.text = said;
@@ -254,7 +255,7 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
     return Found::Reply;
   }
   if (r.antecedent[oi] >= 0) return Found::Later;
-  std::vector<SchemaId> before = last_referents(b, t->language);
+  std::vector<SchemaId> before = last_referents(b, t->ids().language);
   if (p.anaphor == Anaphor::It || p.anaphor == Anaphor::Them) {
     const std::vector<SchemaId> like = find_every(b, p.tokens);  // "that circle": a circle
     std::erase_if(
@@ -294,7 +295,7 @@ bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, st
     for (std::size_t oi = 0; oi < u.sequence[ri].objects.size(); ++oi) {
       Phrase& p = u.sequence[ri].objects[oi];
       if (p.landmark && p.landmark->anaphor == Anaphor::It && u.sequence[ri].grounds[oi] < 0) {
-        const std::vector<SchemaId> before = last_referents(self.belief(), t->language);
+        const std::vector<SchemaId> before = last_referents(self.belief(), t->ids().language);
         if (before.size() != 1) {
           reply = "I don't know what you mean by " + p.landmark->text;
           return false;
@@ -652,7 +653,7 @@ std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u)
 std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (!u.reply.empty()) return u.reply;
   if (u.stop) return stop(self, t, c);
-  if (!t->social || !t->planning) return "I can't do that";
+  if (!t->ids().social || !t->ids().planning) return "I can't do that";
   if (u.repeat || !u.objects_alone.empty()) return follow_up(self, t, c, u);
   c.asked.reset();
   if (u.correction || u.corrected_place) return correct(self, t, c, u);
@@ -758,8 +759,8 @@ bool next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Runn
 // with the reason once one fails (a reference that found nothing: its own reason).
 void follow(ProcessRef self, Trisk* t, Conversation& c) {
   watch_referents(self, c);
-  for (; t->social && c.answered < t->social->results().size(); ++c.answered) {
-    const SocialMotivation::Result r = t->social->results()[c.answered];
+  for (; t->ids().social && c.answered < t->ids().social->results().size(); ++c.answered) {
+    const SocialMotivation::Result r = t->ids().social->results()[c.answered];
     const auto withdrawn = std::find(c.withdrawn.begin(), c.withdrawn.end(), r.root);
     if (withdrawn != c.withdrawn.end()) {
       c.withdrawn.erase(withdrawn);
@@ -813,7 +814,7 @@ std::string ask(ProcessRef self, Trisk* t, Conversation& c, const ParseNode& que
       return r;
     }
     if (p.anaphor != Anaphor::It && p.anaphor != Anaphor::Them) return resolve(b, p, true);
-    r.fit = last_referents(b, t->language);
+    r.fit = last_referents(b, t->ids().language);
     if (r.fit.empty() && held_object(b) != kNoSchema) r.fit = {held_object(b)};
     if (r.fit.size() == 1) r.referent = r.fit.front();
     r.ambiguous = r.fit.size() > 1;
@@ -873,7 +874,7 @@ Behavior Language(ProcessRef self, Trisk* t) {
   Tick read = -1;
   Conversation conversation;
   for (;;) {
-    if (const InteractionHistory* heard = self.belief().unbound_history(t->hearing)) {
+    if (const InteractionHistory* heard = self.belief().unbound_history(t->ids().hearing)) {
       std::vector<std::string> utterances;  // read before anything writes to a history
       for (const HistoryEntry* e : heard->since(kHeard, read + 1))
         utterances.push_back(*value_in(e, kHeard));
@@ -942,7 +943,7 @@ Behavior AwaitReferent(ProcessRef self) {
 
 }  // namespace
 
-void define_language(Trisk& trisk, const TriskStart& start) {
+void define_language(Trisk& trisk, TriskStart& start) {
   if (start.planning == nullptr) return;  // its requests are planned
   Planning& planning = *start.planning;
   define(trisk, {.name = kLanguage, .kind = ProcessKind::Sensory}, Language);

@@ -44,7 +44,8 @@ Behavior LookAtTable(ProcessRef self, Trisk* t) {
 // When the person was last attended to: the latest of `since`, the last thing heard and the
 // last thing said.
 Tick last_attended(const Trisk& t, const BeliefContext& b, Tick since) {
-  for (auto [process, field] : {std::pair{t.hearing, kHeard}, std::pair{t.speaking, kSaid}}) {
+  for (auto [process, field] :
+       {std::pair{t.ids().hearing, kHeard}, std::pair{t.ids().speaking, kSaid}}) {
     const InteractionHistory* h = b.unbound_history(process);
     const HistoryEntry* e = h ? h->latest(field) : nullptr;
     if (e) since = std::max(since, e->tick);
@@ -84,7 +85,7 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
   Tick read = -1;
   std::deque<std::string> to_say;  // asked, not yet said
   for (;;) {
-    if (const InteractionHistory* h = self.belief().unbound_history(t->language)) {
+    if (const InteractionHistory* h = self.belief().unbound_history(t->ids().language)) {
       for (const HistoryEntry* e : h->since(kSay, read + 1)) to_say.push_back(*value_in(e, kSay));
     }
     read = self.now();
@@ -106,7 +107,7 @@ Behavior Speaking(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_looking(Trisk& t, const TriskStart&) {
+void define_looking(Trisk& t, TriskStart&) {
   using K = ProcessKind;
   define(t, {.name = kLookAtTable, .kind = K::Action, .resources = {"neck"}}, LookAtTable);
   define(t, {.name = kLookAtPerson, .kind = K::Action, .resources = {"neck"}}, LookAtPerson);

@@ -141,6 +141,7 @@ Behavior PushOnce(ProcessRef self, Trisk* t, Vector3d at, Vector2d to) {
   // by its volume.)
   const Vector3d side(-dir.y(), dir.x(), 0);
   const std::vector<hal::Obstacle> around = neighbours(b, obj, at);
+  hal::CollisionVolumes volumes(t->robot.model);
   const auto paddle_at = [&](double aside, double standoff) {
     const double behind = reach_back(b, obj, dir, aside, tip.wide / 2) + standoff + tip.ahead;
     const Vector3d paddle = Vector3d(at.x(), at.y(), support_of(b, obj) + a.push_height) -
@@ -149,7 +150,7 @@ Behavior PushOnce(ProcessRef self, Trisk* t, Vector3d at, Vector2d to) {
     pose.translation() =
         paddle - pose.linear() * Vector3d(tip.across.x(), tip.across.y(), tip.beyond);
     const std::array<hal::Pose, 1> poses = {pose};
-    return roomiest(*t, around, poses, push_hand(*t));
+    return roomiest(*t, volumes, around, poses, push_hand(*t));
   };
   std::optional<hal::Pose> start;
   bool reached = false;
@@ -300,7 +301,7 @@ Behavior SeeTurned(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_manipulation(Trisk& t, const TriskStart& start) {
+void define_manipulation(Trisk& t, TriskStart& start) {
   if (start.planning == nullptr) return;  // the acts are planned to
   Planning& planning = *start.planning;
   using K = ProcessKind;

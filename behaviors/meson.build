@@ -1,5 +1,5 @@
 # The parts of the Trisk instance, in the order they are defined (behaviors/README.md): NAME.cpp
-# defines `void define_NAME(Trisk&, const TriskStart&)`. A new part is its file and a line here.
+# defines `void define_NAME(Trisk&, TriskStart&)`. A new part is its file and a line here.
 trisk_parts = [
   'body_schemas',     # §4.7.1, §4.7.3 the body schemas and their coordination
   'visual_tracking',  # §4.7.2 segmentation and the visual trackers

@@ -88,7 +88,7 @@ Behavior ObjectCoordination(ProcessRef self, Trisk* t) {
       // The object has left; this process ends with it.
       self.engine().delete_schema(me, Failure::cancelled(std::string(kObjectGone), kNotWhereSeen));
     }
-    co_await next_frame(t, t->vision.frame_tick());
+    co_await next_frame(t, t->vision().frame_tick());
   }
 }
 
@@ -109,7 +109,7 @@ Behavior Categorize(ProcessRef self, Trisk* t, Field<T> observed, Field<std::str
         self.write(me, category, *settled);
       }
     }
-    co_await next_frame(t, t->vision.frame_tick());
+    co_await next_frame(t, t->vision().frame_tick());
   }
 }
 
@@ -166,20 +166,20 @@ Behavior ShapeCategorizer(ProcessRef self, Trisk* t) {
   };
   Tick previous_frame = -1;
   for (;;) {
-    const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
-    const bool fresh = track && track->seen == t->vision.frame_tick() && !track->last.occluded;
+    const vision::Track* track = t->vision().track(tracker_of(self.engine(), me));
+    const bool fresh = track && track->seen == t->vision().frame_tick() && !track->last.occluded;
     // (Its top hidden by what stands on it, what shows tells nothing of its shape.)
-    const bool covered = fresh && vision::top_covered(t->vision.segmenter(), track->last.region,
+    const bool covered = fresh && vision::top_covered(t->vision().segmenter(), track->last.region,
                                                       t->config.top_hidden);
     if (fresh && !covered && (vote.current().empty() || changed(track->last.region))) {
       recognised = track->last.region;
       const vision::TopShape top = top_shape(*self.belief().schema(me), t->config, previous_frame);
       const vision::ShapeGuess guess =
-          t->shapes.recognize(t->vision.segmenter().boundary(track->last.region), top);
+          t->shapes.recognize(t->vision().segmenter().boundary(track->last.region), top);
       if (const auto settled = vote.observe(guess.label)) self.write(me, kShape, *settled);
     }
-    previous_frame = t->vision.frame_tick();
-    co_await next_frame(t, t->vision.frame_tick());
+    previous_frame = t->vision().frame_tick();
+    co_await next_frame(t, t->vision().frame_tick());
   }
 }
 
@@ -191,14 +191,14 @@ Behavior MeanShift(ProcessRef self, Trisk* t) {
   bool following = false;
   Tick template_at = -1;
   for (;;) {
-    co_await next_frame(t, t->vision.frame_tick());
-    const hal::Frame* frame = t->robot.camera.frame(t->vision.frame_tick() - 1);
+    co_await next_frame(t, t->vision().frame_tick());
+    const hal::Frame* frame = t->robot.camera.frame(t->vision().frame_tick() - 1);
     if (frame == nullptr) continue;
     // Suspended since it set its template: the module was another object's meanwhile.
     if (self.process().resumed_at > template_at) following = false;
     if (!following) {
-      const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
-      if (track && track->seen == t->vision.frame_tick() && !track->last.occluded) {
+      const vision::Track* track = t->vision().track(tracker_of(self.engine(), me));
+      if (track && track->seen == t->vision().frame_tick() && !track->last.occluded) {
         t->mean_shift.set_template(*frame, track->last.region);
         template_at = self.now();
         following = true;
@@ -271,10 +271,10 @@ void locate(ProcessRef self, Trisk* t, SchemaId me, Sighting seen, const vision:
   double support = seen.support;
   // The region of this frame, unoccluded: its top, where the colour shows it.
   const vision::Region* region =
-      from_tracker && track && track->seen == t->vision.frame_tick() && !track->last.occluded
+      from_tracker && track && track->seen == t->vision().frame_tick() && !track->last.occluded
           ? &track->last.region
           : nullptr;
-  const vision::Segmenter& segmenter = t->vision.segmenter();
+  const vision::Segmenter& segmenter = t->vision().segmenter();
   const std::optional<vision::TopFace> top =
       region ? vision::top_face(segmenter, *region) : std::nullopt;
   // A top hidden by an object standing on it shows a few corners at most: located by them,
@@ -341,7 +341,7 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
   std::optional<TopView> last_top;
   for (;;) {
     const Schema* s = self.belief().schema(me);
-    const Schema* camera = self.belief().schema(t->camera_schema);
+    const Schema* camera = self.belief().schema(t->ids().camera_schema);
     // The mean-shift position, when it is of this frame and confident, else the tracker's.
     const HistoryEntry* visual = s->history.latest(kVisualPosition);
     const HistoryEntry* e = visual;
@@ -358,7 +358,7 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
     // its centroid pulled inside: once the object has been located whole, such a region does not
     // move it (one that only ever shows cut at the edge is located as it shows).
     const hal::Intrinsics intr = t->robot.camera.intrinsics();
-    const vision::Track* track = t->vision.track(tracker_of(self.engine(), me));
+    const vision::Track* track = t->vision().track(tracker_of(self.engine(), me));
     // (Mean shift's window, of the region's extent about its position, is cut the same way.)
     const auto at_edge = [&](double x0, double y0, double x1, double y1) {
       return x0 <= 0 || y0 <= 0 || x1 >= intr.width - 1 || y1 >= intr.height - 1;
@@ -380,13 +380,13 @@ Behavior CoordinateTransform(ProcessRef self, Trisk* t) {
       const double support = support_of(self.belief(), me);
       locate(self, t, me, {position, extent_x, from_tracker, cam, support}, track, last_top);
     }
-    co_await next_frame(t, t->vision.frame_tick());
+    co_await next_frame(t, t->vision().frame_tick());
   }
 }
 
 }  // namespace
 
-void define_object_schemas(Trisk& t, const TriskStart&) {
+void define_object_schemas(Trisk& t, TriskStart&) {
   define(t,
          {.name = kObjectCoordination,
           .kind = ProcessKind::Coordination,

@@ -137,7 +137,7 @@ Behavior Locate(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_places(Trisk& trisk, const TriskStart& start) {
+void define_places(Trisk& trisk, TriskStart& start) {
   if (start.planning == nullptr) return;  // places are planned to
   Planning& planning = *start.planning;
   define(trisk,

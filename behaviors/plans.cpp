@@ -54,7 +54,7 @@ const Vector* latest_vector(const BeliefContext& b, SchemaId s, Field<Vector> fi
 }
 
 bool hand_open(const Trisk& t, const BeliefContext& b) {
-  const Vector* q = latest_vector(b, t.hand_schema, kJoints);
+  const Vector* q = latest_vector(b, t.ids().hand_schema, kJoints);
   if (q == nullptr || q->size() < 3) return false;
   for (int f = 0; f < 3; ++f) {
     // Open is -0.3 rad; opened for a grasp among neighbours, up to a little past straight.
@@ -64,7 +64,7 @@ bool hand_open(const Trisk& t, const BeliefContext& b) {
 }
 
 bool grasping(const Trisk& t, const BeliefContext& b) {
-  const InteractionHistory* h = b.unbound_history(t.grasp_detector);
+  const InteractionHistory* h = b.unbound_history(t.ids().grasp_detector);
   return h && h->is_true(kGrasping);
 }
 
@@ -85,7 +85,7 @@ bool resting_at(const Trisk& t, const BeliefContext& b, SchemaId obj, SchemaId p
 // Whether a fingertip presses on something as high as `top` (within `on_top`): the hand came
 // down onto a top (the object was pushed under it, Interaction 4), not around the object.
 bool fingertip_on_top(const Trisk& t, const BeliefContext& b, double top) {
-  for (SchemaId finger : t.finger_schemas) {
+  for (SchemaId finger : t.ids().finger_schemas) {
     const Vector* touch = latest_vector(b, finger, kTouch);
     if (touch && touch->size() == 4 && (*touch)[0] > t.actions.touch_contact &&
         (*touch)[3] > top - t.actions.on_top) {
@@ -103,7 +103,7 @@ Behavior DescribeWeight(ProcessRef self, std::string weight) {
 }  // namespace
 
 bool looking_at_table(const Trisk& t, const BeliefContext& b) {
-  const Vector* q = latest_vector(b, t.neck_schema, kAngles);
+  const Vector* q = latest_vector(b, t.ids().neck_schema, kAngles);
   return q && q->size() == 2 && std::abs((*q)[0] - hal::kLookAtTable[0]) < 0.05 &&
          std::abs((*q)[1] - hal::kLookAtTable[1]) < 0.05;
 }
@@ -121,7 +121,7 @@ void define_conditions(Planning& planning, Trisk* t) {
   planning.define(ConditionClass{
       .name = kAtObject, .slots = {obj}, .holds = [t](const BeliefContext& b, Slots s) {
         const ActionConfig& a = t->actions;
-        const auto tool = point_of(b, t->hand_schema, kTool);
+        const auto tool = point_of(b, t->ids().hand_schema, kTool);
         const auto at = location_of(b, s[0]);
         if (!tool || !at || !hand_open(*t, b)) return false;
         const double top = 2 * (at->z() - support_of(b, s[0]));
@@ -159,7 +159,7 @@ void define_conditions(Planning& planning, Trisk* t) {
                (*p - *q).head<2>().norm() < t->actions.beside + 0.04;
       }});
   planning.define(ConditionClass{.name = kHandClear, .holds = [t](const BeliefContext& b, Slots) {
-                                   const auto tool = point_of(b, t->hand_schema, kTool);
+                                   const auto tool = point_of(b, t->ids().hand_schema, kTool);
                                    return tool && tool->z() >= t->actions.approach_height - 0.02;
                                  }});
   planning.define(ConditionClass{
@@ -255,8 +255,9 @@ void define_fragments(Planning& planning) {
 }
 
 // The primary motivations (§3.4.1) the instance is started with.
-void define_motivations(Trisk& trisk, Planning& planning,
-                        const std::vector<std::string>& motivations) {
+// The social motivation, if it is one of them (the language asks it).
+SocialMotivation* define_motivations(Planning& planning,
+                                     const std::vector<std::string>& motivations) {
   const auto wanted = [&](const char* m) {
     return std::find(motivations.begin(), motivations.end(), m) != motivations.end();
   };
@@ -268,20 +269,18 @@ void define_motivations(Trisk& trisk, Planning& planning,
     planning.add(std::make_unique<CuriosityMotivation>(kExplore, kTakeOffered,
                                                        std::string(kInsideContact.name)));
   }
-  if (wanted("social")) {
-    trisk.social =
-        static_cast<SocialMotivation*>(&planning.add(std::make_unique<SocialMotivation>()));
-  }
+  if (!wanted("social")) return nullptr;
+  return static_cast<SocialMotivation*>(&planning.add(std::make_unique<SocialMotivation>()));
 }
 
 }  // namespace
 
-void define_plans(Trisk& trisk, const TriskStart& start) {
+void define_plans(Trisk& trisk, TriskStart& start) {
   if (start.planning == nullptr) return;
   define_conditions(*start.planning, &trisk);
   define_reaction_controls(trisk, *start.planning);
   define_fragments(*start.planning);
-  define_motivations(trisk, *start.planning, start.motivations);
+  start.social = define_motivations(*start.planning, start.motivations);
 }
 
 }  // namespace osm::behaviors

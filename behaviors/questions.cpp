@@ -226,11 +226,11 @@ std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object)
                                  ? std::string(kLift)
                                  : fragment;
   const BehaviorClass* cls = t.engine.classes().find(doing);
-  if (cls == nullptr || t.planning == nullptr) return "I don't know";
+  if (cls == nullptr || t.ids().planning == nullptr) return "I don't know";
   std::vector<SchemaId> bound(cls->slots.size(), kNoSchema);
   if (!bound.empty()) bound.front() = object;
-  const double p = t.planning->predict(cls->id, bound).likelihood;
-  if (p == t.planning->config().prediction.prior_likelihood)
+  const double p = t.ids().planning->predict(cls->id, bound).likelihood;
+  if (p == t.ids().planning->config().prediction.prior_likelihood)
     return "I don't know yet: I haven't tried";
   return p > 0.5 ? "yes, I think so" : "probably not";
 }

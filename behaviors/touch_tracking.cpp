@@ -33,7 +33,7 @@ Behavior TouchTracker(ProcessRef self, Trisk* t) {
     } else {
       if (held) self.write(me, kHeld, false);
       held = false;
-      for (ProcessId source : t->contact_sources) {
+      for (ProcessId source : t->ids().contact_sources) {
         const InteractionHistory* h = self.belief().unbound_history(source);
         if (h == nullptr) continue;
         for (const Field<Vector> field : {kContact, kCollision}) {
@@ -72,7 +72,7 @@ Behavior ProvisionalTouchTracker(ProcessRef self, Trisk* t) {
 
 }  // namespace
 
-void define_touch_tracking(Trisk& t, const TriskStart&) {
+void define_touch_tracking(Trisk& t, TriskStart&) {
   define(
       t,
       {.name = kTouchTracker, .kind = ProcessKind::Sensory, .slots = {{"obj", SchemaType::Object}}},

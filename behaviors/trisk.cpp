@@ -10,11 +10,12 @@
 #include "behaviors/class_names.hpp"
 #include "behaviors/history_fields.hpp"
 #include "engine/language/grammar.hpp"
+#include "hal/collision_volumes.hpp"
 
 namespace osm::behaviors {
 
 // Every part's definitions (behaviors/meson.build's `trisk_parts`).
-#define OSM_TRISK_PART(name) void define_##name(Trisk& trisk, const TriskStart& start);
+#define OSM_TRISK_PART(name) void define_##name(Trisk& trisk, TriskStart& start);
 #include "behaviors/trisk_parts.hpp"
 #undef OSM_TRISK_PART
 
@@ -27,12 +28,10 @@ Trisk::Trisk(Engine& e, hal::Robot r, std::shared_ptr<const TriskModels> m)
       colors(models->colors),
       shapes(models->shapes),
       parser(models->parser),
-      vision(r, colors, config),
-      volumes(r.model),
-      reach_volumes(r.model),
-      arm_joints(volumes.joint_indices(r.arm.chain().movable_names())),
-      hand_joints(volumes.joint_indices(
-          std::vector<std::string>{"finger_1", "finger_2", "finger_3", "spread_1"})) {}
+      arm_joints(hal::CollisionVolumes(r.model).joint_indices(r.arm.chain().movable_names())),
+      hand_joints(hal::CollisionVolumes(r.model).joint_indices(
+          std::vector<std::string>{"finger_1", "finger_2", "finger_3", "spread_1"})),
+      vision_(r, colors, config) {}
 
 void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function) {
   cls.function = [t = &trisk, function](ProcessRef self) { return function(self, t); };
@@ -124,12 +123,15 @@ void check_declared_classes(const BehaviorRegistry& registry, std::size_t first,
 }
 
 void Trisk::start(Planning* planning, const std::vector<std::string>& motivations) {
-  this->planning = planning;
-  const TriskStart start{planning, motivations};
+  // The ids are made here only, once; ids() is const.
+  if (ids_.arm_schema != kNoSchema) throw LogicError("a Trisk instance is started once");
+  ids_.planning = planning;
+  TriskStart start{planning, motivations};
   const std::size_t first = engine.classes().size();
 #define OSM_TRISK_PART(name) define_##name(*this, start);
 #include "behaviors/trisk_parts.hpp"
 #undef OSM_TRISK_PART
+  ids_.social = start.social;
   check_declared_classes(engine.classes(), first, kTriskClasses, planning != nullptr);
   if (planning) {
     // The names every declaration gives, checked before anything runs.
@@ -137,29 +139,40 @@ void Trisk::start(Planning* planning, const std::vector<std::string>& motivation
     check_lexicon(engine, parser.lexicon());
   }
   // §3.3.3: a body schema per part, each kept by its coordination process.
-  arm_schema = engine.create_schema(SchemaType::Body, "arm", kArmCoordination);
-  engine.instantiate(kArmProjection, {arm_schema});
-  hand_schema = engine.create_schema(SchemaType::Body, "hand", kHandCoordination);
-  for (std::size_t f = 0; f < finger_schemas.size(); ++f) {
-    finger_schemas[f] = engine.create_schema(SchemaType::Body, "finger_" + std::to_string(f + 1),
-                                             kFingerCoordination);
+  ids_.arm_schema = engine.create_schema(SchemaType::Body, "arm", kArmCoordination);
+  engine.instantiate(kArmProjection, {ids_.arm_schema});
+  ids_.hand_schema = engine.create_schema(SchemaType::Body, "hand", kHandCoordination);
+  for (std::size_t f = 0; f < ids_.finger_schemas.size(); ++f) {
+    ids_.finger_schemas[f] = engine.create_schema(
+        SchemaType::Body, "finger_" + std::to_string(f + 1), kFingerCoordination);
   }
-  neck_schema = engine.create_schema(SchemaType::Body, "neck", kNeckCoordination);
-  camera_schema = engine.create_schema(SchemaType::Body, "camera", kCameraCoordination);
+  ids_.neck_schema = engine.create_schema(SchemaType::Body, "neck", kNeckCoordination);
+  ids_.camera_schema = engine.create_schema(SchemaType::Body, "camera", kCameraCoordination);
   engine.instantiate(kSegmentation);
   engine.instantiate(kLookAtTable, {}, config.look_at_table_priority);
-  hearing = engine.instantiate(kHearing);
-  if (planning) language = engine.instantiate(kLanguage);
-  speaking = engine.instantiate(kSpeaking);
+  ids_.hearing = engine.instantiate(kHearing);
+  if (planning) ids_.language = engine.instantiate(kLanguage);
+  ids_.speaking = engine.instantiate(kSpeaking);
   // In this order: of simultaneous collisions the collision reaction takes the touch's point.
   for (const char* detector : {kTouchContact, kLocationCollision, kTorqueCollision}) {
-    contact_sources.push_back(engine.instantiate(detector));
+    ids_.contact_sources.push_back(engine.instantiate(detector));
   }
-  grasp_detector = engine.instantiate(kGraspDetection);
+  ids_.grasp_detector = engine.instantiate(kGraspDetection);
+}
+
+vision::Vision& Trisk::vision_to_write(ProcessRef writer) {
+  const std::string& cls = writer.process().cls->name;
+  if (cls != kSegmentation && cls != kVisualTracker) {
+    throw PermissionError(
+        "only segmentation and the visual trackers write the segmentation "
+        "module, not " +
+        cls);
+  }
+  return vision_;
 }
 
 Trisk::Grasp& Trisk::grasp_to_write(ProcessRef writer) {
-  if (writer.id() != grasp_detector) {
+  if (writer.id() != ids_.grasp_detector) {
     throw PermissionError("only the grasp detector writes the grasp, not " +
                           writer.process().cls->name);
   }

@@ -1,12 +1,15 @@
 // thesis chapter 4: the Trisk instance of the Object Schema Model — the behavior classes that
 // turn the robot's senses into schemas and its schemas into action, over the HAL only. One
-// Trisk object holds the robot's devices and modules the processes use — the segmentation and
-// mean-shift modules, the collision volumes — and the grasp (written by the grasp detector
-// only, read by the rest) beside its read-only models (models.hpp, shared between instances),
-// and outlives the engine's processes. What else the processes tell each other goes through the
-// interaction histories: what is heard (Hearing's "heard"), to be said (Language's "say") and
-// said (Speaking's "said"), a hand that holds something other than its object (the object's
-// "not_in_hand"); who holds the mean-shift module is the engine's resource arbitration.
+// Trisk object is what the processes share beside the histories, each part with its writer:
+// the ids start() makes (frozen once it returns: ids()); the segmentation module (written by
+// Segmentation and, each its own track, the visual trackers: vision_to_write); the mean-shift
+// module (used by the process holding its "meanshift" resource: the engine's arbitration); the
+// grasp (written by the grasp detector only: grasp_to_write); the read-only models (models.hpp,
+// shared between instances). A process that poses collision volumes owns its own. It outlives
+// the engine's processes. What else the processes tell each other goes through the interaction
+// histories: what is heard (Hearing's "heard"), to be said (Language's "say") and said
+// (Speaking's "said"), a hand that holds something other than its object (the object's
+// "not_in_hand").
 #pragma once
 #include <array>
 #include <memory>
@@ -21,7 +24,6 @@
 #include "engine/core/awaitables.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/planning/planning.hpp"
-#include "hal/collision_volumes.hpp"
 #include "hal/robot.hpp"
 
 namespace osm::behaviors {
@@ -51,6 +53,22 @@ class Trisk {
     SchemaId target = kNoSchema;
   };
 
+  // What start() makes and is given, frozen once it returns: the body schemas (§3.3.3), the
+  // unbound processes whose histories or state the others read, the planner and the social
+  // motivation the language asks (none without a planner).
+  struct Ids {
+    SchemaId arm_schema = kNoSchema, hand_schema = kNoSchema, neck_schema = kNoSchema,
+             camera_schema = kNoSchema;
+    std::array<SchemaId, 3> finger_schemas{};
+    std::vector<ProcessId> contact_sources;  // the unbound contact and collision detectors
+    ProcessId grasp_detector = kNoProcess;
+    // What is heard, to be said and said.
+    ProcessId hearing = kNoProcess, language = kNoProcess, speaking = kNoProcess;
+    Planning* planning = nullptr;
+    SocialMotivation* social = nullptr;  // requests from the person
+  };
+  const Ids& ids() const { return ids_; }
+
   Engine& engine;
   hal::Robot robot;
   // The models, read-only (models.hpp), and each by the name the processes use.
@@ -60,24 +78,18 @@ class Trisk {
   const vision::ColorModel& colors;
   const vision::ShapeModel& shapes;
   const Parser& parser;  // the language perspective's grammar and lexicon (§3.5)
-  vision::Vision vision;
   // The one mean-shift module (§4.5.3), used only by the MeanShift process holding the
   // "meanshift" resource.
   vision::MeanShiftTracker mean_shift;
-  hal::CollisionVolumes volumes;
-  // The arm's volumes where an action means to put it (posed only by the process holding the
-  // arm), to ask how much room the hand has there.
-  hal::CollisionVolumes reach_volumes;
-  std::vector<int> arm_joints, hand_joints;  // the volumes' indices of the arm's and hand's
-  SchemaId arm_schema = kNoSchema, hand_schema = kNoSchema, neck_schema = kNoSchema,
-           camera_schema = kNoSchema;
-  std::array<SchemaId, 3> finger_schemas{};
-  std::vector<ProcessId> contact_sources;  // the unbound contact and collision detectors
-  ProcessId grasp_detector = kNoProcess;
-  Planning* planning = nullptr;
-  SocialMotivation* social = nullptr;  // requests from the person (with planning)
-  // The unbound processes whose histories the others read: what is heard, to be said, said.
-  ProcessId hearing = kNoProcess, language = kNoProcess, speaking = kNoProcess;
+  // The collision volumes' indices of the arm's and hand's joints (each process that poses the
+  // volumes owns its own: hal::CollisionVolumes(robot.model)).
+  const std::vector<int> arm_joints, hand_joints;
+
+  // The segmentation module (§4.7.2), which every vision process reads. Its writers: Segmentation
+  // (each frame, and a track for each region no tracker claims) and each VisualTracker, for its
+  // own track only; anyone else gets PermissionError from vision_to_write.
+  const vision::Vision& vision() const { return vision_; }
+  vision::Vision& vision_to_write(ProcessRef writer);
 
   const Grasp& grasp() const { return grasp_; }
   // The grasp to write, for its one writer: anyone but the grasp detector gets PermissionError
@@ -85,6 +97,8 @@ class Trisk {
   Grasp& grasp_to_write(ProcessRef writer);
 
  private:
+  vision::Vision vision_;
+  Ids ids_;
   Grasp grasp_;
 };
 
@@ -120,7 +134,7 @@ inline constexpr Parameter<bool> kPickUpShows{"pick_up_shows"};
 // co_await next_frame(t, seen): wait until the segmentation module has a frame newer than `seen`
 // (the per-object vision processes have nothing new to read before then).
 inline auto next_frame(const Trisk* t, Tick seen) {
-  return until([t, seen] { return t->vision.frame_tick() > seen; });
+  return until([t, seen] { return t->vision().frame_tick() > seen; });
 }
 
 // A started Trisk instance with `models`. The engine keeps it (Engine::keep) as long as its
@@ -140,13 +154,15 @@ using TriskBehavior = Behavior (*)(ProcessRef, Trisk*);
 void define(Trisk& trisk, BehaviorClass cls, TriskBehavior function);
 
 // What a part of the instance is started with: the planner (none: the parts that plan define
-// nothing) and the primary motivations to run.
+// nothing) and the primary motivations to run; and what a part makes that the others use — the
+// social motivation, which goes into the instance's ids.
 struct TriskStart {
   Planning* planning = nullptr;
   const std::vector<std::string>& motivations;
+  SocialMotivation* social = nullptr;
 };
 // The parts — each file of behaviors/meson.build's `trisk_parts` list, NAME.cpp, defines
-// `void define_NAME(Trisk&, const TriskStart&)`, its behavior classes (and conditions, plan
+// `void define_NAME(Trisk&, TriskStart&)`, its behavior classes (and conditions, plan
 // fragments, motivations); Trisk::start calls them in the list's order (behaviors/README.md).
 
 // The unit direction in the table plane of a place's label (places.cpp), from the robot's point

@@ -16,7 +16,7 @@ namespace osm::behaviors {
 namespace {
 
 vision::OcclusionZone current_zone(const Trisk& t) {
-  const Schema* arm = t.engine.belief().schema(t.arm_schema);
+  const Schema* arm = t.engine.belief().schema(t.ids().arm_schema);
   const Vector* v = arm ? arm->history.value(kImageZone) : nullptr;
   const double margin =
       t.config.occlusion_margin_px * pixel_scale(t.robot.camera.intrinsics().width);
@@ -24,17 +24,18 @@ vision::OcclusionZone current_zone(const Trisk& t) {
 }
 
 Behavior Segmentation(ProcessRef self, Trisk* t) {
+  vision::Vision& vision = t->vision_to_write(self);
   for (;;) {
-    if (t->vision.has_new_frame() && t->vision.update(current_zone(*t))) {
+    if (vision.has_new_frame() && vision.update(current_zone(*t))) {
       Vector regions;  // cx, cy, area, colour per region
-      for (const vision::Sighting& s : t->vision.sightings()) {
+      for (const vision::Sighting& s : vision.sightings()) {
         regions.insert(regions.end(),
                        {s.region.cx, s.region.cy, double(s.region.area), double(s.region.color)});
       }
       self.write_own(kRegions, std::move(regions));
-      const std::vector<int> fresh = t->vision.unclaimed();
+      const std::vector<int> fresh = vision.unclaimed();
       for (int i : fresh) {
-        t->vision.add_track(self.engine().instantiate(kVisualTracker, {kNoSchema}), i);
+        vision.add_track(self.engine().instantiate(kVisualTracker, {kNoSchema}), i);
       }
     }
     co_await next_tick();
@@ -48,16 +49,17 @@ struct TrackLease {
   ~TrackLease() { vision.remove_track(id); }
 };
 
+// Each tracker writes its own track only (the module's functions take its process id).
 Behavior VisualTracker(ProcessRef self, Trisk* t) {
-  const TrackLease lease{t->vision, self.id()};
+  const TrackLease lease{t->vision_to_write(self), self.id()};
   const PerceptionConfig& cfg = t->config;
   const SimTime tick = self.engine().tick_period();
   // Provisional: the region must persist.
   for (;;) {
-    co_await next_frame(t, t->vision.frame_tick());
-    const vision::Track* track = t->vision.track(self.id());
+    co_await next_frame(t, t->vision().frame_tick());
+    const vision::Track* track = t->vision().track(self.id());
     if (track == nullptr) co_return Outcome::failure("lost its track");
-    if ((t->vision.frame_tick() - track->seen) * tick > cfg.persist / 2) {
+    if ((t->vision().frame_tick() - track->seen) * tick > cfg.persist / 2) {
       co_return Outcome::failure("transient region");
     }
     if ((track->seen - track->born) * tick >= cfg.persist) break;
@@ -67,17 +69,17 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
   Tick written = -1;
   bool unknown = false;
   for (;;) {
-    const vision::Track* track = t->vision.track(self.id());
+    const vision::Track* track = t->vision().track(self.id());
     const vision::Region& r = track->last.region;
     // §4.7.2: in the hand, the object is where the hand is; look for it there once it is let go.
     const Schema* schema = self.belief().schema(obj);
     const bool held = schema && schema->history.is_true(kHeld);
     if (held) {
       if (const auto at = point_of(schema->history.value(kLocation))) {
-        t->vision.expect_at(self.id(), {at->x(), at->y(), track->last.table.z()});
+        lease.vision.expect_at(self.id(), {at->x(), at->y(), track->last.table.z()});
       }
     }
-    t->vision.set_support(self.id(), support_of(self.belief(), obj));
+    lease.vision.set_support(self.id(), support_of(self.belief(), obj));
     if (track->seen > written) {
       written = track->seen;
       unknown = false;
@@ -88,19 +90,19 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
     } else if (!unknown && !held && (self.now() - track->seen) * tick >= cfg.lost_after) {
       // Unseen where the camera now looks, and not behind the arm: the zone is tested at where
       // the object's place is in this frame (the camera may have turned since it was seen).
-      const auto px = t->vision.image_point(track->last.table);
-      if (px && !t->vision.zone().contains(*px, 0.5 * std::max(r.x1 - r.x0, r.y1 - r.y0))) {
+      const auto px = t->vision().image_point(track->last.table);
+      if (px && !t->vision().zone().contains(*px, 0.5 * std::max(r.x1 - r.x0, r.y1 - r.y0))) {
         unknown = true;
         self.write_unknown(obj, kVisualPosition);
       }
     }
-    co_await next_frame(t, t->vision.frame_tick());
+    co_await next_frame(t, t->vision().frame_tick());
   }
 }
 
 }  // namespace
 
-void define_visual_tracking(Trisk& t, const TriskStart&) {
+void define_visual_tracking(Trisk& t, TriskStart&) {
   define(t, {.name = kSegmentation, .kind = ProcessKind::Sensory}, Segmentation);
   define(t,
          {.name = kVisualTracker,

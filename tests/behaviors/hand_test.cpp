@@ -15,16 +15,17 @@ namespace {
 
 struct Hand : TriskWorld {
   void SetUp() override { start(); }
+  hal::CollisionVolumes volumes{model};  // the test's own, as each process that poses them has
   // The lowest corner of each of the hand's boxes with the hand from above over (0.45, 0) and its
   // joints at `hand`, by link.
   std::map<std::string, double> lowest(const std::array<double, 4>& hand) {
     const hal::Pose tool = hal::from_above({0.45, 0.0, 0.10});
     const hal::IkResult ik = trisk->robot.arm.chain().inverse(tool, trisk->robot.arm.positions());
     EXPECT_TRUE(ik.converged);
-    trisk->reach_volumes.set_angles(trisk->arm_joints, ik.q);
-    trisk->reach_volumes.set_angles(trisk->hand_joints, hand);
+    volumes.set_angles(trisk->arm_joints, ik.q);
+    volumes.set_angles(trisk->hand_joints, hand);
     std::map<std::string, double> out;
-    for (const hal::PosedBox& b : trisk->reach_volumes.boxes()) {
+    for (const hal::PosedBox& b : volumes.boxes()) {
       double z = 1e9;
       for (int k = 0; k < 8; ++k) {
         const Eigen::Vector3d c((k & 1 ? 0.5 : -0.5) * b.size.x(),
@@ -67,8 +68,8 @@ TEST_F(Hand, TheFingersOpenJustWideEnoughForTheWidth) {
     token.size = {0.06, 0.06, 0.01};
     token.pose.translation() = Eigen::Vector3d(0.45, 0.0, tips + 0.005);
     const std::array<hal::Obstacle, 1> around = {token};
-    EXPECT_EQ(trisk->reach_volumes.hand_clearance(around) > 0, clear)
-        << angle << " " << trisk->reach_volumes.hand_clearance(around);
+    EXPECT_EQ(volumes.hand_clearance(around) > 0, clear)
+        << angle << " " << volumes.hand_clearance(around);
   }
 }
 
@@ -82,8 +83,8 @@ TEST_F(Hand, OfThePosesTheRoomiestFromTheNeighboursIsTaken) {
   const std::vector<hal::Pose> turns = {hal::from_above({0.45, 0.0, 0.06}, M_PI / 2),
                                         hal::from_above({0.45, 0.0, 0.06}, 0.0)};
   const hal::HandConfig& c = trisk->robot.hand.config();
-  const auto aim = roomiest(*trisk, around, turns,
-                            {c.open_angle, c.open_angle, c.open_angle, 0.0});
+  const auto aim =
+      roomiest(*trisk, volumes, around, turns, {c.open_angle, c.open_angle, c.open_angle, 0.0});
   ASSERT_TRUE(aim);
   EXPECT_LT(std::abs(std::atan2(aim->tool.linear()(1, 0), aim->tool.linear()(0, 0))), 1e-9)
       << "the fingers closing along the robot's reach, not at the block";

@@ -108,8 +108,8 @@ TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannot
   const std::vector<std::string> said = reply("touch the blue ball", 12.0);
   EXPECT_NE(std::find(said.begin(), said.end(), "I can't find the blue ball"), said.end())
       << (said.empty() ? "(nothing said)" : said.back());
-  ASSERT_FALSE(trisk->social->results().empty());
-  const auto& last = trisk->social->results().back();
+  ASSERT_FALSE(trisk->ids().social->results().empty());
+  const auto& last = trisk->ids().social->results().back();
   EXPECT_FALSE(last.achieved);
   EXPECT_EQ(last.why.kind, Failure::Kind::Reply) << words(last.why);
   EXPECT_EQ(words(last.why), "I can't find the blue ball");

@@ -48,7 +48,7 @@ TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
   }
   ASSERT_GE(grasped, 0) << "the grasp detector saw the grasp";
   EXPECT_EQ(trisk->grasp().target, kNoSchema) << "no Grasp fragment was running";
-  const auto contacts = own(trisk->contact_sources.front()).since(behaviors::kContact, 0);
+  const auto contacts = own(trisk->ids().contact_sources.front()).since(behaviors::kContact, 0);
   ASSERT_GE(contacts.size(), 2u) << "fingertip contacts were written";
   for (const HistoryEntry* e : contacts)
     EXPECT_GT(point_of(value_in(e, behaviors::kContact))->z(), 0.0);
@@ -71,7 +71,7 @@ TEST_F(Touch, AGraspOfNothingKnownBecomesAHeldSchemaAfterHalfASecond) {
   until_done(body.robot().hand.open());
   run(0.2);
   EXPECT_FALSE(trisk->grasp().holding);
-  const bool* grasping = own(trisk->grasp_detector).value(behaviors::kGrasping);
+  const bool* grasping = own(trisk->ids().grasp_detector).value(behaviors::kGrasping);
   const bool* held = s.history.value(behaviors::kHeld);
   ASSERT_TRUE(grasping && held) << "the hand and the block say so";
   EXPECT_FALSE(*grasping);
@@ -105,7 +105,7 @@ TEST_F(Touch, AHandClosingOnNothingIsNoGrasp) {
   body.robot().hand.close(4.0);
   run(2.0);
   EXPECT_FALSE(trisk->grasp().holding);
-  const InteractionHistory* h = engine.belief().unbound_history(trisk->grasp_detector);
+  const InteractionHistory* h = engine.belief().unbound_history(trisk->ids().grasp_detector);
   EXPECT_TRUE(h == nullptr || h->latest("grasping") == nullptr);
 }
 
@@ -133,7 +133,8 @@ TEST_F(TouchOffer, SomethingPressedIntoTheIdleHandIsGraspedAndBecomesASchema) {
     engine.tick();
     made = trisk->grasp().target;
   }
-  const InteractionHistory* touch = engine.belief().unbound_history(trisk->contact_sources.front());
+  const InteractionHistory* touch =
+      engine.belief().unbound_history(trisk->ids().contact_sources.front());
   ASSERT_NE(touch, nullptr);
   EXPECT_NE(touch->latest("inside_contact"), nullptr);
   ASSERT_NE(made, kNoSchema) << "the hand closed on it and the grasp became a schema";

@@ -55,7 +55,7 @@ Slot place(std::string label) { return {SchemaType::Location, std::move(label)};
 Behavior Asking(ProcessRef self, behaviors::Trisk* t, std::vector<Ask> asks) {
   ProcessId previous = kNoProcess;
   const auto ended = [&] {
-    const auto& results = t->social->results();
+    const auto& results = t->ids().social->results();
     return previous == kNoProcess ||
            std::any_of(results.begin(), results.end(),
                        [&](const SocialMotivation::Result& r) { return r.root == previous; });
@@ -71,7 +71,7 @@ Behavior Asking(ProcessRef self, behaviors::Trisk* t, std::vector<Ask> asks) {
           s.type, s.text,
           s.type == SchemaType::Reference ? behaviors::kReference : behaviors::kPlaceCoordination));
     }
-    previous = t->social->request(*t->planning, ask.fragment, std::move(bindings));
+    previous = t->ids().social->request(*t->ids().planning, ask.fragment, std::move(bindings));
   }
   co_return Outcome::success();
 }

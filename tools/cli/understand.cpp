@@ -183,7 +183,7 @@ std::vector<ProcessId> social_roots(const Listener& l) {
   std::vector<ProcessId> out;
   for (ProcessId root : l.planning->roots()) {
     const PlanNode* n = l.planning->node(root);
-    if (n && n->motivation == l.trisk->social) out.push_back(root);
+    if (n && n->motivation == l.trisk->ids().social) out.push_back(root);
   }
   return out;
 }
@@ -191,14 +191,14 @@ std::vector<ProcessId> social_roots(const Listener& l) {
 Heard hear(Listener& l, const std::string& utterance) {
   Heard h;
   h.utterance = utterance;
-  const InteractionHistory* said = l.engine.belief().unbound_history(l.trisk->language);
+  const InteractionHistory* said = l.engine.belief().unbound_history(l.trisk->ids().language);
   const Tick before = l.engine.now();
   const std::vector<ProcessId> roots = social_roots(l);
   l.tick(kSettle, utterance);
   ParseResult r = l.trisk->parser.parse(utterance);
   if (behaviors::unknown_only_around(utterance, r)) r.status = ParseResult::Status::Parsed;
   h.parsed = r.ok();
-  if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->language);
+  if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->ids().language);
   for (const HistoryEntry* e :
        said ? said->since(behaviors::kSay, before) : std::vector<const HistoryEntry*>{}) {
     h.said.push_back(*value_in(e, behaviors::kSay));
