@@ -13,6 +13,7 @@ namespace osm {
 namespace {
 
 using test::define;
+using test::EventWatch;
 using test::run;
 
 Behavior Leaf(double v) { co_return Outcome::success(v); }
@@ -96,7 +97,7 @@ Behavior GuardedRoot(ProcessRef, std::vector<std::string>* log) {
 
 TEST(Behavior, CancellationMidSuspensionRunsDestructorsInnermostFirst) {
   Engine e;
-  e.trace().keep_text(true);
+  EventWatch events(e);
   std::vector<std::string> log;
   define(e, "Guarded", [&](ProcessRef self) { return GuardedRoot(self, &log); });
   ProcessId pid = e.instantiate("Guarded");
@@ -104,7 +105,7 @@ TEST(Behavior, CancellationMidSuspensionRunsDestructorsInnermostFirst) {
   EXPECT_TRUE(log.empty());
   e.cancel(pid, "told to stop");
   EXPECT_EQ(log, (std::vector<std::string>{"~grandchild", "~child", "~root"}));
-  EXPECT_NE(e.trace().text().find("\"reason\":\"told to stop\""), std::string::npos);
+  EXPECT_EQ(events.failed[pid], "told to stop");
   e.tick();
   EXPECT_EQ(e.process(pid), nullptr);
 }
@@ -121,13 +122,13 @@ Behavior SelfCanceller(ProcessRef self, std::vector<std::string>* log) {
 
 TEST(Behavior, SelfCancellationIsDeferredToTheNextSuspension) {
   Engine e;
-  e.trace().keep_text(true);
+  EventWatch events(e);
   std::vector<std::string> log;
   define(e, "SelfCancel", [&](ProcessRef self) { return SelfCanceller(self, &log); });
-  e.instantiate("SelfCancel");
+  const ProcessId pid = e.instantiate("SelfCancel");
   run(e, 4);
   EXPECT_EQ(log, (std::vector<std::string>{"still running after cancel", "~frame"}));
-  EXPECT_NE(e.trace().text().find("\"reason\":\"changed my mind\""), std::string::npos);
+  EXPECT_EQ(events.failed[pid], "changed my mind");
 }
 
 Behavior Immediate(int* counter) {

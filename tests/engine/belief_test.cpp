@@ -40,8 +40,8 @@ Behavior Collisions(ProcessRef self) {
 
 struct Belief : ::testing::Test {
   Engine e;
+  test::EventWatch events{e};
   void SetUp() override {
-    e.trace().keep_text(true);
     define_coordination(e);
     define(e, "Tracker",
            [](ProcessRef s) {
@@ -103,12 +103,9 @@ TEST_F(Belief, BoundProcessMayWriteOnlyToItsOwnSchemas) {
   ProcessId p = e.instantiate("Trespasser", {mine});
   run(e, 2);
   EXPECT_EQ(e.belief().schema(other)->history.size(), 0u);
-  EXPECT_NE(
-      e.trace().text().find(R"("pid":)" + std::to_string(p) +
-                            R"(,"ok":false,"reason":"exception: process )" + std::to_string(p) +
-                            " (Trespasser) is not bound to schema " + std::to_string(other)),
-      std::string::npos)
-      << e.trace().text();
+  EXPECT_EQ(events.failed[p], "exception: process " + std::to_string(p) +
+                                  " (Trespasser) is not bound to schema " + std::to_string(other) +
+                                  " and may not write 'color' to its history");
   // The engine itself refuses such a write from outside a behavior, too.
   ProcessId tracker = e.instantiate("Tracker", {mine});
   EXPECT_THROW(e.write(tracker, other, "color", std::string("x")), PermissionError);

@@ -1,6 +1,10 @@
-// Shared helpers for the engine tests: defining behavior classes tersely.
+// Shared helpers for the engine tests: defining behavior classes tersely, and watching the
+// engine's typed events.
 #pragma once
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/awaitables.hpp"
@@ -22,6 +26,22 @@ inline const BehaviorClass& define(Engine& e, std::string name, BehaviorFunction
   c.function = std::move(fn);
   return e.define(std::move(c));
 }
+
+// What the engine's events (engine/trace/events.hpp) say of how processes ended and of the
+// parameters set, kept from the engine's trace listener.
+struct EventWatch {
+  explicit EventWatch(Engine& e) {
+    e.trace().listen([this](const Traced& t) {
+      if (const auto* f = std::get_if<events::ProcessFinished>(&t.event); f && !f->ok) {
+        failed[f->pid] = std::string(f->reason);
+      } else if (const auto* p = std::get_if<events::ParameterSet>(&t.event)) {
+        parameters.emplace_back(std::string(p->name), p->value);
+      }
+    });
+  }
+  std::map<ProcessId, std::string> failed;  // each failed process's reason
+  std::vector<std::pair<std::string, std::optional<double>>> parameters;  // in the order set
+};
 
 // A coordination class that only keeps its schema company.
 inline Behavior IdleCoordination(ProcessRef) {

@@ -96,7 +96,7 @@ static_assert(!readable_as<Parameter<bool>, double> && !readable_as<Parameter<do
 
 TEST(Parameters, AFlagIsSetAsANumberAndReadBackAsAFlag) {
   Engine e;
-  e.trace().keep_text(true);
+  test::EventWatch events(e);
   EXPECT_FALSE(e.parameters().get(kShows, false));
   e.set_parameter(kShows, true);
   e.set_parameter(kScale, 2.5);
@@ -105,8 +105,9 @@ TEST(Parameters, AFlagIsSetAsANumberAndReadBackAsAFlag) {
   EXPECT_EQ(e.parameters().find("shows"), 1.0) << "the same table, by name";
   e.set_parameter(kShows, std::nullopt);
   EXPECT_FALSE(e.parameters().find(kShows).has_value());
-  EXPECT_NE(e.trace().text().find(R"("name":"shows","value":1})"), std::string::npos)
-      << e.trace().text();
+  using Set = std::pair<std::string, std::optional<double>>;
+  EXPECT_EQ(events.parameters, (std::vector<Set>{{"shows", 1.0}, {"scale", 2.5}, {"shows", {}}}))
+      << "traced as a number, 1; the default restored";
 }
 
 }  // namespace

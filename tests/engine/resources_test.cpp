@@ -11,6 +11,7 @@ namespace osm {
 namespace {
 
 using test::define;
+using test::EventWatch;
 using test::run;
 
 Behavior Counter(ProcessRef, int* count) {
@@ -84,15 +85,13 @@ TEST_F(Arena, SuspendedLoserResumesWhereItStopped) {
 }
 
 TEST_F(Arena, LoserWithFailPolicyEndsWithAReason) {
-  e.trace().keep_text(true);
+  EventWatch events(e);
   ProcessId pf = e.instantiate("ArmFails", {}, 0.5);
   run(e, 2);
   e.instantiate("ArmB", {}, 0.9);
   e.tick();
   EXPECT_EQ(e.process(pf), nullptr);
-  EXPECT_NE(e.trace().text().find(R"("pid":1,"ok":false,"reason":"lost resource arm")"),
-            std::string::npos)
-      << e.trace().text();
+  EXPECT_EQ(events.failed[pf], "lost resource arm");
 }
 
 TEST_F(Arena, AProcessRunsOnlyWhileItHoldsAllItsResources) {

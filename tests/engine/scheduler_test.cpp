@@ -13,6 +13,7 @@ namespace osm {
 namespace {
 
 using test::define;
+using test::EventWatch;
 using test::run;
 using test::Ticker;
 
@@ -96,19 +97,17 @@ Behavior Faulty(ProcessRef) {
 
 TEST(Scheduler, ExceptionFailsOnlyItsOwnProcessAndIsTraced) {
   Engine e;
-  e.trace().keep_text(true);
+  EventWatch events(e);
   std::vector<std::string> log;
   define(e, "Faulty", Faulty);
   define(e, "Steady", [&](ProcessRef self) { return Ticker(self, &log, "steady"); });
-  e.instantiate("Faulty");
+  const ProcessId faulty = e.instantiate("Faulty");
   ProcessId steady = e.instantiate("Steady");
   EXPECT_NO_THROW(run(e, 6));
   EXPECT_EQ(log.size(), 6u) << "the other process ran every tick";
   EXPECT_TRUE(e.process(steady)->runs());
-  EXPECT_NE(e.trace().text().find(
-                R"("ev":"process.finished","pid":1,"ok":false,"reason":"exception: index 7 of 3")"),
-            std::string::npos)
-      << e.trace().text();
+  EXPECT_EQ(events.failed[faulty], "exception: index 7 of 3");
+  EXPECT_FALSE(events.failed.contains(steady));
 }
 
 Behavior ThrowingPredicate(ProcessRef) {
@@ -118,11 +117,11 @@ Behavior ThrowingPredicate(ProcessRef) {
 
 TEST(Scheduler, ExceptionInAWaitPredicateFailsThatProcess) {
   Engine e;
-  e.trace().keep_text(true);
+  EventWatch events(e);
   define(e, "Pred", ThrowingPredicate);
-  e.instantiate("Pred");
+  const ProcessId pid = e.instantiate("Pred");
   EXPECT_NO_THROW(run(e, 2));
-  EXPECT_NE(e.trace().text().find("exception: bad read"), std::string::npos);
+  EXPECT_EQ(events.failed[pid], "exception: bad read");
 }
 
 Behavior Parent(ProcessRef self, ProcessId* child) {

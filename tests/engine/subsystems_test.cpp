@@ -32,7 +32,8 @@ TEST(Subsystems, IncludeOnlyTheSubsystemsTheyAreBuiltOn) {
 TEST(Subsystems, TheScanSeesWhatTheFilesInclude) {
   const Graph g = osm::test::subfolders_of("engine");
   ASSERT_TRUE(g.contains("engine/core"));
-  EXPECT_TRUE(g.at("engine/core").contains("engine/belief")) << "the engine owns the belief context";
+  EXPECT_TRUE(g.at("engine/core").contains("engine/belief"))
+      << "the engine owns the belief context";
   EXPECT_FALSE(g.at("engine/language").contains("engine/core"));
 }
 
