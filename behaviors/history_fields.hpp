@@ -91,11 +91,16 @@ constexpr const HistoryField* history_field(std::string_view name) {
 
 // The handle of a field in the table, of the type the table gives it; any other name or type
 // is not a constant expression, so a handle that disagrees with the table does not compile.
+// (By index and value, no pointer: g++ 12 with -fsanitize=undefined does not evaluate a pointer
+// comparison at compile time.)
 template <FieldValue T>
 consteval Field<T> declared(std::string_view name) {
-  const HistoryField* f = history_field(name);
-  if (f == nullptr || f->type != Field<T>::type) throw "not a history field of this type";
-  return Field<T>{name};
+  for (std::size_t i = 0; i < kHistoryFields.size(); ++i) {
+    if (kHistoryFields[i].name != name) continue;
+    if (kHistoryFields[i].type != Field<T>::type) throw "a history field of another type";
+    return Field<T>{name};
+  }
+  throw "not a history field";
 }
 
 inline constexpr Field<Vector> kVisualLocation = declared<Vector>("visual_location");

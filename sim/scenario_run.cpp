@@ -308,6 +308,7 @@ RunReport ScenarioRun::finish() {
   report.trace_events = engine_.trace().events();
   report.said = world_->truth().spoken;
   report.touched = judge_->touches();
+  report.rest = world_->truth().objects;
   return report;
 }
 

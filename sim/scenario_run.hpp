@@ -61,6 +61,8 @@ struct RunReport {
   using Touch = sim::Touch;
   std::vector<Touch> touched;  // what the hand touched first, in order, and when
   std::vector<Fall> fell;      // what fell off the table, in order, and when
+  // Where each object is at the end: ground truth, for the checks and benchmarks only.
+  std::vector<GroundTruth::Object> rest;
   bool all_met() const;
 };
 

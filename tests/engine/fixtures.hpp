@@ -30,7 +30,7 @@ inline const BehaviorClass& define(Engine& e, std::string name, BehaviorFunction
 // What the engine's events (engine/trace/events.hpp) say of how processes ended and of the
 // parameters set, kept from the engine's trace listener.
 struct EventWatch {
-  explicit EventWatch(Engine& e) {
+  explicit EventWatch(Engine& e) : engine(e) {
     e.trace().listen([this](const Traced& t) {
       if (const auto* f = std::get_if<events::ProcessFinished>(&t.event); f && !f->ok) {
         failed[f->pid] = std::string(f->reason);
@@ -39,6 +39,11 @@ struct EventWatch {
       }
     });
   }
+  ~EventWatch() { engine.trace().listen(nullptr); }  // the engine may outlive the watch
+  EventWatch(const EventWatch&) = delete;
+  EventWatch& operator=(const EventWatch&) = delete;
+
+  Engine& engine;
   std::map<ProcessId, std::string> failed;  // each failed process's reason
   std::vector<std::pair<std::string, std::optional<double>>> parameters;  // in the order set
 };

@@ -35,6 +35,7 @@ TEST(Cli, EverySubcommandHasHelp) {
                           "speak --help",
                           "bench speech --help",
                           "bench tokens --help",
+                          "bench placement --help",
                           "bench trace --help",
                           "token-test --help",
                           "sim-node --help"}) {
@@ -151,6 +152,28 @@ TEST(Cli, TokensBenchmarkReportsItsFigures) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("--gap: must be from 0 to 0.1, not 0.5"), std::string::npos) << bad.out;
   EXPECT_EQ(osm("bench tokens --boards 0").status, 2);
+}
+
+// The placement benchmark: one board, one relation — its figures, shares in [0, 1], the run
+// asked for and no other; bad arguments named.
+TEST(Cli, PlacementBenchmarkReportsItsFigures) {
+  Result r = osm("bench placement --boards 1 --relations beside --seed 3 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"runs\": 1,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"beside\": {\"runs\": 1,"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("\"on\": {"), std::string::npos) << "only the relation asked: " << r.out;
+  for (const char* key : {"success", "miss_p95_m", "failed_carries_per_100", "real_time_factor"}) {
+    const std::size_t at = r.out.rfind(std::string("\"") + key + "\": ");
+    ASSERT_NE(at, std::string::npos) << key << " in " << r.out;
+    const double v = std::stod(r.out.substr(at + std::strlen(key) + 4));
+    EXPECT_GE(v, 0.0) << key;
+    if (std::string(key) == "success") {
+      EXPECT_LE(v, 1.0);
+    }
+  }
+  Result bad = osm("bench placement --relations under");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("--relations"), std::string::npos) << bad.out;
 }
 
 // osm token-test scores each item by its rule and says what the robot did: of two items, the

@@ -23,6 +23,8 @@ constexpr const char* kUsage =
     "              100 object schemas\n"
     "  tokens      random Token Test boards: whether every token is named right, and touch\n"
     "              trials scored right only if the named token alone was touched\n"
+    "  placement   random Token Test boards: \"put A <relation> B\" for every relation, the\n"
+    "              share placed, how far off, carries failed, tokens off the table\n"
     "  speech      the Token Test's utterances spoken by espeak-ng and decoded by pocketsphinx:\n"
     "              the share heard exactly, decoding time per second of audio\n"
     "  trace       a trace record written by the engine and by a JSON library, and read back\n"
@@ -51,6 +53,7 @@ int bench(std::span<const std::string_view> args) {
   if (args[0] == "scenario") return bench_scenario(rest);
   if (args[0] == "language") return bench_language(rest);
   if (args[0] == "tokens") return bench_tokens(rest);
+  if (args[0] == "placement") return bench_placement(rest);
   if (args[0] == "speech") return bench_speech(rest);
   if (args[0] == "trace") return bench_trace(rest);
   std::fprintf(stderr, "osm bench: unknown benchmark '%.*s'\n\n%s",

@@ -16,6 +16,7 @@ int bench_perception(std::span<const std::string_view> args);
 int bench_scenario(std::span<const std::string_view> args);
 int bench_language(std::span<const std::string_view> args);
 int bench_tokens(std::span<const std::string_view> args);
+int bench_placement(std::span<const std::string_view> args);
 int token_test(std::span<const std::string_view> args);
 int corpus(std::span<const std::string_view> args);
 int understand(std::span<const std::string_view> args);
