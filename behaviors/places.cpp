@@ -35,7 +35,10 @@
 //    located once obj is there and the hand is out of the camera's way: located at once, it was
 //    where obj was seen coming out of the hand, 2 cm off, and the landmark went down beside it).
 //    — the verb "move" / "put": what the person asks for.
+#include <array>
 #include <map>
+#include <optional>
+#include <span>
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/class_names.hpp"
@@ -66,11 +69,28 @@ bool free_spot(const BeliefContext& b, const Eigen::Vector2d& spot, SchemaId mov
   return true;
 }
 
+// The first spot, `d` (+ a little further out) from `from` in direction `dir` (+ a little to
+// either side), that no other object is within `place_clearance` of.
+std::optional<Eigen::Vector2d> free_spot_along(const BeliefContext& b, const Trisk& t,
+                                               const Eigen::Vector2d& from,
+                                               const Eigen::Vector2d& dir, double d,
+                                               std::span<const double> further, SchemaId moved) {
+  const Eigen::Vector2d side(-dir.y(), dir.x());
+  for (double out : further) {
+    for (double across : {0.0, 0.04, -0.04, 0.08, -0.08}) {
+      const Eigen::Vector2d spot = from + (d + out) * dir + across * side;
+      if (free_spot(b, spot, moved, t.actions.place_clearance)) return spot;
+    }
+  }
+  return std::nullopt;
+}
+
 // Where the place is, in the table plane: `place_distance` from the landmark in the relation's
 // direction; "away from" twice that, on the landmark's far side from the object; "on" the
 // landmark itself. On a full board the spot so far from one token is often another's: the
 // nearest spot a little further out, then a little to either side, that no other object is
-// within `place_clearance` of (the spot itself if none is).
+// within `place_clearance` of (the spot itself if none is). "Beside" is any side: its left first
+// (as far out as still beside, 3 cm), then its right, behind and in front of it.
 Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::string& relation,
                            Eigen::Vector2d dir, SchemaId landmark, SchemaId moved) {
   const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
@@ -83,14 +103,15 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
     dir = off.norm() > 1e-3 ? Eigen::Vector2d(off.normalized()) : Eigen::Vector2d(0, 1);
     d = 2 * t.actions.place_distance;
   }
-  const Eigen::Vector2d side(-dir.y(), dir.x());
-  for (double out : {0.0, 0.03, 0.06, 0.09}) {
-    for (double across : {0.0, 0.04, -0.04, 0.08, -0.08}) {
-      const Eigen::Vector2d spot = from + (d + out) * dir + across * side;
-      if (free_spot(b, spot, moved, t.actions.place_clearance)) return spot;
+  if (relation == "beside") {
+    constexpr std::array<double, 2> kStillBeside = {0.0, 0.03};
+    for (const Eigen::Vector2d& side :
+         {dir, Eigen::Vector2d(-dir), Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0)}) {
+      if (const auto spot = free_spot_along(b, t, from, side, d, kStillBeside, moved)) return *spot;
     }
   }
-  return from + d * dir;
+  constexpr std::array<double, 4> kFurther = {0.0, 0.03, 0.06, 0.09};
+  return free_spot_along(b, t, from, dir, d, kFurther, moved).value_or(from + d * dir);
 }
 
 Behavior PlaceCoordination(ProcessRef self, Trisk*) {
