@@ -37,6 +37,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/class_names.hpp"
+#include "behaviors/politeness.hpp"
 #include "behaviors/questions.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/understanding.hpp"
@@ -426,15 +427,21 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
     return std::max(number_of(b, id, kVisualLength).value_or(0.0),
                     number_of(b, id, kVisualWidth).value_or(0.0));
   };
-  if (r.landmark) {  // "with the red one on top", "… at the bottom": as the person says
-    const SchemaId end = now(self, *r.landmark);
+  // The largest at the bottom; "with the red one on top", "… at the bottom": as the person says
+  // (of the pile's objects: "stack x, y and z with the circle on top").
+  std::stable_sort(pile.begin(), pile.end(),
+                   [&](SchemaId x, SchemaId y) { return width(x) > width(y) + 0.006; });
+  if (r.landmark) {
+    std::vector<SchemaId> others;
+    for (const auto& [id, s] : b.schemas()) {
+      if (s.type == SchemaType::Object && std::find(pile.begin(), pile.end(), id) == pile.end())
+        others.push_back(id);
+    }
+    const SchemaId end = resolve(b, *r.landmark, true, others).referent;
     const auto it = std::find(pile.begin(), pile.end(), end);
     if (it == pile.end()) return "I don't know which of them you mean by " + r.landmark->text;
     pile.erase(it);
     pile.insert(r.place == "top" ? pile.end() : pile.begin(), end);
-  } else {
-    std::stable_sort(pile.begin(), pile.end(),
-                     [&](SchemaId x, SchemaId y) { return width(x) > width(y) + 0.006; });
   }
   for (std::size_t k = 1; k < pile.size(); ++k) {
     Request on = bound_request(kMove, {pile[k]}, r);
@@ -556,20 +563,30 @@ std::string start(ProcessRef self, Trisk* t, Conversation& c, const Understood& 
   return u.note.empty() ? "okay" : u.note;
 }
 
-// "No, the red square": the running request withdrawn and made again with the new phrase.
+// "No, the red square": the running request withdrawn and made again with the new phrase; the
+// last one made again so, when it is done already ("touch the blue square" … "no, I meant the
+// blue circle").
 std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
-  if (c.running.empty()) return "I am not doing anything to correct";
+  if (c.running.empty() && !c.last) return "I am not doing anything to correct";
+  const Request& corrected = c.running.empty() ? *c.last : c.running.back().current;
+  if (u.corrected_place && corrected.place.empty()) return "I am not putting anything anywhere";
+  if (c.running.empty()) {
+    Conversation::Running again;
+    again.current = *c.last;
+    c.running.push_back(std::move(again));
+  } else {
+    c.withdrawn.push_back(c.running.back().root);
+    self.engine().cancel(c.running.back().root, "corrected");
+  }
   Conversation::Running& r = c.running.back();
-  if (u.corrected_place && r.current.place.empty()) return "I am not putting anything anywhere";
-  c.withdrawn.push_back(r.root);
-  self.engine().cancel(r.root, "corrected");
   if (u.correction && !r.current.objects.empty()) {
     Phrase& replaced = r.current.objects.back();
     replaced = u.correction->one ? inherit(*u.correction, replaced) : *u.correction;
     r.current.bound.back() = kNoSchema;  // (a plural's object: the correction names another)
   }
-  if (u.corrected_place) read_place(*u.corrected_place, r.current);
+  if (u.corrected_place) correct_place(*u.corrected_place, r.current);
   r.root = request(self, t, r.current);
+  c.last = r.current;
   return "okay";
 }
 
@@ -851,10 +868,15 @@ std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& 
     if (const auto guess = related(t, utterance, r)) {
       meant = guess->second + ": ";
       r = t->parser.parse(guess->first);
-    } else if (unknown_only_around(utterance, r)) {  // done, saying what it was taken to be
-      meant = "I take it you mean \"" + r.tree->child("Core")->text + "\" (I don't know " +
-              r.unknown_named + "): ";
-      r.status = ParseResult::Status::Parsed;
+    }
+  }
+  if (r.status == ParseResult::Status::UnknownWord ||
+      r.status == ParseResult::Status::Ungrammatical) {
+    if (std::optional<ParseResult> within = request_within(t->parser, utterance)) {
+      // done, saying what it was taken to be
+      meant = "I take it you mean \"" + within->tree->child("Core")->text + "\"" +
+              (r.unknown.empty() ? "" : " (I don't know " + r.unknown_named + ")") + ": ";
+      r = std::move(*within);
     }
   }
   if (!r.ok()) {

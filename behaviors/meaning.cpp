@@ -243,8 +243,12 @@ std::vector<Phrase> each_of(const ParseNode& np) {
       }
     }
     Phrase p = read_phrase(one);
-    p.plural = false;
-    p.noun = base.noun.ends_with("s") ? base.noun.substr(0, base.noun.size() - 1) : base.noun;
+    // "the yellow, white and green squares": one of each; "all the green and blue tokens": all
+    const bool all = np.child("All") != nullptr;
+    p.plural = all;
+    const std::string noun =
+        base.noun.ends_with("s") ? base.noun.substr(0, base.noun.size() - 1) : base.noun;
+    p.noun = all ? base.noun : noun;
     p.text = (p.definite ? "the " : "a ") + m->text + " " + p.noun;
     out.push_back(std::move(p));
   }

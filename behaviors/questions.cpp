@@ -205,6 +205,130 @@ Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
   return p;
 }
 
+// What rests on `id` ("on") or what `id` rests on ("under"), as the relation words resolve them.
+std::vector<SchemaId> resting(const Asking& a, const Phrase& p, const std::string& relation) {
+  Phrase any;
+  any.definite = false;
+  any.plural = true;
+  any.relation = relation;
+  any.landmark = std::make_shared<const Phrase>(p);
+  return resolve(a.b, any, true).fit;
+}
+
+// "are the red circle and the red square the same colour?", "is the white square the same shape
+// as the white circle?", "are all the circles the same size?"
+Answer alike(const Asking& a, const ParseNode& q, const std::vector<const ParseNode*>& nps) {
+  const std::string& field = q.child("Attribute")->entry->feature("field");
+  std::vector<SchemaId> ids;
+  std::string instead;
+  if (nps.size() == 1) {
+    ids = resolve(a.b, read_phrase(*nps.front()), false).fit;
+    if (ids.size() < 2) return {"I see only one: there is nothing to compare it with", ids};
+  } else {
+    for (const ParseNode* np : nps) {
+      const SchemaId id = a.one(read_phrase(*np), instead);
+      if (id == kNoSchema) return {instead, ids};
+      ids.push_back(id);
+    }
+  }
+  std::vector<std::string> values, each;
+  for (SchemaId id : ids) {
+    const std::string* v = category(*a.b.schema(id), field);
+    if (v == nullptr) return {"I don't know the " + field + " of " + a.said(id), ids};
+    const std::string word = a.words.word_for(field, *v);
+    values.push_back(word.empty() ? *v : word);
+    each.push_back(a.said(id) + " is " + (field == "shape" ? "a " : "") + values.back());
+  }
+  if (std::all_of(values.begin(), values.end(),
+                  [&](const std::string& v) { return v == values[0]; }))
+    return {"yes, " + std::string(ids.size() == 2 ? "both are " : "all are ") + values.front(),
+            ids};
+  return {"no: " + join(each), ids};
+}
+
+// The piles seen: objects resting on another, with what they rest on, each pile bottom first.
+std::vector<std::vector<SchemaId>> piles(const Asking& a) {
+  const BeliefContext& b = a.b;
+  std::vector<std::vector<SchemaId>> out;
+  const auto near = [&](SchemaId x, SchemaId y) {
+    const auto p = location_of(b, x), q = location_of(b, y);
+    return p && q && (*p - *q).head<2>().norm() < 0.04;
+  };
+  for (SchemaId id : every_object(b)) {
+    auto pile = std::find_if(out.begin(), out.end(), [&](const std::vector<SchemaId>& pl) {
+      return std::any_of(pl.begin(), pl.end(), [&](SchemaId o) { return near(o, id); });
+    });
+    if (pile == out.end()) {
+      out.push_back({id});
+    } else {
+      pile->push_back(id);
+    }
+  }
+  std::erase_if(out, [&](const std::vector<SchemaId>& pl) {
+    return pl.size() < 2 || std::none_of(pl.begin(), pl.end(), [&](SchemaId id) {
+             return support_of(b, id) > a.t.actions.min_support;
+           });
+  });
+  for (std::vector<SchemaId>& pl : out) {
+    std::sort(pl.begin(), pl.end(), [&](SchemaId x, SchemaId y) {
+      return location_of(b, x)->z() < location_of(b, y)->z();
+    });
+  }
+  return out;
+}
+
+// "what's at the top of the pile?", "which token is at the bottom of the stack?", "what's on
+// top?": the highest or lowest object of the pile named (or of the one pile seen).
+Answer pile_end(const Asking& a, const ParseNode& q, const std::vector<const ParseNode*>& nps) {
+  const bool top = q.child("OnTop")->entry->feature("end") == "top";
+  std::vector<std::vector<SchemaId>> seen = piles(a);
+  if (!nps.empty()) {
+    const Phrase p = read_phrase(*nps.front());
+    if (!p.pile) {  // "the top of the blue square's pile": the pile it is in
+      std::string instead;
+      const SchemaId id = a.one(p, instead);
+      if (id == kNoSchema) return {instead, {}};
+      std::erase_if(seen, [&](const std::vector<SchemaId>& pl) {
+        return std::find(pl.begin(), pl.end(), id) == pl.end();
+      });
+    }
+  }
+  if (seen.empty()) return {"I see no pile", {}};
+  if (seen.size() > 1) return {"there are " + number_word(seen.size()) + " piles: which one?", {}};
+  const SchemaId end = top ? seen.front().back() : seen.front().front();
+  return {a.said(end), {end}};
+}
+
+// Questions about what rests on what: "is the green circle on top of anything?", "does the
+// green square have anything on it?", "what's at the top of the pile?"; none for another.
+std::optional<Answer> about_piles(const Asking& a, const ParseNode& q,
+                                  const std::vector<const ParseNode*>& nps) {
+  if (q.child("Alike")) return alike(a, q, nps);
+  if (q.child("OnTop") && !q.child("Does")) return pile_end(a, q, nps);
+  if (!q.child("Anything") || nps.empty()) return std::nullopt;
+  const Phrase p = read_phrase(*nps.front());
+  std::string instead;
+  const SchemaId id = a.one(p, instead);
+  if (id == kNoSchema) return Answer{instead, {}};
+  if (q.child("Does")) {  // "does X have anything on it?"
+    const std::vector<SchemaId> on = resting(a, p, "on");
+    if (on.empty()) return Answer{"no, nothing is on " + a.said(id), {id}};
+    return Answer{"yes, " + join(a.said(on)), on};
+  }
+  if (const ParseNode* relation = q.child("Relation"); relation && q.child("Be")) {
+    const std::string& r = relation->entry->feature("relation");
+    if (r != "on" && r != "under") return std::nullopt;
+    // "is X on anything?": what it rests on; "is X under anything?": what rests on it
+    const std::vector<SchemaId> found = resting(a, p, r == "on" ? "under" : "on");
+    if (found.empty()) {
+      return Answer{r == "on" ? "no, it is on the table" : "no, nothing is on it", {id}};
+    }
+    return Answer{"yes, " + std::string(r == "on" ? "it is on " : "under ") + a.said(found.front()),
+                  {id, found.front()}};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& b, const std::string& fragment) {
@@ -444,6 +568,7 @@ Answer answer(const Trisk& t, const BeliefContext& b, const ParseNode& q, const 
               const Vocabulary& words) {
   const Asking a{t, b, refer, words};
   const std::vector<const ParseNode*> nps = q.all("NP");
+  if (std::optional<Answer> on_piles = about_piles(a, q, nps)) return *on_piles;
   if (std::optional<Answer> on_the_table = about_the_table(a, q, nps)) return *on_the_table;
   if (nps.empty()) return {"I don't know", {}};
   const Phrase p = read_phrase(*nps.front());

@@ -42,11 +42,13 @@ namespace {
 
 // The features the grammar's readers take from a word (understanding, questions, reference);
 // every other feature of a word names the history field a description word matches.
-constexpr std::array<std::string_view, 28> kGrammarFeatures = {
-    "ability",  "angle",         "calls",     "cannot",   "comparative", "count",   "default",
-    "definite", "demonstrative", "direction", "distance", "end",         "field",   "fragment",
-    "heard",    "manner",        "metres",    "number",   "objects",     "ordinal", "other",
-    "particle", "pile",          "rank",      "relation", "sense",       "set",     "value"};
+// (`skip` is the lexicon's own: a hesitation left out before parsing.)
+constexpr std::array<std::string_view, 29> kGrammarFeatures = {
+    "ability",  "angle",    "calls",         "cannot",    "comparative", "count",
+    "default",  "definite", "demonstrative", "direction", "distance",    "end",
+    "field",    "fragment", "heard",         "manner",    "metres",      "number",
+    "objects",  "ordinal",  "other",         "particle",  "pile",        "rank",
+    "relation", "sense",    "set",           "skip",      "value"};
 
 // A word's features are the grammar's or name a category a reference process matches (one of
 // the history fields, history_fields.hpp); a question's `field=` names a history field.

@@ -344,8 +344,11 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
 ParseNode as_directive(const ParseNode& done) {
   ParseNode d = done;
   d.category = "Directive";
+  // "once you've touched the red square": as "touch the red square"
+  const std::string& first = d.children.front().category;
+  if (first == "YouHave" || first == "You") d.children.erase(d.children.begin());
   std::string& verb = d.children.front().category;
-  verb = verb == "Gerund" ? "Verb" : verb.substr(0, verb.size() - 6) + "Verb";
+  verb = verb == "Gerund" || verb == "Past" ? "Verb" : verb.substr(0, verb.size() - 6) + "Verb";
   return d;
 }
 
@@ -392,11 +395,17 @@ bool instrument(const ParseNode& top, Understood& u) {
   return true;
 }
 
-// The requests of an act's directives, taken in `directives`' order; an elliptic one ("… and the
-// yellow one on the red one") repeats the request before it for its own object.
-bool requests_in_order(const std::vector<const ParseNode*>& directives, Understood& u) {
+// The requests of an act's directives, taken in `directives`' order, or the other way round
+// (`reversed`: "before touching x, touch y" does y first); an elliptic one ("… and the yellow one
+// on the red one", "touch the green square after the yellow circle") repeats the request said
+// before it for its own object.
+bool requests_in_order(const std::vector<const ParseNode*>& directives, Understood& u,
+                       bool reversed) {
+  std::vector<std::size_t> starts;  // where each directive's requests begin
   for (const ParseNode* d : directives) {
-    if (d->category == "Elliptic") {  // "… and the yellow one on the red one": the verb before
+    starts.push_back(u.sequence.size());
+    if (d->category == "Elliptic" ||
+        d->category == "Elided") {  // "… and the yellow one on the red one": the verb before
       if (u.sequence.empty()) return false;
       // ("… and then the red one": the same place or way; "… and the blue one right": its own)
       Request r = u.sequence.back();
@@ -412,6 +421,15 @@ bool requests_in_order(const std::vector<const ParseNode*>& directives, Understo
       return false;
     }
   }
+  if (reversed) {
+    std::vector<Request> order;
+    starts.push_back(u.sequence.size());
+    for (std::size_t k = directives.size(); k-- > 0;) {
+      order.insert(order.end(), u.sequence.begin() + static_cast<std::ptrdiff_t>(starts[k]),
+                   u.sequence.begin() + static_cast<std::ptrdiff_t>(starts[k + 1]));
+    }
+    u.sequence = std::move(order);
+  }
   return true;
 }
 
@@ -419,25 +437,27 @@ bool requests_in_order(const std::vector<const ParseNode*>& directives, Understo
 // x, touch y" does y first.
 bool act(const ParseNode& a, Understood& u) {
   std::vector<const ParseNode*> directives;
+  bool reversed = false;
   const ParseNode& top = a.children.front();
   const std::string& form = top.category;
   if (form == "Sequence") {
     for (const ParseNode* s = &top; s;) {
       const ParseNode* nested = nullptr;
       for (const ParseNode& c : s->children) {
-        if (c.category == "Directive" || c.category == "Done" || c.category == "Elliptic") {
+        if (c.category == "Directive" || c.category == "Done" || c.category == "Elliptic" ||
+            c.category == "Elided") {
           directives.push_back(&c);
         }
         if (c.category == "Sequence") nested = &c;
       }
       s = nested;
     }
-    // "before touching x, touch y" and "touch y after touching x": the x first ("after
-    // touching x, touch y" and "touch y before touching x" keep the order said).
+    // "before touching x, touch y", "touch y after touching x", "touch y, but first touch x",
+    // "don't touch y until you've touched x": the x first ("after touching x, touch y" and
+    // "touch y before touching x" keep the order said).
     const std::string& opening = top.children.front().category;
-    if (opening == "Before" || (top.child("After") && opening != "After")) {
-      std::reverse(directives.begin(), directives.end());
-    }
+    reversed = opening == "Before" || (top.child("After") && opening != "After") ||
+               top.child("Later") || top.child("Until");
   } else if (form == "Addition") {  // together with x, do it to y: both, as said
     const ParseNode& verb = top.child("Directive")->children.front();
     if (verb.category != "Verb" || !requests_of(verb, top, u.sequence, u.reply)) {
@@ -477,7 +497,7 @@ bool act(const ParseNode& a, Understood& u) {
   } else {
     directives.push_back(&top);
   }
-  return requests_in_order(directives, u);
+  return requests_in_order(directives, u, reversed);
 }
 
 // Numbers each request by its clause, and gives each "one" the kind of the phrase before it
@@ -601,6 +621,51 @@ void read_place(const ParseNode& place, Request& r) {
   }
 }
 
+void correct_place(const ParseNode& node, Request& r) {
+  if (node.category == "Way") {  // "push it left, er, right I mean"
+    const ParseNode ways{"Ways", nullptr, node.text, {node}};
+    std::string unused;  // (a direction: always read)
+    read_ways(&ways, r, unused);
+    return;
+  }
+  static const std::map<std::string, std::string> kSide = {
+      {"left", "left_of"}, {"right", "right_of"}, {"back", "behind"}, {"forward", "in_front_of"}};
+  const ParseNode* direction = node.child("Direction");
+  const bool beside_landmark = r.landmark && (r.place == "left_of" || r.place == "right_of" ||
+                                              r.place == "behind" || r.place == "in_front_of");
+  if (direction && beside_landmark && node.children.size() == 1) {
+    r.place = kSide.at(direction->entry->feature("direction"));  // the same landmark
+    return;
+  }
+  read_place(node, r);
+}
+
+namespace {
+
+// The phrase a correction names: its last ("no, not the circle, the white square").
+const ParseNode* corrected_phrase(const ParseNode& correction) {
+  const ParseNode* last = nullptr;
+  for (const ParseNode& c : correction.children) {
+    if (c.category == "NP") last = &c;
+  }
+  return last;
+}
+
+// What a correction changes: its phrase, place or way (`Correction -> No Correction`: the
+// innermost).
+const ParseNode* corrected_place(const ParseNode& correction) {
+  if (const ParseNode* place = correction.child("Place")) return place;
+  return correction.child("Way");
+}
+
+const ParseNode& innermost(const ParseNode& correction) {
+  const ParseNode* c = &correction;
+  while (const ParseNode* inner = c->child("Correction")) c = inner;
+  return *c;
+}
+
+}  // namespace
+
 Understood understand(const ParseNode& utterance) {
   Understood u;
   const ParseNode& core = *utterance.child("Core");
@@ -617,8 +682,13 @@ Understood understand(const ParseNode& utterance) {
     return u;
   }
   if (form == "Correction") {
-    if (const ParseNode* np = top.child("NP")) u.correction = read_phrase(*np);
-    u.corrected_place = top.child("Place");
+    const ParseNode& c = innermost(top);
+    if (c.child("Directive")) {  // "no, scratch that, touch the blue one": a request anew
+      if (requests_in_order({c.child("Directive")}, u, false)) link(u.sequence);
+      return u;
+    }
+    if (const ParseNode* np = corrected_phrase(c)) u.correction = read_phrase(*np);
+    u.corrected_place = corrected_place(c);
     return u;
   }
   if (form == "Stop") {
@@ -684,9 +754,28 @@ Understood understand(const ParseNode& utterance) {
       }
     }
   }
-  if (const ParseNode* c = core.child("Correction")) {  // "touch the blue … no, the red"
-    if (const ParseNode* np = c->child("NP")) u.sequence.back().objects.back() = read_phrase(*np);
-    if (const ParseNode* place = c->child("Place")) read_place(*place, u.sequence.back());
+  if (const ParseNode* said = core.child("Correction")) {  // "touch the blue … no, the red"
+    const ParseNode& c = innermost(*said);
+    Request& last = u.sequence.back();
+    if (c.child("Directive")) {  // "hand me the red square, scratch that, hand me the blue one"
+      std::vector<Request> anew;
+      if (!directive(*c.child("Directive"), anew, u.reply)) return u;
+      for (Request& r : anew) {
+        for (Phrase& p : r.objects) {
+          if (p.one && p.anaphor == Anaphor::None && !last.objects.empty()) {
+            p = inherit(p, last.objects.front());
+          }
+        }
+      }
+      u.sequence.pop_back();
+      u.sequence.insert(u.sequence.end(), anew.begin(), anew.end());
+    } else {
+      if (const ParseNode* np = corrected_phrase(c); np && !last.objects.empty()) {
+        const Phrase p = read_phrase(*np);
+        last.objects.back() = p.one ? inherit(p, last.objects.back()) : p;
+      }
+      if (const ParseNode* place = corrected_place(c)) correct_place(*place, last);
+    }
   }
   link(u.sequence, u.context);
   if (const std::string m = closing_manner(utterance); !m.empty()) {
@@ -696,17 +785,6 @@ Understood understand(const ParseNode& utterance) {
   }
   u.ability = asks_ability(utterance, u.sequence);
   return u;
-}
-
-bool unknown_only_around(std::string_view utterance, const ParseResult& r) {
-  if (r.status != ParseResult::Status::UnknownWord || !r.tree) return false;
-  if (!r.tree->child("Lead") && !r.tree->child("End")) return false;
-  const ParseNode& core = *r.tree->child("Core");
-  const std::string& form = core.children.front().category;
-  if (form != "Act" && form != "Question" && form != "Negation") return false;
-  std::string said = " ";
-  for (const std::string& w : Lexicon::words(utterance)) said += w + " ";
-  return said.find(" " + core.text + " ") != std::string::npos;
 }
 
 }  // namespace osm::behaviors

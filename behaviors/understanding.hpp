@@ -55,7 +55,7 @@ struct Understood {
   // Requests to make one after another (§5.2.1: "touch the x and the y" is a sequential plan).
   std::vector<Request> sequence;
   // A correction of the last request (§5.2.2): "no, the red square" — the noun phrase that
-  // replaces its last one; "no, to the right": the place (a node of the parse tree).
+  // replaces its last one; "no, to the right": the place or way (a Place or Way node).
   std::optional<Phrase> correction;
   const ParseNode* corrected_place = nullptr;
   std::string reply;  // when nothing can be done: why
@@ -82,15 +82,13 @@ struct Understood {
 
 // Sets `r`'s place from a Place node ("to the left of the green block", "to the right").
 void read_place(const ParseNode& place, Request& r);
+// Sets `r`'s place or way from a correction's Place or Way node: "no, to the right" (a bare
+// direction for a request beside a landmark changes only the side: "to the left of the green
+// square, actually make that the right"), "…, right I mean".
+void correct_place(const ParseNode& node, Request& r);
 
 // What `utterance` (a parse tree's root, an Utterance) asks for.
 Understood understand(const ParseNode& utterance);
 
-// Whether the words the lexicon lacks all lie in the politeness around a request ("excuse me,
-// could you touch the green square?", "thanks in advance, lift the red square please"), so that
-// the request may be made, said back as it was taken: the words it knows parse (r.tree) with a
-// lead or an end, their request is an act, a question or a negation (a verb of its own, not a
-// phrase alone), and its words run unbroken in what was said.
-bool unknown_only_around(std::string_view utterance, const ParseResult& r);
 
 }  // namespace osm::behaviors

@@ -109,6 +109,13 @@ std::string Lattice::text(std::size_t begin, std::size_t end) const {
 Lattice Lexicon::lattice(std::string_view utterance, bool drop_unknown) const {
   Lattice out;
   out.words = words(utterance);
+  std::erase_if(out.words, [&](const std::string& w) {
+    const auto starting = by_first_.find(w);
+    if (starting == by_first_.end()) return false;
+    return std::any_of(starting->second.begin(), starting->second.end(), [&](std::size_t k) {
+      return entries_[k].words.size() == 1 && entries_[k].feature("skip") == "yes";
+    });
+  });
   const auto fill = [&] {
     out.from.assign(out.words.size(), {});
     std::vector<bool> covered(out.words.size(), false);

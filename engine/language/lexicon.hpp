@@ -9,7 +9,8 @@
 // entry whose words follow from there (so "a little" is both one entry and "a" then "little",
 // and the parser takes what fits); a word no matching entry covers is reported by name. A
 // question mark is a word of its own (`? : QMark`), so the grammar can tell "can you lift it?"
-// from "can you lift it". A malformed line is refused with a LanguageError naming the file and
+// from "can you lift it". A word whose entry has `skip=yes` (a hesitation: "um", "er") carries
+// nothing wherever it stands and is left out of the lattice. A malformed line is refused with a LanguageError naming the file and
 // the line.
 #pragma once
 #include <map>
@@ -53,8 +54,8 @@ class Lexicon {
   // scripts as it is; spaces and punctuation (ASCII or not) separate them, but for '?', a word
   // of its own.
   static std::vector<std::string> words(std::string_view utterance);
-  // The lattice of `utterance`; with `drop_unknown`, of its words less the unknown ones (still
-  // listed in `unknown`).
+  // The lattice of `utterance` (its words less those to skip); with `drop_unknown`, less the
+  // unknown ones too (still listed in `unknown`).
   Lattice lattice(std::string_view utterance, bool drop_unknown = false) const;
   bool has_category(const std::string& category) const;
   const std::vector<LexicalEntry>& entries() const { return entries_; }

@@ -74,8 +74,13 @@ TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
   EXPECT_EQ(reply("group the red ball"),
             (std::vector<std::string>{"I can group 2 things at a time"}));
   // an unknown word outside the request, with no politeness around it, or a verb unknown
-  EXPECT_EQ(reply("pls touch the red ball"),
-            (std::vector<std::string>{"I know \"touch the red ball\" but not the word \"pls\""}));
+  EXPECT_EQ(
+      reply("zibbly touch the red ball"),
+      (std::vector<std::string>{"I know \"touch the red ball\" but not the word \"zibbly\""}));
+  // (after a pause, with a pronoun: "…, zorp it" may be a request of its own)
+  EXPECT_EQ(
+      reply("touch the red ball, zorp it"),
+      (std::vector<std::string>{"I know \"touch the red ball it\" but not the word \"zorp\""}));
   EXPECT_EQ(
       reply("could you wuzzle the red ball?"),
       (std::vector<std::string>{"I know \"could you the red ball\" but not the word \"wuzzle\""}));
@@ -86,11 +91,16 @@ TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
 // Words it does not know only in the politeness around a request: the request is made, and the
 // robot says what it took it to be.
 TEST_F(Language, UnknownWordsAroundARequestAreSaidAndTheRequestIsMade) {
-  EXPECT_EQ(reply("excuse me, could you touch the red ball?"),
+  EXPECT_EQ(reply("pardon me, could you touch the red ball?"),
             (std::vector<std::string>{
                 "I take it you mean \"could you touch the red ball\" (I don't know the words "
-                "\"excuse\" and \"me\"): okay"}));
+                "\"pardon\" and \"me\"): okay"}));
   EXPECT_GT(count("\"type\":\"reference\""), 0u) << "the red ball's reference schema";
+  // before the request, and after it (a pause before): "when you get a chance", "that'd be nice"
+  EXPECT_EQ(reply("when you get a chance, touch the red ball, that'd be lovely"),
+            (std::vector<std::string>{
+                "I take it you mean \"touch the red ball\" (I don't know the words \"when\", "
+                "\"chance\", \"that'd\", \"be\" and \"lovely\"): okay"}));
 }
 
 TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannotFindIt) {

@@ -18,6 +18,7 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/data_dir.hpp"
+#include "behaviors/politeness.hpp"
 #include "behaviors/referents.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/understanding.hpp"
@@ -196,7 +197,11 @@ Heard hear(Listener& l, const std::string& utterance) {
   const std::vector<ProcessId> roots = social_roots(l);
   l.tick(kSettle, utterance);
   ParseResult r = l.trisk->parser.parse(utterance);
-  if (behaviors::unknown_only_around(utterance, r)) r.status = ParseResult::Status::Parsed;
+  if (r.status == ParseResult::Status::UnknownWord ||
+      r.status == ParseResult::Status::Ungrammatical) {
+    if (std::optional<ParseResult> within = behaviors::request_within(l.trisk->parser, utterance))
+      r = std::move(*within);
+  }
   h.parsed = r.ok();
   if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->ids().language);
   for (const HistoryEntry* e :
