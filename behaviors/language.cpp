@@ -441,7 +441,10 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
     const auto it = std::find(pile.begin(), pile.end(), end);
     if (it == pile.end()) return "I don't know which of them you mean by " + r.landmark->text;
     pile.erase(it);
-    pile.insert(r.place == "top" ? pile.end() : pile.begin(), end);
+    const auto at = r.place == "top"                          ? pile.end()
+                    : r.place == "middle" && pile.size() == 2 ? pile.begin() + 1
+                                                              : pile.begin();
+    pile.insert(at, end);
   }
   for (std::size_t k = 1; k < pile.size(); ++k) {
     Request on = bound_request(kMove, {pile[k]}, r);

@@ -10,16 +10,18 @@
 namespace osm::behaviors {
 namespace {
 
-// The categories that say what is meant: descriptions, pronouns, places, ways, amounts and
-// denials. A word with none of them ("when you get a chance", "thanks in advance", "I'd be
-// grateful if you'd") may be politeness; a word with one never is ("…, zorp it").
-// A word the lexicon lists as politeness ("but", "sorry") is politeness whatever else it may be.
-constexpr std::array<std::string_view, 36> kMeaningful = {
-    "Pronoun", "Color",   "Shape",     "Size",     "Nouns", "Thing",   "Rank",    "RankPost",
-    "Number",  "Amount",  "Direction", "Relation", "Dont",  "IsNot",   "Neither", "Nor",
-    "Except",  "Without", "Instead",   "Halt",     "Unit",  "Degrees", "Turns",   "Ordinal",
-    "Weight",  "Form",    "Again",     "Other",    "Same",  "Nearest", "Between", "Count",
-    "All",     "Every",   "OnTop",     "Sense"};
+// The categories that say what is meant: descriptions, places, ways, amounts and denials. A word
+// with none of them ("when you get a chance", "thanks in advance", "I'd be grateful if you'd")
+// may be politeness; a word with one never is. A word the lexicon lists as politeness ("but",
+// "sorry") is politeness whatever else it may be. A pronoun points at something: after the
+// request it is one ("…, zorp it"), and before it too where a pause follows it ("zorp it, …");
+// not in "would it be possible", "I'd appreciate it if you".
+constexpr std::array<std::string_view, 35> kMeaningful = {
+    "Color",   "Shape",   "Size",      "Nouns",    "Thing", "Rank",  "RankPost",
+    "Number",  "Amount",  "Direction", "Relation", "Dont",  "IsNot", "Neither",
+    "Nor",     "Except",  "Without",   "Instead",  "Halt",  "Unit",  "Degrees",
+    "Turns",   "Ordinal", "Weight",    "Form",     "Again", "Other", "Same",
+    "Nearest", "Between", "Count",     "All",      "Every", "OnTop", "Sense"};
 
 // The categories that start a clause of its own: what follows one is a request too ("…, then
 // blorp it"), never politeness.
@@ -27,6 +29,7 @@ constexpr std::array<std::string_view, 5> kClauseOpeners = {"Conj", "Then", "Aft
                                                             "Until"};
 
 constexpr std::array<std::string_view, 2> kPoliteness = {"Polite", "Tail"};
+constexpr std::array<std::string_view, 1> kPointing = {"Pronoun"};
 
 bool any_entry_in(const Lexicon& lexicon, const std::string& word,
                   std::span<const std::string_view> categories) {
@@ -42,6 +45,7 @@ struct Word {
   bool unknown = false;      // no entry covers it
   bool meaningful = false;   // an entry of a meaningful category
   bool opens = false;        // an entry that opens a clause
+  bool pronoun = false;      // an entry that points back (\"it\", \"them\")
   bool after_pause = false;  // a comma, full stop or the like before it
 };
 
@@ -62,6 +66,7 @@ std::vector<Word> words_of(const Lexicon& lexicon, std::string_view utterance) {
       word.meaningful =
           any_entry_in(lexicon, w, kMeaningful) && !any_entry_in(lexicon, w, kPoliteness);
       word.opens = any_entry_in(lexicon, w, kClauseOpeners);
+      word.pronoun = any_entry_in(lexicon, w, kPointing);
       word.after_pause = first && !out.empty();
       first = false;
       out.push_back(std::move(word));
@@ -93,10 +98,13 @@ std::optional<ParseResult> request_within(const Parser& parser, std::string_view
   const bool asked = n > 0 && w.back().text == "?";
   const std::size_t last = asked ? n - 1 : n;  // (the question mark is kept)
   // How far politeness may run from the start, and from where it may run to the end.
+  const auto pointing_before = [&](std::size_t i) {
+    return w[i].pronoun && (i + 1 == n || w[i + 1].after_pause);
+  };
   std::size_t lead = 0;
-  while (lead < last && !w[lead].meaningful) ++lead;
+  while (lead < last && !w[lead].meaningful && !pointing_before(lead)) ++lead;
   std::size_t tail = last;
-  while (tail > 0 && !w[tail - 1].meaningful) --tail;
+  while (tail > 0 && !w[tail - 1].meaningful && !w[tail - 1].pronoun) --tail;
   const auto unknown_in = [&](std::size_t begin, std::size_t end) {
     return std::any_of(w.begin() + static_cast<std::ptrdiff_t>(begin),
                        w.begin() + static_cast<std::ptrdiff_t>(end),

@@ -277,10 +277,11 @@ std::vector<std::vector<SchemaId>> piles(const Asking& a) {
   return out;
 }
 
-// "what's at the top of the pile?", "which token is at the bottom of the stack?", "what's on
-// top?": the highest or lowest object of the pile named (or of the one pile seen).
+// "what's at the top of the pile?", "which token is at the bottom of the stack?", "what's in the
+// middle of the stack?": the highest, lowest or middle object of the pile named (or of the one
+// pile seen).
 Answer pile_end(const Asking& a, const ParseNode& q, const std::vector<const ParseNode*>& nps) {
-  const bool top = q.child("OnTop")->entry->feature("end") == "top";
+  const std::string& end_named = q.child("OnTop")->entry->feature("end");
   std::vector<std::vector<SchemaId>> seen = piles(a);
   if (!nps.empty()) {
     const Phrase p = read_phrase(*nps.front());
@@ -295,7 +296,11 @@ Answer pile_end(const Asking& a, const ParseNode& q, const std::vector<const Par
   }
   if (seen.empty()) return {"I see no pile", {}};
   if (seen.size() > 1) return {"there are " + number_word(seen.size()) + " piles: which one?", {}};
-  const SchemaId end = top ? seen.front().back() : seen.front().front();
+  const std::vector<SchemaId>& pile = seen.front();
+  if (end_named == "middle" && pile.size() != 3) return {"this pile has no middle", pile};
+  const SchemaId end = end_named == "top"      ? pile.back()
+                       : end_named == "middle" ? pile[1]
+                                               : pile.front();
   return {a.said(end), {end}};
 }
 
@@ -404,7 +409,13 @@ std::optional<Answer> about_the_table(const Asking& a, const ParseNode& q,
   if (q.child("Did")) {  // "what did you touch?", "which one did you just tap?"
     const ParseNode* verb = q.child("Verb") ? q.child("Verb") : q.child("Past");
     const Phrase asked = nps.empty() ? Phrase{} : read_phrase(*nps.front());
-    return done_on(a, verb->entry->feature("fragment"), nps.empty() ? nullptr : &asked);
+    const Answer done =
+        done_on(a, verb->entry->feature("fragment"), nps.empty() ? nullptr : &asked);
+    if (q.child("Anything")) {  // "have you touched anything yet?"
+      return done.about.empty() ? Answer{"no, nothing yet", {}}
+                                : Answer{"yes: " + done.text, done.about};
+    }
+    return done;
   }
   if (q.child("Which") && q.child("Rank")) return ranked(a, q);
   if (const ParseNode* plural = q.child("Plural")) {

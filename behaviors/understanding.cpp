@@ -409,7 +409,8 @@ bool requests_in_order(const std::vector<const ParseNode*>& directives, Understo
       if (u.sequence.empty()) return false;
       // ("… and then the red one": the same place or way; "… and the blue one right": its own)
       Request r = u.sequence.back();
-      r.objects = {read_phrase(*d->child("NP"))};
+      // ("push the green circle back, then left": the same object)
+      if (const ParseNode* np = d->child("NP")) r.objects = {read_phrase(*np)};
       if (const ParseNode* place = d->child("Place")) read_place(*place, r);
       if (const ParseNode* ways = d->child("Ways"); ways && !read_ways(ways, r, u.reply)) {
         return false;

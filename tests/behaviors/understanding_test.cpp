@@ -73,6 +73,19 @@ TEST(Understanding, EverySequencingFormGivesTheOrderMeant) {
             (V{"PickUp(the red block)", "Tap(the green block)"}));
   EXPECT_EQ(requests("pick up the red block and then touch the green block"),
             (V{"PickUp(the red block)", "Tap(the green block)"}));
+  // order words that turn the clauses round, and a clause that names only an object
+  EXPECT_EQ(requests("touch the green block after the red block"), red_then_green);
+  EXPECT_EQ(requests("touch the red block before the green block"), red_then_green);
+  EXPECT_EQ(requests("before you touch the green block, touch the red block"), red_then_green);
+  EXPECT_EQ(requests("touch the green block once you've touched the red block"), red_then_green);
+  EXPECT_EQ(requests("touch the green block, but first touch the red block"), red_then_green);
+  EXPECT_EQ(requests("don't touch the green block until you've touched the red block"),
+            red_then_green);
+  EXPECT_EQ(requests("touch the red block, and when you're done with that, touch the green block"),
+            red_then_green);
+  // (a clause's requests stay together: the two touched before the green block, as said)
+  EXPECT_EQ(requests("touch the green block after touching the red block and the blue block"),
+            (V{"Tap(the red block)", "Tap(the blue block)", "Tap(the green block)"}));
 }
 
 // The Token Test's Part V forms (grammar.cfg): what each asks for, and what the robot says.
@@ -146,6 +159,30 @@ TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
   read_place(*u.corrected_place, r);
   EXPECT_EQ(r.place, "right");
   EXPECT_FALSE(r.landmark);
+  // in one breath: "one" takes the noun it replaces; the last phrase named; a way; a side alone
+  // keeps the landmark; the whole request said again; hesitations left out
+  EXPECT_EQ(requests("touch the red circle, no wait, the blue one"), V{"Tap(the blue circle)"});
+  EXPECT_EQ(requests("touch the small red square, no, the large one"),
+            V{"Tap(the large red square)"});
+  EXPECT_EQ(requests("touch the red circle and the yellow square, or rather the yellow circle"),
+            (V{"Tap(the red circle)", "Tap(the yellow circle)"}));
+  EXPECT_EQ(requests("um, touch the white circle, no, not the circle, the white square"),
+            V{"Tap(the white square)"});
+  EXPECT_EQ(requests("push the blue square left, er, right I mean"),
+            V{"Push(the blue square, right)"});
+  EXPECT_EQ(requests("put the green circle behind, no, in front of the red square"),
+            V{"Move(the green circle, in_front_of the red square)"});
+  EXPECT_EQ(requests("move the yellow circle to the left of the green square, actually make that "
+                     "the right"),
+            V{"Move(the yellow circle, right_of the green square)"});
+  EXPECT_EQ(requests("hand me the red square, scratch that, hand me the blue one"),
+            V{"HandMe(the blue square)"});
+  Request side{behaviors::kMove, {}};
+  side.place = "left_of";
+  side.landmark = Phrase{};
+  correct_place(*u.corrected_place, side);
+  EXPECT_EQ(side.place, "right_of") << "the same landmark, the other side";
+  EXPECT_TRUE(side.landmark);
 }
 
 TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
@@ -437,7 +474,14 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
                            "do you see both a red circle and a white square?",
                            "tell me which circles are yellow",
                            "can you tell me where the yellow square is?",
-                           "is there a blue circle somewhere?"}) {
+                           "is there a blue circle somewhere?",
+                           "are the red circle and the red square the same colour?",
+                           "is the white square the same shape as the white circle?",
+                           "are all the circles the same size?",
+                           "is the green circle on top of anything?",
+                           "does the green square have anything on it?",
+                           "what's at the top of the pile?",
+                           "which token is at the bottom of the stack?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }
