@@ -228,9 +228,43 @@ Phrase merged(const Phrase& p, const Phrase& after) {
   return out;
 }
 
+namespace {
+
+// The list of modifiers in a phrase's relative clause ("the circles that are red, green and
+// white"), if it has one (not in a phrase inside it).
+const ParseNode* several_within(const ParseNode& node) {
+  for (const ParseNode& c : node.children) {
+    if (c.category == "Several") return &c;
+    if (c.category == "NP") continue;
+    if (const ParseNode* s = several_within(c)) return s;
+  }
+  return nullptr;
+}
+
+// `node` with `target` (a node inside it) replaced by `with`.
+ParseNode replaced(const ParseNode& node, const ParseNode* target, const ParseNode& with) {
+  if (&node == target) return with;
+  ParseNode out{node.category, node.entry, "", {}};
+  for (const ParseNode& c : node.children) {
+    out.children.push_back(replaced(c, target, with));
+    out.text += (out.children.size() == 1 ? "" : " ") + out.children.back().text;
+  }
+  if (node.children.empty()) out.text = node.text;
+  return out;
+}
+
+}  // namespace
+
 std::vector<Phrase> each_of(const ParseNode& np) {
   const ParseNode* several = np.child("Several");
-  if (several == nullptr) return {read_phrase(np)};
+  if (several == nullptr) {
+    const ParseNode* within = several_within(np);
+    if (within == nullptr) return {read_phrase(np)};
+    std::vector<Phrase> out;  // "the circles that are red or white": the red ones, the white ones
+    for (const ParseNode* m : within->all("Modifier"))
+      out.push_back(read_phrase(replaced(np, within, *m)));
+    return out;
+  }
   const Phrase base = read_phrase(np);
   std::vector<Phrase> out;
   for (const ParseNode* m : several->all("Modifier")) {

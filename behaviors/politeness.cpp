@@ -83,11 +83,14 @@ std::string joined(const std::vector<Word>& words, std::size_t begin, std::size_
   return out;
 }
 
-// An act, a question or a negation: a request of its own, not a phrase alone.
-bool a_request(const ParseResult& r) {
+// An act, a question or a negation: a request of its own; a phrase alone ("now the blue square")
+// only when what was left out is all words it knows ("thank you! that's great. now the blue
+// square"): with a word it does not know, that word may be the verb.
+bool a_request(const ParseResult& r, bool left_out_known) {
   if (!r.ok()) return false;
   const std::string& form = r.tree->child("Core")->children.front().category;
-  return form == "Act" || form == "Question" || form == "Negation";
+  return form == "Act" || form == "Question" || form == "Negation" ||
+         (form == "Objects" && left_out_known);
 }
 
 }  // namespace
@@ -123,7 +126,7 @@ std::optional<ParseResult> request_within(const Parser& parser, std::string_view
       if (begin > 0 && (w[begin - 1].opens || w[begin].opens)) continue;
       if (begin > 0 && w[begin - 1].unknown && !w[begin].after_pause) continue;
       ParseResult r = parser.parse(joined(w, begin, end) + (asked ? " ?" : ""));
-      if (a_request(r)) return r;
+      if (a_request(r, !unknown_in(0, begin) && !unknown_in(end, last))) return r;
     }
   }
   return std::nullopt;

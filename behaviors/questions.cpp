@@ -309,6 +309,18 @@ Answer pile_end(const Asking& a, const ParseNode& q, const std::vector<const Par
 std::optional<Answer> about_piles(const Asking& a, const ParseNode& q,
                                   const std::vector<const ParseNode*>& nps) {
   if (q.child("Alike")) return alike(a, q, nps);
+  if ((q.child("There") || q.child("See")) && !nps.empty() && read_phrase(*nps.front()).pile) {
+    // "are there any piles on the table?"
+    const std::vector<std::vector<SchemaId>> seen = piles(a);
+    if (seen.empty()) return Answer{"no, I see no pile", {}};
+    std::vector<std::string> each;
+    std::vector<SchemaId> about;
+    for (const std::vector<SchemaId>& pile : seen) {
+      each.push_back(a.said(pile.back()) + " on " + a.said(pile.front()));
+      about.insert(about.end(), pile.begin(), pile.end());
+    }
+    return Answer{"yes: " + join(each), about};
+  }
   if (q.child("OnTop") && !q.child("Does")) return pile_end(a, q, nps);
   if (!q.child("Anything") || nps.empty()) return std::nullopt;
   const Phrase p = read_phrase(*nps.front());
@@ -436,6 +448,19 @@ std::optional<Answer> about_the_table(const Asking& a, const ParseNode& q,
     const SchemaId held = held_object(b);
     return held == kNoSchema ? Answer{"nothing", {}}
                              : Answer{"I am holding " + a.said(held), {held}};
+  }
+  if (const ParseNode* attr = q.child("Attribute"); attr && q.child("There")) {
+    // "what shapes are there?", "what colours are there?"
+    const std::string& field = attr->entry->feature("field");
+    std::vector<std::string> seen;
+    for (SchemaId id : every_object(b)) {
+      const std::string* v = category(*b.schema(id), field);
+      if (v == nullptr) continue;
+      const std::string word = a.words.word_for(field, *v);
+      const std::string said = (word.empty() ? *v : word) + (field == "shape" ? "s" : "");
+      if (std::find(seen.begin(), seen.end(), said) == seen.end()) seen.push_back(said);
+    }
+    return Answer{seen.empty() ? "I don't know" : join(seen), every_object(b)};
   }
   if (q.child("WhatSee") || (q.child("WhatBe") && q.child("Loc"))) {
     return a.list(every_object(b), "nothing");

@@ -22,7 +22,7 @@ std::string cannot(const std::string& what, const std::string& verb) {
   if (what == "flip") {
     return "I can't turn a token upside down: I can only turn it about the vertical";
   }
-  if (what == "paint") return "I can't change a token's colour";
+  if (what == "paint") return "I can't " + verb + " things: I can't change a token's colour";
   if (what == "roll") return "I can't roll it: I can push it or pick it up";
   return "I can't " + verb + " anything";
 }
@@ -212,8 +212,8 @@ std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& ou
   } else if (cat == "PutVerb" && place) {  // "put the red block on the blue one", "... to the left"
     // ("put the red circle, the one on the table, on the blue square": one phrase)
     ParseNode said{"Objects", nullptr, "", {}};
-    for (const ParseNode& c : d.children) {
-      if (c.category == "NP") said.children.push_back(c);
+    for (const ParseNode& c : d.children) {  // ("put x, y and z next to w": each of them)
+      if (c.category == "NP" || c.category == "Objects") said.children.push_back(c);
     }
     for (Phrase& p : phrases_of(said)) {
       Request r{fragment, {std::move(p)}};
@@ -453,6 +453,19 @@ bool act(const ParseNode& a, Understood& u) {
       }
       s = nested;
     }
+    // "put x and y next to z": the place said once, after the last (not "put x" and "y next
+    // to z": a put with no place is no request)
+    if (directives.size() == 2 && directives[0]->category == "Directive" &&
+        directives[0]->children.front().category == "PutVerb" && !directives[0]->child("Place") &&
+        directives[0]->child("Objects") && directives[1]->category == "Elliptic" &&
+        directives[1]->child("Place")) {
+      const ParseNode together{"Directive",
+                               nullptr,
+                               top.text,
+                               {directives[0]->children.front(), *directives[0]->child("Objects"),
+                                *directives[1]->child("NP"), *directives[1]->child("Place")}};
+      return directive(together, u.sequence, u.reply);
+    }
     // "before touching x, touch y", "touch y after touching x", "touch y, but first touch x",
     // "don't touch y until you've touched x": the x first ("after touching x, touch y" and
     // "touch y before touching x" keep the order said).
@@ -498,7 +511,18 @@ bool act(const ParseNode& a, Understood& u) {
   } else {
     directives.push_back(&top);
   }
-  return requests_in_order(directives, u, reversed);
+  if (!requests_in_order(directives, u, reversed)) return false;
+  if (a.child("Except") && a.child("First") && !u.sequence.empty()) {
+    // "touch the red circle and the green circle, but the green one first"
+    Phrase first = read_phrase(*a.child("NP"));
+    if (first.one && !u.sequence.front().objects.empty()) {
+      first = inherit(first, u.sequence.front().objects.front());
+    }
+    std::stable_partition(u.sequence.begin(), u.sequence.end(), [&](const Request& r) {
+      return !r.objects.empty() && r.objects.front().text == first.text;
+    });
+  }
+  return true;
 }
 
 // Numbers each request by its clause, and gives each "one" the kind of the phrase before it
@@ -665,6 +689,37 @@ const ParseNode& innermost(const ParseNode& correction) {
   return *c;
 }
 
+// "first the yellow square, then the green circle, touch them", "both white ones, touch them":
+// the act's "them" (or "it") the objects named first, one request each for a one-object verb.
+Understood topic(const ParseNode& core) {
+  Understood u;
+  if (!act(*core.child("Act"), u)) return u;
+  const std::vector<Phrase> named = phrases_of(core.children.front());
+  std::vector<Request> out;
+  for (Request& r : u.sequence) {
+    const bool pointing =
+        r.objects.size() == 1 && r.objects.front().tokens.empty() &&
+        (r.objects.front().anaphor == Anaphor::Them || r.objects.front().anaphor == Anaphor::It);
+    if (!pointing) {
+      out.push_back(r);
+    } else if (const bool together =
+                   r.fragment == kGroup || r.fragment == kStackAct || r.fragment == kUnstackAct;
+               r.objects.front().anaphor == Anaphor::Them && !together) {
+      for (const Phrase& p : named) {
+        Request each = r;
+        each.objects = {p};
+        out.push_back(std::move(each));
+      }
+    } else {
+      r.objects = named;
+      out.push_back(r);
+    }
+  }
+  u.sequence = std::move(out);
+  link(u.sequence);
+  return u;
+}
+
 }  // namespace
 
 Understood understand(const ParseNode& utterance) {
@@ -700,6 +755,7 @@ Understood understand(const ParseNode& utterance) {
     u.repeat = true;
     return u;
   }
+  if (form == "Objects" && core.child("Act")) return topic(core);
   if (form == "Same" || form == "Objects") {  // "do the same with x", "the red one", "now x"
     u.repeat = form == "Same";
     u.objects_alone = phrases_of(core);

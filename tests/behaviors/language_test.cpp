@@ -70,7 +70,10 @@ TEST_F(Language, WhatCannotBeActedOnGetsAReplyNamingItAndRequestsNothing) {
   EXPECT_EQ(reply("frobnicate"),
             (std::vector<std::string>{"I don't know the word \"frobnicate\""}));
   EXPECT_EQ(reply("the ball touch"),
-            (std::vector<std::string>{"I didn't understand \"the ball touch\" from \"touch\" on"}));
+            (std::vector<std::string>{"I didn't understand \"the ball touch\": it stops too soon"}));
+  EXPECT_EQ(reply("the ball the touch"),
+            (std::vector<std::string>{
+                "I didn't understand \"the ball the touch\" from \"touch\" on"}));
   EXPECT_EQ(reply("group the red ball"),
             (std::vector<std::string>{"I can group 2 things at a time"}));
   // an unknown word outside the request, with no politeness around it, or a verb unknown

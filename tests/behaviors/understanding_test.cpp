@@ -414,6 +414,21 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
   EXPECT_EQ(
       requests("put the red square on the green one and the blue square on the red one"),
       (V{"Move(the red square, on the green square)", "Move(the blue square, on the red square)"}));
+  // the objects first, then the act on "them": one request each, in the order named
+  EXPECT_EQ(requests("first the yellow square, then the green circle, touch them in that order"),
+            (V{"Tap(the yellow square)", "Tap(the green circle)"}));
+  EXPECT_EQ(requests("the red square and the blue square, stack them"),
+            V{"Stack(the red square, the blue square)"});
+  EXPECT_EQ(requests("push the green circle back, then left"),
+            (V{"Push(the green circle, back)", "Push(the green circle, left)"}));
+  // several put at one place; the one said to go first; a list in the relative clause
+  EXPECT_EQ(requests("put the yellow square and the white circle next to the blue square"),
+            (V{"Move(the yellow square, beside the blue square)",
+               "Move(the white circle, beside the blue square)"}));
+  EXPECT_EQ(requests("touch the red circle and the green circle, but the green one first"),
+            (V{"Tap(the green circle)", "Tap(the red circle)"}));
+  EXPECT_EQ(requests("touch the circles that are red or white"),
+            (V{"Tap(the circles that are red)", "Tap(the circles that are white)"}));
 }
 
 // What points back within an utterance is the clause before's object; a pronoun alone, a phrase
@@ -481,7 +496,9 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
                            "is the green circle on top of anything?",
                            "does the green square have anything on it?",
                            "what's at the top of the pile?",
-                           "which token is at the bottom of the stack?"}) {
+                           "which token is at the bottom of the stack?",
+                           "what shapes are there?",
+                           "are there any piles on the table?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }
