@@ -9,6 +9,7 @@
 #include "behaviors/belief_read.hpp"
 #include "behaviors/class_names.hpp"
 #include "behaviors/trisk.hpp"
+#include "hal/arm.hpp"
 
 namespace osm::behaviors {
 namespace {
@@ -371,8 +372,15 @@ std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object)
   std::vector<SchemaId> bound(cls->slots.size(), kNoSchema);
   if (!bound.empty()) bound.front() = object;
   const double p = t.ids().planning->predict(cls->id, bound).likelihood;
-  if (p == t.ids().planning->config().prediction.prior_likelihood)
-    return "I don't know yet: I haven't tried";
+  if (p == t.ids().planning->config().prediction.prior_likelihood) {
+    // No experience to go by: what the body says — whether the hand reaches its top from above.
+    const auto at = location_of(t.engine.belief(), object);
+    if (!at) return "I don't know yet: I haven't tried";
+    const hal::Pose above = hal::from_above(*at + Eigen::Vector3d(0, 0, t.actions.grasp_height));
+    const bool reaches = t.robot.arm.chain().inverse(above, t.robot.arm.positions()).converged;
+    return reaches ? "yes, I think so: I can reach it, though I haven't tried yet"
+                   : "probably not: it is out of my reach";
+  }
   return p > 0.5 ? "yes, I think so" : "probably not";
 }
 

@@ -12,8 +12,9 @@
 //   is the battery liftable · can you lift the white square?
 //                                                  the predicted success of the fragment (Lift,
 //                                                  Tap, …): above one half "yes", below "probably
-//                                                  not", the prior (no experience) "I don't know
-//                                                  yet: I haven't tried"
+//                                                  not"; the prior (no experience): whether the
+//                                                  hand reaches it from above ("yes, I think so:
+//                                                  I can reach it, though I haven't tried yet")
 //   what did you touch · what have you picked up · did you touch the red circle
 //                                                  what the verb's fragment succeeded on
 //   what are you holding · are you holding the red circle
@@ -55,7 +56,7 @@ std::vector<SchemaId> done_to(const Trisk& t, const BeliefContext& belief,
                               const std::string& fragment);
 
 // Whether the robot can do `fragment` to `object` ("can you lift it?"), from the predicted
-// success of the plan fragment that does it.
+// success of the plan fragment that does it; with no experience of it, from the arm's reach.
 std::string can_do(const Trisk& t, const std::string& fragment, SchemaId object);
 
 // What to say when a definite noun phrase fits several objects equally: which attribute tells

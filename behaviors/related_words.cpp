@@ -52,8 +52,17 @@ class WordNet final : public RelatedWords {
   }
 
   std::vector<std::string> known_words_for(const std::string& word) const override {
+    // Only as the part of speech it is mostly used as ("last" is an adjective or an adverb
+    // before it is a verb, "time" a noun): a word taken in a rare sense is a wrong guess.
+    std::map<int, int> used;
+    int most = 0;
+    for (int pos : {VERB, ADJ, NOUN, ADV}) {
+      for (const std::string& base : bases(word, pos)) used[pos] += uses(base, pos);
+      most = std::max(most, used[pos]);
+    }
     std::vector<std::string> out;
     for (int pos : {VERB, ADJ, NOUN}) {
+      if (used[pos] < most) continue;
       for (const std::string& base : bases(word, pos)) look(base, pos, out);
     }
     return out;
@@ -92,6 +101,16 @@ class WordNet final : public RelatedWords {
     free_synset(s);
   }
 
+  // How often the word is used as `pos` in the tagged texts WordNet counts.
+  static int uses(const std::string& word, int pos) {
+    std::string w = word;
+    Index* index = getindex(w.data(), pos);
+    if (index == nullptr) return 0;
+    int n = 0;
+    for (int sense = 1; sense <= index->off_cnt; ++sense) n += GetTagcnt(index, sense);
+    free_index(index);
+    return n;
+  }
   void look(const std::string& word, int pos, std::vector<std::string>& out) const {
     std::string w = word;
     Index* index = getindex(w.data(), pos);

@@ -3,7 +3,8 @@
 // An unknown verb is looked up in its first senses: the words of the same synset ("seize":
 // "clutch"), then of the more general synsets above it ("seize" → "take"; "snatch" → "seize" →
 // "take"); an unknown adjective its synset and the synsets it is similar to ("crimson": "red";
-// "tiny": "small"); a noun its synset. Of those, the ones the lexicon has, most related first.
+// "tiny": "small"); a noun its synset — each only as the part of speech the word is mostly used
+// as (WordNet's counts of its senses in tagged text: "last" is no verb here). Of those, the ones the lexicon has, most related first.
 // The Language process tries each in the utterance and, when one makes it understood, says what
 // it took the word to mean ("I take \"seize\" to mean \"take\"").
 //

@@ -177,6 +177,7 @@ TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
             V{"Move(the yellow circle, right_of the green square)"});
   EXPECT_EQ(requests("hand me the red square, scratch that, hand me the blue one"),
             V{"HandMe(the blue square)"});
+  EXPECT_EQ(requests("touch the blue — no, the green square"), V{"Tap(the green square)"});
   Request side{behaviors::kMove, {}};
   side.place = "left_of";
   side.landmark = Phrase{};
@@ -466,6 +467,14 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   ASSERT_EQ(u.sequence.size(), 1u);
   ASSERT_EQ(u.sequence[0].except.size(), 2u);
   EXPECT_EQ(u.sequence[0].except[1].text, "the white square");
+  // a colour alone is "one" of the kind the plural names
+  const ParseResult bare = trisk().parse("touch all the squares except the red and the white");
+  ASSERT_TRUE(bare.ok()) << bare.message;
+  const Understood b = understand(*bare.tree);
+  ASSERT_EQ(b.sequence.size(), 1u);
+  ASSERT_EQ(b.sequence[0].except.size(), 2u);
+  EXPECT_EQ(b.sequence[0].except[0].text, "the red square");
+  EXPECT_EQ(b.sequence[0].except[1].text, "the white square");
 }
 
 TEST(Understanding, QuestionsAreAnsweredNotActedOn) {

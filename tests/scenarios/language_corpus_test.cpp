@@ -98,7 +98,8 @@ TEST(Language, AYesNoQuestionMovesNothing) {
       84);
   expect_passes(said("are there any green circles?", "[{still: true}, {said: \"^yes\"}]"), 85);
   expect_passes(said("can you lift the white square?",
-                     "[{still: true}, {said: \"^I don't know yet: I haven't tried$\"}]"),
+                     "[{still: true}, {said: \"^yes, I think so: I can reach it, though I "
+                     "haven't tried yet$\"}]"),
                 86);
 }
 
