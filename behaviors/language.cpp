@@ -445,6 +445,15 @@ std::string stack(ProcessRef self, const Request& r, std::vector<Request>& out) 
                     : r.place == "middle" && pile.size() == 2 ? pile.begin() + 1
                                                               : pile.begin();
     pile.insert(at, end);
+    if (r.other) {  // the other end named too
+      const SchemaId other = resolve(b, *r.other, true, others).referent;
+      const auto it2 = std::find(pile.begin(), pile.end(), other);
+      if (it2 == pile.end() || other == end) {
+        return "I don't know which of them you mean by " + r.other->text;
+      }
+      pile.erase(it2);
+      pile.insert(r.place == "top" ? pile.begin() : pile.end(), other);
+    }
   }
   for (std::size_t k = 1; k < pile.size(); ++k) {
     Request on = bound_request(kMove, {pile[k]}, r);

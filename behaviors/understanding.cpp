@@ -269,10 +269,14 @@ std::optional<bool> pile_requests(const Directive& v, std::vector<Request>& out)
     // ("stack the green square with the white square": both)
     Request r{kStackAct, d.child("Objects") ? phrases_of(*d.child("Objects")) : nps};
     if (const ParseNode* end = d.child("OnTop")) {  // "with the red one on top"
+      // ("… with the blue one at the bottom and the yellow one on top": the other end too)
+      const bool both = d.all("OnTop").size() == 2 && nps.size() >= 2;
       r.place = end->entry->feature("end");
-      r.landmark = nps.back();
-      if (r.landmark->one && !r.objects.empty())
-        r.landmark = inherit(*r.landmark, r.objects.front());
+      r.landmark = nps[nps.size() - (both ? 2 : 1)];
+      if (both) r.other = nps.back();
+      for (std::optional<Phrase>* p : {&r.landmark, &r.other}) {
+        if (*p && (*p)->one && !r.objects.empty()) *p = inherit(**p, r.objects.front());
+      }
     }
     out.push_back(std::move(r));
   } else if (cat == "TakeVerb" && particle && particle->entry->feature("particle") != "down") {

@@ -33,7 +33,8 @@ struct Request {
   std::optional<Phrase> landmark{};
   SchemaId landmark_bound = kNoSchema;  // the landmark, when it is known ("stack": the one below)
   int landmark_from = -1;         // a landmark that points back: the clause whose object it is
-  std::optional<Phrase> other{};  // "between the x and the y": the y (x is the landmark)
+  std::optional<Phrase> other{};  // "between the x and the y": the y (x is the landmark); a
+                                  // stack's other end ("… and the yellow one on top")
   std::vector<Phrase> except{};   // "… except the yellow one": never these
   std::string manner{};           // "slow" or "quick": how fast the arm moves for it
   double distance = 0;            // a push's, in metres (0: the usual)

@@ -337,6 +337,17 @@ TEST(Understanding, PilesAreBuiltAndTakenApart) {
             V{"Unstack(the green square)"});
   EXPECT_EQ(requests("stack red square and blue square"), V{"Stack(red square, blue square)"});
   EXPECT_EQ(requests("put the red square on the table"), V{"Unstack(the red square)"});
+  // both ends said: the landmark one end, the other the other end
+  const ParseResult ends = trisk().parse(
+      "stack the red circle, the blue circle and the yellow circle, with the blue one at the "
+      "bottom and the yellow one on top");
+  ASSERT_TRUE(ends.ok()) << ends.message;
+  const Understood e = understand(*ends.tree);
+  ASSERT_EQ(e.sequence.size(), 1u);
+  EXPECT_EQ(e.sequence[0].place, "bottom");
+  ASSERT_TRUE(e.sequence[0].landmark && e.sequence[0].other);
+  EXPECT_EQ(e.sequence[0].landmark->text, "the blue circle");
+  EXPECT_EQ(e.sequence[0].other->text, "the yellow circle");
 }
 
 // The noun phrase's own meaning (behaviors/meaning.hpp): restatements add nothing, orders and
