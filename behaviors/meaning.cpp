@@ -165,7 +165,6 @@ Phrase read_phrase(const ParseNode& np) {
     return p;
   }
   read_into(p, np);
-  if (np.child("Color") != nullptr) p.one = true;  // "the red": the red one
   if (p.noun == "anything" && p.tokens.empty()) p.noun.clear();
   if (np.child("All") != nullptr) p.count = 0;  // "all three squares": every one of them
   return p;

@@ -700,10 +700,12 @@ Understood topic(const ParseNode& core) {
   if (!act(*core.child("Act"), u)) return u;
   const std::vector<Phrase> named = phrases_of(core.children.front());
   std::vector<Request> out;
+  bool pointed = false;
   for (Request& r : u.sequence) {
     const bool pointing =
         r.objects.size() == 1 && r.objects.front().tokens.empty() &&
         (r.objects.front().anaphor == Anaphor::Them || r.objects.front().anaphor == Anaphor::It);
+    pointed = pointed || pointing;
     if (!pointing) {
       out.push_back(r);
     } else if (const bool together =
@@ -718,6 +720,12 @@ Understood topic(const ParseNode& core) {
       r.objects = named;
       out.push_back(r);
     }
+  }
+  if (!pointed || named.empty()) {  // "the block, touch the ball": the block left to no act
+    Understood refused;
+    refused.reply = "I don't know what you want done with " +
+                    (named.empty() ? std::string("that") : named.front().text);
+    return refused;
   }
   u.sequence = std::move(out);
   link(u.sequence);

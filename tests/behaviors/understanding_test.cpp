@@ -58,31 +58,30 @@ TEST(Understanding, DirectivesAndDescriptions) {
 
 TEST(Understanding, EverySequencingFormGivesTheOrderMeant) {
   const V red_then_green = {"Tap(the red block)", "Tap(the green block)"};
-  EXPECT_EQ(requests("touch the red block and the green block"), red_then_green);
-  EXPECT_EQ(requests("touch the red block and then the green block"), red_then_green);
-  EXPECT_EQ(requests("touch the red block then the green block"), red_then_green);
-  EXPECT_EQ(requests("touch the red block and then touch the green block"), red_then_green);
-  EXPECT_EQ(requests("touch the red block then touch the green block"), red_then_green);
-  EXPECT_EQ(requests("first touch the red block then touch the green block"), red_then_green);
-  EXPECT_EQ(requests("first touch the red block and then touch the green block"), red_then_green);
-  EXPECT_EQ(requests("before touching the green block, touch the red block"), red_then_green);
-  EXPECT_EQ(requests("touch the green block after touching the red block"), red_then_green);
-  EXPECT_EQ(requests("after touching the red block, touch the green block"), red_then_green);
-  EXPECT_EQ(requests("touch the red block before touching the green block"), red_then_green);
+  // (with the order words that turn the clauses round, and a clause that names only an object)
+  for (const char* said :
+       {"touch the red block and the green block", "touch the red block and then the green block",
+        "touch the red block then the green block",
+        "touch the red block and then touch the green block",
+        "touch the red block then touch the green block",
+        "first touch the red block then touch the green block",
+        "first touch the red block and then touch the green block",
+        "before touching the green block, touch the red block",
+        "touch the green block after touching the red block",
+        "after touching the red block, touch the green block",
+        "touch the red block before touching the green block",
+        "touch the green block after the red block", "touch the red block before the green block",
+        "before you touch the green block, touch the red block",
+        "touch the green block once you've touched the red block",
+        "touch the green block, but first touch the red block",
+        "don't touch the green block until you've touched the red block",
+        "touch the red block, and when you're done with that, touch the green block"}) {
+    EXPECT_EQ(requests(said), red_then_green) << said;
+  }
   EXPECT_EQ(requests("after picking up the red block, touch the green block"),
             (V{"PickUp(the red block)", "Tap(the green block)"}));
   EXPECT_EQ(requests("pick up the red block and then touch the green block"),
             (V{"PickUp(the red block)", "Tap(the green block)"}));
-  // order words that turn the clauses round, and a clause that names only an object
-  EXPECT_EQ(requests("touch the green block after the red block"), red_then_green);
-  EXPECT_EQ(requests("touch the red block before the green block"), red_then_green);
-  EXPECT_EQ(requests("before you touch the green block, touch the red block"), red_then_green);
-  EXPECT_EQ(requests("touch the green block once you've touched the red block"), red_then_green);
-  EXPECT_EQ(requests("touch the green block, but first touch the red block"), red_then_green);
-  EXPECT_EQ(requests("don't touch the green block until you've touched the red block"),
-            red_then_green);
-  EXPECT_EQ(requests("touch the red block, and when you're done with that, touch the green block"),
-            red_then_green);
   // (a clause's requests stay together: the two touched before the green block, as said)
   EXPECT_EQ(requests("touch the green block after touching the red block and the blue block"),
             (V{"Tap(the red block)", "Tap(the blue block)", "Tap(the green block)"}));
@@ -177,7 +176,6 @@ TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
             V{"Move(the yellow circle, right_of the green square)"});
   EXPECT_EQ(requests("hand me the red square, scratch that, hand me the blue one"),
             V{"HandMe(the blue square)"});
-  EXPECT_EQ(requests("touch the blue — no, the green square"), V{"Tap(the green square)"});
   Request side{behaviors::kMove, {}};
   side.place = "left_of";
   side.landmark = Phrase{};
@@ -431,6 +429,8 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
             (V{"Tap(the yellow square)", "Tap(the green circle)"}));
   EXPECT_EQ(requests("the red square and the blue square, stack them"),
             V{"Stack(the red square, the blue square)"});
+  EXPECT_EQ(requests("the block touch the ball"),
+            V{"reply: I don't know what you want done with the block"});
   EXPECT_EQ(requests("push the green circle back, then left"),
             (V{"Push(the green circle, back)", "Push(the green circle, left)"}));
   // several put at one place; the one said to go first; a list in the relative clause
@@ -478,14 +478,6 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   ASSERT_EQ(u.sequence.size(), 1u);
   ASSERT_EQ(u.sequence[0].except.size(), 2u);
   EXPECT_EQ(u.sequence[0].except[1].text, "the white square");
-  // a colour alone is "one" of the kind the plural names
-  const ParseResult bare = trisk().parse("touch all the squares except the red and the white");
-  ASSERT_TRUE(bare.ok()) << bare.message;
-  const Understood b = understand(*bare.tree);
-  ASSERT_EQ(b.sequence.size(), 1u);
-  ASSERT_EQ(b.sequence[0].except.size(), 2u);
-  EXPECT_EQ(b.sequence[0].except[0].text, "the red square");
-  EXPECT_EQ(b.sequence[0].except[1].text, "the white square");
 }
 
 TEST(Understanding, QuestionsAreAnsweredNotActedOn) {

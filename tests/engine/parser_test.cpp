@@ -76,10 +76,10 @@ TEST(Parser, BadUtterancesSayWhatWentWrong) {
   EXPECT_EQ(two.unknown, (std::vector<std::string>{"glorp", "blorple"}));
   EXPECT_EQ(two.message, "I don't know the words \"glorp\" and \"blorple\"");
 
-  const ParseResult odd = trisk().parse("the block touch the ball");
+  const ParseResult odd = trisk().parse("the block the touch ball");
   EXPECT_EQ(odd.status, ParseResult::Status::Ungrammatical);
   EXPECT_EQ(odd.word, "touch");
-  EXPECT_EQ(odd.message, "I didn't understand \"the block touch the ball\" from \"touch\" on");
+  EXPECT_EQ(odd.message, "I didn't understand \"the block the touch ball\" from \"touch\" on");
 
   const ParseResult short_ = trisk().parse("touch the red");
   EXPECT_EQ(short_.status, ParseResult::Status::Ungrammatical);
