@@ -1,6 +1,7 @@
 # The engine in its subsystems (docs/architecture.md "The engine's subsystems"), each a static
 # library with what it depends on declared; the folders are the thesis's perspectives:
-#   base      integer time, values, ids, UTF-8 — the words every other part is written in
+#   base      integer time, values, ids, UTF-8, bounded input files and whole output files — the
+#             words every other part is written in
 #   trace     the event trace and its reader (determinism's oracle)
 #   belief    the belief context: schemas, interaction histories, reference matching (§3.3, §3.5.1)
 #   core      behavior processes, the scheduler, resources, the Engine (§3.2)
@@ -12,7 +13,9 @@ simdjson = dependency('simdjson', include_type : 'system')  # the trace reader
 
 subsystems = [
   # name, sources, headers, the subsystems and libraries it depends on
-  ['base', ['utf8.cpp'], ['errors.hpp', 'ids.hpp', 'time.hpp', 'utf8.hpp', 'value.hpp'], [], []],
+  ['base', ['input_file.cpp', 'output_file.cpp', 'utf8.cpp'],
+    ['errors.hpp', 'ids.hpp', 'input_file.hpp', 'output_file.hpp', 'time.hpp', 'utf8.hpp',
+    'value.hpp'], [], []],
   ['trace', ['trace.cpp', 'trace_reader.cpp'], ['events.hpp', 'trace.hpp', 'trace_reader.hpp'], ['base'],
     [simdjson]],
   ['belief', ['belief_context.cpp', 'history.cpp', 'reference.cpp'],

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
-#include <sstream>
+
+#include "engine/base/input_file.hpp"
 
 namespace osm::hal {
 Pose from_urdf(const urdf::Pose& p) {
@@ -34,11 +34,11 @@ Eigen::Vector3d rotation_error(const Eigen::Matrix3d& from, const Eigen::Matrix3
 }
 
 RobotModel RobotModel::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ModelError(path + ": cannot read the robot model");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  try {
+    return parse(read_input(path, 16u << 20, "the robot model"), path);
+  } catch (const InputError& e) {
+    throw ModelError(e.what());
+  }
 }
 
 RobotModel RobotModel::parse(const std::string& text, const std::string& source) {

@@ -8,15 +8,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "engine/base/input_file.hpp"
 #include "engine/trace/trace.hpp"
 #include "hal/workcell.hpp"
 
@@ -635,12 +634,13 @@ void read_robot(const Reader& r, const YAML::Node& robot, Scenario& s) {
 // A chain of `after:` scenarios is at most this long.
 constexpr std::size_t kMaxAfter = 8;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot read the scenario");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+// The file, bounded (a device, FIFO or folder refused, the size limit kept while reading).
+std::string read_file(const std::string& path, const ScenarioLimits& limits) {
+  try {
+    return read_input(path, limits.max_bytes, "the scenario");
+  } catch (const InputError& e) {
+    throw ScenarioError(e.what());
+  }
 }
 
 // `before`: the files whose `after:` led here (a cycle or too long a chain is refused).
@@ -732,9 +732,9 @@ void read_after(const Reader& r, const YAML::Node& root, Scenario& s,
   }
   std::string text;
   try {
-    text = read_file(path);
-  } catch (const ScenarioError&) {
-    r.fail(node, "after", "cannot read the scenario '" + path + "'");
+    text = read_file(path, limits);
+  } catch (const ScenarioError& e) {
+    r.fail(node, "after", e.what());
   }
   before.push_back(key);
   auto first = std::make_shared<Scenario>(parse(text, path, before, limits));
@@ -848,7 +848,7 @@ std::optional<Eigen::Vector2d> direction_vector(const std::string& name) {
 }
 
 Scenario load_scenario(const std::string& path, const ScenarioLimits& limits) {
-  return parse_scenario(read_file(path), path, limits);
+  return parse_scenario(read_file(path, limits), path, limits);
 }
 
 }  // namespace osm::sim

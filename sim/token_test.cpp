@@ -2,8 +2,10 @@
 #include "sim/token_test.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
+#include <sstream>
+
+#include "engine/base/input_file.hpp"
 
 namespace osm::sim {
 namespace {
@@ -100,13 +102,20 @@ std::vector<std::string> fields(const std::string& content, std::size_t n) {
   return out;
 }
 
+// An items file is at most this large (the Token Test's is 11 KB, the language corpus 72 KB).
+constexpr std::size_t kMaxItemsBytes = 8 << 20;
+
 // The items of a file whose lines have `n` fields, each read by `read` (which fills the item
 // from the fields, or throws a ScenarioError saying what is wrong).
 template <class Read>
 std::vector<TokenTestItem> load_items(const std::string& path, std::size_t n, const char* form,
                                       Read&& read) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot read the items");
+  std::istringstream in;
+  try {
+    in.str(read_input(path, kMaxItemsBytes, "the items"));
+  } catch (const InputError& e) {
+    throw ScenarioError(e.what());
+  }
   std::vector<TokenTestItem> items;
   std::map<std::string, int> numbered;
   std::string line;

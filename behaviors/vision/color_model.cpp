@@ -5,9 +5,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "engine/base/input_file.hpp"
+#include "engine/base/output_file.hpp"
 
 namespace osm::vision {
 namespace {
@@ -36,8 +38,12 @@ int lit_threshold(const std::vector<Eigen::Vector3d>& yuv, int min_apart) {
 }  // namespace
 
 ColorTraining read_training(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ColorModelError(path + ": cannot read the colour training file");
+  std::istringstream in;
+  try {
+    in.str(read_input(path, 64u << 20, "the colour training file"));
+  } catch (const InputError& e) {
+    throw ColorModelError(e.what());
+  }
   ColorTraining t;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -64,8 +70,7 @@ ColorTraining read_training(const std::string& path) {
 
 void write_training(const std::string& path, const ColorTraining& training,
                     const std::string& comment) {
-  std::ofstream out(path);
-  if (!out) throw ColorModelError(path + ": cannot write");
+  std::ostringstream out;
   out << "# OSM colour training examples (thesis §4.5.2): LABEL R G B, one labelled pixel a "
          "line.\n";
   if (!comment.empty()) out << "# " << comment << "\n";
@@ -75,7 +80,11 @@ void write_training(const std::string& path, const ColorTraining& training,
   for (const ColorExample& e : training.examples) {
     out << e.label << ' ' << int{e.r} << ' ' << int{e.g} << ' ' << int{e.b} << "\n";
   }
-  if (!out) throw ColorModelError(path + ": cannot write");
+  try {
+    write_whole(path, out.str());
+  } catch (const RuntimeError& e) {
+    throw ColorModelError(e.what());
+  }
 }
 
 ColorModel ColorModel::train(const ColorTraining& training) {

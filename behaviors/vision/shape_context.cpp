@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "engine/base/input_file.hpp"
+#include "engine/base/output_file.hpp"
 
 namespace osm::vision {
 
@@ -101,8 +103,12 @@ const char* top_name(TopShape top) {
 }
 
 ShapeTraining read_shape_training(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ShapeModelError(path + ": cannot read the shape training file");
+  std::istringstream in;
+  try {
+    in.str(read_input(path, 64u << 20, "the shape training file"));
+  } catch (const InputError& e) {
+    throw ShapeModelError(e.what());
+  }
   ShapeTraining out;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -135,8 +141,7 @@ ShapeTraining read_shape_training(const std::string& path) {
 
 void write_shape_training(const std::string& path, const ShapeTraining& training,
                           const std::string& comment) {
-  std::ofstream out(path);
-  if (!out) throw ShapeModelError(path + ": cannot write");
+  std::ostringstream out;
   out << "# OSM shape training examples (thesis §4.5.4): each category's top, then LABEL and\n"
          "# sampled edge points x y.\n";
   if (!comment.empty()) out << "# " << comment << "\n";
@@ -146,7 +151,11 @@ void write_shape_training(const std::string& path, const ShapeTraining& training
     for (const auto& [x, y] : e.edge) out << ' ' << x << ' ' << y;
     out << "\n";
   }
-  if (!out) throw ShapeModelError(path + ": cannot write");
+  try {
+    write_whole(path, out.str());
+  } catch (const RuntimeError& e) {
+    throw ShapeModelError(e.what());
+  }
 }
 
 ShapeModel::ShapeModel(const ShapeTraining& training) {

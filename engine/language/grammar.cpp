@@ -2,8 +2,9 @@
 #include "engine/language/grammar.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
+
+#include "engine/base/input_file.hpp"
 
 namespace osm {
 
@@ -26,11 +27,11 @@ void fail_at(const std::string& file, int line, const std::string& what) {
 }
 
 std::string read_language_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LanguageError(path + ": cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return read_input(path, 16u << 20, "the language file");
+  } catch (const InputError& e) {
+    throw LanguageError(e.what());
+  }
 }
 
 Grammar Grammar::load(const std::string& path) { return parse(read_language_file(path), path); }

@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+
+#include "engine/base/input_file.hpp"
+#include "engine/base/output_file.hpp"
 
 namespace osm::hal::speech {
 namespace {
@@ -58,10 +59,16 @@ double sample(const unsigned char* p, int bits, bool floating) {
 // is a broken header, which would make resampling take minutes or nothing.
 constexpr std::uint32_t kMinRate = 8000, kMaxRate = 96000;
 
+// A recording is at most this large: an hour of 16 kHz 16-bit mono is 115 MB.
+constexpr std::size_t kMaxWavBytes = 256u << 20;
+
 Audio read_wav(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpeechError(path + ": cannot read the file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  try {
+    bytes = read_input(path, kMaxWavBytes, "the recording");
+  } catch (const InputError& e) {
+    throw SpeechError(e.what());
+  }
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 12 || bytes.compare(0, 4, "RIFF") != 0 || bytes.compare(8, 4, "WAVE") != 0) {
     throw SpeechError(path + ": not a WAV file (no RIFF/WAVE header)");
@@ -139,8 +146,11 @@ void write_wav(const std::string& path, const Audio& audio) {
   out += "data";
   put32(out, data);
   for (std::int16_t s : audio.samples) put16(out, static_cast<std::uint16_t>(s));
-  std::ofstream file(path, std::ios::binary);
-  if (!(file << out)) throw SpeechError(path + ": cannot write the file");
+  try {
+    write_whole(path, out);
+  } catch (const RuntimeError& e) {
+    throw SpeechError(e.what());
+  }
 }
 
 Audio resample(const Audio& audio, int rate) {

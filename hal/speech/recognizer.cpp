@@ -6,8 +6,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
+#include "engine/base/output_file.hpp"
 #include "engine/language/grammar.hpp"
 #include "engine/language/lexicon.hpp"
 
@@ -24,8 +24,14 @@ struct GrammarFiles {
     if (mkdtemp(pattern.data()) == nullptr)
       throw SpeechError("cannot make a temporary folder for the recognizer");
     dir = pattern;
-    std::ofstream(dir / "osm.gram") << g.jsgf;
-    std::ofstream(dir / "osm.dict") << g.dictionary;
+    try {
+      write_whole(dir / "osm.gram", g.jsgf);
+      write_whole(dir / "osm.dict", g.dictionary);
+    } catch (const RuntimeError& e) {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+      throw SpeechError(std::string("the recognizer's grammar: ") + e.what());
+    }
   }
   ~GrammarFiles() {
     std::error_code ignored;

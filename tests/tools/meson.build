@@ -17,3 +17,7 @@ test('embedding', embedding_test, suite : 'tools', protocol : 'gtest', timeout :
   env : {'OSM_BUILD_DIR' : meson.project_build_root(), 'OSM_PREFIX' : get_option('prefix'),
     'OSM_LIBDIR' : get_option('libdir'), 'OSM_CXX' : ' '.join(cxx.cmd_array()),
     'OSM_SANITIZE' : get_option('b_sanitize')})
+hostile_environment_test = executable('tools_hostile_environment_test',
+  'hostile_environment_test.cpp', dependencies : gtest)
+test('hostile_environment', hostile_environment_test, suite : 'tools', protocol : 'gtest',
+  depends : osm_exe, env : {'OSM_BIN' : osm_exe.full_path()}, timeout : 300)

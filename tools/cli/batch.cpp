@@ -22,8 +22,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "engine/base/output_file.hpp"
 #include "sim/scenario.hpp"
-#include "tools/report/output_file.hpp"
+#include "tools/cli/scenario_files.hpp"
 
 namespace osm::cli {
 namespace {
@@ -240,19 +241,18 @@ void write_junit(const std::string& path, const std::vector<Job>& jobs, const st
     out << "      <system-out>" << xml_escaped(j.output) << "</system-out>\n    </testcase>\n";
   }
   out << "  </testsuite>\n</testsuites>\n";
-  report::write_whole(path, out.str());
+  write_whole(path, out.str());
 }
 
 }  // namespace
 
 int run_batch(const std::string& dir, const BatchOptions& o) {
-  std::vector<Job> jobs;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    if (e.path().extension() != ".yaml") continue;
-    Job& j = jobs.emplace_back();
-    j.file = e.path().string();
+  const ScenarioFiles found = scenario_files_below(dir);
+  for (const std::string& why : found.skipped) {
+    std::fprintf(stderr, "osm run: skipped %s\n", why.c_str());
   }
-  std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.file < b.file; });
+  std::vector<Job> jobs(found.files.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) jobs[i].file = found.files[i];
   if (jobs.empty()) {
     std::fprintf(stderr, "osm run: no scenarios (*.yaml) below %s\n", dir.c_str());
     return 2;

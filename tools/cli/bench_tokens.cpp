@@ -50,7 +50,8 @@ constexpr const char* kUsage =
     "default 3) and where it believes the token is; then K touch trials a board (default 3):\n"
     "\"Touch the <size> <colour> <shape>.\" at a random token, each scored right only if the\n"
     "hand touched that token and nothing else.\n"
-    "  --camera WxH  the camera's resolution (the robot's own by default, 640x480)\n"
+    "  --camera WxH  the camera's resolution, 16 to 4096 pixels each way (the robot's own by\n"
+    "                default, 640x480)\n"
     "  --verbose  print each token named wrong and each failed trial\n"
     "  --json     print one JSON object instead of a table\n"
     "Exit status: 0 measured, 2 bad usage.\n";
@@ -202,8 +203,14 @@ int bench_tokens(std::span<const std::string_view> args) {
   app.add_option("--gap", opt.board.gap)->check(within(0, 0.1));
   app.add_option("--tokens", tokens)->check(CLI::IsMember({"all", "large"}));
   if (const std::optional<int> done = command.parse(args)) return *done;
-  if (!camera.empty() && std::sscanf(camera.c_str(), "%dx%d", &opt.width, &opt.height) != 2) {
-    return command.refuse("--camera takes WIDTHxHEIGHT, not '" + camera + "'");
+  if (!camera.empty()) {
+    char rest = 0;
+    const bool read =
+        std::sscanf(camera.c_str(), "%dx%d%c", &opt.width, &opt.height, &rest) == 2;
+    if (!read || opt.width < 16 || opt.width > 4096 || opt.height < 16 || opt.height > 4096) {
+      return command.refuse("--camera takes WIDTHxHEIGHT, each 16 to 4096 pixels, not '" +
+                            camera + "'");
+    }
   }
   opt.board.tokens = tokens == "all" ? sim::BoardSpec::Tokens::All : sim::BoardSpec::Tokens::Large;
   const hal::RobotModel model = hal::RobotModel::load(model_path());

@@ -6,11 +6,13 @@
 // it happens.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "engine/base/errors.hpp"
+#include "engine/base/output_file.hpp"
 #include "engine/core/awaitables.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/planning/outcome_store.hpp"
@@ -126,31 +128,11 @@ std::string narrate(Tick t, const TraceEvent& e) {
   return head + fields_text(e);
 }
 
-}  // namespace
-
-int demo(std::span<const std::string_view> args) {
-  long ticks = 150;
-  std::string trace_path, store_path;
-  bool quiet = false;
-  Args command("demo", kUsage);
-  command.app().add_flag("--quiet", quiet);
-  command.app().add_option("--ticks", ticks)->check(at_least(0));
-  command.app().add_option("--trace", trace_path);
-  command.app().add_option("--store", store_path);
-  if (const std::optional<int> done = command.parse(args)) return *done;
-
-  // Declared before the engine, so closed after it: shutting down still traces.
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_file(nullptr, &std::fclose);
-  if (!trace_path.empty()) {
-    trace_file.reset(std::fopen(trace_path.c_str(), "w"));
-    if (trace_file == nullptr) {
-      std::fprintf(stderr, "osm demo: cannot write %s\n", trace_path.c_str());
-      return 2;
-    }
-  }
-
+// The demo's run and its summary; an exit status when it cannot run.
+std::optional<int> run_demo(long ticks, bool quiet, const std::string& store_path,
+                            std::optional<OutputFile>& trace_file) {
   Engine engine;
-  engine.trace().write_to(trace_file.get());
+  engine.trace().write_to(trace_file ? trace_file->get() : nullptr);
   if (!quiet) {
     engine.trace().listen(
         [](const Traced& e) { std::printf("%s\n", narrate(e.tick, e.event).c_str()); });
@@ -188,6 +170,44 @@ int demo(std::span<const std::string_view> args) {
                 static_cast<long long>(o->outcome()->elapsed));
   }
   std::printf("\n");
+  return std::nullopt;
+}
+
+}  // namespace
+
+int demo(std::span<const std::string_view> args) {
+  long ticks = 150;
+  std::string trace_path, store_path;
+  bool quiet = false;
+  Args command("demo", kUsage);
+  command.app().add_flag("--quiet", quiet);
+  command.app().add_option("--ticks", ticks)->check(at_least(0));
+  command.app().add_option("--trace", trace_path);
+  command.app().add_option("--store", store_path);
+  if (const std::optional<int> done = command.parse(args)) return *done;
+
+  // Declared before the engine, so committed after it is gone: shutting down still traces. A
+  // trace that cannot be written whole (a full disk) is exit 2, the old file left as it was.
+  std::optional<OutputFile> trace_file;
+  if (!trace_path.empty()) {
+    try {
+      trace_file.emplace(trace_path);
+    } catch (const RuntimeError& e) {
+      std::fprintf(stderr, "osm demo: %s\n", e.what());
+      return 2;
+    }
+  }
+  if (const std::optional<int> failed = run_demo(ticks, quiet, store_path, trace_file)) {
+    return *failed;
+  }
+  if (trace_file) {
+    try {
+      trace_file->commit();
+    } catch (const RuntimeError& e) {
+      std::fprintf(stderr, "osm demo: writing the trace failed: %s\n", e.what());
+      return 2;
+    }
+  }
   return 0;
 }
 

@@ -4,17 +4,17 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/base/input_file.hpp"
+#include "engine/base/output_file.hpp"
 #include "sim/trace_digest.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/scenario_files.hpp"
 #include "tools/cli/scenario_setup.hpp"
-#include "tools/report/output_file.hpp"
 
 namespace osm::cli {
 namespace {
@@ -32,19 +32,18 @@ constexpr const char* kUsage =
     "usage, a bad scenario or a digest made on a machine whose floating point differs.\n";
 
 std::vector<std::string> scenario_files(const std::vector<std::string>& named) {
-  namespace fs = std::filesystem;
   std::vector<std::string> out;
   for (const std::string& n : named) {
-    if (!fs::is_directory(n)) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(n, ec)) {
       out.push_back(n);
       continue;
     }
-    std::vector<std::string> found;
-    for (const auto& e : fs::recursive_directory_iterator(n)) {
-      if (e.path().extension() == ".yaml") found.push_back(e.path().string());
+    const ScenarioFiles found = scenario_files_below(n);
+    for (const std::string& why : found.skipped) {
+      std::fprintf(stderr, "osm golden: skipped %s\n", why.c_str());
     }
-    std::sort(found.begin(), found.end());
-    out.insert(out.end(), found.begin(), found.end());
+    out.insert(out.end(), found.files.begin(), found.files.end());
   }
   return out;
 }
@@ -57,12 +56,11 @@ std::string shown(const std::string& path) {
   return rel.empty() || rel.begin()->string() == ".." ? path : rel.string();
 }
 
+// None when there is no digest yet; a digest file that cannot be read is an error.
 std::optional<sim::TraceDigest> read_digest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  return sim::parse_digest(text.str(), path);
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return std::nullopt;
+  return sim::parse_digest(read_input(path, 1 << 20, "the golden digest"), path);
 }
 
 sim::TraceDigest digest_of_run(const std::string& file) {
@@ -117,7 +115,7 @@ int golden(std::span<const std::string_view> args) {
       if (update && !diff.empty()) {
         std::filesystem::create_directories(std::filesystem::path(path).parent_path());
         try {
-          report::write_whole(path, "# the golden trace digest of " +
+          write_whole(path, "# the golden trace digest of " +
                                         std::filesystem::path(file).filename().string() +
                                         " (osm golden update)\n" + sim::to_text(now));
         } catch (const std::exception& e) {

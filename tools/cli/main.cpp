@@ -1,5 +1,8 @@
 // `osm`: the command line of the Object Schema Model engine.
+#include <csignal>
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <string_view>
 #include <vector>
 
@@ -28,20 +31,8 @@ constexpr const char* kUsage =
     "\n"
     "osm SUBCOMMAND --help shows a subcommand's options.\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string_view> args(argv + 1, argv + argc);
-  if (args.empty()) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
-  const std::string_view command = args.front();
-  const std::span<const std::string_view> rest(args.data() + 1, args.size() - 1);
-  if (command == "-h" || command == "--help" || command == "help") {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+// The subcommand's exit status.
+int dispatch(std::string_view command, std::span<const std::string_view> rest) {
   if (command == "demo") return osm::cli::demo(rest);
   if (command == "run") return osm::cli::run(rest);
   if (command == "bench") return osm::cli::bench(rest);
@@ -57,6 +48,42 @@ int main(int argc, char** argv) {
   if (command == "sim-node") return osm::cli::sim_node(rest);
   std::fprintf(stderr, "osm: unknown subcommand '%.*s'\n\n%s", static_cast<int>(command.size()),
                command.data(), kUsage);
+  return 2;
+}
+
+void say_failure(std::string_view command, const char* what) {
+  std::fprintf(stderr, "osm %.*s: %s\n", static_cast<int>(command.size()), command.data(), what);
+}
+
+}  // namespace
+
+// Every error a subcommand does not answer itself ends here as "osm NAME: what went wrong" and
+// exit status 2 — the input or the environment (a file system error, memory, a library's
+// exception) — never `terminate`; 1 is kept for a failed check.
+int main(int argc, char** argv) {
+  std::vector<std::string_view> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string_view command = args.front();
+  const std::span<const std::string_view> rest(args.data() + 1, args.size() - 1);
+  if (command == "-h" || command == "--help" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  // Past `ulimit -f` a write fails (EFBIG) and the writer says so, instead of the signal ending
+  // the process with its output half written.
+  std::signal(SIGXFSZ, SIG_IGN);
+  try {
+    return dispatch(command, rest);
+  } catch (const std::bad_alloc&) {
+    say_failure(command, "out of memory (an input asked for more than this machine has)");
+  } catch (const std::exception& e) {
+    say_failure(command, e.what());
+  } catch (...) {
+    say_failure(command, "an unexpected error");
+  }
   return 2;
 }
 

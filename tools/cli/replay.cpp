@@ -4,11 +4,12 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/base/input_file.hpp"
 #include "engine/trace/trace_reader.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/cli/args.hpp"
@@ -31,6 +32,9 @@ constexpr const char* kUsage =
     "scenario that changed since the trace was made.\n";
 
 constexpr double kTicksPerSecond = 100;
+
+// A trace is at most this large (a Token Test board's is a few megabytes).
+constexpr std::size_t kMaxTraceBytes = 1u << 30;
 
 // The first difference between the recorded trace and the new one.
 struct Divergence {
@@ -94,9 +98,11 @@ int replay(std::span<const std::string_view> args) {
   command.app().add_option("--scenario", scenario_path);
   command.app().add_option("--context", context)->check(at_least(0));
   if (const std::optional<int> done = command.parse(args)) return *done;
-  std::ifstream in(trace_path);
-  if (!in) {
-    std::fprintf(stderr, "osm replay: cannot read %s\n", trace_path.c_str());
+  std::istringstream in;
+  try {
+    in.str(read_input(trace_path, kMaxTraceBytes, "the trace"));
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "osm replay: %s\n", e.what());
     return 2;
   }
   std::string first;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/base/output_file.hpp"
 #include "sim/scenario_run.hpp"
 #include "tools/cli/args.hpp"
 #include "tools/cli/bag.hpp"
@@ -17,7 +18,6 @@
 #include "tools/cli/scenario_setup.hpp"
 #include "tools/cli/speech.hpp"
 #include "tools/cli/trace_header.hpp"
-#include "tools/report/output_file.hpp"
 #include "tools/report/overlay.hpp"
 #include "tools/report/report.hpp"
 #include "tools/report/video.hpp"
@@ -117,7 +117,7 @@ struct RunRequest {
 // The trace file (its header written; renamed over --trace FILE once written whole) and the
 // folders asked for; an exit status if one cannot be made.
 std::optional<int> open_outputs(const RunRequest& r, const sim::Scenario& scenario,
-                                std::optional<report::OutputFile>& trace) {
+                                std::optional<OutputFile>& trace) {
   if (!r.trace_path.empty()) {
     std::error_code same_ec;
     if (std::filesystem::equivalent(r.trace_path, r.file, same_ec)) {
@@ -148,7 +148,7 @@ int run_file(const RunRequest& r) {
   try {
     const sim::Scenario scenario = sim::load_scenario(r.file, r.limits);
     const hal::RobotModel model = scenario_model(scenario);
-    std::optional<report::OutputFile> trace;
+    std::optional<OutputFile> trace;
     if (const std::optional<int> refused = open_outputs(r, scenario, trace)) return *refused;
     sim::RunOptions options;
     options.seed = r.seed;
@@ -250,7 +250,8 @@ int run(std::span<const std::string_view> args) {
   r.ros.external_sim = sim_node == "external";
   r.limits.max_bytes = max_scenario_kb << 10;
   r.max_trace_bytes = max_trace_mb << 20;
-  if (!std::filesystem::is_directory(r.file)) return run_file(r);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(r.file, ec)) return run_file(r);
   if (!r.trace_path.empty() || !r.frames.empty() || !r.report_dir.empty() ||
       !r.video_path.empty() || !r.speak_dir.empty() || !r.bag_path.empty() || r.ros.on) {
     return command.refuse(

@@ -21,9 +21,10 @@ namespace {
 constexpr const char* kUsage =
     "usage: osm soak [--hours H] [--seed N] [--every MINUTES] [--json]\n"
     "\n"
-    "Runs the robot for H simulated hours (default 1) with curiosity: objects are put on the\n"
-    "table and taken away at random times (seeded), and every MINUTES (default 10) of simulated\n"
-    "time it prints resident memory (MB), live processes, schemas and history entries.\n"
+    "Runs the robot for H simulated hours (default 1, at most 1000) with curiosity: objects are\n"
+    "put on the table and taken away at random times (seeded), and every MINUTES (default 10,\n"
+    "0.01 to 60000) of simulated time it prints resident memory (MB), live processes, schemas\n"
+    "and history entries.\n"
     "Exit status: 0 the run ended, 2 bad usage.\n";
 
 double rss_mb() {
@@ -97,13 +98,16 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
 
 }  // namespace
 
+// A soak is at most this long: its events (one every 100 s on average) are made before it runs.
+constexpr double kMaxHours = 1000;
+
 int soak(std::span<const std::string_view> args) {
   double hours = 1, every_min = 10;
   std::uint32_t seed = 1;
   bool json = false;
   Args command("soak", kUsage);
-  command.app().add_option("--hours", hours)->check(positive());
-  command.app().add_option("--every", every_min)->check(positive());
+  command.app().add_option("--hours", hours)->check(within(0.001, kMaxHours));
+  command.app().add_option("--every", every_min)->check(within(0.01, 60000));
   command.app().add_option("--seed", seed)->check(at_least(1));
   command.app().add_flag("--json", json);
   if (const std::optional<int> done = command.parse(args)) return *done;

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/errors.hpp"
+#include "engine/base/output_file.hpp"
 #include "engine/trace/trace.hpp"
 #include "sim/judge.hpp"
 #include "sim/token_test.hpp"
@@ -76,12 +76,14 @@ struct Options {
   // What is given: the Token Test (its parts) or a corpus (its kinds).
   const char* title = "Token Test";
   const char* group = "part";
+  const char* command = "token-test";
 };
 
 struct Scored {
   bool passed = false;
   std::string did;  // what the robot did, for a person: touched, lifted, said, each unmet rule
   double sim_s = 0;
+  bool ran = true;  // false: the item could not be run (`did` says why)
 };
 
 // The report of an item's run, the belief overlay drawn on each frame.
@@ -135,12 +137,23 @@ Scored administer(const sim::TokenTestItem& item, const Options& o) {
   return out;
 }
 
-// A worker's line for an item: "INDEX PASSED SIM_S DID" (DID without newlines).
+// An item run, or why it could not be (an error of the input or the environment, never a
+// failed rule): the worker goes on with its next item.
+Scored administer_or_why(const sim::TokenTestItem& item, const Options& o) {
+  try {
+    return administer(item, o);
+  } catch (const std::exception& e) {
+    return Scored{false, std::string("could not be run: ") + e.what(), 0, false};
+  }
+}
+
+// A worker's line for an item: "INDEX OUTCOME SIM_S DID" (OUTCOME 1 passed, 0 failed, 2 not
+// run; DID without newlines).
 std::string result_line(std::size_t index, const Scored& s) {
   std::string did = s.did;
   std::replace(did.begin(), did.end(), '\n', ' ');
-  return std::to_string(index) + " " + (s.passed ? "1" : "0") + " " + std::to_string(s.sim_s) +
-         " " + did + "\n";
+  const char* outcome = !s.ran ? "2" : s.passed ? "1" : "0";
+  return std::to_string(index) + " " + outcome + " " + std::to_string(s.sim_s) + " " + did + "\n";
 }
 
 struct Worker {
@@ -166,7 +179,7 @@ bool administer_all(const std::vector<const sim::TokenTestItem*>& items, const O
     if (pid == 0) {
       close(fds[0]);
       for (std::size_t i = w; i < items.size(); i += jobs) {
-        const std::string line = result_line(i, administer(*items[i], o));
+        const std::string line = result_line(i, administer_or_why(*items[i], o));
         if (write(fds[1], line.data(), line.size()) != static_cast<ssize_t>(line.size())) _exit(3);
       }
       _exit(0);
@@ -203,7 +216,8 @@ bool administer_all(const std::vector<const sim::TokenTestItem*>& items, const O
         double sim_s = 0;
         if (std::sscanf(line.c_str(), "%zu %d %lf %n", &index, &passed, &sim_s, &used) >= 3 &&
             index < items.size()) {
-          done(index, Scored{passed == 1, line.substr(static_cast<std::size_t>(used)), sim_s});
+          done(index, Scored{passed == 1, line.substr(static_cast<std::size_t>(used)), sim_s,
+                             passed != 2});
         }
       }
     }
@@ -282,26 +296,22 @@ void print_table(const std::vector<const sim::TokenTestItem*>& items,
 
 void write_index(const std::vector<const sim::TokenTestItem*>& items,
                  const std::vector<std::optional<Scored>>& scored, const Options& o) {
-  std::FILE* f = std::fopen((o.report_dir + "/index.html").c_str(), "w");
-  if (f == nullptr) throw RuntimeError(o.report_dir + "/index.html: cannot write");
-  std::fprintf(f,
-               "<!doctype html><meta charset=utf-8><title>%s, seed %u</title>\n"
-               "<h1>%s, seed %u</h1><table><tr><th>item<th>said<th>passed<th>did\n",
-               o.title, o.seed, o.title, o.seed);
   auto escaped = [](const std::string& s) {
     std::string out;
     for (char c : s) out += c == '<' ? "&lt;" : c == '&' ? "&amp;" : std::string(1, c);
     return out;
   };
+  const std::string title = std::string(o.title) + ", seed " + std::to_string(o.seed);
+  std::string page = "<!doctype html><meta charset=utf-8><title>" + title + "</title>\n<h1>" +
+                     title + "</h1><table><tr><th>item<th>said<th>passed<th>did\n";
   for (std::size_t i = 0; i < items.size(); ++i) {
     const bool ok = scored[i] && scored[i]->passed;
-    std::fprintf(f, "<tr><td><a href=\"%s/index.html\">%s %d</a><td>%s<td>%s<td>%s\n",
-                 item_dir(*items[i]).c_str(), items[i]->part.c_str(), items[i]->number,
-                 escaped(items[i]->text).c_str(), ok ? "yes" : "no",
-                 escaped(scored[i] ? scored[i]->did : "(not run)").c_str());
+    const std::string name = items[i]->part + " " + std::to_string(items[i]->number);
+    page += "<tr><td><a href=\"" + item_dir(*items[i]) + "/index.html\">" + name + "</a><td>" +
+            escaped(items[i]->text) + "<td>" + (ok ? "yes" : "no") + "<td>" +
+            escaped(scored[i] ? scored[i]->did : "(not run)") + "\n";
   }
-  std::fputs("</table>\n", f);
-  std::fclose(f);
+  write_whole(o.report_dir + "/index.html", page + "</table>\n");
 }
 
 // Gives the items of the chosen parts (kinds), in their order; the exit status.
@@ -315,6 +325,14 @@ int give(const std::vector<sim::TokenTestItem>& all, Options& o, const Args& com
   if (items.empty())
     return command.refuse(std::string("the items file has no item of those ") + o.group + "s");
 
+  if (!o.report_dir.empty()) {  // before any item is run
+    std::error_code ec;
+    std::filesystem::create_directories(o.report_dir, ec);
+    if (!std::filesystem::is_directory(o.report_dir, ec) ||
+        access(o.report_dir.c_str(), W_OK) != 0) {
+      return command.refuse("--report: cannot make or write the folder " + o.report_dir);
+    }
+  }
   std::vector<std::optional<Scored>> scored(items.size());
   std::size_t finished = 0;
   const bool ran = administer_all(items, o, [&](std::size_t i, Scored s) {
@@ -323,15 +341,20 @@ int give(const std::vector<sim::TokenTestItem>& all, Options& o, const Args& com
                  items[i]->number, s.passed ? "passed" : "FAILED", items[i]->text.c_str());
     scored[i] = std::move(s);
   });
-  if (!ran) std::fprintf(stderr, "osm %s: a worker ended before its items were done\n", o.group);
-  if (!o.report_dir.empty()) {
-    std::filesystem::create_directories(o.report_dir);
-    write_index(items, scored, o);
-  }
+  if (!ran) std::fprintf(stderr, "osm %s: a worker ended before its items were done\n", o.command);
+  if (!o.report_dir.empty()) write_index(items, scored, o);
   if (o.json) {
     print_json(items, scored, o);
   } else {
     print_table(items, scored, o);
+  }
+  // An item not run is not a failed rule: the input or the machine is at fault (exit 2).
+  const bool all_ran = ran && std::all_of(scored.begin(), scored.end(),
+                                          [](const std::optional<Scored>& s) { return s && s->ran; });
+  if (!all_ran) {
+    std::fprintf(stderr, "osm %s: not every item could be run (\"could not be run\" above)\n",
+                 o.command);
+    return 2;
   }
   const bool every = std::all_of(scored.begin(), scored.end(),
                                  [](const std::optional<Scored>& s) { return s && s->passed; });
@@ -392,6 +415,7 @@ int corpus(std::span<const std::string_view> args) {
   o.items = std::string(OSM_SOURCE_DIR) + "/scenarios/language/corpus.txt";
   o.title = "Corpus";
   o.group = "kind";
+  o.command = "corpus";
   std::string kinds;
   Args command("corpus", kCorpusUsage);
   CLI::App& app = command.app();

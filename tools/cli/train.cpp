@@ -4,6 +4,7 @@
 // renders and labels itself (the simulated stand-in for clicking on camera images, as Trisk's
 // trainers did); shapes come from rendered scenes, each object's region segmented with the
 // colour model and its edge sampled.
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -15,6 +16,7 @@
 #include "behaviors/vision/color_model.hpp"
 #include "behaviors/vision/segmenter.hpp"
 #include "behaviors/vision/shape_context.hpp"
+#include "engine/base/input_file.hpp"
 #include "hal/arm.hpp"
 #include "hal/camera_geometry.hpp"
 #include "sim/palette.hpp"
@@ -124,12 +126,41 @@ std::vector<Labelled> render_scenes(int count, std::uint32_t seed) {
   return out;
 }
 
+// A PNG of at most kMaxSide pixels each way, decoded; refused before decoding when its header
+// says it is larger (a small file can hold a huge image) or it is no PNG.
+constexpr std::uint32_t kMaxSide = 4096;
+
+cv::Mat read_png(const std::string& path, int flags) {
+  const std::string bytes = read_input(path, 64u << 20, "the image");
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  auto be32 = [&](std::size_t at) {
+    return std::uint32_t{b[at]} << 24 | std::uint32_t{b[at + 1]} << 16 |
+           std::uint32_t{b[at + 2]} << 8 | std::uint32_t{b[at + 3]};
+  };
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 ||
+      bytes.compare(12, 4, "IHDR") != 0) {
+    throw InputError(path + ": not a PNG image");
+  }
+  const std::uint32_t width = be32(16), height = be32(20);
+  if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide) {
+    throw InputError(path + ": a PNG of " + std::to_string(width) + "x" + std::to_string(height) +
+                     " pixels; at most " + std::to_string(kMaxSide) + " each way are read");
+  }
+  cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U,
+                                       const_cast<char*>(bytes.data())),
+                               flags);
+  if (image.empty()) throw InputError(path + ": cannot decode the PNG image");
+  return image;
+}
+
 bool read_labelled(const std::string& image, const std::string& labels, Labelled& out) {
-  const cv::Mat bgr = cv::imread(image, cv::IMREAD_COLOR);
-  const cv::Mat lab = cv::imread(labels, cv::IMREAD_GRAYSCALE);
-  if (bgr.empty()) return std::fprintf(stderr, "osm train: cannot read %s\n", image.c_str()), false;
-  if (lab.empty())
-    return std::fprintf(stderr, "osm train: cannot read %s\n", labels.c_str()), false;
+  cv::Mat bgr, lab;
+  try {
+    bgr = read_png(image, cv::IMREAD_COLOR);
+    lab = read_png(labels, cv::IMREAD_GRAYSCALE);
+  } catch (const InputError& e) {
+    return std::fprintf(stderr, "osm train: %s\n", e.what()), false;
+  }
   if (lab.size() != bgr.size()) {
     std::fprintf(stderr, "osm train: %s and %s differ in size\n", image.c_str(), labels.c_str());
     return false;

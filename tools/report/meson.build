@@ -1,4 +1,4 @@
-report_sources = ['output_file.cpp', 'overlay.cpp', 'report.cpp', 'report_page.cpp', 'video.cpp']
+report_sources = ['overlay.cpp', 'report.cpp', 'report_page.cpp', 'video.cpp']
 report_deps = [sim_dep, behaviors_dep]
 if ros_enabled
   report_sources += 'bag.cpp'  # osm run --bag

@@ -9,8 +9,8 @@
 #include <variant>
 
 #include "engine/base/errors.hpp"
+#include "engine/base/output_file.hpp"
 #include "engine/trace/trace.hpp"
-#include "tools/report/output_file.hpp"
 
 namespace osm::report {
 namespace {

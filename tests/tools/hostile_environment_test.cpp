@@ -1,0 +1,148 @@
+// A hostile environment (docs/reliability.md "A hostile environment"): what the user's machine
+// does — devices, FIFOs, over-long names, folder loops, unreadable folders, descriptor limits,
+// sizes no machine has — ends as a message and exit status 2, never a signal or a hang, and no
+// input or earlier output is changed. Each test names the family it covers.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "osm_process.hpp"
+
+namespace {
+
+using osm_tools_test::osm;
+using osm_tools_test::Result;
+using osm_tools_test::shell;
+using osm_tools_test::slurp;
+namespace fs = std::filesystem;
+
+// A folder of its own under the test's temporary folder, emptied first.
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+// A scenario that runs in half a simulated second and passes.
+constexpr const char* kQuickScenario =
+    "duration: 0.5\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: [0.4, "
+    "0]}\nexpect:\n  - {moved: a, max: 0.05}\n";
+
+void expect_refused(const Result& r, const std::string& message) {
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("terminate"), std::string::npos) << r.out;
+}
+
+// Devices and FIFOs as inputs: refused by kind at once — nothing waits for a writer or reads
+// /dev/zero until memory runs out.
+TEST(HostileEnvironment, DevicesAndFifosAsInputsAreRefusedByKind) {
+  const std::string dir = fresh_dir("osm_hostile_fifo");
+  const std::string fifo = dir + "/pipe.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  expect_refused(osm("run /dev/zero"), "/dev/zero: cannot read the scenario: it is a character device");
+  expect_refused(osm("run " + fifo), fifo + ": cannot read the scenario: it is a FIFO");
+  expect_refused(osm("replay " + fifo), fifo + ": cannot read the trace: it is a FIFO");
+  expect_refused(osm("token-test --items /dev/zero"), "/dev/zero: cannot read the items");
+  expect_refused(osm("understand --items " + fifo), fifo + ": cannot read the items: it is a FIFO");
+  expect_refused(osm("corpus /dev/zero"), "/dev/zero: cannot read the items");
+  expect_refused(osm("run " + dir + "/folder.yaml/"), "cannot read the scenario");
+}
+
+// A scenario that names a FIFO as the run it comes after: refused with the line, not waited on.
+TEST(HostileEnvironment, AFifoAsTheScenarioARunComesAfterIsRefusedWithTheLine) {
+  const std::string dir = fresh_dir("osm_hostile_after");
+  ASSERT_EQ(mkfifo((dir + "/first.yaml").c_str(), 0600), 0);
+  const std::string second =
+      osm_tools_test::write_temp("osm_hostile_after/second.yaml", "after: first.yaml\nduration: 1\n");
+  expect_refused(osm("run " + second), second + ":1: field 'after': ");
+}
+
+// A batch folder holding a FIFO, a link to itself named like a scenario and a link to its
+// parent (which holds it): walked once, the FIFO skipped and said, the scenario run once.
+TEST(HostileEnvironment, ABatchFolderWithAFifoAndALoopRunsEachScenarioOnce) {
+  const std::string parent = fresh_dir("osm_hostile_batch");
+  const std::string dir = parent + "/scenarios";
+  fs::create_directory(dir);
+  const std::string good = dir + "/good.yaml";
+  osm_tools_test::write_temp("osm_hostile_batch/scenarios/good.yaml", kQuickScenario);
+  ASSERT_EQ(mkfifo((dir + "/pipe.yaml").c_str(), 0600), 0);
+  fs::create_directory_symlink(".", dir + "/loop.yaml");
+  fs::create_directory_symlink("..", dir + "/up");
+  const Result r = osm("run " + dir);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("skipped " + dir + "/pipe.yaml: a FIFO, not a regular file"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("1 scenarios: 1 passed"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(good), kQuickScenario);
+}
+
+// Names longer than the file system takes, and paths through a symlink loop: the system's
+// reason, named with the path.
+TEST(HostileEnvironment, OverlongNamesAndSymlinkLoopsAreMessages) {
+  const std::string dir = fresh_dir("osm_hostile_names");
+  const std::string long_name = dir + "/" + std::string(300, 'a') + ".yaml";
+  expect_refused(osm("run " + long_name), "File name too long");
+  expect_refused(osm("replay " + long_name), "File name too long");
+  fs::create_symlink(dir + "/b", dir + "/a");
+  fs::create_symlink(dir + "/a", dir + "/b");
+  expect_refused(osm("run " + dir + "/a/x.yaml"), "Too many levels of symbolic links");
+  expect_refused(osm("golden check " + dir + "/a"), "Too many levels of symbolic links");
+}
+
+// An unreadable folder in a batch is skipped and said. Root reads every folder, so as root
+// (a CI container) there is nothing to test.
+TEST(HostileEnvironment, AnUnreadableFolderInABatchIsSkippedAndSaid) {
+  if (geteuid() == 0) GTEST_SKIP() << "running as root: every folder is readable";
+  const std::string dir = fresh_dir("osm_hostile_unreadable");
+  osm_tools_test::write_temp("osm_hostile_unreadable/good.yaml", kQuickScenario);
+  fs::create_directory(dir + "/closed");
+  chmod((dir + "/closed").c_str(), 0);
+  const Result r = osm("run " + dir);
+  chmod((dir + "/closed").c_str(), 0700);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("skipped " + dir + "/closed: cannot open the folder"), std::string::npos)
+      << r.out;
+}
+
+// Sizes no machine has, asked for on the command line: refused before anything is allocated.
+TEST(HostileEnvironment, SizesNoMachineHasAreRefusedBeforeAllocating) {
+  expect_refused(osm("bench tokens --camera 99999x99999"), "--camera takes WIDTHxHEIGHT");
+  expect_refused(osm("bench tokens --camera -640x480"), "--camera takes WIDTHxHEIGHT");
+  expect_refused(osm("bench tokens --camera 640x480x3"), "--camera takes WIDTHxHEIGHT");
+  expect_refused(osm("soak --hours 1e9"), "--hours");
+  expect_refused(osm("soak --every 1e-9"), "--every");
+}
+
+// An output folder that is a file: refused before the first item runs, the file unchanged.
+TEST(HostileEnvironment, AReportFolderThatIsAFileIsRefusedBeforeRunning) {
+  const std::string file = osm_tools_test::write_temp("osm_hostile_report", "keep me\n");
+  const Result r = osm("token-test --parts I --report " + file);
+  expect_refused(r, "--report: cannot make or write the folder " + file);
+  EXPECT_EQ(r.out.find("[1/"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(file), "keep me\n");
+}
+
+// Too few file descriptors for the workers asked for: a message, not a signal.
+TEST(HostileEnvironment, TooFewFileDescriptorsForTheWorkersIsAMessage) {
+  const std::string dir = fresh_dir("osm_hostile_fds");
+  for (int i = 0; i < 8; ++i) {
+    osm_tools_test::write_temp("osm_hostile_fds/s" + std::to_string(i) + ".yaml", kQuickScenario);
+  }
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const Result r = shell("ulimit -n 12; " + std::string(bin) + " run " + dir + " --jobs 8");
+  EXPECT_TRUE(r.status == 0 || r.status == 2) << r.out;
+  EXPECT_EQ(r.out.find("terminate"), std::string::npos) << r.out;
+  if (r.status == 2) {
+    EXPECT_NE(r.out.find("osm run: "), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
