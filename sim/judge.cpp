@@ -62,13 +62,21 @@ bool in_relation(const std::string& relation, const Eigen::Vector3d& d) {
   return d.z() > 0.02 && d.z() < 0.07 && d.head<2>().norm() < 0.05;
 }
 
+// How many of the utterances a pattern has been matched against, and how many matched: each
+// utterance is matched once, when it is new, however often the expectation is asked.
+struct SaidCount {
+  std::size_t scanned = 0;
+  long matched = 0;
+};
+
 // A `said` expectation: the robot said something matching its pattern (within min..max times).
-bool said_as_expected(const Expectation& x, const std::vector<std::string>& said,
+bool said_as_expected(const Expectation& x, const std::vector<std::string>& said, SaidCount& count,
                       std::string& observed) {
   observed = said.empty() ? "said nothing" : "last said \"" + said.back() + "\"";
-  const auto times = std::count_if(said.begin(), said.end(), [&](const std::string& s) {
-    return RE2::PartialMatch(s, *x.said);
-  });
+  for (; count.scanned < said.size(); ++count.scanned) {
+    count.matched += RE2::PartialMatch(said[count.scanned], *x.said);
+  }
+  const long times = count.matched;
   if (!x.min && !x.max) return times > 0;
   observed += ", " + std::to_string(times) + " times in all";
   return in_range(x, static_cast<double>(times));
@@ -120,6 +128,8 @@ struct Judge::Watch {
   std::vector<std::string> touches{};
   std::map<std::string, double> last_contact{};
   std::vector<Fall> fell{};  // what fell off the table, in order
+  // Each `said` expectation's count so far (a cache: asking does not change what is judged).
+  mutable std::map<const Expectation*, SaidCount> said_counts{};
 
   std::optional<Eigen::Vector3d> where(const std::string& id) const {
     const GroundTruth::Object* o = truth.object(id);
@@ -204,7 +214,7 @@ bool Judge::holds(const Expectation& x, const Watch& w, std::string& observed) {
       observed = "moved " + fixed(d) + " m";
       return in_range(x, d);
     }
-    case K::Said: return said_as_expected(x, w.truth.spoken, observed);
+    case K::Said: return said_as_expected(x, w.truth.spoken, w.said_counts[&x], observed);
     case K::Belief: return believed(x, w.engine, w.where(x.objects[0]), observed);
     case K::Displaced: {
       const auto a = w.where(x.objects[0]);

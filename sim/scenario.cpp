@@ -327,7 +327,9 @@ Event read_event(const Reader& r, const YAML::Node& e, double duration) {
     ev.to = table_point(r, m, "to");
   } else if (e["swap"]) {
     const auto ids = r.names(e, "swap");
-    if (ids.size() != 2) r.fail(e["swap"], "swap", "expected two object ids");
+    if (ids.size() != 2 || ids[0] == ids[1]) {
+      r.fail(e["swap"], "swap", "expected two different object ids");
+    }
     ev.kind = Event::Kind::Swap;
     ev.id = ids[0];
     ev.other = ids[1];
@@ -371,26 +373,54 @@ constexpr const char* kStillWhole =
     "still is judged over the whole run: it takes no never or within (moved, touched or "
     "displaced say that something moved)";
 
-// An expectation's keys: the ones it may have, one thing checked, and each modifier with what
-// it modifies.
+// What each kind of expectation checks and the fields that modify it: a field another kind
+// takes is refused with the kind (`max` on relation, `only` on lifted), never silently ignored.
+const std::map<std::string, std::set<std::string>>& expectation_kinds() {
+  static const std::map<std::string, std::set<std::string>> kinds = {
+      {"touched", {"in_order", "only", "within"}},
+      {"lifted", {"exactly", "within"}},
+      {"held", {"within"}},
+      {"distance", {"min", "max", "within"}},
+      {"relation", {"within"}},
+      {"moved", {"min", "max", "within"}},
+      {"said", {"min", "max", "within"}},
+      {"belief", {"field", "value", "max", "within"}},  // max: how near a schema tracks it
+      {"schemas", {"within"}},
+      {"displaced", {"direction", "min", "max", "within"}},
+      {"turned", {"min", "max", "within"}},
+      {"on_table", {"within"}},
+      {"still", {}},
+      {"never", {}},  // the expectation inside it says what is checked
+  };
+  return kinds;
+}
+
+// An expectation's keys: one thing checked, and only the fields that kind takes.
 void check_expectation_keys(const Reader& r, const YAML::Node& x) {
-  r.only(x, "expectation",
-         {"touched", "in_order", "only",   "lifted", "held",  "never",   "distance",  "relation",
-          "moved",   "said",     "belief", "field",  "value", "schemas", "displaced", "direction",
-          "turned",  "on_table", "still",  "max",    "min",   "within",  "exactly"});
+  std::set<std::string> every;
+  for (const auto& [kind, fields] : expectation_kinds()) {
+    every.insert(kind);
+    every.insert(fields.begin(), fields.end());
+  }
+  r.only(x, "expectation", every);
   r.at_most_one(x, "an expectation checks one thing",
                 {"touched", "lifted", "held", "never", "distance", "relation", "moved", "said",
                  "belief", "schemas", "displaced", "turned", "on_table", "still"});
-  if (x["exactly"] && !(x["lifted"] && x["lifted"].IsSequence())) {
-    r.fail(x["exactly"], "exactly", "only a list of lifted ids takes it");
-  }
-  if (x["direction"] && !x["displaced"]) {
-    r.fail(x["direction"], "direction", "only displaced takes it");
-  }
-  for (const char* kind : {"on_table", "still"}) {
-    for (const char* bound : {"min", "max"}) {
-      if (x[kind] && x[bound]) r.fail(x[bound], bound, std::string(kind) + " takes no " + bound);
+  for (const auto& [kind, fields] : expectation_kinds()) {
+    if (!x[kind]) continue;
+    for (const auto& kv : x) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == kind || fields.contains(key)) continue;
+      if (kind == "still" && key == "within") r.fail(kv.first, key, kStillWhole);
+      if (kind == "never") {
+        r.fail(kv.first, key,
+               "never is judged over the whole run: it takes the expectation inside it only");
+      }
+      r.fail(kv.first, key, kind + " takes no " + key);
     }
+  }
+  if (x["exactly"] && !x["lifted"].IsSequence()) {
+    r.fail(x["exactly"], "exactly", "only a list of lifted ids takes it");
   }
 }
 
@@ -406,9 +436,13 @@ bool read_hand_and_place(const Reader& r, const YAML::Node& x, Expectation& e) {
     e.objects = r.names(x, "touched");
     e.in_order = x["in_order"] && x["in_order"].as<bool>();
     e.only = x["only"] && x["only"].as<bool>();
+    if (e.objects.empty() && !e.only) {
+      r.fail(x["touched"], "touched", "an empty list is always met (with only: true: nothing)");
+    }
   } else if (x["lifted"]) {  // an id, or a list of them: all lifted, or `exactly` N of them
     e.kind = Expectation::Kind::Lifted;
     e.objects = x["lifted"].IsSequence() ? r.names(x, "lifted") : std::vector{r.text(x, "lifted")};
+    if (e.objects.empty()) r.fail(x["lifted"], "lifted", "an empty list checks nothing");
     if (x["exactly"]) {
       const double n = r.number(x, "exactly", Range{1, double(e.objects.size()), ""});
       if (n != std::floor(n)) r.fail(x["exactly"], "exactly", "expected a whole number");
@@ -430,6 +464,9 @@ bool read_hand_and_place(const Reader& r, const YAML::Node& x, Expectation& e) {
     if (parts.size() != 3 || !kinds.contains(parts[1])) {
       r.fail(x["relation"], "relation",
              "expected [object, left_of|right_of|behind|in_front_of|beside|on, object]");
+    }
+    if (parts[0] == parts[2]) {
+      r.fail(x["relation"], "relation", "an object in a relation to itself checks nothing");
     }
     e.kind = Expectation::Kind::Relation;
     e.objects = {parts[0], parts[2]};
@@ -488,7 +525,6 @@ bool read_motion_and_belief(const Reader& r, const YAML::Node& x, Expectation& e
     if (!x["still"].IsScalar() || x["still"].Scalar() != "true") {
       r.fail(x["still"], "still", "expected true (nothing touched, nothing moved)");
     }
-    if (x["within"]) r.fail(x["within"], "within", kStillWhole);
   } else {
     return false;
   }
@@ -497,6 +533,10 @@ bool read_motion_and_belief(const Reader& r, const YAML::Node& x, Expectation& e
 
 Expectation read_expectation(const Reader& r, const YAML::Node& x, bool negated, double duration) {
   check_expectation_keys(r, x);
+  if (negated && x["within"]) {
+    r.fail(x["within"], "within",
+           "never is judged over the whole run: the expectation inside it takes no within");
+  }
   Expectation e;
   e.line = x.Mark().line + 1;
   YAML::Emitter out;
@@ -708,6 +748,68 @@ void check_limits_and_names(const Reader& r, const YAML::Node& root, const Scena
   }
 }
 
+// When every event that adds, removes or moves an object fires at a set time, they are played
+// in time order against what is on the table then: adding an object that is there, removing or
+// moving one that is not, is refused with the event's line. (Events waiting on the robot fire
+// in an order known only when it runs: not checked.)
+void check_event_order(const Reader& r, const YAML::Node& root, const Scenario& s) {
+  using K = Event::Kind;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const Event& e = s.events[i];
+    if (e.kind != K::AddObject && e.kind != K::RemoveObject && e.kind != K::MoveObject &&
+        e.kind != K::Swap && e.kind != K::Push) {
+      continue;
+    }
+    if (e.when.kind != Trigger::Kind::At) return;
+    order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return s.events[a].when.at_s < s.events[b].when.at_s;
+  });
+  std::set<std::string> present;
+  for (const ObjectSpec& o : s.objects) present.insert(o.id);
+  if (s.board) {
+    for (const TokenKind& k : board_tokens(s.board->tokens)) present.insert(k.id());
+  }
+  for (const std::size_t i : order) {
+    const Event& e = s.events[i];
+    const YAML::Node node = root["events"][i];
+    char at[32];
+    std::snprintf(at, sizeof at, "%.2f s", e.when.at_s);
+    const auto there = [&](const std::string& id) {
+      if (!present.contains(id)) r.fail(node, "id", "'" + id + "' is not on the table at " + at);
+    };
+    if (e.kind == K::AddObject) {
+      if (!present.insert(e.object.id).second) {
+        r.fail(node, "id", "adds '" + e.object.id + "', which is on the table at " + at + " already");
+      }
+    } else if (e.kind == K::RemoveObject) {
+      there(e.id);
+      present.erase(e.id);
+    } else {
+      there(e.id);
+      if (e.kind == K::Swap) there(e.other);
+    }
+  }
+}
+
+// YAML tags (`!!str`, `!custom`) would change what a value means in ways the fields do not say:
+// refused, with the line.
+void refuse_tags(const Reader& r, const YAML::Node& n) {
+  if (n.Tag() != "" && n.Tag() != "?" && n.Tag() != "!") {
+    r.fail(n, "", "YAML tags (" + n.Tag() + ") are not taken in a scenario");
+  }
+  if (n.IsSequence()) {
+    for (const auto& v : n) refuse_tags(r, v);
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      refuse_tags(r, kv.first);
+      refuse_tags(r, kv.second);
+    }
+  }
+}
+
 Scenario parse(const std::string& text, const std::string& file, std::vector<std::string>& before,
                const ScenarioLimits& limits);
 
@@ -756,11 +858,17 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
   }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ScenarioError(file + ":" + std::to_string(documents[1].Mark().line + 1) +
+                          ": a second YAML document (after ---): a scenario is one document");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) +
                         ": not valid YAML: " + e.msg);
   }
+  refuse_tags(r, root);
   r.only(root, "scenario",
          {"name", "seed", "duration", "history", "after", "robot", "motivations", "pick_up",
           "scene", "events", "expect"});
@@ -797,6 +905,7 @@ Scenario parse(const std::string& text, const std::string& file, std::vector<std
     s.expectations.push_back(read_expectation(r, x, false, s.duration_s));
   }
   check_limits_and_names(r, root, s, ids, limits);
+  check_event_order(r, root, s);
   return s;
 }
 

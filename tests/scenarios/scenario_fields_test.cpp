@@ -134,7 +134,7 @@ TEST(ScenarioFields, DisplacedMeasuresAlongTheDirectionAndAcrossIt) {
             "bad.yaml:8: field 'direction': expected left, right, back (away from the robot) or "
             "forward (toward it), not 'up'");
   EXPECT_EQ(error_of(head + "  - {moved: a, max: 0.1, direction: left}\n"),
-            "bad.yaml:8: field 'direction': only displaced takes it");
+            "bad.yaml:8: field 'direction': moved takes no direction");
   EXPECT_EQ(error_of(head + "  - {displaced: a, direction: left, min: 0.2}\n"),
             "bad.yaml:8: field 'displaced': its min is more than its max: never met");
 }
@@ -171,7 +171,7 @@ TEST(ScenarioFields, OnTableIsTheBottomAtTheTableTop) {
       "events:\n  - {at: 0.2, remove_object: a}\nexpect:\n";
   const RunReport r =
       run_scenario(parse_scenario(head + "  - {on_table: b}\n"
-                                         "  - {within: 0.1, never: {on_table: b}}\n",
+                                         "  - {never: {on_table: b}}\n",
                                   "table.yaml"),
                    model());
   ASSERT_EQ(r.results.size(), 2u);

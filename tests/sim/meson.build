@@ -7,6 +7,7 @@ sim_tests = {
   'token_test_items' : 'token_test_items_test.cpp',
   'include_graph' : 'include_graph_test.cpp',
   'grasp' : 'grasp_test.cpp',
+  'strict_scenario' : 'strict_scenario_test.cpp',
 }
 foreach name, src : sim_tests
   exe = executable('sim_' + name + '_test', src, dependencies : [sim_dep, gtest],
