@@ -681,7 +681,8 @@ std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u)
 
 std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u) {
   if (!u.reply.empty()) return u.reply;
-  if (u.stop) return stop(self, t, c);
+  if (u.stop && u.sequence.empty()) return stop(self, t, c);
+  if (u.stop && !c.running.empty()) stop(self, t, c);  // "wait, touch the red one instead"
   if (!t->ids().social || !t->ids().planning) return "I can't do that";
   if (u.repeat || !u.objects_alone.empty()) return follow_up(self, t, c, u);
   c.asked.reset();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <set>
 
 namespace osm::behaviors {
 namespace {
@@ -241,6 +242,23 @@ const ParseNode* several_within(const ParseNode& node) {
   return nullptr;
 }
 
+// Whether the modifiers of a relative clause's list hold of one object at once: "the one that's
+// white and round" (a colour and a shape: both); not "the circles that are red or white" nor
+// "… red and white" (two colours: one each, the ones of either).
+bool at_once(const ParseNode& several) {
+  if (!several.all("Or").empty()) return false;
+  std::set<std::string> named;
+  for (const ParseNode* m : several.all("Modifier")) {
+    for (const ParseNode& leaf : m->children) {
+      if (leaf.entry == nullptr) return false;
+      for (const std::string& field : kCategories) {
+        if (!leaf.entry->feature(field).empty() && !named.insert(field).second) return false;
+      }
+    }
+  }
+  return true;
+}
+
 // `node` with `target` (a node inside it) replaced by `with`.
 ParseNode replaced(const ParseNode& node, const ParseNode* target, const ParseNode& with) {
   if (&node == target) return with;
@@ -259,7 +277,7 @@ std::vector<Phrase> each_of(const ParseNode& np) {
   const ParseNode* several = np.child("Several");
   if (several == nullptr) {
     const ParseNode* within = several_within(np);
-    if (within == nullptr) return {read_phrase(np)};
+    if (within == nullptr || at_once(*within)) return {read_phrase(np)};
     std::vector<Phrase> out;  // "the circles that are red or white": the red ones, the white ones
     for (const ParseNode* m : within->all("Modifier"))
       out.push_back(read_phrase(replaced(np, within, *m)));

@@ -243,9 +243,10 @@ std::optional<bool> moving_requests(const Directive& v, std::vector<Request>& ou
       if (particle && particle->entry->feature("particle") == "back") r.place = "back";
       out.push_back(std::move(r));
     }
-  } else if (cat == "Give" && d.child("Shove")) {
-    Request r{kPush, {nps.front()}};
-    if (!read_ways(&d, r, reply)) return false;
+  } else if (cat == "Give" && d.child("Shove")) {  // "give it a push"; "give it a tap": a touch
+    const std::string& named = d.child("Shove")->entry->feature("fragment");
+    Request r{named.empty() ? std::string(kPush) : named, {nps.front()}};
+    if (named.empty() && !read_ways(&d, r, reply)) return false;
     out.push_back(std::move(r));
   } else {
     return std::nullopt;
@@ -645,8 +646,8 @@ void read_place(const ParseNode& place, Request& r) {
   } else if (place.child("OnTable")) {
     r.fragment = kUnstackAct;  // down on the table
     r.place.clear();
-  } else {
-    r.place = place.child("Direction")->entry->feature("direction");
+  } else if (const ParseNode* direction = place.child("Direction")) {
+    r.place = direction->entry->feature("direction");
   }
 }
 
@@ -666,7 +667,12 @@ void correct_place(const ParseNode& node, Request& r) {
     r.place = kSide.at(direction->entry->feature("direction"));  // the same landmark
     return;
   }
+  // "put it behind the white square, no, in front of it": "it" is the landmark said before
+  const std::optional<Phrase> before = r.landmark;
   read_place(node, r);
+  if (before && r.landmark && r.landmark->anaphor == Anaphor::It && r.landmark->tokens.empty()) {
+    r.landmark = before;
+  }
 }
 
 namespace {
@@ -759,8 +765,9 @@ Understood understand(const ParseNode& utterance) {
     u.corrected_place = corrected_place(c);
     return u;
   }
-  if (form == "Stop") {
+  if (form == "Stop") {  // "never mind the blue circle, just tap the green one": then the act
     u.stop = true;
+    if (const ParseNode* a = core.child("Act")) act(*a, u);
     return u;
   }
   if (form == "Repeat") {
@@ -815,7 +822,8 @@ Understood understand(const ParseNode& utterance) {
     const Understood not_done = not_to_do(*n);
     for (Request& r : u.sequence) {
       for (const Request& no : not_done.sequence) {
-        if (no.fragment != r.fragment) continue;
+        // ("…, but leave the small one alone": no verb, an exception to every act)
+        if (!no.fragment.empty() && no.fragment != r.fragment) continue;
         for (Phrase p : no.objects) {
           if (p.one && !r.objects.empty()) p = inherit(p, r.objects.front());
           if (!p.text.empty()) r.except.push_back(p);

@@ -171,6 +171,9 @@ TEST(Understanding, EveryCorrectionFormSaysWhatItReplaces) {
             V{"Push(the blue square, right)"});
   EXPECT_EQ(requests("put the green circle behind, no, in front of the red square"),
             V{"Move(the green circle, in_front_of the red square)"});
+  // ("…, actually, no, in front of it": "it" is the landmark said before)
+  EXPECT_EQ(requests("put the blue circle behind the white square, actually, no, in front of it"),
+            V{"Move(the blue circle, in_front_of the white square)"});
   EXPECT_EQ(requests("move the yellow circle to the left of the green square, actually make that "
                      "the right"),
             V{"Move(the yellow circle, right_of the green square)"});
@@ -201,6 +204,11 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
   EXPECT_EQ(requests("move the green block"), V{"reply: where should I move it?"});
   EXPECT_EQ(requests("touch the green block to the left"),
             V{"reply: I can't touch something somewhere"});
+  // the place it is to end up in: "so it's next to …"
+  EXPECT_EQ(requests("move the green block so it's right next to the red block"),
+            V{"Move(the green block, beside the red block)"});
+  EXPECT_EQ(requests("move the green block so that it is behind the red block"),
+            V{"Move(the green block, behind the red block)"});
   // (but a place in the noun phrase says which one: "the circle behind the red square")
   EXPECT_EQ(requests("touch the circle behind the red square"),
             V{"Tap(the circle behind the red square)"});
@@ -230,6 +238,10 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
                            "hi there, touch the red circle",
                            "sorry to bother you, but could you touch the red circle?",
                            "could I ask you to touch the red circle",
+                           "could I get you to touch the red circle?",
+                           "would you be so kind as to touch the red circle",
+                           "I was wondering if you could touch the red circle",
+                           "give the red circle a tap",
                            "cheers, touch the red circle",
                            "when you're ready, touch the red circle",
                            "tap on the red circle",
@@ -281,6 +293,9 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("give the red square a quarter turn"), V{"Turn(the red square, 90 deg)"});
   EXPECT_EQ(requests("give the red square a little push to the right"),
             V{"Push(the red square, right, 3 cm)"});
+  EXPECT_EQ(requests("push the red square left by about 4 centimeters"),
+            V{"Push(the red square, left, 4 cm)"});
+  EXPECT_EQ(requests("pull the red square toward you"), V{"Push(the red square, forward)"});
   EXPECT_EQ(requests("would you mind sliding the red square to the left?"),
             V{"Push(the red square, left)"});
   EXPECT_EQ(requests("before turning the red square, push the blue circle forward"),
@@ -371,6 +386,18 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
   EXPECT_EQ(phrase("the far right square").rank, "right");
   EXPECT_EQ(phrase("the square on top").rank, "high");
   EXPECT_EQ(phrase("the yellow token which is square").tokens.size(), 2u);
+  // a colour and a shape in one relative clause hold at once; two colours name one each
+  const auto each = [](const std::string& text) {
+    const ParseResult np = trisk().parse(text, "NP");
+    EXPECT_TRUE(np.ok()) << text;
+    return np.ok() ? each_of(*np.tree) : std::vector<Phrase>{};
+  };
+  ASSERT_EQ(each("the one that's white and round").size(), 1u);
+  EXPECT_EQ(each("the one that's white and round")[0].tokens.size(), 2u);
+  ASSERT_EQ(each("the one that's green and square").size(), 1u);
+  EXPECT_EQ(each("the one that's green and square")[0].tokens.size(), 2u);
+  EXPECT_EQ(each("the circles that are red and white").size(), 2u);
+  EXPECT_EQ(each("the circles that are red or white").size(), 2u);
   const Phrase of_the = phrase("the bigger one of the white squares");  // a white square
   EXPECT_EQ(of_the.rank, "large");
   EXPECT_EQ(of_the.tokens.size(), 2u);
@@ -472,6 +499,17 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   EXPECT_EQ(requests("don't touch any of the small tokens"),
             (V{"Tap(any of the small tokens)", "not"}));
   EXPECT_EQ(requests("wait, don't touch it!"), V{"stop"});
+  // "never mind x, just …": what runs is withdrawn, and the act that follows is done
+  EXPECT_EQ(requests("never mind the blue circle, just tap the green square"),
+            (V{"Tap(the green square)", "stop"}));
+  {  // "… but leave the small one alone": an exception to the act, whatever its verb
+    const ParseResult left = trisk().parse("touch the red squares but leave the small one alone");
+    ASSERT_TRUE(left.ok()) << left.message;
+    const Understood v = understand(*left.tree);
+    ASSERT_EQ(v.sequence.size(), 1u);
+    ASSERT_EQ(v.sequence[0].except.size(), 1u);
+    EXPECT_EQ(v.sequence[0].except[0].text, "the small red square");
+  }
   const ParseResult r = trisk().parse("touch the squares, but not the yellow one or the white one");
   ASSERT_TRUE(r.ok()) << r.message;
   const Understood u = understand(*r.tree);

@@ -169,7 +169,9 @@ TEST(Parser, BadGrammarOrLexiconNamesFileAndLine) {
     Grammar::load("/nonexistent/grammar.cfg");
     ADD_FAILURE() << "a missing file was accepted";
   } catch (const LanguageError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/grammar.cfg: cannot read the file");
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/grammar.cfg: cannot read the language file: No such file or "
+              "directory");
   }
 }
 
