@@ -25,7 +25,7 @@ struct HistoryField {
   std::string_view meaning;
 };
 
-inline constexpr std::array<HistoryField, 46> kHistoryFields = {{
+inline constexpr std::array<HistoryField, 47> kHistoryFields = {{
     // object schemas: what the camera sees (visual tracking, the top-face cues)
     {"visual_location", FieldType::Vector, "where on the table the camera sees it (m)"},
     {"visual_position", FieldType::Vector, "its region's centre in the image (pixels)"},
@@ -47,6 +47,7 @@ inline constexpr std::array<HistoryField, 46> kHistoryFields = {{
     {"not_in_hand", FieldType::Flag, "vision saw it far from the hand that was to hold it"},
     {"support", FieldType::Number, "the height it rests at when on another object (m)"},
     {"turn_goal", FieldType::Number, "the visual_yaw a turn is to leave it at (rad, modulo 90°)"},
+    {"pushed_to", FieldType::Vector, "where a push left it, looked for there until seen (m)"},
     {"load", FieldType::Number, "the arm's extra torque while lifting it"},
     // object schemas: the reconciled location and the categories (the reference processes read
     // these)
@@ -122,6 +123,7 @@ inline constexpr Field<bool> kHeld = declared<bool>("held");
 inline constexpr Field<bool> kNotInHand = declared<bool>("not_in_hand");
 inline constexpr Field<double> kSupport = declared<double>("support");
 inline constexpr Field<double> kTurnGoal = declared<double>("turn_goal");
+inline constexpr Field<Vector> kPushedTo = declared<Vector>("pushed_to");
 inline constexpr Field<double> kLoad = declared<double>("load");
 inline constexpr Field<Vector> kLocation = declared<Vector>("location");
 inline constexpr Field<std::string> kColor = declared<std::string>("color");

@@ -153,13 +153,16 @@ Behavior PushOnce(ProcessRef self, Trisk* t, Vector3d at, Vector2d to) {
     return roomiest(*t, volumes, around, poses, push_hand(*t));
   };
   std::optional<hal::Pose> start;
+  double standoff = a.push_standoff;  // the gap the paddle starts behind the object
   bool reached = false;
   for (const double share : {0.0, 1.0 / 3, -1.0 / 3, 2.0 / 3, -2.0 / 3, 1.0, -1.0}) {
     const double aside = share * a.push_aside;
-    auto aim = paddle_at(aside, a.push_standoff);
+    standoff = a.push_standoff;
+    auto aim = paddle_at(aside, standoff);
     reached = reached || aim;
     if (aim && aim->clearance < a.push_standoff) {
-      aim = paddle_at(aside, (a.push_standoff + aim->clearance) / 2);
+      standoff = (a.push_standoff + aim->clearance) / 2;
+      aim = paddle_at(aside, standoff);
     }
     if (aim && aim->clearance >= a.push_clearance) {
       start = aim->tool;
@@ -186,6 +189,11 @@ Behavior PushOnce(ProcessRef self, Trisk* t, Vector3d at, Vector2d to) {
     };
     const Outcome pushed = co_await MoveStraight(self, t, end, a.move_time, kNoSchema, &stuck);
     if (!pushed.ok()) co_return pushed;
+    // Where the paddle left it (as far as the paddle went past the gap, at most the way asked):
+    // its tracker looks for it there, not where it was (visual_tracking.cpp).
+    const double went = (t->robot.arm.tool_pose().translation() - start->translation()).dot(along);
+    const Vector2d left = at.head<2>() + std::clamp(went - standoff, 0.0, way.norm()) * dir;
+    self.write(obj, kPushedTo, point_value(Vector3d(left.x(), left.y(), at.z())));
   }
   // Away: back off the object after a push (not after meeting something on the way down: the
   // neighbour is behind), then straight up.

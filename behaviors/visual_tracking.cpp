@@ -3,7 +3,7 @@
 // gives every unclaimed region outside the occlusion zone a new tracker. A tracker is
 // provisional until its region has lasted `persist`; then it requests an object schema and binds
 // to it, and from then on writes its region's position, size, extent and colour, each stamped with
-// its tick. In the occlusion zone it takes no new data; unseen in view for `lost_after`, it writes
+// its tick. Held, its object is looked for where the hand is; pushed, where the push left it. In the occlusion zone it takes no new data; unseen in view for `lost_after`, it writes
 // that its object's visual position is unknown.
 #include <algorithm>
 
@@ -66,7 +66,7 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
   }
   const SchemaId obj = self.request_schema(SchemaType::Object, "obj", kObjectCoordination);
   self.engine().rebind(self.id(), 0, obj);
-  Tick written = -1;
+  Tick written = -1, expected = -1;  // the newest sighting written; push expectation taken
   bool unknown = false;
   for (;;) {
     const vision::Track* track = t->vision().track(self.id());
@@ -78,6 +78,14 @@ Behavior VisualTracker(ProcessRef self, Trisk* t) {
       if (const auto at = point_of(schema->history.value(kLocation))) {
         lease.vision.expect_at(self.id(), {at->x(), at->y(), track->last.table.z()});
       }
+    }
+    // Pushed: the object is where the push left it until it is seen again.
+    const HistoryEntry* pushed = schema ? schema->history.latest(kPushedTo) : nullptr;
+    if (pushed && pushed->tick > expected && pushed->tick > track->seen) {
+      if (const auto to = point_of(schema->history.value(kPushedTo))) {
+        lease.vision.expect_at(self.id(), {to->x(), to->y(), track->last.table.z()});
+      }
+      expected = pushed->tick;
     }
     lease.vision.set_support(self.id(), support_of(self.belief(), obj));
     if (track->seen > written) {

@@ -109,13 +109,10 @@ Eigen::Vector3d Vision::located_on(const Sighting& s, double support) const {
   return p ? *p : s.table;
 }
 
-double Vision::claim_distance(const Track& t, const Sighting& s) const {
+double Vision::claim_distance(const Track& t, const Sighting& s, bool hidden_far) const {
   if (!s.located) return 1e9;
-  // An object last seen where the arm now hides it may reappear further away (moved under the
-  // hand, Interaction 5): its position counts a quarter as much.
-  const bool hidden = zone_.contains({t.last.region.cx, t.last.region.cy});
   const double position = (located_on(s, t.support) - t.last.table).norm() /
-                          (config_.claim_metres * (hidden ? 4.0 : 1.0));
+                          (config_.claim_metres * (hidden_far ? 4.0 : 1.0));
   const double size = std::abs(std::log(s.region.area / std::max(1.0, double(t.last.region.area))));
   // A region of another colour is another object (a swapped one, Interaction 5).
   const double color = s.region.color == t.last.region.color ? 0.0 : 2.0;
@@ -126,14 +123,22 @@ void Vision::match() {
   candidates_.clear();
   for (auto& [id, t] : tracks_) {
     t.claimed = false;
+    // An object last seen where the arm now hides it may reappear further away (moved under the
+    // hand, Interaction 5): its position counts a quarter as much — after every plain claim.
+    const bool hidden = zone_.contains({t.last.region.cx, t.last.region.cy});
     for (std::size_t i = 0; i < sightings_.size(); ++i) {
-      const double d = claim_distance(t, sightings_[i]);
-      if (d <= config_.claim_within) candidates_.emplace_back(d, id, static_cast<int>(i));
+      const int at = static_cast<int>(i);
+      if (const double d = claim_distance(t, sightings_[i], false); d <= config_.claim_within) {
+        candidates_.emplace_back(false, d, id, at);
+      } else if (const double far = claim_distance(t, sightings_[i], true);
+                 hidden && far <= config_.claim_within) {
+        candidates_.emplace_back(true, far, id, at);
+      }
     }
   }
   std::sort(candidates_.begin(), candidates_.end());
   taken_.assign(sightings_.size(), false);
-  for (const auto& [d, id, i] : candidates_) {
+  for (const auto& [hidden_far, d, id, i] : candidates_) {
     const Sighting& s = sightings_[static_cast<std::size_t>(i)];
     if (s.occluded) continue;  // untrustworthy data
     Track& t = tracks_.at(id);

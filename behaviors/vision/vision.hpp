@@ -3,7 +3,9 @@
 // (none when it falls beyond the table top: fallen off) and whether it lies in the occlusion zone;
 // then the tracks — what each visual tracker follows — claim regions by a distance over colour,
 // size and position, closest pairs first (a track whose object stands on another locates sightings
-// on that one's top). A region the image's edge cuts (the camera turning, an object at the edge of
+// on that one's top); a track last seen where the arm now hides it may claim a region further
+// away, but only one no track claims at the plain distance (its own object may be the one that
+// is still hidden, and a pushed neighbour of its colour is not it). A region the image's edge cuts (the camera turning, an object at the edge of
 // the view) is not the whole silhouette: a track that has seen its object whole does not take it,
 // and it starts no tracker. Regions left unclaimed outside the occlusion zone and the edge are
 // offered for new trackers.
@@ -81,7 +83,8 @@ class Vision {
   const Segmenter& segmenter() const { return segmenter_; }
 
  private:
-  double claim_distance(const Track& t, const Sighting& s) const;
+  // `hidden_far`: the position counted a quarter, for a track last seen behind the arm.
+  double claim_distance(const Track& t, const Sighting& s, bool hidden_far) const;
   // Where `s` is for an object standing `support` above the table.
   Eigen::Vector3d located_on(const Sighting& s, double support) const;
   void match();
@@ -95,7 +98,7 @@ class Vision {
   std::vector<Sighting> sightings_;
   std::vector<int> unclaimed_;
   std::map<ProcessId, Track> tracks_;  // ordered: ties go to the older tracker
-  std::vector<std::tuple<double, ProcessId, int>> candidates_;
+  std::vector<std::tuple<bool, double, ProcessId, int>> candidates_;  // hidden_far, distance, …
   std::vector<bool> taken_;
 };
 
