@@ -104,7 +104,8 @@ TEST(Kinematics, BadModelsAreRefusedNamingTheFile) {
     RobotModel::load("/nonexistent/robot.urdf");
     FAIL();
   } catch (const ModelError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/robot.urdf: cannot read the robot model");
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/robot.urdf: cannot read the robot model: No such file or directory");
   }
   const RobotModel model = RobotModel::load(kModel);
   try {

@@ -349,9 +349,9 @@ TEST(Scenarios, AfterStartsFromTheDatabaseTheEarlierRunWrote) {
                                                       "given with 'history'",
                        0),
             0u);
-  EXPECT_EQ(refusal("lost.yaml"), (dir / "lost.yaml").string() +
-                                      ":2: field 'after': cannot read the scenario '" +
-                                      (dir / "nowhere.yaml").string() + "'");
+  EXPECT_EQ(refusal("lost.yaml"), (dir / "lost.yaml").string() + ":2: field 'after': " +
+                                      (dir / "nowhere.yaml").string() +
+                                      ": cannot read the scenario: No such file or directory");
 }
 
 std::string error_of(const std::string& yaml) {
