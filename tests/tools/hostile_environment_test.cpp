@@ -145,4 +145,36 @@ TEST(HostileEnvironment, TooFewFileDescriptorsForTheWorkersIsAMessage) {
   }
 }
 
+// A file-size limit below the trace's size: a write error with the system's reason, no signal,
+// and nothing left behind.
+TEST(HostileEnvironment, AFileSizeLimitIsAWriteErrorNotASignal) {
+  const std::string dir = fresh_dir("osm_hostile_fsize");
+  osm_tools_test::write_temp("osm_hostile_fsize/s.yaml", kQuickScenario);
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const Result r = shell("ulimit -f 8; " + std::string(bin) + " run " + dir + "/s.yaml --trace " +
+                         dir + "/trace.jsonl --quiet");
+  expect_refused(r, "cannot write " + dir + "/trace.jsonl: File too large");
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find("trace.jsonl"), std::string::npos)
+        << e.path() << " left behind";
+  }
+}
+
+// An output reached through a symbolic link is written where the link points, with the mode
+// the file had; the link stays a link.
+TEST(HostileEnvironment, ALinkedOutputIsWrittenThroughTheLinkKeepingItsMode) {
+  const std::string dir = fresh_dir("osm_hostile_link");
+  const std::string scenario = osm_tools_test::write_temp("osm_hostile_link/s.yaml", kQuickScenario);
+  const std::string target = osm_tools_test::write_temp("osm_hostile_link/kept.jsonl", "old\n");
+  ASSERT_EQ(chmod(target.c_str(), 0640), 0);
+  fs::create_symlink(target, dir + "/trace.jsonl");
+  const Result r = osm("run " + scenario + " --trace " + dir + "/trace.jsonl --quiet");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::is_symlink(dir + "/trace.jsonl"));
+  EXPECT_NE(slurp(target), "old\n");
+  EXPECT_EQ(fs::status(target).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+}
+
 }  // namespace

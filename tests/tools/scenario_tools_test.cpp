@@ -118,7 +118,8 @@ TEST(Batch, AFolderRunsInParallelWithASummaryAndJUnit) {
   std::filesystem::copy_file(kScenarios + "/checks/push-block.yaml", dir + "/push.yaml");
   write_temp("osm_batch/more/failing.yaml",
              "duration: 0.5\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: "
-             "[0.4, 0]}\nexpect:\n  - {moved: a, min: 0.2}\n");
+             "[0.4, 0]}\nevents:\n  - {at: 0.1, say: \"a bell \\x07 and \\xff\"}\n"
+             "expect:\n  - {moved: a, min: 0.2}\n");
   const std::string junit = dir + "/results.xml";
   Result r = osm("run " + dir + " --jobs 2 --junit " + junit);
   EXPECT_EQ(r.status, 1) << r.out;
@@ -137,6 +138,14 @@ TEST(Batch, AFolderRunsInParallelWithASummaryAndJUnit) {
   EXPECT_NE(xml.find("<testcase classname=\"osm_batch\" name=\"push.yaml\""), std::string::npos)
       << xml;
   EXPECT_NE(xml.find("\" timestamp=\"20"), std::string::npos) << xml;
+  // The suite is named by the folder (not its absolute path, which changes with every CI
+  // workspace), with the machine's name and the skipped count CI systems read; what was said
+  // reaches the narrative as XML 1.0 can hold it (no control characters).
+  EXPECT_NE(xml.find("<testsuite name=\"osm_batch\" tests=\"2\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("skipped=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find(" hostname=\""), std::string::npos) << xml;
+  EXPECT_EQ(xml.find('\x07'), std::string::npos) << xml;
+  EXPECT_NE(xml.find("a bell  and \xC3\xBF"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<failure type=\"expectations not met\" message=\"0 of 1 expectations met"),
             std::string::npos)
       << xml;

@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "engine/base/output_file.hpp"
+#include "engine/base/utf8.hpp"
 #include "sim/scenario.hpp"
 #include "tools/cli/scenario_files.hpp"
 
@@ -177,17 +178,27 @@ void progress_bar(const std::vector<Job>& jobs, std::size_t finished, double tot
   std::fflush(stderr);
 }
 
+// Text as XML 1.0 takes it: markup characters escaped, bytes that are not UTF-8 replaced by
+// U+FFFD, control characters (which XML 1.0 cannot hold, not even escaped) left out.
 std::string xml_escaped(const std::string& s) {
   std::string out;
-  for (char c : s) {
-    switch (c) {
+  for (std::size_t at = 0; at < s.size();) {
+    char32_t code = 0;
+    const std::size_t n = utf8_sequence(s, at, code);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";
+      ++at;
+      continue;
+    }
+    switch (code) {
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '&': out += "&amp;"; break;
       case '"': out += "&quot;"; break;
       default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
+        if (code >= 0x20 || code == '\n' || code == '\t') out.append(s, at, n);
     }
+    at += n;
   }
   return out;
 }
@@ -199,6 +210,13 @@ std::string iso_time(std::time_t t) {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &local);
   return buf;
+}
+
+// This machine's name, as JUnit's `hostname` has it.
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "localhost";
+  return name;
 }
 
 // std::runtime_error if it cannot be written whole.
@@ -218,9 +236,10 @@ void write_junit(const std::string& path, const std::vector<Job>& jobs, const st
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<testsuites name=\"osm\" tests=\"" << jobs.size() << "\" failures=\"" << failures
       << "\" errors=\"" << errors << "\" time=\"" << time << "\">\n"
-      << "  <testsuite name=\"" << xml_escaped(dir) << "\" tests=\"" << jobs.size()
-      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\"" << time
-      << "\" timestamp=\"" << iso_time(began) << "\">\n";
+      << "  <testsuite name=\"" << xml_escaped(top) << "\" tests=\"" << jobs.size()
+      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\""
+      << time << "\" timestamp=\"" << iso_time(began) << "\" hostname=\""
+      << xml_escaped(host_name()) << "\">\n";
   for (const Job& j : jobs) {
     const std::filesystem::path rel = shown(j.file, dir);
     std::string classname = rel.parent_path().string();
