@@ -5,19 +5,45 @@
 #include <rosgraph_msgs/Log.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
 #include <set>
+#include <vector>
 
 #include "hal/ros/wire.hpp"
 
 namespace osm::hal::ros {
+namespace {
+
+// A bag that could not be closed (its file takes no more writes: a full disk) would try again
+// from its own destructor and throw there, which ends the process: it is kept, unclosed, until
+// the process exits (reachable from here, so not a leak to LeakSanitizer).
+void abandon(std::unique_ptr<rosbag::Bag> bag) {
+  static auto* kept = new std::vector<rosbag::Bag*>;
+  kept->push_back(bag.release());
+}
+
+}  // namespace
 
 struct BagWriter::Impl {
   Impl(const RosTopics& t, const JointNames& j, SimTime tick) : topics(t), joints(j), clock(tick) {}
 
-  // A message at tick `t`'s time (the bag's earliest time is 1 ns, not 0).
+  // A message at tick `t`'s time (the bag's earliest time is 1 ns, not 0); RosError once the
+  // file takes no more (nothing more is written after that).
   template <class M>
   void write(const std::string& topic, Tick t, const M& m) {
-    bag.write(topic, std::max(clock.stamp(t), ::ros::TIME_MIN), m);
+    if (failed) return;
+    try {
+      bag->write(topic, std::max(clock.stamp(t), ::ros::TIME_MIN), m);
+    } catch (const rosbag::BagException& e) {
+      failed = true;
+      throw RosError(std::string("writing the bag failed: ") + e.what());
+    }
   }
   void string(const std::string& topic, Tick t, const std::string& s) {
     write(topic, t, wire::text(s));
@@ -26,7 +52,9 @@ struct BagWriter::Impl {
   RosTopics topics;
   JointNames joints;
   wire::Clock clock;
-  rosbag::Bag bag;
+  std::unique_ptr<rosbag::Bag> bag = std::make_unique<rosbag::Bag>();
+  bool failed = false;  // a write failed
+  std::string path, partial;  // the target; written first (none for a device: in place)
   Tick last_frame = -1;
   std::set<int> shown;  // the schemas with a marker
   std::uint32_t logged = 0;
@@ -35,14 +63,31 @@ struct BagWriter::Impl {
 BagWriter::BagWriter(const std::string& path, const RosTopics& topics, const JointNames& joints,
                      SimTime tick)
     : impl_(std::make_unique<Impl>(topics, joints, tick)) {
+  // Like every output: into a file beside the target, renamed over it once written whole (a
+  // device, e.g. /dev/null, is written in place).
+  struct stat st {};
+  const bool device = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+  impl_->path = path;
+  if (!device) impl_->partial = path + ".partial-" + std::to_string(::getpid());
   try {
-    impl_->bag.open(path, rosbag::bagmode::Write);
+    impl_->bag->open(device ? path : impl_->partial, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
+    abandon(std::move(impl_->bag));  // opened, but its header not written: not closable
+    if (!impl_->partial.empty()) std::remove(impl_->partial.c_str());
     throw RosError("cannot write the bag " + path + ": " + e.what());
   }
 }
 
-BagWriter::~BagWriter() = default;
+// Not closed: the bag is not whole, and the target is left as it was.
+BagWriter::~BagWriter() {
+  if (!impl_ || !impl_->bag) return;
+  try {
+    impl_->bag->close();
+  } catch (const rosbag::BagException&) {
+    abandon(std::move(impl_->bag));
+  }
+  if (!impl_->partial.empty()) std::remove(impl_->partial.c_str());
+}
 
 void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<LinkTransform>& links,
                          const Intrinsics& camera) {
@@ -142,11 +187,20 @@ void BagWriter::log(Tick now, const std::string& name, const std::string& text, 
 }
 
 void BagWriter::close() {
+  Impl& i = *impl_;
+  if (!i.bag) return;  // abandoned after a failed write
   try {
-    impl_->bag.close();
+    i.bag->close();
   } catch (const rosbag::BagException& e) {
+    abandon(std::move(i.bag));
     throw RosError(std::string("writing the bag failed: ") + e.what());
   }
+  i.bag.reset();
+  if (i.failed) throw RosError("writing the bag " + i.path + " failed");
+  if (!i.partial.empty() && std::rename(i.partial.c_str(), i.path.c_str()) != 0) {
+    throw RosError("cannot replace " + i.path + ": " + std::strerror(errno));
+  }
+  i.partial.clear();
 }
 
 }  // namespace osm::hal::ros

@@ -6,7 +6,9 @@
 // and colour; a text marker with its categories), deleted when the schema is — and the
 // planner's and the outcomes' events as rosgraph_msgs/Log on /rosout. Every message is stamped
 // and recorded at its simulated time (tick × the tick period), so `rosbag play --clock`
-// replays the run on sim time. Compiled as C++17, like the bridge; this header is plain C++.
+// replays the run on sim time. Like every output, it is written beside the target and renamed
+// over it once whole (a failed write leaves the target as it was; a device is written in place).
+// Compiled as C++17, like the bridge; this header is plain C++.
 #pragma once
 #include <array>
 #include <memory>

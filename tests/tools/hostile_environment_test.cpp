@@ -177,4 +177,24 @@ TEST(HostileEnvironment, ALinkedOutputIsWrittenThroughTheLinkKeepingItsMode) {
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
 }
 
+// A bag onto a full disk, or past a file-size limit mid-run: a message, exit 2, the old file
+// kept (a bag is written beside its target and renamed over it once whole).
+TEST(HostileEnvironment, ABagThatCannotBeWrittenIsAMessageAndTheOldFileStays) {
+  const std::string dir = fresh_dir("osm_hostile_bag");
+  const std::string scenario = osm_tools_test::write_temp("osm_hostile_bag/s.yaml", kQuickScenario);
+  const Result full = osm("run " + scenario + " --bag /dev/full --quiet");
+  if (full.out.find("built without ROS") != std::string::npos) GTEST_SKIP() << full.out;
+  expect_refused(full, "cannot write the bag /dev/full");
+  const std::string bag = osm_tools_test::write_temp("osm_hostile_bag/run.bag", "old\n");
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const Result limited = shell("ulimit -f 200; " + std::string(bin) + " run " + scenario +
+                               " --bag " + bag + " --quiet");
+  expect_refused(limited, "writing the bag failed");
+  EXPECT_EQ(slurp(bag), "old\n");
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+  }
+}
+
 }  // namespace
