@@ -13,6 +13,7 @@
 #include "behaviors/trisk.hpp"
 #include "sim/scenario_run.hpp"
 #include "tests/run_observers.hpp"
+#include "tests/scenario_refusal.hpp"
 #include "tests/trisk_model.hpp"
 
 namespace osm::sim {
@@ -22,14 +23,7 @@ const std::string kRoot = OSM_SOURCE_DIR;
 
 const hal::RobotModel& model() { return test::trisk_model(); }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using test::error_of;
 
 const std::string kTwoBoxes =
     "duration: 1\nscene:\n  objects:\n"

@@ -19,6 +19,7 @@
 #include "sim/token_trial.hpp"
 #include "sim/trace_digest.hpp"
 #include "tests/run_observers.hpp"
+#include "tests/scenario_refusal.hpp"
 #include "tests/trisk_model.hpp"
 #include "tests/trisk_run.hpp"
 #ifdef OSM_SPEECH
@@ -354,14 +355,7 @@ TEST(Scenarios, AfterStartsFromTheDatabaseTheEarlierRunWrote) {
                                       ": cannot read the scenario: No such file or directory");
 }
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using test::error_of;
 
 // Found by tools/fuzz scenario: a mapping key that is itself a list escaped as a
 // yaml-cpp exception instead of a ScenarioError.

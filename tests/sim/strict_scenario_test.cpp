@@ -7,18 +7,12 @@
 #include <string>
 
 #include "sim/scenario.hpp"
+#include "tests/scenario_refusal.hpp"
 
 namespace osm::sim {
 namespace {
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using test::error_of;
 
 const std::string kScene =
     "duration: 5\nscene:\n  objects:\n"

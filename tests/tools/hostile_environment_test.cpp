@@ -129,8 +129,14 @@ TEST(HostileEnvironment, AReportFolderThatIsAFileIsRefusedBeforeRunning) {
   EXPECT_EQ(slurp(file), "keep me\n");
 }
 
-// Too few file descriptors for the workers asked for: a message, not a signal.
+// Too few file descriptors for the workers asked for: fewer at once, said; each run that then
+// cannot open a file says which — a message, not a signal.
 TEST(HostileEnvironment, TooFewFileDescriptorsForTheWorkersIsAMessage) {
+  const char* sanitize = std::getenv("OSM_SANITIZE");
+  if (sanitize != nullptr && std::string(sanitize) != "none") {
+    GTEST_SKIP() << "the sanitizers' runtime needs descriptors of its own (it reads "
+                    "/proc/self/maps): under the limit it aborts the run, not osm";
+  }
   const std::string dir = fresh_dir("osm_hostile_fds");
   for (int i = 0; i < 8; ++i) {
     osm_tools_test::write_temp("osm_hostile_fds/s" + std::to_string(i) + ".yaml", kQuickScenario);
@@ -139,9 +145,13 @@ TEST(HostileEnvironment, TooFewFileDescriptorsForTheWorkersIsAMessage) {
   ASSERT_NE(bin, nullptr);
   const Result r = shell("ulimit -n 12; " + std::string(bin) + " run " + dir + " --jobs 8");
   EXPECT_TRUE(r.status == 0 || r.status == 2) << r.out;
+  EXPECT_NE(r.out.find("file descriptors allowed (ulimit -n): 2 at once, not 8"),
+            std::string::npos)
+      << r.out;
   EXPECT_EQ(r.out.find("terminate"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("SIG"), std::string::npos) << r.out;
   if (r.status == 2) {
-    EXPECT_NE(r.out.find("osm run: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Too many open files"), std::string::npos) << r.out;
   }
 }
 

@@ -20,4 +20,5 @@ test('embedding', embedding_test, suite : 'tools', protocol : 'gtest', timeout :
 hostile_environment_test = executable('tools_hostile_environment_test',
   'hostile_environment_test.cpp', dependencies : gtest)
 test('hostile_environment', hostile_environment_test, suite : 'tools', protocol : 'gtest',
-  depends : osm_exe, env : {'OSM_BIN' : osm_exe.full_path()}, timeout : 300)
+  depends : osm_exe, timeout : 300,
+  env : {'OSM_BIN' : osm_exe.full_path(), 'OSM_SANITIZE' : get_option('b_sanitize')})

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -18,7 +19,9 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -57,7 +60,10 @@ double chain_duration(const sim::Scenario& s) {
 
 void start(Job& j, const BatchOptions& o) {
   int fds[2];
-  if (pipe(fds) != 0) throw RuntimeError("cannot make a pipe");
+  // (close-on-exec: a run inherits no other run's pipe, only its own as stdout and stderr)
+  if (pipe2(fds, O_CLOEXEC) != 0) {
+    throw RuntimeError(std::string("cannot make a pipe: ") + std::strerror(errno));
+  }
   j.started = Clock::now();
   j.pid = fork();
   if (j.pid < 0) throw RuntimeError("cannot start a process");
@@ -265,7 +271,23 @@ void write_junit(const std::string& path, const std::vector<Job>& jobs, const st
 
 }  // namespace
 
-int run_batch(const std::string& dir, const BatchOptions& o) {
+// How many runs go at once: as many as asked, but no more than the process's descriptor limit
+// leaves room for (each run holds a pipe here; a few are kept for the batch's own files).
+int runs_at_once(int asked) {
+  constexpr rlim_t kKept = 8, kPerRun = 2;
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return asked;
+  const rlim_t room = limit.rlim_cur > kKept ? (limit.rlim_cur - kKept) / kPerRun : 0;
+  const int fits = static_cast<int>(std::max<rlim_t>(1, std::min<rlim_t>(room, 1 << 20)));
+  if (fits >= asked) return asked;
+  std::fprintf(stderr, "osm run: %llu file descriptors allowed (ulimit -n): %d at once, not %d\n",
+               static_cast<unsigned long long>(limit.rlim_cur), fits, asked);
+  return fits;
+}
+
+int run_batch(const std::string& dir, const BatchOptions& asked) {
+  BatchOptions o = asked;
+  o.jobs = runs_at_once(std::max(1, asked.jobs));
   const ScenarioFiles found = scenario_files_below(dir);
   for (const std::string& why : found.skipped) {
     std::fprintf(stderr, "osm run: skipped %s\n", why.c_str());
