@@ -855,6 +855,13 @@ std::string ask(ProcessRef self, Trisk* t, Conversation& c, const ParseNode& que
   return a.text;
 }
 
+// Words as one text, a space between each two.
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
 // The utterance with a word the lexicon lacks replaced by one it relates it to (a lexical
 // database, related_words.hpp), and what it took the word to mean; none if there is no such.
 std::optional<std::pair<std::string, std::string>> related(const Trisk* t,
@@ -862,15 +869,46 @@ std::optional<std::pair<std::string, std::string>> related(const Trisk* t,
                                                            const ParseResult& r) {
   if (!t->models->related || r.unknown.size() != 1) return std::nullopt;
   for (const std::string& known : t->models->related->known_words_for(r.unknown.front())) {
-    std::string rewritten;
-    for (const std::string& w : Lexicon::words(utterance)) {
-      rewritten += (rewritten.empty() ? "" : " ") + (w == r.unknown.front() ? known : w);
-    }
+    std::vector<std::string> words = Lexicon::words(utterance);
+    std::replace(words.begin(), words.end(), r.unknown.front(), known);
+    const std::string rewritten = joined(words);
     if (t->parser.parse(rewritten).ok()) {
       return std::pair{rewritten, "I take \"" + r.unknown.front() + "\" to mean \"" + known + "\""};
     }
   }
   return std::nullopt;
+}
+
+// The utterance with each word the lexicon lacks read as the word it is one slip from
+// (spelling.hpp: "sqaure" as "square"), and what it took them to mean; none unless every
+// unknown word has such a reading and the utterance then parses (of a word's readings, the
+// first that does).
+std::optional<std::pair<std::string, std::string>> respelled(const Trisk* t,
+                                                             const std::string& utterance,
+                                                             const ParseResult& r) {
+  std::vector<std::string> words = Lexicon::words(utterance);
+  std::vector<std::string> readings_said;
+  for (const std::string& unknown : r.unknown) {
+    const std::vector<std::string> readings = t->models->spelling.known_words_for(unknown);
+    const auto at = std::find(words.begin(), words.end(), unknown);
+    if (at == words.end()) return std::nullopt;
+    const auto fits = std::find_if(readings.begin(), readings.end(), [&](const std::string& w) {
+      std::vector<std::string> tried = words;
+      std::replace(tried.begin(), tried.end(), unknown, w);
+      const ParseResult p = t->parser.parse(joined(tried));
+      return p.ok() || (p.status == ParseResult::Status::UnknownWord &&
+                        std::find(p.unknown.begin(), p.unknown.end(), unknown) == p.unknown.end());
+    });
+    if (fits == readings.end()) return std::nullopt;
+    std::replace(words.begin(), words.end(), unknown, *fits);
+    readings_said.push_back("\"" + unknown + "\" to mean \"" + *fits + "\"");
+  }
+  std::string said;  // "a" to mean "b", "c" to mean "d" and "e" to mean "f"
+  for (std::size_t i = 0; i < readings_said.size(); ++i) {
+    said += (i == 0 ? "" : i + 1 == readings_said.size() ? " and " : ", ") + readings_said[i];
+  }
+  if (said.empty() || !t->parser.parse(joined(words)).ok()) return std::nullopt;
+  return std::pair{joined(words), "I take " + said};
 }
 
 // What to say to one utterance, after acting on it.
@@ -881,6 +919,9 @@ std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& 
     if (const auto guess = related(t, utterance, r)) {
       meant = guess->second + ": ";
       r = t->parser.parse(guess->first);
+    } else if (const auto typed = respelled(t, utterance, r)) {
+      meant = typed->second + ": ";
+      r = t->parser.parse(typed->first);
     }
   }
   if (r.status == ParseResult::Status::UnknownWord ||

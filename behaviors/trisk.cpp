@@ -187,10 +187,11 @@ std::shared_ptr<const TriskModels> TriskModels::load(const std::string& data,
   Parser parser(Grammar::load(data + "/language/grammar.cfg"),
                 Lexicon::load(data + "/language/lexicon.txt"));
   std::shared_ptr<const RelatedWords> related = wordnet(parser.lexicon());
+  Spelling spelling(parser.lexicon());
   return std::make_shared<const TriskModels>(
       TriskModels{vision::ColorModel::load(data + "/vision/colors.train"),
                   vision::ShapeModel::load(data + "/vision/shapes.train"), std::move(parser),
-                  config, actions, std::move(related)});
+                  config, actions, std::move(related), std::move(spelling)});
 }
 
 std::shared_ptr<Trisk> start_trisk(Engine& engine, hal::Robot robot,

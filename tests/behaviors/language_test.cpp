@@ -106,6 +106,18 @@ TEST_F(Language, UnknownWordsAroundARequestAreSaidAndTheRequestIsMade) {
                 "\"chance\", \"that'd\", \"be\" and \"lovely\"): okay"}));
 }
 
+// A word one slip of the keyboard from one it knows is read as that word, and said.
+TEST_F(Language, AMisspeltWordIsReadAsTheWordItIsOneSlipFromAndSaid) {
+  EXPECT_EQ(reply("tuoch teh red ball"),
+            (std::vector<std::string>{
+                "I take \"tuoch\" to mean \"touch\" and \"teh\" to mean \"the\": okay"}));
+  EXPECT_EQ(count("\"ev\":\"plan.supported\""), 1u);
+  // a word no slip away from any it knows is still named, and nothing is asked
+  EXPECT_EQ(reply("touch the red blorb"),
+            (std::vector<std::string>{"I don't know the word \"blorb\""}));
+  EXPECT_EQ(count("\"ev\":\"plan.supported\""), 1u);
+}
+
 TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannotFindIt) {
   // A definite phrase whose words the ball's schema confirms: resolved at once.
   EXPECT_EQ(reply("the red ball is heavy", 2.5), (std::vector<std::string>{"okay"}));

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "behaviors/class_names.hpp"
+#include "behaviors/spelling.hpp"
 #include "behaviors/understanding.hpp"
 #include "tests/trisk_language.hpp"
 
@@ -551,6 +552,23 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
                            "are there any piles on the table?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
+}
+
+// A slip of the keyboard: one letter left out, added or changed, or two side by side swapped;
+// a three-letter word only by a swap, and never to a word of another first letter.
+TEST(Spelling, OneSlipIsALetterLeftOutAddedChangedOrTwoSwapped) {
+  EXPECT_TRUE(one_slip("sqaure", "square"));   // swapped
+  EXPECT_TRUE(one_slip("squre", "square"));    // left out
+  EXPECT_TRUE(one_slip("squaare", "square"));  // added
+  EXPECT_TRUE(one_slip("sqiare", "square"));   // changed
+  EXPECT_FALSE(one_slip("sqrae", "square"));   // two slips
+  EXPECT_FALSE(one_slip("square", "square"));
+  const Spelling spelling(trisk().lexicon());
+  EXPECT_EQ(spelling.known_words_for("cirlce"), std::vector<std::string>{"circle"});
+  EXPECT_EQ(spelling.known_words_for("teh"), std::vector<std::string>{"the"});
+  EXPECT_TRUE(spelling.known_words_for("tge").empty()) << "three letters: a swap only";
+  EXPECT_TRUE(spelling.known_words_for("xircle").empty()) << "the first letter is kept";
+  EXPECT_TRUE(spelling.known_words_for("blorb").empty());
 }
 
 }  // namespace
