@@ -18,7 +18,6 @@
 
 #include "behaviors/belief_read.hpp"
 #include "behaviors/data_dir.hpp"
-#include "behaviors/politeness.hpp"
 #include "behaviors/referents.hpp"
 #include "behaviors/trisk.hpp"
 #include "behaviors/understanding.hpp"
@@ -196,14 +195,16 @@ Heard hear(Listener& l, const std::string& utterance) {
   const Tick before = l.engine.now();
   const std::vector<ProcessId> roots = social_roots(l);
   l.tick(kSettle, utterance);
+  if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->ids().language);
+  // What the Language process understood, as it took it (a word read as another, the request
+  // within politeness it has no words for): its `understood` entry, parsed again for the tree.
   ParseResult r = l.trisk->parser.parse(utterance);
-  if (r.status == ParseResult::Status::UnknownWord ||
-      r.status == ParseResult::Status::Ungrammatical) {
-    if (std::optional<ParseResult> within = behaviors::request_within(l.trisk->parser, utterance))
-      r = std::move(*within);
+  const std::vector<const HistoryEntry*> understood =
+      said ? said->since(behaviors::kUnderstood, before) : std::vector<const HistoryEntry*>{};
+  if (!r.ok() && !understood.empty()) {
+    r = l.trisk->parser.parse(*value_in(understood.back(), behaviors::kUnderstood));
   }
   h.parsed = r.ok();
-  if (said == nullptr) said = l.engine.belief().unbound_history(l.trisk->ids().language);
   for (const HistoryEntry* e :
        said ? said->since(behaviors::kSay, before) : std::vector<const HistoryEntry*>{}) {
     h.said.push_back(*value_in(e, behaviors::kSay));
