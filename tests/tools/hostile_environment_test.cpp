@@ -187,6 +187,23 @@ TEST(HostileEnvironment, ALinkedOutputIsWrittenThroughTheLinkKeepingItsMode) {
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
 }
 
+// An output over an input — the scenario, a store it names, another output — is refused before
+// anything is written, and the input is unchanged.
+TEST(HostileEnvironment, AnOutputOverAnInputOrAnotherOutputIsRefused) {
+  const std::string dir = fresh_dir("osm_hostile_clash");
+  const std::string scenario = osm_tools_test::write_temp(
+      "osm_hostile_clash/s.yaml", std::string(kQuickScenario) + "history: store.sqlite\n");
+  const std::string store = osm_tools_test::write_temp("osm_hostile_clash/store.sqlite", "x");
+  expect_refused(osm("run " + scenario + " --trace " + store),
+                 "--trace " + store + " is the outcome store store.sqlite");
+  expect_refused(osm("run " + scenario + " --bag " + dir + "/./s.yaml"), "is the scenario file");
+  expect_refused(osm("run " + scenario + " --trace " + dir + "/out --video " + dir + "/out"),
+                 "--video " + dir + "/out is --trace's file too");
+  EXPECT_EQ(slurp(store), "x");
+  EXPECT_EQ(slurp(scenario), std::string(kQuickScenario) + "history: store.sqlite\n");
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
 // A bag onto a full disk, or past a file-size limit mid-run: a message, exit 2, the old file
 // kept (a bag is written beside its target and renamed over it once whole).
 TEST(HostileEnvironment, ABagThatCannotBeWrittenIsAMessageAndTheOldFileStays) {

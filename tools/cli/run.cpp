@@ -114,17 +114,51 @@ struct RunRequest {
   std::uint64_t max_trace_bytes = 0;
 };
 
+// A path as the file it names (links followed, `.` and `..` gone), whether it exists or not.
+std::string same_file(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : p.string();
+}
+
+// An output that would overwrite an input (the scenario, a scenario it comes after, an outcome
+// store one of them names) or another output: what to say, before anything is written.
+std::optional<std::string> clash(const RunRequest& r, const sim::Scenario& scenario) {
+  std::vector<std::pair<std::string, std::string>> inputs;  // (the file, what it is)
+  for (const sim::Scenario* s = &scenario; s != nullptr; s = s->after.get()) {
+    inputs.emplace_back(same_file(s->file), s == &scenario ? "the scenario file"
+                                                            : "the scenario " + s->file + " comes after");
+    if (!s->history.empty()) {
+      const std::string dir = s->file.substr(0, s->file.find_last_of('/') + 1);
+      inputs.emplace_back(same_file(s->history.front() == '/' ? s->history : dir + s->history),
+                          "the outcome store " + s->history);
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> outputs;  // (the file, its option)
+  for (const auto& [path, option] : {std::pair{&r.trace_path, "--trace"}, {&r.bag_path, "--bag"},
+                                     {&r.video_path, "--video"}}) {
+    if (path->empty()) continue;
+    const std::string file = same_file(*path);
+    for (const auto& [input, what] : inputs) {
+      if (file == input) return std::string(option) + " " + *path + " is " + what;
+    }
+    for (const auto& [earlier, other] : outputs) {
+      if (file == earlier) return std::string(option) + " " + *path + " is " + other + "'s file too";
+    }
+    outputs.emplace_back(file, option);
+  }
+  return std::nullopt;
+}
+
 // The trace file (its header written; renamed over --trace FILE once written whole) and the
-// folders asked for; an exit status if one cannot be made.
+// folders asked for; an exit status if one cannot be made or an output would overwrite an input.
 std::optional<int> open_outputs(const RunRequest& r, const sim::Scenario& scenario,
                                 std::optional<OutputFile>& trace) {
+  if (const std::optional<std::string> why = clash(r, scenario)) {
+    std::fprintf(stderr, "osm run: %s; it would be overwritten\n", why->c_str());
+    return 2;
+  }
   if (!r.trace_path.empty()) {
-    std::error_code same_ec;
-    if (std::filesystem::equivalent(r.trace_path, r.file, same_ec)) {
-      std::fprintf(stderr, "osm run: --trace %s is the scenario file; it would be overwritten\n",
-                   r.trace_path.c_str());
-      return 2;
-    }
     trace.emplace(r.trace_path);
     std::fputs(header_line({r.file, hex64(scenario.source_hash), r.seed.value_or(scenario.seed),
                             build_id()})
