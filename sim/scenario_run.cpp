@@ -332,7 +332,14 @@ RunReport run_scenario(const Scenario& scenario, const hal::RobotModel& model,
       const std::string dir = scenario.file.substr(0, scenario.file.find_last_of('/') + 1);
       store = scenario.history.front() == '/' ? scenario.history : dir + scenario.history;
     }
-    return run_one(scenario, model, options, store);
+    if (!options.private_store || store.empty()) return run_one(scenario, model, options, store);
+    const ScratchStore copy;
+    std::error_code ec;
+    if (std::filesystem::exists(store, ec)) {
+      std::filesystem::copy_file(store, copy.path(), ec);
+      if (ec) throw RuntimeError(store + ": cannot copy the outcome store: " + ec.message());
+    }
+    return run_one(scenario, model, options, copy.path());
   }
   // The earlier runs with their own seeds, traced nowhere, narrated only: what they write is the
   // start.

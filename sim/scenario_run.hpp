@@ -45,6 +45,9 @@ struct RunOptions {
   std::function<std::string(const std::string& wav)> listen;
   // A run whose trace grows past this ends with a RunLimitError (before it fills a disk).
   std::uint64_t max_trace_bytes = std::uint64_t{512} << 20;
+  // The scenario's outcome store (`history:`) read from a private copy, the file itself never
+  // written (osm replay: looking at a run again changes nothing of the user's).
+  bool private_store = false;
 };
 
 // A run stopped at a limit of RunOptions; says which, at what simulated time.

@@ -45,6 +45,24 @@ TEST(Replay, ATraceReplaysToTheSameRecords) {
       << r.out;
 }
 
+// Replaying a run that learned (its outcome store, `history:`) reads the store from a private
+// copy: the store is as the run left it, byte for byte, however often the run is replayed.
+TEST(Replay, ReplayingNeverWritesTheScenariosOutcomeStore) {
+  const std::string dir = fresh_dir("osm_replay_store");
+  const std::string scenario = write_temp(
+      "osm_replay_store/touch.yaml",
+      "seed: 5\nduration: 12\nmotivations: [collision, social]\nhistory: learned.sqlite\n"
+      "scene:\n  objects:\n    - {id: red_block, shape: box, size: [0.05, 0.05, 0.05], color: "
+      "red, mass: 0.1, at: [0.45, 0.1]}\nevents:\n  - {at: 2, say: \"touch the red block\"}\n"
+      "expect:\n  - {touched: [red_block]}\n");
+  const std::string trace = dir + "/touch.trace";
+  ASSERT_EQ(osm("run --quiet --trace " + trace + " " + scenario).status, 0);
+  const std::string learned = slurp(dir + "/learned.sqlite");
+  ASSERT_FALSE(learned.empty()) << "the run wrote its outcomes";
+  osm("replay " + trace);
+  EXPECT_EQ(slurp(dir + "/learned.sqlite"), learned);
+}
+
 // A trace moved with its scenario to another folder replays: the header's path no longer
 // resolves, and the scenario is found beside the trace.
 TEST(Replay, ATraceMovedWithItsScenarioFindsItBesideIt) {

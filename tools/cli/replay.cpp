@@ -24,7 +24,8 @@ constexpr const char* kUsage =
     "usage: osm replay TRACE [--scenario FILE] [--context N]\n"
     "\n"
     "Runs the scenario named in the header of TRACE (a trace `osm run --trace` wrote) with the\n"
-    "same seed and compares the new trace with it record by record.\n"
+    "same seed and compares the new trace with it record by record. An outcome store the\n"
+    "scenario names is read from a private copy: replaying never writes it.\n"
     "  --scenario FILE   the scenario file, if it is no longer where the header says (without\n"
     "                    it, a scenario of that name beside TRACE is taken)\n"
     "  --context N       how many records before a divergence to print (default 5)\n"
@@ -137,6 +138,7 @@ int replay(std::span<const std::string_view> args) {
     options.listen = trisk_listener();
     Comparison compare(recorded, context);
     options.observers = {&compare};
+    options.private_store = true;  // the scenario's store is read, never written
     sim::run_scenario(scenario, scenario_model(scenario), options);
     const std::size_t n = compare.same;
     std::optional<Divergence>& diverged = compare.diverged;
