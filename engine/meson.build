@@ -13,9 +13,9 @@ simdjson = dependency('simdjson', include_type : 'system')  # the trace reader
 
 subsystems = [
   # name, sources, headers, the subsystems and libraries it depends on
-  ['base', ['input_file.cpp', 'output_file.cpp', 'utf8.cpp'],
-    ['errors.hpp', 'ids.hpp', 'input_file.hpp', 'output_file.hpp', 'time.hpp', 'utf8.hpp',
-    'value.hpp'], [], []],
+  ['base', ['input_file.cpp', 'output_file.cpp', 'partial_files.cpp', 'utf8.cpp'],
+    ['errors.hpp', 'ids.hpp', 'input_file.hpp', 'output_file.hpp', 'partial_files.hpp',
+    'time.hpp', 'utf8.hpp', 'value.hpp'], [], []],
   ['trace', ['trace.cpp', 'trace_reader.cpp'], ['events.hpp', 'trace.hpp', 'trace_reader.hpp'], ['base'],
     [simdjson]],
   ['belief', ['belief_context.cpp', 'history.cpp', 'reference.cpp'],

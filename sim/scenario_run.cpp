@@ -2,6 +2,7 @@
 #include "sim/scenario_run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "engine/base/partial_files.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/planning/outcome_store.hpp"
 #include "engine/planning/planning.hpp"
@@ -81,8 +83,8 @@ bool RunReport::all_met() const {
 namespace {
 
 // The outcome database a chain of `after:` runs shares: a fresh file in the temporary folder,
-// removed (with SQLite's journal files) when the chain ends, so every run of the chain starts
-// from the same database and nothing outside is touched.
+// removed (with SQLite's journal files) when the chain ends — or when a signal ends the process —
+// so every run of the chain starts from the same database and nothing outside is touched.
 class ScratchStore {
  public:
   ScratchStore() {
@@ -91,6 +93,9 @@ class ScratchStore {
              ("osm-outcomes-" + std::to_string(::getpid()) + "-" + std::to_string(++made) + ".db"))
                 .string();
     remove();
+    for (const char* suffix : kFiles) {
+      partial_.push_back(std::make_unique<PartialFile>(path_ + suffix));
+    }
   }
   ~ScratchStore() { remove(); }
   ScratchStore(const ScratchStore&) = delete;
@@ -98,12 +103,13 @@ class ScratchStore {
   const std::string& path() const { return path_; }
 
  private:
+  static constexpr std::array<const char*, 4> kFiles = {"", "-wal", "-shm", "-journal"};
   void remove() const {
     std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-      std::filesystem::remove(path_ + suffix, ec);
+    for (const char* suffix : kFiles) std::filesystem::remove(path_ + suffix, ec);
   }
   std::string path_;
+  std::vector<std::unique_ptr<PartialFile>> partial_;  // its files, removed if a signal ends it
 };
 
 // The world of a run (the simulator in this process unless the options make another), once the

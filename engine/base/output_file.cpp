@@ -28,7 +28,10 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)), target_(path_
     const fs::path resolved = fs::canonical(path_, ec);
     if (!ec) target_ = resolved.string();
   }
-  if (!in_place) temp_ = target_ + ".partial-" + std::to_string(::getpid());
+  if (!in_place) {
+    temp_ = target_ + ".partial-" + std::to_string(::getpid());
+    partial_.emplace(temp_);
+  }
   file_ = std::fopen(in_place ? path_.c_str() : temp_.c_str(), "w");
   if (file_ == nullptr) throw failure("write", path_);
   struct stat st {};

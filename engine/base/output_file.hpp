@@ -6,8 +6,11 @@
 // Errors (RuntimeError) name the path and what the system said.
 #pragma once
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
+
+#include "engine/base/partial_files.hpp"
 
 namespace osm {
 
@@ -29,6 +32,7 @@ class OutputFile {
  private:
   std::string path_, temp_;  // temp_ empty: written in place
   std::string target_;       // what is replaced: path_, or where its symbolic link points
+  std::optional<PartialFile> partial_;  // temp_, removed if a signal ends the process
   std::FILE* file_ = nullptr;
 };
 

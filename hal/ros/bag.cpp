@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
+#include "engine/base/partial_files.hpp"
 #include "hal/ros/wire.hpp"
 
 namespace osm::hal::ros {
@@ -55,6 +57,7 @@ struct BagWriter::Impl {
   std::unique_ptr<rosbag::Bag> bag = std::make_unique<rosbag::Bag>();
   bool failed = false;  // a write failed
   std::string path, partial;  // the target; written first (none for a device: in place)
+  std::optional<PartialFile> removed_on_signal;  // `partial`
   Tick last_frame = -1;
   std::set<int> shown;  // the schemas with a marker
   std::uint32_t logged = 0;
@@ -68,7 +71,10 @@ BagWriter::BagWriter(const std::string& path, const RosTopics& topics, const Joi
   struct stat st {};
   const bool device = ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
   impl_->path = path;
-  if (!device) impl_->partial = path + ".partial-" + std::to_string(::getpid());
+  if (!device) {
+    impl_->partial = path + ".partial-" + std::to_string(::getpid());
+    impl_->removed_on_signal.emplace(impl_->partial);
+  }
   try {
     impl_->bag->open(device ? path : impl_->partial, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {

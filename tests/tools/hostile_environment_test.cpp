@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <string>
@@ -202,6 +205,37 @@ TEST(HostileEnvironment, AnOutputOverAnInputOrAnotherOutputIsRefused) {
   EXPECT_EQ(slurp(store), "x");
   EXPECT_EQ(slurp(scenario), std::string(kQuickScenario) + "history: store.sqlite\n");
   EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// A signal mid-write (SIGINT, SIGTERM): the run ends by the signal, as it would have, and leaves
+// no `PATH.partial-PID` beside its target, which keeps what it held.
+TEST(HostileEnvironment, ASignalMidWriteLeavesNoPartialFile) {
+  const std::string dir = fresh_dir("osm_hostile_signal");
+  const std::string scenario = osm_tools_test::write_temp(
+      "osm_hostile_signal/s.yaml",
+      "duration: 600\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: [0.4, "
+      "0]}\n");
+  const std::string trace = osm_tools_test::write_temp("osm_hostile_signal/t.jsonl", "old\n");
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      execl(bin, "osm", "run", scenario.c_str(), "--trace", trace.c_str(), "--quiet", nullptr);
+      _exit(127);
+    }
+    const std::string partial = trace + ".partial-" + std::to_string(pid);
+    // (waits for the file, not for a time: the run writes it before its first tick)
+    for (int tries = 0; tries < 2000 && !fs::exists(partial); ++tries) usleep(10000);
+    ASSERT_TRUE(fs::exists(partial)) << "the run never began writing";
+    kill(pid, signal);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << status;
+    EXPECT_FALSE(fs::exists(partial)) << partial << " left behind";
+    EXPECT_EQ(slurp(trace), "old\n");
+  }
 }
 
 // A bag onto a full disk, or past a file-size limit mid-run: a message, exit 2, the old file

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/base/partial_files.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace {
@@ -75,6 +76,8 @@ int main(int argc, char** argv) {
   // Past `ulimit -f` a write fails (EFBIG) and the writer says so, instead of the signal ending
   // the process with its output half written.
   std::signal(SIGXFSZ, SIG_IGN);
+  // Interrupted, no output is left half written beside its target.
+  osm::remove_partial_files_on_signals();
   try {
     return dispatch(command, rest);
   } catch (const std::bad_alloc&) {
