@@ -76,6 +76,7 @@ install_headers(
   'questions.hpp',
   'referents.hpp',
   'related_words.hpp',
+  'spelling.hpp',
   'trisk.hpp',
   'understanding.hpp',
   subdir : 'osm/behaviors')
