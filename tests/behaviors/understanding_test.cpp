@@ -205,6 +205,11 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
   EXPECT_EQ(requests("move the green block"), V{"reply: where should I move it?"});
   EXPECT_EQ(requests("touch the green block to the left"),
             V{"reply: I can't touch something somewhere"});
+  // a wish for where a thing is: "I want X under Y"
+  EXPECT_EQ(requests("I want the green block behind the red block"),
+            V{"Move(the green block, behind the red block)"});
+  EXPECT_EQ(requests("I'd like the green block next to the red block"),
+            V{"Move(the green block, beside the red block)"});
   // the place it is to end up in: "so it's next to …"
   EXPECT_EQ(requests("move the green block so it's right next to the red block"),
             V{"Move(the green block, beside the red block)"});
