@@ -248,6 +248,8 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
                            "would you be so kind as to touch the red circle",
                            "I was wondering if you could touch the red circle",
                            "give the red circle a tap",
+                           "touch only the red circle",
+                           "touch the red circle and nothing else",
                            "cheers, touch the red circle",
                            "when you're ready, touch the red circle",
                            "tap on the red circle",
@@ -302,6 +304,8 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("push the red square left by about 4 centimeters"),
             V{"Push(the red square, left, 4 cm)"});
   EXPECT_EQ(requests("pull the red square toward you"), V{"Push(the red square, forward)"});
+  EXPECT_EQ(requests("push the red square a bit further to the left"),
+            V{"Push(the red square, left, 3 cm)"});
   EXPECT_EQ(requests("would you mind sliding the red square to the left?"),
             V{"Push(the red square, left)"});
   EXPECT_EQ(requests("before turning the red square, push the blue circle forward"),
