@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 
 #include "behaviors/class_names.hpp"
 
@@ -517,6 +518,20 @@ bool act(const ParseNode& a, Understood& u) {
     directives.push_back(&top);
   }
   if (!requests_in_order(directives, u, reversed)) return false;
+  if (u.condition) {  // "if there's a red circle, touch it": "it" is the one there is
+    Phrase there = *u.condition;
+    there.definite = true;
+    for (const char* article : {"a ", "an "}) {
+      if (there.text.starts_with(article)) {
+        there.text = "the " + there.text.substr(std::strlen(article));
+      }
+    }
+    for (Request& r : u.sequence) {
+      for (Phrase& p : r.objects) {
+        if (p.anaphor == Anaphor::It && p.tokens.empty()) p = there;
+      }
+    }
+  }
   if (a.child("Except") && a.child("First") && !u.sequence.empty()) {
     // "touch the red circle and the green circle, but the green one first"
     Phrase first = read_phrase(*a.child("NP"));

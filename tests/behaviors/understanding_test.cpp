@@ -121,6 +121,9 @@ TEST(Understanding, TheTokenTestsPartVForms) {
             V{"Move(the green square, away_from the yellow square)"});
   EXPECT_EQ(requests("put the red circle between the yellow square and the green square"),
             V{"Move(the red circle, between the yellow square and the green square)"});
+  // "it" in the act is the one there is
+  EXPECT_EQ(requests("if there's a red circle, touch it"),
+            (V{"Tap(the red circle)", "if a red circle"}));
 }
 
 // Plurals, exceptions and manners: what is asked of every object a plural fits.
