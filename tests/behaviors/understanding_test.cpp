@@ -512,6 +512,8 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   EXPECT_EQ(requests("don't touch any of the small tokens"),
             (V{"Tap(any of the small tokens)", "not"}));
   EXPECT_EQ(requests("wait, don't touch it!"), V{"stop"});
+  EXPECT_EQ(requests("actually, never mind"), V{"stop"});
+  EXPECT_EQ(requests("no, stop"), V{"stop"});
   // "never mind x, just …": what runs is withdrawn, and the act that follows is done
   EXPECT_EQ(requests("never mind the blue circle, just tap the green square"),
             (V{"Tap(the green square)", "stop"}));
