@@ -130,8 +130,10 @@ void Vision::match() {
       const int at = static_cast<int>(i);
       if (const double d = claim_distance(t, sightings_[i], false); d <= config_.claim_within) {
         candidates_.emplace_back(false, d, id, at);
+      } else if (!hidden) {
+        continue;
       } else if (const double far = claim_distance(t, sightings_[i], true);
-                 hidden && far <= config_.claim_within) {
+                 far <= config_.claim_within) {
         candidates_.emplace_back(true, far, id, at);
       }
     }
