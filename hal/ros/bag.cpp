@@ -41,7 +41,9 @@ struct BagWriter::Impl {
   void write(const std::string& topic, Tick t, const M& m) {
     if (failed) return;
     try {
-      bag->write(topic, std::max(clock.stamp(t), ::ros::TIME_MIN), m);
+      // A bag has no namespace: a relative name is the root's.
+      bag->write(topic.front() == '/' ? topic : "/" + topic,
+                 std::max(clock.stamp(t), ::ros::TIME_MIN), m);
     } catch (const rosbag::BagException& e) {
       failed = true;
       throw RosError(std::string("writing the bag failed: ") + e.what());
@@ -99,7 +101,7 @@ void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<Li
                          const Intrinsics& camera) {
   Impl& i = *impl_;
   const ::ros::Time stamp = i.clock.stamp(now);
-  i.write("/tf", now, wire::transforms(stamp, links));
+  i.write("tf", now, wire::transforms(stamp, links));
   for (auto [topic, names, state] : {std::tuple{&i.topics.arm.state, &i.joints.arm, &s.arm},
                                      {&i.topics.hand.state, &i.joints.hand, &s.hand},
                                      {&i.topics.neck.state, &i.joints.neck, &s.neck}}) {

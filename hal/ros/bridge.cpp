@@ -1,6 +1,8 @@
 // This process in the ROS graph, and the text link — see bridge.hpp. Compiled as C++17.
 #include "hal/ros/wire.hpp"
 
+#include <signal.h>
+
 #include <deque>
 
 namespace osm::hal::ros {
@@ -34,6 +36,13 @@ Graph::Graph(const std::string& node, Wait wait, const std::vector<std::string>&
 Graph::~Graph() { ::ros::shutdown(); }
 
 bool Graph::running() { return ::ros::ok(); }
+
+void Graph::shut_down_on_signals() {
+  struct sigaction a {};
+  a.sa_handler = [](int) { ::ros::requestShutdown(); };  // sets a flag roscpp's poll thread reads
+  sigemptyset(&a.sa_mask);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &a, nullptr);
+}
 
 // ——— TextLink ———
 

@@ -44,8 +44,12 @@ class Graph {
   // arguments ("FROM:=TO", "__name:=NAME", "__ns:=NS"), as every ROS node takes them.
   Graph(const std::string& node, Wait wait, const std::vector<std::string>& remappings = {});
   ~Graph();
-  // Until ROS shuts down (a node of the same name joins, or the master says so).
+  // Until ROS shuts down (a node of the same name joins, the master or `rosnode kill` says so,
+  // or a signal of shut_down_on_signals came).
   static bool running();
+  // SIGINT, SIGTERM and SIGHUP ask ROS to shut down (as roscpp's own SIGINT handler does), so
+  // a node's loop ends and it leaves the graph cleanly.
+  static void shut_down_on_signals();
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
 };
@@ -76,13 +80,32 @@ class RobotEnd {
   std::unique_ptr<Impl> impl_;
 };
 
+// What a command may ask of one joint (the robot model's, ros_body.hpp's joint_limits): a
+// position within [lower, upper] unless it turns without end; `effort`, the joint's own most
+// torque, is what a command that gives no effort means.
+struct JointLimit {
+  double lower = 0, upper = 0, effort = 0;
+  bool continuous = false;
+};
+struct JointLimits {
+  std::vector<JointLimit> arm, hand, neck;  // in JointNames order
+};
+
 // The robot's end: publishes the readings, subscribes to the commands. A driver's topics are
-// published whether or not anything listens, with /tf (every link, hal/link_tree.hpp) beside
+// published whether or not anything listens, with tf (every link, hal/link_tree.hpp) beside
 // them. Stamps: in lockstep, and free-running when the parameter /use_sim_time is true, the
 // simulated time (tick × the tick period), which /clock then carries each tick; else ROS time.
+//
+// A command means what it means to a ROS joint trajectory controller: the joints it names (a
+// few or all, in any order) go to its first point's positions, with its efforts as the most
+// torque each may use — none given: the joint's own limit; the joints it does not name hold their
+// last target (none yet: where they are). A command naming a joint the device lacks, a position
+// that is not a number or outside the joint's limits, or an effort below zero is refused — a
+// warning on /rosout, the device keeps its last command — and the node goes on.
 class HardwareEnd {
  public:
-  HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick, Pace pace);
+  HardwareEnd(const RosTopics& topics, const JointNames& joints, const JointLimits& limits,
+              SimTime tick, Pace pace);
   ~HardwareEnd();
   HardwareEnd(const HardwareEnd&) = delete;
   HardwareEnd& operator=(const HardwareEnd&) = delete;

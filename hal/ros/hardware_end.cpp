@@ -13,20 +13,36 @@ using namespace wire;  // what both ends share (wire.hpp)
 
 // ——— HardwareEnd ———
 
+namespace {
+
+// A command's positions may lie this far outside a joint's limits (a hold at where a joint
+// stands, pressed a little past its stop, is no bad command).
+constexpr double kLimitSlack = 0.02;  // rad
+
+std::string number(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", v);
+  return s;
+}
+
+}  // namespace
+
 struct HardwareEnd::Impl : End {
   struct Joints {
-    JointOrder order;
-    JointCommand command;
+    std::vector<std::string> names;  // ours, in our order
+    std::vector<JointLimit> limits;
+    JointCommand command;  // the last one taken; empty until one is
+    std::vector<double> measured;  // the newest reading's positions
     Tick at = -1;
     ::ros::Publisher pub;
   };
 
-  Impl(const RosTopics& t, const JointNames& j, SimTime tick, Pace p)
+  Impl(const RosTopics& t, const JointNames& j, const JointLimits& l, SimTime tick, Pace p)
       : End(t, tick),
         pace(p),
-        arm{JointOrder(j.arm), {}, -1, {}},
-        hand{JointOrder(j.hand), {}, -1, {}},
-        neck{JointOrder(j.neck), {}, -1, {}} {
+        arm{j.arm, l.arm, {}, {}, -1, {}},
+        hand{j.hand, l.hand, {}, {}, -1, {}},
+        neck{j.neck, l.neck, {}, {}, -1, {}} {
     bool use_sim_time = false;
     ::ros::param::get("/use_sim_time", use_sim_time);
     sim_time = pace == Pace::Lockstep || use_sim_time;
@@ -34,7 +50,7 @@ struct HardwareEnd::Impl : End {
       joints->pub = nh.advertise<sensor_msgs::JointState>(device->state, kQueue);
       subs.push_back(listen<trajectory_msgs::JointTrajectory>(
           nh, device->command, kQueue,
-          [this, topic = device->command, joints = joints](const auto& m) {
+          [this, topic = nh.resolveName(device->command), joints = joints](const auto& m) {
             on_command(topic, m, *joints);
           }));
     }
@@ -50,19 +66,67 @@ struct HardwareEnd::Impl : End {
                                             [this](const auto& m) { said.push_back(m.data); }));
     subs.push_back(listen<std_msgs::String>(nh, t.commanded, kQueue,
                                             [this](const auto& m) { mark = decode(m.data); }));
-    tf_pub = nh.advertise<tf2_msgs::TFMessage>("/tf", kQueue);
+    tf_pub = nh.advertise<tf2_msgs::TFMessage>("tf", kQueue);  // in the node's namespace
     if (sim_time) clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueue);
   }
 
   // Tick `t`'s stamp: the simulated time, or ROS's.
   ::ros::Time stamp(Tick t) const { return sim_time ? clock.stamp(t) : ::ros::Time::now(); }
   void on_command(const std::string& topic, const trajectory_msgs::JointTrajectory& m, Joints& j) {
-    std::string wrong = j.order.map(m.joint_names);
-    if (wrong.empty() && m.points.empty()) wrong = "no trajectory point";
-    if (wrong.empty()) wrong = j.order.take(m.points.front().positions, j.command.target);
-    if (wrong.empty()) wrong = j.order.take(m.points.front().effort, j.command.max_effort);
-    problems.note(topic, wrong);
+    const std::string refused = take(m, j);
+    if (!refused.empty()) {
+      ROS_WARN_STREAM_THROTTLE(1.0, topic << ": command refused: " << refused);
+    }
     j.at = clock.tick(m.header.stamp);
+  }
+  // The command as a joint trajectory controller reads it (bridge.hpp); empty if taken, else
+  // why it was refused (and nothing changed).
+  static std::string take(const trajectory_msgs::JointTrajectory& m, Joints& j) {
+    if (m.points.empty()) return "no trajectory point";
+    const trajectory_msgs::JointTrajectoryPoint& p = m.points.front();
+    const std::size_t n = m.joint_names.size();
+    if (p.positions.size() != n) {
+      return std::to_string(p.positions.size()) + " positions for " + std::to_string(n) +
+             " joints";
+    }
+    if (!p.effort.empty() && p.effort.size() != n) {
+      return std::to_string(p.effort.size()) + " efforts for " + std::to_string(n) + " joints";
+    }
+    JointCommand next = j.command;
+    if (next.target.empty()) {  // the joints not named hold where they are
+      if (j.measured.size() != j.names.size()) return "no joint reading yet to hold the others at";
+      next.target = j.measured;
+      next.max_effort.clear();
+      for (const JointLimit& l : j.limits) next.max_effort.push_back(l.effort);
+    }
+    std::vector<bool> named(j.names.size(), false);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::string& name = m.joint_names[k];
+      const auto at = std::find(j.names.begin(), j.names.end(), name);
+      if (at == j.names.end()) {
+        std::string ours;
+        for (const std::string& o : j.names) ours += (ours.empty() ? "" : ", ") + o;
+        return "no joint '" + name + "' on this device (its joints: " + ours + ")";
+      }
+      const auto i = static_cast<std::size_t>(at - j.names.begin());
+      if (named[i]) return "joint '" + name + "' named twice";
+      named[i] = true;
+      const JointLimit& l = j.limits[i];
+      const double q = p.positions[k];
+      if (!std::isfinite(q)) return "the position of '" + name + "' is not a number";
+      if (!l.continuous && (q < l.lower - kLimitSlack || q > l.upper + kLimitSlack)) {
+        return "'" + name + "' to " + number(q) + " rad is outside its limits [" +
+               number(l.lower) + ", " + number(l.upper) + "]";
+      }
+      const double effort = p.effort.empty() ? l.effort : p.effort[k];
+      if (!std::isfinite(effort) || effort < 0) {
+        return "the effort of '" + name + "' is " + number(effort) + " (a most torque, N·m)";
+      }
+      next.target[i] = q;
+      next.max_effort[i] = effort;
+    }
+    j.command = std::move(next);
+    return {};
   }
   void publish_camera(const ::ros::Time& stamp) { info_pub.publish(camera_info(stamp, camera)); }
   std::vector<::ros::Publisher*> publishers() {
@@ -96,8 +160,9 @@ struct HardwareEnd::Impl : End {
   std::deque<std::string> said;
 };
 
-HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints, SimTime tick, Pace pace)
-    : impl_(std::make_unique<Impl>(topics, joints, tick, pace)) {}
+HardwareEnd::HardwareEnd(const RosTopics& topics, const JointNames& joints,
+                         const JointLimits& limits, SimTime tick, Pace pace)
+    : impl_(std::make_unique<Impl>(topics, joints, limits, tick, pace)) {}
 
 bool HardwareEnd::sim_time() const { return impl_->sim_time; }
 
@@ -109,6 +174,7 @@ void HardwareEnd::restart(const Intrinsics& camera) {
   for (Impl::Joints* j : {&i.arm, &i.hand, &i.neck}) {
     j->at = -1;
     j->command = {};
+    j->measured.clear();
   }
   i.last_frame = -1;
   i.said.clear();
@@ -129,7 +195,8 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s,
   }
   i.tf_pub.publish(transforms(stamp, links));
   for (auto [state, joints] : {std::pair{&s.arm, &i.arm}, {&s.hand, &i.hand}, {&s.neck, &i.neck}}) {
-    joints->pub.publish(joint_state(stamp, joints->order.ours(), *state));
+    joints->pub.publish(joint_state(stamp, joints->names, *state));
+    joints->measured = state->q;
   }
   for (std::size_t f = 0; f < 3; ++f) {
     i.wrench_pubs[f].publish(wrench(stamp, i.topics.frame, s.fingertips[f]));
@@ -173,7 +240,6 @@ void HardwareEnd::commanded(Tick now, Commands& into, Wait wait) {
 void HardwareEnd::latest(Commands& into) {
   Impl& i = *impl_;
   i.queue.callAvailable();
-  i.problems.raise();
   for (auto [command, joints] :
        {std::pair{&into.arm, &i.arm}, {&into.hand, &i.hand}, {&into.neck, &i.neck}}) {
     *command = joints->command;

@@ -1,7 +1,31 @@
 // The HAL backend over ROS 1 — see ros_body.hpp.
 #include "hal/ros/ros_body.hpp"
 
+#include <urdf_model/model.h>
+
+#include "hal/trisk_body.hpp"
+
 namespace osm::hal::ros {
+
+JointLimits joint_limits(const RobotModel& model) {
+  const JointNames names = joint_names(model);
+  JointLimits limits;
+  for (auto [device, into] : {std::pair{&names.arm, &limits.arm}, {&names.hand, &limits.hand},
+                              {&names.neck, &limits.neck}}) {
+    for (const std::string& name : *device) {
+      const urdf::JointConstSharedPtr joint = model.urdf().getJoint(name);
+      JointLimit l;
+      l.continuous = !joint || !joint->limits || joint->type == urdf::Joint::CONTINUOUS;
+      if (joint && joint->limits) {
+        l.lower = joint->limits->lower;
+        l.upper = joint->limits->upper;
+        l.effort = joint->limits->effort;
+      }
+      into->push_back(l);
+    }
+  }
+  return limits;
+}
 
 RosBody::RosBody(const RobotModel& model, RobotEnd& end, Intrinsics camera, Pace pace, SimTime tick,
                  Wait wait)

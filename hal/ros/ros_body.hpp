@@ -18,6 +18,10 @@
 
 namespace osm::hal::ros {
 
+// The joint devices' limits from the robot model (a joint without <limit>: any position, no
+// most torque), for the robot's end to check commands against (HardwareEnd).
+JointLimits joint_limits(const RobotModel& model);
+
 class RosBody : public Body {
  public:
   // `end` and `model` outlive the body; `wait` bounds each tick's waiting in lockstep.

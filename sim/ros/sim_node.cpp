@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hal/link_tree.hpp"
+#include "hal/ros/ros_body.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/hardware.hpp"
 #include "sim/ros/protocol.hpp"
@@ -81,8 +82,9 @@ class Node {
     run_.reset();
     run_ = std::make_unique<Run>(c.file, c.seed, model_of_);
     if (!end_) {
-      end_ = std::make_unique<hal::ros::HardwareEnd>(topics_, hal::joint_names(run_->model),
-                                                     run_->config.tick, hal::ros::Pace::Lockstep);
+      end_ = std::make_unique<hal::ros::HardwareEnd>(
+          topics_, hal::joint_names(run_->model), hal::ros::joint_limits(run_->model),
+          run_->config.tick, hal::ros::Pace::Lockstep);
     }
     end_->restart(run_->hardware.camera().intrinsics());
     std::fprintf(log_, "osm sim-node: %s (seed %u)\n", run_->scenario.name.c_str(), c.seed);
@@ -131,8 +133,8 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
   const TriskConfig config = trisk_config(scenario, scenario.seed);
   TriskHardware hardware(model, config);
   place_objects(scenario, scenario.seed, hardware.scene());
-  hal::ros::HardwareEnd end(topics, hal::joint_names(model), config.tick,
-                            hal::ros::Pace::FreeRunning);
+  hal::ros::HardwareEnd end(topics, hal::joint_names(model), hal::ros::joint_limits(model),
+                            config.tick, hal::ros::Pace::FreeRunning);
   hal::LinkTree links(model, hal::joint_names(model));
   end.restart(hardware.camera().intrinsics());
   std::fprintf(log, "osm sim-node: %s, free-running for %.1f s (stamps: %s)\n",
@@ -148,7 +150,8 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
   auto next = std::chrono::steady_clock::now();
   Tick late = 0;
   const auto ticks = static_cast<Tick>(seconds * 1e6 / static_cast<double>(config.tick));
-  for (Tick t = 0; t < ticks; ++t) {
+  Tick t = 0;
+  for (; t < ticks && hal::ros::Graph::running(); ++t) {
     const double now_s = static_cast<double>(t * config.tick) / 1e6;
     for (std::size_t i = 0; i < scenario.events.size(); ++i) {
       const Event& e = scenario.events[i];
@@ -185,8 +188,12 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
   }
   std::string list;
   for (const std::string& id : touched) list += (list.empty() ? "" : ", ") + id;
+  if (t < ticks) {
+    std::fprintf(log, "osm sim-node: shut down at %.2f s of %.1f\n",
+                 static_cast<double>(t * config.tick) / 1e6, seconds);
+  }
   std::fprintf(log, "osm sim-node: %lld of %lld ticks late\n", static_cast<long long>(late),
-               static_cast<long long>(ticks));
+               static_cast<long long>(t));
   std::fprintf(log, "osm sim-node: the hand touched [%s]\n", list.c_str());
 }
 

@@ -11,6 +11,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -60,6 +62,14 @@ Outcome osm(std::vector<std::string> args, const std::string& name) {
   return r;
 }
 
+// A scene for the node alone, free-running: the arm and one block.
+std::string alone_scenario() {
+  return write_temp(
+      unique("ros-alone.yaml"),
+      "name: alone\nduration: 60\nscene:\n  objects:\n"
+      "    - {id: red_block, shape: box, size: [0.05, 0.05, 0.05], color: red, at: [0.45, 0.1]}\n");
+}
+
 class RosBackend : public ros_test::WithMaster {};
 
 // Done when: the engine and the simulator in two processes run a thesis scenario to the same
@@ -79,6 +89,8 @@ TEST_F(RosBackend, AScenarioOverRosGivesTheInProcessTraceByteForByte) {
   EXPECT_GT(a.size(), 100'000u);
   EXPECT_TRUE(a == b) << "the traces differ (" << a.size() << " and " << b.size() << " bytes)";
   EXPECT_FALSE(ros.group_left) << "osm run left its simulator node running";
+  const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
+  EXPECT_EQ(nodes.out.find("/osm_"), std::string::npos) << "a stale node\n" << nodes.out;
 }
 
 // A scenario chain (`after:`) is runs one after another — the robot remembering the earlier
@@ -137,10 +149,7 @@ TEST_F(RosBackend, FreeRunningAControllerOverTheTopicsDoesWhatItIsAsked) {
 TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) {
   const char* bin = std::getenv("OSM_BIN");
   ASSERT_NE(bin, nullptr);
-  const std::string scenario = write_temp(
-      unique("ros-alone.yaml"),
-      "name: alone\nduration: 60\nscene:\n  objects:\n"
-      "    - {id: red_block, shape: box, size: [0.05, 0.05, 0.05], color: red, at: [0.45, 0.1]}\n");
+  const std::string scenario = alone_scenario();
   const std::string log = scratch("ros-alone-node.log");
   const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario, "__name:=sim2",
                                       "/trisk/arm/joint_states:=/sim2/arm_joints"},
@@ -196,6 +205,130 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   const Outcome bad = osm({"sim-node", "--free-running", scenario, ":=x"}, "ros-bad-remap");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("':=x' is no ROS remapping (FROM:=TO)"), std::string::npos) << bad.out;
+}
+
+// A client's arm joint before and after its command (tests/hal/ros_client.py's "joint" lines).
+struct Moved {
+  double before = 0, after = 0;
+};
+std::map<std::string, Moved> arm_of(const std::string& out, const std::string& ns) {
+  std::map<std::string, Moved> joints;
+  std::istringstream lines(out);
+  for (std::string word, name, robot; lines >> word;) {
+    if (word != "joint") continue;
+    Moved m;
+    lines >> robot >> name >> m.before >> m.after;
+    if (robot == ns) joints[name] = m;
+  }
+  return joints;
+}
+
+// The client in Debian's Python, as a ROS user's own script (tools/setup.sh installs rospy's
+// message packages).
+osm_tools_test::Result client(const std::string& args) {
+  return osm_tools_test::shell("timeout 120 /usr/bin/python3 " + kRoot + "/tests/hal/ros_client.py " +
+                               args);
+}
+
+// Done when: a trajectory as rqt_joint_trajectory_controller, MoveIt and most scripts send it —
+// no efforts, only some joints — moves those joints where told and the others hold; a malformed
+// command is refused with a warning on /rosout, and the node stays up.
+TEST_F(RosBackend, AClientsTrajectoryMovesTheJointsItNamesAndTheRestHold) {
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const std::string log = scratch("ros-client-node.log");
+  const pid_t node = ros_test::start({bin, "sim-node", "--free-running", alone_scenario()}, log);
+  const auto r = client("':shoulder_yaw=-1.0,elbow=1.2' --bad ''");
+  ::kill(node, SIGTERM);
+  int raw = 0;
+  ::waitpid(node, &raw, 0);
+  ASSERT_EQ(r.status, 0) << r.out << slurp(log);
+  const std::map<std::string, Moved> arm = arm_of(r.out, "/");
+  ASSERT_EQ(arm.size(), 6u) << r.out;
+  EXPECT_NEAR(arm.at("shoulder_yaw").after, -1.0, 0.02) << r.out;
+  EXPECT_NEAR(arm.at("elbow").after, 1.2, 0.02) << r.out;
+  for (const char* held : {"shoulder_pitch", "wrist_roll", "wrist_pitch", "tool_roll"}) {
+    EXPECT_NEAR(arm.at(held).after, arm.at(held).before, 0.02) << held << "\n" << r.out;
+  }
+  for (const char* refused : {"no joint 'wrist_bogus' on this device",
+                              "the position of 'elbow' is not a number",
+                              "'elbow' to 9 rad is outside its limits [-2.8, 2.8]"}) {
+    EXPECT_NE(r.out.find("warning /trisk/arm/command: command refused: " + std::string(refused)),
+              std::string::npos)
+        << refused << "\n"
+        << r.out;
+  }
+  EXPECT_NE(r.out.find("alive /"), std::string::npos) << r.out;
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << slurp(log);
+}
+
+// Two simulated robots on one master, under __ns:=robot1 and __ns:=robot2: every topic is in its
+// node's namespace, and each robot's commands move only it.
+TEST_F(RosBackend, TwoNamespacedRobotsShareAMasterAndEachMovesOnlyByItsOwnCommands) {
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const std::string scenario = alone_scenario();
+  const pid_t one = ros_test::start({bin, "sim-node", "--free-running", scenario, "__ns:=robot1"},
+                                    scratch("ros-robot1.log"));
+  const pid_t two = ros_test::start({bin, "sim-node", "--free-running", scenario, "__ns:=robot2"},
+                                    scratch("ros-robot2.log"));
+  const auto r = client("'robot1:shoulder_yaw=-1.0' 'robot2:shoulder_yaw=-2.0,elbow=1.0'");
+  const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
+  for (const pid_t p : {one, two}) {
+    ::kill(p, SIGTERM);
+    int raw = 0;
+    ::waitpid(p, &raw, 0);
+  }
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::map<std::string, Moved> a = arm_of(r.out, "robot1"), b = arm_of(r.out, "robot2");
+  ASSERT_EQ(a.size(), 6u) << r.out;
+  ASSERT_EQ(b.size(), 6u) << r.out;
+  EXPECT_NEAR(a.at("shoulder_yaw").after, -1.0, 0.02) << r.out;
+  EXPECT_NEAR(a.at("elbow").after, a.at("elbow").before, 0.02) << "robot2's elbow moved robot1's\n"
+                                                              << r.out;
+  EXPECT_NEAR(b.at("shoulder_yaw").after, -2.0, 0.02) << r.out;
+  EXPECT_NEAR(b.at("elbow").after, 1.0, 0.02) << r.out;
+  EXPECT_NE(nodes.out.find("/robot1/osm_sim"), std::string::npos) << nodes.out;
+  EXPECT_NE(nodes.out.find("/robot2/osm_sim"), std::string::npos) << nodes.out;
+}
+
+// `rosnode kill`, SIGINT and SIGTERM end the free-running node cleanly: its summary, exit 0
+// within a second, and the master no longer lists it.
+TEST_F(RosBackend, RosnodeKillAndSignalsEndTheNodeCleanlyAndItLeavesTheGraph) {
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const std::string scenario = alone_scenario();
+  for (const std::string how : {"rosnode kill", "SIGINT", "SIGTERM"}) {
+    const std::string log = scratch("ros-kill.log");
+    const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario}, log);
+    ASSERT_EQ(osm_tools_test::shell("timeout 60 rostopic echo -n 1 /trisk/neck/joint_states").status,
+              0)
+        << slurp(log);
+    const auto asked = std::chrono::steady_clock::now();
+    if (how == "rosnode kill") {
+      EXPECT_EQ(osm_tools_test::shell("timeout 60 rosnode kill /osm_sim").status, 0) << how;
+    } else {
+      ::kill(node, how == "SIGINT" ? SIGINT : SIGTERM);
+    }
+    int raw = 0;
+    pid_t ended = 0;
+    while ((ended = ::waitpid(node, &raw, WNOHANG)) == 0 &&
+           std::chrono::steady_clock::now() - asked < std::chrono::seconds(10)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const auto took = std::chrono::steady_clock::now() - asked;
+    if (ended == 0) {
+      ::kill(-node, SIGKILL);
+      ::waitpid(node, &raw, 0);
+    }
+    const std::string out = slurp(log);
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << how << "\n" << out;
+    EXPECT_LT(took, std::chrono::seconds(1)) << how;
+    EXPECT_NE(out.find("osm sim-node: shut down at "), std::string::npos) << how << "\n" << out;
+    EXPECT_NE(out.find("the hand touched ["), std::string::npos) << how << "\n" << out;
+    const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
+    EXPECT_EQ(nodes.out.find("/osm_sim"), std::string::npos) << how << "\n" << nodes.out;
+  }
 }
 
 // Never hang: with no simulator node, the run fails within its wait and says what is missing.
@@ -256,17 +389,17 @@ TEST(RosController, TheDocsShowTheRosControllerWhichIsUnderFiftyLines) {
 // The topics' names come from one file; a wrong one is named with its line and field.
 TEST(RosTopics, TheFileNamesEveryTopicAndAWrongOneIsNamedWithItsLineAndField) {
   const osm::hal::ros::RosTopics t = osm::hal::ros::load_topics(kRoot + "/hal/ros/topics.yaml");
-  EXPECT_EQ(t.arm.state, "/trisk/arm/joint_states");
-  EXPECT_EQ(t.fingertips[2].contact, "/trisk/hand/finger_3/contact");
-  EXPECT_EQ(t.world, "/osm/scenario/world");
+  EXPECT_EQ(t.arm.state, "trisk/arm/joint_states");  // in the node's namespace
+  EXPECT_EQ(t.fingertips[2].contact, "trisk/hand/finger_3/contact");
+  EXPECT_EQ(t.world, "osm/scenario/world");
   std::string text = slurp(kRoot + "/hal/ros/topics.yaml");
-  text.replace(text.find("  command: /trisk/neck/command"), 30, "  command: ");
+  text.replace(text.find("  command: trisk/neck/command"), 29, "  command: ");
   const std::string bad = write_temp(unique("bad-topics.yaml"), text);
   try {
     osm::hal::ros::load_topics(bad);
     FAIL() << "a missing name was taken";
   } catch (const osm::hal::ros::RosError& e) {
-    EXPECT_NE(std::string(e.what()).find(bad + ":12: field 'neck.command'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(bad + ":15: field 'neck.command'"), std::string::npos)
         << e.what();
   }
 }

@@ -45,6 +45,8 @@ constexpr const char* kUsage =
     "                    touched\n"
     "  FROM:=TO          ROS's own remappings: a topic's name (/trisk/arm/joint_states:=/arm),\n"
     "                    the node's (__name:=sim2, default osm_sim), its namespace (__ns:=NS)\n"
+    "Stopped by `rosnode kill`, SIGINT, SIGTERM or SIGHUP, it leaves the ROS graph, prints its\n"
+    "summary and exits 0.\n"
     "Exit status: 0 when ROS shuts it down or a free run ends, 2 no master within the wait,\n"
     "a bad topics file, scenario or remapping, or bad usage.\n";
 
@@ -113,6 +115,7 @@ int sim_node(std::span<const std::string_view> args) {
   try {
     const hal::ros::RosTopics names = hal::ros::load_topics(topics);
     const hal::ros::Graph graph("osm_sim", hal::ros::Wait(wait_ms), remappings);
+    hal::ros::Graph::shut_down_on_signals();  // rosnode kill, SIGINT, SIGTERM: a clean end
     if (!free_running.empty()) {
       const sim::Scenario scenario = sim::load_scenario(free_running);
       sim::ros::run_free(names, scenario, scenario_model(scenario),
