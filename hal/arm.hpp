@@ -8,6 +8,7 @@
 // `settle_time` after the trajectory ends (something is in the way), and fails if a joint's
 // reading is not a number for `reading_timeout_ticks` (joint_reading.hpp; the arm then holds).
 #pragma once
+#include <span>
 #include <vector>
 
 #include "hal/command.hpp"
@@ -56,6 +57,13 @@ class Arm {
   // Hold the current position; a running command fails with `reason`.
   void stop(const std::string& reason = "stopped");
   const CommandState& command() const { return state_; }
+  // What the last actuate() sent the joints (none before the first full reading: empty).
+  std::span<const double> targets() const {
+    return holding_ ? std::span<const double>(target_) : std::span<const double>();
+  }
+  std::span<const double> efforts() const {
+    return holding_ ? std::span<const double>(effort_) : std::span<const double>();
+  }
 
  private:
   JointDevice& joints_;

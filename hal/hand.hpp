@@ -9,6 +9,7 @@
 // another angle (held straight, it pushes). Joint order on the device: finger 1, finger 2, finger
 // 3, spread. A finger joint reading NaN keeps its last good value (joint_reading.hpp).
 #pragma once
+#include <span>
 #include <array>
 
 #include "hal/command.hpp"
@@ -59,6 +60,13 @@ class Hand {
   double spread_angle() const { return q_[3]; }
   const FingertipReading& fingertip(int i) const { return tips_[static_cast<std::size_t>(i)]; }
   bool gripping() const { return mode_ == Mode::Grip; }
+  // What the last actuate() sent the joints (none before the first full reading: empty).
+  std::span<const double> targets() const {
+    return holding_ ? std::span<const double>(target_) : std::span<const double>();
+  }
+  std::span<const double> efforts() const {
+    return holding_ ? std::span<const double>(effort_) : std::span<const double>();
+  }
 
  private:
   enum class Mode { Hold, Open, Grip, Spread, Point };

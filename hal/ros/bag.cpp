@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -33,7 +34,12 @@ void abandon(std::unique_ptr<rosbag::Bag> bag) {
 }  // namespace
 
 struct BagWriter::Impl {
-  Impl(const RosTopics& t, const JointNames& j, SimTime tick) : topics(t), joints(j), clock(tick) {}
+  Impl(const RosTopics& t, const JointNames& j, SimTime tick, const BagOptions& o)
+      : topics(t), joints(j), clock(tick), options(o) {
+    if (o.image_rate_hz > 0) {
+      image_every = static_cast<Tick>(std::llround(1e6 / o.image_rate_hz / static_cast<double>(tick)));
+    }
+  }
 
   // A message at tick `t`'s time (the bag's earliest time is 1 ns, not 0); RosError once the
   // file takes no more (nothing more is written after that).
@@ -56,18 +62,20 @@ struct BagWriter::Impl {
   RosTopics topics;
   JointNames joints;
   wire::Clock clock;
+  BagOptions options;
+  Tick image_every = 0;  // ticks between recorded images at the most
   std::unique_ptr<rosbag::Bag> bag = std::make_unique<rosbag::Bag>();
   bool failed = false;  // a write failed
   std::string path, partial;  // the target; written first (none for a device: in place)
   std::optional<PartialFile> removed_on_signal;  // `partial`
-  Tick last_frame = -1;
+  Tick last_frame = -1, last_image = -1;
   std::set<int> shown;  // the schemas with a marker
   std::uint32_t logged = 0;
 };
 
 BagWriter::BagWriter(const std::string& path, const RosTopics& topics, const JointNames& joints,
-                     SimTime tick)
-    : impl_(std::make_unique<Impl>(topics, joints, tick)) {
+                     SimTime tick, const BagOptions& options)
+    : impl_(std::make_unique<Impl>(topics, joints, tick, options)) {
   // Like every output: into a file beside the target, renamed over it once written whole (a
   // device, e.g. /dev/null, is written in place).
   struct stat st {};
@@ -79,6 +87,7 @@ BagWriter::BagWriter(const std::string& path, const RosTopics& topics, const Joi
   }
   try {
     impl_->bag->open(device ? path : impl_->partial, rosbag::bagmode::Write);
+    impl_->bag->setCompression(rosbag::compression::LZ4);
   } catch (const rosbag::BagException& e) {
     abandon(std::move(impl_->bag));  // opened, but its header not written: not closable
     if (!impl_->partial.empty()) std::remove(impl_->partial.c_str());
@@ -115,9 +124,30 @@ void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<Li
   }
   if (s.frame.taken > i.last_frame && !s.frame.rgb.empty()) {
     const ::ros::Time taken = i.clock.stamp(s.frame.taken);
-    i.write(i.topics.image, s.frame.taken, wire::image(taken, s.frame));
-    i.write(i.topics.camera_info, s.frame.taken, wire::camera_info(taken, camera));
     i.last_frame = s.frame.taken;
+    if (i.options.images == BagOptions::Images::None ||
+        (i.last_image >= 0 && s.frame.taken - i.last_image < i.image_every)) {
+      return;
+    }
+    if (i.options.images == BagOptions::Images::Raw) {
+      i.write(i.topics.image, s.frame.taken, wire::image(taken, s.frame));
+    } else {
+      i.write(i.topics.image + "/compressed", s.frame.taken,
+              wire::compressed_image(taken, s.frame, i.options.jpeg_quality));
+    }
+    i.write(i.topics.camera_info, s.frame.taken, wire::camera_info(taken, camera));
+    i.last_image = s.frame.taken;
+  }
+}
+
+void BagWriter::commands(Tick now, const Commands& c) {
+  Impl& i = *impl_;
+  for (auto [topic, names, command] : {std::tuple{&i.topics.arm.command, &i.joints.arm, &c.arm},
+                                       {&i.topics.hand.command, &i.joints.hand, &c.hand},
+                                       {&i.topics.neck.command, &i.joints.neck, &c.neck}}) {
+    if (!command->target.empty()) {
+      i.write(*topic, now, wire::trajectory(i.clock.stamp(now), *names, *command, i.clock));
+    }
   }
 }
 

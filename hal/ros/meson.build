@@ -31,7 +31,7 @@ if ros_enabled
     'topics.cpp',
     'wire.cpp',
     include_directories : inc,
-    dependencies : ros_deps + [eigen, dependency('yaml-cpp', include_type : 'system')],
+    dependencies : ros_deps + [eigen, opencv, dependency('yaml-cpp', include_type : 'system')],
     cpp_args : ros_bag_include,
     override_options : ['cpp_std=c++17'],
     install : true)

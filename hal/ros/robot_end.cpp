@@ -216,24 +216,10 @@ void RobotEnd::command(Tick now, const Commands& commands, bool lockstep, Wait w
                                       {&commands.hand, &i.hand_pub, &i.hand},
                                       {&commands.neck, &i.neck_pub, &i.neck}}) {
     if (!command->target.empty()) {
-      trajectory_msgs::JointTrajectory m;
       // Lockstep: the tick's simulated time (what /clock says now); free-running: zero, which a
       // joint trajectory controller takes as "start now".
-      m.header.stamp = lockstep ? i.clock.stamp(now) : ::ros::Time(0);
-      m.joint_names = joints->order.ours();
-      // The tick's targets one tick on, then where the running move ends, when it will.
-      const ::ros::Duration tick = i.clock.stamp(1) - ::ros::Time(0);
-      ::ros::Duration rest;
-      rest.fromNSec(command->goal_in * 1000);
-      m.points.resize(command->goal.empty() || rest <= tick ? 1 : 2);
-      m.points[0].positions = command->target;
-      m.points[0].effort = command->max_effort;
-      m.points[0].time_from_start = tick;
-      if (m.points.size() == 2) {
-        m.points[1].positions = command->goal;
-        m.points[1].effort = command->max_effort;
-        m.points[1].time_from_start = rest;
-      }
+      const trajectory_msgs::JointTrajectory m = trajectory(
+          lockstep ? i.clock.stamp(now) : ::ros::Time(0), joints->order.ours(), *command, i.clock);
       pub->publish(m);
       sent[n] = 1;
     }

@@ -1,6 +1,8 @@
 // The wire between the HAL's two ROS ends — see wire.hpp. Compiled as C++17.
 #include "hal/ros/wire.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 namespace osm::hal::ros::wire {
@@ -59,6 +61,19 @@ sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame) {
   return m;
 }
 
+sensor_msgs::CompressedImage compressed_image(const ::ros::Time& stamp, const Frame& frame,
+                                              int quality) {
+  sensor_msgs::CompressedImage m;
+  m.header.stamp = stamp;
+  m.header.frame_id = kCameraOpticalFrame;
+  m.format = "rgb8; jpeg compressed bgr8";  // what compressed_image_transport writes
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::imencode(".jpg", bgr, m.data, {cv::IMWRITE_JPEG_QUALITY, quality});
+  return m;
+}
+
 sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& camera) {
   auto m = camera_message<sensor_msgs::CameraInfo>(stamp, camera.width, camera.height);
   m.distortion_model = "plumb_bob";
@@ -83,6 +98,27 @@ tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkT
     t.transform.rotation.y = q.y();
     t.transform.rotation.z = q.z();
     t.transform.rotation.w = q.w();
+  }
+  return m;
+}
+
+trajectory_msgs::JointTrajectory trajectory(const ::ros::Time& stamp,
+                                            const std::vector<std::string>& names,
+                                            const JointCommand& command, const Clock& clock) {
+  trajectory_msgs::JointTrajectory m;
+  m.header.stamp = stamp;
+  m.joint_names = names;
+  const ::ros::Duration tick = clock.stamp(1) - ::ros::Time(0);
+  ::ros::Duration rest;
+  rest.fromNSec(command.goal_in * 1000);
+  m.points.resize(command.goal.empty() || rest <= tick ? 1 : 2);
+  m.points[0].positions = command.target;
+  m.points[0].effort = command.max_effort;
+  m.points[0].time_from_start = tick;
+  if (m.points.size() == 2) {
+    m.points[1].positions = command.goal;
+    m.points[1].effort = command.max_effort;
+    m.points[1].time_from_start = rest;
   }
   return m;
 }

@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/CompressedImage.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/String.h>
@@ -60,9 +61,17 @@ geometry_msgs::WrenchStamped wrench(const ::ros::Time& stamp, const std::string&
 geometry_msgs::PointStamped contact(const ::ros::Time& stamp, const std::string& frame,
                                     const FingertipReading& r);
 sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame);  // rgb8
+// The frame as JPEG at `quality` (0…100), as image_transport's compressed transport gives it.
+sensor_msgs::CompressedImage compressed_image(const ::ros::Time& stamp, const Frame& frame,
+                                              int quality);
 sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& camera);
 tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links);
 std_msgs::String text(const std::string& s);
+// A device's command as a joint trajectory: the tick's targets one tick on (`tick`), then —
+// while a move runs — where it ends, when it will.
+trajectory_msgs::JointTrajectory trajectory(const ::ros::Time& stamp,
+                                            const std::vector<std::string>& names,
+                                            const JointCommand& command, const Clock& clock);
 
 // Calls the queue's callbacks as they come until `done` or `wait` has passed.
 bool spin_until(::ros::CallbackQueue& queue, const std::function<bool()>& done, Wait wait);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -263,9 +264,10 @@ TEST(Report, HeadlessChromiumShowsTheTimelineAPlanTreeAndAnOverlaidFrame) {
 }  // namespace
 
 // `osm run --bag`, read back with Debian's Python rosbag (what rqt_bag and `rosbag play` read):
-// the readings on the driver's topics a message a tick, the camera's frames with their
-// CameraInfo, /tf with every link, speech both ways, the planner's events on /rosout, and a
-// marker for each object schema — deleted when the schema is (the removed block's).
+// the readings on the driver's topics a message a tick, the commands sent, the camera's frames
+// as JPEG with their CameraInfo, /tf with every link, speech both ways, the planner's events on
+// /rosout, and a marker for each object schema — deleted when the schema is (the removed
+// block's).
 TEST(Bag, ARunRecordedAsABagHoldsTheReadingsTheBeliefAndTheEvents) {
   const std::string bag = ::testing::TempDir() + "osm_run.bag";
   std::filesystem::remove(bag);
@@ -295,6 +297,10 @@ for _, m, t in bag.read_messages(topics=['/rosout']):
     if '"type":"object"' in m.msg: print('object', m.msg)
 for _, m, t in bag.read_messages(topics=['/trisk/speech/said']):
     print('said', m.data)
+for _, m, t in bag.read_messages(topics=['/trisk/arm/command']):
+    print('commanded', ' '.join(m.joint_names), len(m.points[0].positions),
+          len(m.points[0].effort))
+    break
 print('end', bag.get_end_time())
 )");
   const Result read = osm_tools_test::shell("/usr/bin/python3 " + script + " " + bag);
@@ -305,7 +311,10 @@ print('end', bag.get_end_time())
         "topic /trisk/neck/joint_states sensor_msgs/JointState 2400\n",
         "topic /trisk/hand/finger_1/wrench geometry_msgs/WrenchStamped 2400\n",
         "topic /tf tf2_msgs/TFMessage 2400\n", "topic /trisk/speech/heard std_msgs/String 1\n",
-        "topic /trisk/camera/image_raw sensor_msgs/Image ",
+        "topic /trisk/camera/image_raw/compressed sensor_msgs/CompressedImage ",
+        "topic /trisk/arm/command trajectory_msgs/JointTrajectory ",
+        "topic /trisk/hand/command trajectory_msgs/JointTrajectory ",
+        "commanded shoulder_yaw shoulder_pitch elbow wrist_roll wrist_pitch tool_roll 6 6\n",
         "topic /trisk/camera/camera_info sensor_msgs/CameraInfo ",
         "topic /osm/belief visualization_msgs/MarkerArray ", "topic /rosout rosgraph_msgs/Log ",
         "said I can't find the red block\n", "shown 8 9\n", "end 24.0\n"}) {
@@ -320,12 +329,72 @@ print('end', bag.get_end_time())
     if (at == std::string::npos) return 0;
     return std::atol(o.c_str() + o.rfind(' ', o.find('\n', at)) + 1);
   };
-  EXPECT_EQ(count("/trisk/camera/image_raw"), count("/trisk/camera/camera_info"));
-  EXPECT_GE(count("/trisk/camera/image_raw"), 200L);
+  EXPECT_EQ(count("/trisk/camera/image_raw/compressed"), count("/trisk/camera/camera_info"));
+  EXPECT_GE(count("/trisk/camera/image_raw/compressed"), 200L);
   EXPECT_NE(o.find("object schema.created \"schema\":8,\"type\":\"object\""), std::string::npos)
       << o;
   // The removed block's schema, one of the two, is deleted; the other stays.
   EXPECT_TRUE(o.find("deleted 8\n") != std::string::npos ||
               o.find("deleted 9\n") != std::string::npos)
       << o;
+}
+
+// The camera in a bag: JPEG by default (what image_transport's compressed transport gives),
+// decoded by Python (Debian's python3-pil) to the raw frame's pixels within JPEG's loss; raw
+// on request; none; or at most so many a second.
+TEST(Bag, ImagesAreCompressedByDefaultAndDecodeToTheRawFrames) {
+  const std::string scenario = kScenarios + "/faults/removed_while_reaching.yaml";
+  const auto bag = [&](const std::string& name, const std::string& options) {
+    const std::string path = ::testing::TempDir() + "osm_images_" + name + ".bag";
+    std::filesystem::remove(path);
+    const Result run = osm("run --quiet --bag " + path + " " + options + " " + scenario);
+    return run.status == 0 ? path : "failed: " + run.out;
+  };
+  const std::string compressed = bag("compressed", ""), raw = bag("raw", "--bag-images raw");
+  const std::string none = bag("none", "--bag-images none");
+  const std::string slow = bag("slow", "--bag-image-rate 2");
+  if (compressed.find("built without ROS") != std::string::npos) GTEST_SKIP() << "no ROS";
+  for (const std::string& b : {compressed, raw, none, slow}) {
+    ASSERT_EQ(b.find("failed"), std::string::npos) << b;
+  }
+  const std::string script = write_temp("osm_bag_images.py", R"(
+import io, sys, rosbag
+from PIL import Image
+def frames(path):
+    out = {}
+    bag = rosbag.Bag(path)
+    for topic, m, t in bag.read_messages():
+        if topic.startswith('/trisk/camera/image_raw'):
+            out[m.header.stamp.to_nsec()] = (topic, m)
+    return out
+packed, raw = frames(sys.argv[1]), frames(sys.argv[2])
+print('counts', len(packed), len(raw), len(frames(sys.argv[3])), len(frames(sys.argv[4])))
+worst = 0
+for stamp, (topic, m) in sorted(packed.items())[::12]:  # a sample of frames
+    image = Image.open(io.BytesIO(m.data)).convert('RGB')
+    _, r = raw[stamp]
+    assert image.size == (r.width, r.height), (image.size, r.width, r.height)
+    a, b = image.tobytes(), bytes(r.data)
+    worst = max(worst, sum(abs(x - y) for x, y in zip(a, b)) / len(a))
+    kind = (topic, m.format, r.encoding)
+print('kind', *kind)
+print('worst %.2f' % worst)
+)");
+  const Result read = osm_tools_test::shell("/usr/bin/python3 " + script + " " + compressed + " " +
+                                            raw + " " + none + " " + slow);
+  ASSERT_EQ(read.status, 0) << read.out;
+  long packed = 0, raws = 0, nothing = -1, few = 0;
+  double worst = 99;
+  std::sscanf(read.out.c_str() + read.out.find("counts"), "counts %ld %ld %ld %ld", &packed, &raws,
+              &nothing, &few);
+  std::sscanf(read.out.c_str() + read.out.find("worst"), "worst %lf", &worst);
+  EXPECT_GE(packed, 200) << read.out;
+  EXPECT_EQ(packed, raws) << read.out;
+  EXPECT_EQ(nothing, 0) << read.out;
+  EXPECT_NEAR(few, 2 * 24, 2) << "at most 2 a simulated second over 24 s\n" << read.out;
+  EXPECT_NE(read.out.find("kind /trisk/camera/image_raw/compressed rgb8; jpeg compressed bgr8 rgb8"),
+            std::string::npos)
+      << read.out;
+  EXPECT_LT(worst, 6.0) << "mean difference per channel from the raw frame\n" << read.out;
+  EXPECT_LT(std::filesystem::file_size(compressed) * 5, std::filesystem::file_size(raw));
 }

@@ -9,6 +9,12 @@
 
 namespace osm::cli {
 
+// What the bag holds of the camera (hal/ros/bag.hpp's BagOptions).
+struct BagImages {
+  std::string kind = "compressed";  // compressed, raw or none
+  double rate_hz = 0;               // the most images a simulated second; 0: every frame
+};
+
 class RunBag {
  public:
   virtual ~RunBag() = default;
@@ -20,6 +26,6 @@ class RunBag {
 // The bag at `path` with the topics of `topics_file` (empty: hal/ros/topics.yaml); nullptr,
 // with the reason on stderr, if it cannot be written or this osm was built without ROS.
 std::unique_ptr<RunBag> record_bag(const std::string& path, const hal::RobotModel& model,
-                                   const std::string& topics_file);
+                                   const std::string& topics_file, const BagImages& images = {});
 
 }  // namespace osm::cli

@@ -53,9 +53,11 @@ constexpr const char* kUsage =
     "  --speak DIR    speak each of the robot's utterances with espeak-ng into\n"
     "                 DIR/said-NNN-SECONDSs.wav (made if missing)\n"
     "  --bag FILE     record the run as a ROS 1 bag on simulated time: the readings on the\n"
-    "                 driver's topics, /tf, the belief's object schemas as markers on\n"
-    "                 /osm/belief, speech, the planner's events on /rosout (docs/ros.md;\n"
-    "                 a build with ROS)\n"
+    "                 driver's topics, the commands sent, /tf, the belief's object schemas as\n"
+    "                 markers on /osm/belief, speech, the planner's events on /rosout\n"
+    "                 (docs/ros.md; a build with ROS). --bag-images compressed (JPEG on\n"
+    "                 IMAGE/compressed, the default), raw or none; --bag-image-rate HZ the\n"
+    "                 most images a simulated second (default: every frame)\n"
     "  --hal ros      the engine here, the simulator in another process: the robot's readings\n"
     "                 and commands over ROS topics, in lockstep, the same trace as --hal sim\n"
     "                 (the default: both in this process). Needs a ROS master (ROS_MASTER_URI;\n"
@@ -107,6 +109,7 @@ struct Pictures : sim::RunObserver {
 // What `osm run FILE` was asked.
 struct RunRequest {
   std::string file, trace_path, frames, report_dir, video_path, speak_dir, bag_path;
+  BagImages bag_images;
   std::optional<std::uint32_t> seed;
   bool quiet = false, progress = false;
   RosOptions ros;
@@ -209,7 +212,7 @@ int run_file(const RunRequest& r) {
     }
     std::unique_ptr<RunBag> bag;
     if (!r.bag_path.empty()) {
-      bag = record_bag(r.bag_path, model, r.ros.topics);
+      bag = record_bag(r.bag_path, model, r.ros.topics, r.bag_images);
       if (!bag) return 2;
       options.observers.push_back(bag->observer());
     }
@@ -269,6 +272,9 @@ int run(std::span<const std::string_view> args) {
   app.add_option("--report", r.report_dir);
   app.add_option("--video", r.video_path);
   app.add_option("--bag", r.bag_path);
+  app.add_option("--bag-images", r.bag_images.kind)
+      ->check(CLI::IsMember({"compressed", "raw", "none"}));
+  app.add_option("--bag-image-rate", r.bag_images.rate_hz)->check(positive());
   app.add_option("--hal", hal)->check(CLI::IsMember({"sim", "ros"}));
   app.add_option("--topics", r.ros.topics);
   app.add_option("--sim-node", sim_node)->check(CLI::IsMember({"child", "external"}));

@@ -21,8 +21,8 @@ void copy(const std::array<double, N>& from, std::vector<double>& to) {
 
 BagRecording::BagRecording(const std::string& path, const hal::RobotModel& model,
                            const hal::ros::RosTopics& topics, SimTime tick,
-                           const std::string& colors)
-    : bag_(path, topics, hal::joint_names(model), tick),
+                           const std::string& colors, const hal::ros::BagOptions& options)
+    : bag_(path, topics, hal::joint_names(model), tick, options),
       links_(model, hal::joint_names(model)),
       snapshot_(hal::sized_snapshot(model)),
       tick_(tick) {
@@ -70,6 +70,14 @@ void BagRecording::ticked(const Engine& engine, const hal::Robot& robot) {
   }
   if (const hal::Frame* frame = robot.camera.frame(snapshot_.frame.taken)) snapshot_.frame = *frame;
   bag_.readings(now_, snapshot_, links_.pose(snapshot_), robot.camera.intrinsics());
+  for (auto [targets, efforts, into] :
+       {std::tuple{robot.arm.targets(), robot.arm.efforts(), &commands_.arm},
+        {robot.hand.targets(), robot.hand.efforts(), &commands_.hand},
+        {robot.neck.targets(), robot.neck.efforts(), &commands_.neck}}) {
+    into->target.assign(targets.begin(), targets.end());
+    into->max_effort.assign(efforts.begin(), efforts.end());
+  }
+  bag_.commands(now_, commands_);
   if (changed_ || now_ % kBeliefEvery == 0) belief(engine);
 }
 
