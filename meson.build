@@ -52,7 +52,7 @@ subdir('sim')
 import('pkgconfig').generate(
   name : 'osm',
   description : 'The Object Schema Model engine, the Trisk behaviors, the HAL and the simulator',
-  libraries : ['-L${libdir}'] + (speech_enabled ? ['-losm_speech'] : []) +
+  libraries : ['-L${libdir}', '-Wl,-rpath,${libdir}', '-losm_data'] + (speech_enabled ? ['-losm_speech'] : []) +
     (ros_enabled ? ['-losm_sim_ros'] : []) + ['-losm_sim', '-losm_behaviors'] +
     (ros_enabled ? ['-losm_ros', '-losm_ros_bridge'] : []) + ['-losm_hal',
     '-losm_engine_planning', '-losm_engine_core', '-losm_engine_belief', '-losm_engine_trace',

@@ -32,7 +32,6 @@ wordnet = cxx.find_library('wordnet', required : get_option('wordnet'),
 wordnet_enabled = wordnet.found()
 behaviors_lib = static_library('osm_behaviors',
   behaviors_sources,
-  'data_dir.cpp',
   'discourse.cpp',
   'hand_clearance.cpp',
   'meaning.cpp',
@@ -52,9 +51,18 @@ behaviors_lib = static_library('osm_behaviors',
   'vision/vision.cpp',
   include_directories : inc,
   dependencies : [hal_dep, opencv, wordnet],
-  cpp_args : ['-DOSM_INSTALLED_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'osm') + '"'] +
-    (wordnet_enabled ? ['-DOSM_WORDNET'] : []),
+  cpp_args : wordnet_enabled ? ['-DOSM_WORDNET'] : [],
   install : true)
+
+# Where the installed data is (data_dir.hpp), found beside this library: a shared library of
+# its own, so that a controller built against an install finds the data after the install was
+# moved, with no variable set (docs/embedding.md). osm itself does not use it (tools/cli/data.hpp).
+data_lib = shared_library('osm_data', 'data_dir.cpp',
+  include_directories : inc,
+  cpp_args : '-DOSM_INSTALLED_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'osm') + '"',
+  dependencies : cxx.find_library('dl'),
+  install : true)
+data_dep = declare_dependency(link_with : data_lib, include_directories : inc)
 
 behaviors_dep = declare_dependency(link_with : behaviors_lib, include_directories : inc,
   dependencies : [hal_dep, opencv, wordnet])

@@ -71,7 +71,7 @@ class Arm {
   ArmConfig config_;
   std::vector<double> q_, qd_, tau_;
   std::vector<double> from_, to_, target_, effort_, accel_;
-  std::vector<bool> continuous_;  // per movable joint
+  std::vector<bool> continuous_;    // per movable joint
   std::vector<std::string> names_;  // per movable joint
   JointReading reading_;
   bool holding_ = false;  // commanding, from the first full reading on

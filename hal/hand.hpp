@@ -9,8 +9,8 @@
 // another angle (held straight, it pushes). Joint order on the device: finger 1, finger 2, finger
 // 3, spread. A finger joint reading NaN keeps its last good value (joint_reading.hpp).
 #pragma once
-#include <span>
 #include <array>
+#include <span>
 
 #include "hal/command.hpp"
 #include "hal/device_interfaces.hpp"

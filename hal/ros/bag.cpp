@@ -37,7 +37,8 @@ struct BagWriter::Impl {
   Impl(const RosTopics& t, const JointNames& j, SimTime tick, const BagOptions& o)
       : topics(t), joints(j), clock(tick), options(o) {
     if (o.image_rate_hz > 0) {
-      image_every = static_cast<Tick>(std::llround(1e6 / o.image_rate_hz / static_cast<double>(tick)));
+      image_every =
+          static_cast<Tick>(std::llround(1e6 / o.image_rate_hz / static_cast<double>(tick)));
     }
   }
 
@@ -65,7 +66,7 @@ struct BagWriter::Impl {
   BagOptions options;
   Tick image_every = 0;  // ticks between recorded images at the most
   std::unique_ptr<rosbag::Bag> bag = std::make_unique<rosbag::Bag>();
-  bool failed = false;  // a write failed
+  bool failed = false;        // a write failed
   std::string path, partial;  // the target; written first (none for a device: in place)
   std::optional<PartialFile> removed_on_signal;  // `partial`
   Tick last_frame = -1, last_image = -1;

@@ -2,9 +2,9 @@
 // Foxglove Studio (docs/ros.md): the readings on the topics a driver would publish them on
 // (topics.yaml: joint states, camera images and CameraInfo, fingertip wrenches and contacts,
 // speech heard and said), the commands the engine sent on the command topics
-// (trajectory_msgs/JointTrajectory, as over ROS), /tf (every link, hal/link_tree.hpp), the robot's belief — each
-// object schema a visualization_msgs/Marker on /osm/belief (a cube at its location, its size
-// and colour; a text marker with its categories), deleted when the schema is — and the
+// (trajectory_msgs/JointTrajectory, as over ROS), /tf (every link, hal/link_tree.hpp), the robot's
+// belief — each object schema a visualization_msgs/Marker on /osm/belief (a cube at its location,
+// its size and colour; a text marker with its categories), deleted when the schema is — and the
 // planner's and the outcomes' events as rosgraph_msgs/Log on /rosout. Every message is stamped
 // and recorded at its simulated time (tick × the tick period), so `rosbag play --clock`
 // replays the run on sim time. Like every output, it is written beside the target and renamed

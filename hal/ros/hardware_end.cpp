@@ -31,7 +31,7 @@ struct HardwareEnd::Impl : End {
   struct Joints {
     std::vector<std::string> names;  // ours, in our order
     std::vector<JointLimit> limits;
-    JointCommand command;  // the last one taken; empty until one is
+    JointCommand command;          // the last one taken; empty until one is
     std::vector<double> measured;  // the newest reading's positions
     Tick at = -1;
     ::ros::Publisher pub;
@@ -86,8 +86,7 @@ struct HardwareEnd::Impl : End {
     const trajectory_msgs::JointTrajectoryPoint& p = m.points.front();
     const std::size_t n = m.joint_names.size();
     if (p.positions.size() != n) {
-      return std::to_string(p.positions.size()) + " positions for " + std::to_string(n) +
-             " joints";
+      return std::to_string(p.positions.size()) + " positions for " + std::to_string(n) + " joints";
     }
     if (!p.effort.empty() && p.effort.size() != n) {
       return std::to_string(p.effort.size()) + " efforts for " + std::to_string(n) + " joints";
@@ -115,8 +114,8 @@ struct HardwareEnd::Impl : End {
       const double q = p.positions[k];
       if (!std::isfinite(q)) return "the position of '" + name + "' is not a number";
       if (!l.continuous && (q < l.lower - kLimitSlack || q > l.upper + kLimitSlack)) {
-        return "'" + name + "' to " + number(q) + " rad is outside its limits [" +
-               number(l.lower) + ", " + number(l.upper) + "]";
+        return "'" + name + "' to " + number(q) + " rad is outside its limits [" + number(l.lower) +
+               ", " + number(l.upper) + "]";
       }
       const double effort = p.effort.empty() ? l.effort : p.effort[k];
       if (!std::isfinite(effort) || effort < 0) {

@@ -10,7 +10,8 @@ namespace osm::hal::ros {
 JointLimits joint_limits(const RobotModel& model) {
   const JointNames names = joint_names(model);
   JointLimits limits;
-  for (auto [device, into] : {std::pair{&names.arm, &limits.arm}, {&names.hand, &limits.hand},
+  for (auto [device, into] : {std::pair{&names.arm, &limits.arm},
+                              {&names.hand, &limits.hand},
                               {&names.neck, &limits.neck}}) {
     for (const std::string& name : *device) {
       const urdf::JointConstSharedPtr joint = model.urdf().getJoint(name);

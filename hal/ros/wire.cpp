@@ -67,7 +67,8 @@ sensor_msgs::CompressedImage compressed_image(const ::ros::Time& stamp, const Fr
   m.header.stamp = stamp;
   m.header.frame_id = kCameraOpticalFrame;
   m.format = "rgb8; jpeg compressed bgr8";  // what compressed_image_transport writes
-  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(frame.rgb.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   cv::imencode(".jpg", bgr, m.data, {cv::IMWRITE_JPEG_QUALITY, quality});

@@ -82,9 +82,9 @@ class Node {
     run_.reset();
     run_ = std::make_unique<Run>(c.file, c.seed, model_of_);
     if (!end_) {
-      end_ = std::make_unique<hal::ros::HardwareEnd>(
-          topics_, hal::joint_names(run_->model), hal::ros::joint_limits(run_->model),
-          run_->config.tick, hal::ros::Pace::Lockstep);
+      end_ = std::make_unique<hal::ros::HardwareEnd>(topics_, hal::joint_names(run_->model),
+                                                     hal::ros::joint_limits(run_->model),
+                                                     run_->config.tick, hal::ros::Pace::Lockstep);
     }
     end_->restart(run_->hardware.camera().intrinsics());
     std::fprintf(log_, "osm sim-node: %s (seed %u)\n", run_->scenario.name.c_str(), c.seed);

@@ -226,8 +226,8 @@ std::map<std::string, Moved> arm_of(const std::string& out, const std::string& n
 // The client in Debian's Python, as a ROS user's own script (tools/setup.sh installs rospy's
 // message packages).
 osm_tools_test::Result client(const std::string& args) {
-  return osm_tools_test::shell("timeout 120 /usr/bin/python3 " + kRoot + "/tests/hal/ros_client.py " +
-                               args);
+  return osm_tools_test::shell("timeout 120 /usr/bin/python3 " + kRoot +
+                               "/tests/hal/ros_client.py " + args);
 }
 
 // Done when: a trajectory as rqt_joint_trajectory_controller, MoveIt and most scripts send it —
@@ -250,9 +250,9 @@ TEST_F(RosBackend, AClientsTrajectoryMovesTheJointsItNamesAndTheRestHold) {
   for (const char* held : {"shoulder_pitch", "wrist_roll", "wrist_pitch", "tool_roll"}) {
     EXPECT_NEAR(arm.at(held).after, arm.at(held).before, 0.02) << held << "\n" << r.out;
   }
-  for (const char* refused : {"no joint 'wrist_bogus' on this device",
-                              "the position of 'elbow' is not a number",
-                              "'elbow' to 9 rad is outside its limits [-2.8, 2.8]"}) {
+  for (const char* refused :
+       {"no joint 'wrist_bogus' on this device", "the position of 'elbow' is not a number",
+        "'elbow' to 9 rad is outside its limits [-2.8, 2.8]"}) {
     EXPECT_NE(r.out.find("warning /trisk/arm/command: command refused: " + std::string(refused)),
               std::string::npos)
         << refused << "\n"
@@ -285,7 +285,7 @@ TEST_F(RosBackend, TwoNamespacedRobotsShareAMasterAndEachMovesOnlyByItsOwnComman
   ASSERT_EQ(b.size(), 6u) << r.out;
   EXPECT_NEAR(a.at("shoulder_yaw").after, -1.0, 0.02) << r.out;
   EXPECT_NEAR(a.at("elbow").after, a.at("elbow").before, 0.02) << "robot2's elbow moved robot1's\n"
-                                                              << r.out;
+                                                               << r.out;
   EXPECT_NEAR(b.at("shoulder_yaw").after, -2.0, 0.02) << r.out;
   EXPECT_NEAR(b.at("elbow").after, 1.0, 0.02) << r.out;
   EXPECT_NE(nodes.out.find("/robot1/osm_sim"), std::string::npos) << nodes.out;
@@ -301,8 +301,8 @@ TEST_F(RosBackend, RosnodeKillAndSignalsEndTheNodeCleanlyAndItLeavesTheGraph) {
   for (const std::string how : {"rosnode kill", "SIGINT", "SIGTERM"}) {
     const std::string log = scratch("ros-kill.log");
     const pid_t node = ros_test::start({bin, "sim-node", "--free-running", scenario}, log);
-    ASSERT_EQ(osm_tools_test::shell("timeout 60 rostopic echo -n 1 /trisk/neck/joint_states").status,
-              0)
+    ASSERT_EQ(
+        osm_tools_test::shell("timeout 60 rostopic echo -n 1 /trisk/neck/joint_states").status, 0)
         << slurp(log);
     const auto asked = std::chrono::steady_clock::now();
     if (how == "rosnode kill") {

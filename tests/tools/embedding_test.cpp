@@ -44,11 +44,17 @@ TEST(Embedding, TheDocsShowTheExampleControllerWhichIsUnderFiftyLines) {
       << "docs/embedding.md shows tools/embedding/controller.cpp verbatim";
 }
 
-TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
+// The install moved to another folder: the controller built against it (its osm.pc, through
+// PKG_CONFIG_PATH) finds the moved data beside the moved library, with no variable set.
+TEST(Embedding, TheControllerBuildsAgainstAMovedInstallAndRunsWithNoVariableSet) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(::testing::TempDir()) / "osm-install";
-  const fs::path prefix = install_into("osm-install");
+  const fs::path staged = install_into("osm-install-staged");
   ASSERT_FALSE(HasFailure());
+  const fs::path prefix = root / "moved";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  fs::rename(staged, prefix);
 
   // osm.pc names its prefix relative to itself: the staged tree works through PKG_CONFIG_PATH.
   const fs::path pcdir = prefix / env("OSM_LIBDIR") / "pkgconfig";
@@ -83,12 +89,33 @@ TEST(Embedding, TheControllerBuildsAgainstTheInstalledPkgConfigFileAndRuns) {
   EXPECT_EQ(build.out.find("warning:"), std::string::npos) << "OSM's headers warned:\n" << build.out;
 
   // Eight seconds of wall clock; what it prints depends on the ticks, never on the clock.
-  const auto run = shell("OSM_DATA_DIR='" + datadir + "' '" + exe + "' 8 'touch the green block'");
+  const auto run = shell("env -u OSM_DATA_DIR '" + exe + "' 8 'touch the green block'");
   ASSERT_EQ(run.status, 0) << run.out;
   EXPECT_NE(run.out.find("s: okay\n"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("800 ticks at 100 Hz"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("the red block;"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("the green block;"), std::string::npos) << run.out;
+
+  // Without its robot model: a clear error naming the file, exit 2 (never `terminate`).
+  const fs::path model = prefix / "share/osm/sim/models/trisk.urdf";
+  ASSERT_TRUE(fs::remove(model));
+  const auto without = shell("env -u OSM_DATA_DIR '" + exe + "' 1");
+  EXPECT_EQ(without.status, 2) << without.out;
+  EXPECT_NE(without.out.find(fs::canonical(model.parent_path()).string() + "/trisk.urdf"),
+            std::string::npos)
+      << without.out;
+  EXPECT_EQ(without.out.find("terminate"), std::string::npos) << without.out;
+  // No data beside it at all (and none where it was configured to be installed): every folder
+  // tried is named.
+  fs::remove_all(prefix / "share/osm");
+  const auto nothing = shell("env -u OSM_DATA_DIR '" + exe + "' 1");
+  EXPECT_EQ(nothing.status, 2) << nothing.out;
+  EXPECT_NE(nothing.out.find("no OSM data (behaviors/ and sim/models/) in "), std::string::npos)
+      << nothing.out;
+  EXPECT_NE(nothing.out.find(" " + fs::canonical(prefix).string() + "/share/osm, "),
+            std::string::npos)
+      << nothing.out;
+  EXPECT_NE(nothing.out.find("and OSM_DATA_DIR is not set"), std::string::npos) << nothing.out;
 }
 
 // The installed `osm` reads the installed data (PREFIX/share/osm), not the source tree's.

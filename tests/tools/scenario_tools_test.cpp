@@ -392,8 +392,9 @@ print('worst %.2f' % worst)
   EXPECT_EQ(packed, raws) << read.out;
   EXPECT_EQ(nothing, 0) << read.out;
   EXPECT_NEAR(few, 2 * 24, 2) << "at most 2 a simulated second over 24 s\n" << read.out;
-  EXPECT_NE(read.out.find("kind /trisk/camera/image_raw/compressed rgb8; jpeg compressed bgr8 rgb8"),
-            std::string::npos)
+  EXPECT_NE(
+      read.out.find("kind /trisk/camera/image_raw/compressed rgb8; jpeg compressed bgr8 rgb8"),
+      std::string::npos)
       << read.out;
   EXPECT_LT(worst, 6.0) << "mean difference per channel from the raw frame\n" << read.out;
   EXPECT_LT(std::filesystem::file_size(compressed) * 5, std::filesystem::file_size(raw));

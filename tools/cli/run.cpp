@@ -129,8 +129,9 @@ std::string same_file(const std::string& path) {
 std::optional<std::string> clash(const RunRequest& r, const sim::Scenario& scenario) {
   std::vector<std::pair<std::string, std::string>> inputs;  // (the file, what it is)
   for (const sim::Scenario* s = &scenario; s != nullptr; s = s->after.get()) {
-    inputs.emplace_back(same_file(s->file), s == &scenario ? "the scenario file"
-                                                            : "the scenario " + s->file + " comes after");
+    inputs.emplace_back(same_file(s->file), s == &scenario
+                                                ? "the scenario file"
+                                                : "the scenario " + s->file + " comes after");
     if (!s->history.empty()) {
       const std::string dir = s->file.substr(0, s->file.find_last_of('/') + 1);
       inputs.emplace_back(same_file(s->history.front() == '/' ? s->history : dir + s->history),
@@ -138,15 +139,16 @@ std::optional<std::string> clash(const RunRequest& r, const sim::Scenario& scena
     }
   }
   std::vector<std::pair<std::string, std::string>> outputs;  // (the file, its option)
-  for (const auto& [path, option] : {std::pair{&r.trace_path, "--trace"}, {&r.bag_path, "--bag"},
-                                     {&r.video_path, "--video"}}) {
+  for (const auto& [path, option] :
+       {std::pair{&r.trace_path, "--trace"}, {&r.bag_path, "--bag"}, {&r.video_path, "--video"}}) {
     if (path->empty()) continue;
     const std::string file = same_file(*path);
     for (const auto& [input, what] : inputs) {
       if (file == input) return std::string(option) + " " + *path + " is " + what;
     }
     for (const auto& [earlier, other] : outputs) {
-      if (file == earlier) return std::string(option) + " " + *path + " is " + other + "'s file too";
+      if (file == earlier)
+        return std::string(option) + " " + *path + " is " + other + "'s file too";
     }
     outputs.emplace_back(file, option);
   }

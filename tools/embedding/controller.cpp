@@ -2,7 +2,6 @@
 // sensor snapshots (hal/snapshot_body.hpp). usage: controller [SECONDS] [REQUEST]
 #include <chrono>
 #include <cstdio>
-#include <string>
 #include <thread>
 
 #include "behaviors/data_dir.hpp"
@@ -11,9 +10,9 @@
 #include "hal/snapshot_body.hpp"
 #include "sim/hardware.hpp"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   using namespace osm;
-  const std::string data = behaviors::data_dir();  // where `meson install` put share/osm
+  const auto data = behaviors::data_dir();  // where `meson install` put share/osm
   const int ticks = 100 * (argc > 1 ? std::atoi(argv[1]) : 20);
   const hal::RobotModel model = hal::RobotModel::load(data + "/sim/models/trisk.urdf");
   sim::TriskHardware robot(model);  // the robot's drivers: here, the simulator's
@@ -34,8 +33,7 @@ int main(int argc, char** argv) {
     if (t == 300) snapshot.heard.push_back(argc > 2 ? argv[2] : "touch the red block");
     body.feed(snapshot);
     engine.tick();
-    for (const auto& said : body.commands().said)
-      std::printf("%.2f s: %s\n", t * .01, said.c_str());
+    for (const auto& s : body.commands().said) std::printf("%.2f s: %s\n", t * .01, s.c_str());
     hal::send(body.commands(), robot.devices());  // the tick's commands, to the drivers
     robot.step();
     late += std::chrono::steady_clock::now() > (next += std::chrono::milliseconds(10));
@@ -46,4 +44,6 @@ int main(int argc, char** argv) {
     if (s.type == SchemaType::Object)
       std::printf(" %s;", behaviors::describe(engine.belief(), s).c_str());
   std::printf("\n");
+} catch (const std::exception& e) {  // no data, a bad model: say which, and exit 2
+  return std::fprintf(stderr, "%s: %s\n", argv[0], e.what()), 2;
 }

@@ -10,7 +10,7 @@
 #include "engine/planning/planning.hpp"
 #include "hal/ros/ros_body.hpp"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   using namespace osm;
   const std::string data = behaviors::data_dir();  // where `meson install` put share/osm
   const int ticks = 100 * (argc > 1 ? std::atoi(argv[1]) : 20);
@@ -37,4 +37,7 @@ int main(int argc, char** argv) {
     if (s.type == SchemaType::Object)
       std::printf(" %s;", behaviors::describe(engine.belief(), s).c_str());
   std::printf("\n");
+} catch (const std::exception& e) {  // no data, a bad model: say which, exit 2
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
 }

@@ -1,8 +1,9 @@
 // `osm run FILE --bag OUT.bag`: the run recorded as a ROS 1 bag (hal/ros/bag.hpp, docs/ros.md)
 // — what the robot senses as its behaviors reach it (joint readings, fingertips, camera frames,
-// every link on /tf), what its arm, hand and neck were commanded, the belief context's object schemas as markers (at 10 Hz and whenever
-// one is made or deleted), what was heard and said, and the planner's and the outcomes' events
-// (sim/scenario_run.hpp's narrative lines) on /rosout. Built with the ROS option only.
+// every link on /tf), what its arm, hand and neck were commanded, the belief context's object
+// schemas as markers (at 10 Hz and whenever one is made or deleted), what was heard and said, and
+// the planner's and the outcomes' events (sim/scenario_run.hpp's narrative lines) on /rosout. Built
+// with the ROS option only.
 #pragma once
 #include <map>
 #include <memory>
