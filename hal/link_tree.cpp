@@ -40,11 +40,12 @@ LinkTree::LinkTree(const RobotModel& model, const JointNames& devices) {
       out.offset = j->mimic->offset;
     }
     joints_.push_back(out);
-    out_.push_back({j->parent_link_name, j->child_link_name, Pose::Identity()});
+    out_.push_back({j->parent_link_name, j->child_link_name, Pose::Identity(),
+                    out.kind == Joint::Kind::Fixed});
   }
   Pose optical = Pose::Identity();
   optical.linear() = optical_from_link().transpose();  // the optical axes in the link's frame
-  out_.push_back({"camera", kCameraOpticalFrame, optical});
+  out_.push_back({"camera", kCameraOpticalFrame, optical, true});
 }
 
 double LinkTree::angle(const Joint& j, const SensorSnapshot& s) const {

@@ -70,7 +70,8 @@ struct BagWriter::Impl {
   std::string path, partial;  // the target; written first (none for a device: in place)
   std::optional<PartialFile> removed_on_signal;  // `partial`
   Tick last_frame = -1, last_image = -1;
-  std::set<int> shown;  // the schemas with a marker
+  bool fixed_written = false;  // the fixed links' transforms, on tf_static
+  std::set<int> shown;         // the schemas with a marker
   std::uint32_t logged = 0;
 };
 
@@ -112,6 +113,10 @@ void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<Li
   Impl& i = *impl_;
   const ::ros::Time stamp = i.clock.stamp(now);
   i.write("tf", now, wire::transforms(stamp, links));
+  if (!i.fixed_written) {
+    i.write("tf_static", now, wire::transforms(stamp, links, /*fixed=*/true));
+    i.fixed_written = true;
+  }
   for (auto [topic, names, state] : {std::tuple{&i.topics.arm.state, &i.joints.arm, &s.arm},
                                      {&i.topics.hand.state, &i.joints.hand, &s.hand},
                                      {&i.topics.neck.state, &i.joints.neck, &s.neck}}) {

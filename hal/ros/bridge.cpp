@@ -37,6 +37,10 @@ Graph::~Graph() { ::ros::shutdown(); }
 
 bool Graph::running() { return ::ros::ok(); }
 
+void Graph::set_param(const std::string& name, const std::string& value) {
+  ::ros::param::set(name, value);
+}
+
 void Graph::shut_down_on_signals() {
   struct sigaction a {};
   a.sa_handler = [](int) { ::ros::requestShutdown(); };  // sets a flag roscpp's poll thread reads

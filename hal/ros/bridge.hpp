@@ -50,6 +50,8 @@ class Graph {
   // SIGINT, SIGTERM and SIGHUP ask ROS to shut down (as roscpp's own SIGINT handler does), so
   // a node's loop ends and it leaves the graph cleanly.
   static void shut_down_on_signals();
+  // A parameter on the master (a name without a leading / is in the node's namespace).
+  static void set_param(const std::string& name, const std::string& value);
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
 };
@@ -92,9 +94,11 @@ struct JointLimits {
 };
 
 // The robot's end: publishes the readings, subscribes to the commands. A driver's topics are
-// published whether or not anything listens, with tf (every link, hal/link_tree.hpp) beside
-// them. Stamps: in lockstep, and free-running when the parameter /use_sim_time is true, the
-// simulated time (tick × the tick period), which /clock then carries each tick; else ROS time.
+// published whether or not anything listens, with what robot_state_publisher would give beside
+// them (in the node's namespace): tf (the moving links, hal/link_tree.hpp), tf_static (the fixed
+// ones, latched) and joint_states (every joint in one message). Stamps: in lockstep, and
+// free-running when the parameter /use_sim_time is true, the simulated time (tick × the tick
+// period), which /clock then carries each tick; else ROS time.
 //
 // A command means what it means to a ROS joint trajectory controller: the joints it names (a
 // few or all, in any order) go to its first point's positions, with its efforts as the most

@@ -40,6 +40,7 @@ struct HardwareEnd::Impl : End {
   Impl(const RosTopics& t, const JointNames& j, const JointLimits& l, SimTime tick, Pace p)
       : End(t, tick),
         pace(p),
+        names(j),
         arm{j.arm, l.arm, {}, {}, -1, {}},
         hand{j.hand, l.hand, {}, {}, -1, {}},
         neck{j.neck, l.neck, {}, {}, -1, {}} {
@@ -66,7 +67,10 @@ struct HardwareEnd::Impl : End {
                                             [this](const auto& m) { said.push_back(m.data); }));
     subs.push_back(listen<std_msgs::String>(nh, t.commanded, kQueue,
                                             [this](const auto& m) { mark = decode(m.data); }));
-    tf_pub = nh.advertise<tf2_msgs::TFMessage>("tf", kQueue);  // in the node's namespace
+    // In the node's namespace, as robot_state_publisher and rviz name them.
+    tf_pub = nh.advertise<tf2_msgs::TFMessage>("tf", kQueue);
+    tf_static_pub = nh.advertise<tf2_msgs::TFMessage>("tf_static", 1, /*latch=*/true);
+    joint_states_pub = nh.advertise<sensor_msgs::JointState>("joint_states", kQueue);
     if (sim_time) clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", kQueue);
   }
 
@@ -151,9 +155,12 @@ struct HardwareEnd::Impl : End {
 
   Pace pace;
   bool sim_time = false;
+  JointNames names;
   Joints arm, hand, neck;
+  bool fixed_sent = false;  // the fixed links' transforms, since restart()
   std::array<::ros::Publisher, 3> wrench_pubs, contact_pubs;
-  ::ros::Publisher image_pub, info_pub, heard_pub, sensed_pub, tf_pub, clock_pub;
+  ::ros::Publisher image_pub, info_pub, heard_pub, sensed_pub, tf_pub, tf_static_pub,
+      joint_states_pub, clock_pub;
   Intrinsics camera;
   Tick last_frame = -1;
   std::deque<std::string> said;
@@ -176,6 +183,7 @@ void HardwareEnd::restart(const Intrinsics& camera) {
     j->measured.clear();
   }
   i.last_frame = -1;
+  i.fixed_sent = false;
   i.said.clear();
   i.camera = camera;
   i.publish_camera(i.stamp(0));
@@ -193,6 +201,11 @@ void HardwareEnd::publish(Tick now, const SensorSnapshot& s,
     i.clock_pub.publish(c);
   }
   i.tf_pub.publish(transforms(stamp, links));
+  if (!i.fixed_sent) {
+    i.tf_static_pub.publish(transforms(stamp, links, /*fixed=*/true));
+    i.fixed_sent = true;
+  }
+  i.joint_states_pub.publish(all_joints(stamp, i.names, s));
   for (auto [state, joints] : {std::pair{&s.arm, &i.arm}, {&s.hand, &i.hand}, {&s.neck, &i.neck}}) {
     joints->pub.publish(joint_state(stamp, joints->names, *state));
     joints->measured = state->q;

@@ -85,20 +85,35 @@ sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& 
   return m;
 }
 
-tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links) {
+tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links,
+                               bool fixed) {
   tf2_msgs::TFMessage m;
-  m.transforms.resize(links.size());
-  for (std::size_t k = 0; k < links.size(); ++k) {
-    geometry_msgs::TransformStamped& t = m.transforms[k];
+  for (const LinkTransform& link : links) {
+    if (link.fixed != fixed) continue;
+    geometry_msgs::TransformStamped& t = m.transforms.emplace_back();
     t.header.stamp = stamp;
-    t.header.frame_id = links[k].parent;
-    t.child_frame_id = links[k].child;
-    put(t.transform.translation, links[k].pose.translation());
-    const Eigen::Quaterniond q(links[k].pose.linear());
+    t.header.frame_id = link.parent;
+    t.child_frame_id = link.child;
+    put(t.transform.translation, link.pose.translation());
+    const Eigen::Quaterniond q(link.pose.linear());
     t.transform.rotation.x = q.x();
     t.transform.rotation.y = q.y();
     t.transform.rotation.z = q.z();
     t.transform.rotation.w = q.w();
+  }
+  return m;
+}
+
+sensor_msgs::JointState all_joints(const ::ros::Time& stamp, const JointNames& names,
+                                   const SensorSnapshot& s) {
+  sensor_msgs::JointState m;
+  m.header.stamp = stamp;
+  for (auto [device, state] :
+       {std::pair{&names.arm, &s.arm}, {&names.hand, &s.hand}, {&names.neck, &s.neck}}) {
+    m.name.insert(m.name.end(), device->begin(), device->end());
+    m.position.insert(m.position.end(), state->q.begin(), state->q.end());
+    m.velocity.insert(m.velocity.end(), state->qd.begin(), state->qd.end());
+    m.effort.insert(m.effort.end(), state->tau.begin(), state->tau.end());
   }
   return m;
 }

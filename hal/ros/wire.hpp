@@ -65,7 +65,13 @@ sensor_msgs::Image image(const ::ros::Time& stamp, const Frame& frame);  // rgb8
 sensor_msgs::CompressedImage compressed_image(const ::ros::Time& stamp, const Frame& frame,
                                               int quality);
 sensor_msgs::CameraInfo camera_info(const ::ros::Time& stamp, const Intrinsics& camera);
-tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links);
+// The links' transforms: the moving ones (for /tf each tick), or the fixed ones (for
+// /tf_static, once).
+tf2_msgs::TFMessage transforms(const ::ros::Time& stamp, const std::vector<LinkTransform>& links,
+                               bool fixed = false);
+// Every joint of the three devices in one message, as robot_state_publisher reads /joint_states.
+sensor_msgs::JointState all_joints(const ::ros::Time& stamp, const JointNames& names,
+                                   const SensorSnapshot& s);
 std_msgs::String text(const std::string& s);
 // A device's command as a joint trajectory: the tick's targets one tick on (`tick`), then —
 // while a move runs — where it ends, when it will.

@@ -6,8 +6,12 @@
      and the torso stands at the origin. At zero joint angles the arm points straight forward.
      Used by the kinematics (hal/kinematics) and the physics scene (sim/). -->
 <robot name="trisk">
+  <!-- Each link's <visual> is its <collision> box, in the paint the simulator's camera renders
+       the robot in (sim/scene_faces.cpp), for rviz and robot_state_publisher. -->
+  <material name="dark paint"><color rgba="0.275 0.243 0.235 1"/></material>
   <link name="torso">
     <inertial><mass value="20"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="-0.05 0 0.15"/><geometry><box size="0.16 0.2 0.3"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="-0.05 0 0.15"/><geometry><box size="0.16 0.2 0.3"/></geometry></collision>
   </link>
 
@@ -28,6 +32,7 @@
   <link name="upper_arm">
     <inertial><origin xyz="0.225 0 0"/><mass value="2.5"/>
       <inertia ixx="0.003" iyy="0.045" izz="0.045" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.225 0 0"/><geometry><box size="0.45 0.08 0.08"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="0.225 0 0"/><geometry><box size="0.45 0.08 0.08"/></geometry></collision>
   </link>
 
@@ -39,6 +44,7 @@
   <link name="forearm">
     <inertial><origin xyz="0.2 0 0"/><mass value="1.5"/>
       <inertia ixx="0.002" iyy="0.02" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.2 0 0"/><geometry><box size="0.40 0.06 0.06"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="0.2 0 0"/><geometry><box size="0.40 0.06 0.06"/></geometry></collision>
   </link>
 
@@ -68,6 +74,7 @@
   <link name="palm">
     <inertial><origin xyz="0.06 0 0"/><mass value="0.6"/>
       <inertia ixx="0.0006" iyy="0.0006" izz="0.0006" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.06 0 0"/><geometry><box size="0.08 0.09 0.09"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="0.06 0 0"/><geometry><box size="0.08 0.09 0.09"/></geometry></collision>
   </link>
 
@@ -99,6 +106,7 @@
   <link name="finger_1_link">
     <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
       <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry></collision>
   </link>
 
@@ -119,6 +127,7 @@
   <link name="finger_2_link">
     <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
       <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry></collision>
   </link>
 
@@ -130,6 +139,7 @@
   <link name="finger_3_link">
     <inertial><origin xyz="0.035 0 0"/><mass value="0.08"/>
       <inertia ixx="5e-5" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry><material name="dark paint"/></visual>
     <collision><origin xyz="0.035 0 0"/><geometry><box size="0.07 0.02 0.012"/></geometry></collision>
   </link>
 

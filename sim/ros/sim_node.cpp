@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/base/input_file.hpp"
 #include "hal/link_tree.hpp"
 #include "hal/ros/ros_body.hpp"
 #include "hal/snapshot_body.hpp"
@@ -81,6 +82,7 @@ class Node {
   void begin(const Control& c) {
     run_.reset();
     run_ = std::make_unique<Run>(c.file, c.seed, model_of_);
+    describe(run_->model);
     if (!end_) {
       end_ = std::make_unique<hal::ros::HardwareEnd>(topics_, hal::joint_names(run_->model),
                                                      hal::ros::joint_limits(run_->model),
@@ -128,11 +130,17 @@ class Node {
 
 }  // namespace
 
+void describe(const hal::RobotModel& model) {
+  hal::ros::Graph::set_param("robot_description",
+                             read_input(model.path(), 16u << 20, "the robot model"));
+}
+
 void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
               const hal::RobotModel& model, double seconds, hal::ros::Wait wait, std::FILE* log) {
   const TriskConfig config = trisk_config(scenario, scenario.seed);
   TriskHardware hardware(model, config);
   place_objects(scenario, scenario.seed, hardware.scene());
+  describe(model);
   hal::ros::HardwareEnd end(topics, hal::joint_names(model), hal::ros::joint_limits(model),
                             config.tick, hal::ros::Pace::FreeRunning);
   hal::LinkTree links(model, hal::joint_names(model));

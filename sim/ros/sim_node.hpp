@@ -16,6 +16,11 @@ namespace osm::sim::ros {
 // The robot model a scenario names (tools/cli's scenario_model).
 using ModelOf = std::function<hal::RobotModel(const Scenario&)>;
 
+// The robot model as robot_state_publisher and rviz read it: the URDF's text as the parameter
+// robot_description, in the node's namespace. Done for every run, and by `osm sim-node` for
+// its default model when it starts. The Graph must be joined first.
+void describe(const hal::RobotModel& model);
+
 // Answers one run after another (a run's failure ends that run, not the node) until ROS shuts
 // down; a line per run and per failure to `log`. The Graph must be joined first.
 void serve(const hal::ros::RosTopics& topics, const ModelOf& model_of, hal::ros::Wait wait,

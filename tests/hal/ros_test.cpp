@@ -160,19 +160,37 @@ TEST_F(RosBackend, TheNodeAloneIsSeenByRostopicAndRosnodeUnderItsRemappedNames) 
   const auto hz = osm_tools_test::shell(
       "PYTHONUNBUFFERED=1 timeout -s INT 6 rostopic hz /trisk/neck/joint_states");
   const auto tf = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /tf");
+  const auto tf_static = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /tf_static");
+  const auto joints = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /joint_states");
+  const auto described = osm_tools_test::shell(
+      "python3 -c \"import os, xmlrpc.client as x; print(x.ServerProxy(os.environ["
+      "'ROS_MASTER_URI']).getParam('/osm_test', '/robot_description')[2])\"");
   const auto image =
       osm_tools_test::shell("timeout 60 rostopic echo -n 1 --noarr /trisk/camera/camera_info");
   ::kill(-node, SIGKILL);
   int raw = 0;
   ::waitpid(node, &raw, 0);
-  // /tf: every link, the camera's optical frame that its images name; stamps in ROS time.
+  // As robot_state_publisher gives them: /tf the moving links, /tf_static (latched) the fixed
+  // ones — the tool frame and the camera's optical frame that its images name; stamps in ROS
+  // time; /joint_states every joint in one message; the URDF as /robot_description.
   EXPECT_EQ(tf.status, 0) << tf.out;
-  for (const char* link : {"shoulder", "forearm", "palm", "tool", "finger_2_link", "head", "camera",
-                           "camera_optical"}) {
+  for (const char* link : {"shoulder", "forearm", "palm", "finger_2_link", "head"}) {
     EXPECT_NE(tf.out.find("child_frame_id: \"" + std::string(link) + "\""), std::string::npos)
         << link << "\n"
         << tf.out;
   }
+  EXPECT_EQ(tf_static.status, 0) << tf_static.out;
+  for (const char* link : {"tool", "camera", "camera_optical"}) {
+    const std::string child = "child_frame_id: \"" + std::string(link) + "\"";
+    EXPECT_NE(tf_static.out.find(child), std::string::npos) << link << "\n" << tf_static.out;
+    EXPECT_EQ(tf.out.find(child), std::string::npos) << link << " is fixed\n" << tf.out;
+  }
+  EXPECT_EQ(joints.status, 0) << joints.out;
+  EXPECT_NE(joints.out.find("  - shoulder_yaw\n"), std::string::npos) << joints.out;
+  EXPECT_NE(joints.out.find("  - finger_3\n"), std::string::npos) << joints.out;
+  EXPECT_NE(joints.out.find("  - neck_tilt\n"), std::string::npos) << joints.out;
+  EXPECT_NE(described.out.find("<robot name=\"trisk\">"), std::string::npos) << described.out;
+  EXPECT_NE(described.out.find("<visual>"), std::string::npos) << described.out;
   EXPECT_NE(image.out.find("frame_id: \"camera_optical\""), std::string::npos) << image.out;
   const auto secs = [](const std::string& out) {
     const std::size_t at = out.find("secs: ");

@@ -81,12 +81,14 @@ TEST(Embedding, TheControllerBuildsAgainstAMovedInstallAndRunsWithNoVariableSet)
   const std::string sanitize = env("OSM_SANITIZE");
   const std::string exe = (root / "controller").string();
   line.replace(0, 3, env("OSM_CXX") + (sanitize == "none" ? "" : " -fsanitize=" + sanitize));
-  line.replace(line.find("my_controller.cpp"), 17, "'" + kSource + "/tools/embedding/controller.cpp'");
+  line.replace(line.find("my_controller.cpp"), 17,
+               "'" + kSource + "/tools/embedding/controller.cpp'");
   line.replace(line.find("pkg-config "), 11, pkg);
   line.replace(line.rfind("my_controller"), 13, "'" + exe + "'");
   const auto build = shell(line);
   ASSERT_EQ(build.status, 0) << line << "\n" << build.out;
-  EXPECT_EQ(build.out.find("warning:"), std::string::npos) << "OSM's headers warned:\n" << build.out;
+  EXPECT_EQ(build.out.find("warning:"), std::string::npos) << "OSM's headers warned:\n"
+                                                           << build.out;
 
   // Eight seconds of wall clock; what it prints depends on the ticks, never on the clock.
   const auto run = shell("env -u OSM_DATA_DIR '" + exe + "' 8 'touch the green block'");

@@ -283,7 +283,7 @@ bag = rosbag.Bag(sys.argv[1])
 for topic, info in sorted(bag.get_type_and_topic_info().topics.items()):
     print('topic', topic, info.msg_type, info.message_count)
 links = set()
-for _, m, _ in bag.read_messages(topics=['/tf']):
+for _, m, _ in bag.read_messages(topics=['/tf', '/tf_static']):
     links.update(t.child_frame_id for t in m.transforms)
 print('links', ' '.join(sorted(links)))
 shown, deleted = set(), set()
@@ -310,7 +310,8 @@ print('end', bag.get_end_time())
        {"topic /trisk/arm/joint_states sensor_msgs/JointState 2400\n",
         "topic /trisk/neck/joint_states sensor_msgs/JointState 2400\n",
         "topic /trisk/hand/finger_1/wrench geometry_msgs/WrenchStamped 2400\n",
-        "topic /tf tf2_msgs/TFMessage 2400\n", "topic /trisk/speech/heard std_msgs/String 1\n",
+        "topic /tf tf2_msgs/TFMessage 2400\n", "topic /tf_static tf2_msgs/TFMessage 1\n",
+        "topic /trisk/speech/heard std_msgs/String 1\n",
         "topic /trisk/camera/image_raw/compressed sensor_msgs/CompressedImage ",
         "topic /trisk/arm/command trajectory_msgs/JointTrajectory ",
         "topic /trisk/hand/command trajectory_msgs/JointTrajectory ",

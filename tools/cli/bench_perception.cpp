@@ -20,8 +20,8 @@
 #include "behaviors/vision/segmenter.hpp"
 #include "behaviors/vision/shape_context.hpp"
 #include "sim/trisk.hpp"
-#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 #include "tools/cli/timing.hpp"
 
 namespace osm::cli {

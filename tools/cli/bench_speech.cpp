@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "sim/scenario.hpp"
-#include "tools/cli/data.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/cli/data.hpp"
 #ifdef OSM_SPEECH
 #include "hal/speech/closed_loop.hpp"
 #endif

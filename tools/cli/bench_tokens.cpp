@@ -205,11 +205,10 @@ int bench_tokens(std::span<const std::string_view> args) {
   if (const std::optional<int> done = command.parse(args)) return *done;
   if (!camera.empty()) {
     char rest = 0;
-    const bool read =
-        std::sscanf(camera.c_str(), "%dx%d%c", &opt.width, &opt.height, &rest) == 2;
+    const bool read = std::sscanf(camera.c_str(), "%dx%d%c", &opt.width, &opt.height, &rest) == 2;
     if (!read || opt.width < 16 || opt.width > 4096 || opt.height < 16 || opt.height > 4096) {
-      return command.refuse("--camera takes WIDTHxHEIGHT, each 16 to 4096 pixels, not '" +
-                            camera + "'");
+      return command.refuse("--camera takes WIDTHxHEIGHT, each 16 to 4096 pixels, not '" + camera +
+                            "'");
     }
   }
   opt.board.tokens = tokens == "all" ? sim::BoardSpec::Tokens::All : sim::BoardSpec::Tokens::Large;

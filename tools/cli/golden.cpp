@@ -116,8 +116,8 @@ int golden(std::span<const std::string_view> args) {
         std::filesystem::create_directories(std::filesystem::path(path).parent_path());
         try {
           write_whole(path, "# the golden trace digest of " +
-                                        std::filesystem::path(file).filename().string() +
-                                        " (osm golden update)\n" + sim::to_text(now));
+                                std::filesystem::path(file).filename().string() +
+                                " (osm golden update)\n" + sim::to_text(now));
         } catch (const std::exception& e) {
           std::fprintf(stderr, "osm golden: %s\n", e.what());
           return 2;

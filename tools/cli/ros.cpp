@@ -123,6 +123,7 @@ int sim_node(std::span<const std::string_view> args) {
                          stderr);
       return 0;
     }
+    sim::ros::describe(hal::RobotModel::load(model_path()));
     std::fprintf(stderr, "osm sim-node: ready\n");
     sim::ros::serve(names, scenario_model, hal::ros::Wait(wait_ms), stderr);
     return 0;

@@ -63,8 +63,9 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
     o.id = "soak_" + std::to_string(made++);
     const int shape = static_cast<int>(rng() % 3);
     o.shape = shape == 0 ? sim::Shape::Box : shape == 1 ? sim::Shape::Sphere : sim::Shape::Cylinder;
-    o.size = shape == 0 ? Eigen::Vector3d::Constant(0.05)
-                        : shape == 1 ? Eigen::Vector3d(0.03, 0, 0) : Eigen::Vector3d(0.03, 0, 0.03);
+    o.size = shape == 0   ? Eigen::Vector3d::Constant(0.05)
+             : shape == 1 ? Eigen::Vector3d(0.03, 0, 0)
+                          : Eigen::Vector3d(0.03, 0, 0.03);
     o.color = colors[rng() % 5];
     o.mass = 0.08;
     const double x = 0.38 + 0.2 * std::uniform_real_distribution<double>(0, 1)(rng);
@@ -77,8 +78,7 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
     s.objects.back().at = {0.45, i == 0 ? -0.12 : 0.12};
     on_table.push_back(s.objects.back().id);
   }
-  for (double t = 60; t < s.duration_s;
-       t += std::uniform_real_distribution<double>(40, 160)(rng)) {
+  for (double t = 60; t < s.duration_s; t += std::uniform_real_distribution<double>(40, 160)(rng)) {
     sim::Event e;
     e.when.at_s = t;
     if (on_table.size() >= 3 || (on_table.size() >= 1 && rng() % 3 == 0)) {
@@ -147,8 +147,9 @@ int soak(std::span<const std::string_view> args) {
   if (json) std::printf("[\n");
   const sim::RunReport report = sim::run_scenario(scenario, scenario_model(scenario), options);
   if (json) std::printf("]\n");
-  std::fprintf(stderr, "osm soak: %.2f simulated hours, %llu trace records, robot said %zu things\n",
-               hours, static_cast<unsigned long long>(report.trace_events), report.said.size());
+  std::fprintf(stderr,
+               "osm soak: %.2f simulated hours, %llu trace records, robot said %zu things\n", hours,
+               static_cast<unsigned long long>(report.trace_events), report.said.size());
   return 0;
 }
 

@@ -349,8 +349,9 @@ int give(const std::vector<sim::TokenTestItem>& all, Options& o, const Args& com
     print_table(items, scored, o);
   }
   // An item not run is not a failed rule: the input or the machine is at fault (exit 2).
-  const bool all_ran = ran && std::all_of(scored.begin(), scored.end(),
-                                          [](const std::optional<Scored>& s) { return s && s->ran; });
+  const bool all_ran =
+      ran && std::all_of(scored.begin(), scored.end(),
+                         [](const std::optional<Scored>& s) { return s && s->ran; });
   if (!all_ran) {
     std::fprintf(stderr, "osm %s: not every item could be run (\"could not be run\" above)\n",
                  o.command);

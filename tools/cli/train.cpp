@@ -146,9 +146,8 @@ cv::Mat read_png(const std::string& path, int flags) {
     throw InputError(path + ": a PNG of " + std::to_string(width) + "x" + std::to_string(height) +
                      " pixels; at most " + std::to_string(kMaxSide) + " each way are read");
   }
-  cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U,
-                                       const_cast<char*>(bytes.data())),
-                               flags);
+  cv::Mat image = cv::imdecode(
+      cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);
   if (image.empty()) throw InputError(path + ": cannot decode the PNG image");
   return image;
 }
