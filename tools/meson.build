@@ -1,3 +1,4 @@
 subdir('report')
 subdir('cli')
 subdir('embedding')
+subdir('ros')

@@ -21,8 +21,12 @@ packages=(
   libtf2-msgs-dev libros-rosgraph-msgs-dev libvisualization-msgs-dev python3-rosmaster
   # osm run --bag (Debian's rosbag library), and its Python reader for the bag's test
   librosbag-dev python3-rosbag python3-visualization-msgs python3-tf2-msgs python3-rosgraph-msgs
-  # the ROS command-line tools the ROS tests drive the simulator node with (rostopic, rosnode)
-  python3-rostopic python3-rosnode python3-sensor-msgs
+  # ROS's own tools, as docs/ros.md uses them: roscore (ros-core: rosmaster, rosout, roslaunch,
+  # rostopic, rosnode, rosparam), a user's rospy scripts and `rostopic pub` of a trajectory,
+  # robot_state_publisher, and rviz (with Xvfb, the ROS tests' virtual display; python3-pil
+  # reads its screenshot and the bags' JPEG images)
+  ros-core python3-rostopic python3-rosnode python3-rosparam python3-roslaunch python3-rospy
+  python3-sensor-msgs python3-trajectory-msgs ros-robot-state-publisher rviz xvfb python3-pil
   # words the lexicon lacks, related to words it has (behaviors/related_words.hpp)
   wordnet-dev wordnet-base
   # the command line's parser (tools/cli/args.hpp); the JSON library osm bench trace compares

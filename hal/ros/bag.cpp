@@ -3,7 +3,6 @@
 
 #include <rosbag/bag.h>
 #include <rosgraph_msgs/Log.h>
-#include <visualization_msgs/MarkerArray.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -167,55 +166,8 @@ void BagWriter::said(Tick now, const std::string& text) {
 
 void BagWriter::belief(Tick now, const std::vector<SchemaMarker>& schemas) {
   Impl& i = *impl_;
-  visualization_msgs::MarkerArray out;
-  const ::ros::Time stamp = i.clock.stamp(now);
-  std::set<int> seen;
-  for (const SchemaMarker& s : schemas) {
-    seen.insert(s.id);
-    visualization_msgs::Marker box;
-    box.header.stamp = stamp;
-    box.header.frame_id = i.topics.frame;
-    box.ns = "object schemas";
-    box.id = s.id;
-    box.type = visualization_msgs::Marker::CUBE;
-    box.action = visualization_msgs::Marker::ADD;
-    wire::put(box.pose.position, s.at);
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
-    box.pose.orientation.x = q.x();
-    box.pose.orientation.y = q.y();
-    box.pose.orientation.z = q.z();
-    box.pose.orientation.w = q.w();
-    wire::put(box.scale, s.size);
-    box.color.r = s.rgb[0];
-    box.color.g = s.rgb[1];
-    box.color.b = s.rgb[2];
-    box.color.a = 0.8F;
-    visualization_msgs::Marker label = box;
-    label.ns = "object schema labels";
-    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    label.text = s.label;
-    label.pose.position.z += s.size.z() / 2 + 0.03;
-    label.pose.orientation = {};
-    label.pose.orientation.w = 1;
-    label.scale.x = label.scale.y = 0;
-    label.scale.z = 0.025;  // the text's height
-    label.color.r = label.color.g = label.color.b = label.color.a = 1.0F;
-    out.markers.push_back(box);
-    out.markers.push_back(label);
-  }
-  for (int gone : i.shown) {
-    if (seen.count(gone) > 0) continue;
-    for (const char* ns : {"object schemas", "object schema labels"}) {
-      visualization_msgs::Marker m;
-      m.header.stamp = stamp;
-      m.header.frame_id = i.topics.frame;
-      m.ns = ns;
-      m.id = gone;
-      m.action = visualization_msgs::Marker::DELETE;
-      out.markers.push_back(m);
-    }
-  }
-  i.shown = std::move(seen);
+  const visualization_msgs::MarkerArray out =
+      wire::markers(i.clock.stamp(now), i.topics.frame, schemas, i.shown);
   if (!out.markers.empty()) i.write(kBeliefTopic, now, out);
 }
 

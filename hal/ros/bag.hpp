@@ -20,6 +20,7 @@
 
 #include "engine/base/time.hpp"
 #include "hal/link_transform.hpp"
+#include "hal/ros/schema_marker.hpp"
 #include "hal/ros/topics.hpp"
 #include "hal/snapshot.hpp"
 
@@ -27,16 +28,6 @@ namespace osm::hal::ros {
 
 inline const char* const kBeliefTopic = "/osm/belief";
 inline const char* const kLogTopic = "/rosout";
-
-// One object schema as the bag shows it.
-struct SchemaMarker {
-  int id = 0;                                    // the schema's
-  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // its location, in the topics' frame (torso)
-  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.05);  // m
-  double yaw = 0;                                          // about the vertical (rad)
-  std::array<float, 3> rgb{0.6F, 0.6F, 0.6F};              // its colour category's, 0…1
-  std::string label;                                       // "#9 red block large"
-};
 
 // What a bag holds of the camera.
 struct BagOptions {

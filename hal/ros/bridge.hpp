@@ -26,6 +26,7 @@
 
 #include "engine/base/time.hpp"
 #include "hal/link_transform.hpp"
+#include "hal/ros/schema_marker.hpp"
 #include "hal/ros/topics.hpp"
 #include "hal/snapshot.hpp"
 
@@ -127,6 +128,22 @@ class HardwareEnd {
   void commanded(Tick now, Commands& into, Wait wait);
   // Free-running: the newest command of each device (none yet: empty), what was said since.
   void latest(Commands& into);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The engine's belief, live: its object schemas as a visualization_msgs/MarkerArray on
+// osm/belief (in the node's namespace), for rviz — a marker each and a DELETE for each schema
+// gone, as in a bag (bag.hpp). Stamped with the tick's simulated time (lockstep) or ROS time.
+class BeliefPublisher {
+ public:
+  BeliefPublisher(const std::string& frame, SimTime tick, Pace pace);
+  ~BeliefPublisher();
+  BeliefPublisher(const BeliefPublisher&) = delete;
+  BeliefPublisher& operator=(const BeliefPublisher&) = delete;
+  void publish(Tick now, const std::vector<SchemaMarker>& schemas);
 
  private:
   struct Impl;

@@ -25,6 +25,7 @@ if ros_enabled
   # ROS's generated message headers need C++17; only the bridge sees them.
   ros_bridge_lib = static_library('osm_ros_bridge',
     'bag.cpp',
+    'belief_publisher.cpp',
     'bridge.cpp',
     'hardware_end.cpp',
     'robot_end.cpp',
@@ -43,7 +44,8 @@ if ros_enabled
   ros_dep = declare_dependency(link_with : [ros_lib, ros_bridge_lib],
     include_directories : inc, dependencies : [hal_dep] + ros_deps,
     compile_args : '-DOSM_ROS=1')
-  install_headers('bag.hpp', 'bridge.hpp', 'ros_body.hpp', 'topics.hpp', subdir : 'osm/hal/ros')
+  install_headers('bag.hpp', 'bridge.hpp', 'ros_body.hpp', 'schema_marker.hpp', 'topics.hpp',
+    subdir : 'osm/hal/ros')
   install_data('topics.yaml', install_dir : get_option('datadir') / 'osm/hal/ros')
 else
   ros_dep = declare_dependency()

@@ -139,6 +139,60 @@ trajectory_msgs::JointTrajectory trajectory(const ::ros::Time& stamp,
   return m;
 }
 
+visualization_msgs::MarkerArray markers(const ::ros::Time& stamp, const std::string& frame,
+                                        const std::vector<SchemaMarker>& schemas,
+                                        std::set<int>& shown) {
+  visualization_msgs::MarkerArray out;
+  std::set<int> seen;
+  for (const SchemaMarker& s : schemas) {
+    seen.insert(s.id);
+    visualization_msgs::Marker box;
+    box.header.stamp = stamp;
+    box.header.frame_id = frame;
+    box.ns = "object schemas";
+    box.id = s.id;
+    box.type = visualization_msgs::Marker::CUBE;
+    box.action = visualization_msgs::Marker::ADD;
+    put(box.pose.position, s.at);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
+    box.pose.orientation.x = q.x();
+    box.pose.orientation.y = q.y();
+    box.pose.orientation.z = q.z();
+    box.pose.orientation.w = q.w();
+    put(box.scale, s.size);
+    box.color.r = s.rgb[0];
+    box.color.g = s.rgb[1];
+    box.color.b = s.rgb[2];
+    box.color.a = 0.8F;
+    visualization_msgs::Marker label = box;
+    label.ns = "object schema labels";
+    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    label.text = s.label;
+    label.pose.position.z += s.size.z() / 2 + 0.03;
+    label.pose.orientation = {};
+    label.pose.orientation.w = 1;
+    label.scale.x = label.scale.y = 0;
+    label.scale.z = 0.025;  // the text's height
+    label.color.r = label.color.g = label.color.b = label.color.a = 1.0F;
+    out.markers.push_back(box);
+    out.markers.push_back(label);
+  }
+  for (int gone : shown) {
+    if (seen.count(gone) > 0) continue;
+    for (const char* ns : {"object schemas", "object schema labels"}) {
+      visualization_msgs::Marker m;
+      m.header.stamp = stamp;
+      m.header.frame_id = frame;
+      m.ns = ns;
+      m.id = gone;
+      m.action = visualization_msgs::Marker::DELETE;
+      out.markers.push_back(m);
+    }
+  }
+  shown = std::move(seen);
+  return out;
+}
+
 std_msgs::String text(const std::string& s) {
   std_msgs::String m;
   m.data = s;

@@ -16,14 +16,17 @@
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
 #include <trajectory_msgs/JointTrajectory.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
 #include <functional>
 #include <initializer_list>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "hal/ros/bridge.hpp"
+#include "hal/ros/schema_marker.hpp"
 
 namespace osm::hal::ros::wire {
 
@@ -78,6 +81,12 @@ std_msgs::String text(const std::string& s);
 trajectory_msgs::JointTrajectory trajectory(const ::ros::Time& stamp,
                                             const std::vector<std::string>& names,
                                             const JointCommand& command, const Clock& clock);
+
+// The object schemas as markers (schema_marker.hpp) in `frame`, and a DELETE for each schema in
+// `shown` that is gone; `shown` becomes the schemas given.
+visualization_msgs::MarkerArray markers(const ::ros::Time& stamp, const std::string& frame,
+                                        const std::vector<SchemaMarker>& schemas,
+                                        std::set<int>& shown);
 
 // Calls the queue's callbacks as they come until `done` or `wait` has passed.
 bool spin_until(::ros::CallbackQueue& queue, const std::function<bool()>& done, Wait wait);

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
@@ -347,6 +349,99 @@ TEST_F(RosBackend, RosnodeKillAndSignalsEndTheNodeCleanlyAndItLeavesTheGraph) {
     const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
     EXPECT_EQ(nodes.out.find("/osm_sim"), std::string::npos) << how << "\n" << nodes.out;
   }
+}
+
+// roslaunch starts the node from the shipped launch file (tools/ros: a ROS package named osm)
+// with its parameters: the namespace, the scenario, how long; it ends by itself, cleanly.
+TEST_F(RosBackend, RoslaunchStartsTheNodeFromTheShippedLaunchFile) {
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  if (osm_tools_test::shell("command -v roslaunch").status != 0) {
+    GTEST_SKIP() << "no roslaunch (tools/setup.sh installs python3-roslaunch)";
+  }
+  const std::string log = scratch("ros-launch.log");
+  const pid_t launch = ros_test::start(
+      {"env", "ROS_PACKAGE_PATH=" + kRoot + "/tools/ros:/usr/share", "roslaunch",
+       kRoot + "/tools/ros/trisk.launch", "scenario:=" + alone_scenario(), "ns:=robot3",
+       "seconds:=12", "rviz:=false", std::string("osm:=") + bin},
+      log);
+  const auto joints = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /robot3/joint_states");
+  const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
+  const auto described = osm_tools_test::shell(
+      "python3 -c \"import os, xmlrpc.client as x; print(x.ServerProxy(os.environ["
+      "'ROS_MASTER_URI']).getParam('/osm_test', '/robot3/robot_description')[2])\"");
+  int raw = 0;
+  ::waitpid(launch, &raw, 0);
+  const std::string out = slurp(log);
+  EXPECT_EQ(joints.status, 0) << joints.out << out;
+  EXPECT_NE(joints.out.find("  - neck_pan\n"), std::string::npos) << joints.out;
+  EXPECT_NE(nodes.out.find("/robot3/osm_sim"), std::string::npos) << nodes.out;
+  EXPECT_NE(described.out.find("<robot name=\"trisk\">"), std::string::npos) << described.out;
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << out;
+  EXPECT_NE(out.find("osm sim-node: alone, free-running for 12.0 s"), std::string::npos) << out;
+  EXPECT_NE(out.find("process has finished cleanly"), std::string::npos) << out;
+}
+
+// rviz, with the shipped view (tools/ros/trisk.rviz), on a virtual display (Xvfb) against the
+// node and `osm run --hal ros`: it shows the robot model (its visual geometry, from
+// robot_description and tf) and the object schemas' markers (osm/belief), without an error.
+// The screenshot is kept in the temporary folder (docs/ros.md shows one).
+TEST_F(RosBackend, RvizShowsTheRobotModelAndTheObjectSchemas) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "rviz is the same in every build; the debug build runs this (the sanitizers "
+                  "check osm run --hal ros in the lockstep tests)";
+#endif
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  if (osm_tools_test::shell("command -v rviz && command -v Xvfb").status != 0) {
+    GTEST_SKIP() << "no rviz or Xvfb to make a display with (tools/setup.sh installs both)";
+  }
+  int display = 90 + ::getpid() % 100;  // a display number nobody uses
+  while (std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(display))) ++display;
+  const std::string screen = scratch("xvfb");
+  std::filesystem::create_directories(screen);
+  const pid_t xvfb = ros_test::start({"Xvfb", ":" + std::to_string(display), "-screen", "0",
+                                      "1024x768x24", "-fbdir", screen, "-nolisten", "tcp"},
+                                     scratch("xvfb.log"));
+  ASSERT_EQ(osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', True)\"").status, 0);
+  const pid_t node = ros_test::start({bin, "sim-node"}, scratch("rviz-node.log"));
+  const std::string rviz_log = scratch("rviz.log");
+  const pid_t rviz =
+      ros_test::start({"env", "DISPLAY=:" + std::to_string(display), "rviz", "-d",
+                       kRoot + "/tools/ros/trisk.rviz"},
+                      rviz_log);
+  bool listening = false;  // rviz subscribed to the markers, ≤ 120 s
+  for (int i = 0; i < 240 && !listening; ++i) {
+    listening = osm_tools_test::shell("timeout 20 rostopic info /osm/belief").out.find("/rviz") !=
+                std::string::npos;
+    if (!listening) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  const Outcome run = osm({"run", kRoot + "/scenarios/token_test/touch_two.yaml", "--quiet",
+                           "--hal", "ros", "--sim-node", "external"},
+                          "rviz-run");
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // rviz draws what came last
+  const std::string png = scratch("rviz.png");
+  const auto shot = osm_tools_test::shell("/usr/bin/python3 " + kRoot + "/tests/hal/screenshot.py " +
+                                          screen + "/Xvfb_screen0 " + png);
+  for (const pid_t p : {rviz, node, xvfb}) {
+    ::kill(-p, SIGTERM);
+    int raw = 0;
+    ::waitpid(p, &raw, 0);
+  }
+  osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', False)\"");
+  EXPECT_TRUE(listening) << slurp(rviz_log);
+  EXPECT_EQ(run.status, 0) << run.out;
+  ASSERT_EQ(shot.status, 0) << shot.out;
+  long paint = 0, markers = 0, colours = 0;
+  std::sscanf(shot.out.c_str() + shot.out.find("paint"), "paint %ld", &paint);
+  std::sscanf(shot.out.c_str() + shot.out.find("markers"), "markers %ld", &markers);
+  std::sscanf(shot.out.c_str() + shot.out.find("colours"), "colours %ld", &colours);
+  EXPECT_GT(colours, 1000) << "a blank screen\n" << shot.out << png;
+  EXPECT_GT(paint, 5000) << "the robot model is not shown\n" << shot.out << png;
+  EXPECT_GT(markers, 500) << "the object schemas are not shown\n" << shot.out << png;
+  const std::string log = slurp(rviz_log);
+  EXPECT_EQ(log.find("[ERROR]"), std::string::npos) << log;
+  std::printf("the screenshot: %s\n%s", png.c_str(), shot.out.c_str());
 }
 
 // Never hang: with no simulator node, the run fails within its wait and says what is missing.

@@ -19,6 +19,7 @@
 #include "hal/ros/bridge.hpp"
 #include "sim/ros/remote_world.hpp"
 #include "sim/ros/sim_node.hpp"
+#include "tools/report/belief_markers.hpp"
 #endif
 
 namespace osm::cli {
@@ -38,7 +39,8 @@ constexpr const char* kUsage =
     "  --ros-wait-ms N   the longest a tick waits for the engine (default 10000)\n"
     "  --free-running FILE.yaml\n"
     "                    instead, the scenario's scene and its timed events on the wall clock\n"
-    "                    for S seconds (default its duration), as a robot's drivers would run,\n"
+    "                    for S seconds (default, or 0: its duration), as a robot's drivers would "
+    "run,\n"
     "                    for an engine on its own clock (tools/embedding/ros_controller),\n"
     "                    publishing whether or not anything listens; prints what the robot\n"
     "                    says and, at the end, how many ticks ran late and what the hand\n"
@@ -56,9 +58,30 @@ std::string default_topics_file() { return data_dir() + "/hal/ros/topics.yaml"; 
 
 #ifdef OSM_ROS
 
+namespace {
+
+// The belief's object schemas, live on osm/belief as the run goes.
+class LiveBelief : public sim::RunObserver {
+ public:
+  explicit LiveBelief(const std::string& frame)
+      : markers_(behaviors_dir() + "/vision/colors.train"),
+        pub_(frame, EngineConfig{}.tick_period, hal::ros::Pace::Lockstep) {}
+  void record(const Traced& event) override { markers_.noticed(event); }
+  void ticked(const Engine& engine, const hal::Robot&) override {
+    if (markers_.due(engine.now())) pub_.publish(engine.now(), markers_.of(engine));
+  }
+
+ private:
+  report::BeliefMarkers markers_;
+  hal::ros::BeliefPublisher pub_;
+};
+
+}  // namespace
+
 struct RosRun::Impl {
   // Also when RosRun's constructor throws: the node it started is stopped and reaped.
   ~Impl() {
+    belief.reset();
     link.reset();
     graph.reset();
     if (node > 0) {
@@ -70,6 +93,7 @@ struct RosRun::Impl {
   pid_t node = -1;
   std::unique_ptr<hal::ros::Graph> graph;
   std::unique_ptr<sim::ros::SimulatorLink> link;
+  std::unique_ptr<LiveBelief> belief;
 };
 
 RosRun::RosRun(const RosOptions& o) : impl_(std::make_unique<Impl>()) {
@@ -90,11 +114,14 @@ RosRun::RosRun(const RosOptions& o) : impl_(std::make_unique<Impl>()) {
   }
   impl_->graph = std::make_unique<hal::ros::Graph>("osm_run", hal::ros::Wait(o.wait_ms));
   impl_->link = std::make_unique<sim::ros::SimulatorLink>(names, hal::ros::Wait(o.wait_ms));
+  impl_->belief = std::make_unique<LiveBelief>(names.frame);
 }
 
 RosRun::~RosRun() = default;
 
 sim::MakeWorld RosRun::worlds() { return impl_->link->worlds(); }
+
+sim::RunObserver* RosRun::observer() { return impl_->belief.get(); }
 
 int sim_node(std::span<const std::string_view> args) {
   std::string topics = default_topics_file(), free_running;
@@ -105,7 +132,7 @@ int sim_node(std::span<const std::string_view> args) {
   CLI::App& app = command.app();
   app.add_option("REMAPPINGS", remappings);
   app.add_option("--free-running", free_running);
-  app.add_option("--seconds", seconds)->check(positive());
+  app.add_option("--seconds", seconds)->check(within(0, 1e7));  // 0: the scenario's duration
   app.add_option("--topics", topics);
   app.add_option("--ros-wait-ms", wait_ms)->check(at_least(1));
   if (const std::optional<int> done = command.parse(args)) return *done;
@@ -144,6 +171,7 @@ RosRun::RosRun(const RosOptions&) {
 }
 RosRun::~RosRun() = default;
 sim::MakeWorld RosRun::worlds() { return {}; }
+sim::RunObserver* RosRun::observer() { return nullptr; }
 
 int sim_node(std::span<const std::string_view> args) {
   if (wants_help(args)) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "sim/run_observer.hpp"
 #include "sim/scenario_world.hpp"
 
 namespace osm::cli {
@@ -20,7 +21,8 @@ struct RosOptions {
 std::string default_topics_file();
 
 // ROS for one `osm run`: starts the simulator node (a child process, stopped and reaped when
-// this ends), joins the ROS graph and links to the node. Throws hal::ros::RosError (no master,
+// this ends), joins the ROS graph and links to the node; its observer publishes the belief's
+// object schemas live on osm/belief for rviz (hal/ros/bridge.hpp's BeliefPublisher). Throws hal::ros::RosError (no master,
 // a bad topics file) or std::runtime_error when this osm was built without ROS.
 class RosRun {
  public:
@@ -29,6 +31,7 @@ class RosRun {
   RosRun(const RosRun&) = delete;
   RosRun& operator=(const RosRun&) = delete;
   sim::MakeWorld worlds();
+  sim::RunObserver* observer();
 
  private:
   struct Impl;

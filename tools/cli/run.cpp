@@ -222,6 +222,7 @@ int run_file(const RunRequest& r) {
     if (r.ros.on) {
       over_ros.emplace(r.ros);
       options.world = over_ros->worlds();
+      options.observers.push_back(over_ros->observer());
     }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
     if (pictures.report) pictures.report->finish(report);

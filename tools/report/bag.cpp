@@ -1,16 +1,11 @@
 // The run recorded as a ROS bag — see bag.hpp.
 #include "tools/report/bag.hpp"
 
-#include "behaviors/belief_read.hpp"
-#include "behaviors/vision/color_model.hpp"
 #include "hal/snapshot_body.hpp"
 #include "sim/scenario_run.hpp"
-#include "tools/report/overlay.hpp"
 
 namespace osm::report {
 namespace {
-
-constexpr Tick kBeliefEvery = 10;  // ticks between belief records (10 Hz at 100 Hz ticks)
 
 template <std::size_t N>
 void copy(const std::array<double, N>& from, std::vector<double>& to) {
@@ -25,19 +20,11 @@ BagRecording::BagRecording(const std::string& path, const hal::RobotModel& model
     : bag_(path, topics, hal::joint_names(model), tick, options),
       links_(model, hal::joint_names(model)),
       snapshot_(hal::sized_snapshot(model)),
-      tick_(tick) {
-  std::map<std::string, std::array<double, 4>> sums;  // r, g, b, n
-  for (const vision::ColorExample& e : vision::read_training(colors).examples) {
-    std::array<double, 4>& s = sums[e.label];
-    s[0] += e.r, s[1] += e.g, s[2] += e.b, s[3] += 1;
-  }
-  for (const auto& [name, s] : sums) {
-    colors_[name] = {static_cast<float>(s[0] / s[3] / 255), static_cast<float>(s[1] / s[3] / 255),
-                     static_cast<float>(s[2] / s[3] / 255)};
-  }
-}
+      tick_(tick),
+      markers_(colors) {}
 
 void BagRecording::record(const Traced& e) {
+  markers_.noticed(e);
   // Only what the bag tells: the robot's hearing and the narrative's events.
   if (const auto* a = std::get_if<events::HistoryAttribute>(&e.event)) {
     const auto* words = std::get_if<std::string>(a->value);
@@ -51,8 +38,6 @@ void BagRecording::record(const Traced& e) {
   const auto* outcome = std::get_if<events::HistoryOutcome>(&e.event);
   const bool warn = kind == EventKind::PlanUnplannable || (outcome != nullptr && !outcome->ok);
   bag_.log(e.tick, name(kind).starts_with("plan.") ? "planner" : "behaviors", text, warn);
-  changed_ = changed_ || kind == EventKind::SchemaCreated || kind == EventKind::SchemaMerged ||
-             kind == EventKind::SchemaDeleted;
 }
 
 void BagRecording::ticked(const Engine& engine, const hal::Robot& robot) {
@@ -78,34 +63,7 @@ void BagRecording::ticked(const Engine& engine, const hal::Robot& robot) {
     into->max_effort.assign(efforts.begin(), efforts.end());
   }
   bag_.commands(now_, commands_);
-  if (changed_ || now_ % kBeliefEvery == 0) belief(engine);
-}
-
-void BagRecording::belief(const Engine& engine) {
-  const BeliefContext& b = engine.belief();
-  std::vector<hal::ros::SchemaMarker> markers;
-  for (const auto& [id, s] : b.schemas()) {
-    if (s.type != SchemaType::Object) continue;
-    const std::optional<Eigen::Vector3d> at = behaviors::location_of(b, id);
-    if (!at) continue;
-    hal::ros::SchemaMarker m;
-    m.id = static_cast<int>(id);
-    m.at = *at;
-    const auto number = [&](Field<double> field, double otherwise) {
-      return behaviors::number_of(b, id, field).value_or(otherwise);
-    };
-    m.size = {number(behaviors::kVisualLength, 0.05), number(behaviors::kVisualWidth, 0.05),
-              number(behaviors::kVisualHeight, 0.05)};
-    m.at.z() = std::max(m.at.z(), m.size.z() / 2);  // the marker's centre, not its base
-    m.yaw = number(behaviors::kVisualYaw, 0);
-    if (const std::string* c = s.history.value(behaviors::kColor)) {
-      if (const auto it = colors_.find(*c); it != colors_.end()) m.rgb = it->second;
-    }
-    m.label = schema_label(s);
-    markers.push_back(std::move(m));
-  }
-  bag_.belief(now_, markers);
-  changed_ = false;
+  if (markers_.due(now_)) bag_.belief(now_, markers_.of(engine));
 }
 
 void BagRecording::said(const std::string& text, double) { bag_.said(now_, text); }

@@ -5,12 +5,12 @@
 // the planner's and the outcomes' events (sim/scenario_run.hpp's narrative lines) on /rosout. Built
 // with the ROS option only.
 #pragma once
-#include <map>
 #include <memory>
 #include <string>
 
 #include "hal/link_tree.hpp"
 #include "hal/ros/bag.hpp"
+#include "tools/report/belief_markers.hpp"
 #include "sim/run_observer.hpp"
 
 namespace osm::report {
@@ -30,16 +30,13 @@ class BagRecording : public sim::RunObserver {
   void finish();
 
  private:
-  void belief(const Engine& engine);
-
   hal::ros::BagWriter bag_;
   hal::LinkTree links_;
   hal::SensorSnapshot snapshot_;
   hal::Commands commands_;
   SimTime tick_;
   Tick now_ = 0;
-  bool changed_ = true;  // a schema made or deleted since the belief was last recorded
-  std::map<std::string, std::array<float, 3>, std::less<>> colors_;  // category → RGB 0…1
+  BeliefMarkers markers_;
 };
 
 }  // namespace osm::report
