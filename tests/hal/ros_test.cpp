@@ -360,11 +360,11 @@ TEST_F(RosBackend, RoslaunchStartsTheNodeFromTheShippedLaunchFile) {
     GTEST_SKIP() << "no roslaunch (tools/setup.sh installs python3-roslaunch)";
   }
   const std::string log = scratch("ros-launch.log");
-  const pid_t launch = ros_test::start(
-      {"env", "ROS_PACKAGE_PATH=" + kRoot + "/tools/ros:/usr/share", "roslaunch",
-       kRoot + "/tools/ros/trisk.launch", "scenario:=" + alone_scenario(), "ns:=robot3",
-       "seconds:=12", "rviz:=false", std::string("osm:=") + bin},
-      log);
+  const pid_t launch =
+      ros_test::start({"env", "ROS_PACKAGE_PATH=" + kRoot + "/tools/ros:/usr/share", "roslaunch",
+                       kRoot + "/tools/ros/trisk.launch", "scenario:=" + alone_scenario(),
+                       "ns:=robot3", "seconds:=12", "rviz:=false", std::string("osm:=") + bin},
+                      log);
   const auto joints = osm_tools_test::shell("timeout 60 rostopic echo -n 1 /robot3/joint_states");
   const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
   const auto described = osm_tools_test::shell(
@@ -406,10 +406,9 @@ TEST_F(RosBackend, RvizShowsTheRobotModelAndTheObjectSchemas) {
   ASSERT_EQ(osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', True)\"").status, 0);
   const pid_t node = ros_test::start({bin, "sim-node"}, scratch("rviz-node.log"));
   const std::string rviz_log = scratch("rviz.log");
-  const pid_t rviz =
-      ros_test::start({"env", "DISPLAY=:" + std::to_string(display), "rviz", "-d",
-                       kRoot + "/tools/ros/trisk.rviz"},
-                      rviz_log);
+  const pid_t rviz = ros_test::start(
+      {"env", "DISPLAY=:" + std::to_string(display), "rviz", "-d", kRoot + "/tools/ros/trisk.rviz"},
+      rviz_log);
   bool listening = false;  // rviz subscribed to the markers, ≤ 120 s
   for (int i = 0; i < 240 && !listening; ++i) {
     listening = osm_tools_test::shell("timeout 20 rostopic info /osm/belief").out.find("/rviz") !=
@@ -421,8 +420,8 @@ TEST_F(RosBackend, RvizShowsTheRobotModelAndTheObjectSchemas) {
                           "rviz-run");
   std::this_thread::sleep_for(std::chrono::seconds(3));  // rviz draws what came last
   const std::string png = scratch("rviz.png");
-  const auto shot = osm_tools_test::shell("/usr/bin/python3 " + kRoot + "/tests/hal/screenshot.py " +
-                                          screen + "/Xvfb_screen0 " + png);
+  const auto shot = osm_tools_test::shell(
+      "/usr/bin/python3 " + kRoot + "/tests/hal/screenshot.py " + screen + "/Xvfb_screen0 " + png);
   for (const pid_t p : {rviz, node, xvfb}) {
     ::kill(-p, SIGTERM);
     int raw = 0;

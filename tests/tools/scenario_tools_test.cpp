@@ -11,6 +11,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -175,6 +178,66 @@ TEST(Batch, AFolderRunsInParallelWithASummaryAndJUnit) {
   EXPECT_NE(narrative.find("FAILED"), std::string::npos) << xml;
   EXPECT_EQ(osm("run " + dir + " --jobs 0").status, 2);
   EXPECT_EQ(osm("run " + fresh_dir("osm_batch_empty")).status, 2);
+}
+
+// A CI matrix: `--shard K/N` for K = 1…N runs every scenario of the folder exactly once, in
+// slices of about equal simulated time, the same on every machine; each JUnit file is valid XML
+// and says its shard, so they merge.
+TEST(Batch, ShardsRunEveryScenarioOnceAndTheirJUnitFilesMerge) {
+  const std::string dir = fresh_dir("osm_shards");
+  std::filesystem::create_directories(dir + "/b");
+  for (int i = 0; i < 7; ++i) {
+    write_temp("osm_shards/" + std::string(i % 2 ? "b/" : "") + "s" + std::to_string(i) + ".yaml",
+               "duration: " + std::to_string(0.1 * (i + 1)) +
+                   "\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: [0.4, "
+                   "0]}\nexpect:\n  - {never: {moved: a, min: 0.2}}\n");
+  }
+  const std::string script = write_temp("osm_shards.py", R"(
+import sys, xml.etree.ElementTree as ET
+for path in sys.argv[1:]:
+    suite = ET.parse(path).getroot().find('testsuite')
+    shard = suite.find('properties/property[@name="shard"]').get('value')
+    for case in suite.iter('testcase'):
+        print('case', shard, case.get('classname') + '/' + case.get('name'))
+)");
+  std::string files;
+  std::map<std::string, int> runs;  // scenario → how many shards ran it
+  for (int k = 1; k <= 3; ++k) {
+    const std::string junit = dir + "/shard" + std::to_string(k) + ".xml";
+    const Result r = osm("run " + dir + " --shard " + std::to_string(k) + "/3 --junit " + junit);
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("shard " + std::to_string(k) + " of 3: "), std::string::npos) << r.out;
+    files += " " + junit;
+    // The same slice again: the same scenarios.
+    const auto scenarios = [](const std::string& out) {
+      std::set<std::string> names;
+      std::istringstream words(out);
+      for (std::string w; words >> w;) {
+        if (w.ends_with(".yaml")) names.insert(w);
+      }
+      return names;
+    };
+    const std::set<std::string> once = scenarios(r.out);
+    EXPECT_FALSE(once.empty()) << r.out;
+    EXPECT_EQ(scenarios(osm("run " + dir + " --shard " + std::to_string(k) + "/3").out), once);
+  }
+  const Result read = osm_tools_test::shell("/usr/bin/python3 " + script + files);
+  ASSERT_EQ(read.status, 0) << read.out;
+  std::istringstream lines(read.out);
+  std::set<std::string> shards;
+  for (std::string word, shard, name; lines >> word >> shard >> name;) {
+    ++runs[name];
+    shards.insert(shard);
+  }
+  EXPECT_EQ(runs.size(), 7u) << read.out;
+  for (const auto& [name, n] : runs) EXPECT_EQ(n, 1) << name << "\n" << read.out;
+  EXPECT_EQ(shards, (std::set<std::string>{"1/3", "2/3", "3/3"})) << read.out;
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "1/3x"}) {
+    const Result r = osm("run " + dir + " --shard " + bad);
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.out;
+    EXPECT_NE(r.out.find("--shard: expected K/N"), std::string::npos) << bad << "\n" << r.out;
+  }
+  EXPECT_EQ(osm("run " + dir + "/s0.yaml --shard 1/2").status, 2);
 }
 
 // The pid of a process whose command line holds `part`, or 0.

@@ -227,7 +227,7 @@ std::string host_name() {
 
 // std::runtime_error if it cannot be written whole.
 void write_junit(const std::string& path, const std::vector<Job>& jobs, const std::string& dir,
-                 double wall_s, std::time_t began) {
+                 double wall_s, std::time_t began, const BatchOptions& o) {
   const auto failures =
       std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.status == 1; });
   const auto errors =
@@ -246,6 +246,10 @@ void write_junit(const std::string& path, const std::vector<Job>& jobs, const st
       << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\""
       << time << "\" timestamp=\"" << iso_time(began) << "\" hostname=\""
       << xml_escaped(host_name()) << "\">\n";
+  if (o.shards > 1) {
+    out << "    <properties>\n      <property name=\"shard\" value=\"" << o.shard << "/" << o.shards
+        << "\"/>\n    </properties>\n";
+  }
   for (const Job& j : jobs) {
     const std::filesystem::path rel = shown(j.file, dir);
     std::string classname = rel.parent_path().string();
@@ -271,6 +275,27 @@ void write_junit(const std::string& path, const std::vector<Job>& jobs, const st
 
 }  // namespace
 
+std::vector<std::string> shard_of(const std::vector<std::string>& files,
+                                  const std::vector<double>& durations_s, int shard, int shards) {
+  std::vector<std::size_t> order(files.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return durations_s[a] > durations_s[b]; });
+  std::vector<double> load(static_cast<std::size_t>(std::max(1, shards)), 0.0);
+  std::vector<bool> taken(files.size(), false);
+  for (const std::size_t i : order) {
+    const auto least =
+        static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[least] += durations_s[i];
+    taken[i] = static_cast<int>(least) == shard - 1;
+  }
+  std::vector<std::string> mine;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (taken[i]) mine.push_back(files[i]);
+  }
+  return mine;
+}
+
 // How many runs go at once: as many as asked, but no more than the process's descriptor limit
 // leaves room for (each run holds a pipe here; a few are kept for the batch's own files).
 int runs_at_once(int asked) {
@@ -292,20 +317,30 @@ int run_batch(const std::string& dir, const BatchOptions& asked) {
   for (const std::string& why : found.skipped) {
     std::fprintf(stderr, "osm run: skipped %s\n", why.c_str());
   }
-  std::vector<Job> jobs(found.files.size());
-  for (std::size_t i = 0; i < jobs.size(); ++i) jobs[i].file = found.files[i];
-  if (jobs.empty()) {
+  if (found.files.empty()) {
     std::fprintf(stderr, "osm run: no scenarios (*.yaml) below %s\n", dir.c_str());
     return 2;
   }
-  double total_s = 0;
-  for (Job& j : jobs) {
+  std::vector<double> durations;
+  for (const std::string& file : found.files) {
     try {
-      j.duration_s = chain_duration(sim::load_scenario(j.file));
+      durations.push_back(chain_duration(sim::load_scenario(file)));
     } catch (const std::exception&) {
-      j.duration_s = 0;  // its own run says what is wrong with it
+      durations.push_back(0);  // its own run says what is wrong with it
     }
-    total_s += j.duration_s;
+  }
+  const std::vector<std::string> mine = shard_of(found.files, durations, o.shard, o.shards);
+  std::vector<Job> jobs(mine.size());
+  double total_s = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    jobs[i].file = mine[i];
+    const auto at = std::find(found.files.begin(), found.files.end(), mine[i]);
+    jobs[i].duration_s = durations[static_cast<std::size_t>(at - found.files.begin())];
+    total_s += jobs[i].duration_s;
+  }
+  if (o.shards > 1) {
+    std::fprintf(stderr, "osm run: shard %d of %d: %zu of %zu scenarios\n", o.shard, o.shards,
+                 jobs.size(), found.files.size());
   }
   const bool tty = isatty(STDERR_FILENO) != 0;
   const Clock::time_point began = Clock::now();
@@ -374,7 +409,7 @@ int run_batch(const std::string& dir, const BatchOptions& asked) {
   }
   if (!o.junit.empty()) {
     try {
-      write_junit(o.junit, jobs, dir, wall, began_at);
+      write_junit(o.junit, jobs, dir, wall, began_at, o);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "osm run: %s\n", e.what());
       return 2;

@@ -31,7 +31,7 @@ constexpr const char* kUsage =
     "                        [--progress]\n"
     "                        [--hal sim|ros [--topics FILE] [--sim-node child|external]\n"
     "                         [--ros-wait-ms N]]\n"
-    "       osm run DIR [--jobs N] [--junit FILE] [--seed N]\n"
+    "       osm run DIR [--jobs N] [--junit FILE] [--seed N] [--shard K/N]\n"
     "\n"
     "Runs a scenario (README.md \"Scenarios\") and checks its expectations against the\n"
     "simulated world and the robot's belief. Prints a narrative of what happens.\n"
@@ -69,6 +69,9 @@ constexpr const char* kUsage =
     "seconds, real-time factor):\n"
     "  --jobs N       run N scenarios at once (default 1)\n"
     "  --junit FILE   also write the results as JUnit XML\n"
+    "  --shard K/N    run only the K-th of N slices of the scenarios, of about equal simulated\n"
+    "                 time and the same on every machine: N CI jobs with 1/N ... N/N run each\n"
+    "                 scenario once, and their JUnit files merge\n"
     "Exit status: 0 every expectation met, 1 some failed, 2 a bad scenario, a run the physics\n"
     "or a limit stopped, an output that could not be written whole, or bad usage.\n";
 
@@ -288,13 +291,26 @@ int run(std::span<const std::string_view> args) {
   app.add_option("--max-scenario-kb", max_scenario_kb)->check(at_least(1));
   app.add_option("--max-trace-mb", max_trace_mb)->check(at_least(1));
   app.add_option("--jobs", batch.jobs)->check(at_least(1));
+  std::string shard;
+  app.add_option("--shard", shard);
   if (const std::optional<int> done = command.parse(args)) return *done;
   r.ros.on = hal == "ros";
   r.ros.external_sim = sim_node == "external";
   r.limits.max_bytes = max_scenario_kb << 10;
   r.max_trace_bytes = max_trace_mb << 20;
   std::error_code ec;
-  if (!std::filesystem::is_directory(r.file, ec)) return run_file(r);
+  const bool folder = std::filesystem::is_directory(r.file, ec);
+  if (!shard.empty()) {
+    char rest = 0;
+    if (std::sscanf(shard.c_str(), "%d/%d%c", &batch.shard, &batch.shards, &rest) != 2 ||
+        batch.shards < 1 || batch.shards > 100'000 || batch.shard < 1 ||
+        batch.shard > batch.shards) {
+      return command.refuse("--shard: expected K/N with 1 <= K <= N (e.g. 2/3), not '" + shard +
+                            "'");
+    }
+    if (!folder) return command.refuse("--shard is for a folder of scenarios");
+  }
+  if (!folder) return run_file(r);
   if (!r.trace_path.empty() || !r.frames.empty() || !r.report_dir.empty() ||
       !r.video_path.empty() || !r.speak_dir.empty() || !r.bag_path.empty() || r.ros.on) {
     return command.refuse(
