@@ -98,13 +98,15 @@ BagWriter::BagWriter(const std::string& path, const RosTopics& topics, const Joi
 
 // Not closed: the bag is not whole, and the target is left as it was.
 BagWriter::~BagWriter() {
-  if (!impl_ || !impl_->bag) return;
-  try {
-    impl_->bag->close();
-  } catch (const rosbag::BagException&) {
-    abandon(std::move(impl_->bag));
+  if (!impl_) return;
+  if (impl_->bag) {
+    try {
+      impl_->bag->close();
+    } catch (const rosbag::BagException&) {
+      abandon(std::move(impl_->bag));
+    }
   }
-  if (!impl_->partial.empty()) std::remove(impl_->partial.c_str());
+  if (!impl_->partial.empty()) std::remove(impl_->partial.c_str());  // (cleared once renamed)
 }
 
 void BagWriter::readings(Tick now, const SensorSnapshot& s, const std::vector<LinkTransform>& links,

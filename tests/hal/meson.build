@@ -32,7 +32,10 @@ if ros_enabled
   test('ros', ros_test, suite : 'hal', protocol : 'gtest',
     depends : [osm_exe, ros_controller_exe], timeout : 900,
     env : {'OSM_BIN' : osm_exe.full_path(), 'OSM_ROS_CONTROLLER' : ros_controller_exe.full_path(),
-      'OSM_DATA_DIR' : meson.project_source_root()})
+      'OSM_DATA_DIR' : meson.project_source_root()},
+    # The sanitizer build leaves out roslaunch's run of the free-running node (the other
+    # free-running tests run that code under it) to keep CI's time.
+    args : sanitized ? ['--gtest_filter=-*Roslaunch*'] : [])
   # Drivers as plain roscpp nodes, so C++17 like the bridge.
   ros_bridge_test = executable('hal_ros_bridge_test', 'ros_bridge_test.cpp',
     dependencies : [ros_dep, gtest], override_options : ['cpp_std=c++17'],

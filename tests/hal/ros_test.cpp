@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <sstream>
 #include <string>
@@ -292,7 +293,13 @@ TEST_F(RosBackend, TwoNamespacedRobotsShareAMasterAndEachMovesOnlyByItsOwnComman
                                     scratch("ros-robot1.log"));
   const pid_t two = ros_test::start({bin, "sim-node", "--free-running", scenario, "__ns:=robot2"},
                                     scratch("ros-robot2.log"));
-  const auto r = client("'robot1:shoulder_yaw=-1.0' 'robot2:shoulder_yaw=-2.0,elbow=1.0'");
+  // Two controllers at once, each commanding its own robot.
+  auto other = std::async(std::launch::async,
+                          [] { return client("'robot2:shoulder_yaw=-2.0,elbow=1.0'"); });
+  const auto first = client("'robot1:shoulder_yaw=-1.0'");
+  const auto second = other.get();
+  osm_tools_test::Result r{first.status != 0 ? first.status : second.status,
+                           first.out + second.out};
   const auto nodes = osm_tools_test::shell("timeout 60 rosnode list");
   for (const pid_t p : {one, two}) {
     ::kill(p, SIGTERM);
