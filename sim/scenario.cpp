@@ -216,9 +216,8 @@ const TableTop& table_top() {
 // [x, y] on the table top.
 Eigen::Vector2d table_point(const Reader& r, const YAML::Node& map, const std::string& key) {
   const auto at = r.numbers(map, key, 2);
-  const TableTop& top = table_top();
-  if (!top.x.holds(at[0]) || !top.y.holds(at[1])) {
-    r.fail(map[key], key, "must be on the table: x " + top.x.text() + ", y " + top.y.text());
+  if (const std::string top = off_table({at[0], at[1]}); !top.empty()) {
+    r.fail(map[key], key, "must be on the table: " + top);
   }
   return {at[0], at[1]};
 }
@@ -782,7 +781,8 @@ void check_event_order(const Reader& r, const YAML::Node& root, const Scenario& 
     };
     if (e.kind == K::AddObject) {
       if (!present.insert(e.object.id).second) {
-        r.fail(node, "id", "adds '" + e.object.id + "', which is on the table at " + at + " already");
+        r.fail(node, "id",
+               "adds '" + e.object.id + "', which is on the table at " + at + " already");
       }
     } else if (e.kind == K::RemoveObject) {
       there(e.id);
@@ -922,6 +922,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   }
 }
 
+std::string off_table(const Eigen::Vector2d& at) {
+  const TableTop& top = table_top();
+  if (top.x.holds(at.x()) && top.y.holds(at.y())) return {};
+  return "x " + top.x.text() + ", y " + top.y.text();
+}
+
 std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t seed) {
   std::vector<ObjectSpec> out = scenario.objects;
   if (scenario.board) {
@@ -944,9 +950,7 @@ std::vector<ObjectSpec> scene_objects(const Scenario& scenario, std::uint32_t se
   return out;
 }
 
-bool over_table_top(const Eigen::Vector2d& p) {
-  return table_top().x.holds(p.x()) && table_top().y.holds(p.y());
-}
+bool over_table_top(const Eigen::Vector2d& p) { return off_table(p).empty(); }
 
 std::optional<Eigen::Vector2d> direction_vector(const std::string& name) {
   if (name == "left") return Eigen::Vector2d(0, 1);

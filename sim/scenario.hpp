@@ -128,8 +128,10 @@ struct ScenarioLimits {
   std::size_t max_expectations = 1000;
 };
 
-// Whether a point is over the table top (the workcell's table, hal/workcell.hpp).
+// Whether a point is over the table top (the workcell's table, hal/workcell.hpp); if not, the
+// top's extent, for the message that says so ("x 0.05 to 0.85 m, y -0.5 to 0.5 m").
 bool over_table_top(const Eigen::Vector2d& p);
+std::string off_table(const Eigen::Vector2d& at);  // empty when over it
 // A `displaced` expectation's direction on the table, from the robot's point of view: left +y,
 // right −y, back +x (away from the robot), forward −x (toward it).
 std::optional<Eigen::Vector2d> direction_vector(const std::string& name);

@@ -60,10 +60,14 @@ using MakeWorld = std::function<std::unique_ptr<ScenarioWorld>(
 // The simulated Trisk for a scenario: its seed, its camera and the camera's rate.
 TriskConfig trisk_config(const Scenario& scenario, std::uint32_t seed);
 // The scenario's objects (with `seed`: a board's layout) placed in `scene`; a ScenarioError if
-// two overlap where they are placed (the physics would throw them apart).
+// one lies off the table top or two overlap where they are placed (the physics would throw them
+// apart).
 void place_objects(const Scenario& scenario, std::uint32_t seed, Scene& scene);
-// An event (not say_audio's decoding: `heard` is what it heard) done to the simulated hardware.
-void apply(const Event& event, const std::string& heard, TriskHardware& hardware, double now_s);
+// An event (not say_audio's decoding: `heard` is what it heard) done to the simulated hardware;
+// what it adds or moves goes through place_objects' checks where it lands, a ScenarioError
+// naming the scenario `file`, the event's line and the time.
+void apply(const Event& event, const std::string& file, const std::string& heard,
+           TriskHardware& hardware, double now_s);
 // The ground truth of the simulated hardware, into `truth` (keeping its storage).
 void observe(const TriskHardware& hardware, GroundTruth& truth);
 

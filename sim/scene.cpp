@@ -512,13 +512,14 @@ void Scene::add_object(const ObjectSpec& spec) {
                   spec.yaw);
 }
 
-std::optional<Scene::Overlap> Scene::overlap(double depth) const {
+std::optional<Scene::Overlap> Scene::overlap(double depth, const std::string& with) const {
   const Impl& s = *impl_;
   std::array<dContactGeom, 8> contacts{};
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     for (std::size_t j = i + 1; j < s.objects.size(); ++j) {
       const Impl::Object &a = s.objects[i], &b = s.objects[j];
       if (a.geom == nullptr || b.geom == nullptr) continue;
+      if (!with.empty() && a.spec.id != with && b.spec.id != with) continue;
       const int n = dCollide(a.geom, b.geom, static_cast<int>(contacts.size()), contacts.data(),
                              sizeof(dContactGeom));
       double deepest = 0;

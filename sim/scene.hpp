@@ -103,12 +103,12 @@ class Scene {
   void set_object_pose(const std::string& id, const Eigen::Vector3d& at, double yaw);
   void set_object_velocity(const std::string& id, const Eigen::Vector3d& v);
   // The first two objects that overlap by more than `depth` (m), if any: placed so at the start
-  // of a scene, the physics would throw them apart.
+  // of a scene, the physics would throw them apart. `with`: only pairs with that object.
   struct Overlap {
     std::string a, b;
     double depth = 0;
   };
-  std::optional<Overlap> overlap(double depth) const;
+  std::optional<Overlap> overlap(double depth, const std::string& with = "") const;
 
   // One physics step.
   void step();

@@ -102,7 +102,7 @@ class Node {
         throw RosError("scenario control: no event " + std::to_string(f.event) + " in " +
                        r.scenario.file);
       }
-      apply(r.scenario.events[f.event], f.heard, r.hardware, now_s);
+      apply(r.scenario.events[f.event], r.scenario.file, f.heard, r.hardware, now_s);
     }
     r.hardware.sense(c.tick);
     hal::read(r.hardware.devices(), r.snapshot.frame.taken, r.snapshot);
@@ -168,7 +168,7 @@ void run_free(const hal::ros::RosTopics& topics, const Scenario& scenario,
         continue;  // (a recording needs the runner's recognizer: not free-running)
       }
       fired[i] = true;
-      apply(e, "", hardware, now_s);
+      apply(e, scenario.file, "", hardware, now_s);
     }
     hardware.sense(t);
     hal::read(hardware.devices(), snapshot.frame.taken, snapshot);

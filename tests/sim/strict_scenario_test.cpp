@@ -1,13 +1,17 @@
 // A scenario means only what it says (README.md "Scenarios"): every expectation kind takes only
 // its own fields, a scenario is one YAML document without tags, a check that cannot fail is
 // refused, and the events that add, remove and move objects are played against what is on the
-// table then — each refusal naming the file, the line and the field.
+// table then — each refusal naming the file, the line and the field. What a board lays out and
+// what an event puts on the table go through the initial scene's checks: on the table top, not
+// inside another object.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "sim/scenario.hpp"
+#include "sim/scenario_world.hpp"
 #include "tests/scenario_refusal.hpp"
+#include "tests/sim/scripted.hpp"
 
 namespace osm::sim {
 namespace {
@@ -34,8 +38,7 @@ TEST(StrictScenario, AFieldAnotherKindTakesIsRefusedWithTheKind) {
   EXPECT_EQ(error_of(expecting("{touched: [a, b], only: true, in_order: true, within: 4}")),
             "(accepted)");
   EXPECT_EQ(error_of(expecting("{said: hello, min: 1, max: 2}")), "(accepted)");
-  EXPECT_EQ(error_of(expecting("{belief: a, field: color, value: red, max: 0.03}")),
-            "(accepted)");
+  EXPECT_EQ(error_of(expecting("{belief: a, field: color, value: red, max: 0.03}")), "(accepted)");
 }
 
 TEST(StrictScenario, NeverTakesNoTimeWindowInsideOrBeside) {
@@ -85,6 +88,43 @@ TEST(StrictScenario, EventsArePlayedAgainstWhatIsOnTheTableThen) {
   EXPECT_EQ(error_of(kScene + "events:\n  - {at: 3, add_object: " + ball +
                      "}\n  - {at: 1, add_object: " + ball + "}\n  - {at: 2, remove_object: c}\n"),
             "(accepted)");
+}
+
+// The world a scenario text makes (seed 1), and the message of the ScenarioError that making it
+// or firing its events in order raises, or "(placed)".
+std::string placing(const std::string& yaml) {
+  static const hal::RobotModel model = hal::RobotModel::load(test::model_path());
+  try {
+    const Scenario s = parse_scenario(yaml, "bad.yaml");
+    SimulatedWorld world(s, model, 1);
+    for (std::size_t i = 0; i < s.events.size(); ++i) world.fire(i, "", s.events[i].when.at_s);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(placed)";
+}
+
+TEST(PlacedScenario, ABoardLaidOffTheTableIsRefused) {
+  const std::string error = placing("duration: 5\nscene:\n  board: {gap: 0.1, at: [0.7, 0.4]}\n");
+  EXPECT_NE(error.find("bad.yaml: field 'board': '"), std::string::npos) << error;
+  EXPECT_NE(error.find(", off the table (x "), std::string::npos) << error;
+  EXPECT_EQ(placing("duration: 5\nscene:\n  board: {tokens: all}\n"), "(placed)");
+}
+
+TEST(PlacedScenario, AnObjectAddedOrMovedIntoAnotherIsRefusedWithTheEventsLineAndTime) {
+  EXPECT_EQ(placing(kScene + "events:\n  - {at: 1, add_object: {id: c, shape: box, size: [0.05, "
+                             "0.05, 0.05], at: [0.46, 0.01]}}\n"),
+            "bad.yaml:7: field 'events': at 1.00 s, objects 'a' and 'c' overlap by 40 mm where "
+            "they are placed (the physics would throw them apart)");
+  EXPECT_EQ(placing(kScene + "events:\n  - {at: 2, move_object: {id: b, to: [0.45, 0.02]}}\n"),
+            "bad.yaml:7: field 'events': at 2.00 s, objects 'a' and 'b' overlap by 30 mm where "
+            "they are placed (the physics would throw them apart)");
+  // Beside it, or on it, is a place.
+  EXPECT_EQ(placing(kScene + "events:\n  - {at: 1, add_object: {id: c, shape: box, size: [0.05, "
+                             "0.05, 0.05], at: [0.45, -0.15]}}\n"
+                             "  - {at: 2, add_object: {id: d, shape: box, size: [0.03, 0.03, "
+                             "0.03], on: a}}\n  - {at: 3, move_object: {id: b, to: [0.6, 0.1]}}\n"),
+            "(placed)");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // generated scenario on the scenario runner. Every --every simulated minutes it prints the
 // process's resident memory, the live processes and schemas, and the interaction histories'
 // entries (schemas', unbound processes' and plan-fragment classes'), so that growth shows.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <random>
@@ -56,7 +57,7 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
   s.motivations = {"collision", "curiosity"};
   std::mt19937 rng(seed);
   const char* colors[] = {"red", "green", "blue", "yellow", "white"};
-  std::vector<std::string> on_table;
+  std::vector<std::pair<std::string, Eigen::Vector2d>> on_table;  // where each was put
   int made = 0;
   auto object = [&] {
     sim::ObjectSpec o;
@@ -68,15 +69,22 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
                           : Eigen::Vector3d(0.03, 0, 0.03);
     o.color = colors[rng() % 5];
     o.mass = 0.08;
-    const double x = 0.38 + 0.2 * std::uniform_real_distribution<double>(0, 1)(rng);
-    const double y = -0.18 + 0.36 * std::uniform_real_distribution<double>(0, 1)(rng);
-    o.at = {x, y};
+    // A free place: 10 cm from where every other was put (the robot moves them little).
+    for (int tries = 0; tries < 100; ++tries) {
+      const double x = 0.38 + 0.2 * std::uniform_real_distribution<double>(0, 1)(rng);
+      const double y = -0.18 + 0.36 * std::uniform_real_distribution<double>(0, 1)(rng);
+      o.at = {x, y};
+      if (std::all_of(on_table.begin(), on_table.end(),
+                      [&](const auto& other) { return (other.second - o.at).norm() > 0.1; })) {
+        break;
+      }
+    }
     return o;
   };
   for (int i = 0; i < 2; ++i) {
     s.objects.push_back(object());
     s.objects.back().at = {0.45, i == 0 ? -0.12 : 0.12};
-    on_table.push_back(s.objects.back().id);
+    on_table.emplace_back(s.objects.back().id, s.objects.back().at);
   }
   for (double t = 60; t < s.duration_s; t += std::uniform_real_distribution<double>(40, 160)(rng)) {
     sim::Event e;
@@ -84,12 +92,12 @@ sim::Scenario soak_scenario(double hours, std::uint32_t seed) {
     if (on_table.size() >= 3 || (on_table.size() >= 1 && rng() % 3 == 0)) {
       const std::size_t k = rng() % on_table.size();
       e.kind = sim::Event::Kind::RemoveObject;
-      e.id = on_table[k];
+      e.id = on_table[k].first;
       on_table.erase(on_table.begin() + static_cast<std::ptrdiff_t>(k));
     } else {
       e.kind = sim::Event::Kind::AddObject;
       e.object = object();
-      on_table.push_back(e.object.id);
+      on_table.emplace_back(e.object.id, e.object.at);
     }
     s.events.push_back(e);
   }
