@@ -48,7 +48,8 @@ TEST(HostileEnvironment, DevicesAndFifosAsInputsAreRefusedByKind) {
   const std::string dir = fresh_dir("osm_hostile_fifo");
   const std::string fifo = dir + "/pipe.yaml";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  expect_refused(osm("run /dev/zero"), "/dev/zero: cannot read the scenario: it is a character device");
+  expect_refused(osm("run /dev/zero"),
+                 "/dev/zero: cannot read the scenario: it is a character device");
   expect_refused(osm("run " + fifo), fifo + ": cannot read the scenario: it is a FIFO");
   expect_refused(osm("replay " + fifo), fifo + ": cannot read the trace: it is a FIFO");
   expect_refused(osm("token-test --items /dev/zero"), "/dev/zero: cannot read the items");
@@ -61,8 +62,8 @@ TEST(HostileEnvironment, DevicesAndFifosAsInputsAreRefusedByKind) {
 TEST(HostileEnvironment, AFifoAsTheScenarioARunComesAfterIsRefusedWithTheLine) {
   const std::string dir = fresh_dir("osm_hostile_after");
   ASSERT_EQ(mkfifo((dir + "/first.yaml").c_str(), 0600), 0);
-  const std::string second =
-      osm_tools_test::write_temp("osm_hostile_after/second.yaml", "after: first.yaml\nduration: 1\n");
+  const std::string second = osm_tools_test::write_temp("osm_hostile_after/second.yaml",
+                                                        "after: first.yaml\nduration: 1\n");
   expect_refused(osm("run " + second), second + ":1: field 'after': ");
 }
 
@@ -148,8 +149,7 @@ TEST(HostileEnvironment, TooFewFileDescriptorsForTheWorkersIsAMessage) {
   ASSERT_NE(bin, nullptr);
   const Result r = shell("ulimit -n 12; " + std::string(bin) + " run " + dir + " --jobs 8");
   EXPECT_TRUE(r.status == 0 || r.status == 2) << r.out;
-  EXPECT_NE(r.out.find("file descriptors allowed (ulimit -n): 2 at once, not 8"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("file descriptors allowed (ulimit -n): 2 at once, not 8"), std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("terminate"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("SIG"), std::string::npos) << r.out;
@@ -178,7 +178,8 @@ TEST(HostileEnvironment, AFileSizeLimitIsAWriteErrorNotASignal) {
 // the file had; the link stays a link.
 TEST(HostileEnvironment, ALinkedOutputIsWrittenThroughTheLinkKeepingItsMode) {
   const std::string dir = fresh_dir("osm_hostile_link");
-  const std::string scenario = osm_tools_test::write_temp("osm_hostile_link/s.yaml", kQuickScenario);
+  const std::string scenario =
+      osm_tools_test::write_temp("osm_hostile_link/s.yaml", kQuickScenario);
   const std::string target = osm_tools_test::write_temp("osm_hostile_link/kept.jsonl", "old\n");
   ASSERT_EQ(chmod(target.c_str(), 0640), 0);
   fs::create_symlink(target, dir + "/trace.jsonl");
@@ -256,6 +257,32 @@ TEST(HostileEnvironment, ABagThatCannotBeWrittenIsAMessageAndTheOldFileStays) {
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
   }
+}
+
+// A video onto a full disk, or past a file-size limit: OpenCV's writer says nothing, so the video
+// is read back before it counts — a message, exit 2, the old file kept, no temporary file left.
+TEST(HostileEnvironment, AVideoThatCannotBeWrittenWholeIsAMessageAndTheOldFileStays) {
+  const std::string dir = fresh_dir("osm_hostile_video");
+  const std::string scenario = osm_tools_test::write_temp(  // 5 s: 50 frames, some 60 KB
+      "osm_hostile_video/s.yaml",
+      "duration: 5\nscene:\n  objects:\n    - {id: a, shape: sphere, radius: 0.03, at: [0.4, "
+      "0]}\n");
+  expect_refused(osm("run " + scenario + " --video /dev/full --quiet"),
+                 "cannot write the video /dev/full");
+  const std::string video = osm_tools_test::write_temp("osm_hostile_video/run.mp4", "old\n");
+  const char* bin = std::getenv("OSM_BIN");
+  ASSERT_NE(bin, nullptr);
+  const Result limited = shell("ulimit -f 16; " + std::string(bin) + " run " + scenario +
+                               " --video " + video + " --quiet");
+  expect_refused(limited, "the video " + video);
+  EXPECT_TRUE(slurp(video) == "old\n") << "the old file was changed";
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_EQ(e.path().filename().string().find("osm-video-"), std::string::npos) << e.path();
+  }
+  // And whole, it is a video: at the target, the temporary file gone.
+  const Result whole = osm("run " + scenario + " --video " + video + " --quiet");
+  EXPECT_EQ(whole.status, 0) << whole.out;
+  EXPECT_GT(fs::file_size(video), 1000u);
 }
 
 }  // namespace

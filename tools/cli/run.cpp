@@ -229,6 +229,7 @@ int run_file(const RunRequest& r) {
     }
     const sim::RunReport report = sim::run_scenario(scenario, model, options);
     if (pictures.report) pictures.report->finish(report);
+    if (pictures.video) pictures.video->finish();  // a video not written whole: exit 2
     if (bag && !bag->finish()) return 2;
     // A trace that could not be written whole (a full disk, /dev/full) is an error, not a pass,
     // and leaves what was at its path before.

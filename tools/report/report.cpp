@@ -232,7 +232,7 @@ void Report::frame(Tick taken, const cv::Mat& overlaid) {
 }
 
 void Report::finish(const sim::RunReport& run) {
-  video_.close();
+  video_.finish();
   if (tree_changed_ >= 0) snapshot(tree_changed_);
   for (const auto& [res, held] : holding_) {
     resources_.push_back("[" + json_text(res) + "," + std::to_string(held.first) + "," +
