@@ -285,4 +285,25 @@ TEST(HostileEnvironment, AVideoThatCannotBeWrittenWholeIsAMessageAndTheOldFileSt
   EXPECT_GT(fs::file_size(video), 1000u);
 }
 
+// Limits whose byte counts would overflow (to 0, refusing every scenario) are refused as usage;
+// a scenario named *.yml in a batch folder is said, not silently left out.
+TEST(HostileEnvironment, OverflowingLimitsAreRefusedAndAYmlFileIsSaid) {
+  const std::string dir = fresh_dir("osm_hostile_limits");
+  const std::string scenario =
+      osm_tools_test::write_temp("osm_hostile_limits/s.yaml", kQuickScenario);
+  for (const char* option : {"--max-scenario-kb 18014398509481984", "--max-trace-mb 1e15"}) {
+    const Result r = osm("run " + scenario + " --quiet " + option);
+    EXPECT_EQ(r.status, 2) << option << "\n" << r.out;
+    EXPECT_NE(r.out.find("must be from 1 to 1048576"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(osm("run " + scenario + " --quiet --max-scenario-kb 1048576").status, 0);
+  osm_tools_test::write_temp("osm_hostile_limits/other.yml", kQuickScenario);
+  const Result batch = osm("run " + dir);
+  EXPECT_EQ(batch.status, 0) << batch.out;
+  EXPECT_NE(batch.out.find("skipped " + dir + "/other.yml: scenarios are named *.yaml"),
+            std::string::npos)
+      << batch.out;
+  EXPECT_NE(batch.out.find("1 scenarios: 1 passed"), std::string::npos) << batch.out;
+}
+
 }  // namespace

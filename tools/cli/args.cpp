@@ -71,7 +71,7 @@ std::optional<double> number(const std::string& v, std::string& why) {
 
 std::string shown(double x) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
+  std::snprintf(text, sizeof text, "%.12g", x);
   return text;
 }
 

@@ -45,7 +45,8 @@ constexpr const char* kUsage =
     "                 unmet expectation again as '@failed LINE' and the last line as\n"
     "                 '@summary LINE' (what osm run DIR reads of each run)\n"
     "  --max-objects N, --max-scenario-kb N, --max-trace-mb N\n"
-    "                 limits (default 100 objects, 1024 KB, 512 MB): a scenario past one is\n"
+    "                 limits (default 100 objects, 1024 KB, 512 MB; at most 1048576 KB and\n"
+    "                 1048576 MB): a scenario past one is\n"
     "                 refused, a run whose trace passes it stops, each with exit status 2\n"
     "  --report DIR   write an HTML report of the run to DIR/index.html (frames in DIR/frames,\n"
     "                 the run's video in DIR/video.mp4)\n"
@@ -289,8 +290,9 @@ int run(std::span<const std::string_view> args) {
   app.add_option("--junit", batch.junit);
   app.add_option("--seed", r.seed)->check(at_least(0));
   app.add_option("--max-objects", r.limits.max_objects)->check(at_least(1));
-  app.add_option("--max-scenario-kb", max_scenario_kb)->check(at_least(1));
-  app.add_option("--max-trace-mb", max_trace_mb)->check(at_least(1));
+  // (Bounded so that the byte counts they make fit: 1 GiB of scenario, 1 TiB of trace.)
+  app.add_option("--max-scenario-kb", max_scenario_kb)->check(within(1, 1 << 20));
+  app.add_option("--max-trace-mb", max_trace_mb)->check(within(1, 1 << 20));
   app.add_option("--jobs", batch.jobs)->check(at_least(1));
   std::string shard;
   app.add_option("--shard", shard);

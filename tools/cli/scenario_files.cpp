@@ -49,6 +49,8 @@ ScenarioFiles scenario_files_below(const std::string& dir) {
         out.files.push_back(path);
       } else if (scenario) {
         out.skipped.push_back(path + ": " + file_kind(entry.st_mode) + ", not a regular file");
+      } else if (name.ends_with(".yml") && S_ISREG(entry.st_mode)) {
+        out.skipped.push_back(path + ": scenarios are named *.yaml");  // a slip worth a word
       }
     }
     ::closedir(d);
