@@ -294,8 +294,8 @@ TEST_F(RosBackend, TwoNamespacedRobotsShareAMasterAndEachMovesOnlyByItsOwnComman
   const pid_t two = ros_test::start({bin, "sim-node", "--free-running", scenario, "__ns:=robot2"},
                                     scratch("ros-robot2.log"));
   // Two controllers at once, each commanding its own robot.
-  auto other = std::async(std::launch::async,
-                          [] { return client("'robot2:shoulder_yaw=-2.0,elbow=1.0'"); });
+  auto other =
+      std::async(std::launch::async, [] { return client("'robot2:shoulder_yaw=-2.0,elbow=1.0'"); });
   const auto first = client("'robot1:shoulder_yaw=-1.0'");
   const auto second = other.get();
   osm_tools_test::Result r{first.status != 0 ? first.status : second.status,
@@ -410,6 +410,16 @@ TEST_F(RosBackend, RvizShowsTheRobotModelAndTheObjectSchemas) {
   const pid_t xvfb = ros_test::start({"Xvfb", ":" + std::to_string(display), "-screen", "0",
                                       "1024x768x24", "-fbdir", screen, "-nolisten", "tcp"},
                                      scratch("xvfb.log"));
+  const std::string socket = "/tmp/.X11-unix/X" + std::to_string(display);
+  for (int i = 0; i < 400 && !std::filesystem::exists(socket); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // until it listens, ≤ 20 s
+  }
+  if (!std::filesystem::exists(socket)) {
+    ::kill(-xvfb, SIGKILL);
+    int raw = 0;
+    ::waitpid(xvfb, &raw, 0);
+    GTEST_SKIP() << "Xvfb could make no display here: " << slurp(scratch("xvfb.log"));
+  }
   ASSERT_EQ(osm_tools_test::shell(std::string(kSetParam) + "'/use_sim_time', True)\"").status, 0);
   const pid_t node = ros_test::start({bin, "sim-node"}, scratch("rviz-node.log"));
   const std::string rviz_log = scratch("rviz.log");
