@@ -32,12 +32,11 @@ class ParameterTable {
   }
   template <class T>
   std::optional<T> find(Parameter<T> p) const {
-    const std::optional<double> v = find(p.name);
-    if (!v) return std::nullopt;
     if constexpr (std::is_same_v<T, bool>) {
-      return *v != 0;
+      const std::optional<double> v = find(p.name);
+      return v ? std::optional<bool>(*v != 0) : std::nullopt;
     } else {
-      return *v;
+      return find(p.name);
     }
   }
 

@@ -25,7 +25,10 @@ test('scenario_fields', scenario_fields_test, suite : 'scenarios', protocol : 'g
 acts_test = executable('acts_test', 'acts_test.cpp',
   dependencies : [sim_dep, behaviors_dep, gtest],
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
-test('acts', acts_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800)
+# (Sanitized: the refusals and unpiling, not the push, turn and pile sweeps over directions,
+# angles and boards.)
+test('acts', acts_test, suite : 'scenarios', protocol : 'gtest', timeout : 1800,
+  args : sanitized ? ['--gtest_filter=*OutOfReach*:*Circle*:*TopOfAStack*'] : [])
 # What people say (scenarios/language/corpus.txt): every kind on random boards, and the
 # behaviours any wording must keep. (Sanitized: the named behaviours, not the sample of kinds.)
 language_corpus_test = executable('language_corpus_test', 'language_corpus_test.cpp',

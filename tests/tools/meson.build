@@ -1,7 +1,10 @@
 cli_test = executable('tools_cli_test', 'cli_test.cpp', dependencies : gtest,
   cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('cli', cli_test, suite : 'tools', protocol : 'gtest', depends : osm_exe,
-  env : {'OSM_BIN' : osm_exe.full_path()}, timeout : 600)
+  env : {'OSM_BIN' : osm_exe.full_path()}, timeout : 600,
+  # (Sanitized: not the language and placement benchmarks' runs, which only time code the
+  # other suites run under the sanitizers.)
+  args : sanitized ? ['--gtest_filter=-*LanguageBenchmark*:*PlacementBenchmark*'] : [])
 scenario_tools_test = executable('tools_scenario_tools_test', 'scenario_tools_test.cpp',
   dependencies : gtest, cpp_args : ['-DOSM_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('scenario_tools', scenario_tools_test, suite : 'tools', protocol : 'gtest', depends : osm_exe,
