@@ -782,7 +782,7 @@ Understood understand(const ParseNode& utterance) {
   }
   if (form == "Stop") {  // "never mind the blue circle, just tap the green one": then the act
     u.stop = true;
-    if (const ParseNode* a = core.child("Act")) act(*a, u);
+    if (const ParseNode* a = core.child("Act"); a && act(*a, u)) link(u.sequence);
     return u;
   }
   if (form == "Repeat") {

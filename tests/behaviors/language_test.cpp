@@ -144,6 +144,17 @@ TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannot
       << "the reference has said why already";
 }
 
+// "Never mind, pick it up": what runs is withdrawn and the act that follows is made, its "it"
+// bound to what was said before it — or, with nothing said before, asked about.
+TEST_F(Language, NeverMindThenAnActOnItBindsItToWhatWasSaidBefore) {
+  EXPECT_EQ(reply("never mind, pick it up", 2.5),
+            (std::vector<std::string>{"I don't know what you mean by it"}));
+  EXPECT_EQ(count("\"motivation\":\"social\",\"score\""), 0u);
+  EXPECT_EQ(reply("touch the red ball", 1.0), (std::vector<std::string>{"okay"}));
+  EXPECT_EQ(reply("never mind, pick it up", 2.5), (std::vector<std::string>{"okay"}));
+  EXPECT_EQ(count("\"motivation\":\"social\",\"score\""), 2u);
+}
+
 // "Move the red ball to the left." … "No, to the right." (thesis §5.2.2): the running request
 // is withdrawn — its place, a location schema labelled "left", goes with it — and made again
 // with a place labelled "right"; the withdrawn request's end is not reported as a failure.
