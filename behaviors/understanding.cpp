@@ -773,6 +773,7 @@ Understood understand(const ParseNode& utterance) {
   if (form == "Correction") {
     const ParseNode& c = innermost(top);
     if (c.child("Directive")) {  // "no, scratch that, touch the blue one": a request anew
+      u.stop = true;  // instead of what runs ("never mind, put it back")
       if (requests_in_order({c.child("Directive")}, u, false)) link(u.sequence);
       return u;
     }

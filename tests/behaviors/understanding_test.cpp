@@ -517,6 +517,11 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   // "never mind x, just …": what runs is withdrawn, and the act that follows is done
   EXPECT_EQ(requests("never mind the blue circle, just tap the green square"),
             (V{"Tap(the green square)", "stop"}));
+  // "…, never mind, …": the act before it taken back; at the start, what runs is withdrawn
+  EXPECT_EQ(requests("touch the red square, oh never mind, touch the blue circle instead"),
+            V{"Tap(the blue circle)"});
+  EXPECT_EQ(requests("never mind, tap it"), (V{"Tap(it)", "stop"}));
+  EXPECT_EQ(requests("no, scratch that, touch the blue one"), (V{"Tap(the blue one)", "stop"}));
   {  // "… but leave the small one alone": an exception to the act, whatever its verb
     const ParseResult left = trisk().parse("touch the red squares but leave the small one alone");
     ASSERT_TRUE(left.ok()) << left.message;
