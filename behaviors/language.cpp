@@ -60,6 +60,9 @@ struct Conversation {
   std::vector<ProcessId> withdrawn;  // roots a correction cancelled: their end is not reported
   std::size_t answered = 0;          // social results looked at
   std::optional<Request> last;       // the last request made, its objects bound
+  // Its noun phrase picked out no one object ("I don't know which one you mean by the red one:
+  // there is a square and a circle"): the next phrase alone completes it ("the circle").
+  bool last_unresolved = false;
   std::vector<Phrase> said;          // the last utterance's noun phrases, for "the blue one"
   // What the robot asked back ("the red circle or the blue square?"): the meaning the answer
   // completes, the phrase it is for, and the objects it could be.
@@ -563,6 +566,12 @@ void put_back_before_the_next(std::vector<Request>& sequence, bool last_too) {
   }
 }
 
+// `r` is the last request made.
+void made(Conversation& c, const Request& r) {
+  c.last = r;
+  c.last_unresolved = false;
+}
+
 // Starts the first request of a sequence and keeps the rest for after it.
 std::string start(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
   Conversation::Running r;
@@ -570,7 +579,7 @@ std::string start(ProcessRef self, Trisk* t, Conversation& c, const Understood& 
   r.rest.assign(u.sequence.begin() + 1, u.sequence.end());
   if (!r.current.objects.empty()) r.said[r.current.clause] = r.current.objects.front();
   r.root = request(self, t, r.current);
-  c.last = r.current;
+  made(c, r.current);
   c.running.push_back(std::move(r));
   return u.note.empty() ? "okay" : u.note;
 }
@@ -598,7 +607,7 @@ std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood
   }
   if (u.corrected_place) correct_place(*u.corrected_place, r.current);
   r.root = request(self, t, r.current);
-  c.last = r.current;
+  made(c, r.current);
   return "okay";
 }
 
@@ -642,6 +651,15 @@ std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood&
 // Acts on an understood utterance; what to say back.
 std::string act(ProcessRef self, Trisk* t, Conversation& c, Understood u);
 
+// Whether the last request's noun phrase has picked out no one object: it said which ones it
+// could be, or, still running, it is still looking.
+bool unresolved(const Conversation& c) {
+  if (c.last_unresolved) return true;
+  if (c.running.empty()) return false;
+  const Conversation::Running& r = c.running.back();
+  return !r.current.objects.empty() && !r.resolved.contains(r.current.clause);
+}
+
 // "Again", "now the blue one", "do the same with the blue square", or the answer to what the
 // robot asked: the meaning it completes.
 std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u) {
@@ -661,11 +679,18 @@ std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u)
   }
   c.asked.reset();
   if (!c.last) return u.repeat ? "I haven't done anything yet" : "what should I do with it?";
+  if (!u.repeat && !u.objects_alone.empty() && u.objects_alone.front().anaphor == Anaphor::None &&
+      unresolved(c)) {  // "pick up the red one" … "the circle": the red circle
+    Understood completed;
+    completed.correction = u.objects_alone.front();
+    completed.correction->one = true;  // it keeps what the phrase before said and it does not
+    return correct(self, t, c, completed);
+  }
   Request again = *c.last;
   again.clause = 0;
   if (!u.objects_alone.empty()) {  // with these objects instead
     Phrase p = u.objects_alone.front();
-    if (p.one && p.anaphor == Anaphor::None && !again.objects.empty() &&
+    if ((p.one || c.last_unresolved) && p.anaphor == Anaphor::None && !again.objects.empty() &&
         !again.objects.front().text.empty()) {
       p = inherit(p, again.objects.front());
     }
@@ -779,7 +804,7 @@ bool next_request(ProcessRef self, Trisk* t, Conversation& c, Conversation::Runn
     if (r.fragment == kSetDown && held_object(self.belief()) != r.bound.front()) continue;
     seq.said[r.clause] = r.objects.front();
     seq.root = request(self, t, r);
-    c.last = r;
+    made(c, r);
     return true;
   }
   return false;
@@ -807,6 +832,7 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
     }
     if (!r.achieved && r.why.kind == Failure::Kind::Reply) {
       say(self, words(r.why));  // a reference found nothing: its reply is said as it is
+      c.last_unresolved = true;
     } else if (!r.achieved) {
       say(self, "I can't do that: " + why_for_a_person(r.why));
       // Giving up, the hand goes home: out of the camera's view of the table, so what became

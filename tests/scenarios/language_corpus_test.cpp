@@ -85,6 +85,18 @@ TEST(Language, APronounWithTwoCandidatesAsksAndWaitsForTheAnswer) {
                 82);
 }
 
+// "Pick up the red one" (a square and a circle are red) … "the circle": the phrase alone
+// completes the one that picked out no one object, said while the robot still looks and after it
+// said which ones it could be.
+TEST(Language, APhraseAloneCompletesOneThatPickedOutNoOneObject) {
+  expect_passes(said("pick up the red one // the circle",
+                     "[{lifted: large_red_circle}, {never: {lifted: large_red_square}}]"),
+                87);
+  expect_passes(said("touch the green one // the square",
+                     "[{touched: [large_green_square], only: true}]"),
+                88);
+}
+
 TEST(Language, DontTouchTouchesNothing) {
   for (const char* text : {"Don't touch the red circle.", "please do not touch the blue square",
                            "never touch the yellow circle"}) {
