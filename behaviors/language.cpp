@@ -690,7 +690,7 @@ std::string follow_up(ProcessRef self, Trisk* t, Conversation& c, Understood& u)
   again.clause = 0;
   if (!u.objects_alone.empty()) {  // with these objects instead
     Phrase p = u.objects_alone.front();
-    if ((p.one || c.last_unresolved) && p.anaphor == Anaphor::None && !again.objects.empty() &&
+    if (p.one && p.anaphor == Anaphor::None && !again.objects.empty() &&
         !again.objects.front().text.empty()) {
       p = inherit(p, again.objects.front());
     }
