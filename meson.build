@@ -16,8 +16,8 @@ if get_option('b_sanitize').contains('address') and cxx.get_id() == 'gcc'
   add_project_arguments('--param=asan-stack=0', language : 'cpp')
 endif
 # UBSan without its `null` and `alignment` checks: they instrument every member access and
-# reference binding and made the sanitizer build's compile take twice as long (the behaviors'
-# files: 21 s -> 7.4 s each); a null dereference still faults and AddressSanitizer reports it with
+# reference binding and made the sanitizer build's files take two to three times as long to
+# compile (behaviors/meaning.cpp: 21 s, 7.4 s without); a null dereference still faults and AddressSanitizer reports it with
 # its stack, and x86-64 reads unaligned data (docs/reliability.md "Sanitizers").
 if get_option('b_sanitize').contains('undefined')
   add_project_arguments('-fno-sanitize=alignment,null', language : 'cpp')

@@ -151,7 +151,9 @@ TEST_F(Language, NeverMindThenAnActOnItBindsItToWhatWasSaidBefore) {
             (std::vector<std::string>{"I don't know what you mean by it"}));
   EXPECT_EQ(count("\"motivation\":\"social\",\"score\""), 0u);
   EXPECT_EQ(reply("touch the red ball", 1.0), (std::vector<std::string>{"okay"}));
+  EXPECT_EQ(count("told to stop"), 0u);
   EXPECT_EQ(reply("never mind, pick it up", 2.5), (std::vector<std::string>{"okay"}));
+  EXPECT_GT(count("told to stop"), 0u) << "the touch, still running, withdrawn";
   EXPECT_EQ(count("\"motivation\":\"social\",\"score\""), 2u);
 }
 
