@@ -7,7 +7,7 @@
 // at a dozen pixels, where silhouettes alone do not. The top's height is measured where the
 // side below it reaches the table in plain view: the ray through the top's near edge passes
 // above the side's foot at that height — or, for an object on another whose top it hides, where
-// the side of the one below reaches the table.
+// the side of the one below reaches the table; for one on a larger top, on that top.
 #pragma once
 #include <Eigen/Geometry>
 #include <optional>
@@ -26,10 +26,11 @@ struct TopFace {
 // The region's top, if its colour shows shading and it has a lit part apart from a shaded one.
 std::optional<TopFace> top_face(const Segmenter& segmenter, const Region& region);
 
-// Whether the region's top is hidden by an object standing on it: its colour shows shading, at
-// least `hidden_share` of it is in shade, and another region meets its upper edge in most of its
-// middle columns (the foot of the one on it). Its few lit pixels are corners of its top left
-// uncovered: they tell neither its shape nor its width.
+// Whether the region's top is hidden by an object standing on it: its colour shows shading,
+// another region meets its upper edge in most of its middle columns (the foot of the one on it),
+// and at least `hidden_share` of it is in shade or its top shows on both sides of that one's foot
+// (a smaller object on it). Its lit pixels are corners or a rim of its top left uncovered: they
+// tell neither its shape nor its width.
 bool top_covered(const Segmenter& segmenter, const Region& region, double hidden_share);
 
 // How high the top is above what the object stands on, and how high that is.
@@ -42,9 +43,11 @@ struct TopHeight {
 // at once the side of another region — no top of that one between them: this object hides it,
 // standing on it; a reported region, of another colour that shows shading — that one is
 // measured the same way down to its own foot (and so on down a pile), and the object stands on
-// its top. A foot against another's lit top is hidden by a
-// nearer object, or stands on a larger one: not measured. The median of the columns' tops and of
-// their supports; the support only where most of the columns stand on a pile.
+// its top. A foot against another's lit top stands on that larger top when it shows on both
+// sides of the object further back than the foot — the larger one is measured down to its own
+// foot, and the object stands on its top; else a nearer object hides the foot: not measured.
+// The median of the columns' tops and of their supports; the support only where most of the
+// columns stand on a pile.
 std::optional<TopHeight> top_height(const Segmenter& segmenter, const Region& region,
                                     const hal::Intrinsics& k, const Eigen::Isometry3d& camera,
                                     double support);

@@ -188,8 +188,13 @@ void Vision::expect_at(ProcessId tracker, const Eigen::Vector3d& table) {
 
 void Vision::set_support(ProcessId tracker, double height) {
   if (auto it = tracks_.find(tracker); it != tracks_.end()) {
-    it->second.last.table.z() += height - it->second.support;  // expected on the new plane
-    it->second.support = height;
+    Track& t = it->second;
+    if (height == t.support) return;
+    // Expected on the new plane: its region of the newest frame seen there (the same pixels
+    // seen standing on a pile are further along their rays), else where it was, raised.
+    t.last.table = t.seen == frame_tick_ ? located_on(t.last, height)
+                                         : t.last.table + Eigen::Vector3d(0, 0, height - t.support);
+    t.support = height;
   }
 }
 

@@ -76,8 +76,8 @@ class Vision {
   const Track* track(ProcessId tracker) const;
   // The object moved out of sight (in the hand): claim its region near `table` from now on.
   void expect_at(ProcessId tracker, const Eigen::Vector3d& table);
-  // Its object stands `height` above the table (put on another object): sightings are located on
-  // that plane for it.
+  // Its object stands `height` above the table (put on another object, or seen on a pile):
+  // sightings are located on that plane for it, and its newest region is expected there.
   void set_support(ProcessId tracker, double height);
 
   const Segmenter& segmenter() const { return segmenter_; }

@@ -277,6 +277,63 @@ TEST_F(Perception, AnObjectOnAnotherIsSeenStandingOnItsTop) {
   }
 }
 
+// §4.7.2: a smaller object standing on a larger one shows its side's foot against the larger
+// one's lit top, which shows on both sides of it further back — a nearer object's top, hiding
+// the foot of one behind it, ends at that foot. The smaller one is seen standing on the larger
+// one's top; the larger one's top, mostly covered, tells nothing of its shape (a square one is
+// not taken for round). A small block behind a larger one, on the table, stays on the table.
+TEST_F(Perception, ASmallerObjectOnALargerOneIsSeenStandingOnItsTop) {
+  const Eigen::Vector3d small(0.03, 0.03, 0.03);
+  body.scene().add_object({.id = "under", .color = "white", .at = {0.45, -0.1}});
+  body.scene().add_object(
+      {.id = "top", .size = small, .color = "red", .at = {0.45, -0.1}, .bottom = 0.0501});
+  body.scene().add_object({.id = "under2", .color = "blue", .at = {0.5, 0.12}, .yaw = 0.3});
+  body.scene().add_object({.id = "top2",
+                           .size = small,
+                           .color = "yellow",
+                           .at = {0.505, 0.115},
+                           .yaw = -0.2,
+                           .bottom = 0.0501});
+  body.scene().add_object({.id = "front", .color = "green", .at = {0.40, -0.3}});
+  body.scene().add_object({.id = "behind", .size = small, .color = "red", .at = {0.45, -0.3}});
+  run(3.0);
+  EXPECT_EQ(objects().size(), 6u);
+  for (const char* id : {"top", "top2"}) {
+    const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
+    ASSERT_GT(truth.z(), 0.06) << id << " stands on the larger block";
+    const Schema* s = tracking(id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_NEAR(support_of(engine.belief(), s->id), 0.05, 0.01) << id;
+    EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01) << id;
+  }
+  for (const char* id : {"under", "under2"}) {
+    const Schema* s = tracking(id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_NE(text(*s, "shape"), "cylinder") << id << "'s covered top is not taken for round";
+  }
+  const Schema* behind = tracking("behind");
+  ASSERT_NE(behind, nullptr);
+  EXPECT_NEAR(support_of(engine.belief(), behind->id), 0.0, 0.005) << "it stands on the table";
+}
+
+// §4.7.2: seen standing on a pile, the same pixels are further along their rays: the tracker
+// expects its object there from then on. Without it, the top of a three-high pile, 10 cm up,
+// was taken for a new object every time it was seen so, and its schemas came and went.
+TEST_F(Perception, TheTopOfAThreeHighPileStaysOneObject) {
+  body.scene().add_object({.id = "bottom", .color = "white", .at = {0.52, -0.08}});
+  body.scene().add_object({.id = "middle", .color = "green", .at = {0.52, -0.08}, .bottom = 0.0501});
+  body.scene().add_object({.id = "top", .color = "blue", .at = {0.52, -0.08}, .bottom = 0.1002});
+  run(6.0);
+  EXPECT_EQ(objects().size(), 3u);
+  const Schema* top = tracking("top");
+  ASSERT_NE(top, nullptr);
+  EXPECT_EQ(text(*top, "color"), "blue");
+  EXPECT_NEAR(support_of(engine.belief(), top->id), 0.10, 0.01);
+  EXPECT_LT((location(*top)->head<2>() - body.scene().object("top")->pose.translation().head<2>())
+                .norm(),
+            0.01);
+}
+
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {
   int n = 0;
   for (double x = 0.30; x <= 0.701; x += 0.1) {
