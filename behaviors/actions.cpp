@@ -350,9 +350,15 @@ Behavior ShapeForGrasp(ProcessRef self, Trisk* t) {
 }
 
 // Lets go of the object put down: the fingers opened just `grasp_margin` past its width, no
-// wider, for the neighbours it stands among (OpenHand opens them all the way).
+// wider, for the neighbours it stands among (OpenHand opens them all the way). Let go of without
+// being felt coming to rest since it was grasped, it came down onto the table
+// (`support_in_hand`): that is its support now, not the pile it was lifted off.
 Behavior LetGo(ProcessRef self, Trisk* t) {
-  const double width = seen_width(self.belief(), self.binding(0));
+  const SchemaId obj = self.binding(0);
+  const double width = seen_width(self.belief(), obj);
+  // (Written first: the put is done, and this ends, once the object is seen let go.)
+  const double onto = support_in_hand(self.belief(), obj);
+  if (support_of(self.belief(), obj) != onto) self.write(obj, kSupport, onto);
   co_return co_await AwaitHand(
       t->robot.hand.open_to(opening_for(*t, width, t->actions.grasp_margin)));
 }

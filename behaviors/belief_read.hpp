@@ -43,6 +43,16 @@ inline double support_of(const BeliefContext& b, SchemaId s) {
   return number_of(b, s, kSupport).value_or(0.0);
 }
 
+// What an object in the hand comes down onto: the support written since it was grasped (it was
+// felt coming to rest there), else the table — what it stood on before says nothing of where it
+// has been carried.
+inline double support_in_hand(const BeliefContext& b, SchemaId s) {
+  const Schema* o = b.schema(s);
+  const HistoryEntry* support = o ? o->history.latest(kSupport) : nullptr;
+  const HistoryEntry* held = o ? o->history.latest(kHeld) : nullptr;
+  return support && held && support->tick >= held->tick ? support_of(b, s) : 0.0;
+}
+
 // The object schema whose location is nearest `p` and within `within` metres.
 inline SchemaId nearest_object(const BeliefContext& b, const Eigen::Vector3d& p, double within) {
   SchemaId best = kNoSchema;

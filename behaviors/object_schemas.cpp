@@ -288,8 +288,10 @@ void locate(ProcessRef self, Trisk* t, SchemaId me, Sighting seen, const vision:
     if (const auto h = vision::top_height(segmenter, *region, intr, cam, support)) {
       self.write(me, kVisualHeight, h->height);
       // Seen standing on a pile (a person's, or one the robot did not make): what it stands
-      // on, from the pixels — the plane it is located on from now on.
-      if (std::abs(h->support - support) > t->config.pile_seen) {
+      // on, from the pixels — the plane it is located on from now on. (In the hand it stands on
+      // nothing: what shows below it is what it is carried over.)
+      if (std::abs(h->support - support) > t->config.pile_seen &&
+          !self.belief().schema(me)->history.is_true(kHeld)) {
         support = h->support;
         self.write(me, kSupport, support);
       }

@@ -75,10 +75,12 @@ bool held(const BeliefContext& b, SchemaId obj) {
 
 // Whether the object rests (its centre less than `resting_above` over its support) within
 // `at_location` of the place on the table: an object that slipped out of the hand over the place
-// is last believed in the air, not at it.
+// is last believed in the air, not at it. In the hand, over what it comes down onto: taken to be
+// over the pile it was lifted off, a token held anywhere below 15 cm was let go of.
 bool resting_at(const Trisk& t, const BeliefContext& b, SchemaId obj, SchemaId place) {
   const auto at = location_of(b, obj), there = location_of(b, place);
-  return at && there && at->z() - support_of(b, obj) < t.actions.resting_above &&
+  const double support = held(b, obj) ? support_in_hand(b, obj) : support_of(b, obj);
+  return at && there && at->z() - support < t.actions.resting_above &&
          (*at - *there).head<2>().norm() < t.actions.at_location;
 }
 
