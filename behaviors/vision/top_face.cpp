@@ -68,7 +68,8 @@ bool top_covered(const Segmenter& segmenter, const Region& region, double hidden
     int y = region.y0;
     while (y <= region.y1 && !segmenter.contains(region, x, y)) ++y;
     const Region* above = y <= region.y1 ? segmenter.region_at(x, y - 1) : nullptr;
-    if (above != nullptr && above->label != region.label) met.emplace_back(above, Vector2d(x, y - 1));
+    if (above != nullptr && above->label != region.label)
+      met.emplace_back(above, Vector2d(x, y - 1));
   }
   if (columns == 0 || 2 * static_cast<int>(met.size()) <= columns) return false;
   if (region.top_area <= (1.0 - hidden_share) * region.area) return true;

@@ -45,6 +45,15 @@ struct Perception : TriskWorld {
     }
     return best;
   }
+  // That the object tracking `id` is believed to stand `support` above the table (within 1 cm)
+  // and is located within 1 cm of where it is.
+  void expect_seen_standing(const std::string& id, double support) const {
+    const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
+    const Schema* s = tracking(id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_NEAR(support_of(engine.belief(), s->id), support, 0.01) << id;
+    EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01) << id;
+  }
   static std::string text(const Schema& s, const char* field) {
     const HistoryEntry* e = s.history.latest(field);
     const std::string* v = e ? std::get_if<std::string>(&e->attribute()->value) : nullptr;
@@ -268,12 +277,9 @@ TEST_F(Perception, AnObjectOnAnotherIsSeenStandingOnItsTop) {
   run(3.0);
   EXPECT_EQ(objects().size(), 4u);
   for (const char* id : {"top", "top2"}) {
-    const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
-    ASSERT_GT(truth.z(), 0.07) << id << " stands on the other block";
-    const Schema* s = tracking(id);
-    ASSERT_NE(s, nullptr) << id;
-    EXPECT_NEAR(support_of(engine.belief(), s->id), 0.05, 0.01) << id;
-    EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01) << id;
+    ASSERT_GT(body.scene().object(id)->pose.translation().z(), 0.07)
+        << id << " stands on the other";
+    expect_seen_standing(id, 0.05);
   }
 }
 
@@ -299,12 +305,9 @@ TEST_F(Perception, ASmallerObjectOnALargerOneIsSeenStandingOnItsTop) {
   run(3.0);
   EXPECT_EQ(objects().size(), 6u);
   for (const char* id : {"top", "top2"}) {
-    const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
-    ASSERT_GT(truth.z(), 0.06) << id << " stands on the larger block";
-    const Schema* s = tracking(id);
-    ASSERT_NE(s, nullptr) << id;
-    EXPECT_NEAR(support_of(engine.belief(), s->id), 0.05, 0.01) << id;
-    EXPECT_LT((location(*s)->head<2>() - truth.head<2>()).norm(), 0.01) << id;
+    ASSERT_GT(body.scene().object(id)->pose.translation().z(), 0.06)
+        << id << " stands on the larger";
+    expect_seen_standing(id, 0.05);
   }
   for (const char* id : {"under", "under2"}) {
     const Schema* s = tracking(id);
@@ -321,17 +324,14 @@ TEST_F(Perception, ASmallerObjectOnALargerOneIsSeenStandingOnItsTop) {
 // was taken for a new object every time it was seen so, and its schemas came and went.
 TEST_F(Perception, TheTopOfAThreeHighPileStaysOneObject) {
   body.scene().add_object({.id = "bottom", .color = "white", .at = {0.52, -0.08}});
-  body.scene().add_object({.id = "middle", .color = "green", .at = {0.52, -0.08}, .bottom = 0.0501});
+  body.scene().add_object(
+      {.id = "middle", .color = "green", .at = {0.52, -0.08}, .bottom = 0.0501});
   body.scene().add_object({.id = "top", .color = "blue", .at = {0.52, -0.08}, .bottom = 0.1002});
   run(6.0);
   EXPECT_EQ(objects().size(), 3u);
-  const Schema* top = tracking("top");
-  ASSERT_NE(top, nullptr);
-  EXPECT_EQ(text(*top, "color"), "blue");
-  EXPECT_NEAR(support_of(engine.belief(), top->id), 0.10, 0.01);
-  EXPECT_LT((location(*top)->head<2>() - body.scene().object("top")->pose.translation().head<2>())
-                .norm(),
-            0.01);
+  expect_seen_standing("top", 0.10);
+  ASSERT_NE(tracking("top"), nullptr);
+  EXPECT_EQ(text(*tracking("top"), "color"), "blue");
 }
 
 TEST_F(Perception, TableLocationsAreWithinOneCentimetreAcrossTheWorkspace) {
