@@ -45,10 +45,11 @@ struct Perception : TriskWorld {
     }
     return best;
   }
-  // That the object tracking `id` is believed to stand `support` above the table (within 1 cm)
+  // That `id`, standing on another, is believed to stand `support` above the table (within 1 cm)
   // and is located within 1 cm of where it is.
   void expect_seen_standing(const std::string& id, double support) const {
     const Eigen::Vector3d truth = body.scene().object(id)->pose.translation();
+    ASSERT_GT(truth.z(), support + 0.01) << id << " stands on another";
     const Schema* s = tracking(id);
     ASSERT_NE(s, nullptr) << id;
     EXPECT_NEAR(support_of(engine.belief(), s->id), support, 0.01) << id;
@@ -276,11 +277,7 @@ TEST_F(Perception, AnObjectOnAnotherIsSeenStandingOnItsTop) {
       {.id = "top2", .color = "yellow", .at = {0.5, 0.12}, .yaw = -0.2, .bottom = 0.0501});
   run(3.0);
   EXPECT_EQ(objects().size(), 4u);
-  for (const char* id : {"top", "top2"}) {
-    ASSERT_GT(body.scene().object(id)->pose.translation().z(), 0.07)
-        << id << " stands on the other";
-    expect_seen_standing(id, 0.05);
-  }
+  for (const char* id : {"top", "top2"}) expect_seen_standing(id, 0.05);
 }
 
 // §4.7.2: a smaller object standing on a larger one shows its side's foot against the larger
@@ -304,11 +301,7 @@ TEST_F(Perception, ASmallerObjectOnALargerOneIsSeenStandingOnItsTop) {
   body.scene().add_object({.id = "behind", .size = small, .color = "red", .at = {0.45, -0.3}});
   run(3.0);
   EXPECT_EQ(objects().size(), 6u);
-  for (const char* id : {"top", "top2"}) {
-    ASSERT_GT(body.scene().object(id)->pose.translation().z(), 0.06)
-        << id << " stands on the larger";
-    expect_seen_standing(id, 0.05);
-  }
+  for (const char* id : {"top", "top2"}) expect_seen_standing(id, 0.05);
   for (const char* id : {"under", "under2"}) {
     const Schema* s = tracking(id);
     ASSERT_NE(s, nullptr) << id;
