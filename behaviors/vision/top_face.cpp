@@ -62,20 +62,25 @@ std::optional<TopFace> top_face(const Segmenter& segmenter, const Region& region
 bool top_covered(const Segmenter& segmenter, const Region& region, double hidden_share) {
   if (!segmenter.colors().shows_shading(region.color)) return false;
   const int w = region.x1 - region.x0 + 1;
-  int columns = 0;
-  std::vector<std::pair<const Region*, Vector2d>> met;  // the region above, where it meets it
+  int columns = 0, met = 0;
+  const Region* on = nullptr;  // the region above in the middle column it meets, and where
+  Vector2d foot;
+  const int middle = (region.x0 + region.x1) / 2;
   for (int x = region.x0 + w / 4; x <= region.x1 - w / 4; ++x, ++columns) {
     int y = region.y0;
     while (y <= region.y1 && !segmenter.contains(region, x, y)) ++y;
     const Region* above = y <= region.y1 ? segmenter.region_at(x, y - 1) : nullptr;
-    if (above != nullptr && above->label != region.label)
-      met.emplace_back(above, Vector2d(x, y - 1));
+    if (above == nullptr || above->label == region.label) continue;
+    ++met;
+    if (on == nullptr || std::abs(x - middle) < std::abs(foot.x() - middle)) {
+      on = above;
+      foot = Vector2d(x, y - 1);
+    }
   }
-  if (columns == 0 || 2 * static_cast<int>(met.size()) <= columns) return false;
+  if (columns == 0 || 2 * met <= columns) return false;
   if (region.top_area <= (1.0 - hidden_share) * region.area) return true;
   // Less of it in shade: covered where a smaller object stands on it, its top showing on both
   // sides of that one's foot (measured in the middle column met).
-  const auto& [on, foot] = met[met.size() / 2];
   double side = 0;  // how long the side of the one on it shows above its foot (pixels)
   while (segmenter.contains(*on, static_cast<int>(foot.x()), static_cast<int>(foot.y() - side)) &&
          !segmenter.lit(*on, static_cast<int>(foot.x()), static_cast<int>(foot.y() - side))) {
