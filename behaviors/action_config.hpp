@@ -48,6 +48,7 @@ struct ActionConfig {
   double grasp_margin = 0.008;   // m: the opened fingertips at least this far beyond its side
   double grasp_clearance = 0.005;  // m: ... and, opened wider, this far from the neighbours
   double place_distance = 0.15;    // m: a named place ("left of the block") from its landmark
+  double beside_distance = 0.115;  // m: "next to", "beside": nearer (people allow 12-13 cm)
   double place_clearance = 0.075;  // m: a place this near another object's centre is taken
   SimTime move_time = milliseconds(1500);  // a reach
   double slow_moves = 2.0;                 // "slowly": every move takes this many times as long

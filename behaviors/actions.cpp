@@ -159,9 +159,13 @@ Behavior MoveHeldTo(ProcessRef self, Trisk* t, double z) {
   co_return co_await MoveStraight(self, t, there, t->actions.move_time, obj);
 }
 
-// Up to the lift height, or over what is under the hand (the object taken off a pile).
+// Up to the lift height, or over what is under the hand (the object taken off a pile). Where it
+// rested is written as its `moved_from` ("now put it back").
 Behavior LiftUp(ProcessRef self, Trisk* t) {
   const Vector3d at = t->robot.arm.tool_pose().translation();
+  if (const auto rested = location_of(self.belief(), self.binding(0))) {
+    self.write(self.binding(0), kMovedFrom, point_value(*rested));
+  }
   co_return co_await MoveHeldTo(
       self, t,
       clear_height(*t, self.belief(), at, at, self.binding(0), t->actions.lift_height + 0.03));

@@ -25,7 +25,7 @@ struct HistoryField {
   std::string_view meaning;
 };
 
-inline constexpr std::array<HistoryField, 47> kHistoryFields = {{
+inline constexpr std::array<HistoryField, 48> kHistoryFields = {{
     // object schemas: what the camera sees (visual tracking, the top-face cues)
     {"visual_location", FieldType::Vector, "where on the table the camera sees it (m)"},
     {"visual_position", FieldType::Vector, "its region's centre in the image (pixels)"},
@@ -48,6 +48,7 @@ inline constexpr std::array<HistoryField, 47> kHistoryFields = {{
     {"support", FieldType::Number, "the height it rests at when on another object (m)"},
     {"turn_goal", FieldType::Number, "the visual_yaw a turn is to leave it at (rad, modulo 90°)"},
     {"pushed_to", FieldType::Vector, "where a push left it, looked for there until seen (m)"},
+    {"moved_from", FieldType::Vector, "where it rested when the hand last lifted it (m)"},
     {"load", FieldType::Number, "the arm's extra torque while lifting it"},
     // object schemas: the reconciled location and the categories (the reference processes read
     // these)
@@ -124,6 +125,7 @@ inline constexpr Field<bool> kNotInHand = declared<bool>("not_in_hand");
 inline constexpr Field<double> kSupport = declared<double>("support");
 inline constexpr Field<double> kTurnGoal = declared<double>("turn_goal");
 inline constexpr Field<Vector> kPushedTo = declared<Vector>("pushed_to");
+inline constexpr Field<Vector> kMovedFrom = declared<Vector>("moved_from");
 inline constexpr Field<double> kLoad = declared<double>("load");
 inline constexpr Field<Vector> kLocation = declared<Vector>("location");
 inline constexpr Field<std::string> kColor = declared<std::string>("color");

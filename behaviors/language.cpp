@@ -63,7 +63,7 @@ struct Conversation {
   // Its noun phrase picked out no one object ("I don't know which one you mean by the red one:
   // there is a square and a circle"): the next phrase alone completes it ("the circle").
   bool last_unresolved = false;
-  std::vector<Phrase> said;          // the last utterance's noun phrases, for "the blue one"
+  std::vector<Phrase> said;  // the last utterance's noun phrases, for "the blue one"
   // What the robot asked back ("the red circle or the blue square?"): the meaning the answer
   // completes, the phrase it is for, and the objects it could be.
   struct Asked {
@@ -292,12 +292,22 @@ Found refer_back(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std:
   return other_than(self, p, c.said.empty() ? nullptr : &c.said.back(), before, out, reply);
 }
 
+// "Pick up the large blue circle // now put it beside the small one": a "one" that took no kind
+// within its utterance (understanding.cpp `link`) is of the kind said last.
+void of_the_kind_said(Phrase& p, const Conversation& c) {
+  if (p.one && p.anaphor == Anaphor::None && !c.said.empty() && !c.said.back().anaphoric()) {
+    p = inherit(p, c.said.back());
+  }
+}
+
 // Binds the anaphors of every request (a "them" becomes one request per object); false with
 // what to say when it cannot, or when it asked which one was meant.
 bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std::string& reply) {
   for (std::size_t ri = 0; ri < u.sequence.size(); ++ri) {
+    if (u.sequence[ri].landmark) of_the_kind_said(*u.sequence[ri].landmark, c);
     for (std::size_t oi = 0; oi < u.sequence[ri].objects.size(); ++oi) {
       Phrase& p = u.sequence[ri].objects[oi];
+      of_the_kind_said(p, c);
       if (p.landmark && p.landmark->anaphor == Anaphor::It && u.sequence[ri].grounds[oi] < 0) {
         const std::vector<SchemaId> before = last_referents(self.belief(), t->ids().language);
         if (before.size() != 1) {
@@ -313,6 +323,17 @@ bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, st
       if (f == Found::Asked || f == Found::Reply) return false;
       if (f == Found::Later) continue;
       Request& r = u.sequence[ri];
+      if (r.fragment == kGroup && r.objects.size() == 1) {  // "group them": the two together
+        if (found.size() != 2) {
+          reply = "I can group 2 things at a time";
+          return false;
+        }
+        r.objects.push_back(r.objects.front());
+        r.bound = found;
+        r.antecedent.push_back(r.antecedent.front());
+        r.grounds.push_back(r.grounds.front());
+        break;
+      }
       r.bound[oi] = found.front();
       for (std::size_t k = 1; k < found.size(); ++k) {  // "them": each of them in turn
         Request each = r;
@@ -532,6 +553,9 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
       if (r.fragment == kMove && r.place == "back" && held) {  // "put it back"
         r.fragment = kSetDown;
         r.place.clear();
+      } else if (r.fragment == kMove && r.place == "back" && r.distance == 0 && s &&
+                 s->history.latest(kMovedFrom)) {  // "now put it back": where it was lifted from
+        r.place = "where_it_was";
       }
       if (r.fragment == kTurn && r.place == "back") {  // "now turn it back"
         r.place.clear();
@@ -937,9 +961,25 @@ std::optional<std::pair<std::string, std::string>> respelled(const Trisk* t,
   return std::pair{joined(words), "I take " + said};
 }
 
+// The utterance without the question marks inside it ("could you slide it back 5 cm? then touch
+// the yellow square": one request of two clauses), if it has any; the last one stays.
+std::optional<std::string> without_inner_marks(const std::string& utterance) {
+  std::vector<std::string> words = Lexicon::words(utterance);
+  if (words.size() < 2) return std::nullopt;
+  const auto inner = std::remove(words.begin(), words.end() - 1, std::string("?"));
+  if (inner == words.end() - 1) return std::nullopt;
+  words.erase(inner, words.end() - 1);
+  return joined(words);
+}
+
 // What to say to one utterance, after acting on it.
 std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& utterance) {
   ParseResult r = t->parser.parse(utterance);
+  if (r.status == ParseResult::Status::Ungrammatical) {
+    if (const auto one = without_inner_marks(utterance)) {
+      if (ParseResult whole = t->parser.parse(*one); whole.ok()) r = std::move(whole);
+    }
+  }
   std::string meant;  // what a word it did not know was taken to mean
   if (r.status == ParseResult::Status::UnknownWord) {
     if (const auto guess = related(t, utterance, r)) {
@@ -1021,7 +1061,9 @@ Behavior Reference(ProcessRef self, Trisk* t) {
       self.engine().resolve_reference(me, found.referent);
       co_return Outcome::success();
     }
-    if (settle) {
+    // Two or more that fit, seen a second: which one is asked at once; nothing that fits, only
+    // after the full look.
+    if (settle || (found.ambiguous && looked * tick >= t->actions.rank_after)) {
       const Failure reply = Failure::reply(
           found.ambiguous     ? which_one(self.belief(), *phrase, found.fit, words_of(self, t))
           : found.no_landmark ? "I can't find " + phrase->landmark->text

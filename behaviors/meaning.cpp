@@ -37,6 +37,7 @@ std::string rank_of_relation(const std::string& relation) {
 }
 
 void read_into(Phrase& p, const ParseNode& node);
+void read_leaf(Phrase& p, const ParseNode& leaf);
 
 // A relative clause or a place after the noun: "that is red", "behind the red square",
 // "nearest you", "on the left", "that isn't yellow", "you just touched".
@@ -45,6 +46,11 @@ void read_rel(Phrase& p, const ParseNode& rel) {
     Phrase not_this;
     for (const ParseNode& c : rel.children) read_into(not_this, c);
     p.unless.insert(p.unless.end(), not_this.tokens.begin(), not_this.tokens.end());
+    return;
+  }
+  if (const ParseNode* rank = rel.child("Rank"); rank && rel.child("Than")) {
+    // "that's bigger than the other one": the bigger of what the noun names
+    read_leaf(p, *rank);
     return;
   }
   if (const ParseNode* past = rel.child("Past")) {

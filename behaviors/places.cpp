@@ -5,13 +5,15 @@
 //    `in_front_of`, `beside`, `on`) or direction (`left`, `right`, `forward`, `back`); its
 //    coordination process keeps it while something is bound to it.
 //  - Locate(place, landmark, obj), a sensory process: once the landmark has a location, writes
-//    the place's `location` — `place_distance` (15 cm) from the landmark in the named direction,
-//    from the robot's point of view (x away from the robot, y to its left); `away_from` twice
-//    that on the landmark's far side from the object. Where another object is there (a Token
-//    Test board), the nearest free spot a little further out or to either side (place_spot). For a
-//    bare direction the landmark is the object itself, at the moment it is located: "to the left"
-//    of where it was. `on` is the landmark's own location: LowerToRest then lowers the object until
-//    it rests on the landmark's top.
+//    the place's `location` — `place_distance` (15 cm; `beside` 11.5) from the landmark in the
+//    named direction, from the robot's point of view (x away from the robot, y to its left);
+//    `away_from` twice that on the landmark's far side from the object. Where another object is
+//    there (a Token Test board), the nearest free spot a little further out or to either side
+//    (place_spot). For a bare direction the landmark is the object itself, at the moment it is
+//    located: "to the left" of where it was. `on` is the landmark's own location: LowerToRest then
+//    lowers the object until it rests on the landmark's top. `where_it_was` ("now put it back") is
+//    where the object rested when the hand last lifted it (its `moved_from`), the object its own
+//    landmark.
 //  - LowerAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
 //    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] → HeldAt(obj, place)
 //  - PutAt(obj, place): [HeldAt(obj, place)] [LetGo(obj)] → AtLocation(obj, place)
@@ -50,7 +52,7 @@ std::optional<Eigen::Vector2d> place_direction(const std::string& label) {
   static const std::map<std::string, Eigen::Vector2d> kDirections = {
       {"left_of", {0, 1}}, {"left", {0, 1}}, {"right_of", {0, -1}},    {"right", {0, -1}},
       {"behind", {1, 0}},  {"back", {1, 0}}, {"in_front_of", {-1, 0}}, {"forward", {-1, 0}},
-      {"beside", {0, 1}},  {"on", {0, 0}},   {"away_from", {0, 0}}};
+      {"beside", {0, 1}},  {"on", {0, 0}},   {"away_from", {0, 0}},    {"where_it_was", {0, 0}}};
   const auto it = kDirections.find(label);
   if (it == kDirections.end()) return std::nullopt;
   return it->second;
@@ -89,13 +91,19 @@ std::optional<Eigen::Vector2d> free_spot_along(const BeliefContext& b, const Tri
 // direction; "away from" twice that, on the landmark's far side from the object; "on" the
 // landmark itself. On a full board the spot so far from one token is often another's: the
 // nearest spot a little further out, then a little to either side, that no other object is
-// within `place_clearance` of (the spot itself if none is). "Beside" is any side: its left first
-// (as far out as still beside, 3 cm), then its right, behind and in front of it.
+// within `place_clearance` of (the spot itself if none is). "Beside" is any side, nearer
+// (`beside_distance`, 11.5 cm: people asking for "next to" allow 12–13): the nearest free spot of
+// its left, right, behind and in front of it, up to 7 cm further out (on a full board every spot
+// 11.5 cm from a token in the middle can be another's).
 Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::string& relation,
                            Eigen::Vector2d dir, SchemaId landmark, SchemaId moved) {
   const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
   double d = t.actions.place_distance;
   if (relation == "on") return from;
+  if (relation == "where_it_was") {  // "put it back": where it rested when last lifted
+    const auto rested = point_of(b, moved, kMovedFrom);
+    return rested ? Eigen::Vector2d(rested->head<2>()) : from;
+  }
   if (relation == "away_from") {
     const auto obj = location_of(b, moved);
     const Eigen::Vector2d off =
@@ -104,10 +112,13 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
     d = 2 * t.actions.place_distance;
   }
   if (relation == "beside") {
-    constexpr std::array<double, 2> kStillBeside = {0.0, 0.03};
-    for (const Eigen::Vector2d& side :
-         {dir, Eigen::Vector2d(-dir), Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0)}) {
-      if (const auto spot = free_spot_along(b, t, from, side, d, kStillBeside, moved)) return *spot;
+    d = t.actions.beside_distance;
+    for (const double out : {0.0, 0.01, 0.03, 0.05, 0.07}) {  // the nearest ring with room
+      for (const Eigen::Vector2d& side :
+           {dir, Eigen::Vector2d(-dir), Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0)}) {
+        const auto spot = free_spot_along(b, t, from, side, d, std::span(&out, 1), moved);
+        if (spot) return *spot;
+      }
     }
   }
   constexpr std::array<double, 4> kFurther = {0.0, 0.03, 0.06, 0.09};

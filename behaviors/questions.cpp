@@ -198,7 +198,9 @@ std::string nominal_of(const Phrase& p) {
 // The phrase a question's plural and modifiers make ("which tokens are red": the red tokens).
 Phrase plural_of(const ParseNode& q, const ParseNode& plural) {
   ParseNode np{"NP", nullptr, "", {}};
-  if (const ParseNode* m = q.child("Modifier")) np.children.push_back(*m);
+  for (const ParseNode& c : q.children) {  // "which tokens are small and white?": both
+    if (c.category == "Modifier") np.children.push_back(c);
+  }
   np.children.push_back(plural);
   Phrase p = read_phrase(np);
   p.plural = true;
@@ -524,6 +526,15 @@ std::optional<Answer> about_a_phrase(const Asking& a, const ParseNode& q,
     return Answer{"no: " + (x ? second.text.substr(4) : first.text.substr(4)), first.about};
   }
   if (q.child("There") || q.child("See")) return there_is(a, p);
+  if (!p.definite && !p.plural && p.anaphor == Anaphor::None && q.child("Property")) {
+    // "are any of the circles white?", "is a square red?": whether there is one that is
+    Phrase some = p;
+    const Phrase asked = read_phrase(*q.child("Property"));
+    some.tokens.insert(some.tokens.end(), asked.tokens.begin(), asked.tokens.end());
+    Answer found = there_is(a, some);
+    if (found.about.empty()) found.text = "no, none is " + q.child("Property")->text;
+    return found;
+  }
   if (p.plural && q.child("Property")) {  // "are all the squares large?"
     const Phrase asked = read_phrase(*q.child("Property"));
     const std::vector<SchemaId> fit = resolve(b, p, false).fit;

@@ -115,6 +115,12 @@ bool requests_of(const ParseNode& verb, const ParseNode& objects, std::vector<Re
     return true;
   }
   std::vector<Phrase> phrases = phrases_of(objects);
+  if (phrases.size() == 1 && phrases.front().anaphor == Anaphor::Them) {
+    // "group them": the two just said, bound when the request is made (language.cpp)
+    Request& r = out.emplace_back(Request{fragment, std::move(phrases)});
+    r.verb = verb.text;
+    return true;
+  }
   if (std::any_of(phrases.begin(), phrases.end(), [](const Phrase& p) { return p.plural; })) {
     reply = "I can " + verb.text + " only things I can tell apart, one by one";
     return false;
@@ -326,7 +332,8 @@ bool directive_requests(const ParseNode& d, std::vector<Request>& out, std::stri
   if (cat == "Give") {  // "give the red circle to me", "hand it over"
     out.push_back(Request{fragment, {nps.front()}});
   } else if (d.child("Together")) {  // "put the red square and the blue circle together"
-    if (nps.size() != 2 || nps.front().plural) {
+    const bool them = nps.size() == 1 && nps.front().anaphor == Anaphor::Them;  // bound later
+    if (!them && (nps.size() != 2 || nps.front().plural)) {
       reply = "I can put 2 things together at a time";
       return false;
     }
@@ -773,7 +780,7 @@ Understood understand(const ParseNode& utterance) {
   if (form == "Correction") {
     const ParseNode& c = innermost(top);
     if (c.child("Directive")) {  // "no, scratch that, touch the blue one": a request anew
-      u.stop = true;  // instead of what runs ("never mind, put it back")
+      u.stop = true;             // instead of what runs ("never mind, put it back")
       if (requests_in_order({c.child("Directive")}, u, false)) link(u.sequence);
       return u;
     }

@@ -283,6 +283,10 @@ TEST(Understanding, OtherVerbsForTheSameAct) {
   }
   EXPECT_EQ(requests("give the red square to me"), V{"HandMe(the red square)"});
   EXPECT_EQ(requests("poke the red square"), V{"Tap(the red square)"});
+  EXPECT_EQ(requests("lay a finger on the red square"), V{"Tap(the red square)"});
+  EXPECT_EQ(requests("touch just the red square"), V{"Tap(just the red square)"});
+  EXPECT_EQ(requests("group them"), V{"Group(them)"});
+  EXPECT_EQ(requests("put them together"), V{"Group(them)"});
   EXPECT_EQ(requests("throw the red square"),
             V{"reply: I can't throw things: I can only put them down where you say"});
 }
@@ -392,6 +396,9 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
     EXPECT_TRUE(phrase(same).rank.empty() && phrase(same).relation.empty()) << same;
   }
   EXPECT_EQ(phrase("the smaller white circle").rank, "small");
+  EXPECT_EQ(phrase("the white circle that's smaller than the other one").rank, "small");
+  EXPECT_EQ(phrase("the circle bigger than the other one").rank, "large");
+  EXPECT_EQ(phrase("the circle bigger than the other one").anaphor, Anaphor::None);
   EXPECT_EQ(phrase("the leftmost circle").rank, "left");
   EXPECT_EQ(phrase("the square nearest you").rank, "near");
   EXPECT_EQ(phrase("the second circle from the left").ordinal, 2u);
@@ -568,7 +575,9 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
                            "what's at the top of the pile?",
                            "which token is at the bottom of the stack?",
                            "what shapes are there?",
-                           "are there any piles on the table?"}) {
+                           "are there any piles on the table?",
+                           "which tokens are small and white?",
+                           "are any of the circles white?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }

@@ -92,9 +92,9 @@ TEST(Language, APhraseAloneCompletesOneThatPickedOutNoOneObject) {
   expect_passes(said("pick up the red one // the circle",
                      "[{lifted: large_red_circle}, {never: {lifted: large_red_square}}]"),
                 87);
-  expect_passes(said("touch the green one // the square",
-                     "[{touched: [large_green_square], only: true}]"),
-                88);
+  expect_passes(
+      said("touch the green one // the square", "[{touched: [large_green_square], only: true}]"),
+      88);
 }
 
 TEST(Language, DontTouchTouchesNothing) {
@@ -126,6 +126,33 @@ TEST(Language, APlacementIsDoneByTheHandNotByTheNeckTurning) {
     return;
   }
   FAIL() << "the corpus item is gone";
+}
+
+// "Now put it back" after the robot moved a token it no longer holds: back where it rested when
+// the hand last lifted it (its `moved_from`), not 5 cm away from the robot ("move it back" of a
+// token never lifted). After a hand-me, it was 40–50 cm from there, in front of the person.
+TEST(Language, PutItBackReturnsATokenToWhereItWasLifted) {
+  expect_passes(said("hand me the green square // thanks, now put it back",
+                     "[{lifted: large_green_square}, {on_table: large_green_square}, "
+                     "{moved: large_green_square, max: 0.03}]"),
+                89);
+  expect_passes(said("put the red circle to the left of the blue square // put it back",
+                     "[{lifted: large_red_circle}, {moved: large_red_circle, max: 0.03}]"),
+                90);
+}
+
+// "The small one" with no kind of its own is of the kind said last; "group them" puts the two
+// just said together (both once read as "one thing" or every object on the board).
+TEST(Language, OneAndThemTakeWhatWasSaidBefore) {
+  expect_passes(said("pick up the large blue circle // put it beside the small one",
+                     "[{distance: [large_blue_circle, small_blue_circle], max: 0.13}, "
+                     "{moved: small_blue_circle, max: 0.03}]",
+                     "tokens: all"),
+                91);
+  expect_passes(said("touch the red square and the green circle // group them",
+                     "[{distance: [large_red_square, large_green_circle], max: 0.13}, "
+                     "{lifted: [large_red_square, large_green_circle], exactly: 1}]"),
+                92);
 }
 
 // An unknown word said while the hand reaches is named; the touch goes on to the end.

@@ -92,6 +92,23 @@ TEST(Cli, UnderstandSaysWhatEachUtteranceRefersToAndWhatTheRobotSays) {
   EXPECT_EQ(osm("understand \"touch it\" --board huge").status, 2);
 }
 
+// "Are any of the circles white?" asks whether there is one; "which tokens are small and
+// white?" names those that are both; a question mark inside a request ends a clause of it.
+TEST(Cli, UnderstandAnswersWhetherAnyIsAndWhichAreBoth) {
+  Result r = osm(
+      "understand \"are any of the circles white?\" \"is any of the squares black?\" "
+      "\"which tokens are small and white?\" "
+      "\"could you push the red circle back 5 cm? then touch the blue square\" --board all --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  for (const char* said :
+       {"\"said\":[\"yes, there are two: the small white circle and the large white circle\"]",
+        "\"said\":[\"no, none is black\"]",
+        "\"said\":[\"the small white circle and the small white square\"]",
+        "{\"fragment\":\"Push\"", "{\"fragment\":\"Tap\""}) {
+    EXPECT_NE(r.out.find(said), std::string::npos) << said << " in " << r.out;
+  }
+}
+
 TEST(Cli, TraceBenchmarkReportsItsFigures) {
   Result r = osm("bench trace --json");
   ASSERT_EQ(r.status, 0) << r.out;

@@ -12,6 +12,9 @@
 //                    above B's; for `beside`, past 20 cm, or its height more than 3 cm from B's
 //                    (on something else); for a direction, how far it falls short of being 3 cm
 //                    that way of B and more that way than across
+//  apart_p50_m, apart_p95_m
+//                    per relation, how far apart A's and B's centres ended on the table, of the
+//                    runs that placed A (people asking for "next to" allow 12-13 cm)
 //  carries           CarryTo processes started; failed_carries_per_100 those that ended failed
 //                    (the hand lost the token on the way, or could not go on), per 100
 //  fell_off          tokens that fell off the table, all runs
@@ -80,6 +83,7 @@ struct Options {
 struct PerRelation {
   int runs = 0, placed = 0;
   std::vector<double> miss;
+  std::vector<double> apart;  // the centres' distance on the table, of the runs placed
 };
 
 struct Tally {
@@ -175,6 +179,7 @@ void place(const Options& opt, const hal::RobotModel& model, std::uint32_t seed,
   r.miss.push_back(at_a && at_b ? miss_of(relation.name, at_a->at - at_b->at) : 1.0);
   if (placed) {
     ++r.placed;
+    if (at_a && at_b) r.apart.push_back((at_a->at - at_b->at).head<2>().norm());
     ++tally.placed;
     tally.placement_s += last.at_s() - opt.look_s;
   } else {
@@ -254,9 +259,9 @@ int bench_placement(std::span<const std::string_view> args) {
       const PerRelation& r = tally.by[relation.name];
       std::printf(
           "%s\"%s\": {\"runs\": %d, \"success\": %.4f, \"miss_p50_m\": %.4f, "
-          "\"miss_p95_m\": %.4f}",
+          "\"miss_p95_m\": %.4f, \"apart_p50_m\": %.4f, \"apart_p95_m\": %.4f}",
           first ? "" : ", ", relation.name, r.runs, share(r.placed, r.runs), percentile(r.miss, 50),
-          percentile(r.miss, 95));
+          percentile(r.miss, 95), percentile(r.apart, 50), percentile(r.apart, 95));
       first = false;
     }
     std::printf(
@@ -272,9 +277,11 @@ int bench_placement(std::span<const std::string_view> args) {
   for (const Relation& relation : kRelations) {
     if (!asked(opt, relation)) continue;
     const PerRelation& r = tally.by[relation.name];
-    std::printf("%-16s  %6.1f %% of %d placed, miss p50 %.3f m, p95 %.3f m\n", relation.words,
-                100 * share(r.placed, r.runs), r.runs, percentile(r.miss, 50),
-                percentile(r.miss, 95));
+    std::printf(
+        "%-16s  %6.1f %% of %d placed, miss p50 %.3f m, p95 %.3f m; apart p50 %.3f m, "
+        "p95 %.3f m\n",
+        relation.words, 100 * share(r.placed, r.runs), r.runs, percentile(r.miss, 50),
+        percentile(r.miss, 95), percentile(r.apart, 50), percentile(r.apart, 95));
   }
   std::printf("all               %6.1f %% placed\n", 100 * share(tally.placed, runs));
   std::printf("carries           %d, %.1f failed per 100\n", tally.carries, failed_per_100);
