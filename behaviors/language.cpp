@@ -304,7 +304,18 @@ void of_the_kind_said(Phrase& p, const Conversation& c) {
 // what to say when it cannot, or when it asked which one was meant.
 bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, std::string& reply) {
   for (std::size_t ri = 0; ri < u.sequence.size(); ++ri) {
-    if (u.sequence[ri].landmark) of_the_kind_said(*u.sequence[ri].landmark, c);
+    Request& q = u.sequence[ri];
+    if (q.landmark) of_the_kind_said(*q.landmark, c);
+    if (q.landmark && q.landmark_from < 0 && q.landmark_bound == kNoSchema &&
+        (q.landmark->anaphor == Anaphor::It || q.landmark->anaphor == Anaphor::Them)) {
+      // "give me the big red square // now put the small one beside it": what was just said
+      const std::vector<SchemaId> before = last_referents(self.belief(), t->ids().language);
+      if (before.empty() || (q.landmark->anaphor == Anaphor::It && before.size() != 1)) {
+        reply = "I don't know what you mean by " + q.landmark->text;
+        return false;
+      }
+      q.landmark_bound = before.front();
+    }
     for (std::size_t oi = 0; oi < u.sequence[ri].objects.size(); ++oi) {
       Phrase& p = u.sequence[ri].objects[oi];
       of_the_kind_said(p, c);
@@ -318,6 +329,12 @@ bool bind_anaphors(ProcessRef self, Trisk* t, Conversation& c, Understood& u, st
       }
       if (u.sequence[ri].objects[oi].anaphor == Anaphor::None) continue;
       if (u.sequence[ri].bound[oi] != kNoSchema) continue;
+      if (u.sequence[ri].fragment == kUnstackAct && p.anaphor != Anaphor::Other &&
+          p.anaphor != Anaphor::Another && c.said.empty() &&
+          last_referents(self.belief(), t->ids().language).empty()) {
+        p.pile = true;  // "unstack them", nothing said before: what is piled up
+        continue;
+      }
       std::vector<SchemaId> found;
       const Found f = refer_back(self, t, c, u, ri, oi, found, reply);
       if (f == Found::Asked || f == Found::Reply) return false;

@@ -142,7 +142,8 @@ TEST(Language, PutItBackReturnsATokenToWhereItWasLifted) {
 }
 
 // "The small one" with no kind of its own is of the kind said last; "group them" puts the two
-// just said together (both once read as "one thing" or every object on the board).
+// just said together (both once read as "one thing" or every object on the board); "beside it"
+// is beside what was just said (once a reference to anything on the board: "which one?").
 TEST(Language, OneAndThemTakeWhatWasSaidBefore) {
   expect_passes(said("pick up the large blue circle // put it beside the small one",
                      "[{distance: [large_blue_circle, small_blue_circle], max: 0.13}, "
@@ -153,6 +154,11 @@ TEST(Language, OneAndThemTakeWhatWasSaidBefore) {
                      "[{distance: [large_red_square, large_green_circle], max: 0.13}, "
                      "{lifted: [large_red_square, large_green_circle], exactly: 1}]"),
                 92);
+  expect_passes(said("give me the bigger red square // now put the small red square beside it",
+                     "[{lifted: large_red_square}, {lifted: small_red_square}, "
+                     "{distance: [small_red_square, large_red_square], max: 0.14}]",
+                     "tokens: all"),
+                93);
 }
 
 // An unknown word said while the hand reaches is named; the touch goes on to the end.
