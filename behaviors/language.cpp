@@ -947,9 +947,9 @@ std::optional<std::pair<std::string, std::string>> related(const Trisk* t,
 }
 
 // The utterance with each word the lexicon lacks read as the word it is one slip from
-// (spelling.hpp: "sqaure" as "square"), and what it took them to mean; none unless every
-// unknown word has such a reading and the utterance then parses (of a word's readings, the
-// first that does).
+// (spelling.hpp: "sqaure" as "square"), and what it took them to mean; none unless the utterance
+// then parses (of a word's readings, the first that does). A word with no reading may be one the
+// lexicon has only inside a longer entry ("to" of "to the right" in "slide it to the rigth").
 std::optional<std::pair<std::string, std::string>> respelled(const Trisk* t,
                                                              const std::string& utterance,
                                                              const ParseResult& r) {
@@ -957,8 +957,7 @@ std::optional<std::pair<std::string, std::string>> respelled(const Trisk* t,
   std::vector<std::string> readings_said;
   for (const std::string& unknown : r.unknown) {
     const std::vector<std::string> readings = t->models->spelling.known_words_for(unknown);
-    const auto at = std::find(words.begin(), words.end(), unknown);
-    if (at == words.end()) return std::nullopt;
+    if (readings.empty()) continue;
     const auto fits = std::find_if(readings.begin(), readings.end(), [&](const std::string& w) {
       std::vector<std::string> tried = words;
       std::replace(tried.begin(), tried.end(), unknown, w);

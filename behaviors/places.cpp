@@ -92,9 +92,10 @@ std::optional<Eigen::Vector2d> free_spot_along(const BeliefContext& b, const Tri
 // landmark itself. On a full board the spot so far from one token is often another's: the
 // nearest spot a little further out, then a little to either side, that no other object is
 // within `place_clearance` of (the spot itself if none is). "Beside" is any side, nearer
-// (`beside_distance`, 11.5 cm: people asking for "next to" allow 12–13): the nearest free spot of
-// its left, right, behind and in front of it, up to 7 cm further out (on a full board every spot
-// 11.5 cm from a token in the middle can be another's).
+// (`beside_distance`, 11.5 cm: people asking for "next to" allow 12–13): the free spot on the
+// nearest ring round it that has one — its left first, then every 15° round either way — up to
+// 7 cm further out (on a full board every spot 11.5 cm from a token in the middle can be
+// another's).
 Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::string& relation,
                            Eigen::Vector2d dir, SchemaId landmark, SchemaId moved) {
   const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
@@ -113,11 +114,12 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
   }
   if (relation == "beside") {
     d = t.actions.beside_distance;
-    for (const double out : {0.0, 0.01, 0.03, 0.05, 0.07}) {  // the nearest ring with room
-      for (const Eigen::Vector2d& side :
-           {dir, Eigen::Vector2d(-dir), Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0)}) {
-        const auto spot = free_spot_along(b, t, from, side, d, std::span(&out, 1), moved);
-        if (spot) return *spot;
+    for (const double out : {0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07}) {  // the nearest ring with room
+      for (int k = 0; k < 24; ++k) {  // its left first, then ever further round either way
+        const double turn = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1) * M_PI / 12;
+        const Eigen::Vector2d side = Eigen::Rotation2Dd(turn) * dir;
+        const Eigen::Vector2d spot = from + (d + out) * side;
+        if (free_spot(b, spot, moved, t.actions.place_clearance)) return spot;
       }
     }
   }

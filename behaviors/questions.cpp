@@ -472,6 +472,13 @@ std::optional<Answer> about_the_table(const Asking& a, const ParseNode& q,
     }
     return Answer{seen.empty() ? "I don't know" : join(seen), every_object(b)};
   }
+  if (q.child("WhatBe") && q.child("Modifier")) {  // "what's blue (on the table)?": which are
+    ParseNode np{"NP", nullptr, "", {*q.child("Modifier")}};
+    Phrase p = read_phrase(np);
+    p.definite = false;
+    p.plural = true;
+    return a.list(resolve(b, p, false).fit, "nothing");
+  }
   if (q.child("WhatSee") || (q.child("WhatBe") && q.child("Loc"))) {
     return a.list(every_object(b), "nothing");
   }

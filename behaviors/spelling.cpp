@@ -37,9 +37,10 @@ std::vector<std::string> Spelling::known_words_for(const std::string& word) cons
   if (word.size() < 3) return out;
   for (const std::string& known : words_) {
     if (known.front() != word.front() || !one_slip(word, known)) continue;
-    // a three-letter word only by a swap ("teh"): one letter changed makes too many words
-    if (word.size() == 3 && !std::is_permutation(word.begin(), word.end(), known.begin(),
-                                                 known.end())) {
+    // a three-letter word only by a swap ("teh") or a letter left out ("blu"): one letter
+    // changed or added makes too many words
+    if (word.size() == 3 && known.size() != 4 &&
+        !std::is_permutation(word.begin(), word.end(), known.begin(), known.end())) {
       continue;
     }
     out.push_back(known);

@@ -2,8 +2,8 @@
 // the keyboard from one it has — a letter left out, one too many, one wrong, two side by side
 // swapped ("sqaure", "cirlce", "teh", "tuoch") — read as that word. Only words of three letters
 // or more are corrected, to words with the same first letter (a slip rarely changes the first),
-// and a three-letter word only by a swap; the Language process says what it took the word to
-// mean ("I take \"sqaure\" to mean \"square\"").
+// and a three-letter word only by a swap or a letter left out ("blu"); the Language process says
+// what it took the word to mean ("I take \"sqaure\" to mean \"square\"").
 #pragma once
 #include <string>
 #include <vector>

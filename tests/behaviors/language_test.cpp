@@ -99,11 +99,11 @@ TEST_F(Language, UnknownWordsAroundARequestAreSaidAndTheRequestIsMade) {
                 "I take it you mean \"could you touch the red ball\" (I don't know the words "
                 "\"pardon\" and \"me\"): okay"}));
   EXPECT_GT(count("\"type\":\"reference\""), 0u) << "the red ball's reference schema";
-  // before the request, and after it (a pause before): "when you get a chance", "that'd be nice"
-  EXPECT_EQ(reply("when you get a chance, touch the red ball, that'd be lovely"),
+  // before the request, and after it (a pause before): "at your convenience", "that'd be nice"
+  EXPECT_EQ(reply("at your convenience, touch the red ball, that'd be lovely"),
             (std::vector<std::string>{
-                "I take it you mean \"touch the red ball\" (I don't know the words \"when\", "
-                "\"chance\", \"that'd\", \"be\" and \"lovely\"): okay"}));
+                "I take it you mean \"touch the red ball\" (I don't know the words \"at\", "
+                "\"convenience\", \"that'd\" and \"lovely\"): okay"}));
 }
 
 // A word one slip of the keyboard from one it knows is read as that word, and said.
@@ -116,6 +116,10 @@ TEST_F(Language, AMisspeltWordIsReadAsTheWordItIsOneSlipFromAndSaid) {
   EXPECT_EQ(reply("touch the red blorb"),
             (std::vector<std::string>{"I don't know the word \"blorb\""}));
   EXPECT_EQ(count("\"ev\":\"plan.supported\""), 1u);
+  // a slip in a word the lexicon has only inside a longer entry ("to" of "to the right")
+  const std::vector<std::string> pushed = reply("push the red ball to the rigth");
+  ASSERT_FALSE(pushed.empty());
+  EXPECT_EQ(pushed.front(), "I take \"rigth\" to mean \"right\": okay");
 }
 
 TEST_F(Language, ANounPhraseResolvesToTheObjectItDescribesOrTheRobotSaysItCannotFindIt) {

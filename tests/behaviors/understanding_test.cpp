@@ -213,6 +213,8 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
             V{"Move(the green block, behind the red block)"});
   EXPECT_EQ(requests("I'd like the green block next to the red block"),
             V{"Move(the green block, beside the red block)"});
+  EXPECT_EQ(requests("I want the green block to end up behind the red block"),
+            V{"Move(the green block, behind the red block)"});
   // the place it is to end up in: "so it's next to …"
   EXPECT_EQ(requests("move the green block so it's right next to the red block"),
             V{"Move(the green block, beside the red block)"});
@@ -255,6 +257,11 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
                            "touch the red circle and nothing else",
                            "cheers, touch the red circle",
                            "when you're ready, touch the red circle",
+                           "would you be good enough to touch the red circle.",
+                           "I'd really appreciate it if you could touch the red circle",
+                           "be a pal and touch the red circle, would you?",
+                           "whenever you're set, could you touch the red circle? no rush.",
+                           "press down on the red circle",
                            "tap on the red circle",
                            "knock on the red circle",
                            "touch the red circle with your finger"}) {
@@ -366,6 +373,11 @@ TEST(Understanding, PilesAreBuiltAndTakenApart) {
   EXPECT_EQ(requests("get the green square down from the white square"),
             V{"Unstack(the green square)"});
   EXPECT_EQ(requests("stack red square and blue square"), V{"Stack(red square, blue square)"});
+  EXPECT_EQ(requests("make a little tower with the green square and the red square"),
+            V{"Stack(the green square, the red square)"});
+  EXPECT_EQ(requests("pile the red, yellow and blue squares up into one heap"),
+            V{"Stack(the red square, the yellow square, the blue square)"});
+  EXPECT_EQ(requests("break up the pile"), V{"Unstack(the pile)"});
   EXPECT_EQ(requests("put the red square on the table"), V{"Unstack(the red square)"});
   // both ends said: the landmark one end, the other the other end
   const ParseResult ends = trisk().parse(
@@ -486,6 +498,12 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
                "Move(the white circle, beside the blue square)"}));
   EXPECT_EQ(requests("touch the red circle and the green circle, but the green one first"),
             (V{"Tap(the green circle)", "Tap(the red circle)"}));
+  EXPECT_EQ(requests("touch the red circle and once that's done the blue square"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
+  EXPECT_EQ(requests("touch the blue square, but start with the red circle"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
+  EXPECT_EQ(requests("touch the blue square, but only after you've touched the red circle"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
   EXPECT_EQ(requests("touch the circles that are red or white"),
             (V{"Tap(the circles that are red)", "Tap(the circles that are white)"}));
 }
@@ -515,6 +533,8 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   EXPECT_EQ(requests("leave the green circle alone and touch the yellow square"),
             V{"Tap(the yellow square)"});
   EXPECT_EQ(requests("touch the green square, but don't pick it up"), V{"Tap(the green square)"});
+  EXPECT_EQ(requests("touch the yellow square and leave the green circle be"),
+            V{"Tap(the yellow square)"});
   EXPECT_EQ(requests("do not pick anything up"), (V{"PickUp()", "not"}));
   EXPECT_EQ(requests("don't touch any of the small tokens"),
             (V{"Tap(any of the small tokens)", "not"}));
@@ -523,6 +543,8 @@ TEST(Understanding, NegationsSayWhatNotToDo) {
   EXPECT_EQ(requests("no, stop"), V{"stop"});
   // "never mind x, just …": what runs is withdrawn, and the act that follows is done
   EXPECT_EQ(requests("never mind the blue circle, just tap the green square"),
+            (V{"Tap(the green square)", "stop"}));
+  EXPECT_EQ(requests("forget the blue circle, just tap the green square"),
             (V{"Tap(the green square)", "stop"}));
   // "…, never mind, …": the act before it taken back; at the start, what runs is withdrawn
   EXPECT_EQ(requests("touch the red square, oh never mind, touch the blue circle instead"),
@@ -577,13 +599,18 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
                            "what shapes are there?",
                            "are there any piles on the table?",
                            "which tokens are small and white?",
-                           "are any of the circles white?"}) {
+                           "are any of the circles white?",
+                           "would you say the green square is big?",
+                           "what's blue on the table?",
+                           "how many squares have we got?",
+                           "can you see a white square and also a red circle?"}) {
     EXPECT_EQ(requests(said), V{"question"}) << said;
   }
 }
 
 // A slip of the keyboard: one letter left out, added or changed, or two side by side swapped;
-// a three-letter word only by a swap, and never to a word of another first letter.
+// a three-letter word only by a swap or a letter left out, and never to a word of another first
+// letter.
 TEST(Spelling, OneSlipIsALetterLeftOutAddedChangedOrTwoSwapped) {
   EXPECT_TRUE(one_slip("sqaure", "square"));   // swapped
   EXPECT_TRUE(one_slip("squre", "square"));    // left out
@@ -594,7 +621,8 @@ TEST(Spelling, OneSlipIsALetterLeftOutAddedChangedOrTwoSwapped) {
   const Spelling spelling(trisk().lexicon());
   EXPECT_EQ(spelling.known_words_for("cirlce"), std::vector<std::string>{"circle"});
   EXPECT_EQ(spelling.known_words_for("teh"), std::vector<std::string>{"the"});
-  EXPECT_TRUE(spelling.known_words_for("tge").empty()) << "three letters: a swap only";
+  EXPECT_EQ(spelling.known_words_for("blu"), std::vector<std::string>{"blue"});
+  EXPECT_TRUE(spelling.known_words_for("tge").empty()) << "three letters: no letter changed";
   EXPECT_TRUE(spelling.known_words_for("xircle").empty()) << "the first letter is kept";
   EXPECT_TRUE(spelling.known_words_for("blorb").empty());
 }
