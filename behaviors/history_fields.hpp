@@ -48,7 +48,7 @@ inline constexpr std::array<HistoryField, 48> kHistoryFields = {{
     {"support", FieldType::Number, "the height it rests at when on another object (m)"},
     {"turn_goal", FieldType::Number, "the visual_yaw a turn is to leave it at (rad, modulo 90°)"},
     {"pushed_to", FieldType::Vector, "where a push left it, looked for there until seen (m)"},
-    {"moved_from", FieldType::Vector, "where it rested when the hand last lifted it (m)"},
+    {"moved_from", FieldType::Vector, "where it rested when the hand last lifted or pushed it (m)"},
     {"load", FieldType::Number, "the arm's extra torque while lifting it"},
     // object schemas: the reconciled location and the categories (the reference processes read
     // these)

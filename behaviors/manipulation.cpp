@@ -16,7 +16,8 @@
 //                       back off and up; home, look: done within `push_tolerance` of the place,
 //                       else pushed again from where it is seen (`push_attempts` in all). Never
 //                       lifted. Fails "it is out of my reach", "there is no room for my finger
-//                       behind it", "I can't push it that far"
+//                       behind it", "I can't push it that far". Where it rested is written as
+//                       its `moved_from` ("now put it back")
 //  AimTurn(obj)         a sensory process: refuses a round object ("a circle looks the same
 //                       however it is turned"); writes the visual_yaw a turn by the engine
 //                       parameter `turn_angle` is to leave it at as its `turn_goal`
@@ -218,6 +219,7 @@ Behavior PushTo(ProcessRef self, Trisk* t) {
     const Vector2d to = goal->head<2>();
     if ((to - at->head<2>()).norm() <= a.push_tolerance) co_return Outcome::success();
     if (pushes == a.push_attempts) co_return Outcome::failure("I can't push it that far");
+    if (pushes == 0) self.write(obj, kMovedFrom, point_value(*at));  // "now put it back"
     const Outcome pushed = co_await PushOnce(self, t, *at, to);
     if (!pushed.ok()) co_return pushed;
     const Outcome looked = co_await LookFromHome(self, t);

@@ -12,8 +12,8 @@
 //    (place_spot). For a bare direction the landmark is the object itself, at the moment it is
 //    located: "to the left" of where it was. `on` is the landmark's own location: LowerToRest then
 //    lowers the object until it rests on the landmark's top. `where_it_was` ("now put it back") is
-//    where the object rested when the hand last lifted it (its `moved_from`), the object its own
-//    landmark.
+//    where the object rested when the hand last lifted or pushed it (its `moved_from`), the object
+//    its own landmark.
 //  - LowerAt(obj, place): [IsGrasping(obj)] [IsGrasping(obj), LiftUp(obj), Weigh(obj)]
 //    [IsGrasping(obj), CarryTo(obj, place)] [LowerToRest(obj)] → HeldAt(obj, place)
 //  - PutAt(obj, place): [HeldAt(obj, place)] [LetGo(obj)] → AtLocation(obj, place)
@@ -101,7 +101,7 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
   const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
   double d = t.actions.place_distance;
   if (relation == "on") return from;
-  if (relation == "where_it_was") {  // "put it back": where it rested when last lifted
+  if (relation == "where_it_was") {  // "put it back": where it rested when last moved
     const auto rested = point_of(b, moved, kMovedFrom);
     return rested ? Eigen::Vector2d(rested->head<2>()) : from;
   }

@@ -169,8 +169,10 @@ bool read_ways(const ParseNode* ways, Request& r, std::string& reply) {
     }
   }
   if (r.fragment == kTurn) {
+    // "turn it back" with no angle or sense said: the turn before undone (language.cpp)
+    const bool back = r.place == "back" && angle == 0 && sense == 0;
     r.angle = (angle > 0 ? angle : 45.0) * (sense < 0 ? -1 : 1);
-    r.place.clear();
+    r.place = back ? "back" : "";
   } else if (r.place.empty()) {
     r.place = "back";  // pushed with no direction said: away from the robot
   }

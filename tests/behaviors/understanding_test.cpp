@@ -334,6 +334,10 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("spin the red square round forty five degrees"),
             V{"Turn(the red square, 45 deg)"});
   EXPECT_EQ(requests("spin the red square around"), V{"Turn(the red square, 180 deg)"});
+  // "back": the turn before undone (the Language process gives it the angle), or pushed away
+  EXPECT_EQ(requests("now turn it back"), V{"Turn(it, back, 45 deg)"});
+  EXPECT_EQ(requests("turn it back 30 degrees to the left"), V{"Turn(it, 30 deg)"});
+  EXPECT_EQ(requests("push it back"), V{"Push(it, back)"});
   EXPECT_EQ(requests("turn the red square to the right, just thirty degrees"),
             V{"Turn(the red square, -30 deg)"});
   EXPECT_EQ(requests("rotate the red square and then the blue one"),

@@ -129,8 +129,10 @@ TEST(Language, APlacementIsDoneByTheHandNotByTheNeckTurning) {
 }
 
 // "Now put it back" after the robot moved a token it no longer holds: back where it rested when
-// the hand last lifted it (its `moved_from`), not 5 cm away from the robot ("move it back" of a
-// token never lifted). After a hand-me, it was 40–50 cm from there, in front of the person.
+// the hand last lifted or pushed it (its `moved_from`), not 5 cm away from the robot ("move it
+// back" of a token never moved). After a hand-me, it was 40–50 cm from there, in front of the
+// person. "Now turn it back": the turn before, the other way (once it was a second turn the same
+// way, a square left a quarter turn round).
 TEST(Language, PutItBackReturnsATokenToWhereItWasLifted) {
   expect_passes(said("hand me the green square // thanks, now put it back",
                      "[{lifted: large_green_square}, {on_table: large_green_square}, "
@@ -139,6 +141,13 @@ TEST(Language, PutItBackReturnsATokenToWhereItWasLifted) {
   expect_passes(said("put the red circle to the left of the blue square // put it back",
                      "[{lifted: large_red_circle}, {moved: large_red_circle, max: 0.03}]"),
                 90);
+  expect_passes(said("slide the yellow circle right 10 cm // and now put it back",
+                     "[{moved: large_yellow_circle, max: 0.03}]"),
+                94);
+  expect_passes(said("rotate the white square // now turn it back",
+                     "[{touched: [large_white_square], only: true}, "
+                     "{turned: large_white_square, min: -15, max: 15}]"),
+                95);
 }
 
 // "The small one" with no kind of its own is of the kind said last; "group them" puts the two
