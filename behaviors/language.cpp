@@ -51,7 +51,7 @@ struct Conversation {
   struct Running {
     std::vector<Request> rest;  // still to do, in order
     Request current;
-    ProcessId root = kNoProcess;
+    ProcessId root = kNoProcess;  // none while it waits for those asked before it to end
     bool retried = false;  // made again once because its object was not where it was believed
     std::map<int, std::vector<SchemaId>> resolved;  // by clause: the objects it was bound to
     std::map<int, Phrase> said;                     // by clause: its first phrase
@@ -149,6 +149,7 @@ ProcessId request(ProcessRef self, Trisk* t, const Request& r) {
 std::string stop(ProcessRef self, const Trisk* t, Conversation& c) {
   if (c.running.empty()) return "I am not doing anything";
   for (const Conversation::Running& r : c.running) {
+    if (r.root == kNoProcess) continue;  // still waiting: dropped
     c.withdrawn.push_back(r.root);
     self.engine().cancel(r.root, "told to stop");
   }
@@ -613,13 +614,24 @@ void made(Conversation& c, const Request& r) {
   c.last_unresolved = false;
 }
 
-// Starts the first request of a sequence and keeps the rest for after it.
+// The first sequence waiting for those before it, started once none of them runs any more.
+void start_waiting(ProcessRef self, Trisk* t, Conversation& c) {
+  const auto waiting = [](const Conversation::Running& r) { return r.root == kNoProcess; };
+  if (!std::all_of(c.running.begin(), c.running.end(), waiting)) return;
+  const auto next = std::find_if(c.running.begin(), c.running.end(), waiting);
+  if (next != c.running.end()) next->root = request(self, t, next->current);
+}
+
+// Starts the first request of a sequence and keeps the rest for after it. What is asked while
+// the robot acts on an earlier request waits for it to end ("touch the green square" … "and the
+// red one too"): one arm does one thing at a time, and two requests at once would each take it
+// from the other.
 std::string start(ProcessRef self, Trisk* t, Conversation& c, const Understood& u) {
   Conversation::Running r;
   r.current = u.sequence.front();
   r.rest.assign(u.sequence.begin() + 1, u.sequence.end());
   if (!r.current.objects.empty()) r.said[r.current.clause] = r.current.objects.front();
-  r.root = request(self, t, r.current);
+  if (c.running.empty()) r.root = request(self, t, r.current);
   made(c, r.current);
   c.running.push_back(std::move(r));
   return u.note.empty() ? "okay" : u.note;
@@ -636,10 +648,11 @@ std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood
     Conversation::Running again;
     again.current = *c.last;
     c.running.push_back(std::move(again));
-  } else {
+  } else if (c.running.back().root != kNoProcess) {
     c.withdrawn.push_back(c.running.back().root);
     self.engine().cancel(c.running.back().root, "corrected");
   }
+  const bool waits = c.running.size() > 1 && c.running.back().root == kNoProcess;
   Conversation::Running& r = c.running.back();
   if (u.correction && !r.current.objects.empty()) {
     Phrase& replaced = r.current.objects.back();
@@ -647,7 +660,7 @@ std::string correct(ProcessRef self, Trisk* t, Conversation& c, const Understood
     r.current.bound.back() = kNoSchema;  // (a plural's object: the correction names another)
   }
   if (u.corrected_place) correct_place(*u.corrected_place, r.current);
-  r.root = request(self, t, r.current);
+  r.root = waits ? kNoProcess : request(self, t, r.current);  // (one waiting keeps waiting)
   made(c, r.current);
   return "okay";
 }
@@ -675,12 +688,15 @@ std::string refuse(ProcessRef self, Trisk* t, Conversation& c, const Understood&
                           std::find_first_of(bound->second.begin(), bound->second.end(),
                                              named.begin(), named.end()) != bound->second.end());
     if (same_act && same_object) {
-      c.withdrawn.push_back(run.root);
-      self.engine().cancel(run.root, "told not to");
+      if (run.root != kNoProcess) {
+        c.withdrawn.push_back(run.root);
+        self.engine().cancel(run.root, "told not to");
+      }
       c.running.erase(c.running.begin() + static_cast<std::ptrdiff_t>(i));
       pace(self, t, "");
     }
   }
+  start_waiting(self, t, c);
   std::string verb = r.verb.empty() ? std::string("do that to") : r.verb;
   if (verb.ends_with(" me")) verb.replace(verb.size() - 2, 2, "you");  // "give me" → "give you"
   std::string where;
@@ -698,7 +714,8 @@ bool unresolved(const Conversation& c) {
   if (c.last_unresolved) return true;
   if (c.running.empty()) return false;
   const Conversation::Running& r = c.running.back();
-  return !r.current.objects.empty() && !r.resolved.contains(r.current.clause);
+  return r.root != kNoProcess && !r.current.objects.empty() &&
+         !r.resolved.contains(r.current.clause);
 }
 
 // "Again", "now the blue one", "do the same with the blue square", or the answer to what the
@@ -884,6 +901,7 @@ void follow(ProcessRef self, Trisk* t, Conversation& c) {
     if (!(r.achieved && next_request(self, t, c, *seq))) {
       c.running.erase(seq);
       if (c.running.empty()) pace(self, t, "");
+      start_waiting(self, t, c);
     }
   }
 }

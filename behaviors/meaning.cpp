@@ -219,7 +219,14 @@ Phrase inherit(const Phrase& p, const Phrase& antecedent) {
 }
 
 bool restates(const Phrase& p, const Phrase& after) {
-  if (!after.one || after.anaphor != Anaphor::None || p.plural || after.plural) return false;
+  const auto shaped = [](const Phrase& x) {
+    return std::any_of(x.tokens.begin(), x.tokens.end(),
+                       [](const DescriptionToken& t) { return t.field == "shape"; });
+  };
+  const bool what_thing = p.anaphor == Anaphor::None && !shaped(p) && shaped(after);
+  if (!(after.one || what_thing) || after.anaphor != Anaphor::None || p.plural || after.plural) {
+    return false;
+  }
   if (!p.rank.empty() && !after.rank.empty() && p.rank != after.rank) return false;
   for (const DescriptionToken& t : after.tokens) {
     for (const DescriptionToken& own : p.tokens) {

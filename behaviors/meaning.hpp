@@ -81,7 +81,8 @@ std::optional<Phrase> read_phrase(const Parser& parser, std::string_view text);
 // circle": the large blue circle), its words rewritten so they read alone.
 Phrase inherit(const Phrase& p, const Phrase& antecedent);
 
-// "the green piece, the square one": whether `after` restates `p` (its noun is "one" and no
+// "the green piece, the square one", "the green thing, the square": whether `after` restates `p`
+// (its noun is "one", or `p` names no shape and `after` one — a thing, then what thing — and no
 // category it names differs from one `p` names), and `p` with what it adds.
 bool restates(const Phrase& p, const Phrase& after);
 Phrase merged(const Phrase& p, const Phrase& after);

@@ -95,7 +95,8 @@ std::optional<Eigen::Vector2d> free_spot_along(const BeliefContext& b, const Tri
 // (`beside_distance`, 11.5 cm: people asking for "next to" allow 12–13): the free spot on the
 // nearest ring round it that has one — its left first, then every 15° round either way — up to
 // 7 cm further out (on a full board every spot 11.5 cm from a token in the middle can be
-// another's).
+// another's), 1 cm more clear of the others than a spot along one side (between two neighbours
+// a put token left no room for the fingers to take it again).
 Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::string& relation,
                            Eigen::Vector2d dir, SchemaId landmark, SchemaId moved) {
   const Eigen::Vector2d from = location_of(b, landmark)->head<2>();
@@ -114,12 +115,13 @@ Eigen::Vector2d place_spot(const BeliefContext& b, const Trisk& t, const std::st
   }
   if (relation == "beside") {
     d = t.actions.beside_distance;
-    for (const double out : {0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07}) {  // the nearest ring with room
-      for (int k = 0; k < 24; ++k) {  // its left first, then ever further round either way
+    // the nearest ring with room; on it its left first, then ever further round either way
+    for (const double out : {0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.07}) {
+      for (int k = 0; k < 24; ++k) {
         const double turn = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1) * M_PI / 12;
         const Eigen::Vector2d side = Eigen::Rotation2Dd(turn) * dir;
         const Eigen::Vector2d spot = from + (d + out) * side;
-        if (free_spot(b, spot, moved, t.actions.place_clearance)) return spot;
+        if (free_spot(b, spot, moved, t.actions.place_clearance + 0.01)) return spot;
       }
     }
   }

@@ -418,6 +418,9 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
   EXPECT_EQ(phrase("the leftmost circle").rank, "left");
   EXPECT_EQ(phrase("the square nearest you").rank, "near");
   EXPECT_EQ(phrase("the second circle from the left").ordinal, 2u);
+  EXPECT_EQ(phrase("the square second from the left").ordinal, 2u);
+  EXPECT_EQ(phrase("the square second from the left").rank, "left");
+  EXPECT_EQ(phrase("whichever square is farthest away from you").rank, "far");
   EXPECT_EQ(phrase("the circle on the far left").rank, "left");
   EXPECT_EQ(phrase("the far right square").rank, "right");
   EXPECT_EQ(phrase("the square on top").rank, "high");
@@ -450,6 +453,13 @@ TEST(Understanding, NounPhrasesRestateOrderAndPlace) {
   EXPECT_EQ(behind.landmark->text, "the red square");
   EXPECT_EQ(phrase("a circle that is not blue").unless,
             (std::vector<DescriptionToken>{{"color", "blue"}}));
+  for (const char* not_large :
+       {"the green circle that isn't the big one", "each circle that's not a large one",
+        "the circles that aren't large ones"}) {
+    EXPECT_EQ(phrase(not_large).unless, (std::vector<DescriptionToken>{{"size", "large"}}))
+        << not_large;
+  }
+  EXPECT_EQ(phrase("the large token that's square and yellow").tokens.size(), 3u);
   EXPECT_EQ(phrase("the other circle").anaphor, Anaphor::Other);
   EXPECT_EQ(phrase("another one").anaphor, Anaphor::Another);
   EXPECT_EQ(phrase("it").anaphor, Anaphor::It);
@@ -484,6 +494,11 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
   EXPECT_EQ(requests("touch the red circle and then the blue one"),
             (V{"Tap(the red circle)", "Tap(the blue circle)"}));
   EXPECT_EQ(requests("touch the green piece, the square one"), V{"Tap(the green square)"});
+  EXPECT_EQ(requests("touch the green thing, the square"), V{"Tap(the green square)"});
+  EXPECT_EQ(requests("pick up the yellow piece, the square-shaped one"),
+            V{"PickUp(the yellow square shaped)"});
+  EXPECT_EQ(requests("touch the red circle, the blue square"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
   EXPECT_EQ(
       requests("put the red square on the green one and the blue square on the red one"),
       (V{"Move(the red square, on the green square)", "Move(the blue square, on the red square)"}));

@@ -150,6 +150,15 @@ TEST(Language, PutItBackReturnsATokenToWhereItWasLifted) {
                 95);
 }
 
+// What is asked while the robot acts on an earlier request is done after it (once both ran at
+// once, and the second lost the arm: "I can't do that: something else needed my arm").
+TEST(Language, WhatIsAskedWhileTheRobotActsIsDoneAfter) {
+  expect_passes(said("touch the green square / and the red one too",
+                     "[{touched: [large_green_square, large_red_square], only: true, "
+                     "in_order: true}, {never: {said: \"(?i)can't\"}}]"),
+                96);
+}
+
 // "The small one" with no kind of its own is of the kind said last; "group them" puts the two
 // just said together (both once read as "one thing" or every object on the board); "beside it"
 // is beside what was just said (once a reference to anything on the board: "which one?").

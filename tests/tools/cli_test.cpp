@@ -95,13 +95,13 @@ TEST(Cli, UnderstandSaysWhatEachUtteranceRefersToAndWhatTheRobotSays) {
 // "Are any of the circles white?" asks whether there is one; "which tokens are small and
 // white?" names those that are both; a question mark inside a request ends a clause of it.
 TEST(Cli, UnderstandAnswersWhetherAnyIsAndWhichAreBoth) {
-  Result r = osm(
-      "understand \"are any of the circles white?\" \"is any of the squares black?\" "
-      "\"which tokens are small and white?\" "
-      "\"could you push the red circle back 5 cm? then touch the blue square\" "
-      "\"what's blue on the table?\" \"would you say the large green square is big?\" "
-      "\"do you think the small white circle is a square?\" \"how many squares have we got?\" "
-      "\"can you see a white square and also a black circle?\" --board all --json");
+  Result r =
+      osm("understand \"are any of the circles white?\" \"is any of the squares black?\" "
+          "\"which tokens are small and white?\" "
+          "\"could you push the red circle back 5 cm? then touch the blue square\" "
+          "\"what's blue on the table?\" \"would you say the large green square is big?\" "
+          "\"do you think the small white circle is a square?\" \"how many squares have we got?\" "
+          "\"can you see a white square and also a black circle?\" --board all --json");
   EXPECT_EQ(r.status, 0) << r.out;
   for (const char* said :
        {"\"said\":[\"yes, there are two: the small white circle and the large white circle\"]",
@@ -109,9 +109,9 @@ TEST(Cli, UnderstandAnswersWhetherAnyIsAndWhichAreBoth) {
         "\"said\":[\"the small white circle and the small white square\"]",
         "\"said\":[\"the small blue circle, the small blue square, the large blue circle and the "
         "large blue square\"]",
-        "\"said\":[\"yes\"]", "\"said\":[\"no, it is a circle\"]",
-        "\"said\":[\"there are ten\"]", "\"said\":[\"no: I see no black circle\"]",
-        "{\"fragment\":\"Push\"", "{\"fragment\":\"Tap\""}) {
+        "\"said\":[\"yes\"]", "\"said\":[\"no, it is a circle\"]", "\"said\":[\"there are ten\"]",
+        "\"said\":[\"no: I see no black circle\"]", "{\"fragment\":\"Push\"",
+        "{\"fragment\":\"Tap\""}) {
     EXPECT_NE(r.out.find(said), std::string::npos) << said << " in " << r.out;
   }
 }
