@@ -568,12 +568,19 @@ std::string expand_acts(ProcessRef self, const Trisk* t, std::vector<Request>& s
       const Schema* s = b.schema(id);
       const std::string* shape = s ? s->history.value(kShape) : nullptr;
       const bool held = id != kNoSchema && held_object(b) == id;
-      if (r.fragment == kMove && r.place == "back" && held) {  // "put it back"
+      if (r.fragment == kMove && (r.place == "back" || r.place == "where_it_was") &&
+          held) {  // "put it back (where it was)"
         r.fragment = kSetDown;
         r.place.clear();
       } else if (r.fragment == kMove && r.place == "back" && r.distance == 0 && s &&
                  s->history.latest(kMovedFrom)) {  // "now put it back": where it was lifted from
         r.place = "where_it_was";
+      }
+      // "slide it back where it was": put there (a push goes along one direction); where it was
+      // is known once it was moved
+      if (r.place == "where_it_was" && r.fragment == kPush) r.fragment = kMove;
+      if (r.place == "where_it_was" && !(s && s->history.latest(kMovedFrom))) {
+        why = "I haven't moved " + (s ? described(self, t, id) : r.objects.front().text);
       }
       if (r.fragment == kTurn && r.place == "back") {  // "now turn it back"
         r.place.clear();
@@ -918,6 +925,18 @@ std::vector<Phrase> phrases_said(const Understood& u) {
   return out;
 }
 
+// The phrases a question names, for what is said next to point back to ("how many squares are
+// there?" … "touch the blue one": the blue square).
+std::vector<Phrase> phrases_asked(const ParseNode& question) {
+  std::vector<Phrase> out;
+  for (const ParseNode& c : question.children) {
+    if (c.category != "NP" && c.category != "Plural") continue;
+    Phrase p = read_phrase(c);
+    if (!p.anaphoric() || !p.tokens.empty()) out.push_back(std::move(p));
+  }
+  return out;
+}
+
 // A question's answer; its noun phrases that point back resolved from the discourse.
 std::string ask(ProcessRef self, Trisk* t, Conversation& c, const ParseNode& question) {
   const BeliefContext& b = self.belief();
@@ -1039,7 +1058,7 @@ std::string hear(ProcessRef self, Trisk* t, Conversation& c, const std::string& 
   }
   self.write_own(kUnderstood, r.tree->text);
   Understood u = understand(*r.tree);
-  const std::vector<Phrase> said = phrases_said(u);
+  const std::vector<Phrase> said = u.question ? phrases_asked(*u.question) : phrases_said(u);
   const std::string reply =
       u.question ? ask(self, t, c, *u.question) : act(self, t, c, std::move(u));
   if (!said.empty()) c.said = said;

@@ -215,6 +215,14 @@ TEST(Understanding, PlacesNameTheirRelationAndLandmark) {
             V{"Move(the green block, beside the red block)"});
   EXPECT_EQ(requests("I want the green block to end up behind the red block"),
             V{"Move(the green block, behind the red block)"});
+  EXPECT_EQ(requests("place the green block just behind the red block"),
+            V{"Move(the green block, behind the red block)"});
+  EXPECT_EQ(requests("stick the green block right on top of the red block"),
+            V{"Move(the green block, on the red block)"});
+  EXPECT_EQ(requests("put the green block next to the red block, not on top of it"),
+            V{"Move(the green block, beside the red block)"});
+  EXPECT_EQ(requests("slide the green block back where it was"),
+            V{"Push(the green block, where_it_was)"});
   // the place it is to end up in: "so it's next to …"
   EXPECT_EQ(requests("move the green block so it's right next to the red block"),
             V{"Move(the green block, beside the red block)"});
@@ -262,6 +270,9 @@ TEST(Understanding, PolitenessAndFillersAreNotTheRequest) {
                            "be a pal and touch the red circle, would you?",
                            "whenever you're set, could you touch the red circle? no rush.",
                            "press down on the red circle",
+                           "thanks in advance - touch the red circle",
+                           "Robot, listen: touch the red circle, please.",
+                           "touch the red circle without moving it",
                            "tap on the red circle",
                            "knock on the red circle",
                            "touch the red circle with your finger"}) {
@@ -334,6 +345,10 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("spin the red square round forty five degrees"),
             V{"Turn(the red square, 45 deg)"});
   EXPECT_EQ(requests("spin the red square around"), V{"Turn(the red square, 180 deg)"});
+  EXPECT_EQ(requests("nudge the red square to the left a touch"),
+            V{"Push(the red square, left, 3 cm)"});
+  EXPECT_EQ(requests("push the red square toward you, 5 centimeters or so"),
+            V{"Push(the red square, forward, 5 cm)"});
   // "back": the turn before undone (the Language process gives it the angle), or pushed away
   EXPECT_EQ(requests("now turn it back"), V{"Turn(it, back, 45 deg)"});
   EXPECT_EQ(requests("turn it back 30 degrees to the left"), V{"Turn(it, 30 deg)"});
@@ -517,6 +532,9 @@ TEST(Understanding, ListsAndSequenceWordsKeepTheOrderSaid) {
                "Move(the white circle, beside the blue square)"}));
   EXPECT_EQ(requests("touch the red circle and the green circle, but the green one first"),
             (V{"Tap(the green circle)", "Tap(the red circle)"}));
+  EXPECT_EQ(requests("would you touch the red circle for me, please, and then touch the blue "
+                     "square?"),
+            (V{"Tap(the red circle)", "Tap(the blue square)"}));
   EXPECT_EQ(requests("touch the red circle and once that's done the blue square"),
             (V{"Tap(the red circle)", "Tap(the blue square)"}));
   EXPECT_EQ(requests("touch the blue square, but start with the red circle"),
@@ -620,6 +638,7 @@ TEST(Understanding, QuestionsAreAnsweredNotActedOn) {
                            "which tokens are small and white?",
                            "are any of the circles white?",
                            "would you say the green square is big?",
+                           "see the yellow square?",
                            "what's blue on the table?",
                            "how many squares have we got?",
                            "can you see a white square and also a red circle?"}) {

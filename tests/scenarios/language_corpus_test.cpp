@@ -144,6 +144,9 @@ TEST(Language, PutItBackReturnsATokenToWhereItWasLifted) {
   expect_passes(said("slide the yellow circle right 10 cm // and now put it back",
                      "[{moved: large_yellow_circle, max: 0.03}]"),
                 94);
+  expect_passes(said("slide the red circle 6 cm to the right // now slide it back where it was",
+                     "[{moved: large_red_circle, max: 0.025}]"),
+                97);
   expect_passes(said("rotate the white square // now turn it back",
                      "[{touched: [large_white_square], only: true}, "
                      "{turned: large_white_square, min: -15, max: 15}]"),
@@ -157,6 +160,14 @@ TEST(Language, WhatIsAskedWhileTheRobotActsIsDoneAfter) {
                      "[{touched: [large_green_square, large_red_square], only: true, "
                      "in_order: true}, {never: {said: \"(?i)can't\"}}]"),
                 96);
+}
+
+// A question's phrases are said too: "the blue one" after "how many squares are there?" is the
+// blue square (once it was the blue square or the blue circle: "which one do you mean?").
+TEST(Language, OneAfterAQuestionTakesTheKindAskedAbout) {
+  expect_passes(said("how many squares are there? // touch the blue one",
+                     "[{touched: [large_blue_square], only: true}]"),
+                98);
 }
 
 // "The small one" with no kind of its own is of the kind said last; "group them" puts the two
