@@ -173,6 +173,7 @@ bool read_ways(const ParseNode* ways, Request& r, std::string& reply) {
     const bool back = r.place == "back" && angle == 0 && sense == 0;
     r.angle = (angle > 0 ? angle : 45.0) * (sense < 0 ? -1 : 1);
     r.place = back ? "back" : "";
+    r.distance = 0;  // ("a bit to the right": a turn has no distance)
   } else if (r.place.empty()) {
     r.place = "back";  // pushed with no direction said: away from the robot
   }

@@ -345,6 +345,8 @@ TEST(Understanding, PushesAndTurnsSayWhichWayAndHowFar) {
   EXPECT_EQ(requests("spin the red square round forty five degrees"),
             V{"Turn(the red square, 45 deg)"});
   EXPECT_EQ(requests("spin the red square around"), V{"Turn(the red square, 180 deg)"});
+  EXPECT_EQ(requests("turn the red square a bit to the right, maybe ten degrees"),
+            V{"Turn(the red square, -10 deg)"});  // ("maybe", a hedge, is left out)
   EXPECT_EQ(requests("nudge the red square to the left a touch"),
             V{"Push(the red square, left, 3 cm)"});
   EXPECT_EQ(requests("push the red square toward you, 5 centimeters or so"),
